@@ -1,0 +1,31 @@
+"""The project's own exception types.
+
+Every error that a user can fix (a bad file, a missing reference, an option out of range) is an
+:class:`InputError` whose message names the file and the problem on one line; the CLI prints it
+and exits with code 2. Anything else is a bug and exits with code 1.
+"""
+
+from __future__ import annotations
+
+import os
+
+
+class FacerigError(Exception):
+    """Base class of every error raised on purpose by facerig."""
+
+
+class InputError(FacerigError):
+    """Bad input: the message names the file (when there is one) and the problem.
+
+    Parameters
+    ----------
+    problem : str
+        What is wrong, in a few words.
+    path : str or os.PathLike, optional
+        The file or directory the problem is about.
+    """
+
+    def __init__(self, problem: str, path: str | os.PathLike | None = None):
+        self.problem = " ".join(str(problem).split())  # always one line
+        self.path = None if path is None else os.fspath(path)
+        super().__init__(f"{self.path}: {self.problem}" if self.path else self.problem)

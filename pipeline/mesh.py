@@ -1,0 +1,156 @@
+"""The face mesh type: data plus cheap derived views, never algorithms.
+
+A :class:`FaceMesh` is immutable; derived properties (bounds, diagonal, normals, the ray
+intersector) are computed on first use and cached. A transform returns a new mesh.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from functools import cached_property
+
+import numpy as np
+import trimesh
+
+
+@dataclass(frozen=True, eq=False)
+class FaceMesh:
+    """A triangle mesh, possibly made of several named parts (skin, eyes, teeth, lashes).
+
+    Parameters
+    ----------
+    vertices : (V, 3) float64
+        Vertex positions in the file's own units and axes.
+    triangles : (T, 3) int64
+        Vertex indices of each triangle.
+    part_of_triangle : (T,) int32, optional
+        Index into ``part_names`` of each triangle; ``None`` means a single part.
+    part_names : tuple of str
+        Names of the parts (``("mesh",)`` for a single-part mesh).
+    uv : (V, 2) float64, optional
+        Per-vertex texture coordinates, kept for export.
+    normals : (V, 3) float64, optional
+        Per-vertex normals as read from the file, kept for export.
+    up_axis : str
+        ``"Y"`` or ``"Z"``, as declared by the file (USD ``upAxis``); ``"Y"`` otherwise.
+    meters_per_unit : float, optional
+        Scale of the file's units when the file declares it (USD ``metersPerUnit``).
+    source : str, optional
+        Where the mesh was read from (for messages and reports).
+    """
+
+    vertices: np.ndarray
+    triangles: np.ndarray
+    part_of_triangle: np.ndarray | None = None
+    part_names: tuple[str, ...] = ("mesh",)
+    uv: np.ndarray | None = None
+    normals: np.ndarray | None = None
+    up_axis: str = "Y"
+    meters_per_unit: float | None = None
+    source: str | None = None
+    metadata: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        v = np.ascontiguousarray(self.vertices, dtype=np.float64)
+        t = np.ascontiguousarray(self.triangles, dtype=np.int64).reshape(-1, 3)
+        object.__setattr__(self, "vertices", v)
+        object.__setattr__(self, "triangles", t)
+        if self.part_of_triangle is not None:
+            p = np.ascontiguousarray(self.part_of_triangle, dtype=np.int32)
+            object.__setattr__(self, "part_of_triangle", p)
+        object.__setattr__(self, "part_names", tuple(self.part_names))
+        for name in ("uv", "normals"):
+            a = getattr(self, name)
+            if a is not None:
+                object.__setattr__(self, name, np.ascontiguousarray(a, dtype=np.float64))
+
+    # -- derived views -------------------------------------------------------------------
+    @property
+    def n_vertices(self) -> int:
+        return len(self.vertices)
+
+    @property
+    def n_triangles(self) -> int:
+        return len(self.triangles)
+
+    @cached_property
+    def bounds(self) -> np.ndarray:
+        """(2, 3) min and max corner of the vertices that triangles use."""
+        used = self.vertices[np.unique(self.triangles)] if len(self.triangles) else self.vertices
+        return np.stack([used.min(0), used.max(0)])
+
+    @cached_property
+    def diagonal(self) -> float:
+        """Length of the bounding-box diagonal (the paper's normalisation)."""
+        return float(np.linalg.norm(self.bounds[1] - self.bounds[0]))
+
+    @cached_property
+    def triangle_normals(self) -> np.ndarray:
+        """(T, 3) unit normals of the triangles (zero for degenerate ones)."""
+        tri = self.vertices[self.triangles]
+        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        length = np.linalg.norm(n, axis=1, keepdims=True)
+        return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+    @cached_property
+    def vertex_normals(self) -> np.ndarray:
+        """(V, 3) normals: the file's own when it had them, else area-weighted averages."""
+        if self.normals is not None and len(self.normals) == self.n_vertices:
+            return self.normals
+        return np.asarray(self.trimesh.vertex_normals, dtype=np.float64)
+
+    @cached_property
+    def trimesh(self) -> trimesh.Trimesh:
+        """The same geometry as a :class:`trimesh.Trimesh` (no processing, indices kept)."""
+        return trimesh.Trimesh(self.vertices, self.triangles, process=False, validate=False)
+
+    @cached_property
+    def intersector(self):
+        """A ray intersector on this mesh (Embree through embreex when available)."""
+        try:
+            from trimesh.ray.ray_pyembree import RayMeshIntersector
+        except Exception:  # pragma: no cover - embreex is a declared dependency
+            from trimesh.ray.ray_triangle import RayMeshIntersector
+        return RayMeshIntersector(self.trimesh)
+
+    def part_mask(self, names) -> np.ndarray:
+        """(T,) bool: triangles belonging to any of the named parts."""
+        names = {names} if isinstance(names, str) else set(names)
+        ids = [i for i, n in enumerate(self.part_names) if n in names]
+        if self.part_of_triangle is None:
+            return np.full(self.n_triangles, bool(ids))
+        return np.isin(self.part_of_triangle, ids)
+
+    # -- transforms (each returns a new mesh) --------------------------------------------
+    def with_vertices(self, vertices: np.ndarray, normals: np.ndarray | None = None) -> "FaceMesh":
+        """The same mesh with other vertex positions (normals dropped unless given)."""
+        return replace(self, vertices=vertices, normals=normals)
+
+    def submesh(self, triangle_mask: np.ndarray) -> tuple["FaceMesh", np.ndarray]:
+        """The mesh of the selected triangles and the original index of each kept vertex."""
+        tris = self.triangles[triangle_mask]
+        keep = np.unique(tris)
+        remap = np.full(self.n_vertices, -1, dtype=np.int64)
+        remap[keep] = np.arange(len(keep))
+        part = None if self.part_of_triangle is None else self.part_of_triangle[triangle_mask]
+        sub = replace(
+            self,
+            vertices=self.vertices[keep],
+            triangles=remap[tris],
+            part_of_triangle=part,
+            uv=None if self.uv is None else self.uv[keep],
+            normals=None if self.normals is None else self.normals[keep],
+        )
+        return sub, keep
+
+    @staticmethod
+    def from_trimesh(mesh: trimesh.Trimesh, **kwargs) -> "FaceMesh":
+        uv = None
+        visual = getattr(mesh, "visual", None)
+        if visual is not None and getattr(visual, "uv", None) is not None:
+            if len(visual.uv) == len(mesh.vertices):
+                uv = np.asarray(visual.uv, dtype=np.float64)
+        normals = None
+        if "vertex_normals" in mesh._cache.cache:  # only normals the file carried
+            normals = np.asarray(mesh.vertex_normals, dtype=np.float64)
+        return FaceMesh(np.asarray(mesh.vertices), np.asarray(mesh.faces), uv=uv, normals=normals, **kwargs)

@@ -1,0 +1,23 @@
+"""Where the data that ships with facerig lives (schemas, built-in references).
+
+In an installed wheel the top-level ``schemas/`` and ``references/`` folders of the source tree
+are packaged as ``pipeline/_data/schemas`` and ``pipeline/_data/references``; in a source
+checkout they are read in place.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+_PKG = Path(__file__).resolve().parent
+
+
+def data_dir(name: str) -> Path:
+    """The directory of shipped data ``name`` (``"schemas"`` or ``"references"``)."""
+    installed = _PKG / "_data" / name
+    if installed.is_dir():
+        return installed
+    source = _PKG.parent / name
+    if source.is_dir():
+        return source
+    raise FileNotFoundError(f"facerig data folder '{name}' is missing from this installation")

@@ -1,0 +1,1 @@
+"""facerig built-in plugins: registered through entry points like any third-party plugin."""
