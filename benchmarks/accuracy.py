@@ -1,0 +1,355 @@
+"""Accuracy of the feature-point transfer on re-meshed random ICT faces.
+
+Reference: the ICT Face Model neutral (face-only or whole-head crop) with its 20 feature points
+(FP) and stand-in Gaussian weights. Targets: seeded random ICT identities (identity weights drawn
+from N(0, 1)), some with up to three expressions (weights 0.2..0.7), each re-meshed to another topology and density
+(2k to 50k triangles), scaled by 0.01 to 100 and translated; half are face-only (the full face
+area or the narrow, mask-like area), half whole heads. Ground truth: the FP of the target before
+re-meshing, moved by the same scale and translation.
+
+Every target is rigged from both references, which gives the four crop combinations
+(reference face / whole x target face / whole). The metric is the paper's: the sum over the 20
+FP of the distance between the transferred and the true FP, divided by the diagonal of the
+target's bounding box (the paper's best face scores 1.17). Column ``bbox`` gives the same metric
+for a baseline that only maps the reference's bounding box onto the target's. Errors are also given per FP, in % of
+the diagonal and in cm of the ICT model (the distance divided by the applied scale).
+
+Usage::
+
+    python benchmarks/accuracy.py                     # 24 targets, 512^2, JSON in benchmarks/results/
+    python benchmarks/accuracy.py --quick             # 8 targets, one speed run
+    python benchmarks/accuracy.py --targets 40 --seed 3 --resolution 384 --json out.json
+
+Needs the ICT Face Model (``../shared/data/ict-facekit`` beside the checkout, or
+``$FACERIG_SHARED``). Prints tables and writes a JSON file; it asserts nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import statistics
+import sys
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+try:
+    import pipeline  # noqa: F401
+except ImportError:  # run from a source checkout without installing
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from pipeline.conventions import FP_NAMES
+from pipeline.datasets import ict_face, ict_model, ict_model_path, ict_reference
+from pipeline.errors import InputError
+from pipeline.io_atomic import atomic_write_text
+from pipeline.mesh import FaceMesh
+from pipeline.remesh import remesh
+
+#: The paper's best face (Fig. 3e): sum of the 20 FP errors over the bounding-box diagonal.
+PAPER_BEST = 1.17
+REFERENCE_CROPS = ("face", "whole")
+TARGET_GROUPS = ("face", "whole")
+TRIANGLE_RANGE = (2000, 50000)
+SCALE_RANGE = (0.01, 100.0)
+SPEED_TRIANGLES = 25000
+
+#: Expressions never drawn alone: mouthClose is a corrective shape meant on top of jawOpen.
+SKIPPED_EXPRESSIONS = ("mouthClose",)
+
+
+@dataclass(frozen=True, eq=False)
+class Target:
+    """One benchmark target: a re-meshed, scaled, translated ICT face and its true FP."""
+
+    index: int
+    group: str  # "face" or "whole"
+    crop: str  # "narrow", "face" or "whole"
+    expression: dict
+    requested_triangles: int
+    scale: float
+    translation: np.ndarray
+    mesh: FaceMesh
+    truth: dict
+
+    def describe(self) -> dict:
+        return {
+            "index": self.index,
+            "group": self.group,
+            "crop": self.crop,
+            "expression": {k: round(v, 4) for k, v in self.expression.items()},
+            "requested_triangles": self.requested_triangles,
+            "triangles": self.mesh.n_triangles,
+            "vertices": self.mesh.n_vertices,
+            "scale": self.scale,
+            "translation": [float(x) for x in self.translation],
+            "diagonal": self.mesh.diagonal,
+        }
+
+
+def place(mesh: FaceMesh, points: dict, scale: float, translation) -> tuple[FaceMesh, dict]:
+    """Scale then translate a mesh and its points (the target's own units)."""
+    t = np.asarray(translation, dtype=np.float64)
+    moved = replace(mesh, vertices=mesh.vertices * scale + t, normals=None, meters_per_unit=None)
+    return moved, {k: np.asarray(v) * scale + t for k, v in points.items()}
+
+
+def make_target(model: dict, seed: int, index: int, *, group: str | None = None,
+                triangles: int | None = None, crop: str | None = None) -> Target:
+    """Target ``index`` of the seeded set (every draw comes from ``default_rng([seed, index])``)."""
+    rng = np.random.default_rng([seed, index])
+    identity = rng.standard_normal(100)
+    has_expression = rng.random() < 0.4
+    k = int(rng.integers(1, 4))
+    pool = [str(n) for n in model["expression_names"] if str(n) not in SKIPPED_EXPRESSIONS]
+    names = rng.choice(pool, size=k, replace=False)
+    weights = rng.uniform(0.2, 0.7, size=k)
+    n_tri = int(round(np.exp(rng.uniform(*np.log(TRIANGLE_RANGE)))))
+    scale = float(10 ** rng.uniform(*np.log10(SCALE_RANGE)))
+    offset = rng.uniform(-1.0, 1.0, 3) * 50.0
+    group = group or TARGET_GROUPS[index % 2]
+    if crop is None:
+        crop = "whole" if group == "whole" else ("face", "narrow")[(index // 2) % 2]
+    expression = {str(n): float(w) for n, w in zip(names, weights)} if has_expression else {}
+    face, truth = ict_face(model, identity, expression or None, crop)
+    n_tri = triangles or n_tri
+    mesh = remesh(face, n_tri, seed=seed * 100003 + index)
+    mesh, truth = place(mesh, truth, scale, offset * scale)
+    return Target(index, group, crop, expression, n_tri, scale, offset * scale, mesh, truth)
+
+
+def fp_errors(found: dict, truth: dict, diagonal: float, scale: float) -> dict:
+    """The paper's metric and per-FP errors of one rigged target."""
+    d = np.array([np.linalg.norm(np.asarray(found[n], float) - truth[n]) for n in FP_NAMES])
+    pct = 100.0 * d / diagonal
+    worst = int(np.argmax(d))
+    return {
+        "metric": float(d.sum() / diagonal),
+        "mean_pct": float(pct.mean()),
+        "worst_pct": float(pct[worst]),
+        "worst_fp": FP_NAMES[worst],
+        "mean_cm": float((d / scale).mean()),
+        "worst_cm": float(d[worst] / scale),
+        "fp_pct": dict(zip(FP_NAMES, pct.tolist())),
+        "fp_cm": dict(zip(FP_NAMES, (d / scale).tolist())),
+    }
+
+
+def bbox_baseline(target: FaceMesh, reference) -> dict:
+    """The reference FP moved by the map of the reference's bounding box onto the target's.
+
+    Not a method: the floor any registration has to beat (the paper's step 0 uses the same
+    bounding boxes), printed next to the method so that the metric can be read against it.
+    """
+    rl, rh = reference.mesh.bounds
+    tl, th = target.bounds
+    return {n: tl + (np.asarray(p) - rl) / (rh - rl) * (th - tl) for n, p in reference.feature_points.items()}
+
+
+def run_one(rig, target: Target, reference, resolution: int) -> dict:
+    """Rig one target from one reference and measure it (a failure is recorded, not raised)."""
+    row = {"target": target.index, "reference": reference.name, "combination": None}
+    base = fp_errors(bbox_baseline(target.mesh, reference), target.truth, target.mesh.diagonal, target.scale)
+    row["baseline_metric"] = base["metric"]
+    t0 = time.perf_counter()
+    try:
+        result = rig(target.mesh, reference, resolution=resolution)
+    except Exception as exc:  # a failing target is a result of the benchmark too
+        row.update(error=f"{type(exc).__name__}: {exc}", seconds=time.perf_counter() - t0)
+        return row
+    row["seconds"] = time.perf_counter() - t0
+    row.update(fp_errors(result.feature_points, target.truth, target.mesh.diagonal, target.scale))
+    row["landmarks"] = len(result.landmarks)
+    row["timings"] = {k: float(v) for k, v in result.timings.items()}
+    row["warnings"] = list(result.warnings)
+    return row
+
+
+def _mean(xs):
+    xs = [x for x in xs if x is not None]
+    return float(np.mean(xs)) if xs else None
+
+
+def summarize(rows: list[dict], targets: dict) -> dict:
+    """Means, worst target, per-FP means and per-stage times of a list of runs."""
+    ok = [r for r in rows if "error" not in r]
+    out = {"runs": len(rows), "failed": len(rows) - len(ok)}
+    if not ok:
+        return out
+    worst = max(ok, key=lambda r: r["metric"])
+    stages = sorted({s for r in ok for s in r["timings"]})
+    out.update(
+        metric_mean=_mean([r["metric"] for r in ok]),
+        metric_median=float(np.median([r["metric"] for r in ok])),
+        metric_max=worst["metric"],
+        baseline_metric_mean=_mean([r["baseline_metric"] for r in rows]),
+        worst_target=worst["target"],
+        worst_target_crop=targets[worst["target"]].crop,
+        mean_pct=_mean([r["mean_pct"] for r in ok]),
+        worst_pct=max(r["worst_pct"] for r in ok),
+        mean_cm=_mean([r["mean_cm"] for r in ok]),
+        worst_cm=max(r["worst_cm"] for r in ok),
+        landmarks_mean=_mean([r["landmarks"] for r in ok]),
+        seconds_mean=_mean([r["seconds"] for r in ok]),
+        fp_pct={n: _mean([r["fp_pct"][n] for r in ok]) for n in FP_NAMES},
+        fp_cm={n: _mean([r["fp_cm"][n] for r in ok]) for n in FP_NAMES},
+        stages={s: _mean([r["timings"].get(s) for r in ok]) for s in stages},
+        beats_paper=bool(len(ok) == len(rows) and _mean([r["metric"] for r in ok]) < PAPER_BEST),
+    )
+    return out
+
+
+def speed(rig, model: dict, reference, seed: int, resolution: int, repeats: int) -> dict:
+    """Median per-stage and total time of ``rig`` on a 25k-triangle face-only target."""
+    target = make_target(model, seed, 10_000, group="face", crop="face", triangles=SPEED_TRIANGLES)
+    totals, per_stage = [], {}
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        result = rig(target.mesh, reference, resolution=resolution)
+        totals.append(time.perf_counter() - t0)
+        for k, v in result.timings.items():
+            per_stage.setdefault(k, []).append(float(v))
+    return {
+        "triangles": target.mesh.n_triangles,
+        "resolution": resolution,
+        "repeats": repeats,
+        "reference": reference.name,
+        "total_median": statistics.median(totals),
+        "total_first": totals[0],
+        "stages_median": {k: statistics.median(v) for k, v in per_stage.items()},
+        "landmarks": len(result.landmarks),
+    }
+
+
+# -- printing ---------------------------------------------------------------------------------
+def _f(x, fmt="{:.3f}"):
+    return "-" if x is None else fmt.format(x)
+
+
+def print_targets(rows, targets):
+    print(f"{'tgt':>3} {'ref':>5} {'crop':>6} {'tris':>6} {'scale':>8} {'expr':<22} {'metric':>6} "
+          f"{'mean%':>6} {'worst%':>6} {'worst FP':<15} {'mean cm':>7} {'lmk':>4} {'sec':>5} {'bbox':>6}")
+    for r in rows:
+        t = targets[r["target"]]
+        expr = ",".join(t.expression)[:22] or "-"
+        ref = r["combination"].split("/")[0]
+        if "error" in r:
+            print(f"{t.index:>3} {ref:>5} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} FAILED {r['error']}")
+            continue
+        print(f"{t.index:>3} {ref:>5} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} "
+              f"{r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} {r['worst_fp']:<15} "
+              f"{r['mean_cm']:>7.3f} {r['landmarks']:>4} {r['seconds']:>5.2f} {r['baseline_metric']:>6.3f}")
+
+
+def print_combinations(combos):
+    print(f"\n{'ref/target':<12} {'n':>3} {'fail':>4} {'metric':>7} {'median':>7} {'max':>6} {'worst':>5} "
+          f"{'mean%':>6} {'worst%':>6} {'mean cm':>7} {'worst cm':>8} {'lmk':>5} {'sec':>5} {'bbox':>6}  vs {PAPER_BEST}")
+    for name, s in combos.items():
+        if "metric_mean" not in s:
+            print(f"{name:<12} {s['runs']:>3} {s['failed']:>4}  all failed")
+            continue
+        verdict = "beats" if s["beats_paper"] else "does not beat"
+        print(f"{name:<12} {s['runs']:>3} {s['failed']:>4} {s['metric_mean']:>7.3f} {s['metric_median']:>7.3f} "
+              f"{s['metric_max']:>6.2f} {s['worst_target']:>5} {s['mean_pct']:>6.2f} {s['worst_pct']:>6.2f} "
+              f"{s['mean_cm']:>7.3f} {s['worst_cm']:>8.3f} {s['landmarks_mean']:>5.0f} {s['seconds_mean']:>5.2f} "
+              f"{s['baseline_metric_mean']:>6.3f}  {verdict}")
+
+
+def print_fp(combos):
+    names = [n for n, s in combos.items() if "fp_pct" in s]
+    print("\nper-FP mean error, % of diagonal (cm in brackets)")
+    print(f"{'FP':<15}" + "".join(f"{n:>18}" for n in names))
+    for fp in FP_NAMES:
+        print(f"{fp:<15}" + "".join(f"{combos[n]['fp_pct'][fp]:>9.2f} ({combos[n]['fp_cm'][fp]:>5.2f})  " for n in names))
+
+
+def print_stages(combos, speed_row):
+    s = combos.get("all", {}).get("stages", {})
+    if s:
+        print("\nmean seconds per stage (all runs): " + ", ".join(f"{k} {v:.3f}" for k, v in s.items()))
+    if speed_row:
+        if "error" in speed_row:
+            print(f"\nspeed: FAILED {speed_row['error']}")
+            return
+        stages = ", ".join(f"{k} {v:.3f}" for k, v in speed_row["stages_median"].items())
+        print(f"\nspeed: {speed_row['triangles']} triangles at {speed_row['resolution']}^2, rig_face median "
+              f"{speed_row['total_median']:.2f} s over {speed_row['repeats']} runs (first {speed_row['total_first']:.2f} s); "
+              f"{stages}")
+
+
+def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick: bool = False,
+        ict_path=None, speed_repeats: int | None = None, log=print) -> dict:
+    """Build the targets, rig each from both references and summarise (returns the JSON dict)."""
+    model = ict_model(ict_path)
+    references = {crop: ict_reference(model, crop) for crop in REFERENCE_CROPS}
+    t0 = time.perf_counter()
+    targets = {}
+    for i in range(n_targets):
+        tgt = make_target(model, seed, i)
+        targets[i] = tgt
+    log(f"built {n_targets} targets in {time.perf_counter() - t0:.1f} s")
+    rows = []
+    for i, tgt in targets.items():
+        for crop, ref in references.items():
+            row = run_one(rig, tgt, ref, resolution)
+            row["combination"] = f"{crop}/{tgt.group}"
+            rows.append(row)
+    combos = {f"{r}/{g}": summarize([x for x in rows if x["combination"] == f"{r}/{g}"], targets)
+              for r in REFERENCE_CROPS for g in TARGET_GROUPS}
+    combos["all"] = summarize(rows, targets)
+    by_crop = {c: summarize([x for x in rows if targets[x["target"]].crop == c], targets)
+               for c in sorted({t.crop for t in targets.values()})}
+    repeats = speed_repeats or (1 if quick else 3)
+    try:
+        speed_row = speed(rig, model, references["face"], seed, resolution, repeats)
+    except Exception as exc:
+        speed_row = {"error": f"{type(exc).__name__}: {exc}"}
+    print_targets(rows, targets)
+    print_combinations(combos)
+    print("\nby target crop:")
+    print_combinations(by_crop)
+    print_fp(combos)
+    print_stages(combos, speed_row)
+    return {
+        "benchmark": "accuracy",
+        "paper_best": PAPER_BEST,
+        "config": {"targets": n_targets, "seed": seed, "resolution": resolution, "quick": quick,
+                   "ict_model": str(ict_path or ict_model_path()), "python": platform.python_version(),
+                   "machine": platform.machine()},
+        "targets": [t.describe() for t in targets.values()],
+        "runs": rows,
+        "combinations": combos,
+        "by_target_crop": by_crop,
+        "speed": speed_row,
+    }
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--targets", type=int, default=24, help="number of random targets (default 24)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the target set (default 0)")
+    parser.add_argument("--resolution", type=int, default=512, help="depth-image resolution (default 512)")
+    parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "accuracy.json",
+                        help="where to write the JSON results")
+    parser.add_argument("--quick", action="store_true", help="8 targets and a single speed run")
+    parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
+    args = parser.parse_args(argv)
+    n = min(args.targets, 8) if args.quick else args.targets
+    from pipeline import rig_face
+
+    try:
+        report = run(rig_face, n_targets=n, seed=args.seed, resolution=args.resolution, quick=args.quick,
+                     ict_path=args.ict)
+    except InputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    atomic_write_text(args.json, json.dumps(report, indent=1) + "\n")
+    print(f"\nwrote {args.json}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
