@@ -1,0 +1,67 @@
+"""The whole method on faces built from the ICT Face Model (needs ../shared; skipped without it).
+
+Every target is re-meshed (another topology and density), scaled and moved, so the method can
+only use the shape. The truth is the FP of the face before re-meshing. The full measurement is
+``benchmarks/accuracy.py``; these are a few of its cases with bounds it meets with a margin.
+"""
+
+import numpy as np
+import pytest
+
+from pipeline import rig_face
+from pipeline.conventions import FP_NAMES
+from pipeline.datasets import ict_face, ict_model, ict_model_path, ict_reference
+from pipeline.remesh import remesh
+
+#: Bound on the paper's metric (sum of the 20 FP errors / bounding-box diagonal) for random
+#: identities rigged from the reference of the same crop. The three cases below measured 0.14 to
+#: 0.18 (2.5 times under the bound); benchmarks/accuracy.py (24 targets, seed 0) measured a mean
+#: of 0.18 and a worst of 0.28 on same-crop face and whole-head targets. The paper's best face
+#: scores 1.17.
+METRIC_BOUND = 0.45
+
+
+@pytest.fixture(scope="module")
+def model():
+    path = ict_model_path()
+    if not path.is_file():
+        pytest.skip(f"ICT Face Model not available at {path} (set FACERIG_SHARED)")
+    return ict_model(path)
+
+
+@pytest.fixture(scope="module")
+def references(model):
+    return {crop: ict_reference(model, crop) for crop in ("face", "whole")}
+
+
+def _place(mesh, points, scale, offset):
+    moved = mesh.with_vertices(mesh.vertices * scale + offset)
+    return moved, {k: np.asarray(v) * scale + offset for k, v in points.items()}
+
+
+def _errors(result, truth, diagonal):
+    return np.array([np.linalg.norm(result.feature_points[n] - truth[n]) for n in FP_NAMES]) / diagonal
+
+
+@pytest.mark.parametrize("crop, triangles, scale", [("face", 12000, 37.0), ("whole", 6000, 0.02)])
+def test_remeshed_reference_itself(references, crop, triangles, scale):
+    ref = references[crop]
+    target, truth = _place(remesh(ref.mesh, triangles, seed=11), ref.feature_points, scale, np.array([5.0, -3.0, 2.0]) * scale)
+    result = rig_face(target, ref)
+    err = _errors(result, truth, target.diagonal)
+    worst = FP_NAMES[int(err.argmax())]
+    assert err.max() < 0.01, f"{worst} is {100 * err.max():.2f} % of the diagonal away"
+    assert result.weights.shape == (target.n_vertices, 21)
+
+
+@pytest.mark.parametrize("index, crop, triangles", [(1, "face", 8000), (2, "whole", 15000), (3, "face", 3000)])
+def test_random_identities_meet_the_bound(model, references, index, crop, triangles):
+    rng = np.random.default_rng([2024, index])
+    expression = {"jawOpen": 0.3, "mouthSmile_L": 0.5} if index == 2 else None
+    face, truth = ict_face(model, identity=rng.standard_normal(100), expression=expression, crop=crop)
+    scale = float(10 ** rng.uniform(-2, 2))
+    target, truth = _place(remesh(face, triangles, seed=index), truth, scale, rng.uniform(-50, 50, 3) * scale)
+    result = rig_face(target, references[crop])
+    err = _errors(result, truth, target.diagonal)
+    assert err.sum() < METRIC_BOUND, f"metric {err.sum():.3f}, worst {FP_NAMES[int(err.argmax())]}"
+    assert len(result.landmarks) >= 20
