@@ -118,3 +118,15 @@ def test_crop(source):
     assert np.array_equal(out.part_of_triangle, source.part_of_triangle[mask])
     with pytest.raises(ValueError):
         crop(source, np.zeros(source.n_triangles, bool))
+
+
+def test_single_part_mesh():
+    ball = trimesh.creation.icosphere(subdivisions=4, radius=2.0)
+    mesh = FaceMesh(ball.vertices, ball.faces)
+    out = remesh(mesh, 1000, seed=0)
+    assert out.part_of_triangle is None and out.part_names == ("mesh",)
+    assert 850 <= out.n_triangles <= 1150
+    r = np.linalg.norm(out.vertices, axis=1)
+    assert np.abs(r - 2.0).max() < 0.05
+    with pytest.raises(ValueError):
+        remesh(mesh, 2)
