@@ -23,7 +23,8 @@ from .mesh import FaceMesh
 #: otherwise collapse into a few degenerate triangles).
 MIN_PART_TRIANGLES = 120
 
-#: Relative slack on the triangle count before a correction pass is run.
+#: The remeshing aims at this much above the count (then decimates to it); a result more than
+#: this much below the count is remeshed again, finer.
 COUNT_TOLERANCE = 0.05
 
 
@@ -38,7 +39,8 @@ def _remesh_part(vertices: np.ndarray, triangles: np.ndarray, target: int, itera
 
     area = float(np.linalg.norm(np.cross(vertices[triangles[:, 1]] - vertices[triangles[:, 0]],
                                          vertices[triangles[:, 2]] - vertices[triangles[:, 0]]), axis=1).sum() / 2)
-    edge = _equilateral_edge(area, target)
+    # aim a little finer than needed, then decimate down to the exact count
+    edge = _equilateral_edge(area, int(target * (1 + 2 * COUNT_TOLERANCE)))
     for _attempt in range(3):
         ms = pymeshlab.MeshSet()
         ms.add_mesh(pymeshlab.Mesh(vertex_matrix=vertices, face_matrix=triangles.astype(np.int32)))
@@ -56,7 +58,7 @@ def _remesh_part(vertices: np.ndarray, triangles: np.ndarray, target: int, itera
             break
         # too coarse (collapses near creases): refine the edge length and try again
         edge *= float(np.sqrt(max(n, 1) / target)) * 0.97
-    if n > target * (1 + COUNT_TOLERANCE):
+    if n > target:
         ms.meshing_decimation_quadric_edge_collapse(
             targetfacenum=int(target),
             preserveboundary=True,
