@@ -1,0 +1,299 @@
+"""Step 3 — depth: the frontal orthographic depth image of a face (paper, section 2).
+
+The mesh, brought into the canonical frame (face towards +z, +y up), is ray cast along -z on a
+square pixel grid (Embree through trimesh/embreex). Each pixel keeps the depth (distance from
+the viewer, so protrusions such as the nose tip are minima), the triangle hit and the 3D hit
+point, so any pixel maps back to a point on the surface (the paper's re-projection).
+
+Framing decides what part of the head the image shows, and both faces must be framed alike.
+The raw bounding box does not do that (a face-only scan against a whole head with ears, neck and
+shoulders), so the frame is found from the depth image itself: the most protruding point (nose
+tip), the width of the front-facing surface around it, and a window of fixed proportions
+around the nose; :func:`frame_face` documents the rule. Depths are divided by the window size,
+so images of the same face at any scale are identical.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from scipy import ndimage
+
+from .errors import InputError
+from .mesh import FaceMesh
+from .orient import Orientation, orientation
+
+#: Window proportions, in units of the face width W measured at the nose tip's height.
+WINDOW_HALF_SIZE = 0.78
+WINDOW_CENTER_ABOVE_NOSE = 0.12
+#: A surface faces the viewer when its normal is within this angle (degrees) of +z.
+FRONT_FACING_DEG = 60.0
+
+
+@dataclass(frozen=True)
+class Framing:
+    """The square window of the canonical xy plane that an image shows.
+
+    Normalised image coordinates ``uv`` run from 0 to 1, ``u`` to the right (+x) and ``v`` up
+    (+y); pixel ``(row, col)`` centres sit at ``uv = ((col + .5) / n, 1 - (row + .5) / n)``.
+    """
+
+    center: tuple  # canonical (x, y) of the window centre
+    half_size: float
+    z_top: float  # the camera plane (canonical z)
+    resolution: int
+    nose_uv: tuple = (0.5, 0.5)
+    method: str = "face"
+
+    @property
+    def pixel_size(self) -> float:
+        return 2.0 * self.half_size / self.resolution
+
+    def xy_to_uv(self, xy: np.ndarray) -> np.ndarray:
+        xy = np.asarray(xy, dtype=np.float64)
+        return (xy - np.asarray(self.center)) / (2.0 * self.half_size) + 0.5
+
+    def uv_to_xy(self, uv: np.ndarray) -> np.ndarray:
+        uv = np.asarray(uv, dtype=np.float64)
+        return (uv - 0.5) * (2.0 * self.half_size) + np.asarray(self.center)
+
+    def uv_to_pixel(self, uv: np.ndarray) -> np.ndarray:
+        """Continuous (row, col) of normalised coordinates."""
+        uv = np.asarray(uv, dtype=np.float64)
+        n = self.resolution
+        return np.stack([(1.0 - uv[..., 1]) * n - 0.5, uv[..., 0] * n - 0.5], axis=-1)
+
+    def pixel_to_uv(self, rc: np.ndarray) -> np.ndarray:
+        rc = np.asarray(rc, dtype=np.float64)
+        n = self.resolution
+        return np.stack([(rc[..., 1] + 0.5) / n, 1.0 - (rc[..., 0] + 0.5) / n], axis=-1)
+
+
+@dataclass(frozen=True, eq=False)
+class DepthImage:
+    """A frontal depth image with its re-projection buffers.
+
+    Attributes
+    ----------
+    depth : (n, n) float64
+        Distance from the camera plane divided by the window size ``2 * half_size``; background
+        pixels hold the largest face depth (so filters see no cliff), see ``mask``.
+    mask : (n, n) bool
+        Pixels whose ray hit the face.
+    triangle : (n, n) int64
+        Triangle hit at each pixel (-1 on background).
+    points : (n, n, 3) float64
+        Hit point of each pixel in canonical coordinates (NaN on background).
+    normal_z : (n, n) float64
+        ``|n_z|`` of the triangle hit (how squarely the surface faces the viewer).
+    framing : Framing
+    orientation : Orientation
+        How the mesh's coordinates map to the canonical frame.
+    """
+
+    depth: np.ndarray
+    mask: np.ndarray
+    triangle: np.ndarray
+    points: np.ndarray
+    normal_z: np.ndarray
+    framing: Framing
+    orientation: Orientation
+
+    @property
+    def resolution(self) -> int:
+        return self.framing.resolution
+
+    @property
+    def face_scale_px(self) -> float:
+        """The face width W in pixels (descriptor radii are fractions of it)."""
+        return self.resolution / (2.0 * WINDOW_HALF_SIZE)
+
+    @cached_property
+    def _nearest_face_pixel(self) -> tuple[np.ndarray, np.ndarray]:
+        _, (rows, cols) = ndimage.distance_transform_edt(~self.mask, return_indices=True)
+        return rows, cols
+
+    def surface_points(self, uv: np.ndarray, *, canonical: bool = False) -> np.ndarray:
+        """Re-project normalised image points to 3D points on the surface.
+
+        Each point takes the hit of its pixel; a point falling on background takes the nearest
+        face pixel. Returns mesh coordinates unless ``canonical``.
+        """
+        rc = np.rint(self.framing.uv_to_pixel(uv)).astype(np.int64)
+        n = self.resolution
+        rc = np.clip(rc, 0, n - 1)
+        rows, cols = self._nearest_face_pixel
+        r, c = rows[rc[..., 0], rc[..., 1]], cols[rc[..., 0], rc[..., 1]]
+        p = self.points[r, c]
+        return p if canonical else self.orientation.from_canonical(p)
+
+    def sample(self, image: np.ndarray, uv: np.ndarray) -> np.ndarray:
+        """Values of ``image`` (same grid) at normalised points (nearest pixel, clipped)."""
+        rc = np.rint(self.framing.uv_to_pixel(uv)).astype(np.int64)
+        rc = np.clip(rc, 0, self.resolution - 1)
+        return image[rc[..., 0], rc[..., 1]]
+
+
+def canonical_mesh(mesh: FaceMesh, orient: Orientation, skin_parts=()) -> FaceMesh:
+    """The mesh (restricted to ``skin_parts`` when given) in the canonical frame."""
+    if skin_parts and mesh.part_of_triangle is not None:
+        sel = mesh.part_mask(skin_parts)
+        if sel.any():
+            mesh, _ = mesh.submesh(sel)
+    return FaceMesh(orient.to_canonical(mesh.vertices), mesh.triangles, source=mesh.source)
+
+
+def _cast(mesh_c: FaceMesh, framing: Framing):
+    """Ray cast the canonical mesh on the framing's pixel grid (vectorised, one Embree call)."""
+    n = framing.resolution
+    idx = (np.arange(n) + 0.5) / n
+    u, v = np.meshgrid(idx, 1.0 - idx)  # rows go down the image, v goes up
+    xy = framing.uv_to_xy(np.stack([u, v], axis=-1)).reshape(-1, 2)
+    origins = np.column_stack([xy, np.full(len(xy), framing.z_top)])
+    directions = np.tile([0.0, 0.0, -1.0], (len(xy), 1))
+    tri, ray, loc = mesh_c.intersector.intersects_id(origins, directions, multiple_hits=False, return_locations=True)
+    triangle = np.full(n * n, -1, dtype=np.int64)
+    points = np.full((n * n, 3), np.nan)
+    triangle[ray] = tri
+    points[ray] = loc
+    return triangle.reshape(n, n), points.reshape(n, n, 3)
+
+
+def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> DepthImage:
+    """The depth image of a canonical mesh through a given framing."""
+    triangle, points = _cast(mesh_c, framing)
+    hit = triangle >= 0
+    # A ray through an opening (mouth, lids, a scan's hole) can reach the inside of the head:
+    # those hits see a triangle from its back and are holes of the face, not face. The mesh's
+    # own winding tells which side is the front: the side most hits see.
+    nz = mesh_c.triangle_normals[triangle[hit], 2]
+    front_sign = 1.0 if np.sum(nz) >= 0 else -1.0
+    backface = np.zeros_like(hit)
+    backface[hit] = front_sign * nz < -0.05
+    triangle = np.where(backface, -1, triangle)
+    points[backface] = np.nan
+    mask = triangle >= 0
+    if mask.sum() < 16:
+        raise InputError("the face covers almost none of the depth image (is the facing axis right?)", mesh_c.source)
+    depth = (framing.z_top - points[..., 2]) / (2.0 * framing.half_size)
+    depth = np.where(mask, depth, depth[mask].max())
+    nz = np.zeros(mask.shape)
+    nz[mask] = np.abs(mesh_c.triangle_normals[triangle[mask], 2])
+    return DepthImage(depth, mask, triangle, points, nz, framing, orient)
+
+
+def _bbox_framing(mesh_c: FaceMesh, resolution: int, margin: float = 0.04) -> Framing:
+    lo, hi = mesh_c.bounds
+    center = (lo[:2] + hi[:2]) / 2.0
+    half = 0.5 * max(hi[0] - lo[0], hi[1] - lo[1]) * (1.0 + 2.0 * margin)
+    z_top = hi[2] + 0.05 * mesh_c.diagonal
+    return Framing(tuple(center), float(half), float(z_top), int(resolution), method="bbox")
+
+
+def frame_face(mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, probe_resolution: int = 192) -> Framing:
+    """Find the window that frames the face alike on any crop of a head.
+
+    A coarse depth image of the whole bounding box is made first. In it:
+
+    1. the nose tip is the most protruding point of the lightly smoothed depth;
+    2. the front-facing surface is where the normal is within 60 degrees of the view
+       direction; its connected part around the nose tip is the face front;
+    3. W, the width of that face front at the height of the nose tip (cheek to cheek: the
+       sides of a head turn away, so ears and the back of the head do not count, and a
+       face-only crop gives about the same W as a whole head);
+    4. the window is a square of half size ``WINDOW_HALF_SIZE * W``, centred on the nose tip
+       horizontally and ``WINDOW_CENTER_ABOVE_NOSE * W`` above it.
+
+    Returns the framing at ``resolution``. Falls back to the bounding box (with a warning in
+    ``Framing.method``) when no face front can be found.
+    """
+    probe = render_depth(mesh_c, _bbox_framing(mesh_c, probe_resolution), orient)
+    n = probe_resolution
+    px = probe.framing.pixel_size
+    # smoothing of ~1.5 % of the probe width: enough to ignore a spike, not enough to move the nose
+    sigma = max(1.0, 0.01 * n)
+    num = ndimage.gaussian_filter(np.where(probe.mask, probe.depth, 0.0), sigma)
+    den = ndimage.gaussian_filter(probe.mask.astype(float), sigma)
+    smooth = np.where(probe.mask & (den > 0.3), num / np.maximum(den, 1e-9), np.inf)
+    if not np.isfinite(smooth).any():
+        return _bbox_framing(mesh_c, resolution)
+    r0, c0 = np.unravel_index(np.argmin(smooth), smooth.shape)
+    # normals of the smoothed surface: small folds (lips, wrinkles, scan noise) do not cut the
+    # face front into pieces the way the raw triangle normals would
+    gy, gx = np.gradient(np.where(np.isfinite(smooth), smooth, np.nan), px / (2.0 * probe.framing.half_size))
+    slope2 = np.nan_to_num(gx**2 + gy**2, nan=np.inf)
+    front = probe.mask & (1.0 / np.sqrt(1.0 + slope2) > np.cos(np.radians(FRONT_FACING_DEG)))
+    labels, _ = ndimage.label(front)
+    lab = labels[r0, c0]
+    if lab == 0:
+        return _bbox_framing(mesh_c, resolution)
+    region = labels == lab
+    band = region[max(0, r0 - 1) : r0 + 2]
+    cols = np.nonzero(band.any(axis=0))[0]
+    width = (cols.max() - cols.min() + 1) * px
+    # a protruding snout or jaw can leave only a narrow front at the tip's height: the face is
+    # never narrower than half the head's silhouette there
+    sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
+    width = max(width, 0.5 * (sil.max() - sil.min() + 1) * px)
+    if width <= 2 * px:
+        return _bbox_framing(mesh_c, resolution)
+    nose_xy = probe.framing.uv_to_xy(probe.framing.pixel_to_uv(np.array([r0, c0], dtype=float)))
+    half = WINDOW_HALF_SIZE * width
+    center = nose_xy + np.array([0.0, WINDOW_CENTER_ABOVE_NOSE * width])
+    z_top = mesh_c.bounds[1][2] + 0.05 * mesh_c.diagonal
+    framing = Framing(tuple(center), float(half), float(z_top), int(resolution), method="face")
+    nose_uv = framing.xy_to_uv(nose_xy)
+    return Framing(tuple(center), float(half), float(z_top), int(resolution), tuple(nose_uv), "face")
+
+
+def frontal_depth(
+    mesh: FaceMesh,
+    resolution: int = 512,
+    facing: str | None = None,
+    up: str | None = None,
+    skin_parts=(),
+    framing: str = "face",
+) -> DepthImage:
+    """The framed frontal depth image of a face mesh.
+
+    Parameters
+    ----------
+    mesh : FaceMesh
+        The face, in its own coordinates.
+    resolution : int
+        Width and height of the image in pixels (default 512, as in the paper).
+    facing, up : str, optional
+        The axis the face looks along and the up axis (``"+z"``, ``"-y"``, ...). By default
+        ``+z``/``+y``, or ``-y``/``+z`` for a file that declares Z up.
+    skin_parts : sequence of str
+        Parts to image (for example only the skin, not the eyelashes); all parts when empty.
+    framing : {"face", "bbox"}
+        ``"face"`` frames by the face itself (:func:`frame_face`); ``"bbox"`` by the bounding
+        box, as in the paper.
+
+    Returns
+    -------
+    DepthImage
+
+    Examples
+    --------
+    >>> import trimesh
+    >>> from pipeline.mesh import FaceMesh
+    >>> s = trimesh.creation.icosphere(4)
+    >>> img = frontal_depth(FaceMesh(s.vertices, s.faces), resolution=64)
+    >>> img.depth.shape
+    (64, 64)
+    """
+    if int(resolution) < 32:
+        raise InputError(f"resolution {resolution} is too small (at least 32)")
+    orient = orientation(facing, up, mesh.up_axis)
+    mesh_c = canonical_mesh(mesh, orient, skin_parts)
+    if framing == "bbox":
+        fr = _bbox_framing(mesh_c, resolution)
+    elif framing == "face":
+        fr = frame_face(mesh_c, orient, resolution)
+    else:
+        raise InputError(f"unknown framing '{framing}' (expected 'face' or 'bbox')")
+    return render_depth(mesh_c, fr, orient)

@@ -1,0 +1,149 @@
+"""Step 5 — register: landmark correspondence by a sequence of watershed segmentations (paper, §2).
+
+Step 0 puts landmarks on the frame of each depth image (its corners and edge midpoints, and the
+nose tip the framing found), so the first warp is the correspondence of the two frames. Then,
+for each step of the descriptor sequence, both descriptor images are segmented by watershed, and
+basin i (source) and basin j (target) match when
+
+    RBF(seed_i) falls in basin j  AND  RBF^-1(seed_j) falls in basin i,
+
+where RBF is the 2D warp (thin-plate spline, :class:`scipy.interpolate.RBFInterpolator`) learnt
+from the landmarks so far, and RBF^-1 the warp learnt from the same pairs inverted. Matched seeds
+become landmarks, and both warps are rebuilt before the next step.
+
+Two guards keep the warp sane (they only ever drop candidate pairs): a matched pair whose target
+seed lies farther than ``max_shift`` from where the warp sends the source seed is refused, and a
+pair closer than ``min_separation`` to an existing landmark is skipped (it would add nothing but
+ill-conditioning).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import RBFInterpolator
+
+from .depth import DepthImage
+from .descriptors import DEFAULT_SEQUENCE, Step
+from .errors import InputError
+from .result import LandmarkPairs
+from .watershed import Basins, watershed_basins
+
+#: Frame landmarks of step 0, in normalised image coordinates.
+FRAME_UV = np.array([[u, v] for v in (0.0, 0.5, 1.0) for u in (0.0, 0.5, 1.0) if (u, v) != (0.5, 0.5)])
+
+
+@dataclass(frozen=True)
+class RegisterOptions:
+    """Options of the registration.
+
+    ``max_shift`` and ``min_separation`` are in normalised image units (fractions of the
+    window); ``min_distance`` (between watershed seeds) is a fraction of the face width.
+    """
+
+    sequence: tuple = DEFAULT_SEQUENCE
+    max_shift: float = 0.08
+    min_separation: float = 0.012
+    min_distance: float = 0.02
+    smoothing: float = 1e-4
+
+
+def warp_2d(source_uv: np.ndarray, target_uv: np.ndarray, smoothing: float = 1e-4) -> RBFInterpolator:
+    """The 2D thin-plate-spline warp sending ``source_uv`` onto ``target_uv``."""
+    return RBFInterpolator(source_uv, target_uv, kernel="thin_plate_spline", smoothing=smoothing, degree=1)
+
+
+def _label_at(basins: Basins, image: DepthImage, uv: np.ndarray) -> np.ndarray:
+    rc = np.rint(image.framing.uv_to_pixel(uv)).astype(np.int64)
+    n = image.resolution
+    inside = (rc >= 0).all(1) & (rc < n).all(1)
+    out = np.zeros(len(uv), dtype=np.int32)
+    out[inside] = basins.labels[rc[inside, 0], rc[inside, 1]]
+    return out
+
+
+def match_basins(src_basins: Basins, tgt_basins: Basins, src: DepthImage, tgt: DepthImage, forward, inverse):
+    """Bidirectional basin matching (paper, Fig. 2a).
+
+    Returns ``(i, j)`` index arrays into the seeds of ``src_basins`` and ``tgt_basins``.
+    """
+    if len(src_basins) == 0 or len(tgt_basins) == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    src_uv = src.framing.pixel_to_uv(src_basins.seeds.astype(float))
+    tgt_uv = tgt.framing.pixel_to_uv(tgt_basins.seeds.astype(float))
+    j_of_i = _label_at(tgt_basins, tgt, forward(src_uv)) - 1  # basin of the target each source seed falls in
+    i_of_j = _label_at(src_basins, src, inverse(tgt_uv)) - 1
+    i = np.nonzero(j_of_i >= 0)[0]
+    j = j_of_i[i]
+    ok = i_of_j[j] == i
+    return i[ok], j[ok]
+
+
+def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: RegisterOptions = RegisterOptions()):
+    """Find landmark pairs between two framed depth images.
+
+    Parameters
+    ----------
+    src, tgt : DepthImage
+        The reference (source) and target depth images.
+    descriptors : dict
+        ``{name: function}``, from the plugin registry.
+    options : RegisterOptions
+
+    Returns
+    -------
+    pairs : LandmarkPairs
+        2D landmarks (normalised image coordinates) and their re-projections on both surfaces
+        (mesh coordinates; NaN for the frame landmarks of step 0).
+    per_step : list of dict
+        For each step: its label, the basin counts and the number of pairs added.
+    """
+    s_uv = [FRAME_UV, np.array([src.framing.nose_uv])]
+    t_uv = [FRAME_UV, np.array([tgt.framing.nose_uv])]
+    steps = [np.full(len(FRAME_UV), -1), np.array([-1])]
+    on_surface = [np.zeros(len(FRAME_UV), bool), np.array([True])]
+    per_step = []
+    sl, tl = np.concatenate(s_uv), np.concatenate(t_uv)
+    forward, inverse = warp_2d(sl, tl, options.smoothing), warp_2d(tl, sl, options.smoothing)
+    for k, step in enumerate(options.sequence):
+        if not isinstance(step, Step):
+            step = Step(*step)
+        fn = descriptors.get(step.descriptor)
+        if fn is None:
+            raise InputError(f"unknown descriptor '{step.descriptor}' (known: {', '.join(sorted(descriptors))})")
+        md_s = options.min_distance * src.face_scale_px
+        md_t = options.min_distance * tgt.face_scale_px
+        bs = watershed_basins(fn(src.depth, src.mask, src.face_scale_px, step.radius), src.mask, int(round(md_s)))
+        bt = watershed_basins(fn(tgt.depth, tgt.mask, tgt.face_scale_px, step.radius), tgt.mask, int(round(md_t)))
+        i, j = match_basins(bs, bt, src, tgt, forward, inverse)
+        added = 0
+        if len(i):
+            pu = src.framing.pixel_to_uv(bs.seeds[i].astype(float))
+            qu = tgt.framing.pixel_to_uv(bt.seeds[j].astype(float))
+            shift = np.linalg.norm(forward(pu) - qu, axis=1)
+            keep = shift <= options.max_shift
+            # skip seeds too close to a landmark already held (on either side)
+            d_s = np.min(np.linalg.norm(pu[:, None] - sl[None], axis=2), axis=1)
+            d_t = np.min(np.linalg.norm(qu[:, None] - tl[None], axis=2), axis=1)
+            keep &= (d_s >= options.min_separation) & (d_t >= options.min_separation)
+            pu, qu = pu[keep], qu[keep]
+            added = len(pu)
+            if added:
+                s_uv.append(pu)
+                t_uv.append(qu)
+                steps.append(np.full(added, k))
+                on_surface.append(np.ones(added, bool))
+                sl, tl = np.concatenate(s_uv), np.concatenate(t_uv)
+                forward, inverse = warp_2d(sl, tl, options.smoothing), warp_2d(tl, sl, options.smoothing)
+        per_step.append(
+            {"step": step.label, "source_basins": len(bs), "target_basins": len(bt), "matched": int(len(i)), "added": int(added)}
+        )
+    surf = np.concatenate(on_surface)
+    s3 = np.full((len(sl), 3), np.nan)
+    t3 = np.full((len(tl), 3), np.nan)
+    s3[surf] = src.surface_points(sl[surf])
+    t3[surf] = tgt.surface_points(tl[surf])
+    labels = tuple(s.label if isinstance(s, Step) else Step(*s).label for s in options.sequence)
+    pairs = LandmarkPairs(sl, tl, s3, t3, np.concatenate(steps), labels)
+    return pairs, per_step

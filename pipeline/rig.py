@@ -1,0 +1,234 @@
+"""The whole method: rig a target face from a reference rig (paper, §2-3).
+
+``rig_face`` runs the steps in order — depth images, watershed registration, 3D RBF,
+feature-point transfer, dense registration, weight transfer — and returns a
+:class:`~pipeline.result.RigResult`. Each step is a module of its own and can be used alone.
+"""
+
+from __future__ import annotations
+
+import time
+import weakref
+from contextlib import contextmanager
+
+import numpy as np
+import scipy.sparse as sp
+
+from .conventions import FP_NAMES
+from .depth import DepthImage, frontal_depth
+from .descriptors import Step, parse_sequence
+from .errors import InputError
+from .mesh import FaceMesh
+from .reference import Reference, top_k_influences
+from .register import RegisterOptions, register
+from .registry import get_registry
+from .result import LandmarkPairs, RigResult
+from .transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
+
+_REF_DEPTH: "weakref.WeakKeyDictionary[Reference, dict]" = weakref.WeakKeyDictionary()
+
+
+def reference_depth(reference: Reference, resolution: int, framing: str) -> DepthImage:
+    """The reference's depth image (computed once per reference, resolution and framing)."""
+    cache = _REF_DEPTH.setdefault(reference, {})
+    key = (int(resolution), framing)
+    if key not in cache:
+        cache[key] = frontal_depth(
+            reference.mesh, resolution, reference.facing, reference.up, reference.skin_parts, framing=framing
+        )
+    return cache[key]
+
+
+@contextmanager
+def _timed(timings: dict, name: str):
+    t0 = time.perf_counter()
+    yield
+    timings[name] = timings.get(name, 0.0) + time.perf_counter() - t0
+
+
+def _skin(mesh: FaceMesh, parts) -> FaceMesh:
+    if parts and mesh.part_of_triangle is not None:
+        sel = mesh.part_mask(parts)
+        if sel.any():
+            return mesh.submesh(sel)[0]
+    return mesh
+
+
+def _pins(pin, target: FaceMesh) -> dict:
+    if not pin:
+        return {}
+    out = {}
+    for name, xyz in dict(pin).items():
+        a = np.asarray(xyz, dtype=np.float64).reshape(-1)
+        if a.shape != (3,) or not np.all(np.isfinite(a)):
+            raise InputError(f"pinned feature point '{name}' must be three finite numbers")
+        out[name] = a
+    return out
+
+
+def rig_face(
+    target: FaceMesh,
+    reference: Reference,
+    *,
+    resolution: int = 512,
+    facing: str | None = None,
+    up: str | None = None,
+    skin_parts=(),
+    framing: str = "face",
+    sequence=None,
+    max_influences: int = 8,
+    projection: str = "closest",
+    weight_method: str = "barycentric",
+    rbf_smoothing: float = 1e-3,
+    pin: dict | None = None,
+    register_options: RegisterOptions | None = None,
+) -> RigResult:
+    """Rig ``target`` by transferring the rig of ``reference``.
+
+    Parameters
+    ----------
+    target : FaceMesh
+        The face to rig, in its own coordinates and units (left unchanged).
+    reference : Reference
+        A rigged reference face.
+    resolution : int
+        Depth image size in pixels (default 512, as in the paper).
+    facing, up : str, optional
+        The target's facing and up axes (``"+z"``, ``"-y"``, ...); see :mod:`pipeline.orient`.
+    skin_parts : sequence of str
+        Target parts to image (default: all).
+    framing : {"face", "bbox"}
+        How both depth images are framed (see :func:`pipeline.depth.frame_face`).
+    sequence : sequence of Step or str, optional
+        The descriptor sequence (default :data:`pipeline.descriptors.DEFAULT_SEQUENCE`);
+        a string such as ``"gaussian:0.1,laplacian_gaussian:0.03"`` is accepted.
+    max_influences : int
+        At most this many joints influence a vertex (default 8).
+    projection : {"closest", "spherical"}
+        How a target vertex, sent through ``RBF_tar->src``, lands on the reference surface.
+    weight_method : str
+        A weight-transfer method of the registry (``"barycentric"`` or ``"idw"`` built in).
+    rbf_smoothing : float
+        Smoothing of the 3D RBF (in the normalised frame).
+    pin : dict, optional
+        ``{fp_name: xyz}`` feature points fixed by the user (target coordinates); they are kept
+        where given and added as landmarks for the dense step.
+
+    Returns
+    -------
+    RigResult
+    """
+    if not isinstance(target, FaceMesh):
+        raise TypeError("target must be a FaceMesh (see pipeline.load_mesh)")
+    if int(max_influences) < 1:
+        raise InputError(f"max_influences must be at least 1 (got {max_influences})")
+    if projection not in ("closest", "spherical"):
+        raise InputError(f"unknown projection '{projection}' (closest or spherical)")
+    registry = get_registry()
+    methods = registry.weight_methods()
+    if weight_method not in methods:
+        raise InputError(f"unknown weight method '{weight_method}' (known: {', '.join(sorted(methods))})")
+    if isinstance(sequence, str):
+        sequence = parse_sequence(sequence)
+    opts = register_options or RegisterOptions()
+    if sequence is not None:
+        opts = RegisterOptions(**{**opts.__dict__, "sequence": tuple(s if isinstance(s, Step) else Step(*s) for s in sequence)})
+    pins = _pins(pin, target)
+    unknown = sorted(set(pins) - set(reference.feature_points))
+    if unknown:
+        raise InputError(f"pinned feature points {unknown} are not feature points of reference '{reference.name}'")
+    timings: dict = {}
+    warnings: list = []
+
+    with _timed(timings, "depth_reference"):
+        src_img = reference_depth(reference, resolution, framing)
+    with _timed(timings, "depth_target"):
+        tgt_img = frontal_depth(target, resolution, facing, up, skin_parts, framing=framing)
+    for name, img in (("reference", src_img), ("target", tgt_img)):
+        if img.framing.method != framing:
+            warnings.append(f"{name}: the face front was not found; framed by the bounding box")
+
+    with _timed(timings, "register"):
+        pairs, per_step = register(src_img, tgt_img, registry.descriptors(), opts)
+    n_surface = int(pairs.on_surface.sum())
+    if n_surface < 12:
+        warnings.append(f"only {n_surface} landmarks on the surface: the registration is weak")
+
+    with _timed(timings, "transfer_feature_points"):
+        s3, t3 = pairs.source_3d, pairs.target_3d
+        if pins:
+            s3 = np.vstack([s3, [reference.feature_points[n] for n in pins]])
+            t3 = np.vstack([t3, list(pins.values())])
+        warp = fit_warp_3d(s3, t3, src_img, tgt_img, smoothing=rbf_smoothing)
+        tgt_skin = _skin(target, skin_parts)
+        fp_names = list(reference.feature_points)
+        moved = warp.source_to_target(np.array([reference.feature_points[n] for n in fp_names]))
+        snapped = snap_to_surface(tgt_skin, moved)
+        feature_points = {n: snapped[i] for i, n in enumerate(fp_names)}
+        feature_points.update(pins)
+        joint_positions = warp.source_to_target(reference.joint_positions)
+        fp_index = {n: i for i, n in enumerate(fp_names)}
+        for ji, jn in enumerate(reference.joint_names):
+            if jn in feature_points and (jn in fp_index or jn in pins):
+                # a joint that is an FP sits at its FP when it did in the reference
+                if np.allclose(reference.joint_positions[ji], reference.feature_points[jn]):
+                    joint_positions[ji] = feature_points[jn]
+
+    with _timed(timings, "dense_registration"):
+        back = warp.target_to_source(target.vertices)
+        if projection == "spherical":
+            centre = reference.mesh.bounds.mean(axis=0)
+            hits = spherical_projection(reference.mesh, back, centre)
+        else:
+            hits = closest_points(reference.mesh, back)
+    with _timed(timings, "weights"):
+        corners = reference.mesh.triangles[hits.triangles]
+        dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
+        dense = methods[weight_method](reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist)
+        idx, val = top_k_influences(np.asarray(dense, dtype=np.float64), int(max_influences))
+        v = target.n_vertices
+        weights = sp.csr_matrix(
+            (val.ravel(), (np.repeat(np.arange(v), idx.shape[1]), idx.ravel())), shape=(v, len(reference.joint_names))
+        )
+        weights.eliminate_zeros()
+        weights = weights.astype(np.float32)
+
+    quality = {
+        "landmarks": len(pairs),
+        "landmarks_on_surface": n_surface,
+        "steps": per_step,
+        "framing": {"reference": src_img.framing.method, "target": tgt_img.framing.method},
+        "dense_projection_distance": {
+            "median": float(np.median(hits.distance) / reference.mesh.diagonal),
+            "p95": float(np.percentile(hits.distance, 95) / reference.mesh.diagonal),
+        },
+    }
+    options = {
+        "resolution": int(resolution),
+        "facing": tgt_img.orientation.facing,
+        "up": tgt_img.orientation.up,
+        "framing": framing,
+        "sequence": [s.label for s in opts.sequence],
+        "max_influences": int(max_influences),
+        "projection": projection,
+        "weight_method": weight_method,
+        "rbf_smoothing": float(rbf_smoothing),
+        "pinned": sorted(pins),
+    }
+    return RigResult(
+        mesh=target,
+        reference_name=reference.name,
+        reference_kind=reference.kind,
+        feature_points=feature_points,
+        joint_names=tuple(reference.joint_names),
+        joint_parents=tuple(reference.joint_parents),
+        joint_positions=joint_positions,
+        weights=weights,
+        landmarks=pairs,
+        timings=timings,
+        warnings=warnings,
+        quality=quality,
+        options=options,
+        up=tgt_img.orientation.up,
+        facing=tgt_img.orientation.facing,
+    )
