@@ -1,0 +1,218 @@
+"""The ``facerig`` command line.
+
+Exit codes: 0 success, 2 bad input (one line naming the file and the problem, nothing
+written), 1 internal error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from . import __version__
+from .errors import FacerigError, InputError
+
+
+def _add_rig_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("method options")
+    g.add_argument("--resolution", type=int, default=512, help="depth image size in pixels (default 512)")
+    g.add_argument("--facing", default=None, help="axis the target face looks along: +z (default), -z, +x, -x, +y, -y; "
+                   "a USD file that declares Z up defaults to -y")
+    g.add_argument("--up", default=None, help="the target's up axis (default +y, or +z for Z-up USD files)")
+    g.add_argument("--max-influences", type=int, default=8, help="joints per vertex at most (default 8; 4 for engines that read one JOINTS/WEIGHTS set)")
+    g.add_argument("--framing", choices=("face", "bbox"), default="face", help="frame the depth images by the face found in them (default) or by the bounding box (the paper)")
+    g.add_argument("--projection", choices=("closest", "spherical"), default="closest", help="how target vertices land on the reference in the dense step")
+    g.add_argument("--weights", dest="weight_method", default="barycentric", help="weight interpolation: barycentric (default) or idw")
+    g.add_argument("--sequence", default=None, help="descriptor sequence, e.g. 'gaussian:0.1,laplacian_gaussian:0.03'")
+
+
+def _rig_kwargs(args) -> dict:
+    kw = dict(
+        resolution=args.resolution,
+        facing=args.facing,
+        up=args.up,
+        max_influences=args.max_influences,
+        framing=args.framing,
+        projection=args.projection,
+        weight_method=args.weight_method,
+    )
+    if args.sequence:
+        kw["sequence"] = args.sequence
+    return kw
+
+
+def resolve_reference(spec: str, target=None):
+    """A reference from a package path, a registered name, or ``auto``.
+
+    Returns ``(reference, path_or_None, candidates)``.
+    """
+    from .reference import load_reference
+    from .resources import data_dir
+
+    p = Path(spec)
+    if p.exists():
+        return load_reference(p), str(p), []
+    if spec.startswith("procedural-"):
+        from .procedural import procedural_reference
+
+        kind = spec.split("-", 1)[1]
+        if kind not in ("human", "cartoon"):
+            raise InputError(f"unknown reference '{spec}'")
+        return procedural_reference(None, kind), None, []
+    builtin = data_dir("references") / spec
+    if (builtin / "reference.json").is_file():
+        return load_reference(builtin), str(builtin), []
+    known = sorted(d.name for d in data_dir("references").iterdir() if (d / "reference.json").is_file())
+    raise InputError(f"reference not found: no package directory or known name (known: {', '.join(known + ['procedural-human', 'procedural-cartoon'])})", spec)
+
+
+def _load_pin(path: str) -> dict:
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError("file not found", path) from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"invalid JSON ({exc})", path) from None
+    fps = data.get("feature_points") if isinstance(data, dict) else None
+    if not isinstance(fps, dict) or not fps:
+        raise InputError('expected {"feature_points": {name: [x, y, z], ...}}', path)
+    return fps
+
+
+def _write_outputs(result, outputs, report_path, report_extra: dict, max_influences=None) -> list:
+    """Write every output, then the report; on any failure remove what this run wrote."""
+    from .io_atomic import atomic_write_text
+
+    written = []
+    try:
+        for out in outputs:
+            from .export import export_rig
+
+            export_rig(result, out, max_influences=max_influences)
+            written.append(Path(out))
+        if report_path:
+            report = result.report() if not report_extra else None
+            from .report import build_report
+
+            report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
+            atomic_write_text(report_path, json.dumps(report, indent=1) + "\n")
+            written.append(Path(report_path))
+    except BaseException:
+        for w in written:
+            w.unlink(missing_ok=True)
+        raise
+    return written
+
+
+def cmd_rig(args) -> int:
+    from .load import load_mesh
+    from .rig import rig_face
+
+    if not args.report and not args.out:
+        raise InputError("nothing to write: give --report REPORT.json and/or --out FILE")
+    target = load_mesh(args.target)
+    reference, ref_path, candidates = resolve_reference(args.reference, target)
+    pin = _load_pin(args.pin) if args.pin else None
+    result = rig_face(target, reference, pin=pin, **_rig_kwargs(args))
+    if candidates:
+        object.__setattr__(result, "reference_candidates", candidates)
+    _write_outputs(result, args.out or [], args.report, {"target_path": str(args.target), "reference_path": ref_path},
+                   max_influences=args.max_influences)
+    for w in result.warnings:
+        print(f"warning: {w}", file=sys.stderr)
+    print(f"rigged {args.target}: {len(result.feature_points)} feature points, {len(result.landmarks)} landmarks, "
+          f"{sum(result.timings.values()):.2f} s")
+    return 0
+
+
+def cmd_demo(args) -> int:
+    from .load import load_mesh  # noqa: F401  (same code path as users)
+    from .procedural import procedural_head
+    from .rig import rig_face
+
+    out = Path(args.out)
+    t0 = time.perf_counter()
+    reference, ref_path, _ = resolve_reference(args.reference)
+    target, _ = procedural_head(seed=7, kind=reference.kind if reference.kind in ("human", "cartoon") else "human", subdivisions=4)
+    # a sample face at another scale and place, in metres, as a scan might come
+    target = target.with_vertices(target.vertices * 0.0105 + [0.02, 1.55, 0.01])
+    object.__setattr__(target, "source", "built-in sample face (procedural, seed 7)")
+    result = rig_face(target, reference, **_rig_kwargs(args))
+    from .export import known_suffixes
+
+    suffixes = [s for s in (".glb", ".usda", ".usdc") if s in known_suffixes()]
+    outputs = [out / f"face{s}" for s in suffixes]
+    _write_outputs(result, outputs, out / "report.json", {"target_path": None, "reference_path": ref_path},
+                   max_influences=args.max_influences)
+    print(f"facerig demo: rigged the built-in sample face ({target.n_vertices} vertices) from reference "
+          f"'{reference.name}' in {time.perf_counter() - t0:.2f} s")
+    print(f"  {len(result.landmarks)} landmarks, {len(result.feature_points)} feature points, {result.n_joints} joints")
+    for o in outputs + [out / "report.json"]:
+        print(f"  wrote {o}")
+    for w in result.warnings:
+        print(f"  warning: {w}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="facerig",
+        description="Rig a face mesh automatically by transferring a rigged reference face (feature points as joints "
+                    "plus linear-blend-skinning weights), and write UsdSkel / glTF skins.",
+    )
+    parser.add_argument("--version", action="version", version=f"facerig {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser("rig", help="rig a target face from a reference", description="Rig TARGET from a reference rig.")
+    p.add_argument("target", help="target face mesh: OBJ, PLY, STL, OFF, glTF/GLB or USD (usda/usdc/usdz)")
+    p.add_argument("--reference", required=True, help="reference package directory, or a reference name")
+    p.add_argument("--report", help="write the rig report (JSON) here")
+    p.add_argument("--out", action="append", help="write the rigged face here (repeatable; the suffix picks the format)")
+    p.add_argument("--pin", help='JSON {"feature_points": {name: [x, y, z]}}: feature points fixed where given')
+    _add_rig_options(p)
+    p.set_defaults(func=cmd_rig)
+
+    p = sub.add_parser("demo", help="rig the built-in sample face with the built-in reference",
+                       description="Rig the built-in sample face with the built-in reference and write every output format.")
+    p.add_argument("--out", default="facerig-demo", help="output directory (default ./facerig-demo)")
+    p.add_argument("--reference", default="human", help="reference to use (default: the built-in human)")
+    _add_rig_options(p)
+    p.set_defaults(func=cmd_demo)
+
+    for module in ("pipeline.validate", "pipeline.cli_references"):
+        try:
+            mod = __import__(module, fromlist=["register_cli"])
+        except ImportError:
+            continue
+        mod.register_cli(sub)
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except InputError as exc:
+        print(f"facerig: error: {exc}", file=sys.stderr)
+        return 2
+    except FacerigError as exc:
+        print(f"facerig: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    except Exception as exc:  # a bug: say so on one line, exit 1
+        print(f"facerig: internal error: {exc.__class__.__name__}: {exc}", file=sys.stderr)
+        if "--debug" in (argv or sys.argv):
+            raise
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
