@@ -12,7 +12,9 @@ from the landmarks so far, and RBF^-1 the warp learnt from the same pairs invert
 become landmarks, and both warps are rebuilt before the next step.
 
 Two guards keep the warp sane (they only ever drop candidate pairs): a matched pair whose target
-seed lies farther than ``max_shift`` from where the warp sends the source seed is refused, and a
+seed lies farther from where the warp sends the source seed than the step's filter radius (and
+never more than ``max_shift``) is refused — two seeds of one large flat basin need not
+correspond — and a
 pair closer than ``min_separation`` to an existing landmark is skipped (it would add nothing but
 ill-conditioning).
 """
@@ -44,6 +46,7 @@ class RegisterOptions:
 
     sequence: tuple = DEFAULT_SEQUENCE
     max_shift: float = 0.08
+    shift_per_radius: float = 1.0
     min_separation: float = 0.012
     min_distance: float = 0.02
     smoothing: float = 1e-4
@@ -122,7 +125,10 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
             pu = src.framing.pixel_to_uv(bs.seeds[i].astype(float))
             qu = tgt.framing.pixel_to_uv(bt.seeds[j].astype(float))
             shift = np.linalg.norm(forward(pu) - qu, axis=1)
-            keep = shift <= options.max_shift
+            # a seed may move from where the warp sends it by about the radius of the step's
+            # filter (in image units): coarse steps correct a lot, fine steps only a little
+            limit = min(options.max_shift, options.shift_per_radius * step.radius * src.face_scale_px / src.resolution)
+            keep = shift <= max(limit, 2.0 / src.resolution)
             # skip seeds too close to a landmark already held (on either side)
             d_s = np.min(np.linalg.norm(pu[:, None] - sl[None], axis=2), axis=1)
             d_t = np.min(np.linalg.norm(qu[:, None] - tl[None], axis=2), axis=1)

@@ -1,0 +1,96 @@
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import pytest
+import trimesh
+
+from pipeline.procedural import procedural_head, procedural_reference
+from pipeline.reference import save_reference
+from pipeline.schemas import schema_errors
+
+
+def run(*args):
+    # run from a neutral folder, so the installed package is used, not the source tree
+    return subprocess.run([sys.executable, "-m", "pipeline.cli", *map(str, args)], capture_output=True, text=True, cwd=Path(tempfile.gettempdir()))
+
+
+@pytest.fixture(scope="module")
+def ref_dir(tmp_path_factory):
+    d = tmp_path_factory.mktemp("ref") / "proc"
+    save_reference(procedural_reference(None, "human", subdivisions=4, name="proc"), d)
+    return d
+
+
+@pytest.fixture(scope="module")
+def target_obj(tmp_path_factory):
+    mesh, _ = procedural_head(3, "human", subdivisions=4)
+    p = tmp_path_factory.mktemp("t") / "face.obj"
+    trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(p)
+    return p
+
+
+def test_rig_writes_a_report_that_matches_the_schema(tmp_path, ref_dir, target_obj):
+    rep = tmp_path / "out" / "report.json"
+    r = run("rig", target_obj, "--reference", ref_dir, "--report", rep, "--resolution", 192)
+    assert r.returncode == 0, r.stderr
+    data = json.loads(rep.read_text())
+    assert schema_errors(data, "rig-report") == []
+    assert data["reference"]["name"] == "proc"
+    assert data["target"]["path"] == str(target_obj)
+    assert len(data["feature_points"]) == 20
+
+
+@pytest.mark.parametrize(
+    "make,problem",
+    [
+        (lambda d: d / "nope.obj", "file not found"),
+        (lambda d: (d / "bad.obj").write_bytes(b"v 1 2\nf 1 2 9\n") and d / "bad.obj", ""),
+        (lambda d: (d / "empty.obj").write_text("# no faces\nv 0 0 0\n") and d / "empty.obj", "empty"),
+    ],
+)
+def test_bad_target_exits_2_with_one_line_and_writes_nothing(tmp_path, ref_dir, make, problem):
+    target = make(tmp_path)
+    rep = tmp_path / "report.json"
+    r = run("rig", target, "--reference", ref_dir, "--report", rep)
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(target) in lines[0] and problem in lines[0]
+    assert not rep.exists()
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".")) == []
+
+
+def test_missing_reference_exits_2(tmp_path, target_obj):
+    rep = tmp_path / "report.json"
+    r = run("rig", target_obj, "--reference", tmp_path / "no-such-ref", "--report", rep)
+    assert r.returncode == 2
+    assert len(r.stderr.strip().splitlines()) == 1 and "reference not found" in r.stderr
+    assert not rep.exists()
+
+
+def test_broken_reference_manifest_exits_2(tmp_path, target_obj):
+    d = tmp_path / "broken"
+    d.mkdir()
+    (d / "reference.json").write_text('{"name": "x"}')
+    r = run("rig", target_obj, "--reference", d, "--report", tmp_path / "r.json")
+    assert r.returncode == 2 and "reference.json" in r.stderr and "bad reference manifest" in r.stderr
+
+
+def test_pin_file(tmp_path, ref_dir, target_obj):
+    pin = tmp_path / "pin.json"
+    pin.write_text(json.dumps({"feature_points": {"chin": [0.0, -7.9, 8.0]}}))
+    rep = tmp_path / "r.json"
+    r = run("rig", target_obj, "--reference", ref_dir, "--report", rep, "--pin", pin, "--resolution", 160)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(rep.read_text())["feature_points"]["chin"] == [0.0, -7.9, 8.0]
+    bad = tmp_path / "bad.json"
+    bad.write_text("[1, 2]")
+    r = run("rig", target_obj, "--reference", ref_dir, "--report", rep, "--pin", bad)
+    assert r.returncode == 2 and str(bad) in r.stderr
+
+
+def test_help_lists_the_commands():
+    r = run("--help")
+    assert r.returncode == 0 and "rig" in r.stdout and "demo" in r.stdout
