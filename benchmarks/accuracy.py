@@ -283,6 +283,7 @@ def print_stages(combos, speed_row):
 def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick: bool = False,
         ict_path=None, speed_repeats: int | None = None, log=print) -> dict:
     """Build the targets, rig each from both references and summarise (returns the JSON dict)."""
+    ict_path = ict_path or ict_model_path(__file__)
     model = ict_model(ict_path)
     references = {crop: ict_reference(model, crop) for crop in REFERENCE_CROPS}
     t0 = time.perf_counter()
@@ -317,7 +318,7 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
         "benchmark": "accuracy",
         "paper_best": PAPER_BEST,
         "config": {"targets": n_targets, "seed": seed, "resolution": resolution, "quick": quick,
-                   "ict_model": str(ict_path or ict_model_path()), "python": platform.python_version(),
+                   "ict_model": str(ict_path), "python": platform.python_version(),
                    "machine": platform.machine()},
         "targets": [t.describe() for t in targets.values()],
         "runs": rows,

@@ -1,7 +1,8 @@
 """Faces built from the ICT Face Model (ICT-FaceKit, MIT), for tests and benchmarks.
 
 The model is never shipped with facerig: these loaders read the packed ``ict_face_model.npz``
-from wherever it lies (``shared_dir() / "data/ict-facekit"`` by default) and build faces from it
+from wherever it lies (``shared_dir() / "data/ict-facekit"`` by default, ``$FACERIG_SHARED``
+overriding ``shared_dir()``) and build faces from it
 at run time: ``neutral + identity_deltas . w + expression_deltas . e`` (cm, +z forward, +y up).
 
 Crops
@@ -49,17 +50,30 @@ CROP_PARTS = {
 }
 
 
-def shared_dir() -> Path:
-    """The shared data folder: ``$FACERIG_SHARED``, else ``shared/`` beside the source checkout."""
+def shared_dir(start: str | os.PathLike | None = None) -> Path:
+    """The shared data folder (``shared/`` beside the source checkout).
+
+    ``$FACERIG_SHARED`` wins. Otherwise ``shared/`` beside the checkout that holds ``start``
+    (a test or benchmark file: ``start/../../shared``), else beside this package's own checkout,
+    else beside the current directory. When none exists, the first candidate is returned.
+    """
     env = os.environ.get("FACERIG_SHARED")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[1].parent / "shared"
+    candidates = []
+    if start is not None:
+        candidates.append(Path(start).resolve().parents[1].parent / "shared")
+    candidates.append(Path(__file__).resolve().parents[1].parent / "shared")  # source checkout
+    candidates.append(Path.cwd().resolve().parent / "shared")  # run from the checkout's root
+    for c in candidates:
+        if c.is_dir():
+            return c
+    return candidates[0]
 
 
-def ict_model_path() -> Path:
-    """Where the ICT Face Model npz is expected (it may be absent)."""
-    return shared_dir() / "data" / "ict-facekit" / ICT_FILE
+def ict_model_path(start: str | os.PathLike | None = None) -> Path:
+    """Where the ICT Face Model npz is expected (it may be absent); see :func:`shared_dir`."""
+    return shared_dir(start) / "data" / "ict-facekit" / ICT_FILE
 
 
 @lru_cache(maxsize=2)

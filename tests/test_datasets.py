@@ -20,9 +20,13 @@ from pipeline.errors import InputError
 def test_shared_dir_override(monkeypatch, tmp_path):
     monkeypatch.setenv("FACERIG_SHARED", str(tmp_path))
     assert shared_dir() == tmp_path
-    assert ict_model_path() == tmp_path / "data" / "ict-facekit" / "ict_face_model.npz"
+    assert ict_model_path(__file__) == tmp_path / "data" / "ict-facekit" / "ict_face_model.npz"
     with pytest.raises(InputError, match="not found"):
         ict_model()
+    monkeypatch.delenv("FACERIG_SHARED")
+    (tmp_path / "repo" / "tests").mkdir(parents=True)
+    (tmp_path / "shared").mkdir()
+    assert shared_dir(tmp_path / "repo" / "tests" / "test_x.py") == tmp_path / "shared"
 
 
 def test_gaussian_weights_are_a_partition_of_unity():
@@ -41,7 +45,7 @@ def test_gaussian_weights_are_a_partition_of_unity():
 
 @pytest.fixture(scope="module")
 def model():
-    path = ict_model_path()
+    path = ict_model_path(__file__)  # ../shared beside the checkout, or $FACERIG_SHARED
     if not path.is_file():
         pytest.skip(f"ICT Face Model not available at {path} (set FACERIG_SHARED)")
     return ict_model(path)

@@ -23,7 +23,7 @@ METRIC_BOUND = 0.45
 
 @pytest.fixture(scope="module")
 def model():
-    path = ict_model_path()
+    path = ict_model_path(__file__)  # ../shared beside the checkout, or $FACERIG_SHARED
     if not path.is_file():
         pytest.skip(f"ICT Face Model not available at {path} (set FACERIG_SHARED)")
     return ict_model(path)
