@@ -219,6 +219,7 @@ def speed(rig, model: dict, reference, seed: int, resolution: int, repeats: int)
         "reference": reference.name,
         "total_median": statistics.median(totals),
         "total_first": totals[0],
+        "total_min": min(totals),
         "stages_median": {k: statistics.median(v) for k, v in per_stage.items()},
         "landmarks": len(result.landmarks),
     }
@@ -276,12 +277,17 @@ def print_stages(combos, speed_row):
             return
         stages = ", ".join(f"{k} {v:.3f}" for k, v in speed_row["stages_median"].items())
         print(f"\nspeed: {speed_row['triangles']} triangles at {speed_row['resolution']}^2, rig_face median "
-              f"{speed_row['total_median']:.2f} s over {speed_row['repeats']} runs (first {speed_row['total_first']:.2f} s); "
+              f"{speed_row['total_median']:.2f} s over {speed_row['repeats']} runs (first {speed_row['total_first']:.2f} s, "
+              f"fastest {speed_row['total_min']:.2f} s); "
               f"{stages}")
 
 
+def _progress(msg):
+    print(msg, file=sys.stderr, flush=True)
+
+
 def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick: bool = False,
-        ict_path=None, speed_repeats: int | None = None, log=print) -> dict:
+        ict_path=None, speed_repeats: int | None = None, log=_progress) -> dict:
     """Build the targets, rig each from both references and summarise (returns the JSON dict)."""
     ict_path = ict_path or ict_model_path(__file__)
     model = ict_model(ict_path)
@@ -289,8 +295,7 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
     t0 = time.perf_counter()
     targets = {}
     for i in range(n_targets):
-        tgt = make_target(model, seed, i)
-        targets[i] = tgt
+        targets[i] = make_target(model, seed, i)
     log(f"built {n_targets} targets in {time.perf_counter() - t0:.1f} s")
     rows = []
     for i, tgt in targets.items():
@@ -298,6 +303,8 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
             row = run_one(rig, tgt, ref, resolution)
             row["combination"] = f"{crop}/{tgt.group}"
             rows.append(row)
+            done = f"metric {row['metric']:.3f}" if "metric" in row else "FAILED"
+            log(f"  target {i:>3} ({tgt.crop}, {tgt.mesh.n_triangles} triangles) from {crop}: {done}")
     combos = {f"{r}/{g}": summarize([x for x in rows if x["combination"] == f"{r}/{g}"], targets)
               for r in REFERENCE_CROPS for g in TARGET_GROUPS}
     combos["all"] = summarize(rows, targets)
@@ -336,11 +343,20 @@ def main(argv=None) -> int:
     parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "accuracy.json",
                         help="where to write the JSON results")
     parser.add_argument("--quick", action="store_true", help="8 targets and a single speed run")
+    parser.add_argument("--speed-only", action="store_true", help="only the 25k-triangle speed line")
     parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
     args = parser.parse_args(argv)
     n = min(args.targets, 8) if args.quick else args.targets
     from pipeline import rig_face
 
+    if args.speed_only:
+        ict_path = args.ict or ict_model_path(__file__)
+        model = ict_model(ict_path)
+        row = speed(rig_face, model, ict_reference(model, "face"), args.seed, args.resolution, 1 if args.quick else 5)
+        print_stages({}, row)
+        atomic_write_text(args.json, json.dumps({"benchmark": "accuracy-speed", "speed": row}, indent=1) + "\n")
+        print(f"\nwrote {args.json}")
+        return 0
     try:
         report = run(rig_face, n_targets=n, seed=args.seed, resolution=args.resolution, quick=args.quick,
                      ict_path=args.ict)
