@@ -14,10 +14,10 @@ from pipeline.datasets import ict_face, ict_model, ict_model_path, ict_reference
 from pipeline.remesh import remesh
 
 #: Bound on the paper's metric (sum of the 20 FP errors / bounding-box diagonal) for random
-#: identities rigged from the reference of the same crop. The three cases below measured 0.14 to
-#: 0.18 (2.5 times under the bound); benchmarks/accuracy.py (24 targets, seed 0) measured a mean
-#: of 0.18 and a worst of 0.28 on same-crop face and whole-head targets. The paper's best face
-#: scores 1.17.
+#: identities rigged from the reference of the same crop. The three cases below measured 0.135
+#: to 0.155 (about 3 times under the bound); benchmarks/accuracy.py (24 targets, seed 0)
+#: measured a mean of 0.149 and a worst of 0.288 on the 18 same-crop face and whole-head runs.
+#: The paper's best face scores 1.17.
 METRIC_BOUND = 0.45
 
 
