@@ -62,10 +62,13 @@ def resolve_reference(spec: str, target=None):
         if kind not in ("human", "cartoon"):
             raise InputError(f"unknown reference '{spec}'")
         return procedural_reference(None, kind), None, []
-    builtin = data_dir("references") / spec
-    if (builtin / "reference.json").is_file():
-        return load_reference(builtin), str(builtin), []
-    known = sorted(d.name for d in data_dir("references").iterdir() if (d / "reference.json").is_file())
+    try:
+        shipped = data_dir("references")
+    except FileNotFoundError:
+        shipped = None
+    known = sorted(d.name for d in shipped.iterdir() if (d / "reference.json").is_file()) if shipped else []
+    if spec in known:
+        return load_reference(shipped / spec), str(shipped / spec), []
     raise InputError(f"reference not found: no package directory or known name (known: {', '.join(known + ['procedural-human', 'procedural-cartoon'])})", spec)
 
 
