@@ -1,4 +1,5 @@
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -7,14 +8,19 @@ from pathlib import Path
 import pytest
 import trimesh
 
+import pipeline
+
 from pipeline.procedural import procedural_head, procedural_reference
 from pipeline.reference import save_reference
 from pipeline.schemas import schema_errors
 
 
 def run(*args):
-    # run from a neutral folder, so the installed package is used, not the source tree
-    return subprocess.run([sys.executable, "-m", "pipeline.cli", *map(str, args)], capture_output=True, text=True, cwd=Path(tempfile.gettempdir()))
+    # the command runs the very package these tests import (installed, or a source tree)
+    env = {**os.environ, "PYTHONPATH": str(Path(pipeline.__file__).resolve().parent.parent)}
+    return subprocess.run(
+        [sys.executable, "-m", "pipeline.cli", *map(str, args)], capture_output=True, text=True, cwd=tempfile.gettempdir(), env=env
+    )
 
 
 @pytest.fixture(scope="module")
