@@ -20,6 +20,7 @@ from functools import cached_property
 
 import numpy as np
 from scipy import ndimage
+from skimage.feature import peak_local_max
 
 from .errors import InputError
 from .mesh import FaceMesh
@@ -192,45 +193,43 @@ def _bbox_framing(mesh_c: FaceMesh, resolution: int, margin: float = 0.04) -> Fr
     return Framing(tuple(center), float(half), float(z_top), int(resolution), method="bbox")
 
 
-def frame_face(mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, probe_resolution: int = 192) -> Framing:
-    """Find the window that frames the face alike on any crop of a head.
+@dataclass(frozen=True, eq=False)
+class _Probe:
+    """The coarse whole-bounding-box view the framing is found in."""
 
-    A coarse depth image of the whole bounding box is made first. In it:
+    image: DepthImage
+    smooth: np.ndarray  # lightly smoothed depth, inf off the face
+    front: np.ndarray  # labels of the connected front-facing regions
 
-    1. the nose tip is the most protruding point of the lightly smoothed depth;
-    2. the front-facing surface is where the normal is within 60 degrees of the view
-       direction; its connected part around the nose tip is the face front;
-    3. W, the width of that face front at the height of the nose tip (cheek to cheek: the
-       sides of a head turn away, so ears and the back of the head do not count, and a
-       face-only crop gives about the same W as a whole head);
-    4. the window is a square of half size ``WINDOW_HALF_SIZE * W``, centred on the nose tip
-       horizontally and ``WINDOW_CENTER_ABOVE_NOSE * W`` above it.
 
-    Returns the framing at ``resolution``. Falls back to the bounding box (with a warning in
-    ``Framing.method``) when no face front can be found.
-    """
+def _probe(mesh_c: FaceMesh, orient: Orientation, probe_resolution: int) -> _Probe | None:
     probe = render_depth(mesh_c, _bbox_framing(mesh_c, probe_resolution), orient)
     n = probe_resolution
     px = probe.framing.pixel_size
-    # smoothing of ~1.5 % of the probe width: enough to ignore a spike, not enough to move the nose
+    # smoothing of 1 % of the probe width: enough to ignore a spike, not enough to move the nose
     sigma = max(1.0, 0.01 * n)
     num = ndimage.gaussian_filter(np.where(probe.mask, probe.depth, 0.0), sigma)
     den = ndimage.gaussian_filter(probe.mask.astype(float), sigma)
     smooth = np.where(probe.mask & (den > 0.3), num / np.maximum(den, 1e-9), np.inf)
     if not np.isfinite(smooth).any():
-        return _bbox_framing(mesh_c, resolution)
-    r0, c0 = np.unravel_index(np.argmin(smooth), smooth.shape)
+        return None
     # normals of the smoothed surface: small folds (lips, wrinkles, scan noise) do not cut the
     # face front into pieces the way the raw triangle normals would
     gy, gx = np.gradient(np.where(np.isfinite(smooth), smooth, np.nan), px / (2.0 * probe.framing.half_size))
     slope2 = np.nan_to_num(gx**2 + gy**2, nan=np.inf)
     front = probe.mask & (1.0 / np.sqrt(1.0 + slope2) > np.cos(np.radians(FRONT_FACING_DEG)))
     labels, _ = ndimage.label(front)
-    lab = labels[r0, c0]
+    return _Probe(probe, smooth, labels)
+
+
+def _framing_at(p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, method: str = "face") -> Framing | None:
+    """The face window around the nose tip at probe pixel (r0, c0), or None."""
+    probe = p.image
+    px = probe.framing.pixel_size
+    lab = p.front[r0, c0]
     if lab == 0:
-        return _bbox_framing(mesh_c, resolution)
-    region = labels == lab
-    band = region[max(0, r0 - 1) : r0 + 2]
+        return None
+    band = (p.front == lab)[max(0, r0 - 1) : r0 + 2]
     cols = np.nonzero(band.any(axis=0))[0]
     width = (cols.max() - cols.min() + 1) * px
     # a protruding snout or jaw can leave only a narrow front at the tip's height: the face is
@@ -238,14 +237,93 @@ def frame_face(mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, pro
     sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
     width = max(width, 0.5 * (sil.max() - sil.min() + 1) * px)
     if width <= 2 * px:
-        return _bbox_framing(mesh_c, resolution)
+        return None
     nose_xy = probe.framing.uv_to_xy(probe.framing.pixel_to_uv(np.array([r0, c0], dtype=float)))
+    return _window(mesh_c, nose_xy, width, resolution, method)
+
+
+def _window(mesh_c: FaceMesh, nose_xy, width: float, resolution: int, method: str) -> Framing:
     half = WINDOW_HALF_SIZE * width
-    center = nose_xy + np.array([0.0, WINDOW_CENTER_ABOVE_NOSE * width])
+    center = np.asarray(nose_xy, dtype=np.float64) + np.array([0.0, WINDOW_CENTER_ABOVE_NOSE * width])
     z_top = mesh_c.bounds[1][2] + 0.05 * mesh_c.diagonal
-    framing = Framing(tuple(center), float(half), float(z_top), int(resolution), method="face")
-    nose_uv = framing.xy_to_uv(nose_xy)
-    return Framing(tuple(center), float(half), float(z_top), int(resolution), tuple(nose_uv), "face")
+    fr = Framing(tuple(center), float(half), float(z_top), int(resolution), method=method)
+    return Framing(fr.center, fr.half_size, fr.z_top, fr.resolution, tuple(fr.xy_to_uv(nose_xy)), method)
+
+
+def with_resolution(framing: Framing, resolution: int) -> Framing:
+    """The same window sampled at another resolution."""
+    return Framing(framing.center, framing.half_size, framing.z_top, int(resolution), framing.nose_uv, framing.method)
+
+
+def frame_candidates(
+    mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, max_candidates: int = 3, probe_resolution: int = 192
+) -> list[Framing]:
+    """Face windows for the most likely nose tips, most protruding first.
+
+    A coarse depth image of the whole bounding box is made first. In it:
+
+    1. nose-tip candidates are the most protruding local minima of the lightly smoothed depth
+       (a cartoon's snout, lips or chin can protrude more than its nose, so more than one is
+       kept; :func:`pipeline.rig.rig_face` keeps the one that registers best);
+    2. the front-facing surface is where the smoothed surface's normal is within 60 degrees of
+       the view direction; its connected part around the candidate is the face front;
+    3. W, the width of that face front at the candidate's height (cheek to cheek: the sides of
+       a head turn away, so ears and the back of the head do not count, and a face-only crop
+       gives about the same W as a whole head), but at least half the silhouette's width;
+    4. the window is a square of half size ``WINDOW_HALF_SIZE * W``, centred on the candidate
+       horizontally and ``WINDOW_CENTER_ABOVE_NOSE * W`` above it.
+
+    Returns at least one framing: the bounding box (``method="bbox"``) when no face front can
+    be found.
+    """
+    p = _probe(mesh_c, orient, probe_resolution)
+    if p is None:
+        return [_bbox_framing(mesh_c, resolution)]
+    n = probe_resolution
+    finite = np.isfinite(p.smooth)
+    height = np.where(finite, -p.smooth, 0.0)
+    height[~finite] = height[finite].min() - 1.0
+    peaks = peak_local_max(
+        height,
+        min_distance=max(2, int(0.06 * n)),
+        labels=finite.astype(np.int32),
+        num_peaks=4 * max_candidates,
+        exclude_border=False,
+    )
+    if len(peaks):
+        depth_at = p.smooth[peaks[:, 0], peaks[:, 1]]
+        peaks = peaks[np.lexsort((peaks[:, 1], peaks[:, 0], depth_at))]
+    out = []
+    for r0, c0 in peaks:
+        fr = _framing_at(p, mesh_c, int(r0), int(c0), resolution)
+        if fr is not None:
+            out.append(fr)
+        if len(out) == max_candidates:
+            break
+    return out or [_bbox_framing(mesh_c, resolution)]
+
+
+def frame_face(mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, probe_resolution: int = 192) -> Framing:
+    """The face window of the most protruding nose-tip candidate (see :func:`frame_candidates`)."""
+    return frame_candidates(mesh_c, orient, resolution, 1, probe_resolution)[0]
+
+
+def frame_at_nose(mesh_c: FaceMesh, orient: Orientation, nose_tip_c: np.ndarray, resolution: int = 512, probe_resolution: int = 192) -> Framing:
+    """The face window around a known nose tip (canonical coordinates), as a reference has."""
+    p = _probe(mesh_c, orient, probe_resolution)
+    if p is not None:
+        rc = np.rint(p.image.framing.uv_to_pixel(p.image.framing.xy_to_uv(np.asarray(nose_tip_c)[:2]))).astype(int)
+        rc = np.clip(rc, 0, probe_resolution - 1)
+        # the front region may not reach the exact tip pixel: use the nearest front pixel
+        if p.front[rc[0], rc[1]] == 0 and (p.front > 0).any():
+            _, (rr, cc) = ndimage.distance_transform_edt(p.front == 0, return_indices=True)
+            rc = np.array([rr[rc[0], rc[1]], cc[rc[0], rc[1]]])
+        fr = _framing_at(p, mesh_c, int(rc[0]), int(rc[1]), resolution, method="face")
+        if fr is not None:
+            # centre on the true tip, not on the probe pixel
+            width = fr.half_size / WINDOW_HALF_SIZE
+            return _window(mesh_c, np.asarray(nose_tip_c)[:2], width, resolution, "face")
+    return _bbox_framing(mesh_c, resolution)
 
 
 def frontal_depth(
@@ -254,7 +332,8 @@ def frontal_depth(
     facing: str | None = None,
     up: str | None = None,
     skin_parts=(),
-    framing: str = "face",
+    framing: str | Framing = "face",
+    nose_tip: np.ndarray | None = None,
 ) -> DepthImage:
     """The framed frontal depth image of a face mesh.
 
@@ -269,9 +348,12 @@ def frontal_depth(
         ``+z``/``+y``, or ``-y``/``+z`` for a file that declares Z up.
     skin_parts : sequence of str
         Parts to image (for example only the skin, not the eyelashes); all parts when empty.
-    framing : {"face", "bbox"}
-        ``"face"`` frames by the face itself (:func:`frame_face`); ``"bbox"`` by the bounding
-        box, as in the paper.
+    framing : {"face", "bbox"} or Framing
+        ``"face"`` frames by the face itself (:func:`frame_candidates`); ``"bbox"`` by the
+        bounding box, as in the paper; a :class:`Framing` is used as given.
+    nose_tip : (3,) array, optional
+        A known nose tip (mesh coordinates), as references have: the face window is placed
+        around it instead of being searched for.
 
     Returns
     -------
@@ -290,10 +372,15 @@ def frontal_depth(
         raise InputError(f"resolution {resolution} is too small (at least 32)")
     orient = orientation(facing, up, mesh.up_axis)
     mesh_c = canonical_mesh(mesh, orient, skin_parts)
-    if framing == "bbox":
+    if isinstance(framing, Framing):
+        fr = with_resolution(framing, resolution)
+    elif framing == "bbox":
         fr = _bbox_framing(mesh_c, resolution)
     elif framing == "face":
-        fr = frame_face(mesh_c, orient, resolution)
+        if nose_tip is not None:
+            fr = frame_at_nose(mesh_c, orient, orient.to_canonical(np.asarray(nose_tip)[None])[0], resolution)
+        else:
+            fr = frame_face(mesh_c, orient, resolution)
     else:
         raise InputError(f"unknown framing '{framing}' (expected 'face' or 'bbox')")
     return render_depth(mesh_c, fr, orient)

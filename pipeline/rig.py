@@ -15,7 +15,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from .conventions import FP_NAMES
-from .depth import DepthImage, frontal_depth
+from .depth import DepthImage, _bbox_framing, canonical_mesh, frame_candidates, frontal_depth, render_depth, with_resolution
+from .orient import orientation
 from .descriptors import Step, parse_sequence
 from .errors import InputError
 from .mesh import FaceMesh
@@ -29,14 +30,58 @@ _REF_DEPTH: "weakref.WeakKeyDictionary[Reference, dict]" = weakref.WeakKeyDictio
 
 
 def reference_depth(reference: Reference, resolution: int, framing: str) -> DepthImage:
-    """The reference's depth image (computed once per reference, resolution and framing)."""
+    """The reference's depth image (computed once per reference, resolution and framing).
+
+    A reference knows its nose tip, so its face window is placed around it.
+    """
     cache = _REF_DEPTH.setdefault(reference, {})
     key = (int(resolution), framing)
     if key not in cache:
         cache[key] = frontal_depth(
-            reference.mesh, resolution, reference.facing, reference.up, reference.skin_parts, framing=framing
+            reference.mesh, resolution, reference.facing, reference.up, reference.skin_parts, framing=framing,
+            nose_tip=reference.feature_points.get("nose_tip"),
         )
     return cache[key]
+
+
+#: Resolution and descriptor steps used to tell the framing hypotheses of a target apart.
+HYPOTHESIS_RESOLUTION = 160
+HYPOTHESIS_STEPS = 4
+
+
+def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing, up, skin_parts, framing: str,
+                 descriptors: dict, options: RegisterOptions, max_candidates: int = 3):
+    """The target's depth image, framed by the nose-tip hypothesis that registers best.
+
+    Each hypothesis of :func:`pipeline.depth.frame_candidates` is registered against the
+    reference at a low resolution with the first steps of the sequence; the one with the most
+    landmark pairs wins (ties go to the most protruding candidate). Returns the image and the
+    score of every hypothesis.
+    """
+    orient = orientation(facing, up, target.up_axis)
+    mesh_c = canonical_mesh(target, orient, skin_parts)
+    if framing == "bbox":
+        return render_depth(mesh_c, _bbox_framing(mesh_c, resolution), orient), []
+    if framing != "face":
+        raise InputError(f"unknown framing '{framing}' (expected 'face' or 'bbox')")
+    candidates = frame_candidates(mesh_c, orient, resolution, max_candidates)
+    scores = []
+    if len(candidates) > 1:
+        src = reference_depth(reference, HYPOTHESIS_RESOLUTION, framing)
+        quick = RegisterOptions(**{**options.__dict__, "sequence": options.sequence[:HYPOTHESIS_STEPS]})
+        for fr in candidates:
+            low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
+            pairs, _ = register(src, low, descriptors, quick)
+            scores.append(int((pairs.step >= 0).sum()))
+        best = int(np.argmax(scores))  # first of the best: the most protruding
+    else:
+        best = 0
+    hypotheses = [
+        {"center": [float(c) for c in fr.center], "half_size": float(fr.half_size),
+         "landmarks": (scores[i] if scores else None), "chosen": i == best}
+        for i, fr in enumerate(candidates)
+    ]
+    return render_depth(mesh_c, with_resolution(candidates[best], resolution), orient), hypotheses
 
 
 @contextmanager
@@ -143,7 +188,9 @@ def rig_face(
     with _timed(timings, "depth_reference"):
         src_img = reference_depth(reference, resolution, framing)
     with _timed(timings, "depth_target"):
-        tgt_img = frontal_depth(target, resolution, facing, up, skin_parts, framing=framing)
+        tgt_img, hypotheses = target_depth(
+            target, reference, resolution, facing, up, skin_parts, framing, registry.descriptors(), opts
+        )
     for name, img in (("reference", src_img), ("target", tgt_img)):
         if img.framing.method != framing:
             warnings.append(f"{name}: the face front was not found; framed by the bounding box")
@@ -197,7 +244,7 @@ def rig_face(
         "landmarks": len(pairs),
         "landmarks_on_surface": n_surface,
         "steps": per_step,
-        "framing": {"reference": src_img.framing.method, "target": tgt_img.framing.method},
+        "framing": {"reference": src_img.framing.method, "target": tgt_img.framing.method, "target_hypotheses": hypotheses},
         "dense_projection_distance": {
             "median": float(np.median(hits.distance) / reference.mesh.diagonal),
             "p95": float(np.percentile(hits.distance, 95) / reference.mesh.diagonal),
