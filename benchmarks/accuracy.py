@@ -37,10 +37,10 @@ from pathlib import Path
 
 import numpy as np
 
-try:
-    import pipeline  # noqa: F401
-except ImportError:  # run from a source checkout without installing
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+_CHECKOUT = Path(__file__).resolve().parents[1]
+if (_CHECKOUT / "pipeline" / "__init__.py").is_file():
+    # measure the code of this checkout, not whatever facerig happens to be installed
+    sys.path.insert(0, str(_CHECKOUT))
 
 from pipeline.conventions import FP_NAMES
 from pipeline.datasets import ict_face, ict_model, ict_model_path, ict_reference
