@@ -11,7 +11,8 @@ Every target is rigged from both references, which gives the four crop combinati
 (reference face / whole x target face / whole). The metric is the paper's: the sum over the 20
 FP of the distance between the transferred and the true FP, divided by the diagonal of the
 target's bounding box (the paper's best face scores 1.17). Column ``bbox`` gives the same metric
-for a baseline that only maps the reference's bounding box onto the target's. Errors are also given per FP, in % of
+for a baseline that only maps the reference's bounding box onto the target's. A self-transfer
+table (each reference onto re-meshed copies of itself) gives the method's noise floor. Errors are also given per FP, in % of
 the diagonal and in cm of the ICT model (the distance divided by the applied scale).
 
 Usage::
@@ -202,6 +203,44 @@ def summarize(rows: list[dict], targets: dict) -> dict:
     return out
 
 
+SELF_TRIANGLES = (3000, 10000, 25000)
+
+
+def self_transfer(rig, references: dict, seed: int, resolution: int) -> list[dict]:
+    """Each reference rigged onto re-meshed, scaled copies of itself: the method's noise floor.
+
+    The truth is the reference's own FP, so every error here comes from the method (landmark
+    localisation, the RBF, the snap to the surface) and from the re-meshing alone.
+    """
+    rows = []
+    for crop, ref in references.items():
+        for k, n in enumerate(SELF_TRIANGLES):
+            scale = 10.0 ** (k - 1)
+            mesh, truth = place(remesh(ref.mesh, n, seed=seed * 7919 + k), ref.feature_points, scale, [3.0, -2.0, 1.0])
+            t0 = time.perf_counter()
+            try:
+                result = rig(mesh, ref, resolution=resolution)
+            except Exception as exc:
+                rows.append({"reference": crop, "triangles": mesh.n_triangles, "error": f"{type(exc).__name__}: {exc}"})
+                continue
+            row = {"reference": crop, "triangles": mesh.n_triangles, "scale": scale,
+                   "seconds": time.perf_counter() - t0, "landmarks": len(result.landmarks)}
+            row.update(fp_errors(result.feature_points, truth, mesh.diagonal, scale))
+            rows.append(row)
+    return rows
+
+
+def print_self(rows):
+    print("\nself-transfer (each reference onto a re-meshed, scaled copy of itself; goal: every FP < 1 %)")
+    print(f"{'ref':>5} {'tris':>6} {'metric':>6} {'mean%':>6} {'worst%':>6} {'worst FP':<15} {'lmk':>4}")
+    for r in rows:
+        if "error" in r:
+            print(f"{r['reference']:>5} {r['triangles']:>6} FAILED {r['error']}")
+            continue
+        print(f"{r['reference']:>5} {r['triangles']:>6} {r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} "
+              f"{r['worst_fp']:<15} {r['landmarks']:>4}")
+
+
 def speed(rig, model: dict, reference, seed: int, resolution: int, repeats: int) -> dict:
     """Median per-stage and total time of ``rig`` on a 25k-triangle face-only target."""
     target = make_target(model, seed, 10_000, group="face", crop="face", triangles=SPEED_TRIANGLES)
@@ -310,6 +349,8 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
     combos["all"] = summarize(rows, targets)
     by_crop = {c: summarize([x for x in rows if targets[x["target"]].crop == c], targets)
                for c in sorted({t.crop for t in targets.values()})}
+    log("self-transfer")
+    self_rows = self_transfer(rig, references, seed, resolution)
     repeats = speed_repeats or (1 if quick else 3)
     try:
         speed_row = speed(rig, model, references["face"], seed, resolution, repeats)
@@ -320,6 +361,7 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
     print("\nby target crop:")
     print_combinations(by_crop)
     print_fp(combos)
+    print_self(self_rows)
     print_stages(combos, speed_row)
     return {
         "benchmark": "accuracy",
@@ -331,6 +373,7 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
         "runs": rows,
         "combinations": combos,
         "by_target_crop": by_crop,
+        "self_transfer": self_rows,
         "speed": speed_row,
     }
 
