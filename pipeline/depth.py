@@ -308,22 +308,22 @@ def frame_face(mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, pro
     return frame_candidates(mesh_c, orient, resolution, 1, probe_resolution)[0]
 
 
-def frame_at_nose(mesh_c: FaceMesh, orient: Orientation, nose_tip_c: np.ndarray, resolution: int = 512, probe_resolution: int = 192) -> Framing:
-    """The face window around a known nose tip (canonical coordinates), as a reference has."""
-    p = _probe(mesh_c, orient, probe_resolution)
-    if p is not None:
-        rc = np.rint(p.image.framing.uv_to_pixel(p.image.framing.xy_to_uv(np.asarray(nose_tip_c)[:2]))).astype(int)
-        rc = np.clip(rc, 0, probe_resolution - 1)
-        # the front region may not reach the exact tip pixel: use the nearest front pixel
-        if p.front[rc[0], rc[1]] == 0 and (p.front > 0).any():
-            _, (rr, cc) = ndimage.distance_transform_edt(p.front == 0, return_indices=True)
-            rc = np.array([rr[rc[0], rc[1]], cc[rc[0], rc[1]]])
-        fr = _framing_at(p, mesh_c, int(rc[0]), int(rc[1]), resolution, method="face")
-        if fr is not None:
-            # centre on the true tip, not on the probe pixel
-            width = fr.half_size / WINDOW_HALF_SIZE
-            return _window(mesh_c, np.asarray(nose_tip_c)[:2], width, resolution, "face")
-    return _bbox_framing(mesh_c, resolution)
+def frame_at_nose(mesh_c: FaceMesh, orient: Orientation, nose_tip_c: np.ndarray, resolution: int = 512) -> Framing:
+    """The face window of the candidate nearest a known nose tip (canonical coordinates).
+
+    A reference knows its nose tip; its window is still found by the same rule as a target's
+    (so that a target identical to the reference is framed identically), but among the
+    candidates the one at the known tip is taken.
+    """
+    candidates = [c for c in frame_candidates(mesh_c, orient, resolution, max_candidates=6) if c.method == "face"]
+    if not candidates:
+        return _bbox_framing(mesh_c, resolution)
+
+    def miss(fr: Framing) -> float:
+        nose_xy = fr.uv_to_xy(np.asarray(fr.nose_uv))
+        return float(np.linalg.norm(nose_xy - np.asarray(nose_tip_c)[:2]) / fr.half_size)
+
+    return min(candidates, key=miss)
 
 
 def frontal_depth(

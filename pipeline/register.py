@@ -153,3 +153,31 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
     labels = tuple(s.label if isinstance(s, Step) else Step(*s).label for s in options.sequence)
     pairs = LandmarkPairs(sl, tl, s3, t3, np.concatenate(steps), labels)
     return pairs, per_step
+
+
+def registration_residual(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, smoothing: float = 1e-4, stride: int = 2) -> float:
+    """How badly two depth images agree once registered (lower is better).
+
+    Every ``stride``-th target face pixel is sent through ``RBF^-1`` into the source image and
+    the two depths are compared, up to a constant offset (the two camera planes differ): the
+    median absolute deviation of the depth difference, in units of the window size, plus a
+    penalty for target face that lands off the source face. A wrong framing (a window around
+    the chin, say) magnifies or shrinks the relief and misplaces it, and scores badly.
+    """
+    inverse = warp_2d(pairs.target_2d, pairs.source_2d, smoothing)
+    rows, cols = np.nonzero(tgt.mask[::stride, ::stride])
+    rc = np.stack([rows, cols], axis=1).astype(float) * stride
+    uv_s = inverse(tgt.framing.pixel_to_uv(rc))
+    prc = np.rint(src.framing.uv_to_pixel(uv_s)).astype(np.int64)
+    n = src.resolution
+    inside = (prc >= 0).all(1) & (prc < n).all(1)
+    ok = np.zeros(len(prc), bool)
+    ok[inside] = src.mask[prc[inside, 0], prc[inside, 1]]
+    coverage = ok.mean() if len(ok) else 0.0
+    if ok.sum() < 16:
+        return float("inf")
+    d_t = tgt.depth[rc[ok, 0].astype(int), rc[ok, 1].astype(int)]
+    d_s = src.depth[prc[ok, 0], prc[ok, 1]]
+    diff = d_t - d_s
+    mad = float(np.median(np.abs(diff - np.median(diff))))
+    return mad + 0.05 * (1.0 - coverage)

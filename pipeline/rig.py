@@ -21,7 +21,7 @@ from .descriptors import Step, parse_sequence
 from .errors import InputError
 from .mesh import FaceMesh
 from .reference import Reference, top_k_influences
-from .register import RegisterOptions, register
+from .register import RegisterOptions, register, registration_residual
 from .registry import get_registry
 from .result import LandmarkPairs, RigResult
 from .transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
@@ -54,9 +54,10 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
     """The target's depth image, framed by the nose-tip hypothesis that registers best.
 
     Each hypothesis of :func:`pipeline.depth.frame_candidates` is registered against the
-    reference at a low resolution with the first steps of the sequence; the one with the most
-    landmark pairs wins (ties go to the most protruding candidate). Returns the image and the
-    score of every hypothesis.
+    reference at a low resolution with the first steps of the sequence; the one whose depth
+    agrees best with the reference's once registered wins
+    (:func:`pipeline.register.registration_residual`; ties go to the most protruding
+    candidate). Returns the image and the score of every hypothesis.
     """
     orient = orientation(facing, up, target.up_axis)
     mesh_c = canonical_mesh(target, orient, skin_parts)
@@ -72,13 +73,13 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
         for fr in candidates:
             low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
             pairs, _ = register(src, low, descriptors, quick)
-            scores.append(int((pairs.step >= 0).sum()))
-        best = int(np.argmax(scores))  # first of the best: the most protruding
+            scores.append(registration_residual(src, low, pairs))
+        best = int(np.argmin(scores))  # first of the best: the most protruding
     else:
         best = 0
     hypotheses = [
         {"center": [float(c) for c in fr.center], "half_size": float(fr.half_size),
-         "landmarks": (scores[i] if scores else None), "chosen": i == best}
+         "residual": (scores[i] if scores else None), "chosen": i == best}
         for i, fr in enumerate(candidates)
     ]
     return render_depth(mesh_c, with_resolution(candidates[best], resolution), orient), hypotheses
