@@ -23,6 +23,8 @@ GROUPS = ("facerig.references", "facerig.descriptors", "facerig.exporters", "fac
 BUILTIN_MODULES = {
     "descriptors": "plugins.descriptors",
     "weights": "plugins.weights",
+    "gltf": "plugins.gltf",
+    "usd": "plugins.usd",
 }
 
 

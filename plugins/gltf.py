@@ -1,0 +1,212 @@
+"""glTF 2.0 exporter: a skinned mesh with one skin, as ``.glb`` or ``.gltf`` + ``.bin``.
+
+Layout of the written asset::
+
+    scene
+      node "<name>"        mesh + skin, no transform (glTF ignores it for skinned meshes)
+      node "root"          joint, translation = rest position
+        node "nose_tip"    joint, translation = rest offset from the parent
+        ...
+
+glTF is +Y up and in metres, so the rig's coordinates are converted on export (a uniform
+scale by ``meters_per_unit`` and, for a +Z-up rig, the rotation taking +Z to +Y); the mesh
+node and the joints carry no extra conversion node, so each joint's rest world transform is
+exactly the inverse of its inverse-bind matrix. Texture coordinates are flipped to glTF's
+top-left origin (``v' = 1 - v``). A mesh of several parts becomes one mesh with one primitive
+per part, all sharing the vertex attributes (the rig's vertex order is kept).
+
+Influences: ``JOINTS_0``/``WEIGHTS_0`` hold four per vertex, ``JOINTS_1``/``WEIGHTS_1`` the next
+four (``max_influences=4`` keeps only the first set: three.js and most engines read no more).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pygltflib as gl
+
+from pipeline.hookspecs import hookimpl
+from pipeline.io_atomic import atomic_write, atomic_write_text
+from pipeline.skinning import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
+
+GENERATOR = "facerig glTF exporter"
+FLOAT, UBYTE, USHORT, UINT = 5126, 5121, 5123, 5125
+ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
+
+
+def conversion_matrix(up: str, meters_per_unit: float) -> np.ndarray:
+    """``(4, 4)`` column-vector matrix from the rig's coordinates to glTF's (+Y up, metres)."""
+    m = np.eye(4)
+    if up == "+z":  # (x, y, z) -> (x, z, -y): a -90 degree turn about x
+        m[:3, :3] = [[1, 0, 0], [0, 0, 1], [0, -1, 0]]
+    elif up != "+y":
+        raise ValueError(f"up axis {up!r} is not supported (+y or +z)")
+    m[:3, :3] *= float(meters_per_unit)
+    return m
+
+
+class _Builder:
+    """Collects binary data, buffer views and accessors (4-byte aligned, deterministic)."""
+
+    def __init__(self):
+        self.blob = bytearray()
+        self.views: list = []
+        self.accessors: list = []
+
+    def view(self, data: bytes, target=None) -> int:
+        self.blob.extend(b"\0" * (-len(self.blob) % 4))
+        self.views.append(gl.BufferView(buffer=0, byteOffset=len(self.blob), byteLength=len(data), target=target))
+        self.blob.extend(data)
+        return len(self.views) - 1
+
+    def accessor(self, array: np.ndarray, kind: str, component: int, target=None, bounds=False) -> int:
+        array = np.ascontiguousarray(array)
+        count = len(array)
+        view = self.view(array.tobytes(), target)
+        acc = gl.Accessor(bufferView=view, byteOffset=0, componentType=component, count=count, type=kind)
+        if bounds:
+            flat = array.reshape(count, -1)
+            acc.min = [float(x) for x in flat.min(axis=0)]
+            acc.max = [float(x) for x in flat.max(axis=0)]
+        self.accessors.append(acc)
+        return len(self.accessors) - 1
+
+
+def build_gltf(result, *, max_influences: int | None = None, animation: JointAnimation | None = None,
+               meters_per_unit: float | None = None, name: str | None = None) -> tuple[gl.GLTF2, bytes]:
+    """The glTF document and its binary buffer for a :class:`pipeline.result.RigResult`."""
+    from pipeline.export import resolve_meters_per_unit
+
+    mesh = result.mesh
+    sk = Skeleton.of(result)
+    mpu = resolve_meters_per_unit(result, meters_per_unit)
+    conv = conversion_matrix(result.up, mpu)
+    lin = conv[:3, :3]
+    rot = lin / mpu
+    name = name or "face"
+    b = _Builder()
+
+    # vertex attributes
+    pos = (mesh.vertices @ lin.T).astype(np.float32)
+    attrs = {"POSITION": b.accessor(pos, "VEC3", FLOAT, ARRAY_BUFFER, bounds=True)}
+    nrm = mesh.vertex_normals @ rot.T
+    length = np.linalg.norm(nrm, axis=1, keepdims=True)
+    nrm = np.where(length > 1e-12, nrm / np.where(length > 1e-12, length, 1.0), [0.0, 1.0, 0.0])
+    attrs["NORMAL"] = b.accessor(nrm.astype(np.float32), "VEC3", FLOAT, ARRAY_BUFFER)
+    if mesh.uv is not None:
+        uv = np.column_stack([mesh.uv[:, 0], 1.0 - mesh.uv[:, 1]]).astype(np.float32)
+        attrs["TEXCOORD_0"] = b.accessor(uv, "VEC2", FLOAT, ARRAY_BUFFER)
+    idx, w = export_influences(result, max_influences, multiple=4)
+    jtype, jdtype = (UBYTE, np.uint8) if sk.__len__() <= 256 else (USHORT, np.uint16)
+    for s in range(idx.shape[1] // 4):
+        attrs[f"JOINTS_{s}"] = b.accessor(idx[:, 4 * s:4 * s + 4].astype(jdtype), "VEC4", jtype, ARRAY_BUFFER)
+        attrs[f"WEIGHTS_{s}"] = b.accessor(w[:, 4 * s:4 * s + 4], "VEC4", FLOAT, ARRAY_BUFFER)
+
+    # one primitive per part, sharing the attributes
+    itype, idtype = (USHORT, np.uint16) if mesh.n_vertices < 65535 else (UINT, np.uint32)
+    primitives = []
+    parts = np.zeros(mesh.n_triangles, np.int32) if mesh.part_of_triangle is None else mesh.part_of_triangle
+    for p in range(len(mesh.part_names)):
+        tris = mesh.triangles[parts == p]
+        if len(tris) == 0:
+            continue
+        ind = b.accessor(tris.ravel().astype(idtype), "SCALAR", itype, ELEMENT_ARRAY_BUFFER, bounds=True)
+        primitives.append(gl.Primitive(attributes=gl.Attributes(**attrs), indices=ind, mode=4))
+    if not primitives:
+        raise ValueError("the mesh has no triangles")
+    gmesh = gl.Mesh(name=name, primitives=primitives)
+    if len(primitives) > 1:
+        gmesh.extras = {"parts": [n for p, n in enumerate(mesh.part_names) if (parts == p).any()]}
+
+    # joints: node 0 is the mesh, nodes 1..J the joints in the rig's order
+    local = rest_matrices(sk)
+    nodes = [gl.Node(name=name, mesh=0, skin=0)]
+    children = [[] for _ in range(len(sk))]
+    for j, p in enumerate(sk.parents):
+        if p >= 0:
+            children[p].append(1 + j)
+    for j in range(len(sk)):
+        t = lin @ local[j, :3, 3]
+        node = gl.Node(name=sk.names[j], translation=[float(x) for x in t])
+        if children[j]:
+            node.children = children[j]
+        nodes.append(node)
+    world = (sk.positions @ lin.T).astype(np.float64)
+    ibm = np.broadcast_to(np.eye(4), (len(sk), 4, 4)).copy()
+    ibm[:, :3, 3] = -world
+    ibm_acc = b.accessor(np.ascontiguousarray(np.swapaxes(ibm, 1, 2)).astype(np.float32).reshape(-1, 16), "MAT4", FLOAT)
+    roots = [1 + j for j, p in enumerate(sk.parents) if p < 0]
+    skin = gl.Skin(name=f"{name}_skin", joints=list(range(1, 1 + len(sk))), inverseBindMatrices=ibm_acc,
+                   skeleton=roots[0] if len(roots) == 1 else None)
+
+    animations = []
+    if animation is not None:
+        animation.check(sk)
+        animations.append(_animation(b, animation, sk, conv))
+
+    doc = gl.GLTF2(
+        asset=gl.Asset(version="2.0", generator=GENERATOR),
+        scene=0,
+        scenes=[gl.Scene(name=name, nodes=[0] + roots)],
+        nodes=nodes,
+        meshes=[gmesh],
+        skins=[skin],
+        accessors=b.accessors,
+        bufferViews=b.views,
+        buffers=[gl.Buffer(byteLength=len(b.blob))],
+        animations=animations,
+    )
+    doc.asset.extras = {"up_axis_source": result.up, "meters_per_unit_source": mpu, "reference": result.reference_name}
+    return doc, bytes(b.blob)
+
+
+def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray) -> gl.Animation:
+    inv = np.linalg.inv(conv)
+    mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
+    t, q, s = decompose_trs(mats)
+    times = b.accessor((anim.times - anim.times[0]).astype(np.float32), "SCALAR", FLOAT, bounds=True)
+    samplers, channels = [], []
+    for a, jname in enumerate(anim.joint_names):
+        node = 1 + sk.names.index(jname)
+        for path, values, kind in (("translation", t[:, a], "VEC3"), ("rotation", q[:, a], "VEC4"), ("scale", s[:, a], "VEC3")):
+            if path == "scale" and np.allclose(values, 1.0, atol=1e-7):
+                continue
+            if path == "rotation" and np.allclose(values, [0, 0, 0, 1], atol=1e-9):
+                continue
+            values = values.astype(np.float32)
+            if path == "rotation":
+                values = (values / np.linalg.norm(values.astype(np.float64), axis=1, keepdims=True)).astype(np.float32)
+            out = b.accessor(values, kind, FLOAT)
+            samplers.append(gl.AnimationSampler(input=times, output=out, interpolation="LINEAR"))
+            channels.append(gl.AnimationChannel(sampler=len(samplers) - 1, target=gl.AnimationChannelTarget(node=node, path=path)))
+    return gl.Animation(name="animation", samplers=samplers, channels=channels)
+
+
+class GltfExporter:
+    """Writes ``.glb`` (one file) or ``.gltf`` (JSON + a ``.bin`` beside it)."""
+
+    name = "gltf"
+    suffixes = (".glb", ".gltf")
+
+    def write(self, result, path, *, max_influences: int | None = None, animation: JointAnimation | None = None,
+              meters_per_unit: float | None = None, name: str | None = None) -> list[Path]:
+        path = Path(path)
+        doc, blob = build_gltf(result, max_influences=max_influences, animation=animation,
+                               meters_per_unit=meters_per_unit, name=name)
+        if path.suffix.lower() == ".glb":
+            doc.set_binary_blob(blob)
+            atomic_write(path, lambda tmp: doc.save_binary(str(tmp)))
+            return [path]
+        bin_path = path.with_suffix(".bin")
+        doc.buffers[0].uri = bin_path.name
+        atomic_write(bin_path, lambda tmp: tmp.write_bytes(blob))
+        text = json.dumps(json.loads(doc.gltf_to_json()), indent=1, sort_keys=False) + "\n"
+        atomic_write_text(path, text)
+        return [path, bin_path]
+
+
+@hookimpl
+def facerig_exporters():
+    return [GltfExporter()]
