@@ -8,6 +8,7 @@ from export_rigs import make_rig
 from pipeline.export import export_rig
 from pipeline.skinning import (
     JointAnimation,
+    decompose_trs,
     linear_blend_skinning,
     random_pose,
     skinning_matrices,
@@ -106,8 +107,6 @@ def test_file_skins_like_the_rig(rig, tmp_path):
     for k, j in enumerate(skin.joints):
         m = local_gltf[k]
         doc.nodes[j].translation = m[:3, 3].tolist()
-        from pipeline.skinning import decompose_trs
-
         _, q, _ = decompose_trs(m)
         doc.nodes[j].rotation = q.tolist()
     world = node_world(doc)[skin.joints]

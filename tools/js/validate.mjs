@@ -33,5 +33,6 @@ for (const file of files) {
     status = 2;
   }
 }
+// exitCode, not exit(): a piped stdout is written asynchronously and exit() would cut it
 process.stdout.write(JSON.stringify(reports) + "\n");
-process.exit(status);
+process.exitCode = status;
