@@ -1,0 +1,113 @@
+"""Real clients open the exported files: three.js's GLTFLoader (Node) and Blender (bpy).
+
+Each test poses bones in the client and checks that the client deforms the mesh where our own
+linear blend skinning of the rig says it should.
+"""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from client_tools import REPO, bpy_python, node_modules
+from export_rigs import make_rig
+from pipeline.export import export_rig
+from pipeline.skinning import global_from_local, linear_blend_skinning, rest_matrices, trs_matrices
+from plugins.gltf import conversion_matrix
+
+
+# -- three.js -----------------------------------------------------------------------------------
+def test_three_gltfloader_poses_like_our_lbs(tmp_path):
+    nm = node_modules()
+    rig = make_rig(subdivisions=3)
+    (path,) = export_rig(rig, tmp_path / "face.glb", max_influences=4)  # three.js reads WEIGHTS_0 only
+    c = conversion_matrix(rig.up, 0.01)
+    local = c @ rest_matrices(rig) @ np.linalg.inv(c)  # rest locals in glTF's frame
+    moves = {"root": Rotation.from_euler("xyz", [5, -8, 3], degrees=True),
+             "nose_tip": Rotation.from_euler("xyz", [-20, 15, 10], degrees=True),
+             "chin": Rotation.from_euler("xyz", [25, 0, -5], degrees=True)}
+    bones = {}
+    for name, rot in moves.items():
+        j = rig.joint_names.index(name)
+        t = local[j, :3, 3] + [0.004, -0.003, 0.006]
+        local[j] = trs_matrices(t, rot.as_quat())
+        bones[name] = {"translation": t.tolist(), "rotation": rot.as_quat().tolist()}
+    pose_file = tmp_path / "pose.json"
+    pose_file.write_text(json.dumps({"bones": bones}))
+    proc = subprocess.run(["node", str(REPO / "tools" / "js" / "three_pose.mjs"), str(nm), str(path), str(pose_file)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    (mesh,) = out["meshes"]
+    assert mesh["bones"] == rig.n_joints and mesh["boneNames"] == list(rig.joint_names)
+    assert mesh["vertices"] == rig.mesh.n_vertices
+    world = global_from_local(local, rig.joint_parents)
+    inv_bind = np.linalg.inv(c @ trs_matrices(rig.joint_positions) @ np.linalg.inv(c))
+    idx, w = rig.influences(4)
+    want = linear_blend_skinning(rig.mesh.vertices @ c[:3, :3].T, idx, w, world @ inv_bind)
+    rest = np.array(mesh["rest"])
+    got = np.array(mesh["posed"])
+    diag = np.linalg.norm(np.ptp(want, axis=0))
+    np.testing.assert_allclose(rest, rig.mesh.vertices @ c[:3, :3].T, atol=1e-6 * diag)
+    err = np.abs(got - want).max() / diag
+    print(f"three.js r{out['three']}: posed vs our LBS, max difference {err:.2e} of the diagonal")
+    assert err < 1e-5, err
+    assert np.abs(got - rest).max() > 0.02 * diag  # the pose moved the face visibly
+
+
+# -- Blender ------------------------------------------------------------------------------------
+def _to_blender(up: str, mpu: float) -> np.ndarray:
+    """File coordinates -> Blender world (Z up, metres) as both importers place them."""
+    m = np.eye(4)
+    if up == "+y":
+        m[:3, :3] = [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
+    m[:3, :3] *= mpu
+    return m
+
+
+@pytest.mark.parametrize("suffix, up", [(".glb", "+y"), (".glb", "+z"), (".usda", "+y"), (".usdc", "+z")])
+def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up):
+    py = bpy_python()
+    rig = make_rig(subdivisions=3, up=up)
+    (path,) = export_rig(rig, tmp_path / f"face{suffix}")
+    b = _to_blender(up, 0.01)
+    j = rig.joint_names.index("nose_tip")
+    pivot = (b @ np.append(rig.joint_positions[j], 1))[:3]
+    rot = Rotation.from_euler("xyz", [20, -10, 15], degrees=True).as_matrix()
+    motion = np.eye(4)
+    motion[:3, :3] = rot
+    motion[:3, 3] = pivot - rot @ pivot + [0.01, -0.005, 0.02]  # turn about the joint, then move
+    spec = tmp_path / "spec.json"
+    spec.write_text(json.dumps({"bone": "nose_tip", "motion": motion.tolist()}))
+    out = tmp_path / "blender.json"
+    proc = subprocess.run([py, str(REPO / "tools" / "blender_check.py"), str(path), str(spec), str(out)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:] + proc.stdout[-2000:]
+    d = json.loads(out.read_text())
+    assert sorted(d["bones"]) == sorted(rig.joint_names)
+    # match Blender's vertices to ours by rest position (importers may reorder vertices)
+    ours = rig.mesh.vertices @ b[:3, :3].T + b[:3, 3]
+    diag = np.linalg.norm(np.ptp(ours, axis=0))
+    rest = np.array(d["rest"])
+    dist, match = cKDTree(ours).query(rest)
+    assert dist.max() < 1e-6 * diag, dist.max() / diag
+    assert len(np.unique(match)) == rig.mesh.n_vertices == len(rest)
+    # vertex groups carry the weights
+    col = [rig.joint_names.index(g) for g in d["groups"]]
+    dense = np.zeros((len(rest), rig.n_joints))
+    dense[:, col] = np.array(d["weights"])
+    # (Blender's USD importer drops weights below 1e-5; its glTF importer keeps them all)
+    np.testing.assert_allclose(dense, rig.weights.toarray()[match], atol=1e-6 if suffix == ".glb" else 1e-5)
+    # the posed bone deforms the evaluated mesh as our LBS predicts
+    skin = np.broadcast_to(np.eye(4), (rig.n_joints, 4, 4)).copy()
+    skin[j] = np.linalg.inv(b) @ motion @ b  # the motion in the file's coordinates
+    idx, w = rig.influences()
+    want = (linear_blend_skinning(rig.mesh.vertices, idx, w, skin) @ b[:3, :3].T + b[:3, 3])[match]
+    got = np.array(d["posed"])
+    err = np.abs(got - want).max() / diag
+    print(f"Blender {d['blender']} {suffix} {up}: posed vs our LBS, max difference {err:.2e} of the diagonal")
+    assert err < 1e-5, err
+    assert np.abs(got - rest).max() > 0.02 * diag
