@@ -154,10 +154,13 @@ def check_influences(joint_indices: np.ndarray, weights: np.ndarray, n_joints: i
 
 # -- USD --------------------------------------------------------------------------------------
 def _validate_usd(path: Path, tolerance: float, seed: int) -> ValidationReport:
-    from pxr import Usd, UsdUtils, UsdValidation
+    from pxr import Sdf, Usd, UsdUtils, UsdValidation
 
     rep = ValidationReport(str(path), "usd")
     delegate = UsdUtils.CoalescingDiagnosticDelegate()
+    loaded = Sdf.Layer.Find(str(path))
+    if loaded is not None:  # a layer this process already holds: read the file as it is now
+        loaded.Reload(force=True)
     try:
         stage = Usd.Stage.Open(str(path))
     except Exception as exc:
