@@ -319,11 +319,22 @@ def _usd_mesh_checks(prim, query, skel_tokens, skin_mats, xforms, time):
 
 # -- glTF -------------------------------------------------------------------------------------
 def node_modules_dir(explicit=None) -> Path | None:
-    """The npm folder holding ``gltf-validator`` and ``three`` (None when not installed)."""
-    for cand in (explicit, os.environ.get("FACERIG_NODE_MODULES"), _REPO / ".tools" / "node" / "node_modules"):
+    """The npm folder holding ``gltf-validator`` and ``three`` (None when not installed):
+    ``explicit``, ``$FACERIG_NODE_MODULES``, or ``.tools/node/node_modules`` of the source tree
+    or of the working directory."""
+    local = Path(".tools") / "node" / "node_modules"
+    for cand in (explicit, os.environ.get("FACERIG_NODE_MODULES"), _REPO / local, Path.cwd() / local):
         if cand and (Path(cand) / "gltf-validator").is_dir():
             return Path(cand)
     return None
+
+
+def js_script(name: str) -> Path:
+    """A Node script shipped with facerig (``tools/js`` in the source tree)."""
+    for folder in (Path(__file__).resolve().parent / "_data" / "js", _REPO / "tools" / "js"):
+        if (folder / name).is_file():
+            return folder / name
+    raise FileNotFoundError(f"facerig's Node script {name} is missing from this installation")
 
 
 def run_gltf_validator(paths, node_modules=None) -> list[dict]:
@@ -340,7 +351,7 @@ def run_gltf_validator(paths, node_modules=None) -> list[dict]:
         raise FileNotFoundError("node is not on PATH")
     if nm is None:
         raise FileNotFoundError("npm package gltf-validator not installed (run .ci/clients.sh or set FACERIG_NODE_MODULES)")
-    script = _REPO / "tools" / "js" / "validate.mjs"
+    script = js_script("validate.mjs")
     proc = subprocess.run([node, str(script), str(nm), *map(str, paths)], capture_output=True, text=True, timeout=300)
     try:
         reports = json.loads(proc.stdout)
