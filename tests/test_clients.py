@@ -68,10 +68,11 @@ def _to_blender(up: str, mpu: float) -> np.ndarray:
     return m
 
 
-@pytest.mark.parametrize("suffix, up", [(".glb", "+y"), (".glb", "+z"), (".usda", "+y"), (".usdc", "+z")])
-def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up):
+@pytest.mark.parametrize("suffix, up, parts", [(".glb", "+y", False), (".glb", "+z", False), (".glb", "+y", True),
+                                               (".usda", "+y", False), (".usdc", "+z", False), (".usdz", "+y", True)])
+def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up, parts):
     py = bpy_python()
-    rig = make_rig(subdivisions=3, up=up)
+    rig = make_rig(subdivisions=3, up=up, parts=parts)
     (path,) = export_rig(rig, tmp_path / f"face{suffix}")
     b = _to_blender(up, 0.01)
     j = rig.joint_names.index("nose_tip")
@@ -88,13 +89,16 @@ def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up):
     assert proc.returncode == 0, proc.stderr[-2000:] + proc.stdout[-2000:]
     d = json.loads(out.read_text())
     assert sorted(d["bones"]) == sorted(rig.joint_names)
-    # match Blender's vertices to ours by rest position (importers may reorder vertices)
+    # match Blender's vertices to ours by rest position (importers may reorder vertices, and
+    # Blender's glTF importer splits the vertices two primitives share)
     ours = rig.mesh.vertices @ b[:3, :3].T + b[:3, 3]
     diag = np.linalg.norm(np.ptp(ours, axis=0))
     rest = np.array(d["rest"])
     dist, match = cKDTree(ours).query(rest)
     assert dist.max() < 1e-6 * diag, dist.max() / diag
-    assert len(np.unique(match)) == rig.mesh.n_vertices == len(rest)
+    assert len(np.unique(match)) == rig.mesh.n_vertices
+    if not (parts and suffix == ".glb"):
+        assert len(rest) == rig.mesh.n_vertices
     # vertex groups carry the weights
     col = [rig.joint_names.index(g) for g in d["groups"]]
     dense = np.zeros((len(rest), rig.n_joints))
@@ -108,6 +112,6 @@ def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up):
     want = (linear_blend_skinning(rig.mesh.vertices, idx, w, skin) @ b[:3, :3].T + b[:3, 3])[match]
     got = np.array(d["posed"])
     err = np.abs(got - want).max() / diag
-    print(f"Blender {d['blender']} {suffix} {up}: posed vs our LBS, max difference {err:.2e} of the diagonal")
+    print(f"Blender {d['blender']} {suffix} {up}{' parts' if parts else ''}: posed vs our LBS, max difference {err:.2e} of the diagonal")
     assert err < 1e-5, err
     assert np.abs(got - rest).max() > 0.02 * diag
