@@ -24,8 +24,12 @@ def empty_landmarks() -> LandmarkPairs:
 
 def make_rig(subdivisions: int = 3, radius: float = 10.0, center=(0.5, 2.0, -1.0), up: str = "+y",
              parts: bool = False, uv: bool = True, k: int = 8, meters_per_unit: float | None = 0.01,
-             seed: int = 0) -> RigResult:
-    """A rigged sphere (``subdivisions=3``: 642 vertices) with 21 joints."""
+             seed: int = 0, hierarchy: str = "star") -> RigResult:
+    """A rigged sphere (``subdivisions=3``: 642 vertices) with 21 joints.
+
+    ``hierarchy="star"`` parents every FP joint to the root; ``"tree"`` makes a deeper tree
+    (each FP joint's parent is an earlier joint), to exercise the composition of local poses.
+    """
     sphere = trimesh.creation.icosphere(subdivisions=subdivisions, radius=radius)
     v = np.asarray(sphere.vertices, dtype=np.float64)
     tris = np.asarray(sphere.faces, dtype=np.int64)
@@ -63,7 +67,10 @@ def make_rig(subdivisions: int = 3, radius: float = 10.0, center=(0.5, 2.0, -1.0
     mesh = FaceMesh(v, tris, part_of_triangle=part_of_triangle, part_names=part_names, uv=uvs, normals=normals,
                     up_axis="Z" if up == "+z" else "Y", meters_per_unit=meters_per_unit, source="<test sphere>")
     names = (ROOT_JOINT,) + FP_NAMES
-    parents = (-1,) + (0,) * n
+    if hierarchy == "tree":
+        parents = (-1, 0) + tuple(int(p) for p in rng.integers(0, np.arange(2, n + 1)))
+    else:
+        parents = (-1,) + (0,) * n
     return RigResult(
         mesh=mesh,
         reference_name="test-sphere",

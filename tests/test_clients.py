@@ -68,11 +68,13 @@ def _to_blender(up: str, mpu: float) -> np.ndarray:
     return m
 
 
-@pytest.mark.parametrize("suffix, up, parts", [(".glb", "+y", False), (".glb", "+z", False), (".glb", "+y", True),
-                                               (".usda", "+y", False), (".usdc", "+z", False), (".usdz", "+y", True)])
-def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up, parts):
+@pytest.mark.parametrize("suffix, up, variant", [(".glb", "+y", "star"), (".glb", "+z", "star"), (".glb", "+y", "parts"),
+                                                 (".glb", "+y", "tree"), (".usda", "+y", "star"), (".usdc", "+z", "star"),
+                                                 (".usdz", "+y", "parts"), (".usda", "+z", "tree")])
+def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up, variant):
     py = bpy_python()
-    rig = make_rig(subdivisions=3, up=up, parts=parts)
+    parts = variant == "parts"
+    rig = make_rig(subdivisions=3, up=up, parts=parts, hierarchy="tree" if variant == "tree" else "star")
     (path,) = export_rig(rig, tmp_path / f"face{suffix}")
     b = _to_blender(up, 0.01)
     j = rig.joint_names.index("nose_tip")
@@ -107,11 +109,15 @@ def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up, parts):
     np.testing.assert_allclose(dense, rig.weights.toarray()[match], atol=1e-6 if suffix == ".glb" else 1e-5)
     # the posed bone deforms the evaluated mesh as our LBS predicts
     skin = np.broadcast_to(np.eye(4), (rig.n_joints, 4, 4)).copy()
-    skin[j] = np.linalg.inv(b) @ motion @ b  # the motion in the file's coordinates
+    moved = {j}  # the posed joint and, through the hierarchy, its descendants
+    for _ in range(rig.n_joints):
+        moved |= {c for c, p in enumerate(rig.joint_parents) if p in moved}
+    assert variant != "tree" or len(moved) > 1
+    skin[sorted(moved)] = np.linalg.inv(b) @ motion @ b  # the motion in the file's coordinates
     idx, w = rig.influences()
     want = (linear_blend_skinning(rig.mesh.vertices, idx, w, skin) @ b[:3, :3].T + b[:3, 3])[match]
     got = np.array(d["posed"])
     err = np.abs(got - want).max() / diag
-    print(f"Blender {d['blender']} {suffix} {up}{' parts' if parts else ''}: posed vs our LBS, max difference {err:.2e} of the diagonal")
+    print(f"Blender {d['blender']} {suffix} {up} {variant}: posed vs our LBS, max difference {err:.2e} of the diagonal")
     assert err < 1e-5, err
     assert np.abs(got - rest).max() > 0.02 * diag

@@ -93,10 +93,11 @@ def test_layout_and_skin(rig, tmp_path):
     np.testing.assert_allclose(dense, rig.weights.toarray(), atol=1e-6)
 
 
-def test_file_skins_like_the_rig(rig, tmp_path):
+@pytest.mark.parametrize("hierarchy", ["star", "tree"])
+def test_file_skins_like_the_rig(tmp_path, hierarchy):
     """LBS of the file's own data (node transforms, inverse binds, weights) = LBS of the rig,
     once converted to glTF's frame (+Y up, metres)."""
-    rigz = make_rig(subdivisions=2, up="+z")
+    rigz = make_rig(subdivisions=2, up="+z", hierarchy=hierarchy)
     (path,) = export_rig(rigz, tmp_path / "z.glb", max_influences=4)
     doc, acc, node, prim, idx, w, skin, ibm = skin_data(path)
     assert idx.shape[1] == 4 and getattr(prim.attributes, "JOINTS_1", None) is None

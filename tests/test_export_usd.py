@@ -96,8 +96,10 @@ def test_z_up_units_and_parts(tmp_path):
     assert UsdGeom.GetStageMetersPerUnit(Usd.Stage.Open(str(tmp_path / "m.usda"))) == 1.0
 
 
-def test_usdskel_skins_an_animation_like_our_lbs(rig, tmp_path):
+@pytest.mark.parametrize("hierarchy", ["star", "tree"])
+def test_usdskel_skins_an_animation_like_our_lbs(tmp_path, hierarchy):
     """The exported SkelAnimation, posed by UsdSkel, lands where our own LBS of the rig puts it."""
+    rig = make_rig(hierarchy=hierarchy)
     rng = np.random.default_rng(7)
     poses = np.stack([rest_matrices(rig), random_pose(rig, rng), random_pose(rig, rng)])
     anim = JointAnimation.from_matrices(rig.joint_names, [0.0, 0.5, 1.0], poses)
