@@ -1,4 +1,4 @@
-"""Writing a rig to a file: dispatch by suffix to the registered exporter plugins.
+"""Step 8 -- export: write a rig through the exporter plugins, chosen by file suffix.
 
 Built-in exporters: ``plugins.usd`` (``.usda``, ``.usdc``, ``.usdz``) and ``plugins.gltf``
 (``.glb``, ``.gltf``). A third-party package adds a format by declaring an entry point in the
@@ -33,7 +33,7 @@ def resolve_meters_per_unit(result, meters_per_unit: float | None = None) -> flo
     return DEFAULT_METERS_PER_UNIT
 
 
-def exporters() -> dict:
+def known_suffixes() -> dict:
     """``{suffix: exporter}`` of every registered exporter (the first registered wins)."""
     from .registry import get_registry
 
@@ -68,7 +68,7 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
         Unknown suffix, or an option out of range.
     """
     path = Path(path)
-    table = exporters()
+    table = known_suffixes()
     exp = table.get(path.suffix.lower())
     if exp is None:
         known = ", ".join(sorted(table)) or "none registered"
