@@ -16,6 +16,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import numpy as np
+
 from .errors import InputError
 
 #: Metres per mesh unit assumed when neither the mesh nor the caller says (centimetres).
@@ -74,8 +76,8 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
         known = ", ".join(sorted(table)) or "none registered"
         raise InputError(f"unknown output format '{path.suffix or '(no suffix)'}' (known: {known})", path)
     mi = options.get("max_influences")
-    if mi is not None and (int(mi) != mi or int(mi) < 1):
-        raise InputError(f"--max-influences must be a positive integer, not {mi}", path)
+    if mi is not None and not (isinstance(mi, (int, np.integer)) and not isinstance(mi, bool) and mi >= 1):
+        raise InputError(f"--max-influences must be a positive integer, not {mi!r}", path)
     anim = options.get("animation")
     if anim is not None:
         try:

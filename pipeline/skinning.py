@@ -273,7 +273,8 @@ class JointAnimation:
     joint_names : tuple of str
         The animated joints (a subset of the skeleton; the others stay at rest).
     times : (F,) float64
-        Sample times in seconds, strictly increasing.
+        Sample times in seconds, strictly increasing (written as given: glTF sampler input,
+        USD time code ``t * 24`` with 24 time codes per second).
     translations : (F, A, 3) float64
         Local translations (the rest offset from the parent included).
     rotations : (F, A, 4) float64, optional

@@ -99,7 +99,7 @@ def build_gltf(result, *, max_influences: int | None = None, animation: JointAni
         uv = np.column_stack([mesh.uv[:, 0], 1.0 - mesh.uv[:, 1]]).astype(np.float32)
         attrs["TEXCOORD_0"] = b.accessor(uv, "VEC2", FLOAT, ARRAY_BUFFER)
     idx, w = export_influences(result, max_influences, multiple=4)
-    jtype, jdtype = (UBYTE, np.uint8) if sk.__len__() <= 256 else (USHORT, np.uint16)
+    jtype, jdtype = (UBYTE, np.uint8) if len(sk) <= 256 else (USHORT, np.uint16)
     for s in range(idx.shape[1] // 4):
         attrs[f"JOINTS_{s}"] = b.accessor(idx[:, 4 * s:4 * s + 4].astype(jdtype), "VEC4", jtype, ARRAY_BUFFER)
         attrs[f"WEIGHTS_{s}"] = b.accessor(w[:, 4 * s:4 * s + 4], "VEC4", FLOAT, ARRAY_BUFFER)
@@ -166,7 +166,7 @@ def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray
     inv = np.linalg.inv(conv)
     mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
     t, q, s = decompose_trs(mats)
-    times = b.accessor((anim.times - anim.times[0]).astype(np.float32), "SCALAR", FLOAT, bounds=True)
+    times = b.accessor(anim.times.astype(np.float32), "SCALAR", FLOAT, bounds=True)
     samplers, channels = [], []
     for a, jname in enumerate(anim.joint_names):
         node = 1 + sk.names.index(jname)

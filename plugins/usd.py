@@ -121,7 +121,7 @@ def build_stage(result, *, max_influences: int | None = None, animation: JointAn
         all_tokens = joint_tokens(sk)
         anim.CreateJointsAttr(Vt.TokenArray([all_tokens[sk.names.index(n)] for n in animation.joint_names]))
         tr, ro, sc = anim.CreateTranslationsAttr(), anim.CreateRotationsAttr(), anim.CreateScalesAttr()
-        codes = (animation.times - animation.times[0]) * TIME_CODES_PER_SECOND
+        codes = animation.times * TIME_CODES_PER_SECOND
         for f, code in enumerate(codes):
             time = Usd.TimeCode(float(code))
             tr.Set(Vt.Vec3fArray.FromNumpy(animation.translations[f].astype(np.float32)), time)
