@@ -1,10 +1,12 @@
 """Export speed: a 50k-vertex rig written as GLB, glTF, USDC, USDA and USDZ (and validated).
 
-    python benchmarks/export_speed.py [--vertices 50000] [--repeat 3] [--out benchmarks/results/export_speed.json]
+    python benchmarks/export_speed.py [--vertices 50000] [--repeat 3] [--transfer] [--out benchmarks/results/export_speed.json]
 
 Prints a table of the best of ``--repeat`` wall-clock times per format and writes them as JSON.
 The rig is a height-field face (a grid bent into a half cylinder with a nose bump) with 21
-joints and 8 smooth influences a vertex, like a transferred rig.
+joints and 8 smooth influences a vertex, like a transferred rig. With ``--transfer`` the
+built-in procedural head (subdivision 6, about 46k vertices) is also rigged from the
+procedural human reference, and its transfer time is set beside its GLB/USDC export times.
 """
 
 from __future__ import annotations
@@ -68,10 +70,27 @@ def best_of(repeat, fn):
     return min(times)
 
 
+def transfer_comparison(repeat: int) -> dict:
+    from pipeline.procedural import procedural_head, procedural_reference
+    from pipeline.rig import rig_face
+
+    reference = procedural_reference(None, "human")
+    head, _ = procedural_head(seed=3, subdivisions=6)
+    t0 = time.perf_counter()
+    result = rig_face(head, reference)
+    t_rig = time.perf_counter() - t0
+    with tempfile.TemporaryDirectory() as d:
+        t_glb = best_of(repeat, lambda: export_rig(result, Path(d) / "face.glb"))
+        t_usdc = best_of(repeat, lambda: export_rig(result, Path(d) / "face.usdc"))
+    return {"vertices": head.n_vertices, "rig_face_s": round(t_rig, 3), "export_glb_s": round(t_glb, 4),
+            "export_usdc_s": round(t_usdc, 4)}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--vertices", type=int, default=50_000)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--transfer", action="store_true", help="also time rig_face on a 46k-vertex head, for comparison")
     ap.add_argument("--out", default=str(Path(__file__).resolve().parent / "results" / "export_speed.json"))
     args = ap.parse_args(argv)
     rig = grid_face(args.vertices)
@@ -91,10 +110,15 @@ def main(argv=None):
     print(f"{'format':8} {'infl':>4} {'export s':>9} {'MB':>7} {'validate s':>10} valid")
     for r in rows:
         print(f"{r['format']:8} {r['influences']:>4} {r['export_s']:>9.3f} {r['bytes'] / 1e6:>7.2f} {r['validate_s']:>10.2f} {r['valid']}")
+    doc = {"vertices": rig.mesh.n_vertices, "triangles": rig.mesh.n_triangles, "joints": rig.n_joints, "rows": rows}
+    if args.transfer:
+        doc["transfer"] = transfer_comparison(args.repeat)
+        t = doc["transfer"]
+        print(f"transfer of a {t['vertices']}-vertex procedural head: rig_face {t['rig_face_s']:.2f} s, "
+              f"export GLB {t['export_glb_s']:.3f} s, USDC {t['export_usdc_s']:.3f} s")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"vertices": rig.mesh.n_vertices, "triangles": rig.mesh.n_triangles,
-                               "joints": rig.n_joints, "rows": rows}, indent=1) + "\n")
+    out.write_text(json.dumps(doc, indent=1) + "\n")
     print(f"written {out}")
 
 

@@ -225,3 +225,10 @@ def test_missing_validator_is_reported_as_skipped(rig, tmp_path, monkeypatch):
     rep = validate_file(path)
     assert "Khronos glTF-Validator" in rep.skipped
     assert rep.ok  # facerig's own checks still ran and passed
+
+
+def test_gltf_without_its_bin_is_invalid(rig, tmp_path):
+    gltf, bin_path = export_rig(rig, tmp_path / "face.gltf")
+    bin_path.unlink()
+    rep = validate_file(gltf)
+    assert not rep.ok and rep.errors, rep.summary()
