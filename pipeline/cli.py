@@ -7,6 +7,7 @@ written), 1 internal error.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
@@ -94,10 +95,8 @@ def _write_outputs(result, outputs, report_path, report_extra: dict, max_influen
         for out in outputs:
             from .export import export_rig
 
-            export_rig(result, out, max_influences=max_influences)
-            written.append(Path(out))
+            written.extend(Path(w) for w in export_rig(result, out, max_influences=max_influences))
         if report_path:
-            report = result.report() if not report_extra else None
             from .report import build_report
 
             report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
@@ -108,6 +107,16 @@ def _write_outputs(result, outputs, report_path, report_extra: dict, max_influen
             w.unlink(missing_ok=True)
         raise
     return written
+
+
+def _write_preview(result, path) -> None:
+    from .io_atomic import atomic_write
+    from .preview import preview_rig
+
+    if Path(path).suffix.lower() != ".png":
+        raise InputError("the preview is a PNG picture: give a .png file name", path)
+    picture = preview_rig(result)
+    atomic_write(path, lambda tmp: picture.save(tmp, format="PNG"))
 
 
 def cmd_rig(args) -> int:
@@ -124,6 +133,8 @@ def cmd_rig(args) -> int:
         object.__setattr__(result, "reference_candidates", candidates)
     _write_outputs(result, args.out or [], args.report, {"target_path": str(args.target), "reference_path": ref_path},
                    max_influences=args.max_influences)
+    if args.preview:
+        _write_preview(result, args.preview)
     for w in result.warnings:
         print(f"warning: {w}", file=sys.stderr)
     print(f"rigged {args.target}: {len(result.feature_points)} feature points, {len(result.landmarks)} landmarks, "
@@ -138,11 +149,20 @@ def cmd_demo(args) -> int:
 
     out = Path(args.out)
     t0 = time.perf_counter()
-    reference, ref_path, _ = resolve_reference(args.reference)
+    try:
+        reference, ref_path, _ = resolve_reference(args.reference)
+    except InputError:
+        if args.reference != "human":
+            raise
+        # an installation without the built-in human reference rigs from the procedural one
+        reference, ref_path, _ = resolve_reference("procedural-human")
     target, _ = procedural_head(seed=7, kind=reference.kind if reference.kind in ("human", "cartoon") else "human", subdivisions=4)
     # a sample face at another scale and place, in metres, as a scan might come
-    target = target.with_vertices(target.vertices * 0.0105 + [0.02, 1.55, 0.01])
-    object.__setattr__(target, "source", "built-in sample face (procedural, seed 7)")
+    target = dataclasses.replace(
+        target.with_vertices(target.vertices * 0.0105 + [0.02, 1.55, 0.01]),
+        meters_per_unit=1.0,
+        source="built-in sample face (procedural, seed 7)",
+    )
     result = rig_face(target, reference, **_rig_kwargs(args))
     from .export import known_suffixes
 
@@ -150,6 +170,8 @@ def cmd_demo(args) -> int:
     outputs = [out / f"face{s}" for s in suffixes]
     _write_outputs(result, outputs, out / "report.json", {"target_path": None, "reference_path": ref_path},
                    max_influences=args.max_influences)
+    _write_preview(result, out / "preview.png")
+    outputs.append(out / "preview.png")
     print(f"facerig demo: rigged the built-in sample face ({target.n_vertices} vertices) from reference "
           f"'{reference.name}' in {time.perf_counter() - t0:.2f} s")
     print(f"  {len(result.landmarks)} landmarks, {len(result.feature_points)} feature points, {result.n_joints} joints")
@@ -175,6 +197,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--report", help="write the rig report (JSON) here")
     p.add_argument("--out", action="append", help="write the rigged face here (repeatable; the suffix picks the format)")
     p.add_argument("--pin", help='JSON {"feature_points": {name: [x, y, z]}}: feature points fixed where given')
+    p.add_argument("--preview", help="write a preview picture (PNG: front and side, feature points and weights)")
     _add_rig_options(p)
     p.set_defaults(func=cmd_rig)
 
