@@ -92,6 +92,8 @@ class DepthImage:
     framing : Framing
     orientation : Orientation
         How the mesh's coordinates map to the canonical frame.
+    mesh_c : FaceMesh
+        The imaged mesh in the canonical frame (its triangles are what ``triangle`` indexes).
     """
 
     depth: np.ndarray
@@ -101,6 +103,7 @@ class DepthImage:
     normal_z: np.ndarray
     framing: Framing
     orientation: Orientation
+    mesh_c: FaceMesh | None = None
 
     @property
     def resolution(self) -> int:
@@ -110,6 +113,18 @@ class DepthImage:
     def face_scale_px(self) -> float:
         """The face width W in pixels (descriptor radii are fractions of it)."""
         return self.resolution / (2.0 * WINDOW_HALF_SIZE)
+
+    @cached_property
+    def barycentric(self) -> np.ndarray:
+        """(n, n, 3) barycentric coordinates of each pixel's hit in its triangle (NaN on
+        background): with ``triangle`` this maps any pixel back to the mesh."""
+        import trimesh
+
+        out = np.full(self.points.shape, np.nan)
+        if self.mesh_c is not None and self.mask.any():
+            tri = self.mesh_c.vertices[self.mesh_c.triangles[self.triangle[self.mask]]]
+            out[self.mask] = trimesh.triangles.points_to_barycentric(tri, self.points[self.mask])
+        return out
 
     @cached_property
     def _nearest_face_pixel(self) -> tuple[np.ndarray, np.ndarray]:
@@ -182,7 +197,7 @@ def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> Dep
     depth = np.where(mask, depth, depth[mask].max())
     nz = np.zeros(mask.shape)
     nz[mask] = np.abs(mesh_c.triangle_normals[triangle[mask], 2])
-    return DepthImage(depth, mask, triangle, points, nz, framing, orient)
+    return DepthImage(depth, mask, triangle, points, nz, framing, orient, mesh_c)
 
 
 def _bbox_framing(mesh_c: FaceMesh, resolution: int, margin: float = 0.04) -> Framing:

@@ -21,7 +21,7 @@ from .descriptors import Step, parse_sequence
 from .errors import InputError
 from .mesh import FaceMesh
 from .reference import Reference, top_k_influences
-from .register import RegisterOptions, register, registration_residual
+from .register import RegisterOptions, register, registration_residual, warp_2d
 from .registry import get_registry
 from .result import LandmarkPairs, RigResult
 from .transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
@@ -126,6 +126,7 @@ def rig_face(
     projection: str = "closest",
     weight_method: str = "barycentric",
     rbf_smoothing: float = 1e-3,
+    fp_transfer: str = "rbf3d",
     pin: dict | None = None,
     register_options: RegisterOptions | None = None,
 ) -> RigResult:
@@ -156,6 +157,9 @@ def rig_face(
         A weight-transfer method of the registry (``"barycentric"`` or ``"idw"`` built in).
     rbf_smoothing : float
         Smoothing of the 3D RBF (in the normalised frame).
+    fp_transfer : {"rbf3d", "rbf2d"}
+        Feature points go through the 3D RBF (the paper), or through the final 2D warp and are
+        re-projected on the target's depth image.
     pin : dict, optional
         ``{fp_name: xyz}`` feature points fixed by the user (target coordinates); they are kept
         where given and added as landmarks for the dense step.
@@ -168,6 +172,8 @@ def rig_face(
         raise TypeError("target must be a FaceMesh (see pipeline.load_mesh)")
     if int(max_influences) < 1:
         raise InputError(f"max_influences must be at least 1 (got {max_influences})")
+    if fp_transfer not in ("rbf3d", "rbf2d"):
+        raise InputError(f"unknown feature-point transfer '{fp_transfer}' (rbf3d or rbf2d)")
     if projection not in ("closest", "spherical"):
         raise InputError(f"unknown projection '{projection}' (closest or spherical)")
     registry = get_registry()
@@ -210,7 +216,13 @@ def rig_face(
         warp = fit_warp_3d(s3, t3, src_img, tgt_img, smoothing=rbf_smoothing)
         tgt_skin = _skin(target, skin_parts)
         fp_names = list(reference.feature_points)
-        moved = warp.source_to_target(np.array([reference.feature_points[n] for n in fp_names]))
+        fp_src = np.array([reference.feature_points[n] for n in fp_names])
+        if fp_transfer == "rbf2d":
+            # through the final 2D warp, re-projected on the target's depth image
+            uv = src_img.framing.xy_to_uv(src_img.orientation.to_canonical(fp_src)[:, :2])
+            moved = tgt_img.surface_points(warp_2d(pairs.source_2d, pairs.target_2d, opts.smoothing)(uv))
+        else:
+            moved = warp.source_to_target(fp_src)
         snapped = snap_to_surface(tgt_skin, moved)
         feature_points = {n: snapped[i] for i, n in enumerate(fp_names)}
         feature_points.update(pins)
@@ -261,6 +273,7 @@ def rig_face(
         "projection": projection,
         "weight_method": weight_method,
         "rbf_smoothing": float(rbf_smoothing),
+        "fp_transfer": fp_transfer,
         "pinned": sorted(pins),
     }
     return RigResult(

@@ -94,3 +94,15 @@ def test_depth_resolution_changes_nothing_but_sampling():
     down = hi.depth.reshape(128, 2, 128, 2).mean(axis=(1, 3))
     m = lo.mask & hi.mask.reshape(128, 2, 128, 2).all(axis=(1, 3))
     assert np.median(np.abs(down[m] - lo.depth[m])) < 1e-3
+
+
+def test_triangle_and_barycentric_buffers_map_pixels_back_to_the_mesh():
+    mesh, _ = procedural_head(6, "human", subdivisions=4)
+    img = frontal_depth(mesh, resolution=96)
+    m = img.mask
+    tri = img.mesh_c.triangles[img.triangle[m]]
+    b = img.barycentric[m]
+    assert np.allclose(b.sum(axis=1), 1.0) and b.min() > -1e-6
+    rebuilt = np.einsum("pk,pkc->pc", b, img.mesh_c.vertices[tri])
+    assert np.allclose(rebuilt, img.points[m], atol=1e-9 * mesh.diagonal)
+    assert np.isnan(img.barycentric[~m]).all()
