@@ -20,6 +20,7 @@ Usage::
     python benchmarks/accuracy.py                     # 24 targets, 512^2, JSON in benchmarks/results/
     python benchmarks/accuracy.py --quick             # 8 targets, one speed run
     python benchmarks/accuracy.py --targets 40 --seed 3 --resolution 384 --json out.json
+    python benchmarks/accuracy.py --set fp_transfer=rbf2d --set rbf_smoothing=0.01   # rig_face options
 
 Needs the ICT Face Model (``../shared/data/ict-facekit`` beside the checkout, or
 ``$FACERIG_SHARED``). Prints tables and writes a JSON file; it asserts nothing.
@@ -386,11 +387,28 @@ def main(argv=None) -> int:
     parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "accuracy.json",
                         help="where to write the JSON results")
     parser.add_argument("--quick", action="store_true", help="8 targets and a single speed run")
+    parser.add_argument("--set", dest="options", action="append", default=[], metavar="KEY=VALUE",
+                        help="an option passed to rig_face (repeatable), e.g. --set fp_transfer=rbf2d")
     parser.add_argument("--speed-only", action="store_true", help="only the 25k-triangle speed line")
     parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
     args = parser.parse_args(argv)
     n = min(args.targets, 8) if args.quick else args.targets
     from pipeline import rig_face
+
+    options = {}
+    for item in args.options:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            parser.error(f"--set wants KEY=VALUE, not {item!r}")
+        try:
+            options[key] = json.loads(value)
+        except json.JSONDecodeError:
+            options[key] = value
+    if options:
+        base_rig = rig_face
+
+        def rig_face(target, reference, **kwargs):
+            return base_rig(target, reference, **{**kwargs, **options})
 
     if args.speed_only:
         ict_path = args.ict or ict_model_path(__file__)
@@ -403,6 +421,7 @@ def main(argv=None) -> int:
     try:
         report = run(rig_face, n_targets=n, seed=args.seed, resolution=args.resolution, quick=args.quick,
                      ict_path=args.ict)
+        report["config"]["rig_options"] = options
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
