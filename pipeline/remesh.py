@@ -71,6 +71,8 @@ def _remesh_part(vertices: np.ndarray, triangles: np.ndarray, target: int, itera
         )
     ms.meshing_remove_unreferenced_vertices()
     out = ms.current_mesh()
+    if out.face_number() == 0:
+        raise ValueError("remeshing left no triangle (degenerate part?)")
     return np.asarray(out.vertex_matrix(), dtype=np.float64), np.asarray(out.face_matrix(), dtype=np.int64)
 
 
