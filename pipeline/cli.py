@@ -86,7 +86,7 @@ def _load_pin(path: str) -> dict:
     return fps
 
 
-def _write_outputs(result, outputs, report_path, report_extra: dict, max_influences=None) -> list:
+def _write_outputs(result, outputs, report_path, report_extra: dict, max_influences=None, animation=None) -> list:
     """Write every output, then the report; on any failure remove what this run wrote."""
     from .io_atomic import atomic_write_text
 
@@ -95,7 +95,7 @@ def _write_outputs(result, outputs, report_path, report_extra: dict, max_influen
         for out in outputs:
             from .export import export_rig
 
-            written.extend(Path(w) for w in export_rig(result, out, max_influences=max_influences))
+            written.extend(Path(w) for w in export_rig(result, out, max_influences=max_influences, animation=animation))
         if report_path:
             from .report import build_report
 
@@ -128,11 +128,21 @@ def cmd_rig(args) -> int:
     target = load_mesh(args.target)
     reference, ref_path, candidates = resolve_reference(args.reference, target)
     pin = _load_pin(args.pin) if args.pin else None
+    animation = None
+    if args.animation:
+        from .animation import load_animation
+
+        animation = load_animation(args.animation)
+        unknown = sorted(set(animation.joint_names) - set(reference.joint_names))
+        if unknown:
+            raise InputError(f"animates joints the reference does not have: {unknown}", args.animation)
+        if not args.out:
+            raise InputError("an animation is written into the --out files: give at least one --out", args.animation)
     result = rig_face(target, reference, pin=pin, **_rig_kwargs(args))
     if candidates:
         object.__setattr__(result, "reference_candidates", candidates)
     _write_outputs(result, args.out or [], args.report, {"target_path": str(args.target), "reference_path": ref_path},
-                   max_influences=args.max_influences)
+                   max_influences=args.max_influences, animation=animation)
     if args.preview:
         _write_preview(result, args.preview)
     for w in result.warnings:
@@ -197,6 +207,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--report", help="write the rig report (JSON) here")
     p.add_argument("--out", action="append", help="write the rigged face here (repeatable; the suffix picks the format)")
     p.add_argument("--pin", help='JSON {"feature_points": {name: [x, y, z]}}: feature points fixed where given')
+    p.add_argument("--animation", help="joint animation tracks (animation.json, schemas/animation.schema.json) to write into the outputs")
     p.add_argument("--preview", help="write a preview picture (PNG: front and side, feature points and weights)")
     _add_rig_options(p)
     p.set_defaults(func=cmd_rig)

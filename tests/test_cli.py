@@ -100,3 +100,32 @@ def test_pin_file(tmp_path, ref_dir, target_obj):
 def test_help_lists_the_commands():
     r = run("--help")
     assert r.returncode == 0 and "rig" in r.stdout and "demo" in r.stdout
+
+
+def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
+    import numpy as np
+    import pygltflib
+
+    from pipeline.animation import save_animation
+    from pipeline.reference import load_reference
+    from pipeline.skinning import JointAnimation
+
+    ref = load_reference(ref_dir)
+    chin = ref.joint_names.index("chin")
+    rest = ref.joint_positions[chin] - ref.joint_positions[0]
+    times = np.array([0.0, 0.5, 1.0])
+    tracks = rest[None, None, :] + np.array([[[0, 0, 0]], [[0, -0.8, 0.2]], [[0, 0, 0]]])
+    anim = tmp_path / "anim.json"
+    save_animation(JointAnimation(("chin",), times, tracks), anim)
+    glb, usd = tmp_path / "face.glb", tmp_path / "face.usda"
+    r = run("rig", target_obj, "--reference", ref_dir, "--out", glb, "--out", usd, "--animation", anim, "--resolution", 160)
+    assert r.returncode == 0, r.stderr
+    doc = pygltflib.GLTF2().load(str(glb))
+    assert len(doc.animations) == 1
+    assert "SkelAnimation" in usd.read_text()
+    # an animation of a joint the rig does not have is bad input, and nothing is written
+    bad = tmp_path / "bad.json"
+    save_animation(JointAnimation(("ear",), times, tracks), bad)
+    out = tmp_path / "never.glb"
+    r = run("rig", target_obj, "--reference", ref_dir, "--out", out, "--animation", bad)
+    assert r.returncode == 2 and "ear" in r.stderr and not out.exists()
