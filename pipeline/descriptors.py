@@ -59,9 +59,9 @@ def masked_gaussian(image: np.ndarray, mask: np.ndarray, sigma: float, order=0) 
         Derivative order per axis, as in :func:`scipy.ndimage.gaussian_filter`.
     """
     m = mask.astype(np.float64)
-    den = ndimage.gaussian_filter(m, sigma, mode="constant")
+    den = _gaussian(m, sigma)
     if np.all(np.asarray(order) == 0):
-        num = ndimage.gaussian_filter(image * m, sigma, mode="constant")
+        num = _gaussian(image * m, sigma)
         out = np.divide(num, den, out=np.zeros_like(num), where=den > 1e-6)
     else:
         # derivative of the locally normalised surface: fill the background with the
@@ -70,6 +70,22 @@ def masked_gaussian(image: np.ndarray, mask: np.ndarray, sigma: float, order=0) 
         filled = np.where(mask, image, base)
         out = ndimage.gaussian_filter(filled, sigma, order=order, mode="nearest")
     return np.where(mask, out, 0.0)
+
+
+#: Above this radius (pixels) a Gaussian is applied in the Fourier domain: same result (the
+#: image is zero-padded, as mode="constant"), far less time than a wide spatial kernel.
+FFT_SIGMA = 6.0
+
+
+def _gaussian(image: np.ndarray, sigma: float) -> np.ndarray:
+    """Gaussian filter with zero padding outside the image (``mode="constant"``)."""
+    if sigma <= FFT_SIGMA:
+        return ndimage.gaussian_filter(image, sigma, mode="constant")
+    pad = int(np.ceil(4.0 * sigma))
+    padded = np.pad(image, pad)
+    spectrum = ndimage.fourier_gaussian(np.fft.rfft2(padded), sigma, n=padded.shape[1])
+    out = np.fft.irfft2(spectrum, s=padded.shape)
+    return out[pad:-pad, pad:-pad]
 
 
 def _finish(image: np.ndarray, mask: np.ndarray) -> np.ndarray:

@@ -21,6 +21,7 @@ ill-conditioning).
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,6 +51,26 @@ class RegisterOptions:
     min_separation: float = 0.012
     min_distance: float = 0.02
     smoothing: float = 1e-4
+
+
+_SEGMENTATIONS: "weakref.WeakKeyDictionary[DepthImage, dict]" = weakref.WeakKeyDictionary()
+
+
+def segmented(image: DepthImage, descriptor, step: Step, min_distance: float) -> Basins:
+    """Watershed basins of one descriptor of a depth image, kept as long as the image lives.
+
+    A reference's depth image is itself kept per reference, so its segmentations are
+    computed once, not once per target.
+    """
+    cache = _SEGMENTATIONS.setdefault(image, {})
+    key = (step.descriptor, float(step.radius), float(min_distance), id(descriptor))
+    hit = cache.get(key)
+    if hit is None or hit[0] is not descriptor:
+        md = int(round(min_distance * image.face_scale_px))
+        desc = descriptor(image.depth, image.mask, image.face_scale_px, step.radius)
+        hit = (descriptor, watershed_basins(desc, image.mask, md))
+        cache[key] = hit
+    return hit[1]
 
 
 def warp_2d(source_uv: np.ndarray, target_uv: np.ndarray, smoothing: float = 1e-4) -> RBFInterpolator:
@@ -115,10 +136,8 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
         fn = descriptors.get(step.descriptor)
         if fn is None:
             raise InputError(f"unknown descriptor '{step.descriptor}' (known: {', '.join(sorted(descriptors))})")
-        md_s = options.min_distance * src.face_scale_px
-        md_t = options.min_distance * tgt.face_scale_px
-        bs = watershed_basins(fn(src.depth, src.mask, src.face_scale_px, step.radius), src.mask, int(round(md_s)))
-        bt = watershed_basins(fn(tgt.depth, tgt.mask, tgt.face_scale_px, step.radius), tgt.mask, int(round(md_t)))
+        bs = segmented(src, fn, step, options.min_distance)
+        bt = segmented(tgt, fn, step, options.min_distance)
         i, j = match_basins(bs, bt, src, tgt, forward, inverse)
         added = 0
         if len(i):
