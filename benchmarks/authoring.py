@@ -1,0 +1,115 @@
+"""How much expression motion an authored rig can reproduce on its own face.
+
+On the ICT Face Model neutral (the narrow face area) with the 20 standard feature points, for
+each of the 53 ARKit expressions, fit one translation per FP joint (the root stays still) by
+least squares to the expression's vertex motion, skinned by the authored weights. The share of
+motion explained is ``1 - mean |residual| / mean |motion|`` (per-vertex Euclidean norms).
+
+    python benchmarks/authoring.py [--methods gaussian,geodesic,biharmonic] [--json out.json]
+
+Needs ``../shared/data/ict-facekit/ict_face_model.npz`` (or ``$FACERIG_SHARED``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from pipeline.authoring import author_weights  # noqa: E402
+from pipeline.conventions import FP_NAMES, MULTIPIE68  # noqa: E402
+from pipeline.mesh import FaceMesh  # noqa: E402
+
+
+def shared_dir() -> Path:
+    env = os.environ.get("FACERIG_SHARED")
+    return Path(env) if env else Path(__file__).resolve().parents[1].parent / "shared"
+
+
+def ict_narrow_face(path=None):
+    """The ICT neutral's narrow face area as a FaceMesh, its 20 FP, and the 53 expression
+    deltas restricted to its vertices (names, (53, V, 3))."""
+    path = Path(path or shared_dir() / "data" / "ict-facekit" / "ict_face_model.npz")
+    m = dict(np.load(path))
+    a, b = m["face_area_face_ranges"][1]
+    tri_a, tri_b = m["faces_poly_first_tri"][a], m["faces_poly_first_tri"][b]
+    tris = m["faces_tri"][tri_a:tri_b]
+    keep = np.unique(tris)
+    remap = np.full(len(m["neutral"]), -1)
+    remap[keep] = np.arange(len(keep))
+    verts = m["neutral"][keep].astype(np.float64)
+    mesh = FaceMesh(verts, remap[tris], source=str(path))
+    lm = m["landmarks68_jaw_substituted"]
+    full = m["neutral"].astype(np.float64)
+    fp = {}
+    for name in FP_NAMES:
+        p = full[lm[list(MULTIPIE68[name])]].mean(axis=0)
+        # a midpoint of two landmarks is snapped back onto the surface
+        fp[name] = mesh.trimesh.nearest.on_surface(p[None])[0][0] if len(MULTIPIE68[name]) > 1 else p
+    deltas = m["expression_deltas"][:, keep].astype(np.float64)
+    return mesh, fp, [str(s) for s in m["expression_names"]], deltas
+
+
+def reproduction(weights, deltas):
+    """Per-expression (mean |motion|, mean |residual|) of the best per-FP-joint translations."""
+    w = np.asarray(weights.todense())[:, 1:]  # FP joints; the root does not move
+    motion = np.linalg.norm(deltas, axis=2).mean(axis=1)
+    flat = deltas.transpose(1, 0, 2).reshape(len(w), -1)
+    t, *_ = np.linalg.lstsq(w, flat, rcond=None)
+    res = (flat - w @ t).reshape(len(w), len(deltas), 3).transpose(1, 0, 2)
+    return motion, np.linalg.norm(res, axis=2).mean(axis=1)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--methods", default="gaussian,geodesic,biharmonic")
+    ap.add_argument("--json", default="benchmarks/results/authoring.json")
+    a = ap.parse_args(argv)
+    try:
+        mesh, fp, names, deltas = ict_narrow_face()
+    except FileNotFoundError as exc:
+        print(f"ICT data not found ({exc}); nothing measured")
+        return 0
+    diag = mesh.diagonal
+    results = {}
+    for method in a.methods.split(","):
+        t0 = time.perf_counter()
+        aw = author_weights(mesh, fp, method)
+        dt = time.perf_counter() - t0
+        motion, resid = reproduction(aw.weights, deltas)
+        share = 1 - resid / np.maximum(motion, 1e-12)
+        results[method] = {
+            "share_explained": float(1 - resid.mean() / motion.mean()),
+            "mean_share_per_expression": float(share.mean()),
+            "mean_residual_pct_diag": float(100 * resid.mean() / diag),
+            "mean_motion_pct_diag": float(100 * motion.mean() / diag),
+            "seconds": dt,
+            "per_expression": {n: float(s) for n, s in zip(names, share)},
+        }
+    methods = list(results)
+    print(f"ICT narrow face: {mesh.n_vertices} vertices, diagonal {diag:.2f} cm, {len(names)} expressions")
+    print(f"{'expression':<22}" + "".join(f"{m:>12}" for m in methods))
+    for n in names:
+        print(f"{n:<22}" + "".join(f"{100 * results[m]['per_expression'][n]:>11.1f}%" for m in methods))
+    print("-" * (22 + 12 * len(methods)))
+    for key, label in (("share_explained", "share explained"), ("mean_share_per_expression", "mean per expr.")):
+        print(f"{label:<22}" + "".join(f"{100 * results[m][key]:>11.1f}%" for m in methods))
+    print(f"{'residual % diag':<22}" + "".join(f"{results[m]['mean_residual_pct_diag']:>11.3f}%" for m in methods))
+    print(f"{'motion % diag':<22}" + "".join(f"{results[m]['mean_motion_pct_diag']:>11.3f}%" for m in methods))
+    print(f"{'authoring seconds':<22}" + "".join(f"{results[m]['seconds']:>12.2f}" for m in methods))
+    out = Path(a.json)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(results, indent=1) + "\n")
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

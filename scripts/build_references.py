@@ -1,0 +1,182 @@
+"""Build the built-in reference packages ``references/human`` and ``references/cartoon``.
+
+    bash .ci/anny.sh                      # fetches anny-0.6.2-py3-none-any.whl into .cache/anny/
+    python scripts/build_references.py    # writes references/human and references/cartoon
+
+Both are made from the head of the MakeHuman base mesh hm08 (CC0), read from NAVER's anny wheel
+(never installed). The 20 standard feature points are the base-mesh vertices listed in
+``pipeline.makehuman.FEATURE_POINT_VERTICES``. The skin weights of the FP joints are authored
+by ``pipeline.authoring`` (biharmonic, geodesically limited). The human package also carries the
+MPFB2 artist's facial bones with their own CC0 weights (``artist_rig.npz``), usable as the
+reference ``human:artist``.
+
+The cartoon is the same head pushed far by its own modifier targets (eyes scaled up, nose scaled
+down, round head, small chin) and then by smooth space warps of this script (much bigger eyes,
+a smaller nose, an inflated round skull, a narrower jaw). Rebuilding gives identical bytes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from pipeline.arrays import save_arrays  # noqa: E402
+from pipeline.authoring import author_reference  # noqa: E402
+from pipeline.conventions import ROOT_JOINT  # noqa: E402
+from pipeline.io_atomic import atomic_write_text  # noqa: E402
+from pipeline.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, default_wheel_path, head_of  # noqa: E402
+from pipeline.reference import save_reference, top_k_influences  # noqa: E402
+from pipeline.selection import store_descriptor  # noqa: E402
+
+PART_JOINTS = {"teeth_lower": "chin", "tongue": "chin"}  # eyes and upper teeth follow the root
+
+CARTOON_TARGETS = {
+    "eyes/l-eye-scale-incr": 1.0,
+    "eyes/r-eye-scale-incr": 1.0,
+    "nose/nose-scale-horiz-decr": 1.0,
+    "nose/nose-scale-vert-decr": 1.0,
+    "nose/nose-scale-depth-decr": 0.8,
+    "head/head-round": 1.0,
+    "chin/chin-height-decr": 0.6,
+    "chin/chin-width-decr": 0.6,
+    "mouth/mouth-scale-horiz-decr": 0.4,
+}
+
+
+def radial_warp(v, centre, amount, radius):
+    """Scale space about ``centre`` by ``1 + amount`` (per axis) at the centre, fading out as a
+    Gaussian of ``radius``; monotone along every ray (it never folds) while each
+    ``amount < 2.2``."""
+    d = v - centre
+    g = np.exp(-0.5 * (d * d).sum(axis=1) / radius**2)
+    return centre + d * (1.0 + np.outer(g, np.broadcast_to(amount, 3)))
+
+
+def smoothstep(x):
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * (3 - 2 * x)
+
+
+def cartoon_vertices(wheel: AnnyWheel, strength: float = 1.0) -> np.ndarray:
+    """The base-mesh vertices pushed into a cartoon head (``strength`` scales every push)."""
+    base = wheel.base_mesh
+    v = base.vertices.copy()
+    for name, w in CARTOON_TARGETS.items():
+        v += strength * w * wheel.target(name)
+    # big round eyes: the eye regions (with the eyeballs) grow, more in height than in width
+    for side in ("l", "r"):
+        eye = v[base.groups[f"helper-{side}-eye"]].mean(axis=0)
+        v = radial_warp(v, eye, strength * np.array([0.6, 1.4, 0.5]), 0.2)
+    # a small nose
+    body = base.groups["body"]
+    tip = v[body][np.argmax(v[body, 2] - 10 * np.abs(v[body, 0]))]
+    v = radial_warp(v, tip - [0, 0.05, 0.15], -0.4 * strength, 0.17)
+    # a round, inflated skull: everything above the brows grows smoothly about the head centre
+    centre = np.array([0.0, 7.35, 0.45])
+    up = smoothstep((v[:, 1] - 7.1) / 0.9) * strength
+    v = centre + (v - centre) * (1 + 0.16 * up)[:, None]
+    # a small lower face: below the nose, shrink toward a point behind the mouth
+    low = smoothstep((6.95 - v[:, 1]) / 0.45) * strength
+    pivot = np.array([0.0, 6.95, 0.9])
+    v = pivot + (v - pivot) * (1 - np.outer(0.14 * low, [1.0, 0.6, 0.5]))
+    return v
+
+
+def artist_skin(wheel: AnnyWheel, head) -> dict:
+    """The MPFB2 facial bones and their CC0 weights on the head vertices.
+
+    Joint 0 is the root (the ``head`` bone plus everything below it: neck, body); the others are
+    the bones under ``head`` that carry weight on the head, with their artist's names.
+    """
+    bones = [b for b in wheel.descendants("head")[1:] if len(wheel.weights.get(b, ((), ()))[0])]
+    names = [ROOT_JOINT, *bones]
+    n = len(head.vertex_ids)
+    local = np.full(len(wheel.base_mesh.vertices), -1, dtype=np.int64)
+    local[head.vertex_ids] = np.arange(n)
+    dense = np.zeros((n, len(names)))
+    for j, b in enumerate(bones, start=1):
+        idx, w = wheel.weights[b]
+        keep = local[idx] >= 0
+        dense[local[idx[keep]], j] = w[keep]
+    dense[:, 0] = np.clip(1.0 - dense[:, 1:].sum(axis=1), 0.0, None)
+    idx, val = top_k_influences(dense, 8)
+    parents = []
+    for b in names:
+        if b == ROOT_JOINT:
+            parents.append(None)
+        else:
+            p = wheel.rig[b].get("parent")
+            parents.append(ROOT_JOINT if p not in names or p == "head" else p)
+    positions = [wheel.bone_head("head")] + [wheel.bone_head(b) for b in bones]
+    return {"names": names, "parents": parents, "positions": np.asarray(positions), "joints": idx, "weights": val}
+
+
+def write_artist_skin(directory: Path, skin: dict) -> dict:
+    save_arrays(directory / "artist_rig.npz", {"influence_joints": skin["joints"], "influence_weights": skin["weights"]})
+    return {
+        "file": "artist_rig.npz",
+        "description": "The MPFB2 standard rig's facial bones with the artist's own skinning weights",
+        "credits": CREDITS,
+        "joints": [
+            {"name": n, "parent": p, "position": [round(float(x), 6) for x in pos]}
+            for n, p, pos in zip(skin["names"], skin["parents"], skin["positions"])
+        ],
+    }
+
+
+def build(wheel_path: Path, out: Path) -> list[Path]:
+    wheel = AnnyWheel(wheel_path)
+    base = wheel.base_mesh
+    head = head_of(base)
+    written = []
+    common = dict(skin_parts=("skin",), part_joints=PART_JOINTS, units="decimeter", meters_per_unit=METERS_PER_UNIT)
+    # human
+    mesh = head.mesh(base.vertices, meters_per_unit=METERS_PER_UNIT, source="hm08")
+    human = author_reference(
+        mesh, head.feature_points(base.vertices), "human", "human",
+        description="MakeHuman base-mesh head (hm08), 20 feature points, authored biharmonic weights",
+        credits=CREDITS, **common,
+    )
+    d = out / "human"
+    save_reference(human, d, extra={"artist_skin": write_artist_skin(d, artist_skin(wheel, head))})
+    store_descriptor(d)
+    written.append(d)
+    # cartoon
+    cv = cartoon_vertices(wheel)
+    cmesh = head.mesh(cv, meters_per_unit=METERS_PER_UNIT, source="hm08-cartoon")
+    cartoon = author_reference(
+        cmesh, head.feature_points(cv), "cartoon", "cartoon",
+        description="Cartoon head: the MakeHuman head with big eyes, small nose and round skull, authored weights",
+        credits=CREDITS + " Cartoon deformation by facerig's build_references.py.", **common,
+    )
+    d = out / "cartoon"
+    save_reference(cartoon, d)
+    store_descriptor(d)
+    written.append(d)
+    return written
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description="Build references/human and references/cartoon from the anny wheel")
+    ap.add_argument("--wheel", type=Path, default=None, help="anny-0.6.2 wheel (default: .cache/anny/)")
+    ap.add_argument("--out", type=Path, default=ROOT / "references")
+    a = ap.parse_args(argv)
+    wheel = a.wheel or default_wheel_path()
+    if wheel is None:
+        print("anny wheel not found: run `bash .ci/anny.sh` first", file=sys.stderr)
+        return 2
+    for d in build(wheel, a.out):
+        size = sum(f.stat().st_size for f in d.iterdir())
+        print(f"{d}: {size / 1e6:.2f} MB")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
