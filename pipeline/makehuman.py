@@ -238,3 +238,155 @@ def head_of(base: BaseMesh) -> Head:
     remap = np.full(n, -1, dtype=np.int64)
     remap[ids] = np.arange(len(ids))
     return Head(ids, remap[tris], parts, names)
+
+
+# -- the cartoon ----------------------------------------------------------------------------
+
+CARTOON_TARGETS = {
+    "eyes/l-eye-scale-incr": 1.0,
+    "eyes/r-eye-scale-incr": 1.0,
+    "nose/nose-scale-horiz-decr": 1.0,
+    "nose/nose-scale-vert-decr": 1.0,
+    "nose/nose-scale-depth-decr": 0.8,
+    "head/head-round": 1.0,
+    "chin/chin-height-decr": 0.6,
+    "chin/chin-width-decr": 0.6,
+    "mouth/mouth-scale-horiz-decr": 0.4,
+}
+
+
+def radial_warp(v, centre, amount, radius):
+    """Scale space about ``centre`` by ``1 + amount`` (per axis) at the centre, fading out as a
+    Gaussian of ``radius``; monotone along every ray (it never folds) while each
+    ``amount < 2.2``."""
+    d = v - centre
+    g = np.exp(-0.5 * (d * d).sum(axis=1) / radius**2)
+    return centre + d * (1.0 + np.outer(g, np.broadcast_to(amount, 3)))
+
+
+def smoothstep(x):
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * (3 - 2 * x)
+
+
+def cartoon_vertices(wheel: AnnyWheel, strength: float = 1.0, vertices: np.ndarray | None = None) -> np.ndarray:
+    """The base-mesh vertices (or ``vertices``, already varied) pushed into a cartoon head: big
+    round eyes, a small nose, a round inflated skull, a small lower face. ``strength`` scales
+    every push (1 builds the ``cartoon`` reference)."""
+    base = wheel.base_mesh
+    v = (base.vertices if vertices is None else vertices).copy()
+    for name, w in CARTOON_TARGETS.items():
+        v += strength * w * wheel.target(name)
+    # big round eyes: the eye regions (with the eyeballs) grow, more in height than in width
+    for side in ("l", "r"):
+        eye = v[base.groups[f"helper-{side}-eye"]].mean(axis=0)
+        v = radial_warp(v, eye, strength * np.array([0.6, 1.4, 0.5]), 0.2)
+    # a small nose
+    body = base.groups["body"]
+    tip = v[body][np.argmax(v[body, 2] - 10 * np.abs(v[body, 0]))]
+    v = radial_warp(v, tip - [0, 0.05, 0.15], -0.4 * strength, 0.17)
+    # a round, inflated skull: everything above the brows grows smoothly about the head centre
+    centre = np.array([0.0, 7.35, 0.45])
+    up = smoothstep((v[:, 1] - 7.1) / 0.9) * strength
+    v = centre + (v - centre) * (1 + 0.16 * up)[:, None]
+    # a small lower face: below the nose, shrink toward a point behind the mouth
+    low = smoothstep((6.95 - v[:, 1]) / 0.45) * strength
+    pivot = np.array([0.0, 6.95, 0.9])
+    v = pivot + (v - pivot) * (1 - np.outer(0.14 * low, [1.0, 0.6, 0.5]))
+    return v
+
+
+# -- synthetic faces with ground truth ------------------------------------------------------
+
+#: Folders of face-shape modifier targets used to vary a synthetic head.
+SHAPE_FOLDERS = ("nose", "mouth", "chin", "cheek", "eyes", "ears", "head", "forehead", "eyebrows")
+
+
+def _modifiers(wheel: AnnyWheel) -> list[tuple[str, str | None]]:
+    """Signed modifiers: ``(name-incr, name-decr)`` pairs and lone targets, sorted."""
+    names = sorted(n for f in SHAPE_FOLDERS for n in wheel.target_names(f))
+    pairs, used = [], set()
+    ends = (("-incr", "-decr"), ("-up", "-down"), ("-in", "-out"), ("-forward", "-backward"))
+    for n in names:
+        if n in used:
+            continue
+        for a, b in ends:
+            if n.endswith(a) and n[: -len(a)] + b in names:
+                pairs.append((n, n[: -len(a)] + b))
+                used |= {n, n[: -len(a)] + b}
+                break
+        else:
+            if not any(n.endswith(b) and n[: -len(b)] + a in names for a, b in ends):
+                pairs.append((n, None))
+                used.add(n)
+    return pairs
+
+
+def varied_vertices(wheel: AnnyWheel, rng: np.random.Generator, shape_amount: float = 0.6,
+                    n_modifiers: int = 24, n_expressions: int = 3, expression_amount: float = 0.5) -> np.ndarray:
+    """Base-mesh vertices varied by random face-shape modifiers and face-unit expressions."""
+    v = wheel.base_mesh.vertices.copy()
+    mods = _modifiers(wheel)
+    for k in rng.choice(len(mods), size=min(n_modifiers, len(mods)), replace=False):
+        a, b = mods[k]
+        w = rng.uniform(-shape_amount, shape_amount)
+        if w >= 0 or b is None:
+            v += abs(w) * wheel.target(a)
+        else:
+            v += -w * wheel.target(b)
+    units = wheel.target_names("faceunits")
+    for k in rng.choice(len(units), size=n_expressions, replace=False):
+        v += rng.uniform(0, expression_amount) * wheel.target(units[k])
+    return v
+
+
+def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: bool = True):
+    """A seeded MakeHuman head with exact feature points, re-meshed so its vertex indices say
+    nothing about the base mesh.
+
+    Parameters
+    ----------
+    wheel : AnnyWheel
+    seed : int
+        Seeds the random modifier weights, expressions, cartoon strength and the re-meshing.
+    kind : {"human", "cartoon"}
+        ``cartoon`` pushes the varied head through :func:`cartoon_vertices` (strength 0.7-1.3).
+    remesh : bool
+        Isotropic re-meshing of the skin (pymeshlab) and a random vertex order.
+
+    Returns
+    -------
+    mesh : FaceMesh
+        The skin only (one part ``skin``), facing +z, up +y, decimetres.
+    feature_points : dict of str to (3,) array
+        The 20 FP on the surface.
+    """
+    from .mesh import FaceMesh
+
+    rng = np.random.default_rng(seed)
+    v = varied_vertices(wheel, rng)
+    if kind == "cartoon":
+        v = cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
+    elif kind != "human":
+        raise InputError(f"unknown synthetic kind '{kind}' (human or cartoon)")
+    head = head_of(wheel.base_mesh)
+    skin = head.part_of_triangle == 0
+    mesh = head.mesh(v, meters_per_unit=METERS_PER_UNIT)
+    sub, _ = mesh.submesh(skin)
+    verts, tris = sub.vertices, sub.triangles
+    if remesh:
+        import pymeshlab
+
+        ms = pymeshlab.MeshSet()
+        ms.add_mesh(pymeshlab.Mesh(verts, tris))
+        ms.meshing_isotropic_explicit_remeshing(targetlen=pymeshlab.PercentageValue(1.4), iterations=4)
+        out = ms.current_mesh()
+        verts, tris = out.vertex_matrix(), out.face_matrix()
+        perm = rng.permutation(len(verts))
+        inv = np.empty_like(perm)
+        inv[perm] = np.arange(len(perm))
+        verts, tris = verts[perm], inv[tris]
+    result = FaceMesh(verts, tris, part_names=("skin",), meters_per_unit=METERS_PER_UNIT, source=f"synthetic-{kind}-{seed}")
+    fp_raw = np.array([v[i] for i in FEATURE_POINT_VERTICES.values()])
+    on, *_ = result.trimesh.nearest.on_surface(fp_raw)
+    return result, dict(zip(FEATURE_POINT_VERTICES, np.asarray(on, dtype=np.float64)))

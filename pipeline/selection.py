@@ -5,7 +5,8 @@ Each reference carries a compact descriptor of its frontal depth image: the fram
 on a small fixed grid, with depth measured from the face's median depth in units of the face
 width. Cropping to the face and dividing by its width make the descriptor independent of
 position and scale; smoothing before resampling makes it independent of mesh and image
-resolution. The descriptor is stored in the package's ``reference.json`` under ``descriptor``
+resolution. Openings inside the face (eyes, mouth) are filled with the depth of the nearest face pixel, so
+that a mesh with open eye holes and one with eyeballs compare by their surfaces. The descriptor is stored in the package's ``reference.json`` under ``descriptor``
 together with the SHA-256 of the rig file, and recomputed when the rig has changed.
 
 ``choose_reference(target, candidates)`` computes the target's descriptor and scores every
@@ -28,7 +29,7 @@ from .errors import InputError
 from .io_atomic import atomic_write_text
 from .mesh import FaceMesh
 
-DESCRIPTOR_METHOD = "depth-grid-v1"
+DESCRIPTOR_METHOD = "depth-grid-v2"
 GRID = 24
 RESOLUTION = 160
 #: Distance at which the similarity falls to 1/2.
@@ -73,20 +74,24 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     """
     from .depth import frontal_depth
 
-    img = frontal_depth(mesh, resolution=resolution, facing=facing, up=up, skin_parts=skin_parts)
+    img = frontal_depth(mesh, resolution=resolution, facing=facing, up=up, skin_parts=skin_parts, framing="bbox")
     mask = np.asarray(img.mask, dtype=bool)
     if mask.sum() < 16:
         raise InputError("the frontal depth image shows almost nothing of the face", mesh.source)
     depth = np.asarray(img.depth, dtype=np.float64)
+    face = depth[mask]
+    # openings inside the face (eyes, mouth, nostrils: open in one mesh, closed in another)
+    # take the depth of the nearest face pixel, so that only the surface itself is compared
+    filled = ndimage.binary_fill_holes(mask)
+    _, (ri, ci) = ndimage.distance_transform_edt(~mask, return_indices=True)
+    depth = np.where(filled & ~mask, depth[ri, ci], depth)
+    mask = filled
     rows, cols = np.nonzero(mask)
     r0, r1, c0, c1 = rows.min(), rows.max() + 1, cols.min(), cols.max() + 1
-    side = max(r1 - r0, c1 - c0)
+    side = float(max(r1 - r0, c1 - c0))
     rc, cc = (r0 + r1) / 2, (c0 + c1) / 2
-    face = depth[mask]
-    ref = np.median(face)
-    rel = np.where(mask, depth, face.max()) - ref
-    # depth is a fraction of the window; express it as a fraction of the face's own width
-    rel = rel * (depth.shape[1] / side)
+    # depth from the face's median depth, as a fraction of the face's extent
+    rel = (np.where(mask, depth, face.max()) - np.median(face)) * (depth.shape[1] / side)
     sigma = side / grid / 2.0
     rel = ndimage.gaussian_filter(rel, sigma, mode="nearest")
     cover = ndimage.gaussian_filter(mask.astype(np.float64), sigma, mode="constant")

@@ -31,63 +31,11 @@ from pipeline.arrays import save_arrays  # noqa: E402
 from pipeline.authoring import author_reference  # noqa: E402
 from pipeline.conventions import ROOT_JOINT  # noqa: E402
 from pipeline.io_atomic import atomic_write_text  # noqa: E402
-from pipeline.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, default_wheel_path, head_of  # noqa: E402
+from pipeline.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertices, default_wheel_path, head_of  # noqa: E402
 from pipeline.reference import save_reference, top_k_influences  # noqa: E402
 from pipeline.selection import store_descriptor  # noqa: E402
 
 PART_JOINTS = {"teeth_lower": "chin", "tongue": "chin"}  # eyes and upper teeth follow the root
-
-CARTOON_TARGETS = {
-    "eyes/l-eye-scale-incr": 1.0,
-    "eyes/r-eye-scale-incr": 1.0,
-    "nose/nose-scale-horiz-decr": 1.0,
-    "nose/nose-scale-vert-decr": 1.0,
-    "nose/nose-scale-depth-decr": 0.8,
-    "head/head-round": 1.0,
-    "chin/chin-height-decr": 0.6,
-    "chin/chin-width-decr": 0.6,
-    "mouth/mouth-scale-horiz-decr": 0.4,
-}
-
-
-def radial_warp(v, centre, amount, radius):
-    """Scale space about ``centre`` by ``1 + amount`` (per axis) at the centre, fading out as a
-    Gaussian of ``radius``; monotone along every ray (it never folds) while each
-    ``amount < 2.2``."""
-    d = v - centre
-    g = np.exp(-0.5 * (d * d).sum(axis=1) / radius**2)
-    return centre + d * (1.0 + np.outer(g, np.broadcast_to(amount, 3)))
-
-
-def smoothstep(x):
-    x = np.clip(x, 0.0, 1.0)
-    return x * x * (3 - 2 * x)
-
-
-def cartoon_vertices(wheel: AnnyWheel, strength: float = 1.0) -> np.ndarray:
-    """The base-mesh vertices pushed into a cartoon head (``strength`` scales every push)."""
-    base = wheel.base_mesh
-    v = base.vertices.copy()
-    for name, w in CARTOON_TARGETS.items():
-        v += strength * w * wheel.target(name)
-    # big round eyes: the eye regions (with the eyeballs) grow, more in height than in width
-    for side in ("l", "r"):
-        eye = v[base.groups[f"helper-{side}-eye"]].mean(axis=0)
-        v = radial_warp(v, eye, strength * np.array([0.6, 1.4, 0.5]), 0.2)
-    # a small nose
-    body = base.groups["body"]
-    tip = v[body][np.argmax(v[body, 2] - 10 * np.abs(v[body, 0]))]
-    v = radial_warp(v, tip - [0, 0.05, 0.15], -0.4 * strength, 0.17)
-    # a round, inflated skull: everything above the brows grows smoothly about the head centre
-    centre = np.array([0.0, 7.35, 0.45])
-    up = smoothstep((v[:, 1] - 7.1) / 0.9) * strength
-    v = centre + (v - centre) * (1 + 0.16 * up)[:, None]
-    # a small lower face: below the nose, shrink toward a point behind the mouth
-    low = smoothstep((6.95 - v[:, 1]) / 0.45) * strength
-    pivot = np.array([0.0, 6.95, 0.9])
-    v = pivot + (v - pivot) * (1 - np.outer(0.14 * low, [1.0, 0.6, 0.5]))
-    return v
-
 
 def artist_skin(wheel: AnnyWheel, head) -> dict:
     """The MPFB2 facial bones and their CC0 weights on the head vertices.

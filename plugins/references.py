@@ -1,0 +1,17 @@
+"""Built-in reference rigs: the packages under ``references/`` (``human``, ``cartoon``).
+
+Registered through the ``facerig.references`` entry point exactly like a third-party package
+that ships its own references would be.
+"""
+
+from __future__ import annotations
+
+from pipeline.hookspecs import hookimpl
+from pipeline.reference import MANIFEST
+from pipeline.resources import data_dir
+
+
+@hookimpl
+def facerig_references():
+    root = data_dir("references")
+    return sorted(p for p in root.iterdir() if (p / MANIFEST).is_file())
