@@ -59,9 +59,12 @@ def artist_skin(wheel: AnnyWheel, head) -> dict:
     for b in names:
         if b == ROOT_JOINT:
             parents.append(None)
-        else:
-            p = wheel.rig[b].get("parent")
-            parents.append(ROOT_JOINT if p not in names or p == "head" else p)
+            continue
+        # the nearest ancestor that is kept (bones with no weight on the head are dropped)
+        p = wheel.rig[b].get("parent")
+        while p and p not in names and p != "head":
+            p = wheel.rig[p].get("parent")
+        parents.append(p if p in names else ROOT_JOINT)
     positions = [wheel.bone_head("head")] + [wheel.bone_head(b) for b in bones]
     return {"names": names, "parents": parents, "positions": np.asarray(positions), "joints": idx, "weights": val}
 

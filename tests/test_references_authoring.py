@@ -1,0 +1,154 @@
+"""Weight authoring: non-negative, normalised, at most 8 influences, lips and lids kept apart."""
+
+import numpy as np
+import pytest
+
+from pipeline.authoring import author_reference, author_weights, cotangent_laplacian
+from pipeline.conventions import FP_NAMES
+from pipeline.errors import InputError
+from pipeline.mesh import FaceMesh
+from pipeline.registry import find_reference
+
+from _references_helpers import shared_dir, slit_plane
+
+
+def check_weights(w, n_joints):
+    assert w.shape[1] == n_joints
+    assert w.data.min() >= 0
+    sums = np.asarray(w.sum(axis=1)).ravel()
+    np.testing.assert_allclose(sums, 1.0, atol=1e-5)
+    assert np.diff(w.indptr).max() <= 8
+
+
+def test_cotangent_laplacian_of_plane_reproduces_linear_functions():
+    v, t, _ = slit_plane(21)
+    lap, mass = cotangent_laplacian(v, t)
+    f = 2 * v[:, 0] - 3 * v[:, 1] + 1
+    interior = np.flatnonzero(np.abs(lap @ np.ones(len(v))) < 1e-9)
+    # a linear function is harmonic: L f vanishes away from the boundary
+    inside = (np.abs(v[:, 0]) < 0.9) & (np.abs(v[:, 1]) < 0.9) & (np.abs(v[:, 1]) > 0.2)
+    assert np.abs((lap @ f)[inside]).max() < 1e-9
+    assert len(interior) == len(v)  # rows sum to zero
+    assert mass.diagonal().min() > 0
+
+
+@pytest.mark.parametrize("method", ["biharmonic"])
+def test_slit_keeps_the_two_lips_apart(method):
+    v, t, h = slit_plane(41)
+    mesh = FaceMesh(v, t)
+    fp = {"lip_upper": [0.0, 0.12, 0], "lip_lower": [0.0, -0.12, 0], "corner_r": [-0.5, 0, 0],
+          "corner_l": [0.5, 0, 0], "nose": [0, 0.6, 0], "chin": [0, -0.6, 0]}
+    aw = author_weights(mesh, fp, method)
+    check_weights(aw.weights, 7)
+    w = np.asarray(aw.weights.todense())
+    lower = (np.abs(v[:, 0]) < 0.25) & (v[:, 1] < -h / 2) & (v[:, 1] > -0.3)
+    upper = (np.abs(v[:, 0]) < 0.25) & (v[:, 1] > h / 2) & (v[:, 1] < 0.3)
+    assert w[lower, 1].max() < 0.05  # lip_upper on the lower lip
+    assert w[upper, 2].max() < 0.05
+    assert w[upper, 1].max() > 0.5
+
+
+def test_straight_line_baseline_leaks_across_the_slit():
+    """The straight-line baseline does not see the opening (what authoring must avoid); the
+    geodesic Gaussian sees it, and less leaks."""
+    v, t, h = slit_plane(41)
+    fp = {"lip_upper": [0.0, 0.12, 0], "lip_lower": [0.0, -0.12, 0], "corner_r": [-0.5, 0, 0],
+          "corner_l": [0.5, 0, 0], "nose": [0, 0.6, 0], "chin": [0, -0.6, 0]}
+    lower = (np.abs(v[:, 0]) < 0.25) & (v[:, 1] < -h / 2) & (v[:, 1] > -0.3)
+    leak = {}
+    for method in ("gaussian", "geodesic"):
+        aw = author_weights(FaceMesh(v, t), fp, method)
+        check_weights(aw.weights, 7)
+        leak[method] = np.asarray(aw.weights.todense())[lower, 1].max()
+    assert leak["gaussian"] > 0.2
+    assert leak["geodesic"] < leak["gaussian"] / 2
+
+
+def _jaw_side(artist):
+    names, par = artist.joint_names, artist.joint_parents
+
+    def under(j):
+        while j >= 0:
+            if names[j] == "jaw":
+                return True
+            j = par[j]
+        return False
+
+    cols = [j for j in range(len(names)) if under(j)]
+    return artist.dense_weights[:, cols].sum(axis=1) > 0.5
+
+
+@pytest.mark.parametrize("name", ["human", "cartoon"])
+def test_builtin_weights_keep_lips_and_lids_apart(name):
+    ref = find_reference(name)
+    check_weights(ref.weights, len(ref.joint_names))
+    w = ref.dense_weights
+    j = {n: i for i, n in enumerate(ref.joint_names)}
+    v = ref.mesh.vertices
+    fp = ref.feature_points
+    gap = np.linalg.norm(fp["lip_upper"] - fp["lip_lower"])
+    # which lip a vertex belongs to, independently of the authoring: the MPFB2 artist's own
+    # weights (lower-lip bones hang under the jaw); the cartoon shares the human's topology
+    jaw_side = _jaw_side(find_reference("human:artist"))
+    lower = (np.linalg.norm(v - fp["lip_lower"], axis=1) < 0.8 * gap) & jaw_side
+    upper = (np.linalg.norm(v - fp["lip_upper"], axis=1) < 0.8 * gap) & ~jaw_side
+    assert lower.sum() >= 10 and upper.sum() >= 10
+    assert w[lower, j["lip_upper"]].max() < 0.05
+    assert w[upper, j["lip_lower"]].max() < 0.05
+    artist = find_reference("human:artist")
+    aj = {n: i for i, n in enumerate(artist.joint_names)}
+    for s in "lr":
+        # the artist's lower-lid bone is orbicularis04, the upper-lid bone orbicularis03
+        lower_lid = artist.dense_weights[:, aj[f"orbicularis04.{s.upper()}"]] > 0.5
+        upper_lid = artist.dense_weights[:, aj[f"orbicularis03.{s.upper()}"]] > 0.5
+        assert lower_lid.sum() >= 10
+        assert w[lower_lid, j[f"eyelid_upper_{s}"]].max() < 0.05
+        assert w[upper_lid, j[f"eyelid_upper_{s}"]].max() > 0.5
+    # parts off the skin are rigid: the eyes follow the root, the lower teeth the chin
+    eye = np.unique(ref.mesh.triangles[ref.mesh.part_mask("eye_l")])
+    np.testing.assert_allclose(w[eye, 0], 1.0)
+    teeth = np.unique(ref.mesh.triangles[ref.mesh.part_mask("teeth_lower")])
+    np.testing.assert_allclose(w[teeth, j["chin"]], 1.0)
+
+
+def test_author_reference_roundtrip(tmp_path):
+    from pipeline.reference import load_reference, save_reference
+
+    src = find_reference("cartoon")
+    ref = author_reference(src.mesh, src.feature_points, "again", "cartoon", skin_parts=("skin",))
+    save_reference(ref, tmp_path / "again")
+    back = load_reference(tmp_path / "again")
+    assert back.joint_names == ("root", *FP_NAMES)
+    np.testing.assert_allclose(back.dense_weights, ref.dense_weights, atol=1e-6)
+
+
+def test_author_errors():
+    src = find_reference("human")
+    fp = dict(src.feature_points)
+    del fp["chin"]
+    with pytest.raises(InputError, match="chin"):
+        author_reference(src.mesh, fp, "x")
+    with pytest.raises(InputError, match="unknown authoring method"):
+        author_weights(src.mesh, src.feature_points, "magic")
+    same = dict(src.feature_points, chin=src.feature_points["lip_lower"])
+    with pytest.raises(InputError, match="same vertex"):
+        author_weights(src.mesh, same)
+
+
+def test_biharmonic_beats_baseline_on_ict_expressions():
+    path = shared_dir() / "data" / "ict-facekit" / "ict_face_model.npz"
+    if not path.is_file():
+        pytest.skip(f"ICT Face Model not found at {path}")
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from authoring import ict_narrow_face, reproduction
+
+    mesh, fp, names, deltas = ict_narrow_face(path)
+    shares = {}
+    for method in ("gaussian", "biharmonic"):
+        motion, resid = reproduction(author_weights(mesh, fp, method).weights, deltas)
+        shares[method] = 1 - resid.mean() / motion.mean()
+    assert shares["biharmonic"] > shares["gaussian"] + 0.05
+    assert shares["biharmonic"] > 0.55
