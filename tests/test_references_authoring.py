@@ -152,3 +152,36 @@ def test_biharmonic_beats_baseline_on_ict_expressions():
         shares[method] = 1 - resid.mean() / motion.mean()
     assert shares["biharmonic"] > shares["gaussian"] + 0.05
     assert shares["biharmonic"] > 0.55
+
+
+def test_cli_author(tmp_path):
+    import argparse
+    import json
+
+    from pipeline.cli_references import register_cli
+    from pipeline.reference import load_reference
+
+    src = find_reference("cartoon")
+    skin, _ = src.mesh.submesh(src.mesh.part_mask("skin"))
+    obj = tmp_path / "toon.obj"
+    skin.trimesh.export(obj)
+    fp_file = tmp_path / "fp.json"
+    fp_file.write_text(json.dumps({"feature_points": {k: v.tolist() for k, v in src.feature_points.items()}}))
+    ap = argparse.ArgumentParser()
+    register_cli(ap.add_subparsers())
+    out = tmp_path / "toon"
+    args = ap.parse_args(["references", "author", str(obj), "--feature-points", str(fp_file), "--name", "toon",
+                          "--kind", "cartoon", "--out", str(out)])
+    assert args.handler(args) == 0
+    ref = load_reference(out)
+    assert ref.kind == "cartoon" and ref.joint_names[0] == "root"
+    check_weights(ref.weights, 21)
+    # a second run refuses to overwrite; a bad FP file leaves nothing behind
+    with pytest.raises(InputError, match="not empty"):
+        args.handler(args)
+    fp_file.write_text('{"feature_points": {"nose_tip": [1, 2]}}')
+    args = ap.parse_args(["references", "author", str(obj), "--feature-points", str(fp_file), "--name", "t2",
+                          "--out", str(tmp_path / "t2")])
+    with pytest.raises(InputError, match="nose_tip"):
+        args.handler(args)
+    assert not (tmp_path / "t2").exists()

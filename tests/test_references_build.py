@@ -1,0 +1,43 @@
+"""The built-in references are rebuilt byte for byte by scripts/build_references.py."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from pipeline.makehuman import FEATURE_POINT_VERTICES, synthetic_head
+from pipeline.resources import data_dir
+
+from _references_helpers import anny_wheel
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_rebuild_gives_identical_bytes(tmp_path):
+    wheel = anny_wheel()
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import build_references
+
+    build_references.build(wheel.path, tmp_path / "a")
+    build_references.build(wheel.path, tmp_path / "b")
+    for name in ("human", "cartoon"):
+        files = sorted(p.name for p in (tmp_path / "a" / name).iterdir())
+        assert files == sorted(p.name for p in (data_dir("references") / name).iterdir())
+        for f in files:
+            a = (tmp_path / "a" / name / f).read_bytes()
+            assert a == (tmp_path / "b" / name / f).read_bytes(), f"{name}/{f} differs between two builds"
+            assert a == (data_dir("references") / name / f).read_bytes(), f"committed {name}/{f} is out of date"
+
+
+def test_synthetic_heads_carry_no_base_mesh_indices():
+    wheel = anny_wheel()
+    base = wheel.base_mesh.vertices
+    mesh, fp = synthetic_head(wheel, 5, "human")
+    mesh2, _ = synthetic_head(wheel, 5, "human")
+    np.testing.assert_array_equal(mesh.vertices, mesh2.vertices)  # seeded
+    assert mesh.n_vertices != 4706
+    assert set(fp) == set(FEATURE_POINT_VERTICES)
+    # ground truth lies on the surface, near (not at) the varied base-mesh vertex
+    closest, dist, _ = mesh.trimesh.nearest.on_surface(np.array(list(fp.values())))
+    assert dist.max() < 1e-6
+    assert np.linalg.norm(fp["nose_tip"] - base[FEATURE_POINT_VERTICES["nose_tip"]]) < 0.3
