@@ -32,7 +32,7 @@ def register_cli(subparsers) -> None:
 
     ls = sub.add_parser("list", help="the references the registry finds (built-in, entry points, FACERIG_REFERENCE_PATH)")
     ls.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    ls.set_defaults(handler=cmd_list)
+    ls.set_defaults(func=cmd_list, handler=cmd_list)
 
     au = sub.add_parser("author", help="make a reference from a mesh and its feature points (weights authored automatically)")
     au.add_argument("mesh", help="face mesh (OBJ, PLY, STL, OFF, glTF/GLB, USD)")
@@ -45,7 +45,7 @@ def register_cli(subparsers) -> None:
     au.add_argument("--skin-parts", default="", help="comma-separated parts forming the skin (default: all)")
     au.add_argument("--facing", default="+z")
     au.add_argument("--up", default="+y")
-    au.set_defaults(handler=cmd_author)
+    au.set_defaults(func=cmd_author, handler=cmd_author)
 
     ad = sub.add_parser("add", help="import a skinned glTF/GLB or UsdSkel rig as a reference (weights kept as they are)")
     ad.add_argument("rig", help="skinned .glb/.gltf or .usd/.usda/.usdc/.usdz")
@@ -56,7 +56,7 @@ def register_cli(subparsers) -> None:
     ad.add_argument("--feature-points", metavar="FP.json", help="feature points that override those from joints")
     ad.add_argument("--facing", default="+z")
     ad.add_argument("--up", default="+y")
-    ad.set_defaults(handler=cmd_add)
+    ad.set_defaults(func=cmd_add, handler=cmd_add)
 
 
 def read_feature_points(path) -> dict:

@@ -42,10 +42,11 @@ CREDITS = (
 
 def default_wheel_path() -> Path | None:
     """Where the anny wheel is looked for: ``$FACERIG_ANNY_WHEEL``, else ``.cache/anny/`` of the
-    source tree. ``None`` when it is absent."""
+    source tree, else of the current directory. ``None`` when it is absent."""
     env = os.environ.get("FACERIG_ANNY_WHEEL")
     candidates = [Path(env)] if env else []
     candidates.append(Path(__file__).resolve().parents[1] / ".cache" / "anny" / WHEEL_NAME)
+    candidates.append(Path.cwd() / ".cache" / "anny" / WHEEL_NAME)
     for c in candidates:
         if c.is_file():
             return c

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeline.makehuman import AnnyWheel, default_wheel_path
+from pipeline.makehuman import WHEEL_NAME, AnnyWheel, default_wheel_path
 
 
 def shared_dir() -> Path:
@@ -17,7 +17,9 @@ def shared_dir() -> Path:
 
 
 def anny_wheel() -> AnnyWheel:
-    path = default_wheel_path()
+    # the clone's own cache first: the tests may import an installed copy of the package
+    local = Path(__file__).resolve().parents[1] / ".cache" / "anny" / WHEEL_NAME
+    path = local if local.is_file() and not os.environ.get("FACERIG_ANNY_WHEEL") else default_wheel_path()
     if path is None:
         pytest.skip("anny 0.6.2 wheel not in .cache/anny/ (run `bash .ci/anny.sh`)")
     return AnnyWheel(path)

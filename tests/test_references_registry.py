@@ -116,3 +116,12 @@ def test_cli_list(capsys, tmp_path, monkeypatch):
     assert args.handler(args) == 0
     out = capsys.readouterr()
     assert "human" in out.out and "built-in" in out.out and "skipped:" in out.err
+
+
+def test_facerig_references_command_through_the_main_cli(capsys):
+    from pipeline.cli import main
+
+    assert main(["references", "list"]) == 0
+    assert "cartoon" in capsys.readouterr().out
+    assert main(["references", "add", "no-such-rig.glb", "--name", "x", "--out", "unused-out"]) == 2
+    assert "rig file not found" in capsys.readouterr().err
