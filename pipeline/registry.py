@@ -3,6 +3,12 @@
 Built-in plugins are declared as entry points of the ``facerig`` distribution itself, exactly
 like a third-party plugin. A plugin that fails to import or whose hook raises is reported by
 name in :attr:`Registry.problems` and skipped: it never stops the others from loading.
+
+References come from the ``facerig_references`` hook of every plugin (the built-in packages of
+``references/`` through ``plugins.references``) and from the folders listed in
+``$FACERIG_REFERENCE_PATH`` (``os.pathsep`` separated): :func:`reference_entries`,
+:func:`list_references`, :func:`resolve_reference` / :func:`find_reference` (a name, a
+``NAME:artist`` variant, a package directory, or ``auto``).
 """
 
 from __future__ import annotations
