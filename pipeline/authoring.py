@@ -335,6 +335,7 @@ def author_reference(
     method: str = "biharmonic",
     *,
     skin_parts=(),
+    depth_parts=None,
     part_joints: dict | None = None,
     facing: str = "+z",
     up: str = "+y",
@@ -347,6 +348,10 @@ def author_reference(
 ) -> Reference:
     """A :class:`~pipeline.reference.Reference` whose joints are the root and the FPs, with
     weights from :func:`author_weights` (``options`` are passed on to it).
+
+    ``skin_parts`` are skinned smoothly; ``depth_parts`` (default: ``skin_parts``) are the parts
+    the frontal depth image shows, for instance the skin and the eyeballs, so that the eye
+    openings are not seen through.
 
     Raises
     ------
@@ -377,7 +382,7 @@ def author_reference(
         up=up,
         units=units,
         meters_per_unit=meters_per_unit,
-        skin_parts=tuple(skin_parts),
+        skin_parts=tuple(skin_parts if depth_parts is None else depth_parts),
         description=description,
         credits=credits,
     )

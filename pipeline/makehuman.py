@@ -358,7 +358,7 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     Returns
     -------
     mesh : FaceMesh
-        The skin only (one part ``skin``), facing +z, up +y, decimetres.
+        Parts ``skin`` (re-meshed) and ``eyes`` (the eyeballs), facing +z, up +y, decimetres.
     feature_points : dict of str to (3,) array
         The 20 FP on the surface.
     """
@@ -371,10 +371,10 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     elif kind != "human":
         raise InputError(f"unknown synthetic kind '{kind}' (human or cartoon)")
     head = head_of(wheel.base_mesh)
-    skin = head.part_of_triangle == 0
     mesh = head.mesh(v, meters_per_unit=METERS_PER_UNIT)
-    sub, _ = mesh.submesh(skin)
-    verts, tris = sub.vertices, sub.triangles
+    skin, _ = mesh.submesh(head.part_of_triangle == 0)
+    eyes, _ = mesh.submesh(np.isin(head.part_of_triangle, [head.part_names.index("eye_r"), head.part_names.index("eye_l")]))
+    verts, tris = skin.vertices, skin.triangles
     if remesh:
         import pymeshlab
 
@@ -383,11 +383,18 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
         ms.meshing_isotropic_explicit_remeshing(targetlen=pymeshlab.PercentageValue(1.4), iterations=4)
         out = ms.current_mesh()
         verts, tris = out.vertex_matrix(), out.face_matrix()
+    n_skin = len(tris)
+    verts = np.vstack([verts, eyes.vertices])
+    tris = np.vstack([tris, eyes.triangles + (len(verts) - eyes.n_vertices)])
+    part = np.concatenate([np.zeros(n_skin, np.int32), np.ones(len(eyes.triangles), np.int32)])
+    if remesh:
         perm = rng.permutation(len(verts))
         inv = np.empty_like(perm)
         inv[perm] = np.arange(len(perm))
         verts, tris = verts[perm], inv[tris]
-    result = FaceMesh(verts, tris, part_names=("skin",), meters_per_unit=METERS_PER_UNIT, source=f"synthetic-{kind}-{seed}")
+    result = FaceMesh(verts, tris, part_of_triangle=part, part_names=("skin", "eyes"), meters_per_unit=METERS_PER_UNIT,
+                      source=f"synthetic-{kind}-{seed}")
     fp_raw = np.array([v[i] for i in FEATURE_POINT_VERTICES.values()])
-    on, *_ = result.trimesh.nearest.on_surface(fp_raw)
+    skin_only, _ = result.submesh(result.part_of_triangle == 0)
+    on, *_ = skin_only.trimesh.nearest.on_surface(fp_raw)
     return result, dict(zip(FEATURE_POINT_VERTICES, np.asarray(on, dtype=np.float64)))

@@ -1,13 +1,17 @@
 """Nearest reference by depth-descriptor similarity.
 
-Each reference carries a compact descriptor of its frontal depth image: the framed depth image
-(:func:`pipeline.depth.frontal_depth`) cropped to the face's own extent, smoothed and resampled
-on a small fixed grid, with depth measured from the face's median depth in units of the face
-width. Cropping to the face and dividing by its width make the descriptor independent of
-position and scale; smoothing before resampling makes it independent of mesh and image
-resolution. Openings inside the face (eyes, mouth) are filled with the depth of the nearest face pixel, so
-that a mesh with open eye holes and one with eyeballs compare by their surfaces. The descriptor is stored in the package's ``reference.json`` under ``descriptor``
-together with the SHA-256 of the rig file, and recomputed when the rig has changed.
+Each reference carries a compact descriptor of its frontal depth image
+(:func:`pipeline.depth.frontal_depth`, framed by the bounding box): a square window centred
+just above the nose tip (the most frontal point of the face's central strip) and as wide as the
+face at the nose, smoothed and resampled on a small fixed grid, with depth measured from the
+nose tip in units of that width; plus the face coverage of each cell. Centring on the nose and
+dividing by the face width make the descriptor independent of position, scale and of how much
+neck or scalp a mesh has; smoothing before resampling makes it independent of mesh and image
+resolution. Openings inside the face (eyes, mouth) are filled with the depth of the nearest face
+pixel, so that a mesh with open eye holes and one with eyeballs compare by their surfaces.
+
+The descriptor is stored in the package's ``reference.json`` under ``descriptor`` together with
+the SHA-256 of the rig file, and recomputed when the rig has changed.
 
 ``choose_reference(target, candidates)`` computes the target's descriptor and scores every
 candidate: ``distance`` is the RMS difference of the two descriptors, ``similarity`` is
@@ -29,7 +33,7 @@ from .errors import InputError
 from .io_atomic import atomic_write_text
 from .mesh import FaceMesh
 
-DESCRIPTOR_METHOD = "depth-grid-v2"
+DESCRIPTOR_METHOD = "depth-grid-v3"
 GRID = 24
 RESOLUTION = 160
 #: Distance at which the similarity falls to 1/2.
@@ -68,9 +72,9 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
                      grid: int = GRID, resolution: int = RESOLUTION) -> np.ndarray:
     """The compact frontal-depth descriptor of a face: ``(2 * grid * grid,)`` float64.
 
-    The first half is the relative depth on a ``grid x grid`` lattice over the face's square
-    extent (background filled with the deepest face value), the second the face coverage of
-    each cell (0..1), weighted by one half.
+    The first half is the depth relative to the nose tip on a ``grid x grid`` lattice over the
+    nose-centred window (background filled with the deepest face value), the second the face
+    coverage of each cell (0..1), weighted by one half.
     """
     from .depth import frontal_depth
 
@@ -86,12 +90,13 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     _, (ri, ci) = ndimage.distance_transform_edt(~mask, return_indices=True)
     depth = np.where(filled & ~mask, depth[ri, ci], depth)
     mask = filled
-    rows, cols = np.nonzero(mask)
-    r0, r1, c0, c1 = rows.min(), rows.max() + 1, cols.min(), cols.max() + 1
-    side = float(max(r1 - r0, c1 - c0))
-    rc, cc = (r0 + r1) / 2, (c0 + c1) / 2
-    # depth from the face's median depth, as a fraction of the face's extent
-    rel = (np.where(mask, depth, face.max()) - np.median(face)) * (depth.shape[1] / side)
+    full = np.where(mask, depth, face.max())
+    r_n, c_n = nose_tip_pixel(mask, full)
+    row = np.flatnonzero(mask[r_n])
+    side = float(row.max() - row.min() + 1)  # the face's width at the nose
+    rc, cc = r_n - 0.1 * side, (row.max() + row.min()) / 2
+    # depth from the nose tip, as a fraction of the face's width
+    rel = (full - full[r_n, c_n]) * (depth.shape[1] / side)
     sigma = side / grid / 2.0
     rel = ndimage.gaussian_filter(rel, sigma, mode="nearest")
     cover = ndimage.gaussian_filter(mask.astype(np.float64), sigma, mode="constant")
@@ -101,6 +106,21 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     d = ndimage.map_coordinates(rel, coords, order=1, mode="nearest")
     c = ndimage.map_coordinates(cover, coords, order=1, mode="constant", cval=0.0)
     return np.concatenate([d, 0.5 * c])
+
+
+def nose_tip_pixel(mask: np.ndarray, depth: np.ndarray, rows=(0.35, 0.85), strip: float = 0.12) -> tuple[int, int]:
+    """The most frontal pixel of the central vertical strip of the face (``strip`` x its width
+    on either side of its middle), between ``rows`` fractions of its height: the nose tip."""
+    r, c = np.nonzero(mask)
+    r0, r1, c0, c1 = r.min(), r.max(), c.min(), c.max()
+    width = c1 - c0 + 1
+    rr, cc = np.indices(mask.shape)
+    sel = mask & (rr >= r0 + rows[0] * (r1 - r0)) & (rr <= r0 + rows[1] * (r1 - r0)) & (np.abs(cc - (c0 + c1) / 2) < strip * width)
+    if not sel.any():
+        sel = mask
+    smooth = ndimage.gaussian_filter(depth, width / 60)
+    r_n, c_n = np.unravel_index(np.argmin(np.where(sel, smooth, np.inf)), smooth.shape)
+    return int(r_n), int(c_n)
 
 
 def descriptor_distance(a: np.ndarray, b: np.ndarray) -> float:

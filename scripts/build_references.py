@@ -87,7 +87,7 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
     base = wheel.base_mesh
     head = head_of(base)
     written = []
-    common = dict(skin_parts=("skin",), part_joints=PART_JOINTS, units="decimeter", meters_per_unit=METERS_PER_UNIT)
+    common = dict(skin_parts=("skin",), depth_parts=("skin", "eye_r", "eye_l"), part_joints=PART_JOINTS, units="decimeter", meters_per_unit=METERS_PER_UNIT)
     # human
     mesh = head.mesh(base.vertices, meters_per_unit=METERS_PER_UNIT, source="hm08")
     human = author_reference(
