@@ -139,27 +139,35 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
     node = gltf.nodes[node_i]
     skin = gltf.skins[node.skin]
     cache = {}
-    verts, tris, joints, weights = [], [], [], []
+    verts, tris, joints, weights, parts, part_names = [], [], [], [], [], []
     offset = 0
-    for prim in gltf.meshes[node.mesh].primitives:
+    seen = {}  # primitives that share their vertex accessors share their vertices
+    for k, prim in enumerate(gltf.meshes[node.mesh].primitives):
         attrs = prim.attributes
         if attrs.POSITION is None or attrs.JOINTS_0 is None or attrs.WEIGHTS_0 is None:
             raise InputError("a skinned primitive lacks POSITION, JOINTS_0 or WEIGHTS_0", path)
         if prim.mode not in (None, 4):
             raise InputError(f"primitive mode {prim.mode} is not triangles", path)
-        p = _accessor(gltf, path, attrs.POSITION, cache).astype(np.float64)
-        j = [_accessor(gltf, path, attrs.JOINTS_0, cache)]
-        w = [_accessor(gltf, path, attrs.WEIGHTS_0, cache)]
-        if getattr(attrs, "JOINTS_1", None) is not None and getattr(attrs, "WEIGHTS_1", None) is not None:
-            j.append(_accessor(gltf, path, attrs.JOINTS_1, cache))
-            w.append(_accessor(gltf, path, attrs.WEIGHTS_1, cache))
+        key = (attrs.POSITION, attrs.JOINTS_0, attrs.WEIGHTS_0, getattr(attrs, "JOINTS_1", None), getattr(attrs, "WEIGHTS_1", None))
+        if key not in seen:
+            p = _accessor(gltf, path, attrs.POSITION, cache).astype(np.float64)
+            j = [_accessor(gltf, path, attrs.JOINTS_0, cache)]
+            w = [_accessor(gltf, path, attrs.WEIGHTS_0, cache)]
+            if key[3] is not None and key[4] is not None:
+                j.append(_accessor(gltf, path, key[3], cache))
+                w.append(_accessor(gltf, path, key[4], cache))
+            seen[key] = (offset, len(p))
+            verts.append(p)
+            joints.append(np.hstack(j).astype(np.int64))
+            weights.append(np.hstack(w).astype(np.float64))
+            offset += len(p)
+        start, count = seen[key]
         idx = (_accessor(gltf, path, prim.indices, cache).ravel().astype(np.int64) if prim.indices is not None
-               else np.arange(len(p)))
-        verts.append(p)
-        tris.append(idx.reshape(-1, 3) + offset)
-        joints.append(np.hstack(j).astype(np.int64))
-        weights.append(np.hstack(w).astype(np.float64))
-        offset += len(p)
+               else np.arange(count))
+        tris.append(idx.reshape(-1, 3) + start)
+        material = gltf.materials[prim.material].name if prim.material is not None and gltf.materials else None
+        part_names.append(material or f"primitive{k}")
+        parts.append(np.full(len(tris[-1]), k, dtype=np.int32))
     v = np.vstack(verts)
     m = world[node_i]  # glTF skinning ignores the mesh node's transform; the bind pose is in world space
     joint_nodes = list(skin.joints)
@@ -176,7 +184,8 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
         jparent.append(joint_nodes.index(p) if p in joint_nodes else -1)
     del m
     return {"vertices": v, "triangles": np.vstack(tris), "joint_names": names, "joint_parents": jparent,
-            "joint_positions": pos, "influence_joints": np.vstack(joints), "influence_weights": np.vstack(weights)}
+            "joint_positions": pos, "influence_joints": np.vstack(joints), "influence_weights": np.vstack(weights),
+            "part_of_triangle": np.concatenate(parts), "part_names": tuple(part_names)}
 
 
 # -- UsdSkel --------------------------------------------------------------------------------
@@ -318,7 +327,10 @@ def import_rig(path: str | os.PathLike, name: str, kind: str = "human", joint_ma
     dense /= sums[:, None]
     k = max(int((dense > 0).sum(axis=1).max()), 1)
     idx, val = top_k_influences(dense, k)
-    mesh = FaceMesh(rig["vertices"], rig["triangles"], source=str(path))
+    part_names = tuple(rig.get("part_names", ("mesh",)))
+    part = rig.get("part_of_triangle") if len(part_names) > 1 and len(set(part_names)) == len(part_names) else None
+    mesh = FaceMesh(rig["vertices"], rig["triangles"], part_of_triangle=part,
+                    part_names=part_names if part is not None else ("mesh",), source=str(path))
     # feature points: the surface point nearest each non-root joint, unless given
     fps = {}
     nearest, *_ = mesh.trimesh.nearest.on_surface(positions[1:])

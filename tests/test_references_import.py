@@ -30,7 +30,7 @@ def _rig(seed=0, names=None):
     return v, t, names, pos, joints, w
 
 
-def write_glb(path, v, t, names, pos, joints, w):
+def write_glb(path, v, t, names, pos, joints, w, split=False):
     blobs, views, accessors = [], [], []
 
     def add(arr, target, comp, typ, minmax=False):
@@ -45,7 +45,9 @@ def write_glb(path, v, t, names, pos, joints, w):
         return len(accessors) - 1
 
     a_pos = add(v, pygltflib.ARRAY_BUFFER, pygltflib.FLOAT, pygltflib.VEC3, True)
-    a_idx = add(t.ravel(), pygltflib.ELEMENT_ARRAY_BUFFER, pygltflib.UNSIGNED_INT, pygltflib.SCALAR)
+    half = len(t) // 2 if split else len(t)
+    a_idx = add(t[:half].ravel(), pygltflib.ELEMENT_ARRAY_BUFFER, pygltflib.UNSIGNED_INT, pygltflib.SCALAR)
+    a_idx2 = add(t[half:].ravel(), pygltflib.ELEMENT_ARRAY_BUFFER, pygltflib.UNSIGNED_INT, pygltflib.SCALAR) if split else None
     a_j = add(joints, pygltflib.ARRAY_BUFFER, pygltflib.UNSIGNED_SHORT, pygltflib.VEC4)
     a_w = add(w, pygltflib.ARRAY_BUFFER, pygltflib.FLOAT, pygltflib.VEC4)
     ibm = np.tile(np.eye(4, dtype=np.float32), (len(names), 1, 1))
@@ -56,10 +58,13 @@ def write_glb(path, v, t, names, pos, joints, w):
     nodes += [pygltflib.Node(name=n, translation=(pos[i] - pos[0]).tolist()) for i, n in enumerate(names) if i]
     mesh_node = len(nodes)
     nodes.append(pygltflib.Node(name="head", mesh=0, skin=0))
-    prim = pygltflib.Primitive(attributes=pygltflib.Attributes(POSITION=a_pos, JOINTS_0=a_j, WEIGHTS_0=a_w), indices=a_idx)
+    attrs = dict(POSITION=a_pos, JOINTS_0=a_j, WEIGHTS_0=a_w)
+    prims = [pygltflib.Primitive(attributes=pygltflib.Attributes(**attrs), indices=a_idx)]
+    if split:  # a second primitive (another part) on the same vertices, as exporters write parts
+        prims.append(pygltflib.Primitive(attributes=pygltflib.Attributes(**attrs), indices=a_idx2))
     gltf = pygltflib.GLTF2(
         scene=0, scenes=[pygltflib.Scene(nodes=[0, mesh_node])], nodes=nodes,
-        meshes=[pygltflib.Mesh(primitives=[prim])],
+        meshes=[pygltflib.Mesh(primitives=prims)],
         skins=[pygltflib.Skin(joints=list(range(len(names))), inverseBindMatrices=a_ibm, skeleton=0)],
         accessors=accessors, bufferViews=views, buffers=[pygltflib.Buffer(byteLength=sum(len(b) for b in blobs))],
     )
@@ -92,6 +97,16 @@ def test_glb_roundtrip_keeps_every_weight(tmp_path):
     back = load_reference(tmp_path / "pkg")
     assert np.abs(back.dense_weights - expect).max() <= 1e-6
     assert back.joint_names == tuple(names)
+
+
+def test_primitives_sharing_vertices_stay_one_vertex_set(tmp_path):
+    v, t, names, pos, joints, w = _rig(4)
+    glb = tmp_path / "parts.glb"
+    write_glb(glb, v, t, names, pos, joints, w, split=True)
+    ref = import_rig(glb, "parts")
+    assert ref.mesh.n_vertices == len(v) and ref.mesh.n_triangles == len(t)
+    assert ref.mesh.part_names == ("primitive0", "primitive1")
+    assert np.abs(ref.dense_weights - dense(len(v), len(names), joints, w)).max() <= 1e-6
 
 
 def test_joint_map_and_added_root(tmp_path):
