@@ -93,6 +93,15 @@ def main(argv=None):
             "seconds": dt,
             "per_expression": {n: float(s) for n, s in zip(names, share)},
         }
+    # the limit of any rig of 20 translating joints: the best rank-20 approximation of all the
+    # expressions' motion (signed, global weights; the metric is not exactly the SVD's, so this
+    # is a close bound, not a strict one)
+    flat = deltas.transpose(1, 0, 2).reshape(mesh.n_vertices, -1)
+    u, sv, vt = np.linalg.svd(flat, full_matrices=False)
+    rank = len(fp)
+    res = (flat - (u[:, :rank] * sv[:rank]) @ vt[:rank]).reshape(mesh.n_vertices, len(names), 3).transpose(1, 0, 2)
+    motion = np.linalg.norm(deltas, axis=2).mean(axis=1)
+    bound = float(1 - np.linalg.norm(res, axis=2).mean() / motion.mean())
     methods = list(results)
     print(f"ICT narrow face: {mesh.n_vertices} vertices, diagonal {diag:.2f} cm, {len(names)} expressions")
     print(f"{'expression':<22}" + "".join(f"{m:>12}" for m in methods))
@@ -104,6 +113,8 @@ def main(argv=None):
     print(f"{'residual % diag':<22}" + "".join(f"{results[m]['mean_residual_pct_diag']:>11.3f}%" for m in methods))
     print(f"{'motion % diag':<22}" + "".join(f"{results[m]['mean_motion_pct_diag']:>11.3f}%" for m in methods))
     print(f"{'authoring seconds':<22}" + "".join(f"{results[m]['seconds']:>12.2f}" for m in methods))
+    print(f"limit of any {rank}-joint translation rig (rank-{rank} approximation): {100 * bound:.1f}% explained")
+    results["rank_bound"] = {"joints": rank, "share_explained": bound}
     out = Path(a.json)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(results, indent=1) + "\n")
