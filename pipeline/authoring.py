@@ -13,7 +13,8 @@ Two methods:
     ``w^T L^T M^{-1} L w`` on the surface (cotangent Laplacian ``L``, lumped mass ``M``), with
     ``w_j = 1`` at FP ``j``, ``0`` at the other FPs and on the root handle (the surface far, along
     the surface, from every FP). The solution is smooth and reproduces affine motion between
-    the handles; it is then limited to a geodesic neighbourhood of its FP (a smooth cut-off),
+    the handles; it is then limited to a geodesic neighbourhood of its FP (a smooth cut-off at a
+    few times the distance to its nearest other FP),
     clamped to be non-negative, pruned to ``max_influences`` and renormalised.
 ``"geodesic"``
     A Gaussian of the geodesic (surface) distance to each FP, radius from the FP spacing, plus
@@ -177,7 +178,7 @@ def author_weights(
     skin_parts=(),
     part_joints: dict | None = None,
     root_radius: float = 3.5,
-    support: float = 3.5,
+    support: float = 3.0,
     sigma: float | None = None,
     max_influences: int = 8,
     outer_boundary: bool = True,
@@ -204,7 +205,9 @@ def author_weights(
         The root handle is the skin farther than ``root_radius`` x FP spacing, along the
         surface, from every FP.
     support : float
-        Biharmonic weights are cut off smoothly at ``support`` x spacing of geodesic distance.
+        The biharmonic weight of each FP is cut off smoothly at ``support`` times the distance
+        from that FP to its nearest other FP (along the surface), so that it stays local where
+        the FPs are dense (the eyelids) and reaches far where they are sparse (the jaw).
     sigma : float, optional
         Gaussian radius (x spacing) of the ``geodesic`` (default 0.9) and ``gaussian``
         (default 0.6) methods, each method's best on the ICT expression benchmark.
@@ -263,7 +266,8 @@ def author_weights(
         patch[handles] = True
         patch_of = np.where(patch, own, -1)
         patch_of[handles] = np.arange(nf)
-        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T, support * spacing)
+        nn_dist, _ = cKDTree(points).query(points, k=2)
+        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T / (support * nn_dist[:, 1]), 1.0)
         w[:, 1:] = np.clip(w[:, 1:], 0.0, 1.0)
         w[:, 0] = np.clip(1.0 - w[:, 1:].sum(axis=1), 0.0, 1.0)
     # vertices off the skin: rigidly bound to their part's joint (root by default)
