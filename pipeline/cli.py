@@ -45,32 +45,26 @@ def _rig_kwargs(args) -> dict:
     return kw
 
 
-def resolve_reference(spec: str, target=None):
-    """A reference from a package path, a registered name, or ``auto``.
+def resolve_reference(spec: str, target=None, facing=None, up=None):
+    """A reference from a package path, a registered name (``human``, ``human:artist``), a
+    procedural stand-in (``procedural-human``, ``procedural-cartoon``), or ``auto``.
 
-    Returns ``(reference, path_or_None, candidates)``.
+    Returns ``(reference, path_or_None, candidates)``; ``candidates`` lists every reference's
+    score when ``auto`` chose.
     """
-    from .reference import load_reference
-    from .resources import data_dir
+    from .registry import resolve_reference as registry_resolve
 
-    p = Path(spec)
-    if p.exists():
-        return load_reference(p), str(p), []
+    spec = str(spec)
     if spec.startswith("procedural-"):
         from .procedural import procedural_reference
 
         kind = spec.split("-", 1)[1]
         if kind not in ("human", "cartoon"):
-            raise InputError(f"unknown reference '{spec}'")
+            raise InputError(f"unknown reference '{spec}' (procedural-human or procedural-cartoon)")
         return procedural_reference(None, kind), None, []
-    try:
-        shipped = data_dir("references")
-    except FileNotFoundError:
-        shipped = None
-    known = sorted(d.name for d in shipped.iterdir() if (d / "reference.json").is_file()) if shipped else []
-    if spec in known:
-        return load_reference(shipped / spec), str(shipped / spec), []
-    raise InputError(f"reference not found: no package directory or known name (known: {', '.join(known + ['procedural-human', 'procedural-cartoon'])})", spec)
+    reference, selection = registry_resolve(spec, target, facing=facing, up=up)
+    path = str(reference.path) if reference.path is not None else None
+    return reference, path, ([] if selection is None else selection.as_dict()["candidates"])
 
 
 def _load_pin(path: str) -> dict:
@@ -126,7 +120,7 @@ def cmd_rig(args) -> int:
     if not args.report and not args.out:
         raise InputError("nothing to write: give --report REPORT.json and/or --out FILE")
     target = load_mesh(args.target)
-    reference, ref_path, candidates = resolve_reference(args.reference, target)
+    reference, ref_path, candidates = resolve_reference(args.reference, target, args.facing, args.up)
     pin = _load_pin(args.pin) if args.pin else None
     animation = None
     if args.animation:
@@ -166,7 +160,7 @@ def cmd_demo(args) -> int:
             raise
         # an installation without the built-in human reference rigs from the procedural one
         reference, ref_path, _ = resolve_reference("procedural-human")
-    target, _ = procedural_head(seed=7, kind=reference.kind if reference.kind in ("human", "cartoon") else "human", subdivisions=4)
+    target, _ = procedural_head(seed=7, kind=reference.kind if reference.kind in ("human", "cartoon") else "human", subdivisions=5)
     # a sample face at another scale and place, in metres, as a scan might come
     target = dataclasses.replace(
         target.with_vertices(target.vertices * 0.0105 + [0.02, 1.55, 0.01]),
@@ -203,7 +197,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("rig", help="rig a target face from a reference", description="Rig TARGET from a reference rig.")
     p.add_argument("target", help="target face mesh: OBJ, PLY, STL, OFF, glTF/GLB or USD (usda/usdc/usdz)")
-    p.add_argument("--reference", required=True, help="reference package directory, or a reference name")
+    from .cli_references import add_reference_argument
+
+    add_reference_argument(p)
     p.add_argument("--report", help="write the rig report (JSON) here")
     p.add_argument("--out", action="append", help="write the rigged face here (repeatable; the suffix picks the format)")
     p.add_argument("--pin", help='JSON {"feature_points": {name: [x, y, z]}}: feature points fixed where given')

@@ -129,3 +129,24 @@ def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
     out = tmp_path / "never.glb"
     r = run("rig", target_obj, "--reference", ref_dir, "--out", out, "--animation", bad)
     assert r.returncode == 2 and "ear" in r.stderr and not out.exists()
+
+
+def test_auto_reference_reports_every_candidate(tmp_path, target_obj):
+    rep = tmp_path / "r.json"
+    r = run("rig", target_obj, "--report", rep, "--resolution", 160)  # --reference defaults to auto
+    assert r.returncode == 0, r.stderr
+    data = json.loads(rep.read_text())
+    names = {c["name"] for c in data["reference_candidates"]}
+    assert {"human", "cartoon"} <= names
+    assert data["reference"]["name"] in names
+    assert schema_errors(data, "rig-report") == []
+
+
+def test_demo_writes_every_format_and_a_preview(tmp_path):
+    out = tmp_path / "demo"
+    r = run("demo", "--out", out, "--resolution", 256)
+    assert r.returncode == 0, r.stderr
+    names = sorted(p.name for p in out.iterdir())
+    assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json"} <= set(names)
+    data = json.loads((out / "report.json").read_text())
+    assert data["reference"]["name"] == "human" and schema_errors(data, "rig-report") == []
