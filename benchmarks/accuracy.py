@@ -21,6 +21,7 @@ Usage::
     python benchmarks/accuracy.py --quick             # 8 targets, one speed run
     python benchmarks/accuracy.py --targets 40 --seed 3 --resolution 384 --json out.json
     python benchmarks/accuracy.py --set fp_transfer=rbf2d --set rbf_smoothing=0.01   # rig_face options
+    python benchmarks/accuracy.py --reference human   # also from a built-in reference package
 
 Needs the ICT Face Model (``../shared/data/ict-facekit`` beside the checkout, or
 ``$FACERIG_SHARED``). Prints tables and writes a JSON file; it asserts nothing.
@@ -233,12 +234,12 @@ def self_transfer(rig, references: dict, seed: int, resolution: int) -> list[dic
 
 def print_self(rows):
     print("\nself-transfer (each reference onto a re-meshed, scaled copy of itself; goal: every FP < 1 %)")
-    print(f"{'ref':>5} {'tris':>6} {'metric':>6} {'mean%':>6} {'worst%':>6} {'worst FP':<15} {'lmk':>4}")
+    print(f"{'ref':>7} {'tris':>6} {'metric':>6} {'mean%':>6} {'worst%':>6} {'worst FP':<15} {'lmk':>4}")
     for r in rows:
         if "error" in r:
-            print(f"{r['reference']:>5} {r['triangles']:>6} FAILED {r['error']}")
+            print(f"{r['reference']:>7} {r['triangles']:>6} FAILED {r['error']}")
             continue
-        print(f"{r['reference']:>5} {r['triangles']:>6} {r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} "
+        print(f"{r['reference']:>7} {r['triangles']:>6} {r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} "
               f"{r['worst_fp']:<15} {r['landmarks']:>4}")
 
 
@@ -271,29 +272,29 @@ def _f(x, fmt="{:.3f}"):
 
 
 def print_targets(rows, targets):
-    print(f"{'tgt':>3} {'ref':>5} {'crop':>6} {'tris':>6} {'scale':>8} {'expr':<22} {'metric':>6} "
+    print(f"{'tgt':>3} {'ref':>7} {'crop':>6} {'tris':>6} {'scale':>8} {'expr':<22} {'metric':>6} "
           f"{'mean%':>6} {'worst%':>6} {'worst FP':<15} {'mean cm':>7} {'lmk':>4} {'sec':>5} {'bbox':>6}")
     for r in rows:
         t = targets[r["target"]]
         expr = ",".join(t.expression)[:22] or "-"
         ref = r["combination"].split("/")[0]
         if "error" in r:
-            print(f"{t.index:>3} {ref:>5} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} FAILED {r['error']}")
+            print(f"{t.index:>3} {ref:>7} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} FAILED {r['error']}")
             continue
-        print(f"{t.index:>3} {ref:>5} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} "
+        print(f"{t.index:>3} {ref:>7} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} "
               f"{r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} {r['worst_fp']:<15} "
               f"{r['mean_cm']:>7.3f} {r['landmarks']:>4} {r['seconds']:>5.2f} {r['baseline_metric']:>6.3f}")
 
 
 def print_combinations(combos):
-    print(f"\n{'ref/target':<12} {'n':>3} {'fail':>4} {'metric':>7} {'median':>7} {'max':>6} {'worst':>5} "
+    print(f"\n{'ref/target':<14} {'n':>3} {'fail':>4} {'metric':>7} {'median':>7} {'max':>6} {'worst':>5} "
           f"{'mean%':>6} {'worst%':>6} {'mean cm':>7} {'worst cm':>8} {'lmk':>5} {'sec':>5} {'bbox':>6}  vs {PAPER_BEST}")
     for name, s in combos.items():
         if "metric_mean" not in s:
-            print(f"{name:<12} {s['runs']:>3} {s['failed']:>4}  all failed")
+            print(f"{name:<14} {s['runs']:>3} {s['failed']:>4}  all failed")
             continue
         verdict = "beats" if s["beats_paper"] else "does not beat"
-        print(f"{name:<12} {s['runs']:>3} {s['failed']:>4} {s['metric_mean']:>7.3f} {s['metric_median']:>7.3f} "
+        print(f"{name:<14} {s['runs']:>3} {s['failed']:>4} {s['metric_mean']:>7.3f} {s['metric_median']:>7.3f} "
               f"{s['metric_max']:>6.2f} {s['worst_target']:>5} {s['mean_pct']:>6.2f} {s['worst_pct']:>6.2f} "
               f"{s['mean_cm']:>7.3f} {s['worst_cm']:>8.3f} {s['landmarks_mean']:>5.0f} {s['seconds_mean']:>5.2f} "
               f"{s['baseline_metric_mean']:>6.3f}  {verdict}")
@@ -327,11 +328,13 @@ def _progress(msg):
 
 
 def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick: bool = False,
-        ict_path=None, speed_repeats: int | None = None, log=_progress) -> dict:
+        ict_path=None, speed_repeats: int | None = None, extra_references: dict | None = None,
+        log=_progress) -> dict:
     """Build the targets, rig each from both references and summarise (returns the JSON dict)."""
     ict_path = ict_path or ict_model_path(__file__)
     model = ict_model(ict_path)
     references = {crop: ict_reference(model, crop) for crop in REFERENCE_CROPS}
+    references.update(extra_references or {})
     t0 = time.perf_counter()
     targets = {}
     for i in range(n_targets):
@@ -346,7 +349,7 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
             done = f"metric {row['metric']:.3f}" if "metric" in row else "FAILED"
             log(f"  target {i:>3} ({tgt.crop}, {tgt.mesh.n_triangles} triangles) from {crop}: {done}")
     combos = {f"{r}/{g}": summarize([x for x in rows if x["combination"] == f"{r}/{g}"], targets)
-              for r in REFERENCE_CROPS for g in TARGET_GROUPS}
+              for r in references for g in TARGET_GROUPS}
     combos["all"] = summarize(rows, targets)
     by_crop = {c: summarize([x for x in rows if targets[x["target"]].crop == c], targets)
                for c in sorted({t.crop for t in targets.values()})}
@@ -389,6 +392,8 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="8 targets and a single speed run")
     parser.add_argument("--set", dest="options", action="append", default=[], metavar="KEY=VALUE",
                         help="an option passed to rig_face (repeatable), e.g. --set fp_transfer=rbf2d")
+    parser.add_argument("--reference", dest="references", action="append", default=[], metavar="NAME|PATH",
+                        help="also rig every target from this reference (a built-in name or a package)")
     parser.add_argument("--speed-only", action="store_true", help="only the 25k-triangle speed line")
     parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
     args = parser.parse_args(argv)
@@ -419,8 +424,14 @@ def main(argv=None) -> int:
         print(f"\nwrote {args.json}")
         return 0
     try:
+        from pipeline.registry import resolve_reference
+
+        extra = {}
+        for spec in args.references:
+            ref = resolve_reference(spec)[0]
+            extra[ref.name] = ref
         report = run(rig_face, n_targets=n, seed=args.seed, resolution=args.resolution, quick=args.quick,
-                     ict_path=args.ict)
+                     ict_path=args.ict, extra_references=extra)
         report["config"]["rig_options"] = options
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
