@@ -1,19 +1,21 @@
 """Accuracy of the feature-point transfer on re-meshed random ICT faces.
 
 Reference: the ICT Face Model neutral (face-only or whole-head crop) with its 20 feature points
-(FP) and stand-in Gaussian weights. Targets: seeded random ICT identities (identity weights drawn
-from N(0, 1)), some with up to three expressions (weights 0.2..0.7), each re-meshed to another topology and density
-(2k to 50k triangles), scaled by 0.01 to 100 and translated; half are face-only (the full face
-area or the narrow, mask-like area), half whole heads. Ground truth: the FP of the target before
-re-meshing, moved by the same scale and translation.
+(FP) and stand-in Gaussian weights. Targets: seeded random ICT identities (identity weights
+drawn from N(0, 1)), some with up to three expressions (weights 0.2..0.7), each re-meshed to
+another topology and density (2k to 50k triangles), scaled by 0.01 to 100 and translated; half
+are face-only (the full face area or the narrow, mask-like area), half whole heads. Ground
+truth: the FP of the target before re-meshing, moved by the same scale and translation.
 
 Every target is rigged from both references, which gives the four crop combinations
-(reference face / whole x target face / whole). The metric is the paper's: the sum over the 20
-FP of the distance between the transferred and the true FP, divided by the diagonal of the
-target's bounding box (the paper's best face scores 1.17). Column ``bbox`` gives the same metric
-for a baseline that only maps the reference's bounding box onto the target's. A self-transfer
-table (each reference onto re-meshed copies of itself) gives the method's noise floor. Errors are also given per FP, in % of
-the diagonal and in cm of the ICT model (the distance divided by the applied scale).
+(reference face / whole x target face / whole); ``--reference`` adds built-in or packaged
+references. The metric is the paper's: the sum over the 20 FP of the distance between the
+transferred and the true FP, divided by the diagonal of the target's bounding box (the paper's
+best face scores 1.17). Errors are also given per FP, in % of the diagonal and in cm of the ICT
+model (the distance divided by the applied scale). Column ``bbox`` gives the metric of a
+baseline that only maps the reference's bounding box onto the target's. A self-transfer table
+(each reference onto re-meshed, scaled copies of itself) gives the method's noise floor, and a
+speed line the per-stage times of a 25k-triangle target.
 
 Usage::
 
