@@ -67,19 +67,6 @@ def resolve_reference(spec: str, target=None, facing=None, up=None):
     return reference, path, ([] if selection is None else selection.as_dict()["candidates"])
 
 
-def _load_pin(path: str) -> dict:
-    try:
-        data = json.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("file not found", path) from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"invalid JSON ({exc})", path) from None
-    fps = data.get("feature_points") if isinstance(data, dict) else None
-    if not isinstance(fps, dict) or not fps:
-        raise InputError('expected {"feature_points": {name: [x, y, z], ...}}', path)
-    return fps
-
-
 def _write_outputs(result, outputs, report_path, report_extra: dict, max_influences=None, animation=None) -> list:
     """Write every output, then the report; on any failure remove what this run wrote."""
     from .io_atomic import atomic_write_text
@@ -114,6 +101,7 @@ def _write_preview(result, path) -> None:
 
 
 def cmd_rig(args) -> int:
+    from .cli_references import read_feature_points
     from .load import load_mesh
     from .rig import rig_face
 
@@ -121,7 +109,7 @@ def cmd_rig(args) -> int:
         raise InputError("nothing to write: give --report REPORT.json and/or --out FILE")
     target = load_mesh(args.target)
     reference, ref_path, candidates = resolve_reference(args.reference, target, args.facing, args.up)
-    pin = _load_pin(args.pin) if args.pin else None
+    pin = read_feature_points(args.pin) if args.pin else None
     animation = None
     if args.animation:
         from .animation import load_animation
@@ -147,7 +135,6 @@ def cmd_rig(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    from .load import load_mesh  # noqa: F401  (same code path as users)
     from .procedural import procedural_head
     from .rig import rig_face
 

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InputError
+from .schemas import read_json
 
 REFERENCE_HELP = "reference rig: a registered name (see `facerig references list`), a package directory, or auto"
 
@@ -61,12 +62,7 @@ def register_cli(subparsers) -> None:
 
 def read_feature_points(path) -> dict:
     """``{"feature_points": {name: [x, y, z]}}`` (or the inner dict alone) as numpy points."""
-    try:
-        doc = json.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("feature point file not found", path) from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"feature point file is not valid JSON ({exc})", path) from None
+    doc = read_json(path, "feature point file")
     fps = doc.get("feature_points", doc) if isinstance(doc, dict) else None
     if not isinstance(fps, dict) or not fps:
         raise InputError('expected {"feature_points": {"nose_tip": [x, y, z], ...}}', path)

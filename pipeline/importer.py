@@ -14,7 +14,6 @@ on the surface point nearest its joint (or where ``feature_points`` puts it).
 from __future__ import annotations
 
 import base64
-import json
 import os
 from pathlib import Path
 
@@ -22,6 +21,7 @@ import numpy as np
 
 from .conventions import FP_NAMES, ROOT_JOINT
 from .errors import InputError
+from .schemas import read_json
 from .mesh import FaceMesh
 from .reference import Reference, influences_to_csr, top_k_influences
 
@@ -33,12 +33,7 @@ def read_joint_map(path: str | os.PathLike | None) -> dict:
     """A joint map file: ``{"joint name": "fp name", ...}`` (optionally under ``"joints"``)."""
     if path is None:
         return {}
-    try:
-        doc = json.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("joint map not found", path) from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"joint map is not valid JSON ({exc})", path) from None
+    doc = read_json(path, "joint map")
     doc = doc.get("joints", doc) if isinstance(doc, dict) else doc
     if not isinstance(doc, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in doc.items()):
         raise InputError('joint map must be {"joint name": "feature point name", ...}', path)

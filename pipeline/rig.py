@@ -14,7 +14,6 @@ from contextlib import contextmanager
 import numpy as np
 import scipy.sparse as sp
 
-from .conventions import FP_NAMES
 from .depth import DepthImage, _bbox_framing, canonical_mesh, frame_candidates, frontal_depth, render_depth, with_resolution
 from .orient import orientation
 from .descriptors import Step, parse_sequence
@@ -23,7 +22,7 @@ from .mesh import FaceMesh
 from .reference import Reference, top_k_influences
 from .register import RegisterOptions, register, registration_residual, warp_2d
 from .registry import get_registry
-from .result import LandmarkPairs, RigResult
+from .result import RigResult
 from .transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
 
 _REF_DEPTH: "weakref.WeakKeyDictionary[Reference, dict]" = weakref.WeakKeyDictionary()

@@ -9,6 +9,20 @@ from .errors import InputError
 from .resources import data_dir
 
 
+def read_json(path, what: str = "file"):
+    """Parse a JSON file; a missing or malformed file is an :class:`InputError` naming it."""
+    from pathlib import Path
+
+    try:
+        return json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(f"{what} not found", path) from None
+    except IsADirectoryError:
+        raise InputError(f"{what} is a directory, expected a JSON file", path) from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"{what} is not valid JSON ({exc})", path) from None
+
+
 @lru_cache(maxsize=None)
 def load_schema(name: str) -> dict:
     """The schema ``schemas/<name>.schema.json`` as a dict."""
