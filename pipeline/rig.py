@@ -124,7 +124,7 @@ def rig_face(
     max_influences: int = 8,
     projection: str = "closest",
     weight_method: str = "barycentric",
-    rbf_smoothing: float = 1e-3,
+    rbf_smoothing: float = 0.3,
     fp_transfer: str = "rbf3d",
     pin: dict | None = None,
     register_options: RegisterOptions | None = None,
