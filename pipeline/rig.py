@@ -46,6 +46,8 @@ def reference_depth(reference: Reference, resolution: int, framing: str) -> Dept
 #: Resolution and descriptor steps used to tell the framing hypotheses of a target apart.
 HYPOTHESIS_RESOLUTION = 160
 HYPOTHESIS_STEPS = 4
+#: Residuals within this fraction of the best count as a tie between framing hypotheses.
+NEAR_TIE = 0.10
 
 
 def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing, up, skin_parts, framing: str,
@@ -55,8 +57,8 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
     Each hypothesis of :func:`pipeline.depth.frame_candidates` is registered against the
     reference at a low resolution with the first steps of the sequence; the one whose depth
     agrees best with the reference's once registered wins
-    (:func:`pipeline.register.registration_residual`; ties go to the most protruding
-    candidate). Returns the image and the score of every hypothesis.
+    (:func:`pipeline.register.registration_residual`); among near-ties (within
+    :data:`NEAR_TIE`), the widest window. Returns the image and the score of every hypothesis.
     """
     orient = orientation(facing, up, target.up_axis)
     mesh_c = canonical_mesh(target, orient, skin_parts)
@@ -73,7 +75,11 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
             low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
             pairs, _ = register(src, low, descriptors, quick)
             scores.append(registration_residual(src, low, pairs))
-        best = int(np.argmin(scores))  # first of the best: the most protruding
+        # Near-ties are common (a snout or lips register about as well as the nose): among the
+        # hypotheses within NEAR_TIE of the best, take the widest face, since the face is widest
+        # at the nose and narrows towards the mouth and chin.
+        near = [i for i, v in enumerate(scores) if v <= min(scores) * (1.0 + NEAR_TIE)]
+        best = max(near, key=lambda i: (candidates[i].half_size, -i))
     else:
         best = 0
     hypotheses = [
