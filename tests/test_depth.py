@@ -2,9 +2,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from pipeline.depth import Framing, _bbox_framing, canonical_mesh, frontal_depth, render_depth
+from pipeline.depth import frontal_depth
 from pipeline.mesh import FaceMesh
-from pipeline.orient import orientation
 from pipeline.procedural import procedural_head
 
 
