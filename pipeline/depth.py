@@ -31,6 +31,8 @@ WINDOW_HALF_SIZE = 0.78
 WINDOW_CENTER_ABOVE_NOSE = 0.12
 #: A surface faces the viewer when its normal is within this angle (degrees) of +z.
 FRONT_FACING_DEG = 60.0
+#: The face front reaches at most this far behind the nose tip, in units of its width W.
+FACE_DEPTH_CAP = 0.5
 
 
 @dataclass(frozen=True)
@@ -237,6 +239,13 @@ def _probe(mesh_c: FaceMesh, orient: Orientation, probe_resolution: int) -> _Pro
     return _Probe(probe, smooth, labels)
 
 
+def _band_width(region: np.ndarray, r0: int, px: float) -> float | None:
+    """Width of ``region`` in the three rows around row ``r0`` (None when empty)."""
+    band = region[max(0, r0 - 1) : r0 + 2]
+    cols = np.nonzero(band.any(axis=0))[0]
+    return None if len(cols) == 0 else (cols.max() - cols.min() + 1) * px
+
+
 def _framing_at(p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, method: str = "face") -> Framing | None:
     """The face window around the nose tip at probe pixel (r0, c0), or None."""
     probe = p.image
@@ -244,9 +253,16 @@ def _framing_at(p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, 
     lab = p.front[r0, c0]
     if lab == 0:
         return None
-    band = (p.front == lab)[max(0, r0 - 1) : r0 + 2]
-    cols = np.nonzero(band.any(axis=0))[0]
-    width = (cols.max() - cols.min() + 1) * px
+    region = p.front == lab
+    width = _band_width(region, r0, px)
+    # Hair, a hood or a scan's rim beside the cheeks can face the viewer too, but lies far
+    # behind the nose tip: keep only the front within FACE_DEPTH_CAP * W of the tip's depth
+    # (one pass: a bald head's W does not change).
+    depth_world = p.smooth * (2.0 * probe.framing.half_size)
+    relief = depth_world - depth_world[r0, c0]
+    capped = _band_width(region & (relief < FACE_DEPTH_CAP * width), r0, px)
+    if capped is not None:
+        width = min(width, capped)
     # a protruding snout or jaw can leave only a narrow front at the tip's height: the face is
     # never narrower than half the head's silhouette there
     sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
@@ -284,7 +300,9 @@ def frame_candidates(
        the view direction; its connected part around the candidate is the face front;
     3. W, the width of that face front at the candidate's height (cheek to cheek: the sides of
        a head turn away, so ears and the back of the head do not count, and a face-only crop
-       gives about the same W as a whole head), but at least half the silhouette's width;
+       gives about the same W as a whole head), leaving out what lies more than
+       ``FACE_DEPTH_CAP * W`` behind the tip (hair beside the cheeks), but at least half the
+       silhouette's width;
     4. the window is a square of half size ``WINDOW_HALF_SIZE * W``, centred on the candidate
        horizontally and ``WINDOW_CENTER_ABOVE_NOSE * W`` above it.
 
