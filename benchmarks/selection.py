@@ -9,7 +9,9 @@ The labelled set (seeded, so every run is the same):
   caricatures of ICT identities (eyes enlarged, nose shrunk, skull inflated by space warps);
   procedural cartoon heads.
 
-    python benchmarks/selection.py [--n 40] [--json benchmarks/results/selection.json]
+    python benchmarks/selection.py [--n 40] [--seed-offset 0] [--json benchmarks/results/selection.json]
+
+``--seed-offset`` adds to every seed, to check a result on faces other than the default set.
 """
 
 from __future__ import annotations
@@ -97,16 +99,18 @@ def procedural_faces(n, seed, kind):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=40, help="faces of each source and kind")
+    ap.add_argument("--seed-offset", type=int, default=0, help="added to every seed (0: the default set)")
     ap.add_argument("--json", default="benchmarks/results/selection.json")
     a = ap.parse_args(argv)
+    o = a.seed_offset
     refs = [load_reference(e.path) for e in list_references()]
     sets = {
-        ("human", "makehuman"): lambda: makehuman_faces(a.n, 1000, "human"),
-        ("cartoon", "makehuman"): lambda: makehuman_faces(a.n, 2000, "cartoon"),
-        ("human", "ict"): lambda: ict_faces(a.n // 2, 3000),
-        ("cartoon", "ict caricature"): lambda: ict_faces(a.n // 2, 4000, caricature=True),
-        ("human", "procedural"): lambda: procedural_faces(a.n // 2, 5000, "human"),
-        ("cartoon", "procedural"): lambda: procedural_faces(a.n // 2, 6000, "cartoon"),
+        ("human", "makehuman"): lambda: makehuman_faces(a.n, 1000 + o, "human"),
+        ("cartoon", "makehuman"): lambda: makehuman_faces(a.n, 2000 + o, "cartoon"),
+        ("human", "ict"): lambda: ict_faces(a.n // 2, 3000 + o),
+        ("cartoon", "ict caricature"): lambda: ict_faces(a.n // 2, 4000 + o, caricature=True),
+        ("human", "procedural"): lambda: procedural_faces(a.n // 2, 5000 + o, "human"),
+        ("cartoon", "procedural"): lambda: procedural_faces(a.n // 2, 6000 + o, "cartoon"),
     }
     kinds = sorted({r.kind for r in refs})
     rows = []
@@ -137,7 +141,7 @@ def main(argv=None):
     print(f"\naccuracy {100 * acc:.1f} %")
     out = Path(a.json)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"accuracy": acc, "n": len(rows), "rows": rows}, indent=1) + "\n")
+    out.write_text(json.dumps({"accuracy": acc, "n": len(rows), "seed_offset": o, "rows": rows}, indent=1) + "\n")
     print(f"wrote {out}")
     return 0
 

@@ -13,9 +13,22 @@ pixel, so that a mesh with open eye holes and one with eyeballs compare by their
 The descriptor is stored in the package's ``reference.json`` under ``descriptor`` together with
 the SHA-256 of the rig file, and recomputed when the rig has changed.
 
+Depth alone is dominated by what the whole surface does, and a human face with cartoon eyes
+(large openings, a small nose) still images much like a human. So the descriptor also carries
+three proportions of the face, each in units of the face width W at the nose
+(:func:`face_proportions`): the area of the openings (eyes, mouth) of the inner face over W
+squared, found on the skin alone (:func:`largest_piece`: eyeballs are
+separate pieces) as holes in the face or pits deeper than their surroundings by
+``OPENING_DEPTH`` W; the depth of the eyes behind the nose tip; and the nose protrusion over the
+cheeks.
+
 ``choose_reference(target, candidates)`` computes the target's descriptor and scores every
-candidate: ``distance`` is the RMS difference of the two descriptors, ``similarity`` is
-``1 / (1 + distance / DISTANCE_SCALE)``; the most similar candidate wins (ties: by name).
+candidate: ``distance`` (:func:`descriptor_distance`) is the root mean square of four
+normalized differences, the RMS difference of the depth grids over ``GRID_SCALE`` and each
+proportion's difference over its entry in ``PROPORTION_SCALES`` (each scale is about the
+difference between a human and a cartoon face, so 1.0 is a human-to-cartoon gap and every
+part counts alike); ``similarity`` is ``1 / (1 + distance / DISTANCE_SCALE)``; the most
+similar candidate wins (ties: by name).
 """
 
 from __future__ import annotations
@@ -33,11 +46,21 @@ from .errors import InputError
 from .io_atomic import atomic_write_text
 from .mesh import FaceMesh
 
-DESCRIPTOR_METHOD = "depth-grid-v3"
+DESCRIPTOR_METHOD = "depth-grid-v4"
 GRID = 24
 RESOLUTION = 160
+#: The proportions appended to the depth grid, in this order.
+PROPORTIONS = ("opening_area", "eye_depth", "nose_protrusion")
+#: Normalizing scale of each proportion (about its human-to-cartoon difference).
+PROPORTION_SCALES = (0.02, 0.09, 0.1)
+#: Normalizing scale of the RMS difference of the depth grids.
+GRID_SCALE = 0.25
+#: Depth (fraction of the face width) by which a pit lies behind its surroundings to count as
+#: an opening, and the width of the surroundings it is compared with.
+OPENING_DEPTH = 0.06
+OPENING_WINDOW = 0.25
 #: Distance at which the similarity falls to 1/2.
-DISTANCE_SCALE = 0.05
+DISTANCE_SCALE = 0.2
 
 
 @dataclass(frozen=True)
@@ -70,11 +93,12 @@ class Selection:
 
 def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None = None, skin_parts=(),
                      grid: int = GRID, resolution: int = RESOLUTION) -> np.ndarray:
-    """The compact frontal-depth descriptor of a face: ``(2 * grid * grid,)`` float64.
+    """The compact frontal-depth descriptor of a face: ``(2 * grid * grid + 3,)`` float64.
 
-    The first half is the depth relative to the nose tip on a ``grid x grid`` lattice over the
-    nose-centred window (background filled with the deepest face value), the second the face
-    coverage of each cell (0..1), weighted by one half.
+    The first ``grid * grid`` values are the depth relative to the nose tip on a
+    ``grid x grid`` lattice over the nose-centred window (background filled with the deepest
+    face value), the next ``grid * grid`` the face coverage of each cell (0..1), weighted by one
+    half, the last three the :data:`PROPORTIONS` of :func:`face_proportions`.
     """
     from .depth import frontal_depth
 
@@ -87,30 +111,102 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     # openings inside the face (eyes, mouth, nostrils: open in one mesh, closed in another)
     # take the depth of the nearest face pixel, so that only the surface itself is compared
     filled = ndimage.binary_fill_holes(mask)
+    holes = filled & ~mask
     _, (ri, ci) = ndimage.distance_transform_edt(~mask, return_indices=True)
-    depth = np.where(filled & ~mask, depth[ri, ci], depth)
-    mask = filled
-    full = np.where(mask, depth, face.max())
-    r_n, c_n = nose_tip_pixel(mask, full)
-    row = np.flatnonzero(mask[r_n])
+    surface = np.where(holes, depth[ri, ci], depth)
+    full = np.where(filled, surface, face.max())
+    r_n, c_n = nose_tip_pixel(filled, full)
+    row = np.flatnonzero(filled[r_n])
     side = float(row.max() - row.min() + 1)  # the face's width at the nose
     rc, cc = r_n - 0.1 * side, (row.max() + row.min()) / 2
     # depth from the nose tip, as a fraction of the face's width
-    rel = (full - full[r_n, c_n]) * (depth.shape[1] / side)
+    to_width = depth.shape[1] / side
+    rel = (full - full[r_n, c_n]) * to_width
+    # eye openings are measured on the skin alone (the largest connected piece of the imaged
+    # surface), so that a face with eyeballs and one without compare by their eyelids
+    skin_mask = largest_piece(mesh, skin_parts)
+    if skin_mask.all() and not skin_parts:
+        skin_depth, skin = depth, mask
+    else:
+        sub, _ = mesh.submesh(skin_mask)
+        skin_img = frontal_depth(sub, resolution=resolution, facing=facing, up=up, framing=img.framing)
+        skin_depth, skin = np.asarray(skin_img.depth, dtype=np.float64), np.asarray(skin_img.mask, dtype=bool) & filled
+        if skin.sum() < 16:  # the largest piece is not the visible face: measure on all of it
+            skin_depth, skin = depth, mask
+    raw = (skin_depth - full[r_n, c_n]) * to_width
+    proportions = face_proportions(raw, filled, filled & ~skin, (r_n, cc), side)
     sigma = side / grid / 2.0
     rel = ndimage.gaussian_filter(rel, sigma, mode="nearest")
-    cover = ndimage.gaussian_filter(mask.astype(np.float64), sigma, mode="constant")
+    cover = ndimage.gaussian_filter(filled.astype(np.float64), sigma, mode="constant")
     t = (np.arange(grid) + 0.5) / grid - 0.5
     rr, cc2 = np.meshgrid(rc + t * side, cc + t * side, indexing="ij")
     coords = np.stack([rr.ravel() - 0.5, cc2.ravel() - 0.5])
     d = ndimage.map_coordinates(rel, coords, order=1, mode="nearest")
     c = ndimage.map_coordinates(cover, coords, order=1, mode="constant", cval=0.0)
-    return np.concatenate([d, 0.5 * c])
+    return np.concatenate([d, 0.5 * c, proportions])
+
+
+def face_proportions(raw: np.ndarray, face: np.ndarray, holes: np.ndarray, nose: tuple, side: float) -> np.ndarray:
+    """Opening area, eye depth and nose protrusion of a face, in units of its width.
+
+    Parameters
+    ----------
+    raw : (H, W) array
+        Depth of the skin from the nose tip, in face widths.
+    face, holes : (H, W) bool arrays
+        The face with its openings filled, and the pixels of it where the skin is missing.
+    nose : (row, col)
+        The nose tip's row and the face's middle column at that row.
+    side : float
+        The face width at the nose, in pixels.
+
+    Returns
+    -------
+    (3,) array
+        The :data:`PROPORTIONS`. Openings are the holes and the pits more than
+        ``OPENING_DEPTH`` behind a grey opening of ``OPENING_WINDOW`` face widths; their area
+        is counted on the inner face (farther than 0.1 widths from its outline), over the
+        width squared. The skin with its openings filled by the nearest other skin
+        depth and smoothed by 1/48 width gives the eye depth (mean of the points 0.2 above the
+        tip and 0.17 to either side) and the nose protrusion (mean depth of the cheek points
+        0.25 to either side of the tip).
+    """
+    r_n, c_m = nose
+    # the inner face: farther than a tenth of the width from its outline
+    inner = ndimage.distance_transform_edt(np.pad(face, 1))[1:-1, 1:-1] > 0.1 * side
+    k = max(3, int(OPENING_WINDOW * side))
+    closed = np.where(holes | ~face, raw[face & ~holes].max(), raw)
+    openings = face & (holes | (closed - ndimage.grey_opening(closed, size=(k, k)) > OPENING_DEPTH))
+    area = float((inner & openings).sum()) / side**2
+    _, (ri, ci) = ndimage.distance_transform_edt(openings | ~face, return_indices=True)
+    skin = np.where(openings | ~face, closed[ri, ci], closed)
+    skin = ndimage.gaussian_filter(skin, side / 48.0, mode="nearest")
+    pts = np.array([[r_n - 0.2 * side] * 2 + [r_n] * 2, [c_m - 0.17 * side, c_m + 0.17 * side, c_m - 0.25 * side, c_m + 0.25 * side]])
+    eye_l, eye_r, cheek_l, cheek_r = ndimage.map_coordinates(skin, pts, order=1, mode="nearest")
+    return np.array([area, 0.5 * (eye_l + eye_r), 0.5 * (cheek_l + cheek_r)])
+
+
+def largest_piece(mesh: FaceMesh, parts=()) -> np.ndarray:
+    """(T,) bool: the triangles of the largest edge-connected piece (most triangles) of the
+    named parts (all parts when empty) — the skin, without separate eyeballs or teeth."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    sel = mesh.part_mask(parts) if parts else np.ones(mesh.n_triangles, dtype=bool)
+    tris = mesh.triangles[sel]
+    edges = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]]])
+    n = mesh.n_vertices
+    graph = coo_matrix((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n, n))
+    _, label = connected_components(graph, directed=False)
+    piece = label[mesh.triangles[:, 0]]
+    sizes = np.bincount(piece[sel], minlength=label.max() + 1)
+    return sel & (piece == int(np.argmax(sizes)))
 
 
 def nose_tip_pixel(mask: np.ndarray, depth: np.ndarray, rows=(0.35, 0.85), strip: float = 0.12) -> tuple[int, int]:
     """The most frontal pixel of the central vertical strip of the face (``strip`` x its width
-    on either side of its middle), between ``rows`` fractions of its height: the nose tip."""
+    on either side of its middle), between ``rows`` fractions of its height: the nose tip.
+    """
     r, c = np.nonzero(mask)
     r0, r1, c0, c1 = r.min(), r.max(), c.min(), c.max()
     width = c1 - c0 + 1
@@ -124,11 +220,18 @@ def nose_tip_pixel(mask: np.ndarray, depth: np.ndarray, rows=(0.35, 0.85), strip
 
 
 def descriptor_distance(a: np.ndarray, b: np.ndarray) -> float:
-    """RMS difference of two descriptors of the same method."""
+    """Distance of two descriptors of the same method: the root mean square of the RMS
+    difference of their depth grids over ``GRID_SCALE`` and of each proportion's difference
+    over its ``PROPORTION_SCALES`` entry."""
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     if a.shape != b.shape:
         raise InputError(f"descriptors of different sizes ({a.size} and {b.size})")
-    return float(np.sqrt(np.mean((a - b) ** 2)))
+    n = len(PROPORTIONS)
+    if a.size <= n:
+        raise InputError(f"a descriptor of {a.size} values is too short for method {DESCRIPTOR_METHOD}")
+    diff = a - b
+    terms = np.concatenate([[np.sqrt(np.mean(diff[:-n] ** 2)) / GRID_SCALE], diff[-n:] / np.asarray(PROPORTION_SCALES)])
+    return float(np.sqrt(np.mean(terms**2)))
 
 
 def _rig_digest(directory: Path, manifest: dict) -> str:
@@ -164,6 +267,7 @@ def store_descriptor(directory: str | os.PathLike) -> dict:
     manifest["descriptor"] = {
         "method": DESCRIPTOR_METHOD,
         "grid": GRID,
+        "proportions": list(PROPORTIONS),
         "rig_sha256": _rig_digest(directory, manifest),
         "values": [round(float(x), 5) for x in values],
     }
