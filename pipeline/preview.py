@@ -47,6 +47,7 @@ def render_view(
     vertex_colors: np.ndarray | None = None,
     points: dict | None = None,
     point_color=(255, 0, 0),
+    background=(0.12, 0.12, 0.12),
 ) -> Image.Image:
     """An orthographic shaded picture of ``mesh``.
 
@@ -62,6 +63,7 @@ def render_view(
         Colours interpolated over the triangles (grey when absent).
     points : dict of str to (3,) array, optional
         Points to draw (feature points), in mesh coordinates.
+    background : RGB in [0, 1]
     """
     o = orientation(facing, up, mesh.up_axis)
     r = _view_rotation(view)
@@ -77,7 +79,7 @@ def render_view(
     origins = np.column_stack([xy, np.full(len(xy), z0)])
     dirs = np.tile([0.0, 0.0, -1.0], (len(xy), 1))
     tri, ray, loc = m.intersector.intersects_id(origins, dirs, multiple_hits=False, return_locations=True)
-    img = np.full((size * size, 3), 0.12)
+    img = np.tile(np.asarray(background, dtype=np.float64), (size * size, 1))
     n = m.triangle_normals[tri]
     light = np.array([0.35, 0.45, 0.82])
     light /= np.linalg.norm(light)
@@ -99,6 +101,13 @@ def render_view(
             py = (0.5 - (q[1] - c[1]) / (2 * half)) * size
             draw.ellipse([px - rad, py - rad, px + rad, py + rad], fill=tuple(point_color), outline=(255, 255, 255))
     return pic
+
+
+def joint_colors(weights: np.ndarray) -> np.ndarray:
+    """(V, 3) colours of one joint's weights: a white-blue-red ramp (0, 0.5, 1)."""
+    w = np.clip(np.asarray(weights, dtype=np.float64), 0.0, 1.0)[:, None]
+    low, mid, high = np.array([0.92, 0.92, 0.92]), np.array([0.24, 0.43, 0.9]), np.array([0.9, 0.16, 0.12])
+    return np.where(w < 0.5, low + (mid - low) * (w * 2), mid + (high - mid) * (w * 2 - 1))
 
 
 def weight_colors(weights, joint_names=None) -> np.ndarray:
