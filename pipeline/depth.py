@@ -156,10 +156,7 @@ class DepthImage:
 
 def canonical_mesh(mesh: FaceMesh, orient: Orientation, skin_parts=()) -> FaceMesh:
     """The mesh (restricted to ``skin_parts`` when given) in the canonical frame."""
-    if skin_parts and mesh.part_of_triangle is not None:
-        sel = mesh.part_mask(skin_parts)
-        if sel.any():
-            mesh, _ = mesh.submesh(sel)
+    mesh = mesh.restricted_to(skin_parts)
     return FaceMesh(orient.to_canonical(mesh.vertices), mesh.triangles, source=mesh.source)
 
 

@@ -126,6 +126,15 @@ class FaceMesh:
         """The same mesh with other vertex positions (normals dropped unless given)."""
         return replace(self, vertices=vertices, normals=normals)
 
+    def restricted_to(self, parts) -> "FaceMesh":
+        """The mesh of the named parts only; the whole mesh when ``parts`` is empty, the mesh
+        has no parts, or none of its parts is named."""
+        if parts and self.part_of_triangle is not None:
+            sel = self.part_mask(parts)
+            if sel.any():
+                return self.submesh(sel)[0]
+        return self
+
     def submesh(self, triangle_mask: np.ndarray) -> tuple["FaceMesh", np.ndarray]:
         """The mesh of the selected triangles and the original index of each kept vertex."""
         tris = self.triangles[triangle_mask]

@@ -260,19 +260,15 @@ def procedural_reference(seed: int | None = None, kind: str = "human", subdivisi
 
     Joint 0 is the root (at the head's centre); one joint per feature point sits at the FP.
     """
-    import scipy.sparse as sp
-
     from .conventions import ROOT_JOINT
     from .falloff import falloff_weights
-    from .reference import Reference, top_k_influences
+    from .reference import Reference, influences_to_csr, top_k_influences
 
     mesh, fps = procedural_head(seed, kind, subdivisions)
     names = (ROOT_JOINT,) + tuple(fps)
     positions = np.vstack([mesh.bounds.mean(axis=0), [fps[n] for n in fps]])
     idx, val = top_k_influences(falloff_weights(mesh.vertices, positions), 8)
-    v = mesh.n_vertices
-    w = sp.csr_matrix((val.ravel(), (np.repeat(np.arange(v), idx.shape[1]), idx.ravel())), shape=(v, len(names)))
-    w.eliminate_zeros()
+    w = influences_to_csr(idx, val, len(names))
     return Reference(
         name=name or f"procedural-{kind}",
         kind=kind,
@@ -281,7 +277,7 @@ def procedural_reference(seed: int | None = None, kind: str = "human", subdivisi
         joint_names=names,
         joint_parents=(-1,) + (0,) * len(fps),
         joint_positions=positions,
-        weights=w.astype(np.float32),
+        weights=w,
         units="cm",
         meters_per_unit=0.01,
         skin_parts=(),

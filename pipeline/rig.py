@@ -12,14 +12,13 @@ import weakref
 from contextlib import contextmanager
 
 import numpy as np
-import scipy.sparse as sp
 
 from .depth import DepthImage, _bbox_framing, canonical_mesh, frame_candidates, frontal_depth, render_depth, with_resolution
 from .orient import orientation
 from .descriptors import Step, parse_sequence
 from .errors import InputError
 from .mesh import FaceMesh
-from .reference import Reference, top_k_influences
+from .reference import Reference, influences_to_csr, top_k_influences
 from .register import RegisterOptions, register, registration_residual, warp_2d
 from .registry import get_registry
 from .result import RigResult
@@ -95,14 +94,6 @@ def _timed(timings: dict, name: str):
     t0 = time.perf_counter()
     yield
     timings[name] = timings.get(name, 0.0) + time.perf_counter() - t0
-
-
-def _skin(mesh: FaceMesh, parts) -> FaceMesh:
-    if parts and mesh.part_of_triangle is not None:
-        sel = mesh.part_mask(parts)
-        if sel.any():
-            return mesh.submesh(sel)[0]
-    return mesh
 
 
 def _pins(pin, target: FaceMesh) -> dict:
@@ -219,7 +210,7 @@ def rig_face(
             s3 = np.vstack([s3, [reference.feature_points[n] for n in pins]])
             t3 = np.vstack([t3, list(pins.values())])
         warp = fit_warp_3d(s3, t3, src_img, tgt_img, smoothing=rbf_smoothing)
-        tgt_skin = _skin(target, skin_parts)
+        tgt_skin = target.restricted_to(skin_parts)
         fp_names = list(reference.feature_points)
         fp_src = np.array([reference.feature_points[n] for n in fp_names])
         if fp_transfer == "rbf2d":
@@ -251,12 +242,7 @@ def rig_face(
         dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
         dense = methods[weight_method](reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist)
         idx, val = top_k_influences(np.asarray(dense, dtype=np.float64), int(max_influences))
-        v = target.n_vertices
-        weights = sp.csr_matrix(
-            (val.ravel(), (np.repeat(np.arange(v), idx.shape[1]), idx.ravel())), shape=(v, len(reference.joint_names))
-        )
-        weights.eliminate_zeros()
-        weights = weights.astype(np.float32)
+        weights = influences_to_csr(idx, val, len(reference.joint_names))
 
     quality = {
         "landmarks": len(pairs),
