@@ -43,14 +43,6 @@ def test_gaussian_weights_are_a_partition_of_unity():
     assert w_at[1].argmax() == 0 and w_at[1, 0] == pytest.approx(1.0)
 
 
-@pytest.fixture(scope="module")
-def model():
-    path = ict_model_path(__file__)  # ../shared beside the checkout, or $FACERIG_SHARED
-    if not path.is_file():
-        pytest.skip(f"ICT Face Model not available at {path} (set FACERIG_SHARED)")
-    return ict_model(path)
-
-
 def test_crops_nest_and_name_parts(model):
     meshes = {c: ict_face(model, crop=c)[0] for c in CROPS}
     assert meshes["narrow"].n_triangles < meshes["face"].n_triangles < meshes["whole"].n_triangles

@@ -10,7 +10,7 @@ import pytest
 
 from pipeline import rig_face
 from pipeline.conventions import FP_NAMES
-from pipeline.datasets import ict_face, ict_model, ict_model_path, ict_reference
+from pipeline.datasets import ict_face, ict_reference
 from pipeline.remesh import remesh
 
 #: Bound on the paper's metric (sum of the 20 FP errors / bounding-box diagonal) for random
@@ -19,14 +19,6 @@ from pipeline.remesh import remesh
 #: measured a mean of 0.149 and a worst of 0.288 on the 18 same-crop face and whole-head runs.
 #: The paper's best face scores 1.17.
 METRIC_BOUND = 0.45
-
-
-@pytest.fixture(scope="module")
-def model():
-    path = ict_model_path(__file__)  # ../shared beside the checkout, or $FACERIG_SHARED
-    if not path.is_file():
-        pytest.skip(f"ICT Face Model not available at {path} (set FACERIG_SHARED)")
-    return ict_model(path)
 
 
 @pytest.fixture(scope="module")
