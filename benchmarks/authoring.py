@@ -5,7 +5,14 @@ each of the 53 ARKit expressions, fit one translation per FP joint (the root sta
 least squares to the expression's vertex motion, skinned by the authored weights. The share of
 motion explained is ``1 - mean |residual| / mean |motion|`` (per-vertex Euclidean norms).
 
-    python benchmarks/authoring.py [--methods gaussian,geodesic,biharmonic] [--json out.json]
+    python benchmarks/authoring.py [--methods gaussian,geodesic,biharmonic] [--no-ceiling] [--json out.json]
+
+Besides the methods, two ceilings are printed (about a minute; ``--no-ceiling`` skips them):
+weights *fitted to the measured expressions themselves* (non-negative, at most 8 influences
+with the root, by alternating least squares), once restricted to the neighbourhood each FP's
+authored weight may reach (the geodesic support of the ``biharmonic`` method) and once free.
+No rig authored from the mesh alone can beat them, so they say how much of the gap between
+the baseline and 100 % is open to any authoring at all.
 
 Needs ``../shared/data/ict-facekit/ict_face_model.npz`` (or ``$FACERIG_SHARED``).
 """
@@ -20,6 +27,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import scipy.sparse as sp
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -67,9 +75,46 @@ def reproduction(weights, deltas):
     return motion, np.linalg.norm(res, axis=2).mean(axis=1)
 
 
+def _nnls_rows(gram, cross, x, mask, steps=200):
+    """Row-wise non-negative least squares ``min |x A - b|`` for all rows at once (accelerated
+    projected gradient), given ``gram = A A^T`` and ``cross = b A^T``; ``mask`` zeroes entries."""
+    lip = np.linalg.eigvalsh(gram)[-1]
+    y, t = x.copy(), 1.0
+    for _ in range(steps):
+        xn = np.maximum(0.0, y - (y @ gram - cross) / lip) * mask
+        tn = (1 + np.sqrt(1 + 4 * t * t)) / 2
+        y, x, t = xn + (t - 1) / tn * (xn - x), xn, tn
+    return x
+
+
+def fitted_ceiling(weights, deltas, support=None, influences=8, rounds=15):
+    """Share explained by FP weights fitted to ``deltas`` themselves (the root takes the rest).
+
+    Alternates the per-joint translations (least squares) and the weights (non-negative, at
+    most ``influences - 1`` FP joints per vertex, zero outside ``support``), starting from
+    ``weights``; the weights are scaled so that no row sums above 1.
+    """
+    w = np.asarray(weights.todense())[:, 1:]
+    mask = np.ones_like(w) if support is None else support.astype(np.float64)
+    flat = deltas.transpose(1, 0, 2).reshape(len(w), -1)
+    k = influences - 1
+    for _ in range(rounds):
+        t, *_ = np.linalg.lstsq(w, flat, rcond=None)
+        gram, cross = t @ t.T, flat @ t.T
+        x = _nnls_rows(gram, cross, w * mask, mask)
+        top = x >= -np.sort(-x, axis=1)[:, k - 1 : k]
+        keep = mask * (top & (x > 0))
+        x = _nnls_rows(gram, cross, x * keep, keep)
+        w = x / max(float(x.sum(axis=1).max()), 1.0)
+    full = np.column_stack([1.0 - w.sum(axis=1), w])
+    motion, resid = reproduction(sp.csr_matrix(full), deltas)
+    return float(1 - resid.mean() / motion.mean())
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--methods", default="gaussian,geodesic,biharmonic")
+    ap.add_argument("--no-ceiling", action="store_true", help="skip the fitted-weight ceilings")
     ap.add_argument("--json", default="benchmarks/results/authoring.json")
     a = ap.parse_args(argv)
     try:
@@ -103,6 +148,12 @@ def main(argv=None):
     motion = np.linalg.norm(deltas, axis=2).mean(axis=1)
     bound = float(1 - np.linalg.norm(res, axis=2).mean() / motion.mean())
     methods = list(results)
+    ceilings = {}
+    if not a.no_ceiling:
+        start = author_weights(mesh, fp, "biharmonic", max_influences=len(fp) + 1).weights
+        local = np.asarray(start.todense())[:, 1:] > 0
+        ceilings = {"local": fitted_ceiling(start, deltas, support=local), "free": fitted_ceiling(start, deltas)}
+        results["fitted_ceiling"] = ceilings
     print(f"ICT narrow face: {mesh.n_vertices} vertices, diagonal {diag:.2f} cm, {len(names)} expressions")
     print(f"{'expression':<22}" + "".join(f"{m:>12}" for m in methods))
     for n in names:
@@ -114,6 +165,9 @@ def main(argv=None):
     print(f"{'motion % diag':<22}" + "".join(f"{results[m]['mean_motion_pct_diag']:>11.3f}%" for m in methods))
     print(f"{'authoring seconds':<22}" + "".join(f"{results[m]['seconds']:>12.2f}" for m in methods))
     print(f"limit of any {rank}-joint translation rig (rank-{rank} approximation): {100 * bound:.1f}% explained")
+    if ceilings:
+        print(f"weights fitted to these expressions (<= 8 influences): {100 * ceilings['local']:.1f}% explained "
+              f"within the authored supports, {100 * ceilings['free']:.1f}% anywhere")
     results["rank_bound"] = {"joints": rank, "share_explained": bound}
     out = Path(a.json)
     out.parent.mkdir(parents=True, exist_ok=True)
