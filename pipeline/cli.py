@@ -135,7 +135,8 @@ def cmd_rig(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    from .procedural import procedural_head
+    from .load import load_mesh
+    from .resources import data_dir
     from .rig import rig_face
 
     out = Path(args.out)
@@ -147,13 +148,8 @@ def cmd_demo(args) -> int:
             raise
         # an installation without the built-in human reference rigs from the procedural one
         reference, ref_path, _ = resolve_reference("procedural-human")
-    target, _ = procedural_head(seed=7, kind=reference.kind if reference.kind in ("human", "cartoon") else "human", subdivisions=5)
-    # a sample face at another scale and place, in metres, as a scan might come
-    target = dataclasses.replace(
-        target.with_vertices(target.vertices * 0.0105 + [0.02, 1.55, 0.01]),
-        meters_per_unit=1.0,
-        source="built-in sample face (procedural, seed 7)",
-    )
+    sample = data_dir("samples") / "face.ply"
+    target = dataclasses.replace(load_mesh(sample), meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)")
     result = rig_face(target, reference, **_rig_kwargs(args))
     from .export import known_suffixes
 

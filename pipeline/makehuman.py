@@ -341,7 +341,7 @@ def varied_vertices(wheel: AnnyWheel, rng: np.random.Generator, shape_amount: fl
     return v
 
 
-def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: bool = True):
+def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: bool = True, expressions: bool = True):
     """A seeded MakeHuman head with exact feature points, re-meshed so its vertex indices say
     nothing about the base mesh.
 
@@ -354,6 +354,9 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
         ``cartoon`` pushes the varied head through :func:`cartoon_vertices` (strength 0.7-1.3).
     remesh : bool
         Isotropic re-meshing of the skin (pymeshlab) and a random vertex order.
+    expressions : bool
+        Add a few random face-unit expressions (``False``: face shape only, from the CC0
+        modifier targets alone).
 
     Returns
     -------
@@ -365,7 +368,7 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     from .mesh import FaceMesh
 
     rng = np.random.default_rng(seed)
-    v = varied_vertices(wheel, rng)
+    v = varied_vertices(wheel, rng, n_expressions=3 if expressions else 0)
     if kind == "cartoon":
         v = cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
     elif kind != "human":

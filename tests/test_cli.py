@@ -150,3 +150,4 @@ def test_demo_writes_every_format_and_a_preview(tmp_path):
     assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json"} <= set(names)
     data = json.loads((out / "report.json").read_text())
     assert data["reference"]["name"] == "human" and schema_errors(data, "rig-report") == []
+    assert data["target"]["path"].startswith("built-in sample face") and data["target"]["meters_per_unit"] == 1.0

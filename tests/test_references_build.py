@@ -41,3 +41,19 @@ def test_synthetic_heads_carry_no_base_mesh_indices():
     closest, dist, _ = mesh.trimesh.nearest.on_surface(np.array(list(fp.values())))
     assert dist.max() < 1e-6
     assert np.linalg.norm(fp["nose_tip"] - base[FEATURE_POINT_VERTICES["nose_tip"]]) < 0.3
+
+
+def test_sample_face_rebuilds_identically_and_is_not_a_reference(tmp_path):
+    wheel = anny_wheel()
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import build_sample
+
+    built = build_sample.build(wheel.path, tmp_path / "face.ply").read_bytes()
+    assert built == (data_dir("samples") / "face.ply").read_bytes(), "committed samples/face.ply is out of date"
+    # another identity on another topology than the human reference it is rigged from
+    from pipeline.load import load_mesh
+    from pipeline.reference import load_reference
+
+    sample = load_mesh(data_dir("samples") / "face.ply")
+    human = load_reference(data_dir("references") / "human")
+    assert sample.n_vertices != human.mesh.n_vertices
