@@ -381,9 +381,11 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     if remesh:
         import pymeshlab
 
+        from .remesh import isotropic_remeshing
+
         ms = pymeshlab.MeshSet()
         ms.add_mesh(pymeshlab.Mesh(verts, tris))
-        ms.meshing_isotropic_explicit_remeshing(targetlen=pymeshlab.PercentageValue(1.4), iterations=4)
+        isotropic_remeshing(ms, pymeshlab.PercentageValue(1.4), pymeshlab.PercentageValue(1.0), iterations=4)
         out = ms.current_mesh()
         verts, tris = out.vertex_matrix(), out.face_matrix()
     n_skin = len(tris)

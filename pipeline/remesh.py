@@ -28,6 +28,37 @@ MIN_PART_TRIANGLES = 120
 COUNT_TOLERANCE = 0.05
 
 
+#: Every parameter of MeshLab's isotropic explicit remeshing, at MeshLab's defaults. pymeshlab
+#: keeps the value a parameter had in the previous call of a filter when a later call leaves it
+#: out, so a call that names only some of them depends on what ran before in the process; every
+#: call here names them all (:func:`isotropic_remeshing`, :func:`quadric_decimation`).
+ISOTROPIC_DEFAULTS = dict(iterations=10, adaptive=False, selectedonly=False, featuredeg=30.0, checksurfdist=True,
+                          splitflag=True, collapseflag=True, swapflag=True, smoothflag=True, reprojectflag=True)
+QUADRIC_DEFAULTS = dict(targetperc=0.0, qualitythr=0.3, preserveboundary=False, boundaryweight=1.0, preservenormal=False,
+                        preservetopology=False, optimalplacement=True, planarquadric=False, planarweight=0.001,
+                        qualityweight=False, autoclean=True, selected=False)
+
+
+def isotropic_remeshing(ms, targetlen, maxsurfdist, **options) -> None:
+    """Run MeshLab's isotropic explicit remeshing on ``ms``'s current mesh with every parameter
+    given (``targetlen`` and ``maxsurfdist`` as pymeshlab values, the rest from
+    :data:`ISOTROPIC_DEFAULTS` unless overridden), so that the result never depends on earlier
+    calls."""
+    unknown = set(options) - set(ISOTROPIC_DEFAULTS)
+    if unknown:
+        raise TypeError(f"unknown remeshing options {sorted(unknown)}")
+    ms.meshing_isotropic_explicit_remeshing(targetlen=targetlen, maxsurfdist=maxsurfdist, **{**ISOTROPIC_DEFAULTS, **options})
+
+
+def quadric_decimation(ms, targetfacenum: int, **options) -> None:
+    """Quadric edge-collapse decimation of ``ms``'s current mesh with every parameter given
+    (see :func:`isotropic_remeshing`)."""
+    unknown = set(options) - set(QUADRIC_DEFAULTS)
+    if unknown:
+        raise TypeError(f"unknown decimation options {sorted(unknown)}")
+    ms.meshing_decimation_quadric_edge_collapse(targetfacenum=int(targetfacenum), **{**QUADRIC_DEFAULTS, **options})
+
+
 def _equilateral_edge(area: float, n_triangles: int) -> float:
     """Edge length of ``n_triangles`` equilateral triangles that tile ``area``."""
     return float(np.sqrt(4.0 * area / (np.sqrt(3.0) * max(n_triangles, 1))))
@@ -46,29 +77,16 @@ def _remesh_part(vertices: np.ndarray, triangles: np.ndarray, target: int, itera
         ms.add_mesh(pymeshlab.Mesh(vertex_matrix=vertices, face_matrix=triangles.astype(np.int32)))
         # Boundary edges are creases for the VCG remesher: boundary vertices only slide along
         # the boundary, so an open face keeps its outline.
-        ms.meshing_isotropic_explicit_remeshing(
-            iterations=iterations,
-            targetlen=pymeshlab.PureValue(edge),
-            featuredeg=45.0,
-            checksurfdist=True,
-            maxsurfdist=pymeshlab.PureValue(edge * 0.25),
-        )
+        isotropic_remeshing(ms, pymeshlab.PureValue(edge), pymeshlab.PureValue(edge * 0.25), iterations=iterations,
+                            featuredeg=45.0, checksurfdist=True)
         n = ms.current_mesh().face_number()
         if n >= target * (1 - COUNT_TOLERANCE):
             break
         # too coarse (collapses near creases): refine the edge length and try again
         edge *= float(np.sqrt(max(n, 1) / target)) * 0.97
     if n > target:
-        ms.meshing_decimation_quadric_edge_collapse(
-            targetfacenum=int(target),
-            preserveboundary=True,
-            boundaryweight=2.0,
-            preservenormal=True,
-            preservetopology=True,
-            optimalplacement=True,
-            qualitythr=0.5,
-            autoclean=True,
-        )
+        quadric_decimation(ms, int(target), preserveboundary=True, boundaryweight=2.0, preservenormal=True,
+                           preservetopology=True, optimalplacement=True, qualitythr=0.5, autoclean=True)
     ms.meshing_remove_unreferenced_vertices()
     out = ms.current_mesh()
     if out.face_number() == 0:

@@ -130,3 +130,27 @@ def test_single_part_mesh():
     assert np.abs(r - 2.0).max() < 0.05
     with pytest.raises(ValueError):
         remesh(mesh, 2)
+
+
+def test_remeshing_does_not_depend_on_earlier_calls():
+    # pymeshlab keeps a parameter's value from the previous call of a filter when a later
+    # call leaves it out; isotropic_remeshing names every parameter, so it cannot drift
+    import pymeshlab
+    import trimesh
+
+    from pipeline.remesh import isotropic_remeshing
+
+    sphere = trimesh.creation.icosphere(subdivisions=3)
+
+    def run():
+        ms = pymeshlab.MeshSet()
+        ms.add_mesh(pymeshlab.Mesh(sphere.vertices, sphere.faces))
+        isotropic_remeshing(ms, pymeshlab.PercentageValue(4.0), pymeshlab.PercentageValue(1.0), iterations=3)
+        return ms.current_mesh().vertex_matrix()
+
+    first = run()
+    other = pymeshlab.MeshSet()
+    other.add_mesh(pymeshlab.Mesh(sphere.vertices, sphere.faces))
+    other.meshing_isotropic_explicit_remeshing(targetlen=pymeshlab.PercentageValue(4.0), iterations=3, featuredeg=5.0,
+                                               checksurfdist=False, smoothflag=False, swapflag=False)
+    np.testing.assert_array_equal(run(), first)
