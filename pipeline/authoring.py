@@ -38,6 +38,7 @@ from scipy.spatial import cKDTree
 
 from .conventions import FP_NAMES, ROOT_JOINT
 from .errors import InputError
+from .falloff import falloff_weights, nearest_gaps
 from .mesh import FaceMesh
 from .reference import Reference, influences_to_csr, top_k_influences
 
@@ -152,8 +153,7 @@ def outer_boundary_vertices(triangles: np.ndarray, fp_distance: np.ndarray, clea
 
 def fp_spacing(points: np.ndarray) -> float:
     """Median distance of each feature point to its nearest other feature point."""
-    d, _ = cKDTree(points).query(points, k=2)
-    return float(np.median(d[:, 1]))
+    return float(np.median(nearest_gaps(points)))
 
 
 def _skin_domain(mesh: FaceMesh, skin_parts) -> np.ndarray:
@@ -252,9 +252,7 @@ def author_weights(
     if sigma is None:
         sigma = 0.6 if method == "gaussian" else 0.9
     if method == "gaussian":
-        d = np.linalg.norm(v[:, None, :] - points[None], axis=2)
-        w[:, 1:] = np.exp(-0.5 * (d / (sigma * spacing)) ** 2)
-        w[:, 0] = np.exp(-0.5 * 1.5**2)  # the root takes over beyond 1.5 radii
+        w = falloff_weights(v, points, sigma=sigma * spacing, root_level=1.5)  # the root takes over beyond 1.5 radii
     elif method == "geodesic":
         d = np.where(np.isfinite(geo.T), geo.T, np.inf)
         w[:, 1:] = np.exp(-0.5 * (d / (sigma * spacing)) ** 2)
@@ -266,8 +264,7 @@ def author_weights(
         patch[handles] = True
         patch_of = np.where(patch, own, -1)
         patch_of[handles] = np.arange(nf)
-        nn_dist, _ = cKDTree(points).query(points, k=2)
-        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T / (support * nn_dist[:, 1]), 1.0)
+        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T / (support * nearest_gaps(points)), 1.0)
         w[:, 1:] = np.clip(w[:, 1:], 0.0, 1.0)
         w[:, 0] = np.clip(1.0 - w[:, 1:].sum(axis=1), 0.0, 1.0)
     # vertices off the skin: rigidly bound to their part's joint (root by default)

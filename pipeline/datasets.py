@@ -37,6 +37,7 @@ import scipy.sparse as sp
 
 from .conventions import FP_NAMES, MULTIPIE68, ROOT_JOINT
 from .errors import InputError
+from .falloff import falloff_weights, nearest_gaps
 from .mesh import FaceMesh
 from .reference import Reference, influences_to_csr, top_k_influences
 
@@ -224,13 +225,8 @@ def gaussian_fp_weights(vertices: np.ndarray, feature_points: dict, max_influenc
     """
     names = list(feature_points)
     p = np.array([feature_points[n] for n in names], dtype=np.float64)
-    gap = np.linalg.norm(p[:, None] - p[None], axis=-1)
-    np.fill_diagonal(gap, np.inf)
-    sigma = spread * gap.min(1)
-    d2 = ((vertices[:, None, :] - p[None]) ** 2).sum(-1)
-    raw = np.exp(-0.5 * d2 / sigma[None] ** 2)
-    root = np.full((len(vertices), 1), np.exp(-0.5 * root_level**2))
-    idx, val = top_k_influences(np.hstack([root, raw]), max_influences)
+    w = falloff_weights(vertices, p, sigma=spread * nearest_gaps(p), root_level=root_level)
+    idx, val = top_k_influences(w, max_influences)
     return influences_to_csr(idx, val, len(names) + 1)
 
 

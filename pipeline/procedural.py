@@ -267,7 +267,8 @@ def procedural_reference(seed: int | None = None, kind: str = "human", subdivisi
     mesh, fps = procedural_head(seed, kind, subdivisions)
     names = (ROOT_JOINT,) + tuple(fps)
     positions = np.vstack([mesh.bounds.mean(axis=0), [fps[n] for n in fps]])
-    idx, val = top_k_influences(falloff_weights(mesh.vertices, positions), 8)
+    # the root has the affinity of an FP at 2.45 radii (0.05)
+    idx, val = top_k_influences(falloff_weights(mesh.vertices, positions[1:], root_level=np.sqrt(-2 * np.log(0.05))), 8)
     w = influences_to_csr(idx, val, len(names))
     return Reference(
         name=name or f"procedural-{kind}",
