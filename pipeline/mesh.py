@@ -1,7 +1,8 @@
 """The face mesh type: data plus cheap derived views, never algorithms.
 
 A :class:`FaceMesh` is immutable; derived properties (bounds, diagonal, normals, the ray
-intersector) are computed on first use and cached. A transform returns a new mesh.
+intersector, a tree of triangle centroids) are computed on first use and cached. A transform
+returns a new mesh.
 """
 
 from __future__ import annotations
@@ -103,6 +104,13 @@ class FaceMesh:
     def trimesh(self) -> trimesh.Trimesh:
         """The same geometry as a :class:`trimesh.Trimesh` (no processing, indices kept)."""
         return trimesh.Trimesh(self.vertices, self.triangles, process=False, validate=False)
+
+    @cached_property
+    def centroid_tree(self):
+        """A :class:`scipy.spatial.cKDTree` of the triangle centroids (closest-point queries)."""
+        from scipy.spatial import cKDTree
+
+        return cKDTree(self.vertices[self.triangles].mean(axis=1))
 
     @cached_property
     def intersector(self):

@@ -97,7 +97,7 @@ def closest_points(mesh: FaceMesh, points: np.ndarray, candidates: int = 12) -> 
     """
     points = np.asarray(points, dtype=np.float64)
     tri_xyz = mesh.vertices[mesh.triangles]
-    tree = _centroid_tree(mesh)
+    tree = mesh.centroid_tree
     k = min(candidates, mesh.n_triangles)
     _, cand = tree.query(points, k=k)
     cand = cand.reshape(len(points), k)
@@ -111,21 +111,6 @@ def closest_points(mesh: FaceMesh, points: np.ndarray, candidates: int = 12) -> 
     p = cp[rows, best]
     bary = trimesh.triangles.points_to_barycentric(tri_xyz[tri], p)
     return SurfaceHits(p, tri, _clean_bary(bary), d[rows, best])
-
-
-_TREES: dict = {}
-
-
-def _centroid_tree(mesh: FaceMesh) -> cKDTree:
-    key = id(mesh)
-    hit = _TREES.get(key)
-    if hit is None or hit[0] is not mesh:
-        tree = cKDTree(mesh.vertices[mesh.triangles].mean(axis=1))
-        if len(_TREES) > 8:
-            _TREES.clear()
-        _TREES[key] = (mesh, tree)
-        return tree
-    return hit[1]
 
 
 def _clean_bary(b: np.ndarray) -> np.ndarray:
