@@ -20,7 +20,6 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 from scipy.interpolate import RBFInterpolator
-from scipy.spatial import cKDTree
 
 from .depth import DepthImage
 from .errors import InputError

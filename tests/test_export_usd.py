@@ -9,7 +9,6 @@ from pipeline.skinning import (
     JointAnimation,
     Skeleton,
     bind_matrices,
-    global_from_local,
     linear_blend_skinning,
     random_pose,
     rest_matrices,

@@ -129,7 +129,7 @@ def test_joint_map_and_added_root(tmp_path):
 
 
 def test_usdskel_roundtrip(tmp_path):
-    from pxr import Gf, Sdf, Usd, UsdGeom, UsdSkel, Vt
+    from pxr import Gf, Usd, UsdGeom, UsdSkel, Vt
 
     v, t, names, pos, joints, w = _rig(2)
     path = tmp_path / "rig.usda"

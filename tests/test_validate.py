@@ -1,19 +1,16 @@
 """Deliberately broken outputs: each validator must catch them (so a green result means something)."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
-import pygltflib as gl
 import pytest
-from pxr import Sdf, Usd, UsdSkel, Vt
+from pxr import Usd, UsdSkel, Vt
 
 from client_tools import node_modules
 from export_rigs import make_rig
 from pipeline.errors import InputError
 from pipeline.export import export_rig
-from pipeline.validate import ValidationReport, register_cli, run_cli, validate_file
+from pipeline.validate import register_cli, validate_file
 from plugins.gltf import build_gltf
 
 
