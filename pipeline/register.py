@@ -28,7 +28,7 @@ import numpy as np
 from scipy.interpolate import RBFInterpolator
 
 from .depth import DepthImage
-from .descriptors import DEFAULT_SEQUENCE, Step
+from .descriptors import DEFAULT_SEQUENCE, Step, laplacian_gaussian
 from .errors import InputError
 from .result import LandmarkPairs
 from .watershed import Basins, watershed_basins
@@ -200,3 +200,33 @@ def registration_residual(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs
     diff = d_t - d_s
     mad = float(np.median(np.abs(diff - np.median(diff))))
     return mad + 0.05 * (1.0 - coverage)
+
+
+#: Radius (fraction of the face width) of the Laplacian-of-Gaussian that tells a concave
+#: feature point from a convex one in :func:`feature_point_agreement` (the sequence's first
+#: Laplacian step: eye sockets, mouth corners and nostril wings, not skin texture).
+SHAPE_RADIUS = 0.06
+
+
+def feature_point_agreement(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, source_uv: np.ndarray,
+                            smoothing: float = 1e-4, radius: float = SHAPE_RADIUS) -> float:
+    """The fraction of feature points that land on surface of the same kind (higher is better).
+
+    Each feature point of the reference (``source_uv``, normalised coordinates of ``src``) is
+    sent through ``RBF`` onto the target. A feature point is concave (eye corners, mouth
+    corners, nostril wings, under the lower lip) or convex (nose tip, brows, chin) where it
+    sits: the sign of the Laplacian of the depth at ``radius`` (:func:`pipeline.descriptors.
+    laplacian_gaussian`). It agrees when the target is of the same sign where it lands. A
+    framing around the lips or a snout can register about as well as the right one depth for
+    depth, but then the eyes land on cheeks or a nose, the mouth corners on a chin: the layout
+    of the face no longer agrees.
+    """
+    source_uv = np.asarray(source_uv, dtype=np.float64).reshape(-1, 2)
+    if len(source_uv) == 0:
+        return 0.0
+    forward = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)
+    shape_s = laplacian_gaussian(src.depth, src.mask, src.face_scale_px, radius)
+    shape_t = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, radius)
+    a = np.sign(src.sample(shape_s, source_uv))
+    b = np.sign(tgt.sample(shape_t, forward(source_uv)))
+    return float(np.mean(a == b))

@@ -19,7 +19,7 @@ from .descriptors import Step, parse_sequence
 from .errors import InputError
 from .mesh import FaceMesh
 from .reference import Reference, influences_to_csr, top_k_influences
-from .register import RegisterOptions, register, registration_residual, warp_2d
+from .register import RegisterOptions, feature_point_agreement, register, registration_residual, warp_2d
 from .registry import get_registry
 from .result import RigResult
 from .transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
@@ -45,8 +45,27 @@ def reference_depth(reference: Reference, resolution: int, framing: str) -> Dept
 #: Resolution and descriptor steps used to tell the framing hypotheses of a target apart.
 HYPOTHESIS_RESOLUTION = 160
 HYPOTHESIS_STEPS = 4
-#: Residuals within this fraction of the best count as a tie between framing hypotheses.
-NEAR_TIE = 0.10
+#: Hypotheses whose feature-point agreement is within this of the best (one feature point in
+#: twenty) are told apart by their registration residual.
+AGREEMENT_TIE = 0.05
+
+
+def reference_feature_uv(reference: Reference, image: DepthImage) -> np.ndarray:
+    """The reference's feature points in normalised coordinates of its depth image."""
+    fp = np.array([reference.feature_points[n] for n in reference.feature_points], dtype=np.float64).reshape(-1, 3)
+    return image.framing.xy_to_uv(image.orientation.to_canonical(fp)[:, :2])
+
+
+def choose_hypothesis(agreement, residual) -> int:
+    """The framing hypothesis to keep: the best feature-point agreement, then the lowest residual.
+
+    Among the hypotheses whose agreement is within :data:`AGREEMENT_TIE` of the best, the one
+    with the lowest registration residual (the first on a tie: the most protruding nose).
+    """
+    agreement = np.asarray(agreement, dtype=np.float64)
+    residual = np.asarray(residual, dtype=np.float64)
+    near = np.nonzero(agreement >= agreement.max() - AGREEMENT_TIE - 1e-9)[0]
+    return int(near[np.argmin(residual[near])])
 
 
 def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing, up, skin_parts, framing: str,
@@ -54,10 +73,14 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
     """The target's depth image, framed by the nose-tip hypothesis that registers best.
 
     Each hypothesis of :func:`pipeline.depth.frame_candidates` is registered against the
-    reference at a low resolution with the first steps of the sequence; the one whose depth
-    agrees best with the reference's once registered wins
-    (:func:`pipeline.register.registration_residual`); among near-ties (within
-    :data:`NEAR_TIE`), the widest window. Returns the image and the score of every hypothesis.
+    reference at a low resolution with the first steps of the sequence, and scored twice:
+    by how many of the reference's feature points land on surface of the same kind, concave
+    or convex (:func:`pipeline.register.feature_point_agreement`), and by how well the two
+    depths agree once registered (:func:`pipeline.register.registration_residual`).
+    :func:`choose_hypothesis` keeps the best. Depth alone is not enough: lips or a snout that
+    protrude more than the nose can register about as well, or better, around the mouth, but
+    then the eyes land on a nose and the mouth corners on a chin. Returns the image and the
+    scores of every hypothesis.
     """
     orient = orientation(facing, up, target.up_axis)
     mesh_c = canonical_mesh(target, orient, skin_parts)
@@ -66,24 +89,23 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
     if framing != "face":
         raise InputError(f"unknown framing '{framing}' (expected 'face' or 'bbox')")
     candidates = frame_candidates(mesh_c, orient, resolution, max_candidates)
-    scores = []
+    residuals, agreements = [], []
     if len(candidates) > 1:
         src = reference_depth(reference, HYPOTHESIS_RESOLUTION, framing)
+        fp_uv = reference_feature_uv(reference, src)
         quick = RegisterOptions(**{**options.__dict__, "sequence": options.sequence[:HYPOTHESIS_STEPS]})
         for fr in candidates:
             low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
             pairs, _ = register(src, low, descriptors, quick)
-            scores.append(registration_residual(src, low, pairs))
-        # Near-ties are common (a snout or lips register about as well as the nose): among the
-        # hypotheses within NEAR_TIE of the best, take the widest face, since the face is widest
-        # at the nose and narrows towards the mouth and chin.
-        near = [i for i, v in enumerate(scores) if v <= min(scores) * (1.0 + NEAR_TIE)]
-        best = max(near, key=lambda i: (candidates[i].half_size, -i))
+            residuals.append(registration_residual(src, low, pairs))
+            agreements.append(feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing))
+        best = choose_hypothesis(agreements, residuals)
     else:
         best = 0
     hypotheses = [
         {"center": [float(c) for c in fr.center], "half_size": float(fr.half_size),
-         "residual": (scores[i] if scores else None), "chosen": i == best}
+         "residual": (residuals[i] if residuals else None),
+         "feature_point_agreement": (agreements[i] if agreements else None), "chosen": i == best}
         for i, fr in enumerate(candidates)
     ]
     return render_depth(mesh_c, with_resolution(candidates[best], resolution), orient), hypotheses

@@ -1,0 +1,61 @@
+"""Which nose-tip hypothesis frames the target: lips that protrude more than the nose."""
+
+import numpy as np
+import pytest
+
+from pipeline.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
+from pipeline.procedural import procedural_reference
+from pipeline.register import feature_point_agreement, register
+from pipeline.registry import get_registry, resolve_reference
+from pipeline.rig import choose_hypothesis, reference_depth, reference_feature_uv, rig_face
+
+from _references_helpers import anny_wheel
+
+
+def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth():
+    ref = procedural_reference(None, "human", subdivisions=5)
+    src = reference_depth(ref, 160, "face")
+    uv = reference_feature_uv(ref, src)
+    desc = get_registry().descriptors()
+    pairs, _ = register(src, src, desc)
+    assert feature_point_agreement(src, src, pairs, uv) == 1.0
+    # the same face framed around its mouth: the frame corresponds, the features do not
+    fr = src.framing
+    width = fr.half_size / WINDOW_HALF_SIZE
+    mouth = (fr.center[0], ref.feature_points["lip_upper"][1] + (fr.center[1] - ref.feature_points["nose_tip"][1]))
+    low = frontal_depth(ref.mesh, 160, framing=Framing(mouth, fr.half_size, fr.z_top, 160, fr.nose_uv))
+    pairs, _ = register(src, low, desc)
+    assert abs(mouth[1] - fr.center[1]) > 0.2 * width
+    assert feature_point_agreement(src, low, pairs, uv) <= 0.8
+
+
+def test_choose_hypothesis_ranks_agreement_first_then_residual():
+    assert choose_hypothesis([0.6, 0.95, 0.65], [0.063, 0.095, 0.126]) == 1
+    # within one feature point of the best agreement, the better residual wins
+    assert choose_hypothesis([0.9, 0.85], [0.05, 0.02]) == 1
+    assert choose_hypothesis([0.9, 0.8], [0.05, 0.02]) == 0
+    # a full tie goes to the first (the most protruding candidate)
+    assert choose_hypothesis([0.8, 0.8], [0.03, 0.03]) == 0
+
+
+@pytest.mark.parametrize("seed", [1, 4])
+def test_cartoon_whose_lips_protrude_past_its_nose_is_rigged_on_its_face(seed):
+    # MakeHuman cartoons (big lips, small nose): the most protruding point is the mouth, and
+    # the lips register against the human reference better than the nose does, depth for depth
+    from pipeline.makehuman import synthetic_head
+
+    target, truth = synthetic_head(anny_wheel(), seed, "cartoon")
+    ref, _ = resolve_reference("human")
+    result = rig_face(target, ref, resolution=256)
+    hyp = result.quality["framing"]["target_hypotheses"]
+    assert len(hyp) > 1 and sum(h["chosen"] for h in hyp) == 1
+    fp = result.feature_points
+    face_width = np.ptp(target.vertices[:, 0])
+    # (framed around the mouth, every point was off by 0.3 to 0.5 face widths)
+    assert np.linalg.norm(fp["nose_tip"] - truth["nose_tip"]) < 0.05 * face_width
+    # eyes above the nose above the mouth above the chin
+    eyes = np.mean([fp[n][1] for n in ("eye_inner_r", "eye_inner_l", "eye_outer_r", "eye_outer_l")])
+    mouth = np.mean([fp[n][1] for n in ("mouth_corner_r", "mouth_corner_l")])
+    assert eyes > fp["nose_tip"][1] > mouth > fp["chin"][1]
+    for name in ("eye_outer_r", "eye_outer_l", "mouth_corner_r", "mouth_corner_l"):
+        assert np.linalg.norm(fp[name] - truth[name]) < 0.15 * face_width, name
