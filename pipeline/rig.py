@@ -104,8 +104,8 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
         best = 0
     hypotheses = [
         {"center": [float(c) for c in fr.center], "half_size": float(fr.half_size),
-         "residual": (residuals[i] if residuals else None),
-         "feature_point_agreement": (agreements[i] if agreements else None), "chosen": i == best}
+         "residual": (float(residuals[i]) if residuals else None),
+         "feature_point_agreement": (float(agreements[i]) if agreements else None), "chosen": i == best}
         for i, fr in enumerate(candidates)
     ]
     return render_depth(mesh_c, with_resolution(candidates[best], resolution), orient), hypotheses

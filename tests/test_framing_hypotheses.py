@@ -9,7 +9,7 @@ from pipeline.register import feature_point_agreement, register
 from pipeline.registry import get_registry, resolve_reference
 from pipeline.rig import choose_hypothesis, reference_depth, reference_feature_uv, rig_face
 
-from _references_helpers import anny_wheel
+from _references_helpers import anny_wheel, shared_dir
 
 
 def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth():
@@ -59,3 +59,19 @@ def test_cartoon_whose_lips_protrude_past_its_nose_is_rigged_on_its_face(seed):
     assert eyes > fp["nose_tip"][1] > mouth > fp["chin"][1]
     for name in ("eye_outer_r", "eye_outer_l", "mouth_corner_r", "mouth_corner_l"):
         assert np.linalg.norm(fp[name] - truth[name]) < 0.15 * face_width, name
+
+
+@pytest.mark.parametrize("reference", ["cartoon", "human"])
+def test_ogre_head_is_rigged_on_its_face_not_around_its_lips(reference):
+    # the ogre's lips protrude past its nose (z 4.09 against 3.98): its nose tip is at y = 28.2,
+    # its lips at y = 26.3 (head about 8 units tall; checked by eye on the preview)
+    path = shared_dir() / "data" / "faces" / "ogre_head.obj"
+    if not path.is_file():
+        pytest.skip(f"{path} not found (the shared sample meshes sit beside the clone, or set FACERIG_SHARED)")
+    from pipeline.load import load_mesh
+
+    ref, _ = resolve_reference(reference)
+    fp = rig_face(load_mesh(path), ref, resolution=256).feature_points
+    assert abs(fp["nose_tip"][1] - 28.2) < 0.4
+    assert min(fp[n][1] for n in ("eye_inner_r", "eye_inner_l", "eye_outer_r", "eye_outer_l")) > 28.6
+    assert max(fp[n][1] for n in ("mouth_corner_r", "mouth_corner_l", "lip_upper")) < 28.0
