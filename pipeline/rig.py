@@ -45,9 +45,10 @@ def reference_depth(reference: Reference, resolution: int, framing: str) -> Dept
 #: Resolution and descriptor steps used to tell the framing hypotheses of a target apart.
 HYPOTHESIS_RESOLUTION = 160
 HYPOTHESIS_STEPS = 4
-#: Hypotheses whose feature-point agreement is within this of the best (one feature point in
-#: twenty) are told apart by their registration residual.
-AGREEMENT_TIE = 0.05
+#: How much one more agreeing feature point (0.05 of twenty) is worth against the registration
+#: residual: a hypothesis may have a residual exp(0.05 / RESIDUAL_WEIGHT), about 1.18 times
+#: the best, for each feature point more that lands on surface of its own kind.
+RESIDUAL_WEIGHT = 0.3
 
 
 def reference_feature_uv(reference: Reference, image: DepthImage) -> np.ndarray:
@@ -56,16 +57,22 @@ def reference_feature_uv(reference: Reference, image: DepthImage) -> np.ndarray:
     return image.framing.xy_to_uv(image.orientation.to_canonical(fp)[:, :2])
 
 
-def choose_hypothesis(agreement, residual) -> int:
-    """The framing hypothesis to keep: the best feature-point agreement, then the lowest residual.
+def hypothesis_scores(agreement, residual) -> np.ndarray:
+    """The score of each framing hypothesis (higher is better).
 
-    Among the hypotheses whose agreement is within :data:`AGREEMENT_TIE` of the best, the one
-    with the lowest registration residual (the first on a tie: the most protruding nose).
+    The feature-point agreement (:func:`pipeline.register.feature_point_agreement`) less
+    :data:`RESIDUAL_WEIGHT` times the log of the residual over the best residual: agreement
+    decides, and a much better residual outweighs a feature point or two.
     """
     agreement = np.asarray(agreement, dtype=np.float64)
-    residual = np.asarray(residual, dtype=np.float64)
-    near = np.nonzero(agreement >= agreement.max() - AGREEMENT_TIE - 1e-9)[0]
-    return int(near[np.argmin(residual[near])])
+    residual = np.maximum(np.asarray(residual, dtype=np.float64), 1e-12)
+    return agreement - RESIDUAL_WEIGHT * np.log(residual / residual.min())
+
+
+def choose_hypothesis(agreement, residual) -> int:
+    """The framing hypothesis to keep: the best :func:`hypothesis_scores` (the first on a tie,
+    the most protruding nose)."""
+    return int(np.argmax(hypothesis_scores(agreement, residual)))
 
 
 def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing, up, skin_parts, framing: str,

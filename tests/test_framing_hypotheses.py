@@ -29,11 +29,12 @@ def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth()
     assert feature_point_agreement(src, low, pairs, uv) <= 0.8
 
 
-def test_choose_hypothesis_ranks_agreement_first_then_residual():
+def test_choose_hypothesis_weighs_agreement_against_residual():
+    # the ogre from the cartoon reference: the lips register better, the nose agrees far better
     assert choose_hypothesis([0.6, 0.95, 0.65], [0.063, 0.095, 0.126]) == 1
-    # within one feature point of the best agreement, the better residual wins
-    assert choose_hypothesis([0.9, 0.85], [0.05, 0.02]) == 1
-    assert choose_hypothesis([0.9, 0.8], [0.05, 0.02]) == 0
+    # one feature point more outweighs a residual a tenth worse, not one five times worse
+    assert choose_hypothesis([0.65, 0.7], [0.010, 0.058]) == 0
+    assert choose_hypothesis([0.65, 0.7], [0.010, 0.011]) == 1
     # a full tie goes to the first (the most protruding candidate)
     assert choose_hypothesis([0.8, 0.8], [0.03, 0.03]) == 0
 
