@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -214,7 +215,9 @@ def main(argv=None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(args.func(args) or 0)
+        code = int(args.func(args) or 0)
+        sys.stdout.flush()  # a closed pipe shows here, inside the handlers below
+        return code
     except InputError as exc:
         print(f"facerig: error: {exc}", file=sys.stderr)
         return 2
@@ -223,6 +226,11 @@ def main(argv=None) -> int:
         return 2
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:
+        # the reader of our output went away (``facerig ... | head``): stop quietly, like other
+        # command-line tools; the outputs themselves were already written atomically
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except Exception as exc:  # a bug: say so on one line, exit 1
         print(f"facerig: internal error: {exc.__class__.__name__}: {exc}", file=sys.stderr)
         if "--debug" in (argv or sys.argv):

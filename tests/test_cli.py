@@ -151,3 +151,15 @@ def test_demo_writes_every_format_and_a_preview(tmp_path):
     data = json.loads((out / "report.json").read_text())
     assert data["reference"]["name"] == "human" and schema_errors(data, "rig-report") == []
     assert data["target"]["path"].startswith("built-in sample face") and data["target"]["meters_per_unit"] == 1.0
+
+
+def test_a_closed_pipe_is_not_an_internal_error(tmp_path):
+    # `facerig references list | head -1`: the reader leaves early
+    import subprocess
+    import sys
+
+    p = subprocess.Popen([sys.executable, "-m", "pipeline.cli", "references", "list"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, cwd=Path(__file__).resolve().parents[1])
+    p.stdout.close()
+    err = p.stderr.read().decode()
+    assert p.wait() in (0, 141) and "internal error" not in err, err
