@@ -2,8 +2,9 @@
 
 Each reference carries a compact descriptor of its frontal depth image
 (:func:`pipeline.depth.frontal_depth`, framed by the bounding box): a square window centred
-just above the nose tip (the most frontal point of the face's central strip) and as wide as the
-face at the nose, smoothed and resampled on a small fixed grid, with depth measured from the
+just above the nose tip (the most prominent bump of the face's central strip,
+:func:`nose_tip_candidates`; a reference takes the candidate at its own ``nose_tip`` feature
+point) and as wide as the face at the nose, smoothed and resampled on a small fixed grid, with depth measured from the
 nose tip in units of that width; plus the face coverage of each cell. Centring on the nose and
 dividing by the face width make the descriptor independent of position, scale and of how much
 neck or scalp a mesh has; smoothing before resampling makes it independent of mesh and image
@@ -46,7 +47,7 @@ from .errors import InputError
 from .io_atomic import atomic_write_text
 from .mesh import FaceMesh
 
-DESCRIPTOR_METHOD = "depth-grid-v4"
+DESCRIPTOR_METHOD = "depth-grid-v5"
 GRID = 24
 RESOLUTION = 160
 #: The proportions appended to the depth grid, in this order.
@@ -59,6 +60,11 @@ GRID_SCALE = 0.25
 #: an opening, and the width of the surroundings it is compared with.
 OPENING_DEPTH = 0.06
 OPENING_WINDOW = 0.25
+#: Nose-tip candidates of a target (:func:`nose_tip_candidates`): how many, the radius of the
+#: disc their prominence is measured in and their least spacing, in face widths.
+NOSE_CANDIDATES = 3
+NOSE_RADIUS = 0.1
+NOSE_SPACING = 0.08
 #: Distance at which the similarity falls to 1/2.
 DISTANCE_SCALE = 0.2
 
@@ -92,13 +98,18 @@ class Selection:
 
 
 def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None = None, skin_parts=(),
-                     grid: int = GRID, resolution: int = RESOLUTION) -> np.ndarray:
+                     grid: int = GRID, resolution: int = RESOLUTION, nose_tip=None) -> np.ndarray:
     """The compact frontal-depth descriptor of a face: ``(2 * grid * grid + 3,)`` float64.
 
     The first ``grid * grid`` values are the depth relative to the nose tip on a
     ``grid x grid`` lattice over the nose-centred window (background filled with the deepest
     face value), the next ``grid * grid`` the face coverage of each cell (0..1), weighted by one
     half, the last three the :data:`PROPORTIONS` of :func:`face_proportions`.
+
+    The nose tip is the most prominent of :func:`nose_tip_candidates`, or, when ``nose_tip``
+    is given (a known nose tip in mesh coordinates, as a reference has), the candidate nearest
+    it: a reference is imaged by the same rule as a target, only the choice among the
+    candidates is its own.
     """
     from .depth import frontal_depth
 
@@ -115,7 +126,13 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     _, (ri, ci) = ndimage.distance_transform_edt(~mask, return_indices=True)
     surface = np.where(holes, depth[ri, ci], depth)
     full = np.where(filled, surface, face.max())
-    r_n, c_n = nose_tip_pixel(filled, full)
+    if nose_tip is None:
+        r_n, c_n = nose_tip_candidates(filled, full, 1)[0]
+    else:
+        noses = nose_tip_candidates(filled, full, NOSE_CANDIDATES)
+        xy = img.orientation.to_canonical(np.asarray(nose_tip, dtype=np.float64)[None])[0][:2]
+        known = img.framing.uv_to_pixel(img.framing.xy_to_uv(xy))
+        r_n, c_n = noses[int(np.argmin(np.hypot(*(noses - known).T)))]
     row = np.flatnonzero(filled[r_n])
     side = float(row.max() - row.min() + 1)  # the face's width at the nose
     rc, cc = r_n - 0.1 * side, (row.max() + row.min()) / 2
@@ -203,20 +220,45 @@ def largest_piece(mesh: FaceMesh, parts=()) -> np.ndarray:
     return sel & (piece == int(np.argmax(sizes)))
 
 
-def nose_tip_pixel(mask: np.ndarray, depth: np.ndarray, rows=(0.35, 0.85), strip: float = 0.12) -> tuple[int, int]:
-    """The most frontal pixel of the central vertical strip of the face (``strip`` x its width
-    on either side of its middle), between ``rows`` fractions of its height: the nose tip.
+def nose_tip_candidates(mask: np.ndarray, depth: np.ndarray, max_candidates: int = NOSE_CANDIDATES,
+                        rows=(0.2, 0.9), strip: float = 0.12) -> np.ndarray:
+    """Nose-tip candidates: ``(K, 2)`` int pixels (row, col), the most prominent first.
+
+    Candidates are the local minima of the lightly smoothed depth (points standing out towards
+    the viewer) in the central vertical strip of the face (``strip`` x its width on either side
+    of its middle, between ``rows`` fractions of its height), at least ``NOSE_SPACING`` x the
+    width apart. They are ranked by prominence: how far the point stands in front of the
+    surface around it, the grey closing of the depth by a disc of radius ``NOSE_RADIUS`` x the
+    width minus the depth. A nose is a narrow bump, so it stands out from the cheeks beside it
+    even when a cartoon's inflated forehead or a jaw lies nearer the viewer than the nose tip;
+    a broad dome (forehead, cheeks) or a step (chin over the neck) has little prominence. The
+    most frontal point of the strip is no nose-tip rule: it lands on such a forehead.
     """
+    from skimage.feature import peak_local_max
+
     r, c = np.nonzero(mask)
     r0, r1, c0, c1 = r.min(), r.max(), c.min(), c.max()
     width = c1 - c0 + 1
+    # pits (an open mouth seen into, eye sockets without eyeballs) take the depth of the
+    # nearest surface around them: the lips at the rim of a deep pit would stand out from it
+    k = max(3, int(OPENING_WINDOW * width))
+    pits = mask & (depth - ndimage.grey_opening(depth, size=(k, k)) > OPENING_DEPTH * width / mask.shape[1])
+    _, (ri, ci) = ndimage.distance_transform_edt(pits, return_indices=True)
+    depth = depth[ri, ci]
     rr, cc = np.indices(mask.shape)
-    sel = mask & (rr >= r0 + rows[0] * (r1 - r0)) & (rr <= r0 + rows[1] * (r1 - r0)) & (np.abs(cc - (c0 + c1) / 2) < strip * width)
+    sel = mask & ~pits & (rr >= r0 + rows[0] * (r1 - r0)) & (rr <= r0 + rows[1] * (r1 - r0)) & (np.abs(cc - (c0 + c1) / 2) < strip * width)
     if not sel.any():
         sel = mask
     smooth = ndimage.gaussian_filter(depth, width / 60)
-    r_n, c_n = np.unravel_index(np.argmin(np.where(sel, smooth, np.inf)), smooth.shape)
-    return int(r_n), int(c_n)
+    k = max(1, int(round(NOSE_RADIUS * width)))
+    yy, xx = np.mgrid[-k : k + 1, -k : k + 1]
+    prominence = ndimage.grey_closing(smooth, footprint=xx**2 + yy**2 <= k * k) - smooth
+    peaks = peak_local_max(np.where(sel, -smooth, -np.inf), min_distance=max(2, int(NOSE_SPACING * width)),
+                           labels=sel.astype(np.int32), exclude_border=False)
+    if len(peaks) == 0:
+        peaks = np.argwhere(sel & (smooth == smooth[sel].min()))[:1]
+    order = np.lexsort((peaks[:, 1], peaks[:, 0], -prominence[peaks[:, 0], peaks[:, 1]]))
+    return peaks[order[: max(1, int(max_candidates))]].astype(np.int64)
 
 
 def descriptor_distance(a: np.ndarray, b: np.ndarray) -> float:
@@ -241,9 +283,17 @@ def _rig_digest(directory: Path, manifest: dict) -> str:
     return h.hexdigest()
 
 
+def own_descriptor(ref) -> np.ndarray:
+    """The descriptor of a :class:`~pipeline.reference.Reference` computed now, with the window
+    on its own nose tip (its ``nose_tip`` feature point) when it has one."""
+    nose = (ref.feature_points or {}).get("nose_tip")
+    return depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, skin_parts=ref.skin_parts, nose_tip=nose)
+
+
 def reference_descriptor(ref) -> np.ndarray:
     """The descriptor of a :class:`~pipeline.reference.Reference`: the one stored in its
-    package when it is still valid for the package's rig file, else computed now."""
+    package when it is still valid for the package's rig file, else computed now
+    (:func:`own_descriptor`)."""
     manifest = ref.manifest or {}
     stored = manifest.get("descriptor")
     if ref.path is not None and stored and stored.get("method") == DESCRIPTOR_METHOD:
@@ -252,7 +302,7 @@ def reference_descriptor(ref) -> np.ndarray:
                 return np.asarray(stored["values"], dtype=np.float64)
         except (OSError, KeyError):
             pass
-    return depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, skin_parts=ref.skin_parts)
+    return own_descriptor(ref)
 
 
 def store_descriptor(directory: str | os.PathLike) -> dict:
@@ -263,7 +313,7 @@ def store_descriptor(directory: str | os.PathLike) -> dict:
     directory = Path(directory)
     ref = load_reference(directory)
     manifest = json.loads((directory / MANIFEST).read_text(encoding="utf-8"))
-    values = depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, skin_parts=ref.skin_parts)
+    values = own_descriptor(ref)
     manifest["descriptor"] = {
         "method": DESCRIPTOR_METHOD,
         "grid": GRID,
