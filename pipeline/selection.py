@@ -23,12 +23,17 @@ separate pieces) as holes in the face or pits deeper than their surroundings by
 ``OPENING_DEPTH`` W; the depth of the eyes behind the nose tip; and the nose protrusion over the
 cheeks.
 
+The depth grid is dominated by the shape of the whole head (a skull, a jaw line), which differs
+between sources of faces more than between kinds, so the descriptor also carries the relief on
+the same lattice: the depth minus its Gaussian at ``RELIEF_SIGMA`` face widths (a difference of
+Gaussians, as the paper's coarse descriptors), which keeps eye sockets, nose and mouth.
+
 ``choose_reference(target, candidates)`` computes the target's descriptor and scores every
-candidate: ``distance`` (:func:`descriptor_distance`) is the root mean square of four
-normalized differences, the RMS difference of the depth grids over ``GRID_SCALE`` and each
-proportion's difference over its entry in ``PROPORTION_SCALES`` (each scale is about the
-difference between a human and a cartoon face, so 1.0 is a human-to-cartoon gap and every
-part counts alike); ``similarity`` is ``1 / (1 + distance / DISTANCE_SCALE)``; the most
+candidate: ``distance`` (:func:`descriptor_distance`) is the root mean square of five
+normalized differences, the RMS difference of the depth grids over ``GRID_SCALE``, that of the
+relief grids over ``RELIEF_SCALE`` and each proportion's difference over its entry in
+``PROPORTION_SCALES`` (each scale is about the difference between a human and a cartoon face,
+so 1.0 is a human-to-cartoon gap and every part counts alike); ``similarity`` is ``1 / (1 + distance / DISTANCE_SCALE)``; the most
 similar candidate wins (ties: by name).
 """
 
@@ -47,15 +52,19 @@ from .errors import InputError
 from .io_atomic import atomic_write_text
 from .mesh import FaceMesh
 
-DESCRIPTOR_METHOD = "depth-grid-v5"
+DESCRIPTOR_METHOD = "depth-grid-v6"
 GRID = 24
 RESOLUTION = 160
 #: The proportions appended to the depth grid, in this order.
 PROPORTIONS = ("opening_area", "eye_depth", "nose_protrusion")
 #: Normalizing scale of each proportion (about its human-to-cartoon difference).
 PROPORTION_SCALES = (0.02, 0.09, 0.1)
-#: Normalizing scale of the RMS difference of the depth grids.
+#: Normalizing scale of the RMS difference of the depth grids (depth and coverage).
 GRID_SCALE = 0.25
+#: Scale (face widths) of the Gaussian the relief grid is measured against, and the
+#: normalizing scale of the RMS difference of the relief grids.
+RELIEF_SIGMA = 0.08
+RELIEF_SCALE = 0.06
 #: Depth (fraction of the face width) by which a pit lies behind its surroundings to count as
 #: an opening, and the width of the surroundings it is compared with.
 OPENING_DEPTH = 0.06
@@ -99,12 +108,14 @@ class Selection:
 
 def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None = None, skin_parts=(),
                      grid: int = GRID, resolution: int = RESOLUTION, nose_tip=None) -> np.ndarray:
-    """The compact frontal-depth descriptor of a face: ``(2 * grid * grid + 3,)`` float64.
+    """The compact frontal-depth descriptor of a face: ``(3 * grid * grid + 3,)`` float64.
 
     The first ``grid * grid`` values are the depth relative to the nose tip on a
     ``grid x grid`` lattice over the nose-centred window (background filled with the deepest
     face value), the next ``grid * grid`` the face coverage of each cell (0..1), weighted by one
-    half, the last three the :data:`PROPORTIONS` of :func:`face_proportions`.
+    half, the next ``grid * grid`` the relief (the depth minus its Gaussian at
+    ``RELIEF_SIGMA`` face widths) on the same lattice, the last three the :data:`PROPORTIONS`
+    of :func:`face_proportions`.
 
     The nose tip is the most prominent of :func:`nose_tip_candidates`, or, when ``nose_tip``
     is given (a known nose tip in mesh coordinates, as a reference has), the candidate nearest
@@ -160,7 +171,11 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     coords = np.stack([rr.ravel() - 0.5, cc2.ravel() - 0.5])
     d = ndimage.map_coordinates(rel, coords, order=1, mode="nearest")
     c = ndimage.map_coordinates(cover, coords, order=1, mode="constant", cval=0.0)
-    return np.concatenate([d, 0.5 * c, proportions])
+    # the relief: depth minus its Gaussian at RELIEF_SIGMA face widths (a difference of
+    # Gaussians), which keeps the eyes, nose and mouth and drops the shape of the head
+    relief = rel - ndimage.gaussian_filter(rel, RELIEF_SIGMA * side, mode="nearest")
+    f = ndimage.map_coordinates(relief, coords, order=1, mode="nearest")
+    return np.concatenate([d, 0.5 * c, f, proportions])
 
 
 def face_proportions(raw: np.ndarray, face: np.ndarray, holes: np.ndarray, nose: tuple, side: float) -> np.ndarray:
@@ -263,16 +278,21 @@ def nose_tip_candidates(mask: np.ndarray, depth: np.ndarray, max_candidates: int
 
 def descriptor_distance(a: np.ndarray, b: np.ndarray) -> float:
     """Distance of two descriptors of the same method: the root mean square of the RMS
-    difference of their depth grids over ``GRID_SCALE`` and of each proportion's difference
-    over its ``PROPORTION_SCALES`` entry."""
+    difference of their depth grids (depth and coverage) over ``GRID_SCALE``, of their relief
+    grids over ``RELIEF_SCALE`` and of each proportion's difference over its
+    ``PROPORTION_SCALES`` entry."""
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     if a.shape != b.shape:
         raise InputError(f"descriptors of different sizes ({a.size} and {b.size})")
     n = len(PROPORTIONS)
-    if a.size <= n:
-        raise InputError(f"a descriptor of {a.size} values is too short for method {DESCRIPTOR_METHOD}")
+    if a.size <= n or (a.size - n) % 3:
+        raise InputError(f"a descriptor of {a.size} values does not fit method {DESCRIPTOR_METHOD}")
+    g = (a.size - n) // 3  # cells of one grid
     diff = a - b
-    terms = np.concatenate([[np.sqrt(np.mean(diff[:-n] ** 2)) / GRID_SCALE], diff[-n:] / np.asarray(PROPORTION_SCALES)])
+    terms = np.concatenate([
+        [np.sqrt(np.mean(diff[: 2 * g] ** 2)) / GRID_SCALE, np.sqrt(np.mean(diff[2 * g : 3 * g] ** 2)) / RELIEF_SCALE],
+        diff[-n:] / np.asarray(PROPORTION_SCALES),
+    ])
     return float(np.sqrt(np.mean(terms**2)))
 
 
