@@ -11,7 +11,14 @@ from pipeline.mesh import FaceMesh
 from pipeline.reference import load_reference
 from pipeline.registry import resolve_reference
 from pipeline.resources import data_dir
-from pipeline.selection import choose_reference, depth_descriptor, descriptor_distance, reference_descriptor
+from pipeline.selection import (
+    choose_reference,
+    depth_descriptor,
+    descriptor_distance,
+    nose_tip_candidates,
+    own_descriptor,
+    reference_descriptor,
+)
 
 from _references_helpers import anny_wheel
 
@@ -81,3 +88,44 @@ def test_auto_on_seeded_synthetic_heads(kind):
         assert {c.name for c in sel.scores} >= {"human", "cartoon"}
         picks.append(ref.kind)
     assert picks == [kind] * 3
+
+
+def test_nose_tip_rule_finds_each_reference_own_nose_tip():
+    # the descriptor's own rule must land where the reference's nose_tip feature point is: a
+    # rule that took the most frontal point put the built-in cartoon's window on its forehead
+    for ref in _refs():
+        by_rule = depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, skin_parts=ref.skin_parts)
+        assert np.allclose(by_rule, own_descriptor(ref), atol=1e-9), ref.name
+
+
+def test_nose_tip_candidates_skip_a_forehead_nearer_than_the_nose():
+    # a dome (forehead) bulging nearer the viewer than a small narrow bump (nose) lower down
+    n = 96
+    rr, cc = np.mgrid[0:n, 0:n].astype(float)
+    mask = (rr - 48) ** 2 / 44**2 + (cc - 48) ** 2 / 36**2 < 1
+    depth = 0.6 - 0.25 * np.exp(-((rr - 30) ** 2 + (cc - 48) ** 2) / (2 * 22.0**2))  # forehead dome
+    depth -= 0.08 * np.exp(-((rr - 60) ** 2 + (cc - 48) ** 2) / (2 * 3.0**2))  # nose
+    depth = np.where(mask, depth, depth[mask].max())
+    assert depth[30, 48] < depth[60, 48]  # the forehead is the most frontal point
+    r, c = nose_tip_candidates(mask, depth, 1)[0]
+    assert abs(r - 60) <= 2 and abs(c - 48) <= 2
+
+
+@pytest.mark.parametrize("kind", ["human", "cartoon"])
+def test_auto_on_seeded_procedural_heads(kind):
+    from pipeline.procedural import procedural_head
+
+    refs = _refs()
+    picks = [choose_reference(procedural_head(seed, kind=kind, subdivisions=4)[0], refs).chosen for seed in (31, 32, 33)]
+    assert [next(r.kind for r in refs if r.name == p) for p in picks] == [kind] * 3
+
+
+def test_auto_picks_human_for_seeded_ict_identities(model):
+    from pipeline.datasets import ict_face
+
+    refs = _refs()
+    rng = np.random.default_rng(7)
+    n_id = model["identity_deltas"].shape[0]
+    for _ in range(3):
+        mesh, _ = ict_face(model, identity=rng.standard_normal(n_id), crop="face")
+        assert choose_reference(mesh, refs).chosen == "human"
