@@ -12,6 +12,9 @@ The labelled set (seeded, so every run is the same):
     python benchmarks/selection.py [--n 40] [--seed-offset 0] [--json benchmarks/results/selection.json]
 
 ``--seed-offset`` adds to every seed, to check a result on faces other than the default set.
+
+The three real meshes of ``../shared/data/faces`` (no ground truth; their kind as the folder's
+README gives it) are picked too and listed with their scores, outside the confusion table.
 """
 
 from __future__ import annotations
@@ -78,6 +81,17 @@ def ict_faces(n, seed, caricature=False):
     return out
 
 
+#: The real meshes and the kind of face each shows (from ../shared/data/faces/README.md).
+REAL_FACES = {"igea.ply": "human", "ogre_head.obj": "cartoon", "homer_head.obj": "cartoon"}
+
+
+def real_faces():
+    from pipeline.load import load_mesh
+
+    folder = shared_dir() / "data" / "faces"
+    return [(REAL_FACES[name], load_mesh(folder / name)) for name in REAL_FACES if (folder / name).is_file()]
+
+
 def makehuman_faces(n, seed, kind):
     from pipeline.makehuman import AnnyWheel, default_wheel_path, synthetic_head
 
@@ -139,9 +153,21 @@ def main(argv=None):
         print(f"  {lab:<8} {src:<16} {sum(ok):>3}/{len(ok)} correct")
     acc = float(np.mean([r["picked_kind"] == r["label"] for r in rows]))
     print(f"\naccuracy {100 * acc:.1f} %")
+    real = []
+    for label, mesh in real_faces():
+        sel = choose_reference(mesh, refs)
+        kind = next(c.kind for c in sel.scores if c.name == sel.chosen)
+        real.append({"mesh": Path(mesh.source).name, "label": label, "picked": sel.chosen, "picked_kind": kind,
+                     "scores": sel.as_dict()["candidates"]})
+    if real:
+        print("\nreal meshes (not in the table above)")
+        for r in real:
+            scores = ", ".join(f"{c['name']} {c['similarity']:.3f}" for c in r["scores"])
+            print(f"  {r['mesh']:<16} {r['label']:<8} picked {r['picked']:<8} {'ok' if r['picked_kind'] == r['label'] else 'WRONG':<6} similarity: {scores}")
     out = Path(a.json)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"accuracy": acc, "n": len(rows), "seed_offset": o, "rows": rows}, indent=1) + "\n")
+    out.write_text(json.dumps({"accuracy": acc, "n": len(rows), "seed_offset": o, "seconds": round(dt, 1), "rows": rows,
+                               "real_meshes": real}, indent=1) + "\n")
     print(f"wrote {out}")
     return 0
 
