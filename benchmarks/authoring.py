@@ -14,6 +14,11 @@ authored weight may reach (the geodesic support of the ``biharmonic`` method) an
 No rig authored from the mesh alone can beat them, so they say how much of the gap between
 the baseline and 100 % is open to any authoring at all.
 
+A second, held-out face: the MakeHuman base mesh's head skin with its own ARKit-named face
+units (the 51 of 52 that move the skin; the ``anny`` wheel, ``.cache/anny/`` or
+``$FACERIG_ANNY_WHEEL``), measured the same way; skipped with a message when the wheel is absent. A change to the authoring is worth keeping
+only when it helps on both faces.
+
 Needs ``../shared/data/ict-facekit/ict_face_model.npz`` (or ``$FACERIG_SHARED``).
 """
 
@@ -65,6 +70,26 @@ def ict_narrow_face(path=None):
     return mesh, fp, [str(s) for s in m["expression_names"]], deltas
 
 
+def makehuman_head_skin(wheel_path=None):
+    """The MakeHuman head skin as a FaceMesh, its 20 FP, and its face units (names, (U, V, 3)
+    deltas on the skin vertices); ``None`` when the anny wheel is absent."""
+    from pipeline.makehuman import AnnyWheel, default_wheel_path, head_of
+
+    path = wheel_path or default_wheel_path()
+    if path is None:
+        return None
+    wheel = AnnyWheel(path)
+    base = wheel.base_mesh
+    head = head_of(base)
+    skin, keep = head.mesh(base.vertices).submesh(head.mesh(base.vertices).part_mask(("skin",)))
+    ids = head.vertex_ids[keep]
+    names = wheel.target_names("faceunits")
+    deltas = np.stack([wheel.target(n)[ids] for n in names])
+    moves = np.abs(deltas).max(axis=(1, 2)) > 0  # tongueOut moves the tongue alone
+    names = [n.split("/", 1)[1] for n, m in zip(names, moves) if m]
+    return skin, head.feature_points(base.vertices), names, deltas[moves]
+
+
 def reproduction(weights, deltas):
     """Per-expression (mean |motion|, mean |residual|) of the best per-FP-joint translations."""
     w = np.asarray(weights.todense())[:, 1:]  # FP joints; the root does not move
@@ -111,20 +136,11 @@ def fitted_ceiling(weights, deltas, support=None, influences=8, rounds=15):
     return float(1 - resid.mean() / motion.mean())
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--methods", default="gaussian,geodesic,biharmonic")
-    ap.add_argument("--no-ceiling", action="store_true", help="skip the fitted-weight ceilings")
-    ap.add_argument("--json", default="benchmarks/results/authoring.json")
-    a = ap.parse_args(argv)
-    try:
-        mesh, fp, names, deltas = ict_narrow_face()
-    except FileNotFoundError as exc:
-        print(f"ICT data not found ({exc}); nothing measured")
-        return 0
+def measure(mesh, fp, names, deltas, methods, ceiling=True):
+    """Per-method shares on one face, the rank bound and (``ceiling``) the fitted ceilings."""
     diag = mesh.diagonal
     results = {}
-    for method in a.methods.split(","):
+    for method in methods:
         t0 = time.perf_counter()
         aw = author_weights(mesh, fp, method)
         dt = time.perf_counter() - t0
@@ -146,15 +162,17 @@ def main(argv=None):
     rank = len(fp)
     res = (flat - (u[:, :rank] * sv[:rank]) @ vt[:rank]).reshape(mesh.n_vertices, len(names), 3).transpose(1, 0, 2)
     motion = np.linalg.norm(deltas, axis=2).mean(axis=1)
-    bound = float(1 - np.linalg.norm(res, axis=2).mean() / motion.mean())
-    methods = list(results)
-    ceilings = {}
-    if not a.no_ceiling:
+    results["rank_bound"] = {"joints": rank, "share_explained": float(1 - np.linalg.norm(res, axis=2).mean() / motion.mean())}
+    if ceiling:
         start = author_weights(mesh, fp, "biharmonic", max_influences=len(fp) + 1).weights
         local = np.asarray(start.todense())[:, 1:] > 0
-        ceilings = {"local": fitted_ceiling(start, deltas, support=local), "free": fitted_ceiling(start, deltas)}
-        results["fitted_ceiling"] = ceilings
-    print(f"ICT narrow face: {mesh.n_vertices} vertices, diagonal {diag:.2f} cm, {len(names)} expressions")
+        results["fitted_ceiling"] = {"local": fitted_ceiling(start, deltas, support=local),
+                                     "free": fitted_ceiling(start, deltas)}
+    return results
+
+
+def print_table(title, mesh, names, results, methods):
+    print(f"{title}: {mesh.n_vertices} vertices, diagonal {mesh.diagonal:.2f}, {len(names)} expressions")
     print(f"{'expression':<22}" + "".join(f"{m:>12}" for m in methods))
     for n in names:
         print(f"{n:<22}" + "".join(f"{100 * results[m]['per_expression'][n]:>11.1f}%" for m in methods))
@@ -164,11 +182,41 @@ def main(argv=None):
     print(f"{'residual % diag':<22}" + "".join(f"{results[m]['mean_residual_pct_diag']:>11.3f}%" for m in methods))
     print(f"{'motion % diag':<22}" + "".join(f"{results[m]['mean_motion_pct_diag']:>11.3f}%" for m in methods))
     print(f"{'authoring seconds':<22}" + "".join(f"{results[m]['seconds']:>12.2f}" for m in methods))
-    print(f"limit of any {rank}-joint translation rig (rank-{rank} approximation): {100 * bound:.1f}% explained")
-    if ceilings:
-        print(f"weights fitted to these expressions (<= 8 influences): {100 * ceilings['local']:.1f}% explained "
-              f"within the authored supports, {100 * ceilings['free']:.1f}% anywhere")
-    results["rank_bound"] = {"joints": rank, "share_explained": bound}
+    rank = results["rank_bound"]["joints"]
+    print(f"limit of any {rank}-joint translation rig (rank-{rank} approximation): "
+          f"{100 * results['rank_bound']['share_explained']:.1f}% explained")
+    if "fitted_ceiling" in results:
+        c = results["fitted_ceiling"]
+        print(f"weights fitted to these expressions (<= 8 influences): {100 * c['local']:.1f}% explained "
+              f"within the authored supports, {100 * c['free']:.1f}% anywhere")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--methods", default="gaussian,geodesic,biharmonic")
+    ap.add_argument("--no-ceiling", action="store_true", help="skip the fitted-weight ceilings")
+    ap.add_argument("--json", default="benchmarks/results/authoring.json")
+    a = ap.parse_args(argv)
+    methods = a.methods.split(",")
+    try:
+        mesh, fp, names, deltas = ict_narrow_face()
+    except FileNotFoundError as exc:
+        print(f"ICT data not found ({exc}); nothing measured")
+        return 0
+    # the ICT results stay at the top level of the JSON, the held-out face under "makehuman"
+    results = measure(mesh, fp, names, deltas, methods, ceiling=not a.no_ceiling)
+    print_table("ICT narrow face (cm)", mesh, names, results, methods)
+    mh = makehuman_head_skin()
+    if mh is None:
+        print("\nMakeHuman: anny wheel not found (.cache/anny/ or $FACERIG_ANNY_WHEEL); held-out face skipped")
+    else:
+        print()
+        results["makehuman"] = measure(*mh, methods, ceiling=not a.no_ceiling)
+        print_table("MakeHuman head skin, own face units (dm)", mh[0], mh[2], results["makehuman"], methods)
+        print()
+        print(f"{'share explained':<22}" + "".join(f"{m:>12}" for m in methods))
+        for label, r in (("ICT", results), ("MakeHuman", results["makehuman"])):
+            print(f"{label:<22}" + "".join(f"{100 * r[m]['share_explained']:>11.1f}%" for m in methods))
     out = Path(a.json)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(results, indent=1) + "\n")

@@ -14,8 +14,9 @@ Two methods:
     ``w_j = 1`` at FP ``j``, ``0`` at the other FPs and on the root handle (the surface far, along
     the surface, from every FP). The solution is smooth and reproduces affine motion between
     the handles; it is then limited to a geodesic neighbourhood of its FP (a smooth cut-off at a
-    few times the distance to its nearest other FP),
-    clamped to be non-negative, pruned to ``max_influences`` and renormalised.
+    few times the distance to its nearest other FP: farther for the chin and the lower lip,
+    which move with the whole mandible, nearer for the mouth corners and upper lids, see
+    :data:`FP_REACH`), clamped to be non-negative, pruned to ``max_influences`` and renormalised.
 ``"geodesic"``
     A Gaussian of the geodesic (surface) distance to each FP, radius from the FP spacing, plus
     a root weight: the simple local alternative, kept for comparison.
@@ -185,6 +186,7 @@ def author_weights(
     rim_clearance: float = 0.5,
     opening_size: float = 1.2,
     handle_radius: float = 0.0,
+    fp_reach: dict | None = None,
 ) -> AuthoredWeights:
     """Author skin weights for the FP joints and the root joint of a face mesh.
 
@@ -213,6 +215,10 @@ def author_weights(
         (default 0.6) methods, each method's best on the ICT expression benchmark.
     max_influences : int
         Influences kept per vertex (the largest), renormalised.
+    fp_reach : dict of str to (float or None, float), optional
+        Per-FP ``(support, handle radius)`` of the ``biharmonic`` method (both x the FP's
+        nearest gap, along the surface), overriding ``support``; default :data:`FP_REACH`
+        (``{}``: every FP alike).
 
     Returns
     -------
@@ -264,7 +270,15 @@ def author_weights(
         patch[handles] = True
         patch_of = np.where(patch, own, -1)
         patch_of[handles] = np.arange(nf)
-        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T / (support * nearest_gaps(points)), 1.0)
+        reach = FP_REACH if fp_reach is None else fp_reach
+        gaps = nearest_gaps(points)
+        fp_support = np.array([reach.get(n, (None, 0.0))[0] or support for n in names], dtype=np.float64)
+        fp_handle = np.array([reach.get(n, (None, 0.0))[1] for n in names], dtype=np.float64)
+        # an FP with a handle radius of its own holds the patch of skin it is nearest to within
+        # that radius (x its nearest gap), the nose tip for instance
+        grown = on_skin & (nearest <= fp_handle[own] * gaps[own]) & (patch_of < 0)
+        patch_of[grown] = own[grown]
+        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T / (fp_support * gaps), 1.0)
         w[:, 1:] = np.clip(w[:, 1:], 0.0, 1.0)
         w[:, 0] = np.clip(1.0 - w[:, 1:].sum(axis=1), 0.0, 1.0)
     # vertices off the skin: rigidly bound to their part's joint (root by default)
@@ -285,6 +299,24 @@ def author_weights(
     idx, val = top_k_influences(w, max_influences)
     weights = influences_to_csr(idx, val, nf + 1)
     return AuthoredWeights((ROOT_JOINT, *names), weights, handles, root_handle, spacing)
+
+
+#: Per-FP ``(support, handle radius)`` of the biharmonic weights, both x the FP's nearest gap
+#: (``None`` and FPs not listed: the ``support`` argument; a handle radius of 0: the handle is
+#: the FP's vertex alone). What the jaw carries reaches far (the
+#: chin and the lower lip move with the whole mandible), the mouth corners and the upper lids
+#: stay tight (they fold, the cheek beside them does not follow), and the nose tip holds the
+#: tip of the nose as one piece. Chosen on the ICT expressions, from the weights fitted to
+#: them, and kept because they also help on the MakeHuman face units (benchmarks/authoring.py).
+FP_REACH = {
+    "chin": (5.0, 0.0),
+    "lip_lower": (5.0, 0.0),
+    "mouth_corner_r": (2.0, 0.0),
+    "mouth_corner_l": (2.0, 0.0),
+    "eyelid_upper_r": (2.0, 0.0),
+    "eyelid_upper_l": (2.0, 0.0),
+    "nose_tip": (None, 0.6),
+}
 
 
 def _cutoff(d: np.ndarray, radius: float) -> np.ndarray:

@@ -9,7 +9,7 @@ from pipeline.errors import InputError
 from pipeline.mesh import FaceMesh
 from pipeline.registry import find_reference
 
-from _references_helpers import shared_dir, slit_plane
+from _references_helpers import anny_wheel, shared_dir, slit_plane
 
 
 def check_weights(w, n_joints):
@@ -151,7 +151,28 @@ def test_biharmonic_beats_baseline_on_ict_expressions():
         motion, resid = reproduction(author_weights(mesh, fp, method).weights, deltas)
         shares[method] = 1 - resid.mean() / motion.mean()
     assert shares["biharmonic"] > shares["gaussian"] + 0.05
-    assert shares["biharmonic"] > 0.55
+    assert shares["biharmonic"] > 0.64
+
+
+def test_per_fp_reach_helps_on_makehuman_face_units():
+    """The per-FP reach (FP_REACH) was chosen on the ICT expressions; on the MakeHuman head's
+    own ARKit face units, a face it was not chosen on, it must help as well."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from authoring import makehuman_head_skin, reproduction
+
+    mesh, fp, names, deltas = makehuman_head_skin(anny_wheel().path)
+    assert len(names) == 51 and deltas.shape == (51, mesh.n_vertices, 3)
+    shares = {}
+    for label, options in (("gaussian", {"method": "gaussian"}), ("uniform", {"fp_reach": {}}), ("default", {})):
+        aw = author_weights(mesh, fp, **options)
+        check_weights(aw.weights, 21)
+        motion, resid = reproduction(aw.weights, deltas)
+        shares[label] = 1 - resid.mean() / motion.mean()
+    assert shares["default"] > shares["uniform"] + 0.01
+    assert shares["default"] > shares["gaussian"] + 0.05
 
 
 def test_cli_author(tmp_path):
