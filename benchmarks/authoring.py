@@ -14,7 +14,7 @@ authored weight may reach (the geodesic support of the ``biharmonic`` method) an
 No rig authored from the mesh alone can beat them, so they say how much of the gap between
 the baseline and 100 % is open to any authoring at all.
 
-A second, held-out face: the MakeHuman base mesh's head skin with its own ARKit-named face
+A second face, a guard against fitting the first: the MakeHuman base mesh's head skin with its own ARKit-named face
 units (the 51 of 52 that move the skin; the ``anny`` wheel, ``.cache/anny/`` or
 ``$FACERIG_ANNY_WHEEL``), measured the same way; skipped with a message when the wheel is absent. A change to the authoring is worth keeping
 only when it helps on both faces.

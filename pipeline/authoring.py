@@ -306,8 +306,10 @@ def author_weights(
 #: the FP's vertex alone). What the jaw carries reaches far (the
 #: chin and the lower lip move with the whole mandible), the mouth corners and the upper lids
 #: stay tight (they fold, the cheek beside them does not follow), and the nose tip holds the
-#: tip of the nose as one piece. Chosen on the ICT expressions, from the weights fitted to
-#: them, and kept because they also help on the MakeHuman face units (benchmarks/authoring.py).
+#: tip of the nose as one piece. The direction came from weights fitted to the ICT expressions
+#: (broad chin, tight mouth corners); each entry was kept only where a sweep of that FP group
+#: (support 2 / 5, handle 0.3 / 0.6 / 1) helped on both the ICT expressions and the MakeHuman
+#: face units (benchmarks/authoring.py), with a single value per direction.
 FP_REACH = {
     "chin": (5.0, 0.0),
     "lip_lower": (5.0, 0.0),
