@@ -360,8 +360,9 @@ def export_influences(rig, max_influences: int | None = None, multiple: int = 1)
     The ``max_influences`` largest weights of each vertex are kept (all stored ones when
     ``None``) and renormalised; ``K`` is rounded up to a multiple of ``multiple`` (glTF's sets of
     four) with zero weights. Float32 weights are then nudged so that each row sums to 1 as
-    exactly as float32 allows (the largest weight takes the rounding residual), and unused
-    slots get distinct joint indices, so that no joint appears twice in one vertex.
+    exactly as float32 allows (the largest weight takes the rounding residual). Unused slots
+    (weight zero) get joint 0, as glTF 2.0 asks ("unused joint values should be set to zero";
+    the Khronos validator warns otherwise); a joint never appears twice with non-zero weights.
     """
     if max_influences is not None and int(max_influences) < 1:
         raise ValueError("max_influences must be at least 1")
@@ -372,7 +373,7 @@ def export_influences(rig, max_influences: int | None = None, multiple: int = 1)
         idx = np.concatenate([idx, np.zeros((len(idx), k_out - k), dtype=idx.dtype)], axis=1)
         w = np.concatenate([w, np.zeros((len(w), k_out - k), dtype=w.dtype)], axis=1)
     w = quantize_weights(w)
-    return distinct_unused_slots(idx, w, rig.weights.shape[1]), w
+    return np.where(w > 0, idx, 0).astype(np.int32), w
 
 
 def quantize_weights(weights: np.ndarray) -> np.ndarray:
@@ -387,30 +388,3 @@ def quantize_weights(weights: np.ndarray) -> np.ndarray:
         residual = 1.0 - w.astype(np.float64).sum(axis=1)
         w[rows, top] = (w[rows, top].astype(np.float64) + residual).astype(np.float32)
     return w
-
-
-def distinct_unused_slots(joint_indices: np.ndarray, weights: np.ndarray, n_joints: int) -> np.ndarray:
-    """Give each zero-weight slot a joint index not used elsewhere in its vertex (glTF forbids
-    a joint twice in one vertex, even at weight zero), when there are enough joints."""
-    idx = np.array(joint_indices, dtype=np.int64)
-    v, k = idx.shape
-    if k > n_joints:
-        return idx.astype(np.int32)
-    unused = weights <= 0
-    if not unused.any():
-        return idx.astype(np.int32)
-    used = np.zeros((v, n_joints), dtype=bool)
-    rows = np.repeat(np.arange(v), k)
-    live = ~unused.ravel()
-    used[rows[live], idx.ravel()[live]] = True
-    # free joints of each row in increasing order; slot s of a row takes the s-th free one
-    free_rank = np.cumsum(~used, axis=1) - 1  # rank of each free joint
-    slot_rank = np.cumsum(unused, axis=1) - 1
-    for s in range(k):
-        need = unused[:, s]
-        if not need.any():
-            continue
-        r = slot_rank[need, s]
-        cand = (~used[need]) & (free_rank[need] == r[:, None])
-        idx[need, s] = np.argmax(cand, axis=1)
-    return idx.astype(np.int32)

@@ -151,6 +151,10 @@ def test_demo_writes_every_format_and_a_preview(tmp_path):
     data = json.loads((out / "report.json").read_text())
     assert data["reference"]["name"] == "human" and schema_errors(data, "rig-report") == []
     assert data["target"]["path"].startswith("built-in sample face") and data["target"]["meters_per_unit"] == 1.0
+    # a real rig (sparse authored weights, so sets of four with unused slots) validates too
+    for name in ("face.glb", "face.usdc"):
+        v = run("validate", out / name)
+        assert v.returncode == 0 and ": valid (" in v.stdout, v.stdout + v.stderr
 
 
 def test_a_closed_pipe_is_not_an_internal_error(tmp_path):

@@ -55,9 +55,12 @@ def skin_data(path):
     return doc, acc, node, prim, idx, w, skin, ibm
 
 
-@pytest.mark.parametrize("suffix", [".glb", ".gltf"])
-def test_khronos_validator_reports_nothing(rig, tmp_path, suffix):
+@pytest.mark.parametrize("suffix, influences", [(".glb", 8), (".gltf", 8), (".glb", 3), (".glb", 6)])
+def test_khronos_validator_reports_nothing(rig, tmp_path, suffix, influences):
+    # 3 or 6 stored influences leave zero-weight slots in the sets of four
     node_modules()
+    if influences != 8:
+        rig = make_rig(k=influences)
     written = export_rig(rig, tmp_path / f"face{suffix}")
     assert [p.name for p in written] == (["face.glb"] if suffix == ".glb" else ["face.gltf", "face.bin"])
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(p.name for p in written)

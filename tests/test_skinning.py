@@ -83,14 +83,16 @@ def test_joint_animation_from_offsets_and_pose():
         JointAnimation.from_offsets(rig, [0.0], {"no_such_joint": [[0, 0, 0]]})
 
 
-@pytest.mark.parametrize("k, multiple", [(None, 4), (4, 4), (3, 4), (8, 1), (2, 1)])
-def test_export_influences_sum_to_one_without_repeated_joints(k, multiple):
-    rig = make_rig(subdivisions=2)
+@pytest.mark.parametrize("k, multiple, stored", [(None, 4, 8), (4, 4, 8), (3, 4, 8), (8, 1, 8), (2, 1, 8), (None, 4, 3), (None, 4, 6)])
+def test_export_influences_sum_to_one_without_repeated_joints(k, multiple, stored):
+    rig = make_rig(subdivisions=2, k=stored)
     idx, w = export_influences(rig, k, multiple)
-    kk = 8 if k is None else k
+    kk = stored if k is None else min(k, stored)
     assert idx.shape[1] == -(-kk // multiple) * multiple
     assert w.dtype == np.float32
     assert np.abs(w.astype(np.float64).sum(1) - 1).max() < 2e-7
-    s = np.sort(idx, axis=1)
-    assert not (s[:, 1:] == s[:, :-1]).any()
+    live = np.where(w > 0, idx, -1 - np.arange(idx.shape[1]))  # zero slots never collide
+    s = np.sort(live, axis=1)
+    assert not (s[:, 1:] == s[:, :-1]).any()  # no joint twice with weight
+    assert (idx[w == 0] == 0).all()  # unused slots name joint 0 (glTF)
     assert idx.min() >= 0 and idx.max() < rig.n_joints
