@@ -133,10 +133,7 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     # openings inside the face (eyes, mouth, nostrils: open in one mesh, closed in another)
     # take the depth of the nearest face pixel, so that only the surface itself is compared
     filled = ndimage.binary_fill_holes(mask)
-    holes = filled & ~mask
-    _, (ri, ci) = ndimage.distance_transform_edt(~mask, return_indices=True)
-    surface = np.where(holes, depth[ri, ci], depth)
-    full = np.where(filled, surface, face.max())
+    full = np.where(filled, fill_from_nearest(depth, ~mask), face.max())
     if nose_tip is None:
         r_n, c_n = nose_tip_candidates(filled, full, 1)[0]
     else:
@@ -206,16 +203,28 @@ def face_proportions(raw: np.ndarray, face: np.ndarray, holes: np.ndarray, nose:
     r_n, c_m = nose
     # the inner face: farther than a tenth of the width from its outline
     inner = ndimage.distance_transform_edt(np.pad(face, 1))[1:-1, 1:-1] > 0.1 * side
-    k = max(3, int(OPENING_WINDOW * side))
     closed = np.where(holes | ~face, raw[face & ~holes].max(), raw)
-    openings = face & (holes | (closed - ndimage.grey_opening(closed, size=(k, k)) > OPENING_DEPTH))
+    openings = face & (holes | pits(closed, side, 1.0))
     area = float((inner & openings).sum()) / side**2
-    _, (ri, ci) = ndimage.distance_transform_edt(openings | ~face, return_indices=True)
-    skin = np.where(openings | ~face, closed[ri, ci], closed)
+    skin = fill_from_nearest(closed, openings | ~face)
     skin = ndimage.gaussian_filter(skin, side / 48.0, mode="nearest")
     pts = np.array([[r_n - 0.2 * side] * 2 + [r_n] * 2, [c_m - 0.17 * side, c_m + 0.17 * side, c_m - 0.25 * side, c_m + 0.25 * side]])
     eye_l, eye_r, cheek_l, cheek_r = ndimage.map_coordinates(skin, pts, order=1, mode="nearest")
     return np.array([area, 0.5 * (eye_l + eye_r), 0.5 * (cheek_l + cheek_r)])
+
+
+def fill_from_nearest(values: np.ndarray, missing: np.ndarray) -> np.ndarray:
+    """``values`` with each ``missing`` pixel taking the value of the nearest pixel that is not."""
+    _, (ri, ci) = ndimage.distance_transform_edt(missing, return_indices=True)
+    return np.where(missing, values[ri, ci], values)
+
+
+def pits(depth: np.ndarray, width: float, per_width: float) -> np.ndarray:
+    """Pixels lying more than ``OPENING_DEPTH`` face widths behind a grey opening of
+    ``OPENING_WINDOW`` widths: openings seen into (eyes, mouth). ``width`` is the face width in
+    pixels, ``per_width`` one face width in units of ``depth``."""
+    k = max(3, int(OPENING_WINDOW * width))
+    return depth - ndimage.grey_opening(depth, size=(k, k)) > OPENING_DEPTH * per_width
 
 
 def largest_piece(mesh: FaceMesh, parts=()) -> np.ndarray:
@@ -256,12 +265,10 @@ def nose_tip_candidates(mask: np.ndarray, depth: np.ndarray, max_candidates: int
     width = c1 - c0 + 1
     # pits (an open mouth seen into, eye sockets without eyeballs) take the depth of the
     # nearest surface around them: the lips at the rim of a deep pit would stand out from it
-    k = max(3, int(OPENING_WINDOW * width))
-    pits = mask & (depth - ndimage.grey_opening(depth, size=(k, k)) > OPENING_DEPTH * width / mask.shape[1])
-    _, (ri, ci) = ndimage.distance_transform_edt(pits, return_indices=True)
-    depth = depth[ri, ci]
+    pit = mask & pits(depth, width, width / mask.shape[1])
+    depth = fill_from_nearest(depth, pit)
     rr, cc = np.indices(mask.shape)
-    sel = mask & ~pits & (rr >= r0 + rows[0] * (r1 - r0)) & (rr <= r0 + rows[1] * (r1 - r0)) & (np.abs(cc - (c0 + c1) / 2) < strip * width)
+    sel = mask & ~pit & (rr >= r0 + rows[0] * (r1 - r0)) & (rr <= r0 + rows[1] * (r1 - r0)) & (np.abs(cc - (c0 + c1) / 2) < strip * width)
     if not sel.any():
         sel = mask
     smooth = ndimage.gaussian_filter(depth, width / 60)
