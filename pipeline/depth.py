@@ -147,6 +147,12 @@ class DepthImage:
         p = self.points[r, c]
         return p if canonical else self.orientation.from_canonical(p)
 
+    def uv_of(self, points: np.ndarray) -> np.ndarray:
+        """Normalised image coordinates of points given in mesh coordinates (their frontal
+        projection; the inverse of :meth:`surface_points` on the surface)."""
+        p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        return self.framing.xy_to_uv(self.orientation.to_canonical(p)[:, :2])
+
     def sample(self, image: np.ndarray, uv: np.ndarray) -> np.ndarray:
         """Values of ``image`` (same grid) at normalised points (nearest pixel, clipped)."""
         rc = np.rint(self.framing.uv_to_pixel(uv)).astype(np.int64)

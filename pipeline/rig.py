@@ -53,8 +53,7 @@ RESIDUAL_WEIGHT = 0.3
 
 def reference_feature_uv(reference: Reference, image: DepthImage) -> np.ndarray:
     """The reference's feature points in normalised coordinates of its depth image."""
-    fp = np.array([reference.feature_points[n] for n in reference.feature_points], dtype=np.float64).reshape(-1, 3)
-    return image.framing.xy_to_uv(image.orientation.to_canonical(fp)[:, :2])
+    return image.uv_of([reference.feature_points[n] for n in reference.feature_points])
 
 
 def hypothesis_scores(agreement, residual) -> np.ndarray:
@@ -244,8 +243,7 @@ def rig_face(
         fp_src = np.array([reference.feature_points[n] for n in fp_names])
         if fp_transfer == "rbf2d":
             # through the final 2D warp, re-projected on the target's depth image
-            uv = src_img.framing.xy_to_uv(src_img.orientation.to_canonical(fp_src)[:, :2])
-            moved = tgt_img.surface_points(warp_2d(pairs.source_2d, pairs.target_2d, opts.smoothing)(uv))
+            moved = tgt_img.surface_points(warp_2d(pairs.source_2d, pairs.target_2d, opts.smoothing)(src_img.uv_of(fp_src)))
         else:
             moved = warp.source_to_target(fp_src)
         snapped = snap_to_surface(tgt_skin, moved)

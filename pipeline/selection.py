@@ -138,8 +138,7 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
         r_n, c_n = nose_tip_candidates(filled, full, 1)[0]
     else:
         noses = nose_tip_candidates(filled, full, NOSE_CANDIDATES)
-        xy = img.orientation.to_canonical(np.asarray(nose_tip, dtype=np.float64)[None])[0][:2]
-        known = img.framing.uv_to_pixel(img.framing.xy_to_uv(xy))
+        known = img.framing.uv_to_pixel(img.uv_of(nose_tip)[0])
         r_n, c_n = noses[int(np.argmin(np.hypot(*(noses - known).T)))]
     row = np.flatnonzero(filled[r_n])
     side = float(row.max() - row.min() + 1)  # the face's width at the nose
