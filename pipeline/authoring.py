@@ -264,20 +264,18 @@ def author_weights(
         w[:, 1:] = np.exp(-0.5 * (d / (sigma * spacing)) ** 2)
         w[:, 0] = np.exp(-0.5 * 1.5**2)
     else:
-        # each FP handle is the patch of skin within handle_radius of it (along the surface)
-        own = np.argmin(geo, axis=0)
-        patch = on_skin & (nearest <= handle_radius * spacing)
-        patch[handles] = True
-        patch_of = np.where(patch, own, -1)
-        patch_of[handles] = np.arange(nf)
         reach = FP_REACH if fp_reach is None else fp_reach
         gaps = nearest_gaps(points)
         fp_support = np.array([reach.get(n, (None, 0.0))[0] or support for n in names], dtype=np.float64)
         fp_handle = np.array([reach.get(n, (None, 0.0))[1] for n in names], dtype=np.float64)
-        # an FP with a handle radius of its own holds the patch of skin it is nearest to within
-        # that radius (x its nearest gap), the nose tip for instance
-        grown = on_skin & (nearest <= fp_handle[own] * gaps[own]) & (patch_of < 0)
-        patch_of[grown] = own[grown]
+        # each FP handle is the patch of skin nearest to it within handle_radius x the spacing,
+        # or within its own handle radius x its nearest gap when larger (the nose tip), along
+        # the surface
+        own = np.argmin(geo, axis=0)
+        patch = on_skin & (nearest <= np.maximum(handle_radius * spacing, fp_handle[own] * gaps[own]))
+        patch[handles] = True
+        patch_of = np.where(patch, own, -1)
+        patch_of[handles] = np.arange(nf)
         w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T / (fp_support * gaps), 1.0)
         w[:, 1:] = np.clip(w[:, 1:], 0.0, 1.0)
         w[:, 0] = np.clip(1.0 - w[:, 1:].sum(axis=1), 0.0, 1.0)
