@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import time
 from pathlib import Path
@@ -37,37 +36,19 @@ import scipy.sparse as sp
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from pipeline.authoring import author_weights  # noqa: E402
-from pipeline.conventions import FP_NAMES, MULTIPIE68  # noqa: E402
-from pipeline.mesh import FaceMesh  # noqa: E402
-
-
-def shared_dir() -> Path:
-    env = os.environ.get("FACERIG_SHARED")
-    return Path(env) if env else Path(__file__).resolve().parents[1].parent / "shared"
+from pipeline.datasets import ict_face, ict_model, ict_model_path, ict_vertex_ids  # noqa: E402
+from pipeline.errors import InputError  # noqa: E402
 
 
 def ict_narrow_face(path=None):
-    """The ICT neutral's narrow face area as a FaceMesh, its 20 FP, and the 53 expression
-    deltas restricted to its vertices (names, (53, V, 3))."""
-    path = Path(path or shared_dir() / "data" / "ict-facekit" / "ict_face_model.npz")
-    m = dict(np.load(path))
-    a, b = m["face_area_face_ranges"][1]
-    tri_a, tri_b = m["faces_poly_first_tri"][a], m["faces_poly_first_tri"][b]
-    tris = m["faces_tri"][tri_a:tri_b]
-    keep = np.unique(tris)
-    remap = np.full(len(m["neutral"]), -1)
-    remap[keep] = np.arange(len(keep))
-    verts = m["neutral"][keep].astype(np.float64)
-    mesh = FaceMesh(verts, remap[tris], source=str(path))
-    lm = m["landmarks68_jaw_substituted"]
-    full = m["neutral"].astype(np.float64)
-    fp = {}
-    for name in FP_NAMES:
-        p = full[lm[list(MULTIPIE68[name])]].mean(axis=0)
-        # a midpoint of two landmarks is snapped back onto the surface
-        fp[name] = mesh.trimesh.nearest.on_surface(p[None])[0][0] if len(MULTIPIE68[name]) > 1 else p
-    deltas = m["expression_deltas"][:, keep].astype(np.float64)
-    return mesh, fp, [str(s) for s in m["expression_names"]], deltas
+    """The ICT neutral's narrow face area (its skin, :func:`pipeline.datasets.ict_face`) as a
+    FaceMesh, its 20 FP, and the 53 expression deltas restricted to its vertices (names,
+    (53, V, 3))."""
+    model = ict_model(path or ict_model_path(__file__))
+    face, fp = ict_face(model, crop="narrow")
+    skin, keep = face.submesh(face.part_mask(("Face",)))
+    ids = ict_vertex_ids(model, "narrow")[keep]
+    return skin, fp, [str(s) for s in model["expression_names"]], model["expression_deltas"][:, ids].astype(np.float64)
 
 
 def makehuman_head_skin(wheel_path=None):
@@ -81,7 +62,8 @@ def makehuman_head_skin(wheel_path=None):
     wheel = AnnyWheel(path)
     base = wheel.base_mesh
     head = head_of(base)
-    skin, keep = head.mesh(base.vertices).submesh(head.mesh(base.vertices).part_mask(("skin",)))
+    mesh = head.mesh(base.vertices)
+    skin, keep = mesh.submesh(mesh.part_mask(("skin",)))
     ids = head.vertex_ids[keep]
     names = wheel.target_names("faceunits")
     deltas = np.stack([wheel.target(n)[ids] for n in names])
@@ -200,7 +182,7 @@ def main(argv=None):
     methods = a.methods.split(",")
     try:
         mesh, fp, names, deltas = ict_narrow_face()
-    except FileNotFoundError as exc:
+    except InputError as exc:
         print(f"ICT data not found ({exc}); nothing measured")
         return 0
     # the ICT results stay at the top level of the JSON, the held-out face under "makehuman"

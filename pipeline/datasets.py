@@ -209,6 +209,13 @@ def ict_face(model: dict, identity=None, expression=None, crop: str = "face") ->
     return mesh, ict_feature_points(model, vertices)
 
 
+def ict_vertex_ids(model: dict, crop: str = "face") -> np.ndarray:
+    """The model vertex index of each vertex of :func:`ict_face`'s mesh for ``crop``, in order
+    (to restrict per-vertex model data, such as the expression deltas, to that mesh)."""
+    tri_index, _, _ = _part_triangles(model, crop)
+    return np.unique(model["faces_tri"][tri_index])
+
+
 def gaussian_fp_weights(vertices: np.ndarray, feature_points: dict, max_influences: int = 8,
                         spread: float = 0.6, root_level: float = 2.0) -> sp.csr_matrix:
     """Smooth stand-in skin weights: a Gaussian of the distance to each FP, plus a root joint.
