@@ -110,6 +110,13 @@ def procedural_faces(n, seed, kind):
     return [procedural_head(seed + k, kind=kind, subdivisions=4)[0] for k in range(n)]
 
 
+def pick(mesh, refs) -> dict:
+    """The reference ``auto`` picks for ``mesh``, its kind and every candidate's score."""
+    sel = choose_reference(mesh, refs)
+    kind = next(c.kind for c in sel.scores if c.name == sel.chosen)
+    return {"picked": sel.chosen, "picked_kind": kind, "scores": sel.as_dict()["candidates"]}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=40, help="faces of each source and kind")
@@ -131,10 +138,7 @@ def main(argv=None):
     t0 = time.perf_counter()
     for (label, source), make in sets.items():
         for mesh in make():
-            sel = choose_reference(mesh, refs)
-            kind = next(c.kind for c in sel.scores if c.name == sel.chosen)
-            rows.append({"source": source, "label": label, "mesh": mesh.source, "picked": sel.chosen, "picked_kind": kind,
-                         "scores": sel.as_dict()["candidates"]})
+            rows.append({"source": source, "label": label, "mesh": mesh.source, **pick(mesh, refs)})
     dt = time.perf_counter() - t0
     if not rows:
         print("no labelled faces could be made (anny wheel, ../shared and pipeline.procedural all missing)")
@@ -155,10 +159,7 @@ def main(argv=None):
     print(f"\naccuracy {100 * acc:.1f} %")
     real = []
     for label, mesh in real_faces():
-        sel = choose_reference(mesh, refs)
-        kind = next(c.kind for c in sel.scores if c.name == sel.chosen)
-        real.append({"mesh": Path(mesh.source).name, "label": label, "picked": sel.chosen, "picked_kind": kind,
-                     "scores": sel.as_dict()["candidates"]})
+        real.append({"mesh": Path(mesh.source).name, "label": label, **pick(mesh, refs)})
     if real:
         print("\nreal meshes (not in the table above)")
         for r in real:
