@@ -39,24 +39,29 @@ QUADRIC_DEFAULTS = dict(targetperc=0.0, qualitythr=0.3, preserveboundary=False, 
                         qualityweight=False, autoclean=True, selected=False)
 
 
+def _apply_filter(ms, name: str, defaults: dict, options: dict, **required) -> None:
+    """Call pymeshlab filter ``name`` with ``required``, ``options`` and, for every other
+    parameter, its entry in ``defaults``."""
+    unknown = set(options) - set(defaults)
+    if unknown:
+        raise TypeError(f"unknown {name} options {sorted(unknown)}")
+    getattr(ms, name)(**required, **{**defaults, **options})
+
+
 def isotropic_remeshing(ms, targetlen, maxsurfdist, **options) -> None:
     """Run MeshLab's isotropic explicit remeshing on ``ms``'s current mesh with every parameter
     given (``targetlen`` and ``maxsurfdist`` as pymeshlab values, the rest from
     :data:`ISOTROPIC_DEFAULTS` unless overridden), so that the result never depends on earlier
     calls."""
-    unknown = set(options) - set(ISOTROPIC_DEFAULTS)
-    if unknown:
-        raise TypeError(f"unknown remeshing options {sorted(unknown)}")
-    ms.meshing_isotropic_explicit_remeshing(targetlen=targetlen, maxsurfdist=maxsurfdist, **{**ISOTROPIC_DEFAULTS, **options})
+    _apply_filter(ms, "meshing_isotropic_explicit_remeshing", ISOTROPIC_DEFAULTS, options,
+                  targetlen=targetlen, maxsurfdist=maxsurfdist)
 
 
 def quadric_decimation(ms, targetfacenum: int, **options) -> None:
     """Quadric edge-collapse decimation of ``ms``'s current mesh with every parameter given
     (see :func:`isotropic_remeshing`)."""
-    unknown = set(options) - set(QUADRIC_DEFAULTS)
-    if unknown:
-        raise TypeError(f"unknown decimation options {sorted(unknown)}")
-    ms.meshing_decimation_quadric_edge_collapse(targetfacenum=int(targetfacenum), **{**QUADRIC_DEFAULTS, **options})
+    _apply_filter(ms, "meshing_decimation_quadric_edge_collapse", QUADRIC_DEFAULTS, options,
+                  targetfacenum=int(targetfacenum))
 
 
 def _equilateral_edge(area: float, n_triangles: int) -> float:
