@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import time
 from pathlib import Path
@@ -30,15 +29,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from pipeline.datasets import ict_model_path, shared_dir  # noqa: E402
 from pipeline.mesh import FaceMesh  # noqa: E402
 from pipeline.registry import list_references  # noqa: E402
 from pipeline.reference import load_reference  # noqa: E402
 from pipeline.selection import choose_reference  # noqa: E402
-
-
-def shared_dir() -> Path:
-    env = os.environ.get("FACERIG_SHARED")
-    return Path(env) if env else Path(__file__).resolve().parents[1].parent / "shared"
 
 
 def _warp(v, centre, amount, radius):
@@ -49,7 +44,7 @@ def _warp(v, centre, amount, radius):
 
 def ict_faces(n, seed, caricature=False):
     """ICT identities (face + head parts), optionally pushed into caricatures."""
-    path = shared_dir() / "data" / "ict-facekit" / "ict_face_model.npz"
+    path = ict_model_path(__file__)
     if not path.is_file():
         return []
     m = dict(np.load(path))
@@ -88,7 +83,7 @@ REAL_FACES = {"igea.ply": "human", "ogre_head.obj": "cartoon", "homer_head.obj":
 def real_faces():
     from pipeline.load import load_mesh
 
-    folder = shared_dir() / "data" / "faces"
+    folder = shared_dir(__file__) / "data" / "faces"
     return [(REAL_FACES[name], load_mesh(folder / name)) for name in REAL_FACES if (folder / name).is_file()]
 
 

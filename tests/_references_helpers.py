@@ -8,12 +8,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from pipeline import datasets
 from pipeline.makehuman import WHEEL_NAME, AnnyWheel, default_wheel_path
 
 
 def shared_dir() -> Path:
-    env = os.environ.get("FACERIG_SHARED")
-    return Path(env) if env else Path(__file__).resolve().parents[1].parent / "shared"
+    """``../shared`` beside this clone (or ``$FACERIG_SHARED``)."""
+    return datasets.shared_dir(__file__)
 
 
 def anny_wheel() -> AnnyWheel:
