@@ -47,12 +47,12 @@ if (_CHECKOUT / "pipeline" / "__init__.py").is_file():
     # measure the code of this checkout, not whatever facerig happens to be installed
     sys.path.insert(0, str(_CHECKOUT))
 
-from pipeline.conventions import FP_NAMES
-from pipeline.datasets import ict_face, ict_model, ict_model_path, ict_reference
-from pipeline.errors import InputError
-from pipeline.io_atomic import atomic_write_text
-from pipeline.mesh import FaceMesh
-from pipeline.remesh import remesh
+from facerig.conventions import FP_NAMES
+from devkit.datasets import ict_face, ict_model, ict_model_path, ict_reference
+from facerig.errors import InputError
+from facerig.io.atomic import atomic_write_text
+from facerig.mesh import FaceMesh
+from devkit.remesh import remesh
 
 #: The paper's best face (Fig. 3e): sum of the 20 FP errors over the bounding-box diagonal.
 PAPER_BEST = 1.17
@@ -400,7 +400,7 @@ def main(argv=None) -> int:
     parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
     args = parser.parse_args(argv)
     n = min(args.targets, 8) if args.quick else args.targets
-    from pipeline import rig_face
+    from facerig import rig_face
 
     options = {}
     for item in args.options:
@@ -426,7 +426,7 @@ def main(argv=None) -> int:
         print(f"\nwrote {args.json}")
         return 0
     try:
-        from pipeline.registry import resolve_reference
+        from facerig.references.registry import resolve_reference
 
         extra = {}
         for spec in args.references:

@@ -35,13 +35,13 @@ import scipy.sparse as sp
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from pipeline.authoring import author_weights  # noqa: E402
-from pipeline.datasets import ict_face, ict_model, ict_model_path, ict_vertex_ids  # noqa: E402
-from pipeline.errors import InputError  # noqa: E402
+from facerig.references.authoring import author_weights  # noqa: E402
+from devkit.datasets import ict_face, ict_model, ict_model_path, ict_vertex_ids  # noqa: E402
+from facerig.errors import InputError  # noqa: E402
 
 
 def ict_narrow_face(path=None):
-    """The ICT neutral's narrow face area (its skin, :func:`pipeline.datasets.ict_face`) as a
+    """The ICT neutral's narrow face area (its skin, :func:`devkit.datasets.ict_face`) as a
     FaceMesh, its 20 FP, and the 53 expression deltas restricted to its vertices (names,
     (53, V, 3))."""
     model = ict_model(path or ict_model_path(__file__))
@@ -54,7 +54,7 @@ def ict_narrow_face(path=None):
 def makehuman_head_skin(wheel_path=None):
     """The MakeHuman head skin as a FaceMesh, its 20 FP, and its face units (names, (U, V, 3)
     deltas on the skin vertices); ``None`` when the anny wheel is absent."""
-    from pipeline.makehuman import AnnyWheel, default_wheel_path, head_of
+    from devkit.makehuman import AnnyWheel, default_wheel_path, head_of
 
     path = wheel_path or default_wheel_path()
     if path is None:

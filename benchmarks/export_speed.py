@@ -23,12 +23,12 @@ import scipy.sparse as sp
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from pipeline.conventions import FP_NAMES, ROOT_JOINT  # noqa: E402
-from pipeline.export import export_rig  # noqa: E402
-from pipeline.mesh import FaceMesh  # noqa: E402
-from pipeline.reference import influences_to_csr, top_k_influences  # noqa: E402
-from pipeline.result import LandmarkPairs, RigResult  # noqa: E402
-from pipeline.validate import validate_file  # noqa: E402
+from facerig.conventions import FP_NAMES, ROOT_JOINT  # noqa: E402
+from facerig.outputs.export import export_rig  # noqa: E402
+from facerig.mesh import FaceMesh  # noqa: E402
+from facerig.references.package import influences_to_csr, top_k_influences  # noqa: E402
+from facerig.result import LandmarkPairs, RigResult  # noqa: E402
+from facerig.outputs.validate import validate_file  # noqa: E402
 
 
 def grid_face(n_vertices: int, seed: int = 0) -> RigResult:
@@ -71,8 +71,8 @@ def best_of(repeat, fn):
 
 
 def transfer_comparison(repeat: int) -> dict:
-    from pipeline.procedural import procedural_head, procedural_reference
-    from pipeline.rig import rig_face
+    from devkit.procedural import procedural_head, procedural_reference
+    from facerig.rig import rig_face
 
     reference = procedural_reference(None, "human")
     head, _ = procedural_head(seed=3, subdivisions=6)

@@ -4,7 +4,7 @@ The labelled set (seeded, so every run is the same):
 
 - human: MakeHuman heads varied by random face-shape targets and expressions, re-meshed
   (needs the anny wheel, ``bash .ci/anny.sh``); ICT Face Model identities (random identity
-  weights, the face part; needs ``../shared``); procedural human heads (``pipeline.procedural``).
+  weights, the face part; needs ``../shared``); procedural human heads (``devkit.procedural``).
 - cartoon: the same MakeHuman heads pushed into cartoons at a random strength (0.7-1.3);
   caricatures of ICT identities (eyes enlarged, nose shrunk, skull inflated by space warps);
   procedural cartoon heads.
@@ -29,11 +29,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from pipeline.datasets import ict_model_path, shared_dir  # noqa: E402
-from pipeline.mesh import FaceMesh  # noqa: E402
-from pipeline.registry import list_references  # noqa: E402
-from pipeline.reference import load_reference  # noqa: E402
-from pipeline.selection import choose_reference  # noqa: E402
+from devkit.datasets import ict_model_path, shared_dir  # noqa: E402
+from facerig.mesh import FaceMesh  # noqa: E402
+from facerig.references.registry import list_references  # noqa: E402
+from facerig.references.package import load_reference  # noqa: E402
+from facerig.references.selection import choose_reference  # noqa: E402
 
 
 def _warp(v, centre, amount, radius):
@@ -81,14 +81,14 @@ REAL_FACES = {"igea.ply": "human", "ogre_head.obj": "cartoon", "homer_head.obj":
 
 
 def real_faces():
-    from pipeline.load import load_mesh
+    from facerig.method.load import load_mesh
 
     folder = shared_dir(__file__) / "data" / "faces"
     return [(REAL_FACES[name], load_mesh(folder / name)) for name in REAL_FACES if (folder / name).is_file()]
 
 
 def makehuman_faces(n, seed, kind):
-    from pipeline.makehuman import AnnyWheel, default_wheel_path, synthetic_head
+    from devkit.makehuman import AnnyWheel, default_wheel_path, synthetic_head
 
     wheel_path = default_wheel_path()
     if wheel_path is None:
@@ -99,7 +99,7 @@ def makehuman_faces(n, seed, kind):
 
 def procedural_faces(n, seed, kind):
     try:
-        from pipeline.procedural import procedural_head
+        from devkit.procedural import procedural_head
     except ImportError:
         return []
     return [procedural_head(seed + k, kind=kind, subdivisions=4)[0] for k in range(n)]
@@ -136,7 +136,7 @@ def main(argv=None):
             rows.append({"source": source, "label": label, "mesh": mesh.source, **pick(mesh, refs)})
     dt = time.perf_counter() - t0
     if not rows:
-        print("no labelled faces could be made (anny wheel, ../shared and pipeline.procedural all missing)")
+        print("no labelled faces could be made (anny wheel, ../shared and devkit.procedural all missing)")
         return 0
     labels = sorted({r["label"] for r in rows})
     print(f"{len(rows)} faces, references: {', '.join(f'{r.name} ({r.kind})' for r in refs)}; {dt:.1f} s")

@@ -1,43 +1,51 @@
 """facerig: rig a face mesh automatically by transfer from a rigged reference face.
 
-The method (one module per step, data flowing one way)::
+The method, one module per step, data flowing one way (:mod:`facerig.method`)::
 
-    load -> orient -> depth -> descriptors/watershed -> register -> transfer -> export
+    load -> orient -> depth (+ framing) -> descriptors -> watershed -> register -> transfer
 
->>> from pipeline import rig_face, load_mesh, load_reference   # doctest: +SKIP
->>> result = rig_face(load_mesh("face.obj"), load_reference("references/human"))  # doctest: +SKIP
+then :mod:`facerig.outputs` (export, preview, validate).
+
+>>> from facerig import rig_face, load_mesh, load_reference   # doctest: +SKIP
+>>> result = rig_face(load_mesh("face.obj"), load_reference("human"))  # doctest: +SKIP
 >>> result.feature_points["nose_tip"]                           # doctest: +SKIP
+
+Importing the package is cheap: the names below load their modules (and numpy, scipy,
+trimesh, pxr ...) on first use.
 """
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
+import importlib
 
-from .errors import FacerigError, InputError
-from .mesh import FaceMesh
-from .reference import Reference, load_reference, save_reference
-from .result import LandmarkPairs, RigResult
+from facerig._version import __version__
 
-__all__ = [
-    "FacerigError",
-    "InputError",
-    "FaceMesh",
-    "Reference",
-    "load_reference",
-    "save_reference",
-    "LandmarkPairs",
-    "RigResult",
-    "__version__",
-]
+#: public name -> the module that defines it
+_EXPORTS = {
+    "FacerigError": "facerig.errors",
+    "InputError": "facerig.errors",
+    "FaceMesh": "facerig.mesh",
+    "Reference": "facerig.references.package",
+    "load_reference": "facerig.references.package",
+    "save_reference": "facerig.references.package",
+    "LandmarkPairs": "facerig.result",
+    "RigResult": "facerig.result",
+    "RigOptions": "facerig.options",
+    "rig_face": "facerig.rig",
+    "load_mesh": "facerig.method.load",
+}
+
+__all__ = sorted(_EXPORTS) + ["__version__"]
 
 
-def __getattr__(name):  # lazy: importing the package stays cheap
-    if name == "rig_face":
-        from .rig import rig_face
+def __getattr__(name: str):
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'facerig' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
 
-        return rig_face
-    if name == "load_mesh":
-        from .load import load_mesh
 
-        return load_mesh
-    raise AttributeError(name)
+def __dir__():
+    return __all__

@@ -35,7 +35,7 @@ def facerig_descriptors():
 def facerig_exporters():
     """Return a list of exporters: objects with ``name``, ``suffixes`` (tuple such as
     ``(".glb", ".gltf")``) and ``write(result, path, **options)`` which writes a
-    :class:`pipeline.rig.RigResult` to ``path`` (atomically)."""
+    :class:`facerig.rig.RigResult` to ``path`` (atomically)."""
 
 
 @hookspec

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import __version__
+from facerig import __version__
 
 REPORT_VERSION = 1
 

@@ -1,4 +1,4 @@
-"""The rigged face: what :func:`pipeline.rig_face` returns and what the exporters read."""
+"""The rigged face: what :func:`facerig.rig_face` returns and what the exporters read."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from .mesh import FaceMesh
-from .reference import top_k_influences
+from facerig.mesh import FaceMesh
+from facerig.references.package import top_k_influences
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,6 +100,6 @@ class RigResult:
 
     def report(self) -> dict:
         """A JSON-ready summary (the REPORT.json of ``facerig rig``)."""
-        from .report import build_report
+        from facerig.report import build_report
 
         return build_report(self)

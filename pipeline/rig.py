@@ -2,7 +2,7 @@
 
 ``rig_face`` runs the steps in order — depth images, watershed registration, 3D RBF,
 feature-point transfer, dense registration, weight transfer — and returns a
-:class:`~pipeline.result.RigResult`. Each step is a module of its own and can be used alone.
+:class:`~facerig.result.RigResult`. Each step is a module of its own and can be used alone.
 """
 
 from __future__ import annotations
@@ -13,16 +13,16 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from .depth import DepthImage, _bbox_framing, canonical_mesh, frame_candidates, frontal_depth, render_depth, with_resolution
-from .orient import orientation
-from .descriptors import Step, parse_sequence
-from .errors import InputError
-from .mesh import FaceMesh
-from .reference import Reference, influences_to_csr, top_k_influences
-from .register import RegisterOptions, feature_point_agreement, register, registration_residual, warp_2d
-from .registry import get_registry
-from .result import RigResult
-from .transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
+from facerig.method.depth import DepthImage, _bbox_framing, canonical_mesh, frame_candidates, frontal_depth, render_depth, with_resolution
+from facerig.method.orient import orientation
+from facerig.method.descriptors import Step, parse_sequence
+from facerig.errors import InputError
+from facerig.mesh import FaceMesh
+from facerig.references.package import Reference, influences_to_csr, top_k_influences
+from facerig.method.register import RegisterOptions, feature_point_agreement, register, registration_residual, warp_2d
+from facerig.pluginmanager import get_registry
+from facerig.result import RigResult
+from facerig.method.transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
 
 _REF_DEPTH: "weakref.WeakKeyDictionary[Reference, dict]" = weakref.WeakKeyDictionary()
 
@@ -59,7 +59,7 @@ def reference_feature_uv(reference: Reference, image: DepthImage) -> np.ndarray:
 def hypothesis_scores(agreement, residual) -> np.ndarray:
     """The score of each framing hypothesis (higher is better).
 
-    The feature-point agreement (:func:`pipeline.register.feature_point_agreement`) less
+    The feature-point agreement (:func:`facerig.method.register.feature_point_agreement`) less
     :data:`RESIDUAL_WEIGHT` times the log of the residual over the best residual: agreement
     decides, and a much better residual outweighs a feature point or two.
     """
@@ -78,11 +78,11 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
                  descriptors: dict, options: RegisterOptions, max_candidates: int = 3):
     """The target's depth image, framed by the nose-tip hypothesis that registers best.
 
-    Each hypothesis of :func:`pipeline.depth.frame_candidates` is registered against the
+    Each hypothesis of :func:`facerig.method.depth.frame_candidates` is registered against the
     reference at a low resolution with the first steps of the sequence, and scored twice:
     by how many of the reference's feature points land on surface of the same kind, concave
-    or convex (:func:`pipeline.register.feature_point_agreement`), and by how well the two
-    depths agree once registered (:func:`pipeline.register.registration_residual`).
+    or convex (:func:`facerig.method.register.feature_point_agreement`), and by how well the two
+    depths agree once registered (:func:`facerig.method.register.registration_residual`).
     :func:`choose_hypothesis` keeps the best. Depth alone is not enough: lips or a snout that
     protrude more than the nose can register about as well, or better, around the mouth, but
     then the eyes land on a nose and the mouth corners on a chin. Returns the image and the
@@ -165,13 +165,13 @@ def rig_face(
     resolution : int
         Depth image size in pixels (default 512, as in the paper).
     facing, up : str, optional
-        The target's facing and up axes (``"+z"``, ``"-y"``, ...); see :mod:`pipeline.orient`.
+        The target's facing and up axes (``"+z"``, ``"-y"``, ...); see :mod:`facerig.method.orient`.
     skin_parts : sequence of str
         Target parts to image (default: all).
     framing : {"face", "bbox"}
-        How both depth images are framed (see :func:`pipeline.depth.frame_face`).
+        How both depth images are framed (see :func:`facerig.method.depth.frame_face`).
     sequence : sequence of Step or str, optional
-        The descriptor sequence (default :data:`pipeline.descriptors.DEFAULT_SEQUENCE`);
+        The descriptor sequence (default :data:`facerig.method.descriptors.DEFAULT_SEQUENCE`);
         a string such as ``"gaussian:0.1,laplacian_gaussian:0.03"`` is accepted.
     max_influences : int
         At most this many joints influence a vertex (default 8).
@@ -193,7 +193,7 @@ def rig_face(
     RigResult
     """
     if not isinstance(target, FaceMesh):
-        raise TypeError("target must be a FaceMesh (see pipeline.load_mesh)")
+        raise TypeError("target must be a FaceMesh (see facerig.load_mesh)")
     if int(max_influences) < 1:
         raise InputError(f"max_influences must be at least 1 (got {max_influences})")
     if fp_transfer not in ("rbf3d", "rbf2d"):

@@ -27,9 +27,9 @@ from pathlib import Path
 import numpy as np
 import pygltflib as gl
 
-from pipeline.hookspecs import hookimpl
-from pipeline.io_atomic import atomic_write, atomic_write_text
-from pipeline.skinning import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
+from facerig.hookspecs import hookimpl
+from facerig.io.atomic import atomic_write, atomic_write_text
+from facerig.skinning.skeleton import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
 
 GENERATOR = "facerig glTF exporter"
 FLOAT, UBYTE, USHORT, UINT = 5126, 5121, 5123, 5125
@@ -76,8 +76,8 @@ class _Builder:
 
 def build_gltf(result, *, max_influences: int | None = None, animation: JointAnimation | None = None,
                meters_per_unit: float | None = None, name: str | None = None) -> tuple[gl.GLTF2, bytes]:
-    """The glTF document and its binary buffer for a :class:`pipeline.result.RigResult`."""
-    from pipeline.export import resolve_meters_per_unit
+    """The glTF document and its binary buffer for a :class:`facerig.result.RigResult`."""
+    from facerig.outputs.export import resolve_meters_per_unit
 
     mesh = result.mesh
     sk = Skeleton.of(result)

@@ -6,9 +6,9 @@ that ships its own references would be.
 
 from __future__ import annotations
 
-from pipeline.hookspecs import hookimpl
-from pipeline.reference import MANIFEST
-from pipeline.resources import data_dir
+from facerig.hookspecs import hookimpl
+from facerig.references.package import MANIFEST
+from facerig.io.resources import data_dir
 
 
 @hookimpl

@@ -12,7 +12,7 @@ Layout of the written stage (the SkelRoot is the default prim)::
 
 The rig's coordinates and units are kept and declared: ``upAxis`` from the rig's up axis
 (+y -> "Y", +z -> "Z") and ``metersPerUnit`` from the mesh (centimetres when unknown, see
-:mod:`pipeline.export`). Per-vertex normals and texture coordinates (``primvars:st``) are
+:mod:`facerig.outputs.export`). Per-vertex normals and texture coordinates (``primvars:st``) are
 kept. A mesh of several parts stays one Mesh prim (the rig's vertex order is kept, so every
 per-vertex array maps 1:1) with one ``GeomSubset`` per part in the family ``part``
 (familyType ``partition``, element type ``face``). Joints are written parents first (UsdSkel
@@ -27,9 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.hookspecs import hookimpl
-from pipeline.io_atomic import atomic_write
-from pipeline.skinning import JointAnimation, Skeleton, bind_matrices, export_influences, rest_matrices, to_row_vector
+from facerig.hookspecs import hookimpl
+from facerig.io.atomic import atomic_write
+from facerig.skinning.skeleton import JointAnimation, Skeleton, bind_matrices, export_influences, rest_matrices, to_row_vector
 
 #: Time codes per second of an exported animation.
 TIME_CODES_PER_SECOND = 24.0
@@ -59,7 +59,7 @@ def build_stage(result, *, max_influences: int | None = None, animation: JointAn
     """An in-memory :class:`pxr.Usd.Stage` holding the skinned rig."""
     from pxr import Gf, Kind, Sdf, Usd, UsdGeom, UsdSkel, Vt
 
-    from pipeline.export import resolve_meters_per_unit
+    from facerig.outputs.export import resolve_meters_per_unit
 
     mesh = result.mesh
     sk = Skeleton.of(result)

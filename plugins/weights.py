@@ -7,7 +7,7 @@ distances to those vertices, and returns ``(V_target, J)`` weights (not yet prun
 
 import numpy as np
 
-from pipeline.hookspecs import hookimpl
+from facerig.hookspecs import hookimpl
 
 
 def barycentric(reference_weights, corners, barycentric, distances):

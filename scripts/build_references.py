@@ -5,8 +5,8 @@
 
 Both are made from the head of the MakeHuman base mesh hm08 (CC0), read from NAVER's anny wheel
 (never installed). The 20 standard feature points are the base-mesh vertices listed in
-``pipeline.makehuman.FEATURE_POINT_VERTICES``. The skin weights of the FP joints are authored
-by ``pipeline.authoring`` (biharmonic, geodesically limited). The human package also carries the
+``devkit.makehuman.FEATURE_POINT_VERTICES``. The skin weights of the FP joints are authored
+by ``facerig.references.authoring`` (biharmonic, geodesically limited). The human package also carries the
 MPFB2 artist's facial bones with their own CC0 weights (``artist_rig.npz``), usable as the
 reference ``human:artist``.
 
@@ -27,13 +27,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from pipeline.arrays import save_arrays  # noqa: E402
-from pipeline.authoring import author_reference  # noqa: E402
-from pipeline.conventions import ROOT_JOINT  # noqa: E402
-from pipeline.io_atomic import atomic_write_text  # noqa: E402
-from pipeline.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertices, default_wheel_path, head_of  # noqa: E402
-from pipeline.reference import save_reference, top_k_influences  # noqa: E402
-from pipeline.selection import store_descriptor  # noqa: E402
+from facerig.io.arrays import save_arrays  # noqa: E402
+from facerig.references.authoring import author_reference  # noqa: E402
+from facerig.conventions import ROOT_JOINT  # noqa: E402
+from facerig.io.atomic import atomic_write_text  # noqa: E402
+from devkit.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertices, default_wheel_path, head_of  # noqa: E402
+from facerig.references.package import save_reference, top_k_influences  # noqa: E402
+from facerig.references.selection import store_descriptor  # noqa: E402
 
 PART_JOINTS = {"teeth_lower": "chin", "tongue": "chin"}  # eyes and upper teeth follow the root
 

@@ -3,7 +3,7 @@ and the skin weights of chosen joints, so that a person can look at what a refer
 
     python scripts/render_references.py references/human references/cartoon --out out/renders
 
-The pictures are drawn by :mod:`pipeline.preview` (orthographic, Embree, Lambert shading).
+The pictures are drawn by :mod:`facerig.outputs.preview` (orthographic, Embree, Lambert shading).
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ from PIL import Image, ImageDraw
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from pipeline.preview import joint_colors, render_view  # noqa: E402
-from pipeline.reference import load_reference  # noqa: E402
+from facerig.outputs.preview import joint_colors, render_view  # noqa: E402
+from facerig.references.package import load_reference  # noqa: E402
 
 def sheet(ref, joints, size=360):
     kw = dict(size=size, facing=ref.facing, up=ref.up, background=(1.0, 1.0, 1.0))

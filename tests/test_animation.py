@@ -3,11 +3,11 @@ import json
 import numpy as np
 import pytest
 
-from export_rigs import make_rig
-from pipeline.animation import animation_document, load_animation, save_animation
-from pipeline.errors import InputError
-from pipeline.schemas import schema_errors
-from pipeline.skinning import JointAnimation, random_pose
+from devkit.rigs import make_rig
+from facerig.skinning.animation import animation_document, load_animation, save_animation
+from facerig.errors import InputError
+from facerig.io.schemas import schema_errors
+from facerig.skinning.skeleton import JointAnimation, random_pose
 
 
 def test_round_trip_through_the_schema(tmp_path):

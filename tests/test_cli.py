@@ -8,18 +8,18 @@ from pathlib import Path
 import pytest
 import trimesh
 
-import pipeline
+import facerig
 
-from pipeline.procedural import procedural_head, procedural_reference
-from pipeline.reference import save_reference
-from pipeline.schemas import schema_errors
+from devkit.procedural import procedural_head, procedural_reference
+from facerig.references.package import save_reference
+from facerig.io.schemas import schema_errors
 
 
 def run(*args):
     # the command runs the very package these tests import (installed, or a source tree)
-    env = {**os.environ, "PYTHONPATH": str(Path(pipeline.__file__).resolve().parent.parent)}
+    env = {**os.environ, "PYTHONPATH": str(Path(facerig.__file__).resolve().parent.parent)}
     return subprocess.run(
-        [sys.executable, "-m", "pipeline.cli", *map(str, args)], capture_output=True, text=True, cwd=tempfile.gettempdir(), env=env
+        [sys.executable, "-m", "facerig", *map(str, args)], capture_output=True, text=True, cwd=tempfile.gettempdir(), env=env
     )
 
 
@@ -106,9 +106,9 @@ def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
     import numpy as np
     import pygltflib
 
-    from pipeline.animation import save_animation
-    from pipeline.reference import load_reference
-    from pipeline.skinning import JointAnimation
+    from facerig.skinning.animation import save_animation
+    from facerig.references.package import load_reference
+    from facerig.skinning.skeleton import JointAnimation
 
     ref = load_reference(ref_dir)
     chin = ref.joint_names.index("chin")
@@ -162,7 +162,7 @@ def test_a_closed_pipe_is_not_an_internal_error(tmp_path):
     import subprocess
     import sys
 
-    p = subprocess.Popen([sys.executable, "-m", "pipeline.cli", "references", "list"], stdout=subprocess.PIPE,
+    p = subprocess.Popen([sys.executable, "-m", "facerig", "references", "list"], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, cwd=Path(__file__).resolve().parents[1])
     p.stdout.close()
     err = p.stderr.read().decode()

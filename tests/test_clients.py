@@ -12,11 +12,11 @@ import pytest
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
-from client_tools import REPO, bpy_python, node_modules
-from export_rigs import make_rig
-from pipeline.export import export_rig
-from pipeline.skinning import global_from_local, linear_blend_skinning, rest_matrices, trs_matrices
-from plugins.gltf import conversion_matrix
+from devkit.clients import REPO, bpy_python, node_modules
+from devkit.rigs import make_rig
+from facerig.outputs.export import export_rig
+from facerig.skinning.skeleton import global_from_local, linear_blend_skinning, rest_matrices, trs_matrices
+from facerig.plugins.gltf import conversion_matrix
 
 
 # -- three.js -----------------------------------------------------------------------------------

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from pipeline.conventions import FP_NAMES, MIRROR, ROOT_JOINT
-from pipeline.datasets import (
+from facerig.conventions import FP_NAMES, MIRROR, ROOT_JOINT
+from devkit.datasets import (
     CROPS,
     gaussian_fp_weights,
     ict_face,
@@ -14,7 +14,7 @@ from pipeline.datasets import (
     ict_reference,
     shared_dir,
 )
-from pipeline.errors import InputError
+from facerig.errors import InputError
 
 
 def test_shared_dir_override(monkeypatch, tmp_path):

@@ -3,10 +3,10 @@ import json
 import numpy as np
 import pytest
 
-from client_tools import node_modules
-from export_rigs import make_rig
-from pipeline.export import export_rig
-from pipeline.skinning import (
+from devkit.clients import node_modules
+from devkit.rigs import make_rig
+from facerig.outputs.export import export_rig
+from facerig.skinning.skeleton import (
     JointAnimation,
     decompose_trs,
     linear_blend_skinning,
@@ -14,8 +14,8 @@ from pipeline.skinning import (
     skinning_matrices,
     trs_matrices,
 )
-from pipeline.validate import read_gltf, run_gltf_validator, validate_file
-from plugins.gltf import conversion_matrix
+from facerig.outputs.validate import read_gltf, run_gltf_validator, validate_file
+from facerig.plugins.gltf import conversion_matrix
 
 
 @pytest.fixture(scope="module")

@@ -2,10 +2,10 @@ import numpy as np
 import pytest
 from pxr import Usd, UsdGeom, UsdSkel, UsdUtils
 
-from export_rigs import make_rig
-from pipeline.errors import InputError
-from pipeline.export import export_rig
-from pipeline.skinning import (
+from devkit.rigs import make_rig
+from facerig.errors import InputError
+from facerig.outputs.export import export_rig
+from facerig.skinning.skeleton import (
     JointAnimation,
     Skeleton,
     bind_matrices,
@@ -14,7 +14,7 @@ from pipeline.skinning import (
     rest_matrices,
     skinning_matrices,
 )
-from pipeline.validate import validate_file
+from facerig.outputs.validate import validate_file
 
 
 @pytest.fixture(scope="module")
@@ -159,13 +159,13 @@ def test_same_input_same_bytes(rig, tmp_path):
 
 
 def test_failed_write_leaves_nothing(rig, tmp_path, monkeypatch):
-    import plugins.usd
+    import facerig.plugins.usd
 
     def broken(layer, tmp, stem):
         tmp.write_bytes(b"partial")
         raise OSError("disk full")
 
-    monkeypatch.setattr(plugins.usd, "_write_usdz", broken)
+    monkeypatch.setattr(facerig.plugins.usd, "_write_usdz", broken)
     with pytest.raises(OSError):
         export_rig(rig, tmp_path / "face.usdz")
     assert list(tmp_path.iterdir()) == []

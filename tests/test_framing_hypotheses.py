@@ -3,13 +3,14 @@
 import numpy as np
 import pytest
 
-from pipeline.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
-from pipeline.procedural import procedural_reference
-from pipeline.register import feature_point_agreement, register
-from pipeline.registry import get_registry, resolve_reference
-from pipeline.rig import choose_hypothesis, reference_depth, reference_feature_uv, rig_face
+from facerig.method.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
+from devkit.procedural import procedural_reference
+from facerig.method.register import feature_point_agreement, register
+from facerig.pluginmanager import get_registry
+from facerig.references.registry import resolve_reference
+from facerig.rig import choose_hypothesis, reference_depth, reference_feature_uv, rig_face
 
-from _references_helpers import anny_wheel, shared_dir
+from devkit.helpers import anny_wheel, shared_dir
 
 
 def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth():
@@ -43,7 +44,7 @@ def test_choose_hypothesis_weighs_agreement_against_residual():
 def test_cartoon_whose_lips_protrude_past_its_nose_is_rigged_on_its_face(seed):
     # MakeHuman cartoons (big lips, small nose): the most protruding point is the mouth, and
     # the lips register against the human reference better than the nose does, depth for depth
-    from pipeline.makehuman import synthetic_head
+    from devkit.makehuman import synthetic_head
 
     target, truth = synthetic_head(anny_wheel(), seed, "cartoon")
     ref, _ = resolve_reference("human")
@@ -69,7 +70,7 @@ def test_ogre_head_is_rigged_on_its_face_not_around_its_lips(reference):
     path = shared_dir() / "data" / "faces" / "ogre_head.obj"
     if not path.is_file():
         pytest.skip(f"{path} not found (the shared sample meshes sit beside the clone, or set FACERIG_SHARED)")
-    from pipeline.load import load_mesh
+    from facerig.method.load import load_mesh
 
     ref, _ = resolve_reference(reference)
     fp = rig_face(load_mesh(path), ref, resolution=256).feature_points

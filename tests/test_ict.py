@@ -8,10 +8,10 @@ only use the shape. The truth is the FP of the face before re-meshing. The full 
 import numpy as np
 import pytest
 
-from pipeline import rig_face
-from pipeline.conventions import FP_NAMES
-from pipeline.datasets import ict_face, ict_reference
-from pipeline.remesh import remesh
+from facerig import rig_face
+from facerig.conventions import FP_NAMES
+from devkit.datasets import ict_face, ict_reference
+from devkit.remesh import remesh
 
 #: Bound on the paper's metric (sum of the 20 FP errors / bounding-box diagonal) for random
 #: identities rigged from the reference of the same crop. The three cases below measured 0.135

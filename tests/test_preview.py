@@ -1,8 +1,8 @@
 import numpy as np
 
-from pipeline.preview import joint_colors, preview_rig, render_view, weight_colors
-from pipeline.procedural import procedural_head, procedural_reference
-from pipeline.rig import rig_face
+from facerig.outputs.preview import joint_colors, preview_rig, render_view, weight_colors
+from devkit.procedural import procedural_head, procedural_reference
+from facerig.rig import rig_face
 
 
 def test_render_view_shows_the_face_and_its_points():

@@ -3,13 +3,13 @@
 import numpy as np
 import pytest
 
-from pipeline.authoring import author_reference, author_weights, cotangent_laplacian
-from pipeline.conventions import FP_NAMES
-from pipeline.errors import InputError
-from pipeline.mesh import FaceMesh
-from pipeline.registry import find_reference
+from facerig.references.authoring import author_reference, author_weights, cotangent_laplacian
+from facerig.conventions import FP_NAMES
+from facerig.errors import InputError
+from facerig.mesh import FaceMesh
+from facerig.references.registry import find_reference
 
-from _references_helpers import anny_wheel, shared_dir, slit_plane
+from devkit.helpers import anny_wheel, shared_dir, slit_plane
 
 
 def check_weights(w, n_joints):
@@ -112,7 +112,7 @@ def test_builtin_weights_keep_lips_and_lids_apart(name):
 
 
 def test_author_reference_roundtrip(tmp_path):
-    from pipeline.reference import load_reference, save_reference
+    from facerig.references.package import load_reference, save_reference
 
     src = find_reference("cartoon")
     ref = author_reference(src.mesh, src.feature_points, "again", "cartoon", skin_parts=("skin",))
@@ -139,11 +139,7 @@ def test_biharmonic_beats_baseline_on_ict_expressions():
     path = shared_dir() / "data" / "ict-facekit" / "ict_face_model.npz"
     if not path.is_file():
         pytest.skip(f"ICT Face Model not found at {path}")
-    import sys
-    from pathlib import Path
-
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-    from authoring import ict_narrow_face, reproduction
+    from benchmarks.authoring import ict_narrow_face, reproduction
 
     mesh, fp, names, deltas = ict_narrow_face(path)
     shares = {}
@@ -157,11 +153,7 @@ def test_biharmonic_beats_baseline_on_ict_expressions():
 def test_per_fp_reach_helps_on_makehuman_face_units():
     """The per-FP reach (FP_REACH) was chosen on the ICT expressions; on the MakeHuman head's
     own ARKit face units, a face it was not chosen on, it must help as well."""
-    import sys
-    from pathlib import Path
-
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-    from authoring import makehuman_head_skin, reproduction
+    from benchmarks.authoring import makehuman_head_skin, reproduction
 
     mesh, fp, names, deltas = makehuman_head_skin(anny_wheel().path)
     assert len(names) == 51 and deltas.shape == (51, mesh.n_vertices, 3)
@@ -179,8 +171,8 @@ def test_cli_author(tmp_path):
     import argparse
     import json
 
-    from pipeline.cli_references import register_cli
-    from pipeline.reference import load_reference
+    from facerig.cli.references import register_cli
+    from facerig.references.package import load_reference
 
     src = find_reference("cartoon")
     skin, _ = src.mesh.submesh(src.mesh.part_mask("skin"))

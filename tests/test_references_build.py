@@ -1,22 +1,19 @@
 """The built-in references are rebuilt byte for byte by scripts/build_references.py."""
 
-import sys
 from pathlib import Path
 
 import numpy as np
 
-from pipeline.makehuman import FEATURE_POINT_VERTICES, synthetic_head
-from pipeline.resources import data_dir
+from devkit.makehuman import FEATURE_POINT_VERTICES, synthetic_head
+from facerig.io.resources import data_dir
 
-from _references_helpers import anny_wheel
+from devkit.helpers import anny_wheel
 
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_rebuild_gives_identical_bytes(tmp_path):
     wheel = anny_wheel()
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import build_references
+    from scripts import build_references
 
     build_references.build(wheel.path, tmp_path / "a")
     build_references.build(wheel.path, tmp_path / "b")
@@ -45,14 +42,13 @@ def test_synthetic_heads_carry_no_base_mesh_indices():
 
 def test_sample_face_rebuilds_identically_and_is_not_a_reference(tmp_path):
     wheel = anny_wheel()
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import build_sample
+    from scripts import build_sample
 
     built = build_sample.build(wheel.path, tmp_path / "face.ply").read_bytes()
     assert built == (data_dir("samples") / "face.ply").read_bytes(), "committed samples/face.ply is out of date"
     # another identity on another topology than the human reference it is rigged from
-    from pipeline.load import load_mesh
-    from pipeline.reference import load_reference
+    from facerig.method.load import load_mesh
+    from facerig.references.package import load_reference
 
     sample = load_mesh(data_dir("samples") / "face.ply")
     human = load_reference(data_dir("references") / "human")

@@ -7,10 +7,10 @@ import pygltflib
 import pytest
 import trimesh
 
-from pipeline.conventions import FP_NAMES
-from pipeline.errors import InputError
-from pipeline.importer import import_rig
-from pipeline.reference import load_reference
+from facerig.conventions import FP_NAMES
+from facerig.errors import InputError
+from facerig.references.rig_import import import_rig
+from facerig.references.package import load_reference
 
 EXTRA = ("cheek_puff_l", "cheek_puff_r")
 
@@ -91,7 +91,7 @@ def test_glb_roundtrip_keeps_every_weight(tmp_path):
     for e in EXTRA:  # joints with no standard name are kept as extra feature points
         assert e in ref.feature_points
     # and the package written from it reads back with the same weights
-    from pipeline.reference import save_reference
+    from facerig.references.package import save_reference
 
     save_reference(ref, tmp_path / "pkg")
     back = load_reference(tmp_path / "pkg")
@@ -165,7 +165,7 @@ def test_usdskel_roundtrip(tmp_path):
 def test_cli_add(tmp_path):
     import argparse
 
-    from pipeline.cli_references import register_cli
+    from facerig.cli.references import register_cli
 
     v, t, names, pos, joints, w = _rig(3)
     glb = tmp_path / "rig.glb"

@@ -6,10 +6,10 @@ import shutil
 
 import pytest
 
-from pipeline.errors import InputError
-from pipeline.reference import load_reference
-from pipeline.resources import data_dir
-from pipeline.schemas import schema_errors
+from facerig.errors import InputError
+from facerig.references.package import load_reference
+from facerig.io.resources import data_dir
+from facerig.io.schemas import schema_errors
 
 BUILTIN = ("human", "cartoon")
 

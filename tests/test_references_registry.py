@@ -7,10 +7,11 @@ import textwrap
 
 import pytest
 
-from pipeline.cli_references import register_cli
-from pipeline.errors import InputError
-from pipeline.registry import build_registry, reference_entries, resolve_reference
-from pipeline.resources import data_dir
+from facerig.cli.references import register_cli
+from facerig.errors import InputError
+from facerig.pluginmanager import build_registry
+from facerig.references.registry import reference_entries, resolve_reference
+from facerig.io.resources import data_dir
 
 
 def _copy_as(src_name, dst, new_name):
@@ -37,14 +38,14 @@ def test_entry_point_plugin_and_broken_one(tmp_path, monkeypatch):
     refs = _copy_as("cartoon", tmp_path / "toon2", "toon2")
     (site / "studio_refs.py").write_text(textwrap.dedent(f"""
         from pathlib import Path
-        from pipeline.hookspecs import hookimpl
+        from facerig.hookspecs import hookimpl
 
         @hookimpl
         def facerig_references():
             return [Path({str(refs)!r})]
     """))
     (site / "exploding_refs.py").write_text(textwrap.dedent("""
-        from pipeline.hookspecs import hookimpl
+        from facerig.hookspecs import hookimpl
 
         @hookimpl
         def facerig_references():
@@ -54,7 +55,7 @@ def test_entry_point_plugin_and_broken_one(tmp_path, monkeypatch):
     dist.mkdir()
     (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: facerig-studio\nVersion: 1.0\n")
     (dist / "entry_points.txt").write_text(
-        "[facerig.references]\nstudio = studio_refs\nmissing = no_such_module_here\nexploding = exploding_refs\n"
+        "[facerig]\nstudio = studio_refs\nmissing = no_such_module_here\nexploding = exploding_refs\n"
     )
     monkeypatch.syspath_prepend(str(site))
     reg = build_registry()
@@ -119,7 +120,7 @@ def test_cli_list(capsys, tmp_path, monkeypatch):
 
 
 def test_facerig_references_command_through_the_main_cli(capsys):
-    from pipeline.cli import main
+    from facerig.cli.main import main
 
     assert main(["references", "list"]) == 0
     assert "cartoon" in capsys.readouterr().out

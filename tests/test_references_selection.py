@@ -6,12 +6,12 @@ import shutil
 import numpy as np
 import pytest
 
-from pipeline.arrays import load_arrays, save_arrays
-from pipeline.mesh import FaceMesh
-from pipeline.reference import load_reference
-from pipeline.registry import resolve_reference
-from pipeline.resources import data_dir
-from pipeline.selection import (
+from facerig.io.arrays import load_arrays, save_arrays
+from facerig.mesh import FaceMesh
+from facerig.references.package import load_reference
+from facerig.references.registry import resolve_reference
+from facerig.io.resources import data_dir
+from facerig.references.selection import (
     choose_reference,
     depth_descriptor,
     descriptor_distance,
@@ -20,7 +20,7 @@ from pipeline.selection import (
     reference_descriptor,
 )
 
-from _references_helpers import anny_wheel
+from devkit.helpers import anny_wheel
 
 
 def _refs():
@@ -78,7 +78,7 @@ def test_auto_picks_each_reference_for_its_own_kind_of_face():
 
 @pytest.mark.parametrize("kind", ["human", "cartoon"])
 def test_auto_on_seeded_synthetic_heads(kind):
-    from pipeline.makehuman import synthetic_head
+    from devkit.makehuman import synthetic_head
 
     wheel = anny_wheel()
     picks = []
@@ -113,7 +113,7 @@ def test_nose_tip_candidates_skip_a_forehead_nearer_than_the_nose():
 
 @pytest.mark.parametrize("kind", ["human", "cartoon"])
 def test_auto_on_seeded_procedural_heads(kind):
-    from pipeline.procedural import procedural_head
+    from devkit.procedural import procedural_head
 
     refs = _refs()
     picks = [choose_reference(procedural_head(seed, kind=kind, subdivisions=4)[0], refs).chosen for seed in (31, 32, 33)]
@@ -121,7 +121,7 @@ def test_auto_on_seeded_procedural_heads(kind):
 
 
 def test_auto_picks_human_for_seeded_ict_identities(model):
-    from pipeline.datasets import ict_face
+    from devkit.datasets import ict_face
 
     refs = _refs()
     rng = np.random.default_rng(7)

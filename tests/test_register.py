@@ -1,10 +1,10 @@
 import numpy as np
 
-from pipeline.depth import frontal_depth
-from pipeline.procedural import procedural_head
-from pipeline.register import RegisterOptions, match_basins, register, warp_2d
-from pipeline.registry import get_registry
-from pipeline.watershed import Basins
+from facerig.method.depth import frontal_depth
+from devkit.procedural import procedural_head
+from facerig.method.register import RegisterOptions, match_basins, register, warp_2d
+from facerig.pluginmanager import get_registry
+from facerig.method.watershed import Basins
 
 
 def _warp(xy):
@@ -37,8 +37,8 @@ def test_registration_recovers_a_known_smooth_warp():
 
 def test_match_is_bidirectional():
     """Two basins match only when each seed falls in the other's basin (paper, Fig. 2a)."""
-    from pipeline.depth import DepthImage, Framing
-    from pipeline.orient import orientation
+    from facerig.method.depth import DepthImage, Framing
+    from facerig.method.orient import orientation
 
     n = 32
     fr = Framing((0.0, 0.0), 1.0, 1.0, n)

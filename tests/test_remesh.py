@@ -5,8 +5,8 @@ import pytest
 import trimesh
 from scipy.spatial import cKDTree
 
-from pipeline.mesh import FaceMesh
-from pipeline.remesh import crop, remesh
+from facerig.mesh import FaceMesh
+from devkit.remesh import crop, remesh
 
 
 def _open_cap_with_ball():
@@ -138,7 +138,7 @@ def test_remeshing_does_not_depend_on_earlier_calls():
     import pymeshlab
     import trimesh
 
-    from pipeline.remesh import isotropic_remeshing
+    from devkit.remesh import isotropic_remeshing
 
     sphere = trimesh.creation.icosphere(subdivisions=3)
 

@@ -2,11 +2,11 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from pipeline import rig_face
-from pipeline.conventions import FP_NAMES
-from pipeline.errors import InputError
-from pipeline.mesh import FaceMesh
-from pipeline.procedural import procedural_head, procedural_reference
+from facerig import rig_face
+from facerig.conventions import FP_NAMES
+from facerig.errors import InputError
+from facerig.mesh import FaceMesh
+from devkit.procedural import procedural_head, procedural_reference
 
 
 @pytest.fixture(scope="module")
@@ -95,7 +95,7 @@ def test_pinned_feature_points_stay_where_put(reference):
 def test_report_is_json_ready_and_matches_schema(reference):
     import json
 
-    from pipeline.schemas import schema_errors
+    from facerig.io.schemas import schema_errors
 
     target, _ = procedural_head(10, "human", subdivisions=4)
     r = rig_face(target, reference, resolution=192)

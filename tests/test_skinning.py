@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from export_rigs import make_rig
-from pipeline.skinning import (
+from devkit.rigs import make_rig
+from facerig.skinning.skeleton import (
     JointAnimation,
     Skeleton,
     bind_matrices,

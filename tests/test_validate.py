@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 from pxr import Usd, UsdSkel, Vt
 
-from client_tools import node_modules
-from export_rigs import make_rig
-from pipeline.errors import InputError
-from pipeline.export import export_rig
-from pipeline.validate import register_cli, validate_file
-from plugins.gltf import build_gltf
+from devkit.clients import node_modules
+from devkit.rigs import make_rig
+from facerig.errors import InputError
+from facerig.outputs.export import export_rig
+from facerig.outputs.validate import register_cli, validate_file
+from facerig.plugins.gltf import build_gltf
 
 
 @pytest.fixture(scope="module")
@@ -163,7 +163,7 @@ def test_usd_validation_catches_broken_files(rig, tmp_path, name, edit, text):
 
 def test_usd_skinning_check_compares_for_real(rig, tmp_path, monkeypatch):
     """A linear blend skinning that disagrees with UsdSkel by 0.1 % must be reported."""
-    import pipeline.validate as v
+    import facerig.outputs.validate as v
 
     path = export_rig(rig, tmp_path / "face.usdc")[0]
     assert validate_file(path).ok

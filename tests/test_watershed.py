@@ -1,6 +1,6 @@
 import numpy as np
 
-from pipeline.watershed import watershed_basins
+from facerig.method.watershed import watershed_basins
 
 
 def test_seeds_of_known_bumps_are_the_bumps():

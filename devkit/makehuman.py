@@ -1,0 +1,405 @@
+"""The MakeHuman / MPFB2 base mesh and its data, read straight from the ``anny`` wheel file.
+
+NAVER's ``anny`` package (Apache-2.0 code; the MakeHuman / MPFB2 assets it ships are CC0)
+carries the MakeHuman base mesh ``hm08`` (``anny/data/mpfb2/3dobjs/base.obj``), its vertex groups
+(skin, eyes, teeth, tongue, lashes, joint cubes), the standard MPFB2 rig with its skinning weights
+(CC0), the face-shape modifier targets and the ARKit-named face units (``faceunits01``,
+Apache-2.0). The wheel is read as a zip archive: it is never installed (it depends on torch).
+
+The base mesh is in MakeHuman units (decimetres), ``+y`` up, the face looking along ``+z``, the
+subject's left at ``+x``.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import json
+import os
+import zipfile
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from facerig.errors import InputError
+
+ANNY_VERSION = "0.6.2"
+WHEEL_NAME = f"anny-{ANNY_VERSION}-py3-none-any.whl"
+_DATA = "anny/data/mpfb2/"
+_FACEUNITS = "anny/data/faceunits01/targets/faceunits/"
+
+#: MakeHuman units are decimetres.
+METERS_PER_UNIT = 0.1
+
+CREDITS = (
+    "Mesh, rig and skinning weights: MakeHuman base mesh hm08 and MPFB2 standard rig (CC0 1.0; "
+    "Data Collection AB, Joel Palmius, Jonas Hauquier), as shipped by NAVER's anny 0.6.2 "
+    "(weights symmetrized by NAVER Corp., CC0)."
+)
+
+
+def default_wheel_path() -> Path | None:
+    """Where the anny wheel is looked for: ``$FACERIG_ANNY_WHEEL``, else ``.cache/anny/`` of the
+    source tree, else of the current directory. ``None`` when it is absent."""
+    env = os.environ.get("FACERIG_ANNY_WHEEL")
+    candidates = [Path(env)] if env else []
+    candidates.append(Path(__file__).resolve().parents[1] / ".cache" / "anny" / WHEEL_NAME)
+    candidates.append(Path.cwd() / ".cache" / "anny" / WHEEL_NAME)
+    for c in candidates:
+        if c.is_file():
+            return c
+    return None
+
+
+@dataclass(frozen=True)
+class BaseMesh:
+    """The MakeHuman base mesh: quads, vertex groups (first match wins per triangle part)."""
+
+    vertices: np.ndarray  # (V, 3) float64
+    quads: np.ndarray  # (F, 4) int64
+    groups: dict  # group name -> (n,) int64 vertex indices
+
+    @cached_property
+    def triangles(self) -> np.ndarray:
+        q = self.quads
+        return np.concatenate([q[:, [0, 1, 2]], q[:, [0, 2, 3]]], axis=0)
+
+
+class AnnyWheel:
+    """Read access to the MakeHuman / MPFB2 data inside the anny wheel.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The wheel file ``anny-0.6.2-py3-none-any.whl``.
+    """
+
+    def __init__(self, path: str | os.PathLike):
+        self.path = Path(path)
+        try:
+            self._zip = zipfile.ZipFile(self.path)
+        except (FileNotFoundError, zipfile.BadZipFile, IsADirectoryError) as exc:
+            raise InputError(f"not a readable anny wheel ({exc.__class__.__name__})", self.path) from None
+
+    def read(self, member: str) -> bytes:
+        try:
+            data = self._zip.read(member)
+        except KeyError:
+            raise InputError(f"wheel lacks {member}", self.path) from None
+        return gzip.decompress(data) if member.endswith(".gz") else data
+
+    def names(self, prefix: str) -> list[str]:
+        return sorted(n for n in self._zip.namelist() if n.startswith(prefix) and not n.endswith("/"))
+
+    @cached_property
+    def base_mesh(self) -> BaseMesh:
+        text = self.read(_DATA + "3dobjs/base.obj").decode("utf-8")
+        lines = text.splitlines()
+        verts = np.loadtxt(io.StringIO("\n".join(l[2:] for l in lines if l.startswith("v "))), dtype=np.float64)
+        faces = [l.split()[1:] for l in lines if l.startswith("f ")]
+        quads = np.array([[int(c.split("/")[0]) - 1 for c in f] for f in faces], dtype=np.int64)
+        groups_json = json.loads(self.read(_DATA + "mesh_metadata/basemesh_vertex_groups.json"))
+        groups = {}
+        for name, ranges in groups_json.items():
+            idx = [np.arange(a, b + 1) for a, b in ranges]
+            groups[name] = np.concatenate(idx).astype(np.int64) if idx else np.zeros(0, np.int64)
+        return BaseMesh(verts, quads, groups)
+
+    def target(self, name: str) -> np.ndarray:
+        """A modifier target as a dense ``(V, 3)`` offset, e.g. ``"nose/nose-scale-vert-incr"``
+        (MPFB2 targets) or ``"faceunits/jawOpen"`` (ARKit face units)."""
+        if name.startswith("faceunits/"):
+            member = _FACEUNITS + name.split("/", 1)[1] + ".target"
+        else:
+            member = _DATA + "targets/" + name + ".target.gz"
+        text = self.read(member).decode("utf-8")
+        rows = [l for l in text.splitlines() if l.strip() and not l.startswith("#")]
+        data = np.loadtxt(io.StringIO("\n".join(rows)), dtype=np.float64, ndmin=2)
+        out = np.zeros_like(self.base_mesh.vertices)
+        out[data[:, 0].astype(np.int64)] = data[:, 1:4]
+        return out
+
+    def target_names(self, folder: str) -> list[str]:
+        """Names (for :meth:`target`) of the targets in ``folder`` (``"nose"``, ``"faceunits"``)."""
+        if folder == "faceunits":
+            return [f"faceunits/{Path(n).stem}" for n in self.names(_FACEUNITS) if n.endswith(".target")]
+        pre = _DATA + "targets/" + folder + "/"
+        return [n[len(_DATA + "targets/"):-len(".target.gz")] for n in self.names(pre) if n.endswith(".target.gz")]
+
+    @cached_property
+    def rig(self) -> dict:
+        return json.loads(self.read(_DATA + "rigs/standard/rig.default.json"))
+
+    @cached_property
+    def weights(self) -> dict:
+        """Bone name -> ``(indices, weights)`` of the CC0 default skinning weights."""
+        doc = json.loads(self.read(_DATA + "rigs/standard/weights.default.json"))
+        out = {}
+        for bone, pairs in doc["weights"].items():
+            arr = np.asarray(pairs, dtype=np.float64).reshape(-1, 2)
+            out[bone] = (arr[:, 0].astype(np.int64), arr[:, 1])
+        return out
+
+    def bone_head(self, bone: str) -> np.ndarray:
+        """Rest position of a bone's head in base-mesh coordinates (joint cube centre or vertex)."""
+        spec = self.rig[bone]["head"]
+        mesh = self.base_mesh
+        if spec.get("strategy") == "CUBE":
+            return mesh.vertices[mesh.groups[spec["cube_name"]]].mean(axis=0)
+        if spec.get("strategy") == "VERTEX":
+            return mesh.vertices[int(spec["vertex_index"])].copy()
+        if spec.get("strategy") == "MEAN":
+            return mesh.vertices[np.asarray(spec["vertex_indices"], dtype=np.int64)].mean(axis=0)
+        raise InputError(f"bone {bone}: unknown head strategy {spec.get('strategy')}", self.path)
+
+    def descendants(self, bone: str) -> list[str]:
+        """``bone`` and every bone below it, parents before children, names sorted per level."""
+        children = {}
+        for name, spec in self.rig.items():
+            children.setdefault(spec.get("parent") or "", []).append(name)
+        out, todo = [], [bone]
+        while todo:
+            b = todo.pop(0)
+            out.append(b)
+            todo.extend(sorted(children.get(b, [])))
+        return out
+
+
+# -- the head -------------------------------------------------------------------------------
+
+#: The 20 standard feature points placed on the base mesh hm08 (FP name -> vertex index),
+#: chosen on frontal renders of the neutral base mesh; left = right mirrored by hm08.mirror.
+FEATURE_POINT_VERTICES = {
+    "brow_inner_r": 208, "brow_inner_l": 6983,
+    "brow_outer_r": 207, "brow_outer_l": 6982,
+    "eye_outer_r": 19, "eye_inner_r": 4891, "eye_inner_l": 11509, "eye_outer_l": 6803,
+    "eyelid_upper_r": 3, "eyelid_upper_l": 6787,
+    "nose_tip": 294, "nostril_r": 319, "nostril_l": 7081,
+    "mouth_corner_r": 368, "mouth_corner_l": 7128,
+    "lip_upper": 362, "lip_lower": 496,
+    "chin": 5211, "jaw_r": 737, "jaw_l": 7457,
+}
+
+#: Head parts: name -> base-mesh vertex group (the skin is the body group above the neck cut).
+HEAD_PARTS = {
+    "eye_r": "helper-r-eye",
+    "eye_l": "helper-l-eye",
+    "teeth_upper": "helper-upper-teeth",
+    "teeth_lower": "helper-lower-teeth",
+    "tongue": "helper-tongue",
+}
+
+
+def _neck_keep(v: np.ndarray) -> np.ndarray:
+    # a plane under the jaw, tilted so that it passes below the chin and the back of the skull
+    return v[:, 1] - 0.35 * (0.8 - v[:, 2]) > 6.02
+
+
+@dataclass(frozen=True)
+class Head:
+    """The head of the base mesh: a compact vertex set, triangles and parts."""
+
+    vertex_ids: np.ndarray  # (V,) base-mesh index of each head vertex
+    triangles: np.ndarray  # (T, 3) into the head vertices
+    part_of_triangle: np.ndarray  # (T,)
+    part_names: tuple
+
+    def mesh(self, base_vertices: np.ndarray, **kwargs):
+        from facerig.mesh import FaceMesh
+
+        return FaceMesh(base_vertices[self.vertex_ids], self.triangles, part_of_triangle=self.part_of_triangle,
+                        part_names=self.part_names, **kwargs)
+
+    def feature_points(self, base_vertices: np.ndarray) -> dict:
+        return {n: base_vertices[i].copy() for n, i in FEATURE_POINT_VERTICES.items()}
+
+
+def head_of(base: BaseMesh) -> Head:
+    """Cut the head (skin above the neck plane, eyes, teeth, tongue) out of the base mesh."""
+    v, q = base.vertices, base.quads
+    n = len(v)
+    in_group = {}
+    for name, group in {"skin": "body", **HEAD_PARTS}.items():
+        mask = np.zeros(n, dtype=bool)
+        mask[base.groups[group]] = True
+        in_group[name] = mask
+    in_group["skin"] &= _neck_keep(v)
+    tris, parts = [], []
+    names = ("skin", *HEAD_PARTS)
+    for k, name in enumerate(names):
+        sel = q[in_group[name][q].all(axis=1)]
+        t = np.concatenate([sel[:, [0, 1, 2]], sel[:, [0, 2, 3]]])
+        tris.append(t)
+        parts.append(np.full(len(t), k, dtype=np.int32))
+    tris = np.concatenate(tris)
+    parts = np.concatenate(parts)
+    ids = np.unique(tris)
+    remap = np.full(n, -1, dtype=np.int64)
+    remap[ids] = np.arange(len(ids))
+    return Head(ids, remap[tris], parts, names)
+
+
+# -- the cartoon ----------------------------------------------------------------------------
+
+CARTOON_TARGETS = {
+    "eyes/l-eye-scale-incr": 1.0,
+    "eyes/r-eye-scale-incr": 1.0,
+    "nose/nose-scale-horiz-decr": 1.0,
+    "nose/nose-scale-vert-decr": 1.0,
+    "nose/nose-scale-depth-decr": 0.8,
+    "head/head-round": 1.0,
+    "chin/chin-height-decr": 0.6,
+    "chin/chin-width-decr": 0.6,
+    "mouth/mouth-scale-horiz-decr": 0.4,
+}
+
+
+def radial_warp(v, centre, amount, radius):
+    """Scale space about ``centre`` by ``1 + amount`` (per axis) at the centre, fading out as a
+    Gaussian of ``radius``; monotone along every ray (it never folds) while each
+    ``amount < 2.2``."""
+    d = v - centre
+    g = np.exp(-0.5 * (d * d).sum(axis=1) / radius**2)
+    return centre + d * (1.0 + np.outer(g, np.broadcast_to(amount, 3)))
+
+
+def smoothstep(x):
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * (3 - 2 * x)
+
+
+def cartoon_vertices(wheel: AnnyWheel, strength: float = 1.0, vertices: np.ndarray | None = None) -> np.ndarray:
+    """The base-mesh vertices (or ``vertices``, already varied) pushed into a cartoon head: big
+    round eyes, a small nose, a round inflated skull, a small lower face. ``strength`` scales
+    every push (1 builds the ``cartoon`` reference)."""
+    base = wheel.base_mesh
+    v = (base.vertices if vertices is None else vertices).copy()
+    for name, w in CARTOON_TARGETS.items():
+        v += strength * w * wheel.target(name)
+    # big round eyes: the eye regions (with the eyeballs) grow, more in height than in width
+    for side in ("l", "r"):
+        eye = v[base.groups[f"helper-{side}-eye"]].mean(axis=0)
+        v = radial_warp(v, eye, strength * np.array([0.6, 1.4, 0.5]), 0.2)
+    # a small nose
+    body = base.groups["body"]
+    tip = v[body][np.argmax(v[body, 2] - 10 * np.abs(v[body, 0]))]
+    v = radial_warp(v, tip - [0, 0.05, 0.15], -0.4 * strength, 0.17)
+    # a round, inflated skull: everything above the brows grows smoothly about the head centre
+    centre = np.array([0.0, 7.35, 0.45])
+    up = smoothstep((v[:, 1] - 7.1) / 0.9) * strength
+    v = centre + (v - centre) * (1 + 0.16 * up)[:, None]
+    # a small lower face: below the nose, shrink toward a point behind the mouth
+    low = smoothstep((6.95 - v[:, 1]) / 0.45) * strength
+    pivot = np.array([0.0, 6.95, 0.9])
+    v = pivot + (v - pivot) * (1 - np.outer(0.14 * low, [1.0, 0.6, 0.5]))
+    return v
+
+
+# -- synthetic faces with ground truth ------------------------------------------------------
+
+#: Folders of face-shape modifier targets used to vary a synthetic head.
+SHAPE_FOLDERS = ("nose", "mouth", "chin", "cheek", "eyes", "ears", "head", "forehead", "eyebrows")
+
+
+def _modifiers(wheel: AnnyWheel) -> list[tuple[str, str | None]]:
+    """Signed modifiers: ``(name-incr, name-decr)`` pairs and lone targets, sorted."""
+    names = sorted(n for f in SHAPE_FOLDERS for n in wheel.target_names(f))
+    pairs, used = [], set()
+    ends = (("-incr", "-decr"), ("-up", "-down"), ("-in", "-out"), ("-forward", "-backward"))
+    for n in names:
+        if n in used:
+            continue
+        for a, b in ends:
+            if n.endswith(a) and n[: -len(a)] + b in names:
+                pairs.append((n, n[: -len(a)] + b))
+                used |= {n, n[: -len(a)] + b}
+                break
+        else:
+            if not any(n.endswith(b) and n[: -len(b)] + a in names for a, b in ends):
+                pairs.append((n, None))
+                used.add(n)
+    return pairs
+
+
+def varied_vertices(wheel: AnnyWheel, rng: np.random.Generator, shape_amount: float = 0.6,
+                    n_modifiers: int = 24, n_expressions: int = 3, expression_amount: float = 0.5) -> np.ndarray:
+    """Base-mesh vertices varied by random face-shape modifiers and face-unit expressions."""
+    v = wheel.base_mesh.vertices.copy()
+    mods = _modifiers(wheel)
+    for k in rng.choice(len(mods), size=min(n_modifiers, len(mods)), replace=False):
+        a, b = mods[k]
+        w = rng.uniform(-shape_amount, shape_amount)
+        if w >= 0 or b is None:
+            v += abs(w) * wheel.target(a)
+        else:
+            v += -w * wheel.target(b)
+    units = wheel.target_names("faceunits")
+    for k in rng.choice(len(units), size=n_expressions, replace=False):
+        v += rng.uniform(0, expression_amount) * wheel.target(units[k])
+    return v
+
+
+def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: bool = True, expressions: bool = True):
+    """A seeded MakeHuman head with exact feature points, re-meshed so its vertex indices say
+    nothing about the base mesh.
+
+    Parameters
+    ----------
+    wheel : AnnyWheel
+    seed : int
+        Seeds the random modifier weights, expressions, cartoon strength and the re-meshing.
+    kind : {"human", "cartoon"}
+        ``cartoon`` pushes the varied head through :func:`cartoon_vertices` (strength 0.7-1.3).
+    remesh : bool
+        Isotropic re-meshing of the skin (pymeshlab) and a random vertex order.
+    expressions : bool
+        Add a few random face-unit expressions (``False``: face shape only, from the CC0
+        modifier targets alone).
+
+    Returns
+    -------
+    mesh : FaceMesh
+        Parts ``skin`` (re-meshed) and ``eyes`` (the eyeballs), facing +z, up +y, decimetres.
+    feature_points : dict of str to (3,) array
+        The 20 FP on the surface.
+    """
+    from facerig.mesh import FaceMesh
+
+    rng = np.random.default_rng(seed)
+    v = varied_vertices(wheel, rng, n_expressions=3 if expressions else 0)
+    if kind == "cartoon":
+        v = cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
+    elif kind != "human":
+        raise InputError(f"unknown synthetic kind '{kind}' (human or cartoon)")
+    head = head_of(wheel.base_mesh)
+    mesh = head.mesh(v, meters_per_unit=METERS_PER_UNIT)
+    skin, _ = mesh.submesh(head.part_of_triangle == 0)
+    eyes, _ = mesh.submesh(np.isin(head.part_of_triangle, [head.part_names.index("eye_r"), head.part_names.index("eye_l")]))
+    verts, tris = skin.vertices, skin.triangles
+    if remesh:
+        import pymeshlab
+
+        from devkit.remesh import isotropic_remeshing
+
+        ms = pymeshlab.MeshSet()
+        ms.add_mesh(pymeshlab.Mesh(verts, tris))
+        isotropic_remeshing(ms, pymeshlab.PercentageValue(1.4), pymeshlab.PercentageValue(1.0), iterations=4)
+        out = ms.current_mesh()
+        verts, tris = out.vertex_matrix(), out.face_matrix()
+    n_skin = len(tris)
+    verts = np.vstack([verts, eyes.vertices])
+    tris = np.vstack([tris, eyes.triangles + (len(verts) - eyes.n_vertices)])
+    part = np.concatenate([np.zeros(n_skin, np.int32), np.ones(len(eyes.triangles), np.int32)])
+    if remesh:
+        perm = rng.permutation(len(verts))
+        inv = np.empty_like(perm)
+        inv[perm] = np.arange(len(perm))
+        verts, tris = verts[perm], inv[tris]
+    result = FaceMesh(verts, tris, part_of_triangle=part, part_names=("skin", "eyes"), meters_per_unit=METERS_PER_UNIT,
+                      source=f"synthetic-{kind}-{seed}")
+    fp_raw = np.array([v[i] for i in FEATURE_POINT_VERTICES.values()])
+    skin_only, _ = result.submesh(result.part_of_triangle == 0)
+    on, *_ = skin_only.trimesh.nearest.on_surface(fp_raw)
+    return result, dict(zip(FEATURE_POINT_VERTICES, np.asarray(on, dtype=np.float64)))

@@ -1,0 +1,143 @@
+"""``facerig references list|author|add``: the reference registry on the command line.
+
+Wired into the main parser by ``register_cli(subparsers)``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from facerig.errors import InputError
+from facerig.io.schemas import read_json
+
+REFERENCE_HELP = "reference rig: a registered name (see `facerig references list`), a package directory, or auto"
+
+
+def add_reference_argument(parser, default: str = "auto") -> None:
+    """The ``--reference NAME|PATH|auto`` option, the same wherever a reference is taken."""
+    parser.add_argument("--reference", default=default, metavar="NAME|PATH|auto", help=REFERENCE_HELP)
+
+
+def register_cli(subparsers) -> None:
+    """Add the ``references`` command (with ``list``, ``author``, ``add``) to ``subparsers``."""
+    p = subparsers.add_parser("references", help="list, author and import reference rigs")
+    sub = p.add_subparsers(dest="references_command", metavar="{list,author,add}")
+    sub.required = True
+
+    ls = sub.add_parser("list", help="the references the registry finds (built-in, entry points, FACERIG_REFERENCE_PATH)")
+    ls.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    ls.set_defaults(func=cmd_list, handler=cmd_list)
+
+    au = sub.add_parser("author", help="make a reference from a mesh and its feature points (weights authored automatically)")
+    au.add_argument("mesh", help="face mesh (OBJ, PLY, STL, OFF, glTF/GLB, USD)")
+    au.add_argument("--feature-points", required=True, metavar="FP.json",
+                    help='{"feature_points": {"nose_tip": [x, y, z], ...}} in the mesh\'s coordinates')
+    au.add_argument("--name", required=True)
+    au.add_argument("--kind", default="human", help="family: human, cartoon, ... (default human)")
+    au.add_argument("--out", required=True, metavar="DIR", help="package directory to write")
+    au.add_argument("--method", default="biharmonic", choices=("biharmonic", "geodesic", "gaussian"))
+    au.add_argument("--skin-parts", default="", help="comma-separated parts forming the skin (default: all)")
+    au.add_argument("--facing", default="+z")
+    au.add_argument("--up", default="+y")
+    au.set_defaults(func=cmd_author, handler=cmd_author)
+
+    ad = sub.add_parser("add", help="import a skinned glTF/GLB or UsdSkel rig as a reference (weights kept as they are)")
+    ad.add_argument("rig", help="skinned .glb/.gltf or .usd/.usda/.usdc/.usdz")
+    ad.add_argument("--name", required=True)
+    ad.add_argument("--kind", default="human")
+    ad.add_argument("--out", required=True, metavar="DIR")
+    ad.add_argument("--joint-map", metavar="MAP.json", help='{"joint name": "feature point name", ...}')
+    ad.add_argument("--feature-points", metavar="FP.json", help="feature points that override those from joints")
+    ad.add_argument("--facing", default="+z")
+    ad.add_argument("--up", default="+y")
+    ad.set_defaults(func=cmd_add, handler=cmd_add)
+
+
+def read_feature_points(path) -> dict:
+    """``{"feature_points": {name: [x, y, z]}}`` (or the inner dict alone) as numpy points."""
+    doc = read_json(path, "feature point file")
+    fps = doc.get("feature_points", doc) if isinstance(doc, dict) else None
+    if not isinstance(fps, dict) or not fps:
+        raise InputError('expected {"feature_points": {"nose_tip": [x, y, z], ...}}', path)
+    out = {}
+    for name, p in fps.items():
+        a = np.asarray(p, dtype=np.float64) if isinstance(p, list) and all(isinstance(x, (int, float)) for x in p) else None
+        if a is None or a.shape != (3,) or not np.all(np.isfinite(a)):
+            raise InputError(f"feature point '{name}' is not three finite numbers", path)
+        out[name] = a
+    return out
+
+
+def _write_package(ref, out: Path) -> Path:
+    """Write the package into a temporary folder beside ``out``, then move it into place, so a
+    failure leaves no partial package."""
+    from facerig.references.package import save_reference
+    from facerig.references.selection import store_descriptor
+
+    out = Path(out)
+    if out.exists() and any(out.iterdir()):
+        raise InputError("output directory exists and is not empty", out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    try:
+        save_reference(ref, tmp)
+        store_descriptor(tmp)
+        if out.exists():
+            out.rmdir()
+        os.replace(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return out
+
+
+def cmd_list(args) -> int:
+    from facerig.references.registry import reference_entries
+
+    entries, problems = reference_entries()
+    if args.json:
+        print(json.dumps({"references": [e.as_dict() for e in entries], "problems": problems}, indent=1))
+        return 0
+    rows = [("name", "kind", "origin", "FPs", "vertices")]
+    rows += [(e.name + "".join(f" (+:{v})" for v in e.variants), e.kind, e.origin, str(e.n_feature_points), str(e.n_vertices))
+             for e in entries]
+    widths = [max(len(r[i]) for r in rows) for i in range(5)]
+    for r in rows:
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
+    for p in problems:
+        print(f"skipped: {p}", file=sys.stderr)
+    return 0
+
+
+def cmd_author(args) -> int:
+    from facerig.references.authoring import author_reference
+    from facerig.method.load import load_mesh
+
+    mesh = load_mesh(args.mesh)
+    fps = read_feature_points(args.feature_points)
+    parts = tuple(p for p in args.skin_parts.split(",") if p)
+    ref = author_reference(mesh, fps, args.name, args.kind, args.method, skin_parts=parts,
+                           facing=args.facing, up=args.up, description=f"authored from {Path(args.mesh).name}")
+    out = _write_package(ref, Path(args.out))
+    print(f"wrote reference '{ref.name}' ({ref.kind}, {mesh.n_vertices} vertices, {len(ref.joint_names)} joints) to {out}")
+    return 0
+
+
+def cmd_add(args) -> int:
+    from facerig.references.rig_import import import_rig, read_joint_map
+
+    fps = read_feature_points(args.feature_points) if args.feature_points else None
+    ref = import_rig(args.rig, args.name, args.kind, read_joint_map(args.joint_map), fps, facing=args.facing, up=args.up)
+    out = _write_package(ref, Path(args.out))
+    from facerig.conventions import FP_NAMES
+
+    extra = [n for n in ref.joint_names[1:] if n not in FP_NAMES]
+    print(f"wrote reference '{ref.name}' ({len(ref.joint_names)} joints, {len(extra)} extra) to {out}")
+    return 0

@@ -1,0 +1,54 @@
+"""JSON Schema (2020-12) validation of the project's JSON files."""
+
+from __future__ import annotations
+
+import json
+from functools import lru_cache
+
+from facerig.errors import InputError
+from facerig.io.resources import data_dir
+
+
+def read_json(path, what: str = "file"):
+    """Parse a JSON file; a missing or malformed file is an :class:`InputError` naming it."""
+    from pathlib import Path
+
+    try:
+        return json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(f"{what} not found", path) from None
+    except IsADirectoryError:
+        raise InputError(f"{what} is a directory, expected a JSON file", path) from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"{what} is not valid JSON ({exc})", path) from None
+
+
+@lru_cache(maxsize=None)
+def load_schema(name: str) -> dict:
+    """The schema ``schemas/<name>.schema.json`` as a dict."""
+    return json.loads((data_dir("schemas") / f"{name}.schema.json").read_text(encoding="utf-8"))
+
+
+def schema_errors(document, name: str) -> list[str]:
+    """Every violation of schema ``name`` by ``document``, as ``path: message`` strings."""
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(load_schema(name))
+    errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
+    return [f"{'/'.join(map(str, e.absolute_path)) or '(top)'}: {e.message}" for e in errors]
+
+
+def validate(document, name: str, path=None) -> None:
+    """Raise :class:`InputError` naming ``path`` and the first violation of schema ``name``."""
+    errors = schema_errors(document, name)
+    if errors:
+        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+        raise InputError(f"does not match {name}.schema.json: {errors[0]}{more}", path)
+
+
+def validate_manifest(manifest: dict, path=None) -> None:
+    """Validate a reference manifest (``reference.json``)."""
+    try:
+        validate(manifest, "reference", path)
+    except InputError as exc:
+        raise InputError(f"bad reference manifest: {exc.problem}", path) from None

@@ -1,0 +1,422 @@
+"""Step 3 — depth: the frontal orthographic depth image of a face (paper, section 2).
+
+The mesh, brought into the canonical frame (face towards +z, +y up), is ray cast along -z on a
+square pixel grid (Embree through trimesh/embreex). Each pixel keeps the depth (distance from
+the viewer, so protrusions such as the nose tip are minima), the triangle hit and the 3D hit
+point, so any pixel maps back to a point on the surface (the paper's re-projection).
+
+Framing decides what part of the head the image shows, and both faces must be framed alike.
+The raw bounding box does not do that (a face-only scan against a whole head with ears, neck and
+shoulders), so the frame is found from the depth image itself: the most protruding point (nose
+tip), the width of the front-facing surface around it, and a window of fixed proportions
+around the nose; :func:`frame_face` documents the rule. Depths are divided by the window size,
+so images of the same face at any scale are identical.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from scipy import ndimage
+from skimage.feature import peak_local_max
+
+from facerig.errors import InputError
+from facerig.mesh import FaceMesh
+from facerig.method.orient import Orientation, orientation
+
+#: Window proportions, in units of the face width W measured at the nose tip's height.
+WINDOW_HALF_SIZE = 0.78
+WINDOW_CENTER_ABOVE_NOSE = 0.12
+#: A surface faces the viewer when its normal is within this angle (degrees) of +z.
+FRONT_FACING_DEG = 60.0
+#: The face front reaches at most this far behind the nose tip, in units of its width W.
+FACE_DEPTH_CAP = 0.5
+
+
+@dataclass(frozen=True)
+class Framing:
+    """The square window of the canonical xy plane that an image shows.
+
+    Normalised image coordinates ``uv`` run from 0 to 1, ``u`` to the right (+x) and ``v`` up
+    (+y); pixel ``(row, col)`` centres sit at ``uv = ((col + .5) / n, 1 - (row + .5) / n)``.
+    """
+
+    center: tuple  # canonical (x, y) of the window centre
+    half_size: float
+    z_top: float  # the camera plane (canonical z)
+    resolution: int
+    nose_uv: tuple = (0.5, 0.5)
+    method: str = "face"
+
+    @property
+    def pixel_size(self) -> float:
+        return 2.0 * self.half_size / self.resolution
+
+    def xy_to_uv(self, xy: np.ndarray) -> np.ndarray:
+        xy = np.asarray(xy, dtype=np.float64)
+        return (xy - np.asarray(self.center)) / (2.0 * self.half_size) + 0.5
+
+    def uv_to_xy(self, uv: np.ndarray) -> np.ndarray:
+        uv = np.asarray(uv, dtype=np.float64)
+        return (uv - 0.5) * (2.0 * self.half_size) + np.asarray(self.center)
+
+    def uv_to_pixel(self, uv: np.ndarray) -> np.ndarray:
+        """Continuous (row, col) of normalised coordinates."""
+        uv = np.asarray(uv, dtype=np.float64)
+        n = self.resolution
+        return np.stack([(1.0 - uv[..., 1]) * n - 0.5, uv[..., 0] * n - 0.5], axis=-1)
+
+    def pixel_to_uv(self, rc: np.ndarray) -> np.ndarray:
+        rc = np.asarray(rc, dtype=np.float64)
+        n = self.resolution
+        return np.stack([(rc[..., 1] + 0.5) / n, 1.0 - (rc[..., 0] + 0.5) / n], axis=-1)
+
+
+@dataclass(frozen=True, eq=False)
+class DepthImage:
+    """A frontal depth image with its re-projection buffers.
+
+    Attributes
+    ----------
+    depth : (n, n) float64
+        Distance from the camera plane divided by the window size ``2 * half_size``; background
+        pixels hold the largest face depth (so filters see no cliff), see ``mask``.
+    mask : (n, n) bool
+        Pixels whose ray hit the face.
+    triangle : (n, n) int64
+        Triangle hit at each pixel (-1 on background).
+    points : (n, n, 3) float64
+        Hit point of each pixel in canonical coordinates (NaN on background).
+    normal_z : (n, n) float64
+        ``|n_z|`` of the triangle hit (how squarely the surface faces the viewer).
+    framing : Framing
+    orientation : Orientation
+        How the mesh's coordinates map to the canonical frame.
+    mesh_c : FaceMesh
+        The imaged mesh in the canonical frame (its triangles are what ``triangle`` indexes).
+    """
+
+    depth: np.ndarray
+    mask: np.ndarray
+    triangle: np.ndarray
+    points: np.ndarray
+    normal_z: np.ndarray
+    framing: Framing
+    orientation: Orientation
+    mesh_c: FaceMesh | None = None
+
+    @property
+    def resolution(self) -> int:
+        return self.framing.resolution
+
+    @property
+    def face_scale_px(self) -> float:
+        """The face width W in pixels (descriptor radii are fractions of it)."""
+        return self.resolution / (2.0 * WINDOW_HALF_SIZE)
+
+    @cached_property
+    def barycentric(self) -> np.ndarray:
+        """(n, n, 3) barycentric coordinates of each pixel's hit in its triangle (NaN on
+        background): with ``triangle`` this maps any pixel back to the mesh."""
+        import trimesh
+
+        out = np.full(self.points.shape, np.nan)
+        if self.mesh_c is not None and self.mask.any():
+            tri = self.mesh_c.vertices[self.mesh_c.triangles[self.triangle[self.mask]]]
+            out[self.mask] = trimesh.triangles.points_to_barycentric(tri, self.points[self.mask])
+        return out
+
+    @cached_property
+    def _nearest_face_pixel(self) -> tuple[np.ndarray, np.ndarray]:
+        _, (rows, cols) = ndimage.distance_transform_edt(~self.mask, return_indices=True)
+        return rows, cols
+
+    def surface_points(self, uv: np.ndarray, *, canonical: bool = False) -> np.ndarray:
+        """Re-project normalised image points to 3D points on the surface.
+
+        Each point takes the hit of its pixel; a point falling on background takes the nearest
+        face pixel. Returns mesh coordinates unless ``canonical``.
+        """
+        rc = np.rint(self.framing.uv_to_pixel(uv)).astype(np.int64)
+        n = self.resolution
+        rc = np.clip(rc, 0, n - 1)
+        rows, cols = self._nearest_face_pixel
+        r, c = rows[rc[..., 0], rc[..., 1]], cols[rc[..., 0], rc[..., 1]]
+        p = self.points[r, c]
+        return p if canonical else self.orientation.from_canonical(p)
+
+    def uv_of(self, points: np.ndarray) -> np.ndarray:
+        """Normalised image coordinates of points given in mesh coordinates (their frontal
+        projection; the inverse of :meth:`surface_points` on the surface)."""
+        p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        return self.framing.xy_to_uv(self.orientation.to_canonical(p)[:, :2])
+
+    def sample(self, image: np.ndarray, uv: np.ndarray) -> np.ndarray:
+        """Values of ``image`` (same grid) at normalised points (nearest pixel, clipped)."""
+        rc = np.rint(self.framing.uv_to_pixel(uv)).astype(np.int64)
+        rc = np.clip(rc, 0, self.resolution - 1)
+        return image[rc[..., 0], rc[..., 1]]
+
+
+def canonical_mesh(mesh: FaceMesh, orient: Orientation, skin_parts=()) -> FaceMesh:
+    """The mesh (restricted to ``skin_parts`` when given) in the canonical frame."""
+    mesh = mesh.restricted_to(skin_parts)
+    return FaceMesh(orient.to_canonical(mesh.vertices), mesh.triangles, source=mesh.source)
+
+
+def _cast(mesh_c: FaceMesh, framing: Framing):
+    """Ray cast the canonical mesh on the framing's pixel grid (vectorised, one Embree call)."""
+    n = framing.resolution
+    idx = (np.arange(n) + 0.5) / n
+    u, v = np.meshgrid(idx, 1.0 - idx)  # rows go down the image, v goes up
+    xy = framing.uv_to_xy(np.stack([u, v], axis=-1)).reshape(-1, 2)
+    origins = np.column_stack([xy, np.full(len(xy), framing.z_top)])
+    directions = np.tile([0.0, 0.0, -1.0], (len(xy), 1))
+    tri, ray, loc = mesh_c.intersector.intersects_id(origins, directions, multiple_hits=False, return_locations=True)
+    triangle = np.full(n * n, -1, dtype=np.int64)
+    points = np.full((n * n, 3), np.nan)
+    triangle[ray] = tri
+    points[ray] = loc
+    return triangle.reshape(n, n), points.reshape(n, n, 3)
+
+
+def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> DepthImage:
+    """The depth image of a canonical mesh through a given framing."""
+    triangle, points = _cast(mesh_c, framing)
+    hit = triangle >= 0
+    # A ray through an opening (mouth, lids, a scan's hole) can reach the inside of the head:
+    # those hits see a triangle from its back and are holes of the face, not face. The mesh's
+    # own winding tells which side is the front: the side most hits see.
+    nz = mesh_c.triangle_normals[triangle[hit], 2]
+    front_sign = 1.0 if np.sum(nz) >= 0 else -1.0
+    backface = np.zeros_like(hit)
+    backface[hit] = front_sign * nz < -0.05
+    triangle = np.where(backface, -1, triangle)
+    points[backface] = np.nan
+    mask = triangle >= 0
+    if mask.sum() < 16:
+        raise InputError("the face covers almost none of the depth image (is the facing axis right?)", mesh_c.source)
+    depth = (framing.z_top - points[..., 2]) / (2.0 * framing.half_size)
+    depth = np.where(mask, depth, depth[mask].max())
+    nz = np.zeros(mask.shape)
+    nz[mask] = np.abs(mesh_c.triangle_normals[triangle[mask], 2])
+    return DepthImage(depth, mask, triangle, points, nz, framing, orient, mesh_c)
+
+
+def _bbox_framing(mesh_c: FaceMesh, resolution: int, margin: float = 0.04) -> Framing:
+    lo, hi = mesh_c.bounds
+    center = (lo[:2] + hi[:2]) / 2.0
+    half = 0.5 * max(hi[0] - lo[0], hi[1] - lo[1]) * (1.0 + 2.0 * margin)
+    z_top = hi[2] + 0.05 * mesh_c.diagonal
+    return Framing(tuple(center), float(half), float(z_top), int(resolution), method="bbox")
+
+
+@dataclass(frozen=True, eq=False)
+class _Probe:
+    """The coarse whole-bounding-box view the framing is found in."""
+
+    image: DepthImage
+    smooth: np.ndarray  # lightly smoothed depth, inf off the face
+    front: np.ndarray  # labels of the connected front-facing regions
+
+
+def _probe(mesh_c: FaceMesh, orient: Orientation, probe_resolution: int) -> _Probe | None:
+    probe = render_depth(mesh_c, _bbox_framing(mesh_c, probe_resolution), orient)
+    n = probe_resolution
+    px = probe.framing.pixel_size
+    # smoothing of 1 % of the probe width: enough to ignore a spike, not enough to move the nose
+    sigma = max(1.0, 0.01 * n)
+    num = ndimage.gaussian_filter(np.where(probe.mask, probe.depth, 0.0), sigma)
+    den = ndimage.gaussian_filter(probe.mask.astype(float), sigma)
+    smooth = np.where(probe.mask & (den > 0.3), num / np.maximum(den, 1e-9), np.inf)
+    if not np.isfinite(smooth).any():
+        return None
+    # normals of the smoothed surface: small folds (lips, wrinkles, scan noise) do not cut the
+    # face front into pieces the way the raw triangle normals would
+    gy, gx = np.gradient(np.where(np.isfinite(smooth), smooth, np.nan), px / (2.0 * probe.framing.half_size))
+    slope2 = np.nan_to_num(gx**2 + gy**2, nan=np.inf)
+    front = probe.mask & (1.0 / np.sqrt(1.0 + slope2) > np.cos(np.radians(FRONT_FACING_DEG)))
+    labels, _ = ndimage.label(front)
+    return _Probe(probe, smooth, labels)
+
+
+def _band_width(region: np.ndarray, r0: int, px: float) -> float | None:
+    """Width of ``region`` in the three rows around row ``r0`` (None when empty)."""
+    band = region[max(0, r0 - 1) : r0 + 2]
+    cols = np.nonzero(band.any(axis=0))[0]
+    return None if len(cols) == 0 else (cols.max() - cols.min() + 1) * px
+
+
+def _framing_at(p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, method: str = "face") -> Framing | None:
+    """The face window around the nose tip at probe pixel (r0, c0), or None."""
+    probe = p.image
+    px = probe.framing.pixel_size
+    lab = p.front[r0, c0]
+    if lab == 0:
+        return None
+    region = p.front == lab
+    width = _band_width(region, r0, px)
+    # Hair, a hood or a scan's rim beside the cheeks can face the viewer too, but lies far
+    # behind the nose tip: keep only the front within FACE_DEPTH_CAP * W of the tip's depth
+    # (one pass: a bald head's W does not change).
+    depth_world = p.smooth * (2.0 * probe.framing.half_size)
+    relief = depth_world - depth_world[r0, c0]
+    capped = _band_width(region & (relief < FACE_DEPTH_CAP * width), r0, px)
+    if capped is not None:
+        width = min(width, capped)
+    # a protruding snout or jaw can leave only a narrow front at the tip's height: the face is
+    # never narrower than half the head's silhouette there
+    sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
+    width = max(width, 0.5 * (sil.max() - sil.min() + 1) * px)
+    if width <= 2 * px:
+        return None
+    nose_xy = probe.framing.uv_to_xy(probe.framing.pixel_to_uv(np.array([r0, c0], dtype=float)))
+    return _window(mesh_c, nose_xy, width, resolution, method)
+
+
+def _window(mesh_c: FaceMesh, nose_xy, width: float, resolution: int, method: str) -> Framing:
+    half = WINDOW_HALF_SIZE * width
+    center = np.asarray(nose_xy, dtype=np.float64) + np.array([0.0, WINDOW_CENTER_ABOVE_NOSE * width])
+    z_top = mesh_c.bounds[1][2] + 0.05 * mesh_c.diagonal
+    fr = Framing(tuple(center), float(half), float(z_top), int(resolution), method=method)
+    return Framing(fr.center, fr.half_size, fr.z_top, fr.resolution, tuple(fr.xy_to_uv(nose_xy)), method)
+
+
+def with_resolution(framing: Framing, resolution: int) -> Framing:
+    """The same window sampled at another resolution."""
+    return Framing(framing.center, framing.half_size, framing.z_top, int(resolution), framing.nose_uv, framing.method)
+
+
+def frame_candidates(
+    mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, max_candidates: int = 3, probe_resolution: int = 192
+) -> list[Framing]:
+    """Face windows for the most likely nose tips, most protruding first.
+
+    A coarse depth image of the whole bounding box is made first. In it:
+
+    1. nose-tip candidates are the most protruding local minima of the lightly smoothed depth
+       (a cartoon's snout, lips or chin can protrude more than its nose, so more than one is
+       kept; :func:`facerig.rig.rig_face` keeps the one that registers best);
+    2. the front-facing surface is where the smoothed surface's normal is within 60 degrees of
+       the view direction; its connected part around the candidate is the face front;
+    3. W, the width of that face front at the candidate's height (cheek to cheek: the sides of
+       a head turn away, so ears and the back of the head do not count, and a face-only crop
+       gives about the same W as a whole head), leaving out what lies more than
+       ``FACE_DEPTH_CAP * W`` behind the tip (hair beside the cheeks), but at least half the
+       silhouette's width;
+    4. the window is a square of half size ``WINDOW_HALF_SIZE * W``, centred on the candidate
+       horizontally and ``WINDOW_CENTER_ABOVE_NOSE * W`` above it.
+
+    Returns at least one framing: the bounding box (``method="bbox"``) when no face front can
+    be found.
+    """
+    p = _probe(mesh_c, orient, probe_resolution)
+    if p is None:
+        return [_bbox_framing(mesh_c, resolution)]
+    n = probe_resolution
+    finite = np.isfinite(p.smooth)
+    height = np.where(finite, -p.smooth, 0.0)
+    height[~finite] = height[finite].min() - 1.0
+    peaks = peak_local_max(
+        height,
+        min_distance=max(2, int(0.06 * n)),
+        labels=finite.astype(np.int32),
+        num_peaks=4 * max_candidates,
+        exclude_border=False,
+    )
+    if len(peaks):
+        depth_at = p.smooth[peaks[:, 0], peaks[:, 1]]
+        peaks = peaks[np.lexsort((peaks[:, 1], peaks[:, 0], depth_at))]
+    out = []
+    for r0, c0 in peaks:
+        fr = _framing_at(p, mesh_c, int(r0), int(c0), resolution)
+        if fr is not None:
+            out.append(fr)
+        if len(out) == max_candidates:
+            break
+    return out or [_bbox_framing(mesh_c, resolution)]
+
+
+def frame_face(mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, probe_resolution: int = 192) -> Framing:
+    """The face window of the most protruding nose-tip candidate (see :func:`frame_candidates`)."""
+    return frame_candidates(mesh_c, orient, resolution, 1, probe_resolution)[0]
+
+
+def frame_at_nose(mesh_c: FaceMesh, orient: Orientation, nose_tip_c: np.ndarray, resolution: int = 512) -> Framing:
+    """The face window of the candidate nearest a known nose tip (canonical coordinates).
+
+    A reference knows its nose tip; its window is still found by the same rule as a target's
+    (so that a target identical to the reference is framed identically), but among the
+    candidates the one at the known tip is taken.
+    """
+    candidates = [c for c in frame_candidates(mesh_c, orient, resolution, max_candidates=6) if c.method == "face"]
+    if not candidates:
+        return _bbox_framing(mesh_c, resolution)
+
+    def miss(fr: Framing) -> float:
+        nose_xy = fr.uv_to_xy(np.asarray(fr.nose_uv))
+        return float(np.linalg.norm(nose_xy - np.asarray(nose_tip_c)[:2]) / fr.half_size)
+
+    return min(candidates, key=miss)
+
+
+def frontal_depth(
+    mesh: FaceMesh,
+    resolution: int = 512,
+    facing: str | None = None,
+    up: str | None = None,
+    skin_parts=(),
+    framing: str | Framing = "face",
+    nose_tip: np.ndarray | None = None,
+) -> DepthImage:
+    """The framed frontal depth image of a face mesh.
+
+    Parameters
+    ----------
+    mesh : FaceMesh
+        The face, in its own coordinates.
+    resolution : int
+        Width and height of the image in pixels (default 512, as in the paper).
+    facing, up : str, optional
+        The axis the face looks along and the up axis (``"+z"``, ``"-y"``, ...). By default
+        ``+z``/``+y``, or ``-y``/``+z`` for a file that declares Z up.
+    skin_parts : sequence of str
+        Parts to image (for example only the skin, not the eyelashes); all parts when empty.
+    framing : {"face", "bbox"} or Framing
+        ``"face"`` frames by the face itself (:func:`frame_candidates`); ``"bbox"`` by the
+        bounding box, as in the paper; a :class:`Framing` is used as given.
+    nose_tip : (3,) array, optional
+        A known nose tip (mesh coordinates), as references have: the face window is placed
+        around it instead of being searched for.
+
+    Returns
+    -------
+    DepthImage
+
+    Examples
+    --------
+    >>> import trimesh
+    >>> from facerig.mesh import FaceMesh
+    >>> s = trimesh.creation.icosphere(4)
+    >>> img = frontal_depth(FaceMesh(s.vertices, s.faces), resolution=64)
+    >>> img.depth.shape
+    (64, 64)
+    """
+    if int(resolution) < 32:
+        raise InputError(f"resolution {resolution} is too small (at least 32)")
+    orient = orientation(facing, up, mesh.up_axis)
+    mesh_c = canonical_mesh(mesh, orient, skin_parts)
+    if isinstance(framing, Framing):
+        fr = with_resolution(framing, resolution)
+    elif framing == "bbox":
+        fr = _bbox_framing(mesh_c, resolution)
+    elif framing == "face":
+        if nose_tip is not None:
+            fr = frame_at_nose(mesh_c, orient, orient.to_canonical(np.asarray(nose_tip)[None])[0], resolution)
+        else:
+            fr = frame_face(mesh_c, orient, resolution)
+    else:
+        raise InputError(f"unknown framing '{framing}' (expected 'face' or 'bbox')")
+    return render_depth(mesh_c, fr, orient)

@@ -1,0 +1,206 @@
+"""Step 1 — load: read a face mesh file into a :class:`FaceMesh`.
+
+Formats are one entry each in :data:`LOADERS` (suffix -> function). Multi-part files (eyes,
+teeth, eyelashes as separate objects) stay multi-part: each object becomes a named part.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+from facerig.errors import InputError
+from facerig.mesh import FaceMesh
+
+
+def _check(mesh: FaceMesh, path) -> FaceMesh:
+    if mesh.n_triangles == 0:
+        raise InputError("the mesh is empty (no triangles)", path)
+    if not np.all(np.isfinite(mesh.vertices)):
+        raise InputError("the mesh has non-finite vertex coordinates", path)
+    if mesh.triangles.min() < 0 or mesh.triangles.max() >= mesh.n_vertices:
+        raise InputError("a triangle refers to a vertex that does not exist", path)
+    if mesh.diagonal <= 0:
+        raise InputError("the mesh has no extent (all vertices coincide)", path)
+    return mesh
+
+
+def _concatenate(pieces, path, **kwargs) -> FaceMesh:
+    """Join (name, vertices, triangles, uv, normals) pieces into one multi-part mesh."""
+    pieces = [p for p in pieces if len(p[2])]
+    if not pieces:
+        raise InputError("the mesh is empty (no triangles)", path)
+    verts, tris, part, uvs, normals, names = [], [], [], [], [], []
+    offset = 0
+    has_uv = all(p[3] is not None for p in pieces)
+    has_n = all(p[4] is not None for p in pieces)
+    seen: dict[str, int] = {}
+    for i, (name, v, t, uv, n) in enumerate(pieces):
+        base = name or f"part{i}"
+        seen[base] = seen.get(base, 0) + 1
+        names.append(base if seen[base] == 1 else f"{base}.{seen[base] - 1}")
+        verts.append(np.asarray(v, dtype=np.float64))
+        tris.append(np.asarray(t, dtype=np.int64) + offset)
+        part.append(np.full(len(t), i, dtype=np.int32))
+        if has_uv:
+            uvs.append(np.asarray(uv, dtype=np.float64))
+        if has_n:
+            normals.append(np.asarray(n, dtype=np.float64))
+        offset += len(v)
+    return FaceMesh(
+        np.concatenate(verts),
+        np.concatenate(tris),
+        part_of_triangle=np.concatenate(part) if len(pieces) > 1 else None,
+        part_names=tuple(names) if len(pieces) > 1 else (names[0],),
+        uv=np.concatenate(uvs) if has_uv else None,
+        normals=np.concatenate(normals) if has_n else None,
+        source=str(path),
+        **kwargs,
+    )
+
+
+def _trimesh_piece(name, geom, transform=None):
+    import trimesh
+
+    if not isinstance(geom, trimesh.Trimesh):
+        return None
+    v = np.asarray(geom.vertices, dtype=np.float64)
+    n = None
+    if "vertex_normals" in geom._cache.cache:
+        n = np.asarray(geom.vertex_normals, dtype=np.float64)
+    if transform is not None and not np.allclose(transform, np.eye(4)):
+        v = v @ transform[:3, :3].T + transform[:3, 3]
+        if n is not None:
+            n = n @ np.linalg.inv(transform[:3, :3])
+            n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    uv = None
+    visual = getattr(geom, "visual", None)
+    if getattr(visual, "uv", None) is not None and len(visual.uv) == len(v):
+        uv = np.asarray(visual.uv, dtype=np.float64)
+    return (name, v, np.asarray(geom.faces), uv, n)
+
+
+def load_trimesh_file(path: Path) -> FaceMesh:
+    """OBJ, PLY, STL, OFF, glTF and GLB through trimesh (no processing: indices kept)."""
+    import trimesh
+
+    try:
+        loaded = trimesh.load(str(path), process=False, maintain_order=True)
+    except Exception as exc:
+        raise InputError(f"cannot read the mesh ({exc.__class__.__name__}: {exc})", path) from None
+    if isinstance(loaded, trimesh.Scene):
+        pieces = []
+        for node in loaded.graph.nodes_geometry:
+            transform, geom_name = loaded.graph[node]
+            piece = _trimesh_piece(node if node != geom_name else geom_name, loaded.geometry[geom_name], transform)
+            if piece is not None:
+                pieces.append(piece)
+        return _concatenate(pieces, path)
+    piece = _trimesh_piece(path.stem, loaded)
+    if piece is None:
+        raise InputError(f"the file holds no triangle mesh (found {type(loaded).__name__})", path)
+    return _concatenate([piece], path)
+
+
+def load_usd_file(path: Path) -> FaceMesh:
+    """USD (usda/usdc/usdz) through usd-core: every Mesh prim, in world space, triangulated."""
+    from pxr import Usd, UsdGeom
+
+    try:
+        stage = Usd.Stage.Open(str(path))
+    except Exception as exc:
+        raise InputError(f"cannot open the USD stage ({str(exc).splitlines()[0] if str(exc) else exc})", path) from None
+    if stage is None:
+        raise InputError("cannot open the USD stage", path)
+    up = str(UsdGeom.GetStageUpAxis(stage))
+    mpu = float(UsdGeom.GetStageMetersPerUnit(stage)) if stage.HasAuthoredMetadata("metersPerUnit") else None
+    cache = UsdGeom.XformCache()
+    pieces = []
+    for prim in stage.Traverse():
+        if not prim.IsA(UsdGeom.Mesh):
+            continue
+        mesh = UsdGeom.Mesh(prim)
+        pts = mesh.GetPointsAttr().Get()
+        counts = mesh.GetFaceVertexCountsAttr().Get()
+        idx = mesh.GetFaceVertexIndicesAttr().Get()
+        if pts is None or counts is None or idx is None or len(counts) == 0:
+            continue
+        v = np.asarray(pts, dtype=np.float64)
+        counts = np.asarray(counts, dtype=np.int64)
+        idx = np.asarray(idx, dtype=np.int64)
+        if counts.min() < 3 or counts.sum() != len(idx):
+            raise InputError(f"mesh {prim.GetPath()} has malformed faceVertexCounts", path)
+        # fan triangulation of every polygon, vectorised
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        n_tri = counts - 2
+        poly = np.repeat(np.arange(len(counts)), n_tri)
+        k = np.arange(n_tri.sum()) - np.repeat(np.cumsum(n_tri) - n_tri, n_tri)
+        s = starts[poly]
+        tris = np.stack([idx[s], idx[s + k + 1], idx[s + k + 2]], axis=1)
+        if mesh.GetOrientationAttr().Get() == UsdGeom.Tokens.leftHanded:
+            tris = tris[:, [0, 2, 1]]
+        m = np.asarray(cache.GetLocalToWorldTransform(prim), dtype=np.float64)  # row-vector convention
+        v = v @ m[:3, :3] + m[3, :3]
+        uv = None
+        pv_api = UsdGeom.PrimvarsAPI(prim)
+        st = pv_api.GetPrimvar("st")
+        if st and st.HasValue() and st.GetInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
+            vals = st.ComputeFlattened()
+            if vals is not None and len(vals) == len(v):
+                uv = np.asarray(vals, dtype=np.float64)
+        normals = None
+        na = mesh.GetNormalsAttr().Get()
+        if na is not None and len(na) == len(v) and mesh.GetNormalsInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
+            normals = np.asarray(na, dtype=np.float64) @ np.linalg.inv(m[:3, :3]).T
+            normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-30)
+        pieces.append((prim.GetName(), v, tris, uv, normals))
+    return _concatenate(pieces, path, up_axis=up, meters_per_unit=mpu)
+
+
+#: File suffix -> loader. Adding a format is adding one entry.
+LOADERS = {
+    ".obj": load_trimesh_file,
+    ".ply": load_trimesh_file,
+    ".stl": load_trimesh_file,
+    ".off": load_trimesh_file,
+    ".glb": load_trimesh_file,
+    ".gltf": load_trimesh_file,
+    ".usd": load_usd_file,
+    ".usda": load_usd_file,
+    ".usdc": load_usd_file,
+    ".usdz": load_usd_file,
+}
+
+
+def load_mesh(path: str | os.PathLike) -> FaceMesh:
+    """Read a face mesh file.
+
+    Parameters
+    ----------
+    path : str or PathLike
+        An OBJ, PLY, STL, OFF, glTF/GLB or USD (usda/usdc/usdz) file.
+
+    Returns
+    -------
+    FaceMesh
+        Vertices and triangles in the file's own units and axes, with parts, UVs and normals
+        when the file has them.
+
+    Raises
+    ------
+    InputError
+        When the file is missing, of an unknown type, unreadable, or holds no usable mesh.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise InputError("file not found", path)
+    if path.is_dir():
+        raise InputError("is a directory, expected a mesh file", path)
+    loader = LOADERS.get(path.suffix.lower())
+    if loader is None:
+        raise InputError(f"unknown mesh format '{path.suffix}' (known: {', '.join(sorted(LOADERS))})", path)
+    if path.stat().st_size == 0:
+        raise InputError("the file is empty", path)
+    return _check(loader(path), path)

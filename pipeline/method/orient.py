@@ -1,0 +1,80 @@
+"""Step 2 — orient: bring a mesh into the canonical frame of the method.
+
+Canonical frame: the face looks along +z (towards the viewer of the frontal depth image), +y is
+up and +x is the subject's left (right-handed). A mesh is described by the axis its face looks
+along (``facing``) and its up axis (``up``); :func:`frame_rotation` gives the rotation from its
+coordinates to the canonical ones. Only rotations are applied: units and scale are untouched.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from facerig.errors import InputError
+
+AXES = {
+    "+x": (1.0, 0.0, 0.0),
+    "-x": (-1.0, 0.0, 0.0),
+    "+y": (0.0, 1.0, 0.0),
+    "-y": (0.0, -1.0, 0.0),
+    "+z": (0.0, 0.0, 1.0),
+    "-z": (0.0, 0.0, -1.0),
+}
+
+
+def parse_axis(axis: str, what: str = "axis") -> np.ndarray:
+    """``"+z"``, ``"-y"``, ``"x"`` ... as a unit vector."""
+    key = axis.strip().lower()
+    if key in ("x", "y", "z"):
+        key = "+" + key
+    if key not in AXES:
+        raise InputError(f"bad {what} '{axis}' (expected one of {', '.join(AXES)})")
+    return np.array(AXES[key])
+
+
+def default_up(facing: str, file_up_axis: str = "Y") -> str:
+    """The up axis to assume: the file's declared up axis unless the face looks along it."""
+    f = parse_axis(facing, "facing axis")
+    up = "+z" if str(file_up_axis).upper() == "Z" else "+y"
+    if abs(float(f @ parse_axis(up))) > 0.5:
+        up = "+z" if up == "+y" else "+y"
+    return up
+
+
+def default_facing(file_up_axis: str = "Y") -> str:
+    """The facing axis to assume: +z for Y-up files, -y for Z-up files (the DCC front view)."""
+    return "-y" if str(file_up_axis).upper() == "Z" else "+z"
+
+
+def frame_rotation(facing: str = "+z", up: str = "+y") -> np.ndarray:
+    """Rotation matrix ``R`` with ``canonical = R @ p`` for a mesh facing ``facing``, up ``up``."""
+    f = parse_axis(facing, "facing axis")
+    u = parse_axis(up, "up axis")
+    if abs(float(f @ u)) > 1e-9:
+        raise InputError(f"facing axis {facing} and up axis {up} must be perpendicular")
+    left = np.cross(u, f)  # canonical x: y × z = x
+    return np.stack([left, u, f])  # rows: where each canonical axis points in mesh coords
+
+
+@dataclass(frozen=True)
+class Orientation:
+    """How a mesh's coordinates map to the canonical frame: ``canonical = R @ p``."""
+
+    facing: str
+    up: str
+    rotation: np.ndarray
+
+    def to_canonical(self, points: np.ndarray) -> np.ndarray:
+        return np.asarray(points, dtype=np.float64) @ self.rotation.T
+
+    def from_canonical(self, points: np.ndarray) -> np.ndarray:
+        return np.asarray(points, dtype=np.float64) @ self.rotation
+
+
+def orientation(facing: str | None = None, up: str | None = None, file_up_axis: str = "Y") -> Orientation:
+    """The :class:`Orientation` for the given axes (defaults follow the file's up axis)."""
+    facing = facing or default_facing(file_up_axis)
+    up = up or default_up(facing, file_up_axis)
+    return Orientation(facing, up, frame_rotation(facing, up))

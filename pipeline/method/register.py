@@ -1,0 +1,232 @@
+"""Step 5 — register: landmark correspondence by a sequence of watershed segmentations (paper, §2).
+
+Step 0 puts landmarks on the frame of each depth image (its corners and edge midpoints, and the
+nose tip the framing found), so the first warp is the correspondence of the two frames. Then,
+for each step of the descriptor sequence, both descriptor images are segmented by watershed, and
+basin i (source) and basin j (target) match when
+
+    RBF(seed_i) falls in basin j  AND  RBF^-1(seed_j) falls in basin i,
+
+where RBF is the 2D warp (thin-plate spline, :class:`scipy.interpolate.RBFInterpolator`) learnt
+from the landmarks so far, and RBF^-1 the warp learnt from the same pairs inverted. Matched seeds
+become landmarks, and both warps are rebuilt before the next step.
+
+Two guards keep the warp sane (they only ever drop candidate pairs): a matched pair whose target
+seed lies farther from where the warp sends the source seed than the step's filter radius (and
+never more than ``max_shift``) is refused — two seeds of one large flat basin need not
+correspond — and a
+pair closer than ``min_separation`` to an existing landmark is skipped (it would add nothing but
+ill-conditioning).
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import RBFInterpolator
+
+from facerig.method.depth import DepthImage
+from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, laplacian_gaussian
+from facerig.errors import InputError
+from facerig.result import LandmarkPairs
+from facerig.method.watershed import Basins, watershed_basins
+
+#: Frame landmarks of step 0, in normalised image coordinates.
+FRAME_UV = np.array([[u, v] for v in (0.0, 0.5, 1.0) for u in (0.0, 0.5, 1.0) if (u, v) != (0.5, 0.5)])
+
+
+@dataclass(frozen=True)
+class RegisterOptions:
+    """Options of the registration.
+
+    ``max_shift`` and ``min_separation`` are in normalised image units (fractions of the
+    window); ``min_distance`` (between watershed seeds) is a fraction of the face width.
+    """
+
+    sequence: tuple = DEFAULT_SEQUENCE
+    max_shift: float = 0.08
+    shift_per_radius: float = 1.0
+    min_separation: float = 0.012
+    min_distance: float = 0.02
+    smoothing: float = 1e-4
+
+
+_SEGMENTATIONS: "weakref.WeakKeyDictionary[DepthImage, dict]" = weakref.WeakKeyDictionary()
+
+
+def segmented(image: DepthImage, descriptor, step: Step, min_distance: float) -> Basins:
+    """Watershed basins of one descriptor of a depth image, kept as long as the image lives.
+
+    A reference's depth image is itself kept per reference, so its segmentations are
+    computed once, not once per target.
+    """
+    cache = _SEGMENTATIONS.setdefault(image, {})
+    key = (step.descriptor, float(step.radius), float(min_distance), id(descriptor))
+    hit = cache.get(key)
+    if hit is None or hit[0] is not descriptor:
+        md = int(round(min_distance * image.face_scale_px))
+        desc = descriptor(image.depth, image.mask, image.face_scale_px, step.radius)
+        hit = (descriptor, watershed_basins(desc, image.mask, md))
+        cache[key] = hit
+    return hit[1]
+
+
+def warp_2d(source_uv: np.ndarray, target_uv: np.ndarray, smoothing: float = 1e-4) -> RBFInterpolator:
+    """The 2D thin-plate-spline warp sending ``source_uv`` onto ``target_uv``."""
+    return RBFInterpolator(source_uv, target_uv, kernel="thin_plate_spline", smoothing=smoothing, degree=1)
+
+
+def _label_at(basins: Basins, image: DepthImage, uv: np.ndarray) -> np.ndarray:
+    rc = np.rint(image.framing.uv_to_pixel(uv)).astype(np.int64)
+    n = image.resolution
+    inside = (rc >= 0).all(1) & (rc < n).all(1)
+    out = np.zeros(len(uv), dtype=np.int32)
+    out[inside] = basins.labels[rc[inside, 0], rc[inside, 1]]
+    return out
+
+
+def match_basins(src_basins: Basins, tgt_basins: Basins, src: DepthImage, tgt: DepthImage, forward, inverse):
+    """Bidirectional basin matching (paper, Fig. 2a).
+
+    Returns ``(i, j)`` index arrays into the seeds of ``src_basins`` and ``tgt_basins``.
+    """
+    if len(src_basins) == 0 or len(tgt_basins) == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    src_uv = src.framing.pixel_to_uv(src_basins.seeds.astype(float))
+    tgt_uv = tgt.framing.pixel_to_uv(tgt_basins.seeds.astype(float))
+    j_of_i = _label_at(tgt_basins, tgt, forward(src_uv)) - 1  # basin of the target each source seed falls in
+    i_of_j = _label_at(src_basins, src, inverse(tgt_uv)) - 1
+    i = np.nonzero(j_of_i >= 0)[0]
+    j = j_of_i[i]
+    ok = i_of_j[j] == i
+    return i[ok], j[ok]
+
+
+def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: RegisterOptions = RegisterOptions()):
+    """Find landmark pairs between two framed depth images.
+
+    Parameters
+    ----------
+    src, tgt : DepthImage
+        The reference (source) and target depth images.
+    descriptors : dict
+        ``{name: function}``, from the plugin registry.
+    options : RegisterOptions
+
+    Returns
+    -------
+    pairs : LandmarkPairs
+        2D landmarks (normalised image coordinates) and their re-projections on both surfaces
+        (mesh coordinates; NaN for the frame landmarks of step 0).
+    per_step : list of dict
+        For each step: its label, the basin counts and the number of pairs added.
+    """
+    s_uv = [FRAME_UV, np.array([src.framing.nose_uv])]
+    t_uv = [FRAME_UV, np.array([tgt.framing.nose_uv])]
+    steps = [np.full(len(FRAME_UV), -1), np.array([-1])]
+    on_surface = [np.zeros(len(FRAME_UV), bool), np.array([True])]
+    per_step = []
+    sl, tl = np.concatenate(s_uv), np.concatenate(t_uv)
+    forward, inverse = warp_2d(sl, tl, options.smoothing), warp_2d(tl, sl, options.smoothing)
+    for k, step in enumerate(options.sequence):
+        if not isinstance(step, Step):
+            step = Step(*step)
+        fn = descriptors.get(step.descriptor)
+        if fn is None:
+            raise InputError(f"unknown descriptor '{step.descriptor}' (known: {', '.join(sorted(descriptors))})")
+        bs = segmented(src, fn, step, options.min_distance)
+        bt = segmented(tgt, fn, step, options.min_distance)
+        i, j = match_basins(bs, bt, src, tgt, forward, inverse)
+        added = 0
+        if len(i):
+            pu = src.framing.pixel_to_uv(bs.seeds[i].astype(float))
+            qu = tgt.framing.pixel_to_uv(bt.seeds[j].astype(float))
+            shift = np.linalg.norm(forward(pu) - qu, axis=1)
+            # a seed may move from where the warp sends it by about the radius of the step's
+            # filter (in image units): coarse steps correct a lot, fine steps only a little
+            limit = min(options.max_shift, options.shift_per_radius * step.radius * src.face_scale_px / src.resolution)
+            keep = shift <= max(limit, 2.0 / src.resolution)
+            # skip seeds too close to a landmark already held (on either side)
+            d_s = np.min(np.linalg.norm(pu[:, None] - sl[None], axis=2), axis=1)
+            d_t = np.min(np.linalg.norm(qu[:, None] - tl[None], axis=2), axis=1)
+            keep &= (d_s >= options.min_separation) & (d_t >= options.min_separation)
+            pu, qu = pu[keep], qu[keep]
+            added = len(pu)
+            if added:
+                s_uv.append(pu)
+                t_uv.append(qu)
+                steps.append(np.full(added, k))
+                on_surface.append(np.ones(added, bool))
+                sl, tl = np.concatenate(s_uv), np.concatenate(t_uv)
+                forward, inverse = warp_2d(sl, tl, options.smoothing), warp_2d(tl, sl, options.smoothing)
+        per_step.append(
+            {"step": step.label, "source_basins": len(bs), "target_basins": len(bt), "matched": int(len(i)), "added": int(added)}
+        )
+    surf = np.concatenate(on_surface)
+    s3 = np.full((len(sl), 3), np.nan)
+    t3 = np.full((len(tl), 3), np.nan)
+    s3[surf] = src.surface_points(sl[surf])
+    t3[surf] = tgt.surface_points(tl[surf])
+    labels = tuple(s.label if isinstance(s, Step) else Step(*s).label for s in options.sequence)
+    pairs = LandmarkPairs(sl, tl, s3, t3, np.concatenate(steps), labels)
+    return pairs, per_step
+
+
+def registration_residual(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, smoothing: float = 1e-4, stride: int = 2) -> float:
+    """How badly two depth images agree once registered (lower is better).
+
+    Every ``stride``-th target face pixel is sent through ``RBF^-1`` into the source image and
+    the two depths are compared, up to a constant offset (the two camera planes differ): the
+    median absolute deviation of the depth difference, in units of the window size, plus a
+    penalty for target face that lands off the source face. A wrong framing (a window around
+    the chin, say) magnifies or shrinks the relief and misplaces it, and scores badly.
+    """
+    inverse = warp_2d(pairs.target_2d, pairs.source_2d, smoothing)
+    rows, cols = np.nonzero(tgt.mask[::stride, ::stride])
+    rc = np.stack([rows, cols], axis=1).astype(float) * stride
+    uv_s = inverse(tgt.framing.pixel_to_uv(rc))
+    prc = np.rint(src.framing.uv_to_pixel(uv_s)).astype(np.int64)
+    n = src.resolution
+    inside = (prc >= 0).all(1) & (prc < n).all(1)
+    ok = np.zeros(len(prc), bool)
+    ok[inside] = src.mask[prc[inside, 0], prc[inside, 1]]
+    coverage = ok.mean() if len(ok) else 0.0
+    if ok.sum() < 16:
+        return float("inf")
+    d_t = tgt.depth[rc[ok, 0].astype(int), rc[ok, 1].astype(int)]
+    d_s = src.depth[prc[ok, 0], prc[ok, 1]]
+    diff = d_t - d_s
+    mad = float(np.median(np.abs(diff - np.median(diff))))
+    return mad + 0.05 * (1.0 - coverage)
+
+
+#: Radius (fraction of the face width) of the Laplacian-of-Gaussian that tells a concave
+#: feature point from a convex one in :func:`feature_point_agreement` (the sequence's first
+#: Laplacian step: eye sockets, mouth corners and nostril wings, not skin texture).
+SHAPE_RADIUS = 0.06
+
+
+def feature_point_agreement(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, source_uv: np.ndarray,
+                            smoothing: float = 1e-4, radius: float = SHAPE_RADIUS) -> float:
+    """The fraction of feature points that land on surface of the same kind (higher is better).
+
+    Each feature point of the reference (``source_uv``, normalised coordinates of ``src``) is
+    sent through ``RBF`` onto the target. A feature point is concave (eye corners, mouth
+    corners, nostril wings, under the lower lip) or convex (nose tip, brows, chin) where it
+    sits: the sign of the Laplacian of the depth at ``radius`` (:func:`facerig.method.descriptors.
+    laplacian_gaussian`). It agrees when the target is of the same sign where it lands. A
+    framing around the lips or a snout can register about as well as the right one depth for
+    depth, but then the eyes land on cheeks or a nose, the mouth corners on a chin: the layout
+    of the face no longer agrees.
+    """
+    source_uv = np.asarray(source_uv, dtype=np.float64).reshape(-1, 2)
+    if len(source_uv) == 0:
+        return 0.0
+    forward = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)
+    shape_s = laplacian_gaussian(src.depth, src.mask, src.face_scale_px, radius)
+    shape_t = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, radius)
+    a = np.sign(src.sample(shape_s, source_uv))
+    b = np.sign(tgt.sample(shape_t, forward(source_uv)))
+    return float(np.mean(a == b))

@@ -1,0 +1,156 @@
+"""Steps 6 and 7 — transfer: feature points by a 3D RBF, then dense registration and weights
+(paper, §3).
+
+The 3D landmark pairs define ``RBF_src->tar`` (and, inverted, ``RBF_tar->src``), a polyharmonic
+spline (the 3D biharmonic kernel ``r`` with an affine part) learnt in each face's normalised
+frame, so the spline does not care about the meshes' units. Every reference joint goes
+through it; feature points are then snapped to the target surface.
+
+Dense registration: each target vertex V goes through ``RBF_tar->src``; V' is projected onto the
+reference surface (the paper's spherical projection along the ray from a face-centre point, or
+the closest surface point), landing at a point P of a reference triangle. The weights of V are
+interpolated from the three vertices of that triangle (barycentric by default, or inverse
+distance), then pruned to the K largest and renormalised.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+from scipy.interpolate import RBFInterpolator
+
+from facerig.method.depth import DepthImage
+from facerig.errors import InputError
+from facerig.mesh import FaceMesh
+
+
+@dataclass(frozen=True, eq=False)
+class Warp3D:
+    """The 3D RBF between two faces, in each mesh's own coordinates."""
+
+    forward: RBFInterpolator  # normalised source -> normalised target
+    inverse: RBFInterpolator
+    src: DepthImage
+    tgt: DepthImage
+
+    @staticmethod
+    def _to_norm(img: DepthImage, p_mesh: np.ndarray) -> np.ndarray:
+        f = img.framing
+        c = img.orientation.to_canonical(p_mesh)
+        return (c - np.array([f.center[0], f.center[1], f.z_top])) / (2.0 * f.half_size)
+
+    @staticmethod
+    def _from_norm(img: DepthImage, n: np.ndarray) -> np.ndarray:
+        f = img.framing
+        c = n * (2.0 * f.half_size) + np.array([f.center[0], f.center[1], f.z_top])
+        return img.orientation.from_canonical(c)
+
+    def source_to_target(self, points: np.ndarray) -> np.ndarray:
+        points = np.atleast_2d(points)
+        return self._from_norm(self.tgt, self.forward(self._to_norm(self.src, points)))
+
+    def target_to_source(self, points: np.ndarray) -> np.ndarray:
+        points = np.atleast_2d(points)
+        return self._from_norm(self.src, self.inverse(self._to_norm(self.tgt, points)))
+
+
+def fit_warp_3d(source_3d: np.ndarray, target_3d: np.ndarray, src: DepthImage, tgt: DepthImage, smoothing: float = 1e-3) -> Warp3D:
+    """Learn ``RBF_src->tar`` and ``RBF_tar->src`` from 3D landmark pairs (mesh coordinates).
+
+    Raises
+    ------
+    InputError
+        With fewer than 5 landmark pairs (the spline's affine part needs 4).
+    """
+    ok = np.isfinite(source_3d).all(1) & np.isfinite(target_3d).all(1)
+    s, t = source_3d[ok], target_3d[ok]
+    if len(s) < 5:
+        raise InputError(f"only {len(s)} landmark pairs were found: the faces could not be registered")
+    sn, tn = Warp3D._to_norm(src, s), Warp3D._to_norm(tgt, t)
+    # drop exact duplicates, which make the spline singular
+    _, u = np.unique(np.round(np.hstack([sn, tn]), 9), axis=0, return_index=True)
+    u = np.sort(u)
+    sn, tn = sn[u], tn[u]
+    fwd = RBFInterpolator(sn, tn, kernel="linear", degree=1, smoothing=smoothing)
+    inv = RBFInterpolator(tn, sn, kernel="linear", degree=1, smoothing=smoothing)
+    return Warp3D(fwd, inv, src, tgt)
+
+
+@dataclass(frozen=True, eq=False)
+class SurfaceHits:
+    """Where points landed on a mesh: the point, its triangle and barycentric coordinates."""
+
+    points: np.ndarray
+    triangles: np.ndarray
+    barycentric: np.ndarray
+    distance: np.ndarray
+
+
+def closest_points(mesh: FaceMesh, points: np.ndarray, candidates: int = 12) -> SurfaceHits:
+    """Closest surface point of each point, among the ``candidates`` nearest triangles.
+
+    Candidate triangles are the ones whose centroids are nearest (a cKDTree), and the exact
+    point-triangle closest point is computed for each candidate, vectorised.
+    """
+    points = np.asarray(points, dtype=np.float64)
+    tri_xyz = mesh.vertices[mesh.triangles]
+    tree = mesh.centroid_tree
+    k = min(candidates, mesh.n_triangles)
+    _, cand = tree.query(points, k=k)
+    cand = cand.reshape(len(points), k)
+    flat = cand.ravel()
+    rep = np.repeat(points, k, axis=0)
+    cp = trimesh.triangles.closest_point(tri_xyz[flat], rep).reshape(len(points), k, 3)
+    d = np.linalg.norm(cp - points[:, None], axis=2)
+    best = np.argmin(d, axis=1)
+    rows = np.arange(len(points))
+    tri = cand[rows, best]
+    p = cp[rows, best]
+    bary = trimesh.triangles.points_to_barycentric(tri_xyz[tri], p)
+    return SurfaceHits(p, tri, _clean_bary(bary), d[rows, best])
+
+
+def _clean_bary(b: np.ndarray) -> np.ndarray:
+    b = np.nan_to_num(b, nan=1.0 / 3.0)
+    b = np.clip(b, 0.0, None)
+    s = b.sum(axis=1, keepdims=True)
+    return np.divide(b, s, out=np.full_like(b, 1.0 / 3.0), where=s > 0)
+
+
+def spherical_projection(mesh: FaceMesh, points: np.ndarray, centre: np.ndarray) -> SurfaceHits:
+    """Project points onto ``mesh`` along the rays from ``centre`` through them (paper, §3).
+
+    Of all the hits of a ray (both ways along its line), the one nearest the point is kept;
+    points whose line misses the mesh fall back to the closest surface point.
+    """
+    points = np.asarray(points, dtype=np.float64)
+    d = points - centre
+    r = np.linalg.norm(d, axis=1)
+    d = np.divide(d, r[:, None], out=np.zeros_like(d), where=r[:, None] > 0)
+    n = len(points)
+    # cast from far outside, through the centre, so hits on both sides of the point are seen
+    far = 4.0 * mesh.diagonal
+    origins = centre + d * far
+    tri, ray, loc = mesh.intersector.intersects_id(origins, -d, multiple_hits=True, return_locations=True)
+    best_tri = np.full(n, -1)
+    best_loc = np.zeros((n, 3))
+    if len(ray):
+        err = np.linalg.norm(loc - points[ray], axis=1)
+        order = np.lexsort((err, ray))
+        first = order[np.unique(ray[order], return_index=True)[1]]
+        best_tri[ray[first]] = tri[first]
+        best_loc[ray[first]] = loc[first]
+    hit = best_tri >= 0
+    out = closest_points(mesh, points) if not hit.all() else None
+    tri_xyz = mesh.vertices[mesh.triangles]
+    tris = np.where(hit, best_tri, out.triangles if out is not None else 0)
+    pts = np.where(hit[:, None], best_loc, out.points if out is not None else best_loc)
+    bary = _clean_bary(trimesh.triangles.points_to_barycentric(tri_xyz[tris], pts))
+    return SurfaceHits(pts, tris, bary, np.linalg.norm(pts - points, axis=1))
+
+
+def snap_to_surface(mesh: FaceMesh, points: np.ndarray) -> np.ndarray:
+    """The closest surface points of ``mesh``."""
+    return closest_points(mesh, points, candidates=32).points

@@ -1,0 +1,423 @@
+"""Reference authoring: a face mesh plus its feature points becomes a rigged reference.
+
+The skin weights are authored the way a rigger wants them: smooth, local, a root joint holding
+what no feature point (FP) should move, at most 8 influences per vertex, normalised. Every
+distance is measured *along the surface*, so the path from the upper to the lower lip goes
+around the mouth opening (or through the mouth cavity) and the two lips, like the two eyelids,
+stay apart.
+
+Two methods:
+
+``"biharmonic"`` (default)
+    Biharmonic coordinates: each FP joint's weight ``w_j`` minimises the Laplacian energy
+    ``w^T L^T M^{-1} L w`` on the surface (cotangent Laplacian ``L``, lumped mass ``M``), with
+    ``w_j = 1`` at FP ``j``, ``0`` at the other FPs and on the root handle (the surface far, along
+    the surface, from every FP). The solution is smooth and reproduces affine motion between
+    the handles; it is then limited to a geodesic neighbourhood of its FP (a smooth cut-off at a
+    few times the distance to its nearest other FP: farther for the chin and the lower lip,
+    which move with the whole mandible, nearer for the mouth corners and upper lids, see
+    :data:`FP_REACH`), clamped to be non-negative, pruned to ``max_influences`` and renormalised.
+``"geodesic"``
+    A Gaussian of the geodesic (surface) distance to each FP, radius from the FP spacing, plus
+    a root weight: the simple local alternative, kept for comparison.
+``"gaussian"``
+    The naive baseline: a Gaussian of the straight-line distance, which leaks across the mouth.
+
+Parts other than the skin (eyes, teeth, tongue) are bound rigidly to one joint each
+(``part_joints``), by default the root.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.csgraph as csgraph
+import scipy.sparse.linalg as spla
+from scipy.spatial import cKDTree
+
+from facerig.conventions import FP_NAMES, ROOT_JOINT
+from facerig.errors import InputError
+from facerig.references.falloff import falloff_weights, nearest_gaps
+from facerig.mesh import FaceMesh
+from facerig.references.package import Reference, influences_to_csr, top_k_influences
+
+METHODS = ("biharmonic", "geodesic", "gaussian")
+
+
+@dataclass(frozen=True)
+class AuthoredWeights:
+    """Result of :func:`author_weights`.
+
+    Attributes
+    ----------
+    joint_names : tuple of str
+        ``("root", fp_1, ..., fp_n)`` in the order of the columns.
+    weights : scipy.sparse.csr_matrix, (V, J) float32
+        Non-negative, each row summing to 1, at most ``max_influences`` non-zeros per row.
+    handle_vertices : (n,) int64
+        The surface vertex each FP was snapped to.
+    root_handle : (R,) int64
+        Vertices held by the root handle.
+    spacing : float
+        The FP spacing (median distance of each FP to its nearest other FP).
+    """
+
+    joint_names: tuple
+    weights: sp.csr_matrix
+    handle_vertices: np.ndarray
+    root_handle: np.ndarray
+    spacing: float
+
+
+def cotangent_laplacian(vertices: np.ndarray, triangles: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+    """The cotangent stiffness matrix ``L`` (positive semi-definite) and lumped mass ``M``.
+
+    Parameters
+    ----------
+    vertices : (V, 3) float
+    triangles : (T, 3) int
+
+    Returns
+    -------
+    L : (V, V) csr_matrix
+        ``L[i, j] = -(cot a_ij + cot b_ij) / 2`` off the diagonal, rows summing to zero.
+    M : (V, V) csr_matrix
+        Diagonal, a third of the area of the triangles around each vertex (never zero).
+    """
+    v = np.asarray(vertices, dtype=np.float64)
+    t = np.asarray(triangles, dtype=np.int64)
+    n = len(v)
+    cots = []
+    for k in range(3):
+        i, j, o = t[:, (k + 1) % 3], t[:, (k + 2) % 3], t[:, k]
+        a, b = v[i] - v[o], v[j] - v[o]
+        cross = np.linalg.norm(np.cross(a, b), axis=1)
+        cot = (a * b).sum(1) / np.maximum(cross, 1e-12)
+        cots.append((i, j, np.clip(cot, -1e3, 1e3) / 2))
+    rows = np.concatenate([c[0] for c in cots] + [c[1] for c in cots])
+    cols = np.concatenate([c[1] for c in cots] + [c[0] for c in cots])
+    vals = np.concatenate([c[2] for c in cots] * 2)
+    off = sp.csr_matrix((-vals, (rows, cols)), shape=(n, n))
+    lap = off - sp.diags(np.asarray(off.sum(axis=1)).ravel())
+    area = np.linalg.norm(np.cross(v[t[:, 1]] - v[t[:, 0]], v[t[:, 2]] - v[t[:, 0]]), axis=1) / 2
+    mass = np.bincount(t.ravel(), weights=np.repeat(area / 3, 3), minlength=n)
+    mass = np.maximum(mass, max(mass.mean(), 1e-12) * 1e-6)
+    return lap.tocsr(), sp.diags(mass).tocsr()
+
+
+def edge_graph(vertices: np.ndarray, triangles: np.ndarray) -> sp.csr_matrix:
+    """The mesh's edges as a symmetric sparse graph weighted by edge length."""
+    t = np.asarray(triangles, dtype=np.int64)
+    e = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
+    e = np.unique(np.sort(e, axis=1), axis=0)
+    length = np.linalg.norm(vertices[e[:, 0]] - vertices[e[:, 1]], axis=1)
+    n = len(vertices)
+    g = sp.csr_matrix((np.maximum(length, 1e-12), (e[:, 0], e[:, 1])), shape=(n, n))
+    return (g + g.T).tocsr()
+
+
+def geodesic_distances(vertices: np.ndarray, triangles: np.ndarray, sources: np.ndarray) -> np.ndarray:
+    """(S, V) shortest distances along the mesh edges from each source vertex (Dijkstra);
+    ``inf`` where a vertex is not connected to the source."""
+    g = edge_graph(vertices, triangles)
+    return csgraph.dijkstra(g, directed=False, indices=np.asarray(sources, dtype=np.int64))
+
+
+def boundary_loops(triangles: np.ndarray) -> list[np.ndarray]:
+    """Vertices of each boundary loop (edges used by one triangle), largest loop first."""
+    t = np.asarray(triangles, dtype=np.int64)
+    e = np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]), axis=1)
+    uniq, count = np.unique(e, axis=0, return_counts=True)
+    b = uniq[count == 1]
+    if not len(b):
+        return []
+    n = int(t.max()) + 1
+    g = sp.csr_matrix((np.ones(len(b)), (b[:, 0], b[:, 1])), shape=(n, n))
+    _, lab = csgraph.connected_components(g, directed=False)
+    bv = np.unique(b)
+    loops = [bv[lab[bv] == l] for l in np.unique(lab[bv])]
+    return sorted(loops, key=lambda l: (-len(l), int(l[0])))
+
+
+def outer_boundary_vertices(triangles: np.ndarray, fp_distance: np.ndarray, clearance: float) -> np.ndarray:
+    """Vertices of the outer rim of an open surface.
+
+    A boundary loop is an opening (mouth, eye, nostril) when every vertex of it lies within
+    ``clearance`` of a feature point (``fp_distance`` is each vertex's distance to the nearest
+    FP); the other loops form the rim.
+    """
+    loops = [l for l in boundary_loops(triangles) if fp_distance[l].max() > clearance]
+    return np.concatenate(loops) if loops else np.zeros(0, dtype=np.int64)
+
+
+def fp_spacing(points: np.ndarray) -> float:
+    """Median distance of each feature point to its nearest other feature point."""
+    return float(np.median(nearest_gaps(points)))
+
+
+def _skin_domain(mesh: FaceMesh, skin_parts) -> np.ndarray:
+    if skin_parts:
+        mask = mesh.part_mask(skin_parts)
+        if not mask.any():
+            raise InputError(f"mesh has no triangles in skin parts {list(skin_parts)}", mesh.source)
+        return mask
+    return np.ones(mesh.n_triangles, dtype=bool)
+
+
+def _snap(points: np.ndarray, vertices: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+    _, k = cKDTree(vertices[candidates]).query(points)
+    return candidates[k]
+
+
+def author_weights(
+    mesh: FaceMesh,
+    feature_points: dict,
+    method: str = "biharmonic",
+    *,
+    skin_parts=(),
+    part_joints: dict | None = None,
+    root_radius: float = 3.5,
+    support: float = 3.0,
+    sigma: float | None = None,
+    max_influences: int = 8,
+    outer_boundary: bool = True,
+    rim_clearance: float = 0.5,
+    opening_size: float = 1.2,
+    handle_radius: float = 0.0,
+    fp_reach: dict | None = None,
+) -> AuthoredWeights:
+    """Author skin weights for the FP joints and the root joint of a face mesh.
+
+    Parameters
+    ----------
+    mesh : FaceMesh
+        The face; only the triangles of ``skin_parts`` (all when empty) are skinned smoothly.
+    feature_points : dict of str to (3,) array
+        FP name -> position in the mesh's coordinates (snapped to the nearest skin vertex).
+    method : {"biharmonic", "geodesic", "gaussian"}
+        See the module docstring.
+    skin_parts : sequence of str
+        Parts that form the skin surface.
+    part_joints : dict of str to str, optional
+        Part name -> joint (FP name or ``"root"``) that moves the part rigidly; parts not
+        listed and not skin follow the root.
+    root_radius : float
+        The root handle is the skin farther than ``root_radius`` x FP spacing, along the
+        surface, from every FP.
+    support : float
+        The biharmonic weight of each FP is cut off smoothly at ``support`` times the distance
+        from that FP to its nearest other FP (along the surface), so that it stays local where
+        the FPs are dense (the eyelids) and reaches far where they are sparse (the jaw).
+    sigma : float, optional
+        Gaussian radius (x spacing) of the ``geodesic`` (default 0.9) and ``gaussian``
+        (default 0.6) methods, each method's best on the ICT expression benchmark.
+    max_influences : int
+        Influences kept per vertex (the largest), renormalised.
+    fp_reach : dict of str to (float or None, float), optional
+        Per-FP ``(support, handle radius)`` of the ``biharmonic`` method (both x the FP's
+        nearest gap, along the surface), overriding ``support``; default :data:`FP_REACH`
+        (``{}``: every FP alike).
+
+    Returns
+    -------
+    AuthoredWeights
+    """
+    if method not in METHODS:
+        raise InputError(f"unknown authoring method '{method}' (choose from {', '.join(METHODS)})")
+    names = list(feature_points)
+    if not names:
+        raise InputError("no feature points given", mesh.source)
+    points = np.asarray([feature_points[n] for n in names], dtype=np.float64).reshape(-1, 3)
+    if not np.all(np.isfinite(points)):
+        raise InputError("feature points must be finite numbers", mesh.source)
+    v, nv = mesh.vertices, mesh.n_vertices
+    skin_tri = _skin_domain(mesh, skin_parts)
+    tris = mesh.triangles[skin_tri]
+    skin_vertices = np.unique(tris)
+    handles = _snap(points, v, skin_vertices)
+    if len(np.unique(handles)) < len(handles):
+        dup = [names[i] for i in range(len(names)) if (handles == handles[i]).sum() > 1]
+        raise InputError(f"feature points {dup} snap to the same vertex: the mesh is too coarse", mesh.source)
+    spacing = fp_spacing(points)
+    if spacing <= 0:
+        raise InputError("feature points coincide", mesh.source)
+    geo = geodesic_distances(v, tris, handles)  # (F, V)
+    nearest = geo.min(axis=0)
+    on_skin = np.zeros(nv, dtype=bool)
+    on_skin[skin_vertices] = True
+    far = on_skin & (nearest > root_radius * spacing)
+    if outer_boundary:
+        # the rim of an open surface (not its mouth / eye openings) is held by the root too
+        rim = outer_boundary_vertices(tris, nearest, opening_size * spacing)
+        far |= np.isin(np.arange(nv), rim) & (nearest > rim_clearance * spacing)
+    root_handle = np.flatnonzero(far)
+    nf = len(names)
+    w = np.zeros((nv, nf + 1))
+    if sigma is None:
+        sigma = 0.6 if method == "gaussian" else 0.9
+    if method == "gaussian":
+        w = falloff_weights(v, points, sigma=sigma * spacing, root_level=1.5)  # the root takes over beyond 1.5 radii
+    elif method == "geodesic":
+        d = np.where(np.isfinite(geo.T), geo.T, np.inf)
+        w[:, 1:] = np.exp(-0.5 * (d / (sigma * spacing)) ** 2)
+        w[:, 0] = np.exp(-0.5 * 1.5**2)
+    else:
+        reach = FP_REACH if fp_reach is None else fp_reach
+        gaps = nearest_gaps(points)
+        fp_support = np.array([reach.get(n, (None, 0.0))[0] or support for n in names], dtype=np.float64)
+        fp_handle = np.array([reach.get(n, (None, 0.0))[1] for n in names], dtype=np.float64)
+        # each FP handle is the patch of skin nearest to it within handle_radius x the spacing,
+        # or within its own handle radius x its nearest gap when larger (the nose tip), along
+        # the surface
+        own = np.argmin(geo, axis=0)
+        patch = on_skin & (nearest <= np.maximum(handle_radius * spacing, fp_handle[own] * gaps[own]))
+        patch[handles] = True
+        patch_of = np.where(patch, own, -1)
+        patch_of[handles] = np.arange(nf)
+        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T / (fp_support * gaps), 1.0)
+        w[:, 1:] = np.clip(w[:, 1:], 0.0, 1.0)
+        w[:, 0] = np.clip(1.0 - w[:, 1:].sum(axis=1), 0.0, 1.0)
+    # vertices off the skin: rigidly bound to their part's joint (root by default)
+    joint_index = {ROOT_JOINT: 0, **{n: i + 1 for i, n in enumerate(names)}}
+    rigid = ~on_skin
+    rigid_joint = np.zeros(nv, dtype=np.int64)
+    if part_joints and mesh.part_of_triangle is not None:
+        for part, joint in part_joints.items():
+            if joint not in joint_index:
+                raise InputError(f"part_joints names joint '{joint}', which is not a feature point", mesh.source)
+            tri_mask = mesh.part_mask(part) & ~skin_tri
+            rigid_joint[np.unique(mesh.triangles[tri_mask])] = joint_index[joint]
+    if method != "gaussian":
+        w[rigid] = 0.0
+        w[np.flatnonzero(rigid), rigid_joint[rigid]] = 1.0
+    w[handles, :] = 0.0
+    w[handles, np.arange(1, nf + 1)] = 1.0
+    idx, val = top_k_influences(w, max_influences)
+    weights = influences_to_csr(idx, val, nf + 1)
+    return AuthoredWeights((ROOT_JOINT, *names), weights, handles, root_handle, spacing)
+
+
+#: Per-FP ``(support, handle radius)`` of the biharmonic weights, both x the FP's nearest gap
+#: (``None`` and FPs not listed: the ``support`` argument; a handle radius of 0: the handle is
+#: the FP's vertex alone). What the jaw carries reaches far (the
+#: chin and the lower lip move with the whole mandible), the mouth corners and the upper lids
+#: stay tight (they fold, the cheek beside them does not follow), and the nose tip holds the
+#: tip of the nose as one piece. The direction came from weights fitted to the ICT expressions
+#: (broad chin, tight mouth corners); each entry was kept only where a sweep of that FP group
+#: (support 2 / 5, handle 0.3 / 0.6 / 1) helped on both the ICT expressions and the MakeHuman
+#: face units (benchmarks/authoring.py), with a single value per direction.
+FP_REACH = {
+    "chin": (5.0, 0.0),
+    "lip_lower": (5.0, 0.0),
+    "mouth_corner_r": (2.0, 0.0),
+    "mouth_corner_l": (2.0, 0.0),
+    "eyelid_upper_r": (2.0, 0.0),
+    "eyelid_upper_l": (2.0, 0.0),
+    "nose_tip": (None, 0.6),
+}
+
+
+def _cutoff(d: np.ndarray, radius: float) -> np.ndarray:
+    """Smooth C1 cut-off: 1 at distance 0, 0 from ``radius`` on."""
+    x = np.clip(np.where(np.isfinite(d), d, np.inf) / radius, 0.0, 1.0)
+    return (1 - x * x) ** 2
+
+
+def _biharmonic(v, tris, skin_vertices, patch_of, root_handle) -> np.ndarray:
+    """(V, F) biharmonic coordinates of the FP handles on the skin (zero off the skin).
+
+    ``patch_of[i]`` is the FP whose handle vertex ``i`` belongs to (-1: free).
+    """
+    handle_vertices = np.flatnonzero(patch_of >= 0)
+    handle_fp = patch_of[handle_vertices]
+    nf = int(patch_of.max()) + 1
+    nv = len(v)
+    sub = np.full(nv, -1, dtype=np.int64)
+    sub[skin_vertices] = np.arange(len(skin_vertices))
+    lap, mass = cotangent_laplacian(v[skin_vertices], sub[tris])
+    q = (lap.T @ sp.diags(1.0 / mass.diagonal()) @ lap).tocsc()
+    root_handle = np.setdiff1d(root_handle, handle_vertices)
+    fixed = np.concatenate([sub[handle_vertices], sub[root_handle]])
+    values = np.zeros((len(fixed), nf))
+    values[np.arange(len(handle_vertices)), handle_fp] = 1.0
+    free = np.setdiff1d(np.arange(len(skin_vertices)), fixed)
+    # every connected piece of the skin needs a handle, else its system is singular
+    n_comp, comp = csgraph.connected_components(edge_graph(v[skin_vertices], sub[tris]), directed=False)
+    anchored = np.zeros(n_comp, dtype=bool)
+    anchored[comp[fixed]] = True
+    loose = free[~anchored[comp[free]]]
+    free = free[anchored[comp[free]]]
+    qff = q[free][:, free].tocsc()
+    rhs = -(q[free][:, fixed] @ values)
+    solve = spla.factorized(qff + sp.identity(len(free), format="csc") * 1e-12 * abs(qff.diagonal()).mean())
+    sol = np.column_stack([solve(rhs[:, k]) for k in range(nf)])
+    out = np.zeros((nv, nf))
+    out[skin_vertices[free]] = sol
+    out[skin_vertices[fixed]] = values
+    out[skin_vertices[loose]] = 0.0
+    return out
+
+
+def author_reference(
+    mesh: FaceMesh,
+    feature_points: dict,
+    name: str,
+    kind: str = "human",
+    method: str = "biharmonic",
+    *,
+    skin_parts=(),
+    depth_parts=None,
+    part_joints: dict | None = None,
+    facing: str = "+z",
+    up: str = "+y",
+    units: str = "unit",
+    meters_per_unit: float = 1.0,
+    description: str = "",
+    credits: str = "",
+    max_influences: int = 8,
+    **options,
+) -> Reference:
+    """A :class:`~facerig.references.package.Reference` whose joints are the root and the FPs, with
+    weights from :func:`author_weights` (``options`` are passed on to it).
+
+    ``skin_parts`` are skinned smoothly; ``depth_parts`` (default: ``skin_parts``) are the parts
+    the frontal depth image shows, for instance the skin and the eyeballs, so that the eye
+    openings are not seen through.
+
+    Raises
+    ------
+    InputError
+        When a standard feature point is missing or the points cannot be used.
+    """
+    missing = [n for n in FP_NAMES if n not in feature_points]
+    if missing:
+        raise InputError(f"feature points lack the standard names {missing}", mesh.source)
+    authored = author_weights(
+        mesh, feature_points, method, skin_parts=skin_parts, part_joints=part_joints,
+        max_influences=max_influences, **options,
+    )
+    fp_names = authored.joint_names[1:]
+    snapped = {n: mesh.vertices[h].copy() for n, h in zip(fp_names, authored.handle_vertices)}
+    root_pos = mesh.vertices[np.unique(mesh.triangles)].mean(axis=0)
+    positions = np.vstack([root_pos[None], np.asarray([snapped[n] for n in fp_names])])
+    ref = Reference(
+        name=name,
+        kind=kind,
+        mesh=mesh,
+        feature_points=snapped,
+        joint_names=authored.joint_names,
+        joint_parents=(-1,) + (0,) * len(fp_names),
+        joint_positions=positions,
+        weights=authored.weights,
+        facing=facing,
+        up=up,
+        units=units,
+        meters_per_unit=meters_per_unit,
+        skin_parts=tuple(skin_parts if depth_parts is None else depth_parts),
+        description=description,
+        credits=credits,
+    )
+    ref.check()
+    return ref

@@ -1,0 +1,80 @@
+"""Joint animation tracks as JSON (``schemas/animation.schema.json``).
+
+The in-memory type is :class:`facerig.skinning.skeleton.JointAnimation`; this module reads and writes
+it as an ``animation.json`` document so that tracks made elsewhere (or by facerig from feature
+point motion) can be handed to the exporters.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+
+from facerig.errors import InputError
+from facerig.io.atomic import atomic_write_text
+from facerig.io.schemas import validate
+from facerig.skinning.skeleton import JointAnimation
+
+FORMAT_VERSION = 1
+
+
+def animation_document(anim: JointAnimation, name: str | None = None) -> dict:
+    """The JSON-ready document of an animation (schema ``animation``)."""
+    doc = {
+        "format_version": FORMAT_VERSION,
+        "time_unit": "s",
+        "joints": list(anim.joint_names),
+        "times": [float(t) for t in anim.times],
+        "translations": np.round(anim.translations, 9).tolist(),
+    }
+    if name:
+        doc["name"] = name
+    if not np.allclose(anim.rotations, [0, 0, 0, 1], atol=0):
+        doc["rotations"] = np.round(anim.rotations, 9).tolist()
+    if not np.allclose(anim.scales, 1, atol=0):
+        doc["scales"] = np.round(anim.scales, 9).tolist()
+    return doc
+
+
+def animation_from_document(doc: dict, path=None) -> JointAnimation:
+    """A :class:`JointAnimation` from a document; :class:`InputError` when it is malformed."""
+    validate(doc, "animation", path)
+    f, a = len(doc["times"]), len(doc["joints"])
+    arrays = {}
+    for key, width in (("translations", 3), ("rotations", 4), ("scales", 3)):
+        if key not in doc:
+            continue
+        values = doc[key]
+        if len(values) != f or any(len(frame) != a for frame in values):
+            raise InputError(f"'{key}' must have {f} frames of {a} joints", path)
+        arrays[key] = np.asarray(values, dtype=np.float64).reshape(f, a, width)
+    if "rotations" in arrays:
+        norms = np.linalg.norm(arrays["rotations"], axis=-1)
+        if not np.all(norms > 1e-6):
+            raise InputError("'rotations' holds a zero quaternion", path)
+    try:
+        return JointAnimation(tuple(doc["joints"]), np.asarray(doc["times"], dtype=np.float64), **arrays)
+    except ValueError as exc:
+        raise InputError(str(exc), path) from None
+
+
+def load_animation(path: str | os.PathLike) -> JointAnimation:
+    """Read an ``animation.json`` file."""
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError("no such file", path) from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"invalid JSON ({exc})", path) from None
+    return animation_from_document(doc, path)
+
+
+def save_animation(anim: JointAnimation, path: str | os.PathLike, name: str | None = None) -> Path:
+    """Write an ``animation.json`` file (atomically, reproducible bytes)."""
+    doc = animation_document(anim, name)
+    validate(doc, "animation", path)
+    return atomic_write_text(path, json.dumps(doc, indent=1) + "\n")
