@@ -42,17 +42,16 @@ from pathlib import Path
 
 import numpy as np
 
-_CHECKOUT = Path(__file__).resolve().parents[1]
-if (_CHECKOUT / "pipeline" / "__init__.py").is_file():
-    # measure the code of this checkout, not whatever facerig happens to be installed
-    sys.path.insert(0, str(_CHECKOUT))
+# devkit/ from this checkout; facerig is the installed package (`pip install -e .` to measure
+# the checkout's own code)
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from facerig.conventions import FP_NAMES
-from devkit.datasets import ict_face, ict_model, ict_model_path, ict_reference
-from facerig.errors import InputError
-from facerig.io.atomic import atomic_write_text
-from facerig.mesh import FaceMesh
-from devkit.remesh import remesh
+from devkit.datasets import ict_face, ict_model, ict_model_path, ict_reference  # noqa: E402
+from devkit.remesh import remesh  # noqa: E402
+from facerig.conventions import FP_NAMES  # noqa: E402
+from facerig.errors import InputError  # noqa: E402
+from facerig.io.atomic import atomic_write_text  # noqa: E402
+from facerig.mesh import FaceMesh  # noqa: E402
 
 #: The paper's best face (Fig. 3e): sum of the 20 FP errors over the bounding-box diagonal.
 PAPER_BEST = 1.17
@@ -102,8 +101,15 @@ def place(mesh: FaceMesh, points: dict, scale: float, translation) -> tuple[Face
     return moved, {k: np.asarray(v) * scale + t for k, v in points.items()}
 
 
-def make_target(model: dict, seed: int, index: int, *, group: str | None = None,
-                triangles: int | None = None, crop: str | None = None) -> Target:
+def make_target(
+    model: dict,
+    seed: int,
+    index: int,
+    *,
+    group: str | None = None,
+    triangles: int | None = None,
+    crop: str | None = None,
+) -> Target:
     """Target ``index`` of the seeded set (every draw comes from ``default_rng([seed, index])``)."""
     rng = np.random.default_rng([seed, index])
     identity = rng.standard_normal(100)
@@ -227,8 +233,13 @@ def self_transfer(rig, references: dict, seed: int, resolution: int) -> list[dic
             except Exception as exc:
                 rows.append({"reference": crop, "triangles": mesh.n_triangles, "error": f"{type(exc).__name__}: {exc}"})
                 continue
-            row = {"reference": crop, "triangles": mesh.n_triangles, "scale": scale,
-                   "seconds": time.perf_counter() - t0, "landmarks": len(result.landmarks)}
+            row = {
+                "reference": crop,
+                "triangles": mesh.n_triangles,
+                "scale": scale,
+                "seconds": time.perf_counter() - t0,
+                "landmarks": len(result.landmarks),
+            }
             row.update(fp_errors(result.feature_points, truth, mesh.diagonal, scale))
             rows.append(row)
     return rows
@@ -241,8 +252,10 @@ def print_self(rows):
         if "error" in r:
             print(f"{r['reference']:>7} {r['triangles']:>6} FAILED {r['error']}")
             continue
-        print(f"{r['reference']:>7} {r['triangles']:>6} {r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} "
-              f"{r['worst_fp']:<15} {r['landmarks']:>4}")
+        print(
+            f"{r['reference']:>7} {r['triangles']:>6} {r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} "
+            f"{r['worst_fp']:<15} {r['landmarks']:>4}"
+        )
 
 
 def speed(rig, model: dict, reference, seed: int, resolution: int, repeats: int) -> dict:
@@ -274,32 +287,42 @@ def _f(x, fmt="{:.3f}"):
 
 
 def print_targets(rows, targets):
-    print(f"{'tgt':>3} {'ref':>7} {'crop':>6} {'tris':>6} {'scale':>8} {'expr':<22} {'metric':>6} "
-          f"{'mean%':>6} {'worst%':>6} {'worst FP':<15} {'mean cm':>7} {'lmk':>4} {'sec':>5} {'bbox':>6}")
+    print(
+        f"{'tgt':>3} {'ref':>7} {'crop':>6} {'tris':>6} {'scale':>8} {'expr':<22} {'metric':>6} "
+        f"{'mean%':>6} {'worst%':>6} {'worst FP':<15} {'mean cm':>7} {'lmk':>4} {'sec':>5} {'bbox':>6}"
+    )
     for r in rows:
         t = targets[r["target"]]
         expr = ",".join(t.expression)[:22] or "-"
         ref = r["combination"].split("/")[0]
         if "error" in r:
-            print(f"{t.index:>3} {ref:>7} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} FAILED {r['error']}")
+            print(
+                f"{t.index:>3} {ref:>7} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} FAILED {r['error']}"
+            )
             continue
-        print(f"{t.index:>3} {ref:>7} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} "
-              f"{r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} {r['worst_fp']:<15} "
-              f"{r['mean_cm']:>7.3f} {r['landmarks']:>4} {r['seconds']:>5.2f} {r['baseline_metric']:>6.3f}")
+        print(
+            f"{t.index:>3} {ref:>7} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} "
+            f"{r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} {r['worst_fp']:<15} "
+            f"{r['mean_cm']:>7.3f} {r['landmarks']:>4} {r['seconds']:>5.2f} {r['baseline_metric']:>6.3f}"
+        )
 
 
 def print_combinations(combos):
-    print(f"\n{'ref/target':<14} {'n':>3} {'fail':>4} {'metric':>7} {'median':>7} {'max':>6} {'worst':>5} "
-          f"{'mean%':>6} {'worst%':>6} {'mean cm':>7} {'worst cm':>8} {'lmk':>5} {'sec':>5} {'bbox':>6}  vs {PAPER_BEST}")
+    print(
+        f"\n{'ref/target':<14} {'n':>3} {'fail':>4} {'metric':>7} {'median':>7} {'max':>6} {'worst':>5} "
+        f"{'mean%':>6} {'worst%':>6} {'mean cm':>7} {'worst cm':>8} {'lmk':>5} {'sec':>5} {'bbox':>6}  vs {PAPER_BEST}"
+    )
     for name, s in combos.items():
         if "metric_mean" not in s:
             print(f"{name:<14} {s['runs']:>3} {s['failed']:>4}  all failed")
             continue
         verdict = "beats" if s["beats_paper"] else "does not beat"
-        print(f"{name:<14} {s['runs']:>3} {s['failed']:>4} {s['metric_mean']:>7.3f} {s['metric_median']:>7.3f} "
-              f"{s['metric_max']:>6.2f} {s['worst_target']:>5} {s['mean_pct']:>6.2f} {s['worst_pct']:>6.2f} "
-              f"{s['mean_cm']:>7.3f} {s['worst_cm']:>8.3f} {s['landmarks_mean']:>5.0f} {s['seconds_mean']:>5.2f} "
-              f"{s['baseline_metric_mean']:>6.3f}  {verdict}")
+        print(
+            f"{name:<14} {s['runs']:>3} {s['failed']:>4} {s['metric_mean']:>7.3f} {s['metric_median']:>7.3f} "
+            f"{s['metric_max']:>6.2f} {s['worst_target']:>5} {s['mean_pct']:>6.2f} {s['worst_pct']:>6.2f} "
+            f"{s['mean_cm']:>7.3f} {s['worst_cm']:>8.3f} {s['landmarks_mean']:>5.0f} {s['seconds_mean']:>5.2f} "
+            f"{s['baseline_metric_mean']:>6.3f}  {verdict}"
+        )
 
 
 def print_fp(combos):
@@ -307,7 +330,9 @@ def print_fp(combos):
     print("\nper-FP mean error, % of diagonal (cm in brackets)")
     print(f"{'FP':<15}" + "".join(f"{n:>18}" for n in names))
     for fp in FP_NAMES:
-        print(f"{fp:<15}" + "".join(f"{combos[n]['fp_pct'][fp]:>9.2f} ({combos[n]['fp_cm'][fp]:>5.2f})  " for n in names))
+        print(
+            f"{fp:<15}" + "".join(f"{combos[n]['fp_pct'][fp]:>9.2f} ({combos[n]['fp_cm'][fp]:>5.2f})  " for n in names)
+        )
 
 
 def print_stages(combos, speed_row):
@@ -319,19 +344,30 @@ def print_stages(combos, speed_row):
             print(f"\nspeed: FAILED {speed_row['error']}")
             return
         stages = ", ".join(f"{k} {v:.3f}" for k, v in speed_row["stages_median"].items())
-        print(f"\nspeed: {speed_row['triangles']} triangles at {speed_row['resolution']}^2, rig_face median "
-              f"{speed_row['total_median']:.2f} s over {speed_row['repeats']} runs (first {speed_row['total_first']:.2f} s, "
-              f"fastest {speed_row['total_min']:.2f} s); "
-              f"{stages}")
+        print(
+            f"\nspeed: {speed_row['triangles']} triangles at {speed_row['resolution']}^2, rig_face median "
+            f"{speed_row['total_median']:.2f} s over {speed_row['repeats']} runs (first {speed_row['total_first']:.2f} s, "
+            f"fastest {speed_row['total_min']:.2f} s); "
+            f"{stages}"
+        )
 
 
 def _progress(msg):
     print(msg, file=sys.stderr, flush=True)
 
 
-def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick: bool = False,
-        ict_path=None, speed_repeats: int | None = None, extra_references: dict | None = None,
-        log=_progress) -> dict:
+def run(
+    rig,
+    *,
+    n_targets: int = 24,
+    seed: int = 0,
+    resolution: int = 512,
+    quick: bool = False,
+    ict_path=None,
+    speed_repeats: int | None = None,
+    extra_references: dict | None = None,
+    log=_progress,
+) -> dict:
     """Build the targets, rig each from both references and summarise (returns the JSON dict)."""
     ict_path = ict_path or ict_model_path(__file__)
     model = ict_model(ict_path)
@@ -350,11 +386,16 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
             rows.append(row)
             done = f"metric {row['metric']:.3f}" if "metric" in row else "FAILED"
             log(f"  target {i:>3} ({tgt.crop}, {tgt.mesh.n_triangles} triangles) from {crop}: {done}")
-    combos = {f"{r}/{g}": summarize([x for x in rows if x["combination"] == f"{r}/{g}"], targets)
-              for r in references for g in TARGET_GROUPS}
+    combos = {
+        f"{r}/{g}": summarize([x for x in rows if x["combination"] == f"{r}/{g}"], targets)
+        for r in references
+        for g in TARGET_GROUPS
+    }
     combos["all"] = summarize(rows, targets)
-    by_crop = {c: summarize([x for x in rows if targets[x["target"]].crop == c], targets)
-               for c in sorted({t.crop for t in targets.values()})}
+    by_crop = {
+        c: summarize([x for x in rows if targets[x["target"]].crop == c], targets)
+        for c in sorted({t.crop for t in targets.values()})
+    }
     log("self-transfer")
     self_rows = self_transfer(rig, references, seed, resolution)
     repeats = speed_repeats or (1 if quick else 3)
@@ -372,9 +413,15 @@ def run(rig, *, n_targets: int = 24, seed: int = 0, resolution: int = 512, quick
     return {
         "benchmark": "accuracy",
         "paper_best": PAPER_BEST,
-        "config": {"targets": n_targets, "seed": seed, "resolution": resolution, "quick": quick,
-                   "ict_model": str(ict_path), "python": platform.python_version(),
-                   "machine": platform.machine()},
+        "config": {
+            "targets": n_targets,
+            "seed": seed,
+            "resolution": resolution,
+            "quick": quick,
+            "ict_model": str(ict_path),
+            "python": platform.python_version(),
+            "machine": platform.machine(),
+        },
         "targets": [t.describe() for t in targets.values()],
         "runs": rows,
         "combinations": combos,
@@ -389,13 +436,29 @@ def main(argv=None) -> int:
     parser.add_argument("--targets", type=int, default=24, help="number of random targets (default 24)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the target set (default 0)")
     parser.add_argument("--resolution", type=int, default=512, help="depth-image resolution (default 512)")
-    parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "accuracy.json",
-                        help="where to write the JSON results")
+    parser.add_argument(
+        "--json",
+        type=Path,
+        default=Path(__file__).resolve().parent / "results" / "accuracy.json",
+        help="where to write the JSON results",
+    )
     parser.add_argument("--quick", action="store_true", help="8 targets and a single speed run")
-    parser.add_argument("--set", dest="options", action="append", default=[], metavar="KEY=VALUE",
-                        help="an option passed to rig_face (repeatable), e.g. --set fp_transfer=rbf2d")
-    parser.add_argument("--reference", dest="references", action="append", default=[], metavar="NAME|PATH",
-                        help="also rig every target from this reference (a built-in name or a package)")
+    parser.add_argument(
+        "--set",
+        dest="options",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="an option passed to rig_face (repeatable), e.g. --set fp_transfer=rbf2d",
+    )
+    parser.add_argument(
+        "--reference",
+        dest="references",
+        action="append",
+        default=[],
+        metavar="NAME|PATH",
+        help="also rig every target from this reference (a built-in name or a package)",
+    )
     parser.add_argument("--speed-only", action="store_true", help="only the 25k-triangle speed line")
     parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
     args = parser.parse_args(argv)
@@ -432,8 +495,15 @@ def main(argv=None) -> int:
         for spec in args.references:
             ref = resolve_reference(spec)[0]
             extra[ref.name] = ref
-        report = run(rig_face, n_targets=n, seed=args.seed, resolution=args.resolution, quick=args.quick,
-                     ict_path=args.ict, extra_references=extra)
+        report = run(
+            rig_face,
+            n_targets=n,
+            seed=args.seed,
+            resolution=args.resolution,
+            quick=args.quick,
+            ict_path=args.ict,
+            extra_references=extra,
+        )
         report["config"]["rig_options"] = options
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -35,9 +35,9 @@ import scipy.sparse as sp
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from facerig.references.authoring import author_weights  # noqa: E402
 from devkit.datasets import ict_face, ict_model, ict_model_path, ict_vertex_ids  # noqa: E402
 from facerig.errors import InputError  # noqa: E402
+from facerig.references.authoring import author_weights  # noqa: E402
 
 
 def ict_narrow_face(path=None):
@@ -144,12 +144,17 @@ def measure(mesh, fp, names, deltas, methods, ceiling=True):
     rank = len(fp)
     res = (flat - (u[:, :rank] * sv[:rank]) @ vt[:rank]).reshape(mesh.n_vertices, len(names), 3).transpose(1, 0, 2)
     motion = np.linalg.norm(deltas, axis=2).mean(axis=1)
-    results["rank_bound"] = {"joints": rank, "share_explained": float(1 - np.linalg.norm(res, axis=2).mean() / motion.mean())}
+    results["rank_bound"] = {
+        "joints": rank,
+        "share_explained": float(1 - np.linalg.norm(res, axis=2).mean() / motion.mean()),
+    }
     if ceiling:
         start = author_weights(mesh, fp, "biharmonic", max_influences=len(fp) + 1).weights
         local = np.asarray(start.todense())[:, 1:] > 0
-        results["fitted_ceiling"] = {"local": fitted_ceiling(start, deltas, support=local),
-                                     "free": fitted_ceiling(start, deltas)}
+        results["fitted_ceiling"] = {
+            "local": fitted_ceiling(start, deltas, support=local),
+            "free": fitted_ceiling(start, deltas),
+        }
     return results
 
 
@@ -165,12 +170,16 @@ def print_table(title, mesh, names, results, methods):
     print(f"{'motion % diag':<22}" + "".join(f"{results[m]['mean_motion_pct_diag']:>11.3f}%" for m in methods))
     print(f"{'authoring seconds':<22}" + "".join(f"{results[m]['seconds']:>12.2f}" for m in methods))
     rank = results["rank_bound"]["joints"]
-    print(f"limit of any {rank}-joint translation rig (rank-{rank} approximation): "
-          f"{100 * results['rank_bound']['share_explained']:.1f}% explained")
+    print(
+        f"limit of any {rank}-joint translation rig (rank-{rank} approximation): "
+        f"{100 * results['rank_bound']['share_explained']:.1f}% explained"
+    )
     if "fitted_ceiling" in results:
         c = results["fitted_ceiling"]
-        print(f"weights fitted to these expressions (<= 8 influences): {100 * c['local']:.1f}% explained "
-              f"within the authored supports, {100 * c['free']:.1f}% anywhere")
+        print(
+            f"weights fitted to these expressions (<= 8 influences): {100 * c['local']:.1f}% explained "
+            f"within the authored supports, {100 * c['free']:.1f}% anywhere"
+        )
 
 
 def main(argv=None):

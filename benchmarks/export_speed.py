@@ -24,11 +24,11 @@ import scipy.sparse as sp
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from facerig.conventions import FP_NAMES, ROOT_JOINT  # noqa: E402
-from facerig.outputs.export import export_rig  # noqa: E402
 from facerig.mesh import FaceMesh  # noqa: E402
+from facerig.outputs.export import export_rig  # noqa: E402
+from facerig.outputs.validate import validate_file  # noqa: E402
 from facerig.references.package import influences_to_csr, top_k_influences  # noqa: E402
 from facerig.result import LandmarkPairs, RigResult  # noqa: E402
-from facerig.outputs.validate import validate_file  # noqa: E402
 
 
 def grid_face(n_vertices: int, seed: int = 0) -> RigResult:
@@ -36,7 +36,7 @@ def grid_face(n_vertices: int, seed: int = 0) -> RigResult:
     u, v = np.meshgrid(np.linspace(-1, 1, side), np.linspace(-1, 1, side))
     x = 8 * np.sin(u * 1.3)
     y = 11 * v
-    z = 8 * np.cos(u * 1.3) + 2.5 * np.exp(-(u ** 2 + (v + 0.1) ** 2) / 0.02)
+    z = 8 * np.cos(u * 1.3) + 2.5 * np.exp(-(u**2 + (v + 0.1) ** 2) / 0.02)
     verts = np.column_stack([x.ravel(), y.ravel(), z.ravel()])
     ij = np.arange(side * side).reshape(side, side)
     a, b, c, d = ij[:-1, :-1].ravel(), ij[:-1, 1:].ravel(), ij[1:, :-1].ravel(), ij[1:, 1:].ravel()
@@ -46,7 +46,7 @@ def grid_face(n_vertices: int, seed: int = 0) -> RigResult:
     fps = verts[rng.choice(len(verts), len(FP_NAMES), replace=False)]
     joints = np.vstack([[0, 0, 0], fps])
     dist = np.linalg.norm(verts[:, None, :] - fps[None], axis=2)
-    dense = np.column_stack([np.full(len(verts), 0.02), np.exp(-(dist / 4.0) ** 2)])
+    dense = np.column_stack([np.full(len(verts), 0.02), np.exp(-((dist / 4.0) ** 2))])
     idx, w = top_k_influences(dense, 8)
     z2, z3 = np.zeros((0, 2)), np.zeros((0, 3))
     return RigResult(
@@ -82,8 +82,12 @@ def transfer_comparison(repeat: int) -> dict:
     with tempfile.TemporaryDirectory() as d:
         t_glb = best_of(repeat, lambda: export_rig(result, Path(d) / "face.glb"))
         t_usdc = best_of(repeat, lambda: export_rig(result, Path(d) / "face.usdc"))
-    return {"vertices": head.n_vertices, "rig_face_s": round(t_rig, 3), "export_glb_s": round(t_glb, 4),
-            "export_usdc_s": round(t_usdc, 4)}
+    return {
+        "vertices": head.n_vertices,
+        "rig_face_s": round(t_rig, 3),
+        "export_glb_s": round(t_glb, 4),
+        "export_usdc_s": round(t_usdc, 4),
+    }
 
 
 def main(argv=None):
@@ -98,24 +102,37 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as d:
         for suffix, k in ((".glb", 8), (".glb", 4), (".gltf", 8), (".usdc", 8), (".usda", 8), (".usdz", 8)):
             path = Path(d) / f"face{suffix}"
-            t = best_of(args.repeat, lambda: export_rig(rig, path, max_influences=k))
+            t = best_of(args.repeat, lambda path=path, k=k: export_rig(rig, path, max_influences=k))
             size = sum(p.stat().st_size for p in Path(d).glob("face.*"))
-            tv = best_of(1, lambda: validate_file(path))
+            tv = best_of(1, lambda path=path: validate_file(path))
             rep = validate_file(path)
-            rows.append({"format": suffix, "influences": k, "export_s": round(t, 4), "bytes": size,
-                         "validate_s": round(tv, 3), "valid": rep.ok, "skipped": sorted(rep.skipped)})
+            rows.append(
+                {
+                    "format": suffix,
+                    "influences": k,
+                    "export_s": round(t, 4),
+                    "bytes": size,
+                    "validate_s": round(tv, 3),
+                    "valid": rep.ok,
+                    "skipped": sorted(rep.skipped),
+                }
+            )
             for p in Path(d).glob("face.*"):
                 p.unlink()
     print(f"export of a {rig.mesh.n_vertices}-vertex, {rig.mesh.n_triangles}-triangle rig with {rig.n_joints} joints")
     print(f"{'format':8} {'infl':>4} {'export s':>9} {'MB':>7} {'validate s':>10} valid")
     for r in rows:
-        print(f"{r['format']:8} {r['influences']:>4} {r['export_s']:>9.3f} {r['bytes'] / 1e6:>7.2f} {r['validate_s']:>10.2f} {r['valid']}")
+        print(
+            f"{r['format']:8} {r['influences']:>4} {r['export_s']:>9.3f} {r['bytes'] / 1e6:>7.2f} {r['validate_s']:>10.2f} {r['valid']}"
+        )
     doc = {"vertices": rig.mesh.n_vertices, "triangles": rig.mesh.n_triangles, "joints": rig.n_joints, "rows": rows}
     if args.transfer:
         doc["transfer"] = transfer_comparison(args.repeat)
         t = doc["transfer"]
-        print(f"transfer of a {t['vertices']}-vertex procedural head: rig_face {t['rig_face_s']:.2f} s, "
-              f"export GLB {t['export_glb_s']:.3f} s, USDC {t['export_usdc_s']:.3f} s")
+        print(
+            f"transfer of a {t['vertices']}-vertex procedural head: rig_face {t['rig_face_s']:.2f} s, "
+            f"export GLB {t['export_glb_s']:.3f} s, USDC {t['export_usdc_s']:.3f} s"
+        )
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(doc, indent=1) + "\n")

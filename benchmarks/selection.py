@@ -31,8 +31,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from devkit.datasets import ict_model_path, shared_dir  # noqa: E402
 from facerig.mesh import FaceMesh  # noqa: E402
-from facerig.references.registry import list_references  # noqa: E402
 from facerig.references.package import load_reference  # noqa: E402
+from facerig.references.registry import list_references  # noqa: E402
 from facerig.references.selection import choose_reference  # noqa: E402
 
 
@@ -143,7 +143,10 @@ def main(argv=None):
     print("\nconfusion (rows: true kind, columns: kind of the picked reference)")
     print(f"{'':<10}" + "".join(f"{k:>10}" for k in kinds))
     for lab in labels:
-        print(f"{lab:<10}" + "".join(f"{sum(1 for r in rows if r['label'] == lab and r['picked_kind'] == k):>10}" for k in kinds))
+        print(
+            f"{lab:<10}"
+            + "".join(f"{sum(1 for r in rows if r['label'] == lab and r['picked_kind'] == k):>10}" for k in kinds)
+        )
     print("\nper source")
     by = {}
     for r in rows:
@@ -159,11 +162,25 @@ def main(argv=None):
         print("\nreal meshes (not in the table above)")
         for r in real:
             scores = ", ".join(f"{c['name']} {c['similarity']:.3f}" for c in r["scores"])
-            print(f"  {r['mesh']:<16} {r['label']:<8} picked {r['picked']:<8} {'ok' if r['picked_kind'] == r['label'] else 'WRONG':<6} similarity: {scores}")
+            print(
+                f"  {r['mesh']:<16} {r['label']:<8} picked {r['picked']:<8} {'ok' if r['picked_kind'] == r['label'] else 'WRONG':<6} similarity: {scores}"
+            )
     out = Path(a.json)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"accuracy": acc, "n": len(rows), "seed_offset": o, "seconds": round(dt, 1), "rows": rows,
-                               "real_meshes": real}, indent=1) + "\n")
+    out.write_text(
+        json.dumps(
+            {
+                "accuracy": acc,
+                "n": len(rows),
+                "seed_offset": o,
+                "seconds": round(dt, 1),
+                "rows": rows,
+                "real_meshes": real,
+            },
+            indent=1,
+        )
+        + "\n"
+    )
     print(f"wrote {out}")
     return 0
 

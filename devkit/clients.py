@@ -29,7 +29,9 @@ def node_modules() -> Path:
     """The npm folder with gltf-validator and three (skips/fails when missing)."""
     nm = node_modules_dir()
     require(shutil.which("node") is not None, "node is not on PATH")
-    require(nm is not None and (nm / "three").is_dir(), "npm packages gltf-validator/three not installed (.ci/clients.sh)")
+    require(
+        nm is not None and (nm / "three").is_dir(), "npm packages gltf-validator/three not installed (.ci/clients.sh)"
+    )
     return nm
 
 

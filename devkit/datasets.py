@@ -37,8 +37,8 @@ import scipy.sparse as sp
 
 from facerig.conventions import FP_NAMES, MULTIPIE68, ROOT_JOINT
 from facerig.errors import InputError
-from facerig.references.falloff import falloff_weights, nearest_gaps
 from facerig.mesh import FaceMesh
+from facerig.references.falloff import falloff_weights, nearest_gaps
 from facerig.references.package import Reference, influences_to_csr, top_k_influences
 
 ICT_FILE = "ict_face_model.npz"
@@ -216,8 +216,9 @@ def ict_vertex_ids(model: dict, crop: str = "face") -> np.ndarray:
     return np.unique(model["faces_tri"][tri_index])
 
 
-def gaussian_fp_weights(vertices: np.ndarray, feature_points: dict, max_influences: int = 8,
-                        spread: float = 0.6, root_level: float = 2.0) -> sp.csr_matrix:
+def gaussian_fp_weights(
+    vertices: np.ndarray, feature_points: dict, max_influences: int = 8, spread: float = 0.6, root_level: float = 2.0
+) -> sp.csr_matrix:
     """Smooth stand-in skin weights: a Gaussian of the distance to each FP, plus a root joint.
 
     The radius of FP ``j`` is ``spread`` times the distance to its nearest other FP. The root
@@ -237,8 +238,9 @@ def gaussian_fp_weights(vertices: np.ndarray, feature_points: dict, max_influenc
     return influences_to_csr(idx, val, len(names) + 1)
 
 
-def ict_reference(model: dict, crop: str = "face", identity=None, expression=None,
-                  name: str | None = None) -> Reference:
+def ict_reference(
+    model: dict, crop: str = "face", identity=None, expression=None, name: str | None = None
+) -> Reference:
     """A rigged reference built from the ICT model with stand-in weights.
 
     Joint 0 is the root (at the centroid of the FPs), then one joint per standard FP at the FP,

@@ -126,7 +126,7 @@ class AnnyWheel:
         if folder == "faceunits":
             return [f"faceunits/{Path(n).stem}" for n in self.names(_FACEUNITS) if n.endswith(".target")]
         pre = _DATA + "targets/" + folder + "/"
-        return [n[len(_DATA + "targets/"):-len(".target.gz")] for n in self.names(pre) if n.endswith(".target.gz")]
+        return [n[len(_DATA + "targets/") : -len(".target.gz")] for n in self.names(pre) if n.endswith(".target.gz")]
 
     @cached_property
     def rig(self) -> dict:
@@ -172,14 +172,26 @@ class AnnyWheel:
 #: The 20 standard feature points placed on the base mesh hm08 (FP name -> vertex index),
 #: chosen on frontal renders of the neutral base mesh; left = right mirrored by hm08.mirror.
 FEATURE_POINT_VERTICES = {
-    "brow_inner_r": 208, "brow_inner_l": 6983,
-    "brow_outer_r": 207, "brow_outer_l": 6982,
-    "eye_outer_r": 19, "eye_inner_r": 4891, "eye_inner_l": 11509, "eye_outer_l": 6803,
-    "eyelid_upper_r": 3, "eyelid_upper_l": 6787,
-    "nose_tip": 294, "nostril_r": 319, "nostril_l": 7081,
-    "mouth_corner_r": 368, "mouth_corner_l": 7128,
-    "lip_upper": 362, "lip_lower": 496,
-    "chin": 5211, "jaw_r": 737, "jaw_l": 7457,
+    "brow_inner_r": 208,
+    "brow_inner_l": 6983,
+    "brow_outer_r": 207,
+    "brow_outer_l": 6982,
+    "eye_outer_r": 19,
+    "eye_inner_r": 4891,
+    "eye_inner_l": 11509,
+    "eye_outer_l": 6803,
+    "eyelid_upper_r": 3,
+    "eyelid_upper_l": 6787,
+    "nose_tip": 294,
+    "nostril_r": 319,
+    "nostril_l": 7081,
+    "mouth_corner_r": 368,
+    "mouth_corner_l": 7128,
+    "lip_upper": 362,
+    "lip_lower": 496,
+    "chin": 5211,
+    "jaw_r": 737,
+    "jaw_l": 7457,
 }
 
 #: Head parts: name -> base-mesh vertex group (the skin is the body group above the neck cut).
@@ -209,8 +221,13 @@ class Head:
     def mesh(self, base_vertices: np.ndarray, **kwargs):
         from facerig.mesh import FaceMesh
 
-        return FaceMesh(base_vertices[self.vertex_ids], self.triangles, part_of_triangle=self.part_of_triangle,
-                        part_names=self.part_names, **kwargs)
+        return FaceMesh(
+            base_vertices[self.vertex_ids],
+            self.triangles,
+            part_of_triangle=self.part_of_triangle,
+            part_names=self.part_names,
+            **kwargs,
+        )
 
     def feature_points(self, base_vertices: np.ndarray) -> dict:
         return {n: base_vertices[i].copy() for n, i in FEATURE_POINT_VERTICES.items()}
@@ -323,8 +340,14 @@ def _modifiers(wheel: AnnyWheel) -> list[tuple[str, str | None]]:
     return pairs
 
 
-def varied_vertices(wheel: AnnyWheel, rng: np.random.Generator, shape_amount: float = 0.6,
-                    n_modifiers: int = 24, n_expressions: int = 3, expression_amount: float = 0.5) -> np.ndarray:
+def varied_vertices(
+    wheel: AnnyWheel,
+    rng: np.random.Generator,
+    shape_amount: float = 0.6,
+    n_modifiers: int = 24,
+    n_expressions: int = 3,
+    expression_amount: float = 0.5,
+) -> np.ndarray:
     """Base-mesh vertices varied by random face-shape modifiers and face-unit expressions."""
     v = wheel.base_mesh.vertices.copy()
     mods = _modifiers(wheel)
@@ -376,7 +399,9 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     head = head_of(wheel.base_mesh)
     mesh = head.mesh(v, meters_per_unit=METERS_PER_UNIT)
     skin, _ = mesh.submesh(head.part_of_triangle == 0)
-    eyes, _ = mesh.submesh(np.isin(head.part_of_triangle, [head.part_names.index("eye_r"), head.part_names.index("eye_l")]))
+    eyes, _ = mesh.submesh(
+        np.isin(head.part_of_triangle, [head.part_names.index("eye_r"), head.part_names.index("eye_l")])
+    )
     verts, tris = skin.vertices, skin.triangles
     if remesh:
         import pymeshlab
@@ -397,8 +422,14 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
         inv = np.empty_like(perm)
         inv[perm] = np.arange(len(perm))
         verts, tris = verts[perm], inv[tris]
-    result = FaceMesh(verts, tris, part_of_triangle=part, part_names=("skin", "eyes"), meters_per_unit=METERS_PER_UNIT,
-                      source=f"synthetic-{kind}-{seed}")
+    result = FaceMesh(
+        verts,
+        tris,
+        part_of_triangle=part,
+        part_names=("skin", "eyes"),
+        meters_per_unit=METERS_PER_UNIT,
+        source=f"synthetic-{kind}-{seed}",
+    )
     fp_raw = np.array([v[i] for i in FEATURE_POINT_VERTICES.values()])
     skin_only, _ = result.submesh(result.part_of_triangle == 0)
     on, *_ = skin_only.trimesh.nearest.on_surface(fp_raw)

@@ -49,7 +49,7 @@ class HeadParams:
     cheek_amp: float = 0.6
     jaw_x: float = 5.5
 
-    def varied(self, rng: np.random.Generator, amount: float = 0.08) -> "HeadParams":
+    def varied(self, rng: np.random.Generator, amount: float = 0.08) -> HeadParams:
         """The same head with every parameter scaled by ``1 + N(0, amount)``."""
         out = {}
         for f in fields(self):
@@ -162,7 +162,13 @@ def _surface(d: np.ndarray, p: HeadParams) -> np.ndarray:
     return v
 
 
-def procedural_head(seed: int | None = 0, kind: str = "human", subdivisions: int = 5, crop: str = "head", params: HeadParams | None = None):
+def procedural_head(
+    seed: int | None = 0,
+    kind: str = "human",
+    subdivisions: int = 5,
+    crop: str = "head",
+    params: HeadParams | None = None,
+):
     """A procedural head and its 20 feature points.
 
     Parameters
@@ -281,6 +287,6 @@ def procedural_reference(seed: int | None = None, kind: str = "human", subdivisi
         weights=w,
         units="cm",
         meters_per_unit=0.01,
-        skin_parts=(),
+        depth_parts=(),
         description=f"procedural {kind} head with falloff weights",
     )

@@ -32,11 +32,32 @@ COUNT_TOLERANCE = 0.05
 #: keeps the value a parameter had in the previous call of a filter when a later call leaves it
 #: out, so a call that names only some of them depends on what ran before in the process; every
 #: call here names them all (:func:`isotropic_remeshing`, :func:`quadric_decimation`).
-ISOTROPIC_DEFAULTS = dict(iterations=10, adaptive=False, selectedonly=False, featuredeg=30.0, checksurfdist=True,
-                          splitflag=True, collapseflag=True, swapflag=True, smoothflag=True, reprojectflag=True)
-QUADRIC_DEFAULTS = dict(targetperc=0.0, qualitythr=0.3, preserveboundary=False, boundaryweight=1.0, preservenormal=False,
-                        preservetopology=False, optimalplacement=True, planarquadric=False, planarweight=0.001,
-                        qualityweight=False, autoclean=True, selected=False)
+ISOTROPIC_DEFAULTS = dict(
+    iterations=10,
+    adaptive=False,
+    selectedonly=False,
+    featuredeg=30.0,
+    checksurfdist=True,
+    splitflag=True,
+    collapseflag=True,
+    swapflag=True,
+    smoothflag=True,
+    reprojectflag=True,
+)
+QUADRIC_DEFAULTS = dict(
+    targetperc=0.0,
+    qualitythr=0.3,
+    preserveboundary=False,
+    boundaryweight=1.0,
+    preservenormal=False,
+    preservetopology=False,
+    optimalplacement=True,
+    planarquadric=False,
+    planarweight=0.001,
+    qualityweight=False,
+    autoclean=True,
+    selected=False,
+)
 
 
 def _apply_filter(ms, name: str, defaults: dict, options: dict, **required) -> None:
@@ -53,15 +74,22 @@ def isotropic_remeshing(ms, targetlen, maxsurfdist, **options) -> None:
     given (``targetlen`` and ``maxsurfdist`` as pymeshlab values, the rest from
     :data:`ISOTROPIC_DEFAULTS` unless overridden), so that the result never depends on earlier
     calls."""
-    _apply_filter(ms, "meshing_isotropic_explicit_remeshing", ISOTROPIC_DEFAULTS, options,
-                  targetlen=targetlen, maxsurfdist=maxsurfdist)
+    _apply_filter(
+        ms,
+        "meshing_isotropic_explicit_remeshing",
+        ISOTROPIC_DEFAULTS,
+        options,
+        targetlen=targetlen,
+        maxsurfdist=maxsurfdist,
+    )
 
 
 def quadric_decimation(ms, targetfacenum: int, **options) -> None:
     """Quadric edge-collapse decimation of ``ms``'s current mesh with every parameter given
     (see :func:`isotropic_remeshing`)."""
-    _apply_filter(ms, "meshing_decimation_quadric_edge_collapse", QUADRIC_DEFAULTS, options,
-                  targetfacenum=int(targetfacenum))
+    _apply_filter(
+        ms, "meshing_decimation_quadric_edge_collapse", QUADRIC_DEFAULTS, options, targetfacenum=int(targetfacenum)
+    )
 
 
 def _equilateral_edge(area: float, n_triangles: int) -> float:
@@ -73,8 +101,16 @@ def _remesh_part(vertices: np.ndarray, triangles: np.ndarray, target: int, itera
     """Isotropically remesh one part to about ``target`` triangles (boundaries kept)."""
     import pymeshlab
 
-    area = float(np.linalg.norm(np.cross(vertices[triangles[:, 1]] - vertices[triangles[:, 0]],
-                                         vertices[triangles[:, 2]] - vertices[triangles[:, 0]]), axis=1).sum() / 2)
+    area = float(
+        np.linalg.norm(
+            np.cross(
+                vertices[triangles[:, 1]] - vertices[triangles[:, 0]],
+                vertices[triangles[:, 2]] - vertices[triangles[:, 0]],
+            ),
+            axis=1,
+        ).sum()
+        / 2
+    )
     # aim a little finer than needed, then decimate down to the exact count
     edge = _equilateral_edge(area, int(target * (1 + 2 * COUNT_TOLERANCE)))
     for _attempt in range(3):
@@ -82,16 +118,31 @@ def _remesh_part(vertices: np.ndarray, triangles: np.ndarray, target: int, itera
         ms.add_mesh(pymeshlab.Mesh(vertex_matrix=vertices, face_matrix=triangles.astype(np.int32)))
         # Boundary edges are creases for the VCG remesher: boundary vertices only slide along
         # the boundary, so an open face keeps its outline.
-        isotropic_remeshing(ms, pymeshlab.PureValue(edge), pymeshlab.PureValue(edge * 0.25), iterations=iterations,
-                            featuredeg=45.0, checksurfdist=True)
+        isotropic_remeshing(
+            ms,
+            pymeshlab.PureValue(edge),
+            pymeshlab.PureValue(edge * 0.25),
+            iterations=iterations,
+            featuredeg=45.0,
+            checksurfdist=True,
+        )
         n = ms.current_mesh().face_number()
         if n >= target * (1 - COUNT_TOLERANCE):
             break
         # too coarse (collapses near creases): refine the edge length and try again
         edge *= float(np.sqrt(max(n, 1) / target)) * 0.97
     if n > target:
-        quadric_decimation(ms, int(target), preserveboundary=True, boundaryweight=2.0, preservenormal=True,
-                           preservetopology=True, optimalplacement=True, qualitythr=0.5, autoclean=True)
+        quadric_decimation(
+            ms,
+            int(target),
+            preserveboundary=True,
+            boundaryweight=2.0,
+            preservenormal=True,
+            preservetopology=True,
+            optimalplacement=True,
+            qualitythr=0.5,
+            autoclean=True,
+        )
     ms.meshing_remove_unreferenced_vertices()
     out = ms.current_mesh()
     if out.face_number() == 0:
@@ -124,8 +175,9 @@ def remesh(mesh: FaceMesh, target_triangles: int, seed: int = 0, iterations: int
     Each part is remeshed on its own; parts joined by shared seam vertices (a face and the back
     of the head) are remeshed together as one surface, so that no crack opens along the seam,
     and each new triangle takes the part of the nearest old one. The total is shared among these
-    groups by surface area, with at least :data:`MIN_PART_TRIANGLES` a group. Vertices and triangles are finally shuffled
-    with ``seed``, so no index of the result refers to the input's numbering.
+    groups by surface area, with at least :data:`MIN_PART_TRIANGLES` a group. Vertices and
+    triangles are finally shuffled with ``seed``, so no index of the result refers to the
+    input's numbering.
 
     Parameters
     ----------

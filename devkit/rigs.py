@@ -22,9 +22,18 @@ def empty_landmarks() -> LandmarkPairs:
     return LandmarkPairs(z2, z2, z3, z3, np.zeros(0, dtype=np.int32))
 
 
-def make_rig(subdivisions: int = 3, radius: float = 10.0, center=(0.5, 2.0, -1.0), up: str = "+y",
-             parts: bool = False, uv: bool = True, k: int = 8, meters_per_unit: float | None = 0.01,
-             seed: int = 0, hierarchy: str = "star") -> RigResult:
+def make_rig(
+    subdivisions: int = 3,
+    radius: float = 10.0,
+    center=(0.5, 2.0, -1.0),
+    up: str = "+y",
+    parts: bool = False,
+    uv: bool = True,
+    k: int = 8,
+    meters_per_unit: float | None = 0.01,
+    seed: int = 0,
+    hierarchy: str = "star",
+) -> RigResult:
     """A rigged sphere (``subdivisions=3``: 642 vertices) with 21 joints.
 
     ``hierarchy="star"`` parents every FP joint to the root; ``"tree"`` makes a deeper tree
@@ -43,7 +52,7 @@ def make_rig(subdivisions: int = 3, radius: float = 10.0, center=(0.5, 2.0, -1.0
     fps = dirs * radius
     joints = np.vstack([np.zeros(3), fps])
     dist = np.linalg.norm(v[:, None, :] - joints[None, 1:, :], axis=2)
-    dense = np.exp(-(dist / (0.35 * radius)) ** 2)
+    dense = np.exp(-((dist / (0.35 * radius)) ** 2))
     dense = np.column_stack([np.full(len(v), 0.05), dense])  # the root holds the back
     idx, w = top_k_influences(dense, k)
     weights = influences_to_csr(idx, w, len(joints))
@@ -58,14 +67,28 @@ def make_rig(subdivisions: int = 3, radius: float = 10.0, center=(0.5, 2.0, -1.0
     uvs = None
     if uv:
         d = (v - c) @ rot  # sphere frame
-        uvs = np.column_stack([0.5 + np.arctan2(d[:, 0], d[:, 2]) / (2 * np.pi), 0.5 + np.arcsin(np.clip(d[:, 1] / radius, -1, 1)) / np.pi])
+        uvs = np.column_stack(
+            [
+                0.5 + np.arctan2(d[:, 0], d[:, 2]) / (2 * np.pi),
+                0.5 + np.arcsin(np.clip(d[:, 1] / radius, -1, 1)) / np.pi,
+            ]
+        )
     part_of_triangle, part_names = None, ("mesh",)
     if parts:
-        centers = ((v[tris].mean(1) - c) @ rot)
+        centers = (v[tris].mean(1) - c) @ rot
         part_of_triangle = (centers[:, 1] < -0.5 * radius).astype(np.int32)  # a "neck" part below
         part_names = ("skin", "neck")
-    mesh = FaceMesh(v, tris, part_of_triangle=part_of_triangle, part_names=part_names, uv=uvs, normals=normals,
-                    up_axis="Z" if up == "+z" else "Y", meters_per_unit=meters_per_unit, source="<test sphere>")
+    mesh = FaceMesh(
+        v,
+        tris,
+        part_of_triangle=part_of_triangle,
+        part_names=part_names,
+        uv=uvs,
+        normals=normals,
+        up_axis="Z" if up == "+z" else "Y",
+        meters_per_unit=meters_per_unit,
+        source="<test sphere>",
+    )
     names = (ROOT_JOINT,) + FP_NAMES
     if hierarchy == "tree":
         parents = (-1, 0) + tuple(int(p) for p in rng.integers(0, np.arange(2, n + 1)))

@@ -130,11 +130,11 @@ class FaceMesh:
         return np.isin(self.part_of_triangle, ids)
 
     # -- transforms (each returns a new mesh) --------------------------------------------
-    def with_vertices(self, vertices: np.ndarray, normals: np.ndarray | None = None) -> "FaceMesh":
+    def with_vertices(self, vertices: np.ndarray, normals: np.ndarray | None = None) -> FaceMesh:
         """The same mesh with other vertex positions (normals dropped unless given)."""
         return replace(self, vertices=vertices, normals=normals)
 
-    def restricted_to(self, parts) -> "FaceMesh":
+    def restricted_to(self, parts) -> FaceMesh:
         """The mesh of the named parts only; the whole mesh when ``parts`` is empty, the mesh
         has no parts, or none of its parts is named."""
         if parts and self.part_of_triangle is not None:
@@ -143,7 +143,7 @@ class FaceMesh:
                 return self.submesh(sel)[0]
         return self
 
-    def submesh(self, triangle_mask: np.ndarray) -> tuple["FaceMesh", np.ndarray]:
+    def submesh(self, triangle_mask: np.ndarray) -> tuple[FaceMesh, np.ndarray]:
         """The mesh of the selected triangles and the original index of each kept vertex."""
         tris = self.triangles[triangle_mask]
         keep = np.unique(tris)
@@ -161,7 +161,7 @@ class FaceMesh:
         return sub, keep
 
     @staticmethod
-    def from_trimesh(mesh: trimesh.Trimesh, **kwargs) -> "FaceMesh":
+    def from_trimesh(mesh: trimesh.Trimesh, **kwargs) -> FaceMesh:
         uv = None
         visual = getattr(mesh, "visual", None)
         if visual is not None and getattr(visual, "uv", None) is not None:

@@ -10,7 +10,6 @@ The reference packages the plugins ship are listed by :mod:`facerig.references.r
 from __future__ import annotations
 
 import importlib
-import os
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib.metadata import entry_points
@@ -31,7 +30,6 @@ BUILTIN_MODULES = {
     "usd": "facerig.plugins.usd",
     "references": "facerig.plugins.references",
 }
-
 
 
 @dataclass
@@ -56,7 +54,9 @@ class Registry:
             try:
                 value = impl.function()
             except Exception as exc:  # a broken plugin is reported, never fatal
-                self.problems.append(f"plugin '{impl.plugin_name}': {hook_name} failed: {exc.__class__.__name__}: {exc}")
+                self.problems.append(
+                    f"plugin '{impl.plugin_name}': {hook_name} failed: {exc.__class__.__name__}: {exc}"
+                )
                 continue
             if value is not None:
                 results.append((impl.plugin_name, value))
@@ -117,7 +117,9 @@ def build_registry() -> Registry:
             try:
                 obj = ep.load()
             except Exception as exc:
-                reg.problems.append(f"plugin '{ep.name}' ({group}, {origin}): failed to load: {exc.__class__.__name__}: {exc}")
+                reg.problems.append(
+                    f"plugin '{ep.name}' ({group}, {origin}): failed to load: {exc.__class__.__name__}: {exc}"
+                )
                 continue
             _register(reg, obj, ep.name, group, origin)
     for name, module in BUILTIN_MODULES.items():

@@ -13,18 +13,26 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from facerig.method.depth import DepthImage, _bbox_framing, canonical_mesh, frame_candidates, frontal_depth, render_depth, with_resolution
-from facerig.method.orient import orientation
-from facerig.method.descriptors import Step, parse_sequence
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
-from facerig.references.package import Reference, influences_to_csr, top_k_influences
+from facerig.method.depth import (
+    DepthImage,
+    _bbox_framing,
+    canonical_mesh,
+    frame_candidates,
+    frontal_depth,
+    render_depth,
+    with_resolution,
+)
+from facerig.method.descriptors import Step, parse_sequence
+from facerig.method.orient import orientation
 from facerig.method.register import RegisterOptions, feature_point_agreement, register, registration_residual, warp_2d
-from facerig.pluginmanager import get_registry
-from facerig.result import RigResult
 from facerig.method.transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
+from facerig.pluginmanager import get_registry
+from facerig.references.package import Reference, influences_to_csr, top_k_influences
+from facerig.result import RigResult
 
-_REF_DEPTH: "weakref.WeakKeyDictionary[Reference, dict]" = weakref.WeakKeyDictionary()
+_REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
 
 
 def reference_depth(reference: Reference, resolution: int, framing: str) -> DepthImage:
@@ -36,7 +44,12 @@ def reference_depth(reference: Reference, resolution: int, framing: str) -> Dept
     key = (int(resolution), framing)
     if key not in cache:
         cache[key] = frontal_depth(
-            reference.mesh, resolution, reference.facing, reference.up, reference.skin_parts, framing=framing,
+            reference.mesh,
+            resolution,
+            reference.facing,
+            reference.up,
+            reference.depth_parts,
+            framing=framing,
             nose_tip=reference.feature_points.get("nose_tip"),
         )
     return cache[key]
@@ -74,8 +87,18 @@ def choose_hypothesis(agreement, residual) -> int:
     return int(np.argmax(hypothesis_scores(agreement, residual)))
 
 
-def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing, up, skin_parts, framing: str,
-                 descriptors: dict, options: RegisterOptions, max_candidates: int = 3):
+def target_depth(
+    target: FaceMesh,
+    reference: Reference,
+    resolution: int,
+    facing,
+    up,
+    depth_parts,
+    framing: str,
+    descriptors: dict,
+    options: RegisterOptions,
+    max_candidates: int = 3,
+):
     """The target's depth image, framed by the nose-tip hypothesis that registers best.
 
     Each hypothesis of :func:`facerig.method.depth.frame_candidates` is registered against the
@@ -89,7 +112,7 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
     scores of every hypothesis.
     """
     orient = orientation(facing, up, target.up_axis)
-    mesh_c = canonical_mesh(target, orient, skin_parts)
+    mesh_c = canonical_mesh(target, orient, depth_parts)
     if framing == "bbox":
         return render_depth(mesh_c, _bbox_framing(mesh_c, resolution), orient), []
     if framing != "face":
@@ -109,9 +132,13 @@ def target_depth(target: FaceMesh, reference: Reference, resolution: int, facing
     else:
         best = 0
     hypotheses = [
-        {"center": [float(c) for c in fr.center], "half_size": float(fr.half_size),
-         "residual": (float(residuals[i]) if residuals else None),
-         "feature_point_agreement": (float(agreements[i]) if agreements else None), "chosen": i == best}
+        {
+            "center": [float(c) for c in fr.center],
+            "half_size": float(fr.half_size),
+            "residual": (float(residuals[i]) if residuals else None),
+            "feature_point_agreement": (float(agreements[i]) if agreements else None),
+            "chosen": i == best,
+        }
         for i, fr in enumerate(candidates)
     ]
     return render_depth(mesh_c, with_resolution(candidates[best], resolution), orient), hypotheses
@@ -143,7 +170,7 @@ def rig_face(
     resolution: int = 512,
     facing: str | None = None,
     up: str | None = None,
-    skin_parts=(),
+    depth_parts=(),
     framing: str = "face",
     sequence=None,
     max_influences: int = 8,
@@ -166,7 +193,7 @@ def rig_face(
         Depth image size in pixels (default 512, as in the paper).
     facing, up : str, optional
         The target's facing and up axes (``"+z"``, ``"-y"``, ...); see :mod:`facerig.method.orient`.
-    skin_parts : sequence of str
+    depth_parts : sequence of str
         Target parts to image (default: all).
     framing : {"face", "bbox"}
         How both depth images are framed (see :func:`facerig.method.depth.frame_face`).
@@ -208,7 +235,9 @@ def rig_face(
         sequence = parse_sequence(sequence)
     opts = register_options or RegisterOptions()
     if sequence is not None:
-        opts = RegisterOptions(**{**opts.__dict__, "sequence": tuple(s if isinstance(s, Step) else Step(*s) for s in sequence)})
+        opts = RegisterOptions(
+            **{**opts.__dict__, "sequence": tuple(s if isinstance(s, Step) else Step(*s) for s in sequence)}
+        )
     pins = _pins(pin, target)
     unknown = sorted(set(pins) - set(reference.feature_points))
     if unknown:
@@ -220,7 +249,7 @@ def rig_face(
         src_img = reference_depth(reference, resolution, framing)
     with _timed(timings, "depth_target"):
         tgt_img, hypotheses = target_depth(
-            target, reference, resolution, facing, up, skin_parts, framing, registry.descriptors(), opts
+            target, reference, resolution, facing, up, depth_parts, framing, registry.descriptors(), opts
         )
     for name, img in (("reference", src_img), ("target", tgt_img)):
         if img.framing.method != framing:
@@ -238,12 +267,14 @@ def rig_face(
             s3 = np.vstack([s3, [reference.feature_points[n] for n in pins]])
             t3 = np.vstack([t3, list(pins.values())])
         warp = fit_warp_3d(s3, t3, src_img, tgt_img, smoothing=rbf_smoothing)
-        tgt_skin = target.restricted_to(skin_parts)
+        tgt_skin = target.restricted_to(depth_parts)
         fp_names = list(reference.feature_points)
         fp_src = np.array([reference.feature_points[n] for n in fp_names])
         if fp_transfer == "rbf2d":
             # through the final 2D warp, re-projected on the target's depth image
-            moved = tgt_img.surface_points(warp_2d(pairs.source_2d, pairs.target_2d, opts.smoothing)(src_img.uv_of(fp_src)))
+            moved = tgt_img.surface_points(
+                warp_2d(pairs.source_2d, pairs.target_2d, opts.smoothing)(src_img.uv_of(fp_src))
+            )
         else:
             moved = warp.source_to_target(fp_src)
         snapped = snap_to_surface(tgt_skin, moved)
@@ -275,7 +306,11 @@ def rig_face(
         "landmarks": len(pairs),
         "landmarks_on_surface": n_surface,
         "steps": per_step,
-        "framing": {"reference": src_img.framing.method, "target": tgt_img.framing.method, "target_hypotheses": hypotheses},
+        "framing": {
+            "reference": src_img.framing.method,
+            "target": tgt_img.framing.method,
+            "target_hypotheses": hypotheses,
+        },
         "dense_projection_distance": {
             "median": float(np.median(hits.distance) / reference.mesh.diagonal),
             "p95": float(np.percentile(hits.distance, 95) / reference.mesh.diagonal),

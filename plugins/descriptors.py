@@ -1,7 +1,7 @@
 """Built-in descriptors plugin: the paper's preprocessing filters."""
 
-from facerig.method.descriptors import BUILTIN_DESCRIPTORS
 from facerig.hookspecs import hookimpl
+from facerig.method.descriptors import BUILTIN_DESCRIPTORS
 
 
 @hookimpl

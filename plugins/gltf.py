@@ -74,8 +74,14 @@ class _Builder:
         return len(self.accessors) - 1
 
 
-def build_gltf(result, *, max_influences: int | None = None, animation: JointAnimation | None = None,
-               meters_per_unit: float | None = None, name: str | None = None) -> tuple[gl.GLTF2, bytes]:
+def build_gltf(
+    result,
+    *,
+    max_influences: int | None = None,
+    animation: JointAnimation | None = None,
+    meters_per_unit: float | None = None,
+    name: str | None = None,
+) -> tuple[gl.GLTF2, bytes]:
     """The glTF document and its binary buffer for a :class:`facerig.result.RigResult`."""
     from facerig.outputs.export import resolve_meters_per_unit
 
@@ -101,8 +107,8 @@ def build_gltf(result, *, max_influences: int | None = None, animation: JointAni
     idx, w = export_influences(result, max_influences, multiple=4)
     jtype, jdtype = (UBYTE, np.uint8) if len(sk) <= 256 else (USHORT, np.uint16)
     for s in range(idx.shape[1] // 4):
-        attrs[f"JOINTS_{s}"] = b.accessor(idx[:, 4 * s:4 * s + 4].astype(jdtype), "VEC4", jtype, ARRAY_BUFFER)
-        attrs[f"WEIGHTS_{s}"] = b.accessor(w[:, 4 * s:4 * s + 4], "VEC4", FLOAT, ARRAY_BUFFER)
+        attrs[f"JOINTS_{s}"] = b.accessor(idx[:, 4 * s : 4 * s + 4].astype(jdtype), "VEC4", jtype, ARRAY_BUFFER)
+        attrs[f"WEIGHTS_{s}"] = b.accessor(w[:, 4 * s : 4 * s + 4], "VEC4", FLOAT, ARRAY_BUFFER)
 
     # one primitive per part, sharing the attributes
     itype, idtype = (USHORT, np.uint16) if mesh.n_vertices < 65535 else (UINT, np.uint32)
@@ -138,8 +144,12 @@ def build_gltf(result, *, max_influences: int | None = None, animation: JointAni
     ibm[:, :3, 3] = -world
     ibm_acc = b.accessor(np.ascontiguousarray(np.swapaxes(ibm, 1, 2)).astype(np.float32).reshape(-1, 16), "MAT4", FLOAT)
     roots = [1 + j for j, p in enumerate(sk.parents) if p < 0]
-    skin = gl.Skin(name=f"{name}_skin", joints=list(range(1, 1 + len(sk))), inverseBindMatrices=ibm_acc,
-                   skeleton=roots[0] if len(roots) == 1 else None)
+    skin = gl.Skin(
+        name=f"{name}_skin",
+        joints=list(range(1, 1 + len(sk))),
+        inverseBindMatrices=ibm_acc,
+        skeleton=roots[0] if len(roots) == 1 else None,
+    )
 
     animations = []
     if animation is not None:
@@ -170,7 +180,11 @@ def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray
     samplers, channels = [], []
     for a, jname in enumerate(anim.joint_names):
         node = 1 + sk.names.index(jname)
-        for path, values, kind in (("translation", t[:, a], "VEC3"), ("rotation", q[:, a], "VEC4"), ("scale", s[:, a], "VEC3")):
+        for path, values, kind in (
+            ("translation", t[:, a], "VEC3"),
+            ("rotation", q[:, a], "VEC4"),
+            ("scale", s[:, a], "VEC3"),
+        ):
             if path == "scale" and np.allclose(values, 1.0, atol=1e-7):
                 continue
             if path == "rotation" and np.allclose(values, [0, 0, 0, 1], atol=1e-9):
@@ -180,7 +194,9 @@ def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray
                 values = (values / np.linalg.norm(values.astype(np.float64), axis=1, keepdims=True)).astype(np.float32)
             out = b.accessor(values, kind, FLOAT)
             samplers.append(gl.AnimationSampler(input=times, output=out, interpolation="LINEAR"))
-            channels.append(gl.AnimationChannel(sampler=len(samplers) - 1, target=gl.AnimationChannelTarget(node=node, path=path)))
+            channels.append(
+                gl.AnimationChannel(sampler=len(samplers) - 1, target=gl.AnimationChannelTarget(node=node, path=path))
+            )
     return gl.Animation(name="animation", samplers=samplers, channels=channels)
 
 
@@ -190,11 +206,20 @@ class GltfExporter:
     name = "gltf"
     suffixes = (".glb", ".gltf")
 
-    def write(self, result, path, *, max_influences: int | None = None, animation: JointAnimation | None = None,
-              meters_per_unit: float | None = None, name: str | None = None) -> list[Path]:
+    def write(
+        self,
+        result,
+        path,
+        *,
+        max_influences: int | None = None,
+        animation: JointAnimation | None = None,
+        meters_per_unit: float | None = None,
+        name: str | None = None,
+    ) -> list[Path]:
         path = Path(path)
-        doc, blob = build_gltf(result, max_influences=max_influences, animation=animation,
-                               meters_per_unit=meters_per_unit, name=name)
+        doc, blob = build_gltf(
+            result, max_influences=max_influences, animation=animation, meters_per_unit=meters_per_unit, name=name
+        )
         if path.suffix.lower() == ".glb":
             doc.set_binary_blob(blob)
             atomic_write(path, lambda tmp: doc.save_binary(str(tmp)))

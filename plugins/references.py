@@ -7,8 +7,8 @@ that ships its own references would be.
 from __future__ import annotations
 
 from facerig.hookspecs import hookimpl
-from facerig.references.package import MANIFEST
 from facerig.io.resources import data_dir
+from facerig.references.package import MANIFEST
 
 
 @hookimpl

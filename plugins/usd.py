@@ -29,7 +29,14 @@ import numpy as np
 
 from facerig.hookspecs import hookimpl
 from facerig.io.atomic import atomic_write
-from facerig.skinning.skeleton import JointAnimation, Skeleton, bind_matrices, export_influences, rest_matrices, to_row_vector
+from facerig.skinning.skeleton import (
+    JointAnimation,
+    Skeleton,
+    bind_matrices,
+    export_influences,
+    rest_matrices,
+    to_row_vector,
+)
 
 #: Time codes per second of an exported animation.
 TIME_CODES_PER_SECOND = 24.0
@@ -54,8 +61,14 @@ def joint_tokens(sk: Skeleton) -> list[str]:
     return list(Skeleton(tuple(names), sk.parents, sk.positions).paths)
 
 
-def build_stage(result, *, max_influences: int | None = None, animation: JointAnimation | None = None,
-                meters_per_unit: float | None = None, name: str | None = None):
+def build_stage(
+    result,
+    *,
+    max_influences: int | None = None,
+    animation: JointAnimation | None = None,
+    meters_per_unit: float | None = None,
+    name: str | None = None,
+):
     """An in-memory :class:`pxr.Usd.Stage` holding the skinned rig."""
     from pxr import Gf, Kind, Sdf, Usd, UsdGeom, UsdSkel, Vt
 
@@ -74,7 +87,10 @@ def build_stage(result, *, max_influences: int | None = None, animation: JointAn
         raise ValueError(f"up axis {result.up!r} is not supported (+y or +z)")
     UsdGeom.SetStageUpAxis(stage, up)
     UsdGeom.SetStageMetersPerUnit(stage, resolve_meters_per_unit(result, meters_per_unit))
-    stage.GetRootLayer().customLayerData = {"generator": "facerig USD exporter", "reference": str(result.reference_name)}
+    stage.GetRootLayer().customLayerData = {
+        "generator": "facerig USD exporter",
+        "reference": str(result.reference_name),
+    }
 
     root_name = _identifier(name or "Face", "Face")
     root = UsdSkel.Root.Define(stage, f"/{root_name}")
@@ -104,8 +120,14 @@ def build_stage(result, *, max_influences: int | None = None, animation: JointAn
         for p, part in enumerate(mesh.part_names):
             faces = np.flatnonzero(mesh.part_of_triangle == p).astype(np.int32)
             if len(faces):
-                UsdGeom.Subset.CreateGeomSubset(geom, _identifier(part, f"part{p}"), UsdGeom.Tokens.face,
-                                                Vt.IntArray.FromNumpy(faces), "part", UsdGeom.Tokens.partition)
+                UsdGeom.Subset.CreateGeomSubset(
+                    geom,
+                    _identifier(part, f"part{p}"),
+                    UsdGeom.Tokens.face,
+                    Vt.IntArray.FromNumpy(faces),
+                    "part",
+                    UsdGeom.Tokens.partition,
+                )
 
     idx, w = export_influences(result, max_influences)
     binding = UsdSkel.BindingAPI.Apply(geom.GetPrim())
@@ -140,11 +162,20 @@ class UsdExporter:
     name = "usd"
     suffixes = (".usda", ".usdc", ".usdz")
 
-    def write(self, result, path, *, max_influences: int | None = None, animation: JointAnimation | None = None,
-              meters_per_unit: float | None = None, name: str | None = None) -> list[Path]:
+    def write(
+        self,
+        result,
+        path,
+        *,
+        max_influences: int | None = None,
+        animation: JointAnimation | None = None,
+        meters_per_unit: float | None = None,
+        name: str | None = None,
+    ) -> list[Path]:
         path = Path(path)
-        stage = build_stage(result, max_influences=max_influences, animation=animation,
-                            meters_per_unit=meters_per_unit, name=name)
+        stage = build_stage(
+            result, max_influences=max_influences, animation=animation, meters_per_unit=meters_per_unit, name=name
+        )
         layer = stage.GetRootLayer()
         suffix = path.suffix.lower()
 

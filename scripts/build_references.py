@@ -18,7 +18,6 @@ a smaller nose, an inflated round skull, a narrower jaw). Rebuilding gives ident
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -27,15 +26,15 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from devkit.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertices, default_wheel_path, head_of  # noqa: E402
+from facerig.conventions import ROOT_JOINT  # noqa: E402
 from facerig.io.arrays import save_arrays  # noqa: E402
 from facerig.references.authoring import author_reference  # noqa: E402
-from facerig.conventions import ROOT_JOINT  # noqa: E402
-from facerig.io.atomic import atomic_write_text  # noqa: E402
-from devkit.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertices, default_wheel_path, head_of  # noqa: E402
 from facerig.references.package import save_reference, top_k_influences  # noqa: E402
 from facerig.references.selection import store_descriptor  # noqa: E402
 
 PART_JOINTS = {"teeth_lower": "chin", "tongue": "chin"}  # eyes and upper teeth follow the root
+
 
 def artist_skin(wheel: AnnyWheel, head) -> dict:
     """The MPFB2 facial bones and their CC0 weights on the head vertices.
@@ -70,7 +69,9 @@ def artist_skin(wheel: AnnyWheel, head) -> dict:
 
 
 def write_artist_skin(directory: Path, skin: dict) -> dict:
-    save_arrays(directory / "artist_rig.npz", {"influence_joints": skin["joints"], "influence_weights": skin["weights"]})
+    save_arrays(
+        directory / "artist_rig.npz", {"influence_joints": skin["joints"], "influence_weights": skin["weights"]}
+    )
     return {
         "file": "artist_rig.npz",
         "description": "The MPFB2 standard rig's facial bones with the artist's own skinning weights",
@@ -87,13 +88,23 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
     base = wheel.base_mesh
     head = head_of(base)
     written = []
-    common = dict(skin_parts=("skin",), depth_parts=("skin", "eye_r", "eye_l"), part_joints=PART_JOINTS, units="decimeter", meters_per_unit=METERS_PER_UNIT)
+    common = dict(
+        skin_parts=("skin",),
+        depth_parts=("skin", "eye_r", "eye_l"),
+        part_joints=PART_JOINTS,
+        units="decimeter",
+        meters_per_unit=METERS_PER_UNIT,
+    )
     # human
     mesh = head.mesh(base.vertices, meters_per_unit=METERS_PER_UNIT, source="hm08")
     human = author_reference(
-        mesh, head.feature_points(base.vertices), "human", "human",
+        mesh,
+        head.feature_points(base.vertices),
+        "human",
+        "human",
         description="MakeHuman base-mesh head (hm08), 20 feature points, authored biharmonic weights",
-        credits=CREDITS, **common,
+        credits=CREDITS,
+        **common,
     )
     d = out / "human"
     save_reference(human, d, extra={"artist_skin": write_artist_skin(d, artist_skin(wheel, head))})
@@ -103,9 +114,13 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
     cv = cartoon_vertices(wheel)
     cmesh = head.mesh(cv, meters_per_unit=METERS_PER_UNIT, source="hm08-cartoon")
     cartoon = author_reference(
-        cmesh, head.feature_points(cv), "cartoon", "cartoon",
+        cmesh,
+        head.feature_points(cv),
+        "cartoon",
+        "cartoon",
         description="Cartoon head: the MakeHuman head with big eyes, small nose and round skull, authored weights",
-        credits=CREDITS + " Cartoon deformation by facerig's build_references.py.", **common,
+        credits=CREDITS + " Cartoon deformation by facerig's build_references.py.",
+        **common,
     )
     d = out / "cartoon"
     save_reference(cartoon, d)

@@ -19,8 +19,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from facerig.io.atomic import atomic_write  # noqa: E402
 from devkit.makehuman import METERS_PER_UNIT, AnnyWheel, default_wheel_path, synthetic_head  # noqa: E402
+from facerig.io.atomic import atomic_write  # noqa: E402
 
 SEED = 20261213
 #: where the sample sits, in metres: a head 1.6 m up, a little off the origin, as a scan might be

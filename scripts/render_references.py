@@ -19,10 +19,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from facerig.outputs.preview import joint_colors, render_view  # noqa: E402
 from facerig.references.package import load_reference  # noqa: E402
 
+
 def sheet(ref, joints, size=360):
     kw = dict(size=size, facing=ref.facing, up=ref.up, background=(1.0, 1.0, 1.0))
-    tiles = [render_view(ref.mesh, points=ref.feature_points, **kw),
-             render_view(ref.mesh, points=ref.feature_points, view="side", **kw)]
+    tiles = [
+        render_view(ref.mesh, points=ref.feature_points, **kw),
+        render_view(ref.mesh, points=ref.feature_points, view="side", **kw),
+    ]
     dense = ref.dense_weights
     for j in joints:
         if j in ref.joint_names:

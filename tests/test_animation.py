@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from devkit.rigs import make_rig
-from facerig.skinning.animation import animation_document, load_animation, save_animation
 from facerig.errors import InputError
 from facerig.io.schemas import schema_errors
+from facerig.skinning.animation import animation_document, load_animation, save_animation
 from facerig.skinning.skeleton import JointAnimation, random_pose
 
 
@@ -30,12 +30,27 @@ def test_translation_only_tracks_omit_rotations():
     assert "rotations" not in doc and "scales" not in doc
 
 
-@pytest.mark.parametrize("doc, message", [
-    ({"format_version": 1, "joints": ["a"], "times": [0], "translations": [[[0, 0]]]}, "animation.schema.json"),
-    ({"format_version": 1, "joints": ["a"], "times": [0, 1], "translations": [[[0, 0, 0]]]}, "2 frames"),
-    ({"format_version": 1, "joints": ["a"], "times": [1, 0], "translations": [[[0, 0, 0]], [[0, 0, 0]]]}, "increasing"),
-    ({"format_version": 1, "joints": ["a"], "times": [0], "translations": [[[0, 0, 0]]], "rotations": [[[0, 0, 0, 0]]]}, "zero quaternion"),
-])
+@pytest.mark.parametrize(
+    "doc, message",
+    [
+        ({"format_version": 1, "joints": ["a"], "times": [0], "translations": [[[0, 0]]]}, "animation.schema.json"),
+        ({"format_version": 1, "joints": ["a"], "times": [0, 1], "translations": [[[0, 0, 0]]]}, "2 frames"),
+        (
+            {"format_version": 1, "joints": ["a"], "times": [1, 0], "translations": [[[0, 0, 0]], [[0, 0, 0]]]},
+            "increasing",
+        ),
+        (
+            {
+                "format_version": 1,
+                "joints": ["a"],
+                "times": [0],
+                "translations": [[[0, 0, 0]]],
+                "rotations": [[[0, 0, 0, 0]]],
+            },
+            "zero quaternion",
+        ),
+    ],
+)
 def test_malformed_tracks_are_input_errors(tmp_path, doc, message):
     path = tmp_path / "bad.json"
     path.write_text(json.dumps(doc))

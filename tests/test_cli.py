@@ -9,17 +9,20 @@ import pytest
 import trimesh
 
 import facerig
-
 from devkit.procedural import procedural_head, procedural_reference
-from facerig.references.package import save_reference
 from facerig.io.schemas import schema_errors
+from facerig.references.package import save_reference
 
 
 def run(*args):
     # the command runs the very package these tests import (installed, or a source tree)
     env = {**os.environ, "PYTHONPATH": str(Path(facerig.__file__).resolve().parent.parent)}
     return subprocess.run(
-        [sys.executable, "-m", "facerig", *map(str, args)], capture_output=True, text=True, cwd=tempfile.gettempdir(), env=env
+        [sys.executable, "-m", "facerig", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=tempfile.gettempdir(),
+        env=env,
     )
 
 
@@ -106,8 +109,8 @@ def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
     import numpy as np
     import pygltflib
 
-    from facerig.skinning.animation import save_animation
     from facerig.references.package import load_reference
+    from facerig.skinning.animation import save_animation
     from facerig.skinning.skeleton import JointAnimation
 
     ref = load_reference(ref_dir)
@@ -118,7 +121,9 @@ def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
     anim = tmp_path / "anim.json"
     save_animation(JointAnimation(("chin",), times, tracks), anim)
     glb, usd = tmp_path / "face.glb", tmp_path / "face.usda"
-    r = run("rig", target_obj, "--reference", ref_dir, "--out", glb, "--out", usd, "--animation", anim, "--resolution", 160)
+    r = run(
+        "rig", target_obj, "--reference", ref_dir, "--out", glb, "--out", usd, "--animation", anim, "--resolution", 160
+    )
     assert r.returncode == 0, r.stderr
     doc = pygltflib.GLTF2().load(str(glb))
     assert len(doc.animations) == 1
@@ -162,8 +167,12 @@ def test_a_closed_pipe_is_not_an_internal_error(tmp_path):
     import subprocess
     import sys
 
-    p = subprocess.Popen([sys.executable, "-m", "facerig", "references", "list"], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, cwd=Path(__file__).resolve().parents[1])
+    p = subprocess.Popen(
+        [sys.executable, "-m", "facerig", "references", "list"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        cwd=Path(__file__).resolve().parents[1],
+    )
     p.stdout.close()
     err = p.stderr.read().decode()
     assert p.wait() in (0, 141) and "internal error" not in err, err

@@ -15,8 +15,8 @@ from scipy.spatial.transform import Rotation
 from devkit.clients import REPO, bpy_python, node_modules
 from devkit.rigs import make_rig
 from facerig.outputs.export import export_rig
-from facerig.skinning.skeleton import global_from_local, linear_blend_skinning, rest_matrices, trs_matrices
 from facerig.plugins.gltf import conversion_matrix
+from facerig.skinning.skeleton import global_from_local, linear_blend_skinning, rest_matrices, trs_matrices
 
 
 # -- three.js -----------------------------------------------------------------------------------
@@ -26,9 +26,11 @@ def test_three_gltfloader_poses_like_our_lbs(tmp_path):
     (path,) = export_rig(rig, tmp_path / "face.glb", max_influences=4)  # three.js reads WEIGHTS_0 only
     c = conversion_matrix(rig.up, 0.01)
     local = c @ rest_matrices(rig) @ np.linalg.inv(c)  # rest locals in glTF's frame
-    moves = {"root": Rotation.from_euler("xyz", [5, -8, 3], degrees=True),
-             "nose_tip": Rotation.from_euler("xyz", [-20, 15, 10], degrees=True),
-             "chin": Rotation.from_euler("xyz", [25, 0, -5], degrees=True)}
+    moves = {
+        "root": Rotation.from_euler("xyz", [5, -8, 3], degrees=True),
+        "nose_tip": Rotation.from_euler("xyz", [-20, 15, 10], degrees=True),
+        "chin": Rotation.from_euler("xyz", [25, 0, -5], degrees=True),
+    }
     bones = {}
     for name, rot in moves.items():
         j = rig.joint_names.index(name)
@@ -37,8 +39,12 @@ def test_three_gltfloader_poses_like_our_lbs(tmp_path):
         bones[name] = {"translation": t.tolist(), "rotation": rot.as_quat().tolist()}
     pose_file = tmp_path / "pose.json"
     pose_file.write_text(json.dumps({"bones": bones}))
-    proc = subprocess.run(["node", str(REPO / "tools" / "js" / "three_pose.mjs"), str(nm), str(path), str(pose_file)],
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        ["node", str(REPO / "tools" / "js" / "three_pose.mjs"), str(nm), str(path), str(pose_file)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 0, proc.stderr
     out = json.loads(proc.stdout)
     (mesh,) = out["meshes"]
@@ -68,9 +74,19 @@ def _to_blender(up: str, mpu: float) -> np.ndarray:
     return m
 
 
-@pytest.mark.parametrize("suffix, up, variant", [(".glb", "+y", "star"), (".glb", "+z", "star"), (".glb", "+y", "parts"),
-                                                 (".glb", "+y", "tree"), (".usda", "+y", "star"), (".usdc", "+z", "star"),
-                                                 (".usdz", "+y", "parts"), (".usda", "+z", "tree")])
+@pytest.mark.parametrize(
+    "suffix, up, variant",
+    [
+        (".glb", "+y", "star"),
+        (".glb", "+z", "star"),
+        (".glb", "+y", "parts"),
+        (".glb", "+y", "tree"),
+        (".usda", "+y", "star"),
+        (".usdc", "+z", "star"),
+        (".usdz", "+y", "parts"),
+        (".usda", "+z", "tree"),
+    ],
+)
 def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up, variant):
     py = bpy_python()
     parts = variant == "parts"
@@ -86,8 +102,12 @@ def test_blender_imports_and_poses_like_our_lbs(tmp_path, suffix, up, variant):
     spec = tmp_path / "spec.json"
     spec.write_text(json.dumps({"bone": "nose_tip", "motion": motion.tolist()}))
     out = tmp_path / "blender.json"
-    proc = subprocess.run([py, str(REPO / "tools" / "blender_check.py"), str(path), str(spec), str(out)],
-                          capture_output=True, text=True, timeout=300)
+    proc = subprocess.run(
+        [py, str(REPO / "tools" / "blender_check.py"), str(path), str(spec), str(out)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert proc.returncode == 0, proc.stderr[-2000:] + proc.stdout[-2000:]
     d = json.loads(out.read_text())
     assert sorted(d["bones"]) == sorted(rig.joint_names)

@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 import trimesh
 
-from facerig.conventions import FP_NAMES, MIRROR, ROOT_JOINT
 from devkit.datasets import (
     CROPS,
     gaussian_fp_weights,
@@ -14,6 +13,7 @@ from devkit.datasets import (
     ict_reference,
     shared_dir,
 )
+from facerig.conventions import FP_NAMES, MIRROR, ROOT_JOINT
 from facerig.errors import InputError
 
 

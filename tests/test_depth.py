@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 import trimesh
 
-from facerig.method.depth import frontal_depth
-from facerig.mesh import FaceMesh
 from devkit.procedural import procedural_head
+from facerig.mesh import FaceMesh
+from facerig.method.depth import frontal_depth
 
 
 def _sphere(radius=2.0, centre=(0.3, -0.2, 0.5), subdivisions=5):

@@ -6,6 +6,8 @@ import pytest
 from devkit.clients import node_modules
 from devkit.rigs import make_rig
 from facerig.outputs.export import export_rig
+from facerig.outputs.validate import read_gltf, run_gltf_validator, validate_file
+from facerig.plugins.gltf import conversion_matrix
 from facerig.skinning.skeleton import (
     JointAnimation,
     decompose_trs,
@@ -14,8 +16,6 @@ from facerig.skinning.skeleton import (
     skinning_matrices,
     trs_matrices,
 )
-from facerig.outputs.validate import read_gltf, run_gltf_validator, validate_file
-from facerig.plugins.gltf import conversion_matrix
 
 
 @pytest.fixture(scope="module")

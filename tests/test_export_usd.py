@@ -5,6 +5,7 @@ from pxr import Usd, UsdGeom, UsdSkel, UsdUtils
 from devkit.rigs import make_rig
 from facerig.errors import InputError
 from facerig.outputs.export import export_rig
+from facerig.outputs.validate import validate_file
 from facerig.skinning.skeleton import (
     JointAnimation,
     Skeleton,
@@ -14,7 +15,6 @@ from facerig.skinning.skeleton import (
     rest_matrices,
     skinning_matrices,
 )
-from facerig.outputs.validate import validate_file
 
 
 @pytest.fixture(scope="module")
@@ -69,7 +69,9 @@ def test_stage_layout(rig, tmp_path):
     dense = np.zeros((rig.mesh.n_vertices, rig.n_joints))
     np.add.at(dense, (np.repeat(np.arange(len(idx)), 8), np.array(ji.Get())), np.array(jw.Get()))
     np.testing.assert_allclose(dense, rig.weights.toarray(), atol=1e-6)
-    assert api.GetGeomBindTransformAttr().Get() == np.eye(4).tolist() or np.allclose(np.array(api.GetGeomBindTransformAttr().Get()), np.eye(4))
+    assert api.GetGeomBindTransformAttr().Get() == np.eye(4).tolist() or np.allclose(
+        np.array(api.GetGeomBindTransformAttr().Get()), np.eye(4)
+    )
     g = UsdGeom.Mesh(mesh)
     np.testing.assert_allclose(np.array(g.GetPointsAttr().Get()), rig.mesh.vertices, atol=1e-5)
     np.testing.assert_allclose(np.array(g.GetNormalsAttr().Get()), rig.mesh.vertex_normals, atol=1e-6)
@@ -124,13 +126,17 @@ def test_usdskel_skins_an_animation_like_our_lbs(tmp_path, hierarchy):
 def test_four_influences_and_joint_order_remapped(tmp_path):
     base = make_rig(subdivisions=2)
     # the same rig with the root listed last: USD needs parents first, so the file reorders
-    perm = np.r_[1:base.n_joints, 0]
+    perm = np.r_[1 : base.n_joints, 0]
     from dataclasses import replace
 
     inv = np.argsort(perm)
-    rig = replace(base, joint_names=tuple(base.joint_names[i] for i in perm),
-                  joint_parents=tuple(-1 if base.joint_parents[i] < 0 else int(inv[base.joint_parents[i]]) for i in perm),
-                  joint_positions=base.joint_positions[perm], weights=base.weights[:, perm].tocsr())
+    rig = replace(
+        base,
+        joint_names=tuple(base.joint_names[i] for i in perm),
+        joint_parents=tuple(-1 if base.joint_parents[i] < 0 else int(inv[base.joint_parents[i]]) for i in perm),
+        joint_positions=base.joint_positions[perm],
+        weights=base.weights[:, perm].tocsr(),
+    )
     (path,) = export_rig(rig, tmp_path / "r.usda", max_influences=4)
     stage = Usd.Stage.Open(str(path))
     joints = list(UsdSkel.Skeleton(stage.GetPrimAtPath("/Face/Skeleton")).GetJointsAttr().Get())

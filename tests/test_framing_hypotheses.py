@@ -3,14 +3,13 @@
 import numpy as np
 import pytest
 
-from facerig.method.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
+from devkit.helpers import anny_wheel, shared_dir
 from devkit.procedural import procedural_reference
+from facerig.method.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
 from facerig.method.register import feature_point_agreement, register
 from facerig.pluginmanager import get_registry
 from facerig.references.registry import resolve_reference
 from facerig.rig import choose_hypothesis, reference_depth, reference_feature_uv, rig_face
-
-from devkit.helpers import anny_wheel, shared_dir
 
 
 def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth():

@@ -8,10 +8,10 @@ only use the shape. The truth is the FP of the face before re-meshing. The full 
 import numpy as np
 import pytest
 
-from facerig import rig_face
-from facerig.conventions import FP_NAMES
 from devkit.datasets import ict_face, ict_reference
 from devkit.remesh import remesh
+from facerig import rig_face
+from facerig.conventions import FP_NAMES
 
 #: Bound on the paper's metric (sum of the 20 FP errors / bounding-box diagonal) for random
 #: identities rigged from the reference of the same crop. The three cases below measured 0.135
@@ -38,7 +38,9 @@ def _errors(result, truth, diagonal):
 @pytest.mark.parametrize("crop, triangles, scale", [("face", 12000, 37.0), ("whole", 6000, 0.02)])
 def test_remeshed_reference_itself(references, crop, triangles, scale):
     ref = references[crop]
-    target, truth = _place(remesh(ref.mesh, triangles, seed=11), ref.feature_points, scale, np.array([5.0, -3.0, 2.0]) * scale)
+    target, truth = _place(
+        remesh(ref.mesh, triangles, seed=11), ref.feature_points, scale, np.array([5.0, -3.0, 2.0]) * scale
+    )
     result = rig_face(target, ref)
     err = _errors(result, truth, target.diagonal)
     worst = FP_NAMES[int(err.argmax())]

@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 import trimesh
 
+from devkit.procedural import procedural_head
 from facerig.errors import InputError
 from facerig.method.load import load_mesh
-from devkit.procedural import procedural_head
 
 
 @pytest.fixture(scope="module")

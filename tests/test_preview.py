@@ -1,7 +1,7 @@
 import numpy as np
 
-from facerig.outputs.preview import joint_colors, preview_rig, render_view, weight_colors
 from devkit.procedural import procedural_head, procedural_reference
+from facerig.outputs.preview import joint_colors, preview_rig, render_view, weight_colors
 from facerig.rig import rig_face
 
 

@@ -3,13 +3,12 @@
 import numpy as np
 import pytest
 
-from facerig.references.authoring import author_reference, author_weights, cotangent_laplacian
+from devkit.helpers import anny_wheel, shared_dir, slit_plane
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
+from facerig.references.authoring import author_reference, author_weights, cotangent_laplacian
 from facerig.references.registry import find_reference
-
-from devkit.helpers import anny_wheel, shared_dir, slit_plane
 
 
 def check_weights(w, n_joints):
@@ -36,8 +35,14 @@ def test_cotangent_laplacian_of_plane_reproduces_linear_functions():
 def test_slit_keeps_the_two_lips_apart(method):
     v, t, h = slit_plane(41)
     mesh = FaceMesh(v, t)
-    fp = {"lip_upper": [0.0, 0.12, 0], "lip_lower": [0.0, -0.12, 0], "corner_r": [-0.5, 0, 0],
-          "corner_l": [0.5, 0, 0], "nose": [0, 0.6, 0], "chin": [0, -0.6, 0]}
+    fp = {
+        "lip_upper": [0.0, 0.12, 0],
+        "lip_lower": [0.0, -0.12, 0],
+        "corner_r": [-0.5, 0, 0],
+        "corner_l": [0.5, 0, 0],
+        "nose": [0, 0.6, 0],
+        "chin": [0, -0.6, 0],
+    }
     aw = author_weights(mesh, fp, method)
     check_weights(aw.weights, 7)
     w = np.asarray(aw.weights.todense())
@@ -52,8 +57,14 @@ def test_straight_line_baseline_leaks_across_the_slit():
     """The straight-line baseline does not see the opening (what authoring must avoid); the
     geodesic Gaussian sees it, and less leaks."""
     v, t, h = slit_plane(41)
-    fp = {"lip_upper": [0.0, 0.12, 0], "lip_lower": [0.0, -0.12, 0], "corner_r": [-0.5, 0, 0],
-          "corner_l": [0.5, 0, 0], "nose": [0, 0.6, 0], "chin": [0, -0.6, 0]}
+    fp = {
+        "lip_upper": [0.0, 0.12, 0],
+        "lip_lower": [0.0, -0.12, 0],
+        "corner_r": [-0.5, 0, 0],
+        "corner_l": [0.5, 0, 0],
+        "nose": [0, 0.6, 0],
+        "chin": [0, -0.6, 0],
+    }
     lower = (np.abs(v[:, 0]) < 0.25) & (v[:, 1] < -h / 2) & (v[:, 1] > -0.3)
     leak = {}
     for method in ("gaussian", "geodesic"):
@@ -183,8 +194,21 @@ def test_cli_author(tmp_path):
     ap = argparse.ArgumentParser()
     register_cli(ap.add_subparsers())
     out = tmp_path / "toon"
-    args = ap.parse_args(["references", "author", str(obj), "--feature-points", str(fp_file), "--name", "toon",
-                          "--kind", "cartoon", "--out", str(out)])
+    args = ap.parse_args(
+        [
+            "references",
+            "author",
+            str(obj),
+            "--feature-points",
+            str(fp_file),
+            "--name",
+            "toon",
+            "--kind",
+            "cartoon",
+            "--out",
+            str(out),
+        ]
+    )
     assert args.handler(args) == 0
     ref = load_reference(out)
     assert ref.kind == "cartoon" and ref.joint_names[0] == "root"
@@ -193,8 +217,19 @@ def test_cli_author(tmp_path):
     with pytest.raises(InputError, match="not empty"):
         args.handler(args)
     fp_file.write_text('{"feature_points": {"nose_tip": [1, 2]}}')
-    args = ap.parse_args(["references", "author", str(obj), "--feature-points", str(fp_file), "--name", "t2",
-                          "--out", str(tmp_path / "t2")])
+    args = ap.parse_args(
+        [
+            "references",
+            "author",
+            str(obj),
+            "--feature-points",
+            str(fp_file),
+            "--name",
+            "t2",
+            "--out",
+            str(tmp_path / "t2"),
+        ]
+    )
     with pytest.raises(InputError, match="nose_tip"):
         args.handler(args)
     assert not (tmp_path / "t2").exists()

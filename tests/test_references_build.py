@@ -1,14 +1,10 @@
 """The built-in references are rebuilt byte for byte by scripts/build_references.py."""
 
-from pathlib import Path
-
 import numpy as np
 
+from devkit.helpers import anny_wheel
 from devkit.makehuman import FEATURE_POINT_VERTICES, synthetic_head
 from facerig.io.resources import data_dir
-
-from devkit.helpers import anny_wheel
-
 
 
 def test_rebuild_gives_identical_bytes(tmp_path):

@@ -9,8 +9,8 @@ import trimesh
 
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
-from facerig.references.rig_import import import_rig
 from facerig.references.package import load_reference
+from facerig.references.rig_import import import_rig
 
 EXTRA = ("cheek_puff_l", "cheek_puff_r")
 
@@ -47,7 +47,11 @@ def write_glb(path, v, t, names, pos, joints, w, split=False):
     a_pos = add(v, pygltflib.ARRAY_BUFFER, pygltflib.FLOAT, pygltflib.VEC3, True)
     half = len(t) // 2 if split else len(t)
     a_idx = add(t[:half].ravel(), pygltflib.ELEMENT_ARRAY_BUFFER, pygltflib.UNSIGNED_INT, pygltflib.SCALAR)
-    a_idx2 = add(t[half:].ravel(), pygltflib.ELEMENT_ARRAY_BUFFER, pygltflib.UNSIGNED_INT, pygltflib.SCALAR) if split else None
+    a_idx2 = (
+        add(t[half:].ravel(), pygltflib.ELEMENT_ARRAY_BUFFER, pygltflib.UNSIGNED_INT, pygltflib.SCALAR)
+        if split
+        else None
+    )
     a_j = add(joints, pygltflib.ARRAY_BUFFER, pygltflib.UNSIGNED_SHORT, pygltflib.VEC4)
     a_w = add(w, pygltflib.ARRAY_BUFFER, pygltflib.FLOAT, pygltflib.VEC4)
     ibm = np.tile(np.eye(4, dtype=np.float32), (len(names), 1, 1))
@@ -63,10 +67,14 @@ def write_glb(path, v, t, names, pos, joints, w, split=False):
     if split:  # a second primitive (another part) on the same vertices, as exporters write parts
         prims.append(pygltflib.Primitive(attributes=pygltflib.Attributes(**attrs), indices=a_idx2))
     gltf = pygltflib.GLTF2(
-        scene=0, scenes=[pygltflib.Scene(nodes=[0, mesh_node])], nodes=nodes,
+        scene=0,
+        scenes=[pygltflib.Scene(nodes=[0, mesh_node])],
+        nodes=nodes,
         meshes=[pygltflib.Mesh(primitives=prims)],
         skins=[pygltflib.Skin(joints=list(range(len(names))), inverseBindMatrices=a_ibm, skeleton=0)],
-        accessors=accessors, bufferViews=views, buffers=[pygltflib.Buffer(byteLength=sum(len(b) for b in blobs))],
+        accessors=accessors,
+        bufferViews=views,
+        buffers=[pygltflib.Buffer(byteLength=sum(len(b) for b in blobs))],
     )
     gltf.set_binary_blob(b"".join(blobs))
     gltf.save_binary(str(path))
@@ -178,7 +186,9 @@ def test_cli_add(tmp_path):
     ref = load_reference(out)
     assert ref.name == "studio"
     assert "descriptor" in json.loads((out / "reference.json").read_text())
-    args = ap.parse_args(["references", "add", str(tmp_path / "missing.glb"), "--name", "x", "--out", str(tmp_path / "none")])
+    args = ap.parse_args(
+        ["references", "add", str(tmp_path / "missing.glb"), "--name", "x", "--out", str(tmp_path / "none")]
+    )
     with pytest.raises(InputError, match="not found"):
         args.handler(args)
     assert not (tmp_path / "none").exists()

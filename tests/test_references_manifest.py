@@ -7,9 +7,9 @@ import shutil
 import pytest
 
 from facerig.errors import InputError
-from facerig.references.package import load_reference
 from facerig.io.resources import data_dir
 from facerig.io.schemas import schema_errors
+from facerig.references.package import load_reference
 
 BUILTIN = ("human", "cartoon")
 

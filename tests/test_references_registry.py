@@ -9,9 +9,9 @@ import pytest
 
 from facerig.cli.references import register_cli
 from facerig.errors import InputError
+from facerig.io.resources import data_dir
 from facerig.pluginmanager import build_registry
 from facerig.references.registry import reference_entries, resolve_reference
-from facerig.io.resources import data_dir
 
 
 def _copy_as(src_name, dst, new_name):
@@ -36,21 +36,25 @@ def test_entry_point_plugin_and_broken_one(tmp_path, monkeypatch):
     site = tmp_path / "site"
     site.mkdir()
     refs = _copy_as("cartoon", tmp_path / "toon2", "toon2")
-    (site / "studio_refs.py").write_text(textwrap.dedent(f"""
+    (site / "studio_refs.py").write_text(
+        textwrap.dedent(f"""
         from pathlib import Path
         from facerig.hookspecs import hookimpl
 
         @hookimpl
         def facerig_references():
             return [Path({str(refs)!r})]
-    """))
-    (site / "exploding_refs.py").write_text(textwrap.dedent("""
+    """)
+    )
+    (site / "exploding_refs.py").write_text(
+        textwrap.dedent("""
         from facerig.hookspecs import hookimpl
 
         @hookimpl
         def facerig_references():
             raise RuntimeError("disk on fire")
-    """))
+    """)
+    )
     dist = site / "facerig_studio-1.0.dist-info"
     dist.mkdir()
     (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: facerig-studio\nVersion: 1.0\n")

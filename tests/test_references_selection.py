@@ -6,11 +6,12 @@ import shutil
 import numpy as np
 import pytest
 
+from devkit.helpers import anny_wheel
 from facerig.io.arrays import load_arrays, save_arrays
+from facerig.io.resources import data_dir
 from facerig.mesh import FaceMesh
 from facerig.references.package import load_reference
 from facerig.references.registry import resolve_reference
-from facerig.io.resources import data_dir
 from facerig.references.selection import (
     choose_reference,
     depth_descriptor,
@@ -19,8 +20,6 @@ from facerig.references.selection import (
     own_descriptor,
     reference_descriptor,
 )
-
-from devkit.helpers import anny_wheel
 
 
 def _refs():
@@ -48,7 +47,7 @@ def test_descriptor_ignores_scale_translation_and_resolution():
 def test_stored_descriptor_is_current():
     for ref in _refs():
         stored = np.asarray(ref.manifest["descriptor"]["values"])
-        fresh = depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, skin_parts=ref.skin_parts)
+        fresh = depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts)
         # a mismatch means the depth imaging changed: rebuild with scripts/build_references.py
         assert np.abs(stored - fresh).max() < 2e-3
 
@@ -94,7 +93,7 @@ def test_nose_tip_rule_finds_each_reference_own_nose_tip():
     # the descriptor's own rule must land where the reference's nose_tip feature point is: a
     # rule that took the most frontal point put the built-in cartoon's window on its forehead
     for ref in _refs():
-        by_rule = depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, skin_parts=ref.skin_parts)
+        by_rule = depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts)
         assert np.allclose(by_rule, own_descriptor(ref), atol=1e-9), ref.name
 
 
@@ -116,7 +115,9 @@ def test_auto_on_seeded_procedural_heads(kind):
     from devkit.procedural import procedural_head
 
     refs = _refs()
-    picks = [choose_reference(procedural_head(seed, kind=kind, subdivisions=4)[0], refs).chosen for seed in (31, 32, 33)]
+    picks = [
+        choose_reference(procedural_head(seed, kind=kind, subdivisions=4)[0], refs).chosen for seed in (31, 32, 33)
+    ]
     assert [next(r.kind for r in refs if r.name == p) for p in picks] == [kind] * 3
 
 

@@ -1,10 +1,10 @@
 import numpy as np
 
-from facerig.method.depth import frontal_depth
 from devkit.procedural import procedural_head
+from facerig.method.depth import frontal_depth
 from facerig.method.register import RegisterOptions, match_basins, register, warp_2d
-from facerig.pluginmanager import get_registry
 from facerig.method.watershed import Basins
+from facerig.pluginmanager import get_registry
 
 
 def _warp(xy):

@@ -5,8 +5,8 @@ import pytest
 import trimesh
 from scipy.spatial import cKDTree
 
-from facerig.mesh import FaceMesh
 from devkit.remesh import crop, remesh
+from facerig.mesh import FaceMesh
 
 
 def _open_cap_with_ball():
@@ -151,6 +151,12 @@ def test_remeshing_does_not_depend_on_earlier_calls():
     first = run()
     other = pymeshlab.MeshSet()
     other.add_mesh(pymeshlab.Mesh(sphere.vertices, sphere.faces))
-    other.meshing_isotropic_explicit_remeshing(targetlen=pymeshlab.PercentageValue(4.0), iterations=3, featuredeg=5.0,
-                                               checksurfdist=False, smoothflag=False, swapflag=False)
+    other.meshing_isotropic_explicit_remeshing(
+        targetlen=pymeshlab.PercentageValue(4.0),
+        iterations=3,
+        featuredeg=5.0,
+        checksurfdist=False,
+        smoothflag=False,
+        swapflag=False,
+    )
     np.testing.assert_array_equal(run(), first)

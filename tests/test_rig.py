@@ -2,11 +2,11 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
+from devkit.procedural import procedural_head, procedural_reference
 from facerig import rig_face
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
-from devkit.procedural import procedural_head, procedural_reference
 
 
 @pytest.fixture(scope="module")
@@ -21,7 +21,9 @@ def _reindexed(mesh: FaceMesh, rng) -> tuple[FaceMesh, np.ndarray]:
     inv[perm] = np.arange(len(perm))
     tri_order = rng.permutation(mesh.n_triangles)
     part = None if mesh.part_of_triangle is None else mesh.part_of_triangle[tri_order]
-    return FaceMesh(mesh.vertices[perm], inv[mesh.triangles[tri_order]], part_of_triangle=part, part_names=mesh.part_names), perm
+    return FaceMesh(
+        mesh.vertices[perm], inv[mesh.triangles[tri_order]], part_of_triangle=part, part_names=mesh.part_names
+    ), perm
 
 
 def _errors(result, truth, diag):

@@ -36,8 +36,9 @@ def test_rest_pose_skins_to_identity_and_rest_composes_to_bind():
     np.testing.assert_allclose(global_from_local(local, rig.joint_parents), bind_matrices(rig), atol=1e-12)
     np.testing.assert_allclose(skinning_matrices(local, rig), np.broadcast_to(np.eye(4), local.shape), atol=1e-12)
     idx, w = rig.influences()
-    np.testing.assert_allclose(linear_blend_skinning(rig.mesh.vertices, idx, w, skinning_matrices(local, rig)),
-                               rig.mesh.vertices, atol=1e-9)
+    np.testing.assert_allclose(
+        linear_blend_skinning(rig.mesh.vertices, idx, w, skinning_matrices(local, rig)), rig.mesh.vertices, atol=1e-9
+    )
 
 
 def test_random_pose_keeps_rest_offsets_and_moves_joints():
@@ -83,7 +84,9 @@ def test_joint_animation_from_offsets_and_pose():
         JointAnimation.from_offsets(rig, [0.0], {"no_such_joint": [[0, 0, 0]]})
 
 
-@pytest.mark.parametrize("k, multiple, stored", [(None, 4, 8), (4, 4, 8), (3, 4, 8), (8, 1, 8), (2, 1, 8), (None, 4, 3), (None, 4, 6)])
+@pytest.mark.parametrize(
+    "k, multiple, stored", [(None, 4, 8), (4, 4, 8), (3, 4, 8), (8, 1, 8), (2, 1, 8), (None, 4, 3), (None, 4, 6)]
+)
 def test_export_influences_sum_to_one_without_repeated_joints(k, multiple, stored):
     rig = make_rig(subdivisions=2, k=stored)
     idx, w = export_influences(rig, k, multiple)

@@ -31,10 +31,13 @@ def _broken_glb(rig, path, edit):
         v = doc.bufferViews[a.bufferView]
         dtype = {5126: np.float32, 5121: np.uint8}[a.componentType]
         n = {"VEC3": 3, "VEC4": 4}[a.type]
-        arrays[name] = (np.frombuffer(bytes(blob[v.byteOffset:v.byteOffset + v.byteLength]), dtype).reshape(-1, n).copy(), v)
+        arrays[name] = (
+            np.frombuffer(bytes(blob[v.byteOffset : v.byteOffset + v.byteLength]), dtype).reshape(-1, n).copy(),
+            v,
+        )
     edit(doc, {k: a for k, (a, _) in arrays.items()})
-    for k, (a, v) in arrays.items():
-        blob[v.byteOffset:v.byteOffset + v.byteLength] = a.tobytes()
+    for a, v in arrays.values():
+        blob[v.byteOffset : v.byteOffset + v.byteLength] = a.tobytes()
     doc.set_binary_blob(bytes(blob))
     doc.save_binary(str(path))
     return path

@@ -65,17 +65,21 @@ def main(argv):
     pb.matrix = aw.inverted() @ motion @ aw @ pb.bone.matrix_local
     posed = world_vertices()
     modifiers = [(m.type, getattr(m.object, "name", None)) for m in mesh.modifiers]
-    Path(out_path).write_text(json.dumps({
-        "blender": bpy.app.version_string,
-        "armature": arm.name,
-        "bones": [b.name for b in arm.data.bones],
-        "mesh": mesh.name,
-        "modifiers": modifiers,
-        "groups": names,
-        "weights": weights,
-        "rest": rest,
-        "posed": posed,
-    }))
+    Path(out_path).write_text(
+        json.dumps(
+            {
+                "blender": bpy.app.version_string,
+                "armature": arm.name,
+                "bones": [b.name for b in arm.data.bones],
+                "mesh": mesh.name,
+                "modifiers": modifiers,
+                "groups": names,
+                "weights": weights,
+                "rest": rest,
+                "posed": posed,
+            }
+        )
+    )
     del depsgraph
 
 

@@ -21,13 +21,37 @@ from facerig.errors import FacerigError, InputError
 def _add_rig_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("method options")
     g.add_argument("--resolution", type=int, default=512, help="depth image size in pixels (default 512)")
-    g.add_argument("--facing", default=None, help="axis the target face looks along: +z (default), -z, +x, -x, +y, -y; "
-                   "a USD file that declares Z up defaults to -y")
+    g.add_argument(
+        "--facing",
+        default=None,
+        help="axis the target face looks along: +z (default), -z, +x, -x, +y, -y; "
+        "a USD file that declares Z up defaults to -y",
+    )
     g.add_argument("--up", default=None, help="the target's up axis (default +y, or +z for Z-up USD files)")
-    g.add_argument("--max-influences", type=int, default=8, help="joints per vertex at most (default 8; 4 for engines that read one JOINTS/WEIGHTS set)")
-    g.add_argument("--framing", choices=("face", "bbox"), default="face", help="frame the depth images by the face found in them (default) or by the bounding box (the paper)")
-    g.add_argument("--projection", choices=("closest", "spherical"), default="closest", help="how target vertices land on the reference in the dense step")
-    g.add_argument("--weights", dest="weight_method", default="barycentric", help="weight interpolation: barycentric (default) or idw")
+    g.add_argument(
+        "--max-influences",
+        type=int,
+        default=8,
+        help="joints per vertex at most (default 8; 4 for engines that read one JOINTS/WEIGHTS set)",
+    )
+    g.add_argument(
+        "--framing",
+        choices=("face", "bbox"),
+        default="face",
+        help="frame the depth images by the face found in them (default) or by the bounding box (the paper)",
+    )
+    g.add_argument(
+        "--projection",
+        choices=("closest", "spherical"),
+        default="closest",
+        help="how target vertices land on the reference in the dense step",
+    )
+    g.add_argument(
+        "--weights",
+        dest="weight_method",
+        default="barycentric",
+        help="weight interpolation: barycentric (default) or idw",
+    )
     g.add_argument("--sequence", default=None, help="descriptor sequence, e.g. 'gaussian:0.1,laplacian_gaussian:0.03'")
 
 
@@ -117,38 +141,55 @@ def cmd_rig(args) -> int:
     result = rig_face(target, reference, pin=pin, **_rig_kwargs(args))
     if candidates:
         object.__setattr__(result, "reference_candidates", candidates)
-    _write_outputs(result, args.out or [], args.report, {"target_path": str(args.target), "reference_path": ref_path},
-                   max_influences=args.max_influences, animation=animation)
+    _write_outputs(
+        result,
+        args.out or [],
+        args.report,
+        {"target_path": str(args.target), "reference_path": ref_path},
+        max_influences=args.max_influences,
+        animation=animation,
+    )
     if args.preview:
         _write_preview(result, args.preview)
     for w in result.warnings:
         print(f"warning: {w}", file=sys.stderr)
-    print(f"rigged {args.target}: {len(result.feature_points)} feature points, {len(result.landmarks)} landmarks, "
-          f"{sum(result.timings.values()):.2f} s")
+    print(
+        f"rigged {args.target}: {len(result.feature_points)} feature points, {len(result.landmarks)} landmarks, "
+        f"{sum(result.timings.values()):.2f} s"
+    )
     return 0
 
 
 def cmd_demo(args) -> int:
-    from facerig.method.load import load_mesh
     from facerig.io.resources import data_dir
+    from facerig.method.load import load_mesh
     from facerig.rig import rig_face
 
     out = Path(args.out)
     t0 = time.perf_counter()
     reference, ref_path, _ = resolve_reference(args.reference)
     sample = data_dir("samples") / "face.ply"
-    target = dataclasses.replace(load_mesh(sample), meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)")
+    target = dataclasses.replace(
+        load_mesh(sample), meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)"
+    )
     result = rig_face(target, reference, **_rig_kwargs(args))
     from facerig.outputs.export import known_suffixes
 
     suffixes = [s for s in (".glb", ".usda", ".usdc") if s in known_suffixes()]
     outputs = [out / f"face{s}" for s in suffixes]
-    _write_outputs(result, outputs, out / "report.json", {"target_path": None, "reference_path": ref_path},
-                   max_influences=args.max_influences)
+    _write_outputs(
+        result,
+        outputs,
+        out / "report.json",
+        {"target_path": None, "reference_path": ref_path},
+        max_influences=args.max_influences,
+    )
     _write_preview(result, out / "preview.png")
     outputs.append(out / "preview.png")
-    print(f"facerig demo: rigged the built-in sample face ({target.n_vertices} vertices) from reference "
-          f"'{reference.name}' in {time.perf_counter() - t0:.2f} s")
+    print(
+        f"facerig demo: rigged the built-in sample face ({target.n_vertices} vertices) from reference "
+        f"'{reference.name}' in {time.perf_counter() - t0:.2f} s"
+    )
     print(f"  {len(result.landmarks)} landmarks, {len(result.feature_points)} feature points, {result.n_joints} joints")
     for o in outputs + [out / "report.json"]:
         print(f"  wrote {o}")
@@ -161,7 +202,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="facerig",
         description="Rig a face mesh automatically by transferring a rigged reference face (feature points as joints "
-                    "plus linear-blend-skinning weights), and write UsdSkel / glTF skins.",
+        "plus linear-blend-skinning weights), and write UsdSkel / glTF skins.",
     )
     parser.add_argument("--version", action="version", version=f"facerig {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -172,15 +213,23 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_reference_argument(p)
     p.add_argument("--report", help="write the rig report (JSON) here")
-    p.add_argument("--out", action="append", help="write the rigged face here (repeatable; the suffix picks the format)")
+    p.add_argument(
+        "--out", action="append", help="write the rigged face here (repeatable; the suffix picks the format)"
+    )
     p.add_argument("--pin", help='JSON {"feature_points": {name: [x, y, z]}}: feature points fixed where given')
-    p.add_argument("--animation", help="joint animation tracks (animation.json, schemas/animation.schema.json) to write into the outputs")
+    p.add_argument(
+        "--animation",
+        help="joint animation tracks (animation.json, schemas/animation.schema.json) to write into the outputs",
+    )
     p.add_argument("--preview", help="write a preview picture (PNG: front and side, feature points and weights)")
     _add_rig_options(p)
     p.set_defaults(func=cmd_rig)
 
-    p = sub.add_parser("demo", help="rig the built-in sample face with the built-in reference",
-                       description="Rig the built-in sample face with the built-in reference and write every output format.")
+    p = sub.add_parser(
+        "demo",
+        help="rig the built-in sample face with the built-in reference",
+        description="Rig the built-in sample face with the built-in reference and write every output format.",
+    )
     p.add_argument("--out", default="facerig-demo", help="output directory (default ./facerig-demo)")
     p.add_argument("--reference", default="human", help="reference to use (default: the built-in human)")
     _add_rig_options(p)

@@ -31,14 +31,22 @@ def register_cli(subparsers) -> None:
     sub = p.add_subparsers(dest="references_command", metavar="{list,author,add}")
     sub.required = True
 
-    ls = sub.add_parser("list", help="the references the registry finds (built-in, entry points, FACERIG_REFERENCE_PATH)")
+    ls = sub.add_parser(
+        "list", help="the references the registry finds (built-in, entry points, FACERIG_REFERENCE_PATH)"
+    )
     ls.add_argument("--json", action="store_true", help="print JSON instead of a table")
     ls.set_defaults(func=cmd_list, handler=cmd_list)
 
-    au = sub.add_parser("author", help="make a reference from a mesh and its feature points (weights authored automatically)")
+    au = sub.add_parser(
+        "author", help="make a reference from a mesh and its feature points (weights authored automatically)"
+    )
     au.add_argument("mesh", help="face mesh (OBJ, PLY, STL, OFF, glTF/GLB, USD)")
-    au.add_argument("--feature-points", required=True, metavar="FP.json",
-                    help='{"feature_points": {"nose_tip": [x, y, z], ...}} in the mesh\'s coordinates')
+    au.add_argument(
+        "--feature-points",
+        required=True,
+        metavar="FP.json",
+        help='{"feature_points": {"nose_tip": [x, y, z], ...}} in the mesh\'s coordinates',
+    )
     au.add_argument("--name", required=True)
     au.add_argument("--kind", default="human", help="family: human, cartoon, ... (default human)")
     au.add_argument("--out", required=True, metavar="DIR", help="package directory to write")
@@ -48,7 +56,9 @@ def register_cli(subparsers) -> None:
     au.add_argument("--up", default="+y")
     au.set_defaults(func=cmd_author, handler=cmd_author)
 
-    ad = sub.add_parser("add", help="import a skinned glTF/GLB or UsdSkel rig as a reference (weights kept as they are)")
+    ad = sub.add_parser(
+        "add", help="import a skinned glTF/GLB or UsdSkel rig as a reference (weights kept as they are)"
+    )
     ad.add_argument("rig", help="skinned .glb/.gltf or .usd/.usda/.usdc/.usdz")
     ad.add_argument("--name", required=True)
     ad.add_argument("--kind", default="human")
@@ -68,7 +78,11 @@ def read_feature_points(path) -> dict:
         raise InputError('expected {"feature_points": {"nose_tip": [x, y, z], ...}}', path)
     out = {}
     for name, p in fps.items():
-        a = np.asarray(p, dtype=np.float64) if isinstance(p, list) and all(isinstance(x, (int, float)) for x in p) else None
+        a = (
+            np.asarray(p, dtype=np.float64)
+            if isinstance(p, list) and all(isinstance(x, (int, float)) for x in p)
+            else None
+        )
         if a is None or a.shape != (3,) or not np.all(np.isfinite(a)):
             raise InputError(f"feature point '{name}' is not three finite numbers", path)
         out[name] = a
@@ -106,8 +120,16 @@ def cmd_list(args) -> int:
         print(json.dumps({"references": [e.as_dict() for e in entries], "problems": problems}, indent=1))
         return 0
     rows = [("name", "kind", "origin", "FPs", "vertices")]
-    rows += [(e.name + "".join(f" (+:{v})" for v in e.variants), e.kind, e.origin, str(e.n_feature_points), str(e.n_vertices))
-             for e in entries]
+    rows += [
+        (
+            e.name + "".join(f" (+:{v})" for v in e.variants),
+            e.kind,
+            e.origin,
+            str(e.n_feature_points),
+            str(e.n_vertices),
+        )
+        for e in entries
+    ]
     widths = [max(len(r[i]) for r in rows) for i in range(5)]
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
@@ -117,16 +139,27 @@ def cmd_list(args) -> int:
 
 
 def cmd_author(args) -> int:
-    from facerig.references.authoring import author_reference
     from facerig.method.load import load_mesh
+    from facerig.references.authoring import author_reference
 
     mesh = load_mesh(args.mesh)
     fps = read_feature_points(args.feature_points)
     parts = tuple(p for p in args.skin_parts.split(",") if p)
-    ref = author_reference(mesh, fps, args.name, args.kind, args.method, skin_parts=parts,
-                           facing=args.facing, up=args.up, description=f"authored from {Path(args.mesh).name}")
+    ref = author_reference(
+        mesh,
+        fps,
+        args.name,
+        args.kind,
+        args.method,
+        skin_parts=parts,
+        facing=args.facing,
+        up=args.up,
+        description=f"authored from {Path(args.mesh).name}",
+    )
     out = _write_package(ref, Path(args.out))
-    print(f"wrote reference '{ref.name}' ({ref.kind}, {mesh.n_vertices} vertices, {len(ref.joint_names)} joints) to {out}")
+    print(
+        f"wrote reference '{ref.name}' ({ref.kind}, {mesh.n_vertices} vertices, {len(ref.joint_names)} joints) to {out}"
+    )
     return 0
 
 
@@ -134,7 +167,9 @@ def cmd_add(args) -> int:
     from facerig.references.rig_import import import_rig, read_joint_map
 
     fps = read_feature_points(args.feature_points) if args.feature_points else None
-    ref = import_rig(args.rig, args.name, args.kind, read_joint_map(args.joint_map), fps, facing=args.facing, up=args.up)
+    ref = import_rig(
+        args.rig, args.name, args.kind, read_joint_map(args.joint_map), fps, facing=args.facing, up=args.up
+    )
     out = _write_package(ref, Path(args.out))
     from facerig.conventions import FP_NAMES
 

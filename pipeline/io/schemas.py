@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from functools import lru_cache
+from functools import cache
 
 from facerig.errors import InputError
 from facerig.io.resources import data_dir
@@ -23,7 +23,7 @@ def read_json(path, what: str = "file"):
         raise InputError(f"{what} is not valid JSON ({exc})", path) from None
 
 
-@lru_cache(maxsize=None)
+@cache
 def load_schema(name: str) -> dict:
     """The schema ``schemas/<name>.schema.json`` as a dict."""
     return json.loads((data_dir("schemas") / f"{name}.schema.json").read_text(encoding="utf-8"))

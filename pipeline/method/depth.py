@@ -160,9 +160,9 @@ class DepthImage:
         return image[rc[..., 0], rc[..., 1]]
 
 
-def canonical_mesh(mesh: FaceMesh, orient: Orientation, skin_parts=()) -> FaceMesh:
-    """The mesh (restricted to ``skin_parts`` when given) in the canonical frame."""
-    mesh = mesh.restricted_to(skin_parts)
+def canonical_mesh(mesh: FaceMesh, orient: Orientation, depth_parts=()) -> FaceMesh:
+    """The mesh (restricted to ``depth_parts`` when given) in the canonical frame."""
+    mesh = mesh.restricted_to(depth_parts)
     return FaceMesh(orient.to_canonical(mesh.vertices), mesh.triangles, source=mesh.source)
 
 
@@ -367,7 +367,7 @@ def frontal_depth(
     resolution: int = 512,
     facing: str | None = None,
     up: str | None = None,
-    skin_parts=(),
+    depth_parts=(),
     framing: str | Framing = "face",
     nose_tip: np.ndarray | None = None,
 ) -> DepthImage:
@@ -382,7 +382,7 @@ def frontal_depth(
     facing, up : str, optional
         The axis the face looks along and the up axis (``"+z"``, ``"-y"``, ...). By default
         ``+z``/``+y``, or ``-y``/``+z`` for a file that declares Z up.
-    skin_parts : sequence of str
+    depth_parts : sequence of str
         Parts to image (for example only the skin, not the eyelashes); all parts when empty.
     framing : {"face", "bbox"} or Framing
         ``"face"`` frames by the face itself (:func:`frame_candidates`); ``"bbox"`` by the
@@ -407,7 +407,7 @@ def frontal_depth(
     if int(resolution) < 32:
         raise InputError(f"resolution {resolution} is too small (at least 32)")
     orient = orientation(facing, up, mesh.up_axis)
-    mesh_c = canonical_mesh(mesh, orient, skin_parts)
+    mesh_c = canonical_mesh(mesh, orient, depth_parts)
     if isinstance(framing, Framing):
         fr = with_resolution(framing, resolution)
     elif framing == "bbox":

@@ -152,7 +152,11 @@ def load_usd_file(path: Path) -> FaceMesh:
                 uv = np.asarray(vals, dtype=np.float64)
         normals = None
         na = mesh.GetNormalsAttr().Get()
-        if na is not None and len(na) == len(v) and mesh.GetNormalsInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
+        if (
+            na is not None
+            and len(na) == len(v)
+            and mesh.GetNormalsInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying)
+        ):
             normals = np.asarray(na, dtype=np.float64) @ np.linalg.inv(m[:3, :3]).T
             normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-30)
         pieces.append((prim.GetName(), v, tris, uv, normals))

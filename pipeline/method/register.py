@@ -27,11 +27,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import RBFInterpolator
 
+from facerig.errors import InputError
 from facerig.method.depth import DepthImage
 from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, laplacian_gaussian
-from facerig.errors import InputError
-from facerig.result import LandmarkPairs
 from facerig.method.watershed import Basins, watershed_basins
+from facerig.result import LandmarkPairs
 
 #: Frame landmarks of step 0, in normalised image coordinates.
 FRAME_UV = np.array([[u, v] for v in (0.0, 0.5, 1.0) for u in (0.0, 0.5, 1.0) if (u, v) != (0.5, 0.5)])
@@ -53,7 +53,7 @@ class RegisterOptions:
     smoothing: float = 1e-4
 
 
-_SEGMENTATIONS: "weakref.WeakKeyDictionary[DepthImage, dict]" = weakref.WeakKeyDictionary()
+_SEGMENTATIONS: weakref.WeakKeyDictionary[DepthImage, dict] = weakref.WeakKeyDictionary()
 
 
 def segmented(image: DepthImage, descriptor, step: Step, min_distance: float) -> Basins:
@@ -162,7 +162,13 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
                 sl, tl = np.concatenate(s_uv), np.concatenate(t_uv)
                 forward, inverse = warp_2d(sl, tl, options.smoothing), warp_2d(tl, sl, options.smoothing)
         per_step.append(
-            {"step": step.label, "source_basins": len(bs), "target_basins": len(bt), "matched": int(len(i)), "added": int(added)}
+            {
+                "step": step.label,
+                "source_basins": len(bs),
+                "target_basins": len(bt),
+                "matched": int(len(i)),
+                "added": int(added),
+            }
         )
     surf = np.concatenate(on_surface)
     s3 = np.full((len(sl), 3), np.nan)
@@ -174,7 +180,9 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
     return pairs, per_step
 
 
-def registration_residual(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, smoothing: float = 1e-4, stride: int = 2) -> float:
+def registration_residual(
+    src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, smoothing: float = 1e-4, stride: int = 2
+) -> float:
     """How badly two depth images agree once registered (lower is better).
 
     Every ``stride``-th target face pixel is sent through ``RBF^-1`` into the source image and
@@ -208,8 +216,14 @@ def registration_residual(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs
 SHAPE_RADIUS = 0.06
 
 
-def feature_point_agreement(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, source_uv: np.ndarray,
-                            smoothing: float = 1e-4, radius: float = SHAPE_RADIUS) -> float:
+def feature_point_agreement(
+    src: DepthImage,
+    tgt: DepthImage,
+    pairs: LandmarkPairs,
+    source_uv: np.ndarray,
+    smoothing: float = 1e-4,
+    radius: float = SHAPE_RADIUS,
+) -> float:
     """The fraction of feature points that land on surface of the same kind (higher is better).
 
     Each feature point of the reference (``source_uv``, normalised coordinates of ``src``) is

@@ -21,9 +21,9 @@ import numpy as np
 import trimesh
 from scipy.interpolate import RBFInterpolator
 
-from facerig.method.depth import DepthImage
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
+from facerig.method.depth import DepthImage
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,7 +56,9 @@ class Warp3D:
         return self._from_norm(self.src, self.inverse(self._to_norm(self.tgt, points)))
 
 
-def fit_warp_3d(source_3d: np.ndarray, target_3d: np.ndarray, src: DepthImage, tgt: DepthImage, smoothing: float = 1e-3) -> Warp3D:
+def fit_warp_3d(
+    source_3d: np.ndarray, target_3d: np.ndarray, src: DepthImage, tgt: DepthImage, smoothing: float = 1e-3
+) -> Warp3D:
     """Learn ``RBF_src->tar`` and ``RBF_tar->src`` from 3D landmark pairs (mesh coordinates).
 
     Raises

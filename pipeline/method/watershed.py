@@ -64,7 +64,9 @@ def watershed_basins(image: np.ndarray, mask: np.ndarray, min_distance: int = 3)
     neg = np.where(mask, -image, -np.inf)
     finite_min = neg[mask].min()
     neg = np.where(mask, neg, finite_min - 1.0)
-    seeds = peak_local_max(neg, min_distance=max(1, int(min_distance)), labels=mask.astype(np.int32), exclude_border=False)
+    seeds = peak_local_max(
+        neg, min_distance=max(1, int(min_distance)), labels=mask.astype(np.int32), exclude_border=False
+    )
     # deterministic order: by row, then column
     seeds = seeds[np.lexsort((seeds[:, 1], seeds[:, 0]))] if len(seeds) else seeds.reshape(0, 2)
     markers = np.zeros(image.shape, dtype=np.int32)

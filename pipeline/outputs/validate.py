@@ -37,7 +37,14 @@ from pathlib import Path
 import numpy as np
 
 from facerig.errors import InputError
-from facerig.skinning.skeleton import Skeleton, decompose_trs, global_from_local, linear_blend_skinning, random_pose, trs_matrices
+from facerig.skinning.skeleton import (
+    Skeleton,
+    decompose_trs,
+    global_from_local,
+    linear_blend_skinning,
+    random_pose,
+    trs_matrices,
+)
 
 USD_SUFFIXES = (".usda", ".usdc", ".usdz", ".usd")
 GLTF_SUFFIXES = (".glb", ".gltf")
@@ -91,8 +98,9 @@ class ValidationReport:
         return "\n".join(lines)
 
 
-def validate_file(path: str | os.PathLike, *, tolerance: float = 1e-5, seed: int = 0,
-                  node_modules: str | os.PathLike | None = None) -> ValidationReport:
+def validate_file(
+    path: str | os.PathLike, *, tolerance: float = 1e-5, seed: int = 0, node_modules: str | os.PathLike | None = None
+) -> ValidationReport:
     """Validate an exported rig (see the module notes for what runs).
 
     Parameters
@@ -119,7 +127,9 @@ def validate_file(path: str | os.PathLike, *, tolerance: float = 1e-5, seed: int
         return _validate_usd(path, tolerance, seed)
     if suffix in GLTF_SUFFIXES:
         return _validate_gltf(path, node_modules)
-    raise InputError(f"cannot validate '{suffix or '(no suffix)'}' files (known: {', '.join(USD_SUFFIXES + GLTF_SUFFIXES)})", path)
+    raise InputError(
+        f"cannot validate '{suffix or '(no suffix)'}' files (known: {', '.join(USD_SUFFIXES + GLTF_SUFFIXES)})", path
+    )
 
 
 # -- shared checks ----------------------------------------------------------------------------
@@ -133,8 +143,9 @@ def check_influences(joint_indices: np.ndarray, weights: np.ndarray, n_joints: i
         w = np.nan_to_num(w)
     bad = (idx < 0) | (idx >= n_joints)
     if bad.any():
-        problems.append(f"{int(bad.any(1).sum())} vertices name a joint index outside 0..{n_joints - 1} "
-                        f"(e.g. {int(idx[bad][0])})")
+        problems.append(
+            f"{int(bad.any(1).sum())} vertices name a joint index outside 0..{n_joints - 1} (e.g. {int(idx[bad][0])})"
+        )
     neg = w < 0
     if neg.any():
         problems.append(f"{int(neg.any(1).sum())} vertices have negative weights (min {float(w.min()):.3g})")
@@ -248,8 +259,10 @@ def _usd_skin_checks(stage, rep: ValidationReport, tolerance: float, seed: int) 
                 if diff is not None:
                     worst = max(worst, diff)
                     if diff > tolerance:
-                        rep.errors.append(f"{where}: UsdSkel skinning differs from linear blend skinning by "
-                                          f"{diff:.3g} of the bbox diagonal (tolerance {tolerance:g})")
+                        rep.errors.append(
+                            f"{where}: UsdSkel skinning differs from linear blend skinning by "
+                            f"{diff:.3g} of the bbox diagonal (tolerance {tolerance:g})"
+                        )
             stage.GetSessionLayer().Clear()
     if n_meshes == 0:
         rep.errors.append("no skinned Mesh prim")
@@ -301,7 +314,9 @@ def _usd_mesh_checks(prim, query, skel_tokens, skin_mats, xforms, time):
     idx = remap[idx]
     if rows == 1:
         idx, w = np.repeat(idx, n, 0), np.repeat(w, n, 0)
-    geom_bind = np.array(api.GetGeomBindTransformAttr().Get(time) if api.GetGeomBindTransformAttr().HasAuthoredValue() else np.eye(4)).T
+    geom_bind = np.array(
+        api.GetGeomBindTransformAttr().Get(time) if api.GetGeomBindTransformAttr().HasAuthoredValue() else np.eye(4)
+    ).T
     expected = linear_blend_skinning(points @ geom_bind[:3, :3].T + geom_bind[:3, 3], idx, w, skin_mats)
     from pxr import Vt
 
@@ -324,8 +339,12 @@ def node_modules_dir(explicit=None) -> Path | None:
     of the working directory (a development checkout, see ``.ci/clients.sh``); the global npm
     folder (``npm root -g``, where ``npm install -g gltf-validator`` puts it).
     """
-    for cand in (explicit, os.environ.get("FACERIG_NODE_MODULES"), Path.cwd() / ".tools" / "node" / "node_modules",
-                 _npm_global_root()):
+    for cand in (
+        explicit,
+        os.environ.get("FACERIG_NODE_MODULES"),
+        Path.cwd() / ".tools" / "node" / "node_modules",
+        _npm_global_root(),
+    ):
         if cand and (Path(cand) / "gltf-validator").is_dir():
             return Path(cand)
     return None
@@ -366,7 +385,9 @@ def run_gltf_validator(paths, node_modules=None) -> list[dict]:
     if node is None:
         raise FileNotFoundError("node is not on PATH")
     if nm is None:
-        raise FileNotFoundError("npm package gltf-validator not installed (run .ci/clients.sh or set FACERIG_NODE_MODULES)")
+        raise FileNotFoundError(
+            "npm package gltf-validator not installed (run .ci/clients.sh or set FACERIG_NODE_MODULES)"
+        )
     script = js_script("validate.mjs")
     proc = subprocess.run([node, str(script), str(nm), *map(str, paths)], capture_output=True, text=True, timeout=300)
     try:
@@ -395,7 +416,9 @@ def _validate_gltf(path: Path, node_modules) -> ValidationReport:
                     rep.errors.append(text)
                 elif m["severity"] == 1:
                     rep.warnings.append(text)
-            rep.measures["gltf_validator"] = {k: issues[k] for k in ("numErrors", "numWarnings", "numInfos", "numHints")}
+            rep.measures["gltf_validator"] = {
+                k: issues[k] for k in ("numErrors", "numWarnings", "numInfos", "numHints")
+            }
     rep.validators.append("facerig glTF skin checks (weights, joints, bounds, node transforms)")
     try:
         _gltf_own_checks(path, rep)
@@ -416,7 +439,7 @@ def read_gltf(path: str | os.PathLike):
     path = Path(path)
     doc = gl.GLTF2().load(str(path))
     buffers = []
-    for i, buf in enumerate(doc.buffers):
+    for buf in doc.buffers:
         if buf.uri is None:
             buffers.append(bytes(doc.binary_blob() or b""))
         elif buf.uri.startswith("data:"):
@@ -434,11 +457,18 @@ def read_gltf(path: str | os.PathLike):
         data = buffers[view.buffer]
         start = (view.byteOffset or 0) + (acc.byteOffset or 0)
         stride = view.byteStride or dtype.itemsize * n
-        raw = np.frombuffer(data, dtype=np.uint8, count=stride * (acc.count - 1) + dtype.itemsize * n if acc.count else 0, offset=start)
+        raw = np.frombuffer(
+            data, dtype=np.uint8, count=stride * (acc.count - 1) + dtype.itemsize * n if acc.count else 0, offset=start
+        )
         if stride == dtype.itemsize * n:
             arr = raw.view(dtype).reshape(acc.count, n)
         else:
-            arr = np.lib.stride_tricks.as_strided(raw, (acc.count, n * dtype.itemsize), (stride, 1)).copy().view(dtype).reshape(acc.count, n)
+            arr = (
+                np.lib.stride_tricks.as_strided(raw, (acc.count, n * dtype.itemsize), (stride, 1))
+                .copy()
+                .view(dtype)
+                .reshape(acc.count, n)
+            )
         if acc.normalized and dtype.kind in "ui":
             return arr.astype(np.float64) / np.iinfo(dtype).max
         return arr
@@ -454,10 +484,16 @@ def _gltf_own_checks(path: Path, rep: ValidationReport) -> None:
     for i, node in skinned:
         where = f"node {i} ({node.name})"
         if any(v is not None for v in (node.matrix, node.translation, node.rotation, node.scale)):
+
             def identity(v, ident):
                 return v is None or np.allclose(v, ident)
-            if not (identity(node.matrix, np.eye(4).ravel()) and identity(node.translation, [0, 0, 0])
-                    and identity(node.rotation, [0, 0, 0, 1]) and identity(node.scale, [1, 1, 1])):
+
+            if not (
+                identity(node.matrix, np.eye(4).ravel())
+                and identity(node.translation, [0, 0, 0])
+                and identity(node.rotation, [0, 0, 0, 1])
+                and identity(node.scale, [1, 1, 1])
+            ):
                 rep.errors.append(f"{where}: the skinned mesh node carries a transform")
         skin = doc.skins[node.skin]
         n_joints = len(skin.joints)
@@ -490,7 +526,9 @@ def _gltf_own_checks(path: Path, rep: ValidationReport) -> None:
                 pos = accessor(at.POSITION)
                 if acc.min is None or acc.max is None:
                     rep.errors.append(f"{pw}: POSITION has no min/max")
-                elif not (np.array_equal(np.float32(acc.min), pos.min(0)) and np.array_equal(np.float32(acc.max), pos.max(0))):
+                elif not (
+                    np.array_equal(np.float32(acc.min), pos.min(0)) and np.array_equal(np.float32(acc.max), pos.max(0))
+                ):
                     rep.errors.append(f"{pw}: POSITION min/max differ from the data")
     rep.measures["skinned_nodes"] = len(skinned)
 
@@ -499,10 +537,13 @@ def _gltf_own_checks(path: Path, rep: ValidationReport) -> None:
 def register_cli(subparsers) -> None:
     """Add ``facerig validate FILE [--json]`` (exit 0 valid, 1 invalid; bad input raises
     :class:`InputError`, which the CLI turns into exit 2)."""
-    p = subparsers.add_parser("validate", help="validate an exported rig (USD or glTF) with every validator available",
-                              description="Validate a .usda/.usdc/.usdz/.glb/.gltf file: the format's own validators "
-                                          "that this machine has, facerig's skin checks and a skinning check. "
-                                          "Exit 0 when valid, 1 when not, 2 on bad input.")
+    p = subparsers.add_parser(
+        "validate",
+        help="validate an exported rig (USD or glTF) with every validator available",
+        description="Validate a .usda/.usdc/.usdz/.glb/.gltf file: the format's own validators "
+        "that this machine has, facerig's skin checks and a skinning check. "
+        "Exit 0 when valid, 1 when not, 2 on bad input.",
+    )
     p.add_argument("file", help="the file to validate")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.set_defaults(func=run_cli)

@@ -39,8 +39,8 @@ from scipy.spatial import cKDTree
 
 from facerig.conventions import FP_NAMES, ROOT_JOINT
 from facerig.errors import InputError
-from facerig.references.falloff import falloff_weights, nearest_gaps
 from facerig.mesh import FaceMesh
+from facerig.references.falloff import falloff_weights, nearest_gaps
 from facerig.references.package import Reference, influences_to_csr, top_k_influences
 
 METHODS = ("biharmonic", "geodesic", "gaussian")
@@ -276,7 +276,9 @@ def author_weights(
         patch[handles] = True
         patch_of = np.where(patch, own, -1)
         patch_of[handles] = np.arange(nf)
-        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(geo.T / (fp_support * gaps), 1.0)
+        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(
+            geo.T / (fp_support * gaps), 1.0
+        )
         w[:, 1:] = np.clip(w[:, 1:], 0.0, 1.0)
         w[:, 0] = np.clip(1.0 - w[:, 1:].sum(axis=1), 0.0, 1.0)
     # vertices off the skin: rigidly bound to their part's joint (root by default)
@@ -395,8 +397,13 @@ def author_reference(
     if missing:
         raise InputError(f"feature points lack the standard names {missing}", mesh.source)
     authored = author_weights(
-        mesh, feature_points, method, skin_parts=skin_parts, part_joints=part_joints,
-        max_influences=max_influences, **options,
+        mesh,
+        feature_points,
+        method,
+        skin_parts=skin_parts,
+        part_joints=part_joints,
+        max_influences=max_influences,
+        **options,
     )
     fp_names = authored.joint_names[1:]
     snapped = {n: mesh.vertices[h].copy() for n, h in zip(fp_names, authored.handle_vertices)}
@@ -415,7 +422,7 @@ def author_reference(
         up=up,
         units=units,
         meters_per_unit=meters_per_unit,
-        skin_parts=tuple(skin_parts if depth_parts is None else depth_parts),
+        depth_parts=tuple(skin_parts if depth_parts is None else depth_parts),
         description=description,
         credits=credits,
     )

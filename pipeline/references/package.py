@@ -21,9 +21,9 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse as sp
 
-from facerig.io.arrays import load_arrays, save_arrays
 from facerig.conventions import FP_NAMES, ROOT_JOINT
 from facerig.errors import InputError
+from facerig.io.arrays import load_arrays, save_arrays
 from facerig.io.atomic import atomic_write_text
 from facerig.mesh import FaceMesh
 
@@ -55,7 +55,7 @@ class Reference:
         Axis the face looks along and the up axis, as ``"+z"``, ``"+y"``.
     units : str
         Name of the length unit; ``meters_per_unit`` its size in metres.
-    skin_parts : tuple of str
+    depth_parts : tuple of str
         Parts used for the depth image (empty: all parts).
     """
 
@@ -71,7 +71,7 @@ class Reference:
     up: str = "+y"
     units: str = "unit"
     meters_per_unit: float = 1.0
-    skin_parts: tuple = ()
+    depth_parts: tuple = ()
     description: str = ""
     credits: str = ""
     path: Path | None = None
@@ -205,7 +205,7 @@ def load_reference(path: str | os.PathLike) -> Reference:
         up=manifest.get("up", "+y"),
         units=manifest.get("units", "unit"),
         meters_per_unit=float(manifest.get("meters_per_unit", 1.0)),
-        skin_parts=tuple(manifest.get("skin_parts", ())),
+        depth_parts=tuple(manifest.get("depth_parts", manifest.get("skin_parts", ()))),  # skin_parts: before 0.2
         description=manifest.get("description", ""),
         credits=manifest.get("credits", ""),
         path=root,
@@ -231,7 +231,7 @@ def reference_manifest(ref: Reference, rig_file: str = "rig.npz", extra: dict | 
         "meters_per_unit": ref.meters_per_unit,
         "facing": ref.facing,
         "up": ref.up,
-        "skin_parts": list(ref.skin_parts),
+        "depth_parts": list(ref.depth_parts),
         "max_influences": int(np.diff(ref.weights.indptr).max(initial=0)),
         "feature_points": {n: _round(ref.feature_points[n]) for n in ref.feature_points},
         "joints": [
@@ -249,7 +249,9 @@ def reference_manifest(ref: Reference, rig_file: str = "rig.npz", extra: dict | 
     return manifest
 
 
-def save_reference(ref: Reference, directory: str | os.PathLike, max_influences: int = 8, extra: dict | None = None) -> Path:
+def save_reference(
+    ref: Reference, directory: str | os.PathLike, max_influences: int = 8, extra: dict | None = None
+) -> Path:
     """Write ``ref`` as a reference package in ``directory`` (reproducible bytes)."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)

@@ -19,6 +19,7 @@ from facerig.pluginmanager import Registry, get_registry
 #: packages: each folder is a package itself or holds packages as sub-folders.
 REFERENCE_PATH_ENV = "FACERIG_REFERENCE_PATH"
 
+
 @dataclass(frozen=True)
 class ReferenceEntry:
     """A reference package the registry found (not loaded yet)."""
@@ -92,8 +93,9 @@ def reference_entries(registry: Registry | None = None) -> tuple[list[ReferenceE
             continue
         seen[ref.name] = origin
         variants = ("artist",) if "artist_skin" in ref.manifest else ()
-        entries.append(ReferenceEntry(ref.name, ref.kind, origin, Path(d), len(ref.feature_points),
-                                      ref.mesh.n_vertices, variants))
+        entries.append(
+            ReferenceEntry(ref.name, ref.kind, origin, Path(d), len(ref.feature_points), ref.mesh.n_vertices, variants)
+        )
     return entries, problems
 
 
@@ -102,7 +104,7 @@ def list_references() -> list[ReferenceEntry]:
     return reference_entries()[0]
 
 
-def resolve_reference(spec, target=None, *, facing=None, up=None, skin_parts=()):
+def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()):
     """The reference named by ``spec`` and, for ``"auto"``, the selection report.
 
     Parameters
@@ -112,7 +114,7 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, skin_parts=())
         artist's own skin of that package), a package directory, or ``"auto"``.
     target : FaceMesh, optional
         Needed by ``"auto"``: the reference whose frontal-depth descriptor is nearest wins.
-    facing, up, skin_parts
+    facing, up, depth_parts
         How to image the target for ``"auto"``.
 
     Returns
@@ -137,7 +139,7 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, skin_parts=())
 
         entries = list_references()
         refs = [load_reference(e.path) for e in entries]
-        selection = choose_reference(target, refs, facing=facing, up=up, skin_parts=skin_parts)
+        selection = choose_reference(target, refs, facing=facing, up=up, depth_parts=depth_parts)
         return next(r for r in refs if r.name == selection.chosen), selection
     path = Path(spec)
     if path.is_dir() or path.name == "reference.json" or os.sep in spec or (os.altsep and os.altsep in spec):
@@ -150,7 +152,9 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, skin_parts=())
             if not variant:
                 return ref, None
             if variant not in e.variants:
-                raise InputError(f"reference '{name}' has no variant '{variant}' (has: {', '.join(e.variants) or 'none'})")
+                raise InputError(
+                    f"reference '{name}' has no variant '{variant}' (has: {', '.join(e.variants) or 'none'})"
+                )
             from facerig.references.rig_import import artist_reference
 
             return artist_reference(ref), None

@@ -48,11 +48,13 @@ def _node_matrix(node) -> np.ndarray:
         return np.asarray(node.matrix, dtype=np.float64).reshape(4, 4).T  # column-major
     t = np.asarray(node.translation or (0, 0, 0), dtype=np.float64)
     x, y, z, w = node.rotation or (0, 0, 0, 1)
-    r = np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
+    r = np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
     s = np.asarray(node.scale or (1, 1, 1), dtype=np.float64)
     m = np.eye(4)
     m[:3, :3] = r * s
@@ -143,7 +145,13 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
             raise InputError("a skinned primitive lacks POSITION, JOINTS_0 or WEIGHTS_0", path)
         if prim.mode not in (None, 4):
             raise InputError(f"primitive mode {prim.mode} is not triangles", path)
-        key = (attrs.POSITION, attrs.JOINTS_0, attrs.WEIGHTS_0, getattr(attrs, "JOINTS_1", None), getattr(attrs, "WEIGHTS_1", None))
+        key = (
+            attrs.POSITION,
+            attrs.JOINTS_0,
+            attrs.WEIGHTS_0,
+            getattr(attrs, "JOINTS_1", None),
+            getattr(attrs, "WEIGHTS_1", None),
+        )
         if key not in seen:
             p = _accessor(gltf, path, attrs.POSITION, cache).astype(np.float64)
             j = [_accessor(gltf, path, attrs.JOINTS_0, cache)]
@@ -157,8 +165,11 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
             weights.append(np.hstack(w).astype(np.float64))
             offset += len(p)
         start, count = seen[key]
-        idx = (_accessor(gltf, path, prim.indices, cache).ravel().astype(np.int64) if prim.indices is not None
-               else np.arange(count))
+        idx = (
+            _accessor(gltf, path, prim.indices, cache).ravel().astype(np.int64)
+            if prim.indices is not None
+            else np.arange(count)
+        )
         tris.append(idx.reshape(-1, 3) + start)
         material = gltf.materials[prim.material].name if prim.material is not None and gltf.materials else None
         part_names.append(material or f"primitive{k}")
@@ -166,8 +177,11 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
     v = np.vstack(verts)
     m = world[node_i]  # glTF skinning ignores the mesh node's transform; the bind pose is in world space
     joint_nodes = list(skin.joints)
-    ibm = (_accessor(gltf, path, skin.inverseBindMatrices, cache).astype(np.float64).reshape(-1, 4, 4).transpose(0, 2, 1)
-           if skin.inverseBindMatrices is not None else None)
+    ibm = (
+        _accessor(gltf, path, skin.inverseBindMatrices, cache).astype(np.float64).reshape(-1, 4, 4).transpose(0, 2, 1)
+        if skin.inverseBindMatrices is not None
+        else None
+    )
     if ibm is not None:
         pos = np.array([np.linalg.inv(b)[:3, 3] for b in ibm])
     else:
@@ -178,9 +192,17 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
         p = parent[n]
         jparent.append(joint_nodes.index(p) if p in joint_nodes else -1)
     del m
-    return {"vertices": v, "triangles": np.vstack(tris), "joint_names": names, "joint_parents": jparent,
-            "joint_positions": pos, "influence_joints": np.vstack(joints), "influence_weights": np.vstack(weights),
-            "part_of_triangle": np.concatenate(parts), "part_names": tuple(part_names)}
+    return {
+        "vertices": v,
+        "triangles": np.vstack(tris),
+        "joint_names": names,
+        "joint_parents": jparent,
+        "joint_positions": pos,
+        "influence_joints": np.vstack(joints),
+        "influence_weights": np.vstack(weights),
+        "part_of_triangle": np.concatenate(parts),
+        "part_names": tuple(part_names),
+    }
 
 
 # -- UsdSkel --------------------------------------------------------------------------------
@@ -218,8 +240,13 @@ def read_usd_skin(path: str | os.PathLike) -> dict:
                 idx = np.asarray(mesh.GetFaceVertexIndicesAttr().Get(), dtype=np.int64)
                 starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
                 # fan triangulation of each polygon
-                fan = [np.stack([idx[starts[c >= k + 3]], idx[starts[c >= k + 3] + k + 1], idx[starts[c >= k + 3] + k + 2]], 1)
-                       for k in range(int(counts.max()) - 2) for c in [counts]]
+                fan = [
+                    np.stack(
+                        [idx[starts[c >= k + 3]], idx[starts[c >= k + 3] + k + 1], idx[starts[c >= k + 3] + k + 2]], 1
+                    )
+                    for k in range(int(counts.max()) - 2)
+                    for c in [counts]
+                ]
                 tris = np.vstack(fan)
                 geom_bind = np.asarray(skinning.GetGeomBindTransform(), dtype=np.float64).T
                 pts = pts @ geom_bind[:3, :3].T + geom_bind[:3, 3]
@@ -236,17 +263,30 @@ def read_usd_skin(path: str | os.PathLike) -> dict:
                 bind = np.asarray(skel.GetBindTransformsAttr().Get(), dtype=np.float64).transpose(0, 2, 1)
                 topo = sq.GetTopology()
                 parents = [int(topo.GetParent(i)) for i in range(len(names_tok))]
-                return {"vertices": pts, "triangles": tris, "joint_names": [str(t).split("/")[-1] for t in names_tok],
-                        "joint_parents": parents, "joint_positions": bind[:, :3, 3],
-                        "influence_joints": ji, "influence_weights": jw}
+                return {
+                    "vertices": pts,
+                    "triangles": tris,
+                    "joint_names": [str(t).split("/")[-1] for t in names_tok],
+                    "joint_parents": parents,
+                    "joint_positions": bind[:, :3, 3],
+                    "influence_joints": ji,
+                    "influence_weights": jw,
+                }
     raise InputError("USD file has no mesh bound to a UsdSkel skeleton", path)
 
 
 # -- the reference --------------------------------------------------------------------------
 
 
-def import_rig(path: str | os.PathLike, name: str, kind: str = "human", joint_map: dict | None = None,
-               feature_points: dict | None = None, facing: str = "+z", up: str = "+y") -> Reference:
+def import_rig(
+    path: str | os.PathLike,
+    name: str,
+    kind: str = "human",
+    joint_map: dict | None = None,
+    feature_points: dict | None = None,
+    facing: str = "+z",
+    up: str = "+y",
+) -> Reference:
     """A skinned glTF/GLB or UsdSkel rig as a :class:`~facerig.references.package.Reference`.
 
     Parameters
@@ -324,8 +364,13 @@ def import_rig(path: str | os.PathLike, name: str, kind: str = "human", joint_ma
     idx, val = top_k_influences(dense, k)
     part_names = tuple(rig.get("part_names", ("mesh",)))
     part = rig.get("part_of_triangle") if len(part_names) > 1 and len(set(part_names)) == len(part_names) else None
-    mesh = FaceMesh(rig["vertices"], rig["triangles"], part_of_triangle=part,
-                    part_names=part_names if part is not None else ("mesh",), source=str(path))
+    mesh = FaceMesh(
+        rig["vertices"],
+        rig["triangles"],
+        part_of_triangle=part,
+        part_names=part_names if part is not None else ("mesh",),
+        source=str(path),
+    )
     # feature points: the surface point nearest each non-root joint, unless given
     fps = {}
     nearest, *_ = mesh.trimesh.nearest.on_surface(positions[1:])
@@ -336,10 +381,19 @@ def import_rig(path: str | os.PathLike, name: str, kind: str = "human", joint_ma
     missing = [n for n in FP_NAMES if n not in fps]
     if missing:
         raise InputError(f"no joint maps to the standard feature points {missing} (use --joint-map)", path)
-    ref = Reference(name=name, kind=kind, mesh=mesh, feature_points=fps, joint_names=tuple(names),
-                    joint_parents=tuple(parents), joint_positions=positions,
-                    weights=influences_to_csr(idx, val, len(names)), facing=facing, up=up,
-                    description=f"imported from {path.name}")
+    ref = Reference(
+        name=name,
+        kind=kind,
+        mesh=mesh,
+        feature_points=fps,
+        joint_names=tuple(names),
+        joint_parents=tuple(parents),
+        joint_positions=positions,
+        weights=influences_to_csr(idx, val, len(names)),
+        facing=facing,
+        up=up,
+        description=f"imported from {path.name}",
+    )
     ref.check()
     return ref
 
@@ -363,7 +417,13 @@ def artist_reference(ref: Reference) -> Reference:
     index = {n: i for i, n in enumerate(names)}
     parents = tuple(-1 if j.get("parent") is None else index[j["parent"]] for j in joints)
     w = influences_to_csr(arrays["influence_joints"], arrays["influence_weights"], len(names))
-    out = replace(ref, name=f"{ref.name}:artist", joint_names=names, joint_parents=parents,
-                  joint_positions=np.asarray([j["position"] for j in joints], dtype=np.float64), weights=w)
+    out = replace(
+        ref,
+        name=f"{ref.name}:artist",
+        joint_names=names,
+        joint_parents=parents,
+        joint_positions=np.asarray([j["position"] for j in joints], dtype=np.float64),
+        weights=w,
+    )
     out.check()
     return out

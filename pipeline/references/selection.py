@@ -33,8 +33,8 @@ candidate: ``distance`` (:func:`descriptor_distance`) is the root mean square of
 normalized differences, the RMS difference of the depth grids over ``GRID_SCALE``, that of the
 relief grids over ``RELIEF_SCALE`` and each proportion's difference over its entry in
 ``PROPORTION_SCALES`` (each scale is about the difference between a human and a cartoon face,
-so 1.0 is a human-to-cartoon gap and every part counts alike); ``similarity`` is ``1 / (1 + distance / DISTANCE_SCALE)``; the most
-similar candidate wins (ties: by name).
+so 1.0 is a human-to-cartoon gap and every part counts alike); ``similarity`` is
+``1 / (1 + distance / DISTANCE_SCALE)``; the most similar candidate wins (ties: by name).
 """
 
 from __future__ import annotations
@@ -106,8 +106,15 @@ class Selection:
         }
 
 
-def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None = None, skin_parts=(),
-                     grid: int = GRID, resolution: int = RESOLUTION, nose_tip=None) -> np.ndarray:
+def depth_descriptor(
+    mesh: FaceMesh,
+    facing: str | None = None,
+    up: str | None = None,
+    depth_parts=(),
+    grid: int = GRID,
+    resolution: int = RESOLUTION,
+    nose_tip=None,
+) -> np.ndarray:
     """The compact frontal-depth descriptor of a face: ``(3 * grid * grid + 3,)`` float64.
 
     The first ``grid * grid`` values are the depth relative to the nose tip on a
@@ -124,7 +131,7 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     """
     from facerig.method.depth import frontal_depth
 
-    img = frontal_depth(mesh, resolution=resolution, facing=facing, up=up, skin_parts=skin_parts, framing="bbox")
+    img = frontal_depth(mesh, resolution=resolution, facing=facing, up=up, depth_parts=depth_parts, framing="bbox")
     mask = np.asarray(img.mask, dtype=bool)
     if mask.sum() < 16:
         raise InputError("the frontal depth image shows almost nothing of the face", mesh.source)
@@ -148,8 +155,8 @@ def depth_descriptor(mesh: FaceMesh, facing: str | None = None, up: str | None =
     rel = (full - full[r_n, c_n]) * to_width
     # eye openings are measured on the skin alone (the largest connected piece of the imaged
     # surface), so that a face with eyeballs and one without compare by their eyelids
-    skin_mask = largest_piece(mesh, skin_parts)
-    if skin_mask.all() and not skin_parts:
+    skin_mask = largest_piece(mesh, depth_parts)
+    if skin_mask.all() and not depth_parts:
         skin_depth, skin = depth, mask
     else:
         sub, _ = mesh.submesh(skin_mask)
@@ -207,7 +214,12 @@ def face_proportions(raw: np.ndarray, face: np.ndarray, holes: np.ndarray, nose:
     area = float((inner & openings).sum()) / side**2
     skin = fill_from_nearest(closed, openings | ~face)
     skin = ndimage.gaussian_filter(skin, side / 48.0, mode="nearest")
-    pts = np.array([[r_n - 0.2 * side] * 2 + [r_n] * 2, [c_m - 0.17 * side, c_m + 0.17 * side, c_m - 0.25 * side, c_m + 0.25 * side]])
+    pts = np.array(
+        [
+            [r_n - 0.2 * side] * 2 + [r_n] * 2,
+            [c_m - 0.17 * side, c_m + 0.17 * side, c_m - 0.25 * side, c_m + 0.25 * side],
+        ]
+    )
     eye_l, eye_r, cheek_l, cheek_r = ndimage.map_coordinates(skin, pts, order=1, mode="nearest")
     return np.array([area, 0.5 * (eye_l + eye_r), 0.5 * (cheek_l + cheek_r)])
 
@@ -243,8 +255,9 @@ def largest_piece(mesh: FaceMesh, parts=()) -> np.ndarray:
     return sel & (piece == int(np.argmax(sizes)))
 
 
-def nose_tip_candidates(mask: np.ndarray, depth: np.ndarray, max_candidates: int = NOSE_CANDIDATES,
-                        rows=(0.2, 0.9), strip: float = 0.12) -> np.ndarray:
+def nose_tip_candidates(
+    mask: np.ndarray, depth: np.ndarray, max_candidates: int = NOSE_CANDIDATES, rows=(0.2, 0.9), strip: float = 0.12
+) -> np.ndarray:
     """Nose-tip candidates: ``(K, 2)`` int pixels (row, col), the most prominent first.
 
     Candidates are the local minima of the lightly smoothed depth (points standing out towards
@@ -267,15 +280,25 @@ def nose_tip_candidates(mask: np.ndarray, depth: np.ndarray, max_candidates: int
     pit = mask & pits(depth, width, width / mask.shape[1])
     depth = fill_from_nearest(depth, pit)
     rr, cc = np.indices(mask.shape)
-    sel = mask & ~pit & (rr >= r0 + rows[0] * (r1 - r0)) & (rr <= r0 + rows[1] * (r1 - r0)) & (np.abs(cc - (c0 + c1) / 2) < strip * width)
+    sel = (
+        mask
+        & ~pit
+        & (rr >= r0 + rows[0] * (r1 - r0))
+        & (rr <= r0 + rows[1] * (r1 - r0))
+        & (np.abs(cc - (c0 + c1) / 2) < strip * width)
+    )
     if not sel.any():
         sel = mask
     smooth = ndimage.gaussian_filter(depth, width / 60)
     k = max(1, int(round(NOSE_RADIUS * width)))
     yy, xx = np.mgrid[-k : k + 1, -k : k + 1]
     prominence = ndimage.grey_closing(smooth, footprint=xx**2 + yy**2 <= k * k) - smooth
-    peaks = peak_local_max(np.where(sel, -smooth, -np.inf), min_distance=max(2, int(NOSE_SPACING * width)),
-                           labels=sel.astype(np.int32), exclude_border=False)
+    peaks = peak_local_max(
+        np.where(sel, -smooth, -np.inf),
+        min_distance=max(2, int(NOSE_SPACING * width)),
+        labels=sel.astype(np.int32),
+        exclude_border=False,
+    )
     if len(peaks) == 0:
         peaks = np.argwhere(sel & (smooth == smooth[sel].min()))[:1]
     order = np.lexsort((peaks[:, 1], peaks[:, 0], -prominence[peaks[:, 0], peaks[:, 1]]))
@@ -295,10 +318,15 @@ def descriptor_distance(a: np.ndarray, b: np.ndarray) -> float:
         raise InputError(f"a descriptor of {a.size} values does not fit method {DESCRIPTOR_METHOD}")
     g = (a.size - n) // 3  # cells of one grid
     diff = a - b
-    terms = np.concatenate([
-        [np.sqrt(np.mean(diff[: 2 * g] ** 2)) / GRID_SCALE, np.sqrt(np.mean(diff[2 * g : 3 * g] ** 2)) / RELIEF_SCALE],
-        diff[-n:] / np.asarray(PROPORTION_SCALES),
-    ])
+    terms = np.concatenate(
+        [
+            [
+                np.sqrt(np.mean(diff[: 2 * g] ** 2)) / GRID_SCALE,
+                np.sqrt(np.mean(diff[2 * g : 3 * g] ** 2)) / RELIEF_SCALE,
+            ],
+            diff[-n:] / np.asarray(PROPORTION_SCALES),
+        ]
+    )
     return float(np.sqrt(np.mean(terms**2)))
 
 
@@ -313,7 +341,7 @@ def own_descriptor(ref) -> np.ndarray:
     """The descriptor of a :class:`~facerig.references.package.Reference` computed now, with the window
     on its own nose tip (its ``nose_tip`` feature point) when it has one."""
     nose = (ref.feature_points or {}).get("nose_tip")
-    return depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, skin_parts=ref.skin_parts, nose_tip=nose)
+    return depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts, nose_tip=nose)
 
 
 def reference_descriptor(ref) -> np.ndarray:
@@ -351,15 +379,16 @@ def store_descriptor(directory: str | os.PathLike) -> dict:
     return manifest["descriptor"]
 
 
-def choose_reference(target: FaceMesh, candidates, facing: str | None = None, up: str | None = None,
-                     skin_parts=()) -> Selection:
+def choose_reference(
+    target: FaceMesh, candidates, facing: str | None = None, up: str | None = None, depth_parts=()
+) -> Selection:
     """Pick the candidate reference most similar to ``target``.
 
     Parameters
     ----------
     target : FaceMesh
     candidates : sequence of Reference
-    facing, up, skin_parts
+    facing, up, depth_parts
         How to image the target (as for :func:`facerig.method.depth.frontal_depth`).
 
     Returns
@@ -369,7 +398,7 @@ def choose_reference(target: FaceMesh, candidates, facing: str | None = None, up
     candidates = list(candidates)
     if not candidates:
         raise InputError("no reference to choose from (the registry found none)")
-    desc = depth_descriptor(target, facing=facing, up=up, skin_parts=skin_parts)
+    desc = depth_descriptor(target, facing=facing, up=up, depth_parts=depth_parts)
     scores = []
     for ref in candidates:
         dist = descriptor_distance(desc, reference_descriptor(ref))

@@ -54,10 +54,10 @@ class Skeleton:
             raise ValueError(f"skeleton has {n} names, {len(self.parents)} parents, {len(self.positions)} positions")
         if any(p < -1 or p >= n or p == i for i, p in enumerate(self.parents)):
             raise ValueError("a joint parent index is out of range")
-        self.order  # raises on a cycle
+        _ = self.order  # raises on a cycle
 
     @classmethod
-    def of(cls, rig) -> "Skeleton":
+    def of(cls, rig) -> Skeleton:
         """The skeleton of a rig (anything with ``joint_names/joint_parents/joint_positions``)."""
         if isinstance(rig, Skeleton):
             return rig
@@ -221,7 +221,9 @@ def linear_blend_skinning(points, joint_indices, joint_weights, skinning_matrice
 
 
 # -- poses ----------------------------------------------------------------------------------
-def random_pose(rig, rng, max_angle: float = 20.0, max_translation: float = 0.05, root_motion: bool = True) -> np.ndarray:
+def random_pose(
+    rig, rng, max_angle: float = 20.0, max_translation: float = 0.05, root_motion: bool = True
+) -> np.ndarray:
     """Random local joint transforms near the rest pose, for validation tests.
 
     Each joint keeps its rest offset from its parent and gets a rotation about its own origin
@@ -294,7 +296,11 @@ class JointAnimation:
         times = np.asarray(self.times, dtype=np.float64).ravel()
         f, a = len(times), len(names)
         t = np.asarray(self.translations, dtype=np.float64).reshape(f, a, 3)
-        r = np.zeros((f, a, 4)) + [0, 0, 0, 1] if self.rotations is None else np.asarray(self.rotations, dtype=np.float64).reshape(f, a, 4)
+        r = (
+            np.zeros((f, a, 4)) + [0, 0, 0, 1]
+            if self.rotations is None
+            else np.asarray(self.rotations, dtype=np.float64).reshape(f, a, 4)
+        )
         s = np.ones((f, a, 3)) if self.scales is None else np.asarray(self.scales, dtype=np.float64).reshape(f, a, 3)
         if f == 0 or a == 0:
             raise ValueError("an animation needs at least one time sample and one joint")
@@ -313,13 +319,13 @@ class JointAnimation:
         return len(self.times)
 
     @classmethod
-    def from_matrices(cls, joint_names, times, local_matrices) -> "JointAnimation":
+    def from_matrices(cls, joint_names, times, local_matrices) -> JointAnimation:
         """From local transforms ``(F, A, 4, 4)`` (no shear)."""
         t, q, s = decompose_trs(np.asarray(local_matrices, dtype=np.float64))
         return cls(tuple(joint_names), times, t, q, s)
 
     @classmethod
-    def from_offsets(cls, rig, times, offsets: dict) -> "JointAnimation":
+    def from_offsets(cls, rig, times, offsets: dict) -> JointAnimation:
         """Joints that translate away from their rest position: ``offsets`` maps a joint name
         to ``(F, 3)`` displacements (in the parent's frame, which at rest is the world's)."""
         sk = Skeleton.of(rig)
@@ -329,7 +335,10 @@ class JointAnimation:
         if unknown:
             raise ValueError(f"animation names joints the skeleton lacks: {unknown}")
         times = np.asarray(times, dtype=np.float64).ravel()
-        t = np.stack([rest[sk.names.index(n)] + np.asarray(offsets[n], dtype=np.float64).reshape(len(times), 3) for n in names], axis=1)
+        t = np.stack(
+            [rest[sk.names.index(n)] + np.asarray(offsets[n], dtype=np.float64).reshape(len(times), 3) for n in names],
+            axis=1,
+        )
         return cls(names, times, t)
 
     def local_matrices(self) -> np.ndarray:
