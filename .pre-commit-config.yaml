@@ -1,8 +1,14 @@
-# pre-commit install  -- runs ruff (lint with fixes, then format) on every commit
+# pre-commit install  -- runs the ruff of the test extras (pip install -e ".[dev]") on every commit
 repos:
-  - repo: https://github.com/astral-sh/ruff-pre-commit
-    rev: v0.8.6
+  - repo: local
     hooks:
-      - id: ruff
-        args: [--fix]
+      - id: ruff-check
+        name: ruff check
+        entry: ruff check --fix
+        language: system
+        types: [python]
       - id: ruff-format
+        name: ruff format
+        entry: ruff format
+        language: system
+        types: [python]
