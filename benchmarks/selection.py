@@ -31,7 +31,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from devkit.datasets import ict_model_path, shared_dir  # noqa: E402
 from facerig.mesh import FaceMesh  # noqa: E402
-from facerig.references.package import load_reference  # noqa: E402
+from facerig.references.package import read_reference_package  # noqa: E402
 from facerig.references.registry import list_references  # noqa: E402
 from facerig.references.selection import choose_reference  # noqa: E402
 
@@ -119,7 +119,7 @@ def main(argv=None):
     ap.add_argument("--json", default="benchmarks/results/selection.json")
     a = ap.parse_args(argv)
     o = a.seed_offset
-    refs = [load_reference(e.path) for e in list_references()]
+    refs = [read_reference_package(e.path) for e in list_references()]
     sets = {
         ("human", "makehuman"): lambda: makehuman_faces(a.n, 1000 + o, "human"),
         ("cartoon", "makehuman"): lambda: makehuman_faces(a.n, 2000 + o, "cartoon"),

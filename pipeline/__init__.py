@@ -26,7 +26,7 @@ _EXPORTS = {
     "InputError": "facerig.errors",
     "FaceMesh": "facerig.mesh",
     "Reference": "facerig.references.package",
-    "load_reference": "facerig.references.package",
+    "load_reference": "facerig.references.registry",
     "save_reference": "facerig.references.package",
     "LandmarkPairs": "facerig.result",
     "RigResult": "facerig.result",

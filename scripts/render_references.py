@@ -17,7 +17,7 @@ from PIL import Image, ImageDraw
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from facerig.outputs.preview import joint_colors, render_view  # noqa: E402
-from facerig.references.package import load_reference  # noqa: E402
+from facerig.references.package import read_reference_package  # noqa: E402
 
 
 def sheet(ref, joints, size=360):
@@ -50,7 +50,7 @@ def main(argv=None):
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     for r in a.references:
-        ref = load_reference(r)
+        ref = read_reference_package(r)
         p = out / f"{ref.name}.png"
         sheet(ref, a.joints.split(",")).save(p)
         print(p)

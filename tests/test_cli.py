@@ -109,11 +109,11 @@ def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
     import numpy as np
     import pygltflib
 
-    from facerig.references.package import load_reference
+    from facerig.references.package import read_reference_package
     from facerig.skinning.animation import save_animation
     from facerig.skinning.skeleton import JointAnimation
 
-    ref = load_reference(ref_dir)
+    ref = read_reference_package(ref_dir)
     chin = ref.joint_names.index("chin")
     rest = ref.joint_positions[chin] - ref.joint_positions[0]
     times = np.array([0.0, 0.5, 1.0])

@@ -8,7 +8,7 @@ from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.references.authoring import author_reference, author_weights, cotangent_laplacian
-from facerig.references.registry import find_reference
+from facerig.references.registry import load_reference
 
 
 def check_weights(w, n_joints):
@@ -91,7 +91,7 @@ def _jaw_side(artist):
 
 @pytest.mark.parametrize("name", ["human", "cartoon"])
 def test_builtin_weights_keep_lips_and_lids_apart(name):
-    ref = find_reference(name)
+    ref = load_reference(name)
     check_weights(ref.weights, len(ref.joint_names))
     w = ref.dense_weights
     j = {n: i for i, n in enumerate(ref.joint_names)}
@@ -100,13 +100,13 @@ def test_builtin_weights_keep_lips_and_lids_apart(name):
     gap = np.linalg.norm(fp["lip_upper"] - fp["lip_lower"])
     # which lip a vertex belongs to, independently of the authoring: the MPFB2 artist's own
     # weights (lower-lip bones hang under the jaw); the cartoon shares the human's topology
-    jaw_side = _jaw_side(find_reference("human:artist"))
+    jaw_side = _jaw_side(load_reference("human:artist"))
     lower = (np.linalg.norm(v - fp["lip_lower"], axis=1) < 0.8 * gap) & jaw_side
     upper = (np.linalg.norm(v - fp["lip_upper"], axis=1) < 0.8 * gap) & ~jaw_side
     assert lower.sum() >= 10 and upper.sum() >= 10
     assert w[lower, j["lip_upper"]].max() < 0.05
     assert w[upper, j["lip_lower"]].max() < 0.05
-    artist = find_reference("human:artist")
+    artist = load_reference("human:artist")
     aj = {n: i for i, n in enumerate(artist.joint_names)}
     for s in "lr":
         # the artist's lower-lid bone is orbicularis04, the upper-lid bone orbicularis03
@@ -123,18 +123,18 @@ def test_builtin_weights_keep_lips_and_lids_apart(name):
 
 
 def test_author_reference_roundtrip(tmp_path):
-    from facerig.references.package import load_reference, save_reference
+    from facerig.references.package import read_reference_package, save_reference
 
-    src = find_reference("cartoon")
+    src = load_reference("cartoon")
     ref = author_reference(src.mesh, src.feature_points, "again", "cartoon", skin_parts=("skin",))
     save_reference(ref, tmp_path / "again")
-    back = load_reference(tmp_path / "again")
+    back = read_reference_package(tmp_path / "again")
     assert back.joint_names == ("root", *FP_NAMES)
     np.testing.assert_allclose(back.dense_weights, ref.dense_weights, atol=1e-6)
 
 
 def test_author_errors():
-    src = find_reference("human")
+    src = load_reference("human")
     fp = dict(src.feature_points)
     del fp["chin"]
     with pytest.raises(InputError, match="chin"):
@@ -183,9 +183,9 @@ def test_cli_author(tmp_path):
     import json
 
     from facerig.cli.references import register_cli
-    from facerig.references.package import load_reference
+    from facerig.references.package import read_reference_package
 
-    src = find_reference("cartoon")
+    src = load_reference("cartoon")
     skin, _ = src.mesh.submesh(src.mesh.part_mask("skin"))
     obj = tmp_path / "toon.obj"
     skin.trimesh.export(obj)
@@ -210,7 +210,7 @@ def test_cli_author(tmp_path):
         ]
     )
     assert args.handler(args) == 0
-    ref = load_reference(out)
+    ref = read_reference_package(out)
     assert ref.kind == "cartoon" and ref.joint_names[0] == "root"
     check_weights(ref.weights, 21)
     # a second run refuses to overwrite; a bad FP file leaves nothing behind

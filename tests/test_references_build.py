@@ -44,8 +44,8 @@ def test_sample_face_rebuilds_identically_and_is_not_a_reference(tmp_path):
     assert built == (data_dir("samples") / "face.ply").read_bytes(), "committed samples/face.ply is out of date"
     # another identity on another topology than the human reference it is rigged from
     from facerig.method.load import load_mesh
-    from facerig.references.package import load_reference
+    from facerig.references.package import read_reference_package
 
     sample = load_mesh(data_dir("samples") / "face.ply")
-    human = load_reference(data_dir("references") / "human")
+    human = read_reference_package(data_dir("references") / "human")
     assert sample.n_vertices != human.mesh.n_vertices

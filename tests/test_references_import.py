@@ -9,7 +9,7 @@ import trimesh
 
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
-from facerig.references.package import load_reference
+from facerig.references.package import read_reference_package
 from facerig.references.rig_import import import_rig
 
 EXTRA = ("cheek_puff_l", "cheek_puff_r")
@@ -102,7 +102,7 @@ def test_glb_roundtrip_keeps_every_weight(tmp_path):
     from facerig.references.package import save_reference
 
     save_reference(ref, tmp_path / "pkg")
-    back = load_reference(tmp_path / "pkg")
+    back = read_reference_package(tmp_path / "pkg")
     assert np.abs(back.dense_weights - expect).max() <= 1e-6
     assert back.joint_names == tuple(names)
 
@@ -183,7 +183,7 @@ def test_cli_add(tmp_path):
     out = tmp_path / "pkg"
     args = ap.parse_args(["references", "add", str(glb), "--name", "studio", "--out", str(out)])
     assert args.handler(args) == 0
-    ref = load_reference(out)
+    ref = read_reference_package(out)
     assert ref.name == "studio"
     assert "descriptor" in json.loads((out / "reference.json").read_text())
     args = ap.parse_args(

@@ -9,7 +9,7 @@ import pytest
 from facerig.errors import InputError
 from facerig.io.resources import data_dir
 from facerig.io.schemas import schema_errors
-from facerig.references.package import load_reference
+from facerig.references.package import read_reference_package
 
 BUILTIN = ("human", "cartoon")
 
@@ -18,7 +18,7 @@ BUILTIN = ("human", "cartoon")
 def test_builtin_manifest_is_valid(name):
     manifest = json.loads((data_dir("references") / name / "reference.json").read_text())
     assert schema_errors(manifest, "reference") == []
-    ref = load_reference(data_dir("references") / name)
+    ref = read_reference_package(data_dir("references") / name)
     assert ref.name == name and ref.kind == name
     assert len(ref.feature_points) == 20
     assert ref.joint_names[0] == "root"
@@ -52,7 +52,7 @@ def test_bad_manifest_is_refused(tmp_path, how):
     shutil.copytree(src, d)
     (d / "reference.json").write_text(json.dumps(bad))
     with pytest.raises(InputError) as err:
-        load_reference(d)
+        read_reference_package(d)
     assert "\n" not in str(err.value) and "reference.json" in str(err.value)
 
 
@@ -60,7 +60,7 @@ def test_not_json_and_missing(tmp_path):
     d = tmp_path / "r"
     d.mkdir()
     with pytest.raises(InputError, match="no reference.json"):
-        load_reference(d)
+        read_reference_package(d)
     (d / "reference.json").write_text("{not json")
     with pytest.raises(InputError, match="invalid JSON"):
-        load_reference(d)
+        read_reference_package(d)

@@ -10,7 +10,7 @@ from devkit.helpers import anny_wheel
 from facerig.io.arrays import load_arrays, save_arrays
 from facerig.io.resources import data_dir
 from facerig.mesh import FaceMesh
-from facerig.references.package import load_reference
+from facerig.references.package import read_reference_package
 from facerig.references.registry import resolve_reference
 from facerig.references.selection import (
     choose_reference,
@@ -23,7 +23,7 @@ from facerig.references.selection import (
 
 
 def _refs():
-    return [load_reference(data_dir("references") / n) for n in ("human", "cartoon")]
+    return [read_reference_package(data_dir("references") / n) for n in ("human", "cartoon")]
 
 
 def _skin(ref):
@@ -58,7 +58,7 @@ def test_changed_rig_invalidates_the_cache(tmp_path):
     arrays = load_arrays(d / "rig.npz")
     arrays["vertices"] = arrays["vertices"] * [1.0, 1.4, 1.0]  # a longer face
     save_arrays(d / "rig.npz", arrays)
-    ref = load_reference(d)
+    ref = read_reference_package(d)
     stored = np.asarray(json.loads((d / "reference.json").read_text())["descriptor"]["values"])
     assert descriptor_distance(reference_descriptor(ref), stored) > 0.01
 

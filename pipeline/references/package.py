@@ -144,7 +144,7 @@ def _manifest_error(path, msg):
     return InputError(f"bad reference manifest: {msg}", path)
 
 
-def load_reference(path: str | os.PathLike) -> Reference:
+def read_reference_package(path: str | os.PathLike) -> Reference:
     """Read a reference package directory (or its ``reference.json``).
 
     Raises

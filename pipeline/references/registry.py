@@ -3,7 +3,7 @@
 References come from the ``facerig_references`` hook of every plugin (the built-in packages of
 ``references/`` through ``facerig.plugins.references``) and from the folders listed in
 ``$FACERIG_REFERENCE_PATH`` (``os.pathsep`` separated): :func:`reference_entries`,
-:func:`list_references`, :func:`resolve_reference` / :func:`find_reference` (a name, a
+:func:`list_references`, :func:`load_reference` / :func:`resolve_reference` (a name, a
 ``NAME:artist`` variant, a package directory, or ``auto``).
 """
 
@@ -68,7 +68,7 @@ def reference_entries(registry: Registry | None = None) -> tuple[list[ReferenceE
     folder, an invalid manifest or rig is reported by name and skipped.
     """
     from facerig.errors import InputError
-    from facerig.references.package import load_reference
+    from facerig.references.package import read_reference_package
 
     registry = registry or get_registry()
     found = [(d, registry.origin_of(plugin)) for plugin, d in registry.reference_dirs()]
@@ -81,7 +81,7 @@ def reference_entries(registry: Registry | None = None) -> tuple[list[ReferenceE
     entries, seen = [], {}
     for d, origin in found:
         try:
-            ref = load_reference(d)
+            ref = read_reference_package(d)
         except InputError as exc:
             problems.append(f"reference {Path(d).name} ({origin}): {exc}")
             continue
@@ -129,7 +129,7 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()
         Unknown name, unreadable package, or ``"auto"`` without a target.
     """
     from facerig.errors import InputError
-    from facerig.references.package import load_reference
+    from facerig.references.package import read_reference_package
 
     spec = os.fspath(spec) if spec is not None else "auto"
     if spec == "auto":
@@ -138,17 +138,17 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()
         from facerig.references.selection import choose_reference
 
         entries = list_references()
-        refs = [load_reference(e.path) for e in entries]
+        refs = [read_reference_package(e.path) for e in entries]
         selection = choose_reference(target, refs, facing=facing, up=up, depth_parts=depth_parts)
         return next(r for r in refs if r.name == selection.chosen), selection
     path = Path(spec)
     if path.is_dir() or path.name == "reference.json" or os.sep in spec or (os.altsep and os.altsep in spec):
-        return load_reference(path), None
+        return read_reference_package(path), None
     name, _, variant = spec.partition(":")
     entries, problems = reference_entries()
     for e in entries:
         if e.name == name:
-            ref = load_reference(e.path)
+            ref = read_reference_package(e.path)
             if not variant:
                 return ref, None
             if variant not in e.variants:
@@ -163,7 +163,7 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()
     raise InputError(f"unknown reference '{spec}' (known: {known}, or a package directory, or auto){hint}")
 
 
-def find_reference(name_or_path_or_auto, target=None, **options):
-    """The :class:`~facerig.references.package.Reference` named, found at a path, or chosen
-    automatically for ``target`` (see :func:`resolve_reference`)."""
-    return resolve_reference(name_or_path_or_auto, target, **options)[0]
+def load_reference(spec: str | os.PathLike):
+    """The :class:`~facerig.references.package.Reference` named by ``spec`` (a registered name,
+    ``NAME:artist``, or a package directory; see :func:`resolve_reference`)."""
+    return resolve_reference(spec)[0]

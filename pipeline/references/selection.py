@@ -362,10 +362,10 @@ def reference_descriptor(ref) -> np.ndarray:
 def store_descriptor(directory: str | os.PathLike) -> dict:
     """Compute the descriptor of the reference package in ``directory`` and store it in its
     ``reference.json`` (with the rig file's SHA-256, so that a changed rig invalidates it)."""
-    from facerig.references.package import MANIFEST, load_reference
+    from facerig.references.package import MANIFEST, read_reference_package
 
     directory = Path(directory)
-    ref = load_reference(directory)
+    ref = read_reference_package(directory)
     manifest = json.loads((directory / MANIFEST).read_text(encoding="utf-8"))
     values = own_descriptor(ref)
     manifest["descriptor"] = {
