@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import pygltflib as gl
 
-from facerig.hookspecs import hookimpl
+from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write, atomic_write_text
 from facerig.skinning.skeleton import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
 
@@ -233,5 +233,5 @@ class GltfExporter:
 
 
 @hookimpl
-def facerig_exporters():
+def facerig_exporters() -> list[Exporter]:
     return [GltfExporter()]

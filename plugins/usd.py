@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from facerig.hookspecs import hookimpl
+from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write
 from facerig.skinning.skeleton import (
     JointAnimation,
@@ -202,5 +202,5 @@ def _write_usdz(layer, tmp: Path, stem: str) -> None:
 
 
 @hookimpl
-def facerig_exporters():
+def facerig_exporters() -> list[Exporter]:
     return [UsdExporter()]

@@ -1,13 +1,14 @@
 """Built-in weight-transfer methods (paper, §3: both give similar results).
 
-A method takes the reference's dense ``(V_ref, J)`` weights, the three reference vertices of the
-triangle each target vertex landed in, the barycentric coordinates of the landing point and its
-distances to those vertices, and returns ``(V_target, J)`` weights (not yet pruned).
+Each is a :data:`facerig.hookspecs.WeightMethod`: it takes the reference's dense ``(V_ref, J)``
+weights, the three reference vertices of the triangle each target vertex landed in, the
+barycentric coordinates of the landing point and its distances to those vertices, and returns
+``(V_target, J)`` weights (not yet pruned).
 """
 
 import numpy as np
 
-from facerig.hookspecs import hookimpl
+from facerig.hookspecs import WeightMethod, hookimpl
 
 
 def barycentric(reference_weights, corners, barycentric, distances):
@@ -24,5 +25,5 @@ def inverse_distance(reference_weights, corners, barycentric, distances, power: 
 
 
 @hookimpl
-def facerig_weight_methods():
+def facerig_weight_methods() -> dict[str, WeightMethod]:
     return {"barycentric": barycentric, "idw": inverse_distance}
