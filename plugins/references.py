@@ -1,10 +1,8 @@
-"""Built-in reference rigs: the packages under ``references/`` (``human``, ``cartoon``).
-
-Registered through the ``facerig.references`` entry point exactly like a third-party package
-that ships its own references would be.
-"""
+"""Built-in reference rigs: the packages under ``references/`` (``cartoon``, ``human``)."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 from facerig.hookspecs import hookimpl
 from facerig.io.resources import data_dir
@@ -12,6 +10,6 @@ from facerig.references.package import MANIFEST
 
 
 @hookimpl
-def facerig_references():
+def facerig_references() -> list[Path]:
     root = data_dir("references")
     return sorted(p for p in root.iterdir() if (p / MANIFEST).is_file())

@@ -1,9 +1,14 @@
-"""The reference registry: built-ins, entry-point plugins, FACERIG_REFERENCE_PATH, broken ones."""
+"""The reference registry: built-ins, FACERIG_REFERENCE_PATH, precedence, broken packages.
+
+Reference packages shipped by entry-point plugins are tested with the other hooks, in
+tests/test_plugins.py.
+"""
 
 import argparse
 import json
+import logging
+import os
 import shutil
-import textwrap
 
 import pytest
 
@@ -11,7 +16,7 @@ from facerig.cli.references import register_cli
 from facerig.errors import InputError
 from facerig.io.resources import data_dir
 from facerig.pluginmanager import build_registry
-from facerig.references.registry import reference_entries, resolve_reference
+from facerig.references.registry import load_reference, reference_entries, resolve_reference
 
 
 def _copy_as(src_name, dst, new_name):
@@ -23,52 +28,12 @@ def _copy_as(src_name, dst, new_name):
 
 
 def test_builtins_are_listed():
-    entries, _ = reference_entries(build_registry())
-    by = {e.name: e for e in entries}
+    by = {e.name: e for e in reference_entries(build_registry()).entries}
     assert {"human", "cartoon"} <= set(by)
     assert by["human"].origin == "built-in" and by["human"].kind == "human"
     assert by["cartoon"].kind == "cartoon"
     assert by["human"].n_feature_points == 20 and by["human"].n_vertices > 1000
     assert by["human"].variants == ("artist",)
-
-
-def test_entry_point_plugin_and_broken_one(tmp_path, monkeypatch):
-    site = tmp_path / "site"
-    site.mkdir()
-    refs = _copy_as("cartoon", tmp_path / "toon2", "toon2")
-    (site / "studio_refs.py").write_text(
-        textwrap.dedent(f"""
-        from pathlib import Path
-        from facerig.hookspecs import hookimpl
-
-        @hookimpl
-        def facerig_references():
-            return [Path({str(refs)!r})]
-    """)
-    )
-    (site / "exploding_refs.py").write_text(
-        textwrap.dedent("""
-        from facerig.hookspecs import hookimpl
-
-        @hookimpl
-        def facerig_references():
-            raise RuntimeError("disk on fire")
-    """)
-    )
-    dist = site / "facerig_studio-1.0.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: facerig-studio\nVersion: 1.0\n")
-    (dist / "entry_points.txt").write_text(
-        "[facerig]\nstudio = studio_refs\nmissing = no_such_module_here\nexploding = exploding_refs\n"
-    )
-    monkeypatch.syspath_prepend(str(site))
-    reg = build_registry()
-    entries, problems = reference_entries(reg)
-    by = {e.name: e for e in entries}
-    assert "toon2" in by and by["toon2"].origin == "entry point (facerig-studio)"
-    assert {"human", "cartoon"} <= set(by)  # the broken ones stop nothing
-    assert any("'missing'" in p and "failed to load" in p for p in problems)
-    assert any("'exploding'" in p and "disk on fire" in p for p in problems)
 
 
 def test_reference_path(tmp_path, monkeypatch):
@@ -78,17 +43,39 @@ def test_reference_path(tmp_path, monkeypatch):
     bad = _copy_as("human", folder / "broken", "broken")
     (bad / "reference.json").write_text('{"name": "broken"}')
     single = _copy_as("cartoon", tmp_path / "solo", "solo")  # a package listed directly
-    import os
-
     monkeypatch.setenv("FACERIG_REFERENCE_PATH", os.pathsep.join([str(folder), str(single), str(tmp_path / "nowhere")]))
-    entries, problems = reference_entries(build_registry())
-    by = {e.name: e for e in entries}
+    listing = reference_entries(build_registry())
+    by = {e.name: e for e in listing.entries}
     assert by["hero"].origin == f"path ({folder})"
-    assert "solo" in by and "human" in by
-    assert any(p.startswith("reference broken") for p in problems)
-    assert any("nowhere" in p and "does not exist" in p for p in problems)
+    assert "solo" in by and by["human"].origin == "built-in"
+    assert any(p.startswith("reference broken") for p in listing.problems)
+    assert any("nowhere" in p and "does not exist" in p for p in listing.problems)
+    assert listing.warnings == ()
     ref, sel = resolve_reference("hero")
     assert ref.name == "hero" and sel is None
+
+
+def test_a_later_source_overrides_and_the_warning_names_both(tmp_path, monkeypatch, caplog):
+    first, second = tmp_path / "first", tmp_path / "second"
+    _copy_as("human", first / "human", "human")
+    _copy_as("cartoon", first / "hero", "hero")
+    _copy_as("human", second / "hero", "hero")
+    monkeypatch.setenv("FACERIG_REFERENCE_PATH", os.pathsep.join([str(first), str(second)]))
+    with caplog.at_level(logging.WARNING, logger="facerig"):
+        listing = reference_entries(build_registry())
+    by = {e.name: e for e in listing.entries}
+    assert by["human"].path == first / "human" and by["human"].origin == f"path ({first})"
+    assert by["hero"].path == second / "hero" and by["hero"].kind == "human"
+    builtin = data_dir("references") / "human"
+    assert listing.warnings == (
+        f"reference 'human' of FACERIG_REFERENCE_PATH folder {first} ({first / 'human'}) "
+        f"overrides the one of built-in plugin 'references' ({builtin})",
+        f"reference 'hero' of FACERIG_REFERENCE_PATH folder {second} ({second / 'hero'}) "
+        f"overrides the one of FACERIG_REFERENCE_PATH folder {first} ({first / 'hero'})",
+    )
+    assert [r.getMessage() for r in caplog.records] == list(listing.warnings)
+    assert load_reference("human").path == first / "human"
+    assert [e.name for e in listing.entries][:2] == ["cartoon", "human"]  # an override keeps its place
 
 
 def test_resolve_by_name_path_variant_and_errors(tmp_path):
@@ -105,6 +92,16 @@ def test_resolve_by_name_path_variant_and_errors(tmp_path):
         resolve_reference("cartoon:artist")
     with pytest.raises(InputError, match="needs the target"):
         resolve_reference("auto")
+    with pytest.raises(InputError, match="resolve_reference"):
+        load_reference("auto")
+
+
+def test_load_reference_is_the_public_one():
+    import facerig
+
+    assert facerig.load_reference is load_reference
+    assert load_reference("human").path == data_dir("references") / "human"
+    assert load_reference(data_dir("references") / "cartoon" / "reference.json").name == "cartoon"
 
 
 def test_cli_list(capsys, tmp_path, monkeypatch):
@@ -116,7 +113,7 @@ def test_cli_list(capsys, tmp_path, monkeypatch):
     doc = json.loads(capsys.readouterr().out)
     names = [r["name"] for r in doc["references"]]
     assert "human" in names and "cartoon" in names
-    assert any("missing" in p for p in doc["problems"])
+    assert any("missing" in p for p in doc["problems"]) and doc["warnings"] == []
     args = ap.parse_args(["references", "list"])
     assert args.handler(args) == 0
     out = capsys.readouterr()

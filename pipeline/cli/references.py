@@ -115,9 +115,11 @@ def _write_package(ref, out: Path) -> Path:
 def cmd_list(args) -> int:
     from facerig.references.registry import reference_entries
 
-    entries, problems = reference_entries()
+    listing = reference_entries()
+    entries, problems = listing.entries, listing.problems
     if args.json:
-        print(json.dumps({"references": [e.as_dict() for e in entries], "problems": problems}, indent=1))
+        doc = {"references": [e.as_dict() for e in entries], "problems": problems, "warnings": listing.warnings}
+        print(json.dumps(doc, indent=1))
         return 0
     rows = [("name", "kind", "origin", "FPs", "vertices")]
     rows += [
@@ -135,6 +137,8 @@ def cmd_list(args) -> int:
         print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
     for p in problems:
         print(f"skipped: {p}", file=sys.stderr)
+    for w in listing.warnings:
+        print(f"warning: {w}", file=sys.stderr)
     return 0
 
 

@@ -1,9 +1,10 @@
 """Step 8 -- export: write a rig through the exporter plugins, chosen by file suffix.
 
-Built-in exporters: ``facerig.plugins.usd`` (``.usda``, ``.usdc``, ``.usdz``) and ``facerig.plugins.gltf``
-(``.glb``, ``.gltf``). A third-party package adds a format by declaring an entry point in the
-``facerig.exporters`` group whose ``facerig_exporters()`` hook returns objects with ``name``,
-``suffixes`` and ``write(result, path, **options)``.
+Built-in exporters: ``facerig.plugins.usd`` (``.usda``, ``.usdc``, ``.usdz``) and
+``facerig.plugins.gltf`` (``.glb``, ``.gltf``). A third-party plugin adds a format, or takes over
+a suffix, through its ``facerig_exporters`` hook: a list of :class:`facerig.hookspecs.Exporter`
+(``name``, ``suffixes``, ``write(result, path, **options)``). Of two exporters claiming a suffix
+the later plugin's wins (:mod:`facerig.pluginmanager`).
 
 Units: a mesh whose file did not declare its unit is taken to be in centimetres
 (:data:`DEFAULT_METERS_PER_UNIT`), the unit of the ICT Face Model and of most face scans and
@@ -19,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from facerig.errors import InputError
+from facerig.hookspecs import Exporter
 
 #: Metres per mesh unit assumed when neither the mesh nor the caller says (centimetres).
 DEFAULT_METERS_PER_UNIT = 0.01
@@ -35,15 +37,11 @@ def resolve_meters_per_unit(result, meters_per_unit: float | None = None) -> flo
     return DEFAULT_METERS_PER_UNIT
 
 
-def known_suffixes() -> dict:
-    """``{suffix: exporter}`` of every registered exporter (the first registered wins)."""
+def known_suffixes() -> dict[str, Exporter]:
+    """``{suffix: exporter}``: the exporter each lower-case suffix is written with."""
     from facerig.pluginmanager import get_registry
 
-    table = {}
-    for exp in get_registry().exporters():
-        for suffix in exp.suffixes:
-            table.setdefault(suffix.lower(), exp)
-    return table
+    return get_registry().exporters()
 
 
 def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:

@@ -1,23 +1,36 @@
 """The reference registry: every reference package the plugins ship or the search path lists.
 
-References come from the ``facerig_references`` hook of every plugin (the built-in packages of
-``references/`` through ``facerig.plugins.references``) and from the folders listed in
-``$FACERIG_REFERENCE_PATH`` (``os.pathsep`` separated): :func:`reference_entries`,
-:func:`list_references`, :func:`load_reference` / :func:`resolve_reference` (a name, a
-``NAME:artist`` variant, a package directory, or ``auto``).
+Sources, in order: the built-in packages (``facerig.plugins.references``), the packages the
+third-party plugins' ``facerig_references`` hooks return (in plugin order, see
+:mod:`facerig.pluginmanager`), then the folders of ``$FACERIG_REFERENCE_PATH`` in the order
+listed. A later package of the same name overrides an earlier one, with a warning naming both:
+the rule every hook follows.
+
+:func:`load_reference` reads a reference by name (``"human"``), by name and variant
+(``"human:artist"``) or from a package directory; :func:`resolve_reference` also takes
+``"auto"`` (chosen for a target mesh) and returns the selection; :func:`reference_entries` and
+:func:`list_references` say what is registered.
 """
 
 from __future__ import annotations
 
+import logging
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from facerig.pluginmanager import Registry, get_registry
+from facerig.errors import InputError
+from facerig.pluginmanager import Registry, get_registry, override_message
 
 #: Environment variable listing folders (``os.pathsep`` separated) searched for reference
 #: packages: each folder is a package itself or holds packages as sub-folders.
 REFERENCE_PATH_ENV = "FACERIG_REFERENCE_PATH"
+
+if TYPE_CHECKING:
+    from facerig.references.package import Reference
+
+logger = logging.getLogger("facerig")
 
 
 @dataclass(frozen=True)
@@ -44,8 +57,38 @@ class ReferenceEntry:
         }
 
 
-def reference_path_dirs(value: str | None = None) -> list[Path]:
-    """Reference packages found in the folders of ``$FACERIG_REFERENCE_PATH`` (or ``value``)."""
+@dataclass(frozen=True)
+class ReferenceListing:
+    """What :func:`reference_entries` found.
+
+    Attributes
+    ----------
+    entries : tuple of ReferenceEntry
+        The usable references, one per name (the overriding one).
+    problems : tuple of str
+        What was skipped: a broken plugin, a missing folder, an invalid manifest or rig.
+    warnings : tuple of str
+        The overrides: of a plugin's descriptor, weight method or exporter suffix, and of a
+        reference name.
+    """
+
+    entries: tuple[ReferenceEntry, ...]
+    problems: tuple[str, ...]
+    warnings: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class _Source:
+    directory: Path
+    origin: str  # as ReferenceEntry.origin
+    label: str  # how a message names it
+
+
+def reference_path_dirs(value: str | None = None) -> list[tuple[Path, Path | None]]:
+    """``(folder, package directory)`` in ``$FACERIG_REFERENCE_PATH`` (or ``value``), in order.
+
+    A folder that does not exist gives ``(folder, None)``.
+    """
     from facerig.references.package import MANIFEST
 
     value = os.environ.get(REFERENCE_PATH_ENV, "") if value is None else value
@@ -61,47 +104,123 @@ def reference_path_dirs(value: str | None = None) -> list[Path]:
     return out
 
 
-def reference_entries(registry: Registry | None = None) -> tuple[list[ReferenceEntry], list[str]]:
-    """Every reference package from the plugins (built-in first) and the search path.
-
-    Returns the entries (first of each name wins) and the problems: a broken plugin, a missing
-    folder, an invalid manifest or rig is reported by name and skipped.
-    """
-    from facerig.errors import InputError
-    from facerig.references.package import read_reference_package
-
-    registry = registry or get_registry()
-    found = [(d, registry.origin_of(plugin)) for plugin, d in registry.reference_dirs()]
-    problems = list(dict.fromkeys(registry.problems))
+def _sources(registry: Registry, problems: list[str]) -> list[_Source]:
+    """Every reference package directory, in precedence order (later overrides)."""
+    found = [_Source(d, plugin.origin, plugin.label) for plugin, d in registry.reference_dirs()]
     for folder, d in reference_path_dirs():
         if d is None:
             problems.append(f"{REFERENCE_PATH_ENV}: folder {folder} does not exist")
         else:
-            found.append((d, f"path ({folder})"))
-    entries, seen = [], {}
-    for d, origin in found:
-        try:
-            ref = read_reference_package(d)
-        except InputError as exc:
-            problems.append(f"reference {Path(d).name} ({origin}): {exc}")
+            found.append(_Source(d, f"path ({folder})", f"{REFERENCE_PATH_ENV} folder {folder}"))
+    return found
+
+
+def _entry(source: _Source, problems: list[str]) -> ReferenceEntry | None:
+    from facerig.references.package import read_reference_package
+
+    try:
+        ref = read_reference_package(source.directory)
+    except Exception as exc:  # a broken package never stops the others
+        detail = str(exc) if isinstance(exc, InputError) else f"{exc.__class__.__name__}: {exc}"
+        problems.append(f"reference {source.directory.name} ({source.origin}): {detail}")
+        return None
+    variants = ("artist",) if "artist_skin" in ref.manifest else ()
+    n_fps, n_vertices = len(ref.feature_points), ref.mesh.n_vertices
+    return ReferenceEntry(ref.name, ref.kind, source.origin, source.directory, n_fps, n_vertices, variants)
+
+
+def reference_entries(registry: Registry | None = None) -> ReferenceListing:
+    """Every reference package from the plugins and the search path, the later of a name winning.
+
+    Parameters
+    ----------
+    registry : Registry, optional
+        The plugins to ask (default: the process-wide :func:`facerig.pluginmanager.get_registry`).
+
+    Returns
+    -------
+    ReferenceListing
+        The entries, with the registry's own problems and warnings and those met here; each
+        reference problem and override is also logged on the ``facerig`` logger.
+    """
+    registry = registry or get_registry()
+    problems: list[str] = []
+    warnings: list[str] = []
+    chosen: dict[str, tuple[ReferenceEntry, str]] = {}
+    for source in _sources(registry, problems):
+        entry = _entry(source, problems)
+        if entry is None:
             continue
-        except Exception as exc:  # a broken package never stops the others
-            problems.append(f"reference {Path(d).name} ({origin}): {exc.__class__.__name__}: {exc}")
-            continue
-        if ref.name in seen:
-            problems.append(f"reference {ref.name} ({origin}, {d}) is shadowed by the one from {seen[ref.name]}")
-            continue
-        seen[ref.name] = origin
-        variants = ("artist",) if "artist_skin" in ref.manifest else ()
-        entries.append(
-            ReferenceEntry(ref.name, ref.kind, origin, Path(d), len(ref.feature_points), ref.mesh.n_vertices, variants)
-        )
-    return entries, problems
+        label = f"{source.label} ({source.directory})"
+        if entry.name in chosen:
+            warnings.append(override_message("reference", entry.name, label, chosen[entry.name][1]))
+        chosen[entry.name] = (entry, label)
+    for message in problems + warnings:
+        logger.warning(message)
+    return ReferenceListing(
+        tuple(entry for entry, _ in chosen.values()),
+        tuple(registry.problems + problems),
+        tuple(registry.warnings + warnings),
+    )
 
 
 def list_references() -> list[ReferenceEntry]:
-    """The usable references (problems are in :func:`reference_entries`)."""
-    return reference_entries()[0]
+    """The usable references (their problems and overrides are in :func:`reference_entries`)."""
+    return list(reference_entries().entries)
+
+
+def _is_directory_spec(spec: str) -> bool:
+    path = Path(spec)
+    return path.is_dir() or path.name == "reference.json" or os.sep in spec or bool(os.altsep and os.altsep in spec)
+
+
+def load_reference(spec: str | os.PathLike) -> Reference:
+    """The reference named by ``spec``, or read from a package directory.
+
+    Parameters
+    ----------
+    spec : str or os.PathLike
+        A registered name (``"human"``), a name with a variant (``"human:artist"``: the
+        artist's own skin of that package), or a package directory (or its ``reference.json``).
+
+    Returns
+    -------
+    Reference
+
+    Raises
+    ------
+    InputError
+        Unknown name or variant, an unreadable package, or ``"auto"`` (choosing needs the
+        target: :func:`resolve_reference`).
+
+    Examples
+    --------
+    >>> from facerig import load_reference
+    >>> load_reference("human").kind
+    'human'
+    """
+    from facerig.references.package import read_reference_package
+
+    spec = os.fspath(spec)
+    if spec == "auto":
+        raise InputError("'auto' chooses a reference for a target mesh: use resolve_reference('auto', target)")
+    if _is_directory_spec(spec):
+        return read_reference_package(spec)
+    name, _, variant = spec.partition(":")
+    listing = reference_entries()
+    entry = next((e for e in listing.entries if e.name == name), None)
+    if entry is None:
+        known = ", ".join(e.name for e in listing.entries) or "none"
+        hint = f"; problems: {'; '.join(listing.problems)}" if listing.problems else ""
+        raise InputError(f"unknown reference '{spec}' (known: {known}; or a package directory){hint}")
+    ref = read_reference_package(entry.path)
+    if not variant:
+        return ref
+    if variant not in entry.variants:
+        raise InputError(f"reference '{name}' has no variant '{variant}' (has: {', '.join(entry.variants) or 'none'})")
+    from facerig.references.rig_import import artist_reference
+
+    return artist_reference(ref)
 
 
 def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()):
@@ -109,9 +228,8 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()
 
     Parameters
     ----------
-    spec : str or os.PathLike
-        A registered name (``"human"``), a name with a variant (``"human:artist"``: the
-        artist's own skin of that package), a package directory, or ``"auto"``.
+    spec : str or os.PathLike or None
+        What :func:`load_reference` takes, or ``"auto"`` (also None).
     target : FaceMesh, optional
         Needed by ``"auto"``: the reference whose frontal-depth descriptor is nearest wins.
     facing, up, depth_parts
@@ -126,44 +244,16 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()
     Raises
     ------
     InputError
-        Unknown name, unreadable package, or ``"auto"`` without a target.
+        What :func:`load_reference` raises, or ``"auto"`` without a target.
     """
-    from facerig.errors import InputError
-    from facerig.references.package import read_reference_package
-
     spec = os.fspath(spec) if spec is not None else "auto"
-    if spec == "auto":
-        if target is None:
-            raise InputError("--reference auto needs the target mesh to choose a reference")
-        from facerig.references.selection import choose_reference
+    if spec != "auto":
+        return load_reference(spec), None
+    if target is None:
+        raise InputError("choosing a reference automatically ('auto') needs the target mesh")
+    from facerig.references.package import read_reference_package
+    from facerig.references.selection import choose_reference
 
-        entries = list_references()
-        refs = [read_reference_package(e.path) for e in entries]
-        selection = choose_reference(target, refs, facing=facing, up=up, depth_parts=depth_parts)
-        return next(r for r in refs if r.name == selection.chosen), selection
-    path = Path(spec)
-    if path.is_dir() or path.name == "reference.json" or os.sep in spec or (os.altsep and os.altsep in spec):
-        return read_reference_package(path), None
-    name, _, variant = spec.partition(":")
-    entries, problems = reference_entries()
-    for e in entries:
-        if e.name == name:
-            ref = read_reference_package(e.path)
-            if not variant:
-                return ref, None
-            if variant not in e.variants:
-                raise InputError(
-                    f"reference '{name}' has no variant '{variant}' (has: {', '.join(e.variants) or 'none'})"
-                )
-            from facerig.references.rig_import import artist_reference
-
-            return artist_reference(ref), None
-    known = ", ".join(e.name for e in entries) or "none"
-    hint = f"; problems: {'; '.join(problems)}" if problems else ""
-    raise InputError(f"unknown reference '{spec}' (known: {known}, or a package directory, or auto){hint}")
-
-
-def load_reference(spec: str | os.PathLike):
-    """The :class:`~facerig.references.package.Reference` named by ``spec`` (a registered name,
-    ``NAME:artist``, or a package directory; see :func:`resolve_reference`)."""
-    return resolve_reference(spec)[0]
+    refs = [read_reference_package(e.path) for e in list_references()]
+    selection = choose_reference(target, refs, facing=facing, up=up, depth_parts=depth_parts)
+    return next(r for r in refs if r.name == selection.chosen), selection
