@@ -180,7 +180,7 @@ def test_failed_write_leaves_nothing(rig, tmp_path, monkeypatch):
 def test_bad_requests_are_input_errors(rig, tmp_path):
     with pytest.raises(InputError, match=r"known: .*\.glb.*\.usda"):
         export_rig(rig, tmp_path / "face.fbx")
-    with pytest.raises(InputError, match="max-influences"):
+    with pytest.raises(InputError, match="max_influences"):
         export_rig(rig, tmp_path / "face.usda", max_influences=0)
     anim = JointAnimation(("not_a_joint",), [0.0], np.zeros((1, 1, 3)))
     with pytest.raises(InputError, match="not_a_joint"):

@@ -77,7 +77,7 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
         raise InputError(f"unknown output format '{path.suffix or '(no suffix)'}' (known: {known})", path)
     mi = options.get("max_influences")
     if mi is not None and not (isinstance(mi, (int, np.integer)) and not isinstance(mi, bool) and mi >= 1):
-        raise InputError(f"--max-influences must be a positive integer, not {mi!r}", path)
+        raise InputError(f"max_influences must be a positive integer, not {mi!r}", path)
     anim = options.get("animation")
     if anim is not None:
         try:

@@ -134,7 +134,7 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()
     spec = os.fspath(spec) if spec is not None else "auto"
     if spec == "auto":
         if target is None:
-            raise InputError("--reference auto needs the target mesh to choose a reference")
+            raise InputError("reference 'auto' needs the target mesh to choose a reference")
         from facerig.references.selection import choose_reference
 
         entries = list_references()

@@ -380,7 +380,7 @@ def import_rig(
         fps[n] = np.asarray(p, dtype=np.float64)
     missing = [n for n in FP_NAMES if n not in fps]
     if missing:
-        raise InputError(f"no joint maps to the standard feature points {missing} (use --joint-map)", path)
+        raise InputError(f"no joint maps to the standard feature points {missing} (give a joint map)", path)
     ref = Reference(
         name=name,
         kind=kind,
