@@ -12,13 +12,21 @@ then :mod:`facerig.outputs` (export, preview, validate).
 
 Importing the package is cheap: the names below load their modules (and numpy, scipy,
 trimesh, pxr ...) on first use.
+
+facerig never prints: its messages go to the logger ``logging.getLogger("facerig")`` (modules
+log to its children, such as ``facerig.cli.main``), which has a ``NullHandler``; add a handler
+to see them.
 """
 
 from __future__ import annotations
 
 import importlib
+import logging
 
 from facerig._version import __version__
+
+# the library logs, the application decides what to show (the CLI: stderr, see facerig.cli)
+logging.getLogger("facerig").addHandler(logging.NullHandler())
 
 #: public name -> the module that defines it
 _EXPORTS = {
