@@ -1,22 +1,28 @@
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
+import textwrap
 from pathlib import Path
 
+import numpy as np
 import pytest
 import trimesh
 
 import facerig
 from devkit.procedural import procedural_head, procedural_reference
+from facerig.cli.common import join_axis_values
 from facerig.io.schemas import schema_errors
 from facerig.references.package import save_reference
 
 
-def run(*args):
+def run(*args, site=None):
+    """``python -m facerig *args``; ``site``: a folder of extra modules and dist-infos (plugins)."""
     # the command runs the very package these tests import (installed, or a source tree)
-    env = {**os.environ, "PYTHONPATH": str(Path(facerig.__file__).resolve().parent.parent)}
+    path = [str(site)] if site else []
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([*path, str(Path(facerig.__file__).resolve().parent.parent)])}
     return subprocess.run(
         [sys.executable, "-m", "facerig", *map(str, args)],
         capture_output=True,
@@ -100,11 +106,6 @@ def test_pin_file(tmp_path, ref_dir, target_obj):
     assert r.returncode == 2 and str(bad) in r.stderr
 
 
-def test_help_lists_the_commands():
-    r = run("--help")
-    assert r.returncode == 0 and "rig" in r.stdout and "demo" in r.stdout
-
-
 def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
     import numpy as np
     import pygltflib
@@ -149,8 +150,11 @@ def test_auto_reference_reports_every_candidate(tmp_path, target_obj):
 
 def test_demo_writes_every_format_and_a_preview(tmp_path):
     out = tmp_path / "demo"
-    r = run("demo", "--out", out, "--resolution", 256)
+    # a sequence this short finds too few landmarks on the surface: the rig warns
+    r = run("demo", "--out", out, "--resolution", 256, "--sequence", "gaussian:0.05,laplacian_gaussian:0.1")
     assert r.returncode == 0, r.stderr
+    assert "facerig: warning: only" in r.stderr and "registration is weak" in r.stderr
+    assert "warning" not in r.stdout and "wrote" in r.stdout  # the summary on stdout, warnings on stderr
     names = sorted(p.name for p in out.iterdir())
     assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json"} <= set(names)
     data = json.loads((out / "report.json").read_text())
@@ -176,3 +180,197 @@ def test_a_closed_pipe_is_not_an_internal_error(tmp_path):
     p.stdout.close()
     err = p.stderr.read().decode()
     assert p.wait() in (0, 141) and "internal error" not in err, err
+
+
+# -- options and messages -----------------------------------------------------------------------
+@pytest.mark.parametrize(
+    "argv,joined",
+    [
+        (["--facing", "-z", "--up", "-Y"], ["--facing=-z", "--up=-Y"]),
+        (["rig", "a.obj", "--facing", "+x"], ["rig", "a.obj", "--facing=+x"]),
+        (["--facing=-z", "--up", "+y"], ["--facing=-z", "--up=+y"]),
+        (["--facing", "--up", "-y"], ["--facing", "--up=-y"]),  # argparse then says --facing lacks its value
+        (["--facing", "-zz", "--out", "-x"], ["--facing", "-zz", "--out", "-x"]),
+        (["--facing"], ["--facing"]),
+        (["a.obj", "--", "--facing", "-z"], ["a.obj", "--", "--facing", "-z"]),
+    ],
+)
+def test_join_axis_values(argv, joined):
+    assert join_axis_values(argv) == joined
+
+
+def test_a_negative_axis_may_follow_as_its_own_word(tmp_path, ref_dir, target_obj):
+    # the head turned half a turn about x: it looks along -z, its top is at -y
+    turn = np.diag([1.0, -1.0, -1.0])
+    upright = trimesh.load(target_obj, process=False)
+    turned = tmp_path / "turned.obj"
+    trimesh.Trimesh(upright.vertices @ turn, upright.faces, process=False).export(turned)
+    rig = ("--reference", ref_dir, "--resolution", 160)
+    r = run("rig", target_obj, *rig, "--report", tmp_path / "upright.json")
+    assert r.returncode == 0, r.stderr
+    r = run("rig", turned, *rig, "--facing", "-z", "--up", "-y", "--report", tmp_path / "turned.json")
+    assert r.returncode == 0, r.stderr
+    upright, turned = (json.loads((tmp_path / f"{n}.json").read_text()) for n in ("upright", "turned"))
+    assert (turned["target"]["facing"], turned["target"]["up"]) == ("-z", "-y")
+    assert (turned["options"]["facing"], turned["options"]["up"]) == ("-z", "-y")
+    # read the right way round, the turned head is rigged as the upright one, turned
+    for name, p in upright["feature_points"].items():
+        np.testing.assert_allclose(turned["feature_points"][name], np.array(p) @ turn, atol=1e-6)
+
+
+def test_nothing_to_write_exits_2_with_one_line(target_obj):
+    r = run("rig", target_obj)
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.strip().splitlines() == ["facerig: error: nothing to write: give --report FILE and/or --out FILE"]
+
+
+def test_a_preview_that_is_not_png_exits_2_before_anything_is_written(tmp_path, ref_dir, target_obj):
+    preview, out = tmp_path / "preview.jpg", tmp_path / "face.glb"
+    r = run("rig", target_obj, "--reference", ref_dir, "--out", out, "--preview", preview)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(preview) in lines[0] and "PNG" in lines[0]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_quiet_prints_nothing_and_verbose_says_what_is_done(tmp_path, ref_dir, target_obj):
+    rig = ("rig", target_obj, "--reference", ref_dir, "--resolution", 160)
+    rep = tmp_path / "q.json"
+    r = run("-q", *rig, "--report", rep)  # a global option before the command ...
+    assert r.returncode == 0 and (r.stdout, r.stderr) == ("", "") and rep.is_file()
+    rep = tmp_path / "v.json"
+    r = run(*rig, "--report", rep, "-v")  # ... or after it
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith(f"rigged {target_obj}:")
+    info = [line for line in r.stderr.splitlines() if line.startswith("facerig: info: ")]
+    assert f"facerig: info: wrote {rep}" in info and any(line.startswith("facerig: info: steps: ") for line in info)
+    assert run("-q", "-v", "--version").returncode == 2  # one or the other
+
+
+@pytest.fixture()
+def failing_exporters(tmp_path):
+    """A third-party plugin (an entry point in group ``facerig``) whose ``.boom`` exporter fails
+    with a bug and whose ``.stop`` exporter is interrupted."""
+    site = tmp_path / "site"
+    site.mkdir()
+    (site / "failing_exporters.py").write_text(
+        textwrap.dedent("""
+        from facerig.hookspecs import hookimpl
+
+        class Failing:
+            def __init__(self, suffix, error):
+                self.name, self.suffixes, self.error = f"failing{suffix}", (suffix,), error
+
+            def write(self, result, path, **options):
+                raise self.error
+
+        @hookimpl
+        def facerig_exporters():
+            return [Failing(".boom", RuntimeError("the exporter has a bug")), Failing(".stop", KeyboardInterrupt())]
+    """)
+    )
+    dist = site / "failing_exporters-1.0.dist-info"
+    dist.mkdir()
+    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: failing-exporters\nVersion: 1.0\n")
+    (dist / "entry_points.txt").write_text("[facerig]\nfailing = failing_exporters\n")
+    return site
+
+
+def test_an_internal_error_is_one_line_and_debug_shows_the_traceback(tmp_path, ref_dir, target_obj, failing_exporters):
+    glb = tmp_path / "face.glb"
+    rig = ("rig", target_obj, "--reference", ref_dir, "--resolution", 160, "--out", glb, "--out", tmp_path / "x.boom")
+    r = run(*rig, site=failing_exporters)
+    assert r.returncode == 1 and r.stdout == ""
+    assert [line for line in r.stderr.splitlines() if not line.startswith("facerig: warning: ")] == [
+        "facerig: internal error: RuntimeError: the exporter has a bug (--debug shows the traceback)"
+    ]
+    assert not glb.exists()  # what the run wrote before the failure is removed
+    r = run("--debug", *rig, site=failing_exporters)
+    assert r.returncode == 1
+    assert "Traceback (most recent call last):" in r.stderr and 'failing_exporters.py", line' in r.stderr
+    assert r.stderr.strip().splitlines()[-1] == "facerig: internal error: RuntimeError: the exporter has a bug"
+
+
+def test_an_interrupt_exits_130(tmp_path, ref_dir, target_obj, failing_exporters):
+    r = run(
+        "rig",
+        target_obj,
+        "--reference",
+        ref_dir,
+        "--resolution",
+        160,
+        "--out",
+        tmp_path / "x.stop",
+        site=failing_exporters,
+    )
+    assert r.returncode == 130 and "Traceback" not in r.stderr
+
+
+def test_debug_shows_the_traceback_of_bad_input_too(tmp_path):
+    r = run("rig", tmp_path / "nope.obj", "--report", tmp_path / "r.json", "--debug")
+    assert r.returncode == 2 and "Traceback" in r.stderr and "facerig.errors.InputError" in r.stderr
+    assert r.stderr.strip().splitlines()[-1] == f"facerig: error: {tmp_path / 'nope.obj'}: file not found"
+
+
+def test_help_lists_every_command_on_one_line():
+    r = run("--help")
+    assert r.returncode == 0
+    for command in ("rig", "demo", "references", "validate"):
+        assert re.search(rf"^    {command} +\S", r.stdout, re.MULTILINE), r.stdout
+    assert "--debug" in r.stdout and "-q, --quiet" in r.stdout and "-v, --verbose" in r.stdout
+
+
+@pytest.mark.parametrize(
+    "command,shown",
+    [
+        (
+            "rig",
+            [
+                "--report FILE",
+                "--out FILE",
+                "--pin FILE",
+                "--preview FILE",
+                "--resolution N",
+                "(default: 512)",
+                "--facing AXIS",
+                "--max-influences N",
+                "(default: 8)",
+                "(default: auto)",
+                "(default: closest)",
+                "--facing -z",
+            ],
+        ),
+        ("demo", ["--out DIR", "(default: facerig-demo)", "(default: human)", "--resolution N"]),
+        ("references", ["list", "author", "add"]),
+        ("references list", ["--json"]),
+        ("references author", ["MESH", "--feature-points FILE", "--out DIR", "(default: biharmonic)", "(default: +z)"]),
+        ("references add", ["RIG", "--joint-map FILE", "--feature-points FILE", "--out DIR", "(default: +y)"]),
+        ("validate", ["FILE", "--json"]),
+    ],
+)
+def test_help_of_every_command_shows_metavars_and_defaults(command, shown):
+    r = run(*command.split(), "--help")
+    assert r.returncode == 0, r.stderr
+    text = " ".join(r.stdout.split())  # help lines wrap anywhere
+    missing = [s for s in shown if s not in text]
+    assert not missing, r.stdout
+    # no upper-cased destination as a metavar, no "(default: None)"
+    assert not re.search(r"--report REPORT|--out OUT|--pin PIN|MAX_INFLUENCES|WEIGHT_METHOD|default: None", text)
+
+
+def test_the_library_logs_and_never_prints():
+    import ast
+
+    root = Path(facerig.__file__).resolve().parent
+    printing = [
+        f"{path.relative_to(root)}:{node.lineno}"
+        for path in root.rglob("*.py")
+        if "cli" not in path.relative_to(root).parts
+        for node in ast.walk(ast.parse(path.read_text()))
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "print"
+    ]
+    assert printing == []
+    # without a handler of the application's, the library's records go nowhere (NullHandler)
+    code = "import logging, facerig; logging.getLogger('facerig.method').warning('unseen')"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stderr == ""

@@ -182,7 +182,7 @@ def test_cli_author(tmp_path):
     import argparse
     import json
 
-    from facerig.cli.references import register_cli
+    from facerig.cli.references import register
     from facerig.references.package import load_reference
 
     src = find_reference("cartoon")
@@ -192,7 +192,7 @@ def test_cli_author(tmp_path):
     fp_file = tmp_path / "fp.json"
     fp_file.write_text(json.dumps({"feature_points": {k: v.tolist() for k, v in src.feature_points.items()}}))
     ap = argparse.ArgumentParser()
-    register_cli(ap.add_subparsers())
+    register(ap.add_subparsers())
     out = tmp_path / "toon"
     args = ap.parse_args(
         [
@@ -209,13 +209,13 @@ def test_cli_author(tmp_path):
             str(out),
         ]
     )
-    assert args.handler(args) == 0
+    assert args.func(args) == 0
     ref = load_reference(out)
     assert ref.kind == "cartoon" and ref.joint_names[0] == "root"
     check_weights(ref.weights, 21)
     # a second run refuses to overwrite; a bad FP file leaves nothing behind
     with pytest.raises(InputError, match="not empty"):
-        args.handler(args)
+        args.func(args)
     fp_file.write_text('{"feature_points": {"nose_tip": [1, 2]}}')
     args = ap.parse_args(
         [
@@ -231,5 +231,5 @@ def test_cli_author(tmp_path):
         ]
     )
     with pytest.raises(InputError, match="nose_tip"):
-        args.handler(args)
+        args.func(args)
     assert not (tmp_path / "t2").exists()

@@ -173,16 +173,16 @@ def test_usdskel_roundtrip(tmp_path):
 def test_cli_add(tmp_path):
     import argparse
 
-    from facerig.cli.references import register_cli
+    from facerig.cli.references import register
 
     v, t, names, pos, joints, w = _rig(3)
     glb = tmp_path / "rig.glb"
     write_glb(glb, v, t, names, pos, joints, w)
     ap = argparse.ArgumentParser()
-    register_cli(ap.add_subparsers())
+    register(ap.add_subparsers())
     out = tmp_path / "pkg"
     args = ap.parse_args(["references", "add", str(glb), "--name", "studio", "--out", str(out)])
-    assert args.handler(args) == 0
+    assert args.func(args) == 0
     ref = load_reference(out)
     assert ref.name == "studio"
     assert "descriptor" in json.loads((out / "reference.json").read_text())
@@ -190,7 +190,7 @@ def test_cli_add(tmp_path):
         ["references", "add", str(tmp_path / "missing.glb"), "--name", "x", "--out", str(tmp_path / "none")]
     )
     with pytest.raises(InputError, match="not found"):
-        args.handler(args)
+        args.func(args)
     assert not (tmp_path / "none").exists()
 
 

@@ -7,7 +7,7 @@ import textwrap
 
 import pytest
 
-from facerig.cli.references import register_cli
+from facerig.cli.references import register
 from facerig.errors import InputError
 from facerig.io.resources import data_dir
 from facerig.pluginmanager import build_registry
@@ -108,19 +108,20 @@ def test_resolve_by_name_path_variant_and_errors(tmp_path):
 
 
 def test_cli_list(capsys, tmp_path, monkeypatch):
+    from facerig.cli.main import main
+
     monkeypatch.setenv("FACERIG_REFERENCE_PATH", str(tmp_path / "missing"))
     ap = argparse.ArgumentParser()
-    register_cli(ap.add_subparsers())
+    register(ap.add_subparsers())
     args = ap.parse_args(["references", "list", "--json"])
-    assert args.handler(args) == 0
+    assert args.func(args) == 0
     doc = json.loads(capsys.readouterr().out)
     names = [r["name"] for r in doc["references"]]
     assert "human" in names and "cartoon" in names
     assert any("missing" in p for p in doc["problems"])
-    args = ap.parse_args(["references", "list"])
-    assert args.handler(args) == 0
+    assert main(["references", "list"]) == 0  # the command line shows the warnings on stderr
     out = capsys.readouterr()
-    assert "human" in out.out and "built-in" in out.out and "skipped:" in out.err
+    assert "human" in out.out and "built-in" in out.out and "warning: skipped:" in out.err
 
 
 def test_facerig_references_command_through_the_main_cli(capsys):

@@ -8,9 +8,10 @@ from pxr import Usd, UsdSkel, Vt
 
 from devkit.clients import node_modules
 from devkit.rigs import make_rig
+from facerig.cli.validate import register
 from facerig.errors import InputError
 from facerig.outputs.export import export_rig
-from facerig.outputs.validate import register_cli, validate_file
+from facerig.outputs.validate import validate_file
 from facerig.plugins.gltf import build_gltf
 
 
@@ -199,7 +200,7 @@ def _cli(argv):
     import argparse
 
     parser = argparse.ArgumentParser(prog="facerig")
-    register_cli(parser.add_subparsers(dest="command"))
+    register(parser.add_subparsers(dest="command"))
     args = parser.parse_args(argv)
     return args.func(args)
 

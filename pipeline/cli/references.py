@@ -1,21 +1,21 @@
 """``facerig references list|author|add``: the reference registry on the command line.
 
-Wired into the main parser by ``register_cli(subparsers)``.
+Wired into the main parser by :func:`register`.
 """
 
 from __future__ import annotations
 
 import json
+import logging
 import os
 import shutil
-import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-
+from facerig.cli.common import AXIS_HELP, say
 from facerig.errors import InputError
-from facerig.io.schemas import read_json
+
+log = logging.getLogger(__name__)
 
 REFERENCE_HELP = "reference rig: a registered name (see `facerig references list`), a package directory, or auto"
 
@@ -25,9 +25,14 @@ def add_reference_argument(parser, default: str = "auto") -> None:
     parser.add_argument("--reference", default=default, metavar="NAME|PATH|auto", help=REFERENCE_HELP)
 
 
-def register_cli(subparsers) -> None:
+def register(subparsers) -> None:
     """Add the ``references`` command (with ``list``, ``author``, ``add``) to ``subparsers``."""
-    p = subparsers.add_parser("references", help="list, author and import reference rigs")
+    p = subparsers.add_parser(
+        "references",
+        help="list, author and import reference rigs",
+        description="The reference rigs facerig transfers from: list them, author one from a mesh and its "
+        "feature points, or import a skinned rig.",
+    )
     sub = p.add_subparsers(dest="references_command", metavar="{list,author,add}")
     sub.required = True
 
@@ -35,43 +40,61 @@ def register_cli(subparsers) -> None:
         "list", help="the references the registry finds (built-in, entry points, FACERIG_REFERENCE_PATH)"
     )
     ls.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    ls.set_defaults(func=cmd_list, handler=cmd_list)
+    ls.set_defaults(func=cmd_list)
 
     au = sub.add_parser(
         "author", help="make a reference from a mesh and its feature points (weights authored automatically)"
     )
-    au.add_argument("mesh", help="face mesh (OBJ, PLY, STL, OFF, glTF/GLB, USD)")
+    au.add_argument("mesh", metavar="MESH", help="face mesh (OBJ, PLY, STL, OFF, glTF/GLB, USD)")
     au.add_argument(
         "--feature-points",
         required=True,
-        metavar="FP.json",
-        help='{"feature_points": {"nose_tip": [x, y, z], ...}} in the mesh\'s coordinates',
+        metavar="FILE",
+        help='JSON {"feature_points": {"nose_tip": [x, y, z], ...}} in the mesh\'s coordinates',
     )
-    au.add_argument("--name", required=True)
-    au.add_argument("--kind", default="human", help="family: human, cartoon, ... (default human)")
+    au.add_argument("--name", required=True, help="the reference's name")
+    au.add_argument("--kind", default="human", help="family: human, cartoon, ...")
     au.add_argument("--out", required=True, metavar="DIR", help="package directory to write")
-    au.add_argument("--method", default="biharmonic", choices=("biharmonic", "geodesic", "gaussian"))
-    au.add_argument("--skin-parts", default="", help="comma-separated parts forming the skin (default: all)")
-    au.add_argument("--facing", default="+z")
-    au.add_argument("--up", default="+y")
-    au.set_defaults(func=cmd_author, handler=cmd_author)
+    au.add_argument(
+        "--method",
+        default="biharmonic",
+        choices=("biharmonic", "geodesic", "gaussian"),
+        help="how the skinning weights are authored",
+    )
+    au.add_argument(
+        "--skin-parts", default=None, metavar="PARTS", help="comma-separated parts forming the skin (default: all)"
+    )
+    au.add_argument("--facing", default="+z", metavar="AXIS", help=f"axis the face looks along: {AXIS_HELP}")
+    au.add_argument("--up", default="+y", metavar="AXIS", help="the face's up axis")
+    au.set_defaults(func=cmd_author)
 
     ad = sub.add_parser(
         "add", help="import a skinned glTF/GLB or UsdSkel rig as a reference (weights kept as they are)"
     )
-    ad.add_argument("rig", help="skinned .glb/.gltf or .usd/.usda/.usdc/.usdz")
-    ad.add_argument("--name", required=True)
-    ad.add_argument("--kind", default="human")
-    ad.add_argument("--out", required=True, metavar="DIR")
-    ad.add_argument("--joint-map", metavar="MAP.json", help='{"joint name": "feature point name", ...}')
-    ad.add_argument("--feature-points", metavar="FP.json", help="feature points that override those from joints")
-    ad.add_argument("--facing", default="+z")
-    ad.add_argument("--up", default="+y")
-    ad.set_defaults(func=cmd_add, handler=cmd_add)
+    ad.add_argument("rig", metavar="RIG", help="skinned .glb/.gltf or .usd/.usda/.usdc/.usdz")
+    ad.add_argument("--name", required=True, help="the reference's name")
+    ad.add_argument("--kind", default="human", help="family: human, cartoon, ...")
+    ad.add_argument("--out", required=True, metavar="DIR", help="package directory to write")
+    ad.add_argument(
+        "--joint-map",
+        metavar="FILE",
+        help='JSON {"joint name": "feature point name", ...}, needed when the joints do not carry the standard '
+        "feature-point names",
+    )
+    ad.add_argument(
+        "--feature-points", metavar="FILE", help="JSON feature points that override those taken from the joints"
+    )
+    ad.add_argument("--facing", default="+z", metavar="AXIS", help=f"axis the face looks along: {AXIS_HELP}")
+    ad.add_argument("--up", default="+y", metavar="AXIS", help="the face's up axis")
+    ad.set_defaults(func=cmd_add)
 
 
 def read_feature_points(path) -> dict:
     """``{"feature_points": {name: [x, y, z]}}`` (or the inner dict alone) as numpy points."""
+    import numpy as np
+
+    from facerig.io.schemas import read_json
+
     doc = read_json(path, "feature point file")
     fps = doc.get("feature_points", doc) if isinstance(doc, dict) else None
     if not isinstance(fps, dict) or not fps:
@@ -134,7 +157,7 @@ def cmd_list(args) -> int:
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
     for p in problems:
-        print(f"skipped: {p}", file=sys.stderr)
+        log.warning("skipped: %s", p)
     return 0
 
 
@@ -144,7 +167,7 @@ def cmd_author(args) -> int:
 
     mesh = load_mesh(args.mesh)
     fps = read_feature_points(args.feature_points)
-    parts = tuple(p for p in args.skin_parts.split(",") if p)
+    parts = tuple(p for p in (args.skin_parts or "").split(",") if p)
     ref = author_reference(
         mesh,
         fps,
@@ -157,8 +180,10 @@ def cmd_author(args) -> int:
         description=f"authored from {Path(args.mesh).name}",
     )
     out = _write_package(ref, Path(args.out))
-    print(
-        f"wrote reference '{ref.name}' ({ref.kind}, {mesh.n_vertices} vertices, {len(ref.joint_names)} joints) to {out}"
+    say(
+        args,
+        f"wrote reference '{ref.name}' ({ref.kind}, {mesh.n_vertices} vertices, {len(ref.joint_names)} joints) "
+        f"to {out}",
     )
     return 0
 
@@ -174,5 +199,5 @@ def cmd_add(args) -> int:
     from facerig.conventions import FP_NAMES
 
     extra = [n for n in ref.joint_names[1:] if n not in FP_NAMES]
-    print(f"wrote reference '{ref.name}' ({len(ref.joint_names)} joints, {len(extra)} extra) to {out}")
+    say(args, f"wrote reference '{ref.name}' ({len(ref.joint_names)} joints, {len(extra)} extra) to {out}")
     return 0
