@@ -22,6 +22,8 @@ from __future__ import annotations
 
 import importlib
 import logging
+import sys
+import types
 
 from facerig._version import __version__
 
@@ -41,6 +43,8 @@ _EXPORTS = {
     "RigOptions": "facerig.options",
     "rig_face": "facerig.rig",
     "load_mesh": "facerig.method.load",
+    "ingest": "facerig.ingest",
+    "IngestResult": "facerig.ingest",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
@@ -57,3 +61,16 @@ def __getattr__(name: str):
 
 def __dir__():
     return __all__
+
+
+class _Package(types.ModuleType):
+    """``facerig`` itself: importing the submodule ``facerig.ingest`` (which Python binds as an
+    attribute of the package) leaves ``facerig.ingest`` the function of that name."""
+
+    def __setattr__(self, name, value):
+        if isinstance(value, types.ModuleType) and _EXPORTS.get(name) == value.__name__ == f"facerig.{name}":
+            value = getattr(value, name)
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

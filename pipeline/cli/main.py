@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import json
 import logging
 import os
 import sys
@@ -23,7 +22,7 @@ import traceback
 from pathlib import Path
 
 from facerig import __version__
-from facerig.cli import references, validate
+from facerig.cli import batch, references, validate
 from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
 from facerig.errors import FacerigError, InputError
 
@@ -91,110 +90,25 @@ def _rig_kwargs(args) -> dict:
     return kw
 
 
-def _reference_for(spec: str, target=None, facing=None, up=None):
-    """The reference for ``--reference spec``: a package path, a registered name (``human``,
-    ``human:artist``) or ``auto`` (chosen for ``target``).
-
-    Returns ``(reference, path_or_None, candidates)``; ``candidates`` lists every reference's
-    score when ``auto`` chose (see :func:`facerig.references.registry.resolve_reference`).
-    """
-    from facerig.references.registry import resolve_reference
-
-    reference, selection = resolve_reference(str(spec), target, facing=facing, up=up)
-    path = str(reference.path) if reference.path is not None else None
-    log.info("reference '%s' (%s)", reference.name, path or "built-in")
-    if selection is None:
-        return reference, path, []
-    candidates = selection.as_dict()["candidates"]
-    log.info("chosen among %d references: %s", len(candidates), ", ".join(c["name"] for c in candidates))
-    return reference, path, candidates
-
-
-def _read_animation(path, reference, outputs):
-    """The joint animation in ``path``, checked against the reference and the outputs."""
-    from facerig.skinning.animation import load_animation
-
-    animation = load_animation(path)
-    unknown = sorted(set(animation.joint_names) - set(reference.joint_names))
-    if unknown:
-        raise InputError(f"animates joints the reference does not have: {unknown}", path)
-    if not outputs:
-        raise InputError("an animation is written into the --out files: give at least one --out", path)
-    return animation
-
-
-def _log_result(result) -> None:
-    """The rig's warnings, how long each step took (``-v``) and the options used (``-vv``)."""
-    for warning in result.warnings:
-        log.warning("%s", warning)
-    log.info("steps: %s", ", ".join(f"{step} {s:.2f} s" for step, s in result.timings.items()))
-    log.debug("options: %s", result.options)
-
-
-def _write_outputs(result, outputs, report_path, report_extra: dict, max_influences=None, animation=None) -> list:
-    """Write every output, then the report; on any failure remove what this run wrote."""
-    from facerig.io.atomic import atomic_write_text
-    from facerig.outputs.export import export_rig
-    from facerig.report import build_report
-
-    written = []
-    try:
-        for out in outputs:
-            written.extend(Path(w) for w in export_rig(result, out, max_influences=max_influences, animation=animation))
-        if report_path:
-            report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
-            atomic_write_text(report_path, json.dumps(report, indent=1) + "\n")
-            written.append(Path(report_path))
-    except BaseException:
-        for w in written:
-            w.unlink(missing_ok=True)
-        raise
-    for w in written:
-        log.info("wrote %s", w)
-    return written
-
-
-def _check_preview_path(path) -> None:
-    if Path(path).suffix.lower() != ".png":
-        raise InputError("the preview is a PNG picture: give a .png file name", path)
-
-
-def _write_preview(result, path) -> None:
-    from facerig.io.atomic import atomic_write
-    from facerig.outputs.preview import preview_rig
-
-    picture = preview_rig(result)
-    atomic_write(path, lambda tmp: picture.save(tmp, format="PNG"))
-    log.info("wrote %s", path)
-
-
 def cmd_rig(args) -> int:
-    from facerig.method.load import load_mesh
-    from facerig.rig import rig_face
+    from facerig.ingest import rig_file
 
     if not args.report and not args.out:
         raise InputError("nothing to write: give --report FILE and/or --out FILE")
-    if args.preview:
-        _check_preview_path(args.preview)
-    target = load_mesh(args.target)
-    log.info("target %s: %d vertices, %d triangles", args.target, target.n_vertices, target.n_triangles)
-    reference, ref_path, candidates = _reference_for(args.reference, target, args.facing, args.up)
+    if args.animation and not args.out:
+        raise InputError("an animation is written into the --out files: give at least one --out", args.animation)
     pin = references.read_feature_points(args.pin) if args.pin else None
-    animation = _read_animation(args.animation, reference, args.out) if args.animation else None
-    result = rig_face(target, reference, pin=pin, **_rig_kwargs(args))
-    if candidates:
-        object.__setattr__(result, "reference_candidates", candidates)
-    _log_result(result)
-    _write_outputs(
-        result,
+    rigged = rig_file(
+        args.target,
         args.out or [],
         args.report,
-        {"target_path": str(args.target), "reference_path": ref_path},
-        max_influences=args.max_influences,
-        animation=animation,
+        reference=args.reference,
+        pin=pin,
+        animation=args.animation,
+        preview=args.preview,
+        **_rig_kwargs(args),
     )
-    if args.preview:
-        _write_preview(result, args.preview)
+    result = rigged.result
     say(
         args,
         f"rigged {args.target}: {len(result.feature_points)} feature points, {len(result.landmarks)} landmarks, "
@@ -204,33 +118,26 @@ def cmd_rig(args) -> int:
 
 
 def cmd_demo(args) -> int:
+    from facerig.ingest import rig_file
     from facerig.io.resources import data_dir
     from facerig.method.load import load_mesh
     from facerig.outputs.export import known_suffixes
-    from facerig.rig import rig_face
 
     out = Path(args.out)
     t0 = time.perf_counter()
-    reference, ref_path, _ = _reference_for(args.reference)
     sample = data_dir("samples") / "face.ply"
     target = dataclasses.replace(
         load_mesh(sample), meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)"
     )
-    result = rig_face(target, reference, **_rig_kwargs(args))
-    _log_result(result)
     outputs = [out / f"face{s}" for s in (".glb", ".usda", ".usdc") if s in known_suffixes()]
-    _write_outputs(
-        result,
-        outputs,
-        out / "report.json",
-        {"target_path": None, "reference_path": ref_path},
-        max_influences=args.max_influences,
+    rigged = rig_file(
+        target, outputs, out / "report.json", reference=args.reference, preview=out / "preview.png", **_rig_kwargs(args)
     )
-    _write_preview(result, out / "preview.png")
+    result = rigged.result
     say(
         args,
         f"facerig demo: rigged the built-in sample face ({target.n_vertices} vertices) from reference "
-        f"'{reference.name}' in {time.perf_counter() - t0:.2f} s",
+        f"'{rigged.reference.reference.name}' in {time.perf_counter() - t0:.2f} s",
         f"  {len(result.landmarks)} landmarks, {len(result.feature_points)} feature points, {result.n_joints} joints",
         *(f"  wrote {o}" for o in [*outputs, out / "preview.png", out / "report.json"]),
     )
@@ -303,6 +210,7 @@ def build_parser() -> CommandParser:
     _register_demo(sub)
     references.register(sub)
     validate.register(sub)
+    batch.register(sub)
     return parser
 
 

@@ -1,0 +1,462 @@
+"""Rig one mesh file into its outputs, all or nothing: the single-file command and the ingest hook.
+
+:func:`rig_file` is what ``facerig rig`` runs: read the target, resolve the reference (``auto``
+chooses one), rig, and write every output, the report and the preview through one
+:class:`~facerig.outputs.transaction.StagedOutputs`, so that they appear together or not at all
+and a failure leaves every existing file as it was.
+
+:func:`ingest` is the hook a studio's ingest or publish step calls (and what ``facerig batch``
+runs for each asset): it writes ``<stem>.<format>`` for each format, ``<stem>.report.json`` and
+``<stem>.facerig-hash`` (the content hash of the inputs, see :mod:`facerig.batch.hashing`) into a
+folder, and it never raises for a bad asset: the :class:`IngestResult` says what happened.
+
+>>> from facerig import ingest                                        # doctest: +SKIP
+>>> result = ingest("scans/head.obj", "rigged/", formats=("glb",))   # doctest: +SKIP
+>>> result.status, result.outputs, result.error                      # doctest: +SKIP
+('ok', (PosixPath('rigged/head.glb'),), None)
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import logging
+import os
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+from facerig.errors import InputError
+
+log = logging.getLogger(__name__)
+
+#: What ``ingest`` writes beside the outputs: the report and the record of the inputs' hash.
+REPORT_SUFFIX = ".report.json"
+STAMP_SUFFIX = ".facerig-hash"
+PREVIEW_SUFFIX = ".png"
+
+STATUSES = ("ok", "skipped", "failed")
+
+
+# -- the reference -------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class ResolvedReference:
+    """The reference a rig uses: the package, where it came from, and how ``auto`` chose it.
+
+    ``candidates`` lists every reference's score when ``auto`` chose (empty otherwise).
+    """
+
+    reference: object
+    path: str | None
+    candidates: tuple = ()
+
+
+#: References loaded by this process, by identity and package content: the rigs of a batch
+#: share one object per reference, and with it the reference's cached depth images.
+_LOADED: dict[tuple, object] = {}
+
+
+def _package_fingerprint(directory: Path | None) -> tuple:
+    if directory is None:
+        return ()
+    try:
+        files = sorted(p for p in Path(directory).rglob("*") if p.is_file())
+        return tuple((str(p), p.stat().st_size, p.stat().st_mtime_ns) for p in files)
+    except OSError:
+        return (time.monotonic(),)  # unreadable now: never reuse
+
+
+def _shared(reference):
+    """The object this process already holds for ``reference`` (same package, unchanged)."""
+    w = reference.weights
+    key = (reference.name, reference.kind, w.shape, w.nnz, _package_fingerprint(reference.path))
+    return _LOADED.setdefault(key, reference)
+
+
+def resolve(spec="auto", target=None, facing=None, up=None) -> ResolvedReference:
+    """The reference for ``spec``: a package path, a registered name (``human``,
+    ``human:artist``) or ``auto`` (chosen for ``target``, which is then needed).
+
+    See :func:`facerig.references.registry.resolve_reference`; raises its :class:`InputError`.
+    """
+    from facerig.references.registry import resolve_reference
+
+    reference, selection = resolve_reference(str(spec), target, facing=facing, up=up)
+    reference = _shared(reference)
+    path = str(reference.path) if reference.path is not None else None
+    log.info("reference '%s' (%s)", reference.name, path or "built-in")
+    if selection is None:
+        return ResolvedReference(reference, path)
+    candidates = tuple(selection.as_dict()["candidates"])
+    log.info("chosen among %d references: %s", len(candidates), ", ".join(c["name"] for c in candidates))
+    return ResolvedReference(reference, path, candidates)
+
+
+# -- checks done before any work ------------------------------------------------------------
+
+
+def rig_option_names() -> frozenset[str]:
+    """The names of the method options :func:`facerig.rig_face` takes (``resolution``, ...)."""
+    import inspect
+
+    from facerig.rig import rig_face
+
+    params = inspect.signature(rig_face).parameters
+    return frozenset(n for n, p in params.items() if p.kind is p.KEYWORD_ONLY) - {"pin", "register_options"}
+
+
+def check_formats(formats: Iterable[str]) -> tuple[str, ...]:
+    """``formats`` as lower-case suffixes without the dot (``"glb"``, ``".USDC"`` -> ``"usdc"``).
+
+    Raises
+    ------
+    InputError
+        No format, or one no exporter writes.
+    """
+    from facerig.outputs.export import known_suffixes
+
+    if isinstance(formats, str):
+        formats = formats.split(",")
+    out = tuple(dict.fromkeys(f.strip().lstrip(".").lower() for f in formats if f.strip()))
+    if not out:
+        raise InputError("no output format given")
+    known = sorted(s.lstrip(".") for s in known_suffixes())
+    unknown = [f for f in out if f not in known]
+    if unknown:
+        raise InputError(f"unknown output format {', '.join(map(repr, unknown))} (known: {', '.join(known)})")
+    return out
+
+
+def check_outputs(outputs: Iterable, preview=None) -> None:
+    """Raise :class:`InputError` for an output no exporter writes, a file asked for twice or a
+    preview that is not a PNG: before the work starts."""
+    from facerig.outputs.export import known_suffixes
+
+    known = known_suffixes()
+    seen = set()
+    for out in outputs:
+        suffix = Path(out).suffix.lower()
+        if suffix not in known:
+            names = ", ".join(sorted(known)) or "none registered"
+            raise InputError(f"unknown output format '{Path(out).suffix or '(no suffix)'}' (known: {names})", out)
+        if Path(out).resolve() in seen:
+            raise InputError("the same output file is given twice", out)
+        seen.add(Path(out).resolve())
+    if preview is not None and Path(preview).suffix.lower() != PREVIEW_SUFFIX:
+        raise InputError("the preview is a PNG picture: give a .png file name", preview)
+
+
+# -- one file, all or nothing ----------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class RiggedFile:
+    """What :func:`rig_file` did: the rig, the reference, the report and the files written."""
+
+    result: object
+    reference: ResolvedReference
+    report: dict | None
+    written: tuple[Path, ...]
+
+
+def _read_animation(path, reference, outputs):
+    """The joint animation in ``path``, checked against the reference and the outputs."""
+    from facerig.skinning.animation import load_animation
+
+    animation = load_animation(path)
+    unknown = sorted(set(animation.joint_names) - set(reference.joint_names))
+    if unknown:
+        raise InputError(f"animates joints the reference does not have: {unknown}", path)
+    if not outputs:
+        raise InputError("an animation is written into the outputs: give at least one output file", path)
+    return animation
+
+
+def _log_result(result) -> None:
+    """The rig's warnings, how long each step took (INFO) and the options used (DEBUG)."""
+    for warning in result.warnings:
+        log.warning("%s", warning)
+    log.info("steps: %s", ", ".join(f"{step} {s:.2f} s" for step, s in result.timings.items()))
+    log.debug("options: %s", result.options)
+
+
+def _stage_rig(stage, result, outputs, report_path, report_extra, preview, animation, max_influences) -> dict | None:
+    """Write every output, the preview and the report into ``stage``; return the report."""
+    from facerig.io.atomic import atomic_write, atomic_write_text
+    from facerig.outputs.export import export_rig
+    from facerig.report import build_report
+
+    for out in outputs:
+        export_rig(result, stage.path(out), max_influences=max_influences, animation=animation)
+    if preview is not None:
+        from facerig.outputs.preview import preview_rig
+
+        picture = preview_rig(result)
+        atomic_write(stage.path(preview), lambda tmp: picture.save(tmp, format="PNG"))
+    if not report_path:
+        return None
+    report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
+    atomic_write_text(stage.path(report_path), json.dumps(report, indent=1) + "\n")
+    return report
+
+
+def rig_file(
+    target,
+    outputs: Iterable = (),
+    report=None,
+    *,
+    reference="auto",
+    pin: dict | None = None,
+    animation=None,
+    preview=None,
+    also: Callable | None = None,
+    **options,
+) -> RiggedFile:
+    """Rig the mesh file ``target`` into ``outputs``, ``report`` and ``preview``: all or nothing.
+
+    Parameters
+    ----------
+    target : path-like or FaceMesh
+        The mesh file (see :func:`facerig.load_mesh`), or a mesh already read.
+    outputs : iterable of path-like
+        The rigged face, one file per output; the suffix picks the format.
+    report, preview : path-like, optional
+        The rig report (JSON) and a preview picture (PNG).
+    reference : str or path-like
+        What :func:`resolve` takes (default ``"auto"``).
+    pin : dict, optional
+        ``{fp_name: xyz}`` feature points fixed where given.
+    animation : path-like, optional
+        Joint animation tracks (``animation.json``) to write into the outputs.
+    also : callable, optional
+        ``also(stage, rigged)`` stages more files in the same transaction, after the others
+        (``rigged`` is the :class:`RiggedFile` so far); they are renamed into place last.
+    **options
+        The method options of :func:`facerig.rig_face` (``resolution``, ``facing``, ...).
+
+    Returns
+    -------
+    RiggedFile
+
+    Raises
+    ------
+    InputError
+        A bad target, reference, option or output name. Nothing is written then, and no
+        existing file changes: every file is written to a hidden staging folder beside its
+        destination and all are renamed into place only once every one was written.
+    """
+    from facerig.mesh import FaceMesh
+    from facerig.method.load import load_mesh
+    from facerig.outputs.transaction import StagedOutputs
+    from facerig.rig import rig_face
+
+    outputs = [Path(o) for o in outputs]
+    check_outputs(outputs, preview)
+    given = isinstance(target, FaceMesh)
+    mesh = target if given else load_mesh(target)
+    log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
+    chosen = resolve(reference, mesh, options.get("facing"), options.get("up"))
+    motion = _read_animation(animation, chosen.reference, outputs) if animation else None
+    result = rig_face(mesh, chosen.reference, **({"pin": pin} if pin else {}), **options)
+    if chosen.candidates:
+        result = dataclasses.replace(result, reference_candidates=type(result.reference_candidates)(chosen.candidates))
+    _log_result(result)
+    extra = {"target_path": None if given else str(target), "reference_path": chosen.path}
+    with StagedOutputs() as stage:
+        doc = _stage_rig(stage, result, outputs, report, extra, preview, motion, options.get("max_influences"))
+        rigged = RiggedFile(result, chosen, doc, ())
+        if also is not None:
+            also(stage, rigged)
+        written = stage.commit()
+    for path in written:
+        log.info("wrote %s", path)
+    return dataclasses.replace(rigged, written=tuple(written))
+
+
+# -- the ingest hook -------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class IngestResult:
+    """What :func:`ingest` did with one asset.
+
+    Attributes
+    ----------
+    path : Path
+        The asset (the mesh file).
+    status : {"ok", "skipped", "failed"}
+        Rigged; left as it was because its inputs did not change since the outputs were written
+        (``resume=True``); or not rigged (``error`` says why).
+    outputs : tuple of Path
+        The rigged face files (a ``.gltf`` with its ``.bin``); empty on failure.
+    report : dict or None
+        The rig report (``schemas/rig-report.schema.json``); None on failure.
+    warnings : tuple of str
+        What went less well than it should (the report's warnings).
+    error : str or None
+        On failure, one line naming the file and the problem.
+    report_path, stamp_path : Path or None
+        ``<stem>.report.json`` and ``<stem>.facerig-hash`` beside the outputs.
+    inputs_hash : str or None
+        The content hash of the inputs (mesh and every file it references, reference
+        packages, options, formats, facerig's version).
+    seconds : float
+        Wall time spent on the asset.
+    """
+
+    path: Path
+    status: str
+    outputs: tuple[Path, ...] = ()
+    report: dict | None = None
+    warnings: tuple[str, ...] = ()
+    error: str | None = None
+    report_path: Path | None = None
+    stamp_path: Path | None = None
+    inputs_hash: str | None = None
+    seconds: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        """True unless the asset failed."""
+        return self.status != "failed"
+
+    @property
+    def reference(self) -> str | None:
+        """The name of the reference the rig came from."""
+        return (self.report or {}).get("reference", {}).get("name")
+
+
+def output_paths(path, out_dir, formats) -> tuple[list[Path], Path, Path]:
+    """``(outputs, report, stamp)``: where :func:`ingest` writes the asset ``path``."""
+    stem, out_dir = Path(path).stem, Path(out_dir)
+    outputs = [out_dir / f"{stem}.{f}" for f in formats]
+    return outputs, out_dir / f"{stem}{REPORT_SUFFIX}", out_dir / f"{stem}{STAMP_SUFFIX}"
+
+
+def _check_call(path, out_dir, reference, formats, options) -> tuple[str, ...]:
+    """The caller's mistakes, raised before the asset is touched."""
+    if not isinstance(path, (str, os.PathLike)) or not isinstance(out_dir, (str, os.PathLike)):
+        raise TypeError("ingest(path, out_dir, ...) takes a file path and a folder path")
+    unknown = sorted(set(options) - rig_option_names())
+    if unknown:
+        raise TypeError(f"ingest() got unknown method options {unknown} (known: {sorted(rig_option_names())})")
+    formats = check_formats(formats)
+    if Path(out_dir).exists() and not Path(out_dir).is_dir():
+        raise InputError("the output folder is a file", out_dir)
+    if os.fspath(reference) != "auto":
+        resolve(reference)  # an unknown name or a broken package: the same for every asset
+    return formats
+
+
+def _failure(path, exc: BaseException, stamp, t0: float, inputs_hash=None) -> IngestResult:
+    if isinstance(exc, InputError):
+        message = str(exc)
+    else:
+        log.debug("internal error on %s", path, exc_info=exc)
+        message = f"{path}: internal error: " + " ".join(f"{exc.__class__.__name__}: {exc}".split())
+    seconds = time.perf_counter() - t0
+    return IngestResult(Path(path), "failed", error=message, stamp_path=stamp, inputs_hash=inputs_hash, seconds=seconds)
+
+
+def skipped_result(path, out_dir, formats, record: dict, t0: float | None = None) -> IngestResult | None:
+    """The ``"skipped"`` result of ``path`` when its outputs in ``out_dir`` are those of the
+    inputs ``record`` (see :mod:`facerig.batch.hashing`), else None."""
+    from facerig.batch.hashing import read_stamp, stamp_is_current
+
+    t0 = time.perf_counter() if t0 is None else t0
+    outputs, report_path, stamp = output_paths(path, out_dir, formats)
+    if not stamp_is_current(stamp, record):
+        return None
+    try:
+        report = json.loads(report_path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    written = [stamp.parent / name for name in read_stamp(stamp)["outputs"]]
+    rig_files = (*outputs, *(p for p in written if p not in (*outputs, report_path)))
+    warnings = tuple(report.get("warnings", ()))
+    seconds = time.perf_counter() - t0
+    return IngestResult(
+        Path(path), "skipped", rig_files, report, warnings, None, report_path, stamp, record["hash"], seconds
+    )
+
+
+def ingest(
+    path, out_dir, reference="auto", formats=("glb", "usdc"), *, resume: bool = False, **options
+) -> IngestResult:
+    """Rig the asset ``path`` into the folder ``out_dir``; never raises for a bad asset.
+
+    Writes ``<stem>.<format>`` for each of ``formats``, ``<stem>.report.json`` (the rig report)
+    and, last, ``<stem>.facerig-hash`` (a JSON record of the content hash of every input and
+    of the files written), all through one transaction: on a failure nothing in ``out_dir``
+    changes.
+
+    Parameters
+    ----------
+    path : path-like
+        The mesh file (OBJ, PLY, STL, OFF, glTF/GLB, USD).
+    out_dir : path-like
+        The folder to write into (made if needed).
+    reference : str or path-like
+        A registered name, a package directory, or ``"auto"`` (default).
+    formats : iterable of str or str
+        Output formats by suffix (``("glb", "usdc")``, or ``"glb,usdc"``).
+    resume : bool
+        When True, an asset whose inputs did not change since the outputs in ``out_dir`` were
+        written (and whose outputs are still as written) is not rigged again: status
+        ``"skipped"``.
+    **options
+        Method options of :func:`facerig.rig_face` (``resolution``, ``facing``, ``up``,
+        ``max_influences``, ``framing``, ...).
+
+    Returns
+    -------
+    IngestResult
+        ``status`` ``"ok"``, ``"skipped"`` or ``"failed"`` (then ``error`` names the file and
+        the problem). Anything the asset causes, even a bug of facerig's, is a failed result.
+
+    Raises
+    ------
+    TypeError
+        An unknown method option, or paths of the wrong type.
+    InputError
+        An unknown format, a reference that cannot be loaded, or ``out_dir`` is a file: the
+        call itself is wrong, whatever the asset.
+    """
+    from facerig.batch.hashing import inputs_record, stage_stamp
+
+    t0 = time.perf_counter()
+    formats = _check_call(path, out_dir, reference, formats, options)
+    outputs, report_path, stamp = output_paths(path, out_dir, formats)
+    record = None
+    try:
+        record = inputs_record(path, reference, options, formats)
+        skipped = skipped_result(path, out_dir, formats, record, t0) if resume else None
+        if skipped is not None:
+            return skipped
+        rigged = rig_file(
+            path,
+            outputs,
+            report_path,
+            reference=reference,
+            also=lambda stage, _: stage_stamp(stage, stamp, record),
+            **options,
+        )
+    except Exception as exc:  # a bad asset, or a bug it triggers: that asset fails, the caller goes on
+        return _failure(path, exc, stamp, t0, record and record["hash"])
+    extras = [p for p in rigged.written if p not in (*outputs, report_path, stamp)]  # a .gltf's .bin
+    rig_files = tuple(p for p in [*outputs, *extras] if p in rigged.written)
+    return IngestResult(
+        Path(path),
+        "ok",
+        rig_files,
+        rigged.report,
+        tuple(rigged.result.warnings),
+        None,
+        report_path,
+        stamp,
+        record["hash"],
+        time.perf_counter() - t0,
+    )
