@@ -1,0 +1,211 @@
+"""Run a batch: find the assets, skip the unchanged ones, rig the rest, write the summary."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import logging
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from facerig import __version__
+from facerig.batch.sources import OPTION_TYPES, Asset, collect_assets
+from facerig.batch.summary import SUMMARY_VERSION, asset_entry, counts_of
+from facerig.errors import InputError
+
+log = logging.getLogger(__name__)
+
+SUMMARY_NAME = "summary.json"
+INDEX_NAME = "index.html"
+
+
+class Progress:
+    """What a batch tells its caller while it runs (the command line shows a progress bar);
+    every method does nothing here."""
+
+    def planned(self, total: int, skipped: int) -> None:
+        """The assets are known: ``total`` of them, ``skipped`` already up to date."""
+
+    def started(self, asset: Asset) -> None:
+        """``asset`` is being rigged (only known by the ``local`` scheduler)."""
+
+    def finished(self, entry: dict) -> None:
+        """An asset is done: its summary entry."""
+
+
+@dataclass(frozen=True)
+class _Plan:
+    assets: list
+    entries: dict  # index -> summary entry of the skipped assets
+    jobs: list
+
+
+def _check_options(options: dict) -> dict:
+    unknown = sorted(set(options) - set(OPTION_TYPES))
+    if unknown:
+        raise InputError(f"unknown method options {unknown} (known: {', '.join(OPTION_TYPES)})")
+    return dict(options)
+
+
+def _check_references(specs) -> dict:
+    """``{spec: reference record}`` of every reference the batch names (a bad one: InputError)."""
+    from facerig.batch.hashing import reference_record
+
+    return {spec: reference_record(spec) for spec in dict.fromkeys(specs)}
+
+
+def _plan(assets, dst: Path, reference, formats, options, force: bool, records: dict, progress: Progress) -> _Plan:
+    from facerig.batch.hashing import inputs_record
+    from facerig.batch.schedulers import Job
+    from facerig.ingest import skipped_result
+
+    entries, jobs = {}, []
+    for i, asset in enumerate(assets):
+        spec = asset.reference or reference
+        opts = {**options, **dict(asset.options)}
+        skipped = None
+        if not force:
+            try:
+                record = inputs_record(asset.path, spec, opts, formats, records[spec])
+            except OSError:  # unreadable: rigging it says so
+                record = None
+            skipped = record and skipped_result(asset.path, asset.out_dir(dst), formats, record)
+        if skipped:
+            entries[i] = asset_entry(asset, skipped, dst)
+        else:
+            out_dir = str(asset.out_dir(dst))
+            jobs.append(Job(i, str(asset.path), out_dir, spec, tuple(formats), tuple(sorted(opts.items()))))
+    progress.planned(len(assets), len(entries))
+    for i in sorted(entries):
+        progress.finished(entries[i])
+    return _Plan(assets, entries, jobs)
+
+
+def write_index(summary: dict, dst: Path) -> Path | None:
+    """``DST/index.html``: the review page of the batch, when this installation has it.
+
+    The page is written by :func:`facerig.outputs.review.write_batch_index`; without that
+    module there is no page (and None is returned).
+    """
+    if importlib.util.find_spec("facerig.outputs.review") is None:
+        return None
+    from facerig.outputs.review import write_batch_index
+
+    out = dst / INDEX_NAME
+    write_batch_index(summary, out)
+    return out
+
+
+def _write_summary(summary: dict, dst: Path) -> Path:
+    from facerig.io.atomic import atomic_write_text
+
+    return atomic_write_text(dst / SUMMARY_NAME, json.dumps(summary, indent=1) + "\n")
+
+
+def _destination(out) -> Path:
+    dst = Path(os.path.abspath(Path(out).expanduser()))
+    if dst.exists() and not dst.is_dir():
+        raise InputError("the output folder is a file", dst)
+    return dst
+
+
+def _make_destination(dst: Path) -> Path:
+    try:
+        dst.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot make the output folder ({exc.strerror or exc})", dst) from None
+    if not os.access(dst, os.W_OK | os.X_OK):
+        raise InputError("the output folder is not writable", dst)
+    return dst
+
+
+def run_batch(
+    sources,
+    out,
+    *,
+    reference: str = "auto",
+    formats=("glb", "usdc"),
+    workers: int = 1,
+    scheduler: str | None = None,
+    force: bool = False,
+    options: dict | None = None,
+    progress: Progress | None = None,
+) -> dict:
+    """Rig every asset of ``sources`` into ``out``; return the summary (also ``out/summary.json``).
+
+    Parameters
+    ----------
+    sources : iterable of path-like
+        Mesh files, folders (searched recursively) and manifests (see
+        :mod:`facerig.batch.sources`).
+    out : path-like
+        The output folder; it mirrors the sources' layout: ``<relative folder>/<stem>.<format>``,
+        ``<stem>.report.json`` and ``<stem>.facerig-hash`` for each asset.
+    reference : str
+        The reference of every asset a manifest does not give one: a name, a package path or
+        ``"auto"``.
+    formats : iterable of str or str
+        Output formats (``("glb", "usdc")`` or ``"glb,usdc"``).
+    workers : int
+        Processes to rig with (``scheduler`` ``"processes"``, the default for more than one).
+    scheduler : {"local", "processes", "tcp://HOST:PORT"}, optional
+        Where to rig (see :mod:`facerig.batch.schedulers`).
+    force : bool
+        Rig every asset again, even the unchanged ones.
+    options : dict, optional
+        Method options for every asset (a JSON manifest's own options win).
+    progress : Progress, optional
+        Told about each asset as it finishes.
+
+    Returns
+    -------
+    dict
+        The summary (``schemas/batch-summary.schema.json``).
+
+    Raises
+    ------
+    InputError
+        A bad invocation, found before any asset is rigged: no or unknown sources, a bad
+        manifest, an unknown format, option or reference, an output folder that cannot be
+        written, a Dask scheduler that cannot be reached.
+    """
+    from facerig.batch.schedulers import make_scheduler
+    from facerig.ingest import check_formats
+
+    t0 = time.perf_counter()
+    progress = progress or Progress()
+    formats = check_formats(formats)
+    options = _check_options(options or {})
+    engine = make_scheduler(scheduler, workers)
+    dst = _destination(out)
+    assets = collect_assets(sources, dst)
+    records = _check_references(a.reference or reference for a in assets)
+    with engine:
+        _make_destination(dst)
+        plan = _plan(assets, dst, reference, formats, options, force, records, progress)
+        entries = dict(plan.entries)
+        started = (lambda job: progress.started(assets[job.index])) if plan.jobs else None
+        for job, result in engine.run(plan.jobs, started):
+            entries[job.index] = asset_entry(assets[job.index], result, dst)
+            progress.finished(entries[job.index])
+    ordered = [entries[i] for i in range(len(assets))]
+    summary = {
+        "summary_version": SUMMARY_VERSION,
+        "facerig_version": __version__,
+        "destination": str(dst),
+        "sources": [str(Path(os.path.abspath(s))) for s in sources],
+        "reference": str(reference),
+        "formats": list(formats),
+        "options": options,
+        "scheduler": engine.name,
+        "workers": engine.workers,
+        "force": bool(force),
+        "counts": counts_of(ordered),
+        "seconds": round(time.perf_counter() - t0, 3),
+        "assets": ordered,
+    }
+    _write_summary(summary, dst)
+    write_index(summary, dst)
+    return summary

@@ -1,0 +1,201 @@
+"""Where a batch's assets are rigged: in this process, in a pool of local processes, or as the
+tasks of a Dask distributed cluster.
+
+Each scheduler is a context manager (entering it checks that it can run: a Dask cluster is
+reached then) whose :meth:`run` takes :class:`Job` s and yields ``(job, result)`` as each
+finishes, in the order they finish. A job is :func:`facerig.ingest` of one asset, which never
+raises for a bad asset; the schedulers add what only they can see: a worker process that died.
+
+- ``local``: one asset after the other, here.
+- ``processes``: a :class:`concurrent.futures.ProcessPoolExecutor` of N processes (started
+  fresh, ``spawn``). When a process dies (killed, out of memory), the assets it may have been
+  rigging are given to a new pool, once; an asset that meets a dying process again fails.
+- ``tcp://HOST:PORT``: each asset a task of the Dask scheduler there (``pip install
+  "facerig[dask]"``). The workers need facerig installed and must see the sources and the
+  output folder at the same paths (a shared file system). A task whose worker dies is run
+  again on another by Dask itself (the scheduler's ``distributed.scheduler.allowed-failures``,
+  3 by default); once those are used up the asset fails.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing
+import uuid
+from collections import Counter
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+from facerig.errors import InputError
+
+log = logging.getLogger(__name__)
+
+#: How often an asset is given to a new process pool after the process rigging it died.
+PROCESS_RETRIES = 1
+#: Seconds to wait for a Dask scheduler to answer.
+DASK_CONNECT_TIMEOUT = 20
+
+
+@dataclass(frozen=True)
+class Job:
+    """One asset to rig, as a worker needs it (plain, picklable values)."""
+
+    index: int
+    path: str
+    out_dir: str
+    reference: str
+    formats: tuple
+    options: tuple = ()  # (name, value), sorted
+
+
+def run_job(job: Job):
+    """Rig one asset (what every scheduler's workers run): :func:`facerig.ingest`."""
+    from facerig.ingest import ingest
+
+    try:
+        return ingest(job.path, job.out_dir, job.reference, job.formats, **dict(job.options))
+    except Exception as exc:  # the worker sees other references or options than the batch checked
+        return _died(job, " ".join(f"{exc.__class__.__name__}: {exc}".split()))
+
+
+def _died(job: Job, why: str):
+    from facerig.ingest import IngestResult
+
+    return IngestResult(Path(job.path), "failed", error=f"{job.path}: {why}")
+
+
+class LocalScheduler:
+    """Rig the assets one after the other, in this process."""
+
+    name = "local"
+    workers = 1
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return None
+
+    def run(self, jobs: Iterable[Job], started: Callable | None = None) -> Iterator:
+        for job in jobs:
+            if started is not None:
+                started(job)
+            yield job, run_job(job)
+
+
+class ProcessScheduler(LocalScheduler):
+    """Rig the assets in a pool of ``workers`` local processes."""
+
+    name = "processes"
+
+    def __init__(self, workers: int):
+        self.workers = int(workers)
+
+    def _round(self, jobs: list[Job], attempts: Counter) -> Iterator:
+        """One pool over ``jobs``: yields finished jobs, and ``(job, None)`` for those to retry."""
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+        from concurrent.futures.process import BrokenProcessPool
+
+        ctx = multiprocessing.get_context("spawn")
+        pool = ProcessPoolExecutor(max_workers=min(self.workers, len(jobs)), mp_context=ctx)
+        try:
+            futures = {pool.submit(run_job, job): job for job in jobs}
+            for future in as_completed(futures):
+                job = futures[future]
+                try:
+                    yield job, future.result()
+                except BrokenProcessPool:
+                    attempts[job] += 1
+                    if attempts[job] > PROCESS_RETRIES:
+                        yield job, _died(job, "the worker process died while rigging it (out of memory?)")
+                    else:
+                        log.warning("a worker process died: %s is rigged again", job.path)
+                        yield job, None
+        finally:
+            pool.shutdown(wait=False, cancel_futures=True)
+
+    def run(self, jobs: Iterable[Job], started: Callable | None = None) -> Iterator:
+        pending, attempts = list(jobs), Counter()
+        while pending:
+            retry = []
+            for job, result in self._round(pending, attempts):
+                if result is None:
+                    retry.append(job)
+                else:
+                    yield job, result
+            pending = sorted(retry, key=lambda j: j.index)
+
+
+class DaskScheduler(LocalScheduler):
+    """Rig each asset as a task of the Dask distributed scheduler at ``address``."""
+
+    def __init__(self, address: str):
+        self.name = self.address = address
+        self.workers = None
+        self._client = None
+
+    def __enter__(self):
+        try:
+            from distributed import Client
+        except ImportError:
+            raise InputError(f"{self.address}: a Dask scheduler needs Dask: pip install 'facerig[dask]'") from None
+        try:
+            self._client = Client(self.address, timeout=DASK_CONNECT_TIMEOUT, set_as_default=False)
+        except (OSError, TimeoutError) as exc:
+            raise InputError(f"{self.address}: cannot reach the Dask scheduler ({exc})") from None
+        self.workers = len(self._client.scheduler_info().get("workers", {}))
+        log.info("Dask scheduler %s: %d workers", self.address, self.workers)
+        return self
+
+    def __exit__(self, *exc):
+        if self._client is not None:
+            self._client.close()
+            self._client = None
+
+    def run(self, jobs: Iterable[Job], started: Callable | None = None) -> Iterator:
+        from distributed import as_completed
+
+        run_id = uuid.uuid4().hex[:12]
+        futures = {}
+        for job in jobs:
+            key = f"facerig-ingest-{run_id}-{job.index}"
+            futures[self._client.submit(run_job, job, key=key, pure=False)] = job
+        try:
+            for future in as_completed(futures, loop=self._client.loop):
+                job = futures[future]
+                try:
+                    yield job, future.result()
+                except Exception as exc:  # the task could not run: KilledWorker, facerig missing on a worker
+                    why = " ".join(f"{exc.__class__.__name__}: {exc}".split())
+                    yield job, _died(job, f"the Dask task failed ({why})")
+        finally:
+            self._client.cancel(list(futures))
+
+
+SCHEDULERS = ("local", "processes", "tcp://HOST:PORT")
+
+
+def make_scheduler(spec: str | None, workers: int = 1):
+    """The scheduler for ``--scheduler spec --workers N`` (not entered yet).
+
+    ``spec`` None picks ``local`` for one worker and ``processes`` for more.
+
+    Raises
+    ------
+    InputError
+        An unknown scheduler, fewer than one worker, or several workers for ``local``.
+    """
+    workers = int(workers)
+    if workers < 1:
+        raise InputError(f"--workers must be at least 1, not {workers}")
+    spec = spec or ("local" if workers == 1 else "processes")
+    if spec == "local":
+        if workers > 1:
+            raise InputError("the local scheduler rigs one asset at a time: use --scheduler processes for --workers N")
+        return LocalScheduler()
+    if spec == "processes":
+        return ProcessScheduler(workers)
+    if spec.startswith("tcp://") and len(spec) > len("tcp://"):
+        return DaskScheduler(spec)
+    raise InputError(f"unknown scheduler '{spec}' (known: {', '.join(SCHEDULERS)})")
