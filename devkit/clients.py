@@ -40,3 +40,10 @@ def bpy_python() -> str:
     cand = os.environ.get("FACERIG_BPY_PYTHON") or str(REPO / ".tools" / "bpy-venv" / "bin" / "python")
     require(Path(cand).is_file(), f"no Python with bpy at {cand} (.ci/clients.sh, or set FACERIG_BPY_PYTHON)")
     return cand
+
+
+def require_module(name: str, install: str) -> None:
+    """Skip (fail in CI) unless the Python module ``name`` is importable; ``install`` says how."""
+    import importlib.util
+
+    require(importlib.util.find_spec(name) is not None, f"Python module {name} is not installed ({install})")
