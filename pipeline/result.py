@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.sparse as sp
 
 from facerig.mesh import FaceMesh
 from facerig.references.package import top_k_influences
+
+if TYPE_CHECKING:
+    from facerig.options import RigOptions
 
 
 @dataclass(frozen=True, eq=False)
@@ -37,6 +41,93 @@ class LandmarkPairs:
         return np.isfinite(self.source_3d).all(1) & np.isfinite(self.target_3d).all(1)
 
 
+@dataclass(frozen=True)
+class StepSummary:
+    """What one step of the descriptor sequence found: its label (``"gaussian(0.1)"``), the
+    basins of each image, the mutually matched basins and the landmark pairs it added."""
+
+    step: str
+    source_basins: int
+    target_basins: int
+    matched: int
+    added: int
+
+    def as_dict(self) -> dict:
+        return {
+            "step": self.step,
+            "source_basins": self.source_basins,
+            "target_basins": self.target_basins,
+            "matched": self.matched,
+            "added": self.added,
+        }
+
+
+@dataclass(frozen=True)
+class FramingHypothesis:
+    """One nose-tip hypothesis of the target's framing and how it scored.
+
+    ``center`` and ``half_size`` are the window (canonical coordinates); ``residual`` and
+    ``feature_point_agreement`` are ``None`` when there was only one hypothesis to score.
+    """
+
+    center: tuple[float, float]
+    half_size: float
+    residual: float | None
+    feature_point_agreement: float | None
+    chosen: bool
+
+    def as_dict(self) -> dict:
+        return {
+            "center": list(self.center),
+            "half_size": self.half_size,
+            "residual": self.residual,
+            "feature_point_agreement": self.feature_point_agreement,
+            "chosen": self.chosen,
+        }
+
+
+@dataclass(frozen=True)
+class Quality:
+    """Signals the method reports about itself.
+
+    Attributes
+    ----------
+    landmarks, landmarks_on_surface : int
+        Landmark pairs found, and those lying on both surfaces (not the frame's).
+    steps : tuple of StepSummary
+        Per step of the descriptor sequence.
+    reference_framing, target_framing : str
+        How each depth image was framed (``"face"``, or ``"bbox"`` when no face front was found).
+    target_hypotheses : tuple of FramingHypothesis
+        The target's framing hypotheses (empty with ``"bbox"`` framing).
+    projection_median, projection_p95 : float
+        Median and 95th percentile of the dense step's projection distance, over the
+        reference's bounding-box diagonal.
+    """
+
+    landmarks: int
+    landmarks_on_surface: int
+    steps: tuple[StepSummary, ...]
+    reference_framing: str
+    target_framing: str
+    target_hypotheses: tuple[FramingHypothesis, ...]
+    projection_median: float
+    projection_p95: float
+
+    def as_dict(self) -> dict:
+        """The ``quality`` of the rig report (the steps are reported with the landmarks)."""
+        return {
+            "landmarks": self.landmarks,
+            "landmarks_on_surface": self.landmarks_on_surface,
+            "framing": {
+                "reference": self.reference_framing,
+                "target": self.target_framing,
+                "target_hypotheses": [h.as_dict() for h in self.target_hypotheses],
+            },
+            "dense_projection_distance": {"median": self.projection_median, "p95": self.projection_p95},
+        }
+
+
 @dataclass(frozen=True, eq=False)
 class RigResult:
     """A rigged target face.
@@ -60,11 +151,18 @@ class RigResult:
     landmarks : LandmarkPairs
     timings : dict of str to float
         Seconds per stage.
-    warnings : list of str
-    quality : dict
+    warnings : tuple of str
+    quality : Quality or None
         Signals the method reports about itself (landmark counts per step, residuals).
-    options : dict
-        The options used (for the report and for reproducibility).
+    options : RigOptions or None
+        The options used, with the target's facing and up axes as resolved (for the report and
+        for reproducibility).
+    reference_kind : str
+    reference_candidates : tuple of dict
+        With an automatic choice of reference: every candidate and its score (the report's
+        ``reference_candidates``); attach with ``dataclasses.replace``.
+    up, facing : str
+        The target's up and facing axes.
     """
 
     mesh: FaceMesh
@@ -76,11 +174,11 @@ class RigResult:
     weights: sp.csr_matrix
     landmarks: LandmarkPairs
     timings: dict = field(default_factory=dict)
-    warnings: list = field(default_factory=list)
-    quality: dict = field(default_factory=dict)
-    options: dict = field(default_factory=dict)
+    warnings: tuple = ()
+    quality: Quality | None = None
+    options: RigOptions | None = None
     reference_kind: str = ""
-    reference_candidates: list = field(default_factory=list)
+    reference_candidates: tuple = ()
     up: str = "+y"
     facing: str = "+z"
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import time
 import weakref
 from contextlib import contextmanager
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -17,20 +18,26 @@ from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.depth import (
     DepthImage,
-    _bbox_framing,
     canonical_mesh,
     frame_candidates,
     frontal_depth,
     render_depth,
     with_resolution,
 )
-from facerig.method.descriptors import Step, parse_sequence
 from facerig.method.orient import orientation
-from facerig.method.register import RegisterOptions, feature_point_agreement, register, registration_residual, warp_2d
-from facerig.method.transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
+from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
+from facerig.method.transfer import (
+    SurfaceHits,
+    Warp3D,
+    closest_points,
+    fit_warp_3d,
+    snap_to_surface,
+    spherical_projection,
+)
+from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
 from facerig.references.package import Reference, influences_to_csr, top_k_influences
-from facerig.result import RigResult
+from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
 
 _REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
 
@@ -88,17 +95,8 @@ def choose_hypothesis(agreement, residual) -> int:
 
 
 def target_depth(
-    target: FaceMesh,
-    reference: Reference,
-    resolution: int,
-    facing,
-    up,
-    depth_parts,
-    framing: str,
-    descriptors: dict,
-    options: RegisterOptions,
-    max_candidates: int = 3,
-):
+    target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, max_candidates: int = 3
+) -> tuple[DepthImage, tuple[FramingHypothesis, ...]]:
     """The target's depth image, framed by the nose-tip hypothesis that registers best.
 
     Each hypothesis of :func:`facerig.method.depth.frame_candidates` is registered against the
@@ -108,40 +106,142 @@ def target_depth(
     depths agree once registered (:func:`facerig.method.register.registration_residual`).
     :func:`choose_hypothesis` keeps the best. Depth alone is not enough: lips or a snout that
     protrude more than the nose can register about as well, or better, around the mouth, but
-    then the eyes land on a nose and the mouth corners on a chin. Returns the image and the
-    scores of every hypothesis.
+    then the eyes land on a nose and the mouth corners on a chin. Returns the image and every
+    hypothesis with its scores (none with ``"bbox"`` framing).
     """
+    facing, up, parts = options.facing, options.up, options.depth_parts
+    if options.framing == "bbox":
+        return frontal_depth(target, options.resolution, facing, up, parts, framing="bbox"), ()
     orient = orientation(facing, up, target.up_axis)
-    mesh_c = canonical_mesh(target, orient, depth_parts)
-    if framing == "bbox":
-        return render_depth(mesh_c, _bbox_framing(mesh_c, resolution), orient), []
-    if framing != "face":
-        raise InputError(f"unknown framing '{framing}' (expected 'face' or 'bbox')")
-    candidates = frame_candidates(mesh_c, orient, resolution, max_candidates)
-    residuals, agreements = [], []
+    mesh_c = canonical_mesh(target, orient, parts)
+    candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates)
     if len(candidates) > 1:
-        src = reference_depth(reference, HYPOTHESIS_RESOLUTION, framing)
-        fp_uv = reference_feature_uv(reference, src)
-        quick = RegisterOptions(**{**options.__dict__, "sequence": options.sequence[:HYPOTHESIS_STEPS]})
-        for fr in candidates:
-            low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
-            pairs, _ = register(src, low, descriptors, quick)
-            residuals.append(registration_residual(src, low, pairs))
-            agreements.append(feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing))
+        residuals, agreements = _hypothesis_scores(mesh_c, orient, candidates, reference, options, descriptors)
         best = choose_hypothesis(agreements, residuals)
     else:
+        residuals = agreements = [None]
         best = 0
-    hypotheses = [
-        {
-            "center": [float(c) for c in fr.center],
-            "half_size": float(fr.half_size),
-            "residual": (float(residuals[i]) if residuals else None),
-            "feature_point_agreement": (float(agreements[i]) if agreements else None),
-            "chosen": i == best,
-        }
+    hypotheses = tuple(
+        FramingHypothesis(
+            center=tuple(float(c) for c in fr.center),
+            half_size=float(fr.half_size),
+            residual=residuals[i],
+            feature_point_agreement=agreements[i],
+            chosen=i == best,
+        )
         for i, fr in enumerate(candidates)
+    )
+    return render_depth(mesh_c, with_resolution(candidates[best], options.resolution), orient), hypotheses
+
+
+def _hypothesis_scores(mesh_c, orient, candidates, reference, options: RigOptions, descriptors: dict):
+    """The registration residual and feature-point agreement of each framing candidate, at
+    :data:`HYPOTHESIS_RESOLUTION` with the first :data:`HYPOTHESIS_STEPS` of the sequence."""
+    src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
+    fp_uv = reference_feature_uv(reference, src)
+    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
+    residuals, agreements = [], []
+    for fr in candidates:
+        low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
+        pairs, _ = register(src, low, descriptors, quick)
+        residuals.append(float(registration_residual(src, low, pairs)))
+        agreements.append(float(feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)))
+    return residuals, agreements
+
+
+@dataclass(frozen=True, eq=False)
+class TransferredRig:
+    """The reference's rig carried onto the target by the 3D RBF (paper, §3)."""
+
+    warp: Warp3D
+    feature_points: dict
+    joint_positions: np.ndarray
+
+
+def fit_warp(pairs: LandmarkPairs, reference: Reference, options: RigOptions, src: DepthImage, tgt: DepthImage):
+    """``RBF_src->tar`` from the landmark pairs on both surfaces and the pinned feature points."""
+    s3, t3 = pairs.source_3d, pairs.target_3d
+    if options.pin:
+        s3 = np.vstack([s3, [reference.feature_points[n] for n in options.pin]])
+        t3 = np.vstack([t3, list(options.pin.values())])
+    return fit_warp_3d(s3, t3, src, tgt, smoothing=options.rbf_smoothing)
+
+
+def transfer_rig(
+    warp: Warp3D, pairs: LandmarkPairs, target: FaceMesh, reference: Reference, options: RigOptions, src, tgt
+) -> TransferredRig:
+    """The feature points and joints of ``reference`` on the target.
+
+    Feature points go through the 3D RBF (``fp_transfer="rbf3d"``, the paper) or the final 2D
+    warp, re-projected on the target's depth image (``"rbf2d"``), then snap to the target's
+    imaged surface; pinned ones stay where given. Every joint goes through the 3D RBF, and a
+    joint that sat at its feature point in the reference sits at it on the target.
+    """
+    names = list(reference.feature_points)
+    fp_src = np.array([reference.feature_points[n] for n in names])
+    if options.fp_transfer == "rbf2d":
+        plane = warp_2d(pairs.source_2d, pairs.target_2d, options.warp_smoothing)
+        moved = tgt.surface_points(plane(src.uv_of(fp_src)))
+    else:
+        moved = warp.source_to_target(fp_src)
+    snapped = snap_to_surface(target.restricted_to(options.depth_parts), moved)
+    feature_points = {n: snapped[i] for i, n in enumerate(names)}
+    feature_points.update({n: np.asarray(p, dtype=np.float64) for n, p in options.pin.items()})
+    joints = warp.source_to_target(reference.joint_positions)
+    for j, name in enumerate(reference.joint_names):
+        if name in feature_points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
+            joints[j] = feature_points[name]
+    return TransferredRig(warp, feature_points, joints)
+
+
+def dense_registration(warp: Warp3D, target: FaceMesh, reference: Reference, projection: str) -> SurfaceHits:
+    """Where each target vertex, sent through ``RBF_tar->src``, lands on the reference surface:
+    the closest point, or along the ray from the reference's centre (``"spherical"``)."""
+    back = warp.target_to_source(target.vertices)
+    if projection == "spherical":
+        return spherical_projection(reference.mesh, back, reference.mesh.bounds.mean(axis=0))
+    return closest_points(reference.mesh, back)
+
+
+def transfer_weights(hits: SurfaceHits, reference: Reference, method, max_influences: int):
+    """(V, J) CSR skin weights: ``method`` interpolates the reference's weights at each hit
+    from its triangle's corners, then each vertex keeps its ``max_influences`` largest."""
+    corners = reference.mesh.triangles[hits.triangles]
+    dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
+    dense = method(reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist)
+    idx, val = top_k_influences(np.asarray(dense, dtype=np.float64), max_influences)
+    return influences_to_csr(idx, val, len(reference.joint_names))
+
+
+def measure_quality(pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, reference: Reference) -> Quality:
+    """What the rig reports about itself (:class:`facerig.result.Quality`)."""
+    diagonal = reference.mesh.diagonal
+    return Quality(
+        landmarks=len(pairs),
+        landmarks_on_surface=int(pairs.on_surface.sum()),
+        steps=tuple(per_step),
+        reference_framing=src.framing.method,
+        target_framing=tgt.framing.method,
+        target_hypotheses=tuple(hypotheses),
+        projection_median=float(np.median(hits.distance) / diagonal),
+        projection_p95=float(np.percentile(hits.distance, 95) / diagonal),
+    )
+
+
+def quality_warnings(quality: Quality, framing: str) -> tuple[str, ...]:
+    """What the user should hear about: a face front not found, a weak registration."""
+    out = [
+        f"{name}: the face front was not found; framed by the bounding box"
+        for name, method in (("reference", quality.reference_framing), ("target", quality.target_framing))
+        if method != framing
     ]
-    return render_depth(mesh_c, with_resolution(candidates[best], resolution), orient), hypotheses
+    if quality.landmarks_on_surface < MIN_SURFACE_LANDMARKS:
+        out.append(f"only {quality.landmarks_on_surface} landmarks on the surface: the registration is weak")
+    return tuple(out)
+
+
+#: Fewer landmark pairs on the surface than this make a weak registration (a warning).
+MIN_SURFACE_LANDMARKS = 12
 
 
 @contextmanager
@@ -151,36 +251,18 @@ def _timed(timings: dict, name: str):
     timings[name] = timings.get(name, 0.0) + time.perf_counter() - t0
 
 
-def _pins(pin, target: FaceMesh) -> dict:
-    if not pin:
-        return {}
-    out = {}
-    for name, xyz in dict(pin).items():
-        a = np.asarray(xyz, dtype=np.float64).reshape(-1)
-        if a.shape != (3,) or not np.all(np.isfinite(a)):
-            raise InputError(f"pinned feature point '{name}' must be three finite numbers")
-        out[name] = a
-    return out
+def _merged(options: RigOptions | None, overrides: dict) -> RigOptions:
+    unknown = sorted(set(overrides) - {f.name for f in fields(RigOptions)})
+    if unknown:
+        raise TypeError(f"rig_face() got unknown options: {', '.join(unknown)} (see facerig.RigOptions)")
+    if options is None:
+        return RigOptions(**overrides)
+    if not isinstance(options, RigOptions):
+        raise TypeError(f"options must be a facerig.RigOptions, not {type(options).__name__}")
+    return replace(options, **overrides) if overrides else options
 
 
-def rig_face(
-    target: FaceMesh,
-    reference: Reference,
-    *,
-    resolution: int = 512,
-    facing: str | None = None,
-    up: str | None = None,
-    depth_parts=(),
-    framing: str = "face",
-    sequence=None,
-    max_influences: int = 8,
-    projection: str = "closest",
-    weight_method: str = "barycentric",
-    rbf_smoothing: float = 0.3,
-    fp_transfer: str = "rbf3d",
-    pin: dict | None = None,
-    register_options: RegisterOptions | None = None,
-) -> RigResult:
+def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None = None, **overrides) -> RigResult:
     """Rig ``target`` by transferring the rig of ``reference``.
 
     Parameters
@@ -189,160 +271,67 @@ def rig_face(
         The face to rig, in its own coordinates and units (left unchanged).
     reference : Reference
         A rigged reference face.
-    resolution : int
-        Depth image size in pixels (default 512, as in the paper).
-    facing, up : str, optional
-        The target's facing and up axes (``"+z"``, ``"-y"``, ...); see :mod:`facerig.method.orient`.
-    depth_parts : sequence of str
-        Target parts to image (default: all).
-    framing : {"face", "bbox"}
-        How both depth images are framed (see :func:`facerig.method.depth.frame_face`).
-    sequence : sequence of Step or str, optional
-        The descriptor sequence (default :data:`facerig.method.descriptors.DEFAULT_SEQUENCE`);
-        a string such as ``"gaussian:0.1,laplacian_gaussian:0.03"`` is accepted.
-    max_influences : int
-        At most this many joints influence a vertex (default 8).
-    projection : {"closest", "spherical"}
-        How a target vertex, sent through ``RBF_tar->src``, lands on the reference surface.
-    weight_method : str
-        A weight-transfer method of the registry (``"barycentric"`` or ``"idw"`` built in).
-    rbf_smoothing : float
-        Smoothing of the 3D RBF (in the normalised frame).
-    fp_transfer : {"rbf3d", "rbf2d"}
-        Feature points go through the 3D RBF (the paper), or through the final 2D warp and are
-        re-projected on the target's depth image.
-    pin : dict, optional
-        ``{fp_name: xyz}`` feature points fixed by the user (target coordinates); they are kept
-        where given and added as landmarks for the dense step.
+    options : RigOptions, optional
+        How to rig (default ``RigOptions()``: the method's defaults).
+    **overrides
+        Fields of :class:`~facerig.options.RigOptions` to change (``resolution=384``,
+        ``sequence="gaussian:0.1,laplacian_gaussian:0.03"``, ``pin={...}``, ...), applied to
+        ``options`` with :func:`dataclasses.replace`.
 
     Returns
     -------
     RigResult
+        Its ``options`` are the options used, with the target's axes as resolved.
+
+    Raises
+    ------
+    TypeError
+        When ``target`` is not a FaceMesh or an override is not a field of RigOptions.
+    InputError
+        When an option is out of range, a pinned feature point is not one of the reference's,
+        or the faces cannot be registered.
     """
     if not isinstance(target, FaceMesh):
         raise TypeError("target must be a FaceMesh (see facerig.load_mesh)")
-    if int(max_influences) < 1:
-        raise InputError(f"max_influences must be at least 1 (got {max_influences})")
-    if fp_transfer not in ("rbf3d", "rbf2d"):
-        raise InputError(f"unknown feature-point transfer '{fp_transfer}' (rbf3d or rbf2d)")
-    if projection not in ("closest", "spherical"):
-        raise InputError(f"unknown projection '{projection}' (closest or spherical)")
-    registry = get_registry()
-    methods = registry.weight_methods()
-    if weight_method not in methods:
-        raise InputError(f"unknown weight method '{weight_method}' (known: {', '.join(sorted(methods))})")
-    if isinstance(sequence, str):
-        sequence = parse_sequence(sequence)
-    opts = register_options or RegisterOptions()
-    if sequence is not None:
-        opts = RegisterOptions(
-            **{**opts.__dict__, "sequence": tuple(s if isinstance(s, Step) else Step(*s) for s in sequence)}
-        )
-    pins = _pins(pin, target)
-    unknown = sorted(set(pins) - set(reference.feature_points))
+    options = _merged(options, overrides)
+    unknown = sorted(set(options.pin) - set(reference.feature_points))
     if unknown:
         raise InputError(f"pinned feature points {unknown} are not feature points of reference '{reference.name}'")
+    registry = get_registry()
+    descriptors = registry.descriptors()
     timings: dict = {}
-    warnings: list = []
 
     with _timed(timings, "depth_reference"):
-        src_img = reference_depth(reference, resolution, framing)
+        src = reference_depth(reference, options.resolution, options.framing)
     with _timed(timings, "depth_target"):
-        tgt_img, hypotheses = target_depth(
-            target, reference, resolution, facing, up, depth_parts, framing, registry.descriptors(), opts
-        )
-    for name, img in (("reference", src_img), ("target", tgt_img)):
-        if img.framing.method != framing:
-            warnings.append(f"{name}: the face front was not found; framed by the bounding box")
-
+        tgt, hypotheses = target_depth(target, reference, options, descriptors)
+    options = replace(options, facing=tgt.orientation.facing, up=tgt.orientation.up)
     with _timed(timings, "register"):
-        pairs, per_step = register(src_img, tgt_img, registry.descriptors(), opts)
-    n_surface = int(pairs.on_surface.sum())
-    if n_surface < 12:
-        warnings.append(f"only {n_surface} landmarks on the surface: the registration is weak")
-
+        pairs, per_step = register(src, tgt, descriptors, options.register_options)
     with _timed(timings, "transfer_feature_points"):
-        s3, t3 = pairs.source_3d, pairs.target_3d
-        if pins:
-            s3 = np.vstack([s3, [reference.feature_points[n] for n in pins]])
-            t3 = np.vstack([t3, list(pins.values())])
-        warp = fit_warp_3d(s3, t3, src_img, tgt_img, smoothing=rbf_smoothing)
-        tgt_skin = target.restricted_to(depth_parts)
-        fp_names = list(reference.feature_points)
-        fp_src = np.array([reference.feature_points[n] for n in fp_names])
-        if fp_transfer == "rbf2d":
-            # through the final 2D warp, re-projected on the target's depth image
-            moved = tgt_img.surface_points(
-                warp_2d(pairs.source_2d, pairs.target_2d, opts.smoothing)(src_img.uv_of(fp_src))
-            )
-        else:
-            moved = warp.source_to_target(fp_src)
-        snapped = snap_to_surface(tgt_skin, moved)
-        feature_points = {n: snapped[i] for i, n in enumerate(fp_names)}
-        feature_points.update(pins)
-        joint_positions = warp.source_to_target(reference.joint_positions)
-        fp_index = {n: i for i, n in enumerate(fp_names)}
-        for ji, jn in enumerate(reference.joint_names):
-            if jn in feature_points and (jn in fp_index or jn in pins):
-                # a joint that is an FP sits at its FP when it did in the reference
-                if np.allclose(reference.joint_positions[ji], reference.feature_points[jn]):
-                    joint_positions[ji] = feature_points[jn]
-
+        warp = fit_warp(pairs, reference, options, src, tgt)
+        rig = transfer_rig(warp, pairs, target, reference, options, src, tgt)
     with _timed(timings, "dense_registration"):
-        back = warp.target_to_source(target.vertices)
-        if projection == "spherical":
-            centre = reference.mesh.bounds.mean(axis=0)
-            hits = spherical_projection(reference.mesh, back, centre)
-        else:
-            hits = closest_points(reference.mesh, back)
+        hits = dense_registration(warp, target, reference, options.projection)
     with _timed(timings, "weights"):
-        corners = reference.mesh.triangles[hits.triangles]
-        dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
-        dense = methods[weight_method](reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist)
-        idx, val = top_k_influences(np.asarray(dense, dtype=np.float64), int(max_influences))
-        weights = influences_to_csr(idx, val, len(reference.joint_names))
+        method = registry.weight_methods()[options.weight_method]
+        weights = transfer_weights(hits, reference, method, options.max_influences)
 
-    quality = {
-        "landmarks": len(pairs),
-        "landmarks_on_surface": n_surface,
-        "steps": per_step,
-        "framing": {
-            "reference": src_img.framing.method,
-            "target": tgt_img.framing.method,
-            "target_hypotheses": hypotheses,
-        },
-        "dense_projection_distance": {
-            "median": float(np.median(hits.distance) / reference.mesh.diagonal),
-            "p95": float(np.percentile(hits.distance, 95) / reference.mesh.diagonal),
-        },
-    }
-    options = {
-        "resolution": int(resolution),
-        "facing": tgt_img.orientation.facing,
-        "up": tgt_img.orientation.up,
-        "framing": framing,
-        "sequence": [s.label for s in opts.sequence],
-        "max_influences": int(max_influences),
-        "projection": projection,
-        "weight_method": weight_method,
-        "rbf_smoothing": float(rbf_smoothing),
-        "fp_transfer": fp_transfer,
-        "pinned": sorted(pins),
-    }
+    quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference)
     return RigResult(
         mesh=target,
         reference_name=reference.name,
         reference_kind=reference.kind,
-        feature_points=feature_points,
+        feature_points=rig.feature_points,
         joint_names=tuple(reference.joint_names),
         joint_parents=tuple(reference.joint_parents),
-        joint_positions=joint_positions,
+        joint_positions=rig.joint_positions,
         weights=weights,
         landmarks=pairs,
         timings=timings,
-        warnings=warnings,
+        warnings=quality_warnings(quality, options.framing),
         quality=quality,
         options=options,
-        up=tgt_img.orientation.up,
-        facing=tgt_img.orientation.facing,
+        up=options.up,
+        facing=options.facing,
     )

@@ -48,8 +48,8 @@ def test_cartoon_whose_lips_protrude_past_its_nose_is_rigged_on_its_face(seed):
     target, truth = synthetic_head(anny_wheel(), seed, "cartoon")
     ref, _ = resolve_reference("human")
     result = rig_face(target, ref, resolution=256)
-    hyp = result.quality["framing"]["target_hypotheses"]
-    assert len(hyp) > 1 and sum(h["chosen"] for h in hyp) == 1
+    hyp = result.quality.target_hypotheses
+    assert len(hyp) > 1 and sum(h.chosen for h in hyp) == 1
     fp = result.feature_points
     face_width = np.ptp(target.vertices[:, 0])
     # (framed around the mouth, every point was off by 0.3 to 0.5 face widths)

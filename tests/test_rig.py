@@ -70,7 +70,7 @@ def test_idw_and_spherical_options_give_a_valid_skin(reference):
     target, truth = procedural_head(6, "human", subdivisions=4)
     r = rig_face(target, reference, resolution=192, projection="spherical", weight_method="idw")
     assert np.allclose(np.asarray(r.weights.sum(axis=1)).ravel(), 1.0, atol=1e-5)
-    assert r.options["projection"] == "spherical" and r.options["weight_method"] == "idw"
+    assert r.options.projection == "spherical" and r.options.weight_method == "idw"
 
 
 def test_result_is_deterministic(reference):
@@ -89,7 +89,7 @@ def test_pinned_feature_points_stay_where_put(reference):
     r = rig_face(target, reference, resolution=192, pin=pin)
     assert np.array_equal(r.feature_points["chin"], pin["chin"])
     assert np.array_equal(r.feature_points["nose_tip"], pin["nose_tip"])
-    assert r.options["pinned"] == ["chin", "nose_tip"]
+    assert r.options.as_dict()["pinned"] == ["chin", "nose_tip"]
     with pytest.raises(InputError, match="not feature points"):
         rig_face(target, reference, resolution=192, pin={"ear_tip": [0, 0, 0]})
 

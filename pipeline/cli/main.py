@@ -56,6 +56,8 @@ def _add_rig_options(p: argparse.ArgumentParser) -> None:
 
 
 def _rig_kwargs(args) -> dict:
+    """The :class:`facerig.RigOptions` fields the method options set (the sequence only when
+    given: its default is the method's)."""
     kw = dict(
         resolution=args.resolution,
         facing=args.facing,
@@ -140,7 +142,7 @@ def cmd_rig(args) -> int:
             raise InputError("an animation is written into the --out files: give at least one --out", args.animation)
     result = rig_face(target, reference, pin=pin, **_rig_kwargs(args))
     if candidates:
-        object.__setattr__(result, "reference_candidates", candidates)
+        result = dataclasses.replace(result, reference_candidates=tuple(candidates))
     _write_outputs(
         result,
         args.out or [],

@@ -133,7 +133,13 @@ BUILTIN_DESCRIPTORS = {
 
 
 def parse_sequence(text: str) -> tuple[Step, ...]:
-    """``"gaussian:0.1,laplacian_gaussian:0.03"`` -> steps."""
+    """The steps of a sequence written as text: ``"gaussian:0.1,laplacian_gaussian:0.03"``.
+
+    Raises
+    ------
+    InputError
+        When a step is not ``name:radius`` or there is no step.
+    """
     from facerig.errors import InputError
 
     steps = []
@@ -146,3 +152,29 @@ def parse_sequence(text: str) -> tuple[Step, ...]:
     if not steps:
         raise InputError("empty descriptor sequence")
     return tuple(steps)
+
+
+def as_sequence(value) -> tuple[Step, ...]:
+    """A descriptor sequence as steps, from steps, ``(name, radius)`` pairs or text
+    (:func:`parse_sequence`).
+
+    Raises
+    ------
+    InputError
+        When the text cannot be read, a pair is not ``(name, radius)`` or there is no step.
+    """
+    from facerig.errors import InputError
+
+    if isinstance(value, str):
+        return parse_sequence(value)
+    try:
+        steps = tuple(s if isinstance(s, Step) else _step(*s) for s in value)
+    except (TypeError, ValueError):
+        raise InputError(f"bad descriptor sequence {value!r} (expected steps or (name, radius) pairs)") from None
+    if not steps:
+        raise InputError("empty descriptor sequence")
+    return steps
+
+
+def _step(name, radius) -> Step:
+    return Step(str(name), float(radius))

@@ -29,9 +29,9 @@ from scipy.interpolate import RBFInterpolator
 
 from facerig.errors import InputError
 from facerig.method.depth import DepthImage
-from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, laplacian_gaussian
+from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence, laplacian_gaussian
 from facerig.method.watershed import Basins, watershed_basins
-from facerig.result import LandmarkPairs
+from facerig.result import LandmarkPairs, StepSummary
 
 #: Frame landmarks of step 0, in normalised image coordinates.
 FRAME_UV = np.array([[u, v] for v in (0.0, 0.5, 1.0) for u in (0.0, 0.5, 1.0) if (u, v) != (0.5, 0.5)])
@@ -41,16 +41,21 @@ FRAME_UV = np.array([[u, v] for v in (0.0, 0.5, 1.0) for u in (0.0, 0.5, 1.0) if
 class RegisterOptions:
     """Options of the registration.
 
-    ``max_shift`` and ``min_separation`` are in normalised image units (fractions of the
-    window); ``min_distance`` (between watershed seeds) is a fraction of the face width.
+    ``sequence`` is held as steps (given as steps, ``(name, radius)`` pairs or text, see
+    :func:`facerig.method.descriptors.as_sequence`). ``max_shift`` and ``min_separation`` are
+    in normalised image units (fractions of the window); ``min_distance`` (between watershed
+    seeds) is a fraction of the face width; ``smoothing`` is that of the 2D warp.
     """
 
-    sequence: tuple = DEFAULT_SEQUENCE
+    sequence: tuple[Step, ...] = DEFAULT_SEQUENCE
     max_shift: float = 0.08
     shift_per_radius: float = 1.0
     min_separation: float = 0.012
     min_distance: float = 0.02
     smoothing: float = 1e-4
+
+    def __post_init__(self):
+        object.__setattr__(self, "sequence", as_sequence(self.sequence))
 
 
 _SEGMENTATIONS: weakref.WeakKeyDictionary[DepthImage, dict] = weakref.WeakKeyDictionary()
@@ -120,7 +125,7 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
     pairs : LandmarkPairs
         2D landmarks (normalised image coordinates) and their re-projections on both surfaces
         (mesh coordinates; NaN for the frame landmarks of step 0).
-    per_step : list of dict
+    per_step : list of StepSummary
         For each step: its label, the basin counts and the number of pairs added.
     """
     s_uv = [FRAME_UV, np.array([src.framing.nose_uv])]
@@ -131,8 +136,6 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
     sl, tl = np.concatenate(s_uv), np.concatenate(t_uv)
     forward, inverse = warp_2d(sl, tl, options.smoothing), warp_2d(tl, sl, options.smoothing)
     for k, step in enumerate(options.sequence):
-        if not isinstance(step, Step):
-            step = Step(*step)
         fn = descriptors.get(step.descriptor)
         if fn is None:
             raise InputError(f"unknown descriptor '{step.descriptor}' (known: {', '.join(sorted(descriptors))})")
@@ -143,15 +146,7 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
         if len(i):
             pu = src.framing.pixel_to_uv(bs.seeds[i].astype(float))
             qu = tgt.framing.pixel_to_uv(bt.seeds[j].astype(float))
-            shift = np.linalg.norm(forward(pu) - qu, axis=1)
-            # a seed may move from where the warp sends it by about the radius of the step's
-            # filter (in image units): coarse steps correct a lot, fine steps only a little
-            limit = min(options.max_shift, options.shift_per_radius * step.radius * src.face_scale_px / src.resolution)
-            keep = shift <= max(limit, 2.0 / src.resolution)
-            # skip seeds too close to a landmark already held (on either side)
-            d_s = np.min(np.linalg.norm(pu[:, None] - sl[None], axis=2), axis=1)
-            d_t = np.min(np.linalg.norm(qu[:, None] - tl[None], axis=2), axis=1)
-            keep &= (d_s >= options.min_separation) & (d_t >= options.min_separation)
+            keep = _new_pairs(pu, qu, forward(pu), sl, tl, _shift_limit(step, src, options), options.min_separation)
             pu, qu = pu[keep], qu[keep]
             added = len(pu)
             if added:
@@ -161,23 +156,33 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
                 on_surface.append(np.ones(added, bool))
                 sl, tl = np.concatenate(s_uv), np.concatenate(t_uv)
                 forward, inverse = warp_2d(sl, tl, options.smoothing), warp_2d(tl, sl, options.smoothing)
-        per_step.append(
-            {
-                "step": step.label,
-                "source_basins": len(bs),
-                "target_basins": len(bt),
-                "matched": int(len(i)),
-                "added": int(added),
-            }
-        )
+        per_step.append(StepSummary(step.label, len(bs), len(bt), int(len(i)), int(added)))
     surf = np.concatenate(on_surface)
     s3 = np.full((len(sl), 3), np.nan)
     t3 = np.full((len(tl), 3), np.nan)
     s3[surf] = src.surface_points(sl[surf])
     t3[surf] = tgt.surface_points(tl[surf])
-    labels = tuple(s.label if isinstance(s, Step) else Step(*s).label for s in options.sequence)
+    labels = tuple(s.label for s in options.sequence)
     pairs = LandmarkPairs(sl, tl, s3, t3, np.concatenate(steps), labels)
     return pairs, per_step
+
+
+def _shift_limit(step: Step, src: DepthImage, options: RegisterOptions) -> float:
+    """How far (image units) a matched target seed may lie from where the warp sends its source
+    seed: about the radius of the step's filter (coarse steps correct a lot, fine steps only a
+    little), at most ``max_shift`` and at least two pixels."""
+    limit = min(options.max_shift, options.shift_per_radius * step.radius * src.face_scale_px / src.resolution)
+    return max(limit, 2.0 / src.resolution)
+
+
+def _new_pairs(pu, qu, warped, held_s, held_t, limit: float, min_separation: float) -> np.ndarray:
+    """Which matched pairs ``(pu, qu)`` become landmarks: the target seed lies within ``limit``
+    of the warped source seed (``warped``), and neither seed is closer than ``min_separation``
+    to a landmark already held on its side (``held_s``, ``held_t``)."""
+    keep = np.linalg.norm(warped - qu, axis=1) <= limit
+    d_s = np.min(np.linalg.norm(pu[:, None] - held_s[None], axis=2), axis=1)
+    d_t = np.min(np.linalg.norm(qu[:, None] - held_t[None], axis=2), axis=1)
+    return keep & (d_s >= min_separation) & (d_t >= min_separation)
 
 
 def registration_residual(

@@ -1,0 +1,239 @@
+"""The options of :func:`facerig.rig_face`: one frozen dataclass that checks itself.
+
+>>> from facerig import RigOptions                                   # doctest: +SKIP
+>>> opts = RigOptions(resolution=384, sequence="gaussian:0.1,laplacian_gaussian:0.03")  # doctest: +SKIP
+>>> opts.sequence                                                    # doctest: +SKIP
+(Step(descriptor='gaussian', radius=0.1), Step(descriptor='laplacian_gaussian', radius=0.03))
+>>> dataclasses.replace(opts, max_influences=4)                      # doctest: +SKIP
+
+Every option is checked when the options are made (a bad value raises
+:class:`~facerig.errors.InputError`), so a rig never fails half-way on one.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+import numpy as np
+
+from facerig.errors import InputError
+from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence
+from facerig.method.register import RegisterOptions
+
+FRAMINGS = ("face", "bbox")
+PROJECTIONS = ("closest", "spherical")
+FP_TRANSFERS = ("rbf3d", "rbf2d")
+#: The smallest depth image the method works on (pixels a side).
+MIN_RESOLUTION = 32
+
+
+@dataclass(frozen=True)
+class RigOptions:
+    """How :func:`facerig.rig_face` rigs a face; every field has the method's default.
+
+    Attributes
+    ----------
+    resolution : int
+        Depth image size in pixels (default 512, as in the paper; at least 32).
+    facing, up : str or None
+        The target's facing and up axes (``"+z"``, ``"-y"``, ...); ``None``: from the file's up
+        axis (see :func:`facerig.method.orient.orientation`).
+    depth_parts : tuple of str
+        Target parts to image (default: all).
+    framing : {"face", "bbox"}
+        How both depth images are framed (see :func:`facerig.method.depth.frame_face`).
+    sequence : tuple of Step
+        The descriptor sequence of the registration (default
+        :data:`facerig.method.descriptors.DEFAULT_SEQUENCE`). Given as steps, ``(name,
+        radius)`` pairs or a string such as ``"gaussian:0.1,laplacian_gaussian:0.03"``; it is
+        held as steps.
+    max_influences : int
+        At most this many joints influence a vertex (default 8).
+    projection : {"closest", "spherical"}
+        How a target vertex, sent through ``RBF_tar->src``, lands on the reference surface.
+    weight_method : str
+        A weight-transfer method of the plugin registry (``"barycentric"`` or ``"idw"`` built
+        in).
+    rbf_smoothing : float
+        Smoothing of the 3D RBF (in the normalised frame).
+    fp_transfer : {"rbf3d", "rbf2d"}
+        Feature points go through the 3D RBF (the paper), or through the final 2D warp and are
+        re-projected on the target's depth image.
+    pin : mapping of str to (3,) tuple of float
+        Feature points fixed by the user (target coordinates, read-only once made); they are
+        kept where given and added as landmarks for the dense step.
+    max_shift, shift_per_radius, min_separation, min_distance : float
+        The registration's guards (see :class:`facerig.method.register.RegisterOptions`).
+    warp_smoothing : float
+        Smoothing of the registration's 2D warp (``RegisterOptions.smoothing``).
+
+    Raises
+    ------
+    InputError
+        When a value is out of range or names something unknown (an axis, a descriptor, a
+        weight method).
+    """
+
+    resolution: int = 512
+    facing: str | None = None
+    up: str | None = None
+    depth_parts: tuple[str, ...] = ()
+    framing: str = "face"
+    sequence: tuple[Step, ...] = DEFAULT_SEQUENCE
+    max_influences: int = 8
+    projection: str = "closest"
+    weight_method: str = "barycentric"
+    rbf_smoothing: float = 0.3
+    fp_transfer: str = "rbf3d"
+    pin: Mapping[str, tuple[float, float, float]] = field(default_factory=dict, hash=False)
+    max_shift: float = RegisterOptions.max_shift
+    shift_per_radius: float = RegisterOptions.shift_per_radius
+    min_separation: float = RegisterOptions.min_separation
+    min_distance: float = RegisterOptions.min_distance
+    warp_smoothing: float = RegisterOptions.smoothing
+
+    def __post_init__(self):
+        self._set("resolution", _whole("resolution", self.resolution, MIN_RESOLUTION))
+        self._set("max_influences", _whole("max_influences", self.max_influences, 1))
+        _check_axes(self.facing, self.up)
+        self._set("depth_parts", _names(self.depth_parts))
+        _check_choice("framing", self.framing, FRAMINGS)
+        _check_choice("projection", self.projection, PROJECTIONS)
+        _check_choice("fp_transfer", self.fp_transfer, FP_TRANSFERS)
+        self._set("sequence", _checked_sequence(self.sequence))
+        _check_weight_method(self.weight_method)
+        for name in ("rbf_smoothing", "max_shift", "shift_per_radius", "min_separation", "min_distance"):
+            self._set(name, _non_negative(name, getattr(self, name)))
+        self._set("warp_smoothing", _non_negative("warp_smoothing", self.warp_smoothing))
+        self._set("pin", _pins(self.pin))
+
+    def _set(self, name: str, value) -> None:
+        # a frozen dataclass normalises its own fields this way while it is being made
+        object.__setattr__(self, name, value)
+
+    @property
+    def register_options(self) -> RegisterOptions:
+        """The options of the registration step (:func:`facerig.method.register.register`)."""
+        return RegisterOptions(
+            sequence=self.sequence,
+            max_shift=self.max_shift,
+            shift_per_radius=self.shift_per_radius,
+            min_separation=self.min_separation,
+            min_distance=self.min_distance,
+            smoothing=self.warp_smoothing,
+        )
+
+    def as_dict(self) -> dict:
+        """The options as JSON-ready values: the ``options`` of the rig report.
+
+        ``sequence`` is the list of step labels (``"gaussian(0.1)"``) and ``pinned`` the sorted
+        names of the pinned feature points (their positions are the target's feature points).
+        """
+        return {
+            "resolution": self.resolution,
+            "facing": self.facing,
+            "up": self.up,
+            "framing": self.framing,
+            "sequence": [s.label for s in self.sequence],
+            "max_influences": self.max_influences,
+            "projection": self.projection,
+            "weight_method": self.weight_method,
+            "rbf_smoothing": self.rbf_smoothing,
+            "fp_transfer": self.fp_transfer,
+            "pinned": sorted(self.pin),
+            "depth_parts": list(self.depth_parts),
+            "max_shift": self.max_shift,
+            "shift_per_radius": self.shift_per_radius,
+            "min_separation": self.min_separation,
+            "min_distance": self.min_distance,
+            "warp_smoothing": self.warp_smoothing,
+        }
+
+
+def _whole(name: str, value, least: int) -> int:
+    try:
+        number = operator.index(value)
+    except TypeError:
+        raise InputError(f"{name} must be a whole number (got {value!r})") from None
+    if number < least:
+        raise InputError(f"{name} must be at least {least} (got {number})")
+    return int(number)
+
+
+def _non_negative(name: str, value) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number (got {value!r})") from None
+    if not math.isfinite(number) or number < 0:
+        raise InputError(f"{name} must be a finite number, zero or more (got {value!r})")
+    return number
+
+
+def _check_choice(name: str, value, choices: tuple) -> None:
+    if value not in choices:
+        raise InputError(f"unknown {name} {value!r} (expected {' or '.join(repr(c) for c in choices)})")
+
+
+def _check_axes(facing, up) -> None:
+    from facerig.method.orient import frame_rotation, parse_axis
+
+    if facing is not None and up is not None:
+        frame_rotation(facing, up)  # both valid and perpendicular
+    elif facing is not None:
+        parse_axis(facing, "facing axis")
+    elif up is not None:
+        parse_axis(up, "up axis")
+
+
+def _names(parts) -> tuple[str, ...]:
+    parts = (parts,) if isinstance(parts, str) else tuple(parts)
+    if not all(isinstance(p, str) for p in parts):
+        raise InputError(f"depth_parts must be part names (got {list(parts)!r})")
+    return parts
+
+
+def _checked_sequence(value) -> tuple[Step, ...]:
+    from facerig.pluginmanager import get_registry
+
+    steps = as_sequence(value)
+    known = get_registry().descriptors()
+    for step in steps:
+        if step.descriptor not in known:
+            raise InputError(f"unknown descriptor '{step.descriptor}' (known: {', '.join(sorted(known))})")
+        if not (math.isfinite(step.radius) and step.radius > 0):
+            raise InputError(f"the radius of step {step.label} must be a positive number")
+    return steps
+
+
+def _check_weight_method(name: str) -> None:
+    from facerig.pluginmanager import get_registry
+
+    methods = get_registry().weight_methods()
+    if name not in methods:
+        raise InputError(f"unknown weight method '{name}' (known: {', '.join(sorted(methods))})")
+
+
+def _pins(pin) -> Mapping[str, tuple[float, float, float]]:
+    if pin is None:
+        return MappingProxyType({})
+    if not isinstance(pin, Mapping):
+        raise InputError("pin must map feature-point names to positions")
+    out = {}
+    for name, xyz in pin.items():
+        out[str(name)] = _point(name, xyz)
+    return MappingProxyType(out)
+
+
+def _point(name, xyz) -> tuple[float, float, float]:
+    try:
+        a = np.asarray(xyz, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        a = np.zeros(0)
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise InputError(f"pinned feature point '{name}' must be three finite numbers")
+    return (float(a[0]), float(a[1]), float(a[2]))
