@@ -157,6 +157,72 @@ def fp_spacing(points: np.ndarray) -> float:
     return float(np.median(nearest_gaps(points)))
 
 
+@dataclass(frozen=True, eq=False)
+class SkinHandles:
+    """The skin of a face and its feature-point handles, measured along the surface.
+
+    Attributes
+    ----------
+    vertices : (V, 3) float
+        Every vertex of the mesh.
+    triangles : (T', 3) int
+        The skin triangles.
+    skin_triangles : (T,) bool
+        Which of the mesh's triangles are skin.
+    skin_vertices : (S,) int64
+        The vertices of the skin triangles.
+    on_skin : (V,) bool
+    points : (F, 3) float
+        The feature points as given.
+    handles : (F,) int64
+        The skin vertex each feature point snapped to.
+    spacing : float
+        The FP spacing (:func:`fp_spacing`).
+    geodesic : (F, V) float
+        Distance along the skin from each handle (``inf`` where not connected).
+    """
+
+    vertices: np.ndarray
+    triangles: np.ndarray
+    skin_triangles: np.ndarray
+    skin_vertices: np.ndarray
+    on_skin: np.ndarray
+    points: np.ndarray
+    handles: np.ndarray
+    spacing: float
+    geodesic: np.ndarray
+
+    @property
+    def nearest(self) -> np.ndarray:
+        """(V,) distance along the skin to the nearest feature point."""
+        return self.geodesic.min(axis=0)
+
+
+def skin_handles(mesh: FaceMesh, names: list, points: np.ndarray, skin_parts=()) -> SkinHandles:
+    """Snap the feature points to the skin of ``mesh`` and measure along it.
+
+    Raises
+    ------
+    InputError
+        When ``skin_parts`` names no triangle, two feature points snap to one vertex, or the
+        points coincide.
+    """
+    skin_tri = _skin_domain(mesh, skin_parts)
+    tris = mesh.triangles[skin_tri]
+    skin_vertices = np.unique(tris)
+    handles = _snap(points, mesh.vertices, skin_vertices)
+    if len(np.unique(handles)) < len(handles):
+        dup = [names[i] for i in range(len(names)) if (handles == handles[i]).sum() > 1]
+        raise InputError(f"feature points {dup} snap to the same vertex: the mesh is too coarse", mesh.source)
+    spacing = fp_spacing(points)
+    if spacing <= 0:
+        raise InputError("feature points coincide", mesh.source)
+    on_skin = np.zeros(mesh.n_vertices, dtype=bool)
+    on_skin[skin_vertices] = True
+    geo = geodesic_distances(mesh.vertices, tris, handles)
+    return SkinHandles(mesh.vertices, tris, skin_tri, skin_vertices, on_skin, points, handles, spacing, geo)
+
+
 def _skin_domain(mesh: FaceMesh, skin_parts) -> np.ndarray:
     if skin_parts:
         mask = mesh.part_mask(skin_parts)
@@ -169,6 +235,88 @@ def _skin_domain(mesh: FaceMesh, skin_parts) -> np.ndarray:
 def _snap(points: np.ndarray, vertices: np.ndarray, candidates: np.ndarray) -> np.ndarray:
     _, k = cKDTree(vertices[candidates]).query(points)
     return candidates[k]
+
+
+def _feature_points(mesh: FaceMesh, feature_points: dict) -> tuple[list, np.ndarray]:
+    names = list(feature_points)
+    if not names:
+        raise InputError("no feature points given", mesh.source)
+    points = np.asarray([feature_points[n] for n in names], dtype=np.float64).reshape(-1, 3)
+    if not np.all(np.isfinite(points)):
+        raise InputError("feature points must be finite numbers", mesh.source)
+    return names, points
+
+
+def root_handle(
+    skin: SkinHandles, root_radius: float, outer_boundary: bool, rim_clearance: float, opening_size: float
+) -> np.ndarray:
+    """The vertices the root holds: the skin farther than ``root_radius`` x the spacing from
+    every FP (along the surface) and, with ``outer_boundary``, the outer rim of an open surface
+    farther than ``rim_clearance`` x the spacing (loops within ``opening_size`` x the spacing
+    of an FP are openings, not the rim; :func:`outer_boundary_vertices`)."""
+    nearest, spacing = skin.nearest, skin.spacing
+    far = skin.on_skin & (nearest > root_radius * spacing)
+    if outer_boundary:
+        rim = outer_boundary_vertices(skin.triangles, nearest, opening_size * spacing)
+        far |= np.isin(np.arange(len(far)), rim) & (nearest > rim_clearance * spacing)
+    return np.flatnonzero(far)
+
+
+def geodesic_weights(skin: SkinHandles, sigma: float) -> np.ndarray:
+    """(V, 1 + F): a Gaussian of radius ``sigma`` x the spacing of the geodesic distance to
+    each FP, and the root at the level an FP has at 1.5 radii."""
+    w = np.zeros((len(skin.vertices), len(skin.handles) + 1))
+    d = np.where(np.isfinite(skin.geodesic.T), skin.geodesic.T, np.inf)
+    w[:, 1:] = np.exp(-0.5 * (d / (sigma * skin.spacing)) ** 2)
+    w[:, 0] = np.exp(-0.5 * 1.5**2)
+    return w
+
+
+def biharmonic_weights(
+    skin: SkinHandles, names: list, root: np.ndarray, support: float, handle_radius: float, fp_reach: dict
+) -> np.ndarray:
+    """(V, 1 + F): biharmonic coordinates of the FP handles, cut off smoothly at each FP's
+    support (x its nearest gap), clamped to 0..1; the root takes what is left.
+
+    Each FP handle is the patch of skin nearest to it within ``handle_radius`` x the spacing,
+    or within its own handle radius of ``fp_reach`` x its nearest gap when larger (the nose
+    tip), along the surface.
+    """
+    nf = len(names)
+    gaps = nearest_gaps(skin.points)
+    fp_support = np.array([fp_reach.get(n, (None, 0.0))[0] or support for n in names], dtype=np.float64)
+    fp_handle = np.array([fp_reach.get(n, (None, 0.0))[1] for n in names], dtype=np.float64)
+    own = np.argmin(skin.geodesic, axis=0)
+    patch = skin.on_skin & (skin.nearest <= np.maximum(handle_radius * skin.spacing, fp_handle[own] * gaps[own]))
+    patch[skin.handles] = True
+    patch_of = np.where(patch, own, -1)
+    patch_of[skin.handles] = np.arange(nf)
+    w = np.zeros((len(skin.vertices), nf + 1))
+    coordinates = _biharmonic(skin.vertices, skin.triangles, skin.skin_vertices, patch_of, root)
+    w[:, 1:] = coordinates * _cutoff(skin.geodesic.T / (fp_support * gaps), 1.0)
+    w[:, 1:] = np.clip(w[:, 1:], 0.0, 1.0)
+    w[:, 0] = np.clip(1.0 - w[:, 1:].sum(axis=1), 0.0, 1.0)
+    return w
+
+
+def rigid_joints(mesh: FaceMesh, skin: SkinHandles, names: list, part_joints: dict | None) -> np.ndarray:
+    """(V,) the joint column each vertex off the skin is bound to: its part's joint in
+    ``part_joints``, else the root (0).
+
+    Raises
+    ------
+    InputError
+        When ``part_joints`` names a joint that is neither the root nor a feature point.
+    """
+    joint_index = {ROOT_JOINT: 0, **{n: i + 1 for i, n in enumerate(names)}}
+    out = np.zeros(mesh.n_vertices, dtype=np.int64)
+    if part_joints and mesh.part_of_triangle is not None:
+        for part, joint in part_joints.items():
+            if joint not in joint_index:
+                raise InputError(f"part_joints names joint '{joint}', which is not a feature point", mesh.source)
+            tri_mask = mesh.part_mask(part) & ~skin.skin_triangles
+            out[np.unique(mesh.triangles[tri_mask])] = joint_index[joint]
+    return out
 
 
 def author_weights(
@@ -190,6 +338,9 @@ def author_weights(
 ) -> AuthoredWeights:
     """Author skin weights for the FP joints and the root joint of a face mesh.
 
+    Distances are along the skin and in units of the FP spacing (the median distance of each
+    FP to its nearest other FP) unless said otherwise.
+
     Parameters
     ----------
     mesh : FaceMesh
@@ -202,7 +353,7 @@ def author_weights(
         Parts that form the skin surface.
     part_joints : dict of str to str, optional
         Part name -> joint (FP name or ``"root"``) that moves the part rigidly; parts not
-        listed and not skin follow the root.
+        listed and not skin follow the root. (The ``gaussian`` method binds no part rigidly.)
     root_radius : float
         The root handle is the skin farther than ``root_radius`` x FP spacing, along the
         surface, from every FP.
@@ -215,90 +366,59 @@ def author_weights(
         (default 0.6) methods, each method's best on the ICT expression benchmark.
     max_influences : int
         Influences kept per vertex (the largest), renormalised.
+    outer_boundary : bool
+        The root also holds the outer rim of an open surface (a face-only mesh's edge, not its
+        mouth and eye openings), so that the rim does not follow the FPs near it.
+    rim_clearance : float
+        Rim vertices nearer than ``rim_clearance`` x spacing to an FP are not held by the root.
+    opening_size : float
+        A boundary loop all of whose vertices lie within ``opening_size`` x spacing of an FP is
+        an opening (mouth, eye, nostril), not the rim.
+    handle_radius : float
+        Every FP handle of the ``biharmonic`` method is the patch of skin nearer to that FP
+        than to any other and within ``handle_radius`` x spacing (0: the FP's vertex alone).
     fp_reach : dict of str to (float or None, float), optional
         Per-FP ``(support, handle radius)`` of the ``biharmonic`` method (both x the FP's
-        nearest gap, along the surface), overriding ``support``; default :data:`FP_REACH`
-        (``{}``: every FP alike).
+        nearest gap, along the surface), overriding ``support`` (``None``: ``support``) and
+        widening the handle; default :data:`FP_REACH` (``{}``: every FP alike).
 
     Returns
     -------
     AuthoredWeights
+
+    Raises
+    ------
+    InputError
+        When the method is unknown, there are no feature points or they cannot be used
+        (not finite, coinciding, two on one vertex), or ``part_joints`` names an unknown joint.
     """
     if method not in METHODS:
         raise InputError(f"unknown authoring method '{method}' (choose from {', '.join(METHODS)})")
-    names = list(feature_points)
-    if not names:
-        raise InputError("no feature points given", mesh.source)
-    points = np.asarray([feature_points[n] for n in names], dtype=np.float64).reshape(-1, 3)
-    if not np.all(np.isfinite(points)):
-        raise InputError("feature points must be finite numbers", mesh.source)
-    v, nv = mesh.vertices, mesh.n_vertices
-    skin_tri = _skin_domain(mesh, skin_parts)
-    tris = mesh.triangles[skin_tri]
-    skin_vertices = np.unique(tris)
-    handles = _snap(points, v, skin_vertices)
-    if len(np.unique(handles)) < len(handles):
-        dup = [names[i] for i in range(len(names)) if (handles == handles[i]).sum() > 1]
-        raise InputError(f"feature points {dup} snap to the same vertex: the mesh is too coarse", mesh.source)
-    spacing = fp_spacing(points)
-    if spacing <= 0:
-        raise InputError("feature points coincide", mesh.source)
-    geo = geodesic_distances(v, tris, handles)  # (F, V)
-    nearest = geo.min(axis=0)
-    on_skin = np.zeros(nv, dtype=bool)
-    on_skin[skin_vertices] = True
-    far = on_skin & (nearest > root_radius * spacing)
-    if outer_boundary:
-        # the rim of an open surface (not its mouth / eye openings) is held by the root too
-        rim = outer_boundary_vertices(tris, nearest, opening_size * spacing)
-        far |= np.isin(np.arange(nv), rim) & (nearest > rim_clearance * spacing)
-    root_handle = np.flatnonzero(far)
-    nf = len(names)
-    w = np.zeros((nv, nf + 1))
+    names, points = _feature_points(mesh, feature_points)
+    skin = skin_handles(mesh, names, points, skin_parts)
+    root = root_handle(skin, root_radius, outer_boundary, rim_clearance, opening_size)
     if sigma is None:
         sigma = 0.6 if method == "gaussian" else 0.9
     if method == "gaussian":
-        w = falloff_weights(v, points, sigma=sigma * spacing, root_level=1.5)  # the root takes over beyond 1.5 radii
+        # the root takes over beyond 1.5 radii
+        w = falloff_weights(mesh.vertices, points, sigma=sigma * skin.spacing, root_level=1.5)
     elif method == "geodesic":
-        d = np.where(np.isfinite(geo.T), geo.T, np.inf)
-        w[:, 1:] = np.exp(-0.5 * (d / (sigma * spacing)) ** 2)
-        w[:, 0] = np.exp(-0.5 * 1.5**2)
+        w = geodesic_weights(skin, sigma)
     else:
         reach = FP_REACH if fp_reach is None else fp_reach
-        gaps = nearest_gaps(points)
-        fp_support = np.array([reach.get(n, (None, 0.0))[0] or support for n in names], dtype=np.float64)
-        fp_handle = np.array([reach.get(n, (None, 0.0))[1] for n in names], dtype=np.float64)
-        # each FP handle is the patch of skin nearest to it within handle_radius x the spacing,
-        # or within its own handle radius x its nearest gap when larger (the nose tip), along
-        # the surface
-        own = np.argmin(geo, axis=0)
-        patch = on_skin & (nearest <= np.maximum(handle_radius * spacing, fp_handle[own] * gaps[own]))
-        patch[handles] = True
-        patch_of = np.where(patch, own, -1)
-        patch_of[handles] = np.arange(nf)
-        w[:, 1:] = _biharmonic(v, tris, skin_vertices, patch_of, root_handle) * _cutoff(
-            geo.T / (fp_support * gaps), 1.0
-        )
-        w[:, 1:] = np.clip(w[:, 1:], 0.0, 1.0)
-        w[:, 0] = np.clip(1.0 - w[:, 1:].sum(axis=1), 0.0, 1.0)
-    # vertices off the skin: rigidly bound to their part's joint (root by default)
-    joint_index = {ROOT_JOINT: 0, **{n: i + 1 for i, n in enumerate(names)}}
-    rigid = ~on_skin
-    rigid_joint = np.zeros(nv, dtype=np.int64)
-    if part_joints and mesh.part_of_triangle is not None:
-        for part, joint in part_joints.items():
-            if joint not in joint_index:
-                raise InputError(f"part_joints names joint '{joint}', which is not a feature point", mesh.source)
-            tri_mask = mesh.part_mask(part) & ~skin_tri
-            rigid_joint[np.unique(mesh.triangles[tri_mask])] = joint_index[joint]
+        w = biharmonic_weights(skin, names, root, support, handle_radius, reach)
+    bound = rigid_joints(mesh, skin, names, part_joints)
     if method != "gaussian":
+        # vertices off the skin: rigidly bound to their part's joint (root by default)
+        rigid = np.flatnonzero(~skin.on_skin)
         w[rigid] = 0.0
-        w[np.flatnonzero(rigid), rigid_joint[rigid]] = 1.0
-    w[handles, :] = 0.0
-    w[handles, np.arange(1, nf + 1)] = 1.0
+        w[rigid, bound[rigid]] = 1.0
+    nf = len(names)
+    w[skin.handles, :] = 0.0
+    w[skin.handles, np.arange(1, nf + 1)] = 1.0
     idx, val = top_k_influences(w, max_influences)
     weights = influences_to_csr(idx, val, nf + 1)
-    return AuthoredWeights((ROOT_JOINT, *names), weights, handles, root_handle, spacing)
+    return AuthoredWeights((ROOT_JOINT, *names), weights, skin.handles, root, skin.spacing)
 
 
 #: Per-FP ``(support, handle radius)`` of the biharmonic weights, both x the FP's nearest gap
