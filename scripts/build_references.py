@@ -31,7 +31,7 @@ from facerig.conventions import ROOT_JOINT  # noqa: E402
 from facerig.io.arrays import save_arrays  # noqa: E402
 from facerig.references.authoring import author_reference  # noqa: E402
 from facerig.references.package import save_reference, top_k_influences  # noqa: E402
-from facerig.references.selection import store_descriptor  # noqa: E402
+from facerig.references.selection import store_signature  # noqa: E402
 
 PART_JOINTS = {"teeth_lower": "chin", "tongue": "chin"}  # eyes and upper teeth follow the root
 
@@ -108,7 +108,7 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
     )
     d = out / "human"
     save_reference(human, d, extra={"artist_skin": write_artist_skin(d, artist_skin(wheel, head))})
-    store_descriptor(d)
+    store_signature(d)
     written.append(d)
     # cartoon
     cv = cartoon_vertices(wheel)
@@ -124,7 +124,7 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
     )
     d = out / "cartoon"
     save_reference(cartoon, d)
-    store_descriptor(d)
+    store_signature(d)
     written.append(d)
     return written
 

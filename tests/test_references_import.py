@@ -185,7 +185,7 @@ def test_cli_add(tmp_path):
     assert args.handler(args) == 0
     ref = load_reference(out)
     assert ref.name == "studio"
-    assert "descriptor" in json.loads((out / "reference.json").read_text())
+    assert "signature" in json.loads((out / "reference.json").read_text())
     args = ap.parse_args(
         ["references", "add", str(tmp_path / "missing.glb"), "--name", "x", "--out", str(tmp_path / "none")]
     )

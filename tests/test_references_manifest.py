@@ -22,7 +22,7 @@ def test_builtin_manifest_is_valid(name):
     assert ref.name == name and ref.kind == name
     assert len(ref.feature_points) == 20
     assert ref.joint_names[0] == "root"
-    assert manifest["descriptor"]["method"].startswith("depth-grid")
+    assert manifest["signature"]["method"].startswith("depth-grid")
 
 
 def _broken(manifest, how):

@@ -1,4 +1,4 @@
-"""Nearest reference by depth descriptor: invariances, the stored cache, auto picks."""
+"""Nearest reference by depth signature: invariances, the stored cache, auto picks."""
 
 import json
 import shutil
@@ -14,11 +14,11 @@ from facerig.references.package import load_reference
 from facerig.references.registry import resolve_reference
 from facerig.references.selection import (
     choose_reference,
-    depth_descriptor,
-    descriptor_distance,
+    depth_signature,
     nose_tip_candidates,
-    own_descriptor,
-    reference_descriptor,
+    own_signature,
+    reference_signature,
+    signature_distance,
 )
 
 
@@ -31,23 +31,23 @@ def _skin(ref):
     return sub
 
 
-def test_descriptor_ignores_scale_translation_and_resolution():
+def test_signature_ignores_scale_translation_and_resolution():
     human, cartoon = _refs()
-    d_h, d_c = reference_descriptor(human), reference_descriptor(cartoon)
-    gap = descriptor_distance(d_h, d_c)
+    d_h, d_c = reference_signature(human), reference_signature(cartoon)
+    gap = signature_distance(d_h, d_c)
     skin = _skin(human)
     moved = FaceMesh(skin.vertices * 3.7 + [12.0, -4.0, 30.0], skin.triangles)
     sub = skin.trimesh.subdivide()
     fine = FaceMesh(np.asarray(sub.vertices), np.asarray(sub.faces))
     for mesh in (moved, fine):
-        assert descriptor_distance(depth_descriptor(mesh), d_h) < 0.15 * gap
-    assert descriptor_distance(depth_descriptor(moved, resolution=224), d_h) < 0.15 * gap
+        assert signature_distance(depth_signature(mesh), d_h) < 0.15 * gap
+    assert signature_distance(depth_signature(moved, resolution=224), d_h) < 0.15 * gap
 
 
-def test_stored_descriptor_is_current():
+def test_stored_signature_is_current():
     for ref in _refs():
-        stored = np.asarray(ref.manifest["descriptor"]["values"])
-        fresh = depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts)
+        stored = np.asarray(ref.manifest["signature"]["values"])
+        fresh = depth_signature(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts)
         # a mismatch means the depth imaging changed: rebuild with scripts/build_references.py
         assert np.abs(stored - fresh).max() < 2e-3
 
@@ -59,8 +59,8 @@ def test_changed_rig_invalidates_the_cache(tmp_path):
     arrays["vertices"] = arrays["vertices"] * [1.0, 1.4, 1.0]  # a longer face
     save_arrays(d / "rig.npz", arrays)
     ref = load_reference(d)
-    stored = np.asarray(json.loads((d / "reference.json").read_text())["descriptor"]["values"])
-    assert descriptor_distance(reference_descriptor(ref), stored) > 0.01
+    stored = np.asarray(json.loads((d / "reference.json").read_text())["signature"]["values"])
+    assert signature_distance(reference_signature(ref), stored) > 0.01
 
 
 def test_auto_picks_each_reference_for_its_own_kind_of_face():
@@ -90,11 +90,11 @@ def test_auto_on_seeded_synthetic_heads(kind):
 
 
 def test_nose_tip_rule_finds_each_reference_own_nose_tip():
-    # the descriptor's own rule must land where the reference's nose_tip feature point is: a
+    # the signature's own rule must land where the reference's nose_tip feature point is: a
     # rule that took the most frontal point put the built-in cartoon's window on its forehead
     for ref in _refs():
-        by_rule = depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts)
-        assert np.allclose(by_rule, own_descriptor(ref), atol=1e-9), ref.name
+        by_rule = depth_signature(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts)
+        assert np.allclose(by_rule, own_signature(ref), atol=1e-9), ref.name
 
 
 def test_nose_tip_candidates_skip_a_forehead_nearer_than_the_nose():
@@ -130,3 +130,21 @@ def test_auto_picks_human_for_seeded_ict_identities(model):
     for _ in range(3):
         mesh, _ = ict_face(model, identity=rng.standard_normal(n_id), crop="face")
         assert choose_reference(mesh, refs).chosen == "human"
+
+
+def test_package_made_before_the_rename_is_read_and_restored_under_signature(tmp_path):
+    from facerig.references.selection import store_signature
+
+    d = tmp_path / "h"
+    shutil.copytree(data_dir("references") / "human", d)
+    manifest = json.loads((d / "reference.json").read_text())
+    old = manifest.pop("signature")
+    old["values"] = [v + 1.0 for v in old["values"]]  # marks the stored values
+    manifest["descriptor"] = old
+    (d / "reference.json").write_text(json.dumps(manifest))
+    # the stored values are used as they are (the rig did not change), not recomputed
+    assert np.array_equal(reference_signature(load_reference(d)), old["values"])
+    store_signature(d)
+    manifest = json.loads((d / "reference.json").read_text())
+    assert "descriptor" not in manifest
+    assert np.abs(np.asarray(manifest["signature"]["values"]) - (np.asarray(old["values"]) - 1.0)).max() < 1e-4

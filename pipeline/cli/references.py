@@ -93,7 +93,7 @@ def _write_package(ref, out: Path) -> Path:
     """Write the package into a temporary folder beside ``out``, then move it into place, so a
     failure leaves no partial package."""
     from facerig.references.package import save_reference
-    from facerig.references.selection import store_descriptor
+    from facerig.references.selection import store_signature
 
     out = Path(out)
     if out.exists() and any(out.iterdir()):
@@ -102,7 +102,7 @@ def _write_package(ref, out: Path) -> Path:
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
     try:
         save_reference(ref, tmp)
-        store_descriptor(tmp)
+        store_signature(tmp)
         if out.exists():
             out.rmdir()
         os.replace(tmp, out)

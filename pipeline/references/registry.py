@@ -113,7 +113,7 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()
         A registered name (``"human"``), a name with a variant (``"human:artist"``: the
         artist's own skin of that package), a package directory, or ``"auto"``.
     target : FaceMesh, optional
-        Needed by ``"auto"``: the reference whose frontal-depth descriptor is nearest wins.
+        Needed by ``"auto"``: the reference whose frontal-depth signature is nearest wins.
     facing, up, depth_parts
         How to image the target for ``"auto"``.
 

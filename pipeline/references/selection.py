@@ -1,21 +1,23 @@
-"""Nearest reference by depth-descriptor similarity.
+"""Nearest reference by the similarity of depth signatures.
 
-Each reference carries a compact descriptor of its frontal depth image
+Each reference carries a compact signature of its frontal depth image
 (:func:`facerig.method.depth.frontal_depth`, framed by the bounding box): a square window centred
 just above the nose tip (the most prominent bump of the face's central strip,
 :func:`nose_tip_candidates`; a reference takes the candidate at its own ``nose_tip`` feature
 point) and as wide as the face at the nose, smoothed and resampled on a small fixed grid, with depth measured from the
 nose tip in units of that width; plus the face coverage of each cell. Centring on the nose and
-dividing by the face width make the descriptor independent of position, scale and of how much
+dividing by the face width make the signature independent of position, scale and of how much
 neck or scalp a mesh has; smoothing before resampling makes it independent of mesh and image
 resolution. Openings inside the face (eyes, mouth) are filled with the depth of the nearest face
 pixel, so that a mesh with open eye holes and one with eyeballs compare by their surfaces.
 
-The descriptor is stored in the package's ``reference.json`` under ``descriptor`` together with
-the SHA-256 of the rig file, and recomputed when the rig has changed.
+The signature is stored in the package's ``reference.json`` under ``signature`` (``descriptor``
+before facerig 0.2, still read) together with the SHA-256 of the rig file, and recomputed when
+the rig has changed. (A signature describes a whole face; the descriptors of
+:mod:`facerig.method.descriptors` are the filters of the registration.)
 
 Depth alone is dominated by what the whole surface does, and a human face with cartoon eyes
-(large openings, a small nose) still images much like a human. So the descriptor also carries
+(large openings, a small nose) still images much like a human. So the signature also carries
 three proportions of the face, each in units of the face width W at the nose
 (:func:`face_proportions`): the area of the openings (eyes, mouth) of the inner face over W
 squared, found on the skin alone (:func:`largest_piece`: eyeballs are
@@ -24,12 +26,12 @@ separate pieces) as holes in the face or pits deeper than their surroundings by
 cheeks.
 
 The depth grid is dominated by the shape of the whole head (a skull, a jaw line), which differs
-between sources of faces more than between kinds, so the descriptor also carries the relief on
+between sources of faces more than between kinds, so the signature also carries the relief on
 the same lattice: the depth minus its Gaussian at ``RELIEF_SIGMA`` face widths (a difference of
 Gaussians, as the paper's coarse descriptors), which keeps eye sockets, nose and mouth.
 
-``choose_reference(target, candidates)`` computes the target's descriptor and scores every
-candidate: ``distance`` (:func:`descriptor_distance`) is the root mean square of five
+``choose_reference(target, candidates)`` computes the target's signature and scores every
+candidate: ``distance`` (:func:`signature_distance`) is the root mean square of five
 normalized differences, the RMS difference of the depth grids over ``GRID_SCALE``, that of the
 relief grids over ``RELIEF_SCALE`` and each proportion's difference over its entry in
 ``PROPORTION_SCALES`` (each scale is about the difference between a human and a cartoon face,
@@ -52,7 +54,11 @@ from facerig.errors import InputError
 from facerig.io.atomic import atomic_write_text
 from facerig.mesh import FaceMesh
 
-DESCRIPTOR_METHOD = "depth-grid-v6"
+SIGNATURE_METHOD = "depth-grid-v6"
+#: Where a package's ``reference.json`` stores the signature, and where packages made before
+#: facerig 0.2 stored it (still read).
+MANIFEST_KEY = "signature"
+OLD_MANIFEST_KEY = "descriptor"
 GRID = 24
 RESOLUTION = 160
 #: The proportions appended to the depth grid, in this order.
@@ -98,7 +104,7 @@ class Selection:
     def as_dict(self) -> dict:
         return {
             "chosen": self.chosen,
-            "descriptor": DESCRIPTOR_METHOD,
+            "signature": SIGNATURE_METHOD,
             "candidates": [
                 {"name": c.name, "kind": c.kind, "distance": round(c.distance, 6), "similarity": round(c.similarity, 6)}
                 for c in self.scores
@@ -106,28 +112,38 @@ class Selection:
         }
 
 
-def depth_descriptor(
-    mesh: FaceMesh,
-    facing: str | None = None,
-    up: str | None = None,
-    depth_parts=(),
-    grid: int = GRID,
-    resolution: int = RESOLUTION,
-    nose_tip=None,
-) -> np.ndarray:
-    """The compact frontal-depth descriptor of a face: ``(3 * grid * grid + 3,)`` float64.
+@dataclass(frozen=True, eq=False)
+class FrontalFace:
+    """A face's frontal depth image (bounding-box framing) as the signature reads it.
 
-    The first ``grid * grid`` values are the depth relative to the nose tip on a
-    ``grid x grid`` lattice over the nose-centred window (background filled with the deepest
-    face value), the next ``grid * grid`` the face coverage of each cell (0..1), weighted by one
-    half, the next ``grid * grid`` the relief (the depth minus its Gaussian at
-    ``RELIEF_SIGMA`` face widths) on the same lattice, the last three the :data:`PROPORTIONS`
-    of :func:`face_proportions`.
+    Attributes
+    ----------
+    image : DepthImage
+    depth : (H, W) float64
+        The depth image's depth.
+    mask : (H, W) bool
+        Face pixels.
+    filled : (H, W) bool
+        The face with its openings (eyes, mouth, nostrils) filled.
+    full : (H, W) float64
+        The depth with each opening taking the depth of the nearest face pixel, and the
+        deepest face depth outside the face.
+    """
 
-    The nose tip is the most prominent of :func:`nose_tip_candidates`, or, when ``nose_tip``
-    is given (a known nose tip in mesh coordinates, as a reference has), the candidate nearest
-    it: a reference is imaged by the same rule as a target, only the choice among the
-    candidates is its own.
+    image: object
+    depth: np.ndarray
+    mask: np.ndarray
+    filled: np.ndarray
+    full: np.ndarray
+
+
+def frontal_face(mesh: FaceMesh, facing=None, up=None, depth_parts=(), resolution: int = RESOLUTION) -> FrontalFace:
+    """The :class:`FrontalFace` of ``mesh``.
+
+    Raises
+    ------
+    InputError
+        When the image shows almost nothing of the face.
     """
     from facerig.method.depth import frontal_depth
 
@@ -136,49 +152,128 @@ def depth_descriptor(
     if mask.sum() < 16:
         raise InputError("the frontal depth image shows almost nothing of the face", mesh.source)
     depth = np.asarray(img.depth, dtype=np.float64)
-    face = depth[mask]
     # openings inside the face (eyes, mouth, nostrils: open in one mesh, closed in another)
     # take the depth of the nearest face pixel, so that only the surface itself is compared
     filled = ndimage.binary_fill_holes(mask)
-    full = np.where(filled, fill_from_nearest(depth, ~mask), face.max())
+    full = np.where(filled, fill_from_nearest(depth, ~mask), depth[mask].max())
+    return FrontalFace(img, depth, mask, filled, full)
+
+
+@dataclass(frozen=True)
+class FaceWindow:
+    """The square window a signature is sampled in, in pixels of the depth image: centred
+    on the face's middle column a tenth of the face width above the nose tip, as wide as the
+    face at the nose."""
+
+    nose_row: int
+    nose_col: int
+    middle_col: float
+    width: float
+
+    @classmethod
+    def at_nose(cls, filled: np.ndarray, nose_row: int, nose_col: int) -> FaceWindow:
+        """The window of the face ``filled`` (bool image) whose nose tip is at the pixel."""
+        cols = np.flatnonzero(filled[nose_row])
+        return cls(nose_row, nose_col, (cols.max() + cols.min()) / 2, float(cols.max() - cols.min() + 1))
+
+    def lattice(self, grid: int) -> np.ndarray:
+        """(2, grid * grid) pixel coordinates (row, col) of the centres of the window's
+        ``grid x grid`` cells, for :func:`scipy.ndimage.map_coordinates`."""
+        offsets = ((np.arange(grid) + 0.5) / grid - 0.5) * self.width
+        rows, cols = np.meshgrid(self.nose_row - 0.1 * self.width + offsets, self.middle_col + offsets, indexing="ij")
+        return np.stack([rows.ravel() - 0.5, cols.ravel() - 0.5])
+
+
+def depth_signature(
+    mesh: FaceMesh,
+    facing: str | None = None,
+    up: str | None = None,
+    depth_parts=(),
+    grid: int = GRID,
+    resolution: int = RESOLUTION,
+    nose_tip=None,
+) -> np.ndarray:
+    """The compact frontal-depth signature of a face: ``(3 * grid * grid + 3,)`` float64.
+
+    The first ``grid * grid`` values are the depth relative to the nose tip on a
+    ``grid x grid`` lattice over the nose-centred window (:class:`FaceWindow`; background
+    filled with the deepest face value), the next ``grid * grid`` the face coverage of each
+    cell (0..1), weighted by one half, the next ``grid * grid`` the relief (the depth minus its
+    Gaussian at ``RELIEF_SIGMA`` face widths) on the same lattice, the last three the
+    :data:`PROPORTIONS` of :func:`face_proportions`.
+
+    The nose tip is the most prominent of :func:`nose_tip_candidates`, or, when ``nose_tip``
+    is given (a known nose tip in mesh coordinates, as a reference has), the candidate nearest
+    it: a reference is imaged by the same rule as a target, only the choice among the
+    candidates is its own.
+    """
+    face = frontal_face(mesh, facing, up, depth_parts, resolution)
+    window = FaceWindow.at_nose(face.filled, *nose_pixel(face, nose_tip))
+    tip_depth = face.full[window.nose_row, window.nose_col]
+    per_width = face.depth.shape[1] / window.width  # depth units to face widths
+    relative = (face.full - tip_depth) * per_width
+    skin_depth, skin = skin_image(mesh, face, facing, up, depth_parts, resolution)
+    proportions = face_proportions(
+        (skin_depth - tip_depth) * per_width,
+        face.filled,
+        face.filled & ~skin,
+        (window.nose_row, window.middle_col),
+        window.width,
+    )
+    depth, coverage, relief = signature_grids(relative, face.filled, window, grid)
+    return np.concatenate([depth, 0.5 * coverage, relief, proportions])
+
+
+def nose_pixel(face: FrontalFace, nose_tip=None) -> tuple[int, int]:
+    """(row, col) of the nose tip: the most prominent candidate, or the one nearest a known
+    ``nose_tip`` (mesh coordinates)."""
     if nose_tip is None:
-        r_n, c_n = nose_tip_candidates(filled, full, 1)[0]
-    else:
-        noses = nose_tip_candidates(filled, full, NOSE_CANDIDATES)
-        known = img.framing.uv_to_pixel(img.uv_of(nose_tip)[0])
-        r_n, c_n = noses[int(np.argmin(np.hypot(*(noses - known).T)))]
-    row = np.flatnonzero(filled[r_n])
-    side = float(row.max() - row.min() + 1)  # the face's width at the nose
-    rc, cc = r_n - 0.1 * side, (row.max() + row.min()) / 2
-    # depth from the nose tip, as a fraction of the face's width
-    to_width = depth.shape[1] / side
-    rel = (full - full[r_n, c_n]) * to_width
-    # eye openings are measured on the skin alone (the largest connected piece of the imaged
-    # surface), so that a face with eyeballs and one without compare by their eyelids
+        row, col = nose_tip_candidates(face.filled, face.full, 1)[0]
+        return row, col
+    noses = nose_tip_candidates(face.filled, face.full, NOSE_CANDIDATES)
+    framing = face.image.framing
+    known = framing.uv_to_pixel(face.image.uv_of(nose_tip)[0])
+    row, col = noses[int(np.argmin(np.hypot(*(noses - known).T)))]
+    return row, col
+
+
+def skin_image(mesh: FaceMesh, face: FrontalFace, facing, up, depth_parts, resolution: int):
+    """The depth and mask of the skin alone, framed as ``face``.
+
+    Eye openings are measured on the skin alone (the largest connected piece of the imaged
+    surface, :func:`largest_piece`), so that a face with eyeballs and one without compare by
+    their eyelids. When that piece is not the visible face, the whole face is used.
+    """
+    from facerig.method.depth import frontal_depth
+
     skin_mask = largest_piece(mesh, depth_parts)
     if skin_mask.all() and not depth_parts:
-        skin_depth, skin = depth, mask
-    else:
-        sub, _ = mesh.submesh(skin_mask)
-        skin_img = frontal_depth(sub, resolution=resolution, facing=facing, up=up, framing=img.framing)
-        skin_depth, skin = np.asarray(skin_img.depth, dtype=np.float64), np.asarray(skin_img.mask, dtype=bool) & filled
-        if skin.sum() < 16:  # the largest piece is not the visible face: measure on all of it
-            skin_depth, skin = depth, mask
-    raw = (skin_depth - full[r_n, c_n]) * to_width
-    proportions = face_proportions(raw, filled, filled & ~skin, (r_n, cc), side)
-    sigma = side / grid / 2.0
-    rel = ndimage.gaussian_filter(rel, sigma, mode="nearest")
+        return face.depth, face.mask
+    sub, _ = mesh.submesh(skin_mask)
+    img = frontal_depth(sub, resolution=resolution, facing=facing, up=up, framing=face.image.framing)
+    skin = np.asarray(img.mask, dtype=bool) & face.filled
+    if skin.sum() < 16:
+        return face.depth, face.mask
+    return np.asarray(img.depth, dtype=np.float64), skin
+
+
+def signature_grids(relative: np.ndarray, filled: np.ndarray, window: FaceWindow, grid: int):
+    """The depth, coverage and relief grids of a signature, each ``(grid * grid,)``.
+
+    The depth from the nose tip (``relative``, in face widths) and the face coverage are
+    smoothed to the cell size first, so that mesh and image resolution do not matter; the
+    relief is the smoothed depth minus its Gaussian at ``RELIEF_SIGMA`` face widths (a
+    difference of Gaussians), which keeps the eyes, nose and mouth and drops the shape of the
+    head.
+    """
+    sigma = window.width / grid / 2.0
+    smooth = ndimage.gaussian_filter(relative, sigma, mode="nearest")
     cover = ndimage.gaussian_filter(filled.astype(np.float64), sigma, mode="constant")
-    t = (np.arange(grid) + 0.5) / grid - 0.5
-    rr, cc2 = np.meshgrid(rc + t * side, cc + t * side, indexing="ij")
-    coords = np.stack([rr.ravel() - 0.5, cc2.ravel() - 0.5])
-    d = ndimage.map_coordinates(rel, coords, order=1, mode="nearest")
-    c = ndimage.map_coordinates(cover, coords, order=1, mode="constant", cval=0.0)
-    # the relief: depth minus its Gaussian at RELIEF_SIGMA face widths (a difference of
-    # Gaussians), which keeps the eyes, nose and mouth and drops the shape of the head
-    relief = rel - ndimage.gaussian_filter(rel, RELIEF_SIGMA * side, mode="nearest")
-    f = ndimage.map_coordinates(relief, coords, order=1, mode="nearest")
-    return np.concatenate([d, 0.5 * c, f, proportions])
+    relief = smooth - ndimage.gaussian_filter(smooth, RELIEF_SIGMA * window.width, mode="nearest")
+    cells = window.lattice(grid)
+    depth = ndimage.map_coordinates(smooth, cells, order=1, mode="nearest")
+    coverage = ndimage.map_coordinates(cover, cells, order=1, mode="constant", cval=0.0)
+    return depth, coverage, ndimage.map_coordinates(relief, cells, order=1, mode="nearest")
 
 
 def face_proportions(raw: np.ndarray, face: np.ndarray, holes: np.ndarray, nose: tuple, side: float) -> np.ndarray:
@@ -305,17 +400,17 @@ def nose_tip_candidates(
     return peaks[order[: max(1, int(max_candidates))]].astype(np.int64)
 
 
-def descriptor_distance(a: np.ndarray, b: np.ndarray) -> float:
-    """Distance of two descriptors of the same method: the root mean square of the RMS
+def signature_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """Distance of two signatures of the same method: the root mean square of the RMS
     difference of their depth grids (depth and coverage) over ``GRID_SCALE``, of their relief
     grids over ``RELIEF_SCALE`` and of each proportion's difference over its
     ``PROPORTION_SCALES`` entry."""
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     if a.shape != b.shape:
-        raise InputError(f"descriptors of different sizes ({a.size} and {b.size})")
+        raise InputError(f"signatures of different sizes ({a.size} and {b.size})")
     n = len(PROPORTIONS)
     if a.size <= n or (a.size - n) % 3:
-        raise InputError(f"a descriptor of {a.size} values does not fit method {DESCRIPTOR_METHOD}")
+        raise InputError(f"a signature of {a.size} values does not fit method {SIGNATURE_METHOD}")
     g = (a.size - n) // 3  # cells of one grid
     diff = a - b
     terms = np.concatenate(
@@ -337,46 +432,48 @@ def _rig_digest(directory: Path, manifest: dict) -> str:
     return h.hexdigest()
 
 
-def own_descriptor(ref) -> np.ndarray:
-    """The descriptor of a :class:`~facerig.references.package.Reference` computed now, with the window
-    on its own nose tip (its ``nose_tip`` feature point) when it has one."""
+def own_signature(ref) -> np.ndarray:
+    """The signature of a :class:`~facerig.references.package.Reference` computed now, with the
+    window on its own nose tip (its ``nose_tip`` feature point) when it has one."""
     nose = (ref.feature_points or {}).get("nose_tip")
-    return depth_descriptor(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts, nose_tip=nose)
+    return depth_signature(ref.mesh, facing=ref.facing, up=ref.up, depth_parts=ref.depth_parts, nose_tip=nose)
 
 
-def reference_descriptor(ref) -> np.ndarray:
-    """The descriptor of a :class:`~facerig.references.package.Reference`: the one stored in its
-    package when it is still valid for the package's rig file, else computed now
-    (:func:`own_descriptor`)."""
+def reference_signature(ref) -> np.ndarray:
+    """The signature of a :class:`~facerig.references.package.Reference`: the one stored in its
+    package (under :data:`MANIFEST_KEY`, or :data:`OLD_MANIFEST_KEY` in an older package) when
+    it is still valid for the package's rig file, else computed now (:func:`own_signature`)."""
     manifest = ref.manifest or {}
-    stored = manifest.get("descriptor")
-    if ref.path is not None and stored and stored.get("method") == DESCRIPTOR_METHOD:
+    stored = manifest.get(MANIFEST_KEY) or manifest.get(OLD_MANIFEST_KEY)
+    if ref.path is not None and stored and stored.get("method") == SIGNATURE_METHOD:
         try:
             if stored.get("rig_sha256") == _rig_digest(Path(ref.path), manifest):
                 return np.asarray(stored["values"], dtype=np.float64)
         except (OSError, KeyError):
             pass
-    return own_descriptor(ref)
+    return own_signature(ref)
 
 
-def store_descriptor(directory: str | os.PathLike) -> dict:
-    """Compute the descriptor of the reference package in ``directory`` and store it in its
-    ``reference.json`` (with the rig file's SHA-256, so that a changed rig invalidates it)."""
+def store_signature(directory: str | os.PathLike) -> dict:
+    """Compute the signature of the reference package in ``directory`` and store it in its
+    ``reference.json`` under :data:`MANIFEST_KEY` (with the rig file's SHA-256, so that a
+    changed rig invalidates it); an older package's :data:`OLD_MANIFEST_KEY` is dropped."""
     from facerig.references.package import MANIFEST, load_reference
 
     directory = Path(directory)
     ref = load_reference(directory)
     manifest = json.loads((directory / MANIFEST).read_text(encoding="utf-8"))
-    values = own_descriptor(ref)
-    manifest["descriptor"] = {
-        "method": DESCRIPTOR_METHOD,
+    values = own_signature(ref)
+    manifest.pop(OLD_MANIFEST_KEY, None)
+    manifest[MANIFEST_KEY] = {
+        "method": SIGNATURE_METHOD,
         "grid": GRID,
         "proportions": list(PROPORTIONS),
         "rig_sha256": _rig_digest(directory, manifest),
         "values": [round(float(x), 5) for x in values],
     }
     atomic_write_text(directory / MANIFEST, json.dumps(manifest, indent=1) + "\n")
-    return manifest["descriptor"]
+    return manifest[MANIFEST_KEY]
 
 
 def choose_reference(
@@ -398,10 +495,10 @@ def choose_reference(
     candidates = list(candidates)
     if not candidates:
         raise InputError("no reference to choose from (the registry found none)")
-    desc = depth_descriptor(target, facing=facing, up=up, depth_parts=depth_parts)
+    signature = depth_signature(target, facing=facing, up=up, depth_parts=depth_parts)
     scores = []
     for ref in candidates:
-        dist = descriptor_distance(desc, reference_descriptor(ref))
+        dist = signature_distance(signature, reference_signature(ref))
         scores.append(Candidate(ref.name, ref.kind, dist, 1.0 / (1.0 + dist / DISTANCE_SCALE)))
     scores.sort(key=lambda c: (-c.similarity, c.name))
     return Selection(scores[0].name, tuple(scores))
