@@ -99,7 +99,9 @@ class RigOptions:
     def __post_init__(self):
         self._set("resolution", _whole("resolution", self.resolution, MIN_RESOLUTION))
         self._set("max_influences", _whole("max_influences", self.max_influences, 1))
-        _check_axes(self.facing, self.up)
+        self._set("facing", _axis("facing axis", self.facing))
+        self._set("up", _axis("up axis", self.up))
+        _check_perpendicular(self.facing, self.up)
         self._set("depth_parts", _names(self.depth_parts))
         _check_choice("framing", self.framing, FRAMINGS)
         _check_choice("projection", self.projection, PROJECTIONS)
@@ -179,15 +181,23 @@ def _check_choice(name: str, value, choices: tuple) -> None:
         raise InputError(f"unknown {name} {value!r} (expected {' or '.join(repr(c) for c in choices)})")
 
 
-def _check_axes(facing, up) -> None:
-    from facerig.method.orient import frame_rotation, parse_axis
+def _axis(what: str, axis) -> str | None:
+    """``axis`` as one of :data:`facerig.method.orient.AXES` (``"z"`` and ``"+Z"`` are ``"+z"``)."""
+    from facerig.method.orient import AXES, parse_axis
+
+    if axis is None:
+        return None
+    if not isinstance(axis, str):
+        raise InputError(f"bad {what} {axis!r} (expected one of {', '.join(AXES)})")
+    vector = tuple(parse_axis(axis, what))
+    return next(name for name, v in AXES.items() if v == vector)
+
+
+def _check_perpendicular(facing, up) -> None:
+    from facerig.method.orient import frame_rotation
 
     if facing is not None and up is not None:
-        frame_rotation(facing, up)  # both valid and perpendicular
-    elif facing is not None:
-        parse_axis(facing, "facing axis")
-    elif up is not None:
-        parse_axis(up, "up axis")
+        frame_rotation(facing, up)
 
 
 def _names(parts) -> tuple[str, ...]:

@@ -1,8 +1,19 @@
 """The whole method: rig a target face from a reference rig (paper, §2-3).
 
-``rig_face`` runs the steps in order — depth images, watershed registration, 3D RBF,
-feature-point transfer, dense registration, weight transfer — and returns a
-:class:`~facerig.result.RigResult`. Each step is a module of its own and can be used alone.
+``rig_face`` runs the steps in order, one stage helper each, and returns a
+:class:`~facerig.result.RigResult`:
+
+1. depth images of both faces (:func:`reference_depth`, :func:`target_depth`: the target's
+   framing hypotheses are told apart by a quick registration);
+2. watershed registration of the two images (:func:`facerig.method.register.register`);
+3. the 3D RBF from the landmark pairs (:func:`fit_warp`) and the transfer of the feature points
+   and joints through it (:func:`transfer_rig`);
+4. dense registration of every target vertex on the reference (:func:`dense_registration`);
+5. weight transfer (:func:`transfer_weights`);
+6. what the method reports about itself (:func:`measure_quality`, :func:`quality_warnings`).
+
+The options are one :class:`~facerig.options.RigOptions`. Each step is a module of its own and
+can be used alone.
 """
 
 from __future__ import annotations
@@ -116,7 +127,7 @@ def target_depth(
     mesh_c = canonical_mesh(target, orient, parts)
     candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates)
     if len(candidates) > 1:
-        residuals, agreements = _hypothesis_scores(mesh_c, orient, candidates, reference, options, descriptors)
+        residuals, agreements = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
         best = choose_hypothesis(agreements, residuals)
     else:
         residuals = agreements = [None]
@@ -134,7 +145,7 @@ def target_depth(
     return render_depth(mesh_c, with_resolution(candidates[best], options.resolution), orient), hypotheses
 
 
-def _hypothesis_scores(mesh_c, orient, candidates, reference, options: RigOptions, descriptors: dict):
+def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions, descriptors: dict):
     """The registration residual and feature-point agreement of each framing candidate, at
     :data:`HYPOTHESIS_RESOLUTION` with the first :data:`HYPOTHESIS_STEPS` of the sequence."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
@@ -151,9 +162,8 @@ def _hypothesis_scores(mesh_c, orient, candidates, reference, options: RigOption
 
 @dataclass(frozen=True, eq=False)
 class TransferredRig:
-    """The reference's rig carried onto the target by the 3D RBF (paper, §3)."""
+    """The reference's feature points and joints carried onto the target (paper, §3)."""
 
-    warp: Warp3D
     feature_points: dict
     joint_positions: np.ndarray
 
@@ -168,7 +178,13 @@ def fit_warp(pairs: LandmarkPairs, reference: Reference, options: RigOptions, sr
 
 
 def transfer_rig(
-    warp: Warp3D, pairs: LandmarkPairs, target: FaceMesh, reference: Reference, options: RigOptions, src, tgt
+    warp: Warp3D,
+    pairs: LandmarkPairs,
+    target: FaceMesh,
+    reference: Reference,
+    options: RigOptions,
+    src: DepthImage,
+    tgt: DepthImage,
 ) -> TransferredRig:
     """The feature points and joints of ``reference`` on the target.
 
@@ -191,7 +207,7 @@ def transfer_rig(
     for j, name in enumerate(reference.joint_names):
         if name in feature_points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
             joints[j] = feature_points[name]
-    return TransferredRig(warp, feature_points, joints)
+    return TransferredRig(feature_points, joints)
 
 
 def dense_registration(warp: Warp3D, target: FaceMesh, reference: Reference, projection: str) -> SurfaceHits:
@@ -228,6 +244,10 @@ def measure_quality(pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, re
     )
 
 
+#: Fewer landmark pairs on the surface than this make a weak registration (a warning).
+MIN_SURFACE_LANDMARKS = 12
+
+
 def quality_warnings(quality: Quality, framing: str) -> tuple[str, ...]:
     """What the user should hear about: a face front not found, a weak registration."""
     out = [
@@ -238,10 +258,6 @@ def quality_warnings(quality: Quality, framing: str) -> tuple[str, ...]:
     if quality.landmarks_on_surface < MIN_SURFACE_LANDMARKS:
         out.append(f"only {quality.landmarks_on_surface} landmarks on the surface: the registration is weak")
     return tuple(out)
-
-
-#: Fewer landmark pairs on the surface than this make a weak registration (a warning).
-MIN_SURFACE_LANDMARKS = 12
 
 
 @contextmanager
