@@ -29,6 +29,7 @@ PROJECTIONS = ("closest", "spherical")
 FP_TRANSFERS = ("rbf3d", "rbf2d")
 #: The smallest depth image the method works on (pixels a side).
 MIN_RESOLUTION = 32
+_NON_NEGATIVE = ("rbf_smoothing", "max_shift", "shift_per_radius", "min_separation", "min_distance", "warp_smoothing")
 
 
 @dataclass(frozen=True)
@@ -108,9 +109,8 @@ class RigOptions:
         _check_choice("fp_transfer", self.fp_transfer, FP_TRANSFERS)
         self._set("sequence", _checked_sequence(self.sequence))
         _check_weight_method(self.weight_method)
-        for name in ("rbf_smoothing", "max_shift", "shift_per_radius", "min_separation", "min_distance"):
+        for name in _NON_NEGATIVE:
             self._set(name, _non_negative(name, getattr(self, name)))
-        self._set("warp_smoothing", _non_negative("warp_smoothing", self.warp_smoothing))
         self._set("pin", _pins(self.pin))
 
     def _set(self, name: str, value) -> None:
