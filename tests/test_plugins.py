@@ -294,7 +294,7 @@ def rigged(registry, studio):
 
 def test_a_new_descriptor_and_an_overriding_weight_method_run_in_rig_face(rigged):
     result, reference, target, calls = rigged
-    assert result.options["sequence"] == ["mydesc(0.03)"]
+    assert result.options.as_dict()["sequence"] == ["mydesc(0.03)"]
     descriptor_calls = [c[1:] for c in calls if c[0] == "mydesc"]
     assert descriptor_calls  # called as descriptor(depth, mask, face_scale_px, radius)
     for ((shape, kind), (mask_shape, mask_kind)), face_scale_px, radius in descriptor_calls:
