@@ -43,7 +43,8 @@ def node_world(doc):
 
 
 def skin_data(path):
-    doc, acc = read_gltf(path)
+    asset = read_gltf(path)
+    doc, acc = asset.document, asset.accessor
     (node,) = [n for n in doc.nodes if n.skin is not None]
     prim = doc.meshes[node.mesh].primitives[0]
     at = prim.attributes
@@ -129,7 +130,8 @@ def test_animation_and_parts_validate(tmp_path):
     poses = np.stack([random_pose(rig, rng) for _ in range(4)])
     anim = JointAnimation.from_matrices(rig.joint_names, [0.0, 0.1, 0.2, 0.4], poses)
     (path,) = export_rig(rig, tmp_path / "anim.glb", animation=anim)
-    doc, acc = read_gltf(path)
+    asset = read_gltf(path)
+    doc, acc = asset.document, asset.accessor
     assert len(doc.meshes[0].primitives) == 2
     assert doc.meshes[0].primitives[0].attributes.TEXCOORD_0 is None
     (a,) = doc.animations

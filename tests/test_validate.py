@@ -8,9 +8,11 @@ from pxr import Usd, UsdSkel, Vt
 
 from devkit.clients import node_modules
 from devkit.rigs import make_rig
+from facerig.cli.validate import register_cli
 from facerig.errors import InputError
+from facerig.io.gltf import GltfAsset
 from facerig.outputs.export import export_rig
-from facerig.outputs.validate import register_cli, validate_file
+from facerig.outputs.validate import validate_file
 from facerig.plugins.gltf import build_gltf
 
 
@@ -23,20 +25,14 @@ def rig():
 def _broken_glb(rig, path, edit):
     """Write a GLB after ``edit(doc, arrays)`` changed the document or the attribute arrays."""
     doc, blob = build_gltf(rig)
-    blob = bytearray(blob)
+    doc.set_binary_blob(blob)
     attrs = doc.meshes[0].primitives[0].attributes
-    arrays = {}
-    for name in ("POSITION", "JOINTS_0", "WEIGHTS_0"):
-        a = doc.accessors[getattr(attrs, name)]
-        v = doc.bufferViews[a.bufferView]
-        dtype = {5126: np.float32, 5121: np.uint8}[a.componentType]
-        n = {"VEC3": 3, "VEC4": 4}[a.type]
-        arrays[name] = (
-            np.frombuffer(bytes(blob[v.byteOffset : v.byteOffset + v.byteLength]), dtype).reshape(-1, n).copy(),
-            v,
-        )
-    edit(doc, {k: a for k, (a, _) in arrays.items()})
-    for a, v in arrays.values():
+    asset = GltfAsset(doc, path)
+    arrays = {name: asset.accessor(getattr(attrs, name)).copy() for name in ("POSITION", "JOINTS_0", "WEIGHTS_0")}
+    edit(doc, arrays)
+    blob = bytearray(blob)
+    for name, a in arrays.items():  # the exporter writes each attribute as one tight buffer view
+        v = doc.bufferViews[doc.accessors[getattr(attrs, name)].bufferView]
         blob[v.byteOffset : v.byteOffset + v.byteLength] = a.tobytes()
     doc.set_binary_blob(bytes(blob))
     doc.save_binary(str(path))
@@ -166,7 +162,7 @@ def test_usd_validation_catches_broken_files(rig, tmp_path, name, edit, text):
 
 def test_usd_skinning_check_compares_for_real(rig, tmp_path, monkeypatch):
     """A linear blend skinning that disagrees with UsdSkel by 0.1 % must be reported."""
-    import facerig.outputs.validate as v
+    import facerig.outputs.validate.usd as v
 
     path = export_rig(rig, tmp_path / "face.usdc")[0]
     assert validate_file(path).ok
@@ -232,3 +228,15 @@ def test_gltf_without_its_bin_is_invalid(rig, tmp_path):
     bin_path.unlink()
     rep = validate_file(gltf)
     assert not rep.ok and rep.errors, rep.summary()
+
+
+def test_the_package_keeps_its_public_names():
+    import facerig.outputs.validate as v
+    from facerig.io.gltf import read_gltf
+    from facerig.outputs.validate import gltf, khronos, usd
+
+    assert v.read_gltf is read_gltf
+    for name in ("node_modules_dir", "run_gltf_validator", "js_script"):
+        assert getattr(v, name) is getattr(khronos, name)
+    assert usd.ValidationReport is gltf.ValidationReport is v.ValidationReport
+    assert not hasattr(v, "register_cli")  # the command line lives in facerig.cli.validate

@@ -235,7 +235,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_rig_options(p)
     p.set_defaults(func=cmd_demo)
 
-    for module in ("facerig.outputs.validate", "facerig.cli.references"):
+    for module in ("facerig.cli.validate", "facerig.cli.references"):
         try:
             mod = __import__(module, fromlist=["register_cli"])
         except ImportError:
