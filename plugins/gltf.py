@@ -32,8 +32,6 @@ from facerig.io.atomic import atomic_write, atomic_write_text
 from facerig.skinning.skeleton import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
 
 GENERATOR = "facerig glTF exporter"
-FLOAT, UBYTE, USHORT, UINT = 5126, 5121, 5123, 5125
-ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 
 
 def conversion_matrix(up: str, meters_per_unit: float) -> np.ndarray:
@@ -96,30 +94,30 @@ def build_gltf(
 
     # vertex attributes
     pos = (mesh.vertices @ lin.T).astype(np.float32)
-    attrs = {"POSITION": b.accessor(pos, "VEC3", FLOAT, ARRAY_BUFFER, bounds=True)}
+    attrs = {"POSITION": b.accessor(pos, gl.VEC3, gl.FLOAT, gl.ARRAY_BUFFER, bounds=True)}
     nrm = mesh.vertex_normals @ rot.T
     length = np.linalg.norm(nrm, axis=1, keepdims=True)
     nrm = np.where(length > 1e-12, nrm / np.where(length > 1e-12, length, 1.0), [0.0, 1.0, 0.0])
-    attrs["NORMAL"] = b.accessor(nrm.astype(np.float32), "VEC3", FLOAT, ARRAY_BUFFER)
+    attrs["NORMAL"] = b.accessor(nrm.astype(np.float32), gl.VEC3, gl.FLOAT, gl.ARRAY_BUFFER)
     if mesh.uv is not None:
         uv = np.column_stack([mesh.uv[:, 0], 1.0 - mesh.uv[:, 1]]).astype(np.float32)
-        attrs["TEXCOORD_0"] = b.accessor(uv, "VEC2", FLOAT, ARRAY_BUFFER)
+        attrs["TEXCOORD_0"] = b.accessor(uv, gl.VEC2, gl.FLOAT, gl.ARRAY_BUFFER)
     idx, w = export_influences(result, max_influences, multiple=4)
-    jtype, jdtype = (UBYTE, np.uint8) if len(sk) <= 256 else (USHORT, np.uint16)
+    jtype, jdtype = (gl.UNSIGNED_BYTE, np.uint8) if len(sk) <= 256 else (gl.UNSIGNED_SHORT, np.uint16)
     for s in range(idx.shape[1] // 4):
-        attrs[f"JOINTS_{s}"] = b.accessor(idx[:, 4 * s : 4 * s + 4].astype(jdtype), "VEC4", jtype, ARRAY_BUFFER)
-        attrs[f"WEIGHTS_{s}"] = b.accessor(w[:, 4 * s : 4 * s + 4], "VEC4", FLOAT, ARRAY_BUFFER)
+        attrs[f"JOINTS_{s}"] = b.accessor(idx[:, 4 * s : 4 * s + 4].astype(jdtype), gl.VEC4, jtype, gl.ARRAY_BUFFER)
+        attrs[f"WEIGHTS_{s}"] = b.accessor(w[:, 4 * s : 4 * s + 4], gl.VEC4, gl.FLOAT, gl.ARRAY_BUFFER)
 
     # one primitive per part, sharing the attributes
-    itype, idtype = (USHORT, np.uint16) if mesh.n_vertices < 65535 else (UINT, np.uint32)
+    itype, idtype = (gl.UNSIGNED_SHORT, np.uint16) if mesh.n_vertices < 65535 else (gl.UNSIGNED_INT, np.uint32)
     primitives = []
     parts = np.zeros(mesh.n_triangles, np.int32) if mesh.part_of_triangle is None else mesh.part_of_triangle
     for p in range(len(mesh.part_names)):
         tris = mesh.triangles[parts == p]
         if len(tris) == 0:
             continue
-        ind = b.accessor(tris.ravel().astype(idtype), "SCALAR", itype, ELEMENT_ARRAY_BUFFER, bounds=True)
-        primitives.append(gl.Primitive(attributes=gl.Attributes(**attrs), indices=ind, mode=4))
+        ind = b.accessor(tris.ravel().astype(idtype), gl.SCALAR, itype, gl.ELEMENT_ARRAY_BUFFER, bounds=True)
+        primitives.append(gl.Primitive(attributes=gl.Attributes(**attrs), indices=ind, mode=gl.TRIANGLES))
     if not primitives:
         raise ValueError("the mesh has no triangles")
     gmesh = gl.Mesh(name=name, primitives=primitives)
@@ -142,7 +140,9 @@ def build_gltf(
     world = (sk.positions @ lin.T).astype(np.float64)
     ibm = np.broadcast_to(np.eye(4), (len(sk), 4, 4)).copy()
     ibm[:, :3, 3] = -world
-    ibm_acc = b.accessor(np.ascontiguousarray(np.swapaxes(ibm, 1, 2)).astype(np.float32).reshape(-1, 16), "MAT4", FLOAT)
+    ibm_acc = b.accessor(
+        np.ascontiguousarray(np.swapaxes(ibm, 1, 2)).astype(np.float32).reshape(-1, 16), gl.MAT4, gl.FLOAT
+    )
     roots = [1 + j for j, p in enumerate(sk.parents) if p < 0]
     skin = gl.Skin(
         name=f"{name}_skin",
@@ -176,14 +176,14 @@ def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray
     inv = np.linalg.inv(conv)
     mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
     t, q, s = decompose_trs(mats)
-    times = b.accessor(anim.times.astype(np.float32), "SCALAR", FLOAT, bounds=True)
+    times = b.accessor(anim.times.astype(np.float32), gl.SCALAR, gl.FLOAT, bounds=True)
     samplers, channels = [], []
     for a, jname in enumerate(anim.joint_names):
         node = 1 + sk.names.index(jname)
         for path, values, kind in (
-            ("translation", t[:, a], "VEC3"),
-            ("rotation", q[:, a], "VEC4"),
-            ("scale", s[:, a], "VEC3"),
+            ("translation", t[:, a], gl.VEC3),
+            ("rotation", q[:, a], gl.VEC4),
+            ("scale", s[:, a], gl.VEC3),
         ):
             if path == "scale" and np.allclose(values, 1.0, atol=1e-7):
                 continue
@@ -192,7 +192,7 @@ def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray
             values = values.astype(np.float32)
             if path == "rotation":
                 values = (values / np.linalg.norm(values.astype(np.float64), axis=1, keepdims=True)).astype(np.float32)
-            out = b.accessor(values, kind, FLOAT)
+            out = b.accessor(values, kind, gl.FLOAT)
             samplers.append(gl.AnimationSampler(input=times, output=out, interpolation="LINEAR"))
             channels.append(
                 gl.AnimationChannel(sampler=len(samplers) - 1, target=gl.AnimationChannelTarget(node=node, path=path))
