@@ -19,15 +19,14 @@ import time
 from pathlib import Path
 
 import numpy as np
-import scipy.sparse as sp
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from facerig.conventions import FP_NAMES, ROOT_JOINT  # noqa: E402
+from facerig.conventions import FP_NAMES  # noqa: E402
 from facerig.mesh import FaceMesh  # noqa: E402
 from facerig.outputs.export import export_rig  # noqa: E402
 from facerig.outputs.validate import validate_file  # noqa: E402
-from facerig.references.package import influences_to_csr, top_k_influences  # noqa: E402
+from facerig.references.package import sparse_top_k, star_skeleton  # noqa: E402
 from facerig.result import LandmarkPairs, RigResult  # noqa: E402
 
 
@@ -44,19 +43,18 @@ def grid_face(n_vertices: int, seed: int = 0) -> RigResult:
     uv = np.column_stack([(u.ravel() + 1) / 2, (v.ravel() + 1) / 2])
     rng = np.random.default_rng(seed)
     fps = verts[rng.choice(len(verts), len(FP_NAMES), replace=False)]
-    joints = np.vstack([[0, 0, 0], fps])
+    skeleton = star_skeleton([0, 0, 0], dict(zip(FP_NAMES, fps)))
     dist = np.linalg.norm(verts[:, None, :] - fps[None], axis=2)
     dense = np.column_stack([np.full(len(verts), 0.02), np.exp(-((dist / 4.0) ** 2))])
-    idx, w = top_k_influences(dense, 8)
     z2, z3 = np.zeros((0, 2)), np.zeros((0, 3))
     return RigResult(
         mesh=FaceMesh(verts, tris, uv=uv, meters_per_unit=0.01),
         reference_name="benchmark",
         feature_points=dict(zip(FP_NAMES, fps)),
-        joint_names=(ROOT_JOINT,) + FP_NAMES,
-        joint_parents=(-1,) + (0,) * len(FP_NAMES),
-        joint_positions=joints,
-        weights=sp.csr_matrix(influences_to_csr(idx, w, len(joints))),
+        joint_names=skeleton.names,
+        joint_parents=skeleton.parents,
+        joint_positions=skeleton.positions,
+        weights=sparse_top_k(dense, 8),
         landmarks=LandmarkPairs(z2, z2, z3, z3, np.zeros(0, dtype=np.int32)),
     )
 

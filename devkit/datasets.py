@@ -35,11 +35,11 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse as sp
 
-from facerig.conventions import FP_NAMES, MULTIPIE68, ROOT_JOINT
+from facerig.conventions import FP_NAMES, MULTIPIE68
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.references.falloff import falloff_weights, nearest_gaps
-from facerig.references.package import Reference, influences_to_csr, top_k_influences
+from facerig.references.package import Reference, sparse_top_k, star_skeleton
 
 ICT_FILE = "ict_face_model.npz"
 CROPS = ("narrow", "face", "whole")
@@ -234,8 +234,7 @@ def gaussian_fp_weights(
     names = list(feature_points)
     p = np.array([feature_points[n] for n in names], dtype=np.float64)
     w = falloff_weights(vertices, p, sigma=spread * nearest_gaps(p), root_level=root_level)
-    idx, val = top_k_influences(w, max_influences)
-    return influences_to_csr(idx, val, len(names) + 1)
+    return sparse_top_k(w, max_influences)
 
 
 def ict_reference(
@@ -247,16 +246,15 @@ def ict_reference(
     parented to the root. Weights come from :func:`gaussian_fp_weights`.
     """
     mesh, fp = ict_face(model, identity, expression, crop)
-    joint_names = (ROOT_JOINT,) + tuple(fp)
-    positions = np.vstack([np.mean(list(fp.values()), axis=0)] + [fp[n] for n in fp])
+    skeleton = star_skeleton(np.mean(list(fp.values()), axis=0), fp)
     ref = Reference(
         name=name or f"ict-neutral-{crop}",
         kind="human",
         mesh=mesh,
         feature_points=fp,
-        joint_names=joint_names,
-        joint_parents=(-1,) + (0,) * len(fp),
-        joint_positions=positions,
+        joint_names=skeleton.names,
+        joint_parents=skeleton.parents,
+        joint_positions=skeleton.positions,
         weights=gaussian_fp_weights(mesh.vertices, fp),
         facing="+z",
         up="+y",

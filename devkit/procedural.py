@@ -266,25 +266,22 @@ def procedural_reference(seed: int | None = None, kind: str = "human", subdivisi
 
     Joint 0 is the root (at the head's centre); one joint per feature point sits at the FP.
     """
-    from facerig.conventions import ROOT_JOINT
     from facerig.references.falloff import falloff_weights
-    from facerig.references.package import Reference, influences_to_csr, top_k_influences
+    from facerig.references.package import Reference, sparse_top_k, star_skeleton
 
     mesh, fps = procedural_head(seed, kind, subdivisions)
-    names = (ROOT_JOINT,) + tuple(fps)
-    positions = np.vstack([mesh.bounds.mean(axis=0), [fps[n] for n in fps]])
+    skeleton = star_skeleton(mesh.bounds.mean(axis=0), fps)
     # the root has the affinity of an FP at 2.45 radii (0.05)
-    idx, val = top_k_influences(falloff_weights(mesh.vertices, positions[1:], root_level=np.sqrt(-2 * np.log(0.05))), 8)
-    w = influences_to_csr(idx, val, len(names))
+    dense = falloff_weights(mesh.vertices, skeleton.positions[1:], root_level=np.sqrt(-2 * np.log(0.05)))
     return Reference(
         name=name or f"procedural-{kind}",
         kind=kind,
         mesh=mesh,
         feature_points=fps,
-        joint_names=names,
-        joint_parents=(-1,) + (0,) * len(fps),
-        joint_positions=positions,
-        weights=w,
+        joint_names=skeleton.names,
+        joint_parents=skeleton.parents,
+        joint_positions=skeleton.positions,
+        weights=sparse_top_k(dense, 8),
         units="cm",
         meters_per_unit=0.01,
         depth_parts=(),

@@ -8,12 +8,11 @@ eight largest kept, normalised).
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
 import trimesh
 
-from facerig.conventions import FP_NAMES, ROOT_JOINT
+from facerig.conventions import FP_NAMES
 from facerig.mesh import FaceMesh
-from facerig.references.package import influences_to_csr, top_k_influences
+from facerig.references.package import sparse_top_k, star_skeleton
 from facerig.result import LandmarkPairs, RigResult
 
 
@@ -50,19 +49,18 @@ def make_rig(
     az = np.pi * (3 - np.sqrt(5)) * i
     dirs = np.column_stack([np.sin(polar) * np.cos(az), np.sin(polar) * np.sin(az), np.cos(polar)])
     fps = dirs * radius
-    joints = np.vstack([np.zeros(3), fps])
-    dist = np.linalg.norm(v[:, None, :] - joints[None, 1:, :], axis=2)
+    skeleton = star_skeleton(np.zeros(3), dict(zip(FP_NAMES, fps)))
+    dist = np.linalg.norm(v[:, None, :] - fps[None, :, :], axis=2)
     dense = np.exp(-((dist / (0.35 * radius)) ** 2))
     dense = np.column_stack([np.full(len(v), 0.05), dense])  # the root holds the back
-    idx, w = top_k_influences(dense, k)
-    weights = influences_to_csr(idx, w, len(joints))
+    weights = sparse_top_k(dense, k)
     if up == "+z":  # the same head lying in a Z-up frame: (x, y, z) -> (x, -z, y)
         rot = np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], dtype=np.float64)
     else:
         rot = np.eye(3)
     c = np.asarray(center, dtype=np.float64)
     v = v @ rot.T + c
-    joints = joints @ rot.T + c
+    joints = skeleton.positions @ rot.T + c
     normals = np.asarray(sphere.vertex_normals) @ rot.T
     uvs = None
     if uv:
@@ -89,19 +87,17 @@ def make_rig(
         meters_per_unit=meters_per_unit,
         source="<test sphere>",
     )
-    names = (ROOT_JOINT,) + FP_NAMES
+    parents = skeleton.parents
     if hierarchy == "tree":
         parents = (-1, 0) + tuple(int(p) for p in rng.integers(0, np.arange(2, n + 1)))
-    else:
-        parents = (-1,) + (0,) * n
     return RigResult(
         mesh=mesh,
         reference_name="test-sphere",
         feature_points={name: fps[j] for j, name in enumerate(FP_NAMES)},
-        joint_names=names,
+        joint_names=skeleton.names,
         joint_parents=parents,
         joint_positions=joints,
-        weights=sp.csr_matrix(weights, dtype=np.float32),
+        weights=weights,
         landmarks=empty_landmarks(),
         up=up,
         facing="-y" if up == "+z" else "+z",

@@ -29,7 +29,7 @@ from facerig.method.orient import orientation
 from facerig.method.register import RegisterOptions, feature_point_agreement, register, registration_residual, warp_2d
 from facerig.method.transfer import closest_points, fit_warp_3d, snap_to_surface, spherical_projection
 from facerig.pluginmanager import get_registry
-from facerig.references.package import Reference, influences_to_csr, top_k_influences
+from facerig.references.package import Reference, sparse_top_k
 from facerig.result import RigResult
 
 _REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
@@ -299,8 +299,7 @@ def rig_face(
         corners = reference.mesh.triangles[hits.triangles]
         dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
         dense = methods[weight_method](reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist)
-        idx, val = top_k_influences(np.asarray(dense, dtype=np.float64), int(max_influences))
-        weights = influences_to_csr(idx, val, len(reference.joint_names))
+        weights = sparse_top_k(dense, int(max_influences))
 
     quality = {
         "landmarks": len(pairs),

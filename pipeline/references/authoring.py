@@ -41,7 +41,7 @@ from facerig.conventions import FP_NAMES, ROOT_JOINT
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.references.falloff import falloff_weights, nearest_gaps
-from facerig.references.package import Reference, influences_to_csr, top_k_influences
+from facerig.references.package import Reference, sparse_top_k, star_skeleton
 
 METHODS = ("biharmonic", "geodesic", "gaussian")
 
@@ -296,8 +296,7 @@ def author_weights(
         w[np.flatnonzero(rigid), rigid_joint[rigid]] = 1.0
     w[handles, :] = 0.0
     w[handles, np.arange(1, nf + 1)] = 1.0
-    idx, val = top_k_influences(w, max_influences)
-    weights = influences_to_csr(idx, val, nf + 1)
+    weights = sparse_top_k(w, max_influences)
     return AuthoredWeights((ROOT_JOINT, *names), weights, handles, root_handle, spacing)
 
 
@@ -407,16 +406,15 @@ def author_reference(
     )
     fp_names = authored.joint_names[1:]
     snapped = {n: mesh.vertices[h].copy() for n, h in zip(fp_names, authored.handle_vertices)}
-    root_pos = mesh.vertices[np.unique(mesh.triangles)].mean(axis=0)
-    positions = np.vstack([root_pos[None], np.asarray([snapped[n] for n in fp_names])])
+    skeleton = star_skeleton(mesh.vertices[np.unique(mesh.triangles)].mean(axis=0), snapped)
     ref = Reference(
         name=name,
         kind=kind,
         mesh=mesh,
         feature_points=snapped,
-        joint_names=authored.joint_names,
-        joint_parents=(-1,) + (0,) * len(fp_names),
-        joint_positions=positions,
+        joint_names=skeleton.names,
+        joint_parents=skeleton.parents,
+        joint_positions=skeleton.positions,
         weights=authored.weights,
         facing=facing,
         up=up,

@@ -26,6 +26,7 @@ from facerig.errors import InputError
 from facerig.io.arrays import load_arrays, save_arrays
 from facerig.io.atomic import atomic_write_text
 from facerig.mesh import FaceMesh
+from facerig.skinning.skeleton import Skeleton
 
 MANIFEST = "reference.json"
 FORMAT_VERSION = 1
@@ -138,6 +139,22 @@ def top_k_influences(dense: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]
         order[no_weight, 0] = 0
         vals[no_weight, 0] = 1.0
     return order.astype(np.int32), vals.astype(np.float32)
+
+
+def sparse_top_k(dense: np.ndarray, k: int) -> sp.csr_matrix:
+    """Dense ``(V, J)`` weights as skin weights: the ``k`` largest of each row, renormalised
+    (:func:`top_k_influences`, in float64), as a sparse ``(V, J)`` float32 matrix."""
+    dense = np.asarray(dense, dtype=np.float64)
+    idx, val = top_k_influences(dense, k)
+    return influences_to_csr(idx, val, dense.shape[1])
+
+
+def star_skeleton(root_position, feature_points: dict) -> Skeleton:
+    """The skeleton of a feature-point rig: joint 0 is the root at ``root_position``, then one
+    joint per feature point, at it and in the order of ``feature_points``, each a child of the
+    root."""
+    positions = np.vstack([np.reshape(root_position, (1, 3))] + [feature_points[n] for n in feature_points])
+    return Skeleton((ROOT_JOINT, *feature_points), (-1,) + (0,) * len(feature_points), positions)
 
 
 def _manifest_error(path, msg):
