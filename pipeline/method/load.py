@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from facerig.errors import InputError
+from facerig.io.usd import mesh_triangles
 from facerig.mesh import FaceMesh
 
 
@@ -117,50 +118,43 @@ def load_usd_file(path: Path) -> FaceMesh:
     up = str(UsdGeom.GetStageUpAxis(stage))
     mpu = float(UsdGeom.GetStageMetersPerUnit(stage)) if stage.HasAuthoredMetadata("metersPerUnit") else None
     cache = UsdGeom.XformCache()
-    pieces = []
-    for prim in stage.Traverse():
-        if not prim.IsA(UsdGeom.Mesh):
-            continue
-        mesh = UsdGeom.Mesh(prim)
-        pts = mesh.GetPointsAttr().Get()
-        counts = mesh.GetFaceVertexCountsAttr().Get()
-        idx = mesh.GetFaceVertexIndicesAttr().Get()
-        if pts is None or counts is None or idx is None or len(counts) == 0:
-            continue
-        v = np.asarray(pts, dtype=np.float64)
-        counts = np.asarray(counts, dtype=np.int64)
-        idx = np.asarray(idx, dtype=np.int64)
-        if counts.min() < 3 or counts.sum() != len(idx):
-            raise InputError(f"mesh {prim.GetPath()} has malformed faceVertexCounts", path)
-        # fan triangulation of every polygon, vectorised
-        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        n_tri = counts - 2
-        poly = np.repeat(np.arange(len(counts)), n_tri)
-        k = np.arange(n_tri.sum()) - np.repeat(np.cumsum(n_tri) - n_tri, n_tri)
-        s = starts[poly]
-        tris = np.stack([idx[s], idx[s + k + 1], idx[s + k + 2]], axis=1)
-        if mesh.GetOrientationAttr().Get() == UsdGeom.Tokens.leftHanded:
-            tris = tris[:, [0, 2, 1]]
-        m = np.asarray(cache.GetLocalToWorldTransform(prim), dtype=np.float64)  # row-vector convention
-        v = v @ m[:3, :3] + m[3, :3]
-        uv = None
-        pv_api = UsdGeom.PrimvarsAPI(prim)
-        st = pv_api.GetPrimvar("st")
-        if st and st.HasValue() and st.GetInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
-            vals = st.ComputeFlattened()
-            if vals is not None and len(vals) == len(v):
-                uv = np.asarray(vals, dtype=np.float64)
-        normals = None
-        na = mesh.GetNormalsAttr().Get()
-        if (
-            na is not None
-            and len(na) == len(v)
-            and mesh.GetNormalsInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying)
-        ):
-            normals = np.asarray(na, dtype=np.float64) @ np.linalg.inv(m[:3, :3]).T
-            normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-30)
-        pieces.append((prim.GetName(), v, tris, uv, normals))
-    return _concatenate(pieces, path, up_axis=up, meters_per_unit=mpu)
+    pieces = [_usd_piece(prim, cache, path) for prim in stage.Traverse() if prim.IsA(UsdGeom.Mesh)]
+    return _concatenate([p for p in pieces if p is not None], path, up_axis=up, meters_per_unit=mpu)
+
+
+def _usd_piece(prim, cache, path: Path):
+    """The (name, vertices, triangles, uv, normals) piece of a Mesh prim, in world space (None
+    when it has no points or faces)."""
+    from pxr import UsdGeom
+
+    mesh = UsdGeom.Mesh(prim)
+    pts = mesh.GetPointsAttr().Get()
+    if pts is None:
+        return None
+    try:
+        tris = mesh_triangles(mesh)
+    except ValueError as exc:
+        raise InputError(f"mesh {prim.GetPath()} has {exc}", path) from None
+    if tris is None:
+        return None
+    m = np.asarray(cache.GetLocalToWorldTransform(prim), dtype=np.float64)  # row-vector convention
+    v = np.asarray(pts, dtype=np.float64) @ m[:3, :3] + m[3, :3]
+    uv = None
+    st = UsdGeom.PrimvarsAPI(prim).GetPrimvar("st")
+    if st and st.HasValue() and st.GetInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
+        vals = st.ComputeFlattened()
+        if vals is not None and len(vals) == len(v):
+            uv = np.asarray(vals, dtype=np.float64)
+    normals = None
+    na = mesh.GetNormalsAttr().Get()
+    if (
+        na is not None
+        and len(na) == len(v)
+        and mesh.GetNormalsInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying)
+    ):
+        normals = np.asarray(na, dtype=np.float64) @ np.linalg.inv(m[:3, :3]).T
+        normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-30)
+    return (prim.GetName(), v, tris, uv, normals)
 
 
 #: File suffix -> loader. Adding a format is adding one entry.

@@ -13,20 +13,21 @@ on the surface point nearest its joint (or where ``feature_points`` puts it).
 
 from __future__ import annotations
 
-import base64
 import os
 from pathlib import Path
 
 import numpy as np
+import pygltflib
 
 from facerig.conventions import FP_NAMES, ROOT_JOINT
 from facerig.errors import InputError
+from facerig.io.gltf import read_gltf
 from facerig.io.schemas import read_json
+from facerig.io.usd import mesh_triangles
 from facerig.mesh import FaceMesh
-from facerig.references.package import Reference, influences_to_csr, top_k_influences
-
-_COMPONENT = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
-_NCOMP = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+from facerig.method.transfer import snap_to_surface
+from facerig.references.package import Reference, influences_to_csr, sparse_top_k
+from facerig.skinning.skeleton import Skeleton, trs_matrices
 
 
 def read_joint_map(path: str | os.PathLike | None) -> dict:
@@ -43,178 +44,115 @@ def read_joint_map(path: str | os.PathLike | None) -> dict:
 # -- glTF -----------------------------------------------------------------------------------
 
 
-def _node_matrix(node) -> np.ndarray:
-    if node.matrix is not None and len(node.matrix) == 16:
-        return np.asarray(node.matrix, dtype=np.float64).reshape(4, 4).T  # column-major
-    t = np.asarray(node.translation or (0, 0, 0), dtype=np.float64)
-    x, y, z, w = node.rotation or (0, 0, 0, 1)
-    r = np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-    s = np.asarray(node.scale or (1, 1, 1), dtype=np.float64)
-    m = np.eye(4)
-    m[:3, :3] = r * s
-    m[:3, 3] = t
-    return m
-
-
-def _world_matrices(gltf) -> list:
-    n = len(gltf.nodes)
-    parent = [-1] * n
-    for i, node in enumerate(gltf.nodes):
+def _node_transforms(doc) -> tuple[list, list]:
+    """World matrix (column-vector) and parent index (-1: none) of every node."""
+    parent = [-1] * len(doc.nodes)
+    for i, node in enumerate(doc.nodes):
         for c in node.children or []:
             parent[c] = i
-    world = [None] * n
+    world = [None] * len(doc.nodes)
+
+    def local(node) -> np.ndarray:
+        if node.matrix is not None and len(node.matrix) == 16:
+            return np.asarray(node.matrix, dtype=np.float64).reshape(4, 4).T  # column-major
+        return trs_matrices(node.translation or (0, 0, 0), node.rotation or (0, 0, 0, 1), node.scale or (1, 1, 1))
 
     def get(i):
         if world[i] is None:
-            local = _node_matrix(gltf.nodes[i])
-            world[i] = local if parent[i] < 0 else get(parent[i]) @ local
+            world[i] = local(doc.nodes[i]) if parent[i] < 0 else get(parent[i]) @ local(doc.nodes[i])
         return world[i]
 
-    for i in range(n):
-        get(i)
-    return world, parent
+    return [get(i) for i in range(len(doc.nodes))], parent
 
 
-def _buffer_bytes(gltf, path: Path, index: int) -> bytes:
-    buf = gltf.buffers[index]
-    if buf.uri is None:
-        blob = gltf.binary_blob()
-        if blob is None:
-            raise InputError("GLB has no binary chunk", path)
-        return blob
-    if buf.uri.startswith("data:"):
-        return base64.b64decode(buf.uri.split(",", 1)[1])
-    f = path.parent / buf.uri
-    if not f.is_file():
-        raise InputError(f"buffer file {buf.uri} not found", path)
-    return f.read_bytes()
-
-
-def _accessor(gltf, path: Path, index: int, cache: dict) -> np.ndarray:
-    acc = gltf.accessors[index]
-    if acc.bufferView is None:
-        return np.zeros((acc.count, _NCOMP[acc.type]), dtype=_COMPONENT[acc.componentType])
-    view = gltf.bufferViews[acc.bufferView]
-    if view.buffer not in cache:
-        cache[view.buffer] = _buffer_bytes(gltf, path, view.buffer)
-    data = cache[view.buffer]
-    dtype = np.dtype(_COMPONENT[acc.componentType])
-    ncomp = _NCOMP[acc.type]
-    start = (view.byteOffset or 0) + (acc.byteOffset or 0)
-    stride = view.byteStride or dtype.itemsize * ncomp
-    raw = np.frombuffer(data, dtype=np.uint8, count=stride * (acc.count - 1) + dtype.itemsize * ncomp, offset=start)
-    rows = np.lib.stride_tricks.as_strided(raw, shape=(acc.count, dtype.itemsize * ncomp), strides=(stride, 1))
-    out = np.ascontiguousarray(rows).view(dtype).reshape(acc.count, ncomp)
-    if acc.normalized and dtype.kind in "ui":
-        out = out.astype(np.float64) / np.iinfo(dtype).max
-    return out
+def _gltf_mesh(asset, mesh, path: Path) -> dict:
+    """Vertices, triangles, influences and parts of a skinned glTF mesh, one part a primitive
+    (primitives that share their vertex accessors share their vertices)."""
+    out = {k: [] for k in ("vertices", "triangles", "influence_joints", "influence_weights", "part_of_triangle")}
+    part_names = []
+    seen = {}
+    for k, prim in enumerate(mesh.primitives):
+        attrs = prim.attributes
+        if attrs.POSITION is None or attrs.JOINTS_0 is None or attrs.WEIGHTS_0 is None:
+            raise InputError("a skinned primitive lacks POSITION, JOINTS_0 or WEIGHTS_0", path)
+        if prim.mode not in (None, pygltflib.TRIANGLES):
+            raise InputError(f"primitive mode {prim.mode} is not triangles", path)
+        sets = [(attrs.JOINTS_0, attrs.WEIGHTS_0)]
+        if getattr(attrs, "JOINTS_1", None) is not None and getattr(attrs, "WEIGHTS_1", None) is not None:
+            sets.append((attrs.JOINTS_1, attrs.WEIGHTS_1))
+        key = (attrs.POSITION, *sets)
+        if key not in seen:
+            p = asset.accessor(attrs.POSITION).astype(np.float64)
+            seen[key] = (sum(len(v) for v in out["vertices"]), len(p))
+            out["vertices"].append(p)
+            out["influence_joints"].append(np.hstack([asset.accessor(j) for j, _ in sets]).astype(np.int64))
+            out["influence_weights"].append(np.hstack([asset.accessor(w) for _, w in sets]).astype(np.float64))
+        start, count = seen[key]
+        idx = asset.accessor(prim.indices).ravel().astype(np.int64) if prim.indices is not None else np.arange(count)
+        out["triangles"].append(idx.reshape(-1, 3) + start)
+        out["part_of_triangle"].append(np.full(len(idx) // 3, k, dtype=np.int32))
+        materials = asset.document.materials
+        material = materials[prim.material].name if prim.material is not None and materials else None
+        part_names.append(material or f"primitive{k}")
+    return {k: np.concatenate(v) for k, v in out.items()} | {"part_names": tuple(part_names)}
 
 
 def read_gltf_skin(path: str | os.PathLike) -> dict:
     """Mesh, joints and weights of the first skinned mesh node of a glTF / GLB file."""
-    import pygltflib
-
-    path = Path(path)
-    if not path.is_file():
-        raise InputError("rig file not found", path)
-    try:
-        gltf = pygltflib.GLTF2().load(str(path))
-    except Exception as exc:
-        raise InputError(f"not a readable glTF file ({exc.__class__.__name__}: {exc})", path) from None
-    if gltf is None:
-        raise InputError("not a readable glTF file", path)
-    world, parent = _world_matrices(gltf)
-    node_i = next((i for i, n in enumerate(gltf.nodes) if n.mesh is not None and n.skin is not None), None)
-    if node_i is None:
+    asset = read_gltf(path)
+    doc = asset.document
+    node = next((n for n in doc.nodes if n.mesh is not None and n.skin is not None), None)
+    if node is None:
         raise InputError("glTF file has no skinned mesh (no node with both mesh and skin)", path)
-    node = gltf.nodes[node_i]
-    skin = gltf.skins[node.skin]
-    cache = {}
-    verts, tris, joints, weights, parts, part_names = [], [], [], [], [], []
-    offset = 0
-    seen = {}  # primitives that share their vertex accessors share their vertices
-    for k, prim in enumerate(gltf.meshes[node.mesh].primitives):
-        attrs = prim.attributes
-        if attrs.POSITION is None or attrs.JOINTS_0 is None or attrs.WEIGHTS_0 is None:
-            raise InputError("a skinned primitive lacks POSITION, JOINTS_0 or WEIGHTS_0", path)
-        if prim.mode not in (None, 4):
-            raise InputError(f"primitive mode {prim.mode} is not triangles", path)
-        key = (
-            attrs.POSITION,
-            attrs.JOINTS_0,
-            attrs.WEIGHTS_0,
-            getattr(attrs, "JOINTS_1", None),
-            getattr(attrs, "WEIGHTS_1", None),
-        )
-        if key not in seen:
-            p = _accessor(gltf, path, attrs.POSITION, cache).astype(np.float64)
-            j = [_accessor(gltf, path, attrs.JOINTS_0, cache)]
-            w = [_accessor(gltf, path, attrs.WEIGHTS_0, cache)]
-            if key[3] is not None and key[4] is not None:
-                j.append(_accessor(gltf, path, key[3], cache))
-                w.append(_accessor(gltf, path, key[4], cache))
-            seen[key] = (offset, len(p))
-            verts.append(p)
-            joints.append(np.hstack(j).astype(np.int64))
-            weights.append(np.hstack(w).astype(np.float64))
-            offset += len(p)
-        start, count = seen[key]
-        idx = (
-            _accessor(gltf, path, prim.indices, cache).ravel().astype(np.int64)
-            if prim.indices is not None
-            else np.arange(count)
-        )
-        tris.append(idx.reshape(-1, 3) + start)
-        material = gltf.materials[prim.material].name if prim.material is not None and gltf.materials else None
-        part_names.append(material or f"primitive{k}")
-        parts.append(np.full(len(tris[-1]), k, dtype=np.int32))
-    v = np.vstack(verts)
-    m = world[node_i]  # glTF skinning ignores the mesh node's transform; the bind pose is in world space
+    # glTF skinning ignores the mesh node's transform: the bind pose is in world space
+    rig = _gltf_mesh(asset, doc.meshes[node.mesh], Path(path))
+    skin = doc.skins[node.skin]
     joint_nodes = list(skin.joints)
-    ibm = (
-        _accessor(gltf, path, skin.inverseBindMatrices, cache).astype(np.float64).reshape(-1, 4, 4).transpose(0, 2, 1)
-        if skin.inverseBindMatrices is not None
-        else None
-    )
-    if ibm is not None:
-        pos = np.array([np.linalg.inv(b)[:3, 3] for b in ibm])
+    world, parent = _node_transforms(doc)
+    if skin.inverseBindMatrices is not None:
+        ibm = asset.accessor(skin.inverseBindMatrices).astype(np.float64).reshape(-1, 4, 4).transpose(0, 2, 1)
+        positions = np.array([np.linalg.inv(b)[:3, 3] for b in ibm])
     else:
-        pos = np.array([world[n][:3, 3] for n in joint_nodes])
-    names = [gltf.nodes[n].name or f"joint{i}" for i, n in enumerate(joint_nodes)]
-    jparent = []
-    for n in joint_nodes:
-        p = parent[n]
-        jparent.append(joint_nodes.index(p) if p in joint_nodes else -1)
-    del m
-    return {
-        "vertices": v,
-        "triangles": np.vstack(tris),
-        "joint_names": names,
-        "joint_parents": jparent,
-        "joint_positions": pos,
-        "influence_joints": np.vstack(joints),
-        "influence_weights": np.vstack(weights),
-        "part_of_triangle": np.concatenate(parts),
-        "part_names": tuple(part_names),
+        positions = np.array([world[n][:3, 3] for n in joint_nodes])
+    return rig | {
+        "joint_names": [doc.nodes[n].name or f"joint{i}" for i, n in enumerate(joint_nodes)],
+        "joint_parents": [joint_nodes.index(parent[n]) if parent[n] in joint_nodes else -1 for n in joint_nodes],
+        "joint_positions": positions,
     }
 
 
 # -- UsdSkel --------------------------------------------------------------------------------
 
 
+def _usd_skinned_mesh(binding):
+    """The first Mesh a UsdSkel binding skins, with its skinning query (None, None if none)."""
+    from pxr import UsdGeom
+
+    for skinning in binding.GetSkinningTargets():
+        if skinning.GetPrim().IsA(UsdGeom.Mesh):
+            return UsdGeom.Mesh(skinning.GetPrim()), skinning
+    return None, None
+
+
+def _usd_influences(skinning, n_points: int, joint_order: list) -> tuple[np.ndarray, np.ndarray]:
+    """``(V, K)`` joint indices (in ``joint_order``) and weights of a skinning query."""
+    ji, jw = skinning.ComputeJointInfluences()
+    k = skinning.GetNumInfluencesPerComponent()
+    ji = np.asarray(ji, dtype=np.int64).reshape(-1, k)
+    jw = np.asarray(jw, dtype=np.float64).reshape(-1, k)
+    if skinning.IsRigidlyDeformed():
+        ji, jw = np.repeat(ji, n_points, 0), np.repeat(jw, n_points, 0)
+    mapper = skinning.GetJointMapper()
+    if mapper is not None and not mapper.IsNull() and not mapper.IsIdentity():
+        order = list(skinning.GetJointOrder())
+        ji = np.asarray([joint_order.index(order[i]) for i in ji.ravel()], dtype=np.int64).reshape(ji.shape)
+    return ji, jw
+
+
 def read_usd_skin(path: str | os.PathLike) -> dict:
     """Mesh, joints and weights of the first skinned mesh of a UsdSkel asset."""
-    from pxr import Usd, UsdGeom, UsdSkel
+    from pxr import Usd, UsdSkel
 
-    path = Path(path)
-    if not path.is_file():
-        raise InputError("rig file not found", path)
     try:
         stage = Usd.Stage.Open(str(path))
     except Exception as exc:
@@ -225,53 +163,32 @@ def read_usd_skin(path: str | os.PathLike) -> dict:
             continue
         root = UsdSkel.Root(prim)
         cache.Populate(root, Usd.PrimDefaultPredicate)
-        bindings = cache.ComputeSkelBindings(root, Usd.PrimDefaultPredicate)
-        for binding in bindings:
+        for binding in cache.ComputeSkelBindings(root, Usd.PrimDefaultPredicate):
+            mesh, skinning = _usd_skinned_mesh(binding)
+            if mesh is None:
+                continue
+            try:
+                tris = mesh_triangles(mesh)
+            except ValueError as exc:
+                raise InputError(f"mesh {mesh.GetPath()} has {exc}", path) from None
+            if tris is None:
+                raise InputError(f"mesh {mesh.GetPath()} has no faces", path)
             skel = binding.GetSkeleton()
             sq = cache.GetSkelQuery(skel)
-            names_tok = list(sq.GetJointOrder())
-            for skinning in binding.GetSkinningTargets():
-                mesh_prim = skinning.GetPrim()
-                if not mesh_prim.IsA(UsdGeom.Mesh):
-                    continue
-                mesh = UsdGeom.Mesh(mesh_prim)
-                pts = np.asarray(mesh.GetPointsAttr().Get(), dtype=np.float64)
-                counts = np.asarray(mesh.GetFaceVertexCountsAttr().Get(), dtype=np.int64)
-                idx = np.asarray(mesh.GetFaceVertexIndicesAttr().Get(), dtype=np.int64)
-                starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-                # fan triangulation of each polygon
-                fan = [
-                    np.stack(
-                        [idx[starts[c >= k + 3]], idx[starts[c >= k + 3] + k + 1], idx[starts[c >= k + 3] + k + 2]], 1
-                    )
-                    for k in range(int(counts.max()) - 2)
-                    for c in [counts]
-                ]
-                tris = np.vstack(fan)
-                geom_bind = np.asarray(skinning.GetGeomBindTransform(), dtype=np.float64).T
-                pts = pts @ geom_bind[:3, :3].T + geom_bind[:3, 3]
-                ji, jw = skinning.ComputeJointInfluences()
-                k = skinning.GetNumInfluencesPerComponent()
-                ji = np.asarray(ji, dtype=np.int64).reshape(-1, k)
-                jw = np.asarray(jw, dtype=np.float64).reshape(-1, k)
-                if skinning.IsRigidlyDeformed():
-                    ji, jw = np.repeat(ji, len(pts), 0), np.repeat(jw, len(pts), 0)
-                mapper = skinning.GetJointMapper()
-                if mapper is not None and not mapper.IsNull() and not mapper.IsIdentity():
-                    order = list(skinning.GetJointOrder())
-                    ji = np.asarray([names_tok.index(order[i]) for i in ji.ravel()], dtype=np.int64).reshape(ji.shape)
-                bind = np.asarray(skel.GetBindTransformsAttr().Get(), dtype=np.float64).transpose(0, 2, 1)
-                topo = sq.GetTopology()
-                parents = [int(topo.GetParent(i)) for i in range(len(names_tok))]
-                return {
-                    "vertices": pts,
-                    "triangles": tris,
-                    "joint_names": [str(t).split("/")[-1] for t in names_tok],
-                    "joint_parents": parents,
-                    "joint_positions": bind[:, :3, 3],
-                    "influence_joints": ji,
-                    "influence_weights": jw,
-                }
+            tokens = list(sq.GetJointOrder())
+            geom_bind = np.asarray(skinning.GetGeomBindTransform(), dtype=np.float64).T
+            pts = np.asarray(mesh.GetPointsAttr().Get(), dtype=np.float64)
+            ji, jw = _usd_influences(skinning, len(pts), tokens)
+            bind = np.asarray(skel.GetBindTransformsAttr().Get(), dtype=np.float64).transpose(0, 2, 1)
+            return {
+                "vertices": pts @ geom_bind[:3, :3].T + geom_bind[:3, 3],
+                "triangles": tris,
+                "joint_names": [str(t).split("/")[-1] for t in tokens],
+                "joint_parents": [int(sq.GetTopology().GetParent(i)) for i in range(len(tokens))],
+                "joint_positions": bind[:, :3, 3],
+                "influence_joints": ji,
+                "influence_weights": jw,
+            }
     raise InputError("USD file has no mesh bound to a UsdSkel skeleton", path)
 
 
@@ -299,6 +216,8 @@ def import_rig(
         Joint name -> standard FP name (or ``"root"``); joints named like an FP map by themselves.
     feature_points : dict, optional
         FP positions that override (or supply) those taken from the joints.
+    facing, up : str
+        The rig's facing and up axes.
 
     Raises
     ------
@@ -307,95 +226,105 @@ def import_rig(
         that does not exist.
     """
     path = Path(path)
-    suffix = path.suffix.lower()
-    if suffix in (".glb", ".gltf"):
-        rig = read_gltf_skin(path)
-    elif suffix in (".usd", ".usda", ".usdc", ".usdz"):
-        rig = read_usd_skin(path)
-    else:
-        raise InputError(f"cannot import rigs from '{suffix}' files (glTF/GLB or UsdSkel)", path)
-    joint_map = dict(joint_map or {})
-    src_names = rig["joint_names"]
-    unknown = [j for j in joint_map if j not in src_names]
-    if unknown:
-        raise InputError(f"joint map names joints that are not in the rig: {unknown}", path)
-    lower_fp = {n.lower(): n for n in (*FP_NAMES, ROOT_JOINT)}
-    names = []
-    for j in src_names:
-        target = joint_map.get(j) or lower_fp.get(j.lower()) or j
-        names.append(target)
-    dup = sorted({n for n in names if names.count(n) > 1})
-    if dup:
-        raise InputError(f"several joints map to the same name: {dup}", path)
-    positions = np.asarray(rig["joint_positions"], dtype=np.float64)
-    parents = list(rig["joint_parents"])
+    rig = _read_rig(path)
+    names = _mapped_names(rig["joint_names"], dict(joint_map or {}), path)
     inf_j = np.asarray(rig["influence_joints"], dtype=np.int64)
-    inf_w = np.asarray(rig["influence_weights"], dtype=np.float64)
-    nj = len(names)
-    if inf_j.size and (inf_j.min() < 0 or inf_j.max() >= nj):
+    if inf_j.size and (inf_j.min() < 0 or inf_j.max() >= len(names)):
         raise InputError("a weight names a joint index outside the skin", path)
-    # joint 0 must be the root: move the root joint first, or add an unweighted one
-    if ROOT_JOINT in names:
-        r = names.index(ROOT_JOINT)
-        order = [r] + [i for i in range(nj) if i != r]
-    else:
-        order = [-1] + list(range(nj))
-    new_index = {old: new for new, old in enumerate(order)}
-    names = [ROOT_JOINT if o < 0 else names[o] for o in order]
-    positions = np.vstack([positions.mean(axis=0) if o < 0 else positions[o] for o in order])
-    new_parents = []
-    for new, o in enumerate(order):
-        if new == 0:
-            new_parents.append(-1)
-        elif parents[o] >= 0 and parents[o] in new_index:
-            new_parents.append(new_index[parents[o]])
-        else:
-            new_parents.append(0)  # a top joint hangs under the root
-    parents = new_parents
-    remap = np.array([new_index[i] for i in range(nj)], dtype=np.int64)
-    dense = np.zeros((len(rig["vertices"]), len(names)))
-    np.add.at(dense, (np.repeat(np.arange(len(inf_j)), inf_j.shape[1]), remap[inf_j.ravel()]), inf_w.ravel())
-    sums = dense.sum(axis=1)
-    if np.any(sums <= 0):
-        dense[sums <= 0, 0] = 1.0  # a vertex no joint holds follows the root
-        sums = dense.sum(axis=1)
-    dense /= sums[:, None]
-    k = max(int((dense > 0).sum(axis=1).max()), 1)
-    idx, val = top_k_influences(dense, k)
-    part_names = tuple(rig.get("part_names", ("mesh",)))
-    part = rig.get("part_of_triangle") if len(part_names) > 1 and len(set(part_names)) == len(part_names) else None
-    mesh = FaceMesh(
-        rig["vertices"],
-        rig["triangles"],
-        part_of_triangle=part,
-        part_names=part_names if part is not None else ("mesh",),
-        source=str(path),
-    )
+    skeleton, new_index = _root_first(names, rig["joint_parents"], rig["joint_positions"])
+    dense = _dense_weights(new_index[inf_j], rig["influence_weights"], len(skeleton))
+    mesh = _rig_mesh(rig, path)
     # feature points: the surface point nearest each non-root joint, unless given
-    fps = {}
-    nearest, *_ = mesh.trimesh.nearest.on_surface(positions[1:])
-    for n, p in zip(names[1:], nearest):
-        fps[n] = np.asarray(p, dtype=np.float64)
-    for n, p in (feature_points or {}).items():
-        fps[n] = np.asarray(p, dtype=np.float64)
+    fps = dict(zip(skeleton.names[1:], snap_to_surface(mesh, skeleton.positions[1:])))
+    fps.update({n: np.asarray(p, dtype=np.float64) for n, p in (feature_points or {}).items()})
     missing = [n for n in FP_NAMES if n not in fps]
     if missing:
-        raise InputError(f"no joint maps to the standard feature points {missing} (use --joint-map)", path)
+        raise InputError(f"no joint maps to the standard feature points {missing} (give a joint map)", path)
     ref = Reference(
         name=name,
         kind=kind,
         mesh=mesh,
         feature_points=fps,
-        joint_names=tuple(names),
-        joint_parents=tuple(parents),
-        joint_positions=positions,
-        weights=influences_to_csr(idx, val, len(names)),
+        joint_names=skeleton.names,
+        joint_parents=skeleton.parents,
+        joint_positions=skeleton.positions,
+        weights=sparse_top_k(dense, max(int((dense > 0).sum(axis=1).max()), 1)),
         facing=facing,
         up=up,
         description=f"imported from {path.name}",
     )
     ref.check()
     return ref
+
+
+def _read_rig(path: Path) -> dict:
+    suffix = path.suffix.lower()
+    gltf, usd = suffix in (".glb", ".gltf"), suffix in (".usd", ".usda", ".usdc", ".usdz")
+    if not (gltf or usd):
+        raise InputError(f"cannot import rigs from '{suffix}' files (glTF/GLB or UsdSkel)", path)
+    if not path.is_file():
+        raise InputError("rig file not found", path)
+    return read_gltf_skin(path) if gltf else read_usd_skin(path)
+
+
+def _mapped_names(joint_names: list, joint_map: dict, path: Path) -> list:
+    """The facerig name of each joint: its mapped name, its FP name (any case) or its own."""
+    unknown = [j for j in joint_map if j not in joint_names]
+    if unknown:
+        raise InputError(f"joint map names joints that are not in the rig: {unknown}", path)
+    lower_fp = {n.lower(): n for n in (*FP_NAMES, ROOT_JOINT)}
+    names = [joint_map.get(j) or lower_fp.get(j.lower()) or j for j in joint_names]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise InputError(f"several joints map to the same name: {dup}", path)
+    return names
+
+
+def _root_first(names: list, parents, positions) -> tuple[Skeleton, np.ndarray]:
+    """The skeleton with the root joint first (an unweighted one added at the joints' centre
+    when no joint is the root; joints without a parent hang under it) and the new index of
+    each old joint."""
+    positions = np.asarray(positions, dtype=np.float64)
+    nj = len(names)
+    if ROOT_JOINT in names:
+        r = names.index(ROOT_JOINT)
+        order = [r] + [i for i in range(nj) if i != r]
+    else:
+        order = [-1] + list(range(nj))
+    new_index = {old: new for new, old in enumerate(order)}
+    new_parents = [-1] + [new_index.get(parents[o], 0) if parents[o] >= 0 else 0 for o in order[1:]]
+    skeleton = Skeleton(
+        [ROOT_JOINT if o < 0 else names[o] for o in order],
+        new_parents,
+        np.vstack([positions.mean(axis=0) if o < 0 else positions[o] for o in order]),
+    )
+    return skeleton, np.array([new_index[i] for i in range(nj)], dtype=np.int64)
+
+
+def _dense_weights(joints: np.ndarray, weights, n_joints: int) -> np.ndarray:
+    """``(V, J)`` weights of ``(V, K)`` influences, each row normalised (a vertex no joint holds
+    follows the root)."""
+    weights = np.asarray(weights, dtype=np.float64)
+    dense = np.zeros((len(joints), n_joints))
+    np.add.at(dense, (np.repeat(np.arange(len(joints)), joints.shape[1]), joints.ravel()), weights.ravel())
+    sums = dense.sum(axis=1)
+    if np.any(sums <= 0):
+        dense[sums <= 0, 0] = 1.0
+        sums = dense.sum(axis=1)
+    return dense / sums[:, None]
+
+
+def _rig_mesh(rig: dict, path: Path) -> FaceMesh:
+    """The rig's mesh, with its parts when they have distinct names."""
+    part_names = tuple(rig.get("part_names", ("mesh",)))
+    distinct = len(part_names) > 1 and len(set(part_names)) == len(part_names)
+    return FaceMesh(
+        rig["vertices"],
+        rig["triangles"],
+        part_of_triangle=rig.get("part_of_triangle") if distinct else None,
+        part_names=part_names if distinct else ("mesh",),
+        source=str(path),
+    )
 
 
 def artist_reference(ref: Reference) -> Reference:
