@@ -29,3 +29,20 @@ def test_preview_of_a_rig_paints_the_weights():
     assert cols.shape == (target.n_vertices, 3) and cols.min() >= 0 and cols.max() <= 1
     ramp = joint_colors(np.array([0.0, 0.5, 1.0]))
     assert ramp[2, 0] > ramp[2, 2] and ramp[1, 2] > ramp[1, 0]  # red at 1, blue at 0.5
+
+
+def test_render_view_puts_the_mesh_where_it_is():
+    """A small ball up and to the right of a big one shows in the picture's upper right."""
+    import trimesh
+
+    from facerig.mesh import FaceMesh
+
+    big = trimesh.creation.icosphere(4, radius=1.0)
+    small = trimesh.creation.icosphere(3, radius=0.25)
+    small.apply_translation([1.5, 1.5, 0.0])
+    both = trimesh.util.concatenate([big, small])
+    pic = np.asarray(render_view(FaceMesh(both.vertices, both.faces), size=100, background=(0, 0, 0)))
+    lit = pic.sum(axis=2) > 0
+    rows, cols = np.nonzero(lit)
+    assert cols[rows == rows.min()].mean() > 70  # the top row is the small ball's, right of centre
+    assert cols[rows == rows.max()].mean() < 50  # the bottom row is the big ball's, left of centre

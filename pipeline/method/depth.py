@@ -166,8 +166,17 @@ def canonical_mesh(mesh: FaceMesh, orient: Orientation, depth_parts=()) -> FaceM
     return FaceMesh(orient.to_canonical(mesh.vertices), mesh.triangles, source=mesh.source)
 
 
-def _cast(mesh_c: FaceMesh, framing: Framing):
-    """Ray cast the canonical mesh on the framing's pixel grid (vectorised, one Embree call)."""
+def cast_rays(mesh_c: FaceMesh, framing: Framing) -> tuple[np.ndarray, np.ndarray]:
+    """Ray cast a canonical mesh along -z from the camera plane, one ray per pixel centre of the
+    framing's grid (vectorised, one Embree call).
+
+    Returns
+    -------
+    triangle : (n, n) int64
+        The first triangle each ray hits (-1: none).
+    points : (n, n, 3) float64
+        Where it hits it (NaN: nowhere).
+    """
     n = framing.resolution
     idx = (np.arange(n) + 0.5) / n
     u, v = np.meshgrid(idx, 1.0 - idx)  # rows go down the image, v goes up
@@ -184,7 +193,7 @@ def _cast(mesh_c: FaceMesh, framing: Framing):
 
 def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> DepthImage:
     """The depth image of a canonical mesh through a given framing."""
-    triangle, points = _cast(mesh_c, framing)
+    triangle, points = cast_rays(mesh_c, framing)
     hit = triangle >= 0
     # A ray through an opening (mouth, lids, a scan's hole) can reach the inside of the head:
     # those hits see a triangle from its back and are holes of the face, not face. The mesh's

@@ -1,8 +1,8 @@
 """Preview pictures of a rigged face: shaded front (and side) views with the feature points and
 the skin weights painted on, so a rig can be judged by eye.
 
-Rendering is the same orthographic ray casting as the depth step (Embree), with Lambert
-shading; weights are shown as the colour of the most influential joint, faded by its weight.
+Rendering is the depth step's orthographic ray casting (:func:`facerig.method.depth.cast_rays`),
+with Lambert shading; weights are shown as the colour of the most influential joint, faded by its weight.
 """
 
 from __future__ import annotations
@@ -12,6 +12,7 @@ import trimesh
 from PIL import Image, ImageDraw
 
 from facerig.mesh import FaceMesh
+from facerig.method.depth import Framing, cast_rays
 from facerig.method.orient import orientation
 
 # a palette of 24 well-separated colours, for joints
@@ -92,13 +93,10 @@ def render_view(
     lo, hi = m.bounds
     half = 0.52 * max(hi[0] - lo[0], hi[1] - lo[1])
     c = (lo[:2] + hi[:2]) / 2
-    idx = (np.arange(size) + 0.5) / size
-    u, w = np.meshgrid(idx, 1 - idx)
-    xy = np.stack([(u - 0.5) * 2 * half + c[0], (w - 0.5) * 2 * half + c[1]], -1).reshape(-1, 2)
-    z0 = hi[2] + 1.0 + 0.1 * m.diagonal
-    origins = np.column_stack([xy, np.full(len(xy), z0)])
-    dirs = np.tile([0.0, 0.0, -1.0], (len(xy), 1))
-    tri, ray, loc = m.intersector.intersects_id(origins, dirs, multiple_hits=False, return_locations=True)
+    framing = Framing(tuple(c), float(half), float(hi[2] + 1.0 + 0.1 * m.diagonal), int(size))
+    triangle, hit_points = cast_rays(m, framing)
+    ray = np.flatnonzero(triangle.ravel() >= 0)  # the pixels that see the mesh
+    tri, loc = triangle.ravel()[ray], hit_points.reshape(-1, 3)[ray]
     img = np.tile(np.asarray(background, dtype=np.float64), (size * size, 1))
     n = m.triangle_normals[tri]
     light = np.array([0.35, 0.45, 0.82])
