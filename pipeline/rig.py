@@ -47,7 +47,7 @@ from facerig.method.transfer import (
 )
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
-from facerig.references.package import Reference, influences_to_csr, top_k_influences
+from facerig.references.package import Reference, sparse_top_k
 from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
 
 _REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
@@ -225,8 +225,7 @@ def transfer_weights(hits: SurfaceHits, reference: Reference, method, max_influe
     corners = reference.mesh.triangles[hits.triangles]
     dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
     dense = method(reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist)
-    idx, val = top_k_influences(np.asarray(dense, dtype=np.float64), max_influences)
-    return influences_to_csr(idx, val, len(reference.joint_names))
+    return sparse_top_k(np.asarray(dense, dtype=np.float64), max_influences)
 
 
 def measure_quality(pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, reference: Reference) -> Quality:
