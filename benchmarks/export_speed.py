@@ -26,8 +26,9 @@ from facerig.conventions import FP_NAMES  # noqa: E402
 from facerig.mesh import FaceMesh  # noqa: E402
 from facerig.outputs.export import export_rig  # noqa: E402
 from facerig.outputs.validate import validate_file  # noqa: E402
-from facerig.references.package import sparse_top_k, star_skeleton  # noqa: E402
 from facerig.result import LandmarkPairs, RigResult  # noqa: E402
+from facerig.skinning.skeleton import star_skeleton  # noqa: E402
+from facerig.skinning.weights import sparse_top_k  # noqa: E402
 
 
 def grid_face(n_vertices: int, seed: int = 0) -> RigResult:

@@ -39,7 +39,9 @@ from facerig.conventions import FP_NAMES, MULTIPIE68
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.references.falloff import falloff_weights, nearest_gaps
-from facerig.references.package import Reference, sparse_top_k, star_skeleton
+from facerig.references.package import Reference
+from facerig.skinning.skeleton import star_skeleton
+from facerig.skinning.weights import sparse_top_k
 
 ICT_FILE = "ict_face_model.npz"
 CROPS = ("narrow", "face", "whole")

@@ -267,7 +267,9 @@ def procedural_reference(seed: int | None = None, kind: str = "human", subdivisi
     Joint 0 is the root (at the head's centre); one joint per feature point sits at the FP.
     """
     from facerig.references.falloff import falloff_weights
-    from facerig.references.package import Reference, sparse_top_k, star_skeleton
+    from facerig.references.package import Reference
+    from facerig.skinning.skeleton import star_skeleton
+    from facerig.skinning.weights import sparse_top_k
 
     mesh, fps = procedural_head(seed, kind, subdivisions)
     skeleton = star_skeleton(mesh.bounds.mean(axis=0), fps)

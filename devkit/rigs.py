@@ -12,8 +12,9 @@ import trimesh
 
 from facerig.conventions import FP_NAMES
 from facerig.mesh import FaceMesh
-from facerig.references.package import sparse_top_k, star_skeleton
 from facerig.result import LandmarkPairs, RigResult
+from facerig.skinning.skeleton import star_skeleton
+from facerig.skinning.weights import sparse_top_k
 
 
 def empty_landmarks() -> LandmarkPairs:

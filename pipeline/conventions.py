@@ -32,13 +32,12 @@ FEATURE_POINTS: tuple[tuple[str, str, tuple[int, ...]], ...] = (
 )
 
 FP_NAMES: tuple[str, ...] = tuple(name for name, _, _ in FEATURE_POINTS)
-MPEG4: dict[str, str] = {name: num for name, num, _ in FEATURE_POINTS}
 MULTIPIE68: dict[str, tuple[int, ...]] = {name: idx for name, _, idx in FEATURE_POINTS}
 
 #: Name of the joint that holds what no feature point should move.
 ROOT_JOINT = "root"
 
-#: Mirror partner of each FP (used by symmetric authoring and by checks).
+#: Mirror partner of each FP (the subject's left and right swapped).
 MIRROR: dict[str, str] = {}
 for _n in FP_NAMES:
     if _n.endswith("_l"):

@@ -159,15 +159,3 @@ class FaceMesh:
             normals=None if self.normals is None else self.normals[keep],
         )
         return sub, keep
-
-    @staticmethod
-    def from_trimesh(mesh: trimesh.Trimesh, **kwargs) -> FaceMesh:
-        uv = None
-        visual = getattr(mesh, "visual", None)
-        if visual is not None and getattr(visual, "uv", None) is not None:
-            if len(visual.uv) == len(mesh.vertices):
-                uv = np.asarray(visual.uv, dtype=np.float64)
-        normals = None
-        if "vertex_normals" in mesh._cache.cache:  # only normals the file carried
-            normals = np.asarray(mesh.vertex_normals, dtype=np.float64)
-        return FaceMesh(np.asarray(mesh.vertices), np.asarray(mesh.faces), uv=uv, normals=normals, **kwargs)

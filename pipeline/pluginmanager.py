@@ -38,6 +38,9 @@ from facerig.hookspecs import Descriptor, Exporter, WeightMethod
 #: The entry-point group a third-party package declares its plugin modules in.
 GROUP = "facerig"
 
+#: The entry-point groups of facerig 0.1, no longer read: a plugin declared there is reported.
+OLD_GROUPS = ("facerig.descriptors", "facerig.exporters", "facerig.weights", "facerig.references")
+
 #: The built-in plugins (modules of :mod:`facerig.plugins`), registered first, in this order.
 BUILTIN_PLUGINS = ("descriptors", "weights", "gltf", "usd", "references")
 
@@ -139,6 +142,13 @@ def build_registry() -> Registry:
         _register(reg, PluginInfo(name, module), lambda module=module: importlib.import_module(module))
     for dist, ep in third_party_entry_points():
         _register(reg, PluginInfo(ep.name, ep.value, dist), ep.load)
+    for group in OLD_GROUPS:
+        for ep in entry_points(group=group):
+            if _normalised(ep.dist.name) != "facerig":
+                reg.problem(
+                    f"plugin '{ep.name}' of {ep.dist.name} is declared in the entry-point group '{group}', "
+                    f"which facerig no longer reads: declare it in the group '{GROUP}'"
+                )
     reg._descriptors = _named_functions(reg, "facerig_descriptors", "descriptor")
     reg._weight_methods = _named_functions(reg, "facerig_weight_methods", "weight method")
     reg._exporters = _exporters(reg)

@@ -9,57 +9,11 @@ import numpy as np
 import scipy.sparse as sp
 
 from facerig.mesh import FaceMesh
-from facerig.references.package import top_k_influences
+from facerig.method.register import LandmarkPairs, StepSummary
+from facerig.skinning.weights import top_k_influences
 
 if TYPE_CHECKING:
     from facerig.options import RigOptions
-
-
-@dataclass(frozen=True, eq=False)
-class LandmarkPairs:
-    """Corresponding landmarks found by the watershed registration.
-
-    ``source_2d``/``target_2d`` are in normalised image coordinates (0..1, x right, y up) of
-    each face's framed depth image; ``source_3d``/``target_3d`` are the re-projected surface
-    points in each mesh's own coordinates (NaN for the step-0 frame landmarks, which lie off the
-    surface). ``step`` is the index in the descriptor sequence that produced each pair (-1 for
-    step 0).
-    """
-
-    source_2d: np.ndarray
-    target_2d: np.ndarray
-    source_3d: np.ndarray
-    target_3d: np.ndarray
-    step: np.ndarray
-    step_names: tuple = ()
-
-    def __len__(self) -> int:
-        return len(self.step)
-
-    @property
-    def on_surface(self) -> np.ndarray:
-        return np.isfinite(self.source_3d).all(1) & np.isfinite(self.target_3d).all(1)
-
-
-@dataclass(frozen=True)
-class StepSummary:
-    """What one step of the descriptor sequence found: its label (``"gaussian(0.1)"``), the
-    basins of each image, the mutually matched basins and the landmark pairs it added."""
-
-    step: str
-    source_basins: int
-    target_basins: int
-    matched: int
-    added: int
-
-    def as_dict(self) -> dict:
-        return {
-            "step": self.step,
-            "source_basins": self.source_basins,
-            "target_basins": self.target_basins,
-            "matched": self.matched,
-            "added": self.added,
-        }
 
 
 @dataclass(frozen=True)

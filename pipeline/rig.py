@@ -1,16 +1,21 @@
 """The whole method: rig a target face from a reference rig (paper, §2-3).
 
-``rig_face`` runs the steps in order, one stage helper each, and returns a
-:class:`~facerig.result.RigResult`:
+``rig_face`` runs the steps of :mod:`facerig.method` in order, one stage helper each, and
+returns a :class:`~facerig.result.RigResult`. The numbers are the steps' own (each module's
+docstring starts with its number):
 
-1. depth images of both faces (:func:`reference_depth`, :func:`target_depth`: the target's
-   framing hypotheses are told apart by a quick registration);
-2. watershed registration of the two images (:func:`facerig.method.register.register`);
-3. the 3D RBF from the landmark pairs (:func:`fit_warp`) and the transfer of the feature points
-   and joints through it (:func:`transfer_rig`);
-4. dense registration of every target vertex on the reference (:func:`dense_registration`);
-5. weight transfer (:func:`transfer_weights`);
-6. what the method reports about itself (:func:`measure_quality`, :func:`quality_warnings`).
+1. load: done by the caller (:func:`facerig.method.load.load_mesh`);
+2-3. orient and depth: depth images of both faces (:func:`reference_depth`,
+   :func:`target_depth`: the target's framing hypotheses are told apart by a quick
+   registration);
+4-5. descriptors, watershed and register: the landmark pairs of the two images
+   (:func:`facerig.method.register.register`);
+6. transfer of the feature points and joints through the 3D RBF learnt from the pairs
+   (:func:`fit_warp`, :func:`transfer_rig`);
+7. dense registration of every target vertex on the reference (:func:`dense_registration`) and
+   weight transfer (:func:`transfer_weights`); then what the method reports about itself
+   (:func:`measure_quality`, :func:`quality_warnings`);
+8. export: done by the caller (:func:`facerig.outputs.export.export_rig`).
 
 The options are one :class:`~facerig.options.RigOptions`. Each step is a module of its own and
 can be used alone.
@@ -47,8 +52,9 @@ from facerig.method.transfer import (
 )
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
-from facerig.references.package import Reference, sparse_top_k
+from facerig.references.package import Reference
 from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
+from facerig.skinning.weights import sparse_top_k
 
 _REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
 
@@ -312,6 +318,11 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     unknown = sorted(set(options.pin) - set(reference.feature_points))
     if unknown:
         raise InputError(f"pinned feature points {unknown} are not feature points of reference '{reference.name}'")
+    missing = sorted(set(options.depth_parts) - set(target.part_names))
+    if missing:
+        raise InputError(
+            f"the target has no part named {missing} (its parts: {', '.join(target.part_names)})", target.source
+        )
     registry = get_registry()
     descriptors = registry.descriptors()
     timings: dict = {}

@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 import pygltflib as gl
 
+from facerig.errors import InputError
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write, atomic_write_text
 from facerig.skinning.skeleton import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
@@ -40,7 +41,7 @@ def conversion_matrix(up: str, meters_per_unit: float) -> np.ndarray:
     if up == "+z":  # (x, y, z) -> (x, z, -y): a -90 degree turn about x
         m[:3, :3] = [[1, 0, 0], [0, 0, 1], [0, -1, 0]]
     elif up != "+y":
-        raise ValueError(f"up axis {up!r} is not supported (+y or +z)")
+        raise InputError(f"glTF output is written from a +y or +z up rig; this rig's up axis is {up}")
     m[:3, :3] *= float(meters_per_unit)
     return m
 
@@ -119,7 +120,7 @@ def build_gltf(
         ind = b.accessor(tris.ravel().astype(idtype), gl.SCALAR, itype, gl.ELEMENT_ARRAY_BUFFER, bounds=True)
         primitives.append(gl.Primitive(attributes=gl.Attributes(**attrs), indices=ind, mode=gl.TRIANGLES))
     if not primitives:
-        raise ValueError("the mesh has no triangles")
+        raise InputError("the rigged mesh has no triangles to write")
     gmesh = gl.Mesh(name=name, primitives=primitives)
     if len(primitives) > 1:
         gmesh.extras = {"parts": [n for p, n in enumerate(mesh.part_names) if (parts == p).any()]}

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from facerig.errors import InputError
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write
 from facerig.skinning.skeleton import (
@@ -84,7 +85,7 @@ def build_stage(
     stage = Usd.Stage.CreateInMemory()
     up = {"+y": UsdGeom.Tokens.y, "+z": UsdGeom.Tokens.z}.get(result.up)
     if up is None:
-        raise ValueError(f"up axis {result.up!r} is not supported (+y or +z)")
+        raise InputError(f"USD stages are Y-up or Z-up; this rig's up axis is {result.up}")
     UsdGeom.SetStageUpAxis(stage, up)
     UsdGeom.SetStageMetersPerUnit(stage, resolve_meters_per_unit(result, meters_per_unit))
     stage.GetRootLayer().customLayerData = {

@@ -30,8 +30,9 @@ from devkit.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertic
 from facerig.conventions import ROOT_JOINT  # noqa: E402
 from facerig.io.arrays import save_arrays  # noqa: E402
 from facerig.references.authoring import author_reference  # noqa: E402
-from facerig.references.package import save_reference, top_k_influences  # noqa: E402
+from facerig.references.package import save_reference  # noqa: E402
 from facerig.references.selection import store_signature  # noqa: E402
+from facerig.skinning.weights import top_k_influences  # noqa: E402
 
 PART_JOINTS = {"teeth_lower": "chin", "tongue": "chin"}  # eyes and upper teeth follow the root
 

@@ -20,9 +20,8 @@ from facerig.references.package import save_reference
 
 def run(*args, site=None):
     """``python -m facerig *args``; ``site``: a folder of extra modules and dist-infos (plugins)."""
-    # the command runs the very package these tests import (installed, or a source tree)
-    path = [str(site)] if site else []
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([*path, str(Path(facerig.__file__).resolve().parent.parent)])}
+    # the installed facerig, as a user runs it; a plugin's folder goes on the path when given
+    env = {**os.environ, "PYTHONPATH": str(site)} if site else None
     return subprocess.run(
         [sys.executable, "-m", "facerig", *map(str, args)],
         capture_output=True,
@@ -374,3 +373,17 @@ def test_the_library_logs_and_never_prints():
     code = "import logging, facerig; logging.getLogger('facerig.method').warning('unseen')"
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0 and r.stderr == ""
+
+
+def test_an_up_axis_the_formats_cannot_write_is_bad_input_and_writes_nothing(tmp_path):
+    mesh, _ = procedural_head(3, "human", subdivisions=4)
+    target = tmp_path / "head.ply"
+    trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(target)
+    for suffix in (".glb", ".usda"):
+        out = tmp_path / f"rig{suffix}"
+        proc = run(
+            "rig", target, "--reference", "human", "--facing", "+z", "--up", "+x", "--out", out, "--resolution", 160
+        )
+        assert proc.returncode == 2, proc.stderr
+        assert "up axis is +x" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+        assert not out.exists()

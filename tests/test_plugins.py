@@ -25,7 +25,7 @@ from devkit.procedural import procedural_head, procedural_reference
 from facerig import load_reference, rig_face
 from facerig.io.resources import data_dir
 from facerig.outputs.export import export_rig
-from facerig.pluginmanager import BUILTIN_PLUGINS, get_registry
+from facerig.pluginmanager import BUILTIN_PLUGINS, build_registry, get_registry
 from facerig.references.registry import reference_entries
 
 STUDIO = """
@@ -348,3 +348,16 @@ def test_the_reference_path_overrides_a_plugin_reference(registry, tmp_path, mon
         f"reference 'cartoon' of FACERIG_REFERENCE_PATH folder {tmp_path} ({tmp_path / 'cartoon'}) "
         f"overrides the one of plugin 'studio' of facerig-studio ({plugin_dir})"
     )
+
+
+def test_a_plugin_in_an_old_entry_point_group_is_reported_not_silently_ignored(tmp_path, monkeypatch):
+    (tmp_path / "oldstyle.py").write_text("from facerig.hookspecs import hookimpl\n")
+    info = tmp_path / "facerig_oldstyle-1.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: facerig-oldstyle\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text("[facerig.exporters]\nold = oldstyle\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    reg = build_registry()
+    (problem,) = [p for p in reg.problems if "oldstyle" in p]
+    assert "'facerig.exporters'" in problem and "group 'facerig'" in problem
+    assert "old" not in {p.key for p in reg.plugins}

@@ -5,7 +5,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from facerig.conventions import ROOT_JOINT
-from facerig.references.package import sparse_top_k, star_skeleton
+from facerig.skinning.skeleton import star_skeleton
+from facerig.skinning.weights import sparse_top_k
 
 
 def test_sparse_top_k_keeps_the_largest_weights_renormalised():

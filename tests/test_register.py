@@ -43,7 +43,7 @@ def test_match_is_bidirectional():
     n = 32
     fr = Framing((0.0, 0.0), 1.0, 1.0, n)
     blank = np.zeros((n, n))
-    img = DepthImage(blank, np.ones((n, n), bool), np.zeros((n, n), int), np.zeros((n, n, 3)), blank, fr, orientation())
+    img = DepthImage(blank, np.ones((n, n), bool), np.zeros((n, n), int), np.zeros((n, n, 3)), fr, orientation())
     # source: left half basin 1, right half basin 2; target: a narrow left strip is basin 1
     ls = np.where(np.arange(n)[None, :] < n // 2, 1, 2).repeat(n, 0).astype(np.int32)
     lt = np.where(np.arange(n)[None, :] < 4, 1, 2).repeat(n, 0).astype(np.int32)

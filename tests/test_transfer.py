@@ -15,7 +15,7 @@ def _image(center, half_size, z_top, facing="+z", up="+y") -> DepthImage:
     """A depth image that only carries a framing and an orientation (what the 3D RBF reads)."""
     n = 8
     blank, fr = np.zeros((n, n)), Framing(center, half_size, z_top, n)
-    return DepthImage(blank, blank > -1, blank.astype(int), np.zeros((n, n, 3)), blank, fr, orientation(facing, up))
+    return DepthImage(blank, blank > -1, blank.astype(int), np.zeros((n, n, 3)), fr, orientation(facing, up))
 
 
 # two faces framed differently, one of them Z-up and looking along -y: the warp works in

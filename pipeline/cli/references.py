@@ -35,13 +35,20 @@ def register(subparsers) -> None:
     )
     sub = p.add_subparsers(dest="references_command", metavar="{list,author,add}")
     sub.required = True
+    _register_list(sub)
+    _register_author(sub)
+    _register_add(sub)
 
+
+def _register_list(sub) -> None:
     ls = sub.add_parser(
         "list", help="the references the registry finds (built-in, entry points, FACERIG_REFERENCE_PATH)"
     )
     ls.add_argument("--json", action="store_true", help="print JSON instead of a table")
     ls.set_defaults(func=cmd_list)
 
+
+def _register_author(sub) -> None:
     au = sub.add_parser(
         "author", help="make a reference from a mesh and its feature points (weights authored automatically)"
     )
@@ -62,12 +69,17 @@ def register(subparsers) -> None:
         help="how the skinning weights are authored",
     )
     au.add_argument(
-        "--skin-parts", default=None, metavar="PARTS", help="comma-separated parts forming the skin (default: all)"
+        "--skin-parts",
+        default=None,
+        metavar="PARTS",
+        help="comma-separated parts skinned smoothly and imaged in the depth image (default: all)",
     )
     au.add_argument("--facing", default="+z", metavar="AXIS", help=f"axis the face looks along: {AXIS_HELP}")
     au.add_argument("--up", default="+y", metavar="AXIS", help="the face's up axis")
     au.set_defaults(func=cmd_author)
 
+
+def _register_add(sub) -> None:
     ad = sub.add_parser(
         "add", help="import a skinned glTF/GLB or UsdSkel rig as a reference (weights kept as they are)"
     )

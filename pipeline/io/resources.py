@@ -1,8 +1,8 @@
-"""Where the data that ships with facerig lives (schemas, built-in references).
+"""Where the data that ships with facerig lives.
 
-In an installed wheel the top-level ``schemas/`` and ``references/`` folders of the source tree
-are packaged as ``facerig/_data/schemas`` and ``facerig/_data/references``; in a source
-checkout they are read in place.
+In an installed wheel the source tree's ``schemas/``, ``references/``, ``samples/`` and
+``tools/js/`` folders are packaged as ``facerig/_data/schemas``, ``references``, ``samples`` and
+``js`` (``pyproject.toml``, package-dir); an editable install reads them in place.
 """
 
 from __future__ import annotations
@@ -17,7 +17,8 @@ _SOURCE_FOLDERS = {"js": "tools/js"}
 
 
 def data_dir(name: str) -> Path:
-    """The directory of shipped data ``name`` (``"schemas"`` or ``"references"``)."""
+    """The directory of shipped data ``name``: ``"schemas"``, ``"references"``, ``"samples"`` or
+    ``"js"``."""
     installed = _PKG / "_data" / name
     if installed.is_dir():
         return installed

@@ -89,8 +89,6 @@ class DepthImage:
         Triangle hit at each pixel (-1 on background).
     points : (n, n, 3) float64
         Hit point of each pixel in canonical coordinates (NaN on background).
-    normal_z : (n, n) float64
-        ``|n_z|`` of the triangle hit (how squarely the surface faces the viewer).
     framing : Framing
     orientation : Orientation
         How the mesh's coordinates map to the canonical frame.
@@ -102,7 +100,6 @@ class DepthImage:
     mask: np.ndarray
     triangle: np.ndarray
     points: np.ndarray
-    normal_z: np.ndarray
     framing: Framing
     orientation: Orientation
     mesh_c: FaceMesh | None = None
@@ -209,9 +206,7 @@ def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> Dep
         raise InputError("the face covers almost none of the depth image (is the facing axis right?)", mesh_c.source)
     depth = (framing.z_top - points[..., 2]) / (2.0 * framing.half_size)
     depth = np.where(mask, depth, depth[mask].max())
-    nz = np.zeros(mask.shape)
-    nz[mask] = np.abs(mesh_c.triangle_normals[triangle[mask], 2])
-    return DepthImage(depth, mask, triangle, points, nz, framing, orient, mesh_c)
+    return DepthImage(depth, mask, triangle, points, framing, orient, mesh_c)
 
 
 def _bbox_framing(mesh_c: FaceMesh, resolution: int, margin: float = 0.04) -> Framing:

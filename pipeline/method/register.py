@@ -31,7 +31,53 @@ from facerig.errors import InputError
 from facerig.method.depth import DepthImage
 from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence, laplacian_gaussian
 from facerig.method.watershed import Basins, watershed_basins
-from facerig.result import LandmarkPairs, StepSummary
+
+
+@dataclass(frozen=True, eq=False)
+class LandmarkPairs:
+    """Corresponding landmarks found by the watershed registration.
+
+    ``source_2d``/``target_2d`` are in normalised image coordinates (0..1, x right, y up) of
+    each face's framed depth image; ``source_3d``/``target_3d`` are the re-projected surface
+    points in each mesh's own coordinates (NaN for the step-0 frame landmarks, which lie off the
+    surface). ``step`` is the index in the descriptor sequence that produced each pair (-1 for
+    step 0).
+    """
+
+    source_2d: np.ndarray
+    target_2d: np.ndarray
+    source_3d: np.ndarray
+    target_3d: np.ndarray
+    step: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.step)
+
+    @property
+    def on_surface(self) -> np.ndarray:
+        return np.isfinite(self.source_3d).all(1) & np.isfinite(self.target_3d).all(1)
+
+
+@dataclass(frozen=True)
+class StepSummary:
+    """What one step of the descriptor sequence found: its label (``"gaussian(0.1)"``), the
+    basins of each image, the mutually matched basins and the landmark pairs it added."""
+
+    step: str
+    source_basins: int
+    target_basins: int
+    matched: int
+    added: int
+
+    def as_dict(self) -> dict:
+        return {
+            "step": self.step,
+            "source_basins": self.source_basins,
+            "target_basins": self.target_basins,
+            "matched": self.matched,
+            "added": self.added,
+        }
+
 
 #: Frame landmarks of step 0, in normalised image coordinates.
 FRAME_UV = np.array([[u, v] for v in (0.0, 0.5, 1.0) for u in (0.0, 0.5, 1.0) if (u, v) != (0.5, 0.5)])
@@ -162,8 +208,7 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
     t3 = np.full((len(tl), 3), np.nan)
     s3[surf] = src.surface_points(sl[surf])
     t3[surf] = tgt.surface_points(tl[surf])
-    labels = tuple(s.label for s in options.sequence)
-    pairs = LandmarkPairs(sl, tl, s3, t3, np.concatenate(steps), labels)
+    pairs = LandmarkPairs(sl, tl, s3, t3, np.concatenate(steps))
     return pairs, per_step
 
 

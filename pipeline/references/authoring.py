@@ -41,7 +41,9 @@ from facerig.conventions import FP_NAMES, ROOT_JOINT
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.references.falloff import falloff_weights, nearest_gaps
-from facerig.references.package import Reference, sparse_top_k, star_skeleton
+from facerig.references.package import Reference
+from facerig.skinning.skeleton import star_skeleton
+from facerig.skinning.weights import sparse_top_k
 
 METHODS = ("biharmonic", "geodesic", "gaussian")
 
@@ -501,11 +503,41 @@ def author_reference(
     **options,
 ) -> Reference:
     """A :class:`~facerig.references.package.Reference` whose joints are the root and the FPs, with
-    weights from :func:`author_weights` (``options`` are passed on to it).
+    weights from :func:`author_weights`.
 
-    ``skin_parts`` are skinned smoothly; ``depth_parts`` (default: ``skin_parts``) are the parts
-    the frontal depth image shows, for instance the skin and the eyeballs, so that the eye
-    openings are not seen through.
+    Parameters
+    ----------
+    mesh : FaceMesh
+        The reference face, in its own coordinates and units.
+    feature_points : dict
+        ``{name: xyz}`` with at least the 20 standard feature points; each is snapped to the
+        nearest vertex, which becomes its joint's handle.
+    name, kind : str
+        The reference's name (``facerig rig --reference NAME``) and family (``human``,
+        ``cartoon``, ...).
+    method : {"biharmonic", "geodesic", "gaussian"}
+        How the weights are authored (see :func:`author_weights`).
+    skin_parts : sequence of str
+        Parts skinned smoothly (empty: all); the others are bound rigidly (``part_joints``).
+    depth_parts : sequence of str, optional
+        Parts the frontal depth image shows (default: ``skin_parts``), for instance the skin
+        and the eyeballs, so that the eye openings are not seen through.
+    part_joints : dict, optional
+        ``{part: joint name}``: the joint a rigid part follows (default: the root).
+    facing, up : str
+        The mesh's facing and up axes (``"+z"``, ``"+y"``, ...).
+    units, meters_per_unit : str, float
+        The name and size in metres of the mesh's length unit.
+    description, credits : str
+        Free text stored in the manifest.
+    max_influences : int
+        Joints per vertex at most (default 8).
+    **options
+        Passed on to :func:`author_weights` (``support``, ``fp_reach``, ...).
+
+    Returns
+    -------
+    Reference
 
     Raises
     ------

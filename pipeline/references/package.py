@@ -26,7 +26,7 @@ from facerig.errors import InputError
 from facerig.io.arrays import load_arrays, save_arrays
 from facerig.io.atomic import atomic_write_text
 from facerig.mesh import FaceMesh
-from facerig.skinning.skeleton import Skeleton
+from facerig.skinning.weights import csr_to_influences, influences_to_csr
 
 MANIFEST = "reference.json"
 FORMAT_VERSION = 1
@@ -103,60 +103,6 @@ class Reference:
             raise InputError(f"weights of {int((abs(sums - 1) > 1e-4).sum())} vertices do not sum to 1", where)
 
 
-def influences_to_csr(indices: np.ndarray, values: np.ndarray, n_joints: int) -> sp.csr_matrix:
-    """Fixed-K influence arrays ``(V, K)`` to a sparse ``(V, J)`` matrix (zeros dropped)."""
-    v, k = indices.shape
-    rows = np.repeat(np.arange(v), k)
-    m = sp.csr_matrix((values.ravel().astype(np.float32), (rows, indices.ravel())), shape=(v, n_joints))
-    m.sum_duplicates()
-    m.eliminate_zeros()
-    return m
-
-
-def csr_to_influences(weights: sp.csr_matrix, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """The ``k`` largest weights of each row as ``(V, k)`` joint indices and values.
-
-    Rows are renormalised to sum to 1 after pruning; unused slots get joint 0 and weight 0.
-    Ties are broken by joint index so that the result is deterministic.
-    """
-    dense = np.asarray(weights.todense(), dtype=np.float64)
-    return top_k_influences(dense, k)
-
-
-def top_k_influences(dense: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """Keep the ``k`` largest of each row of a dense ``(V, J)`` weight array, renormalised."""
-    v, j = dense.shape
-    k = min(k, j)
-    # stable sort on -w keeps the lower joint index first among equal weights
-    order = np.argsort(-dense, axis=1, kind="stable")[:, :k]
-    vals = np.take_along_axis(dense, order, axis=1)
-    vals = np.where(vals > 0, vals, 0.0)
-    sums = vals.sum(axis=1, keepdims=True)
-    vals = np.divide(vals, sums, out=np.zeros_like(vals), where=sums > 0)
-    order = np.where(vals > 0, order, 0)
-    no_weight = sums[:, 0] <= 0
-    if no_weight.any():  # a vertex nothing influences is held by the root
-        order[no_weight, 0] = 0
-        vals[no_weight, 0] = 1.0
-    return order.astype(np.int32), vals.astype(np.float32)
-
-
-def sparse_top_k(dense: np.ndarray, k: int) -> sp.csr_matrix:
-    """Dense ``(V, J)`` weights as skin weights: the ``k`` largest of each row, renormalised
-    (:func:`top_k_influences`, in float64), as a sparse ``(V, J)`` float32 matrix."""
-    dense = np.asarray(dense, dtype=np.float64)
-    idx, val = top_k_influences(dense, k)
-    return influences_to_csr(idx, val, dense.shape[1])
-
-
-def star_skeleton(root_position, feature_points: dict) -> Skeleton:
-    """The skeleton of a feature-point rig: joint 0 is the root at ``root_position``, then one
-    joint per feature point, at it and in the order of ``feature_points``, each a child of the
-    root."""
-    positions = np.vstack([np.reshape(root_position, (1, 3))] + [feature_points[n] for n in feature_points])
-    return Skeleton((ROOT_JOINT, *feature_points), (-1,) + (0,) * len(feature_points), positions)
-
-
 def _manifest_error(path, msg):
     return InputError(f"bad reference manifest: {msg}", path)
 
@@ -169,46 +115,20 @@ def read_reference_package(path: str | os.PathLike) -> Reference:
     InputError
         When the directory, the manifest or the rig file is missing or malformed.
     """
-    path = Path(path)
-    manifest_path = path if path.name == MANIFEST else path / MANIFEST
+    manifest_path, manifest = _read_manifest(Path(path))
     root = manifest_path.parent
-    if not root.is_dir():
-        raise InputError("reference not found (no such directory)", root)
-    if not manifest_path.is_file():
-        raise InputError(f"not a reference package (no {MANIFEST})", root)
-    try:
-        manifest = json.loads(manifest_path.read_text(encoding="utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise _manifest_error(manifest_path, f"invalid JSON ({exc})") from None
-    from facerig.io.schemas import validate_manifest
-
-    validate_manifest(manifest, manifest_path)
     rig_file = root / manifest["files"]["rig"]
-    arrays = load_arrays(rig_file)
-    need = {"vertices", "triangles", "influence_joints", "influence_weights"}
-    if not need <= arrays.keys():
-        raise InputError(f"rig file lacks arrays {sorted(need - arrays.keys())}", rig_file)
-    joints = manifest["joints"]
-    names = tuple(j["name"] for j in joints)
-    index = {n: i for i, n in enumerate(names)}
-    parents = tuple(-1 if j.get("parent") is None else index.get(j["parent"], -2) for j in joints)
-    if -2 in parents:
-        raise _manifest_error(manifest_path, "a joint names a parent that is not a joint")
-    part_names = tuple(str(s) for s in arrays.get("part_names", np.array(["mesh"])))
+    arrays = _read_rig_arrays(rig_file)
+    names, parents = _joint_tree(manifest["joints"], manifest_path)
     mesh = FaceMesh(
         arrays["vertices"],
         arrays["triangles"],
         part_of_triangle=arrays.get("part_of_triangle"),
-        part_names=part_names,
+        part_names=tuple(str(s) for s in arrays.get("part_names", np.array(["mesh"]))),
         uv=arrays.get("uv"),
         meters_per_unit=manifest.get("meters_per_unit"),
         source=str(rig_file),
     )
-    inf_j, inf_w = arrays["influence_joints"], arrays["influence_weights"]
-    if inf_j.shape != inf_w.shape or inf_j.shape[0] != mesh.n_vertices:
-        raise InputError("influence arrays do not match the vertices", rig_file)
-    if inf_j.size and (inf_j.min() < 0 or inf_j.max() >= len(names)):
-        raise InputError("an influence names a joint that does not exist", rig_file)
     ref = Reference(
         name=manifest["name"],
         kind=manifest["kind"],
@@ -216,8 +136,8 @@ def read_reference_package(path: str | os.PathLike) -> Reference:
         feature_points={k: np.asarray(v, dtype=np.float64) for k, v in manifest["feature_points"].items()},
         joint_names=names,
         joint_parents=parents,
-        joint_positions=np.asarray([j["position"] for j in joints], dtype=np.float64),
-        weights=influences_to_csr(inf_j, inf_w, len(names)),
+        joint_positions=np.asarray([j["position"] for j in manifest["joints"]], dtype=np.float64),
+        weights=_skin_weights(arrays, mesh.n_vertices, len(names), rig_file),
         facing=manifest.get("facing", "+z"),
         up=manifest.get("up", "+y"),
         units=manifest.get("units", "unit"),
@@ -230,6 +150,50 @@ def read_reference_package(path: str | os.PathLike) -> Reference:
     )
     ref.check()
     return ref
+
+
+def _read_manifest(path: Path) -> tuple[Path, dict]:
+    """The manifest's path and its content, checked against ``reference.schema.json``."""
+    manifest_path = path if path.name == MANIFEST else path / MANIFEST
+    if not manifest_path.parent.is_dir():
+        raise InputError("reference not found (no such directory)", manifest_path.parent)
+    if not manifest_path.is_file():
+        raise InputError(f"not a reference package (no {MANIFEST})", manifest_path.parent)
+    try:
+        manifest = json.loads(manifest_path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise _manifest_error(manifest_path, f"invalid JSON ({exc})") from None
+    from facerig.io.schemas import validate_manifest
+
+    validate_manifest(manifest, manifest_path)
+    return manifest_path, manifest
+
+
+def _read_rig_arrays(rig_file: Path) -> dict:
+    arrays = load_arrays(rig_file)
+    need = {"vertices", "triangles", "influence_joints", "influence_weights"}
+    if not need <= arrays.keys():
+        raise InputError(f"rig file lacks arrays {sorted(need - arrays.keys())}", rig_file)
+    return arrays
+
+
+def _joint_tree(joints: list, manifest_path: Path) -> tuple[tuple, tuple]:
+    """Joint names and parent indices (-1 for a root) of the manifest's ``joints``."""
+    names = tuple(j["name"] for j in joints)
+    index = {n: i for i, n in enumerate(names)}
+    parents = tuple(-1 if j.get("parent") is None else index.get(j["parent"], -2) for j in joints)
+    if -2 in parents:
+        raise _manifest_error(manifest_path, "a joint names a parent that is not a joint")
+    return names, parents
+
+
+def _skin_weights(arrays: dict, n_vertices: int, n_joints: int, rig_file: Path) -> sp.csr_matrix:
+    inf_j, inf_w = arrays["influence_joints"], arrays["influence_weights"]
+    if inf_j.shape != inf_w.shape or inf_j.shape[0] != n_vertices:
+        raise InputError("influence arrays do not match the vertices", rig_file)
+    if inf_j.size and (inf_j.min() < 0 or inf_j.max() >= n_joints):
+        raise InputError("an influence names a joint that does not exist", rig_file)
+    return influences_to_csr(inf_j, inf_w, n_joints)
 
 
 def _round(a, nd=6):

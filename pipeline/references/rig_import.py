@@ -26,8 +26,9 @@ from facerig.io.schemas import read_json
 from facerig.io.usd import mesh_triangles
 from facerig.mesh import FaceMesh
 from facerig.method.transfer import snap_to_surface
-from facerig.references.package import Reference, influences_to_csr, sparse_top_k
+from facerig.references.package import Reference
 from facerig.skinning.skeleton import Skeleton, trs_matrices
+from facerig.skinning.weights import influences_to_csr, sparse_top_k
 
 
 def read_joint_map(path: str | os.PathLike | None) -> dict:

@@ -26,6 +26,8 @@ from functools import cached_property
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from facerig.conventions import ROOT_JOINT
+
 
 # -- the skeleton ---------------------------------------------------------------------------
 @dataclass(frozen=True, eq=False)
@@ -314,10 +316,6 @@ class JointAnimation:
         for k, v in (("joint_names", names), ("times", times), ("translations", t), ("rotations", r), ("scales", s)):
             object.__setattr__(self, k, v)
 
-    @property
-    def n_frames(self) -> int:
-        return len(self.times)
-
     @classmethod
     def from_matrices(cls, joint_names, times, local_matrices) -> JointAnimation:
         """From local transforms ``(F, A, 4, 4)`` (no shear)."""
@@ -397,3 +395,11 @@ def quantize_weights(weights: np.ndarray) -> np.ndarray:
         residual = 1.0 - w.astype(np.float64).sum(axis=1)
         w[rows, top] = (w[rows, top].astype(np.float64) + residual).astype(np.float32)
     return w
+
+
+def star_skeleton(root_position, feature_points: dict) -> Skeleton:
+    """The skeleton of a feature-point rig: joint 0 is the root at ``root_position``, then one
+    joint per feature point, at it and in the order of ``feature_points``, each a child of the
+    root."""
+    positions = np.vstack([np.reshape(root_position, (1, 3))] + [feature_points[n] for n in feature_points])
+    return Skeleton((ROOT_JOINT, *feature_points), (-1,) + (0,) * len(feature_points), positions)
