@@ -7,7 +7,7 @@ and a failure leaves every existing file as it was.
 
 :func:`ingest` is the hook a studio's ingest or publish step calls (and what ``facerig batch``
 runs for each asset): it writes ``<stem>.<format>`` for each format, ``<stem>.report.json`` and
-``<stem>.facerig-hash`` (the content hash of the inputs, see :mod:`facerig.batch.hashing`) into a
+``<stem>.facerig-hash`` (the content hash of the inputs, see :mod:`facerig.io.hashing`) into a
 folder, and it never raises for a bad asset: the :class:`IngestResult` says what happened.
 
 >>> from facerig import ingest                                        # doctest: +SKIP
@@ -95,17 +95,47 @@ def resolve(spec="auto", target=None, facing=None, up=None) -> ResolvedReference
     return ResolvedReference(reference, path, candidates)
 
 
+def reference_record(spec) -> dict:
+    """``{"spec": ..., "packages": {name: sha256}}``: every package ``spec`` may rig from (the
+    one named; with ``auto`` every registered one, as adding one may change the choice).
+
+    Raises
+    ------
+    InputError
+        An unknown reference name or a broken package.
+    """
+    from facerig.io.hashing import package_digest
+    from facerig.references.registry import list_references
+
+    spec = os.fspath(spec)
+    if spec == "auto":
+        packages = {e.name: package_digest(e.path) for e in list_references()}
+    else:
+        ref = resolve(spec).reference
+        packages = {ref.name: package_digest(ref.path) if ref.path is not None else None}
+    return {"spec": spec, "packages": dict(sorted(packages.items()))}
+
+
 # -- checks done before any work ------------------------------------------------------------
 
 
 def rig_option_names() -> frozenset[str]:
-    """The names of the method options :func:`facerig.rig_face` takes (``resolution``, ...)."""
-    import inspect
+    """The method options :func:`facerig.ingest` takes: the fields of :class:`facerig.RigOptions`
+    (but ``pin``, which is one asset's)."""
+    from facerig.options import RigOptions
 
-    from facerig.rig import rig_face
+    return frozenset(f.name for f in dataclasses.fields(RigOptions)) - {"pin"}
 
-    params = inspect.signature(rig_face).parameters
-    return frozenset(n for n, p in params.items() if p.kind is p.KEYWORD_ONLY) - {"pin", "register_options"}
+
+def check_rig_options(options: dict):
+    """``RigOptions(**options)``: raises :class:`TypeError` for an unknown name and
+    :class:`InputError` for a bad value, before any work."""
+    from facerig.options import RigOptions
+
+    unknown = sorted(set(options) - rig_option_names())
+    if unknown:
+        raise TypeError(f"unknown method options {unknown} (known: {', '.join(sorted(rig_option_names()))})")
+    return RigOptions(**options)
 
 
 def check_formats(formats: Iterable[str]) -> tuple[str, ...]:
@@ -340,15 +370,40 @@ def _check_call(path, out_dir, reference, formats, options) -> tuple[str, ...]:
     """The caller's mistakes, raised before the asset is touched."""
     if not isinstance(path, (str, os.PathLike)) or not isinstance(out_dir, (str, os.PathLike)):
         raise TypeError("ingest(path, out_dir, ...) takes a file path and a folder path")
-    unknown = sorted(set(options) - rig_option_names())
-    if unknown:
-        raise TypeError(f"ingest() got unknown method options {unknown} (known: {sorted(rig_option_names())})")
+    check_rig_options(options)
     formats = check_formats(formats)
     if Path(out_dir).exists() and not Path(out_dir).is_dir():
         raise InputError("the output folder is a file", out_dir)
     if os.fspath(reference) != "auto":
         resolve(reference)  # an unknown name or a broken package: the same for every asset
     return formats
+
+
+def asset_record(path, reference, options: dict, formats, reference_info: dict | None = None) -> dict:
+    """The inputs record of an asset (see :mod:`facerig.io.hashing`): its files, the reference
+    packages it may be rigged from, the method options (as :class:`facerig.RigOptions` holds
+    them, so that a default given or left out is the same), the formats and facerig's version.
+
+    ``reference_info`` is :func:`reference_record` of ``reference`` when the caller has it
+    already (a batch computes it once for all its assets).
+
+    Raises
+    ------
+    OSError
+        The mesh file cannot be read.
+    InputError
+        An unknown reference or a bad option.
+    """
+    from facerig import __version__
+    from facerig.io.hashing import inputs_record
+
+    return inputs_record(
+        path,
+        facerig_version=__version__,
+        reference=reference_info if reference_info is not None else reference_record(reference),
+        options=check_rig_options(options).as_dict(),
+        formats=list(formats),
+    )
 
 
 def _failure(path, exc: BaseException, stamp, t0: float, inputs_hash=None) -> IngestResult:
@@ -363,8 +418,8 @@ def _failure(path, exc: BaseException, stamp, t0: float, inputs_hash=None) -> In
 
 def skipped_result(path, out_dir, formats, record: dict, t0: float | None = None) -> IngestResult | None:
     """The ``"skipped"`` result of ``path`` when its outputs in ``out_dir`` are those of the
-    inputs ``record`` (see :mod:`facerig.batch.hashing`), else None."""
-    from facerig.batch.hashing import read_stamp, stamp_is_current
+    inputs ``record`` (see :func:`asset_record`), else None."""
+    from facerig.io.hashing import read_stamp, stamp_is_current
 
     t0 = time.perf_counter() if t0 is None else t0
     outputs, report_path, stamp = output_paths(path, out_dir, formats)
@@ -425,14 +480,14 @@ def ingest(
         An unknown format, a reference that cannot be loaded, or ``out_dir`` is a file: the
         call itself is wrong, whatever the asset.
     """
-    from facerig.batch.hashing import inputs_record, stage_stamp
+    from facerig.io.hashing import stage_stamp
 
     t0 = time.perf_counter()
     formats = _check_call(path, out_dir, reference, formats, options)
     outputs, report_path, stamp = output_paths(path, out_dir, formats)
     record = None
     try:
-        record = inputs_record(path, reference, options, formats)
+        record = asset_record(path, reference, options, formats)
         skipped = skipped_result(path, out_dir, formats, record, t0) if resume else None
         if skipped is not None:
             return skipped

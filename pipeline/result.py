@@ -3,38 +3,83 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.sparse as sp
 
 from facerig.mesh import FaceMesh
-from facerig.references.package import top_k_influences
+from facerig.method.register import LandmarkPairs, StepSummary
+from facerig.skinning.weights import top_k_influences
+
+if TYPE_CHECKING:
+    from facerig.options import RigOptions
 
 
-@dataclass(frozen=True, eq=False)
-class LandmarkPairs:
-    """Corresponding landmarks found by the watershed registration.
+@dataclass(frozen=True)
+class FramingHypothesis:
+    """One nose-tip hypothesis of the target's framing and how it scored.
 
-    ``source_2d``/``target_2d`` are in normalised image coordinates (0..1, x right, y up) of
-    each face's framed depth image; ``source_3d``/``target_3d`` are the re-projected surface
-    points in each mesh's own coordinates (NaN for the step-0 frame landmarks, which lie off the
-    surface). ``step`` is the index in the descriptor sequence that produced each pair (-1 for
-    step 0).
+    ``center`` and ``half_size`` are the window (canonical coordinates); ``residual`` and
+    ``feature_point_agreement`` are ``None`` when there was only one hypothesis to score.
     """
 
-    source_2d: np.ndarray
-    target_2d: np.ndarray
-    source_3d: np.ndarray
-    target_3d: np.ndarray
-    step: np.ndarray
-    step_names: tuple = ()
+    center: tuple[float, float]
+    half_size: float
+    residual: float | None
+    feature_point_agreement: float | None
+    chosen: bool
 
-    def __len__(self) -> int:
-        return len(self.step)
+    def as_dict(self) -> dict:
+        return {
+            "center": list(self.center),
+            "half_size": self.half_size,
+            "residual": self.residual,
+            "feature_point_agreement": self.feature_point_agreement,
+            "chosen": self.chosen,
+        }
 
-    @property
-    def on_surface(self) -> np.ndarray:
-        return np.isfinite(self.source_3d).all(1) & np.isfinite(self.target_3d).all(1)
+
+@dataclass(frozen=True)
+class Quality:
+    """Signals the method reports about itself.
+
+    Attributes
+    ----------
+    landmarks, landmarks_on_surface : int
+        Landmark pairs found, and those lying on both surfaces (not the frame's).
+    steps : tuple of StepSummary
+        Per step of the descriptor sequence.
+    reference_framing, target_framing : str
+        How each depth image was framed (``"face"``, or ``"bbox"`` when no face front was found).
+    target_hypotheses : tuple of FramingHypothesis
+        The target's framing hypotheses (empty with ``"bbox"`` framing).
+    projection_median, projection_p95 : float
+        Median and 95th percentile of the dense step's projection distance, over the
+        reference's bounding-box diagonal.
+    """
+
+    landmarks: int
+    landmarks_on_surface: int
+    steps: tuple[StepSummary, ...]
+    reference_framing: str
+    target_framing: str
+    target_hypotheses: tuple[FramingHypothesis, ...]
+    projection_median: float
+    projection_p95: float
+
+    def as_dict(self) -> dict:
+        """The ``quality`` of the rig report (the steps are reported with the landmarks)."""
+        return {
+            "landmarks": self.landmarks,
+            "landmarks_on_surface": self.landmarks_on_surface,
+            "framing": {
+                "reference": self.reference_framing,
+                "target": self.target_framing,
+                "target_hypotheses": [h.as_dict() for h in self.target_hypotheses],
+            },
+            "dense_projection_distance": {"median": self.projection_median, "p95": self.projection_p95},
+        }
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,11 +105,18 @@ class RigResult:
     landmarks : LandmarkPairs
     timings : dict of str to float
         Seconds per stage.
-    warnings : list of str
-    quality : dict
+    warnings : tuple of str
+    quality : Quality or None
         Signals the method reports about itself (landmark counts per step, residuals).
-    options : dict
-        The options used (for the report and for reproducibility).
+    options : RigOptions or None
+        The options used, with the target's facing and up axes as resolved (for the report and
+        for reproducibility).
+    reference_kind : str
+    reference_candidates : tuple of dict
+        With an automatic choice of reference: every candidate and its score (the report's
+        ``reference_candidates``); attach with ``dataclasses.replace``.
+    up, facing : str
+        The target's up and facing axes.
     """
 
     mesh: FaceMesh
@@ -76,11 +128,11 @@ class RigResult:
     weights: sp.csr_matrix
     landmarks: LandmarkPairs
     timings: dict = field(default_factory=dict)
-    warnings: list = field(default_factory=list)
-    quality: dict = field(default_factory=dict)
-    options: dict = field(default_factory=dict)
+    warnings: tuple = ()
+    quality: Quality | None = None
+    options: RigOptions | None = None
     reference_kind: str = ""
-    reference_candidates: list = field(default_factory=list)
+    reference_candidates: tuple = ()
     up: str = "+y"
     facing: str = "+z"
 

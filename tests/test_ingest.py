@@ -8,9 +8,9 @@ import pytest
 
 import facerig
 from devkit.assets import write_bad, write_head
-from facerig.batch.hashing import asset_files, inputs_record, referenced_files
 from facerig.errors import InputError
-from facerig.ingest import IngestResult, ingest, rig_file
+from facerig.ingest import IngestResult, asset_record, ingest, rig_file
+from facerig.io.hashing import asset_files, referenced_files
 from facerig.io.schemas import schema_errors
 from facerig.outputs.transaction import STAGING_PREFIX, StagedOutputs, remove_stale_staging
 
@@ -147,16 +147,16 @@ def test_the_hash_covers_every_file_an_obj_refers_to(tmp_path):
     files = asset_files(head)
     assert list(files) == ["head.obj", "skin.mtl", "textures/skin albedo.png", "normal.png"]
     assert files["normal.png"] is None  # missing: adding it later changes the hash
-    before = inputs_record(head, "auto", {}, ("glb",))["hash"]
+    before = asset_record(head, "auto", {}, ("glb",))["hash"]
     (tmp_path / "textures" / "skin albedo.png").write_bytes(b"png 2")
-    changed = inputs_record(head, "auto", {}, ("glb",))["hash"]
+    changed = asset_record(head, "auto", {}, ("glb",))["hash"]
     (tmp_path / "normal.png").write_bytes(b"png")
-    added = inputs_record(head, "auto", {}, ("glb",))["hash"]
+    added = asset_record(head, "auto", {}, ("glb",))["hash"]
     assert len({before, changed, added}) == 3
-    assert inputs_record(head, "auto", {}, ("glb", "usdc"))["hash"] != added  # formats count
-    assert inputs_record(head, "human", {}, ("glb",))["hash"] != added  # so does the reference
-    assert inputs_record(head, "auto", {"resolution": 256}, ("glb",))["hash"] != added  # and the options
-    assert inputs_record(head, "auto", {"facing": None}, ("glb",))["hash"] == added  # None is the default
+    assert asset_record(head, "auto", {}, ("glb", "usdc"))["hash"] != added  # formats count
+    assert asset_record(head, "human", {}, ("glb",))["hash"] != added  # so does the reference
+    assert asset_record(head, "auto", {"resolution": 256}, ("glb",))["hash"] != added  # and the options
+    assert asset_record(head, "auto", {"facing": None, "resolution": 512}, ("glb",))["hash"] == added  # defaults
 
 
 def test_the_hash_covers_gltf_buffers_and_images_ply_textures_and_usd_layers(tmp_path):

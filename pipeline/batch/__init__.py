@@ -1,8 +1,9 @@
 """Batch rigging that resumes: ``facerig batch`` as a library.
 
 - :mod:`facerig.batch.sources`: SRC files, folders and manifests as a list of assets;
-- :mod:`facerig.batch.hashing`: the content hash of an asset's inputs, and the stamp written
-  beside its outputs, that let a rerun skip what did not change;
+- :mod:`facerig.io.hashing` (with :func:`facerig.ingest.asset_record`): the content hash of an
+  asset's inputs, and the stamp written beside its outputs, that let a rerun skip what did not
+  change;
 - :mod:`facerig.batch.schedulers`: where the assets are rigged (this process, local processes,
   a Dask cluster);
 - :mod:`facerig.batch.summary`: ``summary.json`` and its table;

@@ -43,23 +43,25 @@ class _Plan:
 
 
 def _check_options(options: dict) -> dict:
+    from facerig.ingest import check_rig_options
+
     unknown = sorted(set(options) - set(OPTION_TYPES))
     if unknown:
         raise InputError(f"unknown method options {unknown} (known: {', '.join(OPTION_TYPES)})")
+    check_rig_options(options)
     return dict(options)
 
 
 def _check_references(specs) -> dict:
     """``{spec: reference record}`` of every reference the batch names (a bad one: InputError)."""
-    from facerig.batch.hashing import reference_record
+    from facerig.ingest import reference_record
 
     return {spec: reference_record(spec) for spec in dict.fromkeys(specs)}
 
 
 def _plan(assets, dst: Path, reference, formats, options, force: bool, records: dict, progress: Progress) -> _Plan:
-    from facerig.batch.hashing import inputs_record
     from facerig.batch.schedulers import Job
-    from facerig.ingest import skipped_result
+    from facerig.ingest import asset_record, skipped_result
 
     entries, jobs = {}, []
     for i, asset in enumerate(assets):
@@ -68,7 +70,7 @@ def _plan(assets, dst: Path, reference, formats, options, force: bool, records: 
         skipped = None
         if not force:
             try:
-                record = inputs_record(asset.path, spec, opts, formats, records[spec])
+                record = asset_record(asset.path, spec, opts, formats, records[spec])
             except OSError:  # unreadable: rigging it says so
                 record = None
             skipped = record and skipped_result(asset.path, asset.out_dir(dst), formats, record)

@@ -99,6 +99,8 @@ def _folder_assets(folder: Path, dst: Path | None) -> list[Asset]:
 
 
 def _check_entry_options(entry: dict, where: str, path: Path) -> tuple:
+    from facerig.ingest import check_rig_options
+
     unknown = sorted(set(entry) - {"path", "reference"} - set(OPTION_TYPES))
     if unknown:
         known = ", ".join(["path", "reference", *OPTION_TYPES])
@@ -109,9 +111,13 @@ def _check_entry_options(entry: dict, where: str, path: Path) -> tuple:
             continue
         kind = OPTION_TYPES[name]
         if isinstance(value, bool) or not isinstance(value, kind):
-            what = getattr(kind, "__name__", "number").replace("int", "whole number").replace("str", "string")
+            what = {int: "whole number", str: "string"}.get(kind, "number")
             raise InputError(f"{where}: option {name!r} must be a {what}, not {value!r}", path)
         options.append((name, value))
+    try:
+        check_rig_options(dict(options))
+    except InputError as exc:
+        raise InputError(f"{where}: {exc.problem}", path) from None
     return tuple(options)
 
 

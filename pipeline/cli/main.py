@@ -76,6 +76,8 @@ def _add_rig_options(p: CommandParser) -> None:
 
 
 def _rig_kwargs(args) -> dict:
+    """The :class:`facerig.RigOptions` fields the method options set (the sequence only when
+    given: its default is the method's)."""
     kw = dict(
         resolution=args.resolution,
         facing=args.facing,

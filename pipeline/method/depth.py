@@ -89,8 +89,6 @@ class DepthImage:
         Triangle hit at each pixel (-1 on background).
     points : (n, n, 3) float64
         Hit point of each pixel in canonical coordinates (NaN on background).
-    normal_z : (n, n) float64
-        ``|n_z|`` of the triangle hit (how squarely the surface faces the viewer).
     framing : Framing
     orientation : Orientation
         How the mesh's coordinates map to the canonical frame.
@@ -102,7 +100,6 @@ class DepthImage:
     mask: np.ndarray
     triangle: np.ndarray
     points: np.ndarray
-    normal_z: np.ndarray
     framing: Framing
     orientation: Orientation
     mesh_c: FaceMesh | None = None
@@ -166,8 +163,17 @@ def canonical_mesh(mesh: FaceMesh, orient: Orientation, depth_parts=()) -> FaceM
     return FaceMesh(orient.to_canonical(mesh.vertices), mesh.triangles, source=mesh.source)
 
 
-def _cast(mesh_c: FaceMesh, framing: Framing):
-    """Ray cast the canonical mesh on the framing's pixel grid (vectorised, one Embree call)."""
+def cast_rays(mesh_c: FaceMesh, framing: Framing) -> tuple[np.ndarray, np.ndarray]:
+    """Ray cast a canonical mesh along -z from the camera plane, one ray per pixel centre of the
+    framing's grid (vectorised, one Embree call).
+
+    Returns
+    -------
+    triangle : (n, n) int64
+        The first triangle each ray hits (-1: none).
+    points : (n, n, 3) float64
+        Where it hits it (NaN: nowhere).
+    """
     n = framing.resolution
     idx = (np.arange(n) + 0.5) / n
     u, v = np.meshgrid(idx, 1.0 - idx)  # rows go down the image, v goes up
@@ -184,7 +190,7 @@ def _cast(mesh_c: FaceMesh, framing: Framing):
 
 def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> DepthImage:
     """The depth image of a canonical mesh through a given framing."""
-    triangle, points = _cast(mesh_c, framing)
+    triangle, points = cast_rays(mesh_c, framing)
     hit = triangle >= 0
     # A ray through an opening (mouth, lids, a scan's hole) can reach the inside of the head:
     # those hits see a triangle from its back and are holes of the face, not face. The mesh's
@@ -200,9 +206,7 @@ def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> Dep
         raise InputError("the face covers almost none of the depth image (is the facing axis right?)", mesh_c.source)
     depth = (framing.z_top - points[..., 2]) / (2.0 * framing.half_size)
     depth = np.where(mask, depth, depth[mask].max())
-    nz = np.zeros(mask.shape)
-    nz[mask] = np.abs(mesh_c.triangle_normals[triangle[mask], 2])
-    return DepthImage(depth, mask, triangle, points, nz, framing, orient, mesh_c)
+    return DepthImage(depth, mask, triangle, points, framing, orient, mesh_c)
 
 
 def _bbox_framing(mesh_c: FaceMesh, resolution: int, margin: float = 0.04) -> Framing:

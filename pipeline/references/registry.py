@@ -231,7 +231,7 @@ def resolve_reference(spec, target=None, *, facing=None, up=None, depth_parts=()
     spec : str or os.PathLike or None
         What :func:`load_reference` takes, or ``"auto"`` (also None).
     target : FaceMesh, optional
-        Needed by ``"auto"``: the reference whose frontal-depth descriptor is nearest wins.
+        Needed by ``"auto"``: the reference whose frontal-depth signature is nearest wins.
     facing, up, depth_parts
         How to image the target for ``"auto"``.
 

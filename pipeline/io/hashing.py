@@ -1,12 +1,12 @@
-"""Content hashes of an asset's inputs: what lets a batch skip an asset that did not change.
+"""Content hashes of an asset's inputs: what lets a rerun skip an asset that did not change.
 
 An asset's *inputs record* holds the SHA-256 of the mesh file and of every file it references
 (an OBJ's MTL files and their textures, a glTF's buffers and images, a USD layer's sublayers,
-references, payloads and assets, a PLY's ``TextureFile``), of every reference package it may be
-rigged from (the one named, or with ``auto`` every registered one), the method options (those
-given, without the ones left at None), the output formats and facerig's version; its ``hash``
-is the SHA-256 of all that. A referenced file that is missing counts as ``null``, so adding it
-later changes the hash.
+references, payloads and assets, a PLY's ``TextureFile``), and whatever else the caller says
+the outputs depend on (:func:`facerig.ingest.asset_record` adds the reference packages, the
+options, the formats and facerig's version); its ``hash`` is the SHA-256 of all that. A
+referenced file that is missing counts as ``null``, so adding it later changes the hash.
+:func:`package_digest` is the hash of a folder (a reference package).
 
 After rigging, :func:`stage_stamp` writes the record and the SHA-256 of every file written as
 ``<stem>.facerig-hash``, the last file of the asset's transaction (so it is there only once
@@ -23,8 +23,6 @@ import os
 import struct
 from pathlib import Path
 from urllib.parse import unquote
-
-from facerig import __version__
 
 log = logging.getLogger(__name__)
 
@@ -180,51 +178,20 @@ def package_digest(directory: str | os.PathLike) -> str:
     return _PACKAGES[key]
 
 
-def reference_record(spec) -> dict:
-    """``{"spec": ..., "packages": {name: sha256}}``: every package ``spec`` may rig from.
-
-    Raises
-    ------
-    InputError
-        An unknown reference name or a broken package.
-    """
-    from facerig.ingest import resolve
-    from facerig.references.registry import list_references
-
-    spec = os.fspath(spec)
-    if spec == "auto":
-        packages = {e.name: package_digest(e.path) for e in list_references()}
-    else:
-        ref = resolve(spec).reference
-        packages = {ref.name: package_digest(ref.path) if ref.path is not None else None}
-    return {"spec": spec, "packages": dict(sorted(packages.items()))}
-
-
 def _canonical(value) -> str:
     return json.dumps(value, sort_keys=True, separators=(",", ":"), default=str)
 
 
-def inputs_record(path, reference, options: dict, formats, reference_info: dict | None = None) -> dict:
-    """The inputs record of an asset (see the module's docstring), with its ``hash``.
-
-    ``reference_info`` is :func:`reference_record` of ``reference`` when the caller has it
-    already (a batch computes it once for all its assets).
+def inputs_record(path, **depends_on) -> dict:
+    """The inputs record of the asset ``path``: its files (:func:`asset_files`) and
+    ``depends_on`` (JSON-ready values), with the ``hash`` of them all.
 
     Raises
     ------
     OSError
         When the mesh file cannot be read.
-    InputError
-        When the reference cannot be found.
     """
-    record = {
-        "hash_version": HASH_VERSION,
-        "facerig_version": __version__,
-        "files": asset_files(path),
-        "reference": reference_info if reference_info is not None else reference_record(reference),
-        "options": json.loads(_canonical({k: v for k, v in options.items() if v is not None})),
-        "formats": list(formats),
-    }
+    record = {"hash_version": HASH_VERSION, "files": asset_files(path), **json.loads(_canonical(depends_on))}
     record["hash"] = hashlib.sha256(_canonical(record).encode()).hexdigest()
     return record
 
