@@ -7,11 +7,13 @@ The faces are procedural heads (``devkit.procedural``, subdivision 5, about 20k 
 human and cartoon in turn), written as OBJ and PLY in a folder tree. Each mode runs the real
 command (`python -m facerig batch`) in a subprocess on the same sources into its own output
 folder; the Dask cluster is a `dask scheduler` and two one-thread `dask worker` processes on
-127.0.0.1. Measured: wall time of the first run, assets per minute, speed-up over the serial
-run, peak resident memory of each worker process (polled every 50 ms; the serial run's worker
-is the command itself), the rerun's wall time and its share of the first run, failures, and
-whether the GLB/USDC outputs are byte-identical to the serial run's. Goals: speed-up >= 1.7
-with 2 workers, rerun < 5 % of the first run.
+127.0.0.1, started before the run. Measured: wall time of the first run, assets per minute,
+speed-up over the serial run, the CPU time the workers spent (user + system; the serial run's
+worker is the command itself), peak resident memory of each worker process (both polled every
+50 ms), the best of three reruns and its share of the first run, failures, whether the GLB/USDC
+outputs are byte-identical to the serial run's, and the machine's load average before each
+mode (the wall-clock speed-up means little when other work shares the cores; the CPU time
+does not depend on it). Goals: speed-up >= 1.7 with 2 workers, rerun < 5 % of the first run.
 """
 
 from __future__ import annotations
@@ -35,14 +37,18 @@ from devkit.assets import command_env, write_heads  # noqa: E402
 from devkit.dask_cluster import LocalDaskCluster  # noqa: E402
 
 POLL = 0.05
+RERUNS = 3
 
 
-class PeakMemory:
-    """The peak RSS of each process that ``select(process)`` keeps, polled in a thread."""
+class ProcessWatch:
+    """Peak RSS and CPU time of the processes ``select`` keeps among ``roots()`` and their
+    children, polled in a thread (a process that ends between two polls loses up to 50 ms of
+    CPU time)."""
 
     def __init__(self, roots, select):
         self.roots, self.select = roots, select
         self.peaks: dict[int, int] = {}
+        self.cpu: dict[int, float] = {}
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
 
@@ -60,6 +66,8 @@ class PeakMemory:
                 try:
                     if self.select(p):
                         self.peaks[p.pid] = max(self.peaks.get(p.pid, 0), p.memory_info().rss)
+                        times = p.cpu_times()
+                        self.cpu[p.pid] = times.user + times.system
                 except psutil.Error:
                     pass
             time.sleep(POLL)
@@ -74,32 +82,46 @@ class PeakMemory:
 
 
 def is_pool_worker(p: psutil.Process) -> bool:
-    return "multiprocessing.spawn" in " ".join(p.cmdline()) and "resource_tracker" not in " ".join(p.cmdline())
+    line = " ".join(p.cmdline())
+    return "multiprocessing.spawn" in line and "resource_tracker" not in line
 
 
-def run_batch(src: Path, dst: Path, extra: list[str], roots, select) -> tuple[float, dict, list[int]]:
+def cpu_seconds(processes) -> dict[int, float]:
+    out = {}
+    for p in processes:
+        try:
+            out[p.pid] = sum(p.cpu_times()[:2])
+        except psutil.Error:
+            pass
+    return out
+
+
+def run_batch(src: Path, dst: Path, extra: list[str], roots, select):
+    """One `facerig batch` run: ``(seconds, summary, peak RSS per worker, worker CPU seconds)``."""
     command = [sys.executable, "-m", "facerig", "batch", str(src), "--out", str(dst), "-q", *extra]
     t0 = time.perf_counter()
     proc = subprocess.Popen(command, env=command_env(), stderr=subprocess.PIPE, text=True)
     me = psutil.Process(proc.pid)
-    with PeakMemory(lambda: roots(me), lambda p: select(me, p)) as memory:
+    before = cpu_seconds(p for p in roots(me) if p.pid != me.pid)  # long-lived Dask workers
+    with ProcessWatch(lambda: roots(me), lambda p: select(me, p)) as watch:
         err = proc.communicate()[1]
     seconds = time.perf_counter() - t0
     if proc.returncode not in (0, 3):
         raise RuntimeError(f"facerig batch exited {proc.returncode}: {err}")
     summary = json.loads((dst / "summary.json").read_text())
-    return seconds, summary, sorted(memory.peaks.values(), reverse=True)
+    cpu = sum(t - before.get(pid, 0.0) for pid, t in watch.cpu.items())
+    return seconds, summary, sorted(watch.peaks.values(), reverse=True), cpu
 
 
 def rig_outputs(dst: Path) -> dict:
-    return {
-        p.relative_to(dst).as_posix(): p.read_bytes() for p in sorted(dst.rglob("*")) if p.suffix in (".glb", ".usdc")
-    }
+    found = sorted(p for p in dst.rglob("*") if p.suffix in (".glb", ".usdc"))
+    return {p.relative_to(dst).as_posix(): p.read_bytes() for p in found}
 
 
 def measure(name: str, src: Path, dst: Path, extra, roots, select, serial: dict | None) -> dict:
-    first, summary, peaks = run_batch(src, dst, extra, roots, select)
-    rerun, again, _ = run_batch(src, dst, extra, roots, select)
+    load = os.getloadavg()[0]
+    first, summary, peaks, cpu = run_batch(src, dst, extra, roots, select)
+    rerun, again, _, _ = min((run_batch(src, dst, extra, roots, select) for _ in range(RERUNS)), key=lambda r: r[0])
     n = summary["counts"]["total"]
     out = rig_outputs(dst)
     return {
@@ -107,8 +129,10 @@ def measure(name: str, src: Path, dst: Path, extra, roots, select, serial: dict 
         "assets": n,
         "failed": summary["counts"]["failed"],
         "failures": [f"{a['source']}: {a['error']}" for a in summary["assets"] if a["status"] == "failed"],
+        "load_before": load,
         "first_s": first,
         "assets_per_min": 60.0 * n / first,
+        "worker_cpu_s": cpu,
         "peak_worker_mb": [round(p / 2**20, 1) for p in peaks[:2]],
         "rerun_s": rerun,
         "rerun_skipped": again["counts"]["skipped"],
@@ -116,6 +140,27 @@ def measure(name: str, src: Path, dst: Path, extra, roots, select, serial: dict 
         "identical_to_serial": None if serial is None else out == serial,
         "outputs": len(out),
     }
+
+
+def print_table(args, rows) -> None:
+    seeds = f"{args.seed_offset}..{args.seed_offset + args.faces - 1}"
+    print(f"\n{args.faces} procedural faces (seeds {seeds}), --resolution {args.resolution}, {os.cpu_count()} cores")
+    print(
+        "| mode | assets/min | first run s | speed-up | worker CPU s | serial CPU / CPU | peak MB per worker "
+        "| rerun s | rerun / first | failed | same bytes as serial | load before |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        same = "-" if r["identical_to_serial"] is None else ("yes" if r["identical_to_serial"] else "NO")
+        peaks = ", ".join(f"{m:.0f}" for m in r["peak_worker_mb"])
+        print(
+            f"| {r['mode']} | {r['assets_per_min']:.1f} | {r['first_s']:.1f} | {r['speedup']:.2f}x "
+            f"| {r['worker_cpu_s']:.1f} | {r['cpu_share']:.2f} | {peaks} | {r['rerun_s']:.2f} "
+            f"| {100 * r['rerun_share']:.1f} % | {r['failed']} | {same} | {r['load_before']:.1f} |"
+        )
+    for r in rows:
+        for failure in r["failures"]:
+            print(f"  {r['mode']} failed: {failure}")
 
 
 def main(argv=None) -> int:
@@ -127,81 +172,50 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
 
     work = Path(tempfile.mkdtemp(prefix="facerig-batch-bench-"))
+    kinds = ("human", "cartoon")
     layout = [
-        (f"session{i % 4}/face{i:02d}.{('obj', 'ply')[i % 2]}", ("human", "cartoon")[i % 3 == 2], args.seed_offset + i)
+        (f"session{i % 4}/face{i:02d}.{('obj', 'ply')[i % 2]}", kinds[i % 3 == 2], args.seed_offset + i)
         for i in range(args.faces)
     ]
     src = work / "src"
     write_heads(src, layout, subdivisions=5)
     options = ["--resolution", str(args.resolution)]
-    rows = []
 
     def own(me):
         return [me]
 
     serial = measure("serial", src, work / "serial", options, own, lambda me, p: p.pid == me.pid, None)
-    rows.append(serial)
     reference = rig_outputs(work / "serial")
-    rows.append(
-        measure(
-            "2 processes",
-            src,
-            work / "processes",
-            [*options, "--workers", "2"],
-            own,
-            lambda me, p: p.pid != me.pid and is_pool_worker(p),
-            reference,
-        )
+    pool = measure(
+        "2 processes",
+        src,
+        work / "processes",
+        [*options, "--workers", "2"],
+        own,
+        lambda me, p: p.pid != me.pid and is_pool_worker(p),
+        reference,
     )
     with LocalDaskCluster(work / "dask", workers=2) as cluster:
         workers = [psutil.Process(p.pid) for p in cluster.workers.values()]
-        rows.append(
-            measure(
-                "Dask, 2 workers",
-                src,
-                work / "dask-out",
-                [*options, "--scheduler", cluster.address],
-                lambda me: workers,
-                lambda me, p: p.pid in {w.pid for w in workers},
-                reference,
-            )
+        pids = {w.pid for w in workers}
+        dask = measure(
+            "Dask, 2 workers",
+            src,
+            work / "dask-out",
+            [*options, "--scheduler", cluster.address],
+            lambda me: workers,
+            lambda me, p: p.pid in pids,
+            reference,
         )
+    rows = [serial, pool, dask]
     for row in rows:
         row["speedup"] = serial["first_s"] / row["first_s"]
-
-    print(
-        f"\n{args.faces} procedural faces (seeds {args.seed_offset}..{args.seed_offset + args.faces - 1}), "
-        f"--resolution {args.resolution}, {os.cpu_count()} cores"
-    )
-    print(
-        "| mode | assets/min | first run s | speed-up | peak MB per worker | rerun s | rerun / first | failed | identical to serial |"
-    )
-    print("|---|---|---|---|---|---|---|---|---|")
-    for r in rows:
-        same = "-" if r["identical_to_serial"] is None else ("yes" if r["identical_to_serial"] else "NO")
-        print(
-            f"| {r['mode']} | {r['assets_per_min']:.1f} | {r['first_s']:.1f} | {r['speedup']:.2f}x | "
-            f"{', '.join(f'{m:.0f}' for m in r['peak_worker_mb'])} | {r['rerun_s']:.2f} | {100 * r['rerun_share']:.1f} % | "
-            f"{r['failed']} | {same} |"
-        )
-    for r in rows:
-        for failure in r["failures"]:
-            print(f"  {r['mode']} failed: {failure}")
+        row["cpu_share"] = serial["worker_cpu_s"] / row["worker_cpu_s"]
+    print_table(args, rows)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(
-        json.dumps(
-            {
-                "faces": args.faces,
-                "seed_offset": args.seed_offset,
-                "resolution": args.resolution,
-                "cores": os.cpu_count(),
-                "rows": rows,
-            },
-            indent=1,
-        )
-        + "\n"
-    )
+    doc = {"faces": args.faces, "seed_offset": args.seed_offset, "resolution": args.resolution}
+    out.write_text(json.dumps({**doc, "cores": os.cpu_count(), "rows": rows}, indent=1) + "\n")
     print(f"wrote {out}")
     shutil.rmtree(work, ignore_errors=True)
     return 0

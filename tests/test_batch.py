@@ -193,19 +193,25 @@ def test_manifests_list_assets_and_a_json_manifest_sets_options_per_asset(src, t
         (("{tmp}/bad.json",), "bad.json: entry 1: unknown option 'resolutin'"),
         (("{src}/carl.obj", "{tmp}/carl.obj"), "would both be written as carl.*"),
         (("{tmp}/empty",), "no mesh files"),
+        (("{src}", "--sequence", "gaussian:-1"), "radius"),
+        (("{tmp}/bad-value.json",), "bad-value.json: entry 1: unknown framing 'nose'"),
     ],
 )
-def test_a_bad_invocation_exits_2_with_one_line_before_anything_is_written(src, tmp_path, args, message):
+def test_a_bad_invocation_exits_2_with_one_line_before_anything_is_written(src, tmp_path, capsys, args, message):
+    from facerig.cli.main import main  # in this process: these fail before any work
+
     (tmp_path / "notes.md").write_text("hello")
     (tmp_path / "bad.json").write_text(json.dumps([{"path": str(src / "carl.obj"), "resolutin": 128}]))
+    (tmp_path / "bad-value.json").write_text(json.dumps([{"path": str(src / "carl.obj"), "framing": "nose"}]))
     shutil.copy(src / "carl.obj", tmp_path / "carl.obj")
     (tmp_path / "empty").mkdir()
     dst = tmp_path / "rigged"
-    r = run("batch", *(a.format(src=src, tmp=tmp_path) for a in args), "--out", dst)
-    assert r.returncode == 2, (r.stdout, r.stderr)
-    lines = r.stderr.strip().splitlines()
+    code = main(["batch", *(a.format(src=src, tmp=tmp_path) for a in args), "--out", str(dst)])
+    out, err = capsys.readouterr()
+    assert code == 2, (out, err)
+    lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("facerig: error: ") and message in lines[0], lines
-    assert r.stdout == "" and not dst.exists()
+    assert out == "" and not dst.exists()
 
 
 def test_killed_with_sigkill_the_same_command_completes_the_rest_and_nothing_is_half_written(tmp_path):
