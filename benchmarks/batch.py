@@ -49,6 +49,7 @@ class ProcessWatch:
         self.roots, self.select = roots, select
         self.peaks: dict[int, int] = {}
         self.cpu: dict[int, float] = {}
+        self.cpu_all: dict[int, float] = {}  # every process of the run, the command itself too
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
 
@@ -64,10 +65,11 @@ class ProcessWatch:
         while not self._stop.is_set():
             for p in self._processes():
                 try:
+                    times = p.cpu_times()
+                    self.cpu_all[p.pid] = times.user + times.system
                     if self.select(p):
                         self.peaks[p.pid] = max(self.peaks.get(p.pid, 0), p.memory_info().rss)
-                        times = p.cpu_times()
-                        self.cpu[p.pid] = times.user + times.system
+                        self.cpu[p.pid] = self.cpu_all[p.pid]
                 except psutil.Error:
                     pass
             time.sleep(POLL)
@@ -96,21 +98,29 @@ def cpu_seconds(processes) -> dict[int, float]:
     return out
 
 
+def busy_seconds() -> float:
+    """CPU seconds the whole machine has been busy (every core, every user)."""
+    t = psutil.cpu_times()
+    return t.user + t.nice + t.system + getattr(t, "irq", 0) + getattr(t, "softirq", 0) + getattr(t, "steal", 0)
+
+
 def run_batch(src: Path, dst: Path, extra: list[str], roots, select):
-    """One `facerig batch` run: ``(seconds, summary, peak RSS per worker, worker CPU seconds)``."""
+    """One `facerig batch` run: ``(seconds, summary, peak RSS per worker, worker CPU seconds,
+    cores busy with other work on average)``."""
     command = [sys.executable, "-m", "facerig", "batch", str(src), "--out", str(dst), "-q", *extra]
-    t0 = time.perf_counter()
+    t0, busy0 = time.perf_counter(), busy_seconds()
     proc = subprocess.Popen(command, env=command_env(), stderr=subprocess.PIPE, text=True)
     me = psutil.Process(proc.pid)
     before = cpu_seconds(p for p in roots(me) if p.pid != me.pid)  # long-lived Dask workers
     with ProcessWatch(lambda: roots(me), lambda p: select(me, p)) as watch:
         err = proc.communicate()[1]
-    seconds = time.perf_counter() - t0
+    seconds, busy = time.perf_counter() - t0, busy_seconds() - busy0
     if proc.returncode not in (0, 3):
         raise RuntimeError(f"facerig batch exited {proc.returncode}: {err}")
     summary = json.loads((dst / "summary.json").read_text())
     cpu = sum(t - before.get(pid, 0.0) for pid, t in watch.cpu.items())
-    return seconds, summary, sorted(watch.peaks.values(), reverse=True), cpu
+    ours = sum(t - before.get(pid, 0.0) for pid, t in watch.cpu_all.items())
+    return seconds, summary, sorted(watch.peaks.values(), reverse=True), cpu, max(0.0, busy - ours) / seconds
 
 
 def rig_outputs(dst: Path) -> dict:
@@ -118,10 +128,11 @@ def rig_outputs(dst: Path) -> dict:
     return {p.relative_to(dst).as_posix(): p.read_bytes() for p in found}
 
 
-def measure(name: str, src: Path, dst: Path, extra, roots, select, serial: dict | None) -> dict:
+def measure(name: str, src: Path, dst: Path, extra, roots, select, serial: dict | None, reruns=RERUNS) -> dict:
     load = os.getloadavg()[0]
-    first, summary, peaks, cpu = run_batch(src, dst, extra, roots, select)
-    rerun, again, _, _ = min((run_batch(src, dst, extra, roots, select) for _ in range(RERUNS)), key=lambda r: r[0])
+    first, summary, peaks, cpu, others = run_batch(src, dst, extra, roots, select)
+    runs = [run_batch(src, dst, extra, roots, select) for _ in range(reruns)]
+    rerun, again = min(((r[0], r[1]) for r in runs), key=lambda r: r[0]) if runs else (None, None)
     n = summary["counts"]["total"]
     out = rig_outputs(dst)
     return {
@@ -130,13 +141,14 @@ def measure(name: str, src: Path, dst: Path, extra, roots, select, serial: dict 
         "failed": summary["counts"]["failed"],
         "failures": [f"{a['source']}: {a['error']}" for a in summary["assets"] if a["status"] == "failed"],
         "load_before": load,
+        "other_work_cores": others,
         "first_s": first,
         "assets_per_min": 60.0 * n / first,
         "worker_cpu_s": cpu,
         "peak_worker_mb": [round(p / 2**20, 1) for p in peaks[:2]],
         "rerun_s": rerun,
-        "rerun_skipped": again["counts"]["skipped"],
-        "rerun_share": rerun / first,
+        "rerun_skipped": again["counts"]["skipped"] if again else None,
+        "rerun_share": rerun / first if rerun else None,
         "identical_to_serial": None if serial is None else out == serial,
         "outputs": len(out),
     }
@@ -147,16 +159,17 @@ def print_table(args, rows) -> None:
     print(f"\n{args.faces} procedural faces (seeds {seeds}), --resolution {args.resolution}, {os.cpu_count()} cores")
     print(
         "| mode | assets/min | first run s | speed-up | worker CPU s | serial CPU / CPU | peak MB per worker "
-        "| rerun s | rerun / first | failed | same bytes as serial | load before |"
+        "| rerun s | rerun / first | failed | same bytes as serial | cores busy with other work |"
     )
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         same = "-" if r["identical_to_serial"] is None else ("yes" if r["identical_to_serial"] else "NO")
         peaks = ", ".join(f"{m:.0f}" for m in r["peak_worker_mb"])
+        rerun = "- | -" if r["rerun_s"] is None else f"{r['rerun_s']:.2f} | {100 * r['rerun_share']:.1f} %"
         print(
             f"| {r['mode']} | {r['assets_per_min']:.1f} | {r['first_s']:.1f} | {r['speedup']:.2f}x "
-            f"| {r['worker_cpu_s']:.1f} | {r['cpu_share']:.2f} | {peaks} | {r['rerun_s']:.2f} "
-            f"| {100 * r['rerun_share']:.1f} % | {r['failed']} | {same} | {r['load_before']:.1f} |"
+            f"| {r['worker_cpu_s']:.1f} | {r['cpu_share']:.2f} | {peaks} | {rerun} "
+            f"| {r['failed']} | {same} | {r['other_work_cores']:.2f} |"
         )
     for r in rows:
         for failure in r["failures"]:
@@ -207,7 +220,17 @@ def main(argv=None) -> int:
             lambda me, p: p.pid in pids,
             reference,
         )
-    rows = [serial, pool, dask]
+        warm = measure(  # the same cluster again, its workers warm (facerig imported, references loaded)
+            "Dask, 2 warm workers",
+            src,
+            work / "dask-out",
+            [*options, "--scheduler", cluster.address, "--force"],
+            lambda me: workers,
+            lambda me, p: p.pid in pids,
+            reference,
+            reruns=0,
+        )
+    rows = [serial, pool, dask, warm]
     for row in rows:
         row["speedup"] = serial["first_s"] / row["first_s"]
         row["cpu_share"] = serial["worker_cpu_s"] / row["worker_cpu_s"]

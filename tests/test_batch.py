@@ -290,3 +290,38 @@ def test_on_a_terminal_a_progress_bar_shows_the_counts_and_the_asset(src, first,
     assert "\r" in screen and "3/3" in screen and "ok 1 skipped 2 failed 0" in screen and "carl.obj" in screen
     assert "[1/3]" not in screen  # no plain lines on a terminal
     assert "3 assets: 1 ok, 2 skipped, 0 failed" in screen
+
+
+def test_a_worker_process_that_dies_fails_its_asset_after_one_retry_and_the_batch_goes_on(src, tmp_path):
+    site = tmp_path / "site"  # a plugin whose ".die" exporter kills the process that writes it
+    site.mkdir()
+    (site / "dying_exporter.py").write_text(
+        "import os, signal\n"
+        "from facerig.hookspecs import hookimpl\n\n"
+        "class Dying:\n"
+        "    name, suffixes = 'dying', ('.die',)\n\n"
+        "    def write(self, result, path, **options):\n"
+        "        if 'anna' in str(path):\n"
+        "            os.kill(os.getpid(), signal.SIGKILL)\n"
+        "        path.write_bytes(b'fine')\n\n"
+        "@hookimpl\n"
+        "def facerig_exporters():\n"
+        "    return [Dying()]\n"
+    )
+    dist = site / "dying_exporter-1.0.dist-info"
+    dist.mkdir()
+    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: dying-exporter\nVersion: 1.0\n")
+    (dist / "entry_points.txt").write_text("[facerig]\ndying = dying_exporter\n")
+    dst = tmp_path / "rigged"
+    command = [sys.executable, "-m", "facerig", "batch", str(src), "--out", str(dst), *FAST, "--format", "glb,die"]
+    r = subprocess.run(
+        [*command, "--workers", "2"], capture_output=True, text=True, env=command_env([site]), timeout=300
+    )
+    assert r.returncode == 3, r.stderr
+    summary = summary_of(dst)
+    assert statuses(summary) == {**dict.fromkeys(SOURCES, "ok"), "crowd/anna.obj": "failed"}
+    anna = next(a for a in summary["assets"] if a["status"] == "failed")
+    assert anna["error"].endswith("crowd/anna.obj: the worker process died while rigging it (out of memory?)")
+    assert "rigged again, each in a process of its own" in r.stderr  # the others were only unlucky
+    visible = [p for p in dst.rglob("anna.*") if not any(x.startswith(".") for x in p.relative_to(dst).parts)]
+    assert visible == []  # nothing of it but the hidden staging of the killed process

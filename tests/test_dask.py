@@ -98,8 +98,7 @@ def test_a_worker_killed_mid_batch_has_its_asset_done_by_the_other_exactly_once(
                     victim = keys[0]
             time.sleep(0.02)
         assert victim is not None, "worker w0 was never given an asset"
-        time.sleep(0.2)  # into the asset
-        cluster.kill_worker("w0")
+        cluster.kill_worker("w0")  # with the asset it was given (a rig takes far longer than this poll)
         out, err = proc.communicate(timeout=300)
         assert proc.returncode == 0, err
         assert len(client.scheduler_info()["workers"]) == 1  # w1 alone finished the batch

@@ -8,8 +8,9 @@ raises for a bad asset; the schedulers add what only they can see: a worker proc
 
 - ``local``: one asset after the other, here.
 - ``processes``: a :class:`concurrent.futures.ProcessPoolExecutor` of N processes (started
-  fresh, ``spawn``). When a process dies (killed, out of memory), the assets it may have been
-  rigging are given to a new pool, once; an asset that meets a dying process again fails.
+  fresh, ``spawn``), handed N assets at a time. When a process dies (killed, out of memory), the
+  pool breaks: the assets it held are rigged again, once, each in a process of its own (so the
+  one that kills its process fails alone), and the rest go on in a new pool.
 - ``tcp://HOST:PORT``: each asset a task of the Dask scheduler there (``pip install
   "facerig[dask]"``). The workers need facerig installed and must see the sources and the
   output folder at the same paths (a shared file system). A task whose worker dies is run
@@ -22,7 +23,7 @@ from __future__ import annotations
 import logging
 import multiprocessing
 import uuid
-from collections import Counter
+from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,8 +32,6 @@ from facerig.errors import InputError
 
 log = logging.getLogger(__name__)
 
-#: How often an asset is given to a new process pool after the process rigging it died.
-PROCESS_RETRIES = 1
 #: Seconds to wait for a Dask scheduler to answer.
 DASK_CONNECT_TIMEOUT = 20
 
@@ -92,39 +91,73 @@ class ProcessScheduler(LocalScheduler):
     def __init__(self, workers: int):
         self.workers = int(workers)
 
-    def _round(self, jobs: list[Job], attempts: Counter) -> Iterator:
-        """One pool over ``jobs``: yields finished jobs, and ``(job, None)`` for those to retry."""
-        from concurrent.futures import ProcessPoolExecutor, as_completed
+    @staticmethod
+    def _pool(workers: int):
+        from concurrent.futures import ProcessPoolExecutor
+
+        return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+
+    def _shared(self, pending: deque, broken: list) -> Iterator:
+        """Rig ``pending`` in one pool, at most ``workers`` assets handed out at a time, until
+        they are done or a process dies; then the assets the pool held go to ``broken``."""
+        from concurrent.futures import FIRST_COMPLETED, wait
         from concurrent.futures.process import BrokenProcessPool
 
-        ctx = multiprocessing.get_context("spawn")
-        pool = ProcessPoolExecutor(max_workers=min(self.workers, len(jobs)), mp_context=ctx)
+        pool = self._pool(min(self.workers, len(pending)))
+        in_flight: dict = {}
         try:
-            futures = {pool.submit(run_job, job): job for job in jobs}
-            for future in as_completed(futures):
-                job = futures[future]
-                try:
-                    yield job, future.result()
-                except BrokenProcessPool:
-                    attempts[job] += 1
-                    if attempts[job] > PROCESS_RETRIES:
-                        yield job, _died(job, "the worker process died while rigging it (out of memory?)")
+            while pending or in_flight:
+                while pending and len(in_flight) < self.workers:
+                    job = pending.popleft()
+                    in_flight[pool.submit(run_job, job)] = job
+                done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
+                if any(isinstance(f.exception(), BrokenProcessPool) for f in done):
+                    done, _ = wait(in_flight)  # the others end with the pool
+                for future in done:
+                    job = in_flight.pop(future)
+                    if isinstance(future.exception(), BrokenProcessPool):
+                        broken.append(job)
                     else:
-                        log.warning("a worker process died: %s is rigged again", job.path)
-                        yield job, None
+                        yield job, future.result()
+                if broken:
+                    return
         finally:
             pool.shutdown(wait=False, cancel_futures=True)
 
+    def _isolated(self, jobs: list[Job]) -> Iterator:
+        """Rig each of ``jobs`` in a process of its own (``workers`` at a time): one that dies
+        again fails alone."""
+        from concurrent.futures import FIRST_COMPLETED, wait
+        from concurrent.futures.process import BrokenProcessPool
+
+        pending, running = deque(jobs), {}
+        try:
+            while pending or running:
+                while pending and len(running) < self.workers:
+                    job = pending.popleft()
+                    pool = self._pool(1)
+                    running[pool.submit(run_job, job)] = (job, pool)
+                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in done:
+                    job, pool = running.pop(future)
+                    pool.shutdown(wait=False)
+                    if isinstance(future.exception(), BrokenProcessPool):
+                        yield job, _died(job, "the worker process died while rigging it (out of memory?)")
+                    else:
+                        yield job, future.result()
+        finally:
+            for _, pool in running.values():
+                pool.shutdown(wait=False, cancel_futures=True)
+
     def run(self, jobs: Iterable[Job], started: Callable | None = None) -> Iterator:
-        pending, attempts = list(jobs), Counter()
+        pending = deque(jobs)
         while pending:
-            retry = []
-            for job, result in self._round(pending, attempts):
-                if result is None:
-                    retry.append(job)
-                else:
-                    yield job, result
-            pending = sorted(retry, key=lambda j: j.index)
+            broken: list[Job] = []
+            yield from self._shared(pending, broken)
+            if broken:
+                names = ", ".join(Path(j.path).name for j in broken)
+                log.warning("a worker process died: %s rigged again, each in a process of its own", names)
+                yield from self._isolated(sorted(broken, key=lambda j: j.index))
 
 
 class DaskScheduler(LocalScheduler):
