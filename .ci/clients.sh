@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install the external clients the exporter tests run, into folders git ignores:
-#   .tools/node/node_modules   gltf-validator + three (pinned by tools/js/package-lock.json)
+#   .tools/node/node_modules   gltf-validator + three, esbuild to build the review page's bundle
+#                              (pinned by tools/js/package-lock.json)
 #   .tools/bpy-venv            Blender as a Python module (bpy 5.0.x, for Python 3.11)
 # Both are reused when already present and current. Run from anywhere; idempotent.
 set -euo pipefail
@@ -11,7 +12,8 @@ ROOT=$PWD
 NODE_DIR="$ROOT/.tools/node"
 mkdir -p "$NODE_DIR"
 if ! cmp -s tools/js/package-lock.json "$NODE_DIR/package-lock.json" \
-   || [ ! -d "$NODE_DIR/node_modules/gltf-validator" ] || [ ! -d "$NODE_DIR/node_modules/three" ]; then
+   || [ ! -d "$NODE_DIR/node_modules/gltf-validator" ] || [ ! -d "$NODE_DIR/node_modules/three" ] \
+   || [ ! -d "$NODE_DIR/node_modules/esbuild" ]; then
   cp tools/js/package.json tools/js/package-lock.json "$NODE_DIR/"
   (cd "$NODE_DIR" && npm ci --no-audit --no-fund --loglevel=error)
 fi
