@@ -23,7 +23,7 @@ import traceback
 from pathlib import Path
 
 from facerig import __version__
-from facerig.cli import references, validate
+from facerig.cli import references, review, validate
 from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
 from facerig.errors import FacerigError, InputError
 
@@ -131,8 +131,11 @@ def _log_result(result) -> None:
     log.debug("options: %s", result.options)
 
 
-def _write_outputs(result, outputs, report_path, report_extra: dict, max_influences=None, animation=None) -> list:
-    """Write every output, then the report; on any failure remove what this run wrote."""
+def _write_outputs(
+    result, outputs, report_path, report_extra: dict, max_influences=None, animation=None, review=None
+) -> list:
+    """Write every output, then the report and the review page (``review``: ``(PAGE, reference)``);
+    on any failure remove what this run wrote."""
     from facerig.io.atomic import atomic_write_text
     from facerig.outputs.export import export_rig
     from facerig.report import build_report
@@ -141,10 +144,16 @@ def _write_outputs(result, outputs, report_path, report_extra: dict, max_influen
     try:
         for out in outputs:
             written.extend(Path(w) for w in export_rig(result, out, max_influences=max_influences, animation=animation))
+        report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
         if report_path:
-            report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
             atomic_write_text(report_path, json.dumps(report, indent=1) + "\n")
             written.append(Path(report_path))
+        if review:
+            from facerig.outputs.review import write_review
+
+            page, reference = review
+            kw = dict(report=report, reference=reference, max_influences=max_influences, animation=animation)
+            written.append(write_review(result, page, **kw))
     except BaseException:
         for w in written:
             w.unlink(missing_ok=True)
@@ -172,10 +181,14 @@ def cmd_rig(args) -> int:
     from facerig.method.load import load_mesh
     from facerig.rig import rig_face
 
-    if not args.report and not args.out:
-        raise InputError("nothing to write: give --report FILE and/or --out FILE")
+    if not args.report and not args.out and not args.review:
+        raise InputError("nothing to write: give --report FILE, --out FILE and/or --review PAGE.html")
     if args.preview:
         _check_preview_path(args.preview)
+    if args.review:
+        from facerig.outputs.review import check_page_path
+
+        check_page_path(args.review)
     target = load_mesh(args.target)
     log.info("target %s: %d vertices, %d triangles", args.target, target.n_vertices, target.n_triangles)
     reference, ref_path, candidates = _reference_for(args.reference, target, args.facing, args.up)
@@ -192,6 +205,7 @@ def cmd_rig(args) -> int:
         {"target_path": str(args.target), "reference_path": ref_path},
         max_influences=args.max_influences,
         animation=animation,
+        review=(args.review, reference) if args.review else None,
     )
     if args.preview:
         _write_preview(result, args.preview)
@@ -225,6 +239,7 @@ def cmd_demo(args) -> int:
         out / "report.json",
         {"target_path": None, "reference_path": ref_path},
         max_influences=args.max_influences,
+        review=(out / "review.html", reference),
     )
     _write_preview(result, out / "preview.png")
     say(
@@ -232,7 +247,7 @@ def cmd_demo(args) -> int:
         f"facerig demo: rigged the built-in sample face ({target.n_vertices} vertices) from reference "
         f"'{reference.name}' in {time.perf_counter() - t0:.2f} s",
         f"  {len(result.landmarks)} landmarks, {len(result.feature_points)} feature points, {result.n_joints} joints",
-        *(f"  wrote {o}" for o in [*outputs, out / "preview.png", out / "report.json"]),
+        *(f"  wrote {o}" for o in [*outputs, out / "preview.png", out / "report.json", out / "review.html"]),
     )
     return 0
 
@@ -264,6 +279,9 @@ def _register_rig(sub) -> None:
     )
     p.add_argument(
         "--preview", metavar="FILE", help="write a preview picture (PNG: front and side, feature points and weights)"
+    )
+    p.add_argument(
+        "--review", metavar="PAGE.html", help="write the rig's review page (one HTML file: 3D viewer, report)"
     )
     _add_rig_options(p)
     p.set_defaults(func=cmd_rig)
@@ -303,6 +321,7 @@ def build_parser() -> CommandParser:
     _register_demo(sub)
     references.register(sub)
     validate.register(sub)
+    review.register(sub)
     return parser
 
 

@@ -1,0 +1,76 @@
+"""``facerig review RIG --out PAGE.html``: the review page of a rig, to open in a browser."""
+
+from __future__ import annotations
+
+import json
+import logging
+from pathlib import Path
+
+from facerig.cli.common import say
+from facerig.errors import InputError
+
+log = logging.getLogger(__name__)
+
+
+def register(subparsers) -> None:
+    """Add ``facerig review RIG [--report R.json] --out PAGE.html``."""
+    p = subparsers.add_parser(
+        "review",
+        help="write a rig's review page (one HTML file: the rig in a 3D viewer, its report)",
+        description="Write one self-contained HTML page to review a rig in a browser, with no network: the "
+        "rigged face in a 3D viewer (feature points as handles that pose the rig when dragged, each joint's "
+        "weights as a heat map, blendshape sliders, an animation player), the report as tables and, with "
+        "--report, the registration's depth images and watershed segmentations.",
+    )
+    p.add_argument("rig", metavar="RIG", help="the rig: .glb, .gltf, .usda, .usdc, .usdz")
+    p.add_argument("--report", metavar="FILE", help="its rig report (facerig rig --report)")
+    p.add_argument("--out", required=True, metavar="PAGE.html", help="write the page here")
+    p.add_argument(
+        "--no-pictures", action="store_true", help="leave out the registration pictures (they take a few seconds)"
+    )
+    p.set_defaults(func=cmd_review)
+
+
+def read_report(path) -> dict:
+    """A rig report (JSON object); :class:`InputError` when it is not one."""
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError("no such file", path) from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"not a rig report: invalid JSON ({exc})", path) from None
+    if not isinstance(doc, dict) or "feature_points" not in doc:
+        raise InputError("not a rig report (no 'feature_points'): give the file of facerig rig --report", path)
+    return doc
+
+
+def _reference_of(report: dict):
+    """The reference the report names, or None when it cannot be found here."""
+    from facerig.references.registry import load_reference
+
+    ref = report.get("reference") or {}
+    for spec in (ref.get("path"), ref.get("name")):
+        if not spec:
+            continue
+        try:
+            return load_reference(str(spec))
+        except (InputError, OSError, ValueError) as exc:
+            log.info("reference %s not found (%s)", spec, exc)
+    log.warning(
+        "the report's reference '%s' is not installed here: its registration pictures are left out", ref.get("name")
+    )
+    return None
+
+
+def cmd_review(args) -> int:
+    from facerig.outputs.review import check_page_path, read_rig_file, write_review
+
+    check_page_path(args.out)
+    report = read_report(args.report) if args.report else None
+    rig = read_rig_file(args.rig)
+    reference = _reference_of(report) if report and not args.no_pictures else None
+    page = write_review(rig, args.out, report=report, reference=reference, pictures=not args.no_pictures)
+    log.info("wrote %s", page)
+    say(args, f"wrote {page} ({page.stat().st_size / 1e6:.1f} MB): open it in a browser")
+    return 0
