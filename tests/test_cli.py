@@ -156,7 +156,7 @@ def test_demo_writes_every_format_and_a_preview(tmp_path):
     assert "facerig: warning: only" in r.stderr and "registration is weak" in r.stderr
     assert "warning" not in r.stdout and "wrote" in r.stdout  # the summary on stdout, warnings on stderr
     names = sorted(p.name for p in out.iterdir())
-    assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json"} <= set(names)
+    assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json", "review.html"} <= set(names)
     data = json.loads((out / "report.json").read_text())
     assert data["reference"]["name"] == "human" and schema_errors(data, "rig-report") == []
     assert data["target"]["path"].startswith("built-in sample face") and data["target"]["meters_per_unit"] == 1.0
@@ -221,7 +221,9 @@ def test_a_negative_axis_may_follow_as_its_own_word(tmp_path, ref_dir, target_ob
 def test_nothing_to_write_exits_2_with_one_line(target_obj):
     r = run("rig", target_obj)
     assert r.returncode == 2 and r.stdout == ""
-    assert r.stderr.strip().splitlines() == ["facerig: error: nothing to write: give --report FILE and/or --out FILE"]
+    assert r.stderr.strip().splitlines() == [
+        "facerig: error: nothing to write: give --report FILE, --out FILE and/or --review PAGE.html"
+    ]
 
 
 def test_a_preview_that_is_not_png_exits_2_before_anything_is_written(tmp_path, ref_dir, target_obj):

@@ -66,11 +66,16 @@ KELLY_COLORS = (
 
 def joint_palette(joint_names) -> np.ndarray:
     """``(J, 3)`` colours, RGB in [0, 1], one per joint, all distinct: the root is grey
-    (:data:`ROOT_COLOR`), the next twenty joints take :data:`KELLY_COLORS`, any further ones
-    hues a golden angle apart; no colour is grey or white, so no joint looks like unweighted skin.
+    (:data:`ROOT_COLOR`), the next twenty joints take :data:`KELLY_COLORS`, any further ones the
+    saturated colour farthest from every colour taken so far; no colour is grey or white, so no
+    joint looks like unweighted skin.
     """
     names = list(joint_names)
     out = np.empty((len(names), 3))
+    taken = [np.array(ROOT_COLOR), np.ones(3)]
+    candidates = np.array(
+        [colorsys.hsv_to_rgb(h / 24, s, v) for h in range(24) for s in (0.6, 0.95) for v in (0.6, 0.95)]
+    )
     k = 0
     for j, name in enumerate(names):
         if j == 0 or name == "root":
@@ -79,8 +84,9 @@ def joint_palette(joint_names) -> np.ndarray:
         if k < len(KELLY_COLORS):
             out[j] = [int(KELLY_COLORS[k][i : i + 2], 16) / 255.0 for i in (0, 2, 4)]
         else:
-            m = k - len(KELLY_COLORS)
-            out[j] = colorsys.hsv_to_rgb((0.05 + m * 0.381966) % 1.0, (0.8, 0.6)[m % 2], (0.9, 0.7)[(m // 2) % 2])
+            gap = np.linalg.norm(candidates[:, None] - np.array(taken)[None], axis=2).min(axis=1)
+            out[j] = candidates[int(np.argmax(gap))]
+        taken.append(out[j])
         k += 1
     return out
 
