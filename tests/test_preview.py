@@ -118,3 +118,20 @@ def test_depth_and_segmentation_pictures(rigged):
     colours = {tuple(c) for c in pic[image.mask].reshape(-1, 3)[::7]}
     assert len(colours) > min(len(basins), 5)  # one colour per basin, shaded
     assert report["landmarks"]["per_step"][2]["target_basins"] == len(basins)  # the registration's own
+
+
+def test_render_view_puts_the_mesh_where_it_is():
+    """A small ball up and to the right of a big one shows in the picture's upper right."""
+    import trimesh
+
+    from facerig.mesh import FaceMesh
+
+    big = trimesh.creation.icosphere(4, radius=1.0)
+    small = trimesh.creation.icosphere(3, radius=0.25)
+    small.apply_translation([1.5, 1.5, 0.0])
+    both = trimesh.util.concatenate([big, small])
+    pic = np.asarray(render_view(FaceMesh(both.vertices, both.faces), size=100, background=(0, 0, 0)))
+    lit = pic.sum(axis=2) > 0
+    rows, cols = np.nonzero(lit)
+    assert cols[rows == rows.min()].mean() > 70  # the top row is the small ball's, right of centre
+    assert cols[rows == rows.max()].mean() < 50  # the bottom row is the big ball's, left of centre

@@ -77,6 +77,8 @@ def _add_rig_options(p: CommandParser) -> None:
 
 
 def _rig_kwargs(args) -> dict:
+    """The :class:`facerig.RigOptions` fields the method options set (the sequence only when
+    given: its default is the method's)."""
     kw = dict(
         resolution=args.resolution,
         facing=args.facing,
@@ -196,7 +198,7 @@ def cmd_rig(args) -> int:
     animation = _read_animation(args.animation, reference, args.out) if args.animation else None
     result = rig_face(target, reference, pin=pin, **_rig_kwargs(args))
     if candidates:
-        object.__setattr__(result, "reference_candidates", candidates)
+        result = dataclasses.replace(result, reference_candidates=tuple(candidates))
     _log_result(result)
     _write_outputs(
         result,

@@ -108,10 +108,9 @@ def _read_gltf(path: Path) -> RigFile:
             raise InputError(f"cannot read the glTF file's buffers ({exc})", path) from None
         glb = glb_bytes(doc, doc.binary_blob() or b"")
         doc = pygltflib.GLTF2.load_from_bytes(glb)
-    blob = doc.binary_blob() or b""
     try:
-        mesh = mesh_from_glb(doc, blob)
-    except (KeyError, IndexError, ValueError, TypeError):
+        mesh = mesh_from_glb(doc, path)
+    except (KeyError, IndexError, ValueError, TypeError, InputError):
         mesh = None
     extras = doc.asset.extras or {}
     return RigFile(glb, path.name, mesh, extras.get("up_axis_source"), extras.get("meters_per_unit_source"))

@@ -97,7 +97,7 @@ def registration_pictures(mesh, report: dict, reference=None, size: int = 256) -
     out = [{"title": f"{f} depth", "face": f, "step": None, "src": _png(depth_picture(images[f], size))} for f in faces]
     labels = options.get("sequence") or [s["step"] for s in report.get("landmarks", {}).get("per_step", [])]
     descriptors = get_registry().descriptors()
-    min_distance = RegisterOptions().min_distance
+    min_distance = float(options.get("min_distance", RegisterOptions().min_distance))
     for step in _steps(labels):
         fn = descriptors.get(step.descriptor)
         if fn is None:
@@ -112,9 +112,12 @@ def registration_pictures(mesh, report: dict, reference=None, size: int = 256) -
     return out
 
 
-def mesh_from_glb(doc, blob: bytes):
+def mesh_from_glb(doc, path=None):
     """The skinned mesh of a facerig glTF in the coordinates and units it was rigged in (the
     inverse of the exporter's conversion, from ``asset.extras``), or None for another glTF."""
+    from pathlib import Path
+
+    from facerig.io.gltf import GltfAsset
     from facerig.mesh import FaceMesh
     from facerig.plugins.gltf import conversion_matrix
 
@@ -125,22 +128,9 @@ def mesh_from_glb(doc, blob: bytes):
     node = next((n for n in doc.nodes if n.mesh is not None and n.skin is not None), None)
     if node is None:
         return None
+    asset = GltfAsset(doc, Path(path or "."))
     prims = doc.meshes[node.mesh].primitives
-    pos = _accessor(doc, blob, prims[0].attributes.POSITION).astype(np.float64)
-    tris = np.vstack([_accessor(doc, blob, p.indices).reshape(-1, 3) for p in prims]).astype(np.int64)
+    pos = asset.accessor(prims[0].attributes.POSITION).astype(np.float64)
+    tris = np.vstack([asset.accessor(p.indices).reshape(-1, 3) for p in prims]).astype(np.int64)
     lin = conversion_matrix(up, float(mpu))[:3, :3]
     return FaceMesh(pos @ np.linalg.inv(lin).T, tris, up_axis=up[1].upper())
-
-
-_DTYPE = {5121: np.uint8, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
-_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
-
-
-def _accessor(doc, blob: bytes, index: int) -> np.ndarray:
-    acc = doc.accessors[index]
-    view = doc.bufferViews[acc.bufferView]
-    dtype = np.dtype(_DTYPE[acc.componentType])
-    width = _WIDTH[acc.type]
-    start = (view.byteOffset or 0) + (acc.byteOffset or 0)
-    flat = np.frombuffer(blob, dtype=dtype, count=acc.count * width, offset=start)
-    return flat.reshape(acc.count, width) if width > 1 else flat
