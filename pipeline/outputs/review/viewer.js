@@ -559,8 +559,13 @@
     renderer.render(scene, camera);
     if (firstFrame === null && gltf) {
       firstFrame = performance.now();
-      api.timings = { parse_ms: loaded - t0, first_frame_ms: firstFrame - t0 };
-      requestAnimationFrame(() => { api.ready = true; document.body.dataset.ready = "true"; });
+      // milliseconds since navigation start: viewer started, GLB parsed, first frame, ready
+      api.timings = { script_ms: t0, parse_ms: loaded, first_frame_ms: firstFrame };
+      requestAnimationFrame(() => {
+        api.timings.ready_ms = performance.now();
+        api.ready = true;
+        document.body.dataset.ready = "true";
+      });
     }
   }
 
