@@ -218,6 +218,26 @@ def test_dragging_a_handle_poses_the_rig_as_the_exported_skin_says(sphere_page, 
     page.evaluate("window.facerig.restPose()")
 
 
+def test_handles_and_labels_follow_the_view(sphere_page):
+    page, _ = sphere_page
+    box = page.locator("canvas").bounding_box()
+    x, y = box["x"] + 40, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for k in range(1, 6):
+        page.mouse.move(x + 25 * k, y + 10 * k)  # orbit
+    page.mouse.up()
+    page.wait_for_timeout(200)
+    pic = _canvas(page)
+    handles = [h for h in page.evaluate("window.facerig.featurePoints()") if h["visible"]]
+    assert 0 < len(handles) < 20  # the far side is hidden
+    for h in handles:  # each handle is drawn where the API (and its label) says
+        r, c = int(round(h["y"] - box["y"])), int(round(h["x"] - box["x"]))
+        patch = pic[max(r - 2, 0) : r + 3, max(c - 2, 0) : c + 3]
+        assert patch.min(axis=2).max() > 200, h["name"]  # the neutral, near-white handle colour
+    page.evaluate("window.facerig.resetView()")
+
+
 def test_a_blendshape_slider_changes_the_picture(sphere_page, sphere):
     page, _ = sphere_page
     page.evaluate("window.facerig.restPose()")

@@ -51,7 +51,7 @@ def target_framing(mesh_c, report: dict, resolution: int):
 
 def _png(picture) -> str:
     buf = io.BytesIO()
-    picture.save(buf, format="PNG", optimize=True)
+    picture.save(buf, format="PNG")
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
 
 

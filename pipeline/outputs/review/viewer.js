@@ -280,6 +280,7 @@
   const tmpV = new THREE.Vector3(), tmpW = new THREE.Vector3();
   function placeHandles() {
     const w = view.clientWidth, h = view.clientHeight;
+    camera.updateMatrixWorld(); // the controls moved it since the last render
     const middle = (tmpV.copy(controls.target).project(camera).x + 1) / 2 * w;
     for (const hd of handles) {
       handlePosition(hd, hd.mesh.position);
@@ -295,7 +296,7 @@
   const raycaster = new THREE.Raycaster();
   let occlusionDue = true, lastOcclusion = 0;
   function updateOcclusion() {
-    const tol = 0.012 * diag;
+    const tol = 0.025 * diag; // a point on a grazing slope is not hidden by its own neighbours
     for (const h of handles) {
       tmpW.copy(h.mesh.position);
       const dir = tmpV.copy(tmpW).sub(camera.position);
@@ -310,7 +311,6 @@
     }
     occlusionDue = false;
     lastOcclusion = performance.now();
-    invalidate();
   }
 
   // -- dragging a handle poses its joint -------------------------------------------------
@@ -552,10 +552,11 @@
       gltf.scene.updateMatrixWorld(true);
       skin();
     }
-    if (occlusionDue && !drag && now - lastOcclusion > 120) updateOcclusion();
-    if (!dirty) return;
+    const occlude = occlusionDue && !drag && (firstFrame === null || now - lastOcclusion > 120);
+    if (!dirty && !occlude) return;
     dirty = false;
     placeHandles();
+    if (occlude) updateOcclusion();
     renderer.render(scene, camera);
     if (firstFrame === null && gltf) {
       firstFrame = performance.now();
@@ -610,7 +611,18 @@
     camera.far = diag * 100;
     controls.target.copy(center);
     controls.update();
+    controls.saveState();
     buildHandles();
+    if (handles.length) {
+      // look at the face: the middle of its feature points, from where it looks
+      const mid = new THREE.Vector3();
+      handles.forEach((h) => mid.add(handlePosition(h, tmpW)));
+      mid.divideScalar(handles.length);
+      camera.position.copy(mid).addScaledVector(front, 1.9 * diag);
+      controls.target.copy(mid);
+      controls.update();
+      controls.saveState();
+    }
     jointList();
     morphSliders();
     animationPlayer();
@@ -632,6 +644,7 @@
     restVertices: (k = 0) => Array.from(deformers[k].restP),
     pose: () => Object.fromEntries(bones.map((b) => [b.name, { translation: b.position.toArray(), rotation: b.quaternion.toArray(), scale: b.scale.toArray() }])),
     restPose,
+    resetView: () => { controls.reset(); occlusionDue = true; invalidate(); },
     morphTargets: () => morphNames.slice(),
     setMorph: (name, v) => setMorph(morphNames.indexOf(name), v),
     animations: () => (gltf ? gltf.animations.map((a) => ({ name: a.name, duration: a.duration })) : []),
