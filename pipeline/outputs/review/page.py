@@ -59,14 +59,24 @@ def glb_bytes(doc, blob: bytes) -> bytes:
     return b"".join(out) if isinstance(out, list | tuple) else bytes(out)
 
 
+def _export_glb(result, **options) -> bytes:
+    """The bytes of ``result`` written by the exporter of ``.glb`` (``--out face.glb``)."""
+    import tempfile
+
+    from facerig.outputs.export import export_rig
+
+    with tempfile.TemporaryDirectory(prefix="facerig-review-") as tmp:
+        (path, *_) = export_rig(result, Path(tmp) / "face.glb", **options)
+        return Path(path).read_bytes()
+
+
 def result_glb(result, *, max_influences=None, animation=None) -> RigFile:
     """The GLB facerig's exporter writes for ``result`` (the same bytes as ``--out face.glb``)."""
     from facerig.outputs.export import resolve_meters_per_unit
-    from facerig.plugins.gltf import build_gltf
 
-    doc, blob = build_gltf(result, max_influences=max_influences, animation=animation)
+    glb = _export_glb(result, max_influences=max_influences, animation=animation)
     mpu = resolve_meters_per_unit(result)
-    return RigFile(glb_bytes(doc, blob), result.mesh.source or "face", result.mesh, result.up, mpu)
+    return RigFile(glb, result.mesh.source or "face", result.mesh, result.up, mpu)
 
 
 def read_rig_file(path) -> RigFile:
@@ -118,11 +128,11 @@ def _read_gltf(path: Path) -> RigFile:
 
 def _read_usd(path: Path) -> RigFile:
     from facerig.mesh import FaceMesh
+    from facerig.method.register import LandmarkPairs
     from facerig.outputs.export import DEFAULT_METERS_PER_UNIT
-    from facerig.plugins.gltf import build_gltf
-    from facerig.references.package import influences_to_csr
     from facerig.references.rig_import import read_usd_skin
-    from facerig.result import LandmarkPairs, RigResult
+    from facerig.result import RigResult
+    from facerig.skinning.weights import influences_to_csr
 
     skin = read_usd_skin(path)
     up, mpu, animation = _usd_stage_facts(path, skin["joint_names"])
@@ -140,10 +150,10 @@ def _read_usd(path: Path) -> RigFile:
         up=up,
     )
     try:
-        doc, blob = build_gltf(result, animation=animation)
+        glb = _export_glb(result, animation=animation)
     except ValueError as exc:
         raise InputError(f"cannot show this rig: {exc}", path) from None
-    return RigFile(glb_bytes(doc, blob), path.name, mesh, up, mpu or DEFAULT_METERS_PER_UNIT)
+    return RigFile(glb, path.name, mesh, up, mpu or DEFAULT_METERS_PER_UNIT)
 
 
 def _usd_stage_facts(path: Path, joint_names):
@@ -188,6 +198,7 @@ def page_data(rig: RigFile, report: dict | None = None, pictures=(), confidence=
     report, the registration pictures."""
     import pygltflib
 
+    from facerig.io.gltf import conversion_matrix
     from facerig.outputs.preview import (
         CONFIDENCE_STOPS,
         HEAT_STOPS,
@@ -195,7 +206,6 @@ def page_data(rig: RigFile, report: dict | None = None, pictures=(), confidence=
         feature_point_confidence,
         joint_palette,
     )
-    from facerig.plugins.gltf import conversion_matrix
 
     doc = pygltflib.GLTF2.load_from_bytes(rig.glb)
     skin = doc.skins[0] if doc.skins else None

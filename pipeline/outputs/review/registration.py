@@ -117,9 +117,8 @@ def mesh_from_glb(doc, path=None):
     inverse of the exporter's conversion, from ``asset.extras``), or None for another glTF."""
     from pathlib import Path
 
-    from facerig.io.gltf import GltfAsset
+    from facerig.io.gltf import GltfAsset, conversion_matrix
     from facerig.mesh import FaceMesh
-    from facerig.plugins.gltf import conversion_matrix
 
     extras = doc.asset.extras or {}
     up, mpu = extras.get("up_axis_source"), extras.get("meters_per_unit_source")
