@@ -232,7 +232,8 @@ def _draw_points(pic, points, zbuf, o, r, c, half, diagonal, point_color, point_
         fill = tuple((point_colors or {}).get(name, point_color))
         draw.ellipse([px - rad, py - rad, px + rad, py + rad], fill=fill, outline=(0, 0, 0))
         if font is not None:  # labels point away from the middle, so left and right do not collide
-            left = px < size / 2
+            width = draw.textlength(name, font=font) + rad + 4
+            left = px < size / 2 and px > width or px + width > size  # but never off the picture
             x, anchor = (px - rad - 2, "rm") if left else (px + rad + 2, "lm")
             draw.text((x, py), name, font=font, anchor=anchor, fill=(255,) * 3, stroke_width=2, stroke_fill=(0, 0, 0))
 
