@@ -23,6 +23,7 @@ import numpy as np
 from facerig.errors import InputError
 from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence
 from facerig.method.register import RegisterOptions
+from facerig.method.shapes import SHAPE_METHODS, parse_shape_choice
 
 FRAMINGS = ("face", "bbox")
 PROJECTIONS = ("closest", "spherical")
@@ -71,6 +72,11 @@ class RigOptions:
         The registration's guards (see :class:`facerig.method.register.RegisterOptions`).
     warp_smoothing : float
         Smoothing of the registration's 2D warp (``RegisterOptions.smoothing``).
+    shapes : "all", "none" or tuple of str
+        The reference's expression shapes to transfer (a comma-separated string is split).
+    shape_method : {"deformation", "copy"}
+        Deformation transfer, or plain barycentric delta copy
+        (:func:`facerig.method.shapes.transfer_shapes`).
 
     Raises
     ------
@@ -96,6 +102,8 @@ class RigOptions:
     min_separation: float = RegisterOptions.min_separation
     min_distance: float = RegisterOptions.min_distance
     warp_smoothing: float = RegisterOptions.smoothing
+    shapes: str | tuple[str, ...] = "all"
+    shape_method: str = "deformation"
 
     def __post_init__(self):
         self._set("resolution", _whole("resolution", self.resolution, MIN_RESOLUTION))
@@ -112,6 +120,8 @@ class RigOptions:
         for name in _NON_NEGATIVE:
             self._set(name, _non_negative(name, getattr(self, name)))
         self._set("pin", _pins(self.pin))
+        self._set("shapes", parse_shape_choice(self.shapes) if isinstance(self.shapes, str) else tuple(self.shapes))
+        _check_choice("shape_method", self.shape_method, SHAPE_METHODS)
 
     def _set(self, name: str, value) -> None:
         # a frozen dataclass normalises its own fields this way while it is being made
@@ -153,6 +163,8 @@ class RigOptions:
             "min_separation": self.min_separation,
             "min_distance": self.min_distance,
             "warp_smoothing": self.warp_smoothing,
+            "shapes": self.shapes if isinstance(self.shapes, str) else list(self.shapes),
+            "shape_method": self.shape_method,
         }
 
 

@@ -33,6 +33,7 @@ def build_report(result, target_path: str | None = None, reference_path: str | N
             "per_step": [s.as_dict() for s in quality.steps] if quality else [],
         },
         "weights": _weights(result),
+        "shapes": _shapes(result),
         "quality": quality.as_dict() if quality else {},
         "timings": _timings(result.timings),
         "warnings": list(result.warnings),
@@ -73,6 +74,20 @@ def _weights(result) -> dict:
         "max_influences": int(per_vertex.max(initial=0)),
         "mean_influences": float(per_vertex.mean()) if len(per_vertex) else 0.0,
         "max_sum_error": float(np.abs(sums - 1.0).max(initial=0.0)),
+    }
+
+
+def _shapes(result) -> dict:
+    """The transferred expression shapes: names, method, timing, largest motion."""
+    shapes = result.shapes
+    if shapes is None:
+        return {"names": [], "method": None, "seconds": 0.0, "factorise_seconds": 0.0, "max_delta": 0.0}
+    return {
+        "names": list(shapes.names),
+        "method": shapes.method,
+        "seconds": float(result.timings.get("shapes", 0.0)),
+        "factorise_seconds": float(result.shape_timings.get("factorise", 0.0)),
+        "max_delta": float(np.linalg.norm(shapes.deltas, axis=2).max(initial=0.0)) if len(shapes) else 0.0,
     }
 
 

@@ -10,6 +10,7 @@ import scipy.sparse as sp
 
 from facerig.mesh import FaceMesh
 from facerig.method.register import LandmarkPairs, StepSummary
+from facerig.method.shapes import ExpressionShapes
 from facerig.skinning.weights import top_k_influences
 
 if TYPE_CHECKING:
@@ -117,6 +118,10 @@ class RigResult:
         ``reference_candidates``); attach with ``dataclasses.replace``.
     up, facing : str
         The target's up and facing axes.
+    shapes : ExpressionShapes or None
+        The reference's expression shapes on the target (``None``: none transferred).
+    shape_timings : dict of str to float
+        Seconds of the shape transfer's parts (``factorise``, ``solve``).
     """
 
     mesh: FaceMesh
@@ -135,6 +140,8 @@ class RigResult:
     reference_candidates: tuple = ()
     up: str = "+y"
     facing: str = "+z"
+    shapes: ExpressionShapes | None = None
+    shape_timings: dict = field(default_factory=dict)
 
     @property
     def n_joints(self) -> int:

@@ -42,6 +42,7 @@ from facerig.method.depth import (
 )
 from facerig.method.orient import orientation
 from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
+from facerig.method.shapes import ExpressionShapes, transfer_shapes
 from facerig.method.transfer import (
     SurfaceHits,
     Warp3D,
@@ -219,10 +220,44 @@ def transfer_rig(
 def dense_registration(warp: Warp3D, target: FaceMesh, reference: Reference, projection: str) -> SurfaceHits:
     """Where each target vertex, sent through ``RBF_tar->src``, lands on the reference surface:
     the closest point, or along the ray from the reference's centre (``"spherical"``)."""
-    back = warp.target_to_source(target.vertices)
+    return dense_registration_points(warp, target.vertices, reference, projection)
+
+
+def dense_registration_points(warp: Warp3D, points, reference: Reference, projection: str) -> SurfaceHits:
+    """:func:`dense_registration` of any target-space points."""
+    back = warp.target_to_source(points)
     if projection == "spherical":
         return spherical_projection(reference.mesh, back, reference.mesh.bounds.mean(axis=0))
     return closest_points(reference.mesh, back)
+
+
+def chosen_shapes(reference: Reference, choice) -> ExpressionShapes | None:
+    """The reference's shapes picked by ``choice`` (``"all"``, ``"none"`` or names); ``None``
+    when there is nothing to transfer."""
+    if choice == "none" or reference.shapes is None:
+        if choice not in ("all", "none"):
+            raise InputError(f"reference '{reference.name}' has no expression shapes (asked for {', '.join(choice)})")
+        return None
+    return reference.shapes if choice == "all" else reference.shapes.select(choice)
+
+
+def transfer_reference_shapes(
+    warp: Warp3D, hits: SurfaceHits, target: FaceMesh, reference: Reference, shapes: ExpressionShapes, options
+) -> tuple[ExpressionShapes, dict]:
+    """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
+    the target triangles' gradients taken where their centroids land on the reference."""
+    centroids = target.vertices[target.triangles].mean(axis=1)
+    centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
+    return transfer_shapes(
+        shapes,
+        reference.mesh.vertices,
+        reference.mesh.triangles,
+        target.vertices,
+        target.triangles,
+        hits,
+        options.shape_method,
+        centre_hits,
+    )
 
 
 def transfer_weights(hits: SurfaceHits, reference: Reference, method, max_influences: int):
@@ -323,6 +358,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         raise InputError(
             f"the target has no part named {missing} (its parts: {', '.join(target.part_names)})", target.source
         )
+    shapes = chosen_shapes(reference, options.shapes)
     registry = get_registry()
     descriptors = registry.descriptors()
     timings: dict = {}
@@ -342,6 +378,10 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     with _timed(timings, "weights"):
         method = registry.weight_methods()[options.weight_method]
         weights = transfer_weights(hits, reference, method, options.max_influences)
+    shape_timings = {}
+    if shapes is not None:
+        with _timed(timings, "shapes"):
+            shapes, shape_timings = transfer_reference_shapes(warp, hits, target, reference, shapes, options)
 
     quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference)
     return RigResult(
@@ -360,4 +400,6 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         options=options,
         up=options.up,
         facing=options.facing,
+        shapes=shapes,
+        shape_timings=shape_timings,
     )

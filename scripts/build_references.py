@@ -13,11 +13,17 @@ reference ``human:artist``.
 The cartoon is the same head pushed far by its own modifier targets (eyes scaled up, nose scaled
 down, round head, small chin) and then by smooth space warps of this script (much bigger eyes,
 a smaller nose, an inflated round skull, a narrower jaw). Rebuilding gives identical bytes.
+
+Both carry the 52 ARKit expression shapes: the MakeHuman ``faceunits01`` targets shipped in the
+anny wheel (Apache-2.0, NAVER Corp.; its licence text and a notice are written beside each
+package). The cartoon gets them through its own construction: each shape is the cartoon
+deformation of the expressive head less the cartoon of the neutral one.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -29,8 +35,9 @@ sys.path.insert(0, str(ROOT))
 from devkit.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertices, default_wheel_path, head_of  # noqa: E402
 from facerig.conventions import ROOT_JOINT  # noqa: E402
 from facerig.io.arrays import save_arrays  # noqa: E402
+from facerig.method.shapes import ExpressionShapes  # noqa: E402
 from facerig.references.authoring import author_reference  # noqa: E402
-from facerig.references.package import save_reference  # noqa: E402
+from facerig.references.package import save_reference, shapes_manifest  # noqa: E402
 from facerig.references.selection import store_signature  # noqa: E402
 from facerig.skinning.weights import top_k_influences  # noqa: E402
 
@@ -84,6 +91,46 @@ def write_artist_skin(directory: Path, skin: dict) -> dict:
     }
 
 
+SHAPES_LICENCE = "LICENSE-faceunits01.txt"
+SHAPES_NOTICE = "NOTICE"
+SHAPES_CREDITS = (
+    "Expression shapes: the ARKit-named MakeHuman face units (faceunits01) as shipped by NAVER's anny 0.6.2, "
+    "Copyright (C) 2025 NAVER Corporation, Apache License 2.0 (see LICENSE-faceunits01.txt and NOTICE)."
+)
+NOTICE_TEXT = """This reference package contains expression shapes derived from the face units
+(anny/data/faceunits01) of Anny 0.6.2, Copyright (C) 2025 NAVER Corporation,
+licensed under the Apache License, Version 2.0 (LICENSE-faceunits01.txt).
+Changes: the targets are restricted to the head of the MakeHuman base mesh and stored as
+per-vertex float32 deltas{cartoon}.
+"""
+
+
+def face_units(wheel: AnnyWheel, head, cartoon: bool = False) -> ExpressionShapes:
+    """The 52 ARKit face units on the head's vertices (through the cartoon construction)."""
+    names = wheel.target_names("faceunits")
+    base = wheel.base_mesh.vertices
+    rest = cartoon_vertices(wheel, vertices=base) if cartoon else base
+    deltas = []
+    for n in names:
+        moved = base + wheel.target(n)
+        expressed = cartoon_vertices(wheel, vertices=moved) if cartoon else moved
+        delta = (expressed - rest)[head.vertex_ids]
+        delta[np.linalg.norm(delta, axis=1) < 1e-5] = 0.0  # under a micrometre: the warps' rounding
+        deltas.append(delta)
+    method = "faceunits01 through the cartoon construction" if cartoon else "faceunits01"
+    return ExpressionShapes(tuple(n.split("/", 1)[1] for n in names), np.stack(deltas), method)
+
+
+def write_shape_licence(wheel: AnnyWheel, directory: Path, shapes: ExpressionShapes, cartoon: bool) -> dict:
+    """The licence text and notice beside the package; the manifest's ``shapes``."""
+    (directory / SHAPES_LICENCE).write_bytes(wheel.read("anny-0.6.2.dist-info/licenses/LICENSE"))
+    extra = ", moved by the cartoon deformation of build_references.py" if cartoon else ""
+    (directory / SHAPES_NOTICE).write_text(NOTICE_TEXT.format(cartoon=extra), encoding="utf-8")
+    description = "The 52 ARKit blendshapes (MakeHuman face units)" + (", cartoon-deformed" if cartoon else "")
+    info = shapes_manifest(shapes, description, SHAPES_CREDITS)
+    return {**info, "licence": SHAPES_LICENCE, "notice": SHAPES_NOTICE}
+
+
 def build(wheel_path: Path, out: Path) -> list[Path]:
     wheel = AnnyWheel(wheel_path)
     base = wheel.base_mesh
@@ -108,7 +155,10 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
         **common,
     )
     d = out / "human"
-    save_reference(human, d, extra={"artist_skin": write_artist_skin(d, artist_skin(wheel, head))})
+    d.mkdir(parents=True, exist_ok=True)
+    human = dataclasses.replace(human, shapes=face_units(wheel, head))
+    shapes = write_shape_licence(wheel, d, human.shapes, cartoon=False)
+    save_reference(human, d, extra={"artist_skin": write_artist_skin(d, artist_skin(wheel, head)), "shapes": shapes})
     store_signature(d)
     written.append(d)
     # cartoon
@@ -124,7 +174,9 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
         **common,
     )
     d = out / "cartoon"
-    save_reference(cartoon, d)
+    d.mkdir(parents=True, exist_ok=True)
+    cartoon = dataclasses.replace(cartoon, shapes=face_units(wheel, head, cartoon=True))
+    save_reference(cartoon, d, extra={"shapes": write_shape_licence(wheel, d, cartoon.shapes, cartoon=True)})
     store_signature(d)
     written.append(d)
     return written

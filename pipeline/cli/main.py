@@ -74,6 +74,18 @@ def _add_rig_options(p: CommandParser) -> None:
         metavar="SPEC",
         help="descriptor sequence, e.g. 'gaussian:0.1,laplacian_gaussian:0.03' (default: the built-in one)",
     )
+    g.add_argument(
+        "--shapes",
+        default="all",
+        metavar="all|none|LIST",
+        help="expression shapes to transfer: all (default), none, or names such as jawOpen,eyeBlinkLeft",
+    )
+    g.add_argument(
+        "--shape-method",
+        choices=("deformation", "copy"),
+        default="deformation",
+        help="deformation transfer (default) or plain barycentric delta copy",
+    )
 
 
 def _rig_kwargs(args) -> dict:
@@ -87,6 +99,8 @@ def _rig_kwargs(args) -> dict:
         framing=args.framing,
         projection=args.projection,
         weight_method=args.weight_method,
+        shapes=args.shapes,
+        shape_method=args.shape_method,
     )
     if args.sequence:
         kw["sequence"] = args.sequence

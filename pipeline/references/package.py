@@ -3,7 +3,11 @@
 A reference package is a directory::
 
     reference.json   manifest: name, kind, units, facing axis, feature points, joints, files
-    rig.npz          mesh (vertices, triangles, parts, uv) and skin weights (fixed-K influences)
+    rig.npz          mesh (vertices, triangles, parts, uv) and skin weights (fixed-K influences),
+                     and optionally expression shapes (``shape_names``, ``shape_deltas`` (S, V, 3))
+
+The manifest's ``shapes`` (optional) lists the shapes' names and says how they were made
+(``method``, ``description``, ``credits``).
 
 ``reference.json`` is validated by ``schemas/reference.schema.json``. Joint 0 is always the
 root joint that holds what no feature point should move; every standard feature point is a joint
@@ -26,6 +30,7 @@ from facerig.errors import InputError
 from facerig.io.arrays import load_arrays, save_arrays
 from facerig.io.atomic import atomic_write_text
 from facerig.mesh import FaceMesh
+from facerig.method.shapes import ExpressionShapes
 from facerig.skinning.weights import csr_to_influences, influences_to_csr
 
 MANIFEST = "reference.json"
@@ -58,6 +63,8 @@ class Reference:
         Name of the length unit; ``meters_per_unit`` its size in metres.
     depth_parts : tuple of str
         Parts used for the depth image (empty: all parts).
+    shapes : ExpressionShapes or None
+        Named expression shapes on the mesh (``None``: the reference has none).
     """
 
     name: str
@@ -77,6 +84,7 @@ class Reference:
     credits: str = ""
     path: Path | None = None
     manifest: dict = field(default_factory=dict)
+    shapes: ExpressionShapes | None = None
 
     @cached_property
     def dense_weights(self) -> np.ndarray:
@@ -101,6 +109,10 @@ class Reference:
         sums = np.asarray(w.sum(axis=1)).ravel()
         if not np.allclose(sums, 1.0, atol=1e-4):
             raise InputError(f"weights of {int((abs(sums - 1) > 1e-4).sum())} vertices do not sum to 1", where)
+        if self.shapes is not None and self.shapes.deltas.shape[1] != self.mesh.n_vertices:
+            raise InputError(
+                f"shapes have {self.shapes.deltas.shape[1]} vertices, the mesh {self.mesh.n_vertices}", where
+            )
 
 
 def _manifest_error(path, msg):
@@ -147,6 +159,7 @@ def read_reference_package(path: str | os.PathLike) -> Reference:
         credits=manifest.get("credits", ""),
         path=root,
         manifest=manifest,
+        shapes=_shapes(arrays, manifest, rig_file),
     )
     ref.check()
     return ref
@@ -196,6 +209,27 @@ def _skin_weights(arrays: dict, n_vertices: int, n_joints: int, rig_file: Path) 
     return influences_to_csr(inf_j, inf_w, n_joints)
 
 
+def _shapes(arrays: dict, manifest: dict, rig_file: Path) -> ExpressionShapes | None:
+    """The package's expression shapes: the rig file's arrays, named as in the manifest."""
+    info = manifest.get("shapes")
+    if info is None and "shape_deltas" not in arrays:
+        return None
+    if info is None or "shape_deltas" not in arrays or "shape_names" not in arrays:
+        raise InputError("expression shapes need the manifest's shapes and the rig's shape arrays", rig_file)
+    names = tuple(str(n) for n in arrays["shape_names"])
+    if list(names) != list(info["names"]):
+        raise InputError("the rig's shape names differ from the manifest's", rig_file)
+    try:
+        return ExpressionShapes(names, arrays["shape_deltas"], info.get("method", ""))
+    except ValueError as exc:
+        raise InputError(f"bad expression shapes: {exc}", rig_file) from None
+
+
+def shapes_manifest(shapes: ExpressionShapes, description: str = "", credits: str = "") -> dict:
+    """The manifest's ``shapes``: names and how they were made."""
+    return {"names": list(shapes.names), "method": shapes.method, "description": description, "credits": credits}
+
+
 def _round(a, nd=6):
     return [round(float(x), nd) for x in a]
 
@@ -225,6 +259,9 @@ def reference_manifest(ref: Reference, rig_file: str = "rig.npz", extra: dict | 
         ],
         "files": {"rig": rig_file},
     }
+    if ref.shapes is not None:
+        manifest["shapes"] = {**shapes_manifest(ref.shapes), **ref.manifest.get("shapes", {})}
+        manifest["shapes"]["names"] = list(ref.shapes.names)
     if extra:
         manifest.update(extra)
     return manifest
@@ -249,6 +286,9 @@ def save_reference(
         arrays["part_of_triangle"] = ref.mesh.part_of_triangle
     if ref.mesh.uv is not None:
         arrays["uv"] = ref.mesh.uv
+    if ref.shapes is not None:
+        arrays["shape_names"] = np.array(ref.shapes.names)
+        arrays["shape_deltas"] = ref.shapes.deltas.astype(np.float32)
     save_arrays(directory / "rig.npz", arrays)
     manifest = reference_manifest(ref, "rig.npz", extra)
     manifest["max_influences"] = int(min(max_influences, manifest["max_influences"] or max_influences))

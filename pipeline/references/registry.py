@@ -44,6 +44,7 @@ class ReferenceEntry:
     n_feature_points: int
     n_vertices: int
     variants: tuple = ()  # extra skins, usable as NAME:VARIANT
+    shapes: dict | None = None  # the manifest's "shapes" without the names: count, how made
 
     def as_dict(self) -> dict:
         return {
@@ -54,6 +55,7 @@ class ReferenceEntry:
             "feature_points": self.n_feature_points,
             "vertices": self.n_vertices,
             "variants": list(self.variants),
+            "shapes": self.shapes,
         }
 
 
@@ -126,7 +128,9 @@ def _entry(source: _Source, problems: list[str]) -> ReferenceEntry | None:
         return None
     variants = ("artist",) if "artist_skin" in ref.manifest else ()
     n_fps, n_vertices = len(ref.feature_points), ref.mesh.n_vertices
-    return ReferenceEntry(ref.name, ref.kind, source.origin, source.directory, n_fps, n_vertices, variants)
+    info = ref.manifest.get("shapes")
+    shapes = None if info is None else {"count": len(info["names"]), **{k: v for k, v in info.items() if k != "names"}}
+    return ReferenceEntry(ref.name, ref.kind, source.origin, source.directory, n_fps, n_vertices, variants, shapes)
 
 
 def reference_entries(registry: Registry | None = None) -> ReferenceListing:

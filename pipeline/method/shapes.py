@@ -1,0 +1,283 @@
+"""Step 7b: expression shapes carried onto the target through the dense registration.
+
+A reference may carry named expression shapes: per-vertex deltas on its mesh (the 52 ARKit
+blendshapes, for instance). The target gets the same named shapes on its own topology, through
+the dense registration's hits (where each target vertex landed on the reference surface).
+
+Two methods:
+
+``"deformation"`` (default)
+    Deformation transfer (Sumner and Popovic 2004, in its gradient-domain form). Each
+    reference triangle's deformation gradient ``Q`` (the 3x3 map of its edges and scaled normal
+    from rest to expression) is carried to the target triangles whose corners landed on it,
+    expressed in the target's frame by the registration's global linear part ``A``
+    (``A Q A^-1``), and the target's deltas solve the sparse Poisson system
+    ``(L + w M) d = G^T M_T b + w M d_copy``: ``G`` the target's per-triangle gradient
+    operator, ``L = G^T M_T G`` its cotangent Laplacian, ``b`` the carried gradients less the
+    identity, and a weak pull (``w``) toward the delta copy that fixes what gradients cannot:
+    the translation of rigid parts (teeth, eyes) and of each connected component. The matrix
+    depends on the target alone: it is factorised once and back-substituted per shape. Shapes
+    follow the target's proportions: a smile on a wider face is wider by as much.
+``"copy"``
+    Plain delta copy, the baseline: each target vertex takes the barycentric interpolation of
+    the reference deltas at its hit, mapped by ``A``.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from facerig.errors import InputError
+from facerig.method.transfer import SurfaceHits
+
+SHAPE_METHODS = ("deformation", "copy")
+
+#: A vertex whose delta is shorter than this fraction of the target's bounding-box diagonal does
+#: not move (the Poisson solve leaves such traces everywhere; zero, they keep shapes sparse).
+NEGLIGIBLE = 1e-4
+
+#: Weight of the pull toward the delta copy, per vertex, relative to the Laplacian (scaled by
+#: the squared mean edge length): small enough that the shape's detail comes from gradients.
+COPY_PULL = 0.02
+
+
+@dataclass(frozen=True, eq=False)
+class ExpressionShapes:
+    """Named expression shapes on one mesh.
+
+    Attributes
+    ----------
+    names : tuple of str
+        One name a shape (``"jawOpen"``, ...), unique.
+    deltas : (S, V, 3) float32 array
+        Per-vertex offsets from the rest mesh, in the mesh's coordinates.
+    method : str
+        How they were made (``"faceunits01"``, ``"deformation"``, ...).
+    """
+
+    names: tuple
+    deltas: np.ndarray
+    method: str = ""
+
+    def __post_init__(self):
+        d = np.asarray(self.deltas, dtype=np.float32)
+        if d.ndim != 3 or d.shape[2] != 3 or d.shape[0] != len(self.names):
+            raise ValueError(f"deltas must be (S, V, 3) with S = {len(self.names)} names, got {d.shape}")
+        if len(set(self.names)) != len(self.names):
+            raise ValueError("shape names must be unique")
+        if not np.all(np.isfinite(d)):
+            raise ValueError("shape deltas must be finite")
+        object.__setattr__(self, "names", tuple(str(n) for n in self.names))
+        object.__setattr__(self, "deltas", d)
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+    def select(self, names) -> ExpressionShapes:
+        """The shapes named in ``names`` (in that order)."""
+        index = {n: i for i, n in enumerate(self.names)}
+        unknown = [n for n in names if n not in index]
+        if unknown:
+            raise InputError(f"unknown shapes {unknown} (the reference has: {', '.join(self.names)})")
+        return ExpressionShapes(tuple(names), self.deltas[[index[n] for n in names]], self.method)
+
+
+def parse_shape_choice(text: str) -> str | tuple:
+    """``"all"``, ``"none"`` or a comma-separated list of names (a tuple)."""
+    text = text.strip()
+    if text in ("all", "none"):
+        return text
+    names = tuple(n.strip() for n in text.split(",") if n.strip())
+    if not names:
+        raise InputError("--shapes takes all, none or a comma-separated list of shape names")
+    return names
+
+
+def linear_part(hits: SurfaceHits, target_vertices: np.ndarray) -> np.ndarray:
+    """The 3x3 linear part ``A`` of the least-squares affine map from the hits (on the
+    reference) to the target vertices: the registration's frame, units and proportions."""
+    p = np.asarray(hits.points, dtype=np.float64)
+    t = np.asarray(target_vertices, dtype=np.float64)
+    pc, tc = p - p.mean(axis=0), t - t.mean(axis=0)
+    sol, *_ = np.linalg.lstsq(pc, tc, rcond=None)
+    return sol.T
+
+
+def interpolate_at_hits(values: np.ndarray, triangles: np.ndarray, hits: SurfaceHits) -> np.ndarray:
+    """Barycentric interpolation of per-vertex ``values`` (..., V, 3) at the hits."""
+    corners = triangles[hits.triangles]  # (N, 3)
+    return np.einsum("...nkc,nk->...nc", values[..., corners, :], hits.barycentric)
+
+
+def delta_copy(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray) -> np.ndarray:
+    """(S, N, 3) the reference deltas at each hit, mapped by ``frame`` (the baseline)."""
+    return interpolate_at_hits(np.asarray(deltas, dtype=np.float64), ref_triangles, hits) @ frame.T
+
+
+def _frames(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """(..., T, 3, 3) Sumner's triangle frames: columns edge 1, edge 2, scaled normal."""
+    p = vertices[..., triangles, :]
+    e1, e2 = p[..., 1, :] - p[..., 0, :], p[..., 2, :] - p[..., 0, :]
+    n = np.cross(e1, e2)
+    n = n / np.sqrt(np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-30))
+    return np.stack([e1, e2, n], axis=-1)
+
+
+def deformation_gradients(rest: np.ndarray, triangles: np.ndarray, deltas: np.ndarray) -> np.ndarray:
+    """(S, T, 3, 3) per-triangle deformation gradients ``Q`` of each shape (identity on
+    degenerate triangles)."""
+    v0 = _frames(rest, triangles)
+    det = np.abs(np.linalg.det(v0))
+    ok = det > 1e-12 * max(float(np.median(det)), 1e-30)
+    inv = np.zeros_like(v0)
+    inv[ok] = np.linalg.inv(v0[ok])
+    q = _frames(rest[None] + deltas, triangles) @ inv[None]
+    q[:, ~ok] = np.eye(3)
+    return q
+
+
+def gradient_operator(vertices: np.ndarray, triangles: np.ndarray) -> tuple[sp.csr_matrix, np.ndarray]:
+    """The (3T, V) per-triangle gradient of piecewise-linear functions and the triangle areas
+    (degenerate triangles have zero rows and zero area)."""
+    p = vertices[triangles]
+    n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    twice = np.linalg.norm(n, axis=1)
+    ok = twice > 1e-12 * max(float(np.median(twice)), 1e-30)
+    unit = np.zeros_like(n)
+    unit[ok] = n[ok] / twice[ok, None]
+    rows, cols, vals = [], [], []
+    t_idx = np.arange(len(triangles))
+    for i in range(3):
+        edge = p[:, (i + 2) % 3] - p[:, (i + 1) % 3]  # the edge opposite corner i
+        g = np.zeros_like(edge)
+        g[ok] = np.cross(unit[ok], edge[ok]) / twice[ok, None]
+        for k in range(3):
+            rows.append(3 * t_idx + k)
+            cols.append(triangles[:, i])
+            vals.append(g[:, k])
+    shape = (3 * len(triangles), len(vertices))
+    grad = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=shape)
+    return grad, np.where(ok, 0.5 * twice, 0.0)
+
+
+@dataclass(frozen=True, eq=False)
+class PoissonSolver:
+    """The target's factorised system ``(G^T M_T G + w M) d = rhs`` (built once per target)."""
+
+    grad: sp.csr_matrix
+    areas: np.ndarray
+    normals: np.ndarray
+    pull: np.ndarray
+    solve: object
+
+    @classmethod
+    def build(cls, vertices: np.ndarray, triangles: np.ndarray, pull: float = COPY_PULL) -> PoissonSolver:
+        vertices = np.asarray(vertices, dtype=np.float64)
+        grad, areas = gradient_operator(vertices, triangles)
+        mass_t = sp.diags(np.repeat(areas, 3))
+        lap = (grad.T @ mass_t @ grad).tocsc()
+        vert_area = np.bincount(triangles.ravel(), np.repeat(areas / 3.0, 3), minlength=len(vertices))
+        vert_area = np.maximum(vert_area, max(float(vert_area.mean()), 1e-30) * 1e-3)
+        edges = vertices[triangles] - vertices[np.roll(triangles, 1, axis=1)]
+        h2 = max(float(np.mean(np.linalg.norm(edges, axis=2)) ** 2), 1e-30)
+        w = pull / h2 * vert_area
+        solve = spla.splu((lap + sp.diags(w)).tocsc()).solve
+        p = vertices[triangles]
+        n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+        return cls(grad, areas, n, w, solve)
+
+    def deltas(self, target_gradients: np.ndarray, copy: np.ndarray) -> np.ndarray:
+        """(V, 3) deltas whose triangle gradients best match ``target_gradients`` (T, 3, 3),
+        pulled weakly toward ``copy`` (V, 3)."""
+        proj = np.eye(3)[None] - self.normals[:, :, None] * self.normals[:, None, :]
+        # (G d)_t is the transpose of the Jacobian of d in the triangle's plane
+        b = proj @ np.swapaxes(target_gradients - np.eye(3)[None], 1, 2)
+        rhs = self.grad.T @ (np.repeat(self.areas, 3)[:, None] * b.reshape(-1, 3)) + self.pull[:, None] * copy
+        return self.solve(np.ascontiguousarray(rhs))
+
+
+def carried_gradients(
+    q_ref: np.ndarray, tgt_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray, centre_hits=None
+):
+    """(S, T, 3, 3) gradients for the target triangles, in the target's frame (``A Q A^-1``):
+    the reference gradient where the triangle's centroid landed (``centre_hits``), or else the
+    mean of those where its three corners landed."""
+    if centre_hits is not None:
+        q = q_ref[:, centre_hits.triangles]
+    else:
+        q = q_ref[:, hits.triangles[tgt_triangles]].mean(axis=2)  # (S, T, 3, 3)
+    inv = np.linalg.inv(frame)
+    return frame[None, None] @ q @ inv[None, None]
+
+
+def transfer_shapes(
+    shapes: ExpressionShapes,
+    ref_vertices: np.ndarray,
+    ref_triangles: np.ndarray,
+    tgt_vertices: np.ndarray,
+    tgt_triangles: np.ndarray,
+    hits: SurfaceHits,
+    method: str = "deformation",
+    centre_hits: SurfaceHits | None = None,
+) -> tuple[ExpressionShapes, dict]:
+    """The reference's ``shapes`` on the target.
+
+    Parameters
+    ----------
+    shapes : ExpressionShapes
+        On the reference's vertices.
+    ref_vertices, ref_triangles, tgt_vertices, tgt_triangles : arrays
+        The two meshes.
+    hits : SurfaceHits
+        Where each target vertex landed on the reference (the dense registration).
+    method : {"deformation", "copy"}
+    centre_hits : SurfaceHits, optional
+        Where each target triangle's centroid landed (sharper gradients than the corners').
+
+    Returns
+    -------
+    ExpressionShapes, dict
+        The target's shapes (float32 deltas, its coordinates; a delta under
+        :data:`NEGLIGIBLE` of the diagonal is zero) and timings in seconds (``factorise``,
+        ``solve``).
+    """
+    if method not in SHAPE_METHODS:
+        raise InputError(f"shape method must be one of {', '.join(SHAPE_METHODS)}, not '{method}'")
+    ref_vertices = np.asarray(ref_vertices, dtype=np.float64)
+    tgt_vertices = np.asarray(tgt_vertices, dtype=np.float64)
+    timings = {"factorise": 0.0, "solve": 0.0}
+    if not len(shapes):
+        return ExpressionShapes((), np.zeros((0, len(tgt_vertices), 3), np.float32), method), timings
+    frame = linear_part(hits, tgt_vertices)
+    t0 = time.perf_counter()
+    copy = delta_copy(shapes.deltas, ref_triangles, hits, frame)
+    if method == "copy":
+        timings["solve"] = time.perf_counter() - t0
+        return ExpressionShapes(shapes.names, _cleaned(copy, tgt_vertices), method), timings
+    solver = PoissonSolver.build(tgt_vertices, tgt_triangles)
+    timings["factorise"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    out = np.zeros((len(shapes), len(tgt_vertices), 3))
+    for s in range(len(shapes)):
+        moved = np.abs(shapes.deltas[s]).max() > 0
+        if not moved:
+            continue
+        q = deformation_gradients(ref_vertices, ref_triangles, shapes.deltas[s : s + 1].astype(np.float64))
+        g = carried_gradients(q, tgt_triangles, hits, frame, centre_hits)[0]
+        out[s] = solver.deltas(g, copy[s])
+    timings["solve"] = time.perf_counter() - t0
+    return ExpressionShapes(shapes.names, _cleaned(out, tgt_vertices), method), timings
+
+
+def _cleaned(deltas: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """float32 ``deltas`` with the negligible ones zero."""
+    diagonal = float(np.linalg.norm(np.ptp(vertices, axis=0)))
+    out = deltas.astype(np.float32)
+    out[np.linalg.norm(deltas, axis=2) < NEGLIGIBLE * diagonal] = 0.0
+    return out

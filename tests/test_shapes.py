@@ -1,0 +1,139 @@
+"""Expression shapes: deformation transfer and delta copy, packages that carry shapes, the rig's
+shapes and their report."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from facerig import load_reference
+from facerig.errors import InputError
+from facerig.method.shapes import ExpressionShapes, parse_shape_choice, transfer_shapes
+from facerig.method.transfer import closest_points
+from facerig.options import RigOptions
+from facerig.references.package import read_reference_package, save_reference
+
+ARKIT_52 = 52
+
+
+@pytest.fixture(scope="module")
+def human():
+    return load_reference("human")
+
+
+def _relative_error(out, truth):
+    motion = np.linalg.norm(truth, axis=2).mean(axis=1)
+    err = np.linalg.norm(out - truth, axis=2).mean(axis=1)
+    keep = motion > 0
+    return err[keep] / motion[keep]
+
+
+def test_built_in_references_carry_the_52_arkit_shapes(human):
+    cartoon = load_reference("cartoon")
+    for ref, method in ((human, "faceunits01"), (cartoon, "faceunits01 through the cartoon construction")):
+        assert len(ref.shapes) == ARKIT_52 and ref.shapes.method == method
+        assert {"jawOpen", "eyeBlinkLeft", "mouthSmileLeft", "tongueOut"} <= set(ref.shapes.names)
+        assert ref.shapes.deltas.shape == (ARKIT_52, ref.mesh.n_vertices, 3)
+        assert (ref.path / ref.manifest["shapes"]["licence"]).read_text().startswith("Anny, Copyright")
+        assert "Apache" in (ref.path / ref.manifest["shapes"]["notice"]).read_text()
+    jaw = human.shapes.deltas[human.shapes.names.index("jawOpen")]
+    chin = human.feature_points["chin"]
+    near_chin = np.linalg.norm(human.mesh.vertices - chin, axis=1).argmin()
+    assert jaw[near_chin, 1] < -0.05  # the chin goes down (decimetres)
+
+
+def test_deformation_transfer_follows_a_remeshed_scaled_rotated_widened_target(human):
+    skin, _ = human.mesh.submesh(human.mesh.part_mask(("skin",)))
+    keep = np.unique(human.mesh.triangles[human.mesh.part_mask(("skin",))])
+    shapes = ExpressionShapes(human.shapes.names, human.shapes.deltas[:, keep])
+    v2, t2 = trimesh.remesh.subdivide(skin.vertices, skin.triangles)
+    rot = trimesh.transformations.rotation_matrix(0.4, [0, 1, 0])[:3, :3]
+    frame = rot @ np.diag([1.3, 1.0, 1.0]) * 2.0  # a wider face, in other units, turned
+    target = v2 @ frame.T + 5.0
+    hits = closest_points(skin, v2)
+    centres = closest_points(skin, v2[t2].mean(axis=1))
+    corners = skin.triangles[hits.triangles]
+    truth = np.einsum("snkc,nk->snc", shapes.deltas[:, corners].astype(np.float64), hits.barycentric) @ frame.T
+    deformed, timings = transfer_shapes(shapes, skin.vertices, skin.triangles, target, t2, hits, "deformation", centres)
+    copied, _ = transfer_shapes(shapes, skin.vertices, skin.triangles, target, t2, hits, "copy")
+    assert deformed.deltas.shape == (ARKIT_52, len(v2), 3) and deformed.deltas.dtype == np.float32
+    assert _relative_error(deformed.deltas, truth).mean() < 0.01
+    assert _relative_error(copied.deltas, truth).mean() < 1e-4  # exact correspondence: copy is exact
+    assert timings["factorise"] > 0 and timings["solve"] > 0
+
+
+def test_deformation_transfer_keeps_detail_a_noisy_correspondence_blurs(human):
+    """Hits jittered along the surface: copying deltas carries the jitter's error, gradients
+    carried from the same hits integrate to a smoother, closer shape."""
+    skin, _ = human.mesh.submesh(human.mesh.part_mask(("skin",)))
+    keep = np.unique(human.mesh.triangles[human.mesh.part_mask(("skin",))])
+    shapes = ExpressionShapes(human.shapes.names, human.shapes.deltas[:, keep])
+    rng = np.random.default_rng(0)
+    edge = np.linalg.norm(np.diff(skin.vertices[skin.triangles[:, :2]], axis=1), axis=2).mean()
+    noisy = skin.vertices + rng.normal(scale=0.5 * edge, size=skin.vertices.shape)
+    hits = closest_points(skin, noisy)
+    centres = closest_points(skin, noisy[skin.triangles].mean(axis=1))
+    truth = shapes.deltas.astype(np.float64)
+    dt, _ = transfer_shapes(
+        shapes, skin.vertices, skin.triangles, skin.vertices, skin.triangles, hits, "deformation", centres
+    )
+    copy, _ = transfer_shapes(shapes, skin.vertices, skin.triangles, skin.vertices, skin.triangles, hits, "copy")
+    assert _relative_error(dt.deltas, truth).mean() < _relative_error(copy.deltas, truth).mean()
+
+
+def test_shape_choice_and_checks(human):
+    assert parse_shape_choice("all") == "all" and parse_shape_choice("none") == "none"
+    assert parse_shape_choice("jawOpen, eyeBlinkLeft") == ("jawOpen", "eyeBlinkLeft")
+    assert RigOptions(shapes="jawOpen,eyeBlinkLeft").shapes == ("jawOpen", "eyeBlinkLeft")
+    with pytest.raises(InputError, match="shape_method"):
+        RigOptions(shape_method="magic")
+    with pytest.raises(InputError, match="unknown shapes"):
+        human.shapes.select(["jawOpen", "noSuchShape"])
+    with pytest.raises(ValueError, match="unique"):
+        ExpressionShapes(("a", "a"), np.zeros((2, 3, 3)))
+
+
+def test_a_package_round_trips_its_shapes_and_states_how_they_were_made(human, tmp_path):
+    d = save_reference(human, tmp_path / "pkg", extra={"shapes": dict(human.manifest["shapes"])})
+    back = read_reference_package(d)
+    assert back.shapes.names == human.shapes.names
+    np.testing.assert_array_equal(back.shapes.deltas, human.shapes.deltas)
+    assert back.manifest["shapes"]["method"] == "faceunits01"
+    np.savez(d / "rig.npz", **{k: v for k, v in np.load(d / "rig.npz").items() if k != "shape_deltas"})
+    with pytest.raises(InputError, match="shape"):
+        read_reference_package(d)
+
+
+def test_references_list_json_states_how_shapes_were_made(capsys):
+    from facerig.cli.main import main
+
+    assert main(["references", "list", "--json"]) == 0
+    import json
+
+    doc = json.loads(capsys.readouterr().out)
+    by_name = {e["name"]: e for e in doc["references"]}
+    assert by_name["human"]["shapes"]["count"] == ARKIT_52
+    assert by_name["human"]["shapes"]["method"] == "faceunits01"
+    assert "cartoon" in by_name["cartoon"]["shapes"]["method"]
+
+
+def test_a_rig_carries_the_chosen_shapes_and_reports_them(human):
+    import json
+
+    from devkit.procedural import procedural_head
+    from facerig import rig_face
+    from facerig.io.schemas import schema_errors
+
+    target, truth = procedural_head(4, "human", subdivisions=4)
+    r = rig_face(target, human, resolution=160, shapes="jawOpen,eyeBlinkLeft")
+    assert r.shapes.names == ("jawOpen", "eyeBlinkLeft") and r.shapes.deltas.shape == (2, target.n_vertices, 3)
+    jaw = r.shapes.deltas[0]
+    near_chin = np.linalg.norm(target.vertices - truth["chin"], axis=1).argmin()
+    assert jaw[near_chin] @ np.array([0.0, 1.0, 0.0]) < 0  # the jaw opens downward on the target too
+    rep = json.loads(json.dumps(r.report()))
+    assert schema_errors(rep, "rig-report") == []
+    assert rep["shapes"]["names"] == ["jawOpen", "eyeBlinkLeft"] and rep["shapes"]["method"] == "deformation"
+    assert rep["options"]["shapes"] == ["jawOpen", "eyeBlinkLeft"]
+    none = rig_face(target, human, resolution=160, shapes="none")
+    assert none.shapes is None and none.report()["shapes"]["names"] == []
