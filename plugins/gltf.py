@@ -17,6 +17,11 @@ per part, all sharing the vertex attributes (the rig's vertex order is kept).
 
 Influences: ``JOINTS_0``/``WEIGHTS_0`` hold four per vertex, ``JOINTS_1``/``WEIGHTS_1`` the next
 four (``max_influences=4`` keeps only the first set: three.js and most engines read no more).
+
+Expression shapes become morph targets (``POSITION`` deltas) on every primitive of the skinned
+mesh (:func:`add_morph_targets`): their names in ``mesh.extras.targetNames`` and in each
+primitive's extras (importers read one or the other), default weights zero, and a sparse
+accessor for a shape that moves few enough vertices for it to be smaller.
 """
 
 from __future__ import annotations
@@ -70,6 +75,7 @@ def build_gltf(
     animation: JointAnimation | None = None,
     meters_per_unit: float | None = None,
     name: str | None = None,
+    sparse: bool = True,
 ) -> tuple[gl.GLTF2, bytes]:
     """The glTF document and its binary buffer for a :class:`facerig.result.RigResult`."""
     from facerig.outputs.export import resolve_meters_per_unit
@@ -114,6 +120,7 @@ def build_gltf(
     gmesh = gl.Mesh(name=name, primitives=primitives)
     if len(primitives) > 1:
         gmesh.extras = {"parts": [n for p, n in enumerate(mesh.part_names) if (parts == p).any()]}
+    add_morph_targets(b, gmesh, getattr(result, "shapes", None), lin, sparse=sparse)
 
     # joints: node 0 is the mesh, nodes 1..J the joints in the rig's order
     local = rest_matrices(sk)
@@ -161,6 +168,51 @@ def build_gltf(
     )
     doc.asset.extras = {"up_axis_source": result.up, "meters_per_unit_source": mpu, "reference": result.reference_name}
     return doc, bytes(b.blob)
+
+
+def _sparse_pays(moved: int, n_vertices: int) -> bool:
+    """A sparse accessor (4-byte index + 12-byte value a moved vertex) beats a dense one."""
+    return moved * 16 < n_vertices * 12
+
+
+def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
+    """A ``POSITION`` morph-target accessor of (V, 3) float32 ``deltas`` (bounds included),
+    sparse when that is smaller; a shape that moves nothing stores one zero."""
+    deltas = np.ascontiguousarray(deltas, dtype=np.float32)
+    n = len(deltas)
+    moved = np.flatnonzero(np.any(deltas != 0, axis=1)).astype(np.uint32)
+    lo = [float(x) for x in deltas.min(axis=0)]
+    hi = [float(x) for x in deltas.max(axis=0)]
+    if not (sparse and _sparse_pays(len(moved), n)):
+        acc = b.accessor(deltas, gl.VEC3, gl.FLOAT, gl.ARRAY_BUFFER)
+        b.accessors[acc].min, b.accessors[acc].max = lo, hi
+        return acc
+    if not len(moved):
+        moved = np.zeros(1, np.uint32)
+    index_view = b.view(moved.tobytes())
+    value_view = b.view(deltas[moved].tobytes())
+    acc = gl.Accessor(byteOffset=None, componentType=gl.FLOAT, count=n, type=gl.VEC3, min=lo, max=hi)
+    acc.sparse = gl.Sparse(
+        count=len(moved),
+        indices=gl.AccessorSparseIndices(bufferView=index_view, componentType=gl.UNSIGNED_INT),
+        values=gl.AccessorSparseValues(bufferView=value_view),
+    )
+    b.accessors.append(acc)
+    return len(b.accessors) - 1
+
+
+def add_morph_targets(b: _Builder, gmesh: gl.Mesh, shapes, lin: np.ndarray, sparse: bool = True) -> None:
+    """Write ``shapes`` (:class:`facerig.method.shapes.ExpressionShapes` or ``None``) as morph
+    targets of every primitive of ``gmesh``, converted by the exporter's linear map ``lin``."""
+    if shapes is None or not len(shapes):
+        return
+    accessors = [morph_accessor(b, shapes.deltas[s].astype(np.float64) @ lin.T, sparse) for s in range(len(shapes))]
+    names = list(shapes.names)
+    for prim in gmesh.primitives:
+        prim.targets = [gl.Attributes(POSITION=a) for a in accessors]
+        prim.extras = {**(prim.extras or {}), "targetNames": names}
+    gmesh.weights = [0.0] * len(names)
+    gmesh.extras = {**(gmesh.extras or {}), "targetNames": names}
 
 
 def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray) -> gl.Animation:

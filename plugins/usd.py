@@ -8,7 +8,9 @@ Layout of the written stage (the SkelRoot is the default prim)::
     /<Name>/Skeleton/Animation   SkelAnimation (only with an animation)
     /<Name>/Mesh                 Mesh + SkelBindingAPI: skel:skeleton,
                                  primvars:skel:jointIndices / jointWeights (vertex, elementSize K),
-                                 primvars:skel:geomBindTransform (identity)
+                                 primvars:skel:geomBindTransform (identity),
+                                 skel:blendShapes / skel:blendShapeTargets (with shapes)
+    /<Name>/Mesh/<shape>         BlendShape: offsets of the moved points, pointIndices
 
 The rig's coordinates and units are kept and declared: ``upAxis`` from the rig's up axis
 (+y -> "Y", +z -> "Z") and ``metersPerUnit`` from the mesh (centimetres when unknown, see
@@ -137,6 +139,7 @@ def build_stage(
     binding.CreateJointIndicesPrimvar(False, k).Set(Vt.IntArray.FromNumpy(file_of_rig[idx].astype(np.int32).ravel()))
     binding.CreateJointWeightsPrimvar(False, k).Set(Vt.FloatArray.FromNumpy(w.ravel()))
     binding.CreateGeomBindTransformAttr(Gf.Matrix4d(1.0))
+    add_blend_shapes(stage, geom.GetPrim(), getattr(result, "shapes", None))
 
     if animation is not None:
         animation.check(sk)
@@ -155,6 +158,33 @@ def build_stage(
         stage.SetStartTimeCode(float(codes[0]))
         stage.SetEndTimeCode(float(codes[-1]))
     return stage
+
+
+def add_blend_shapes(stage, mesh_prim, shapes) -> None:
+    """One ``UsdSkel.BlendShape`` per shape of ``shapes`` (:class:`~facerig.method.shapes.
+    ExpressionShapes` or ``None``) under ``mesh_prim``, offsets of the moved points only (with
+    ``pointIndices``), bound through ``skel:blendShapes`` and ``skel:blendShapeTargets``."""
+    from pxr import UsdSkel, Vt
+
+    if shapes is None or not len(shapes):
+        return
+    binding = UsdSkel.BindingAPI.Apply(mesh_prim)
+    tokens, paths, used = [], [], set()
+    for name, deltas in zip(shapes.names, shapes.deltas):
+        token = _identifier(name, "shape")
+        while token in used:
+            token += "_"
+        used.add(token)
+        shape = UsdSkel.BlendShape.Define(stage, mesh_prim.GetPath().AppendChild(token))
+        moved = np.flatnonzero(np.any(deltas != 0, axis=1)).astype(np.int32)
+        if not len(moved):
+            moved = np.zeros(1, np.int32)
+        shape.CreateOffsetsAttr(Vt.Vec3fArray.FromNumpy(np.ascontiguousarray(deltas[moved], dtype=np.float32)))
+        shape.CreatePointIndicesAttr(Vt.IntArray.FromNumpy(moved))
+        tokens.append(token)
+        paths.append(shape.GetPath())
+    binding.CreateBlendShapesAttr(Vt.TokenArray(tokens))
+    binding.CreateBlendShapeTargetsRel().SetTargets(paths)
 
 
 class UsdExporter:

@@ -7,7 +7,8 @@ Run with the Python that has ``bpy`` (its own virtual environment)::
 ``FILE`` is a ``.glb``/``.gltf`` (``import_scene.gltf``) or ``.usd*`` (``wm.usd_import``).
 ``SPEC.json``: ``{"bone": NAME, "motion": 4x4 nested list}`` -- a rigid motion in Blender's world
 coordinates applied to the named bone (the bone's posed world matrix becomes
-``motion @ rest``). ``OUT.json`` receives, for the skinned mesh object: the armature's bone
+``motion @ rest``); optional ``"shape_keys": {NAME: value}`` set before the pose.
+``OUT.json`` receives, for the skinned mesh object: the armature's bone
 names, the vertex group names and per-vertex weights, and the evaluated vertex positions in
 world coordinates before and after the pose.
 """
@@ -60,6 +61,12 @@ def main(argv):
     pb = arm.pose.bones.get(spec["bone"])
     if pb is None:
         raise SystemExit(f"no bone named {spec['bone']}")
+    keys = mesh.data.shape_keys
+    key_names = [k.name for k in keys.key_blocks[1:]] if keys else []  # [0] is the basis
+    for name, value in spec.get("shape_keys", {}).items():
+        if name not in key_names:
+            raise SystemExit(f"no shape key named {name} (has {key_names})")
+        keys.key_blocks[name].value = value
     motion = Matrix(spec["motion"])
     aw = arm.matrix_world
     pb.matrix = aw.inverted() @ motion @ aw @ pb.bone.matrix_local
@@ -73,6 +80,7 @@ def main(argv):
                 "bones": [b.name for b in arm.data.bones],
                 "mesh": mesh.name,
                 "modifiers": modifiers,
+                "shape_keys": key_names,
                 "groups": names,
                 "weights": weights,
                 "rest": rest,

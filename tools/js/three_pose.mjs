@@ -3,7 +3,8 @@
 //   node three_pose.mjs NODE_MODULES FILE.glb POSE.json
 //
 // POSE.json: {"bones": {"<joint name>": {"translation": [x, y, z], "rotation": [x, y, z, w]}}}
-// (local transforms replacing the bone's own). Prints JSON: for each SkinnedMesh its name,
+// (local transforms replacing the bone's own), optionally "morphs": {"<target name>": influence}.
+// Prints JSON: for each SkinnedMesh its name,
 // bone count and names, rest positions and posed (skinned, world-space) positions.
 import { readFile } from "node:fs/promises";
 import path from "node:path";
@@ -55,12 +56,21 @@ for (const [name, t] of Object.entries(pose.bones || {})) {
   }
   if (!found) { console.error(`no bone named ${name}`); process.exit(3); }
 }
+for (const [name, value] of Object.entries(pose.morphs || {})) {
+  let found = false;
+  for (const m of meshes) {
+    const i = m.morphTargetDictionary ? m.morphTargetDictionary[name] : undefined;
+    if (i !== undefined) { m.morphTargetInfluences[i] = value; found = true; }
+  }
+  if (!found) { console.error(`no morph target named ${name}`); process.exit(3); }
+}
 gltf.scene.updateMatrixWorld(true);
 for (const m of meshes) m.skeleton.update();
 const result = meshes.map((m, i) => ({
   name: m.name,
   bones: m.skeleton.bones.length,
   boneNames: m.skeleton.bones.map((b) => b.name),
+  morphNames: Object.keys(m.morphTargetDictionary || {}),
   vertices: m.geometry.attributes.position.count,
   rest: rest[i],
   posed: skinned(m),
