@@ -34,6 +34,8 @@ log = logging.getLogger(__name__)
 #: What ``ingest`` writes beside the outputs: the report and the record of the inputs' hash.
 REPORT_SUFFIX = ".report.json"
 STAMP_SUFFIX = ".facerig-hash"
+#: The review page's suffix (``facerig.outputs.review.batch.REVIEW_SUFFIX``: the batch index links it).
+REVIEW_SUFFIX = ".review.html"
 PREVIEW_SUFFIX = ".png"
 
 STATUSES = ("ok", "skipped", "failed")
@@ -188,7 +190,7 @@ class RiggedFile:
 
     result: object
     reference: ResolvedReference
-    report: dict | None
+    report: dict
     written: tuple[Path, ...]
 
 
@@ -213,23 +215,28 @@ def _log_result(result) -> None:
     log.debug("options: %s", result.options)
 
 
-def _stage_rig(stage, result, outputs, report_path, report_extra, preview, animation, max_influences) -> dict | None:
-    """Write every output, the preview and the report into ``stage``; return the report."""
+def _stage_rig(stage, result, outputs, report_path, report_extra, files: dict, animation, max_influences) -> dict:
+    """Write every output, the preview, the report and the review page into ``stage``; return
+    the report (``files``: ``preview``, ``review`` paths and the ``reference`` object)."""
     from facerig.io.atomic import atomic_write, atomic_write_text
     from facerig.outputs.export import export_rig
     from facerig.report import build_report
 
     for out in outputs:
         export_rig(result, stage.path(out), max_influences=max_influences, animation=animation)
-    if preview is not None:
+    if files.get("preview") is not None:
         from facerig.outputs.preview import preview_rig
 
         picture = preview_rig(result)
-        atomic_write(stage.path(preview), lambda tmp: picture.save(tmp, format="PNG"))
-    if not report_path:
-        return None
+        atomic_write(stage.path(files["preview"]), lambda tmp: picture.save(tmp, format="PNG"))
     report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
-    atomic_write_text(stage.path(report_path), json.dumps(report, indent=1) + "\n")
+    if report_path:
+        atomic_write_text(stage.path(report_path), json.dumps(report, indent=1) + "\n")
+    if files.get("review") is not None:
+        from facerig.outputs.review import write_review
+
+        options = dict(report=report, reference=files["reference"], max_influences=max_influences, animation=animation)
+        write_review(result, stage.path(files["review"]), **options)
     return report
 
 
@@ -242,6 +249,7 @@ def rig_file(
     pin: dict | None = None,
     animation=None,
     preview=None,
+    review=None,
     also: Callable | None = None,
     **options,
 ) -> RiggedFile:
@@ -253,8 +261,9 @@ def rig_file(
         The mesh file (see :func:`facerig.load_mesh`), or a mesh already read.
     outputs : iterable of path-like
         The rigged face, one file per output; the suffix picks the format.
-    report, preview : path-like, optional
-        The rig report (JSON) and a preview picture (PNG).
+    report, preview, review : path-like, optional
+        The rig report (JSON), a preview picture (PNG) and the review page (HTML, see
+        :func:`facerig.outputs.review.write_review`).
     reference : str or path-like
         What :func:`resolve` takes (default ``"auto"``).
     pin : dict, optional
@@ -285,6 +294,10 @@ def rig_file(
 
     outputs = [Path(o) for o in outputs]
     check_outputs(outputs, preview)
+    if review is not None:
+        from facerig.outputs.review import check_page_path
+
+        check_page_path(review)
     given = isinstance(target, FaceMesh)
     mesh = target if given else load_mesh(target)
     log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
@@ -296,7 +309,8 @@ def rig_file(
     _log_result(result)
     extra = {"target_path": None if given else str(target), "reference_path": chosen.path}
     with StagedOutputs() as stage:
-        doc = _stage_rig(stage, result, outputs, report, extra, preview, motion, options.get("max_influences"))
+        files = {"preview": preview, "review": review, "reference": chosen.reference}
+        doc = _stage_rig(stage, result, outputs, report, extra, files, motion, options.get("max_influences"))
         rigged = RiggedFile(result, chosen, doc, ())
         if also is not None:
             also(stage, rigged)
@@ -330,6 +344,8 @@ class IngestResult:
         On failure, one line naming the file and the problem.
     report_path, stamp_path : Path or None
         ``<stem>.report.json`` and ``<stem>.facerig-hash`` beside the outputs.
+    review_path : Path or None
+        ``<stem>.review.html`` when a review page was asked for.
     inputs_hash : str or None
         The content hash of the inputs (mesh and every file it references, reference
         packages, options, formats, facerig's version).
@@ -347,6 +363,7 @@ class IngestResult:
     stamp_path: Path | None = None
     inputs_hash: str | None = None
     seconds: float = 0.0
+    review_path: Path | None = None
 
     @property
     def ok(self) -> bool:
@@ -379,10 +396,13 @@ def _check_call(path, out_dir, reference, formats, options) -> tuple[str, ...]:
     return formats
 
 
-def asset_record(path, reference, options: dict, formats, reference_info: dict | None = None) -> dict:
+def asset_record(
+    path, reference, options: dict, formats, reference_info: dict | None = None, review: bool = False
+) -> dict:
     """The inputs record of an asset (see :mod:`facerig.io.hashing`): its files, the reference
     packages it may be rigged from, the method options (as :class:`facerig.RigOptions` holds
-    them, so that a default given or left out is the same), the formats and facerig's version.
+    them, so that a default given or left out is the same), the formats, whether a review page
+    is written, and facerig's version.
 
     ``reference_info`` is :func:`reference_record` of ``reference`` when the caller has it
     already (a batch computes it once for all its assets).
@@ -403,6 +423,7 @@ def asset_record(path, reference, options: dict, formats, reference_info: dict |
         reference=reference_info if reference_info is not None else reference_record(reference),
         options=check_rig_options(options).as_dict(),
         formats=list(formats),
+        review=bool(review),
     )
 
 
@@ -430,16 +451,18 @@ def skipped_result(path, out_dir, formats, record: dict, t0: float | None = None
     except (OSError, ValueError):
         return None
     written = [stamp.parent / name for name in read_stamp(stamp)["outputs"]]
-    rig_files = (*outputs, *(p for p in written if p not in (*outputs, report_path)))
+    page = stamp.parent / f"{Path(path).stem}{REVIEW_SUFFIX}"
+    rig_files = (*outputs, *(p for p in written if p not in (*outputs, report_path, page)))
     warnings = tuple(report.get("warnings", ()))
     seconds = time.perf_counter() - t0
+    page = page if page in written else None
     return IngestResult(
-        Path(path), "skipped", rig_files, report, warnings, None, report_path, stamp, record["hash"], seconds
+        Path(path), "skipped", rig_files, report, warnings, None, report_path, stamp, record["hash"], seconds, page
     )
 
 
 def ingest(
-    path, out_dir, reference="auto", formats=("glb", "usdc"), *, resume: bool = False, **options
+    path, out_dir, reference="auto", formats=("glb", "usdc"), *, resume: bool = False, review: bool = False, **options
 ) -> IngestResult:
     """Rig the asset ``path`` into the folder ``out_dir``; never raises for a bad asset.
 
@@ -462,6 +485,9 @@ def ingest(
         When True, an asset whose inputs did not change since the outputs in ``out_dir`` were
         written (and whose outputs are still as written) is not rigged again: status
         ``"skipped"``.
+    review : bool
+        Also write ``<stem>.review.html``, the rig's review page
+        (:func:`facerig.outputs.review.write_review`).
     **options
         Method options of :func:`facerig.rig_face` (``resolution``, ``facing``, ``up``,
         ``max_influences``, ``framing``, ...).
@@ -485,9 +511,10 @@ def ingest(
     t0 = time.perf_counter()
     formats = _check_call(path, out_dir, reference, formats, options)
     outputs, report_path, stamp = output_paths(path, out_dir, formats)
+    page = Path(out_dir) / f"{Path(path).stem}{REVIEW_SUFFIX}" if review else None
     record = None
     try:
-        record = asset_record(path, reference, options, formats)
+        record = asset_record(path, reference, options, formats, review=review)
         skipped = skipped_result(path, out_dir, formats, record, t0) if resume else None
         if skipped is not None:
             return skipped
@@ -496,12 +523,13 @@ def ingest(
             outputs,
             report_path,
             reference=reference,
+            review=page,
             also=lambda stage, _: stage_stamp(stage, stamp, record),
             **options,
         )
     except Exception as exc:  # a bad asset, or a bug it triggers: that asset fails, the caller goes on
         return _failure(path, exc, stamp, t0, record and record["hash"])
-    extras = [p for p in rigged.written if p not in (*outputs, report_path, stamp)]  # a .gltf's .bin
+    extras = [p for p in rigged.written if p not in (*outputs, report_path, stamp, page)]  # a .gltf's .bin
     rig_files = tuple(p for p in [*outputs, *extras] if p in rigged.written)
     return IngestResult(
         Path(path),
@@ -514,4 +542,5 @@ def ingest(
         stamp,
         record["hash"],
         time.perf_counter() - t0,
+        page,
     )

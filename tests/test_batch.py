@@ -77,7 +77,11 @@ def test_the_output_mirrors_the_sources_and_the_summary_lists_every_asset(src, f
     assert r.returncode == 0, r.stderr
     stems = [s.rsplit(".", 1)[0] for s in SOURCES]
     assert files(dst) == sorted(
-        ["summary.json", *(f"{s}{ext}" for s in stems for ext in (".glb", ".usdc", ".report.json", ".facerig-hash"))]
+        [
+            "index.html",
+            "summary.json",
+            *(f"{s}{ext}" for s in stems for ext in (".glb", ".usdc", ".report.json", ".facerig-hash")),
+        ]
     )
     summary = summary_of(dst)
     assert summary["counts"] == {"total": 3, "ok": 3, "skipped": 0, "failed": 0}
@@ -98,7 +102,7 @@ def test_the_output_mirrors_the_sources_and_the_summary_lists_every_asset(src, f
     assert lines[3].split() == ["source", "status", "reference", "landmarks", "seconds", "error"]
     assert [line.split()[:2] for line in lines[4:7]] == [[s, "ok"] for s in SOURCES]
     assert lines[-2].startswith("3 assets: 3 ok, 0 skipped, 0 failed in ")
-    assert lines[-1] == f"summary: {dst}/summary.json"
+    assert lines[-1] == f"summary: {dst}/summary.json, index: {dst}/index.html"
 
 
 def test_a_bad_asset_fails_alone_with_one_line_and_exit_3(src, tmp_path):
@@ -118,7 +122,7 @@ def test_a_bad_asset_fails_alone_with_one_line_and_exit_3(src, tmp_path):
 
 def test_a_rerun_skips_what_did_not_change_and_force_redoes_all(src, first, tmp_path):
     dst = copy_of(first[0], tmp_path)
-    before = {name: (dst / name).stat().st_mtime_ns for name in files(dst) if not name.endswith("summary.json")}
+    before = {n: (dst / n).stat().st_mtime_ns for n in files(dst) if n not in ("summary.json", "index.html")}
     t0 = time.perf_counter()
     r = run("batch", src, "--out", dst, *FAST)
     rerun = time.perf_counter() - t0
@@ -325,3 +329,30 @@ def test_a_worker_process_that_dies_fails_its_asset_after_one_retry_and_the_batc
     assert "rigged again, each in a process of its own" in r.stderr  # the others were only unlucky
     visible = [p for p in dst.rglob("anna.*") if not any(x.startswith(".") for x in p.relative_to(dst).parts)]
     assert visible == []  # nothing of it but the hidden staging of the killed process
+
+
+def test_the_index_page_lists_every_asset_and_with_review_links_each_page(src, tmp_path):
+    from devkit.browser import browser, open_page
+
+    shutil.copytree(src, tmp_path / "src")
+    write_bad(tmp_path / "src" / "broken.obj")
+    dst = tmp_path / "rigged"
+    r = run("batch", tmp_path / "src", "--out", dst, *FAST, "--format", "glb", "--review")
+    assert r.returncode == 3, r.stderr
+    summary = summary_of(dst)
+    pages = {a["source"]: a["review"] for a in summary["assets"]}
+    assert pages == {**{s: f"{s.rsplit('.', 1)[0]}.review.html" for s in SOURCES}, "broken.obj": None}
+    assert all((dst / p).stat().st_size > 0 for p in pages.values() if p)
+    assert json.loads((dst / "carl.facerig-hash").read_text())["record"]["review"] is True
+    with browser() as b:
+        page, log = open_page(b, (dst / "index.html").as_uri())
+        rows = page.eval_on_selector_all("#assets tbody tr", "rs => rs.map(r => r.dataset.source)")
+        links = page.eval_on_selector_all("a.review", "as => as.map(a => a.getAttribute('href'))")
+        text = page.inner_text("#assets")
+        assert log.problems() == []
+    assert sorted(rows) == sorted([*SOURCES, "broken.obj"])  # every asset, the failed one too
+    assert sorted(links) == sorted(p for p in pages.values() if p)  # each rigged asset's page
+    assert "cannot read the mesh" in text
+    again = run("batch", tmp_path / "src", "--out", dst, *FAST, "--format", "glb", "--review")
+    assert statuses(summary_of(dst)) == {**dict.fromkeys(SOURCES, "skipped"), "broken.obj": "failed"}
+    assert {a["source"]: a["review"] for a in summary_of(dst)["assets"]} == pages and again.returncode == 3

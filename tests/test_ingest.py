@@ -45,6 +45,7 @@ def test_ingest_writes_the_formats_the_report_and_the_stamp(tmp_path, head):
     assert report["outputs"] == [str(out / "head.glb"), str(out / "head.usdc")]
     assert result.warnings == tuple(report["warnings"])
     stamp = json.loads((out / "head.facerig-hash").read_text())
+    assert result.review_path is None
     assert stamp["inputs"] == result.inputs_hash and sorted(stamp["outputs"]) == [
         "head.glb",
         "head.report.json",

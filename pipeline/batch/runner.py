@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import logging
 import os
@@ -11,7 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from facerig import __version__
-from facerig.batch.sources import OPTION_TYPES, Asset, collect_assets
+from facerig.batch.sources import Asset, collect_assets
 from facerig.batch.summary import SUMMARY_VERSION, asset_entry, counts_of
 from facerig.errors import InputError
 
@@ -45,10 +44,10 @@ class _Plan:
 def _check_options(options: dict) -> dict:
     from facerig.ingest import check_rig_options
 
-    unknown = sorted(set(options) - set(OPTION_TYPES))
-    if unknown:
-        raise InputError(f"unknown method options {unknown} (known: {', '.join(OPTION_TYPES)})")
-    check_rig_options(options)
+    try:
+        check_rig_options(options)
+    except TypeError as exc:  # an unknown name
+        raise InputError(str(exc)) from None
     return dict(options)
 
 
@@ -59,7 +58,7 @@ def _check_references(specs) -> dict:
     return {spec: reference_record(spec) for spec in dict.fromkeys(specs)}
 
 
-def _plan(assets, dst: Path, reference, formats, options, force: bool, records: dict, progress: Progress) -> _Plan:
+def _plan(assets, dst: Path, reference, formats, options, flags: dict, records: dict, progress: Progress) -> _Plan:
     from facerig.batch.schedulers import Job
     from facerig.ingest import asset_record, skipped_result
 
@@ -68,9 +67,9 @@ def _plan(assets, dst: Path, reference, formats, options, force: bool, records: 
         spec = asset.reference or reference
         opts = {**options, **dict(asset.options)}
         skipped = None
-        if not force:
+        if not flags["force"]:
             try:
-                record = asset_record(asset.path, spec, opts, formats, records[spec])
+                record = asset_record(asset.path, spec, opts, formats, records[spec], flags["review"])
             except OSError:  # unreadable: rigging it says so
                 record = None
             skipped = record and skipped_result(asset.path, asset.out_dir(dst), formats, record)
@@ -78,26 +77,20 @@ def _plan(assets, dst: Path, reference, formats, options, force: bool, records: 
             entries[i] = asset_entry(asset, skipped, dst)
         else:
             out_dir = str(asset.out_dir(dst))
-            jobs.append(Job(i, str(asset.path), out_dir, spec, tuple(formats), tuple(sorted(opts.items()))))
+            options_items = tuple(sorted(opts.items()))
+            jobs.append(Job(i, str(asset.path), out_dir, spec, tuple(formats), options_items, flags["review"]))
     progress.planned(len(assets), len(entries))
     for i in sorted(entries):
         progress.finished(entries[i])
     return _Plan(assets, entries, jobs)
 
 
-def write_index(summary: dict, dst: Path) -> Path | None:
-    """``DST/index.html``: the review page of the batch, when this installation has it.
-
-    The page is written by :func:`facerig.outputs.review.write_batch_index`; without that
-    module there is no page (and None is returned).
-    """
-    if importlib.util.find_spec("facerig.outputs.review") is None:
-        return None
+def write_index(summary: dict, dst: Path) -> Path:
+    """``DST/index.html``: every asset of the batch, sortable, linking to each asset's review page
+    when it has one (:func:`facerig.outputs.review.write_batch_index`)."""
     from facerig.outputs.review import write_batch_index
 
-    out = dst / INDEX_NAME
-    write_batch_index(summary, out)
-    return out
+    return write_batch_index(summary, dst / INDEX_NAME)
 
 
 def _write_summary(summary: dict, dst: Path) -> Path:
@@ -132,6 +125,7 @@ def run_batch(
     workers: int = 1,
     scheduler: str | None = None,
     force: bool = False,
+    review: bool = False,
     options: dict | None = None,
     progress: Progress | None = None,
 ) -> dict:
@@ -156,6 +150,9 @@ def run_batch(
         Where to rig (see :mod:`facerig.batch.schedulers`).
     force : bool
         Rig every asset again, even the unchanged ones.
+    review : bool
+        Also write each asset's review page (``<stem>.review.html``), linked from
+        ``out/index.html``.
     options : dict, optional
         Method options for every asset (a JSON manifest's own options win).
     progress : Progress, optional
@@ -186,7 +183,8 @@ def run_batch(
     records = _check_references(a.reference or reference for a in assets)
     with engine:
         _make_destination(dst)
-        plan = _plan(assets, dst, reference, formats, options, force, records, progress)
+        flags = {"force": bool(force), "review": bool(review)}
+        plan = _plan(assets, dst, reference, formats, options, flags, records, progress)
         entries = dict(plan.entries)
         started = (lambda job: progress.started(assets[job.index])) if plan.jobs else None
         for job, result in engine.run(plan.jobs, started):
@@ -204,6 +202,7 @@ def run_batch(
         "scheduler": engine.name,
         "workers": engine.workers,
         "force": bool(force),
+        "review": bool(review),
         "counts": counts_of(ordered),
         "seconds": round(time.perf_counter() - t0, 3),
         "assets": ordered,

@@ -46,6 +46,7 @@ class Job:
     reference: str
     formats: tuple
     options: tuple = ()  # (name, value), sorted
+    review: bool = False
 
 
 def run_job(job: Job):
@@ -53,7 +54,7 @@ def run_job(job: Job):
     from facerig.ingest import ingest
 
     try:
-        return ingest(job.path, job.out_dir, job.reference, job.formats, **dict(job.options))
+        return ingest(job.path, job.out_dir, job.reference, job.formats, review=job.review, **dict(job.options))
     except Exception as exc:  # the worker sees other references or options than the batch checked
         return _died(job, " ".join(f"{exc.__class__.__name__}: {exc}".split()))
 

@@ -34,6 +34,8 @@ OPTION_TYPES = {
     "sequence": str,
     "rbf_smoothing": (int, float),
     "fp_transfer": str,
+    "shapes": (str, list),
+    "shape_method": str,
 }
 
 
@@ -111,9 +113,9 @@ def _check_entry_options(entry: dict, where: str, path: Path) -> tuple:
             continue
         kind = OPTION_TYPES[name]
         if isinstance(value, bool) or not isinstance(value, kind):
-            what = {int: "whole number", str: "string"}.get(kind, "number")
+            what = {int: "whole number", str: "string", (str, list): "name or a list of names"}.get(kind, "number")
             raise InputError(f"{where}: option {name!r} must be a {what}, not {value!r}", path)
-        options.append((name, value))
+        options.append((name, tuple(value) if isinstance(value, list) else value))
     try:
         check_rig_options(dict(options))
     except InputError as exc:

@@ -22,8 +22,9 @@ may be added):
     reference's diagonal); null when it failed.
 ``warnings``
     The rig's warnings.
-``outputs``, ``report``
-    The rigged files and the report, relative to DST.
+``outputs``, ``report``, ``review``
+    The rigged files, the report and the review page (null without ``--review``), relative to
+    DST.
 ``seconds``
     Time spent on the asset.
 """
@@ -80,6 +81,7 @@ def asset_entry(asset, result, dst) -> dict:
         "warnings": list(result.warnings),
         "outputs": [_relative(p, dst) for p in result.outputs],
         "report": _relative(result.report_path, dst) if report and result.report_path else None,
+        "review": _relative(result.review_path, dst) if report and result.review_path else None,
         "seconds": round(float(result.seconds), 3),
     }
 

@@ -100,7 +100,7 @@ def _rig_warnings_in_the_lines(args):
 
 
 def cmd_batch(args) -> int:
-    from facerig.batch.runner import SUMMARY_NAME, run_batch
+    from facerig.batch.runner import INDEX_NAME, SUMMARY_NAME, run_batch
     from facerig.batch.summary import exit_code, table_lines
     from facerig.cli.main import _rig_kwargs
 
@@ -115,13 +115,14 @@ def cmd_batch(args) -> int:
                 workers=args.workers,
                 scheduler=args.scheduler,
                 force=args.force,
+                review=args.review,
                 options=_rig_kwargs(args),
                 progress=progress,
             )
     finally:
         progress.close()
     dst = summary["destination"]
-    say(args, *table_lines(summary), f"summary: {dst}/{SUMMARY_NAME}")
+    say(args, *table_lines(summary), f"summary: {dst}/{SUMMARY_NAME}, index: {dst}/{INDEX_NAME}")
     return exit_code(summary)
 
 
@@ -159,5 +160,10 @@ def register(sub) -> None:
         "scheduler at HOST:PORT (pip install 'facerig[dask]'; the workers must see SRC and DST at the same paths)",
     )
     p.add_argument("--force", action="store_true", help="rig every asset again, even the unchanged ones")
+    p.add_argument(
+        "--review",
+        action="store_true",
+        help="also write each asset's review page (<stem>.review.html, a 3D viewer), linked from DST/index.html",
+    )
     _add_rig_options(p)
     p.set_defaults(func=cmd_batch)

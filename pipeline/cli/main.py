@@ -22,7 +22,7 @@ import traceback
 from pathlib import Path
 
 from facerig import __version__
-from facerig.cli import batch, references, validate
+from facerig.cli import batch, references, review, validate
 from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
 from facerig.errors import FacerigError, InputError
 
@@ -73,6 +73,18 @@ def _add_rig_options(p: CommandParser) -> None:
         metavar="SPEC",
         help="descriptor sequence, e.g. 'gaussian:0.1,laplacian_gaussian:0.03' (default: the built-in one)",
     )
+    g.add_argument(
+        "--shapes",
+        default="all",
+        metavar="all|none|LIST",
+        help="expression shapes to transfer: all (default), none, or names such as jawOpen,eyeBlinkLeft",
+    )
+    g.add_argument(
+        "--shape-method",
+        choices=("deformation", "copy"),
+        default="deformation",
+        help="deformation transfer (default) or plain barycentric delta copy",
+    )
 
 
 def _rig_kwargs(args) -> dict:
@@ -86,6 +98,8 @@ def _rig_kwargs(args) -> dict:
         framing=args.framing,
         projection=args.projection,
         weight_method=args.weight_method,
+        shapes=args.shapes,
+        shape_method=args.shape_method,
     )
     if args.sequence:
         kw["sequence"] = args.sequence
@@ -95,8 +109,8 @@ def _rig_kwargs(args) -> dict:
 def cmd_rig(args) -> int:
     from facerig.ingest import rig_file
 
-    if not args.report and not args.out:
-        raise InputError("nothing to write: give --report FILE and/or --out FILE")
+    if not args.report and not args.out and not args.review:
+        raise InputError("nothing to write: give --report FILE, --out FILE and/or --review PAGE.html")
     if args.animation and not args.out:
         raise InputError("an animation is written into the --out files: give at least one --out", args.animation)
     pin = references.read_feature_points(args.pin) if args.pin else None
@@ -108,6 +122,7 @@ def cmd_rig(args) -> int:
         pin=pin,
         animation=args.animation,
         preview=args.preview,
+        review=args.review,
         **_rig_kwargs(args),
     )
     result = rigged.result
@@ -133,7 +148,13 @@ def cmd_demo(args) -> int:
     )
     outputs = [out / f"face{s}" for s in (".glb", ".usda", ".usdc") if s in known_suffixes()]
     rigged = rig_file(
-        target, outputs, out / "report.json", reference=args.reference, preview=out / "preview.png", **_rig_kwargs(args)
+        target,
+        outputs,
+        out / "report.json",
+        reference=args.reference,
+        preview=out / "preview.png",
+        review=out / "review.html",
+        **_rig_kwargs(args),
     )
     result = rigged.result
     say(
@@ -141,7 +162,7 @@ def cmd_demo(args) -> int:
         f"facerig demo: rigged the built-in sample face ({target.n_vertices} vertices) from reference "
         f"'{rigged.reference.reference.name}' in {time.perf_counter() - t0:.2f} s",
         f"  {len(result.landmarks)} landmarks, {len(result.feature_points)} feature points, {result.n_joints} joints",
-        *(f"  wrote {o}" for o in [*outputs, out / "preview.png", out / "report.json"]),
+        *(f"  wrote {o}" for o in [*outputs, out / "preview.png", out / "report.json", out / "review.html"]),
     )
     return 0
 
@@ -173,6 +194,9 @@ def _register_rig(sub) -> None:
     )
     p.add_argument(
         "--preview", metavar="FILE", help="write a preview picture (PNG: front and side, feature points and weights)"
+    )
+    p.add_argument(
+        "--review", metavar="PAGE.html", help="write the rig's review page (one HTML file: 3D viewer, report)"
     )
     _add_rig_options(p)
     p.set_defaults(func=cmd_rig)
@@ -213,6 +237,7 @@ def build_parser() -> CommandParser:
     references.register(sub)
     validate.register(sub)
     batch.register(sub)
+    review.register(sub)
     return parser
 
 

@@ -17,6 +17,19 @@ import pygltflib
 
 from facerig.errors import InputError
 
+
+def conversion_matrix(up: str, meters_per_unit: float) -> np.ndarray:
+    """``(4, 4)`` column-vector matrix from a rig's coordinates to glTF's (+Y up, metres): the
+    conversion facerig's glTF exporter applies, and that readers of its files undo."""
+    m = np.eye(4)
+    if up == "+z":  # (x, y, z) -> (x, z, -y): a -90 degree turn about x
+        m[:3, :3] = [[1, 0, 0], [0, 0, 1], [0, -1, 0]]
+    elif up != "+y":
+        raise InputError(f"glTF output is written from a +y or +z up rig; this rig's up axis is {up}")
+    m[:3, :3] *= float(meters_per_unit)
+    return m
+
+
 #: numpy type of each accessor component type.
 COMPONENT_DTYPES = {
     pygltflib.BYTE: np.dtype(np.int8),
