@@ -37,6 +37,18 @@ def rig_outputs(dst):
     }
 
 
+def without_timings(report: dict) -> dict:
+    """A report without what depends on the clock or on where it was written: ``timings``,
+    ``outputs`` and any ``*_seconds`` field."""
+
+    def strip(value):
+        if isinstance(value, dict):
+            return {k: strip(v) for k, v in value.items() if not k.endswith("seconds")}
+        return [strip(v) for v in value] if isinstance(value, list) else value
+
+    return strip({k: v for k, v in report.items() if k not in ("timings", "outputs")})
+
+
 @pytest.fixture(scope="module")
 def src(tmp_path_factory):
     folder = tmp_path_factory.mktemp("src")
@@ -70,9 +82,7 @@ def test_a_batch_on_a_dask_cluster_writes_the_same_bytes_as_one_process(src, ser
     assert rig_outputs(dst) == rig_outputs(serial) and len(rig_outputs(dst)) == 2 * len(SOURCES)
     for source in SOURCES:  # the reports too, but for where they were written and how long it took
         stem = source.rsplit(".", 1)[0]
-        here, there = (json.loads((d / f"{stem}.report.json").read_text()) for d in (dst, serial))
-        for report in (here, there):
-            del report["timings"], report["outputs"]
+        here, there = (without_timings(json.loads((d / f"{stem}.report.json").read_text())) for d in (dst, serial))
         assert here == there
     again = batch(src, "--out", dst, *FAST, "--scheduler", cluster.address)  # nothing changed: nothing sent
     assert again.returncode == 0 and {a["status"] for a in summary_of(dst)["assets"]} == {"skipped"}
