@@ -1,6 +1,10 @@
-"""Finding the external clients the exporter tests run (Node packages, Blender's bpy).
+"""What a test needs from outside the repository, found or else skipped -- or, in CI, failed.
 
-Outside CI a missing client skips the test with the reason; in CI (``CI=true``) it fails.
+Every test that needs a dataset (the ICT Face Model, the real meshes of ``../shared``), the
+anny wheel or an outside client (Node and its npm packages, Blender's bpy) asks for it here.
+Locally a missing one skips the test with the reason (``pytest -rs`` lists them); in CI
+(``CI=true``, which ``.ci/run`` exports) it fails the test with the same reason, because CI
+installs everything and a skip there would hide a test that never ran.
 """
 
 from __future__ import annotations
@@ -14,19 +18,51 @@ import pytest
 from facerig.outputs.validate import node_modules_dir
 
 REPO = Path(__file__).resolve().parents[1]
-IN_CI = os.environ.get("CI", "").lower() == "true"
+
+
+def in_ci() -> bool:
+    """True when ``$CI`` says so (``true``, ``1`` or ``yes``, in any case)."""
+    return os.environ.get("CI", "").strip().lower() in ("true", "1", "yes")
 
 
 def require(ok: bool, reason: str) -> None:
+    """Skip the calling test with ``reason`` unless ``ok``; in CI, fail it instead."""
     if ok:
         return
-    if IN_CI:
-        pytest.fail(f"{reason} (CI must run every client: see .ci/clients.sh)")
+    if in_ci():
+        pytest.fail(f"{reason} -- CI installs everything the suite uses, so this is a failure (CI=true)", pytrace=False)
     pytest.skip(reason)
 
 
+def shared_file(*parts: str) -> Path:
+    """A file of the shared data folder (``../shared`` beside the clone, or ``$FACERIG_SHARED``)."""
+    from devkit.datasets import shared_dir
+
+    path = shared_dir(__file__).joinpath(*parts)
+    require(path.is_file(), f"{path} not found (the shared data sits beside the clone, or set FACERIG_SHARED)")
+    return path
+
+
+def ict_model_file() -> Path:
+    """The ICT Face Model npz of the shared data."""
+    from devkit.datasets import ICT_FILE
+
+    return shared_file("data", "ict-facekit", ICT_FILE)
+
+
+def anny_wheel_path() -> Path:
+    """The anny 0.6.2 wheel: the clone's ``.cache/anny/`` first (the tests may import an
+    installed copy of the package), else ``$FACERIG_ANNY_WHEEL``."""
+    from devkit.makehuman import WHEEL_NAME, default_wheel_path
+
+    local = REPO / ".cache" / "anny" / WHEEL_NAME
+    path = local if local.is_file() and not os.environ.get("FACERIG_ANNY_WHEEL") else default_wheel_path()
+    require(path is not None and Path(path).is_file(), "anny 0.6.2 wheel not in .cache/anny/ (run `bash .ci/anny.sh`)")
+    return Path(path)
+
+
 def node_modules() -> Path:
-    """The npm folder with gltf-validator and three (skips/fails when missing)."""
+    """The npm folder with gltf-validator and three."""
     nm = node_modules_dir()
     require(shutil.which("node") is not None, "node is not on PATH")
     require(

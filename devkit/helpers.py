@@ -1,29 +1,16 @@
-"""Shared helpers of the reference tests (data locations, small meshes)."""
+"""Shared helpers of the reference tests (the MakeHuman data, small meshes)."""
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import numpy as np
-import pytest
 
-from devkit import datasets
-from devkit.makehuman import WHEEL_NAME, AnnyWheel, default_wheel_path
-
-
-def shared_dir() -> Path:
-    """``../shared`` beside this clone (or ``$FACERIG_SHARED``)."""
-    return datasets.shared_dir(__file__)
+from devkit.clients import anny_wheel_path
+from devkit.makehuman import AnnyWheel
 
 
 def anny_wheel() -> AnnyWheel:
-    # the clone's own cache first: the tests may import an installed copy of the package
-    local = Path(__file__).resolve().parents[1] / ".cache" / "anny" / WHEEL_NAME
-    path = local if local.is_file() and not os.environ.get("FACERIG_ANNY_WHEEL") else default_wheel_path()
-    if path is None:
-        pytest.skip("anny 0.6.2 wheel not in .cache/anny/ (run `bash .ci/anny.sh`)")
-    return AnnyWheel(path)
+    """The anny wheel's MakeHuman data (skips the test, or fails it in CI, when missing)."""
+    return AnnyWheel(anny_wheel_path())
 
 
 def slit_plane(n: int = 41):

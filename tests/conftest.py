@@ -5,7 +5,8 @@ from pathlib import Path
 
 import pytest
 
-from devkit.datasets import ict_model, ict_model_path
+from devkit.clients import ict_model_file
+from devkit.datasets import ict_model
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -17,8 +18,5 @@ if "FACERIG_NODE_MODULES" not in os.environ and _NODE_MODULES.is_dir():
 
 @pytest.fixture(scope="session")
 def model():
-    """The ICT Face Model arrays (skips when the model is not beside the checkout)."""
-    path = ict_model_path(__file__)  # ../shared beside the checkout, or $FACERIG_SHARED
-    if not path.is_file():
-        pytest.skip(f"ICT Face Model not available at {path} (set FACERIG_SHARED)")
-    return ict_model(path)
+    """The ICT Face Model arrays (../shared beside the checkout, or $FACERIG_SHARED)."""
+    return ict_model(ict_model_file())

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from devkit.helpers import anny_wheel, shared_dir
+from devkit.clients import shared_file
+from devkit.helpers import anny_wheel
 from devkit.procedural import procedural_reference
 from facerig.method.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
 from facerig.method.register import feature_point_agreement, register
@@ -66,9 +67,7 @@ def test_cartoon_whose_lips_protrude_past_its_nose_is_rigged_on_its_face(seed):
 def test_ogre_head_is_rigged_on_its_face_not_around_its_lips(reference):
     # the ogre's lips protrude past its nose (z 4.09 against 3.98): its nose tip is at y = 28.2,
     # its lips at y = 26.3 (head about 8 units tall; checked by eye on the preview)
-    path = shared_dir() / "data" / "faces" / "ogre_head.obj"
-    if not path.is_file():
-        pytest.skip(f"{path} not found (the shared sample meshes sit beside the clone, or set FACERIG_SHARED)")
+    path = shared_file("data", "faces", "ogre_head.obj")
     from facerig.method.load import load_mesh
 
     ref, _ = resolve_reference(reference)

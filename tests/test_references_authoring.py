@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from devkit.helpers import anny_wheel, shared_dir, slit_plane
+from devkit.clients import ict_model_file
+from devkit.helpers import anny_wheel, slit_plane
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
@@ -147,9 +148,7 @@ def test_author_errors():
 
 
 def test_biharmonic_beats_baseline_on_ict_expressions():
-    path = shared_dir() / "data" / "ict-facekit" / "ict_face_model.npz"
-    if not path.is_file():
-        pytest.skip(f"ICT Face Model not found at {path}")
+    path = ict_model_file()
     from benchmarks.authoring import ict_narrow_face, reproduction
 
     mesh, fp, names, deltas = ict_narrow_face(path)
