@@ -15,13 +15,15 @@ USD (``.usda``, ``.usdc``, ``.usdz``; :mod:`facerig.outputs.validate.usd`)
 
 glTF (``.glb``, ``.gltf``; :mod:`facerig.outputs.validate.gltf`)
     * the Khronos glTF-Validator (npm package ``gltf-validator``, run by Node; found as
-      :func:`~facerig.outputs.validate.khronos.node_modules_dir` says); skipped with the reason
-      when Node or the package is missing;
+      :func:`~facerig.outputs.validate.khronos.node_modules_candidates` says); when Node or the
+      package is missing it is skipped with the reason, and the summary's first line says the
+      file was NOT checked by it (``strict=True``: a failure);
     * facerig's own checks: weights sum to 1 and are non-negative, joint indices in range and
       not repeated in one vertex, POSITION min/max equal to the data, the skinned mesh node
       carries no transform, one inverse-bind matrix per joint.
 
-A report is ``ok`` when nothing failed: errors and warnings both count.
+A report is ``ok`` when nothing failed: errors and warnings both count. With ``strict=True``
+a validator that could not run is a failure too.
 """
 
 from __future__ import annotations
@@ -34,10 +36,11 @@ import numpy as np
 
 from facerig.errors import InputError
 from facerig.io.gltf import read_gltf
-from facerig.outputs.validate.khronos import js_script, node_modules_dir, run_gltf_validator
+from facerig.outputs.validate.khronos import NOT_CHECKED, js_script, node_modules_dir, run_gltf_validator
 
 __all__ = [
     "GLTF_SUFFIXES",
+    "KHRONOS",
     "USD_SUFFIXES",
     "WEIGHT_SUM_TOLERANCE",
     "ValidationReport",
@@ -53,6 +56,8 @@ USD_SUFFIXES = (".usda", ".usdc", ".usdz", ".usd")
 GLTF_SUFFIXES = (".glb", ".gltf")
 #: Largest allowed distance of a weight sum from 1.
 WEIGHT_SUM_TOLERANCE = 1e-5
+#: The name under which the Khronos glTF-Validator is listed in ``validators`` or ``skipped``.
+KHRONOS = "Khronos glTF-Validator"
 
 
 @dataclass
@@ -72,6 +77,8 @@ class ValidationReport:
         Both make the file invalid.
     measures : dict
         Numbers the checks measured (e.g. the skinning difference).
+    strict : bool
+        Whether a skipped validator counts as a failure (it is then also listed in ``errors``).
     """
 
     path: str
@@ -81,6 +88,7 @@ class ValidationReport:
     errors: list = field(default_factory=list)
     warnings: list = field(default_factory=list)
     measures: dict = field(default_factory=dict)
+    strict: bool = False
 
     @property
     def ok(self) -> bool:
@@ -92,9 +100,14 @@ class ValidationReport:
         return d
 
     def summary(self) -> str:
-        lines = [f"{self.path}: {'valid' if self.ok else 'INVALID'} ({self.format})"]
+        head = f"{self.path}: {'valid' if self.ok else 'INVALID'} ({self.format})"
+        if KHRONOS in self.skipped:  # said first, where nobody reads past it
+            head += f", {NOT_CHECKED}"
+        lines = [head]
+        if KHRONOS in self.skipped:
+            lines.append(f"  {NOT_CHECKED}: {self.skipped[KHRONOS]}")
         lines += [f"  ran: {v}" for v in self.validators]
-        lines += [f"  skipped: {k} ({why})" for k, why in self.skipped.items()]
+        lines += [f"  skipped: {k} ({why})" for k, why in self.skipped.items() if k != KHRONOS]
         lines += [f"  error: {e}" for e in self.errors]
         lines += [f"  warning: {w}" for w in self.warnings]
         lines += [f"  {k}: {v}" for k, v in self.measures.items()]
@@ -102,7 +115,12 @@ class ValidationReport:
 
 
 def validate_file(
-    path: str | os.PathLike, *, tolerance: float = 1e-5, seed: int = 0, node_modules: str | os.PathLike | None = None
+    path: str | os.PathLike,
+    *,
+    tolerance: float = 1e-5,
+    seed: int = 0,
+    node_modules: str | os.PathLike | None = None,
+    strict: bool = False,
 ) -> ValidationReport:
     """Validate an exported rig (see the module notes for what runs).
 
@@ -116,6 +134,9 @@ def validate_file(
         Seed of the random pose of the skinning check.
     node_modules : path-like, optional
         Folder holding the ``gltf-validator`` npm package.
+    strict : bool
+        A validator that could not run (the Khronos glTF-Validator without Node or its npm
+        package) makes the file invalid, instead of being listed as skipped only.
 
     Raises
     ------
@@ -130,14 +151,20 @@ def validate_file(
         # the format modules import the report and the checks from here: imported when used
         from facerig.outputs.validate.usd import validate_usd
 
-        return validate_usd(path, tolerance, seed)
-    if suffix in GLTF_SUFFIXES:
+        rep = validate_usd(path, tolerance, seed)
+    elif suffix in GLTF_SUFFIXES:
         from facerig.outputs.validate.gltf import validate_gltf
 
-        return validate_gltf(path, node_modules)
-    raise InputError(
-        f"cannot validate '{suffix or '(no suffix)'}' files (known: {', '.join(USD_SUFFIXES + GLTF_SUFFIXES)})", path
-    )
+        rep = validate_gltf(path, node_modules)
+    else:
+        raise InputError(
+            f"cannot validate '{suffix or '(no suffix)'}' files (known: {', '.join(USD_SUFFIXES + GLTF_SUFFIXES)})",
+            path,
+        )
+    if strict:
+        rep.strict = True
+        rep.errors.extend(f"{name} did not run (strict)" for name in rep.skipped)
+    return rep
 
 
 def check_influences(joint_indices: np.ndarray, weights: np.ndarray, n_joints: int) -> list[str]:

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from facerig.io.gltf import GltfAsset, read_gltf
-from facerig.outputs.validate import ValidationReport, check_influences
+from facerig.outputs.validate import KHRONOS, ValidationReport, check_influences
 from facerig.outputs.validate.khronos import run_gltf_validator
 
 
@@ -30,12 +30,12 @@ def khronos_checks(path: Path, rep: ValidationReport, node_modules=None) -> None
     try:
         (report,) = run_gltf_validator([path], node_modules)
     except FileNotFoundError as exc:
-        rep.skipped["Khronos glTF-Validator"] = str(exc)
+        rep.skipped[KHRONOS] = str(exc)
         return
     if "error" in report:
         rep.errors.append(f"glTF-Validator could not read the file: {report['error']}")
         return
-    rep.validators.append(f"Khronos glTF-Validator {report.get('validatorVersion', '?')}")
+    rep.validators.append(f"{KHRONOS} {report.get('validatorVersion', '?')}")
     issues = report["issues"]
     for m in issues["messages"]:
         text = f"glTF-Validator {m['code']}: {m['message']} ({m.get('pointer', '')})"
