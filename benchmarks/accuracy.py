@@ -17,13 +17,18 @@ baseline that only maps the reference's bounding box onto the target's. A self-t
 (each reference onto re-meshed, scaled copies of itself) gives the method's noise floor, and a
 speed line the per-stage times of a 25k-triangle target.
 
+Two target sets are measured, each of its own seed: the one the method's defaults were tuned
+on (seed 0) and one that no tuning has looked at (:data:`benchmarks.common.HELD_OUT_SEED`);
+both are reported side by side. A run that fails (an error instead of a rig) stays in the
+means: it counts as the bounding-box baseline of its target (what no registration at all
+gives), and the ``failed`` column says how many there were.
+
 Usage::
 
-    python benchmarks/accuracy.py                     # 24 targets, 512^2, JSON in benchmarks/results/
-    python benchmarks/accuracy.py --quick             # 8 targets, one speed run
-    python benchmarks/accuracy.py --targets 40 --seed 3 --resolution 384 --json out.json
+    python benchmarks/accuracy.py --reference human   # the README's table: JSON in benchmarks/results/
+    python benchmarks/accuracy.py --quick             # 8 targets of each seed, one speed run
+    python benchmarks/accuracy.py --targets 40 --seeds 3 --resolution 384 --json out.json
     python benchmarks/accuracy.py --set fp_transfer=rbf2d --set rbf_smoothing=0.01   # rig_face options
-    python benchmarks/accuracy.py --reference human   # also from a built-in reference package
 
 Needs the ICT Face Model (``../shared/data/ict-facekit`` beside the checkout, or
 ``$FACERIG_SHARED``). Prints tables and writes a JSON file; it asserts nothing.
@@ -33,7 +38,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import statistics
 import sys
 import time
@@ -46,11 +50,11 @@ import numpy as np
 # the checkout's own code)
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from benchmarks.common import HELD_OUT_SEED, TUNING_SEED, seed_role, write_result  # noqa: E402
 from devkit.datasets import ict_face, ict_model, ict_model_path, ict_reference  # noqa: E402
 from devkit.remesh import remesh  # noqa: E402
 from facerig.conventions import FP_NAMES  # noqa: E402
 from facerig.errors import InputError  # noqa: E402
-from facerig.io.atomic import atomic_write_text  # noqa: E402
 from facerig.mesh import FaceMesh  # noqa: E402
 
 #: The paper's best face (Fig. 3e): sum of the 20 FP errors over the bounding-box diagonal.
@@ -164,7 +168,7 @@ def run_one(rig, target: Target, reference, resolution: int) -> dict:
     """Rig one target from one reference and measure it (a failure is recorded, not raised)."""
     row = {"target": target.index, "reference": reference.name, "combination": None}
     base = fp_errors(bbox_baseline(target.mesh, reference), target.truth, target.mesh.diagonal, target.scale)
-    row["baseline_metric"] = base["metric"]
+    row["baseline"] = {k: base[k] for k in ("metric", "mean_pct", "mean_cm", "fp_pct", "fp_cm")}
     t0 = time.perf_counter()
     try:
         result = rig(target.mesh, reference, resolution=resolution)
@@ -184,32 +188,50 @@ def _mean(xs):
     return float(np.mean(xs)) if xs else None
 
 
+def _counted(row: dict, key: str):
+    """A run's ``key``; a failed run counts with its target's bounding-box baseline value."""
+    return row["baseline"][key] if "error" in row else row[key]
+
+
 def summarize(rows: list[dict], targets: dict) -> dict:
-    """Means, worst target, per-FP means and per-stage times of a list of runs."""
+    """Means (failed runs counted as the bounding-box baseline), worst target, per-FP means and
+    per-stage times of a list of runs."""
     ok = [r for r in rows if "error" not in r]
     out = {"runs": len(rows), "failed": len(rows) - len(ok)}
-    if not ok:
+    if not rows:
         return out
-    worst = max(ok, key=lambda r: r["metric"])
+    metric = [_counted(r, "metric") for r in rows]
+    worst = rows[int(np.argmax(metric))]
     stages = sorted({s for r in ok for s in r["timings"]})
     out.update(
-        metric_mean=_mean([r["metric"] for r in ok]),
-        metric_median=float(np.median([r["metric"] for r in ok])),
-        metric_max=worst["metric"],
-        baseline_metric_mean=_mean([r["baseline_metric"] for r in rows]),
+        metric_mean=_mean(metric),
+        metric_mean_of_rigged=_mean([r["metric"] for r in ok]),
+        metric_median=float(np.median(metric)),
+        metric_max=float(max(metric)),
+        baseline_metric_mean=_mean([r["baseline"]["metric"] for r in rows]),
         worst_target=worst["target"],
         worst_target_crop=targets[worst["target"]].crop,
-        mean_pct=_mean([r["mean_pct"] for r in ok]),
-        worst_pct=max(r["worst_pct"] for r in ok),
-        mean_cm=_mean([r["mean_cm"] for r in ok]),
-        worst_cm=max(r["worst_cm"] for r in ok),
+        mean_pct=_mean([_counted(r, "mean_pct") for r in rows]),
+        worst_pct=max(r["worst_pct"] for r in ok) if ok else None,
+        mean_cm=_mean([_counted(r, "mean_cm") for r in rows]),
+        worst_cm=max(r["worst_cm"] for r in ok) if ok else None,
         landmarks_mean=_mean([r["landmarks"] for r in ok]),
         seconds_mean=_mean([r["seconds"] for r in ok]),
-        fp_pct={n: _mean([r["fp_pct"][n] for r in ok]) for n in FP_NAMES},
-        fp_cm={n: _mean([r["fp_cm"][n] for r in ok]) for n in FP_NAMES},
+        fp_pct={n: _mean([_counted(r, "fp_pct")[n] for r in rows]) for n in FP_NAMES},
         stages={s: _mean([r["timings"].get(s) for r in ok]) for s in stages},
-        beats_paper=bool(len(ok) == len(rows) and _mean([r["metric"] for r in ok]) < PAPER_BEST),
+        beats_paper=bool(_mean(metric) < PAPER_BEST),
     )
+    return out
+
+
+#: What each run keeps in the JSON (the per-FP errors and stage times are in the summaries).
+RUN_FIELDS = ("target", "reference", "combination", "metric", "mean_pct", "worst_pct", "worst_fp", "mean_cm")
+RUN_FIELDS += ("landmarks", "seconds", "warnings", "error")
+
+
+def compact_run(row: dict) -> dict:
+    out = {k: row[k] for k in RUN_FIELDS if k in row}
+    out["baseline_metric"] = row["baseline"]["metric"]
     return out
 
 
@@ -240,7 +262,8 @@ def self_transfer(rig, references: dict, seed: int, resolution: int) -> list[dic
                 "seconds": time.perf_counter() - t0,
                 "landmarks": len(result.landmarks),
             }
-            row.update(fp_errors(result.feature_points, truth, mesh.diagonal, scale))
+            errors = fp_errors(result.feature_points, truth, mesh.diagonal, scale)
+            row.update({k: v for k, v in errors.items() if k not in ("fp_pct", "fp_cm")})
             rows.append(row)
     return rows
 
@@ -303,7 +326,7 @@ def print_targets(rows, targets):
         print(
             f"{t.index:>3} {ref:>7} {t.crop:>6} {t.mesh.n_triangles:>6} {t.scale:>8.3g} {expr:<22} "
             f"{r['metric']:>6.3f} {r['mean_pct']:>6.2f} {r['worst_pct']:>6.2f} {r['worst_fp']:<15} "
-            f"{r['mean_cm']:>7.3f} {r['landmarks']:>4} {r['seconds']:>5.2f} {r['baseline_metric']:>6.3f}"
+            f"{r['mean_cm']:>7.3f} {r['landmarks']:>4} {r['seconds']:>5.2f} {r['baseline']['metric']:>6.3f}"
         )
 
 
@@ -314,7 +337,10 @@ def print_combinations(combos):
     )
     for name, s in combos.items():
         if "metric_mean" not in s:
-            print(f"{name:<14} {s['runs']:>3} {s['failed']:>4}  all failed")
+            print(f"{name:<14} {s['runs']:>3} {s['failed']:>4}  no runs")
+            continue
+        if s["failed"] == s["runs"]:
+            print(f"{name:<14} {s['runs']:>3} {s['failed']:>4}  all failed (baseline {s['metric_mean']:.3f})")
             continue
         verdict = "beats" if s["beats_paper"] else "does not beat"
         print(
@@ -327,12 +353,10 @@ def print_combinations(combos):
 
 def print_fp(combos):
     names = [n for n, s in combos.items() if "fp_pct" in s]
-    print("\nper-FP mean error, % of diagonal (cm in brackets)")
+    print("\nper-FP mean error, % of diagonal")
     print(f"{'FP':<15}" + "".join(f"{n:>18}" for n in names))
     for fp in FP_NAMES:
-        print(
-            f"{fp:<15}" + "".join(f"{combos[n]['fp_pct'][fp]:>9.2f} ({combos[n]['fp_cm'][fp]:>5.2f})  " for n in names)
-        )
+        print(f"{fp:<15}" + "".join(f"{combos[n]['fp_pct'][fp]:>18.2f}" for n in names))
 
 
 def print_stages(combos, speed_row):
@@ -362,13 +386,12 @@ def run(
     n_targets: int = 24,
     seed: int = 0,
     resolution: int = 512,
-    quick: bool = False,
     ict_path=None,
-    speed_repeats: int | None = None,
     extra_references: dict | None = None,
     log=_progress,
 ) -> dict:
-    """Build the targets, rig each from both references and summarise (returns the JSON dict)."""
+    """Build the targets of one seed, rig each from every reference and summarise (returns the
+    seed's part of the JSON)."""
     ict_path = ict_path or ict_model_path(__file__)
     model = ict_model(ict_path)
     references = {crop: ict_reference(model, crop) for crop in REFERENCE_CROPS}
@@ -377,14 +400,14 @@ def run(
     targets = {}
     for i in range(n_targets):
         targets[i] = make_target(model, seed, i)
-    log(f"built {n_targets} targets in {time.perf_counter() - t0:.1f} s")
+    log(f"seed {seed}: built {n_targets} targets in {time.perf_counter() - t0:.1f} s")
     rows = []
     for i, tgt in targets.items():
         for crop, ref in references.items():
             row = run_one(rig, tgt, ref, resolution)
             row["combination"] = f"{crop}/{tgt.group}"
             rows.append(row)
-            done = f"metric {row['metric']:.3f}" if "metric" in row else "FAILED"
+            done = f"metric {row['metric']:.3f}" if "metric" in row else f"FAILED: {row['error']}"
             log(f"  target {i:>3} ({tgt.crop}, {tgt.mesh.n_triangles} triangles) from {crop}: {done}")
     combos = {
         f"{r}/{g}": summarize([x for x in rows if x["combination"] == f"{r}/{g}"], targets)
@@ -396,45 +419,53 @@ def run(
         c: summarize([x for x in rows if targets[x["target"]].crop == c], targets)
         for c in sorted({t.crop for t in targets.values()})
     }
-    log("self-transfer")
+    log(f"seed {seed}: self-transfer")
     self_rows = self_transfer(rig, references, seed, resolution)
-    repeats = speed_repeats or (1 if quick else 3)
-    try:
-        speed_row = speed(rig, model, references["face"], seed, resolution, repeats)
-    except Exception as exc:
-        speed_row = {"error": f"{type(exc).__name__}: {exc}"}
+    print(f"\n== seed {seed} ({seed_role(seed)}) ==")
     print_targets(rows, targets)
     print_combinations(combos)
     print("\nby target crop:")
     print_combinations(by_crop)
     print_fp(combos)
     print_self(self_rows)
-    print_stages(combos, speed_row)
+    print_stages(combos, None)
     return {
-        "benchmark": "accuracy",
-        "paper_best": PAPER_BEST,
-        "config": {
-            "targets": n_targets,
-            "seed": seed,
-            "resolution": resolution,
-            "quick": quick,
-            "ict_model": str(ict_path),
-            "python": platform.python_version(),
-            "machine": platform.machine(),
-        },
+        "role": seed_role(seed),
         "targets": [t.describe() for t in targets.values()],
-        "runs": rows,
         "combinations": combos,
         "by_target_crop": by_crop,
         "self_transfer": self_rows,
-        "speed": speed_row,
+        "runs": [compact_run(r) for r in rows],
     }
+
+
+def print_seeds(seeds: dict) -> None:
+    """The combinations of every seed side by side: mean metric (failed runs counted) and failures."""
+    names = list(next(iter(seeds.values()))["combinations"])
+    head = "".join(f"{'seed ' + s + ' (' + d['role'] + ')':>26}" for s, d in seeds.items())
+    print(f"\n{'ref/target':<24}{head}")
+    for name in names:
+        cells = ""
+        for d in seeds.values():
+            c = d["combinations"].get(name, {})
+            cells += f"{_f(c.get('metric_mean')):>14} ({c.get('failed', 0)} failed)" if c else f"{'-':>26}"
+        print(f"{name:<24}{cells}")
+
+
+def parse_seeds(text: str) -> list[int]:
+    return [int(x) for x in text.split(",") if x.strip()]
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--targets", type=int, default=24, help="number of random targets (default 24)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the target set (default 0)")
+    parser.add_argument("--targets", type=int, default=24, help="number of random targets of each seed (default 24)")
+    parser.add_argument(
+        "--seeds",
+        type=parse_seeds,
+        default=[TUNING_SEED, HELD_OUT_SEED],
+        help=f"seeds of the target sets, comma-separated (default {TUNING_SEED},{HELD_OUT_SEED}: the tuning seed "
+        "and the held-out one)",
+    )
     parser.add_argument("--resolution", type=int, default=512, help="depth-image resolution (default 512)")
     parser.add_argument(
         "--json",
@@ -442,7 +473,7 @@ def main(argv=None) -> int:
         default=Path(__file__).resolve().parent / "results" / "accuracy.json",
         help="where to write the JSON results",
     )
-    parser.add_argument("--quick", action="store_true", help="8 targets and a single speed run")
+    parser.add_argument("--quick", action="store_true", help="8 targets of each seed and a single speed run")
     parser.add_argument(
         "--set",
         dest="options",
@@ -480,12 +511,23 @@ def main(argv=None) -> int:
         def rig_face(target, reference, **kwargs):
             return base_rig(target, reference, **{**kwargs, **options})
 
+    ict_path = args.ict or ict_model_path(__file__)
+    config = {
+        "targets": n,
+        "seeds": args.seeds,
+        "resolution": args.resolution,
+        "quick": args.quick,
+        "references": ["ICT face", "ICT whole head", *args.references],
+        "rig_options": options,
+        "ict_model": Path(ict_path).name,
+    }
     if args.speed_only:
-        ict_path = args.ict or ict_model_path(__file__)
         model = ict_model(ict_path)
-        row = speed(rig_face, model, ict_reference(model, "face"), args.seed, args.resolution, 1 if args.quick else 5)
+        row = speed(
+            rig_face, model, ict_reference(model, "face"), args.seeds[0], args.resolution, 1 if args.quick else 5
+        )
         print_stages({}, row)
-        atomic_write_text(args.json, json.dumps({"benchmark": "accuracy-speed", "speed": row}, indent=1) + "\n")
+        write_result(args.json, {"benchmark": "accuracy-speed", "speed": row}, config)
         print(f"\nwrote {args.json}")
         return 0
     try:
@@ -495,20 +537,32 @@ def main(argv=None) -> int:
         for spec in args.references:
             ref = resolve_reference(spec)[0]
             extra[ref.name] = ref
-        report = run(
-            rig_face,
-            n_targets=n,
-            seed=args.seed,
-            resolution=args.resolution,
-            quick=args.quick,
-            ict_path=args.ict,
-            extra_references=extra,
-        )
-        report["config"]["rig_options"] = options
+        seeds = {
+            str(seed): run(
+                rig_face, n_targets=n, seed=seed, resolution=args.resolution, ict_path=ict_path, extra_references=extra
+            )
+            for seed in args.seeds
+        }
+        model = ict_model(ict_path)
+        try:
+            speed_row = speed(
+                rig_face, model, ict_reference(model, "face"), args.seeds[0], args.resolution, 1 if args.quick else 3
+            )
+        except Exception as exc:
+            speed_row = {"error": f"{type(exc).__name__}: {exc}"}
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    atomic_write_text(args.json, json.dumps(report, indent=1) + "\n")
+    print_seeds(seeds)
+    print_stages({}, speed_row)
+    doc = {
+        "benchmark": "accuracy",
+        "paper_best": PAPER_BEST,
+        "failed_runs_count_as": "the bounding-box baseline of their target",
+        "seeds": seeds,
+        "speed": speed_row,
+    }
+    write_result(args.json, doc, config)
     print(f"\nwrote {args.json}")
     return 0
 
