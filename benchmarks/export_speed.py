@@ -1,18 +1,20 @@
 """Export speed: a 50k-vertex rig written as GLB, glTF, USDC, USDA and USDZ (and validated).
 
-    python benchmarks/export_speed.py [--vertices 50000] [--repeat 3] [--transfer] [--out benchmarks/results/export_speed.json]
+    python benchmarks/export_speed.py [--vertices 50000] [--repeat 3] [--transfer] [--seeds 0,5151]
 
-Prints a table of the best of ``--repeat`` wall-clock times per format and writes them as JSON.
-The rig is a height-field face (a grid bent into a half cylinder with a nose bump) with 21
-joints and 8 smooth influences a vertex, like a transferred rig. With ``--transfer`` the
-built-in procedural head (subdivision 6, about 46k vertices) is also rigged from the
-procedural human reference, and its transfer time is set beside its GLB/USDC export times.
+Prints a table of the best of ``--repeat`` wall-clock times per format and writes them as JSON
+(``benchmarks/results/export_speed.json``). The rig is a height-field face (a grid bent into a
+half cylinder with a nose bump) with 21 joints and 8 smooth influences a vertex, like a
+transferred rig; its joints are placed at random, once for each seed (the tuning seed and the
+held-out one of :mod:`benchmarks.common`). An export that raises or writes a file that does not
+validate counts as a failure (column ``failed``). With ``--transfer`` the built-in procedural
+head (subdivision 6, about 46k vertices) is also rigged from the procedural human reference,
+and its transfer time is set beside its GLB/USDC export times.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import tempfile
 import time
@@ -22,6 +24,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from benchmarks.common import HELD_OUT_SEED, TUNING_SEED, seed_role, write_result  # noqa: E402
 from facerig.conventions import FP_NAMES  # noqa: E402
 from facerig.mesh import FaceMesh  # noqa: E402
 from facerig.outputs.export import export_rig  # noqa: E402
@@ -88,42 +91,67 @@ def transfer_comparison(repeat: int) -> dict:
     }
 
 
+FORMATS = ((".glb", 8), (".glb", 4), (".gltf", 8), (".usdc", 8), (".usda", 8), (".usdz", 8))
+
+
+def measure_formats(rig, repeat: int) -> list[dict]:
+    """Best-of-``repeat`` export time, size and validation of every format (failures kept)."""
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for suffix, k in FORMATS:
+            path = Path(d) / f"face{suffix}"
+            row = {"format": suffix, "influences": k}
+            try:
+                row["export_s"] = best_of(repeat, lambda path=path, k=k: export_rig(rig, path, max_influences=k))
+                row["bytes"] = sum(p.stat().st_size for p in Path(d).glob("face.*"))
+                t0 = time.perf_counter()
+                rep = validate_file(path)
+                row.update(validate_s=time.perf_counter() - t0, valid=rep.ok, skipped=sorted(rep.skipped))
+                if not rep.ok:
+                    row["error"] = "invalid: " + "; ".join((rep.errors + rep.warnings)[:3])
+            except Exception as exc:  # a failure is a result of the benchmark too
+                row["error"] = f"{type(exc).__name__}: {exc}"
+            rows.append(row)
+            for p in Path(d).glob("face.*"):
+                p.unlink()
+    return rows
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--vertices", type=int, default=50_000)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--seeds", default=f"{TUNING_SEED},{HELD_OUT_SEED}", help="seeds of the joint placement")
     ap.add_argument("--transfer", action="store_true", help="also time rig_face on a 46k-vertex head, for comparison")
     ap.add_argument("--out", default=str(Path(__file__).resolve().parent / "results" / "export_speed.json"))
     args = ap.parse_args(argv)
-    rig = grid_face(args.vertices)
-    rows = []
-    with tempfile.TemporaryDirectory() as d:
-        for suffix, k in ((".glb", 8), (".glb", 4), (".gltf", 8), (".usdc", 8), (".usda", 8), (".usdz", 8)):
-            path = Path(d) / f"face{suffix}"
-            t = best_of(args.repeat, lambda path=path, k=k: export_rig(rig, path, max_influences=k))
-            size = sum(p.stat().st_size for p in Path(d).glob("face.*"))
-            tv = best_of(1, lambda path=path: validate_file(path))
-            rep = validate_file(path)
-            rows.append(
-                {
-                    "format": suffix,
-                    "influences": k,
-                    "export_s": round(t, 4),
-                    "bytes": size,
-                    "validate_s": round(tv, 3),
-                    "valid": rep.ok,
-                    "skipped": sorted(rep.skipped),
-                }
-            )
-            for p in Path(d).glob("face.*"):
-                p.unlink()
-    print(f"export of a {rig.mesh.n_vertices}-vertex, {rig.mesh.n_triangles}-triangle rig with {rig.n_joints} joints")
-    print(f"{'format':8} {'infl':>4} {'export s':>9} {'MB':>7} {'validate s':>10} valid")
-    for r in rows:
+    seeds = {}
+    for seed in (int(x) for x in args.seeds.split(",") if x.strip()):
+        rig = grid_face(args.vertices, seed)
+        rows = measure_formats(rig, args.repeat)
+        failed = sum("error" in r for r in rows)
+        seeds[str(seed)] = {"role": seed_role(seed), "failed": failed, "rows": rows}
         print(
-            f"{r['format']:8} {r['influences']:>4} {r['export_s']:>9.3f} {r['bytes'] / 1e6:>7.2f} {r['validate_s']:>10.2f} {r['valid']}"
+            f"\nseed {seed} ({seed_role(seed)}): export of a {rig.mesh.n_vertices}-vertex, "
+            f"{rig.mesh.n_triangles}-triangle rig with {rig.n_joints} joints; {failed} failed"
         )
-    doc = {"vertices": rig.mesh.n_vertices, "triangles": rig.mesh.n_triangles, "joints": rig.n_joints, "rows": rows}
+        print(f"{'format':8} {'infl':>4} {'export s':>9} {'MB':>7} {'validate s':>10} valid")
+        for r in rows:
+            if "export_s" not in r:
+                print(f"{r['format']:8} {r['influences']:>4} FAILED {r['error']}")
+                continue
+            print(
+                f"{r['format']:8} {r['influences']:>4} {r['export_s']:>9.3f} {r['bytes'] / 1e6:>7.2f} "
+                f"{r.get('validate_s', float('nan')):>10.2f} {r.get('valid')}"
+            )
+    doc = {
+        "benchmark": "export_speed",
+        "vertices": rig.mesh.n_vertices,
+        "triangles": rig.mesh.n_triangles,
+        "joints": rig.n_joints,
+        "failed_count_as": "a failure in the failed column (no time)",
+        "seeds": seeds,
+    }
     if args.transfer:
         doc["transfer"] = transfer_comparison(args.repeat)
         t = doc["transfer"]
@@ -131,10 +159,9 @@ def main(argv=None):
             f"transfer of a {t['vertices']}-vertex procedural head: rig_face {t['rig_face_s']:.2f} s, "
             f"export GLB {t['export_glb_s']:.3f} s, USDC {t['export_usdc_s']:.3f} s"
         )
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(doc, indent=1) + "\n")
-    print(f"written {out}")
+    options = {"vertices": args.vertices, "repeat": args.repeat, "transfer": args.transfer}
+    out = write_result(args.out, doc, options)
+    print(f"wrote {out}")
 
 
 if __name__ == "__main__":
