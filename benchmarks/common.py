@@ -44,6 +44,15 @@ def _git(*args: str) -> str | None:
     return proc.stdout.strip() if proc.returncode == 0 else None
 
 
+def _same_code(installed: Path) -> bool:
+    """Whether the installed facerig's modules are the checkout's ``pipeline/`` ones, byte for byte."""
+    source = ROOT / "pipeline"
+    mine = sorted(p.relative_to(source) for p in source.rglob("*.py"))
+    return all(
+        (installed / rel).is_file() and (installed / rel).read_bytes() == (source / rel).read_bytes() for rel in mine
+    )
+
+
 def _cpu_model() -> str:
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -54,8 +63,17 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
+#: What a result's numbers depend on: uncommitted changes here make a run "uncommitted".
+MEASURED = ("pipeline", "plugins", "references", "schemas", "samples", "devkit", "benchmarks", "pyproject.toml")
+
+
 def run_info(options: dict) -> dict:
-    """The provenance of a benchmark run (see the module notes)."""
+    """The provenance of a benchmark run (see the module notes), taken when the benchmark
+    starts (:data:`STARTED`): the commit and the tree as they were when the measuring began."""
+    return {**STARTED, "options": options}
+
+
+def _provenance() -> dict:
     from importlib import metadata
 
     import facerig
@@ -66,7 +84,7 @@ def run_info(options: dict) -> dict:
             versions[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             versions[name] = None
-    changed = _git("status", "--porcelain", "--untracked-files=no")
+    changed = _git("status", "--porcelain", "--untracked-files=no", "--", *MEASURED)
     facerig_dir = Path(facerig.__file__).resolve().parent
     return {
         "commit": _git("rev-parse", "HEAD"),
@@ -74,8 +92,8 @@ def run_info(options: dict) -> dict:
         "facerig": {
             "version": facerig.__version__,
             "from_checkout": facerig_dir == ROOT / "pipeline",
+            "same_code_as_checkout": _same_code(facerig_dir),
         },
-        "options": options,
         "machine": {
             "cpu": _cpu_model(),
             "cores": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count(),
@@ -125,3 +143,7 @@ def mean_with_failures(values, failed_value) -> float | None:
     if not values:
         return None
     return float(sum(failed_value if v is None else v for v in values) / len(values))
+
+
+#: The provenance of this run, taken when the benchmark imported this module.
+STARTED = _provenance()
