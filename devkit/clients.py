@@ -51,13 +51,12 @@ def ict_model_file() -> Path:
 
 
 def anny_wheel_path() -> Path:
-    """The anny 0.6.2 wheel: the clone's ``.cache/anny/`` first (the tests may import an
-    installed copy of the package), else ``$FACERIG_ANNY_WHEEL``."""
-    from devkit.makehuman import WHEEL_NAME, default_wheel_path
+    """The anny 0.6.2 wheel (``$FACERIG_ANNY_WHEEL``, else ``.cache/anny/`` of this clone or of
+    the working directory: :func:`devkit.makehuman.default_wheel_path`)."""
+    from devkit import makehuman
 
-    local = REPO / ".cache" / "anny" / WHEEL_NAME
-    path = local if local.is_file() and not os.environ.get("FACERIG_ANNY_WHEEL") else default_wheel_path()
-    require(path is not None and Path(path).is_file(), "anny 0.6.2 wheel not in .cache/anny/ (run `bash .ci/anny.sh`)")
+    path = makehuman.default_wheel_path()
+    require(path is not None, "anny 0.6.2 wheel not in .cache/anny/ (run `bash .ci/anny.sh` or set FACERIG_ANNY_WHEEL)")
     return Path(path)
 
 

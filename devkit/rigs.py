@@ -102,3 +102,19 @@ def make_rig(
         up=up,
         facing="-y" if up == "+z" else "+z",
     )
+
+
+_AXES = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1), "-z": (0, 0, -1)}
+
+
+def gltf_frame(up: str, facing: str, meters_per_unit: float) -> np.ndarray:
+    """The ``(4, 4)`` map from a rig's file coordinates to glTF's, from the glTF specification's
+    own terms and not from the exporter: a model's up is +Y, its front +Z, units are metres,
+    and the map is a rotation (right-handed to right-handed) times the unit scale.
+    """
+    u, f = (np.asarray(_AXES[a], dtype=np.float64) for a in (up, facing))
+    source = np.column_stack([np.cross(u, f), u, f])  # the file's (side, up, front)
+    rotation = np.eye(3) @ np.linalg.inv(source)  # ... onto glTF's (+X, +Y, +Z)
+    m = np.eye(4)
+    m[:3, :3] = rotation * meters_per_unit
+    return m

@@ -20,3 +20,17 @@ if "FACERIG_NODE_MODULES" not in os.environ and _NODE_MODULES.is_dir():
 def model():
     """The ICT Face Model arrays (../shared beside the checkout, or $FACERIG_SHARED)."""
     return ict_model(ict_model_file())
+
+
+@pytest.fixture(scope="session")
+def real_rig():
+    """A ``rig_face`` result of a multi-part face, for the exporter and client tests: a MakeHuman
+    head of another identity than the built-in human reference (re-meshed skin and eyeballs, two
+    parts, decimetres), rigged from that reference. Its sparse authored weights leave unused
+    influence slots, which the synthetic test rigs never do."""
+    from devkit.helpers import anny_wheel
+    from devkit.makehuman import synthetic_head
+    from facerig import load_reference, rig_face
+
+    mesh, _ = synthetic_head(anny_wheel(), 1, "human")
+    return rig_face(mesh, load_reference("human"), resolution=256)

@@ -4,10 +4,9 @@ import numpy as np
 import pytest
 
 from devkit.clients import node_modules
-from devkit.rigs import make_rig
+from devkit.rigs import gltf_frame, make_rig
 from facerig.outputs.export import export_rig
 from facerig.outputs.validate import read_gltf, run_gltf_validator, validate_file
-from facerig.plugins.gltf import conversion_matrix
 from facerig.skinning.skeleton import (
     JointAnimation,
     decompose_trs,
@@ -79,7 +78,7 @@ def test_layout_and_skin(rig, tmp_path):
     assert doc.scenes[0].nodes[0] == doc.nodes.index(node)  # a root node
     assert [doc.nodes[j].name for j in skin.joints] == list(rig.joint_names)
     assert idx.shape[1] == 8 and prim.attributes.JOINTS_1 is not None
-    c = conversion_matrix("+y", 0.01)
+    c = gltf_frame("+y", "+z", 0.01)  # from the specification's axes, not the exporter's matrix
     world = node_world(doc)[skin.joints]
     np.testing.assert_allclose(world @ ibm, np.broadcast_to(np.eye(4), ibm.shape), atol=1e-6)  # rest = bind
     np.testing.assert_allclose(world[:, :3, 3], rig.joint_positions * 0.01, atol=1e-7)
@@ -105,7 +104,13 @@ def test_file_skins_like_the_rig(tmp_path, hierarchy):
     (path,) = export_rig(rigz, tmp_path / "z.glb", max_influences=4)
     doc, acc, node, prim, idx, w, skin, ibm = skin_data(path)
     assert idx.shape[1] == 4 and getattr(prim.attributes, "JOINTS_1", None) is None
-    c = conversion_matrix("+z", 0.01)
+    c = gltf_frame(rigz.up, rigz.facing, 0.01)  # from the specification's axes, not the exporter's matrix
+    pos = acc(prim.attributes.POSITION)
+    np.testing.assert_allclose(pos, rigz.mesh.vertices @ c[:3, :3].T, atol=1e-6)
+    # glTF's +Y is the head's up and +Z its front: the top of the head is the file's highest z,
+    # the nose tip the file's lowest y (the face looks along -y)
+    top, front = np.argmax(rigz.mesh.vertices[:, 2]), np.argmin(rigz.mesh.vertices[:, 1])
+    assert np.argmax(pos[:, 1]) == top and np.argmax(pos[:, 2]) == front
     pose = random_pose(rigz, 11)
     # pose the file's joints: replace each joint node's TRS with the pose, in glTF's frame
     local_gltf = c @ pose @ np.linalg.inv(c)

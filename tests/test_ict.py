@@ -13,6 +13,8 @@ from devkit.remesh import remesh
 from facerig import rig_face
 from facerig.conventions import FP_NAMES
 
+pytestmark = pytest.mark.slow
+
 #: Bound on the paper's metric (sum of the 20 FP errors / bounding-box diagonal) for random
 #: identities rigged from the reference of the same crop. The three cases below measured 0.135
 #: to 0.155 (about 3 times under the bound); benchmarks/accuracy.py (24 targets, seed 0)
