@@ -8,6 +8,7 @@ eight largest kept, normalised).
 from __future__ import annotations
 
 import numpy as np
+import pygltflib
 import trimesh
 
 from facerig.conventions import FP_NAMES
@@ -118,3 +119,74 @@ def gltf_frame(up: str, facing: str, meters_per_unit: float) -> np.ndarray:
     m = np.eye(4)
     m[:3, :3] = rotation * meters_per_unit
     return m
+
+
+# -- skinned files written by hand, for the import tests -------------------------------------
+#: Joints of :func:`sphere_rig_arrays` that have no standard name.
+EXTRA = ("cheek_puff_l", "cheek_puff_r")
+
+
+def sphere_rig_arrays(seed=0, names=None):
+    """A sphere 'head' with joints at 20 FP-like places plus two extras, 4 random weights each."""
+    rng = np.random.default_rng(seed)
+    s = trimesh.creation.icosphere(3)
+    v = np.asarray(s.vertices, dtype=np.float32)
+    t = np.asarray(s.faces, dtype=np.uint32)
+    names = list(names or ("root", *FP_NAMES, *EXTRA))
+    front = v[v[:, 2] > 0.3]
+    pos = np.vstack([[0, 0, 0], front[rng.choice(len(front), len(names) - 1, replace=False)] * 0.97]).astype(np.float32)
+    joints = np.stack([rng.choice(len(names), 4, replace=False) for _ in range(len(v))]).astype(np.uint16)
+    w = rng.random((len(v), 4)).astype(np.float32) + 0.05
+    w /= w.sum(axis=1, keepdims=True)
+    return v, t, names, pos, joints, w
+
+
+def write_skinned_glb(path, v, t, names, pos, joints, w, split=False):
+    """A skinned GLB written by hand with pygltflib (the layout a simple exporter writes)."""
+    blobs, views, accessors = [], [], []
+
+    def add(arr, target, comp, typ, minmax=False):
+        data = np.ascontiguousarray(arr).tobytes()
+        offset = sum(len(b) for b in blobs)
+        blobs.append(data + b"\0" * (-len(data) % 4))
+        views.append(pygltflib.BufferView(buffer=0, byteOffset=offset, byteLength=len(data), target=target))
+        acc = pygltflib.Accessor(bufferView=len(views) - 1, componentType=comp, count=len(arr), type=typ)
+        if minmax:
+            acc.min, acc.max = arr.min(0).tolist(), arr.max(0).tolist()
+        accessors.append(acc)
+        return len(accessors) - 1
+
+    a_pos = add(v, pygltflib.ARRAY_BUFFER, pygltflib.FLOAT, pygltflib.VEC3, True)
+    half = len(t) // 2 if split else len(t)
+    a_idx = add(t[:half].ravel(), pygltflib.ELEMENT_ARRAY_BUFFER, pygltflib.UNSIGNED_INT, pygltflib.SCALAR)
+    a_idx2 = (
+        add(t[half:].ravel(), pygltflib.ELEMENT_ARRAY_BUFFER, pygltflib.UNSIGNED_INT, pygltflib.SCALAR)
+        if split
+        else None
+    )
+    a_j = add(joints, pygltflib.ARRAY_BUFFER, pygltflib.UNSIGNED_SHORT, pygltflib.VEC4)
+    a_w = add(w, pygltflib.ARRAY_BUFFER, pygltflib.FLOAT, pygltflib.VEC4)
+    ibm = np.tile(np.eye(4, dtype=np.float32), (len(names), 1, 1))
+    ibm[:, :3, 3] = -pos
+    a_ibm = add(ibm.transpose(0, 2, 1).reshape(len(names), 16), None, pygltflib.FLOAT, pygltflib.MAT4)
+    # joint nodes: root at 0, every other joint its child, translations relative to the root
+    nodes = [pygltflib.Node(name=names[0], translation=pos[0].tolist(), children=list(range(1, len(names))))]
+    nodes += [pygltflib.Node(name=n, translation=(pos[i] - pos[0]).tolist()) for i, n in enumerate(names) if i]
+    mesh_node = len(nodes)
+    nodes.append(pygltflib.Node(name="head", mesh=0, skin=0))
+    attrs = dict(POSITION=a_pos, JOINTS_0=a_j, WEIGHTS_0=a_w)
+    prims = [pygltflib.Primitive(attributes=pygltflib.Attributes(**attrs), indices=a_idx)]
+    if split:  # a second primitive (another part) on the same vertices, as exporters write parts
+        prims.append(pygltflib.Primitive(attributes=pygltflib.Attributes(**attrs), indices=a_idx2))
+    gltf = pygltflib.GLTF2(
+        scene=0,
+        scenes=[pygltflib.Scene(nodes=[0, mesh_node])],
+        nodes=nodes,
+        meshes=[pygltflib.Mesh(primitives=prims)],
+        skins=[pygltflib.Skin(joints=list(range(len(names))), inverseBindMatrices=a_ibm, skeleton=0)],
+        accessors=accessors,
+        bufferViews=views,
+        buffers=[pygltflib.Buffer(byteLength=sum(len(b) for b in blobs))],
+    )
+    gltf.set_binary_blob(b"".join(blobs))
+    gltf.save_binary(str(path))

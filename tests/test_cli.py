@@ -62,7 +62,7 @@ def test_rig_writes_a_report_that_matches_the_schema(tmp_path, ref_dir, target_o
     "make,problem",
     [
         (lambda d: d / "nope.obj", "file not found"),
-        (lambda d: (d / "bad.obj").write_bytes(b"v 1 2\nf 1 2 9\n") and d / "bad.obj", ""),
+        (lambda d: (d / "bad.obj").write_bytes(b"v 1 2\nf 1 2 9\n") and d / "bad.obj", "cannot read"),
         (lambda d: (d / "empty.obj").write_text("# no faces\nv 0 0 0\n") and d / "empty.obj", "empty"),
     ],
 )
@@ -137,14 +137,23 @@ def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
     assert r.returncode == 2 and "ear" in r.stderr and not out.exists()
 
 
-def test_auto_reference_reports_every_candidate(tmp_path, target_obj):
+@pytest.mark.parametrize("kind", ["human", "cartoon"])
+def test_auto_reference_picks_the_right_kind_and_reports_every_candidate(tmp_path, target_obj, kind):
+    if kind == "human":
+        target = target_obj
+    else:
+        mesh, _ = procedural_head(3, "cartoon", subdivisions=4)
+        target = tmp_path / "toon.obj"
+        trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(target)
     rep = tmp_path / "r.json"
-    r = run("rig", target_obj, "--report", rep, "--resolution", 160)  # --reference defaults to auto
+    r = run("rig", target, "--report", rep, "--resolution", 160)  # --reference defaults to auto
     assert r.returncode == 0, r.stderr
     data = json.loads(rep.read_text())
     names = {c["name"] for c in data["reference_candidates"]}
     assert {"human", "cartoon"} <= names
-    assert data["reference"]["name"] in names
+    assert (data["reference"]["name"], data["reference"]["kind"]) == (kind, kind)
+    best = max(data["reference_candidates"], key=lambda c: c["similarity"])
+    assert best["name"] == kind
     assert schema_errors(data, "rig-report") == []
 
 
@@ -162,8 +171,9 @@ def test_demo_writes_every_format_and_a_preview(tmp_path):
     assert data["target"]["path"].startswith("built-in sample face") and data["target"]["meters_per_unit"] == 1.0
     # a real rig (sparse authored weights, so sets of four with unused slots) validates too
     for name in ("face.glb", "face.usdc"):
-        v = run("validate", out / name)
-        assert v.returncode == 0 and ": valid (" in v.stdout, v.stdout + v.stderr
+        v = run("validate", "--strict", out / name)  # strict: the Khronos validator must have run
+        assert v.returncode == 0 and v.stdout.startswith(f"{out / name}: valid ("), v.stdout + v.stderr
+        assert "NOT checked" not in v.stdout
 
 
 def test_a_closed_pipe_is_not_an_internal_error(tmp_path):

@@ -16,11 +16,12 @@ from facerig.conventions import FP_NAMES
 pytestmark = pytest.mark.slow
 
 #: Bound on the paper's metric (sum of the 20 FP errors / bounding-box diagonal) for random
-#: identities rigged from the reference of the same crop. The three cases below measured 0.135
-#: to 0.155 (about 3 times under the bound); benchmarks/accuracy.py (24 targets, seed 0)
-#: measured a mean of 0.149 and a worst of 0.288 on the 18 same-crop face and whole-head runs.
-#: The paper's best face scores 1.17.
-METRIC_BOUND = 0.45
+#: identities rigged from the reference of the same crop: the three cases below measure 0.130,
+#: 0.136 and 0.130 (at 512^2, December 2026); the bound is 1.5 times the largest. (The paper's
+#: best face scores 1.17; benchmarks/accuracy.py measures the whole distribution.)
+METRIC_BOUND = 0.20
+#: Worst single feature point of those cases: measured 0.018 to 0.024 of the diagonal.
+FP_BOUND = 0.036
 
 
 @pytest.fixture(scope="module")
@@ -46,6 +47,7 @@ def test_remeshed_reference_itself(references, crop, triangles, scale):
     result = rig_face(target, ref)
     err = _errors(result, truth, target.diagonal)
     worst = FP_NAMES[int(err.argmax())]
+    # measured 0.27 % (face) and 0.58 % (whole head) at worst; the README promises under 1 %
     assert err.max() < 0.01, f"{worst} is {100 * err.max():.2f} % of the diagonal away"
     assert result.weights.shape == (target.n_vertices, 21)
 
@@ -60,4 +62,5 @@ def test_random_identities_meet_the_bound(model, references, index, crop, triang
     result = rig_face(target, references[crop])
     err = _errors(result, truth, target.diagonal)
     assert err.sum() < METRIC_BOUND, f"metric {err.sum():.3f}, worst {FP_NAMES[int(err.argmax())]}"
-    assert len(result.landmarks) >= 20
+    assert err.max() < FP_BOUND, f"{FP_NAMES[int(err.argmax())]} is {100 * err.max():.2f} % of the diagonal away"
+    assert len(result.landmarks) >= 40  # measured 59 to 103

@@ -49,8 +49,9 @@ def test_another_face_is_rigged_well(reference):
     target, truth = procedural_head(21, "human", subdivisions=4)
     result = rig_face(target, reference, resolution=256)
     err = _errors(result, truth, target.diagonal)
-    assert err.sum() < 1.17  # the paper's best face
-    assert np.mean(err) < 0.03
+    # measured: metric 0.342, worst FP 0.041 of the diagonal; bounds 1.5 times that
+    assert err.sum() < 0.51, err.sum()
+    assert err.max() < 0.062, dict(zip(FP_NAMES, np.round(100 * err, 2)))
 
 
 def test_weights_are_a_valid_skin(reference):
@@ -66,11 +67,25 @@ def test_weights_are_a_valid_skin(reference):
         assert idx.shape[1] <= k and np.allclose(val.sum(1), 1, atol=1e-5)
 
 
-def test_idw_and_spherical_options_give_a_valid_skin(reference):
+def test_idw_and_spherical_options_rig_as_well_with_other_weights(reference):
     target, truth = procedural_head(6, "human", subdivisions=4)
     r = rig_face(target, reference, resolution=192, projection="spherical", weight_method="idw")
+    default = rig_face(target, reference, resolution=192)
     assert np.allclose(np.asarray(r.weights.sum(axis=1)).ravel(), 1.0, atol=1e-5)
     assert r.options.projection == "spherical" and r.options.weight_method == "idw"
+    # the feature points do not depend on the dense step (measured: metric 0.667 both ways) ...
+    err = _errors(r, truth, target.diagonal)
+    assert err.sum() < 1.0, err.sum()
+    np.testing.assert_allclose(err, _errors(default, truth, target.diagonal), atol=1e-12)
+    # ... the weights do: another projection and interpolation (measured: mean L1 0.068 a vertex)
+    change = np.abs((r.weights - default.weights).toarray()).sum(axis=1)
+    assert 0.02 < change.mean() < 0.3, change.mean()
+    # and they stay a skin of the same face: each joint's weight sits around its feature point
+    for name in ("nose_tip", "chin", "mouth_corner_l"):
+        j = reference.joint_names.index(name)
+        w = r.weights[:, j].toarray().ravel()
+        centre = (w[:, None] * target.vertices).sum(0) / w.sum()
+        assert np.linalg.norm(centre - truth[name]) < 0.1 * target.diagonal, name
 
 
 def test_result_is_deterministic(reference):
@@ -94,6 +109,31 @@ def test_pinned_feature_points_stay_where_put(reference):
         rig_face(target, reference, resolution=192, pin={"ear_tip": [0, 0, 0]})
 
 
+def test_a_pin_moves_the_dense_result_near_it_and_not_far_from_it(reference):
+    """A pin is a landmark of the 3D RBF too: the chin joint and the skin it moves follow it."""
+    from facerig.method.transfer import snap_to_surface
+
+    target, truth = procedural_head(9, "human", subdivisions=4)
+    free = rig_face(target, reference, resolution=192)
+    pin = snap_to_surface(target, (truth["chin"] + [1.5, 0.0, 0.0])[None])[0]  # the chin put 1.5 to the left
+    pinned = rig_face(target, reference, resolution=192, pin={"chin": pin})
+    move = pin - free.feature_points["chin"]
+    j = reference.joint_names.index("chin")
+    assert np.allclose(pinned.joint_positions[j], pin)
+
+    def chin_centre(result):
+        w = result.weights[:, j].toarray().ravel()
+        return (w[:, None] * target.vertices).sum(0) / w.sum()
+
+    # the skin weighted to the chin follows the pin (measured: 24 % of the pin's move, along it)
+    shift = chin_centre(pinned) - chin_centre(free)
+    assert shift @ move / (move @ move) > 0.12, shift
+    # the neighbouring lower lip moves a little (measured 0.16), the nose tip hardly (0.005)
+    lip = np.linalg.norm(pinned.feature_points["lip_lower"] - free.feature_points["lip_lower"])
+    nose = np.linalg.norm(pinned.feature_points["nose_tip"] - free.feature_points["nose_tip"])
+    assert lip > 0.05 and nose < 0.03 and nose < lip / 4, (lip, nose)
+
+
 def test_report_is_json_ready_and_matches_schema(reference):
     import json
 
@@ -112,4 +152,6 @@ def test_cartoon_reference_rigs_a_cartoon():
     ref = procedural_reference(None, "cartoon", subdivisions=5)
     target, truth = procedural_head(12, "cartoon", subdivisions=4)
     r = rig_face(target, ref, resolution=256)
-    assert _errors(r, truth, target.diagonal).sum() < 1.17
+    err = _errors(r, truth, target.diagonal)
+    assert err.sum() < 0.29, err.sum()  # measured 0.191; the bound is 1.5 times that
+    assert err.max() < 0.05, err.max()  # measured 0.034
