@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python3 -m pip install --quiet --upgrade pip
-python3 -m pip install --quiet ".[test]"
+# the versions the committed reference bytes were made with (see the file)
+python3 -m pip install --quiet -c .ci/constraints.txt ".[test]"
 # always the wheel of this very tree, even when the same version is installed already
 python3 -m pip install --quiet --no-deps --force-reinstall .
 for extra in .ci/anny.sh .ci/clients.sh; do
