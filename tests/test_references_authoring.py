@@ -161,8 +161,10 @@ def test_biharmonic_beats_baseline_on_ict_expressions():
 
 
 def test_per_fp_reach_helps_on_makehuman_face_units():
-    """The per-FP reach (FP_REACH) was chosen on the ICT expressions; on the MakeHuman head's
-    own ARKit face units, a face it was not chosen on, it must help as well."""
+    """The per-FP reach (FP_REACH) must help on the MakeHuman head's own ARKit face units, not
+    only on the ICT expressions. It was chosen looking at both faces, so this guards the choice
+    and holds nothing out (benchmarks/authoring.py measures on a held-out half of the
+    expressions: 56.1 % with the shipped reach, measured 52.0 % with every FP alike)."""
     from benchmarks.authoring import makehuman_head_skin, reproduction
 
     mesh, fp, names, deltas = makehuman_head_skin(anny_wheel().path)
