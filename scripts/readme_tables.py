@@ -1,0 +1,206 @@
+"""Write the README's result tables from the committed benchmark results.
+
+Each table sits in README.md between ``<!-- results:NAME -->`` and ``<!-- /results:NAME -->``
+and is made from ``benchmarks/results/NAME.json`` (written by ``benchmarks/NAME.py``), with
+the commit, date and machine the numbers were measured on. Never edit a table by hand: rerun the
+benchmark, then this script.
+
+    python scripts/readme_tables.py          # rewrite the tables in README.md
+    python scripts/readme_tables.py --check  # exit 1 when README.md and the results disagree
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+README = ROOT / "README.md"
+RESULTS = ROOT / "benchmarks" / "results"
+
+COMBINATIONS = {
+    "face/face": "ICT face / face",
+    "face/whole": "ICT face / whole head",
+    "whole/face": "ICT whole head / face",
+    "whole/whole": "ICT whole head / whole head",
+    "human/face": "built-in human / face",
+    "human/whole": "built-in human / whole head",
+}
+
+
+def load(name: str) -> dict:
+    return json.loads((RESULTS / f"{name}.json").read_text())
+
+
+def provenance(doc: dict) -> str:
+    """ "commit 1234567 (2026-12-16; 2 cores, Intel ..., load 6.3 at the start)"."""
+    run = doc["run"]
+    m = run["machine"]
+    load_avg = (m.get("load_average_at_start") or [None])[0]
+    busy = f", load {load_avg:.1f} at the start" if load_avg is not None else ""
+    dirty = " with uncommitted changes" if run.get("uncommitted_changes") else ""
+    return f"commit {str(run['commit'])[:7]}{dirty} ({run['date'][:10]}; {m['cores']} cores, {m['cpu']}{busy})"
+
+
+def _seeds(doc: dict) -> tuple[str, str]:
+    roles = {d["role"]: s for s, d in doc["seeds"].items()}
+    return roles["tuning"], roles["held out"]
+
+
+def _f(x, fmt):
+    return "-" if x is None else format(x, fmt)
+
+
+def accuracy_table(doc: dict) -> str:
+    tune, held = _seeds(doc)
+    n = doc["run"]["options"]["targets"]
+    res = doc["run"]["options"]["resolution"]
+    lines = [
+        f"Measured at {res}^2 with the defaults on {provenance(doc)}: {n} targets of the seed the method "
+        f"was tuned on ({tune}) and {n} of a seed no tuning has looked at ({held}). A failed run counts "
+        f"as {doc['failed_runs_count_as']}.",
+        "",
+        f"| reference / target | mean, seed {tune} | worst, seed {tune} | mean, seed {held} | median, seed {held} "
+        f"| worst, seed {held} | failed | mean error, % of diagonal | mean error, cm |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for key, label in COMBINATIONS.items():
+        a, b = doc["seeds"][tune]["combinations"].get(key), doc["seeds"][held]["combinations"].get(key)
+        if a is None or b is None:
+            continue
+        lines.append(
+            f"| {label} | {_f(a['metric_mean'], '.3f')} | {_f(a['metric_max'], '.2f')} | {_f(b['metric_mean'], '.3f')} "
+            f"| {_f(b['metric_median'], '.3f')} | {_f(b['metric_max'], '.2f')} | {a['failed'] + b['failed']} "
+            f"| {_f(a['mean_pct'], '.2f')} / {_f(b['mean_pct'], '.2f')} "
+            f"| {_f(a['mean_cm'], '.2f')} / {_f(b['mean_cm'], '.2f')} |"
+        )
+    lines.append("")
+    lines.append(
+        f"(metric: the sum of the 20 feature-point errors over the target's bounding-box diagonal; errors: seed "
+        f"{tune} / seed {held}.)"
+    )
+    return "\n".join(lines)
+
+
+def _score(s: dict) -> str:
+    failed = f", {s['failed']} failed" if s.get("failed") else ""
+    pct = "-" if s.get("accuracy") is None else f"{100 * s['accuracy']:.1f} %"
+    return f"{s['correct']}/{s['n']} ({pct}{failed})"
+
+
+def selection_table(doc: dict) -> str:
+    tune, held = _seeds(doc)
+    a, b = doc["seeds"][tune], doc["seeds"][held]
+    lines = [
+        f"Right kind picked (`python benchmarks/selection.py`, {provenance(doc)}; a failed selection counts as "
+        f"{doc['failed_faces_count_as']}):",
+        "",
+        f"| faces | seed offset {tune} (tuning) | seed offset {held} (held out) |",
+        "|---|---|---|",
+    ]
+    for src in a["by_source"]:
+        other = b["by_source"].get(src, {"correct": 0, "n": 0})
+        lines.append(f"| {src} | {_score(a['by_source'][src])} | {_score(other)} |")
+    lines.append(f"| **all labelled faces** | **{_score(a)}** | **{_score(b)}** |")
+    toons = doc.get("toon_heads")
+    if toons and toons["n"]:
+        lines.append(f"| cartoon / toon heads (`devkit.toon`, another generator) | | {_score(toons)} |")
+    real = doc["real_meshes"]
+    if real["rows"]:
+        lines.append(f"| real heads of `../shared/data/faces` | | {_score(real['heads'])} |")
+    lines += ["", "| real mesh | kind | picked | similarity |", "|---|---|---|---|"]
+    for r in real["rows"]:
+        name = f"`{r['mesh']}`" + (" (whole body: not counted)" if r["whole_body"] else "")
+        if "error" in r:
+            lines.append(f"| {name} | {r['label']} | failed: {r['error']} | |")
+            continue
+        mark = "" if r["picked_kind"] == r["label"] else " (wrong)"
+        sims = ", ".join(f"{k} {v:.3f}" for k, v in r["similarity"].items())
+        lines.append(f"| {name} | {r['label']} | {r['picked']}{mark} | {sims} |")
+    return "\n".join(lines)
+
+
+AUTHORING_ROWS = (
+    ("gaussian", "straight-line Gaussian (baseline)"),
+    ("geodesic", "geodesic Gaussian"),
+    ("biharmonic", "biharmonic, the shipped reach (chosen on every expression)"),
+    ("biharmonic, every FP alike", "biharmonic, every feature point alike"),
+    ("biharmonic, reach retuned on the tuning half", "**biharmonic, reach chosen on the tuning half**"),
+)
+
+
+def authoring_table(doc: dict) -> str:
+    faces = doc["faces"]
+    names = {"ict": "ICT narrow face", "makehuman": "MakeHuman head"}
+    keys = [k for k in ("ict", "makehuman") if k in faces]
+    held = {k: len(v) for k, v in doc["split"]["held_out"].items()}
+    lines = [
+        f"Share of the expression motion explained (`python benchmarks/authoring.py`, {provenance(doc)}); "
+        f"the expressions are split in halves (held out: "
+        + ", ".join(f"{held[k]} of the {names[k]}'s" for k in keys)
+        + ", mirror twins together, the same names on both faces):",
+        "",
+        "| weights | " + " | ".join(f"{names[k]}, tuning half | {names[k]}, held-out half" for k in keys) + " |",
+        "|---|" + "---|---|" * len(keys),
+    ]
+    for key, label in AUTHORING_ROWS:
+        if all(key in faces[k] for k in keys):
+            cells = " | ".join(
+                f"{100 * faces[k][key]['share_tuning']:.1f} % | {100 * faces[k][key]['share_held_out']:.1f} %"
+                for k in keys
+            )
+            lines.append(f"| {label} | {cells} |")
+    if all("fitted_ceiling" in faces[k] for k in keys):
+        cells = " | ".join(f"| {100 * faces[k]['fitted_ceiling']['free_held_out']:.1f} %" for k in keys)
+        lines.append(f"| weights fitted to the held-out expressions themselves (ceiling) {cells} |")
+    return "\n".join(lines)
+
+
+TABLES = {"accuracy": accuracy_table, "selection": selection_table, "authoring": authoring_table}
+
+
+def rendered() -> dict:
+    """``{name: table}`` from the committed results."""
+    return {name: make(load(name)) for name, make in TABLES.items() if (RESULTS / f"{name}.json").is_file()}
+
+
+def _block(name: str) -> re.Pattern:
+    return re.compile(rf"(<!-- results:{name} -->\n)(.*?)(<!-- /results:{name} -->)", re.DOTALL)
+
+
+def readme_tables(text: str) -> dict:
+    """``{name: table}`` as README.md has them."""
+    return {name: m.group(2).strip("\n") for name in TABLES if (m := _block(name).search(text))}
+
+
+def write(text: str, tables: dict) -> str:
+    for name, table in tables.items():
+        pattern = _block(name)
+        if not pattern.search(text):
+            raise SystemExit(f"README.md has no <!-- results:{name} --> ... <!-- /results:{name} --> block")
+        text = pattern.sub(lambda m, t=table: m.group(1) + t + "\n" + m.group(3), text)
+    return text
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--check", action="store_true", help="exit 1 when README.md and the results disagree")
+    a = ap.parse_args(argv)
+    text = README.read_text()
+    new = write(text, rendered())
+    if a.check:
+        if new != text:
+            print("README.md's result tables differ from benchmarks/results/: run python scripts/readme_tables.py")
+            return 1
+        return 0
+    if new != text:
+        README.write_text(new)
+        print("README.md: result tables rewritten")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
