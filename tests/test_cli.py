@@ -20,9 +20,8 @@ from facerig.references.package import save_reference
 
 def run(*args, site=None):
     """``python -m facerig *args``; ``site``: a folder of extra modules and dist-infos (plugins)."""
-    # the command runs the very package these tests import (installed, or a source tree)
-    path = [str(site)] if site else []
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([*path, str(Path(facerig.__file__).resolve().parent.parent)])}
+    # the installed facerig, as a user runs it; a plugin's folder goes on the path when given
+    env = {**os.environ, "PYTHONPATH": str(site)} if site else None
     return subprocess.run(
         [sys.executable, "-m", "facerig", *map(str, args)],
         capture_output=True,
@@ -165,7 +164,7 @@ def test_demo_writes_every_format_and_a_preview(tmp_path):
     assert "facerig: warning: only" in r.stderr and "registration is weak" in r.stderr
     assert "warning" not in r.stdout and "wrote" in r.stdout  # the summary on stdout, warnings on stderr
     names = sorted(p.name for p in out.iterdir())
-    assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json"} <= set(names)
+    assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json", "review.html"} <= set(names)
     data = json.loads((out / "report.json").read_text())
     assert data["reference"]["name"] == "human" and schema_errors(data, "rig-report") == []
     assert data["target"]["path"].startswith("built-in sample face") and data["target"]["meters_per_unit"] == 1.0
@@ -231,7 +230,9 @@ def test_a_negative_axis_may_follow_as_its_own_word(tmp_path, ref_dir, target_ob
 def test_nothing_to_write_exits_2_with_one_line(target_obj):
     r = run("rig", target_obj)
     assert r.returncode == 2 and r.stdout == ""
-    assert r.stderr.strip().splitlines() == ["facerig: error: nothing to write: give --report FILE and/or --out FILE"]
+    assert r.stderr.strip().splitlines() == [
+        "facerig: error: nothing to write: give --report FILE, --out FILE and/or --review PAGE.html"
+    ]
 
 
 def test_a_preview_that_is_not_png_exits_2_before_anything_is_written(tmp_path, ref_dir, target_obj):
@@ -384,3 +385,17 @@ def test_the_library_logs_and_never_prints():
     code = "import logging, facerig; logging.getLogger('facerig.method').warning('unseen')"
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0 and r.stderr == ""
+
+
+def test_an_up_axis_the_formats_cannot_write_is_bad_input_and_writes_nothing(tmp_path):
+    mesh, _ = procedural_head(3, "human", subdivisions=4)
+    target = tmp_path / "head.ply"
+    trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(target)
+    for suffix in (".glb", ".usda"):
+        out = tmp_path / f"rig{suffix}"
+        proc = run(
+            "rig", target, "--reference", "human", "--facing", "+z", "--up", "+x", "--out", out, "--resolution", 160
+        )
+        assert proc.returncode == 2, proc.stderr
+        assert "up axis is +x" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+        assert not out.exists()
