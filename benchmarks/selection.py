@@ -204,6 +204,7 @@ def main(argv=None):
     ap.add_argument("--n", type=int, default=40, help="faces of each source and kind")
     ap.add_argument(
         "--seed-offsets",
+        "--seed-offset",
         default=f"{TUNING_SEED},{HELD_OUT_SEED}",
         help=f"seed offsets of the labelled set, comma-separated (default {TUNING_SEED},{HELD_OUT_SEED}: the "
         "tuning set and the held-out one)",

@@ -60,7 +60,7 @@ def accuracy_table(doc: dict) -> str:
     res = doc["run"]["options"]["resolution"]
     lines = [
         f"Measured at {res}^2 with the defaults on {provenance(doc)}: {n} targets of the seed the method "
-        f"was tuned on ({tune}) and {n} of a seed no tuning has looked at ({held}). A failed run counts "
+        f"was tuned on ({tune}) and {n} of a seed no tuning has looked at ({held}). Failed runs count "
         f"as {doc['failed_runs_count_as']}.",
         "",
         f"| reference / target | mean, seed {tune} | worst, seed {tune} | mean, seed {held} | median, seed {held} "
@@ -95,8 +95,8 @@ def selection_table(doc: dict) -> str:
     tune, held = _seeds(doc)
     a, b = doc["seeds"][tune], doc["seeds"][held]
     lines = [
-        f"Right kind picked (`python benchmarks/selection.py`, {provenance(doc)}; a failed selection counts as "
-        f"{doc['failed_faces_count_as']}):",
+        f"The right kind picked, by `python benchmarks/selection.py` on {provenance(doc)}. A failed selection "
+        f"counts as {doc['failed_faces_count_as']}.",
         "",
         f"| faces | seed offset {tune} (tuning) | seed offset {held} (held out) |",
         "|---|---|---|",
@@ -137,11 +137,11 @@ def authoring_table(doc: dict) -> str:
     names = {"ict": "ICT narrow face", "makehuman": "MakeHuman head"}
     keys = [k for k in ("ict", "makehuman") if k in faces]
     held = {k: len(v) for k, v in doc["split"]["held_out"].items()}
+    count = {k: len(faces[k]["biharmonic"]["per_expression"]) for k in keys}
     lines = [
-        f"Share of the expression motion explained (`python benchmarks/authoring.py`, {provenance(doc)}); "
-        f"the expressions are split in halves (held out: "
-        + ", ".join(f"{held[k]} of the {names[k]}'s" for k in keys)
-        + ", mirror twins together, the same names on both faces):",
+        f"Share of the expression motion explained, by `python benchmarks/authoring.py` on {provenance(doc)}. "
+        f"The expressions are split in halves, mirror twins together and the same names on both faces; held "
+        f"out: " + ", ".join(f"{held[k]} of the {names[k]}'s {count[k]}" for k in keys) + ".",
         "",
         "| weights | " + " | ".join(f"{names[k]}, tuning half | {names[k]}, held-out half" for k in keys) + " |",
         "|---|" + "---|---|" * len(keys),
@@ -154,8 +154,8 @@ def authoring_table(doc: dict) -> str:
             )
             lines.append(f"| {label} | {cells} |")
     if all("fitted_ceiling" in faces[k] for k in keys):
-        cells = " | ".join(f"| {100 * faces[k]['fitted_ceiling']['free_held_out']:.1f} %" for k in keys)
-        lines.append(f"| weights fitted to the held-out expressions themselves (ceiling) {cells} |")
+        cells = "".join(f" | | {100 * faces[k]['fitted_ceiling']['free_held_out']:.1f} %" for k in keys)
+        lines.append(f"| weights fitted to the held-out expressions themselves (the ceiling){cells} |")
     return "\n".join(lines)
 
 

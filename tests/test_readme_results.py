@@ -1,0 +1,56 @@
+"""The README's result tables are the committed benchmark results, and those results say where,
+when and on what they were measured, on a held-out seed beside the tuning one, failures counted."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from benchmarks.common import HELD_OUT_SEED, TUNING_SEED
+from scripts import readme_tables
+
+RESULTS = Path(__file__).resolve().parents[1] / "benchmarks" / "results"
+BENCHMARKS = ("accuracy", "selection", "authoring", "export_speed")
+
+
+def test_readme_tables_are_the_committed_results():
+    readme = readme_tables.readme_tables(readme_tables.README.read_text())
+    made = readme_tables.rendered()
+    assert set(readme) == set(readme_tables.TABLES) == set(made)
+    for name, table in made.items():
+        assert readme[name] == table, f"README's {name} table is stale: run python scripts/readme_tables.py"
+
+
+@pytest.mark.parametrize("name", BENCHMARKS)
+def test_every_result_says_where_when_and_what_it_measured(name):
+    doc = json.loads((RESULTS / f"{name}.json").read_text())
+    run = doc["run"]
+    assert len(run["commit"]) == 40 and run["uncommitted_changes"] is False
+    assert run["facerig"]["same_code_as_checkout"] is True
+    assert run["date"] and run["options"] is not None
+    assert run["machine"]["cores"] >= 1 and run["machine"]["cpu"]
+    assert {"numpy", "scipy"} <= set(run["versions"])
+    assert (RESULTS / f"{name}.json").stat().st_size < 100_000  # small enough to commit
+
+
+@pytest.mark.parametrize("name", ["accuracy", "selection", "export_speed"])
+def test_every_result_has_the_held_out_seed_beside_the_tuning_one_and_counts_failures(name):
+    doc = json.loads((RESULTS / f"{name}.json").read_text())
+    roles = {d["role"]: seed for seed, d in doc["seeds"].items()}
+    assert roles == {"tuning": str(TUNING_SEED), "held out": str(HELD_OUT_SEED)}
+    for part in doc["seeds"].values():
+        summaries = part.get("combinations", {}).values() if name == "accuracy" else [part]
+        assert all("failed" in s for s in summaries)
+
+
+def test_authoring_reports_a_held_out_half_and_a_reach_chosen_without_it():
+    doc = json.loads((RESULTS / "authoring.json").read_text())
+    assert doc["split"]["seed"] == HELD_OUT_SEED and doc["retuned_fp_reach"]
+    for face in doc["faces"].values():
+        row = face["biharmonic, reach retuned on the tuning half"]
+        assert 0 < row["share_held_out"] < 1 and "share_tuning" in row
+    tuning_groups = set(doc["split"]["tuning_groups"])
+    from benchmarks.authoring import expression_group
+
+    for names in doc["split"]["held_out"].values():
+        assert not {expression_group(n) for n in names} & tuning_groups
