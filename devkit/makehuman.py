@@ -364,6 +364,23 @@ def varied_vertices(
     return v
 
 
+def _synthetic_vertices(wheel: AnnyWheel, rng: np.random.Generator, kind: str, expressions: bool) -> np.ndarray:
+    v = varied_vertices(wheel, rng, n_expressions=3 if expressions else 0)
+    if kind == "cartoon":
+        return cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
+    if kind != "human":
+        raise InputError(f"unknown synthetic kind '{kind}' (human or cartoon)")
+    return v
+
+
+def synthetic_head_on_base_topology(wheel: AnnyWheel, seed: int, kind: str = "human", expressions: bool = True):
+    """The head :func:`synthetic_head` re-meshes, before the re-meshing: on the base mesh's own
+    head topology, the one of the built-in references, so vertex ``i`` of it corresponds to
+    vertex ``i`` of each of them (the ground truth of a weight transfer)."""
+    v = _synthetic_vertices(wheel, np.random.default_rng(seed), kind, expressions)
+    return head_of(wheel.base_mesh).mesh(v, meters_per_unit=METERS_PER_UNIT)
+
+
 def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: bool = True, expressions: bool = True):
     """A seeded MakeHuman head with exact feature points, re-meshed so its vertex indices say
     nothing about the base mesh.
@@ -391,11 +408,7 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     from facerig.mesh import FaceMesh
 
     rng = np.random.default_rng(seed)
-    v = varied_vertices(wheel, rng, n_expressions=3 if expressions else 0)
-    if kind == "cartoon":
-        v = cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
-    elif kind != "human":
-        raise InputError(f"unknown synthetic kind '{kind}' (human or cartoon)")
+    v = _synthetic_vertices(wheel, rng, kind, expressions)
     head = head_of(wheel.base_mesh)
     mesh = head.mesh(v, meters_per_unit=METERS_PER_UNIT)
     skin, _ = mesh.submesh(head.part_of_triangle == 0)

@@ -111,3 +111,57 @@ def test_a_rig_written_by_blenders_gltf_exporter_imports_with_its_weights(real_r
     # Blender keeps weights as float32 and renormalises them (measured: 1.7e-4 at most)
     np.testing.assert_allclose(ref.dense_weights, dense[match][:, order], atol=1e-3)
     assert set(real_rig.feature_points) <= set(ref.feature_points)
+
+
+# -- skin-weight transfer accuracy ---------------------------------------------------------------
+def _true_weights(mesh, reference, seed, kind):
+    """The reference's weights carried by the true correspondence: each target vertex's closest
+    point on the same head before re-meshing (on the reference's own topology), interpolated."""
+    from devkit.helpers import anny_wheel
+    from devkit.makehuman import synthetic_head_on_base_topology
+    from facerig.method.transfer import closest_points
+
+    base = synthetic_head_on_base_topology(anny_wheel(), seed, kind)
+    assert base.n_vertices == reference.mesh.n_vertices
+    np.testing.assert_array_equal(base.triangles, reference.mesh.triangles)
+    hits = closest_points(base, mesh.vertices)
+    corners = reference.dense_weights[base.triangles[hits.triangles]]
+    return np.einsum("nk,nkj->nj", hits.barycentric, corners)
+
+
+def _bbox_nearest(mesh, reference):
+    """The baseline: each target vertex takes the weights of the reference vertex nearest to it
+    once the reference's bounding box is mapped onto the target's."""
+    lo, hi = reference.mesh.bounds
+    t_lo, t_hi = mesh.bounds
+    mapped = (mesh.vertices - t_lo) / (t_hi - t_lo) * (hi - lo) + lo
+    return reference.dense_weights[cKDTree(reference.mesh.vertices).query(mapped)[1]]
+
+
+@pytest.mark.parametrize(
+    "kind, bound, dominant",
+    # measured (L1 per vertex, share of vertices whose strongest joint is the true one):
+    # human 0.080 (bounding-box baseline 0.101), 0.962; cartoon 0.307 (baseline 0.404), 0.838
+    [("human", 0.12, 0.94), ("cartoon", 0.46, 0.8)],
+)
+def test_transferred_weights_match_the_true_correspondence(real_rig, kind, bound, dominant):
+    """Another identity (and a cartoon of it) rigged from the built-in human: the weights must be
+    close to the reference's own carried by the known correspondence, and closer than a
+    bounding-box nearest-vertex copy."""
+    from devkit.helpers import anny_wheel
+    from devkit.makehuman import synthetic_head
+    from facerig import load_reference, rig_face
+
+    reference = load_reference("human")
+    if kind == "human":
+        result, seed = real_rig, 1
+    else:
+        seed = 2
+        mesh, _ = synthetic_head(anny_wheel(), seed, kind)
+        result = rig_face(mesh, reference, resolution=256)
+    truth = _true_weights(result.mesh, reference, seed, kind)
+    got = result.weights.toarray()
+    error = np.abs(got - truth).sum(axis=1).mean()
+    baseline = np.abs(_bbox_nearest(result.mesh, reference) - truth).sum(axis=1).mean()
+    assert error < bound and error < 0.9 * baseline, (error, baseline)
+    assert (got.argmax(axis=1) == truth.argmax(axis=1)).mean() > dominant
