@@ -156,6 +156,7 @@ def test_auto_reference_picks_the_right_kind_and_reports_every_candidate(tmp_pat
     assert schema_errors(data, "rig-report") == []
 
 
+@pytest.mark.slow
 def test_demo_writes_every_format_and_a_preview(tmp_path):
     out = tmp_path / "demo"
     # a sequence this short finds too few landmarks on the surface: the rig warns

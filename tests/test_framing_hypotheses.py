@@ -40,6 +40,7 @@ def test_choose_hypothesis_weighs_agreement_against_residual():
     assert choose_hypothesis([0.8, 0.8], [0.03, 0.03]) == 0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [1, 4])
 def test_cartoon_whose_lips_protrude_past_its_nose_is_rigged_on_its_face(seed):
     # MakeHuman cartoons (big lips, small nose): the most protruding point is the mouth, and
@@ -63,6 +64,7 @@ def test_cartoon_whose_lips_protrude_past_its_nose_is_rigged_on_its_face(seed):
         assert np.linalg.norm(fp[name] - truth[name]) < 0.15 * face_width, name
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("reference", ["cartoon", "human"])
 def test_ogre_head_is_rigged_on_its_face_not_around_its_lips(reference):
     # the ogre's lips protrude past its nose (z 4.09 against 3.98): its nose tip is at y = 28.2,

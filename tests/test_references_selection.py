@@ -75,6 +75,7 @@ def test_auto_picks_each_reference_for_its_own_kind_of_face():
         assert len(report["candidates"]) == 2 and report["chosen"] == ref.name
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["human", "cartoon"])
 def test_auto_on_seeded_synthetic_heads(kind):
     from devkit.makehuman import synthetic_head

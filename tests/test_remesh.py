@@ -40,7 +40,7 @@ def source():
     return _open_cap_with_ball()
 
 
-@pytest.mark.parametrize("n", [1500, 6000, 30000])
+@pytest.mark.parametrize("n", [1500, 6000, pytest.param(30000, marks=pytest.mark.slow)])
 def test_triangle_count_in_range(source, n):
     out = remesh(source, n, seed=1)
     assert 0.85 * n <= out.n_triangles <= 1.15 * n

@@ -1,10 +1,10 @@
 """The Khronos glTF-Validator: finding Node and the npm package ``gltf-validator``, and running
 it on files (through ``validate.mjs``, a script shipped with facerig).
 
-facerig does not ship the validator itself: it needs Node in any case, whoever has Node has
-npm, and ``npm install -g gltf-validator`` is one command, while a bundled copy would add the
-compiled validator (0.4 MB, half of the wheel again) beside the version that
-``tools/js/package-lock.json`` pins for development. It is looked for where users and
+facerig does not ship the validator itself: it runs only under Node, whoever has Node has npm,
+and ``npm install -g gltf-validator`` is one command, while a bundled copy would be a second
+copy of 0.4 MB of compiled third-party code beside the version that ``tools/js/package-lock.json``
+pins for development, to keep in step by hand. It is looked for where users and
 developers have it (:func:`node_modules_candidates`), and a file that it could not check says
 so (:data:`NOT_CHECKED`).
 """
