@@ -1,6 +1,7 @@
 """Deliberately broken outputs: each validator must catch them (so a green result means something)."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ from facerig.cli.validate import register
 from facerig.errors import InputError
 from facerig.io.gltf import GltfAsset
 from facerig.outputs.export import export_rig
-from facerig.outputs.validate import validate_file
+from facerig.outputs.validate import khronos, node_modules_dir, validate_file
 from facerig.plugins.gltf import build_gltf
 
 
@@ -221,6 +222,41 @@ def test_missing_validator_is_reported_as_skipped(rig, tmp_path, monkeypatch):
     rep = validate_file(path)
     assert "Khronos glTF-Validator" in rep.skipped
     assert rep.ok  # facerig's own checks still ran and passed
+    # ... but the first line says the strongest validator did not look at the file
+    assert rep.summary().splitlines()[0] == f"{path}: valid (gltf), NOT checked by the Khronos glTF-Validator"
+    strict = validate_file(path, strict=True)
+    assert not strict.ok and strict.errors == ["Khronos glTF-Validator did not run (strict)"]
+    assert strict.to_dict()["strict"] is True and validate_file(path).to_dict()["strict"] is False
+
+
+def test_the_validator_is_found_where_users_install_it(tmp_path, monkeypatch):
+    """npm install -g (found through the real npm's `npm root -g`), NODE_PATH, FACERIG_NODE_MODULES."""
+    import shutil
+
+    from devkit.clients import require
+    from facerig.outputs.validate.khronos import missing_reason
+
+    installed = node_modules()
+    require(shutil.which("npm") is not None, "npm is not on PATH")
+    monkeypatch.delenv("FACERIG_NODE_MODULES", raising=False)
+    monkeypatch.delenv("NODE_PATH", raising=False)
+    monkeypatch.chdir(tmp_path)  # no .tools here
+    monkeypatch.setenv("NPM_CONFIG_PREFIX", str(tmp_path / "empty-prefix"))
+    checkout = Path(khronos.__file__).resolve().parents[3]
+    if (checkout / "pipeline").is_dir():  # an editable install finds the checkout's .tools
+        assert node_modules_dir() == checkout / ".tools" / "node" / "node_modules"
+        return
+    assert node_modules_dir() is None and "npm root -g" in missing_reason()
+    prefix = tmp_path / "prefix"
+    (prefix / "lib" / "node_modules").mkdir(parents=True)
+    (prefix / "lib" / "node_modules" / "gltf-validator").symlink_to(installed / "gltf-validator")
+    monkeypatch.setenv("NPM_CONFIG_PREFIX", str(prefix))
+    assert node_modules_dir() == prefix / "lib" / "node_modules"
+    monkeypatch.setenv("NPM_CONFIG_PREFIX", str(tmp_path / "empty-prefix"))
+    monkeypatch.setenv("NODE_PATH", f"{tmp_path / 'nothing'}:{installed}")
+    assert node_modules_dir() == installed
+    monkeypatch.setenv("FACERIG_NODE_MODULES", str(prefix / "lib" / "node_modules"))
+    assert node_modules_dir() == prefix / "lib" / "node_modules"  # the variable comes first
 
 
 def test_gltf_without_its_bin_is_invalid(rig, tmp_path):
