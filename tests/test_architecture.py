@@ -34,6 +34,8 @@ LAYERS = (
     ("facerig.rig",),
     ("facerig.outputs",),
     ("facerig.plugins",),
+    ("facerig.ingest",),
+    ("facerig.batch", "facerig.pyblish"),
     ("facerig.cli", "facerig.__main__"),
 )
 
