@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from devkit.helpers import anny_wheel, shared_dir, slit_plane
+from devkit.clients import ict_model_file
+from devkit.helpers import anny_wheel, slit_plane
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
@@ -147,9 +148,7 @@ def test_author_errors():
 
 
 def test_biharmonic_beats_baseline_on_ict_expressions():
-    path = shared_dir() / "data" / "ict-facekit" / "ict_face_model.npz"
-    if not path.is_file():
-        pytest.skip(f"ICT Face Model not found at {path}")
+    path = ict_model_file()
     from benchmarks.authoring import ict_narrow_face, reproduction
 
     mesh, fp, names, deltas = ict_narrow_face(path)
@@ -162,8 +161,10 @@ def test_biharmonic_beats_baseline_on_ict_expressions():
 
 
 def test_per_fp_reach_helps_on_makehuman_face_units():
-    """The per-FP reach (FP_REACH) was chosen on the ICT expressions; on the MakeHuman head's
-    own ARKit face units, a face it was not chosen on, it must help as well."""
+    """The per-FP reach (FP_REACH) must help on the MakeHuman head's own ARKit face units, not
+    only on the ICT expressions. It was chosen looking at both faces, so this guards the choice
+    and holds nothing out (benchmarks/authoring.py measures on a held-out half of the
+    expressions: 56.1 % with the shipped reach, measured 52.0 % with every FP alike)."""
     from benchmarks.authoring import makehuman_head_skin, reproduction
 
     mesh, fp, names, deltas = makehuman_head_skin(anny_wheel().path)
