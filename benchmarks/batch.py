@@ -1,7 +1,7 @@
 """Batch throughput: 20 seeded faces rigged by `facerig batch` serially, by 2 local processes and by
 a local Dask cluster of 2 workers, then rerun with nothing changed.
 
-    python benchmarks/batch.py [--faces 20] [--seed-offset 0] [--resolution 512] [--out benchmarks/results/batch.json]
+    python benchmarks/batch.py [--faces 20] [--seeds 0,5151] [--resolution 512] [--out benchmarks/results/batch.json]
 
 The faces are procedural heads (``devkit.procedural``, subdivision 5, about 20k triangles,
 human and cartoon in turn), written as OBJ and PLY in a folder tree. Each mode runs the real
@@ -14,6 +14,8 @@ worker is the command itself), peak resident memory of each worker process (both
 outputs are byte-identical to the serial run's, and the machine's load average before each
 mode (the wall-clock speed-up means little when other work shares the cores; the CPU time
 does not depend on it). Goals: speed-up >= 1.7 with 2 workers, rerun < 5 % of the first run.
+The faces of the tuning seed offset go through every mode, those of the held-out one (no tuning
+looked at them; throughput should not depend on them) serially and on 2 processes.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import psutil  # noqa: E402  (installed with distributed, facerig[dask])
 
+from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, seed_role, write_result  # noqa: E402
 from devkit.assets import command_env, write_heads  # noqa: E402
 from devkit.dask_cluster import LocalDaskCluster  # noqa: E402
 
@@ -154,9 +157,12 @@ def measure(name: str, src: Path, dst: Path, extra, roots, select, serial: dict 
     }
 
 
-def print_table(args, rows) -> None:
-    seeds = f"{args.seed_offset}..{args.seed_offset + args.faces - 1}"
-    print(f"\n{args.faces} procedural faces (seeds {seeds}), --resolution {args.resolution}, {os.cpu_count()} cores")
+def print_table(seed: int, args, rows) -> None:
+    seeds = f"{seed}..{seed + args.faces - 1}"
+    print(
+        f"\nseed offset {seed} ({seed_role(seed)}): {args.faces} procedural faces (seeds {seeds}), "
+        f"--resolution {args.resolution}, {os.cpu_count()} cores"
+    )
     print(
         "| mode | assets/min | first run s | speed-up | worker CPU s | serial CPU / CPU | peak MB per worker "
         "| rerun s | rerun / first | failed | same bytes as serial | cores busy with other work |"
@@ -176,69 +182,64 @@ def print_table(args, rows) -> None:
             print(f"  {r['mode']} failed: {failure}")
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--faces", type=int, default=20)
-    ap.add_argument("--seed-offset", type=int, default=0)
-    ap.add_argument("--resolution", type=int, default=512)
-    ap.add_argument("--out", default=str(Path(__file__).parent / "results" / "batch.json"))
-    args = ap.parse_args(argv)
-
-    work = Path(tempfile.mkdtemp(prefix="facerig-batch-bench-"))
+def faces(work: Path, seed: int, n: int) -> Path:
+    """``n`` procedural heads of seeds ``seed...``, human and cartoon in turn, in a folder tree."""
     kinds = ("human", "cartoon")
-    layout = [
-        (f"session{i % 4}/face{i:02d}.{('obj', 'ply')[i % 2]}", kinds[i % 3 == 2], args.seed_offset + i)
-        for i in range(args.faces)
-    ]
-    src = work / "src"
+    layout = [(f"session{i % 4}/face{i:02d}.{('obj', 'ply')[i % 2]}", kinds[i % 3 == 2], seed + i) for i in range(n)]
+    src = work / f"src-{seed}"
     write_heads(src, layout, subdivisions=5)
+    return src
+
+
+def own(me):
+    return [me]
+
+
+def measure_seed(work: Path, seed: int, args, dask: bool) -> list[dict]:
+    """Every mode on the faces of ``seed``; Dask only when ``dask``."""
+    src = faces(work, seed, args.faces)
     options = ["--resolution", str(args.resolution)]
-
-    def own(me):
-        return [me]
-
-    serial = measure("serial", src, work / "serial", options, own, lambda me, p: p.pid == me.pid, None)
-    reference = rig_outputs(work / "serial")
-    pool = measure(
-        "2 processes",
-        src,
-        work / "processes",
-        [*options, "--workers", "2"],
-        own,
-        lambda me, p: p.pid != me.pid and is_pool_worker(p),
-        reference,
-    )
-    with LocalDaskCluster(work / "dask", workers=2) as cluster:
-        workers = [psutil.Process(p.pid) for p in cluster.workers.values()]
-        pids = {w.pid for w in workers}
-        dask = measure(
-            "Dask, 2 workers",
-            src,
-            work / "dask-out",
-            [*options, "--scheduler", cluster.address],
-            lambda me: workers,
-            lambda me, p: p.pid in pids,
-            reference,
-        )
-        warm = measure(  # the same cluster again, its workers warm (facerig imported, references loaded)
-            "Dask, 2 warm workers",
-            src,
-            work / "dask-out",
-            [*options, "--scheduler", cluster.address, "--force"],
-            lambda me: workers,
-            lambda me, p: p.pid in pids,
-            reference,
-            reruns=0,
-        )
-    rows = [serial, pool, dask, warm]
+    out = work / f"out-{seed}"
+    serial = measure("serial", src, out / "serial", options, own, lambda me, p: p.pid == me.pid, None)
+    reference = rig_outputs(out / "serial")
+    workers = [*options, "--workers", "2"]
+    pool = lambda me, p: p.pid != me.pid and is_pool_worker(p)  # noqa: E731
+    rows = [serial, measure("2 processes", src, out / "processes", workers, own, pool, reference)]
+    if dask:
+        with LocalDaskCluster(work / f"dask-{seed}", workers=2) as cluster:
+            procs = [psutil.Process(p.pid) for p in cluster.workers.values()]
+            pids = {w.pid for w in procs}
+            address = [*options, "--scheduler", cluster.address]
+            ours = lambda me, p: p.pid in pids  # noqa: E731
+            rows.append(measure("Dask, 2 workers", src, out / "dask", address, lambda me: procs, ours, reference))
+            # the same cluster again: its workers warm (facerig imported, references loaded)
+            warm = [*address, "--force"]
+            rows.append(
+                measure("Dask, 2 warm workers", src, out / "dask", warm, lambda me: procs, ours, reference, reruns=0)
+            )
     for row in rows:
         row["speedup"] = serial["first_s"] / row["first_s"]
         row["cpu_share"] = serial["worker_cpu_s"] / row["worker_cpu_s"]
-    print_table(args, rows)
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    doc = {"faces": args.faces, "seed_offset": args.seed_offset, "resolution": args.resolution}
-    out.write_text(json.dumps({**doc, "cores": os.cpu_count(), "rows": rows}, indent=1) + "\n")
+    return rows
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--faces", type=int, default=20)
+    ap.add_argument("--seeds", default=f"{TUNING_SEED},{HELD_OUT_SEED}", help="seed offsets of the faces")
+    ap.add_argument("--resolution", type=int, default=512)
+    ap.add_argument("--out", default=str(RESULTS / "batch.json"))
+    args = ap.parse_args(argv)
+
+    work = Path(tempfile.mkdtemp(prefix="facerig-batch-bench-"))
+    seeds = {}
+    for i, seed in enumerate(int(x) for x in args.seeds.split(",") if x.strip()):
+        rows = measure_seed(work, seed, args, dask=i == 0)
+        print_table(seed, args, rows)
+        failed = sum(r["failed"] for r in rows)
+        seeds[str(seed)] = {"role": seed_role(seed), "failed": failed, "rows": rows}
+    options = {"faces": args.faces, "resolution": args.resolution, "seeds": list(seeds)}
+    out = write_result(args.out, {"seeds": seeds}, options)
     print(f"wrote {out}")
     shutil.rmtree(work, ignore_errors=True)
     return 0
