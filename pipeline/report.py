@@ -16,8 +16,14 @@ def _vec(a) -> list:
     return [float(x) for x in np.asarray(a, dtype=np.float64).ravel()]
 
 
-def build_report(result, target_path: str | None = None, reference_path: str | None = None, outputs=()) -> dict:
-    """The report dict of ``result`` (see ``schemas/rig-report.schema.json``)."""
+def build_report(
+    result, target_path: str | None = None, reference_path: str | None = None, outputs=(), timings: bool = True
+) -> dict:
+    """The report dict of ``result`` (see ``schemas/rig-report.schema.json``).
+
+    Every field but ``timings`` is the same for the same inputs and options; ``timings=False``
+    writes ``timings`` as ``{}``, so that the whole report is.
+    """
     quality = result.quality
     return {
         "report_version": REPORT_VERSION,
@@ -34,7 +40,7 @@ def build_report(result, target_path: str | None = None, reference_path: str | N
         },
         "weights": _weights(result),
         "quality": quality.as_dict() if quality else {},
-        "timings": _timings(result.timings),
+        "timings": _timings(result.timings) if timings else {},
         "warnings": list(result.warnings),
         "options": result.options.as_dict() if result.options else {},
         "outputs": [str(o) for o in outputs],

@@ -23,13 +23,16 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pygltflib as gl
 
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write, atomic_write_text
-from facerig.skinning.skeleton import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
+
+if TYPE_CHECKING:
+    from facerig.skinning.skeleton import JointAnimation, Skeleton
 
 GENERATOR = "facerig glTF exporter"
 
@@ -82,6 +85,7 @@ def build_gltf(
 ) -> tuple[gl.GLTF2, bytes]:
     """The glTF document and its binary buffer for a :class:`facerig.result.RigResult`."""
     from facerig.outputs.export import resolve_meters_per_unit
+    from facerig.skinning.skeleton import Skeleton, export_influences, rest_matrices
 
     mesh = result.mesh
     sk = Skeleton.of(result)
@@ -173,6 +177,8 @@ def build_gltf(
 
 
 def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray) -> gl.Animation:
+    from facerig.skinning.skeleton import decompose_trs
+
     inv = np.linalg.inv(conv)
     mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
     t, q, s = decompose_trs(mats)
@@ -205,6 +211,11 @@ class GltfExporter:
 
     name = "gltf"
     suffixes = (".glb", ".gltf")
+
+    def files(self, path) -> list[Path]:
+        """The files writing ``path`` makes: a ``.glb``, or a ``.gltf`` and its ``.bin``."""
+        path = Path(path)
+        return [path] if path.suffix.lower() == ".glb" else [path, path.with_suffix(".bin")]
 
     def write(
         self,

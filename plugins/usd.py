@@ -24,19 +24,15 @@ from __future__ import annotations
 import re
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write
-from facerig.skinning.skeleton import (
-    JointAnimation,
-    Skeleton,
-    bind_matrices,
-    export_influences,
-    rest_matrices,
-    to_row_vector,
-)
+
+if TYPE_CHECKING:
+    from facerig.skinning.skeleton import JointAnimation, Skeleton
 
 #: Time codes per second of an exported animation.
 TIME_CODES_PER_SECOND = 24.0
@@ -51,6 +47,8 @@ def _identifier(name: str, fallback: str) -> str:
 
 def joint_tokens(sk: Skeleton) -> list[str]:
     """UsdSkel joint paths of a skeleton, with each name made a valid path element."""
+    from facerig.skinning.skeleton import Skeleton
+
     names = [_identifier(n, f"joint{j}") for j, n in enumerate(sk.names)]
     seen: dict = {}
     for j, n in enumerate(names):  # distinct names among siblings
@@ -73,6 +71,7 @@ def build_stage(
     from pxr import Gf, Kind, Sdf, Usd, UsdGeom, UsdSkel, Vt
 
     from facerig.outputs.export import resolve_meters_per_unit
+    from facerig.skinning.skeleton import Skeleton, bind_matrices, export_influences, rest_matrices, to_row_vector
 
     mesh = result.mesh
     sk = Skeleton.of(result)

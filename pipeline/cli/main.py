@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import json
 import logging
 import os
 import sys
@@ -112,17 +111,16 @@ def _reference_for(spec: str, target=None, facing=None, up=None):
     return reference, path, candidates
 
 
-def _read_animation(path, reference, outputs):
-    """The joint animation in ``path``, checked against the reference and the outputs."""
-    from facerig.skinning.animation import load_animation
-
-    animation = load_animation(path)
+def _check_animation(animation, reference, path) -> None:
     unknown = sorted(set(animation.joint_names) - set(reference.joint_names))
     if unknown:
         raise InputError(f"animates joints the reference does not have: {unknown}", path)
-    if not outputs:
-        raise InputError("an animation is written into the --out files: give at least one --out", path)
-    return animation
+
+
+def _check_pin(pin: dict, reference, path) -> None:
+    unknown = sorted(set(pin) - set(reference.feature_points))
+    if unknown:
+        raise InputError(f"pins feature points that reference '{reference.name}' does not have: {unknown}", path)
 
 
 def _log_result(result) -> None:
@@ -133,70 +131,62 @@ def _log_result(result) -> None:
     log.debug("options: %s", result.options)
 
 
-def _write_outputs(result, outputs, report_path, report_extra: dict, max_influences=None, animation=None) -> list:
-    """Write every output, then the report; on any failure remove what this run wrote."""
-    from facerig.io.atomic import atomic_write_text
-    from facerig.outputs.export import export_rig
-    from facerig.report import build_report
-
-    written = []
-    try:
-        for out in outputs:
-            written.extend(Path(w) for w in export_rig(result, out, max_influences=max_influences, animation=animation))
-        if report_path:
-            report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
-            atomic_write_text(report_path, json.dumps(report, indent=1) + "\n")
-            written.append(Path(report_path))
-    except BaseException:
-        for w in written:
-            w.unlink(missing_ok=True)
-        raise
-    for w in written:
-        log.info("wrote %s", w)
-    return written
-
-
-def _check_preview_path(path) -> None:
-    if Path(path).suffix.lower() != ".png":
-        raise InputError("the preview is a PNG picture: give a .png file name", path)
-
-
-def _write_preview(result, path) -> None:
-    from facerig.io.atomic import atomic_write
-    from facerig.outputs.preview import preview_rig
-
-    picture = preview_rig(result)
-    atomic_write(path, lambda tmp: picture.save(tmp, format="PNG"))
-    log.info("wrote %s", path)
-
-
 def cmd_rig(args) -> int:
+    """``facerig rig``: every argument is checked before the work starts, and every file is
+    written in one transaction (:func:`facerig.outputs.export.write_rig_files`)."""
+    from facerig.io.files import check_input_file, check_mesh_file
+    from facerig.outputs.export import check_output_plan, write_rig_files
+
+    t0 = time.perf_counter()
+    if not args.report and not args.out:
+        raise InputError("nothing to write: give --report FILE and/or --out FILE")
+    if args.animation and not args.out:
+        raise InputError("an animation is written into the --out files: give at least one --out", args.animation)
+    check_mesh_file(args.target)
+    inputs = [args.target, *(p for p in (args.pin, args.animation) if p)]
+    check_output_plan(args.out or [], report=args.report, preview=args.preview, inputs=inputs)
+    pin = animation = None
+    if args.pin:
+        pin = references.read_feature_points(check_input_file(args.pin, "pin file"))
+    if args.animation:
+        from facerig.skinning.animation import load_animation
+
+        animation = load_animation(check_input_file(args.animation, "animation file"))
+    reference = ref_path = None
+    candidates: list = []
+    if args.reference != "auto":
+        reference, ref_path, _ = _reference_for(args.reference)
+        if pin:
+            _check_pin(pin, reference, args.pin)
+        if animation:
+            _check_animation(animation, reference, args.animation)
+    log.info("checked the arguments in %.2f s; loading %s", time.perf_counter() - t0, args.target)
     from facerig.method.load import load_mesh
     from facerig.rig import rig_face
 
-    if not args.report and not args.out:
-        raise InputError("nothing to write: give --report FILE and/or --out FILE")
-    if args.preview:
-        _check_preview_path(args.preview)
     target = load_mesh(args.target)
     log.info("target %s: %d vertices, %d triangles", args.target, target.n_vertices, target.n_triangles)
-    reference, ref_path, candidates = _reference_for(args.reference, target, args.facing, args.up)
-    pin = references.read_feature_points(args.pin) if args.pin else None
-    animation = _read_animation(args.animation, reference, args.out) if args.animation else None
+    if reference is None:
+        reference, ref_path, candidates = _reference_for("auto", target, args.facing, args.up)
+        if pin:
+            _check_pin(pin, reference, args.pin)
+        if animation:
+            _check_animation(animation, reference, args.animation)
+    log.info("rigging %s from reference '%s'", args.target, reference.name)
     result = rig_face(target, reference, pin=pin, **_rig_kwargs(args))
     if candidates:
         result = dataclasses.replace(result, reference_candidates=tuple(candidates))
     _log_result(result)
-    _write_outputs(
+    write_rig_files(
         result,
         args.out or [],
-        args.report,
-        {"target_path": str(args.target), "reference_path": ref_path},
+        report=args.report,
+        report_fields={"target_path": str(args.target), "reference_path": ref_path},
+        preview=args.preview,
+        timings=not args.no_timings,
         max_influences=args.max_influences,
         animation=animation,
     )
-    if args.preview:
-        _write_preview(result, args.preview)
     say(
         args,
         f"rigged {args.target}: {len(result.feature_points)} feature points, {len(result.landmarks)} landmarks, "
@@ -207,36 +197,50 @@ def cmd_rig(args) -> int:
 
 def cmd_demo(args) -> int:
     from facerig.io.resources import data_dir
-    from facerig.method.load import load_mesh
-    from facerig.outputs.export import known_suffixes
-    from facerig.rig import rig_face
+    from facerig.outputs.export import check_output_plan, known_suffixes, write_rig_files
 
     out = Path(args.out)
     t0 = time.perf_counter()
+    if out.exists() and not out.is_dir():
+        raise InputError("exists and is not a directory: give a folder for the demo's files", out)
+    outputs = [out / f"face{s}" for s in (".glb", ".usda", ".usdc") if s in known_suffixes()]
+    report, preview = out / "report.json", out / "preview.png"
+    check_output_plan(outputs, report=report, preview=preview)
     reference, ref_path, _ = _reference_for(args.reference)
+    from facerig.method.load import load_mesh
+    from facerig.rig import rig_face
+
     sample = data_dir("samples") / "face.ply"
     target = dataclasses.replace(
         load_mesh(sample), meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)"
     )
     result = rig_face(target, reference, **_rig_kwargs(args))
     _log_result(result)
-    outputs = [out / f"face{s}" for s in (".glb", ".usda", ".usdc") if s in known_suffixes()]
-    _write_outputs(
+    write_rig_files(
         result,
         outputs,
-        out / "report.json",
-        {"target_path": None, "reference_path": ref_path},
+        report=report,
+        report_fields={"target_path": None, "reference_path": ref_path},
+        preview=preview,
+        timings=not args.no_timings,
         max_influences=args.max_influences,
     )
-    _write_preview(result, out / "preview.png")
     say(
         args,
         f"facerig demo: rigged the built-in sample face ({target.n_vertices} vertices) from reference "
         f"'{reference.name}' in {time.perf_counter() - t0:.2f} s",
         f"  {len(result.landmarks)} landmarks, {len(result.feature_points)} feature points, {result.n_joints} joints",
-        *(f"  wrote {o}" for o in [*outputs, out / "preview.png", out / "report.json"]),
+        *(f"  wrote {o}" for o in [*outputs, preview, report]),
     )
     return 0
+
+
+def _add_no_timings(p: CommandParser) -> None:
+    p.add_argument(
+        "--no-timings",
+        action="store_true",
+        help="write the report's timings as {}: the same inputs and options then give the same report, byte for byte",
+    )
 
 
 def _register_rig(sub) -> None:
@@ -267,6 +271,7 @@ def _register_rig(sub) -> None:
     p.add_argument(
         "--preview", metavar="FILE", help="write a preview picture (PNG: front and side, feature points and weights)"
     )
+    _add_no_timings(p)
     _add_rig_options(p)
     p.set_defaults(func=cmd_rig)
 
@@ -285,6 +290,7 @@ def _register_demo(sub) -> None:
         metavar="NAME|PATH",
         help="reference rig: a registered name (see `facerig references list`) or a package directory",
     )
+    _add_no_timings(p)
     _add_rig_options(p)
     p.set_defaults(func=cmd_demo)
 

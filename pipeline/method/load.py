@@ -191,14 +191,7 @@ def load_mesh(path: str | os.PathLike) -> FaceMesh:
     InputError
         When the file is missing, of an unknown type, unreadable, or holds no usable mesh.
     """
-    path = Path(path)
-    if not path.exists():
-        raise InputError("file not found", path)
-    if path.is_dir():
-        raise InputError("is a directory, expected a mesh file", path)
-    loader = LOADERS.get(path.suffix.lower())
-    if loader is None:
-        raise InputError(f"unknown mesh format '{path.suffix}' (known: {', '.join(sorted(LOADERS))})", path)
-    if path.stat().st_size == 0:
-        raise InputError("the file is empty", path)
-    return _check(loader(path), path)
+    from facerig.io.files import check_mesh_file
+
+    path = check_mesh_file(path)
+    return _check(LOADERS[path.suffix.lower()](path), path)
