@@ -314,3 +314,13 @@ def test_kill_9_leaves_at_most_hidden_temporaries(rerun):
     left = sorted(set(after) - set(before))
     assert left and all(n.startswith(".") and TEMP_MARK in n for n in left), left
     assert {n: after[n] for n in before} == before
+
+
+def test_sigterm_unwinds_as_ctrl_c_does(rerun):
+    before = snapshot(rerun)
+    proc = _start(["rig", "face.ply", *RIG, *_outputs_args(), "-v"], rerun)
+    _wait_for(proc, "rendering the preview")
+    proc.send_signal(signal.SIGTERM)
+    _, rest = proc.communicate(timeout=120)
+    assert proc.returncode == 143 and "Traceback" not in rest, rest
+    assert snapshot(rerun) == before

@@ -2,7 +2,9 @@
 
 Exit codes: 0 success (``validate``: the file is valid), 1 internal error (``validate``: the
 file is invalid), 2 bad input (one line naming the file and the problem, nothing written), 130
-interrupted, 141 the reader of the output went away.
+interrupted (Ctrl-C), 143 terminated (SIGTERM), 141 the reader of the output went away. An
+interrupted or terminated run leaves every existing file as it was (see
+:class:`facerig.io.atomic.Transaction`).
 
 Messages: a command's summary goes to stdout (``-q`` silences it); warnings, errors and the log
 go to stderr. The library logs through ``logging.getLogger("facerig")`` and never prints;
@@ -359,6 +361,8 @@ def _run(args) -> int:
     except FacerigError as exc:  # InputError among them: bad input
         _print_error(args, f"facerig: error: {exc}")
         return 2
+    except _Terminated:
+        return 143
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:
@@ -380,8 +384,33 @@ def main(argv: list[str] | None = None) -> int:
     if args.func is None:
         parser.print_help()
         return 2
-    with _log_to_stderr(_log_level(args)):
+    with _log_to_stderr(_log_level(args)), _terminate_as_interrupt():
         return _run(args)
+
+
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the program is, so that it unwinds as Ctrl-C does (the run's
+    transaction removes its temporaries) and exits 143."""
+
+
+@contextlib.contextmanager
+def _terminate_as_interrupt():
+    """While inside, SIGTERM raises :class:`_Terminated` (main thread only)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        raise _Terminated()
+
+    old = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
 
 
 if __name__ == "__main__":
