@@ -28,6 +28,10 @@ from facerig.cli import references, validate
 from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
 from facerig.errors import FacerigError, InputError
 
+#: :data:`facerig.method.load.DEFAULT_MAX_TRIANGLES` (not imported: the loaders load numpy and
+#: trimesh, and the command line checks its arguments before it loads anything heavy).
+DEFAULT_MAX_TRIANGLES = 5_000_000
+
 log = logging.getLogger(__name__)
 
 
@@ -163,11 +167,14 @@ def cmd_rig(args) -> int:
         if animation:
             _check_animation(animation, reference, args.animation)
     log.info("checked the arguments in %.2f s; loading %s", time.perf_counter() - t0, args.target)
-    from facerig.method.load import load_mesh
+    from facerig.method.load import load_target
     from facerig.rig import rig_face
 
-    target = load_mesh(args.target)
+    loaded = load_target(args.target, max_triangles=args.max_triangles)
+    target = loaded.mesh
     log.info("target %s: %d vertices, %d triangles", args.target, target.n_vertices, target.n_triangles)
+    for note in loaded.asset.scene.notes:
+        log.info("%s: %s", args.target, note)
     if reference is None:
         reference, ref_path, candidates = _reference_for("auto", target, args.facing, args.up)
         if pin:
@@ -188,6 +195,7 @@ def cmd_rig(args) -> int:
         timings=not args.no_timings,
         max_influences=args.max_influences,
         animation=animation,
+        asset=loaded.asset,
     )
     say(
         args,
@@ -209,12 +217,12 @@ def cmd_demo(args) -> int:
     report, preview = out / "report.json", out / "preview.png"
     check_output_plan(outputs, report=report, preview=preview)
     reference, ref_path, _ = _reference_for(args.reference)
-    from facerig.method.load import load_mesh
+    from facerig.method.load import load_target
     from facerig.rig import rig_face
 
-    sample = data_dir("samples") / "face.ply"
+    loaded = load_target(data_dir("samples") / "face.ply")
     target = dataclasses.replace(
-        load_mesh(sample), meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)"
+        loaded.mesh, meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)"
     )
     result = rig_face(target, reference, **_rig_kwargs(args))
     _log_result(result)
@@ -226,6 +234,7 @@ def cmd_demo(args) -> int:
         preview=preview,
         timings=not args.no_timings,
         max_influences=args.max_influences,
+        asset=loaded.asset,
     )
     say(
         args,
@@ -272,6 +281,14 @@ def _register_rig(sub) -> None:
     )
     p.add_argument(
         "--preview", metavar="FILE", help="write a preview picture (PNG: front and side, feature points and weights)"
+    )
+    p.add_argument(
+        "--max-triangles",
+        type=positive_int,
+        default=DEFAULT_MAX_TRIANGLES,
+        metavar="N",
+        help="refuse an asset of more triangles (the default fits a 24 GB machine: rigging takes about 2.5 kB "
+        "a triangle)",
     )
     _add_no_timings(p)
     _add_rig_options(p)

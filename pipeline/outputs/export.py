@@ -132,12 +132,15 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
     **options
         Passed to the exporter: ``max_influences`` (int, or ``None`` for all stored),
         ``animation`` (:class:`facerig.skinning.skeleton.JointAnimation` or ``None``),
-        ``meters_per_unit`` (float or ``None``), ``name`` (name of the asset's root).
+        ``meters_per_unit`` (float or ``None``), ``name`` (name of the asset's root),
+        ``asset`` (the :class:`facerig.io.scene.Asset` the rig's mesh was read from, so that
+        the whole asset is written back; given only to exporters whose ``write`` takes it).
 
     Returns
     -------
     list of Path
-        The files written (a ``.gltf`` also writes its ``.bin``).
+        The files written (a ``.gltf`` also writes its ``.bin``; a USD file of a glTF input
+        the images it embedded).
 
     Raises
     ------
@@ -155,8 +158,32 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
             anim.check(result)
         except ValueError as exc:
             raise InputError(str(exc), path) from None
+    if "asset" in options and not _takes(exp.write, "asset"):
+        options = {k: v for k, v in options.items() if k != "asset"}
     written = exp.write(result, path, **options)
     return [Path(p) for p in (written or [path])]
+
+
+def _takes(function, keyword: str) -> bool:
+    import inspect
+
+    try:
+        params = inspect.signature(function).parameters.values()
+    except (TypeError, ValueError):
+        return False
+    return any(p.name == keyword or p.kind is inspect.Parameter.VAR_KEYWORD for p in params)
+
+
+def output_notes(asset, path) -> dict[str, list[str]]:
+    """What writing ``asset`` to ``path`` cannot carry (``"not_carried"``: a format limit) and
+    what it must change (``"changed"``), as the exporter's optional ``losses(asset, path)`` and
+    ``changes(asset, path)`` say."""
+    exp = _exporter_for(Path(path))
+    out = {}
+    for key, method in (("not_carried", "losses"), ("changed", "changes")):
+        fn = getattr(exp, method, None)
+        out[key] = list(fn(asset, Path(path))) if callable(fn) and asset is not None else []
+    return out
 
 
 def write_rig_files(
@@ -205,13 +232,18 @@ def write_rig_files(
 
     log = logging.getLogger("facerig.outputs")
     outputs = [Path(o) for o in outputs]
+    notes = {str(o): output_notes(options.get("asset"), o) for o in outputs}
+    for out, n in notes.items():
+        for what in n["not_carried"]:
+            log.warning("%s: not carried: %s", out, what)
     with Transaction() as tx:
         for out in outputs:
             log.info("writing %s", out)
             export_rig(result, out, **options)
         if report is not None:
             log.info("writing %s", report)
-            doc = build_report(result, outputs=[str(o) for o in outputs], timings=timings, **(report_fields or {}))
+            fields = {"asset": options.get("asset"), "output_notes": notes, **(report_fields or {})}
+            doc = build_report(result, outputs=[str(o) for o in outputs], timings=timings, **fields)
             tx.write_text(report, json.dumps(doc, indent=1) + "\n")
         if preview is not None:
             from facerig.outputs.preview import preview_rig
