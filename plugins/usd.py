@@ -615,6 +615,36 @@ def _write_usdz(layer, tmp: Path, stem: str, sidecars: dict | None = None) -> No
         tmp.unlink(missing_ok=True)
         if not UsdUtils.CreateNewUsdzPackage(Sdf.AssetPath(str(inner)), str(tmp)):
             raise OSError(f"USD could not package {tmp}")
+    _fix_zip_times(tmp)
+
+
+#: The DOS date and time every entry of a written package gets (1980-01-01 00:00, the zip
+#: format's epoch), so that the same rig gives the same bytes.
+_ZIP_DATE, _ZIP_TIME = 0x0021, 0x0000
+
+
+def _fix_zip_times(path: Path) -> None:
+    """Set the modification time of every entry of the zip file ``path`` to the zip epoch (a
+    package's bytes then depend on its content only); sizes and offsets do not change."""
+    import struct
+
+    data = bytearray(path.read_bytes())
+    end = data.rfind(b"PK\x05\x06")
+    if end < 0:
+        raise OSError(f"{path} is not a zip package")
+    count, _, offset = struct.unpack_from("<HII", data, end + 10)
+    at = offset
+    for _ in range(count):
+        if data[at : at + 4] != b"PK\x01\x02":
+            raise OSError(f"{path}: unexpected zip central directory")
+        struct.pack_into("<HH", data, at + 12, _ZIP_TIME, _ZIP_DATE)
+        name_len, extra_len, comment_len = struct.unpack_from("<HHH", data, at + 28)
+        (local,) = struct.unpack_from("<I", data, at + 42)
+        if data[local : local + 4] != b"PK\x03\x04":
+            raise OSError(f"{path}: unexpected zip entry")
+        struct.pack_into("<HH", data, local + 10, _ZIP_TIME, _ZIP_DATE)
+        at += 46 + name_len + extra_len + comment_len
+    path.write_bytes(bytes(data))
 
 
 @hookimpl

@@ -619,3 +619,11 @@ def test_a_usd_asset_in_glb(usd_case):
 def test_no_temporaries_are_left(glb_case, obj_case, ply_case, scene_case, usd_case):
     for case in (glb_case, obj_case, ply_case, scene_case, usd_case):
         assert not [p for p in case[0].rglob("*") if ".facerig-" in p.name]
+
+
+def test_a_usdz_depends_on_its_content_only(usd_case):
+    import zipfile
+
+    _, _, (_, usdz, _), _ = usd_case
+    infos = zipfile.ZipFile(usdz).infolist()
+    assert len(infos) == 2 and {i.date_time for i in infos} == {(1980, 1, 1, 0, 0, 0)}  # no clock in the bytes
