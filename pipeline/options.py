@@ -71,6 +71,9 @@ class RigOptions:
         The registration's guards (see :class:`facerig.method.register.RegisterOptions`).
     warp_smoothing : float
         Smoothing of the registration's 2D warp (``RegisterOptions.smoothing``).
+    require_face : bool
+        Refuse a target in which the registration finds no face (``"no face found: ..."``, see
+        :func:`facerig.rig.check_face`); False rigs whatever it is given.
 
     Raises
     ------
@@ -96,6 +99,7 @@ class RigOptions:
     min_separation: float = RegisterOptions.min_separation
     min_distance: float = RegisterOptions.min_distance
     warp_smoothing: float = RegisterOptions.smoothing
+    require_face: bool = True
 
     def __post_init__(self):
         self._set("resolution", _whole("resolution", self.resolution, MIN_RESOLUTION))
@@ -112,6 +116,8 @@ class RigOptions:
         for name in _NON_NEGATIVE:
             self._set(name, _non_negative(name, getattr(self, name)))
         self._set("pin", _pins(self.pin))
+        if not isinstance(self.require_face, bool):
+            raise InputError(f"require_face must be True or False (got {self.require_face!r})")
 
     def _set(self, name: str, value) -> None:
         # a frozen dataclass normalises its own fields this way while it is being made
@@ -153,6 +159,7 @@ class RigOptions:
             "min_separation": self.min_separation,
             "min_distance": self.min_distance,
             "warp_smoothing": self.warp_smoothing,
+            "require_face": self.require_face,
         }
 
 

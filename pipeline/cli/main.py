@@ -93,6 +93,8 @@ def _rig_kwargs(args) -> dict:
         projection=args.projection,
         weight_method=args.weight_method,
     )
+    if not getattr(args, "require_face", True):
+        kw["require_face"] = False
     if args.sequence:
         kw["sequence"] = args.sequence
     return kw
@@ -181,8 +183,13 @@ def cmd_rig(args) -> int:
             _check_pin(pin, reference, args.pin)
         if animation:
             _check_animation(animation, reference, args.animation)
+    from facerig.method.repair import repair_mesh
+
+    repaired = repair_mesh(target)
+    for r in repaired.repairs:
+        log.warning("%s: repaired: %s", args.target, r.message)
     log.info("rigging %s from reference '%s'", args.target, reference.name)
-    result = rig_face(target, reference, pin=pin, **_rig_kwargs(args))
+    result = repaired.restore(rig_face(repaired.mesh, reference, pin=pin, **_rig_kwargs(args)))
     if candidates:
         result = dataclasses.replace(result, reference_candidates=tuple(candidates))
     _log_result(result)
@@ -190,7 +197,7 @@ def cmd_rig(args) -> int:
         result,
         args.out or [],
         report=args.report,
-        report_fields={"target_path": str(args.target), "reference_path": ref_path},
+        report_fields={"target_path": str(args.target), "reference_path": ref_path, "repairs": repaired.repairs},
         preview=args.preview,
         timings=not args.no_timings,
         max_influences=args.max_influences,
@@ -281,6 +288,12 @@ def _register_rig(sub) -> None:
     )
     p.add_argument(
         "--preview", metavar="FILE", help="write a preview picture (PNG: front and side, feature points and weights)"
+    )
+    p.add_argument(
+        "--no-face-check",
+        dest="require_face",
+        action="store_false",
+        help="rig the target even when the registration finds no face in it (see 'no face found' in the README)",
     )
     p.add_argument(
         "--max-triangles",

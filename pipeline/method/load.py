@@ -10,6 +10,7 @@ objects) stay multi-part: each object becomes a named part.
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -119,7 +120,11 @@ def load_scene(path: str | os.PathLike) -> Scene:
 
     path = check_mesh_file(path)
     try:
-        return LOADERS[path.suffix.lower()](path)
+        # a reader library's numeric warnings on a broken file (NaN, overflow) are not shown:
+        # what is wrong with the data is checked and said afterwards, in one line
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore", RuntimeWarning)
+            return LOADERS[path.suffix.lower()](path)
     except InputError:
         raise
     except (MemoryError, RecursionError):

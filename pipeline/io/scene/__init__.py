@@ -237,6 +237,22 @@ class Scene:
         return int(sum(self.meshes[self.nodes[i].mesh].n_triangles for i in self.mesh_nodes()))
 
 
+#: Coordinates beyond this do not survive float32 (every output format stores float32).
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def check_positions(positions: np.ndarray, where: str, path) -> np.ndarray:
+    """``positions`` when they are finite and fit float32; an :class:`InputError` otherwise."""
+    from facerig.errors import InputError
+
+    with np.errstate(invalid="ignore"):
+        if not np.all(np.isfinite(positions)):
+            raise InputError(f"{where}has NaN or infinite vertex coordinates", path)
+        if len(positions) and np.abs(positions).max() > FLOAT32_MAX:
+            raise InputError(f"{where}has coordinates too large for float32 (beyond 3.4e38)", path)
+    return positions
+
+
 def transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
     return p @ m[:3, :3].T + m[:3, 3]
 
@@ -285,6 +301,7 @@ class Asset:
             "images": [im.name for im in s.images],
             "up_axis": s.up_axis,
             "meters_per_unit": s.meters_per_unit,
+            "notes": list(s.notes),
         }
 
 

@@ -21,7 +21,17 @@ from pathlib import Path
 import numpy as np
 
 from facerig.errors import InputError
-from facerig.io.scene import Geometry, Image, Material, Node, Primitive, Scene, SceneMesh, TextureRef
+from facerig.io.scene import (
+    Geometry,
+    Image,
+    Material,
+    Node,
+    Primitive,
+    Scene,
+    SceneMesh,
+    TextureRef,
+    check_positions,
+)
 
 
 def decode_text(data: bytes, path: Path, what: str) -> str:
@@ -53,8 +63,11 @@ def _parse_numbers(text: str, count: int) -> np.ndarray | None:
     import warnings
 
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # numpy warns and stops at the first bad token
-        values = np.fromstring(text, sep=" ") if count else np.zeros(0)
+        warnings.simplefilter("ignore")  # numpy warns (or raises) and stops at the first bad token
+        try:
+            values = np.fromstring(text, sep=" ") if count else np.zeros(0)
+        except ValueError:
+            return None
     return values if len(values) == count else None
 
 
@@ -156,7 +169,8 @@ class _ObjParse:
         self.mtllibs = [w for i in at["mtllib "] for w in lines[i][7:].split()]
         self.skipped: dict[str, int] = {}
         for i in at["other"]:
-            key = lines[i].split(None, 1)[0]
+            words = lines[i].split(None, 1)
+            key = words[0] if words else repr(lines[i][:8])  # a line of control characters
             self.skipped[key] = self.skipped.get(key, 0) + 1
 
     def corners(self) -> tuple[np.ndarray, ...]:
@@ -309,7 +323,7 @@ def read_obj(path: Path) -> Scene:
     vt = _floats(parsed.vt, 2, "vt", path, parsed.vt_lines)[:, :2] if parsed.vt else np.zeros((0, 2))
     vn = _floats(parsed.vn, 3, "vn", path, parsed.vn_lines)[:, :3] if parsed.vn else np.zeros((0, 3))
     colors = v[:, 3:6] if v.shape[1] >= 6 else None  # "v x y z r g b", the common extension
-    positions = v[:, :3]
+    positions = check_positions(v[:, :3], "the mesh ", path)
     images: list[Image] = []
     library: dict[str, Material] = {}
     for lib in parsed.mtllibs:
@@ -320,6 +334,9 @@ def read_obj(path: Path) -> Scene:
             notes.append(f"mtllib {lib} not found: the OBJ's materials are not carried")
     materials = [library.get(n) or Material(n, metallic=0.0) for n in parsed.materials]
     cv, ct, cn, tobj, tmat = parsed.corners()
+    unused = len(positions) - len(np.unique(cv))
+    if unused:
+        notes.append(f"{unused} vertices of the OBJ that no face uses: not carried (an OBJ object is its faces)")
     nodes, meshes = [], []
     for o, name in enumerate(parsed.objects):
         sel = tobj == o
@@ -435,6 +452,8 @@ def check_stl(data: bytes, path: Path) -> None:
     if len(data) < 84:
         raise InputError(f"not an STL file: {len(data)} bytes, less than the 84 of a binary STL header", path)
     (n,) = struct.unpack_from("<I", data, 80)
+    if n == 0:
+        raise InputError("the mesh is empty (the STL holds no triangles)", path)
     if len(data) < 84 + 50 * n:
         raise InputError(
             f"the STL is cut short: it declares {n} triangles ({84 + 50 * n} bytes), it has {len(data)}", path
@@ -476,6 +495,11 @@ def _geometry_of(mesh) -> Geometry:
     return Geometry(np.asarray(mesh.vertices, dtype=np.float64), normals, uvs, colors)
 
 
+def _checked(mesh, path: Path):
+    check_positions(np.asarray(mesh.vertices, dtype=np.float64), "the mesh ", path)
+    return mesh
+
+
 def _single(path: Path, fmt: str, mesh, images=(), notes=()) -> Scene:
     geom = _geometry_of(mesh)
     materials = ()
@@ -500,7 +524,7 @@ def read_ply(path: Path) -> Scene:
     from facerig.io.scene.gltf import _sniff
 
     header = check_ply_header(path.read_bytes(), path)
-    mesh = _trimesh_load(path, "ply")
+    mesh = _checked(_trimesh_load(path, "ply"), path)
     images, notes = [], []
     for name in header["textures"][:1]:
         target = resolve_uri(name, path, f"TextureFile {name}")
@@ -514,11 +538,11 @@ def read_ply(path: Path) -> Scene:
 
 def read_off(path: Path) -> Scene:
     check_off_header(decode_text(path.read_bytes(), path, "OFF"), path)
-    return _single(path, "off", _trimesh_load(path, "off"))
+    return _single(path, "off", _checked(_trimesh_load(path, "off"), path))
 
 
 def read_stl(path: Path) -> Scene:
     check_stl(path.read_bytes(), path)
-    mesh = _trimesh_load(path, "stl")
+    mesh = _checked(_trimesh_load(path, "stl"), path)
     mesh.merge_vertices(merge_tex=True, merge_norm=True)  # STL stores each triangle's own corners
     return _single(path, "stl", mesh)

@@ -13,6 +13,10 @@ layer and adds the rig to it (see :mod:`facerig.plugins.usd`).
 
 from __future__ import annotations
 
+import contextlib
+import logging
+import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,6 +24,8 @@ import numpy as np
 
 from facerig.errors import InputError
 from facerig.io.scene import Geometry, Image, Material, Node, Primitive, Scene, SceneMesh, TextureRef
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -29,13 +35,46 @@ class UsdSource:
     path: Path
 
 
-def _first_line(exc: Exception) -> str:
-    text = " ".join(str(exc).split())
-    for marker in ("Error", "error"):
-        if marker in text:
-            text = text[text.index(marker) :]
-            break
-    return text[:160]
+def _reason(exc: Exception) -> str:
+    """What USD's error says, in a few words (its C++ names left out)."""
+    try:
+        text = str(exc)
+    except Exception:  # USD quotes the bad bytes of a damaged file, which may not decode
+        return ""
+    m = re.search(r":(\d+):(\d+): parse error", text)
+    if m:
+        return f" (a syntax error at line {m.group(1)}, column {m.group(2)})"
+    m = re.search(r"crate file version mismatch -- file is ([0-9.]+)", text)
+    if m:
+        return f" (a binary USD file of version {m.group(1)}, newer than this usd-core reads)"
+    return ""
+
+
+@contextlib.contextmanager
+def _usd_stderr_to_log():
+    """While inside, what USD's C++ code writes to the process's stderr (file descriptor 2:
+    a damaged crate file makes it print memory-mapping failures and boost.python messages)
+    goes to the debug log instead of the user's terminal."""
+    import sys
+    import tempfile
+
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except OSError:  # no file descriptor 2 to redirect
+        yield
+        return
+    with tempfile.TemporaryFile() as capture:
+        os.dup2(capture.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            capture.seek(0)
+            text = capture.read().decode("utf-8", "replace").strip()
+            if text:
+                log.debug("USD said: %s", " | ".join(text.splitlines()[:20]))
 
 
 def open_stage(path: Path):
@@ -50,9 +89,7 @@ def open_stage(path: Path):
     try:
         stage = Usd.Stage.Open(str(path), Usd.Stage.LoadAll)
     except Exception as exc:
-        detail = _first_line(exc)
-        hint = f" ({detail})" if "line" in detail else ""
-        raise InputError(f"cannot read the USD file: it is damaged or not USD{hint}", path) from None
+        raise InputError(f"cannot read the USD file: it is damaged or not USD{_reason(exc)}", path) from None
     finally:
         delegate.TakeUncoalescedDiagnostics()
     if stage is None:
@@ -116,8 +153,9 @@ def _mesh(prim, time, path: Path, notes: list) -> tuple[Geometry, np.ndarray] | 
         raise InputError(f"{where} has NaN or infinite point coordinates", path)
     fvi = np.asarray(indices, dtype=np.int64)
     fvc = np.asarray(counts, dtype=np.int64)
-    if len(fvi) and (fvi.min() < 0 or fvi.max() >= len(points)):
-        raise InputError(f"{where}: a face refers to point {int(fvi.max())}, but it has {len(points)} points", path)
+    bad = fvi[(fvi < 0) | (fvi >= len(points))]
+    if len(bad):
+        raise InputError(f"{where}: a face refers to point {int(bad[0])}, but it has {len(points)} points", path)
     left = mesh.GetOrientationAttr().Get() == UsdGeom.Tokens.leftHanded
     try:
         corners = fan_triangles(fvc, np.arange(len(fvi)), left_handed=left)  # triangle corners
@@ -250,11 +288,30 @@ def _primitives(prim, triangles: np.ndarray, counts: np.ndarray, materials: dict
 
 
 def read_usd_scene(path: str | Path) -> Scene:
-    """Read a USD file as a :class:`Scene` (see the module's docstring)."""
-    from pxr import Usd, UsdGeom
+    """Read a USD file as a :class:`Scene` (see the module's docstring).
+
+    Raises
+    ------
+    InputError
+        A file USD cannot open, or whose values cannot be read (a damaged binary file).
+    """
+    from pxr import Tf, UsdUtils
 
     path = Path(path)
-    stage = open_stage(path)
+    with _usd_stderr_to_log():
+        stage = open_stage(path)
+        delegate = UsdUtils.CoalescingDiagnosticDelegate()
+        try:
+            return _read_stage(stage, path)
+        except (Tf.ErrorException, TypeError, RuntimeError) as exc:  # a value a damaged file cannot give
+            raise InputError(f"the USD file is damaged: a value in it cannot be read{_reason(exc)}", path) from None
+        finally:
+            delegate.TakeUncoalescedDiagnostics()
+
+
+def _read_stage(stage, path: Path) -> Scene:
+    from pxr import Usd, UsdGeom
+
     time = Usd.TimeCode.EarliestTime()
     cache = UsdGeom.XformCache(time)
     nodes: list[Node] = []
