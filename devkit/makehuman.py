@@ -364,7 +364,14 @@ def varied_vertices(
     return v
 
 
-def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: bool = True, expressions: bool = True):
+def synthetic_head(
+    wheel: AnnyWheel,
+    seed: int,
+    kind: str = "human",
+    remesh: bool = True,
+    expressions: bool = True,
+    shape_amount: float = 0.6,
+):
     """A seeded MakeHuman head with exact feature points, re-meshed so its vertex indices say
     nothing about the base mesh.
 
@@ -380,6 +387,8 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     expressions : bool
         Add a few random face-unit expressions (``False``: face shape only, from the CC0
         modifier targets alone).
+    shape_amount : float
+        The largest weight of a face-shape modifier (larger: an exaggerated head).
 
     Returns
     -------
@@ -391,7 +400,7 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     from facerig.mesh import FaceMesh
 
     rng = np.random.default_rng(seed)
-    v = varied_vertices(wheel, rng, n_expressions=3 if expressions else 0)
+    v = varied_vertices(wheel, rng, shape_amount=shape_amount, n_expressions=3 if expressions else 0)
     if kind == "cartoon":
         v = cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
     elif kind != "human":

@@ -64,11 +64,14 @@ class Confidence:
         :data:`GOOD_ERROR` of the diagonal of where it belongs.
     pose : float
         The pose's own confidence (1 when nothing was searched).
+    signals : dict of str to dict
+        The raw signals of each FP (:func:`feature_point_signals`), for calibration.
     """
 
     overall: float
     feature_points: dict = field(default_factory=dict)
     pose: float = 1.0
+    signals: dict = field(default_factory=dict, repr=False, compare=False)
 
     def as_dict(self) -> dict:
         """The ``confidence`` of the rig report."""
@@ -94,18 +97,30 @@ def twin(name: str) -> str | None:
 
 
 def _loo_residuals(source_uv: np.ndarray, target_uv: np.ndarray, smoothing: float) -> np.ndarray:
-    """The leave-one-out residual of the 2D warp at each landmark (normalised units)."""
-    from facerig.method.register import warp_2d
-
+    """The leave-one-out residual of the 2D warp at each landmark (normalised units): the
+    thin-plate spline with a linear part, as :func:`facerig.method.register.warp_2d`, by
+    Rippa's closed form (``c_k / (M^-1)_kk`` of the spline's system ``M``)."""
     n = len(source_uv)
-    out = np.zeros(n)
     if n < 8:
         return np.full(n, 0.1)
-    for k in range(n):
-        keep = np.arange(n) != k
-        w = warp_2d(source_uv[keep], target_uv[keep], smoothing)
-        out[k] = np.linalg.norm(w(source_uv[k : k + 1])[0] - target_uv[k])
-    return out
+    r = np.linalg.norm(source_uv[:, None] - source_uv[None], axis=2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        k = np.where(r > 0, r**2 * np.log(r), 0.0)
+    p = np.column_stack([np.ones(n), source_uv])
+    m = np.zeros((n + 3, n + 3))
+    m[:n, :n] = k + smoothing * np.eye(n)
+    m[:n, n:] = p
+    m[n:, :n] = p.T
+    try:
+        inv = np.linalg.inv(m)
+    except np.linalg.LinAlgError:
+        return np.full(n, 0.1)
+    rhs = np.vstack([target_uv, np.zeros((3, 2))])
+    coef = inv @ rhs
+    diag = np.diag(inv)[:n]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        err = np.linalg.norm(coef[:n] / diag[:, None], axis=1)
+    return np.where(np.isfinite(err), np.minimum(err, 1.0), 1.0)
 
 
 def feature_point_signals(src, tgt, pairs, source_uv, names, target_points, symmetry=None, smoothing=1e-4) -> dict:
@@ -124,7 +139,7 @@ def feature_point_signals(src, tgt, pairs, source_uv, names, target_points, symm
     shape_t = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, SHAPE_RADIUS)
     agree = (np.sign(src.sample(shape_s, source_uv)) == np.sign(tgt.sample(shape_t, moved))).astype(float)
     surf = pairs.on_surface
-    s2, t2 = pairs.source_2d[surf], pairs.target_2d[surf]
+    s2 = pairs.source_2d[surf]
     if len(s2):
         d = np.linalg.norm(source_uv[:, None] - s2[None], axis=2)
         gap = d.min(axis=1)
@@ -186,7 +201,7 @@ def rig_confidence(signals: dict, pose_confidence: float = 1.0, coefficients=COE
     fp = logistic(signal_matrix(signals), coefficients) if signals else np.zeros(0)
     per = {n: round(float(v), 4) for n, v in zip(signals, fp)}
     overall = float(np.mean(fp)) * float(pose_confidence) if len(fp) else 0.0
-    return Confidence(round(overall, 4), per, round(float(pose_confidence), 4))
+    return Confidence(round(overall, 4), per, round(float(pose_confidence), 4), signals)
 
 
 def check_confidence(

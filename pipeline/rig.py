@@ -39,7 +39,7 @@ from facerig.method.depth import (
     with_resolution,
 )
 from facerig.method.locate import HeadRegion, locate_head
-from facerig.method.orient import Orientation, frame_rotation, orientation, rotation_orientation
+from facerig.method.orient import Orientation, orientation, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
 from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
 from facerig.method.transfer import (
@@ -154,14 +154,15 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
     return score
 
 
-def target_pose(
-    target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None
-) -> Pose:
+def target_pose(target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None) -> Pose:
     """The target's pose: searched with ``"auto"`` axes, else the given (or the file's) axes,
     checked against the search (:func:`facerig.method.pose.find_pose`). ``planes``: the
     target's symmetry planes when already known."""
     mesh = target.restricted_to(options.depth_parts)
-    images = (reference_depth(reference, CHEAP_RESOLUTION, "face"), reference_depth(reference, REFINE_RESOLUTION, "face"))
+    images = (
+        reference_depth(reference, CHEAP_RESOLUTION, "face"),
+        reference_depth(reference, REFINE_RESOLUTION, "face"),
+    )
     ref_orient = orientation(reference.facing, reference.up)
     score = _pose_scorer(mesh, reference, options, descriptors)
     given = None
@@ -171,6 +172,20 @@ def target_pose(
         planes = None
     pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes)
     return pose
+
+
+def posed_target(target: FaceMesh, options: RigOptions | None = None, reference: Reference | None = None) -> FaceMesh:
+    """The target's head turned into its pose (face towards +z, +y up), for what compares
+    faces in the canonical frame (the automatic choice of a reference). The pose is found
+    against ``reference`` (default: the built-in ``human``)."""
+    from facerig.references.registry import load_reference
+
+    options = options or RigOptions()
+    reference = reference or load_reference("human")
+    head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+    face = head.mesh(target)
+    pose = target_pose(face, reference, options, get_registry().descriptors(), head.planes if head.is_whole else None)
+    return replace(face, vertices=pose.orientation.to_canonical(face.vertices), normals=None, up_axis="Y")
 
 
 def pose_reasons(pose: Pose) -> tuple[str, ...]:
@@ -336,7 +351,9 @@ def embed_rows(weights, rows: np.ndarray, root: int = 0):
     full[np.flatnonzero(~rows), root] = 1.0
     out = sp.csr_matrix(full)
     placed = sp.csr_matrix((weights.data, weights.indices, weights.indptr), shape=weights.shape)
-    selector = sp.csr_matrix((np.ones(rows.sum()), (np.flatnonzero(rows), np.arange(rows.sum()))), shape=(n, rows.sum()))
+    selector = sp.csr_matrix(
+        (np.ones(rows.sum()), (np.flatnonzero(rows), np.arange(rows.sum()))), shape=(n, rows.sum())
+    )
     out = out + selector @ placed
     out = sp.csr_matrix(out, dtype=weights.dtype)
     out.sort_indices()

@@ -15,6 +15,7 @@ so images of the same face at any scale are identical.
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -188,15 +189,25 @@ class _RotatedIntersector:
         return out
 
 
+_USED_VERTICES: weakref.WeakKeyDictionary[FaceMesh, np.ndarray] = weakref.WeakKeyDictionary()
+
+
 def rotated_view(mesh: FaceMesh, rotation: np.ndarray) -> FaceMesh:
     """``mesh`` turned by ``rotation`` (``p' = R @ p``), casting its rays on ``mesh``'s own
-    intersector (built once per mesh, whatever the number of rotations)."""
+    intersector (built once per mesh, whatever the number of rotations); its triangle normals
+    and bounds come from ``mesh``'s too."""
     r = np.asarray(rotation, dtype=np.float64)
     view = FaceMesh(mesh.vertices @ r.T, mesh.triangles, source=mesh.source)
-    if not np.allclose(r, np.eye(3)):
-        view.__dict__["intersector"] = _RotatedIntersector(mesh.intersector, r)  # a cached_property's slot
-    else:
-        view.__dict__["intersector"] = mesh.intersector
+    used = _USED_VERTICES.get(mesh)
+    if used is None:
+        used = _USED_VERTICES.setdefault(mesh, np.unique(mesh.triangles))
+    # the slots of the view's cached properties, filled from the mesh's
+    slots = view.__dict__
+    slots["intersector"] = mesh.intersector if np.allclose(r, np.eye(3)) else _RotatedIntersector(mesh.intersector, r)
+    slots["triangle_normals"] = mesh.triangle_normals @ r.T
+    if len(used):
+        corners = view.vertices[used]
+        slots["bounds"] = np.stack([corners.min(0), corners.max(0)])
     return view
 
 

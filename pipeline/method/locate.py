@@ -23,7 +23,7 @@ The rest of the asset is kept; its vertices get the root joint.
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import ndimage
@@ -37,10 +37,17 @@ HEAD_NAMES = ("head", "face")
 #: Rows of the silhouette along the asset's height.
 ROWS = 160
 #: The shoulders: the first row at least this many times as wide as the skull.
-SHOULDER_RATIO = 1.6
+SHOULDER_RATIO = 2.0
 #: A head above the neck taller than this fraction of the whole is no body's head (a bust or a
 #: head and shoulders crop: the whole mesh is rigged).
-MAX_HEAD_FRACTION = 0.45
+MAX_HEAD_FRACTION = 0.33
+#: A body is at least this many times taller (along its longest axis in the symmetry plane)
+#: than deep.
+MIN_ELONGATION = 1.8
+#: A head is at least this tall for its width (rows over the skull's widest row).
+MIN_HEAD_ASPECT = 0.5
+#: Below the neck, at least this many times the head's surface.
+MIN_BODY_RATIO = 1.5
 #: Parts named as the head are taken (with whatever lies in their box: eyes, teeth, hair) when
 #: their box is at most this fraction of the asset's diagonal.
 MAX_NAMED_EXTENT = 0.7
@@ -137,31 +144,41 @@ def _run_widths(grid: np.ndarray, col: int) -> np.ndarray:
     return out
 
 
-def neck_row(widths: np.ndarray, min_rows: int = 4, reach: float = 0.6) -> int | None:
+def neck_row(widths: np.ndarray, min_rows: int = 4, reach: float = 1.0) -> int | None:
     """The neck in a width profile read from the top, or None.
 
     A row ``r`` can be the neck when the shoulders follow it closely: within ``reach`` times
     the head's height (rows from the top to ``r``) some row is :data:`SHOULDER_RATIO` times as
-    wide as the widest row above ``r`` (the skull). Of those rows the neck is the narrowest
-    against the skull (the first on a tie); a muscular neck as wide as the skull still
-    qualifies, the legs (the run through the axis breaks) never do.
+    wide as the widest row above ``r`` (the skull), which lies at least three rows above ``r``
+    (a surface that only widens, a cone or a round head seen from its nose, has no neck). Of
+    those rows the neck is the middle of the narrowest stretch; a muscular neck as wide as the
+    skull still qualifies, the legs (the run through the axis breaks) never do.
     """
-    filled = np.nonzero(widths > 0)[0]
-    if len(filled) == 0:
+    if not (widths > 0).any():
         return None
-    top = int(filled[0])
-    best, best_ratio = None, np.inf
+    # the top: the first row a third as wide as the widest just under it (not a spike: a chin,
+    # a horn, a tuft)
+    first = int(np.argmax(widths > 0))
+    top = first + int(np.argmax(widths[first:] >= 0.3 * widths[first : first + 2 * min_rows].max()))
+    ratios = {}
     for r in range(top + min_rows, len(widths)):
         if widths[r] == 0:
             break  # the run through the axis broke: below the crotch, or not a head on a neck
         skull = widths[top:r].max()
+        widest = top + int(np.argmax(widths[top:r]))
         ahead = widths[r + 1 : r + 1 + max(min_rows, int(reach * (r - top)))]
         ratio = widths[r] / skull
-        if ratio <= 1.05 and len(ahead) and ahead.max() >= SHOULDER_RATIO * skull and ratio < best_ratio - 1e-9:
-            best, best_ratio = r, ratio
-        if widths[r] >= SHOULDER_RATIO * skull and best is not None:
+        # the skull stopped widening a few rows above (a surface that only widens is no head)
+        if ratio <= 1.0 and r - widest >= 3 and len(ahead) and ahead.max() >= SHOULDER_RATIO * skull:
+            ratios[r] = ratio
+        if widths[r] >= SHOULDER_RATIO * skull and ratios:
             break  # past the shoulders
-    return best
+    if not ratios:
+        return None
+    # the middle of the narrowest stretch (a neck is often as narrow for several rows)
+    least = min(ratios.values())
+    rows = [r for r, v in ratios.items() if v <= least + 0.02]
+    return int(rows[(len(rows) - 1) // 2])
 
 
 def _profile(u: np.ndarray, h: np.ndarray, cell: float, centre: float) -> np.ndarray:
@@ -182,35 +199,51 @@ def locate_head(mesh: FaceMesh, seed: int = 0) -> HeadRegion:
         return HeadRegion(named, "name")
     if mesh.n_triangles < 500:
         return whole(mesh)
-    from facerig.method.pose import principal_axes, surface_samples, symmetry_planes
+    from facerig.method.pose import surface_samples, symmetry_planes
 
     planes = symmetry_planes(mesh, seed)
-    plane = planes[0]
     pts = surface_samples(mesh, SAMPLES, seed)
+    # a body can be nearly as symmetric front to back as left to right: the two best planes
+    # when they are alike
+    for plane in [p for p in planes[:2] if p.residual <= 1.25 * planes[0].residual]:
+        found = _head_above_neck(mesh, pts, plane)
+        if found is not None:
+            return replace(found, planes=tuple(planes))
+    return whole(mesh, planes)
+
+
+def _head_above_neck(mesh: FaceMesh, pts: np.ndarray, plane) -> HeadRegion | None:
+    """The head above the neck seen across ``plane``, or None."""
+    from facerig.method.pose import principal_axes
+
     n = plane.normal
     inplane = principal_axes(pts - np.outer(pts @ n, n))
     height = inplane[0]
     h = pts @ height
     x = pts @ n - plane.offset
     total = float(np.ptp(h))
-    if total <= 0:
-        return whole(mesh, planes)
+    if total <= 0 or total < MIN_ELONGATION * float(np.ptp(pts @ inplane[1])):
+        return None  # a standing body is much taller than it is deep; a head is not
     cell = total / ROWS
-    across = np.cross(height, n)
-    d = pts @ across
     best = None
     for sense in (1.0, -1.0):
         hs = sense * h
-        top = hs >= hs.max() - 0.05 * total
         front = _profile(x, hs, cell, 0.0)
-        side = _profile(d, hs, cell, float(np.median(d[top])))
-        neck = neck_row(np.sqrt(front * side))
+        neck = neck_row(front)
         if neck is None or neck > MAX_HEAD_FRACTION * ROWS:
             continue
+        top_row = int(np.nonzero(front > 0)[0][0])
+        skull = front[top_row:neck].max()
+        if neck - top_row < MIN_HEAD_ASPECT * skull:
+            continue  # a strip wider than tall (a forehead above a mask's eye line) is no head
+        if np.count_nonzero(hs < hs.max() - (neck + 0.5) * cell) < MIN_BODY_RATIO * np.count_nonzero(
+            hs >= hs.max() - (neck + 0.5) * cell
+        ):
+            continue  # a head on a body has more body than head
         if best is None or neck < best[1]:
             best = (sense, neck)
     if best is None:
-        return whole(mesh, planes)
+        return None
     sense, neck = best
     up = sense * height
     level = float((sense * h).max() - (neck + 0.5) * cell)
@@ -224,6 +257,6 @@ def locate_head(mesh: FaceMesh, seed: int = 0) -> HeadRegion:
     side = np.linalg.norm(rel - np.outer(rel @ up, up), axis=1)
     keep = (centroids @ up >= level) & (side <= radius)
     if keep.sum() < 200:
-        return whole(mesh, planes)
+        return None
     log.info("head found above the neck: %d of %d triangles", int(keep.sum()), mesh.n_triangles)
     return HeadRegion(keep, "silhouette", up, level)

@@ -94,7 +94,9 @@ def rotation_orientation(rotation) -> Orientation:
     if not np.allclose(r @ r.T, np.eye(3), atol=1e-6) or np.linalg.det(r) < 0:
         raise InputError("the pose must be a rotation (orthonormal, determinant +1)")
     facing = nearest_axis(r[2])
-    up = max((a for a in AXES if abs(float(np.dot(AXES[a], AXES[facing]))) < 0.5), key=lambda a: float(np.dot(AXES[a], r[1])))
+    up = max(
+        (a for a in AXES if abs(float(np.dot(AXES[a], AXES[facing]))) < 0.5), key=lambda a: float(np.dot(AXES[a], r[1]))
+    )
     return Orientation(facing, up, r)
 
 
@@ -106,6 +108,4 @@ def rotation_angle(a, b) -> float:
 
 def axis_frames() -> list[tuple[str, str, np.ndarray]]:
     """The 24 axis-aligned frames: ``(facing, up, rotation)`` for every perpendicular pair."""
-    return [
-        (f, u, frame_rotation(f, u)) for f in AXES for u in AXES if abs(float(np.dot(AXES[f], AXES[u]))) < 0.5
-    ]
+    return [(f, u, frame_rotation(f, u)) for f in AXES for u in AXES if abs(float(np.dot(AXES[f], AXES[u]))) < 0.5]

@@ -305,7 +305,7 @@ def refine_angle(mesh, rotation, normal, reference_image, outward, step_deg=IN_P
         return cheap_score(mesh, turned(deg), reference_image, outward)
 
     g = (np.sqrt(5.0) - 1.0) / 2.0
-    a, b = -step_deg, step_deg
+    a, b = -0.5 * step_deg, 0.5 * step_deg
     c, d = b - g * (b - a), a + g * (b - a)
     fc, fd = f(c), f(d)
     while b - a > ANGLE_TOLERANCE_DEG:

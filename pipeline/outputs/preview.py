@@ -13,7 +13,7 @@ from PIL import Image, ImageDraw
 
 from facerig.mesh import FaceMesh
 from facerig.method.depth import Framing, cast_rays
-from facerig.method.orient import orientation
+from facerig.method.orient import orientation, rotation_orientation
 
 # a palette of 24 well-separated colours, for joints
 _PALETTE = (
@@ -69,6 +69,7 @@ def render_view(
     points: dict | None = None,
     point_color=(255, 0, 0),
     background=(0.12, 0.12, 0.12),
+    rotation: np.ndarray | None = None,
 ) -> Image.Image:
     """An orthographic shaded picture of ``mesh``.
 
@@ -85,8 +86,11 @@ def render_view(
     points : dict of str to (3,) array, optional
         Points to draw (feature points), in mesh coordinates.
     background : RGB in [0, 1]
+    rotation : (3, 3) array, optional
+        The mesh's pose (``canonical = R @ p``, any rotation: a rig's ``result.rotation``);
+        it overrides ``facing`` and ``up``.
     """
-    o = orientation(facing, up, mesh.up_axis)
+    o = orientation(facing, up, mesh.up_axis) if rotation is None else rotation_orientation(rotation)
     r = _view_rotation(view)
     v = o.to_canonical(mesh.vertices) @ r.T
     m = FaceMesh(v, mesh.triangles)
@@ -143,7 +147,7 @@ def weight_colors(weights, joint_names=None) -> np.ndarray:
 def preview_rig(result, size: int = 512) -> Image.Image:
     """Front and side views of a rigged face: feature points on the left pair, weights on the right."""
     mesh = result.mesh
-    kw = dict(size=size, facing=result.facing, up=result.up)
+    kw = dict(size=size, rotation=result.rotation)
     cols = weight_colors(result.weights)
     pics = [
         render_view(mesh, points=result.feature_points, **kw),
