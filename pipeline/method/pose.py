@@ -42,12 +42,12 @@ log = logging.getLogger(__name__)
 MIRRORED_SAMPLES = 800
 SURFACE_SAMPLES = 4000
 #: Step (degrees) of the view direction within the symmetry plane.
-IN_PLANE_STEP_DEG = 30.0
+IN_PLANE_STEP_DEG = 15.0
 #: Resolution of the cheap score's images, and of its framing probe.
-CHEAP_RESOLUTION = 48
-CHEAP_PROBE = 64
+CHEAP_RESOLUTION = 40
+CHEAP_PROBE = 56
 #: Candidates registered after the cheap score.
-SHORTLIST = 2
+SHORTLIST = 3
 #: The in-plane angle of each shortlisted candidate is refined on the cheap score to within
 #: this (degrees) before registering.
 ANGLE_TOLERANCE_DEG = 1.5
