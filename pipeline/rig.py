@@ -111,7 +111,7 @@ def choose_hypothesis(agreement, residual) -> int:
 
 
 #: Framing hypotheses registered for each frame of the pose search.
-POSE_FRAMINGS = 1
+POSE_FRAMINGS = 2
 #: The residual :func:`pose_score` measures against (its value only shifts every score alike).
 RESIDUAL_UNIT = 0.01
 
@@ -170,7 +170,8 @@ def target_pose(target: FaceMesh, reference: Reference, options: RigOptions, des
         given = orientation(*options.given_axes, target.up_axis).rotation
     if mesh is not target:
         planes = None
-    pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes)
+    default = orientation(None, None, target.up_axis).rotation
+    pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default)
     return pose
 
 

@@ -46,7 +46,10 @@ IN_PLANE_STEP_DEG = 15.0
 #: Resolution of the cheap score's images, and of its framing probe.
 CHEAP_RESOLUTION = 40
 CHEAP_PROBE = 56
-#: Candidates registered after the cheap score.
+#: Nose-tip hypotheses of the cheap score (a cartoon's eyes or lips can protrude more than its
+#: nose).
+CHEAP_FRAMINGS = 2
+#: Candidates registered after the cheap score (and the file's own default frame, always).
 SHORTLIST = 3
 #: The in-plane angle of each shortlisted candidate is refined on the cheap score to within
 #: this (degrees) before registering.
@@ -276,18 +279,20 @@ def cheap_score(mesh: FaceMesh, rotation: np.ndarray, reference_image, outward: 
     orient = rotation_orientation(rotation)
     mesh_c = rotated_view(mesh, orient.rotation)
     res = reference_image.resolution
-    fr = frame_candidates(mesh_c, orient, res, max_candidates=1, probe_resolution=CHEAP_PROBE)[0]
-    if fr.method != "face":
-        return float("inf")
-    try:
-        img = render_depth(mesh_c, fr, orient)
-    except InputError:
-        return float("inf")
-    if outward is not None:
-        nz = mesh_c.triangle_normals[img.triangle[img.mask], 2] * outward
-        if np.mean(nz > 0) < 0.5:
-            return float("inf")
-    return depth_residual(reference_image, img)
+    best = float("inf")
+    for fr in frame_candidates(mesh_c, orient, res, max_candidates=CHEAP_FRAMINGS, probe_resolution=CHEAP_PROBE):
+        if fr.method != "face":
+            continue
+        try:
+            img = render_depth(mesh_c, fr, orient)
+        except InputError:
+            continue
+        if outward is not None:
+            nz = mesh_c.triangle_normals[img.triangle[img.mask], 2] * outward
+            if np.mean(nz > 0) < 0.5:
+                return float("inf")
+        best = min(best, depth_residual(reference_image, img))
+    return best
 
 
 def refine_angle(mesh, rotation, normal, reference_image, outward, step_deg=IN_PLANE_STEP_DEG) -> tuple:
@@ -389,6 +394,7 @@ def find_pose(
     reference_orientation,
     given=None,
     planes: list[SymmetryPlane] | None = None,
+    default=None,
 ) -> tuple[Pose, object]:
     """Search the frontal pose of ``mesh``.
 
@@ -409,6 +415,9 @@ def find_pose(
         found a clearly better, distinct one.
     planes : list of SymmetryPlane, optional
         The mesh's :func:`symmetry_planes`, when already known.
+    default : (3, 3) array, optional
+        The frame the file declares (+z/+y, or -y/+z for Z up): always registered too, since
+        most assets are authored in it.
 
     Returns
     -------
@@ -431,6 +440,9 @@ def find_pose(
         if len(shortlist) == SHORTLIST:
             break
     shortlist = [refine_angle(mesh, r, r[0], fine, outward)[0] for r in shortlist]
+    if default is not None and given is None:
+        default = np.asarray(default, dtype=np.float64)
+        shortlist = [default] + [r for r in shortlist if rotation_angle(r, default) >= DISTINCT_DEG * 0.5]
     if given is not None:
         given = np.asarray(given, dtype=np.float64)
         shortlist = [given] + [r for r in shortlist if rotation_angle(r, given) >= DISTINCT_DEG * 0.5]
