@@ -364,6 +364,25 @@ def varied_vertices(
     return v
 
 
+def _synthetic_vertices(
+    wheel: AnnyWheel, rng: np.random.Generator, kind: str, expressions: bool, shape_amount: float = 0.6
+) -> np.ndarray:
+    v = varied_vertices(wheel, rng, shape_amount=shape_amount, n_expressions=3 if expressions else 0)
+    if kind == "cartoon":
+        return cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
+    if kind != "human":
+        raise InputError(f"unknown synthetic kind '{kind}' (human or cartoon)")
+    return v
+
+
+def synthetic_head_on_base_topology(wheel: AnnyWheel, seed: int, kind: str = "human", expressions: bool = True):
+    """The head :func:`synthetic_head` re-meshes, before the re-meshing: on the base mesh's own
+    head topology, the one of the built-in references, so vertex ``i`` of it corresponds to
+    vertex ``i`` of each of them (the ground truth of a weight transfer)."""
+    v = _synthetic_vertices(wheel, np.random.default_rng(seed), kind, expressions)
+    return head_of(wheel.base_mesh).mesh(v, meters_per_unit=METERS_PER_UNIT)
+
+
 def synthetic_head(
     wheel: AnnyWheel,
     seed: int,
@@ -400,11 +419,7 @@ def synthetic_head(
     from facerig.mesh import FaceMesh
 
     rng = np.random.default_rng(seed)
-    v = varied_vertices(wheel, rng, shape_amount=shape_amount, n_expressions=3 if expressions else 0)
-    if kind == "cartoon":
-        v = cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
-    elif kind != "human":
-        raise InputError(f"unknown synthetic kind '{kind}' (human or cartoon)")
+    v = _synthetic_vertices(wheel, rng, kind, expressions, shape_amount)
     head = head_of(wheel.base_mesh)
     mesh = head.mesh(v, meters_per_unit=METERS_PER_UNIT)
     skin, _ = mesh.submesh(head.part_of_triangle == 0)

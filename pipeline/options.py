@@ -24,6 +24,7 @@ from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
 from facerig.errors import InputError
 from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence
 from facerig.method.register import RegisterOptions
+from facerig.method.shapes import SHAPE_METHODS, parse_shape_choice
 
 #: The value of ``facing`` and ``up`` that asks for the pose to be found.
 AUTO = "auto"
@@ -86,6 +87,11 @@ class RigOptions:
         (:func:`facerig.confidence.check_confidence`); below ``warn_confidence`` it is kept with
         a warning (defaults :data:`facerig.confidence.MIN_CONFIDENCE`,
         :data:`facerig.confidence.WARN_CONFIDENCE`; 0 refuses nothing).
+    shapes : "all", "none" or tuple of str
+        The reference's expression shapes to transfer (a comma-separated string is split).
+    shape_method : {"deformation", "copy"}
+        Deformation transfer, or plain barycentric delta copy
+        (:func:`facerig.method.shapes.transfer_shapes`).
 
     Raises
     ------
@@ -114,6 +120,8 @@ class RigOptions:
     locate: bool = True
     min_confidence: float = MIN_CONFIDENCE
     warn_confidence: float = WARN_CONFIDENCE
+    shapes: str | tuple[str, ...] = "all"
+    shape_method: str = "deformation"
 
     def __post_init__(self):
         self._set("resolution", _whole("resolution", self.resolution, MIN_RESOLUTION))
@@ -148,6 +156,8 @@ class RigOptions:
     def given_axes(self) -> tuple[str | None, str | None]:
         """The axes to use when the pose is not searched (``"auto"`` read as "from the file")."""
         return (None if self.facing == AUTO else self.facing, None if self.up == AUTO else self.up)
+        self._set("shapes", parse_shape_choice(self.shapes) if isinstance(self.shapes, str) else tuple(self.shapes))
+        _check_choice("shape_method", self.shape_method, SHAPE_METHODS)
 
     def _set(self, name: str, value) -> None:
         # a frozen dataclass normalises its own fields this way while it is being made
@@ -192,6 +202,8 @@ class RigOptions:
             "locate": self.locate,
             "min_confidence": self.min_confidence,
             "warn_confidence": self.warn_confidence,
+            "shapes": self.shapes if isinstance(self.shapes, str) else list(self.shapes),
+            "shape_method": self.shape_method,
         }
 
 

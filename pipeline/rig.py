@@ -1,16 +1,21 @@
 """The whole method: rig a target face from a reference rig (paper, §2-3).
 
-``rig_face`` runs the steps in order, one stage helper each, and returns a
-:class:`~facerig.result.RigResult`:
+``rig_face`` runs the steps of :mod:`facerig.method` in order, one stage helper each, and
+returns a :class:`~facerig.result.RigResult`. The numbers are the steps' own (each module's
+docstring starts with its number):
 
-1. depth images of both faces (:func:`reference_depth`, :func:`target_depth`: the target's
-   framing hypotheses are told apart by a quick registration);
-2. watershed registration of the two images (:func:`facerig.method.register.register`);
-3. the 3D RBF from the landmark pairs (:func:`fit_warp`) and the transfer of the feature points
-   and joints through it (:func:`transfer_rig`);
-4. dense registration of every target vertex on the reference (:func:`dense_registration`);
-5. weight transfer (:func:`transfer_weights`);
-6. what the method reports about itself (:func:`measure_quality`, :func:`quality_warnings`).
+1. load: done by the caller (:func:`facerig.method.load.load_mesh`);
+2-3. orient and depth: depth images of both faces (:func:`reference_depth`,
+   :func:`target_depth`: the target's framing hypotheses are told apart by a quick
+   registration);
+4-5. descriptors, watershed and register: the landmark pairs of the two images
+   (:func:`facerig.method.register.register`);
+6. transfer of the feature points and joints through the 3D RBF learnt from the pairs
+   (:func:`fit_warp`, :func:`transfer_rig`);
+7. dense registration of every target vertex on the reference (:func:`dense_registration`) and
+   weight transfer (:func:`transfer_weights`); then what the method reports about itself
+   (:func:`measure_quality`, :func:`quality_warnings`);
+8. export: done by the caller (:func:`facerig.outputs.export.export_rig`).
 
 The options are one :class:`~facerig.options.RigOptions`. Each step is a module of its own and
 can be used alone.
@@ -42,6 +47,7 @@ from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, orientation, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
 from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
+from facerig.method.shapes import ExpressionShapes, transfer_shapes
 from facerig.method.transfer import (
     SurfaceHits,
     Warp3D,
@@ -52,8 +58,9 @@ from facerig.method.transfer import (
 )
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
-from facerig.references.package import Reference, sparse_top_k
+from facerig.references.package import Reference
 from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
+from facerig.skinning.weights import sparse_top_k
 
 _REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
 
@@ -311,10 +318,44 @@ def transfer_rig(
 def dense_registration(warp: Warp3D, target: FaceMesh, reference: Reference, projection: str) -> SurfaceHits:
     """Where each target vertex, sent through ``RBF_tar->src``, lands on the reference surface:
     the closest point, or along the ray from the reference's centre (``"spherical"``)."""
-    back = warp.target_to_source(target.vertices)
+    return dense_registration_points(warp, target.vertices, reference, projection)
+
+
+def dense_registration_points(warp: Warp3D, points, reference: Reference, projection: str) -> SurfaceHits:
+    """:func:`dense_registration` of any target-space points."""
+    back = warp.target_to_source(points)
     if projection == "spherical":
         return spherical_projection(reference.mesh, back, reference.mesh.bounds.mean(axis=0))
     return closest_points(reference.mesh, back)
+
+
+def chosen_shapes(reference: Reference, choice) -> ExpressionShapes | None:
+    """The reference's shapes picked by ``choice`` (``"all"``, ``"none"`` or names); ``None``
+    when there is nothing to transfer."""
+    if choice == "none" or reference.shapes is None:
+        if choice not in ("all", "none"):
+            raise InputError(f"reference '{reference.name}' has no expression shapes (asked for {', '.join(choice)})")
+        return None
+    return reference.shapes if choice == "all" else reference.shapes.select(choice)
+
+
+def transfer_reference_shapes(
+    warp: Warp3D, hits: SurfaceHits, target: FaceMesh, reference: Reference, shapes: ExpressionShapes, options
+) -> tuple[ExpressionShapes, dict]:
+    """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
+    the target triangles' gradients taken where their centroids land on the reference."""
+    centroids = target.vertices[target.triangles].mean(axis=1)
+    centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
+    return transfer_shapes(
+        shapes,
+        reference.mesh.vertices,
+        reference.mesh.triangles,
+        target.vertices,
+        target.triangles,
+        hits,
+        options.shape_method,
+        centre_hits,
+    )
 
 
 def transfer_weights(hits: SurfaceHits, reference: Reference, method, max_influences: int):
@@ -359,6 +400,15 @@ def embed_rows(weights, rows: np.ndarray, root: int = 0):
     out = sp.csr_matrix(out, dtype=weights.dtype)
     out.sort_indices()
     return out
+
+
+def embed_shapes(shapes, rows: np.ndarray):
+    """Expression shapes made on the rows selected, with no motion on the others."""
+    if shapes is None or rows.all():
+        return shapes
+    deltas = np.zeros((shapes.deltas.shape[0], len(rows), 3), dtype=np.float32)
+    deltas[:, rows] = shapes.deltas
+    return replace(shapes, deltas=deltas)
 
 
 def measure_confidence(src, tgt, pairs, reference: Reference, rig, pose: Pose, options: RigOptions) -> Confidence:
@@ -452,6 +502,12 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     unknown = sorted(set(options.pin) - set(reference.feature_points))
     if unknown:
         raise InputError(f"pinned feature points {unknown} are not feature points of reference '{reference.name}'")
+    missing = sorted(set(options.depth_parts) - set(target.part_names))
+    if missing:
+        raise InputError(
+            f"the target has no part named {missing} (its parts: {', '.join(target.part_names)})", target.source
+        )
+    shapes = chosen_shapes(reference, options.shapes)
     registry = get_registry()
     descriptors = registry.descriptors()
     timings: dict = {}
@@ -477,6 +533,11 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     with _timed(timings, "weights"):
         method = registry.weight_methods()[options.weight_method]
         weights = embed_rows(transfer_weights(hits, reference, method, options.max_influences), inside)
+    shape_timings = {}
+    if shapes is not None:
+        with _timed(timings, "shapes"):
+            shapes, shape_timings = transfer_reference_shapes(warp, hits, face, reference, shapes, options)
+            shapes = embed_shapes(shapes, inside)
     with _timed(timings, "confidence"):
         confidence = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
 
@@ -503,4 +564,6 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         pose=pose,
         confidence=confidence,
         head=head,
+        shapes=shapes,
+        shape_timings=shape_timings,
     )

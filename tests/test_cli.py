@@ -20,9 +20,8 @@ from facerig.references.package import save_reference
 
 def run(*args, site=None):
     """``python -m facerig *args``; ``site``: a folder of extra modules and dist-infos (plugins)."""
-    # the command runs the very package these tests import (installed, or a source tree)
-    path = [str(site)] if site else []
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([*path, str(Path(facerig.__file__).resolve().parent.parent)])}
+    # the installed facerig, as a user runs it; a plugin's folder goes on the path when given
+    env = {**os.environ, "PYTHONPATH": str(site)} if site else None
     return subprocess.run(
         [sys.executable, "-m", "facerig", *map(str, args)],
         capture_output=True,
@@ -62,7 +61,7 @@ def test_rig_writes_a_report_that_matches_the_schema(tmp_path, ref_dir, target_o
     "make,problem",
     [
         (lambda d: d / "nope.obj", "file not found"),
-        (lambda d: (d / "bad.obj").write_bytes(b"v 1 2\nf 1 2 9\n") and d / "bad.obj", ""),
+        (lambda d: (d / "bad.obj").write_bytes(b"v 1 2\nf 1 2 9\n") and d / "bad.obj", "cannot read"),
         (lambda d: (d / "empty.obj").write_text("# no faces\nv 0 0 0\n") and d / "empty.obj", "empty"),
     ],
 )
@@ -137,17 +136,27 @@ def test_animation_tracks_go_into_the_outputs(tmp_path, ref_dir, target_obj):
     assert r.returncode == 2 and "ear" in r.stderr and not out.exists()
 
 
-def test_auto_reference_reports_every_candidate(tmp_path, target_obj):
+@pytest.mark.parametrize("kind", ["human", "cartoon"])
+def test_auto_reference_picks_the_right_kind_and_reports_every_candidate(tmp_path, target_obj, kind):
+    if kind == "human":
+        target = target_obj
+    else:
+        mesh, _ = procedural_head(3, "cartoon", subdivisions=4)
+        target = tmp_path / "toon.obj"
+        trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(target)
     rep = tmp_path / "r.json"
-    r = run("rig", target_obj, "--report", rep, "--resolution", 160)  # --reference defaults to auto
+    r = run("rig", target, "--report", rep, "--resolution", 160)  # --reference defaults to auto
     assert r.returncode == 0, r.stderr
     data = json.loads(rep.read_text())
     names = {c["name"] for c in data["reference_candidates"]}
     assert {"human", "cartoon"} <= names
-    assert data["reference"]["name"] in names
+    assert (data["reference"]["name"], data["reference"]["kind"]) == (kind, kind)
+    best = max(data["reference_candidates"], key=lambda c: c["similarity"])
+    assert best["name"] == kind
     assert schema_errors(data, "rig-report") == []
 
 
+@pytest.mark.slow
 def test_demo_writes_every_format_and_a_preview(tmp_path):
     out = tmp_path / "demo"
     # a sequence this short finds too few landmarks on the surface: the rig warns
@@ -156,14 +165,15 @@ def test_demo_writes_every_format_and_a_preview(tmp_path):
     assert "facerig: warning: only" in r.stderr and "registration is weak" in r.stderr
     assert "warning" not in r.stdout and "wrote" in r.stdout  # the summary on stdout, warnings on stderr
     names = sorted(p.name for p in out.iterdir())
-    assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json"} <= set(names)
+    assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json", "review.html"} <= set(names)
     data = json.loads((out / "report.json").read_text())
     assert data["reference"]["name"] == "human" and schema_errors(data, "rig-report") == []
     assert data["target"]["path"].startswith("built-in sample face") and data["target"]["meters_per_unit"] == 1.0
     # a real rig (sparse authored weights, so sets of four with unused slots) validates too
     for name in ("face.glb", "face.usdc"):
-        v = run("validate", out / name)
-        assert v.returncode == 0 and ": valid (" in v.stdout, v.stdout + v.stderr
+        v = run("validate", "--strict", out / name)  # strict: the Khronos validator must have run
+        assert v.returncode == 0 and v.stdout.startswith(f"{out / name}: valid ("), v.stdout + v.stderr
+        assert "NOT checked" not in v.stdout
 
 
 def test_a_closed_pipe_is_not_an_internal_error(tmp_path):
@@ -221,7 +231,9 @@ def test_a_negative_axis_may_follow_as_its_own_word(tmp_path, ref_dir, target_ob
 def test_nothing_to_write_exits_2_with_one_line(target_obj):
     r = run("rig", target_obj)
     assert r.returncode == 2 and r.stdout == ""
-    assert r.stderr.strip().splitlines() == ["facerig: error: nothing to write: give --report FILE and/or --out FILE"]
+    assert r.stderr.strip().splitlines() == [
+        "facerig: error: nothing to write: give --report FILE, --out FILE and/or --review PAGE.html"
+    ]
 
 
 def test_a_preview_that_is_not_png_exits_2_before_anything_is_written(tmp_path, ref_dir, target_obj):
@@ -374,3 +386,17 @@ def test_the_library_logs_and_never_prints():
     code = "import logging, facerig; logging.getLogger('facerig.method').warning('unseen')"
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0 and r.stderr == ""
+
+
+def test_an_up_axis_the_formats_cannot_write_is_bad_input_and_writes_nothing(tmp_path):
+    mesh, _ = procedural_head(3, "human", subdivisions=4)
+    target = tmp_path / "head.ply"
+    trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(target)
+    for suffix in (".glb", ".usda"):
+        out = tmp_path / f"rig{suffix}"
+        proc = run(
+            "rig", target, "--reference", "human", "--facing", "+z", "--up", "+x", "--out", out, "--resolution", 160
+        )
+        assert proc.returncode == 2, proc.stderr
+        assert "up axis is +x" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+        assert not out.exists()

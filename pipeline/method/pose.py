@@ -49,6 +49,10 @@ CHEAP_PROBE = 56
 #: Nose-tip hypotheses of the cheap score (a cartoon's eyes or lips can protrude more than its
 #: nose).
 CHEAP_FRAMINGS = 2
+#: The file's declared frame is kept unless a distinct frame scores this much better (about
+#: three feature points more): assets are mostly authored in it, and between faces far apart
+#: (a cartoon target, a human reference) the registration's scores are noisy.
+DEFAULT_PRIOR = 0.15
 #: Candidates registered after the cheap score (and the file's own default frame, always).
 SHORTLIST = 3
 #: The in-plane angle of each shortlisted candidate is refined on the cheap score to within
@@ -450,6 +454,9 @@ def find_pose(
         raise InputError("no face found: no view of the mesh shows a face front", mesh.source)
     scored = score(shortlist)
     values = [s for s, _ in scored]
+    if default is not None and given is None:
+        values[0] += DEFAULT_PRIOR  # the declared frame, first in the shortlist
+        scored[0] = (values[0], scored[0][1])
     k = 0 if given is not None else int(np.argmax(values))
     rotation, (best_score, best_pairs) = shortlist[k], scored[k]
     method = "given"
