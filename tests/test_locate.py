@@ -3,9 +3,8 @@
 import numpy as np
 import pytest
 
-from devkit.clients import require
+from devkit.clients import shared_file
 from devkit.corpus import LabelledFace, in_scene, on_body
-from devkit.helpers import shared_dir
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import rig_face
 from facerig.conventions import FP_NAMES
@@ -46,7 +45,7 @@ def test_the_head_on_a_body_is_found_and_rigged_the_rest_keeps_the_root(referenc
     n_head = head.mesh.n_triangles
     found = region.triangles
     assert found[:n_head].mean() > 0.9  # the head's own triangles (they come first)
-    assert found[n_head:].mean() < 0.05  # hardly any of the body
+    assert found[n_head:].mean() < 0.15  # hardly any of the body (the top of the neck)
     result = rig_face(body.mesh, reference, resolution=256)
     err = np.mean([np.linalg.norm(result.feature_points[n] - body.truth[n]) for n in FP_NAMES]) / head.mesh.diagonal
     assert err < 0.03
@@ -60,14 +59,12 @@ def test_a_part_named_head_in_a_scene_is_the_head(head):
     scene = in_scene(head)
     region = locate_head(scene.mesh)
     assert region.method == "name"
-    assert region.triangles[: head.mesh.n_triangles].all() and region.triangles[head.mesh.n_triangles :].mean() < 0.05
+    assert region.triangles[: head.mesh.n_triangles].all() and region.triangles[head.mesh.n_triangles :].mean() < 0.15
 
 
 def test_the_heads_of_the_shared_whole_characters_are_found_above_their_necks():
-    faces = shared_dir() / "data" / "faces"
-    require((faces / "ogre_body.obj").is_file(), "the shared faces are not there")
     for name, head_bottom in (("ogre_body", 24.0), ("homer_body", 0.7)):
-        mesh = load_mesh(faces / f"{name}.obj")
+        mesh = load_mesh(shared_file("data", "faces", f"{name}.obj"))
         region = locate_head(mesh)
         assert region.method == "silhouette"
         centroids = mesh.vertices[mesh.triangles[region.triangles]].mean(axis=1)

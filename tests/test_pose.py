@@ -10,7 +10,7 @@ from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.orient import frame_rotation, rotation_angle, rotation_orientation
-from facerig.method.pose import plane_frames, similarity_rotation, snap_to_axes, symmetry_plane
+from facerig.method.pose import IN_PLANE_STEP_DEG, plane_frames, similarity_rotation, snap_to_axes, symmetry_plane
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +43,7 @@ def test_symmetry_plane_of_a_turned_head_is_its_left_right_axis(head):
 
 def test_candidate_frames_are_rotations_about_the_plane_normal_and_include_the_file_axes():
     frames = plane_frames(np.array([1.0, 0.0, 0.0]))
-    assert len(frames) == 24
+    assert len(frames) == 2 * round(360 / IN_PLANE_STEP_DEG)
     for f in frames:
         assert np.allclose(f @ f.T, np.eye(3), atol=1e-9) and np.linalg.det(f) > 0
         assert abs(abs(f[0, 0]) - 1.0) < 1e-9
