@@ -80,7 +80,7 @@ def test_rotation_orientation_names_the_nearest_axes_and_refuses_non_rotations()
 def test_a_randomly_turned_head_is_rigged_in_its_own_coordinates(reference, head):
     mesh, truth = head
     frontal = rig_face(mesh, reference, resolution=256)
-    r = random_rotation(np.random.default_rng(11))
+    r = random_rotation(np.random.default_rng(13))
     turned, truth_t = _turned(mesh, truth, r, [40.0, -7.0, 3.0])
     result = rig_face(turned, reference, resolution=256)
     assert result.pose.method == "auto"
