@@ -46,7 +46,7 @@ GOOD_ERROR = 0.03
 #: ``benchmarks/stylized.py --calibrate`` on the tuning seed.
 SIGNALS = ("agree", "gap", "loo", "symmetry", "relief")
 SCALES = (1.0, 0.05, 0.02, 0.05, 0.02)
-COEFFICIENTS = (2.0, 1.0, -0.5, -0.6, -0.8, -0.5)
+COEFFICIENTS = (0.509, 2.236, -0.793, -2.042, -0.339, -1.463)
 #: FP pairs mirrored into each other by the symmetry signal.
 TWINS_SUFFIX = ("_r", "_l")
 

@@ -71,8 +71,8 @@ REFINE_RESOLUTION = 64
 #: The pose confidence is ``1 / (1 + exp(-(margin - CONFIDENCE_MARGIN) / CONFIDENCE_SCALE))`` of
 #: the score margin over the best distinct frame (score units: agreeing feature points, 0.05
 #: each; see ``benchmarks/stylized.py`` for the calibration).
-CONFIDENCE_MARGIN = 0.05
-CONFIDENCE_SCALE = 0.04
+CONFIDENCE_MARGIN = 0.144
+CONFIDENCE_SCALE = 0.049
 
 
 @dataclass(frozen=True, eq=False)
