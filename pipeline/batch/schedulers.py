@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import logging
 import multiprocessing
+import os
 import uuid
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
@@ -34,6 +35,9 @@ log = logging.getLogger(__name__)
 
 #: Seconds to wait for a Dask scheduler to answer.
 DASK_CONNECT_TIMEOUT = 20
+
+#: The thread-count variables of the BLAS/OpenMP libraries numpy and scipy may be built with.
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS")
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,17 @@ def run_job(job: Job):
         return ingest(job.path, job.out_dir, job.reference, job.formats, review=job.review, **dict(job.options))
     except Exception as exc:  # the worker sees other references or options than the batch checked
         return _died(job, " ".join(f"{exc.__class__.__name__}: {exc}".split()))
+
+
+def _start_worker(threads: int) -> None:
+    """Prepare a fresh pool process before its first asset: at most ``threads`` BLAS threads
+    (N processes each running as many threads as there are cores only fight over them; a
+    variable the user set is kept), then the rigging modules imported, so that a process's
+    start-up overlaps the others' work instead of delaying its first asset."""
+    for name in THREAD_VARIABLES:
+        os.environ.setdefault(name, str(threads))
+    import facerig.outputs.export  # noqa: F401
+    import facerig.rig  # noqa: F401  (numpy, scipy, trimesh and the method with them)
 
 
 def _died(job: Job, why: str):
@@ -92,11 +107,16 @@ class ProcessScheduler(LocalScheduler):
     def __init__(self, workers: int):
         self.workers = int(workers)
 
-    @staticmethod
-    def _pool(workers: int):
+    def _pool(self, workers: int):
         from concurrent.futures import ProcessPoolExecutor
 
-        return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+        threads = max(1, (os.cpu_count() or 1) // self.workers)
+        return ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=multiprocessing.get_context("spawn"),
+            initializer=_start_worker,
+            initargs=(threads,),
+        )
 
     def _shared(self, pending: deque, broken: list) -> Iterator:
         """Rig ``pending`` in one pool, at most ``workers`` assets handed out at a time, until
