@@ -88,13 +88,21 @@ class Exporter(Protocol):
         The format's name (``"gltf"``).
     suffixes : tuple of str
         The lower-case file suffixes it writes, dot included (``(".glb", ".gltf")``).
+
+    An exporter that writes more than the file it is given (a ``.gltf`` and its ``.bin``) may
+    also define ``files(path) -> list[Path]``, the files writing ``path`` makes, so that a run
+    checks all of their names before it starts.
     """
 
     name: str
     suffixes: tuple[str, ...]
 
     def write(self, result: RigResult, path: Path, **options: Any) -> list[Path] | None:
-        """Write ``result`` to ``path`` (atomically: a failed write leaves no partial file).
+        """Write ``result`` to ``path``, every file through :func:`facerig.io.atomic.atomic_write`.
+
+        ``atomic_write`` writes to a hidden temporary beside the file and renames it; inside a
+        run's :class:`facerig.io.atomic.Transaction` the renames wait until every output of
+        the run is written, so a failure or Ctrl-C anywhere leaves no partial set.
 
         Parameters
         ----------

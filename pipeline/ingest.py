@@ -2,7 +2,7 @@
 
 :func:`rig_file` is what ``facerig rig`` runs: read the target, resolve the reference (``auto``
 chooses one), rig, and write every output, the report and the preview through one
-:class:`~facerig.outputs.transaction.StagedOutputs`, so that they appear together or not at all
+:class:`~facerig.io.atomic.Transaction`, so that they appear together or not at all
 and a failure leaves every existing file as it was.
 
 :func:`ingest` is the hook a studio's ingest or publish step calls (and what ``facerig batch``
@@ -194,19 +194,6 @@ class RiggedFile:
     written: tuple[Path, ...]
 
 
-def _read_animation(path, reference, outputs):
-    """The joint animation in ``path``, checked against the reference and the outputs."""
-    from facerig.skinning.animation import load_animation
-
-    animation = load_animation(path)
-    unknown = sorted(set(animation.joint_names) - set(reference.joint_names))
-    if unknown:
-        raise InputError(f"animates joints the reference does not have: {unknown}", path)
-    if not outputs:
-        raise InputError("an animation is written into the outputs: give at least one output file", path)
-    return animation
-
-
 def _log_result(result) -> None:
     """The rig's warnings, how long each step took (INFO) and the options used (DEBUG)."""
     for warning in result.warnings:
@@ -215,29 +202,75 @@ def _log_result(result) -> None:
     log.debug("options: %s", result.options)
 
 
-def _stage_rig(stage, result, outputs, report_path, report_extra, files: dict, animation, max_influences) -> dict:
-    """Write every output, the preview, the report and the review page into ``stage``; return
-    the report (``files``: ``preview``, ``review`` paths and the ``reference`` object)."""
+def _stage_rig(stage, result, outputs, report_path, report_extra, files: dict, options: dict) -> dict:
+    """Write every output, the preview, the report and the review page into the transaction
+    ``stage``; return the report (``files``: ``preview``, ``review`` paths and the
+    ``reference`` object; ``options``: the exporters' ``max_influences``, ``animation`` and
+    ``asset``)."""
     from facerig.io.atomic import atomic_write, atomic_write_text
-    from facerig.outputs.export import export_rig
+    from facerig.outputs.export import export_rig, output_notes
     from facerig.report import build_report
 
+    asset = options.get("asset")
+    notes = {str(o): output_notes(asset, o) for o in outputs}
+    for out, n in notes.items():
+        for what in n["not_carried"]:
+            log.warning("%s: not carried: %s", out, what)
     for out in outputs:
-        export_rig(result, stage.path(out), max_influences=max_influences, animation=animation)
+        log.info("writing %s", out)
+        export_rig(result, out, **options)
+    report = build_report(result, outputs=[str(o) for o in outputs], output_notes=notes, asset=asset, **report_extra)
+    if report_path:
+        log.info("writing %s", report_path)
+        atomic_write_text(report_path, json.dumps(report, indent=1) + "\n")
     if files.get("preview") is not None:
         from facerig.outputs.preview import preview_rig
 
+        log.info("rendering the preview %s", files["preview"])
         picture = preview_rig(result)
-        atomic_write(stage.path(files["preview"]), lambda tmp: picture.save(tmp, format="PNG"))
-    report = build_report(result, outputs=[str(o) for o in outputs], **report_extra)
-    if report_path:
-        atomic_write_text(stage.path(report_path), json.dumps(report, indent=1) + "\n")
+        atomic_write(files["preview"], lambda tmp: picture.save(tmp, format="PNG"))
     if files.get("review") is not None:
         from facerig.outputs.review import write_review
 
-        options = dict(report=report, reference=files["reference"], max_influences=max_influences, animation=animation)
-        write_review(result, stage.path(files["review"]), **options)
+        log.info("writing the review page %s", files["review"])
+        page = dict(report=report, reference=files["reference"], **options)
+        page.pop("asset", None)
+        write_review(result, files["review"], **page)
     return report
+
+
+def _check_plan(target, outputs, report, preview, review, pin, animation) -> None:
+    """Every name the run writes and every file it reads, checked before any work (nothing heavy
+    is imported: a typo fails in well under a second)."""
+    from facerig.io.files import check_input_file, check_mesh_file
+    from facerig.outputs.export import check_output_plan
+
+    reads = [p for p in (pin, animation) if isinstance(p, (str, os.PathLike))]
+    if isinstance(target, (str, os.PathLike)):
+        check_mesh_file(target)
+        reads.insert(0, target)
+    check_output_plan(outputs, report=report, preview=preview, inputs=reads)
+    if review is not None:
+        from facerig.outputs.review import check_page_path
+
+        check_page_path(review)
+    if isinstance(pin, (str, os.PathLike)):
+        check_input_file(pin, "pin file")
+    if isinstance(animation, (str, os.PathLike)):
+        check_input_file(animation, "animation file")
+
+
+def _check_pin(pin: dict | None, reference, where=None) -> dict | None:
+    unknown = sorted(set(pin or ()) - set(reference.feature_points))
+    if unknown:
+        raise InputError(f"pins feature points that reference '{reference.name}' does not have: {unknown}", where)
+    return pin
+
+
+def _check_animation(animation, reference, where) -> None:
+    unknown = sorted(set(animation.joint_names) - set(reference.joint_names))
+    if unknown:
+        raise InputError(f"animates joints the reference does not have: {unknown}", where)
 
 
 def rig_file(
@@ -246,11 +279,13 @@ def rig_file(
     report=None,
     *,
     reference="auto",
-    pin: dict | None = None,
+    pin=None,
     animation=None,
     preview=None,
     review=None,
     also: Callable | None = None,
+    max_triangles: int | None = None,
+    timings: bool = True,
     **options,
 ) -> RiggedFile:
     """Rig the mesh file ``target`` into ``outputs``, ``report`` and ``preview``: all or nothing.
@@ -258,21 +293,27 @@ def rig_file(
     Parameters
     ----------
     target : path-like or FaceMesh
-        The mesh file (see :func:`facerig.load_mesh`), or a mesh already read.
+        The asset file (see :func:`facerig.method.load.load_target`: the whole scene is read,
+        its face rigged and everything else written back), or a mesh already read.
     outputs : iterable of path-like
-        The rigged face, one file per output; the suffix picks the format.
+        The rigged asset, one file per output; the suffix picks the format.
     report, preview, review : path-like, optional
         The rig report (JSON), a preview picture (PNG) and the review page (HTML, see
         :func:`facerig.outputs.review.write_review`).
     reference : str or path-like
         What :func:`resolve` takes (default ``"auto"``).
-    pin : dict, optional
-        ``{fp_name: xyz}`` feature points fixed where given.
+    pin : dict or path-like, optional
+        ``{fp_name: xyz}`` feature points fixed where given, or a pin file (JSON).
     animation : path-like, optional
         Joint animation tracks (``animation.json``) to write into the outputs.
     also : callable, optional
         ``also(stage, rigged)`` stages more files in the same transaction, after the others
         (``rigged`` is the :class:`RiggedFile` so far); they are renamed into place last.
+    max_triangles : int, optional
+        Refuse an asset of more triangles (default
+        :data:`facerig.method.load.DEFAULT_MAX_TRIANGLES`).
+    timings : bool
+        False writes the report's timings as ``{}`` (the same inputs then give the same bytes).
     **options
         The method options of :func:`facerig.rig_face` (``resolution``, ``facing``, ...).
 
@@ -283,37 +324,78 @@ def rig_file(
     Raises
     ------
     InputError
-        A bad target, reference, option or output name. Nothing is written then, and no
-        existing file changes: every file is written to a hidden staging folder beside its
-        destination and all are renamed into place only once every one was written.
+        A bad target, reference, option or output name. Every name is checked before the work
+        starts; nothing is written then, and no existing file changes: every file is written
+        in one :class:`facerig.io.atomic.Transaction` (hidden staging beside each destination,
+        all renamed into place only once every one was written; an exception or Ctrl-C
+        removes only the run's own staging).
     """
+    from facerig.io.atomic import Transaction
     from facerig.mesh import FaceMesh
-    from facerig.method.load import load_mesh
-    from facerig.outputs.transaction import StagedOutputs
+
+    t0 = time.perf_counter()
+    outputs = [Path(o) for o in outputs]
+    _check_plan(target, outputs, report, preview, review, pin, animation)
+    pin_file = pin if isinstance(pin, (str, os.PathLike)) else None
+    if pin_file is not None:
+        from facerig.references.pins import read_feature_points
+
+        pin = read_feature_points(pin_file)
+    motion = None
+    if animation is not None:
+        from facerig.skinning.animation import load_animation
+
+        if not outputs:
+            raise InputError("an animation is written into the outputs: give at least one output file", animation)
+        motion = load_animation(animation)
+    chosen = None
+    if not isinstance(reference, (str, os.PathLike)) or os.fspath(reference) != "auto":
+        chosen = resolve(reference)
+        _check_pin(pin, chosen.reference, pin_file)
+        if motion is not None:
+            _check_animation(motion, chosen.reference, animation)
+    given = isinstance(target, FaceMesh)
+    log.info("checked the arguments in %.2f s; loading %s", time.perf_counter() - t0, target)
+    from facerig.method.load import DEFAULT_MAX_TRIANGLES, load_target
+    from facerig.method.repair import repair_mesh
     from facerig.rig import rig_face
 
-    outputs = [Path(o) for o in outputs]
-    check_outputs(outputs, preview)
-    if review is not None:
-        from facerig.outputs.review import check_page_path
-
-        check_page_path(review)
-    given = isinstance(target, FaceMesh)
-    mesh = target if given else load_mesh(target)
+    asset = None
+    if given:
+        mesh = target
+    else:
+        loaded = load_target(target, max_triangles=DEFAULT_MAX_TRIANGLES if max_triangles is None else max_triangles)
+        mesh, asset = loaded.mesh, loaded.asset
+        for note in asset.scene.notes:
+            log.info("%s: %s", target, note)
     log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
-    chosen = resolve(reference, mesh, options.get("facing"), options.get("up"))
-    motion = _read_animation(animation, chosen.reference, outputs) if animation else None
-    result = rig_face(mesh, chosen.reference, **({"pin": pin} if pin else {}), **options)
+    if chosen is None:
+        chosen = resolve(reference, mesh, options.get("facing"), options.get("up"))
+        _check_pin(pin, chosen.reference, pin_file)
+        if motion is not None:
+            _check_animation(motion, chosen.reference, animation)
+    repaired = repair_mesh(mesh)
+    for r in repaired.repairs:
+        log.warning("%s: repaired: %s", mesh.source or target, r.message)
+    log.info("rigging %s from reference '%s'", mesh.source or "the mesh", chosen.reference.name)
+    result = repaired.restore(rig_face(repaired.mesh, chosen.reference, **({"pin": pin} if pin else {}), **options))
     if chosen.candidates:
         result = dataclasses.replace(result, reference_candidates=type(result.reference_candidates)(chosen.candidates))
     _log_result(result)
-    extra = {"target_path": None if given else str(target), "reference_path": chosen.path}
-    with StagedOutputs() as stage:
+    extra = {
+        "target_path": None if given else str(target),
+        "reference_path": chosen.path,
+        "repairs": repaired.repairs,
+        "timings": timings,
+    }
+    export = {"max_influences": options.get("max_influences"), "animation": motion, "asset": asset}
+    with Transaction() as stage:
         files = {"preview": preview, "review": review, "reference": chosen.reference}
-        doc = _stage_rig(stage, result, outputs, report, extra, files, motion, options.get("max_influences"))
+        doc = _stage_rig(stage, result, outputs, report, extra, files, export)
         rigged = RiggedFile(result, chosen, doc, ())
         if also is not None:
             also(stage, rigged)
+        log.info("putting %d files in place", len(stage.paths))
         written = stage.commit()
     for path in written:
         log.info("wrote %s", path)

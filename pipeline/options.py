@@ -77,6 +77,9 @@ class RigOptions:
     shape_method : {"deformation", "copy"}
         Deformation transfer, or plain barycentric delta copy
         (:func:`facerig.method.shapes.transfer_shapes`).
+    require_face : bool
+        Refuse a target in which the registration finds no face (``"no face found: ..."``, see
+        :func:`facerig.rig.check_face`); False rigs whatever it is given.
 
     Raises
     ------
@@ -104,6 +107,7 @@ class RigOptions:
     warp_smoothing: float = RegisterOptions.smoothing
     shapes: str | tuple[str, ...] = "all"
     shape_method: str = "deformation"
+    require_face: bool = True
 
     def __post_init__(self):
         self._set("resolution", _whole("resolution", self.resolution, MIN_RESOLUTION))
@@ -122,6 +126,8 @@ class RigOptions:
         self._set("pin", _pins(self.pin))
         self._set("shapes", parse_shape_choice(self.shapes) if isinstance(self.shapes, str) else tuple(self.shapes))
         _check_choice("shape_method", self.shape_method, SHAPE_METHODS)
+        if not isinstance(self.require_face, bool):
+            raise InputError(f"require_face must be True or False (got {self.require_face!r})")
 
     def _set(self, name: str, value) -> None:
         # a frozen dataclass normalises its own fields this way while it is being made
@@ -165,6 +171,7 @@ class RigOptions:
             "warp_smoothing": self.warp_smoothing,
             "shapes": self.shapes if isinstance(self.shapes, str) else list(self.shapes),
             "shape_method": self.shape_method,
+            "require_face": self.require_face,
         }
 
 

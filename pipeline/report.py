@@ -16,9 +16,39 @@ def _vec(a) -> list:
     return [float(x) for x in np.asarray(a, dtype=np.float64).ravel()]
 
 
-def build_report(result, target_path: str | None = None, reference_path: str | None = None, outputs=()) -> dict:
-    """The report dict of ``result`` (see ``schemas/rig-report.schema.json``)."""
+def build_report(
+    result,
+    target_path: str | None = None,
+    reference_path: str | None = None,
+    outputs=(),
+    timings: bool = True,
+    asset=None,
+    repairs=(),
+    output_notes: dict | None = None,
+) -> dict:
+    """The report dict of ``result`` (see ``schemas/rig-report.schema.json``).
+
+    Every field but ``timings`` is the same for the same inputs and options; ``timings=False``
+    writes ``timings`` as ``{}``, so that the whole report is.
+
+    Parameters
+    ----------
+    asset : facerig.io.scene.Asset, optional
+        The asset the target was read from: its meshes and their roles (``asset``), those bound
+        rigidly to the root joint (``bound_rigidly``).
+    repairs : sequence of facerig.method.repair.Repair
+        What was repaired in the target before it was rigged (``repairs``).
+    output_notes : dict, optional
+        ``{output: {"not_carried": [...], "changed": [...]}}``
+        (:func:`facerig.outputs.export.output_notes`).
+    """
     quality = result.quality
+    notes = output_notes or {}
+    not_carried = [{"output": o, "what": w} for o, n in notes.items() for w in n.get("not_carried", [])]
+    changed = [{"output": o, "what": w} for o, n in notes.items() for w in n.get("changed", [])]
+    warnings = list(result.warnings)
+    warnings += [f"repaired: {r.message}" for r in repairs]
+    warnings += [f"{n['output']}: not carried: {n['what']}" for n in not_carried]
     return {
         "report_version": REPORT_VERSION,
         "facerig_version": __version__,
@@ -35,10 +65,15 @@ def build_report(result, target_path: str | None = None, reference_path: str | N
         "weights": _weights(result),
         "shapes": _shapes(result),
         "quality": quality.as_dict() if quality else {},
-        "timings": _timings(result.timings),
-        "warnings": list(result.warnings),
+        "timings": _timings(result.timings) if timings else {},
+        "warnings": warnings,
         "options": result.options.as_dict() if result.options else {},
         "outputs": [str(o) for o in outputs],
+        "asset": asset.summary() if asset is not None else None,
+        "bound_rigidly": [asset.node_name(i) for i in asset.nodes_with("rigid")] if asset is not None else [],
+        "repairs": [r.as_dict() for r in repairs],
+        "not_carried": not_carried,
+        "changed": changed,
     }
 
 

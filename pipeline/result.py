@@ -58,6 +58,9 @@ class Quality:
     projection_median, projection_p95 : float
         Median and 95th percentile of the dense step's projection distance, over the
         reference's bounding-box diagonal.
+    face : FaceSignals or None
+        What the registration says about whether the target is a face
+        (:class:`facerig.rig.FaceSignals`).
     """
 
     landmarks: int
@@ -68,6 +71,7 @@ class Quality:
     target_hypotheses: tuple[FramingHypothesis, ...]
     projection_median: float
     projection_p95: float
+    face: object = None
 
     def as_dict(self) -> dict:
         """The ``quality`` of the rig report (the steps are reported with the landmarks)."""
@@ -80,6 +84,7 @@ class Quality:
                 "target_hypotheses": [h.as_dict() for h in self.target_hypotheses],
             },
             "dense_projection_distance": {"median": self.projection_median, "p95": self.projection_p95},
+            "face": self.face.as_dict() if self.face is not None else None,
         }
 
 

@@ -40,8 +40,15 @@ from facerig.method.depth import (
     render_depth,
     with_resolution,
 )
+from facerig.method.descriptors import laplacian_gaussian
 from facerig.method.orient import orientation
-from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
+from facerig.method.register import (
+    SHAPE_RADIUS,
+    feature_point_agreement,
+    register,
+    registration_residual,
+    warp_2d,
+)
 from facerig.method.shapes import ExpressionShapes, transfer_shapes
 from facerig.method.transfer import (
     SurfaceHits,
@@ -181,7 +188,13 @@ def fit_warp(pairs: LandmarkPairs, reference: Reference, options: RigOptions, sr
     if options.pin:
         s3 = np.vstack([s3, [reference.feature_points[n] for n in options.pin]])
         t3 = np.vstack([t3, list(options.pin.values())])
-    return fit_warp_3d(s3, t3, src, tgt, smoothing=options.rbf_smoothing)
+    try:
+        return fit_warp_3d(s3, t3, src, tgt, smoothing=options.rbf_smoothing)
+    except np.linalg.LinAlgError:  # landmarks on a plane or a line: no 3D warp through them
+        raise InputError(
+            "the faces could not be registered: the landmarks found on the target lie on a plane (is it flat?)",
+            getattr(tgt.mesh_c, "source", None),
+        ) from None
 
 
 def transfer_rig(
@@ -269,7 +282,9 @@ def transfer_weights(hits: SurfaceHits, reference: Reference, method, max_influe
     return sparse_top_k(np.asarray(dense, dtype=np.float64), max_influences)
 
 
-def measure_quality(pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, reference: Reference) -> Quality:
+def measure_quality(
+    pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, reference: Reference, face: FaceSignals | None = None
+) -> Quality:
     """What the rig reports about itself (:class:`facerig.result.Quality`)."""
     diagonal = reference.mesh.diagonal
     return Quality(
@@ -281,11 +296,134 @@ def measure_quality(pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, re
         target_hypotheses=tuple(hypotheses),
         projection_median=float(np.median(hits.distance) / diagonal),
         projection_p95=float(np.percentile(hits.distance, 95) / diagonal),
+        face=face,
     )
 
 
 #: Fewer landmark pairs on the surface than this make a weak registration (a warning).
 MIN_SURFACE_LANDMARKS = 12
+
+
+#: A face-window pixel curves inwards where the shape descriptor exceeds this (the descriptor
+#: is scale-free: the Laplacian of the depth times the squared face width, smoothed).
+CONCAVE_LEVEL = 0.5
+
+
+@dataclass(frozen=True)
+class FaceSignals:
+    """What the registration says about whether the target is a face at all.
+
+    Attributes
+    ----------
+    framing : str
+        How the target's depth image was framed: ``"face"`` when a face front (a protrusion
+        with a front-facing surface around it) was found, ``"bbox"`` otherwise.
+    landmarks_on_surface : int
+        Landmark pairs on both surfaces.
+    spread : float
+        How far the on-surface landmarks spread over the target's face window in 2D: the
+        smaller singular value of their centred image coordinates, over the window's size
+        (0 when they lie on a line; the 3D warp needs them spread out).
+    agreement : float
+        The fraction of the reference's feature points that land, through the registration's
+        warp, on surface of the same kind (concave or convex:
+        :func:`facerig.method.register.feature_point_agreement`).
+    concave_area : float
+        The share of the target's face window that curves inwards (the descriptor of
+        :func:`facerig.method.register.feature_point_agreement` above
+        :data:`CONCAVE_LEVEL`): eye sockets, the creases beside the nose and under the lips.
+        A ball, an egg, a capsule, a blob of bumps curve outwards everywhere.
+    residual : float
+        How badly the two depth images agree once registered
+        (:func:`facerig.method.register.registration_residual`).
+    """
+
+    framing: str
+    landmarks_on_surface: int
+    spread: float
+    agreement: float
+    concave_area: float
+    residual: float
+
+    def as_dict(self) -> dict:
+        return {
+            "framing": self.framing,
+            "landmarks_on_surface": self.landmarks_on_surface,
+            "spread": self.spread,
+            "agreement": self.agreement,
+            "concave_area": self.concave_area,
+            "residual": self.residual,
+        }
+
+
+def face_signals(pairs: LandmarkPairs, reference: Reference, options: RigOptions, src, tgt) -> FaceSignals:
+    """The :class:`FaceSignals` of a registration."""
+    on = pairs.on_surface
+    uv = pairs.target_2d[on]
+    spread = 0.0
+    if len(uv) >= 3:
+        spread = float(np.linalg.svd(uv - uv.mean(0), compute_uv=False)[-1] / np.sqrt(len(uv)))
+    agreement, residual = 0.0, float("inf")
+    if len(pairs) >= 3:
+        agreement = float(feature_point_agreement(src, tgt, pairs, reference_feature_uv(reference, src)))
+        residual = float(registration_residual(src, tgt, pairs))
+    shape = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, SHAPE_RADIUS)
+    concave = float(np.mean(shape[tgt.mask] > CONCAVE_LEVEL)) if tgt.mask.any() else 0.0
+    return FaceSignals(tgt.framing.method, int(on.sum()), spread, agreement, concave, residual)
+
+
+def check_face(signals: FaceSignals, where=None) -> None:
+    """Refuse a target the registration could not find a face in: an :class:`InputError`
+    ``"no face found: ..."`` (or, when only the registration's own signals fail, ``"the face
+    could not be registered: ..."``) saying which signals failed.
+
+    A face curves inwards somewhere in its window (eye sockets, the creases of the nose and
+    mouth: ``concave_area``), its relief registers with the reference's (``residual``), and
+    the registration finds landmarks on it, spread in 2D; few of them (``weak_landmarks``) are
+    enough only when the feature points land on surface of the right kind (``agreement``).
+    The thresholds, :data:`FACE_THRESHOLDS`, are measured by ``benchmarks/face_detection.py``.
+    """
+    t = FACE_THRESHOLDS
+    problems = []
+    if signals.concave_area < t["min_concave_area"]:
+        problems.append(
+            f"it curves inwards almost nowhere ({signals.concave_area:.1%} of its front; a face, at its eyes, "
+            f"nose and mouth, at least {t['min_concave_area']:.1%})"
+        )
+    if signals.residual > t["max_residual"]:
+        residual = f"residual {signals.residual:.3f}, at most {t['max_residual']}"
+        problems.append(f"its relief does not match a face's ({residual})")
+    weak = []
+    few = signals.landmarks_on_surface < t["weak_landmarks"] and signals.agreement < t["min_agreement"]
+    if signals.landmarks_on_surface < t["min_landmarks_on_surface"] or few:
+        weak.append(
+            f"only {signals.landmarks_on_surface} landmarks match the reference's face and "
+            f"{signals.agreement:.0%} of its feature points land on surface shaped as on a face"
+        )
+    if signals.spread < t["min_spread"]:
+        weak.append("the matching landmarks lie on a line")
+    front = "" if signals.framing == "face" else "no face front (nose, brows, cheeks) stands out; "
+    if problems:
+        raise InputError(f"no face found: {front}{'; '.join(problems + weak)}", where)
+    if weak:
+        raise InputError(f"the face could not be registered: {front}{'; '.join(weak)}", where)
+
+
+#: The thresholds of :func:`check_face`, measured on a face corpus (every face passes) and a
+#: non-face corpus (every one is refused) by ``benchmarks/face_detection.py``, with the built-in
+#: human and cartoon references and a small procedural one, at 192 to 512 pixels. Worst face /
+#: nearest refused non-face: concave area 0.031 / 0.005 (a blob; cones and a tetrahedron curve
+#: inwards but fail the residual); residual 0.110 (a cartoon Homer head from the cartoon
+#: reference) / 0.137 (a cone); landmarks 7 with 55 % agreement / a wavy sheet, 7 landmarks and
+#: at most 45 % agreement.
+FACE_THRESHOLDS = {
+    "min_concave_area": 0.015,
+    "max_residual": 0.125,
+    "min_landmarks_on_surface": 5,
+    "weak_landmarks": 8,
+    "min_agreement": 0.5,
+    "min_spread": 0.02,
+}
 
 
 def quality_warnings(quality: Quality, framing: str) -> tuple[str, ...]:
@@ -370,6 +508,9 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     options = replace(options, facing=tgt.orientation.facing, up=tgt.orientation.up)
     with _timed(timings, "register"):
         pairs, per_step = register(src, tgt, descriptors, options.register_options)
+        signals = face_signals(pairs, reference, options, src, tgt)
+    if options.require_face:
+        check_face(signals, target.source)
     with _timed(timings, "transfer_feature_points"):
         warp = fit_warp(pairs, reference, options, src, tgt)
         rig = transfer_rig(warp, pairs, target, reference, options, src, tgt)
@@ -383,7 +524,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         with _timed(timings, "shapes"):
             shapes, shape_timings = transfer_reference_shapes(warp, hits, target, reference, shapes, options)
 
-    quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference)
+    quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference, signals)
     return RigResult(
         mesh=target,
         reference_name=reference.name,

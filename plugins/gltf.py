@@ -1,173 +1,318 @@
-"""glTF 2.0 exporter: a skinned mesh with one skin, as ``.glb`` or ``.gltf`` + ``.bin``.
+"""glTF 2.0 exporter: the asset with its face skinned, as ``.glb`` or ``.gltf`` + ``.bin``.
 
-Layout of the written asset::
+The document model is glTF-Transform's: read a document, add to it, write it.
 
-    scene
-      node "<name>"        mesh + skin, no transform (glTF ignores it for skinned meshes)
-      node "root"          joint, translation = rest position
-        node "nose_tip"    joint, translation = rest offset from the parent
-        ...
+* **From a glTF input** the input's own document is written back, property for property
+  (nodes, names, hierarchy, meshes, materials, textures, samplers, extensions, extras,
+  animations, cameras), with every buffer merged into one and every image embedded byte for
+  byte (a ``.gltf`` output then has one ``.bin`` and needs nothing else beside it). What is
+  added: the joint nodes, one skin per distinct placement of the skinned meshes, the
+  ``JOINTS_n``/``WEIGHTS_n`` attributes of the skinned meshes, an optional animation. Nothing
+  is removed or changed but this: glTF ignores the transform of a skinned mesh's node (and
+  its validator warns when the node is not a root), so a skinned mesh whose node is not a
+  root without transform moves to a new root node ``<node name>.skinned``; the node keeps its
+  name, place, transform and children. The skin's inverse-bind matrices hold the node's world
+  transform, so every vertex stays where it was.
+* **From any other input** a document is made from the scene (:mod:`facerig.io.scene`): a node
+  per node or object, a mesh per mesh with a primitive per material, the materials as glTF
+  metallic-roughness ones, their images embedded. glTF is +Y up and in metres: positions,
+  normals and node transforms are converted (a uniform scale by ``meters_per_unit`` and, for a
+  +Z-up asset, the rotation taking +Z to +Y), and texture coordinates flipped to glTF's
+  top-left origin (``v' = 1 - v``).
 
-glTF is +Y up and in metres, so the rig's coordinates are converted on export (a uniform
-scale by ``meters_per_unit`` and, for a +Z-up rig, the rotation taking +Z to +Y); the mesh
-node and the joints carry no extra conversion node, so each joint's rest world transform is
-exactly the inverse of its inverse-bind matrix. Texture coordinates are flipped to glTF's
-top-left origin (``v' = 1 - v``). A mesh of several parts becomes one mesh with one primitive
-per part, all sharing the vertex attributes (the rig's vertex order is kept).
+Layout of what is added::
+
+    node "root"            joint (a root node), translation = rest position
+      node "nose_tip"      joint, translation = rest offset from the parent
+    skin "<name>_skin"     joints, inverseBindMatrices, skeleton = the root joint
+
+A mesh made from a bare rig (no asset) is node 0, named ``name`` ("face"), with the mesh and
+the skin, one primitive per part sharing the vertex attributes.
 
 Influences: ``JOINTS_0``/``WEIGHTS_0`` hold four per vertex, ``JOINTS_1``/``WEIGHTS_1`` the next
 four (``max_influences=4`` keeps only the first set: three.js and most engines read no more).
+Meshes bound rigidly (see :func:`facerig.io.scene.assign_roles`) get the root joint with weight
+1.
 
-Expression shapes become morph targets (``POSITION`` deltas) on every primitive of the skinned
-mesh (:func:`add_morph_targets`): their names in ``mesh.extras.targetNames`` and in each
-primitive's extras (importers read one or the other), default weights zero, and a sparse
-accessor for a shape that moves few enough vertices for it to be smaller.
+Expression shapes become morph targets (``POSITION`` deltas, in each mesh's own frame) on every
+primitive of the skinned face meshes (:func:`add_morph_targets`): their names in
+``mesh.extras.targetNames`` and in each primitive's extras (importers read one or the other),
+default weights zero, and a sparse accessor for a shape that moves few enough vertices for it to
+be smaller.
 """
 
 from __future__ import annotations
 
+import copy
 import json
+import struct
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pygltflib as gl
 
-from facerig.errors import InputError
 from facerig.hookspecs import Exporter, hookimpl
-from facerig.io.atomic import atomic_write, atomic_write_text
+from facerig.io.atomic import atomic_write
 from facerig.io.gltf import conversion_matrix  # noqa: F401 (the frame the exporter writes in)
-from facerig.skinning.skeleton import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
+
+if TYPE_CHECKING:
+    import pygltflib
+
+    from facerig.io.scene import Asset, Scene
+    from facerig.skinning.skeleton import JointAnimation, Skeleton
 
 GENERATOR = "facerig glTF exporter"
+FLOAT, UNSIGNED_BYTE, UNSIGNED_SHORT, UNSIGNED_INT = 5126, 5121, 5123, 5125
+ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
+_TYPES = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4", 16: "MAT4"}
+_COMPONENTS = {np.dtype(np.float32): FLOAT, np.dtype(np.uint8): UNSIGNED_BYTE, np.dtype(np.uint16): UNSIGNED_SHORT}
+_COMPONENTS[np.dtype(np.uint32)] = UNSIGNED_INT
 
 
 class _Builder:
-    """Collects binary data, buffer views and accessors (4-byte aligned, deterministic)."""
+    """Collects binary data, buffer views and accessors of one buffer (4-byte aligned,
+    deterministic), appended to a document's own lists."""
 
-    def __init__(self):
+    def __init__(self, doc: dict):
+        self.doc = doc
         self.blob = bytearray()
-        self.views: list = []
-        self.accessors: list = []
+
+    def raw(self, data: bytes) -> int:
+        """Append ``data`` (4-byte aligned); its offset in the buffer."""
+        self.blob.extend(b"\0" * (-len(self.blob) % 4))
+        offset = len(self.blob)
+        self.blob.extend(data)
+        return offset
 
     def view(self, data: bytes, target=None) -> int:
-        self.blob.extend(b"\0" * (-len(self.blob) % 4))
-        self.views.append(gl.BufferView(buffer=0, byteOffset=len(self.blob), byteLength=len(data), target=target))
-        self.blob.extend(data)
-        return len(self.views) - 1
+        view = {"buffer": 0, "byteOffset": self.raw(data), "byteLength": len(data)}
+        if target is not None:
+            view["target"] = target
+        self.doc.setdefault("bufferViews", []).append(view)
+        return len(self.doc["bufferViews"]) - 1
 
-    def accessor(self, array: np.ndarray, kind: str, component: int, target=None, bounds=False) -> int:
+    def accessor(self, array: np.ndarray, target=None, bounds=False, mat4=False) -> int:
         array = np.ascontiguousarray(array)
         count = len(array)
-        view = self.view(array.tobytes(), target)
-        acc = gl.Accessor(bufferView=view, byteOffset=0, componentType=component, count=count, type=kind)
+        flat = array.reshape(count, -1)
+        acc = {
+            "bufferView": self.view(array.tobytes(), target),
+            "componentType": _COMPONENTS[array.dtype],
+            "count": count,
+            "type": "MAT4" if mat4 else _TYPES[flat.shape[1]],
+        }
         if bounds:
-            flat = array.reshape(count, -1)
-            acc.min = [float(x) for x in flat.min(axis=0)]
-            acc.max = [float(x) for x in flat.max(axis=0)]
-        self.accessors.append(acc)
-        return len(self.accessors) - 1
+            acc["min"] = [_number(x) for x in flat.min(axis=0)]
+            acc["max"] = [_number(x) for x in flat.max(axis=0)]
+        self.doc.setdefault("accessors", []).append(acc)
+        return len(self.doc["accessors"]) - 1
 
 
-def build_gltf(
-    result,
-    *,
-    max_influences: int | None = None,
-    animation: JointAnimation | None = None,
-    meters_per_unit: float | None = None,
-    name: str | None = None,
-    sparse: bool = True,
-) -> tuple[gl.GLTF2, bytes]:
-    """The glTF document and its binary buffer for a :class:`facerig.result.RigResult`."""
-    from facerig.outputs.export import resolve_meters_per_unit
+def _number(x):
+    return int(x) if isinstance(x, np.integer) else float(x)
 
-    mesh = result.mesh
-    sk = Skeleton.of(result)
-    mpu = resolve_meters_per_unit(result, meters_per_unit)
-    conv = conversion_matrix(result.up, mpu)
+
+def _trs(m: np.ndarray) -> dict:
+    """A node's transform properties for the column-vector matrix ``m`` (none for identity)."""
+    from facerig.skinning.skeleton import decompose_trs, trs_matrices
+
+    if np.allclose(m, np.eye(4), atol=1e-12):
+        return {}
+    t, q, s = decompose_trs(m)
+    if np.allclose(trs_matrices(t, q, s), m, atol=1e-9 * max(1.0, np.abs(m).max())):
+        out = {}
+        if not np.allclose(t, 0, atol=0):
+            out["translation"] = [float(x) for x in t]
+        if not np.allclose(q, [0, 0, 0, 1], atol=1e-12):
+            out["rotation"] = [float(x) for x in q / np.linalg.norm(q)]
+        if not np.allclose(s, 1, atol=1e-12):
+            out["scale"] = [float(x) for x in s]
+        return out
+    return {"matrix": [float(x) for x in m.T.ravel()]}
+
+
+# -- the document: the input's own, or one made from the scene ----------------------------------
+def _native_document(source) -> tuple[dict, _Builder]:
+    """The input's document with its buffers merged into one and its images embedded."""
+    doc = copy.deepcopy(source.json)
+    builder = _Builder(doc)
+    bases = [builder.raw(source.buffer(i)[: b["byteLength"]]) for i, b in enumerate(doc.get("buffers", []))]
+    for view in doc.get("bufferViews", []):
+        view["byteOffset"] = view.get("byteOffset", 0) + bases[view["buffer"]]
+        view["buffer"] = 0
+    from facerig.io.scene.gltf import read_gltf_image
+
+    for i, image in enumerate(doc.get("images", [])):
+        if "uri" in image:
+            data, mime = read_gltf_image(source, i)
+            image.pop("uri")
+            image["bufferView"] = builder.view(data)
+            image["mimeType"] = mime
+    return doc, builder
+
+
+def _model_document(scene: Scene, conv: np.ndarray, name: str) -> tuple[dict, _Builder]:
+    """A glTF document of the scene, in glTF's frame (``conv`` applied)."""
+    inv = np.linalg.inv(conv)
+    doc: dict = {"asset": {"version": "2.0", "generator": GENERATOR}, "scene": 0, "scenes": [{"name": name}]}
+    b = _Builder(doc)
+    doc["nodes"] = []
+    for node in scene.nodes:
+        out = {"name": node.name, **_trs(conv @ node.matrix @ inv)}
+        if node.mesh is not None and scene.meshes[node.mesh].n_triangles:
+            out["mesh"] = node.mesh
+        doc["nodes"].append(out)
+    for i, node in enumerate(scene.nodes):
+        if node.parent >= 0:
+            doc["nodes"][node.parent].setdefault("children", []).append(i)
+    doc["scenes"][0]["nodes"] = [i for i, n in enumerate(scene.nodes) if n.parent < 0]
+    textures: dict = {}
+    if scene.materials:
+        doc["materials"] = [_material(m, doc, textures) for m in scene.materials]
+    if scene.images:
+        doc["images"] = [
+            {"name": im.name, "bufferView": b.view(im.data), "mimeType": im.mime_type} for im in scene.images
+        ]
+    doc["meshes"] = [_mesh(b, mesh, conv) for mesh in scene.meshes]
+    return doc, b
+
+
+def _texture_info(ref, doc: dict, textures: dict, extra=None) -> dict:
+    key = (ref.image, json.dumps(ref.sampler, sort_keys=True))
+    if key not in textures:
+        tex = {"source": ref.image}
+        if ref.sampler:
+            doc.setdefault("samplers", []).append(dict(ref.sampler))
+            tex["sampler"] = len(doc["samplers"]) - 1
+        doc.setdefault("textures", []).append(tex)
+        textures[key] = len(doc["textures"]) - 1
+    info = {"index": textures[key]}
+    if ref.texcoord:
+        info["texCoord"] = ref.texcoord
+    return {**info, **(extra or {})}
+
+
+def _material(m, doc: dict, textures: dict) -> dict:
+    pbr = {"baseColorFactor": list(m.base_color), "metallicFactor": m.metallic, "roughnessFactor": m.roughness}
+    if m.base_color_texture is not None:
+        pbr["baseColorTexture"] = _texture_info(m.base_color_texture, doc, textures)
+    if m.metallic_roughness_texture is not None:
+        pbr["metallicRoughnessTexture"] = _texture_info(m.metallic_roughness_texture, doc, textures)
+    out = {"name": m.name, "pbrMetallicRoughness": pbr}
+    for key, ref in (("normalTexture", m.normal_texture), ("occlusionTexture", m.occlusion_texture)):
+        if ref is not None:
+            out[key] = _texture_info(ref, doc, textures)
+    if m.emissive_texture is not None:
+        out["emissiveTexture"] = _texture_info(m.emissive_texture, doc, textures)
+    if any(m.emissive):
+        out["emissiveFactor"] = list(m.emissive)
+    if m.alpha_mode != "OPAQUE":
+        out["alphaMode"] = m.alpha_mode
+        if m.alpha_mode == "MASK" and m.alpha_cutoff is not None:
+            out["alphaCutoff"] = m.alpha_cutoff
+    if m.double_sided:
+        out["doubleSided"] = True
+    return out
+
+
+def _mesh(b: _Builder, mesh, conv: np.ndarray) -> dict:
     lin = conv[:3, :3]
-    rot = lin / mpu
-    name = name or "face"
-    b = _Builder()
-
-    # vertex attributes
-    pos = (mesh.vertices @ lin.T).astype(np.float32)
-    attrs = {"POSITION": b.accessor(pos, gl.VEC3, gl.FLOAT, gl.ARRAY_BUFFER, bounds=True)}
-    nrm = mesh.vertex_normals @ rot.T
-    length = np.linalg.norm(nrm, axis=1, keepdims=True)
-    nrm = np.where(length > 1e-12, nrm / np.where(length > 1e-12, length, 1.0), [0.0, 1.0, 0.0])
-    attrs["NORMAL"] = b.accessor(nrm.astype(np.float32), gl.VEC3, gl.FLOAT, gl.ARRAY_BUFFER)
-    if mesh.uv is not None:
-        uv = np.column_stack([mesh.uv[:, 0], 1.0 - mesh.uv[:, 1]]).astype(np.float32)
-        attrs["TEXCOORD_0"] = b.accessor(uv, gl.VEC2, gl.FLOAT, gl.ARRAY_BUFFER)
-    idx, w = export_influences(result, max_influences, multiple=4)
-    jtype, jdtype = (gl.UNSIGNED_BYTE, np.uint8) if len(sk) <= 256 else (gl.UNSIGNED_SHORT, np.uint16)
-    for s in range(idx.shape[1] // 4):
-        attrs[f"JOINTS_{s}"] = b.accessor(idx[:, 4 * s : 4 * s + 4].astype(jdtype), gl.VEC4, jtype, gl.ARRAY_BUFFER)
-        attrs[f"WEIGHTS_{s}"] = b.accessor(w[:, 4 * s : 4 * s + 4], gl.VEC4, gl.FLOAT, gl.ARRAY_BUFFER)
-
-    # one primitive per part, sharing the attributes
-    itype, idtype = (gl.UNSIGNED_SHORT, np.uint16) if mesh.n_vertices < 65535 else (gl.UNSIGNED_INT, np.uint32)
+    rot = lin / np.cbrt(np.linalg.det(lin))
+    attributes = []
+    for geom in mesh.geometries:
+        at = {"POSITION": b.accessor((geom.positions @ lin.T).astype(np.float32), ARRAY_BUFFER, bounds=True)}
+        if geom.normals is not None:
+            at["NORMAL"] = b.accessor(_unit(geom.normals @ rot.T).astype(np.float32), ARRAY_BUFFER)
+        if geom.tangents is not None:
+            t = np.column_stack(
+                [_unit(geom.tangents[:, :3] @ rot.T), np.sign(geom.tangents[:, 3]) + (geom.tangents[:, 3] == 0)]
+            )
+            at["TANGENT"] = b.accessor(t.astype(np.float32), ARRAY_BUFFER)
+        for s, uv in enumerate(geom.uvs):
+            at[f"TEXCOORD_{s}"] = b.accessor(
+                np.column_stack([uv[:, 0], 1.0 - uv[:, 1]]).astype(np.float32), ARRAY_BUFFER
+            )
+        if geom.colors is not None:
+            at["COLOR_0"] = b.accessor(np.clip(geom.colors, 0, 1).astype(np.float32), ARRAY_BUFFER)
+        attributes.append(at)
     primitives = []
-    parts = np.zeros(mesh.n_triangles, np.int32) if mesh.part_of_triangle is None else mesh.part_of_triangle
-    for p in range(len(mesh.part_names)):
-        tris = mesh.triangles[parts == p]
-        if len(tris) == 0:
+    for p in mesh.primitives:
+        if not len(p.triangles):
             continue
-        ind = b.accessor(tris.ravel().astype(idtype), gl.SCALAR, itype, gl.ELEMENT_ARRAY_BUFFER, bounds=True)
-        primitives.append(gl.Primitive(attributes=gl.Attributes(**attrs), indices=ind, mode=gl.TRIANGLES))
-    if not primitives:
-        raise InputError("the rigged mesh has no triangles to write")
-    gmesh = gl.Mesh(name=name, primitives=primitives)
-    if len(primitives) > 1:
-        gmesh.extras = {"parts": [n for p, n in enumerate(mesh.part_names) if (parts == p).any()]}
-    add_morph_targets(b, gmesh, getattr(result, "shapes", None), lin, sparse=sparse)
+        n = mesh.geometries[p.geometry].n_vertices
+        dtype = np.uint16 if n < 65535 else np.uint32
+        prim = {
+            "attributes": dict(attributes[p.geometry]),
+            "indices": b.accessor(p.triangles.ravel().astype(dtype), ELEMENT_ARRAY_BUFFER, bounds=True),
+            "mode": 4,
+        }
+        if p.material is not None:
+            prim["material"] = p.material
+        primitives.append(prim)
+    out = {"name": mesh.name, "primitives": primitives}
+    if len(primitives) > 1 and all(p.material is None for p in mesh.primitives):
+        out["extras"] = {"parts": [p.name for p in mesh.primitives if len(p.triangles)]}
+    return out
 
-    # joints: node 0 is the mesh, nodes 1..J the joints in the rig's order
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    length = np.linalg.norm(v, axis=1, keepdims=True)
+    return np.where(length > 1e-12, v / np.where(length > 1e-12, length, 1.0), [0.0, 1.0, 0.0])
+
+
+# -- the rig added to the document --------------------------------------------------------------
+def _joint_nodes(doc: dict, sk: Skeleton, lin: np.ndarray) -> list[int]:
+    """Append the joints as nodes (parents before children, in the rig's order); their
+    indices."""
+    from facerig.skinning.skeleton import rest_matrices
+
     local = rest_matrices(sk)
-    nodes = [gl.Node(name=name, mesh=0, skin=0)]
-    children = [[] for _ in range(len(sk))]
+    first = len(doc["nodes"])
+    for j in range(len(sk)):
+        doc["nodes"].append({"name": sk.names[j], "translation": [float(x) for x in lin @ local[j, :3, 3]]})
     for j, p in enumerate(sk.parents):
         if p >= 0:
-            children[p].append(1 + j)
-    for j in range(len(sk)):
-        t = lin @ local[j, :3, 3]
-        node = gl.Node(name=sk.names[j], translation=[float(x) for x in t])
-        if children[j]:
-            node.children = children[j]
-        nodes.append(node)
-    world = (sk.positions @ lin.T).astype(np.float64)
-    ibm = np.broadcast_to(np.eye(4), (len(sk), 4, 4)).copy()
-    ibm[:, :3, 3] = -world
-    ibm_acc = b.accessor(
-        np.ascontiguousarray(np.swapaxes(ibm, 1, 2)).astype(np.float32).reshape(-1, 16), gl.MAT4, gl.FLOAT
-    )
-    roots = [1 + j for j, p in enumerate(sk.parents) if p < 0]
-    skin = gl.Skin(
-        name=f"{name}_skin",
-        joints=list(range(1, 1 + len(sk))),
-        inverseBindMatrices=ibm_acc,
-        skeleton=roots[0] if len(roots) == 1 else None,
+            doc["nodes"][first + p].setdefault("children", []).append(first + j)
+    return list(range(first, first + len(sk)))
+
+
+def _is_identity(node: dict) -> bool:
+    return not any(k in node for k in ("matrix", "translation", "rotation", "scale")) or np.allclose(
+        _local(node), np.eye(4), atol=1e-12
     )
 
-    animations = []
-    if animation is not None:
-        animation.check(sk)
-        animations.append(_animation(b, animation, sk, conv))
 
-    doc = gl.GLTF2(
-        asset=gl.Asset(version="2.0", generator=GENERATOR),
-        scene=0,
-        scenes=[gl.Scene(name=name, nodes=[0] + roots)],
-        nodes=nodes,
-        meshes=[gmesh],
-        skins=[skin],
-        accessors=b.accessors,
-        bufferViews=b.views,
-        buffers=[gl.Buffer(byteLength=len(b.blob))],
-        animations=animations,
+def _local(node: dict) -> np.ndarray:
+    from facerig.skinning.skeleton import trs_matrices
+
+    if "matrix" in node:
+        return np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T
+    return trs_matrices(
+        node.get("translation", [0, 0, 0]), node.get("rotation", [0, 0, 0, 1]), node.get("scale", [1, 1, 1])
     )
-    doc.asset.extras = {"up_axis_source": result.up, "meters_per_unit_source": mpu, "reference": result.reference_name}
-    return doc, bytes(b.blob)
+
+
+def _geometry_keys(mesh: dict) -> list:
+    """The attribute set of each primitive (the reader's geometries, in order)."""
+    keys: list = []
+    out = []
+    for prim in mesh["primitives"]:
+        key = tuple(sorted((k, v) for k, v in prim["attributes"].items() if not k.startswith(("JOINTS_", "WEIGHTS_"))))
+        if key not in keys:
+            keys.append(key)
+        out.append(keys.index(key))
+    return out
+
+
+def _influences_of(asset: Asset, node: int, geometry: int, n_vertices: int, idx, w, role: str):
+    """The fixed-size influences of one geometry of a skinned node."""
+    if role == "face" and (node, geometry) in asset.face_vertices:
+        a, z = asset.face_vertices[(node, geometry)]
+        return idx[a:z], w[a:z]
+    rigid_i = np.zeros((n_vertices, idx.shape[1]), np.int32)
+    rigid_w = np.zeros((n_vertices, idx.shape[1]), np.float32)
+    rigid_w[:, 0] = 1.0  # joint 0 is the root
+    return rigid_i, rigid_w
 
 
 def _sparse_pays(moved: int, n_vertices: int) -> bool:
@@ -184,50 +329,171 @@ def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
     lo = [float(x) for x in deltas.min(axis=0)]
     hi = [float(x) for x in deltas.max(axis=0)]
     if not (sparse and _sparse_pays(len(moved), n)):
-        acc = b.accessor(deltas, gl.VEC3, gl.FLOAT, gl.ARRAY_BUFFER)
-        b.accessors[acc].min, b.accessors[acc].max = lo, hi
+        acc = b.accessor(deltas, ARRAY_BUFFER)
+        b.doc["accessors"][acc].update(min=lo, max=hi)
         return acc
     if not len(moved):
         moved = np.zeros(1, np.uint32)
-    index_view = b.view(moved.tobytes())
-    value_view = b.view(deltas[moved].tobytes())
-    acc = gl.Accessor(byteOffset=None, componentType=gl.FLOAT, count=n, type=gl.VEC3, min=lo, max=hi)
-    acc.sparse = gl.Sparse(
-        count=len(moved),
-        indices=gl.AccessorSparseIndices(bufferView=index_view, componentType=gl.UNSIGNED_INT),
-        values=gl.AccessorSparseValues(bufferView=value_view),
-    )
-    b.accessors.append(acc)
-    return len(b.accessors) - 1
+    acc = {
+        "componentType": FLOAT,
+        "count": n,
+        "type": "VEC3",
+        "min": lo,
+        "max": hi,
+        "sparse": {
+            "count": len(moved),
+            "indices": {"bufferView": b.view(moved.tobytes()), "componentType": UNSIGNED_INT},
+            "values": {"bufferView": b.view(deltas[moved].tobytes())},
+        },
+    }
+    b.doc.setdefault("accessors", []).append(acc)
+    return len(b.doc["accessors"]) - 1
 
 
-def add_morph_targets(b: _Builder, gmesh: gl.Mesh, shapes, lin: np.ndarray, sparse: bool = True) -> None:
-    """Write ``shapes`` (:class:`facerig.method.shapes.ExpressionShapes` or ``None``) as morph
-    targets of every primitive of ``gmesh``, converted by the exporter's linear map ``lin``."""
-    if shapes is None or not len(shapes):
-        return
-    accessors = [morph_accessor(b, shapes.deltas[s].astype(np.float64) @ lin.T, sparse) for s in range(len(shapes))]
-    names = list(shapes.names)
-    for prim in gmesh.primitives:
-        prim.targets = [gl.Attributes(POSITION=a) for a in accessors]
-        prim.extras = {**(prim.extras or {}), "targetNames": names}
-    gmesh.weights = [0.0] * len(names)
-    gmesh.extras = {**(gmesh.extras or {}), "targetNames": names}
+def _morph_deltas(asset: Asset, node: int, geometry: int, n_vertices: int, shapes, local: np.ndarray) -> list:
+    """Each shape's deltas for one geometry of a skinned node, in the mesh's own frame
+    (``local``: the linear map from the rig's frame to it); zero off the face."""
+    if (node, geometry) not in asset.face_vertices:
+        return [np.zeros((n_vertices, 3)) for _ in range(len(shapes))]
+    a, z = asset.face_vertices[(node, geometry)]
+    return [shapes.deltas[s, a:z].astype(np.float64) @ local.T for s in range(len(shapes))]
 
 
-def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray) -> gl.Animation:
+def add_morph_targets(b: _Builder, mesh: dict, targets: dict, names: list[str]) -> None:
+    """Give every primitive of ``mesh`` the morph targets of its geometry (``targets``:
+    ``{geometry: [accessor per shape]}``, in the order of ``_geometry_keys``), named ``names``,
+    after the targets the mesh already had (kept, with their names and weights)."""
+    keys = _geometry_keys(mesh)
+    had = len(mesh["primitives"][0].get("targets", ()))
+    old_names = list((mesh.get("extras") or {}).get("targetNames", []))[:had]
+    old_names += [f"target{t}" for t in range(len(old_names), had)]
+    all_names = old_names + list(names)
+    for p, prim in enumerate(mesh["primitives"]):
+        prim["targets"] = list(prim.get("targets", ())) + [{"POSITION": a} for a in targets[keys[p]]]
+        prim["extras"] = {**(prim.get("extras") or {}), "targetNames": all_names}
+    mesh["weights"] = list(mesh.get("weights", [0.0] * had))[:had] + [0.0] * len(names)
+    mesh["extras"] = {**(mesh.get("extras") or {}), "targetNames": all_names}
+
+
+def _add_rig(
+    doc, b: _Builder, asset: Asset, result, conv, world, *, max_influences, animation, name, native, sparse=True
+):
+    from facerig.skinning.skeleton import Skeleton, export_influences
+
+    sk = Skeleton.of(result)
+    lin = conv[:3, :3]
+    joints = _joint_nodes(doc, sk, lin)
+    roots = [joints[j] for j, p in enumerate(sk.parents) if p < 0]
+    scene_index = doc.get("scene", 0)
+    if not doc.get("scenes"):
+        doc["scenes"] = [{"nodes": [i for i in range(len(doc["nodes"]) - len(sk)) if not _has_parent(doc, i)]}]
+        doc["scene"] = 0
+        scene_index = 0
+    roots_list = doc["scenes"][scene_index].setdefault("nodes", [])
+    roots_list.extend(roots)
+    idx, w = export_influences(result, max_influences, multiple=4)
+    jtype = np.uint8 if len(sk) <= 256 else np.uint16
+    p_joint = sk.positions @ lin.T + conv[:3, 3]
+    skins: dict = {}
+    scene_roots = set(roots_list)
+    for i in sorted(asset.roles):
+        role = asset.roles[i]
+        if role == "static":
+            continue
+        n = asset.scene.nodes[i].key if native else i  # a made document has the scene's nodes in order
+        node = doc["nodes"][n]
+        m = node["mesh"]
+        if len(_mesh_users(doc).get(m, ())) > 1:  # the mesh is drawn elsewhere too: skin a copy
+            doc["meshes"].append(copy.deepcopy(doc["meshes"][m]))
+            doc["meshes"][-1]["name"] = f"{doc['meshes'][m].get('name', f'mesh{m}')}.{node.get('name', n)}"
+            m = len(doc["meshes"]) - 1
+        mesh = doc["meshes"][m]
+        keys = _geometry_keys(mesh)
+        accessors: dict = {}
+        for p, prim in enumerate(mesh["primitives"]):
+            g = keys[p]
+            if g not in accessors:
+                count = doc["accessors"][prim["attributes"]["POSITION"]]["count"]
+                gi, gw = _influences_of(asset, i, g, count, idx, w, role)
+                accessors[g] = {}
+                for s in range(gi.shape[1] // 4):
+                    accessors[g][f"JOINTS_{s}"] = b.accessor(gi[:, 4 * s : 4 * s + 4].astype(jtype), ARRAY_BUFFER)
+                    accessors[g][f"WEIGHTS_{s}"] = b.accessor(gw[:, 4 * s : 4 * s + 4], ARRAY_BUFFER)
+            attrs = {k: v for k, v in prim["attributes"].items() if not k.startswith(("JOINTS_", "WEIGHTS_"))}
+            prim["attributes"] = {**attrs, **accessors[g]}
+        shapes = getattr(result, "shapes", None)
+        if role == "face" and shapes is not None and len(shapes):
+            local = np.linalg.inv(world[i][:3, :3]) @ lin
+            targets = {}
+            for p, prim in enumerate(mesh["primitives"]):
+                g = keys[p]
+                if g not in targets:
+                    count = doc["accessors"][prim["attributes"]["POSITION"]]["count"]
+                    deltas = _morph_deltas(asset, i, g, count, shapes, local)
+                    targets[g] = [morph_accessor(b, d, sparse) for d in deltas]
+            add_morph_targets(b, mesh, targets, list(shapes.names))
+            if "weights" in node:
+                node["weights"] = list(node["weights"]) + [0.0] * len(shapes)
+        placement = world[i]
+        skin = _skin(doc, b, skins, placement, joints, roots, p_joint, name)
+        if n in scene_roots and _is_identity(node):  # a root without transform: skinned in place
+            node["mesh"], node["skin"] = m, skin
+            continue
+        moved = {"name": f"{node.get('name', f'node{n}')}.skinned", "mesh": m, "skin": skin}
+        if "weights" in node:
+            moved["weights"] = node.pop("weights")
+        for key in ("mesh", "skin"):
+            node.pop(key, None)
+        doc["nodes"].append(moved)
+        roots_list.append(len(doc["nodes"]) - 1)
+    if animation is not None:
+        animation.check(sk)
+        doc.setdefault("animations", []).append(_animation(b, animation, sk, conv, joints))
+
+
+def _has_parent(doc: dict, i: int) -> bool:
+    return any(i in n.get("children", []) for n in doc["nodes"])
+
+
+def _mesh_users(doc: dict) -> dict[int, list[int]]:
+    users: dict[int, list[int]] = {}
+    for n, node in enumerate(doc.get("nodes", [])):
+        if "mesh" in node:
+            users.setdefault(node["mesh"], []).append(n)
+    return users
+
+
+def _skin(doc, b: _Builder, skins: dict, placement, joints, roots, p_joint, name) -> int:
+    """The skin for meshes placed by ``placement`` (one per distinct placement)."""
+    key = tuple(np.round(placement, 12).ravel())
+    if key not in skins:
+        ibm = np.broadcast_to(np.eye(4), (len(joints), 4, 4)).copy()
+        ibm[:, :3, 3] = -p_joint
+        ibm = ibm @ placement
+        acc = b.accessor(np.ascontiguousarray(np.swapaxes(ibm, 1, 2)).astype(np.float32).reshape(-1, 16), mat4=True)
+        skin = {
+            "name": f"{name}_skin" if not skins else f"{name}_skin{len(skins)}",
+            "joints": joints,
+            "inverseBindMatrices": acc,
+        }
+        if len(roots) == 1:
+            skin["skeleton"] = roots[0]
+        doc.setdefault("skins", []).append(skin)
+        skins[key] = len(doc["skins"]) - 1
+    return skins[key]
+
+
+def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray, joints: list[int]) -> dict:
+    from facerig.skinning.skeleton import decompose_trs
+
     inv = np.linalg.inv(conv)
     mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
     t, q, s = decompose_trs(mats)
-    times = b.accessor(anim.times.astype(np.float32), gl.SCALAR, gl.FLOAT, bounds=True)
+    times = b.accessor(anim.times.astype(np.float32).reshape(-1, 1), bounds=True)
     samplers, channels = [], []
     for a, jname in enumerate(anim.joint_names):
-        node = 1 + sk.names.index(jname)
-        for path, values, kind in (
-            ("translation", t[:, a], gl.VEC3),
-            ("rotation", q[:, a], gl.VEC4),
-            ("scale", s[:, a], gl.VEC3),
-        ):
+        node = joints[sk.names.index(jname)]
+        for path, values in (("translation", t[:, a]), ("rotation", q[:, a]), ("scale", s[:, a])):
             if path == "scale" and np.allclose(values, 1.0, atol=1e-7):
                 continue
             if path == "rotation" and np.allclose(values, [0, 0, 0, 1], atol=1e-9):
@@ -235,12 +501,127 @@ def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray
             values = values.astype(np.float32)
             if path == "rotation":
                 values = (values / np.linalg.norm(values.astype(np.float64), axis=1, keepdims=True)).astype(np.float32)
-            out = b.accessor(values, kind, gl.FLOAT)
-            samplers.append(gl.AnimationSampler(input=times, output=out, interpolation="LINEAR"))
-            channels.append(
-                gl.AnimationChannel(sampler=len(samplers) - 1, target=gl.AnimationChannelTarget(node=node, path=path))
+            samplers.append({"input": times, "output": b.accessor(values), "interpolation": "LINEAR"})
+            channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": path}})
+    return {"name": "animation", "samplers": samplers, "channels": channels}
+
+
+def build_document(
+    result,
+    *,
+    asset: Asset | None = None,
+    max_influences: int | None = None,
+    animation: JointAnimation | None = None,
+    meters_per_unit: float | None = None,
+    name: str | None = None,
+    sparse: bool = True,
+) -> tuple[dict, bytes]:
+    """The glTF document (its JSON, as a dict) and its one binary buffer for a rig.
+
+    Parameters
+    ----------
+    result : RigResult
+    asset : Asset, optional
+        The asset the rig's mesh was read from (:func:`facerig.method.load.load_target`);
+        without it the rig's mesh alone is written.
+    max_influences, animation, meters_per_unit, name
+        As :func:`facerig.outputs.export.export_rig` says.
+    sparse : bool
+        Write a morph target as a sparse accessor when that is smaller (default).
+    """
+    from facerig.io.scene import scene_of_mesh
+    from facerig.outputs.export import resolve_meters_per_unit
+
+    name = name or "face"
+    asset = asset or scene_of_mesh(result.mesh, name)
+    scene = asset.scene
+    native = scene.format == "gltf" and scene.native is not None
+    if native:  # the document is glTF already: the rig's coordinates are its own
+        conv = np.eye(4)
+        doc, b = _native_document(scene.native)
+        world = scene.world_matrices()
+    else:
+        conv = conversion_matrix(result.up, resolve_meters_per_unit(result, meters_per_unit))
+        doc, b = _model_document(scene, conv, name)
+        world = conv @ scene.world_matrices() @ np.linalg.inv(conv)
+    _add_rig(
+        doc,
+        b,
+        asset,
+        result,
+        conv,
+        world,
+        max_influences=max_influences,
+        animation=animation,
+        name=name,
+        native=native,
+        sparse=sparse,
+    )
+    facts = {"reference": result.reference_name}
+    if native:
+        doc["asset"].setdefault("extras", {})
+        if isinstance(doc["asset"]["extras"], dict):
+            doc["asset"]["extras"]["facerig"] = facts
+    else:
+        doc["asset"]["extras"] = {
+            "up_axis_source": result.up,
+            "meters_per_unit_source": float(resolve_meters_per_unit(result, meters_per_unit)),
+            **facts,
+        }
+    doc["buffers"] = [{"byteLength": len(b.blob)}]
+    return doc, bytes(b.blob)
+
+
+def build_gltf(result, **options) -> tuple[pygltflib.GLTF2, bytes]:
+    """:func:`build_document` as a :class:`pygltflib.GLTF2` and its binary buffer."""
+    import pygltflib
+
+    doc, blob = build_document(result, **options)
+    return pygltflib.GLTF2.gltf_from_json(json.dumps(doc)), blob
+
+
+def glb_bytes(doc: dict, blob: bytes) -> bytes:
+    """A GLB file: the 12-byte header, the JSON chunk (padded with spaces), the BIN chunk."""
+    text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False).encode("utf-8")
+    text += b" " * (-len(text) % 4)
+    binary = bytes(blob) + b"\0" * (-len(blob) % 4)
+    length = 12 + 8 + len(text) + (8 + len(binary) if binary else 0)
+    out = struct.pack("<4sII", b"glTF", 2, length) + struct.pack("<II", len(text), 0x4E4F534A) + text
+    if binary:
+        out += struct.pack("<II", len(binary), 0x004E4942) + binary
+    return out
+
+
+def changes(asset: Asset | None, path) -> list[str]:
+    """What a glTF output must change in ``asset``'s structure (for the report)."""
+    if asset is None:
+        return []
+    out = []
+    s = asset.scene
+    for i in sorted(asset.roles):
+        if asset.roles[i] == "static":
+            continue
+        node = s.nodes[i]
+        if node.parent >= 0 or not np.allclose(node.matrix, np.eye(4), atol=1e-12):
+            out.append(
+                f"node '{node.name}' keeps its place; its skinned mesh is drawn by the new root node "
+                f"'{node.name}.skinned' (glTF ignores the transform of a skinned mesh's node)"
             )
-    return gl.Animation(name="animation", samplers=samplers, channels=channels)
+        users = [j for j, n in enumerate(s.nodes) if n.mesh == node.mesh]
+        if len(users) > 1:
+            out.append(f"mesh '{s.meshes[node.mesh].name}' is drawn by several nodes: '{node.name}' skins a copy")
+    return out
+
+
+def losses(asset: Asset | None, path) -> list[str]:
+    """What a glTF output of ``asset`` cannot carry (for the report)."""
+    if asset is None:
+        return []
+    s = asset.scene
+    if s.format == "gltf":
+        return []
+    out = [n for n in s.notes if "glTF outputs only" not in n and "USD outputs" in n]
+    return out
 
 
 class GltfExporter:
@@ -248,6 +629,17 @@ class GltfExporter:
 
     name = "gltf"
     suffixes = (".glb", ".gltf")
+
+    def files(self, path) -> list[Path]:
+        """The files writing ``path`` makes: a ``.glb``, or a ``.gltf`` and its ``.bin``."""
+        path = Path(path)
+        return [path] if path.suffix.lower() == ".glb" else [path, path.with_suffix(".bin")]
+
+    def losses(self, asset, path) -> list[str]:
+        return losses(asset, path)
+
+    def changes(self, asset, path) -> list[str]:
+        return changes(asset, path)
 
     def write(
         self,
@@ -258,20 +650,24 @@ class GltfExporter:
         animation: JointAnimation | None = None,
         meters_per_unit: float | None = None,
         name: str | None = None,
+        asset: Asset | None = None,
     ) -> list[Path]:
         path = Path(path)
-        doc, blob = build_gltf(
-            result, max_influences=max_influences, animation=animation, meters_per_unit=meters_per_unit, name=name
+        doc, blob = build_document(
+            result,
+            asset=asset,
+            max_influences=max_influences,
+            animation=animation,
+            meters_per_unit=meters_per_unit,
+            name=name,
         )
         if path.suffix.lower() == ".glb":
-            doc.set_binary_blob(blob)
-            atomic_write(path, lambda tmp: doc.save_binary(str(tmp)))
+            atomic_write(path, lambda tmp: tmp.write_bytes(glb_bytes(doc, blob)))
             return [path]
         bin_path = path.with_suffix(".bin")
-        doc.buffers[0].uri = bin_path.name
+        doc["buffers"][0]["uri"] = bin_path.name
         atomic_write(bin_path, lambda tmp: tmp.write_bytes(blob))
-        text = json.dumps(json.loads(doc.gltf_to_json()), indent=1, sort_keys=False) + "\n"
-        atomic_write_text(path, text)
+        atomic_write(path, lambda tmp: tmp.write_text(json.dumps(doc, indent=1, ensure_ascii=False) + "\n", "utf-8"))
         return [path, bin_path]
 
 

@@ -6,7 +6,10 @@ from pathlib import Path
 
 from facerig.hookspecs import hookimpl
 from facerig.io.resources import data_dir
-from facerig.references.package import MANIFEST
+
+#: :data:`facerig.references.package.MANIFEST` (not imported: the registry loads this module
+#: whenever it is built, and the package module loads numpy, scipy and trimesh).
+MANIFEST = "reference.json"
 
 
 @hookimpl

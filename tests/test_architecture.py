@@ -20,6 +20,7 @@ LAYERS = (
     ("facerig.io",),
     ("facerig.pluginmanager",),
     ("facerig.mesh",),
+    ("facerig.io.scene",),
     ("facerig.method", "facerig.method.load"),
     ("facerig.method.orient",),
     ("facerig.method.depth",),

@@ -78,7 +78,7 @@ def test_multi_part_obj_stays_multi_part(tmp_path, head):
     [
         ("missing.obj", None, "file not found"),
         ("empty.obj", b"", "empty"),
-        ("garbage.ply", b"this is not a mesh\x00\x01", "cannot read"),
+        ("garbage.ply", b"this is not a mesh\x00\x01", "not a PLY file"),
         ("novertex.obj", b"# nothing here\n", "empty"),
         ("face.xyz", b"1 2 3\n", "unknown mesh format"),
     ],

@@ -2,7 +2,9 @@
 
 Exit codes: 0 success (``validate``: the file is valid), 1 internal error (``validate``: the
 file is invalid), 2 bad input (one line naming the file and the problem, nothing written), 130
-interrupted, 141 the reader of the output went away.
+interrupted (Ctrl-C), 143 terminated (SIGTERM), 141 the reader of the output went away. An
+interrupted or terminated run leaves every existing file as it was (see
+:class:`facerig.io.atomic.Transaction`).
 
 Messages: a command's summary goes to stdout (``-q`` silences it); warnings, errors and the log
 go to stderr. The library logs through ``logging.getLogger("facerig")`` and never prints;
@@ -25,6 +27,10 @@ from facerig import __version__
 from facerig.cli import batch, references, review, validate
 from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
 from facerig.errors import FacerigError, InputError
+
+#: :data:`facerig.method.load.DEFAULT_MAX_TRIANGLES` (not imported: the loaders load numpy and
+#: trimesh, and the command line checks its arguments before it loads anything heavy).
+DEFAULT_MAX_TRIANGLES = 5_000_000
 
 log = logging.getLogger(__name__)
 
@@ -101,28 +107,33 @@ def _rig_kwargs(args) -> dict:
         shapes=args.shapes,
         shape_method=args.shape_method,
     )
+    if not getattr(args, "require_face", True):
+        kw["require_face"] = False
     if args.sequence:
         kw["sequence"] = args.sequence
     return kw
 
 
 def cmd_rig(args) -> int:
+    """``facerig rig``: every argument is checked before the work starts, and every file is
+    written in one transaction (:func:`facerig.ingest.rig_file`)."""
     from facerig.ingest import rig_file
 
     if not args.report and not args.out and not args.review:
         raise InputError("nothing to write: give --report FILE, --out FILE and/or --review PAGE.html")
     if args.animation and not args.out:
         raise InputError("an animation is written into the --out files: give at least one --out", args.animation)
-    pin = references.read_feature_points(args.pin) if args.pin else None
     rigged = rig_file(
         args.target,
         args.out or [],
         args.report,
         reference=args.reference,
-        pin=pin,
+        pin=args.pin,
         animation=args.animation,
         preview=args.preview,
         review=args.review,
+        max_triangles=args.max_triangles,
+        timings=not args.no_timings,
         **_rig_kwargs(args),
     )
     result = rigged.result
@@ -142,6 +153,8 @@ def cmd_demo(args) -> int:
 
     out = Path(args.out)
     t0 = time.perf_counter()
+    if out.exists() and not out.is_dir():
+        raise InputError("exists and is not a directory: give a folder for the demo's files", out)
     sample = data_dir("samples") / "face.ply"
     target = dataclasses.replace(
         load_mesh(sample), meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)"
@@ -154,6 +167,7 @@ def cmd_demo(args) -> int:
         reference=args.reference,
         preview=out / "preview.png",
         review=out / "review.html",
+        timings=not args.no_timings,
         **_rig_kwargs(args),
     )
     result = rigged.result
@@ -165,6 +179,14 @@ def cmd_demo(args) -> int:
         *(f"  wrote {o}" for o in [*outputs, out / "preview.png", out / "report.json", out / "review.html"]),
     )
     return 0
+
+
+def _add_no_timings(p: CommandParser) -> None:
+    p.add_argument(
+        "--no-timings",
+        action="store_true",
+        help="write the report's timings as {}: the same inputs and options then give the same report, byte for byte",
+    )
 
 
 def _register_rig(sub) -> None:
@@ -198,6 +220,21 @@ def _register_rig(sub) -> None:
     p.add_argument(
         "--review", metavar="PAGE.html", help="write the rig's review page (one HTML file: 3D viewer, report)"
     )
+    p.add_argument(
+        "--no-face-check",
+        dest="require_face",
+        action="store_false",
+        help="rig the target even when the registration finds no face in it (see 'no face found' in the README)",
+    )
+    p.add_argument(
+        "--max-triangles",
+        type=positive_int,
+        default=DEFAULT_MAX_TRIANGLES,
+        metavar="N",
+        help="refuse an asset of more triangles (the default fits a 24 GB machine: rigging takes about 2.5 kB "
+        "a triangle)",
+    )
+    _add_no_timings(p)
     _add_rig_options(p)
     p.set_defaults(func=cmd_rig)
 
@@ -216,6 +253,7 @@ def _register_demo(sub) -> None:
         metavar="NAME|PATH",
         help="reference rig: a registered name (see `facerig references list`) or a package directory",
     )
+    _add_no_timings(p)
     _add_rig_options(p)
     p.set_defaults(func=cmd_demo)
 
@@ -286,6 +324,8 @@ def _run(args) -> int:
     except FacerigError as exc:  # InputError among them: bad input
         _print_error(args, f"facerig: error: {exc}")
         return 2
+    except _Terminated:
+        return 143
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:
@@ -307,8 +347,33 @@ def main(argv: list[str] | None = None) -> int:
     if args.func is None:
         parser.print_help()
         return 2
-    with _log_to_stderr(_log_level(args)):
+    with _log_to_stderr(_log_level(args)), _terminate_as_interrupt():
         return _run(args)
+
+
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the program is, so that it unwinds as Ctrl-C does (the run's
+    transaction removes its temporaries) and exits 143."""
+
+
+@contextlib.contextmanager
+def _terminate_as_interrupt():
+    """While inside, SIGTERM raises :class:`_Terminated` (main thread only)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        raise _Terminated()
+
+    old = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from facerig.cli.common import AXIS_HELP, say
 from facerig.errors import InputError
+from facerig.references.pins import read_feature_points  # noqa: F401 (the pin file's reader)
 
 log = logging.getLogger(__name__)
 
@@ -99,29 +100,6 @@ def _register_add(sub) -> None:
     ad.add_argument("--facing", default="+z", metavar="AXIS", help=f"axis the face looks along: {AXIS_HELP}")
     ad.add_argument("--up", default="+y", metavar="AXIS", help="the face's up axis")
     ad.set_defaults(func=cmd_add)
-
-
-def read_feature_points(path) -> dict:
-    """``{"feature_points": {name: [x, y, z]}}`` (or the inner dict alone) as numpy points."""
-    import numpy as np
-
-    from facerig.io.schemas import read_json
-
-    doc = read_json(path, "feature point file")
-    fps = doc.get("feature_points", doc) if isinstance(doc, dict) else None
-    if not isinstance(fps, dict) or not fps:
-        raise InputError('expected {"feature_points": {"nose_tip": [x, y, z], ...}}', path)
-    out = {}
-    for name, p in fps.items():
-        a = (
-            np.asarray(p, dtype=np.float64)
-            if isinstance(p, list) and all(isinstance(x, (int, float)) for x in p)
-            else None
-        )
-        if a is None or a.shape != (3,) or not np.all(np.isfinite(a)):
-            raise InputError(f"feature point '{name}' is not three finite numbers", path)
-        out[name] = a
-    return out
 
 
 def _write_package(ref, out: Path) -> Path:

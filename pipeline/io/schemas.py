@@ -10,17 +10,21 @@ from facerig.io.resources import data_dir
 
 
 def read_json(path, what: str = "file"):
-    """Parse a JSON file; a missing or malformed file is an :class:`InputError` naming it."""
-    from pathlib import Path
+    """Parse a JSON file; a missing, unreadable or malformed file is an :class:`InputError`
+    naming it (:func:`facerig.io.files.check_input_file`, then the place of a syntax error)."""
+    from facerig.io.files import check_input_file
 
+    path = check_input_file(path, what)
     try:
-        return json.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"{what} not found", path) from None
-    except IsADirectoryError:
-        raise InputError(f"{what} is a directory, expected a JSON file", path) from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"{what} is not valid JSON ({exc})", path) from None
+        text = path.read_bytes().decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{what} is not UTF-8 text (byte {exc.start})", path) from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{what} is not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})", path) from None
+    except RecursionError:
+        raise InputError(f"{what} is not valid JSON (nested too deeply)", path) from None
 
 
 @cache

@@ -17,7 +17,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 
 @dataclass(frozen=True)
@@ -68,6 +67,8 @@ def masked_gaussian(image: np.ndarray, mask: np.ndarray, sigma: float, order=0) 
         # normalised smooth first, so the mask border is not seen as a step
         base = masked_gaussian(image, mask, max(1.0, sigma / 4))
         filled = np.where(mask, image, base)
+        from scipy import ndimage  # imported when first used: the plugin registry loads this module
+
         out = ndimage.gaussian_filter(filled, sigma, order=order, mode="nearest")
     return np.where(mask, out, 0.0)
 
@@ -79,6 +80,8 @@ FFT_SIGMA = 6.0
 
 def _gaussian(image: np.ndarray, sigma: float) -> np.ndarray:
     """Gaussian filter with zero padding outside the image (``mode="constant"``)."""
+    from scipy import ndimage
+
     if sigma <= FFT_SIGMA:
         return ndimage.gaussian_filter(image, sigma, mode="constant")
     pad = int(np.ceil(4.0 * sigma))
@@ -106,6 +109,8 @@ def laplacian_gaussian(depth, mask, scale, radius):
     Minima are the concave creases (eye corners, nostril wings, mouth line, the nose's borders).
     The Laplacian is scaled by the squared face width, so the image is scale-free.
     """
+    from scipy import ndimage
+
     pre = masked_gaussian(depth, mask, max(1.0, 0.006 * scale))
     lap = ndimage.laplace(np.where(mask, pre, 0.0)) * scale**2
     inner = ndimage.binary_erosion(mask, iterations=2)

@@ -1,179 +1,166 @@
-"""Step 1 — load: read a face mesh file into a :class:`FaceMesh`.
+"""Step 1 — load: read an asset file as a scene, and its face as a :class:`FaceMesh`.
 
-Formats are one entry each in :data:`LOADERS` (suffix -> function). Multi-part files (eyes,
-teeth, eyelashes as separate objects) stay multi-part: each object becomes a named part.
+Formats are one entry each in :data:`LOADERS` (suffix -> function returning a
+:class:`facerig.io.scene.Scene`). :func:`load_target` reads the whole asset and says which
+meshes are the face (:func:`facerig.io.scene.assign_roles`); :func:`load_mesh` returns the
+face alone, as the method takes it. Multi-part files (eyes, teeth, eyelashes as separate
+objects) stay multi-part: each object becomes a named part.
 """
 
 from __future__ import annotations
 
 import os
+import warnings
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from facerig.errors import InputError
-from facerig.io.usd import mesh_triangles
+from facerig.io.scene import Asset, Scene, assign_roles, face_mesh
 from facerig.mesh import FaceMesh
 
-
-def _check(mesh: FaceMesh, path) -> FaceMesh:
-    if mesh.n_triangles == 0:
-        raise InputError("the mesh is empty (no triangles)", path)
-    if not np.all(np.isfinite(mesh.vertices)):
-        raise InputError("the mesh has non-finite vertex coordinates", path)
-    if mesh.triangles.min() < 0 or mesh.triangles.max() >= mesh.n_vertices:
-        raise InputError("a triangle refers to a vertex that does not exist", path)
-    if mesh.diagonal <= 0:
-        raise InputError("the mesh has no extent (all vertices coincide)", path)
-    return mesh
+#: A mesh with more triangles than this is refused before it is rigged (the method's memory
+#: grows about linearly, some 2.5 kB a triangle at the default resolution: this is about
+#: 12 GB, half of a 24 GB machine, leaving room for the outputs). ``--max-triangles`` changes it.
+DEFAULT_MAX_TRIANGLES = 5_000_000
+#: Coordinates beyond this do not survive float32 (every output format stores float32).
+FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 
-def _concatenate(pieces, path, **kwargs) -> FaceMesh:
-    """Join (name, vertices, triangles, uv, normals) pieces into one multi-part mesh."""
-    pieces = [p for p in pieces if len(p[2])]
-    if not pieces:
-        raise InputError("the mesh is empty (no triangles)", path)
-    verts, tris, part, uvs, normals, names = [], [], [], [], [], []
-    offset = 0
-    has_uv = all(p[3] is not None for p in pieces)
-    has_n = all(p[4] is not None for p in pieces)
-    seen: dict[str, int] = {}
-    for i, (name, v, t, uv, n) in enumerate(pieces):
-        base = name or f"part{i}"
-        seen[base] = seen.get(base, 0) + 1
-        names.append(base if seen[base] == 1 else f"{base}.{seen[base] - 1}")
-        verts.append(np.asarray(v, dtype=np.float64))
-        tris.append(np.asarray(t, dtype=np.int64) + offset)
-        part.append(np.full(len(t), i, dtype=np.int32))
-        if has_uv:
-            uvs.append(np.asarray(uv, dtype=np.float64))
-        if has_n:
-            normals.append(np.asarray(n, dtype=np.float64))
-        offset += len(v)
-    return FaceMesh(
-        np.concatenate(verts),
-        np.concatenate(tris),
-        part_of_triangle=np.concatenate(part) if len(pieces) > 1 else None,
-        part_names=tuple(names) if len(pieces) > 1 else (names[0],),
-        uv=np.concatenate(uvs) if has_uv else None,
-        normals=np.concatenate(normals) if has_n else None,
-        source=str(path),
-        **kwargs,
-    )
+def _gltf(path: Path) -> Scene:
+    from facerig.io.scene.gltf import read_gltf_scene
+
+    return read_gltf_scene(path)
 
 
-def _trimesh_piece(name, geom, transform=None):
-    import trimesh
+def _usd(path: Path) -> Scene:
+    from facerig.io.scene.usd import read_usd_scene
 
-    if not isinstance(geom, trimesh.Trimesh):
-        return None
-    v = np.asarray(geom.vertices, dtype=np.float64)
-    n = None
-    if "vertex_normals" in geom._cache.cache:
-        n = np.asarray(geom.vertex_normals, dtype=np.float64)
-    if transform is not None and not np.allclose(transform, np.eye(4)):
-        v = v @ transform[:3, :3].T + transform[:3, 3]
-        if n is not None:
-            n = n @ np.linalg.inv(transform[:3, :3])
-            n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
-    uv = None
-    visual = getattr(geom, "visual", None)
-    if getattr(visual, "uv", None) is not None and len(visual.uv) == len(v):
-        uv = np.asarray(visual.uv, dtype=np.float64)
-    return (name, v, np.asarray(geom.faces), uv, n)
+    return read_usd_scene(path)
 
 
-def load_trimesh_file(path: Path) -> FaceMesh:
-    """OBJ, PLY, STL, OFF, glTF and GLB through trimesh (no processing: indices kept)."""
-    import trimesh
+def _mesh_file(reader: str):
+    def read(path: Path) -> Scene:
+        from facerig.io.scene import meshfiles
 
-    try:
-        loaded = trimesh.load(str(path), process=False, maintain_order=True)
-    except Exception as exc:
-        raise InputError(f"cannot read the mesh ({exc.__class__.__name__}: {exc})", path) from None
-    if isinstance(loaded, trimesh.Scene):
-        pieces = []
-        for node in loaded.graph.nodes_geometry:
-            transform, geom_name = loaded.graph[node]
-            piece = _trimesh_piece(node if node != geom_name else geom_name, loaded.geometry[geom_name], transform)
-            if piece is not None:
-                pieces.append(piece)
-        return _concatenate(pieces, path)
-    piece = _trimesh_piece(path.stem, loaded)
-    if piece is None:
-        raise InputError(f"the file holds no triangle mesh (found {type(loaded).__name__})", path)
-    return _concatenate([piece], path)
+        return getattr(meshfiles, reader)(path)
+
+    read.__name__ = reader
+    return read
 
 
-def load_usd_file(path: Path) -> FaceMesh:
-    """USD (usda/usdc/usdz) through usd-core: every Mesh prim, in world space, triangulated."""
-    from pxr import Usd, UsdGeom
-
-    try:
-        stage = Usd.Stage.Open(str(path))
-    except Exception as exc:
-        raise InputError(f"cannot open the USD stage ({str(exc).splitlines()[0] if str(exc) else exc})", path) from None
-    if stage is None:
-        raise InputError("cannot open the USD stage", path)
-    up = str(UsdGeom.GetStageUpAxis(stage))
-    mpu = float(UsdGeom.GetStageMetersPerUnit(stage)) if stage.HasAuthoredMetadata("metersPerUnit") else None
-    cache = UsdGeom.XformCache()
-    pieces = [_usd_piece(prim, cache, path) for prim in stage.Traverse() if prim.IsA(UsdGeom.Mesh)]
-    return _concatenate([p for p in pieces if p is not None], path, up_axis=up, meters_per_unit=mpu)
-
-
-def _usd_piece(prim, cache, path: Path):
-    """The (name, vertices, triangles, uv, normals) piece of a Mesh prim, in world space (None
-    when it has no points or faces)."""
-    from pxr import UsdGeom
-
-    mesh = UsdGeom.Mesh(prim)
-    pts = mesh.GetPointsAttr().Get()
-    if pts is None:
-        return None
-    try:
-        tris = mesh_triangles(mesh)
-    except ValueError as exc:
-        raise InputError(f"mesh {prim.GetPath()} has {exc}", path) from None
-    if tris is None:
-        return None
-    m = np.asarray(cache.GetLocalToWorldTransform(prim), dtype=np.float64)  # row-vector convention
-    v = np.asarray(pts, dtype=np.float64) @ m[:3, :3] + m[3, :3]
-    uv = None
-    st = UsdGeom.PrimvarsAPI(prim).GetPrimvar("st")
-    if st and st.HasValue() and st.GetInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
-        vals = st.ComputeFlattened()
-        if vals is not None and len(vals) == len(v):
-            uv = np.asarray(vals, dtype=np.float64)
-    normals = None
-    na = mesh.GetNormalsAttr().Get()
-    if (
-        na is not None
-        and len(na) == len(v)
-        and mesh.GetNormalsInterpolation() in (UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying)
-    ):
-        normals = np.asarray(na, dtype=np.float64) @ np.linalg.inv(m[:3, :3]).T
-        normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-30)
-    return (prim.GetName(), v, tris, uv, normals)
-
-
-#: File suffix -> loader. Adding a format is adding one entry.
+#: File suffix -> scene reader. Adding a format is adding one entry (and its suffix to
+#: :data:`facerig.io.files.MESH_SUFFIXES`).
 LOADERS = {
-    ".obj": load_trimesh_file,
-    ".ply": load_trimesh_file,
-    ".stl": load_trimesh_file,
-    ".off": load_trimesh_file,
-    ".glb": load_trimesh_file,
-    ".gltf": load_trimesh_file,
-    ".usd": load_usd_file,
-    ".usda": load_usd_file,
-    ".usdc": load_usd_file,
-    ".usdz": load_usd_file,
+    ".obj": _mesh_file("read_obj"),
+    ".ply": _mesh_file("read_ply"),
+    ".stl": _mesh_file("read_stl"),
+    ".off": _mesh_file("read_off"),
+    ".glb": _gltf,
+    ".gltf": _gltf,
+    ".usd": _usd,
+    ".usda": _usd,
+    ".usdc": _usd,
+    ".usdz": _usd,
 }
 
 
+def check_mesh(mesh: FaceMesh, path, max_triangles: int | None = DEFAULT_MAX_TRIANGLES) -> FaceMesh:
+    """``mesh`` when the method can work on it; an :class:`InputError` naming ``path`` says
+    what is wrong otherwise (no triangles, too many, coordinates that are not finite or do not
+    fit float32, indices out of range, no extent, no area)."""
+    if mesh.n_triangles == 0:
+        raise InputError("the mesh is empty (no triangles)", path)
+    if max_triangles is not None and mesh.n_triangles > max_triangles:
+        raise InputError(
+            f"the mesh has {mesh.n_triangles} triangles, more than the limit of {max_triangles} "
+            "(--max-triangles; decimate the mesh, or raise the limit if the machine has the memory)",
+            path,
+        )
+    if not np.all(np.isfinite(mesh.vertices)):
+        raise InputError("the mesh has NaN or infinite vertex coordinates", path)
+    if np.abs(mesh.vertices).max() > FLOAT32_MAX:
+        raise InputError("the mesh has coordinates too large for float32 (beyond 3.4e38)", path)
+    if mesh.triangles.min() < 0 or mesh.triangles.max() >= mesh.n_vertices:
+        raise InputError("a triangle refers to a vertex that does not exist", path)
+    if not mesh.diagonal > 0:
+        raise InputError("the mesh has no extent (all its vertices are at one point)", path)
+    scale = np.abs(mesh.vertices[np.unique(mesh.triangles)]).max()
+    tri = mesh.vertices[mesh.triangles] / scale  # scaled: tiny or huge meshes alike
+    area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
+    if not area > 1e-12 * (mesh.diagonal / scale) ** 2:
+        raise InputError("the mesh has no area (its vertices lie on a line)", path)
+    return mesh
+
+
+@dataclass(frozen=True, eq=False)
+class Target:
+    """What :func:`load_target` read: the face to rig and the asset it is part of.
+
+    ``mesh`` is the face in world space (the method's input); ``asset`` is the whole scene with
+    the role of each mesh (face, rigid, static) and where each face mesh's vertices sit in
+    ``mesh``.
+    """
+
+    mesh: FaceMesh
+    asset: Asset
+
+
+def load_scene(path: str | os.PathLike) -> Scene:
+    """Read an asset file as a :class:`facerig.io.scene.Scene`.
+
+    Raises
+    ------
+    InputError
+        When the file is missing, not a regular file, of an unknown type, or unreadable, with
+        one line that says what is wrong.
+    """
+    from facerig.io.files import check_mesh_file
+
+    path = check_mesh_file(path)
+    try:
+        # a reader library's numeric warnings on a broken file (NaN, overflow) are not shown:
+        # what is wrong with the data is checked and said afterwards, in one line
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore", RuntimeWarning)
+            return LOADERS[path.suffix.lower()](path)
+    except InputError:
+        raise
+    except (MemoryError, RecursionError):
+        raise InputError("the file is too large or too deeply nested to read", path) from None
+
+
+def load_target(path: str | os.PathLike, max_triangles: int | None = DEFAULT_MAX_TRIANGLES) -> Target:
+    """Read an asset and its face (see :class:`Target`).
+
+    Parameters
+    ----------
+    path : path-like
+        An OBJ (with its MTL), PLY, STL, OFF, glTF/GLB or USD (usda/usdc/usdz) file.
+    max_triangles : int or None
+        Refuse a face of more triangles (None: no limit).
+
+    Raises
+    ------
+    InputError
+        See :func:`load_scene` and :func:`check_mesh`.
+    """
+    scene = load_scene(path)
+    if max_triangles is not None and scene.n_triangles > max_triangles:
+        raise InputError(
+            f"the asset has {scene.n_triangles} triangles, more than the limit of {max_triangles} "
+            "(--max-triangles; decimate it, or raise the limit if the machine has the memory)",
+            path,
+        )
+    if not scene.mesh_nodes():
+        raise InputError("the mesh is empty (no triangles)", path)
+    mesh, asset = face_mesh(assign_roles(scene))
+    return Target(check_mesh(mesh, path, max_triangles), asset)
+
+
 def load_mesh(path: str | os.PathLike) -> FaceMesh:
-    """Read a face mesh file.
+    """Read the face of a mesh file.
 
     Parameters
     ----------
@@ -183,22 +170,14 @@ def load_mesh(path: str | os.PathLike) -> FaceMesh:
     Returns
     -------
     FaceMesh
-        Vertices and triangles in the file's own units and axes, with parts, UVs and normals
-        when the file has them.
+        The face's vertices and triangles in world space, in the file's own units and axes,
+        with parts, UVs and normals when the file has them. When some meshes of the file are
+        named as a head or face, the face is those (see :func:`facerig.io.scene.assign_roles`);
+        otherwise it is every mesh.
 
     Raises
     ------
     InputError
         When the file is missing, of an unknown type, unreadable, or holds no usable mesh.
     """
-    path = Path(path)
-    if not path.exists():
-        raise InputError("file not found", path)
-    if path.is_dir():
-        raise InputError("is a directory, expected a mesh file", path)
-    loader = LOADERS.get(path.suffix.lower())
-    if loader is None:
-        raise InputError(f"unknown mesh format '{path.suffix}' (known: {', '.join(sorted(LOADERS))})", path)
-    if path.stat().st_size == 0:
-        raise InputError("the file is empty", path)
-    return _check(loader(path), path)
+    return load_target(path, max_triangles=None).mesh

@@ -44,6 +44,83 @@ def known_suffixes() -> dict[str, Exporter]:
     return get_registry().exporters()
 
 
+def _exporter_for(path: Path, table: dict[str, Exporter] | None = None) -> Exporter:
+    table = known_suffixes() if table is None else table
+    exp = table.get(path.suffix.lower())
+    if exp is None:
+        known = ", ".join(sorted(table)) or "none registered"
+        raise InputError(f"unknown output format '{path.suffix or '(no suffix)'}' (known: {known})", path)
+    return exp
+
+
+def output_files(path: str | os.PathLike, table: dict[str, Exporter] | None = None) -> list[Path]:
+    """Every file writing ``path`` makes: ``path`` and what its exporter writes beside it (a
+    ``.gltf``'s ``.bin``), as the exporter's optional ``files(path)`` says.
+
+    Raises
+    ------
+    InputError
+        Unknown suffix.
+    """
+    path = Path(path)
+    exp = _exporter_for(path, table)
+    files = getattr(exp, "files", None)
+    return [Path(p) for p in files(path)] if callable(files) else [path]
+
+
+def check_output_plan(outputs=(), *, report=None, preview=None, inputs=()) -> list[Path]:
+    """Check every file a run will write, before the run does any work.
+
+    Parameters
+    ----------
+    outputs : iterable of path-like
+        The rig files (the suffix picks the exporter).
+    report : path-like, optional
+        The rig report (``.json``).
+    preview : path-like, optional
+        The preview picture (``.png``).
+    inputs : iterable of path-like
+        Files the run reads: no output may replace one of them.
+
+    Returns
+    -------
+    list of Path
+        Every file the run will write (a ``.gltf`` with its ``.bin``).
+
+    Raises
+    ------
+    InputError
+        An unknown output suffix, a report that is not ``.json``, a preview that is not
+        ``.png``, a file written twice or over an input, or a file that cannot be written
+        (:func:`facerig.io.atomic.check_writable`).
+    """
+    from facerig.io.atomic import check_writable
+
+    table = known_suffixes()
+    planned: list[Path] = []
+    for out in outputs:
+        planned.extend(output_files(out, table))
+    if report is not None:
+        if Path(report).suffix.lower() != ".json":
+            raise InputError("the report is JSON: give a .json file name", report)
+        planned.append(Path(report))
+    if preview is not None:
+        if Path(preview).suffix.lower() != ".png":
+            raise InputError("the preview is a PNG picture: give a .png file name", preview)
+        planned.append(Path(preview))
+    seen: dict[str, Path] = {}
+    read = {os.path.realpath(p) for p in inputs}
+    for path in planned:
+        key = os.path.realpath(path)
+        if key in seen:
+            raise InputError(f"is written twice by this run (also as {seen[key]})", path)
+        if key in read:
+            raise InputError("would replace an input file of this run: give another name", path)
+        seen[key] = path
+        check_writable(path)
+    return planned
+
+
 def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
     """Write ``result`` to ``path`` with the exporter registered for its suffix.
 
@@ -55,12 +132,15 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
     **options
         Passed to the exporter: ``max_influences`` (int, or ``None`` for all stored),
         ``animation`` (:class:`facerig.skinning.skeleton.JointAnimation` or ``None``),
-        ``meters_per_unit`` (float or ``None``), ``name`` (name of the asset's root).
+        ``meters_per_unit`` (float or ``None``), ``name`` (name of the asset's root),
+        ``asset`` (the :class:`facerig.io.scene.Asset` the rig's mesh was read from, so that
+        the whole asset is written back; given only to exporters whose ``write`` takes it).
 
     Returns
     -------
     list of Path
-        The files written (a ``.gltf`` also writes its ``.bin``).
+        The files written (a ``.gltf`` also writes its ``.bin``; a USD file of a glTF input
+        the images it embedded).
 
     Raises
     ------
@@ -68,11 +148,7 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
         Unknown suffix, or an option out of range.
     """
     path = Path(path)
-    table = known_suffixes()
-    exp = table.get(path.suffix.lower())
-    if exp is None:
-        known = ", ".join(sorted(table)) or "none registered"
-        raise InputError(f"unknown output format '{path.suffix or '(no suffix)'}' (known: {known})", path)
+    exp = _exporter_for(path)
     mi = options.get("max_influences")
     if mi is not None and not (isinstance(mi, (int, np.integer)) and not isinstance(mi, bool) and mi >= 1):
         raise InputError(f"max_influences must be a positive integer, not {mi!r}", path)
@@ -82,5 +158,101 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
             anim.check(result)
         except ValueError as exc:
             raise InputError(str(exc), path) from None
+    if "asset" in options and not _takes(exp.write, "asset"):
+        options = {k: v for k, v in options.items() if k != "asset"}
     written = exp.write(result, path, **options)
     return [Path(p) for p in (written or [path])]
+
+
+def _takes(function, keyword: str) -> bool:
+    import inspect
+
+    try:
+        params = inspect.signature(function).parameters.values()
+    except (TypeError, ValueError):
+        return False
+    return any(p.name == keyword or p.kind is inspect.Parameter.VAR_KEYWORD for p in params)
+
+
+def output_notes(asset, path) -> dict[str, list[str]]:
+    """What writing ``asset`` to ``path`` cannot carry (``"not_carried"``: a format limit) and
+    what it must change (``"changed"``), as the exporter's optional ``losses(asset, path)`` and
+    ``changes(asset, path)`` say."""
+    exp = _exporter_for(Path(path))
+    out = {}
+    for key, method in (("not_carried", "losses"), ("changed", "changes")):
+        fn = getattr(exp, method, None)
+        out[key] = list(fn(asset, Path(path))) if callable(fn) and asset is not None else []
+    return out
+
+
+def write_rig_files(
+    result,
+    outputs=(),
+    *,
+    report=None,
+    report_fields: dict | None = None,
+    preview=None,
+    timings: bool = True,
+    **options,
+) -> list[Path]:
+    """Write every file of one rig in one :class:`facerig.io.atomic.Transaction`: the rig
+    files, then the report, then the preview; all are renamed into place together at the end.
+
+    A failure or an interrupt anywhere leaves every file that existed exactly as it was and
+    removes only this call's temporaries. Check the names first with
+    :func:`check_output_plan` (that is what makes a typo fail before the work).
+
+    Parameters
+    ----------
+    result : RigResult
+    outputs : iterable of path-like
+        The rig files (:func:`export_rig`).
+    report : path-like, optional
+        The rig report (:func:`facerig.report.build_report`).
+    report_fields : dict, optional
+        Keywords of :func:`facerig.report.build_report` (``target_path``, ``reference_path``).
+    preview : path-like, optional
+        The preview picture (:func:`facerig.outputs.preview.preview_rig`).
+    timings : bool
+        False writes the report's ``timings`` as ``{}`` (a report reproducible byte for byte).
+    **options
+        Passed to every exporter (:func:`export_rig`).
+
+    Returns
+    -------
+    list of Path
+        Every file written.
+    """
+    import json
+    import logging
+
+    from facerig.io.atomic import Transaction, atomic_write
+    from facerig.report import build_report
+
+    log = logging.getLogger("facerig.outputs")
+    outputs = [Path(o) for o in outputs]
+    notes = {str(o): output_notes(options.get("asset"), o) for o in outputs}
+    for out, n in notes.items():
+        for what in n["not_carried"]:
+            log.warning("%s: not carried: %s", out, what)
+    with Transaction() as tx:
+        for out in outputs:
+            log.info("writing %s", out)
+            export_rig(result, out, **options)
+        if report is not None:
+            log.info("writing %s", report)
+            fields = {"asset": options.get("asset"), "output_notes": notes, **(report_fields or {})}
+            doc = build_report(result, outputs=[str(o) for o in outputs], timings=timings, **fields)
+            tx.write_text(report, json.dumps(doc, indent=1) + "\n")
+        if preview is not None:
+            from facerig.outputs.preview import preview_rig
+
+            log.info("rendering the preview %s", preview)
+            picture = preview_rig(result)
+            atomic_write(preview, lambda tmp: picture.save(tmp, format="PNG"))
+        log.info("putting %d files in place", len(tx.paths))
+    written = tx.paths
+    for w in written:
+        log.info("wrote %s", w)
+    return written

@@ -63,14 +63,10 @@ def animation_from_document(doc: dict, path=None) -> JointAnimation:
 
 def load_animation(path: str | os.PathLike) -> JointAnimation:
     """Read an ``animation.json`` file."""
+    from facerig.io.schemas import read_json
+
     path = Path(path)
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("no such file", path) from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"invalid JSON ({exc})", path) from None
-    return animation_from_document(doc, path)
+    return animation_from_document(read_json(path, "animation file"), path)
 
 
 def save_animation(anim: JointAnimation, path: str | os.PathLike, name: str | None = None) -> Path:

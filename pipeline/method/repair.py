@@ -1,0 +1,136 @@
+"""Step 1b — repair: make a target mesh one the method can work on, and say what was done.
+
+What is repaired (with trimesh, on a copy: the asset itself is written back as it was read):
+
+* duplicate vertices: vertices at the same position with the same texture coordinates and
+  normals (a seam's vertices differ in one of them and are left alone) are merged;
+* triangles that use a vertex twice or have no area are left out;
+* vertices no triangle uses are left out;
+* inconsistent winding (neighbouring triangles facing opposite ways) is made consistent
+  (:func:`trimesh.repair.fix_winding`).
+
+The rig is made on the repaired mesh and carried back to the mesh as read
+(:meth:`RepairedMesh.restore`): every vertex gets the weights of the repaired vertex it became,
+and a vertex that was left out those of the nearest repaired vertex. Each repair is a
+:class:`Repair` for the report (``repairs``) and a warning.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from facerig.mesh import FaceMesh
+
+
+@dataclass(frozen=True)
+class Repair:
+    """One repair: its kind, how many elements it touched, and a sentence for the report."""
+
+    kind: str
+    count: int
+    message: str
+
+    def as_dict(self) -> dict:
+        return {"kind": self.kind, "count": self.count, "message": self.message}
+
+
+@dataclass(frozen=True, eq=False)
+class RepairedMesh:
+    """The mesh the method is given, and how to carry its rig back.
+
+    Attributes
+    ----------
+    original : FaceMesh
+        The mesh as read.
+    mesh : FaceMesh
+        The repaired mesh (``original`` itself when nothing needed repairing).
+    vertex_map : (V_original,) int64
+        The vertex of ``mesh`` each vertex of ``original`` became (or, left out, the nearest).
+    repairs : tuple of Repair
+    """
+
+    original: FaceMesh
+    mesh: FaceMesh
+    vertex_map: np.ndarray
+    repairs: tuple[Repair, ...]
+
+    def restore(self, result):
+        """``result`` (a rig of :attr:`mesh`) as a rig of :attr:`original`."""
+        if self.mesh is self.original:
+            return result
+        weights = result.weights[self.vertex_map].tocsr()
+        shapes = getattr(result, "shapes", None)
+        if shapes is not None:
+            shapes = replace(shapes, deltas=shapes.deltas[:, self.vertex_map])
+        return replace(result, mesh=self.original, weights=weights, shapes=shapes)
+
+
+def _duplicates(mesh: FaceMesh) -> tuple[np.ndarray, int]:
+    """The representative of each vertex among those equal to it in position, UV and normal."""
+    columns = [mesh.vertices]
+    if mesh.uv is not None:
+        columns.append(mesh.uv)
+    if mesh.normals is not None:
+        columns.append(mesh.normals)
+    key = np.hstack(columns)
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    rep = first[inverse.ravel()]
+    return rep, int(mesh.n_vertices - len(first))
+
+
+def repair_mesh(mesh: FaceMesh) -> RepairedMesh:
+    """Repair ``mesh`` for the method (see the module's docstring)."""
+    import trimesh
+
+    repairs: list[Repair] = []
+    rep, n_dup = _duplicates(mesh)
+    tris = rep[mesh.triangles]
+    if n_dup:
+        repairs.append(Repair("duplicate_vertices", n_dup, f"{n_dup} duplicate vertices merged"))
+    corners = mesh.vertices[tris]
+    area = np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
+    repeated = (tris[:, 0] == tris[:, 1]) | (tris[:, 1] == tris[:, 2]) | (tris[:, 0] == tris[:, 2])
+    degenerate = repeated | (area <= 1e-12 * mesh.diagonal**2)
+    if degenerate.any():
+        n = int(degenerate.sum())
+        repairs.append(Repair("degenerate_triangles", n, f"{n} triangles without area left out"))
+    keep_tri = ~degenerate
+    used = np.zeros(mesh.n_vertices, bool)
+    used[tris[keep_tri].ravel()] = True
+    unreferenced = ~np.isin(np.arange(mesh.n_vertices), mesh.triangles.ravel())
+    if unreferenced.any():
+        n = int(unreferenced.sum())
+        repairs.append(Repair("unreferenced_vertices", n, f"{n} vertices no triangle uses left out"))
+    kept = np.flatnonzero(used)
+    remap = np.full(mesh.n_vertices, -1, np.int64)
+    remap[kept] = np.arange(len(kept))
+    new_tris = remap[tris[keep_tri]]
+    part = None if mesh.part_of_triangle is None else mesh.part_of_triangle[keep_tri]
+    fixed = trimesh.Trimesh(mesh.vertices[kept], new_tris, process=False, validate=False)
+    if not fixed.is_winding_consistent:
+        before = fixed.faces.copy()
+        trimesh.repair.fix_winding(fixed)
+        flipped = int((fixed.faces != before).any(axis=1).sum())
+        if flipped:
+            message = f"{flipped} triangles turned to wind as their neighbours"
+            repairs.append(Repair("inconsistent_winding", flipped, message))
+            new_tris = np.asarray(fixed.faces)
+    if not repairs:
+        return RepairedMesh(mesh, mesh, np.arange(mesh.n_vertices), ())
+    repaired = replace(
+        mesh,
+        vertices=mesh.vertices[kept],
+        triangles=new_tris,
+        part_of_triangle=part,
+        uv=None if mesh.uv is None else mesh.uv[kept],
+        normals=None if mesh.normals is None else mesh.normals[kept],
+    )
+    vertex_map = remap[rep]
+    lost = vertex_map < 0
+    if lost.any():  # left out: the nearest kept vertex
+        from scipy.spatial import cKDTree
+
+        vertex_map[lost] = cKDTree(repaired.vertices).query(mesh.vertices[lost])[1]
+    return RepairedMesh(mesh, repaired, vertex_map, tuple(repairs))

@@ -1,0 +1,79 @@
+"""Repairs: a face with duplicate and unused vertices, triangles without area and triangles
+wound the wrong way is repaired for the method, rigged, written back as it was read, and the
+report says what was repaired."""
+
+import json
+
+import numpy as np
+import pytest
+
+from facerig.cli.main import main
+from facerig.io.gltf import read_gltf
+from facerig.io.resources import data_dir
+from facerig.method.load import load_mesh
+from facerig.method.repair import repair_mesh
+from facerig.outputs.validate import validate_file
+
+
+@pytest.fixture(scope="module")
+def broken(tmp_path_factory):
+    """The sample face written as an OBJ with every kind of defect the repair step mends."""
+    face = load_mesh(data_dir("samples") / "face.ply")
+    rng = np.random.default_rng(0)
+    v, t = face.vertices, face.triangles.copy()
+    n = len(v)
+    dup = rng.choice(n, 40, replace=False)  # 40 vertices twice, half their triangles using the copy
+    v = np.vstack([v, v[dup], v[:1] + 1e3 * face.diagonal])  # and one vertex no triangle uses, far away
+    for k, i in enumerate(dup):
+        rows = np.flatnonzero((t == i).any(1))[::2]
+        t[rows] = np.where(t[rows] == i, n + k, t[rows])
+    flipped = rng.choice(len(t), 25, replace=False)
+    t[flipped] = t[flipped][:, ::-1]
+    t = np.vstack([t, [[0, 0, 1], [2, 3, 2]]])  # two triangles without area
+    path = tmp_path_factory.mktemp("broken") / "face.obj"
+    path.write_text(
+        "\n".join([*(f"v {a:.9g} {b:.9g} {c:.9g}" for a, b, c in v), *(f"f {a} {b} {c}" for a, b, c in t + 1)]) + "\n"
+    )
+    return path, len(v), len(t)
+
+
+def test_a_broken_face_is_repaired_rigged_and_written_back_as_it_was(broken, capsys):
+    path, n_vertices, _ = broken
+    out, report = path.parent / "face.glb", path.parent / "face.report.json"
+    code = main(
+        ["rig", str(path), "--reference", "human", "--resolution", "160", "--out", str(out), "--report", str(report)]
+    )
+    err = capsys.readouterr().err
+    assert code == 0, err
+    doc = json.loads(report.read_text())
+    kinds = {r["kind"]: r["count"] for r in doc["repairs"]}
+    assert sorted(kinds) == ["degenerate_triangles", "duplicate_vertices", "inconsistent_winding"]
+    assert kinds["duplicate_vertices"] == 40 and kinds["degenerate_triangles"] == 2
+    assert kinds["inconsistent_winding"] >= 25
+    assert sum(w.startswith("repaired: ") for w in doc["warnings"]) == 3
+    assert err.count("repaired: ") == 3  # and on the terminal
+    # an OBJ vertex no face uses is not part of any object: the report says it was left out
+    assert doc["asset"]["notes"] == [
+        "1 vertices of the OBJ that no face uses: not carried (an OBJ object is its faces)"
+    ]
+    asset = read_gltf(out)
+    (node,) = [n for n in asset.document.nodes if n.mesh is not None]
+    prim = asset.document.meshes[node.mesh].primitives[0]
+    assert len(asset.accessor(prim.attributes.POSITION)) == n_vertices - 1  # every vertex a face uses, as read
+    rep = validate_file(out)
+    assert rep.ok, rep.summary()
+
+
+def test_the_rig_of_the_repaired_mesh_goes_back_to_every_vertex():
+    face = load_mesh(data_dir("samples") / "face.ply")
+    v = np.vstack([face.vertices, face.vertices[:3]])  # three duplicates, unused
+    from dataclasses import replace
+
+    mesh = replace(face, vertices=v, normals=None)
+    repaired = repair_mesh(mesh)
+    assert [r.kind for r in repaired.repairs] == ["duplicate_vertices", "unreferenced_vertices"]
+    assert repaired.mesh.n_vertices == face.n_vertices
+    np.testing.assert_array_equal(
+        repaired.vertex_map[-3:], repaired.vertex_map[:3]
+    )  # the copies go with their originals
+    assert repair_mesh(face).mesh is face and not repair_mesh(face).repairs  # nothing to repair: the mesh itself
