@@ -155,13 +155,13 @@ def measure(kind: str, name: str, mesh: FaceMesh, reference, resolution: int) ->
     row = {"kind": kind, "mesh": name, "triangles": int(mesh.n_triangles)}
     t0 = time.perf_counter()
     try:
-        r = rig_face(mesh, reference, resolution=resolution, require_face=False)
+        r = rig_face(mesh, reference, resolution=resolution, require_face=False, shapes="none")
     except Exception as exc:  # what a rig without the check does on it
         row.update(
             failed=f"{exc.__class__.__name__}: {' '.join(str(exc).split())[:120]}", seconds=time.perf_counter() - t0
         )
         try:  # the check itself runs before the step that failed: ask it
-            rig_face(mesh, reference, resolution=resolution)
+            rig_face(mesh, reference, resolution=resolution, shapes="none")
         except InputError as err:
             row["refused"] = err.problem
         except Exception:

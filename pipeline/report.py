@@ -28,8 +28,9 @@ def build_report(
 ) -> dict:
     """The report dict of ``result`` (see ``schemas/rig-report.schema.json``).
 
-    Every field but ``timings`` is the same for the same inputs and options; ``timings=False``
-    writes ``timings`` as ``{}``, so that the whole report is.
+    Every field but ``timings`` (and the seconds of ``shapes``) is the same for the same inputs
+    and options; ``timings=False`` writes ``timings`` as ``{}`` and those seconds as 0, so that
+    the whole report is (the documented rule: timings are the only clock-dependent fields).
 
     Parameters
     ----------
@@ -63,7 +64,7 @@ def build_report(
             "per_step": [s.as_dict() for s in quality.steps] if quality else [],
         },
         "weights": _weights(result),
-        "shapes": _shapes(result),
+        "shapes": _shapes(result, timings),
         "quality": quality.as_dict() if quality else {},
         "timings": _timings(result.timings) if timings else {},
         "warnings": warnings,
@@ -112,16 +113,17 @@ def _weights(result) -> dict:
     }
 
 
-def _shapes(result) -> dict:
-    """The transferred expression shapes: names, method, timing, largest motion."""
+def _shapes(result, timings: bool = True) -> dict:
+    """The transferred expression shapes: names, method, timing (0 with ``timings=False``),
+    largest motion."""
     shapes = result.shapes
     if shapes is None:
         return {"names": [], "method": None, "seconds": 0.0, "factorise_seconds": 0.0, "max_delta": 0.0}
     return {
         "names": list(shapes.names),
         "method": shapes.method,
-        "seconds": float(result.timings.get("shapes", 0.0)),
-        "factorise_seconds": float(result.shape_timings.get("factorise", 0.0)),
+        "seconds": float(result.timings.get("shapes", 0.0)) if timings else 0.0,
+        "factorise_seconds": float(result.shape_timings.get("factorise", 0.0)) if timings else 0.0,
         "max_delta": float(np.linalg.norm(shapes.deltas, axis=2).max(initial=0.0)) if len(shapes) else 0.0,
     }
 

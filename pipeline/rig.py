@@ -417,7 +417,7 @@ def check_face(signals: FaceSignals, where=None) -> None:
 #: reference) / 0.137 (a cone); landmarks 7 with 55 % agreement / a wavy sheet, 7 landmarks and
 #: at most 45 % agreement.
 FACE_THRESHOLDS = {
-    "min_concave_area": 0.015,
+    "min_concave_area": 0.010,
     "max_residual": 0.125,
     "min_landmarks_on_surface": 5,
     "weak_landmarks": 8,

@@ -125,7 +125,8 @@ def test_usdc_usdz_and_gltf_inputs_keep_their_parts(tmp_path, ref_dir, head, suf
 
 
 def test_multi_part_obj_end_to_end(tmp_path, ref_dir, head):
-    """OBJ objects in, parts all the way out: glTF primitives, USD subsets, both valid (strictly)."""
+    """OBJ objects in, the same objects out (the whole asset: each a glTF node and mesh, a USD
+    mesh), every one skinned, both outputs valid (strictly)."""
     node_modules()
     mesh, _ = head
     obj = _write(tmp_path / "head.obj", mesh)
@@ -135,23 +136,19 @@ def test_multi_part_obj_end_to_end(tmp_path, ref_dir, head):
     parts = _report(rep)["target"]["parts"]
     assert _report(rep)["target"]["triangles"] == mesh.n_triangles
     doc = pygltflib.GLTF2().load(str(glb))
-    assert [len(m.primitives) for m in doc.meshes] == [len(parts)]
-    from pxr import Usd, UsdGeom
+    drawn = [n for n in doc.nodes if n.mesh is not None]
+    assert sorted(doc.meshes[n.mesh].name for n in drawn) == sorted(parts) and all(n.skin is not None for n in drawn)
+    from pxr import Usd, UsdGeom, UsdSkel
 
     stage = Usd.Stage.Open(str(usd))
-    (face,) = [UsdGeom.Mesh(p) for p in stage.Traverse() if p.IsA(UsdGeom.Mesh)]
-    subsets = UsdGeom.Subset.GetGeomSubsets(face, "face", "part")
-    assert sorted(s.GetPrim().GetName() for s in subsets) == (sorted(parts) if len(parts) > 1 else [])
+    meshes = [p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh)]
+    assert sorted(p.GetName() for p in meshes) == sorted(parts)
+    assert all(UsdSkel.BindingAPI(p).GetSkeletonRel().GetTargets() for p in meshes)
     for out in (glb, usd):
         v = run("validate", "--strict", out)
         assert v.returncode == 0 and v.stdout.startswith(f"{out}: valid ("), v.stdout + v.stderr
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="trimesh 5 reads an OBJ's objects as one mesh: the parts are lost (the scene reader of the "
-    "whole-asset work reads OBJ objects itself; remove this mark when it lands)",
-)
 def test_an_obj_keeps_its_objects_as_parts(tmp_path, head):
     from facerig.method.load import load_mesh
 
@@ -184,7 +181,9 @@ def test_sequence_is_the_one_used_and_a_bad_one_exits_2(tmp_path, ref_dir, head)
     obj = _write(tmp_path / "head.obj", mesh)
     rep = tmp_path / "r.json"
     seq = "gaussian:0.08,laplacian_gaussian:0.04,gaussian:0.03"
-    r = run("rig", obj, "--reference", ref_dir, "--report", rep, "--sequence", seq, *RIG)
+    # this sequence registers the head weakly (5 landmarks), which the face check refuses: the
+    # test is about the sequence being the one used
+    r = run("rig", obj, "--reference", ref_dir, "--report", rep, "--sequence", seq, "--no-face-check", *RIG)
     assert r.returncode == 0, r.stderr
     data = _report(rep)
     assert data["options"]["sequence"] == ["gaussian(0.08)", "laplacian_gaussian(0.04)", "gaussian(0.03)"]
@@ -216,7 +215,9 @@ def test_a_face_that_cannot_be_registered_exits_2_and_writes_nothing(tmp_path, r
     sheet.export(path)
     out, rep = tmp_path / "sheet.glb", tmp_path / "r.json"
     r = run("rig", path, "--reference", ref_dir, "--out", out, "--report", rep, "--sequence", "gaussian:0.3", *RIG)
-    assert r.returncode == 2 and "could not be registered" in _one_line(r), r.stderr
+    assert r.returncode == 2 and ("could not be registered" in _one_line(r) or "no face found" in _one_line(r)), (
+        r.stderr
+    )
     assert sorted(p.name for p in tmp_path.iterdir()) == ["sheet.obj"]
 
 

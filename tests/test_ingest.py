@@ -81,7 +81,7 @@ def test_a_bug_the_asset_triggers_is_a_failed_result_too(tmp_path, head, monkeyp
     result = ingest(head, tmp_path / "out", **FAST)
     assert result.status == "failed"
     assert result.error == f"{head}: internal error: ZeroDivisionError: float division by zero"
-    assert list((tmp_path / "out").iterdir()) == []
+    assert not (tmp_path / "out").exists()  # the folder the run made is removed with its staging
 
 
 def test_the_callers_mistakes_raise_before_the_asset_is_read(tmp_path):

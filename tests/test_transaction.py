@@ -311,9 +311,12 @@ def test_kill_9_leaves_at_most_hidden_temporaries(rerun):
     proc.kill()
     proc.wait(timeout=60)
     after = snapshot(rerun)
-    left = sorted(set(after) - set(before))
-    assert left and all(n.startswith(".") and TEMP_MARK in n for n in left), left
+    left = sorted({p.name for p in rerun.iterdir()} - set(before))
+    assert left and all(n.startswith(".") and TEMP_MARK in n for n in left), left  # a hidden staging folder
     assert {n: after[n] for n in before} == before
+    r = run("rig", "face.ply", *RIG, "--report", "again.json", "--no-timings", cwd=rerun)
+    assert r.returncode == 0, r.stderr
+    assert not [n for n in left if (rerun / n).exists()], "the next run in the folder removes the dead run's staging"
 
 
 def test_sigterm_unwinds_as_ctrl_c_does(rerun):

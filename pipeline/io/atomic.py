@@ -126,6 +126,17 @@ def current_transaction() -> Transaction | None:
     return _CURRENT.get()
 
 
+@contextlib.contextmanager
+def outside_transaction():
+    """While inside, :func:`atomic_write` writes at once even within a transaction (for scratch
+    files a step writes and reads back, such as the review page's temporary GLB)."""
+    token = _CURRENT.set(None)
+    try:
+        yield
+    finally:
+        _CURRENT.reset(token)
+
+
 class Transaction:
     """A set of output files that are put in place together, or not at all.
 

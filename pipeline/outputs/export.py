@@ -200,7 +200,8 @@ def write_rig_files(
     files, then the report, then the preview; all are renamed into place together at the end.
 
     A failure or an interrupt anywhere leaves every file that existed exactly as it was and
-    removes only this call's temporaries. Check the names first with
+    removes only this call's temporaries. Called inside a transaction, the files join it (and
+    are put in place at its commit). Check the names first with
     :func:`check_output_plan` (that is what makes a typo fail before the work).
 
     Parameters
@@ -224,10 +225,11 @@ def write_rig_files(
     list of Path
         Every file written.
     """
+    import contextlib
     import json
     import logging
 
-    from facerig.io.atomic import Transaction, atomic_write
+    from facerig.io.atomic import Transaction, atomic_write, current_transaction
     from facerig.report import build_report
 
     log = logging.getLogger("facerig.outputs")
@@ -236,7 +238,8 @@ def write_rig_files(
     for out, n in notes.items():
         for what in n["not_carried"]:
             log.warning("%s: not carried: %s", out, what)
-    with Transaction() as tx:
+    joined = current_transaction()
+    with contextlib.nullcontext(joined) if joined is not None else Transaction() as tx:
         for out in outputs:
             log.info("writing %s", out)
             export_rig(result, out, **options)

@@ -88,15 +88,17 @@ def _floats(strs: list[str], n_min: int, what: str, path: Path, lines: list[int]
     text, sizes, _, _ = _tokens(strs)
     short = np.flatnonzero(sizes < n_min)
     if len(short):
-        raise InputError(f"line {lines[short[0]]}: '{what}' needs {n_min} numbers", path)
+        raise InputError(f"cannot read the mesh: line {lines[short[0]]}: '{what}' needs {n_min} numbers", path)
     values = _parse_numbers(text, int(sizes.sum()))
     if values is None:
         for k, s in enumerate(strs):
             try:
                 [float(x) for x in s.split()]
             except ValueError:
-                raise InputError(f"line {lines[k]}: '{what}' has a value that is not a number", path) from None
-        raise InputError(f"'{what}' has a value that is not a number", path)
+                raise InputError(
+                    f"cannot read the mesh: line {lines[k]}: '{what}' has a value that is not a number", path
+                ) from None
+        raise InputError(f"cannot read the mesh: '{what}' has a value that is not a number", path)
     return _rows(values, sizes)
 
 
@@ -148,7 +150,9 @@ class _ObjParse:
         self.face_line = faces + 1
         short = np.flatnonzero(self.face_sizes < 3)
         if len(short):
-            raise InputError(f"line {self.face_line[short[0]]}: a face needs at least 3 vertices", path)
+            raise InputError(
+                f"cannot read the mesh: line {self.face_line[short[0]]}: a face needs at least 3 vertices", path
+            )
         self.face_counts = np.stack(
             [np.searchsorted(np.asarray(at[k], dtype=np.int64), faces) for k in ("v ", "vt ", "vn ")], axis=1
         ).reshape(-1, 3)
@@ -226,7 +230,10 @@ class _ObjParse:
             fields = tok.split("/")
             if len(fields) > 3 or not fields[0] or not all(re.fullmatch(r"-?[0-9]{0,15}", x) for x in fields):
                 line = self.face_line[int(np.searchsorted(ends, c, side="right"))]
-                raise InputError(f"line {line}: '{tok}' is not a face vertex (v, v/vt, v//vn or v/vt/vn)", self.path)
+                raise InputError(
+                    f"cannot read the mesh: line {line}: '{tok}' is not a face vertex (v, v/vt, v//vn or v/vt/vn)",
+                    self.path,
+                )
             ids.append([int(x) if x else 0 for x in fields] + [0] * (3 - len(fields)))
         return np.asarray(ids, dtype=np.int64).reshape(-1, 3)
 

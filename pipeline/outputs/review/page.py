@@ -63,9 +63,10 @@ def _export_glb(result, **options) -> bytes:
     """The bytes of ``result`` written by the exporter of ``.glb`` (``--out face.glb``)."""
     import tempfile
 
+    from facerig.io.atomic import outside_transaction
     from facerig.outputs.export import export_rig
 
-    with tempfile.TemporaryDirectory(prefix="facerig-review-") as tmp:
+    with tempfile.TemporaryDirectory(prefix="facerig-review-") as tmp, outside_transaction():
         (path, *_) = export_rig(result, Path(tmp) / "face.glb", **options)
         return Path(path).read_bytes()
 
