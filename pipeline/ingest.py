@@ -331,7 +331,6 @@ def rig_file(
         removes only the run's own staging).
     """
     from facerig.io.atomic import Transaction
-    from facerig.mesh import FaceMesh
 
     t0 = time.perf_counter()
     outputs = [Path(o) for o in outputs]
@@ -354,7 +353,7 @@ def rig_file(
         _check_pin(pin, chosen.reference, pin_file)
         if motion is not None:
             _check_animation(motion, chosen.reference, animation)
-    given = isinstance(target, FaceMesh)
+    given = not isinstance(target, (str, os.PathLike))  # a FaceMesh (importing it loads trimesh)
     log.info("checked the arguments in %.2f s; loading %s", time.perf_counter() - t0, target)
     from facerig.method.load import DEFAULT_MAX_TRIANGLES, load_target
     from facerig.method.repair import repair_mesh
