@@ -54,10 +54,15 @@ def _uv(v: np.ndarray) -> np.ndarray:
     return (v[:, :2] - lo) / (hi - lo)
 
 
+#: The rig of each case's input (by path), for the checks that need it.
+RIGS: dict = {}
+
+
 def rig_and_write(path: Path, reference, outputs) -> dict:
     """What ``facerig rig PATH --out ... --report`` does, in this process: the report."""
     target = load_target(path)
     result = rig_face(target.mesh, reference, resolution=RESOLUTION)
+    RIGS[path] = (target, result)
     report = path.parent / "report.json"
     write_rig_files(result, outputs, report=report, asset=target.asset, max_influences=4)
     return json.loads(report.read_text())
@@ -503,6 +508,39 @@ def test_a_scene_keeps_its_nodes_hierarchy_and_world_positions(scene_case):
     assert {c["what"].split("'")[1] for c in report["changed"] if c["output"].endswith(".glb")} == {"Head", "Hat"}
     khronos_clean(glb)
     facerig_valid(glb)
+
+
+def test_a_scene_keeps_the_expression_shapes_on_the_face_in_its_own_frame(scene_case):
+    """The face under a transformed parent: its morph targets (glTF) and BlendShapes (USD) are in
+    the mesh's own frame, and move the vertices in world space by the shapes' deltas."""
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    d, world, (glb, usda), report = scene_case
+    target, result = RIGS[d / "character.glb"]
+    shapes = result.shapes
+    assert shapes is not None and len(shapes) == len(report["shapes"]["names"]) > 0
+    (a, z) = target.asset.face_vertices[next(iter(target.asset.face_vertices))]
+    asset = read_gltf(glb)
+    doc = asset.document
+    (node,) = [n for n in doc.nodes if n.name == "Head.skinned"]
+    mesh = doc.meshes[node.mesh]
+    assert mesh.extras["targetNames"] == list(shapes.names) and mesh.weights == [0.0] * len(shapes)
+    src = read_gltf(d / "character.glb").document
+    head = gltf_node_world(src)[[n.name for n in src.nodes].index("Head")]
+    diagonal = float(np.linalg.norm(np.ptp(np.concatenate(list(world.values())), axis=0)))
+    for k in (0, len(shapes) // 2, len(shapes) - 1):
+        local = asset.accessor(mesh.primitives[0].targets[k]["POSITION"]).astype(np.float64)
+        np.testing.assert_allclose(local @ head[:3, :3].T, shapes.deltas[k, a:z], atol=1e-6 * diagonal)
+    stage = Usd.Stage.Open(str(usda))
+    (prim,) = [p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh) and p.GetName() == "Head"]
+    binding = UsdSkel.BindingAPI(prim)
+    assert len(binding.GetBlendShapesAttr().Get()) == len(shapes)
+    m = np.array(UsdGeom.Xformable(prim).ComputeLocalToWorldTransform(Usd.TimeCode.Default())).T
+    k = 0
+    shape = UsdSkel.BlendShape(stage.GetPrimAtPath(binding.GetBlendShapeTargetsRel().GetTargets()[k]))
+    offsets = np.zeros((z - a, 3))
+    offsets[np.array(shape.GetPointIndicesAttr().Get())] = np.array(shape.GetOffsetsAttr().Get())
+    np.testing.assert_allclose(offsets @ m[:3, :3].T, shapes.deltas[k, a:z], atol=1e-5 * diagonal)
 
 
 def test_a_scene_in_usd_keeps_its_prims_and_world_positions(scene_case):
