@@ -52,7 +52,7 @@ def faces(seed: int) -> list[tuple[str, str, FaceMesh]]:
 
     out = [("face", "sample face", load_mesh(data_dir("samples") / "face.ply"))]
     for kind in ("human", "cartoon"):
-        for k in range(3):
+        for k in range(4):  # seed 3 is the cartoon head the command-line tests rig
             for crop in ("head", "face"):
                 m, _ = procedural_head(seed + k, kind, subdivisions=4, crop=crop)
                 out.append(("face", f"procedural {kind} {crop} {seed + k}", m))
