@@ -18,13 +18,12 @@ cones, capsules, tori, a teapot-like body (a squashed sphere with a spout, a han
 lid), random blobs, a single triangle, a tetrahedron.
 
     python benchmarks/face_detection.py [--resolution 512] [--reference human] [--seed-offset 0]
-                                        [--json benchmarks/results/face_detection.json]
+                                        [--json benchmarks/results/face_detection-human-512.json]
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -34,6 +33,7 @@ import trimesh
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from benchmarks.common import write_result  # noqa: E402
 from devkit.datasets import ict_face, ict_model, ict_model_path, shared_dir  # noqa: E402
 from devkit.procedural import procedural_head  # noqa: E402
 from facerig import load_reference  # noqa: E402
@@ -184,7 +184,7 @@ def main(argv=None) -> int:
     ap.add_argument("--resolution", type=int, default=512)
     ap.add_argument("--reference", default="human", help="a reference name or folder, or 'procedural'")
     ap.add_argument("--seed-offset", type=int, default=0)
-    ap.add_argument("--json", default="benchmarks/results/face_detection.json")
+    ap.add_argument("--json", default=None, help="default benchmarks/results/face_detection-REFERENCE-RESOLUTION.json")
     a = ap.parse_args(argv)
     if a.reference == "procedural":  # the small procedural reference the command-line tests use
         from devkit.procedural import procedural_reference
@@ -213,10 +213,10 @@ def main(argv=None) -> int:
             f"{r['agreement']:6.2f} {r['concave_area']:6.3f} {r['residual']:7.3f} {r['projection_median']:7.4f}  {'' if ok else 'WRONG '}{verdict[:90]}"
         )
     print(f"{wrong} wrong verdicts of {sum(r['kind'] != 'body' for r in rows)} (bodies not counted)")
-    out = Path(a.json)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"benchmark": "face-detection", "resolution": a.resolution, "reference": a.reference,
-                               "seed_offset": a.seed_offset, "rows": rows, "wrong": wrong}, indent=1) + "\n")  # fmt: skip
+    out = a.json or f"benchmarks/results/face_detection-{Path(a.reference).name}-{a.resolution}.json"
+    options = {"resolution": a.resolution, "reference": a.reference, "seed_offset": a.seed_offset}
+    doc = {"benchmark": "face-detection", **options, "rows": rows, "wrong": wrong}
+    print(f"wrote {write_result(out, doc, options)}")
     return 0
 
 
