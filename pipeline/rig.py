@@ -409,19 +409,20 @@ def check_face(signals: FaceSignals, where=None) -> None:
         raise InputError(f"the face could not be registered: {front}{'; '.join(weak)}", where)
 
 
-#: The thresholds of :func:`check_face`, measured on a face corpus (every face passes) and a
-#: non-face corpus (every one is refused) by ``benchmarks/face_detection.py``, with the built-in
-#: human and cartoon references and a small procedural one, at 192 to 512 pixels. Worst face /
-#: nearest refused non-face: concave area 0.031 / 0.005 (a blob; cones and a tetrahedron curve
-#: inwards but fail the residual); residual 0.110 (a cartoon Homer head from the cartoon
-#: reference) / 0.137 (a cone); landmarks 7 with 55 % agreement / a wavy sheet, 7 landmarks and
-#: at most 45 % agreement.
+#: The thresholds of :func:`check_face`, measured on a face corpus and a non-face corpus by
+#: ``benchmarks/face_detection.py`` (human reference at 512 px; cartoon and procedural references
+#: at 160 px). Worst face / nearest refused non-face: concave area 0.013 (a procedural cartoon
+#: head, cartoon reference) / 0.005 (a blob; cones and a tetrahedron curve inwards but fail the
+#: residual); residual 0.107 (Homer's head, cartoon reference) / 0.136 (a cone); landmarks 5 with
+#: 60 % agreement (a narrow ICT crop) / a wavy sheet, 5 landmarks and 35 % agreement. A weak
+#: registration of a real face with a sequence of one's own (5 landmarks, 45 %) passes. Known
+#: miss: the wavy sheet with the cartoon reference at 160 px (10 landmarks, 45 %) passes.
 FACE_THRESHOLDS = {
     "min_concave_area": 0.010,
     "max_residual": 0.125,
     "min_landmarks_on_surface": 5,
     "weak_landmarks": 8,
-    "min_agreement": 0.5,
+    "min_agreement": 0.4,
     "min_spread": 0.02,
 }
 
