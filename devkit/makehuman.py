@@ -364,8 +364,10 @@ def varied_vertices(
     return v
 
 
-def _synthetic_vertices(wheel: AnnyWheel, rng: np.random.Generator, kind: str, expressions: bool) -> np.ndarray:
-    v = varied_vertices(wheel, rng, n_expressions=3 if expressions else 0)
+def _synthetic_vertices(
+    wheel: AnnyWheel, rng: np.random.Generator, kind: str, expressions: bool, shape_amount: float = 0.6
+) -> np.ndarray:
+    v = varied_vertices(wheel, rng, shape_amount=shape_amount, n_expressions=3 if expressions else 0)
     if kind == "cartoon":
         return cartoon_vertices(wheel, float(rng.uniform(0.7, 1.3)), vertices=v)
     if kind != "human":
@@ -381,7 +383,14 @@ def synthetic_head_on_base_topology(wheel: AnnyWheel, seed: int, kind: str = "hu
     return head_of(wheel.base_mesh).mesh(v, meters_per_unit=METERS_PER_UNIT)
 
 
-def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: bool = True, expressions: bool = True):
+def synthetic_head(
+    wheel: AnnyWheel,
+    seed: int,
+    kind: str = "human",
+    remesh: bool = True,
+    expressions: bool = True,
+    shape_amount: float = 0.6,
+):
     """A seeded MakeHuman head with exact feature points, re-meshed so its vertex indices say
     nothing about the base mesh.
 
@@ -397,6 +406,8 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     expressions : bool
         Add a few random face-unit expressions (``False``: face shape only, from the CC0
         modifier targets alone).
+    shape_amount : float
+        The largest weight of a face-shape modifier (larger: an exaggerated head).
 
     Returns
     -------
@@ -408,7 +419,7 @@ def synthetic_head(wheel: AnnyWheel, seed: int, kind: str = "human", remesh: boo
     from facerig.mesh import FaceMesh
 
     rng = np.random.default_rng(seed)
-    v = _synthetic_vertices(wheel, rng, kind, expressions)
+    v = _synthetic_vertices(wheel, rng, kind, expressions, shape_amount)
     head = head_of(wheel.base_mesh)
     mesh = head.mesh(v, meters_per_unit=METERS_PER_UNIT)
     skin, _ = mesh.submesh(head.part_of_triangle == 0)

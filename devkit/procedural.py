@@ -48,6 +48,10 @@ class HeadParams:
     chin_amp: float = 0.8
     cheek_amp: float = 0.6
     jaw_x: float = 5.5
+    #: a creature's muzzle: a broad forward bulge over the nose and the mouth (0: none)
+    muzzle_amp: float = 0.0
+    #: a ball nose of this radius on the tip (0: none)
+    ball_nose: float = 0.0
 
     def varied(self, rng: np.random.Generator, amount: float = 0.08) -> HeadParams:
         """The same head with every parameter scaled by ``1 + N(0, amount)``."""
@@ -112,6 +116,11 @@ def _front_offset(x: np.ndarray, y: np.ndarray, p: HeadParams) -> np.ndarray:
     z += p.lip_amp * _g(x, y, 0.0, p.mouth_y + 0.45, p.mouth_half_width * 0.85, 0.42)
     z += p.lip_amp * _g(x, y, 0.0, p.mouth_y - 0.55, p.mouth_half_width * 0.75, 0.45)
     z += p.chin_amp * _g(x, y, 0.0, p.chin_y + 0.4, 1.7, 1.0)
+    if p.muzzle_amp:
+        z += p.muzzle_amp * _g(x, y, 0.0, 0.5 * (tip_y + p.mouth_y), 1.2 * p.mouth_half_width, 0.6 * (tip_y - p.chin_y))
+    if p.ball_nose:
+        r2 = (x**2 + (y - tip_y) ** 2) / p.ball_nose**2
+        z += p.ball_nose * np.sqrt(np.clip(1.0 - r2, 0.0, None))
     return z
 
 

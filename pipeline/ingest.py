@@ -80,12 +80,19 @@ def _shared(reference):
 
 def resolve(spec="auto", target=None, facing=None, up=None) -> ResolvedReference:
     """The reference for ``spec``: a package path, a registered name (``human``,
-    ``human:artist``) or ``auto`` (chosen for ``target``, which is then needed).
+    ``human:artist``) or ``auto`` (chosen for ``target``, which is then needed; with ``auto``
+    axes, for the target turned into its pose, :func:`facerig.rig.posed_target`).
 
     See :func:`facerig.references.registry.resolve_reference`; raises its :class:`InputError`.
     """
     from facerig.references.registry import resolve_reference
 
+    if target is not None and str(spec) == "auto" and (facing == "auto" or up == "auto"):
+        from facerig.options import RigOptions
+        from facerig.rig import posed_target
+
+        target = posed_target(target, RigOptions(facing=facing, up=up))
+        facing, up = "+z", "+y"
     reference, selection = resolve_reference(str(spec), target, facing=facing, up=up)
     reference = _shared(reference)
     path = str(reference.path) if reference.path is not None else None
@@ -301,7 +308,7 @@ def rig_file(
     given = isinstance(target, FaceMesh)
     mesh = target if given else load_mesh(target)
     log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
-    chosen = resolve(reference, mesh, options.get("facing"), options.get("up"))
+    chosen = resolve(reference, mesh, options.get("facing", "auto"), options.get("up", "auto"))
     motion = _read_animation(animation, chosen.reference, outputs) if animation else None
     result = rig_face(mesh, chosen.reference, **({"pin": pin} if pin else {}), **options)
     if chosen.candidates:

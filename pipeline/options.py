@@ -20,11 +20,14 @@ from types import MappingProxyType
 
 import numpy as np
 
+from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
 from facerig.errors import InputError
 from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence
 from facerig.method.register import RegisterOptions
 from facerig.method.shapes import SHAPE_METHODS, parse_shape_choice
 
+#: The value of ``facing`` and ``up`` that asks for the pose to be found.
+AUTO = "auto"
 FRAMINGS = ("face", "bbox")
 PROJECTIONS = ("closest", "spherical")
 FP_TRANSFERS = ("rbf3d", "rbf2d")
@@ -42,8 +45,12 @@ class RigOptions:
     resolution : int
         Depth image size in pixels (default 512, as in the paper; at least 32).
     facing, up : str or None
-        The target's facing and up axes (``"+z"``, ``"-y"``, ...); ``None``: from the file's up
-        axis (see :func:`facerig.method.orient.orientation`).
+        The target's facing and up axes (``"+z"``, ``"-y"``, ...). ``"auto"`` (the default for
+        both): the pose is found from the geometry, any rotation
+        (:mod:`facerig.method.pose`). ``None``: from the file's up axis (see
+        :func:`facerig.method.orient.orientation`). One axis given and the other ``"auto"``:
+        the other follows the file's up axis. Given axes are kept, and checked: a rig whose
+        given pose the search finds clearly wrong gets a low confidence.
     depth_parts : tuple of str
         Target parts to image (default: all).
     framing : {"face", "bbox"}
@@ -72,6 +79,14 @@ class RigOptions:
         The registration's guards (see :class:`facerig.method.register.RegisterOptions`).
     warp_smoothing : float
         Smoothing of the registration's 2D warp (``RegisterOptions.smoothing``).
+    locate : bool
+        Find the head on a whole character or in a scene and rig that (default True;
+        :mod:`facerig.method.locate`); the rest keeps the root joint.
+    min_confidence, warn_confidence : float
+        A rig whose overall confidence is below ``min_confidence`` is refused
+        (:func:`facerig.confidence.check_confidence`); below ``warn_confidence`` it is kept with
+        a warning (defaults :data:`facerig.confidence.MIN_CONFIDENCE`,
+        :data:`facerig.confidence.WARN_CONFIDENCE`; 0 refuses nothing).
     shapes : "all", "none" or tuple of str
         The reference's expression shapes to transfer (a comma-separated string is split).
     shape_method : {"deformation", "copy"}
@@ -86,8 +101,8 @@ class RigOptions:
     """
 
     resolution: int = 512
-    facing: str | None = None
-    up: str | None = None
+    facing: str | None = AUTO
+    up: str | None = AUTO
     depth_parts: tuple[str, ...] = ()
     framing: str = "face"
     sequence: tuple[Step, ...] = DEFAULT_SEQUENCE
@@ -102,6 +117,9 @@ class RigOptions:
     min_separation: float = RegisterOptions.min_separation
     min_distance: float = RegisterOptions.min_distance
     warp_smoothing: float = RegisterOptions.smoothing
+    locate: bool = True
+    min_confidence: float = MIN_CONFIDENCE
+    warn_confidence: float = WARN_CONFIDENCE
     shapes: str | tuple[str, ...] = "all"
     shape_method: str = "deformation"
 
@@ -120,8 +138,26 @@ class RigOptions:
         for name in _NON_NEGATIVE:
             self._set(name, _non_negative(name, getattr(self, name)))
         self._set("pin", _pins(self.pin))
+        self._set("locate", bool(self.locate))
+        for name in ("min_confidence", "warn_confidence"):
+            value = _non_negative(name, getattr(self, name))
+            if value > 1:
+                raise InputError(f"{name} must be between 0 and 1 (got {value!r})")
+            self._set(name, value)
+        if self.warn_confidence < self.min_confidence:
+            self._set("warn_confidence", self.min_confidence)
         self._set("shapes", parse_shape_choice(self.shapes) if isinstance(self.shapes, str) else tuple(self.shapes))
         _check_choice("shape_method", self.shape_method, SHAPE_METHODS)
+
+    @property
+    def auto_pose(self) -> bool:
+        """Whether the pose is searched (both axes ``"auto"``)."""
+        return self.facing == AUTO and self.up == AUTO
+
+    @property
+    def given_axes(self) -> tuple[str | None, str | None]:
+        """The axes to use when the pose is not searched (``"auto"`` read as "from the file")."""
+        return (None if self.facing == AUTO else self.facing, None if self.up == AUTO else self.up)
 
     def _set(self, name: str, value) -> None:
         # a frozen dataclass normalises its own fields this way while it is being made
@@ -163,6 +199,9 @@ class RigOptions:
             "min_separation": self.min_separation,
             "min_distance": self.min_distance,
             "warp_smoothing": self.warp_smoothing,
+            "locate": self.locate,
+            "min_confidence": self.min_confidence,
+            "warn_confidence": self.warn_confidence,
             "shapes": self.shapes if isinstance(self.shapes, str) else list(self.shapes),
             "shape_method": self.shape_method,
         }
@@ -199,6 +238,8 @@ def _axis(what: str, axis) -> str | None:
 
     if axis is None:
         return None
+    if isinstance(axis, str) and axis.strip().lower() == AUTO:
+        return AUTO
     if not isinstance(axis, str):
         raise InputError(f"bad {what} {axis!r} (expected one of {', '.join(AXES)})")
     vector = tuple(parse_axis(axis, what))
@@ -208,7 +249,7 @@ def _axis(what: str, axis) -> str | None:
 def _check_perpendicular(facing, up) -> None:
     from facerig.method.orient import frame_rotation
 
-    if facing is not None and up is not None:
+    if facing not in (None, AUTO) and up not in (None, AUTO):
         frame_rotation(facing, up)
 
 

@@ -14,6 +14,9 @@ from facerig.method.shapes import ExpressionShapes
 from facerig.skinning.weights import top_k_influences
 
 if TYPE_CHECKING:
+    from facerig.confidence import Confidence
+    from facerig.method.locate import HeadRegion
+    from facerig.method.pose import Pose
     from facerig.options import RigOptions
 
 
@@ -117,7 +120,15 @@ class RigResult:
         With an automatic choice of reference: every candidate and its score (the report's
         ``reference_candidates``); attach with ``dataclasses.replace``.
     up, facing : str
-        The target's up and facing axes.
+        The target's up and facing axes (with a pose of any rotation: the nearest axes).
+    pose : Pose or None
+        The pose found (:class:`facerig.method.pose.Pose`: rotation, confidence, method).
+    confidence : Confidence or None
+        :class:`facerig.confidence.Confidence`: ``overall`` (float) and ``feature_points``
+        (dict of FP name to float), both 0..1.
+    head : HeadRegion or None
+        The part of the target that was rigged (:class:`facerig.method.locate.HeadRegion`);
+        the rest has the root joint.
     shapes : ExpressionShapes or None
         The reference's expression shapes on the target (``None``: none transferred).
     shape_timings : dict of str to float
@@ -140,6 +151,19 @@ class RigResult:
     reference_candidates: tuple = ()
     up: str = "+y"
     facing: str = "+z"
+    pose: Pose | None = None
+    confidence: Confidence | None = None
+    head: HeadRegion | None = None
+
+    @property
+    def rotation(self) -> np.ndarray:
+        """``canonical = rotation @ p``: the pose found (or given) for the target."""
+        if self.pose is not None:
+            return self.pose.rotation
+        from facerig.method.orient import frame_rotation
+
+        return frame_rotation(self.facing, self.up)
+
     shapes: ExpressionShapes | None = None
     shape_timings: dict = field(default_factory=dict)
 

@@ -30,17 +30,22 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.depth import (
     DepthImage,
+    bbox_framing,
     canonical_mesh,
     frame_candidates,
     frontal_depth,
     render_depth,
+    rotated_view,
     with_resolution,
 )
-from facerig.method.orient import orientation
+from facerig.method.locate import HeadRegion, locate_head
+from facerig.method.orient import Orientation, orientation, rotation_orientation
+from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
 from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
 from facerig.method.shapes import ExpressionShapes, transfer_shapes
 from facerig.method.transfer import (
@@ -112,8 +117,100 @@ def choose_hypothesis(agreement, residual) -> int:
     return int(np.argmax(hypothesis_scores(agreement, residual)))
 
 
+#: Framing hypotheses registered for each frame of the pose search.
+POSE_FRAMINGS = 2
+#: The residual :func:`pose_score` measures against (its value only shifts every score alike).
+RESIDUAL_UNIT = 0.01
+
+
+def pose_score(agreement: float, residual: float) -> float:
+    """:func:`hypothesis_scores` on an absolute scale, so that hypotheses scored apart (the
+    frames of the pose search) compare: differences are the same."""
+    return float(agreement - RESIDUAL_WEIGHT * np.log(max(residual, 1e-12) / RESIDUAL_UNIT))
+
+
+def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict):
+    """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
+    :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
+    src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
+    fp_uv = reference_feature_uv(reference, src)
+    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
+
+    def score(rotations):
+        out = []
+        for r in rotations:
+            orient = rotation_orientation(r)
+            mesh_c = rotated_view(mesh, orient.rotation)
+            best = (-np.inf, None)
+            for fr in frame_candidates(mesh_c, orient, HYPOTHESIS_RESOLUTION, POSE_FRAMINGS):
+                if fr.method != "face":
+                    continue
+                try:
+                    low = render_depth(mesh_c, fr, orient)
+                    pairs, _ = register(src, low, descriptors, quick)
+                except InputError:
+                    continue
+                res = registration_residual(src, low, pairs)
+                agree = feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)
+                value = pose_score(agree, res) if np.isfinite(res) else -np.inf
+                if value > best[0]:
+                    best = (value, pairs)
+            out.append(best)
+        return out
+
+    return score
+
+
+def target_pose(target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None) -> Pose:
+    """The target's pose: searched with ``"auto"`` axes, else the given (or the file's) axes,
+    checked against the search (:func:`facerig.method.pose.find_pose`). ``planes``: the
+    target's symmetry planes when already known."""
+    mesh = target.restricted_to(options.depth_parts)
+    images = (
+        reference_depth(reference, CHEAP_RESOLUTION, "face"),
+        reference_depth(reference, REFINE_RESOLUTION, "face"),
+    )
+    ref_orient = orientation(reference.facing, reference.up)
+    score = _pose_scorer(mesh, reference, options, descriptors)
+    given = None
+    if not options.auto_pose:
+        given = orientation(*options.given_axes, target.up_axis).rotation
+    if mesh is not target:
+        planes = None
+    default = orientation(None, None, target.up_axis).rotation
+    pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default)
+    return pose
+
+
+def posed_target(target: FaceMesh, options: RigOptions | None = None, reference: Reference | None = None) -> FaceMesh:
+    """The target's head turned into its pose (face towards +z, +y up), for what compares
+    faces in the canonical frame (the automatic choice of a reference). The pose is found
+    against ``reference`` (default: the built-in ``human``)."""
+    from facerig.references.registry import load_reference
+
+    options = options or RigOptions()
+    reference = reference or load_reference("human")
+    head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+    face = head.mesh(target)
+    pose = target_pose(face, reference, options, get_registry().descriptors(), head.planes if head.is_whole else None)
+    return replace(face, vertices=pose.orientation.to_canonical(face.vertices), normals=None, up_axis="Y")
+
+
+def pose_reasons(pose: Pose) -> tuple[str, ...]:
+    """What the pose search says against the pose kept: a distinct frame that scored better."""
+    if pose.margin is None or pose.margin >= 0 or pose.alternative is None:
+        return ()
+    alt = rotation_orientation(pose.alternative)
+    return (f"the face seems to look along {alt.facing} with {alt.up} up, not {pose.facing} with {pose.up} up",)
+
+
 def target_depth(
-    target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, max_candidates: int = 3
+    target: FaceMesh,
+    reference: Reference,
+    options: RigOptions,
+    descriptors: dict,
+    max_candidates: int = 3,
+    orient: Orientation | None = None,
 ) -> tuple[DepthImage, tuple[FramingHypothesis, ...]]:
     """The target's depth image, framed by the nose-tip hypothesis that registers best.
 
@@ -127,11 +224,12 @@ def target_depth(
     then the eyes land on a nose and the mouth corners on a chin. Returns the image and every
     hypothesis with its scores (none with ``"bbox"`` framing).
     """
-    facing, up, parts = options.facing, options.up, options.depth_parts
-    if options.framing == "bbox":
-        return frontal_depth(target, options.resolution, facing, up, parts, framing="bbox"), ()
-    orient = orientation(facing, up, target.up_axis)
+    parts = options.depth_parts
+    if orient is None:
+        orient = orientation(*options.given_axes, target.up_axis)
     mesh_c = canonical_mesh(target, orient, parts)
+    if options.framing == "bbox":
+        return render_depth(mesh_c, bbox_framing(mesh_c, options.resolution), orient), ()
     candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates)
     if len(candidates) > 1:
         residuals, agreements = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
@@ -284,6 +382,57 @@ def measure_quality(pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, re
     )
 
 
+def embed_rows(weights, rows: np.ndarray, root: int = 0):
+    """(V, J) CSR weights: ``weights`` on the ``rows`` selected, the root joint elsewhere."""
+    import scipy.sparse as sp
+
+    if rows.all():
+        return weights
+    n = len(rows)
+    full = sp.lil_matrix((n, weights.shape[1]), dtype=weights.dtype)
+    full[np.flatnonzero(~rows), root] = 1.0
+    out = sp.csr_matrix(full)
+    placed = sp.csr_matrix((weights.data, weights.indices, weights.indptr), shape=weights.shape)
+    selector = sp.csr_matrix(
+        (np.ones(rows.sum()), (np.flatnonzero(rows), np.arange(rows.sum()))), shape=(n, rows.sum())
+    )
+    out = out + selector @ placed
+    out = sp.csr_matrix(out, dtype=weights.dtype)
+    out.sort_indices()
+    return out
+
+
+def embed_shapes(shapes, rows: np.ndarray):
+    """Expression shapes made on the rows selected, with no motion on the others."""
+    if shapes is None or rows.all():
+        return shapes
+    deltas = np.zeros((shapes.deltas.shape[0], len(rows), 3), dtype=np.float32)
+    deltas[:, rows] = shapes.deltas
+    return replace(shapes, deltas=deltas)
+
+
+def measure_confidence(src, tgt, pairs, reference: Reference, rig, pose: Pose, options: RigOptions) -> Confidence:
+    """The rig's :class:`facerig.confidence.Confidence` from the final registration."""
+    names = list(reference.feature_points)
+    signals = feature_point_signals(
+        src,
+        tgt,
+        pairs,
+        reference_feature_uv(reference, src),
+        names,
+        [rig.feature_points[n] for n in names],
+        pose.symmetry,
+        options.warp_smoothing,
+    )
+    return rig_confidence(signals, pose.confidence)
+
+
+def weak_registration(quality: Quality) -> tuple[str, ...]:
+    if quality.landmarks_on_surface < MIN_SURFACE_LANDMARKS:
+        return (f"only {quality.landmarks_on_surface} landmarks on the surface",)
+    return ()
+
+
 #: Fewer landmark pairs on the surface than this make a weak registration (a warning).
 MIN_SURFACE_LANDMARKS = 12
 
@@ -365,25 +514,37 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
 
     with _timed(timings, "depth_reference"):
         src = reference_depth(reference, options.resolution, options.framing)
+    with _timed(timings, "locate"):
+        head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+        face = head.mesh(target)
+    with _timed(timings, "pose"):
+        pose = target_pose(face, reference, options, descriptors, head.planes if head.is_whole else None)
     with _timed(timings, "depth_target"):
-        tgt, hypotheses = target_depth(target, reference, options, descriptors)
-    options = replace(options, facing=tgt.orientation.facing, up=tgt.orientation.up)
+        tgt, hypotheses = target_depth(face, reference, options, descriptors, orient=pose.orientation)
+    options = replace(options, facing=pose.facing, up=pose.up)
     with _timed(timings, "register"):
         pairs, per_step = register(src, tgt, descriptors, options.register_options)
     with _timed(timings, "transfer_feature_points"):
         warp = fit_warp(pairs, reference, options, src, tgt)
-        rig = transfer_rig(warp, pairs, target, reference, options, src, tgt)
+        rig = transfer_rig(warp, pairs, face, reference, options, src, tgt)
     with _timed(timings, "dense_registration"):
-        hits = dense_registration(warp, target, reference, options.projection)
+        inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
+        hits = dense_registration(warp, face, reference, options.projection)
     with _timed(timings, "weights"):
         method = registry.weight_methods()[options.weight_method]
-        weights = transfer_weights(hits, reference, method, options.max_influences)
+        weights = embed_rows(transfer_weights(hits, reference, method, options.max_influences), inside)
     shape_timings = {}
     if shapes is not None:
         with _timed(timings, "shapes"):
-            shapes, shape_timings = transfer_reference_shapes(warp, hits, target, reference, shapes, options)
+            shapes, shape_timings = transfer_reference_shapes(warp, hits, face, reference, shapes, options)
+            shapes = embed_shapes(shapes, inside)
+    with _timed(timings, "confidence"):
+        confidence = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
 
     quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference)
+    reasons = pose_reasons(pose) + weak_registration(quality)
+    warnings = quality_warnings(quality, options.framing)
+    warnings += check_confidence(confidence, options.min_confidence, options.warn_confidence, reasons, target.source)
     return RigResult(
         mesh=target,
         reference_name=reference.name,
@@ -395,11 +556,14 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         weights=weights,
         landmarks=pairs,
         timings=timings,
-        warnings=quality_warnings(quality, options.framing),
+        warnings=warnings,
         quality=quality,
         options=options,
         up=options.up,
         facing=options.facing,
+        pose=pose,
+        confidence=confidence,
+        head=head,
         shapes=shapes,
         shape_timings=shape_timings,
     )

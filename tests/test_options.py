@@ -42,7 +42,7 @@ def test_defaults_are_the_method_defaults():
     o = RigOptions()
     assert (o.resolution, o.framing, o.max_influences, o.projection) == (512, "face", 8, "closest")
     assert (o.weight_method, o.rbf_smoothing, o.fp_transfer) == ("barycentric", 0.3, "rbf3d")
-    assert o.sequence == DEFAULT_SEQUENCE and o.facing is None and o.up is None and dict(o.pin) == {}
+    assert o.sequence == DEFAULT_SEQUENCE and o.facing == o.up == "auto" and dict(o.pin) == {}
     assert o.register_options == RegisterOptions()
 
 
@@ -121,7 +121,7 @@ def test_rig_face_applies_overrides_to_the_options_and_reports_them(reference, t
     base = RigOptions(resolution=160, max_influences=4)
     sequence = "gaussian:0.1,laplacian_gaussian:0.06,laplacian_gaussian:0.03"
     labels = ["gaussian(0.1)", "laplacian_gaussian(0.06)", "laplacian_gaussian(0.03)"]
-    result = rig_face(target, reference, base, max_influences=2, sequence=sequence)
+    result = rig_face(target, reference, base, max_influences=2, sequence=sequence, min_confidence=0.0)
     used = result.options
     assert (used.resolution, used.max_influences) == (160, 2)
     assert [s.label for s in used.sequence] == labels
@@ -140,7 +140,7 @@ def test_rig_face_refuses_unknown_options_before_any_work(reference, target):
 
 
 def test_the_result_is_frozen_and_takes_the_candidates_by_replace(reference, target):
-    result = rig_face(target, reference, resolution=160)
+    result = rig_face(target, reference, resolution=160, min_confidence=0.0)
     with pytest.raises(dataclasses.FrozenInstanceError):
         result.reference_candidates = ()
     candidates = ({"name": "human", "kind": "human", "distance": 0.1, "similarity": 0.67},)

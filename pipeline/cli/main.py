@@ -23,7 +23,8 @@ from pathlib import Path
 
 from facerig import __version__
 from facerig.cli import batch, references, review, validate
-from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
+from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say, unit_float
+from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
 from facerig.errors import FacerigError, InputError
 
 log = logging.getLogger(__name__)
@@ -34,12 +35,24 @@ def _add_rig_options(p: CommandParser) -> None:
     g.add_argument("--resolution", type=positive_int, default=512, metavar="N", help="depth image size in pixels")
     g.add_argument(
         "--facing",
-        default=None,
+        default="auto",
         metavar="AXIS",
-        help=f"axis the target face looks along: {AXIS_HELP}; default +z, or -y for a USD file that declares Z up",
+        help=f"axis the target face looks along: {AXIS_HELP}, or auto: the pose (any rotation) is found from the "
+        "geometry",
     )
     g.add_argument(
-        "--up", default=None, metavar="AXIS", help="the target's up axis (default +y, or +z for a Z-up USD file)"
+        "--up",
+        default="auto",
+        metavar="AXIS",
+        help="the target's up axis, or auto (with one axis given, the other follows the file's up axis)",
+    )
+    g.add_argument(
+        "--min-confidence",
+        type=unit_float,
+        default=MIN_CONFIDENCE,
+        metavar="C",
+        help="refuse a rig whose overall confidence is below C (0 to 1; 0 keeps every rig); below "
+        f"{WARN_CONFIDENCE} it is kept with a warning",
     )
     g.add_argument(
         "--max-influences",
@@ -94,6 +107,8 @@ def _rig_kwargs(args) -> dict:
         resolution=args.resolution,
         facing=args.facing,
         up=args.up,
+        min_confidence=args.min_confidence,
+        warn_confidence=max(WARN_CONFIDENCE, args.min_confidence),
         max_influences=args.max_influences,
         framing=args.framing,
         projection=args.projection,

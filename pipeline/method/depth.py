@@ -15,6 +15,7 @@ so images of the same face at any scale are identical.
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -159,8 +160,52 @@ class DepthImage:
 
 def canonical_mesh(mesh: FaceMesh, orient: Orientation, depth_parts=()) -> FaceMesh:
     """The mesh (restricted to ``depth_parts`` when given) in the canonical frame."""
-    mesh = mesh.restricted_to(depth_parts)
-    return FaceMesh(orient.to_canonical(mesh.vertices), mesh.triangles, source=mesh.source)
+    return rotated_view(mesh.restricted_to(depth_parts), orient.rotation)
+
+
+class _RotatedIntersector:
+    """Ray casts on a rotated mesh done on the mesh itself: the rays are turned back instead of
+    building a new ray-casting structure for every rotation tried (the pose search tries many)."""
+
+    def __init__(self, base, rotation: np.ndarray):
+        self.base = base
+        self.rotation = rotation
+
+    def intersects_id(self, origins, directions, multiple_hits=True, max_hits=20, return_locations=False):
+        r = self.rotation
+        out = self.base.intersects_id(
+            np.asarray(origins, dtype=np.float64) @ r,
+            np.asarray(directions, dtype=np.float64) @ r,
+            multiple_hits=multiple_hits,
+            max_hits=max_hits,
+            return_locations=return_locations,
+        )
+        if return_locations:
+            tri, ray, loc = out
+            return tri, ray, np.asarray(loc, dtype=np.float64).reshape(-1, 3) @ r.T
+        return out
+
+
+_USED_VERTICES: weakref.WeakKeyDictionary[FaceMesh, np.ndarray] = weakref.WeakKeyDictionary()
+
+
+def rotated_view(mesh: FaceMesh, rotation: np.ndarray) -> FaceMesh:
+    """``mesh`` turned by ``rotation`` (``p' = R @ p``), casting its rays on ``mesh``'s own
+    intersector (built once per mesh, whatever the number of rotations); its triangle normals
+    and bounds come from ``mesh``'s too."""
+    r = np.asarray(rotation, dtype=np.float64)
+    view = FaceMesh(mesh.vertices @ r.T, mesh.triangles, source=mesh.source)
+    used = _USED_VERTICES.get(mesh)
+    if used is None:
+        used = _USED_VERTICES.setdefault(mesh, np.unique(mesh.triangles))
+    # the slots of the view's cached properties, filled from the mesh's
+    slots = view.__dict__
+    slots["intersector"] = mesh.intersector if np.allclose(r, np.eye(3)) else _RotatedIntersector(mesh.intersector, r)
+    slots["triangle_normals"] = mesh.triangle_normals @ r.T
+    if len(used):
+        corners = view.vertices[used]
+        slots["bounds"] = np.stack([corners.min(0), corners.max(0)])
+    return view
 
 
 def cast_rays(mesh_c: FaceMesh, framing: Framing) -> tuple[np.ndarray, np.ndarray]:
@@ -209,7 +254,8 @@ def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> Dep
     return DepthImage(depth, mask, triangle, points, framing, orient, mesh_c)
 
 
-def _bbox_framing(mesh_c: FaceMesh, resolution: int, margin: float = 0.04) -> Framing:
+def bbox_framing(mesh_c: FaceMesh, resolution: int, margin: float = 0.04) -> Framing:
+    """The window of the canonical mesh's bounding box (the paper's framing)."""
     lo, hi = mesh_c.bounds
     center = (lo[:2] + hi[:2]) / 2.0
     half = 0.5 * max(hi[0] - lo[0], hi[1] - lo[1]) * (1.0 + 2.0 * margin)
@@ -227,7 +273,7 @@ class _Probe:
 
 
 def _probe(mesh_c: FaceMesh, orient: Orientation, probe_resolution: int) -> _Probe | None:
-    probe = render_depth(mesh_c, _bbox_framing(mesh_c, probe_resolution), orient)
+    probe = render_depth(mesh_c, bbox_framing(mesh_c, probe_resolution), orient)
     n = probe_resolution
     px = probe.framing.pixel_size
     # smoothing of 1 % of the probe width: enough to ignore a spike, not enough to move the nose
@@ -318,7 +364,7 @@ def frame_candidates(
     """
     p = _probe(mesh_c, orient, probe_resolution)
     if p is None:
-        return [_bbox_framing(mesh_c, resolution)]
+        return [bbox_framing(mesh_c, resolution)]
     n = probe_resolution
     finite = np.isfinite(p.smooth)
     height = np.where(finite, -p.smooth, 0.0)
@@ -340,7 +386,7 @@ def frame_candidates(
             out.append(fr)
         if len(out) == max_candidates:
             break
-    return out or [_bbox_framing(mesh_c, resolution)]
+    return out or [bbox_framing(mesh_c, resolution)]
 
 
 def frame_face(mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, probe_resolution: int = 192) -> Framing:
@@ -357,7 +403,7 @@ def frame_at_nose(mesh_c: FaceMesh, orient: Orientation, nose_tip_c: np.ndarray,
     """
     candidates = [c for c in frame_candidates(mesh_c, orient, resolution, max_candidates=6) if c.method == "face"]
     if not candidates:
-        return _bbox_framing(mesh_c, resolution)
+        return bbox_framing(mesh_c, resolution)
 
     def miss(fr: Framing) -> float:
         nose_xy = fr.uv_to_xy(np.asarray(fr.nose_uv))
@@ -415,7 +461,7 @@ def frontal_depth(
     if isinstance(framing, Framing):
         fr = with_resolution(framing, resolution)
     elif framing == "bbox":
-        fr = _bbox_framing(mesh_c, resolution)
+        fr = bbox_framing(mesh_c, resolution)
     elif framing == "face":
         if nose_tip is not None:
             fr = frame_at_nose(mesh_c, orient, orient.to_canonical(np.asarray(nose_tip)[None])[0], resolution)

@@ -78,3 +78,34 @@ def orientation(facing: str | None = None, up: str | None = None, file_up_axis: 
     facing = facing or default_facing(file_up_axis)
     up = up or default_up(facing, file_up_axis)
     return Orientation(facing, up, frame_rotation(facing, up))
+
+
+def nearest_axis(vector) -> str:
+    """The name of the axis of :data:`AXES` nearest a direction."""
+    v = np.asarray(vector, dtype=np.float64)
+    return max(AXES, key=lambda name: float(np.dot(AXES[name], v)))
+
+
+def rotation_orientation(rotation) -> Orientation:
+    """The :class:`Orientation` of any rotation ``canonical = R @ p`` (not only the 24 of the
+    axes): ``facing`` and ``up`` name the axes nearest the face's view and up directions (for
+    the report), the rotation is used as given."""
+    r = np.asarray(rotation, dtype=np.float64).reshape(3, 3)
+    if not np.allclose(r @ r.T, np.eye(3), atol=1e-6) or np.linalg.det(r) < 0:
+        raise InputError("the pose must be a rotation (orthonormal, determinant +1)")
+    facing = nearest_axis(r[2])
+    up = max(
+        (a for a in AXES if abs(float(np.dot(AXES[a], AXES[facing]))) < 0.5), key=lambda a: float(np.dot(AXES[a], r[1]))
+    )
+    return Orientation(facing, up, r)
+
+
+def rotation_angle(a, b) -> float:
+    """The angle (degrees) of the rotation between two rotation matrices."""
+    m = np.asarray(a, dtype=np.float64) @ np.asarray(b, dtype=np.float64).T
+    return float(np.degrees(np.arccos(np.clip((np.trace(m) - 1.0) / 2.0, -1.0, 1.0))))
+
+
+def axis_frames() -> list[tuple[str, str, np.ndarray]]:
+    """The 24 axis-aligned frames: ``(facing, up, rotation)`` for every perpendicular pair."""
+    return [(f, u, frame_rotation(f, u)) for f in AXES for u in AXES if abs(float(np.dot(AXES[f], AXES[u]))) < 0.5]

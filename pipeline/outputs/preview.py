@@ -21,7 +21,7 @@ from PIL import Image, ImageDraw, ImageFont
 
 from facerig.mesh import FaceMesh
 from facerig.method.depth import Framing, cast_rays
-from facerig.method.orient import orientation
+from facerig.method.orient import orientation, rotation_orientation
 
 #: Colour of the root joint (and of skin no feature point moves), RGB in [0, 1].
 ROOT_COLOR = (0.78, 0.78, 0.78)
@@ -158,6 +158,7 @@ def render_view(
     point_colors: dict | None = None,
     labels: bool = False,
     background=(0.12, 0.12, 0.12),
+    rotation: np.ndarray | None = None,
 ) -> Image.Image:
     """An orthographic shaded picture of ``mesh``.
 
@@ -180,8 +181,11 @@ def render_view(
     labels : bool
         Write each visible point's name beside it.
     background : RGB in [0, 1]
+    rotation : (3, 3) array, optional
+        The mesh's pose (``canonical = R @ p``, any rotation: a rig's ``result.rotation``);
+        it overrides ``facing`` and ``up``.
     """
-    o = orientation(facing, up, mesh.up_axis)
+    o = orientation(facing, up, mesh.up_axis) if rotation is None else rotation_orientation(rotation)
     r = _view_rotation(view)
     v = o.to_canonical(mesh.vertices) @ r.T
     m = FaceMesh(v, mesh.triangles)
@@ -295,7 +299,7 @@ def preview_rig(result, size: int = 512, confidence: dict | None = None) -> Imag
     """
     mesh = result.mesh
     conf = confidence if confidence is not None else feature_point_confidence(result)
-    kw = dict(size=size, facing=result.facing, up=result.up)
+    kw = dict(size=size, rotation=result.rotation)
     palette = joint_palette(result.joint_names)
     cols = weight_colors(result.weights, result.joint_names)
     fp = dict(points=result.feature_points, point_colors=point_colors(result.feature_points, conf), labels=True)
@@ -317,7 +321,7 @@ def preview_rig(result, size: int = 512, confidence: dict | None = None) -> Imag
 def thumbnail(result, size: int = 192) -> Image.Image:
     """A small front view of a rig with its weights painted on (the batch index's thumbnail)."""
     cols = weight_colors(result.weights, result.joint_names)
-    return render_view(result.mesh, size=size, facing=result.facing, up=result.up, vertex_colors=cols)
+    return render_view(result.mesh, size=size, rotation=result.rotation, vertex_colors=cols)
 
 
 # -- registration pictures ------------------------------------------------------------------

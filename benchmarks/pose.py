@@ -1,0 +1,190 @@
+"""Rigging in any pose: the same targets frontal and under random rotations.
+
+Targets: seeded random ICT identities (whole heads and face crops, re-meshed; reference: the
+ICT neutral face) and synthetic heads (procedural human and cartoon, from the mean procedural
+head of their kind; MakeHuman heads, from the built-in ``human``), each
+rigged three ways: frontal with the axes given (``facing="+z", up="+y"``), frontal with the
+pose found (``auto``, the default), and turned by a seeded random rotation (full SO(3)) and
+moved, with ``auto``. Errors are the mean feature-point (FP) error in % of the target's
+bounding-box diagonal; ``rot err`` is the angle between the pose found and the true one.
+Goals (issue 10): the rotated mean within 1.2 times the frontal one, no target more than
+1 point of % worse.
+
+Usage::
+
+    python benchmarks/pose.py                   # 12 ICT + 6 synthetic targets, seed 1
+    python benchmarks/pose.py --quick           # 4 + 2
+    python benchmarks/pose.py --seed 2 --json out.json
+
+Seeds: 0 was used to tune the pose search, 1 (the default) is the reported set.
+Prints a table and writes JSON; asserts nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from devkit.corpus import LabelledFace, ict_labelled, makehuman_labelled, posed  # noqa: E402
+from devkit.datasets import ict_model, ict_model_path, ict_reference  # noqa: E402
+from facerig.conventions import FP_NAMES  # noqa: E402
+from facerig.io.atomic import atomic_write_text  # noqa: E402
+from facerig.method.orient import rotation_angle  # noqa: E402
+
+
+def mean_error(found: dict, truth: dict, diagonal: float) -> float:
+    return float(np.mean([np.linalg.norm(np.asarray(found[n]) - truth[n]) for n in FP_NAMES]) / diagonal * 100)
+
+
+def synthetic(seed: int, n: int) -> list[LabelledFace]:
+    from devkit.procedural import procedural_head
+
+    out = []
+    for i in range(n):
+        kind = ("human", "cartoon")[i % 2]
+        mesh, truth = procedural_head(seed * 100 + i, kind, subdivisions=5)
+        out.append(LabelledFace(f"procedural_{kind}", f"procedural-{kind}-{seed}-{i}", mesh, truth))
+    try:
+        from devkit.helpers import anny_wheel
+
+        wheel = anny_wheel()
+    except Exception:
+        wheel = None
+    if wheel is not None:
+        out += [makehuman_labelled(wheel, seed * 100 + i) for i in range(max(1, n // 2))]
+    return out
+
+
+def run_target(rig, face: LabelledFace, reference, seed: int, resolution: int) -> dict:
+    row = {"name": face.name, "kind": face.kind, "triangles": face.mesh.n_triangles}
+    turned = posed(face, seed)
+    for label, target, kw in (
+        ("given", face, dict(facing="+z", up="+y")),
+        ("auto", face, {}),
+        ("rotated", turned, {}),
+    ):
+        t0 = time.perf_counter()
+        try:
+            result = rig(target.mesh, reference, resolution=resolution, min_confidence=0.0, **kw)
+        except Exception as exc:
+            row[label] = {"error": f"{type(exc).__name__}: {exc}"}
+            continue
+        row[label] = {
+            "mean_pct": mean_error(result.feature_points, target.truth, target.mesh.diagonal),
+            "rotation_error_deg": rotation_angle(result.rotation, target.rotation),
+            "pose_method": result.pose.method,
+            "pose_confidence": result.pose.confidence,
+            "confidence": result.confidence.overall,
+            "seconds": time.perf_counter() - t0,
+            "pose_seconds": result.timings.get("pose", 0.0) + result.timings.get("locate", 0.0),
+        }
+    return row
+
+
+def summarize(rows: list[dict]) -> dict:
+    ok = [r for r in rows if all("error" not in r[k] for k in ("given", "auto", "rotated"))]
+    if not ok:
+        return {"targets": len(rows), "failed": len(rows)}
+    given = np.array([r["given"]["mean_pct"] for r in ok])
+    auto = np.array([r["auto"]["mean_pct"] for r in ok])
+    rot = np.array([r["rotated"]["mean_pct"] for r in ok])
+    return {
+        "targets": len(rows),
+        "failed": len(rows) - len(ok),
+        "frontal_given_mean_pct": float(given.mean()),
+        "frontal_auto_mean_pct": float(auto.mean()),
+        "rotated_mean_pct": float(rot.mean()),
+        "ratio_rotated_to_frontal": float(rot.mean() / given.mean()),
+        "worst_loss_points": float((rot - given).max()),
+        "rotation_error_median_deg": float(np.median([r["rotated"]["rotation_error_deg"] for r in ok])),
+        "rotation_error_max_deg": float(np.max([r["rotated"]["rotation_error_deg"] for r in ok])),
+        "pose_seconds_mean": float(np.mean([r["rotated"]["pose_seconds"] for r in ok])),
+        "goal_ratio_met": bool(rot.mean() <= 1.2 * given.mean()),
+        "goal_loss_met": bool((rot - given).max() <= 1.0),
+    }
+
+
+def print_rows(rows):
+    print(
+        f"{'target':<28} {'tris':>6} {'given%':>7} {'auto%':>7} {'rot%':>7} {'loss':>6} {'rot err':>7} {'pose':>9} {'conf':>5}"
+    )
+    for r in rows:
+        cells = []
+        for k in ("given", "auto", "rotated"):
+            cells.append("FAILED" if "error" in r[k] else f"{r[k]['mean_pct']:.2f}")
+        if "error" in r["rotated"] or "error" in r["given"]:
+            print(f"{r['name']:<28} {r['triangles']:>6} " + " ".join(f"{c:>7}" for c in cells))
+            continue
+        loss = r["rotated"]["mean_pct"] - r["given"]["mean_pct"]
+        print(
+            f"{r['name']:<28} {r['triangles']:>6} {cells[0]:>7} {cells[1]:>7} {cells[2]:>7} {loss:>+6.2f} "
+            f"{r['rotated']['rotation_error_deg']:>7.1f} {r['rotated']['pose_method']:>9} {r['rotated']['confidence']:>5.2f}"
+        )
+
+
+def print_summary(name, s):
+    if "rotated_mean_pct" not in s:
+        print(f"{name}: every target failed")
+        return
+    print(
+        f"{name:<10} n={s['targets']:<3} failed={s['failed']} frontal(given) {s['frontal_given_mean_pct']:.2f} %  "
+        f"frontal(auto) {s['frontal_auto_mean_pct']:.2f} %  rotated(auto) {s['rotated_mean_pct']:.2f} %  "
+        f"ratio {s['ratio_rotated_to_frontal']:.2f} (goal <= 1.2: {'met' if s['goal_ratio_met'] else 'NOT met'})  "
+        f"worst loss {s['worst_loss_points']:+.2f} points (goal <= 1: {'met' if s['goal_loss_met'] else 'NOT met'})  "
+        f"rotation error median {s['rotation_error_median_deg']:.1f} deg, max {s['rotation_error_max_deg']:.1f}  "
+        f"pose+locate {s['pose_seconds_mean']:.2f} s"
+    )
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--ict", type=int, default=12, help="ICT targets (default 12)")
+    parser.add_argument("--synthetic", type=int, default=6, help="procedural targets (default 6)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the set (default 1, the reported one; 0 tuned)")
+    parser.add_argument("--resolution", type=int, default=512)
+    parser.add_argument("--quick", action="store_true", help="4 ICT and 2 synthetic targets")
+    parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "pose.json")
+    args = parser.parse_args(argv)
+    n_ict, n_syn = (4, 2) if args.quick else (args.ict, args.synthetic)
+    from facerig import rig_face
+    from facerig.references.registry import load_reference
+
+    model = ict_model(ict_model_path(__file__))
+    ict_ref = ict_reference(model, "face")
+    human = load_reference("human")
+    rows = []
+    for i in range(n_ict):
+        face = ict_labelled(model, args.seed, i, crop=("whole", "face")[i % 2])
+        rows.append(run_target(rig_face, face, ict_ref, args.seed * 1000 + i, args.resolution))
+        print(f"  {face.name} done", file=sys.stderr, flush=True)
+    from devkit.procedural import procedural_reference
+
+    procedural = {k: procedural_reference(None, k) for k in ("human", "cartoon")}
+    for j, face in enumerate(synthetic(args.seed, n_syn)):
+        ref = procedural[face.kind.split("_")[1]] if face.kind.startswith("procedural") else human
+        rows.append(run_target(rig_face, face, ref, args.seed * 1000 + 500 + j, args.resolution))
+        print(f"  {face.name} done", file=sys.stderr, flush=True)
+    print_rows(rows)
+    groups = {
+        "ict": summarize([r for r in rows if r["kind"].startswith("ict")]),
+        "synthetic": summarize([r for r in rows if not r["kind"].startswith("ict")]),
+        "all": summarize(rows),
+    }
+    print()
+    for k, s in groups.items():
+        print_summary(k, s)
+    out = {"benchmark": "pose", "seed": args.seed, "resolution": args.resolution, "rows": rows, "summary": groups}
+    atomic_write_text(args.json, json.dumps(out, indent=1) + "\n")
+    print(f"\nwrote {args.json}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

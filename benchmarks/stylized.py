@@ -1,0 +1,325 @@
+"""Stylized heads and the confidence calibration.
+
+A labelled corpus (``devkit.corpus``): ICT identities and caricatures (identity weights
+tripled), MakeHuman heads and exaggerated ones (modifiers pushed 2.5 times further, then the
+cartoon warp), the built-in cartoon re-meshed, and procedural creatures (ears wider than the
+face, a snout, a ball nose, a monkey-like muzzle), each with its 20 true feature points (FP).
+Every face is rigged as a user would (``--reference auto``, default options) frontal and under
+a seeded random rotation; for the calibration also with a wrong pose given on purpose (the
+back of the head: ``facing=-z``; upside down: ``up=-y``), which must never pass silently.
+
+Tables: the mean FP error (% of the bounding-box diagonal) per kind, frontal and rotated; the
+confidence calibration: the correlation of the confidence with the error (per rig and per FP),
+and the error of the rigs it passes, warns about and refuses.
+
+Usage::
+
+    python benchmarks/stylized.py                      # 2 faces per kind, seed 1 (reported)
+    python benchmarks/stylized.py --quick              # 1 face per kind
+    python benchmarks/stylized.py --seed 0 --calibrate # the tuning set: fit the model's coefficients
+
+Seeds: 0 is the tuning set (``--calibrate`` fits ``facerig.confidence.COEFFICIENTS`` and the
+pose confidence on it), 1 (the default) the reported one. Runs against whatever facerig is
+installed (an older one too: the "before" columns), prints tables and writes JSON.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from dataclasses import fields
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from devkit.corpus import KINDS, labelled, posed  # noqa: E402
+from facerig.conventions import FP_NAMES  # noqa: E402
+from facerig.io.atomic import atomic_write_text  # noqa: E402
+
+#: A rig is wrong when its mean FP error exceeds this (% of the diagonal): visibly off.
+WRONG_PCT = 4.0
+
+
+def _options() -> set:
+    from facerig.options import RigOptions
+
+    return {f.name for f in fields(RigOptions)}
+
+
+def choose(target, references: dict):
+    """The reference ``--reference auto`` takes for ``target``."""
+    from facerig.references.registry import resolve_reference
+
+    try:
+        from facerig.rig import posed_target
+
+        return resolve_reference("auto", posed_target(target), facing="+z", up="+y")[0]
+    except ImportError:  # before automatic poses
+        return resolve_reference("auto", target)[0]
+
+
+def rig_one(face, reference, variant: str, resolution: int) -> dict:
+    from facerig import rig_face
+    from facerig.method.orient import rotation_angle
+
+    kw = {"resolution": resolution}
+    known = _options()
+    if "min_confidence" in known:
+        kw["min_confidence"] = 0.0
+    if variant == "back":
+        kw.update(facing="-z", up="+y")
+    elif variant == "upside_down":
+        kw.update(facing="+z", up="-y")
+    row = {"name": face.name, "kind": face.kind, "variant": variant, "reference": reference.name}
+    t0 = time.perf_counter()
+    try:
+        result = rig_face(face.mesh, reference, **kw)
+    except Exception as exc:
+        row["error"] = f"{type(exc).__name__}: {exc}"
+        return row
+    diag = face.mesh.diagonal
+    err = {n: float(np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) / diag) for n in FP_NAMES}
+    row.update(
+        seconds=time.perf_counter() - t0,
+        mean_pct=100 * float(np.mean(list(err.values()))),
+        fp_error=err,
+        warnings=list(result.warnings),
+    )
+    conf = getattr(result, "confidence", None)
+    if conf is not None:
+        row.update(
+            confidence=conf.overall,
+            pose_confidence=conf.pose,
+            fp_confidence=dict(conf.feature_points),
+            signals={n: {k: float(v) for k, v in s.items()} for n, s in conf.signals.items()},
+            pose_margin=result.pose.margin,
+            rotation_error_deg=rotation_angle(result.rotation, face.rotation),
+        )
+    return row
+
+
+def corpus(seed: int, per_kind: int, kinds=KINDS):
+    from devkit.datasets import ict_model, ict_model_path
+
+    model = ict_model(ict_model_path(__file__))
+    try:
+        from devkit.helpers import anny_wheel
+
+        wheel = anny_wheel()
+    except Exception:
+        wheel = None
+    out = []
+    for kind in kinds:
+        if kind.startswith("makehuman") and wheel is None:
+            continue
+        out += [labelled(kind, seed, i, model=model, wheel=wheel) for i in range(per_kind)]
+    return out
+
+
+def run(seed: int, per_kind: int, resolution: int, calibration: bool, kinds=KINDS, log=print) -> list[dict]:
+    from facerig.references.registry import load_reference
+
+    references = {n: load_reference(n) for n in ("human", "cartoon")}
+    rows = []
+    for k, face in enumerate(corpus(seed, per_kind, kinds)):
+        turned = posed(face, seed * 1000 + k)
+        ref = choose(face.mesh, references)
+        ref_turned = choose(turned.mesh, references)
+        variants = [("frontal", face, ref), ("rotated", turned, ref_turned)]
+        if calibration:
+            variants += [("back", face, ref), ("upside_down", face, ref)]
+        for variant, target, reference in variants:
+            row = rig_one(target, reference, variant, resolution)
+            rows.append(row)
+            log(
+                f"  {face.name:<32} {variant:<12} {row.get('mean_pct', float('nan')):6.2f} % conf {row.get('confidence', float('nan')):.2f}"
+            )
+    return rows
+
+
+def per_kind_table(rows: list[dict]) -> dict:
+    table = {}
+    for kind in dict.fromkeys(r["kind"] for r in rows):
+        cell = {}
+        for variant in ("frontal", "rotated"):
+            sel = [r for r in rows if r["kind"] == kind and r["variant"] == variant]
+            ok = [r for r in sel if "error" not in r]
+            cell[variant] = {
+                "n": len(sel),
+                "failed": len(sel) - len(ok),
+                "mean_pct": float(np.mean([r["mean_pct"] for r in ok])) if ok else None,
+                "worst_pct": float(np.max([r["mean_pct"] for r in ok])) if ok else None,
+                "confidence": float(np.mean([r["confidence"] for r in ok])) if ok and "confidence" in ok[0] else None,
+            }
+        table[kind] = cell
+    return table
+
+
+def print_kinds(table: dict) -> None:
+    print(f"\n{'kind':<24} {'frontal%':>9} {'worst':>7} {'conf':>5}   {'rotated%':>9} {'worst':>7} {'conf':>5}")
+    for kind, cell in table.items():
+        parts = []
+        for v in ("frontal", "rotated"):
+            c = cell[v]
+            m = "-" if c["mean_pct"] is None else f"{c['mean_pct']:.2f}"
+            w = "-" if c["worst_pct"] is None else f"{c['worst_pct']:.2f}"
+            f = "-" if c["confidence"] is None else f"{c['confidence']:.2f}"
+            parts.append(f"{m:>9} {w:>7} {f:>5}" + (f" ({c['failed']} failed)" if c["failed"] else ""))
+        print(f"{kind:<24} {parts[0]}   {parts[1]}")
+
+
+def _spearman(a, b) -> float:
+    ra = np.argsort(np.argsort(a))
+    rb = np.argsort(np.argsort(b))
+    return float(np.corrcoef(ra, rb)[0, 1])
+
+
+def calibration_table(rows: list[dict]) -> dict:
+    """How well the confidence predicts the error, and what the thresholds pass and refuse."""
+    from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
+
+    ok = [r for r in rows if "error" not in r and "confidence" in r]
+    if not ok:
+        return {}
+    conf = np.array([r["confidence"] for r in ok])
+    err = np.array([r["mean_pct"] for r in ok])
+    fp_conf = np.array([r["fp_confidence"][n] for r in ok for n in FP_NAMES])
+    fp_err = np.array([r["fp_error"][n] for r in ok for n in FP_NAMES]) * 100
+    refused = conf < MIN_CONFIDENCE
+    warned = (conf >= MIN_CONFIDENCE) & (conf < WARN_CONFIDENCE)
+    passed = conf >= WARN_CONFIDENCE
+    wrong = err > WRONG_PCT
+    wrong_pose = np.array([r["variant"] in ("back", "upside_down") for r in ok])
+
+    def group(mask):
+        return {
+            "n": int(mask.sum()),
+            "mean_pct": float(err[mask].mean()) if mask.any() else None,
+            "wrong": int((mask & wrong).sum()),
+        }
+
+    return {
+        "rigs": len(ok),
+        "spearman_rig": _spearman(conf, -err),
+        "pearson_rig_log": float(np.corrcoef(conf, -np.log(err))[0, 1]),
+        "spearman_fp": _spearman(fp_conf, -fp_err),
+        "min_confidence": MIN_CONFIDENCE,
+        "warn_confidence": WARN_CONFIDENCE,
+        "passed": group(passed),
+        "warned": group(warned),
+        "refused": group(refused),
+        "wrong_rigs": int(wrong.sum()),
+        "wrong_passed_silently": int((wrong & passed).sum()),
+        "wrong_pose_rigs": int(wrong_pose.sum()),
+        "wrong_pose_passed_silently": int((wrong_pose & passed).sum()),
+        "good_refused": int((~wrong & refused).sum()),
+    }
+
+
+def print_calibration(c: dict) -> None:
+    if not c:
+        print("\n(no confidence: this facerig has none)")
+        return
+    print(f"\nconfidence calibration over {c['rigs']} rigs (a rig is wrong above {WRONG_PCT} % mean FP error)")
+    print(
+        f"  Spearman(confidence, -error): per rig {c['spearman_rig']:.2f}, per FP {c['spearman_fp']:.2f}; "
+        f"Pearson(confidence, -log error) per rig {c['pearson_rig_log']:.2f}"
+    )
+    for k, label in (
+        ("passed", f">= {c['warn_confidence']}"),
+        ("warned", "between"),
+        ("refused", f"< {c['min_confidence']}"),
+    ):
+        g = c[k]
+        m = "-" if g["mean_pct"] is None else f"{g['mean_pct']:.2f} %"
+        print(f"  {k:<8} ({label:>7}): {g['n']:>4} rigs, mean error {m}, {g['wrong']} wrong")
+    print(
+        f"  wrong rigs {c['wrong_rigs']}, passed silently {c['wrong_passed_silently']}; wrong-pose rigs "
+        f"{c['wrong_pose_rigs']}, passed silently {c['wrong_pose_passed_silently']}; good rigs refused {c['good_refused']}"
+    )
+
+
+def _irls(x: np.ndarray, y: np.ndarray, ridge: float = 1e-2, iterations: int = 50) -> np.ndarray:
+    """Logistic regression (intercept first) by iteratively reweighted least squares."""
+    a = np.column_stack([np.ones(len(x)), x])
+    w = np.zeros(a.shape[1])
+    for _ in range(iterations):
+        p = 1.0 / (1.0 + np.exp(-np.clip(a @ w, -30, 30)))
+        s = p * (1 - p) + 1e-9
+        h = a.T @ (a * s[:, None]) + ridge * np.eye(len(w))
+        step = np.linalg.solve(h, a.T @ (y - p) - ridge * w)
+        w += step
+        if np.abs(step).max() < 1e-8:
+            break
+    return w
+
+
+def fit(rows: list[dict]) -> dict:
+    """The coefficients of the FP model and of the pose confidence, fitted on ``rows``."""
+    from facerig.confidence import GOOD_ERROR, SCALES, SIGNALS
+
+    ok = [r for r in rows if "error" not in r and "signals" in r]
+    x = np.array([[r["signals"][n][k] / s for k, s in zip(SIGNALS, SCALES)] for r in ok for n in FP_NAMES])
+    y = np.array([r["fp_error"][n] < GOOD_ERROR for r in ok for n in FP_NAMES], dtype=float)
+    coef = _irls(x, y)
+    margins = [(r["pose_margin"], r["rotation_error_deg"] < 20) for r in ok if r.get("pose_margin") is not None]
+    pose = None
+    if margins:
+        m = np.array([[a] for a, _ in margins])
+        t = np.array([b for _, b in margins], dtype=float)
+        w = _irls(m / 0.04, t)
+        # 1 / (1 + exp(-(w0 + w1 m / 0.04))) = 1 / (1 + exp(-(m - c) / s))
+        scale = 0.04 / w[1] if w[1] > 0 else None
+        pose = {"CONFIDENCE_MARGIN": float(-w[0] * scale) if scale else None, "CONFIDENCE_SCALE": scale}
+    return {
+        "COEFFICIENTS": [round(float(c), 3) for c in coef],
+        "pose": pose,
+        "fp_rows": int(len(y)),
+        "fp_good_fraction": float(y.mean()),
+    }
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--per-kind", type=int, default=2, help="faces per kind (default 2)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the corpus (default 1, reported; 0 tunes)")
+    parser.add_argument("--resolution", type=int, default=512)
+    parser.add_argument("--quick", action="store_true", help="one face per kind")
+    parser.add_argument("--kinds", default=",".join(KINDS), help="comma-separated kinds (default: all)")
+    parser.add_argument("--no-calibration", action="store_true", help="skip the wrong-pose rigs")
+    parser.add_argument("--calibrate", action="store_true", help="fit the confidence model on this set and print it")
+    parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "stylized.json")
+    args = parser.parse_args(argv)
+    per = 1 if args.quick else args.per_kind
+    kinds = tuple(k for k in args.kinds.split(",") if k)
+
+    def log(msg):
+        print(msg, file=sys.stderr, flush=True)
+
+    rows = run(args.seed, per, args.resolution, not args.no_calibration, kinds, log)
+    table = per_kind_table(rows)
+    print_kinds(table)
+    calib = calibration_table(rows)
+    print_calibration(calib)
+    out = {
+        "benchmark": "stylized",
+        "seed": args.seed,
+        "per_kind": per,
+        "kinds": table,
+        "calibration": calib,
+        "rows": rows,
+    }
+    if args.calibrate:
+        out["fit"] = fit(rows)
+        print("\nfitted on this set:", json.dumps(out["fit"]))
+    atomic_write_text(args.json, json.dumps(out, indent=1) + "\n")
+    print(f"\nwrote {args.json}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,484 @@
+"""Step 2a — pose: the frontal pose of a face, found from its geometry.
+
+The method images a face looking down +z with +y up (:mod:`facerig.method.orient`). Real
+assets arrive Z-up, tilted or turned any way, so the pose is searched for:
+
+1. **The bilateral symmetry plane** (:func:`symmetry_plane`): mirror ICP on area-weighted
+   surface samples, started from the principal axes and the file's axes; the plane whose mirror
+   image lies closest to the surface wins. Its normal is the face's left-right axis.
+2. **Candidate frames** (:func:`plane_frames`): the view direction turned in steps of
+   :data:`IN_PLANE_STEP_DEG` within that plane, for both left-right senses (a face is the same
+   up to the mirror, not up to a turn).
+3. **A cheap score** of every candidate (:func:`depth_residual`): a small framed depth image
+   compared pixel for pixel with the reference's; the :data:`SHORTLIST` best go on.
+4. **The registration's own signals** on the shortlist: each candidate is registered against
+   the reference at low resolution and scored by feature-point agreement and residual (the
+   caller's ``score`` function, :func:`facerig.rig.hypothesis_scores`).
+5. **Continuous refinement** (:func:`refine_rotation`): the rotation that best maps the
+   target's landmarks onto the reference's (Procrustes, trimmed), kept in the symmetry plane,
+   registered again. A frame within :data:`SNAP_DEG` of one of the 24 axis-aligned frames of
+   the file is taken as that frame: assets are authored axis-aligned.
+
+The :class:`Pose` carries the rotation (``canonical = R @ p``), the axes nearest it, and a
+confidence: how much better the kept frame scored than the best frame turned away from it by
+more than :data:`DISTINCT_DEG` (a back-of-the-head or upside-down frame).
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from facerig.errors import InputError
+from facerig.mesh import FaceMesh
+from facerig.method.orient import axis_frames, rotation_angle, rotation_orientation
+
+log = logging.getLogger(__name__)
+
+#: Surface samples mirrored, and those they are compared with, in the symmetry search.
+MIRRORED_SAMPLES = 800
+SURFACE_SAMPLES = 4000
+#: Step (degrees) of the view direction within the symmetry plane.
+IN_PLANE_STEP_DEG = 15.0
+#: Resolution of the cheap score's images, and of its framing probe.
+CHEAP_RESOLUTION = 40
+CHEAP_PROBE = 56
+#: Nose-tip hypotheses of the cheap score (a cartoon's eyes or lips can protrude more than its
+#: nose).
+CHEAP_FRAMINGS = 2
+#: The file's declared frame is kept unless a distinct frame scores this much better (about
+#: three feature points more): assets are mostly authored in it, and between faces far apart
+#: (a cartoon target, a human reference) the registration's scores are noisy.
+DEFAULT_PRIOR = 0.15
+#: Candidates registered after the cheap score (and the file's own default frame, always).
+SHORTLIST = 3
+#: The in-plane angle of each shortlisted candidate is refined on the cheap score to within
+#: this (degrees) before registering.
+ANGLE_TOLERANCE_DEG = 1.5
+#: Frames nearer than this (degrees) count as one.
+DISTINCT_DEG = 45.0
+#: A found frame this close (degrees) to an axis-aligned frame of the file is taken as it.
+SNAP_DEG = 8.0
+#: Refinement rounds by the landmarks (each registers once more), and the score gain a round
+#: must bring to be kept.
+REFINE_ROUNDS = 1
+REFINE_GAIN = 0.02
+#: Resolution of the in-plane refinement's images.
+REFINE_RESOLUTION = 64
+#: The pose confidence is ``1 / (1 + exp(-(margin - CONFIDENCE_MARGIN) / CONFIDENCE_SCALE))`` of
+#: the score margin over the best distinct frame (score units: agreeing feature points, 0.05
+#: each; see ``benchmarks/stylized.py`` for the calibration).
+CONFIDENCE_MARGIN = 0.144
+CONFIDENCE_SCALE = 0.049
+
+
+@dataclass(frozen=True, eq=False)
+class SymmetryPlane:
+    """A mirror plane ``normal . p = offset`` (mesh coordinates) and how well the surface
+    mirrors onto itself: ``residual`` is the median distance of mirrored samples to the
+    surface over the sample's bounding-box diagonal."""
+
+    normal: np.ndarray
+    offset: float
+    residual: float
+
+    def mirror(self, points: np.ndarray) -> np.ndarray:
+        p = np.asarray(points, dtype=np.float64)
+        return p - 2.0 * (p @ self.normal - self.offset)[..., None] * self.normal
+
+
+@dataclass(frozen=True, eq=False)
+class Pose:
+    """The pose of a face: ``canonical = rotation @ p``.
+
+    Attributes
+    ----------
+    rotation : (3, 3) float64
+    facing, up : str
+        The axes nearest the face's view and up directions.
+    confidence : float
+        0..1: how clearly this frame beat the frames turned away from it.
+    method : str
+        ``"given"`` (explicit axes), ``"auto"`` (searched) or ``"auto-axis"`` (searched and
+        taken as the nearest axis-aligned frame).
+    symmetry : SymmetryPlane or None
+    margin : float or None
+        The score margin the confidence comes from.
+    alternative : (3, 3) float64 or None
+        The best distinct frame (for messages: where else the face might look).
+    """
+
+    rotation: np.ndarray
+    facing: str
+    up: str
+    confidence: float
+    method: str
+    symmetry: SymmetryPlane | None = None
+    margin: float | None = None
+    alternative: np.ndarray | None = None
+
+    @property
+    def orientation(self):
+        return rotation_orientation(self.rotation)
+
+    def as_dict(self) -> dict:
+        """The ``pose`` of the rig report."""
+        return {
+            "rotation": [[float(x) for x in row] for row in self.rotation],
+            "facing": self.facing,
+            "up": self.up,
+            "confidence": float(self.confidence),
+            "method": self.method,
+            "symmetry_residual": None if self.symmetry is None else float(self.symmetry.residual),
+        }
+
+
+def given_pose(rotation, confidence: float = 1.0, margin=None, alternative=None, symmetry=None) -> Pose:
+    o = rotation_orientation(rotation)
+    return Pose(o.rotation, o.facing, o.up, float(confidence), "given", symmetry, margin, alternative)
+
+
+def surface_samples(mesh: FaceMesh, n: int, seed: int = 0) -> np.ndarray:
+    """``n`` area-weighted points on the surface (seeded: the same mesh gives the same points)."""
+    tri = mesh.vertices[mesh.triangles]
+    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    total = area.sum()
+    if not np.isfinite(total) or total <= 0:
+        raise InputError("the mesh has no surface area", mesh.source)
+    rng = np.random.default_rng(seed)
+    pick = rng.choice(len(area), size=n, p=area / total)
+    r1, r2 = rng.random((2, n))
+    s = np.sqrt(r1)
+    w = np.stack([1.0 - s, s * (1.0 - r2), s * r2], axis=1)
+    return np.einsum("nk,nkc->nc", w, tri[pick])
+
+
+def principal_axes(points: np.ndarray) -> np.ndarray:
+    """(3, 3) rows: the principal axes of a point set, largest spread first."""
+    q = points - points.mean(axis=0)
+    _, vectors = np.linalg.eigh(q.T @ q)
+    return vectors[:, ::-1].T
+
+
+def _mirror_icp(points, tree, normal, offset, iterations: int = 30):
+    """Mirror ICP: pair each point with the surface sample nearest its mirror image, and fit
+    the plane through the midpoints of the closest 70 % of pairs (the midpoints of true mirror
+    pairs lie on the plane); repeat until the plane stops moving."""
+    n, off = normal / np.linalg.norm(normal), float(offset)
+    for _ in range(iterations):
+        mirrored = points - 2.0 * (points @ n - off)[:, None] * n
+        dist, j = tree.query(mirrored)
+        keep = dist <= np.quantile(dist, 0.7)
+        mid = 0.5 * (points[keep] + tree.data[j[keep]])
+        centre = mid.mean(axis=0)
+        _, vectors = np.linalg.eigh((mid - centre).T @ (mid - centre))
+        n_new = vectors[:, 0] * (1.0 if vectors[:, 0] @ n >= 0 else -1.0)
+        off_new = float(centre @ n_new)
+        moved = float(n_new @ n) < 1 - 1e-10 or abs(off_new - off) > 1e-9 * (1.0 + abs(off))
+        n, off = n_new, off_new
+        if not moved:
+            break
+    dist, _ = tree.query(points - 2.0 * (points @ n - off)[:, None] * n)
+    return n, off, float(np.median(dist))
+
+
+def symmetry_planes(mesh: FaceMesh, seed: int = 0) -> list[SymmetryPlane]:
+    """Mirror planes of the surface, best first (one per distinct local optimum found from the
+    principal axes and the file's axes)."""
+    cloud = surface_samples(mesh, SURFACE_SAMPLES, seed)
+    points = cloud[:: max(1, SURFACE_SAMPLES // MIRRORED_SAMPLES)]
+    tree = cKDTree(cloud)
+    diagonal = float(np.linalg.norm(np.ptp(cloud, axis=0))) or 1.0
+    centre = cloud.mean(axis=0)
+    pca = principal_axes(cloud)
+    starts = list(pca)
+    starts += [a for a in np.eye(3) if all(abs(float(a @ p)) < np.cos(np.radians(15.0)) for p in pca)]
+    found: list[SymmetryPlane] = []
+    for start in starts:
+        start = np.asarray(start, dtype=np.float64)
+        start /= np.linalg.norm(start)
+        n, off, res = _mirror_icp(points, tree, start, centre @ start)
+        plane = SymmetryPlane(n, off, res / diagonal)
+        if all(abs(float(p.normal @ n)) < np.cos(np.radians(10.0)) for p in found):
+            found.append(plane)
+        else:
+            k = next(i for i, p in enumerate(found) if abs(float(p.normal @ n)) >= np.cos(np.radians(10.0)))
+            if plane.residual < found[k].residual:
+                found[k] = plane
+    return sorted(found, key=lambda p: p.residual)
+
+
+def symmetry_plane(mesh: FaceMesh, seed: int = 0) -> SymmetryPlane:
+    """The bilateral symmetry plane of a face (the best of :func:`symmetry_planes`)."""
+    return symmetry_planes(mesh, seed)[0]
+
+
+def _snapped_normal(normal: np.ndarray) -> np.ndarray:
+    axis = int(np.argmax(np.abs(normal)))
+    if abs(normal[axis]) >= np.cos(np.radians(SNAP_DEG)):
+        out = np.zeros(3)
+        out[axis] = np.sign(normal[axis])
+        return out
+    return normal
+
+
+def frame_from(normal: np.ndarray, facing: np.ndarray, sense: float = 1.0) -> np.ndarray:
+    """The rotation whose x axis is ``sense * normal`` and whose view axis is ``facing``
+    projected into the plane of ``normal``."""
+    x = sense * normal / np.linalg.norm(normal)
+    f = facing - (facing @ x) * x
+    f /= np.linalg.norm(f)
+    return np.stack([x, np.cross(f, x), f])
+
+
+def plane_frames(normal: np.ndarray, step_deg: float = IN_PLANE_STEP_DEG) -> list[np.ndarray]:
+    """Candidate rotations whose x axis is ``±normal``: the view direction turned within the
+    plane in steps of ``step_deg``, starting from the file axis most nearly in the plane (so a
+    file-aligned face has its frame among them)."""
+    n = _snapped_normal(np.asarray(normal, dtype=np.float64))
+    axis = np.eye(3)[int(np.argmin(np.abs(n)))]
+    e1 = axis - (axis @ n) * n
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(n, e1)
+    out = []
+    for sense in (1.0, -1.0):
+        for k in range(int(round(360.0 / step_deg))):
+            t = np.radians(k * step_deg)
+            out.append(frame_from(n, np.cos(t) * e1 + np.sin(t) * e2, sense))
+    return out
+
+
+def depth_residual(reference, image) -> float:
+    """How badly two framed depth images of the same size agree pixel for pixel (no
+    registration): the median absolute deviation of their depth difference over the pixels
+    both see, plus ``0.05`` times the part of either face the other does not cover."""
+    both = reference.mask & image.mask
+    if both.sum() < 16:
+        return float("inf")
+    diff = image.depth[both] - reference.depth[both]
+    mad = float(np.median(np.abs(diff - np.median(diff))))
+    union = (reference.mask | image.mask).sum()
+    return mad + 0.05 * (1.0 - both.sum() / union)
+
+
+def outward_sign(mesh: FaceMesh) -> float:
+    """+1 when the mesh's triangle normals point out of it (the usual winding), -1 when in:
+    the sign of the area-weighted normals' agreement with the direction from the centre."""
+    centroids = mesh.vertices[mesh.triangles].mean(axis=1)
+    tri = mesh.vertices[mesh.triangles]
+    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])  # area-weighted normals
+    return 1.0 if float(np.sum(cross * (centroids - centroids.mean(axis=0)))) >= 0 else -1.0
+
+
+def cheap_score(mesh: FaceMesh, rotation: np.ndarray, reference_image, outward: float | None = None) -> float:
+    """:func:`depth_residual` of ``mesh`` turned by ``rotation``, framed around its most
+    protruding nose candidate, against the reference's image at the same resolution (lower is
+    better). A view that sees mostly the inside of the surface (a mask from behind) scores
+    ``inf``: ``outward`` is the mesh's :func:`outward_sign`."""
+    from facerig.method.depth import frame_candidates, render_depth, rotated_view
+
+    orient = rotation_orientation(rotation)
+    mesh_c = rotated_view(mesh, orient.rotation)
+    res = reference_image.resolution
+    best = float("inf")
+    for fr in frame_candidates(mesh_c, orient, res, max_candidates=CHEAP_FRAMINGS, probe_resolution=CHEAP_PROBE):
+        if fr.method != "face":
+            continue
+        try:
+            img = render_depth(mesh_c, fr, orient)
+        except InputError:
+            continue
+        if outward is not None:
+            nz = mesh_c.triangle_normals[img.triangle[img.mask], 2] * outward
+            if np.mean(nz > 0) < 0.5:
+                return float("inf")
+        best = min(best, depth_residual(reference_image, img))
+    return best
+
+
+def refine_angle(mesh, rotation, normal, reference_image, outward, step_deg=IN_PLANE_STEP_DEG) -> tuple:
+    """The in-plane turn of ``rotation`` (about ``normal``) with the lowest cheap score, by a
+    golden-section search over one step either side; returns ``(rotation, score)``."""
+    x = rotation[0]
+    f0 = rotation[2]
+    side = np.cross(x, f0)
+
+    def turned(deg):
+        t = np.radians(deg)
+        return frame_from(x, np.cos(t) * f0 + np.sin(t) * side)
+
+    def f(deg):
+        return cheap_score(mesh, turned(deg), reference_image, outward)
+
+    g = (np.sqrt(5.0) - 1.0) / 2.0
+    a, b = -0.5 * step_deg, 0.5 * step_deg
+    c, d = b - g * (b - a), a + g * (b - a)
+    fc, fd = f(c), f(d)
+    while b - a > ANGLE_TOLERANCE_DEG:
+        if fc <= fd:
+            b, d, fd = d, c, fc
+            c = b - g * (b - a)
+            fc = f(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + g * (b - a)
+            fd = f(d)
+    best = (c, fc) if fc <= fd else (d, fd)
+    f_zero = f(0.0)
+    if f_zero <= best[1]:
+        return np.asarray(rotation), f_zero
+    return turned(best[0]), best[1]
+
+
+def similarity_rotation(a: np.ndarray, b: np.ndarray, rounds: int = 2) -> np.ndarray:
+    """The rotation ``Q`` of the similarity ``s Q a + t ≈ b`` (Kabsch-Umeyama), refitted
+    without the pairs farther than twice the median residual."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    keep = np.ones(len(a), bool)
+    q = np.eye(3)
+    for _ in range(rounds + 1):
+        ca, cb = a[keep].mean(axis=0), b[keep].mean(axis=0)
+        h = (a[keep] - ca).T @ (b[keep] - cb)
+        u, s, vt = np.linalg.svd(h)
+        d = np.sign(np.linalg.det(vt.T @ u.T)) or 1.0
+        q = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
+        scale = s.sum() / max(np.sum((a[keep] - ca) ** 2), 1e-30)
+        r = np.linalg.norm(scale * (a - ca) @ q.T + cb - b, axis=1)
+        keep = r <= 2.0 * np.median(r[keep])
+        if keep.sum() < 6:
+            break
+    return q
+
+
+def refine_rotation(rotation, pairs, reference_orientation, symmetry: SymmetryPlane | None) -> np.ndarray:
+    """A better frame from the landmark pairs of a registration: the rotation that maps the
+    target's landmarks onto the reference's (canonical) ones, with its x axis kept on the
+    symmetry plane's normal when that is within 20 degrees of it."""
+    ok = pairs.on_surface
+    if ok.sum() < 8:
+        return np.asarray(rotation)
+    b = reference_orientation.to_canonical(pairs.source_3d[ok])
+    q = similarity_rotation(pairs.target_3d[ok], b)
+    if np.linalg.det(q) < 0:
+        return np.asarray(rotation)
+    if symmetry is not None:
+        n = _snapped_normal(symmetry.normal)
+        cos = float(q[0] @ n)
+        if abs(cos) >= np.cos(np.radians(20.0)):
+            q = frame_from(n, q[2], np.sign(cos))
+    return q
+
+
+def snap_to_axes(rotation: np.ndarray) -> tuple[np.ndarray, bool]:
+    """The axis-aligned frame within :data:`SNAP_DEG` of ``rotation`` (and True), or
+    ``rotation`` itself (and False)."""
+    for _, _, frame in axis_frames():
+        if rotation_angle(rotation, frame) < SNAP_DEG:
+            return frame, True
+    return rotation, False
+
+
+def pose_confidence(margin: float | None) -> float:
+    if margin is None:
+        return 1.0
+    return float(1.0 / (1.0 + np.exp(-(margin - CONFIDENCE_MARGIN) / CONFIDENCE_SCALE)))
+
+
+def _distinct(rotations: list[np.ndarray], r: np.ndarray) -> bool:
+    return all(rotation_angle(r, q) >= DISTINCT_DEG * 0.5 for q in rotations)
+
+
+def find_pose(
+    mesh: FaceMesh,
+    reference_images: tuple,
+    score,
+    reference_orientation,
+    given=None,
+    planes: list[SymmetryPlane] | None = None,
+    default=None,
+) -> tuple[Pose, object]:
+    """Search the frontal pose of ``mesh``.
+
+    Parameters
+    ----------
+    mesh : FaceMesh
+        The face (its depth parts only), in its own coordinates.
+    reference_images : (DepthImage, DepthImage)
+        The reference's framed depth image at :data:`CHEAP_RESOLUTION` (the cheap score) and at
+        :data:`REFINE_RESOLUTION` (the in-plane refinement).
+    score : callable
+        ``score(rotations) -> list of (score, pairs)``: the registration's score of each frame
+        (higher is better, comparable across the calls) and its landmark pairs.
+    reference_orientation : Orientation
+        The reference's (to read its landmarks in the canonical frame).
+    given : (3, 3) array, optional
+        A frame given by the user: it is kept, and its confidence says whether the search
+        found a clearly better, distinct one.
+    planes : list of SymmetryPlane, optional
+        The mesh's :func:`symmetry_planes`, when already known.
+    default : (3, 3) array, optional
+        The frame the file declares (+z/+y, or -y/+z for Z up): always registered too, since
+        most assets are authored in it.
+
+    Returns
+    -------
+    pose : Pose
+    best : object
+        The landmark pairs ``score`` returned for the kept frame.
+    """
+    coarse, fine = reference_images
+    planes = planes or symmetry_planes(mesh)
+    plane = planes[0]
+    outward = outward_sign(mesh)
+    candidates = plane_frames(plane.normal)
+    if len(planes) > 1 and planes[1].residual < 1.3 * plane.residual:
+        candidates += plane_frames(planes[1].normal)
+    cheap = np.array([cheap_score(mesh, r, coarse, outward) for r in candidates])
+    shortlist: list[np.ndarray] = []
+    for k in np.argsort(cheap, kind="stable"):
+        if np.isfinite(cheap[k]) and _distinct(shortlist, candidates[k]):
+            shortlist.append(candidates[k])
+        if len(shortlist) == SHORTLIST:
+            break
+    shortlist = [refine_angle(mesh, r, r[0], fine, outward)[0] for r in shortlist]
+    if default is not None and given is None:
+        default = np.asarray(default, dtype=np.float64)
+        shortlist = [default] + [r for r in shortlist if rotation_angle(r, default) >= DISTINCT_DEG * 0.5]
+    if given is not None:
+        given = np.asarray(given, dtype=np.float64)
+        shortlist = [given] + [r for r in shortlist if rotation_angle(r, given) >= DISTINCT_DEG * 0.5]
+    if not shortlist:
+        raise InputError("no face found: no view of the mesh shows a face front", mesh.source)
+    scored = score(shortlist)
+    values = [s for s, _ in scored]
+    if default is not None and given is None:
+        values[0] += DEFAULT_PRIOR  # the declared frame, first in the shortlist
+        scored[0] = (values[0], scored[0][1])
+    k = 0 if given is not None else int(np.argmax(values))
+    rotation, (best_score, best_pairs) = shortlist[k], scored[k]
+    method = "given"
+    if given is None:
+        method = "auto"
+        for _ in range(REFINE_ROUNDS):
+            refined = refine_rotation(rotation, best_pairs, reference_orientation, plane)
+            if rotation_angle(refined, rotation) < 0.5:
+                break
+            new_score, new_pairs = score([refined])[0]
+            if new_score <= best_score + REFINE_GAIN:
+                break
+            rotation, best_score, best_pairs = refined, new_score, new_pairs
+        snapped, was_snapped = snap_to_axes(rotation)
+        if was_snapped:
+            rotation, method = snapped, "auto-axis"
+    others = [(v, r) for v, r in zip(values, shortlist) if rotation_angle(r, rotation) >= DISTINCT_DEG]
+    margin = alternative = None
+    if others:
+        v, alternative = max(others, key=lambda x: x[0])
+        margin = float(best_score - v)
+    o = rotation_orientation(rotation)
+    pose = Pose(o.rotation, o.facing, o.up, pose_confidence(margin), method, plane, margin, alternative)
+    log.debug("pose %s/%s (%s), margin %s, symmetry residual %.4f", o.facing, o.up, method, margin, plane.residual)
+    return pose, best_pairs

@@ -1,0 +1,70 @@
+"""Every rig carries a confidence; below a threshold it is refused, above a second one it warns."""
+
+import numpy as np
+import pytest
+
+from devkit.procedural import procedural_head, procedural_reference
+from facerig import rig_face
+from facerig.confidence import Confidence, RigRefused, _loo_residuals, check_confidence, twin
+from facerig.errors import InputError
+from facerig.method.register import warp_2d
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return procedural_reference(None, "human", subdivisions=5)
+
+
+@pytest.fixture(scope="module")
+def head():
+    return procedural_head(7, "human", subdivisions=5)
+
+
+def test_check_confidence_refuses_warns_or_passes():
+    fp = {"nose_tip": 0.9, "chin": 0.2, "jaw_r": 0.4, "jaw_l": 0.5}
+    with pytest.raises(RigRefused, match="could not be registered.*upside down"):
+        check_confidence(Confidence(0.1, fp), 0.3, 0.6, ("upside down",), "head.obj")
+    (warning,) = check_confidence(Confidence(0.45, fp), 0.3, 0.6)
+    assert "low confidence 0.45" in warning and "chin 0.20" in warning
+    assert check_confidence(Confidence(0.8, fp), 0.3, 0.6) == ()
+    assert check_confidence(None) == ()
+    assert check_confidence(Confidence(0.1, fp), 0.0, 0.0) == ()
+
+
+def test_twins_pair_left_and_right():
+    assert twin("eye_outer_r") == "eye_outer_l" and twin("jaw_l") == "jaw_r" and twin("chin") is None
+
+
+def test_leave_one_out_residuals_match_refitting():
+    rng = np.random.default_rng(0)
+    s = rng.random((25, 2))
+    t = s + 0.02 * rng.standard_normal((25, 2))
+    loo = _loo_residuals(s, t, 1e-4)
+    keep = np.arange(25) != 3
+    refit = warp_2d(s[keep], t[keep], 1e-4)(s[3:4])[0]
+    assert abs(loo[3] - np.linalg.norm(refit - t[3])) < 1e-9
+
+
+def test_a_good_rig_is_confident_and_the_report_says_so(reference, head):
+    mesh, _ = head
+    result = rig_face(mesh, reference, resolution=256)
+    c = result.confidence
+    assert c.overall >= 0.55 and set(c.feature_points) == set(reference.feature_points)
+    assert all(0.0 <= v <= 1.0 for v in c.feature_points.values())
+    report = result.report()["confidence"]
+    assert report["overall"] == c.overall and report["feature_points"]["nose_tip"] == c.feature_points["nose_tip"]
+
+
+@pytest.mark.parametrize("axes", [dict(facing="-z", up="+y"), dict(facing="+z", up="-y")])
+def test_a_back_of_the_head_or_upside_down_rig_never_passes_silently(reference, head, axes):
+    mesh, _ = head
+    # refused (exit 2 on the command line): by the confidence, or earlier when not even the
+    # registration holds
+    with pytest.raises(InputError, match="could not be registered"):
+        rig_face(mesh, reference, resolution=256, **axes)
+    try:
+        kept = rig_face(mesh, reference, resolution=256, min_confidence=0.0, **axes)
+    except InputError as exc:
+        assert "could not be registered" in str(exc)
+    else:
+        assert kept.confidence.overall < 0.3 and any("confidence" in w for w in kept.warnings)

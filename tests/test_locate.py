@@ -1,0 +1,74 @@
+"""The head is found on a whole character and in a scene; the rest keeps the root joint."""
+
+import numpy as np
+import pytest
+
+from devkit.clients import shared_file
+from devkit.corpus import LabelledFace, in_scene, on_body
+from devkit.procedural import procedural_head, procedural_reference
+from facerig import rig_face
+from facerig.conventions import FP_NAMES
+from facerig.method.load import load_mesh
+from facerig.method.locate import locate_head, neck_row
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return procedural_reference(None, "human", subdivisions=5)
+
+
+@pytest.fixture(scope="module")
+def head():
+    mesh, truth = procedural_head(2, "human", subdivisions=5)
+    return LabelledFace("procedural_human", "head", mesh, truth)
+
+
+def test_neck_is_the_narrow_row_between_skull_and_shoulders():
+    skull = [6, 12, 16, 18, 19, 19, 18, 16, 13]
+    assert neck_row(np.array(skull + [11, 10, 11, 20, 34, 40, 40], float)) == 10
+    # a muscular neck as wide as the skull still has shoulders right under it
+    assert neck_row(np.array([8, 14, 18, 20, 20, 20, 20, 21, 26, 35, 40, 42], float)) is not None
+    # a head alone (no shoulders), or legs (the run through the axis breaks)
+    assert neck_row(np.array(skull + [10, 8, 6], float)) is None
+    assert neck_row(np.array([0, 0, 9, 9, 9, 9, 9, 9], float)) is None
+
+
+def test_a_head_alone_is_rigged_whole(head):
+    region = locate_head(head.mesh)
+    assert region.method == "whole" and region.is_whole
+
+
+def test_the_head_on_a_body_is_found_and_rigged_the_rest_keeps_the_root(reference, head):
+    body = on_body(head)
+    region = locate_head(body.mesh)
+    assert region.method == "silhouette"
+    n_head = head.mesh.n_triangles
+    found = region.triangles
+    assert found[:n_head].mean() > 0.9  # the head's own triangles (they come first)
+    assert found[n_head:].mean() < 0.15  # hardly any of the body (the top of the neck)
+    result = rig_face(body.mesh, reference, resolution=256, min_confidence=0.0)
+    lo, hi = head.mesh.bounds
+    neck = hi[1] - 1.5 * (hi[1] - lo[1])
+    # every feature point on the head (or the top of its neck), none on the body
+    assert all(neck < result.feature_points[n][1] < hi[1] + 1e-6 for n in FP_NAMES)
+    weights = result.weights.tocsr()
+    feet = np.argsort(body.mesh.vertices[:, 1])[:50]
+    assert np.allclose(weights[feet].toarray()[:, 0], 1.0)
+    assert result.report()["head"]["method"] == "silhouette"
+
+
+def test_a_part_named_head_in_a_scene_is_the_head(head):
+    scene = in_scene(head)
+    region = locate_head(scene.mesh)
+    assert region.method == "name"
+    assert region.triangles[: head.mesh.n_triangles].all() and region.triangles[head.mesh.n_triangles :].mean() < 0.15
+
+
+def test_the_heads_of_the_shared_whole_characters_are_found_above_their_necks():
+    for name, head_bottom in (("ogre_body", 24.0), ("homer_body", 0.7)):
+        mesh = load_mesh(shared_file("data", "faces", f"{name}.obj"))
+        region = locate_head(mesh)
+        assert region.method == "silhouette"
+        centroids = mesh.vertices[mesh.triangles[region.triangles]].mean(axis=1)
+        assert np.percentile(centroids[:, 1], 5) > head_bottom  # nothing of the chest
+        assert region.up[1] > 0.95

@@ -1,0 +1,101 @@
+"""The pose is found from the geometry: any rotation, refined continuously, reported."""
+
+import numpy as np
+import pytest
+
+from devkit.corpus import random_rotation
+from devkit.procedural import procedural_head, procedural_reference
+from facerig import rig_face
+from facerig.conventions import FP_NAMES
+from facerig.errors import InputError
+from facerig.mesh import FaceMesh
+from facerig.method.orient import frame_rotation, rotation_angle, rotation_orientation
+from facerig.method.pose import IN_PLANE_STEP_DEG, plane_frames, similarity_rotation, snap_to_axes, symmetry_plane
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return procedural_reference(None, "human", subdivisions=5)
+
+
+@pytest.fixture(scope="module")
+def head():
+    return procedural_head(4, "human", subdivisions=5)
+
+
+def _turned(mesh: FaceMesh, truth: dict, r: np.ndarray, t):
+    moved = FaceMesh(mesh.vertices @ r.T + t, mesh.triangles, mesh.part_of_triangle, mesh.part_names)
+    return moved, {k: np.asarray(v) @ r.T + t for k, v in truth.items()}
+
+
+def _mean_error(result, truth, diagonal):
+    return float(np.mean([np.linalg.norm(result.feature_points[n] - truth[n]) for n in FP_NAMES]) / diagonal)
+
+
+def test_symmetry_plane_of_a_turned_head_is_its_left_right_axis(head):
+    mesh, _ = head
+    r = random_rotation(np.random.default_rng(3))
+    turned, _ = _turned(mesh, {}, r, [5.0, -2.0, 1.0])
+    plane = symmetry_plane(turned)
+    assert np.degrees(np.arccos(min(1.0, abs(float(plane.normal @ r[:, 0]))))) < 2.0
+    assert plane.residual < 0.01
+
+
+def test_candidate_frames_are_rotations_about_the_plane_normal_and_include_the_file_axes():
+    frames = plane_frames(np.array([1.0, 0.0, 0.0]))
+    assert len(frames) == 2 * round(360 / IN_PLANE_STEP_DEG)
+    for f in frames:
+        assert np.allclose(f @ f.T, np.eye(3), atol=1e-9) and np.linalg.det(f) > 0
+        assert abs(abs(f[0, 0]) - 1.0) < 1e-9
+    assert min(rotation_angle(f, np.eye(3)) for f in frames) < 1e-6
+    assert min(rotation_angle(f, frame_rotation("-y", "+z")) for f in frames) < 1e-6
+
+
+def test_similarity_rotation_recovers_a_rotation_despite_outliers():
+    rng = np.random.default_rng(0)
+    a = rng.standard_normal((40, 3))
+    r = random_rotation(rng)
+    b = 2.5 * a @ r.T + [1.0, 2.0, 3.0]
+    b[:4] += rng.standard_normal((4, 3)) * 3.0
+    assert rotation_angle(similarity_rotation(a, b), r) < 0.5
+
+
+def test_frames_near_an_axis_frame_snap_to_it_and_others_stay():
+    near = frame_rotation("-y", "+z") @ random_rotation(np.random.default_rng(1)).T
+    assert not snap_to_axes(near)[1] or rotation_angle(near, frame_rotation("-y", "+z")) < 8
+    tilt = np.array([[1, 0, 0], [0, np.cos(0.05), -np.sin(0.05)], [0, np.sin(0.05), np.cos(0.05)]])
+    frame, snapped = snap_to_axes(tilt)
+    assert snapped and np.allclose(frame, np.eye(3))
+    tilt = np.array([[1, 0, 0], [0, np.cos(0.4), -np.sin(0.4)], [0, np.sin(0.4), np.cos(0.4)]])
+    assert not snap_to_axes(tilt)[1]
+
+
+def test_rotation_orientation_names_the_nearest_axes_and_refuses_non_rotations():
+    o = rotation_orientation(frame_rotation("-y", "+z"))
+    assert (o.facing, o.up) == ("-y", "+z")
+    with pytest.raises(InputError):
+        rotation_orientation(np.diag([1.0, 1.0, -1.0]))
+
+
+def test_a_randomly_turned_head_is_rigged_in_its_own_coordinates(reference, head):
+    mesh, truth = head
+    frontal = rig_face(mesh, reference, resolution=256)
+    r = random_rotation(np.random.default_rng(13))
+    turned, truth_t = _turned(mesh, truth, r, [40.0, -7.0, 3.0])
+    result = rig_face(turned, reference, resolution=256)
+    assert result.pose.method == "auto"
+    assert rotation_angle(result.rotation, r.T) < 8.0
+    assert _mean_error(result, truth_t, turned.diagonal) < _mean_error(frontal, truth, mesh.diagonal) + 0.01
+    report = result.report()
+    assert report["pose"]["method"] == "auto" and len(report["pose"]["rotation"]) == 3
+    assert np.allclose(np.array(report["pose"]["rotation"]), result.rotation)
+
+
+def test_a_z_up_head_is_found_exactly_and_named_by_its_axes(reference, head):
+    mesh, truth = head
+    r = frame_rotation("-y", "+z").T  # the frontal head as a Z-up file has it
+    turned, truth_t = _turned(mesh, truth, r, [0.0, 0.0, 0.0])
+    result = rig_face(turned, reference, resolution=256)
+    assert result.pose.method == "auto-axis" and (result.facing, result.up) == ("-y", "+z")
+    assert np.allclose(result.rotation, frame_rotation("-y", "+z"))
+    assert _mean_error(result, truth_t, turned.diagonal) < 0.02
