@@ -64,7 +64,6 @@ def choose(target, references: dict):
 
 def rig_one(face, reference, variant: str, resolution: int) -> dict:
     from facerig import rig_face
-    from facerig.method.orient import rotation_angle
 
     kw = {"resolution": resolution}
     known = _options()
@@ -91,6 +90,8 @@ def rig_one(face, reference, variant: str, resolution: int) -> dict:
     )
     conf = getattr(result, "confidence", None)
     if conf is not None:
+        from facerig.method.orient import rotation_angle
+
         row.update(
             confidence=conf.overall,
             pose_confidence=conf.pose,
@@ -180,11 +181,11 @@ def _spearman(a, b) -> float:
 
 def calibration_table(rows: list[dict]) -> dict:
     """How well the confidence predicts the error, and what the thresholds pass and refuse."""
-    from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
-
     ok = [r for r in rows if "error" not in r and "confidence" in r]
     if not ok:
         return {}
+    from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
+
     conf = np.array([r["confidence"] for r in ok])
     err = np.array([r["mean_pct"] for r in ok])
     fp_conf = np.array([r["fp_confidence"][n] for r in ok for n in FP_NAMES])

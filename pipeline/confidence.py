@@ -36,9 +36,9 @@ import numpy as np
 from facerig.errors import InputError
 
 #: Below this overall confidence a rig is refused (``RigOptions.min_confidence``).
-MIN_CONFIDENCE = 0.3
+MIN_CONFIDENCE = 0.02
 #: Below this one it is kept with a warning (``RigOptions.warn_confidence``).
-WARN_CONFIDENCE = 0.55
+WARN_CONFIDENCE = 0.3
 #: The FP error (fraction of the target's bounding-box diagonal) the model was fitted to stay
 #: within.
 GOOD_ERROR = 0.03

@@ -142,7 +142,11 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
             orient = rotation_orientation(r)
             mesh_c = rotated_view(mesh, orient.rotation)
             best = (-np.inf, None)
-            for fr in frame_candidates(mesh_c, orient, HYPOTHESIS_RESOLUTION, POSE_FRAMINGS):
+            try:
+                framings = frame_candidates(mesh_c, orient, HYPOTHESIS_RESOLUTION, POSE_FRAMINGS)
+            except InputError:  # this view sees (almost) nothing
+                framings = []
+            for fr in framings:
                 if fr.method != "face":
                     continue
                 try:

@@ -395,7 +395,21 @@ def test_an_up_axis_the_formats_cannot_write_is_bad_input_and_writes_nothing(tmp
     for suffix in (".glb", ".usda"):
         out = tmp_path / f"rig{suffix}"
         proc = run(
-            "rig", target, "--reference", "human", "--facing", "+z", "--up", "+x", "--out", out, "--resolution", 160
+            "rig",
+            target,
+            "--reference",
+            "human",
+            "--facing",
+            "+z",
+            "--up",
+            "+x",
+            "--out",
+            out,
+            "--resolution",
+            160,
+            "--min-confidence",
+            0,
+            "-q",
         )
         assert proc.returncode == 2, proc.stderr
         assert "up axis is +x" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1

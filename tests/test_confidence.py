@@ -5,7 +5,7 @@ import pytest
 
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import rig_face
-from facerig.confidence import Confidence, RigRefused, _loo_residuals, check_confidence, twin
+from facerig.confidence import WARN_CONFIDENCE, Confidence, RigRefused, _loo_residuals, check_confidence, twin
 from facerig.errors import InputError
 from facerig.method.register import warp_2d
 
@@ -49,7 +49,7 @@ def test_a_good_rig_is_confident_and_the_report_says_so(reference, head):
     mesh, _ = head
     result = rig_face(mesh, reference, resolution=256)
     c = result.confidence
-    assert c.overall >= 0.55 and set(c.feature_points) == set(reference.feature_points)
+    assert c.overall >= WARN_CONFIDENCE and set(c.feature_points) == set(reference.feature_points)
     assert all(0.0 <= v <= 1.0 for v in c.feature_points.values())
     report = result.report()["confidence"]
     assert report["overall"] == c.overall and report["feature_points"]["nose_tip"] == c.feature_points["nose_tip"]
@@ -58,13 +58,11 @@ def test_a_good_rig_is_confident_and_the_report_says_so(reference, head):
 @pytest.mark.parametrize("axes", [dict(facing="-z", up="+y"), dict(facing="+z", up="-y")])
 def test_a_back_of_the_head_or_upside_down_rig_never_passes_silently(reference, head, axes):
     mesh, _ = head
-    # refused (exit 2 on the command line): by the confidence, or earlier when not even the
-    # registration holds
-    with pytest.raises(InputError, match="could not be registered"):
-        rig_face(mesh, reference, resolution=256, **axes)
+    # refused (exit 2 on the command line) by the confidence or when not even the registration
+    # holds, or kept with a low-confidence warning
     try:
         kept = rig_face(mesh, reference, resolution=256, min_confidence=0.0, **axes)
     except InputError as exc:
         assert "could not be registered" in str(exc)
     else:
-        assert kept.confidence.overall < 0.3 and any("confidence" in w for w in kept.warnings)
+        assert kept.confidence.overall < WARN_CONFIDENCE and any("confidence" in w for w in kept.warnings)

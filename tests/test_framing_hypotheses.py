@@ -73,7 +73,8 @@ def test_ogre_head_is_rigged_on_its_face_not_around_its_lips(reference):
     from facerig.method.load import load_mesh
 
     ref, _ = resolve_reference(reference)
-    fp = rig_face(load_mesh(path), ref, resolution=256).feature_points
+    # the ogre's rig is kept whatever its confidence: this test is about where the face is framed
+    fp = rig_face(load_mesh(path), ref, resolution=256, min_confidence=0.0).feature_points
     assert abs(fp["nose_tip"][1] - 28.2) < 0.4
     assert min(fp[n][1] for n in ("eye_inner_r", "eye_inner_l", "eye_outer_r", "eye_outer_l")) > 28.6
     assert max(fp[n][1] for n in ("mouth_corner_r", "mouth_corner_l", "lip_upper")) < 28.0

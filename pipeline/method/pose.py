@@ -49,10 +49,10 @@ CHEAP_PROBE = 56
 #: Nose-tip hypotheses of the cheap score (a cartoon's eyes or lips can protrude more than its
 #: nose).
 CHEAP_FRAMINGS = 2
-#: The file's declared frame is kept unless a distinct frame scores this much better (about
-#: three feature points more): assets are mostly authored in it, and between faces far apart
+#: The file's declared frame (or the axes given) is kept unless a distinct frame scores this much better (ten
+#: feature points more): assets are mostly authored in it, and between faces far apart
 #: (a cartoon target, a human reference) the registration's scores are noisy.
-DEFAULT_PRIOR = 0.15
+DEFAULT_PRIOR = 0.5
 #: Candidates registered after the cheap score (and the file's own default frame, always).
 SHORTLIST = 3
 #: The in-plane angle of each shortlisted candidate is refined on the cheap score to within
@@ -284,7 +284,11 @@ def cheap_score(mesh: FaceMesh, rotation: np.ndarray, reference_image, outward: 
     mesh_c = rotated_view(mesh, orient.rotation)
     res = reference_image.resolution
     best = float("inf")
-    for fr in frame_candidates(mesh_c, orient, res, max_candidates=CHEAP_FRAMINGS, probe_resolution=CHEAP_PROBE):
+    try:
+        framings = frame_candidates(mesh_c, orient, res, max_candidates=CHEAP_FRAMINGS, probe_resolution=CHEAP_PROBE)
+    except InputError:  # a view that sees (almost) nothing: a sheet edge-on
+        return best
+    for fr in framings:
         if fr.method != "face":
             continue
         try:
@@ -451,18 +455,20 @@ def find_pose(
         given = np.asarray(given, dtype=np.float64)
         shortlist = [given] + [r for r in shortlist if rotation_angle(r, given) >= DISTINCT_DEG * 0.5]
     if not shortlist:
-        raise InputError("no face found: no view of the mesh shows a face front", mesh.source)
+        raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
     scored = score(shortlist)
     values = [s for s, _ in scored]
-    if default is not None and given is None:
-        values[0] += DEFAULT_PRIOR  # the declared frame, first in the shortlist
+    if not np.isfinite(values).any():
+        raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
+    if (default is not None or given is not None) and shortlist:
+        values[0] += DEFAULT_PRIOR  # the declared or the given frame, first in the shortlist
         scored[0] = (values[0], scored[0][1])
     k = 0 if given is not None else int(np.argmax(values))
     rotation, (best_score, best_pairs) = shortlist[k], scored[k]
     method = "given"
     if given is None:
         method = "auto"
-        for _ in range(REFINE_ROUNDS):
+        for _ in range(REFINE_ROUNDS if best_pairs is not None else 0):
             refined = refine_rotation(rotation, best_pairs, reference_orientation, plane)
             if rotation_angle(refined, rotation) < 0.5:
                 break

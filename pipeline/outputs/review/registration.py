@@ -36,11 +36,11 @@ def _steps(labels):
 
 def target_framing(mesh_c, report: dict, resolution: int):
     """The framing the registration used for the target, from the report's chosen hypothesis."""
-    from facerig.method.depth import Framing, _bbox_framing
+    from facerig.method.depth import Framing, bbox_framing
 
     framing = report.get("quality", {}).get("framing", {})
     if framing.get("target") == "bbox" or report.get("options", {}).get("framing") == "bbox":
-        return _bbox_framing(mesh_c, resolution)
+        return bbox_framing(mesh_c, resolution)
     chosen = [h for h in framing.get("target_hypotheses") or [] if h.get("chosen")]
     if not chosen:
         return None
