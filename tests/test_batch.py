@@ -89,7 +89,9 @@ def test_the_output_mirrors_the_sources_and_the_summary_lists_every_asset(src, f
     for entry, source in zip(summary["assets"], SOURCES):
         stem = source.rsplit(".", 1)[0]
         assert entry["source"] == source and entry["root"] == str(src) and entry["status"] == "ok"
-        assert entry["error"] is None and entry["confidence"] is None  # the rig gives no confidence yet
+        assert entry["error"] is None
+        assert entry["confidence"] == json.loads((dst / entry["report"]).read_text())["confidence"]["overall"]
+        assert 0 < entry["confidence"] <= 1
         assert entry["outputs"] == [f"{stem}.glb", f"{stem}.usdc"] and entry["report"] == f"{stem}.report.json"
         report = json.loads((dst / entry["report"]).read_text())
         assert schema_errors(report, "rig-report") == []

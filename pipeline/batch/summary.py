@@ -13,7 +13,7 @@ may be added):
 ``reference``
     The name of the reference the rig came from (null when it failed).
 ``confidence``
-    The rig's overall confidence, when the rig report provides one; null until then.
+    The rig's overall confidence (the report's ``confidence.overall``); null when the rig failed.
 ``quality``
     The main quality signals of the rig report: ``framing`` (how the target's depth image was
     framed: ``face``, or ``bbox`` when no face front was found), ``landmarks`` and
