@@ -156,6 +156,15 @@ class RigResult:
     head: HeadRegion | None = None
 
     @property
+    def file_up(self) -> str:
+        """The up axis the rig's files are written with: the rig's own when it is ``+y`` or
+        ``+z`` (a Z-up scan becomes a Y-up glTF), else the one the input file declares (a head
+        found lying or upside down in its file is written as the file has it)."""
+        if self.up in ("+y", "+z"):
+            return self.up
+        return "+z" if str(self.mesh.up_axis).upper() == "Z" else "+y"
+
+    @property
     def rotation(self) -> np.ndarray:
         """``canonical = rotation @ p``: the pose found (or given) for the target."""
         if self.pose is not None:

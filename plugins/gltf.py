@@ -83,7 +83,7 @@ def build_gltf(
     mesh = result.mesh
     sk = Skeleton.of(result)
     mpu = resolve_meters_per_unit(result, meters_per_unit)
-    conv = conversion_matrix(result.up, mpu)
+    conv = conversion_matrix(result.file_up, mpu)
     lin = conv[:3, :3]
     rot = lin / mpu
     name = name or "face"
@@ -166,7 +166,7 @@ def build_gltf(
         buffers=[gl.Buffer(byteLength=len(b.blob))],
         animations=animations,
     )
-    doc.asset.extras = {"up_axis_source": result.up, "meters_per_unit_source": mpu, "reference": result.reference_name}
+    doc.asset.extras = {"up_axis_source": result.file_up, "meters_per_unit_source": mpu, "reference": result.reference_name}
     return doc, bytes(b.blob)
 
 

@@ -85,9 +85,9 @@ def build_stage(
     tokens = [joint_tokens(sk)[j] for j in order]
 
     stage = Usd.Stage.CreateInMemory()
-    up = {"+y": UsdGeom.Tokens.y, "+z": UsdGeom.Tokens.z}.get(result.up)
+    up = {"+y": UsdGeom.Tokens.y, "+z": UsdGeom.Tokens.z}.get(result.file_up)
     if up is None:
-        raise InputError(f"USD stages are Y-up or Z-up; this rig's up axis is {result.up}")
+        raise InputError(f"USD stages are Y-up or Z-up; this rig's up axis is {result.file_up}")
     UsdGeom.SetStageUpAxis(stage, up)
     UsdGeom.SetStageMetersPerUnit(stage, resolve_meters_per_unit(result, meters_per_unit))
     stage.GetRootLayer().customLayerData = {

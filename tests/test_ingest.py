@@ -157,7 +157,7 @@ def test_the_hash_covers_every_file_an_obj_refers_to(tmp_path):
     assert asset_record(head, "auto", {}, ("glb", "usdc"))["hash"] != added  # formats count
     assert asset_record(head, "human", {}, ("glb",))["hash"] != added  # so does the reference
     assert asset_record(head, "auto", {"resolution": 256}, ("glb",))["hash"] != added  # and the options
-    assert asset_record(head, "auto", {"facing": None, "resolution": 512}, ("glb",))["hash"] == added  # defaults
+    assert asset_record(head, "auto", {"facing": "auto", "resolution": 512}, ("glb",))["hash"] == added  # defaults
 
 
 def test_the_hash_covers_gltf_buffers_and_images_ply_textures_and_usd_layers(tmp_path):

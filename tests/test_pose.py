@@ -99,3 +99,28 @@ def test_a_z_up_head_is_found_exactly_and_named_by_its_axes(reference, head):
     assert result.pose.method == "auto-axis" and (result.facing, result.up) == ("-y", "+z")
     assert np.allclose(result.rotation, frame_rotation("-y", "+z"))
     assert _mean_error(result, truth_t, turned.diagonal) < 0.02
+
+
+def test_a_head_upside_down_in_its_file_is_written_as_the_file_has_it(reference, head, tmp_path):
+    import pygltflib
+    from pxr import Usd, UsdGeom
+
+    from facerig.io.gltf import GltfAsset
+    from facerig.outputs.export import export_rig
+
+    mesh, _ = head
+    turned, _ = _turned(mesh, {}, np.diag([-1.0, -1.0, 1.0]), [0.0, 0.0, 0.0])  # facing +z, up -y
+    result = rig_face(turned, reference, resolution=128, min_confidence=0)
+    assert result.up not in ("+y", "+z") and result.file_up == "+y"
+    glb, usd = tmp_path / "head.glb", tmp_path / "head.usda"
+    export_rig(result, glb)
+    export_rig(result, usd)
+    doc = pygltflib.GLTF2().load(str(glb))
+    mpu = doc.asset.extras["meters_per_unit_source"]
+    node = next(n for n in doc.nodes if n.skin is not None)
+    points = GltfAsset(doc, tmp_path).accessor(doc.meshes[node.mesh].primitives[0].attributes.POSITION)
+    assert np.allclose(points / mpu, turned.vertices, atol=1e-4 * turned.diagonal)
+    stage = Usd.Stage.Open(str(usd))
+    assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.y
+    mesh_prim = next(p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh))
+    assert np.allclose(np.array(UsdGeom.Mesh(mesh_prim).GetPointsAttr().Get()), turned.vertices, atol=1e-4 * turned.diagonal)

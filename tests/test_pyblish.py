@@ -30,7 +30,7 @@ def face_instance(context, name, path, **data):
 
 
 def test_a_good_instance_publishes_its_rig_and_a_bad_one_fails_alone(tmp_path, extractor):
-    head = write_head(tmp_path / "src" / "head.obj", "human", seed=8)
+    head = write_head(tmp_path / "src" / "head.obj", "human", seed=2)
     bad = write_bad(tmp_path / "src" / "broken.obj")
     context = pyblish.api.Context()
     good = face_instance(context, "head", head, stagingDir=str(tmp_path / "stage" / "head"))

@@ -76,7 +76,7 @@ def result_glb(result, *, max_influences=None, animation=None) -> RigFile:
 
     glb = _export_glb(result, max_influences=max_influences, animation=animation)
     mpu = resolve_meters_per_unit(result)
-    return RigFile(glb, result.mesh.source or "face", result.mesh, result.up, mpu)
+    return RigFile(glb, result.mesh.source or "face", result.mesh, result.file_up, mpu)
 
 
 def read_rig_file(path) -> RigFile:
