@@ -166,7 +166,11 @@ def build_gltf(
         buffers=[gl.Buffer(byteLength=len(b.blob))],
         animations=animations,
     )
-    doc.asset.extras = {"up_axis_source": result.file_up, "meters_per_unit_source": mpu, "reference": result.reference_name}
+    doc.asset.extras = {
+        "up_axis_source": result.file_up,
+        "meters_per_unit_source": mpu,
+        "reference": result.reference_name,
+    }
     return doc, bytes(b.blob)
 
 

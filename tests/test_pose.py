@@ -123,4 +123,6 @@ def test_a_head_upside_down_in_its_file_is_written_as_the_file_has_it(reference,
     stage = Usd.Stage.Open(str(usd))
     assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.y
     mesh_prim = next(p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh))
-    assert np.allclose(np.array(UsdGeom.Mesh(mesh_prim).GetPointsAttr().Get()), turned.vertices, atol=1e-4 * turned.diagonal)
+    assert np.allclose(
+        np.array(UsdGeom.Mesh(mesh_prim).GetPointsAttr().Get()), turned.vertices, atol=1e-4 * turned.diagonal
+    )
