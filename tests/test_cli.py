@@ -388,29 +388,19 @@ def test_the_library_logs_and_never_prints():
     assert r.returncode == 0 and r.stderr == ""
 
 
-def test_an_up_axis_the_formats_cannot_write_is_bad_input_and_writes_nothing(tmp_path):
+def test_an_up_axis_no_format_declares_leaves_the_file_coordinates_as_they_are(tmp_path):
+    """glTF is +Y up and USD Y- or Z-up: a head whose up is +x in its file is written in the
+    file's own coordinates (a Y-up file, as an OBJ/PLY is read), not refused, not turned."""
+    from pxr import Usd, UsdGeom
+
     mesh, _ = procedural_head(3, "human", subdivisions=4)
     target = tmp_path / "head.ply"
     trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(target)
-    for suffix in (".glb", ".usda"):
-        out = tmp_path / f"rig{suffix}"
-        proc = run(
-            "rig",
-            target,
-            "--reference",
-            "human",
-            "--facing",
-            "+z",
-            "--up",
-            "+x",
-            "--out",
-            out,
-            "--resolution",
-            160,
-            "--min-confidence",
-            0,
-            "-q",
-        )
-        assert proc.returncode == 2, proc.stderr
-        assert "up axis is +x" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
-        assert not out.exists()
+    glb, usd = tmp_path / "rig.glb", tmp_path / "rig.usda"
+    args = ["--facing", "+z", "--up", "+x", "--resolution", 160, "--min-confidence", 0, "-q"]
+    proc = run("rig", target, "--reference", "human", "--out", glb, "--out", usd, *args)
+    assert proc.returncode == 0, proc.stderr
+    scale = float(np.ptp(mesh.vertices[:, 1])) / float(np.ptp(trimesh.load(glb, force="mesh").vertices[:, 1]))
+    assert np.allclose(trimesh.load(glb, force="mesh").vertices * scale, mesh.vertices, atol=1e-4 * mesh.diagonal)
+    stage = Usd.Stage.Open(str(usd))
+    assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.y

@@ -77,10 +77,16 @@ def test_facing_axis_option():
     # the same head modelled Z-up, looking along -y (the usual DCC front view)
     rot = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])  # canonical -> mesh coordinates
     turned = mesh.with_vertices(mesh.vertices @ rot.T)
-    a = frontal_depth(mesh, resolution=96)
-    b = frontal_depth(turned, resolution=96, facing="-y", up="+z")
+    a = frontal_depth(mesh, resolution=96, framing="bbox")
+    b = frontal_depth(turned, resolution=96, facing="-y", up="+z", framing="bbox")
     assert np.allclose(a.depth, b.depth, atol=1e-9)
     assert b.orientation.facing == "-y"
+    # framed by the face: the same window to within a pixel (the head is exactly symmetric, so
+    # which of two equal nose pixels is found first may differ by rounding)
+    fa = frontal_depth(mesh, resolution=96).framing
+    fb = frontal_depth(turned, resolution=96, facing="-y", up="+z").framing
+    assert np.allclose(fa.center, fb.center, atol=2 * fa.pixel_size) and fa.half_size == pytest.approx(fb.half_size)
+    a = frontal_depth(mesh, resolution=96)
     # without the option the same file is seen from the top of the head: a different image
     c = frontal_depth(turned, resolution=96)
     assert not np.allclose(a.depth, c.depth, atol=1e-3)
