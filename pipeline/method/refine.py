@@ -1,0 +1,411 @@
+"""Step 6b — refine: dense non-rigid registration of the reference onto the target.
+
+The 3D RBF of step 6 is learnt from a hundred landmark pairs or so; between them the warped
+reference surface can lie a few per cent of the face off the target, most on the jaw line and
+the brows (steep sides, crop edges). This step moves every vertex of the RBF-warped reference
+onto the target surface by non-rigid ICP (after Amberg et al. 2007, "Optimal step nonrigid ICP
+algorithms for surface registration"):
+
+- the unknowns are the displacements of the nodes of a deformation graph of the reference (one
+  node per cell of a grid of 2 % of its diagonal; each vertex moves with its four nearest
+  nodes, :func:`deformation_graph`): the solve is bounded whatever the meshes, and the target
+  only answers closest-vertex queries;
+- energy ``alpha ||L U||^2 + sum_i ||x_i - t_i||^2 + beta sum_l ||b_l x - p_l||^2``, with
+  ``x = X0 + P U`` the vertices (``X0`` the RBF-warped reference, ``P`` the graph's
+  interpolation): ``L`` is the graph Laplacian of the nodes (the stiffness), ``t_i`` the
+  projection of ``x_i`` on the tangent plane of its closest target vertex (point-to-plane),
+  ``b_l x`` the reference side of a landmark pair (barycentric) and ``p_l`` its target side;
+- a stiffness schedule: ``alpha`` decreases level by level (stiff, nearly affine moves first,
+  then local ones); at each level the matrix ``alpha L^T L + P^T D P + beta (BP)^T BP`` is factorised once
+  and reused for every iteration of the level: the correspondences only change the right-hand
+  side;
+- a robust kernel: a correspondence counts with a Geman-McClure weight of its distance, and not
+  at all when the target vertex is on the target's boundary (a crop edge), the normals disagree
+  or it is farther than a cut-off; such a vertex is pulled to where it is (its target is
+  blended towards its own position), so it follows its neighbours instead of the crop.
+
+The refined surface then carries the reference's feature points (their barycentric positions on
+the reference) onto the target, and gives every target vertex its point on the reference for
+the weights (:func:`refined_hits`, with distance and normal thresholds) and the inpainting of
+the vertices that found none (:func:`inpaint_weights`, after Abdrashitov et al. 2023, "Robust
+Skin Weights Transfer via Weight Inpainting"), per connected part of the target.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+from scipy.sparse.linalg import splu
+from scipy.spatial import cKDTree
+
+from facerig.mesh import FaceMesh
+from facerig.method.transfer import SurfaceHits, closest_points
+
+
+@dataclass(frozen=True)
+class RefineOptions:
+    """The refinement's schedule and thresholds (distances in units of the target's diagonal).
+
+    Attributes
+    ----------
+    stiffness : tuple of float
+        ``alpha`` of each level, stiff to soft.
+    landmark_weight : tuple of float
+        ``beta`` of each level (per landmark, relative to one vertex's data term times the
+        number of data vertices over the number of landmarks).
+    iterations : int
+        ICP iterations per level (the level's factorisation is reused for each).
+    sigma : float
+        Scale of the Geman-McClure kernel.
+    max_distance : float
+        Correspondences farther than this are dropped.
+    max_angle : float
+        Correspondences whose normals differ by more than this (degrees) are dropped.
+    node_spacing : float
+        Spacing of the deformation graph's nodes (fraction of the reference's diagonal): the
+        unknowns of the solve, so its size is bounded whatever the meshes.
+    """
+
+    stiffness: tuple[float, ...] = (1e4, 3e3, 1e3, 300.0, 100.0)
+    landmark_weight: tuple[float, ...] = (0.03, 0.015, 0.006, 0.003, 0.0015)
+    iterations: int = 4
+    sigma: float = 0.04
+    max_distance: float = 0.08
+    max_angle: float = 60.0
+    node_spacing: float = 0.02
+
+
+@dataclass(frozen=True, eq=False)
+class Refinement:
+    """The reference surface refined onto the target (target coordinates)."""
+
+    mesh: FaceMesh  # the reference's topology at its refined positions
+    start: np.ndarray  # (V, 3) the RBF-warped positions the refinement started from
+    matched: np.ndarray  # (V,) bool: vertices with a correspondence at the last iteration
+    levels: int
+    factorisations: int
+    iterations: int
+    landmarks_used: int
+    landmarks_dropped: int
+
+    def carry(self, reference: FaceMesh, points: np.ndarray) -> np.ndarray:
+        """Points of the reference surface at their place on the refined surface."""
+        hits = closest_points(reference, np.atleast_2d(points), candidates=32)
+        corners = self.mesh.vertices[reference.triangles[hits.triangles]]
+        return np.einsum("ij,ijk->ik", hits.barycentric, corners)
+
+    def displacement_at(self, reference_points_on_target: np.ndarray, k: int = 8) -> np.ndarray:
+        """How far the refinement moved the warped surface near target-space points (inverse
+        distance over the ``k`` nearest warped vertices): used for the joints."""
+        tree = cKDTree(self.start)
+        k = min(k, len(self.start))
+        d, i = tree.query(np.atleast_2d(reference_points_on_target), k=k)
+        d, i = d.reshape(len(d), k), i.reshape(len(i), k)
+        w = 1.0 / np.maximum(d, 1e-12) ** 2
+        w /= w.sum(axis=1, keepdims=True)
+        moved = self.mesh.vertices - self.start
+        return np.einsum("ij,ijk->ik", w, moved[i])
+
+
+@dataclass(frozen=True, eq=False)
+class DeformationGraph:
+    """Nodes that carry the displacement of a mesh (embedded deformation).
+
+    ``interpolation`` is the (V, N) matrix that gives every vertex's displacement from the
+    nodes' (each vertex from its four nearest nodes, weights falling to zero at the fifth);
+    ``bending`` the (N, N) matrix ``L^T L`` of the nodes' k-nearest-neighbour graph Laplacian.
+    """
+
+    nodes: np.ndarray
+    interpolation: sp.csr_matrix
+    bending: sp.csc_matrix
+
+
+_GRAPHS: weakref.WeakKeyDictionary[FaceMesh, dict] = weakref.WeakKeyDictionary()
+
+
+def deformation_graph(mesh: FaceMesh, spacing: float, neighbours: int = 8) -> DeformationGraph:
+    """The :class:`DeformationGraph` of ``mesh``: one node per occupied cell of a grid of
+    ``spacing`` times the diagonal (the vertex nearest the cell's mean). Made once per mesh,
+    spacing and neighbour count."""
+    cache = _GRAPHS.setdefault(mesh, {})
+    key = (float(spacing), int(neighbours))
+    if key not in cache:
+        cache[key] = _deformation_graph(mesh, spacing, neighbours)
+    return cache[key]
+
+
+def _deformation_graph(mesh: FaceMesh, spacing: float, neighbours: int) -> DeformationGraph:
+    v = mesh.vertices
+    cell = np.floor((v - v.min(axis=0)) / max(spacing * mesh.diagonal, 1e-12)).astype(np.int64)
+    _, inverse = np.unique(cell, axis=0, return_inverse=True)
+    inverse = inverse.ravel()
+    count = np.bincount(inverse)
+    mean = np.column_stack([np.bincount(inverse, weights=v[:, c]) for c in range(3)]) / count[:, None]
+    gap = np.linalg.norm(v - mean[inverse], axis=1)
+    order = np.lexsort((gap, inverse))
+    nodes = order[np.unique(inverse[order], return_index=True)[1]]
+    pos = v[nodes]
+    n_nodes = len(nodes)
+    tree = cKDTree(pos)
+    k = min(5, n_nodes)
+    dist, idx = tree.query(v, k=k)
+    dist, idx = dist.reshape(len(v), k), idx.reshape(len(v), k)
+    if k > 1:
+        w = np.clip(1.0 - dist[:, :-1] / np.maximum(dist[:, -1:], 1e-12), 0.0, None) ** 2
+        idx = idx[:, :-1]
+    else:
+        w = np.ones_like(dist)
+    w[w.sum(axis=1) == 0, 0] = 1.0
+    w /= w.sum(axis=1, keepdims=True)
+    rows = np.repeat(np.arange(len(v)), idx.shape[1])
+    interp = sp.csr_matrix((w.ravel(), (rows, idx.ravel())), shape=(len(v), n_nodes))
+    kk = min(neighbours + 1, n_nodes)
+    _, nb = tree.query(pos, k=kk)
+    nb = nb.reshape(n_nodes, kk)[:, 1:]
+    r = np.repeat(np.arange(n_nodes), nb.shape[1])
+    a = sp.csr_matrix((np.ones(len(r)), (r, nb.ravel())), shape=(n_nodes, n_nodes))
+    a = ((a + a.T) > 0).astype(float)
+    deg = np.asarray(a.sum(axis=1)).ravel()
+    lap = sp.identity(n_nodes) - sp.diags(np.divide(1.0, deg, out=np.zeros_like(deg), where=deg > 0)) @ a
+    return DeformationGraph(nodes, interp, (lap.T @ lap).tocsc())
+
+
+def vertex_face_incidence(n: int, triangles: np.ndarray) -> sp.csr_matrix:
+    """(n, T) matrix summing triangle values onto their corners."""
+    t = len(triangles)
+    return sp.csr_matrix((np.ones(3 * t), (triangles.ravel(), np.repeat(np.arange(t), 3))), shape=(n, t))
+
+
+def _face_normals(v: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    return np.cross(v[triangles[:, 1]] - v[triangles[:, 0]], v[triangles[:, 2]] - v[triangles[:, 0]])
+
+
+def _unit(a: np.ndarray) -> np.ndarray:
+    norm = np.linalg.norm(a, axis=1, keepdims=True)
+    return np.divide(a, norm, out=np.zeros_like(a), where=norm > 0)
+
+
+def graph_laplacian(n: int, triangles: np.ndarray) -> sp.csr_matrix:
+    """The uniform graph Laplacian ``I - D^-1 A`` of a triangle mesh (rows sum to zero;
+    isolated vertices have a zero row)."""
+    e = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
+    e = np.unique(np.sort(e, axis=1), axis=0)
+    a = sp.coo_matrix((np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n))
+    a = a.tocsr()
+    deg = np.asarray(a.sum(axis=1)).ravel()
+    inv = np.divide(1.0, deg, out=np.zeros_like(deg), where=deg > 0)
+    return (sp.diags((deg > 0).astype(float)) - sp.diags(inv) @ a).tocsr()
+
+
+def boundary_vertices(n: int, triangles: np.ndarray) -> np.ndarray:
+    """(n,) bool: vertices on an edge used by one triangle only (the mesh's open border)."""
+    e = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
+    key = e[:, 0].astype(np.int64) * n + e[:, 1]
+    uniq, counts = np.unique(key, return_counts=True)
+    once = uniq[counts == 1]
+    out = np.zeros(n, bool)
+    out[once // n] = True
+    out[once % n] = True
+    return out
+
+
+def vertex_normals(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """Area-weighted unit vertex normals."""
+    return _unit(vertex_face_incidence(len(vertices), triangles) @ _face_normals(vertices, triangles))
+
+
+def loo_residuals(source: np.ndarray, values: np.ndarray, smoothing: float = 1e-3) -> np.ndarray:
+    """(N,) leave-one-out residuals of a polyharmonic spline (kernel ``-r``, affine part) of
+    ``values`` at ``source``, all at once (Rippa's formula: coefficient over the diagonal of
+    the inverse system)."""
+    n = len(source)
+    k = -np.linalg.norm(source[:, None] - source[None], axis=2) + smoothing * np.eye(n)
+    p = np.hstack([np.ones((n, 1)), source])
+    m = np.block([[k, p], [p.T, np.zeros((4, 4))]])
+    inv = np.linalg.pinv(m)
+    coef = inv[:n, :n] @ values
+    return np.linalg.norm(coef / np.diag(inv)[:n, None], axis=1)
+
+
+def consistent_pairs(
+    source: np.ndarray, target: np.ndarray, threshold: float = 3.0, tolerance: float = 0.01, at_most: float = 0.15
+) -> np.ndarray:
+    """(N,) bool: landmark pairs that agree with the others.
+
+    Each pair's displacement is predicted by a smooth 3D spline learnt from all the other pairs
+    (leave-one-out, :func:`loo_residuals`); while the worst pair's residual is more than
+    ``threshold`` robust deviations (median absolute deviation) above the median, and more than
+    ``tolerance`` of the target's extent, that pair is dropped and the rest are judged again
+    (at most ``at_most`` of the pairs are dropped).
+    """
+    n = len(source)
+    keep = np.ones(n, bool)
+    if n < 8:
+        return keep
+    scale = np.linalg.norm(np.ptp(target, axis=0)) or 1.0
+    s, disp = source / scale, (target - source) / scale
+    for _ in range(int(at_most * n)):
+        idx = np.nonzero(keep)[0]
+        residual = loo_residuals(s[idx], disp[idx])
+        med = np.median(residual)
+        mad = np.median(np.abs(residual - med)) * 1.4826
+        worst = int(np.argmax(residual))
+        if residual[worst] <= max(med + threshold * mad, tolerance):
+            break
+        keep[idx[worst]] = False
+    return keep
+
+
+def cholesky_solver(matrix: sp.spmatrix):
+    """A solver of the symmetric positive-definite ``matrix``, factorised once (CHOLMOD when
+    scikit-sparse is installed, else SuperLU with a symmetric ordering)."""
+    try:
+        from sksparse.cholmod import cholesky
+    except ImportError:
+        lu = splu(sp.csc_matrix(matrix), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
+        return lu.solve
+    return cholesky(sp.csc_matrix(matrix))
+
+
+def refine(
+    reference: FaceMesh,
+    warped: np.ndarray,
+    target: FaceMesh,
+    landmarks_source: np.ndarray,
+    landmarks_target: np.ndarray,
+    data_vertices: np.ndarray | None = None,
+    options: RefineOptions = RefineOptions(),
+) -> Refinement:
+    """Non-rigid ICP of the warped reference onto the target.
+
+    Parameters
+    ----------
+    reference : FaceMesh
+        The reference mesh (its topology; its own positions locate the landmarks).
+    warped : (V, 3) array
+        The reference vertices sent onto the target by the RBF (target coordinates).
+    target : FaceMesh
+        The surface to fit (already restricted to the parts that should be fitted).
+    landmarks_source, landmarks_target : (N, 3) arrays
+        Landmark pairs: points on the reference surface and where they are on the target
+        (non-finite rows are ignored; inconsistent pairs are dropped, :func:`consistent_pairs`).
+    data_vertices : (V,) bool, optional
+        Reference vertices that look for the target (default all); the others only follow.
+    options : RefineOptions
+
+    Returns
+    -------
+    Refinement
+    """
+    n = reference.n_vertices
+    diag = target.diagonal
+    x0 = np.asarray(warped, dtype=np.float64) / diag
+    data = np.ones(n, bool) if data_vertices is None else np.asarray(data_vertices, bool)
+    tgt_v = target.vertices / diag
+    tgt_n = vertex_normals(target.vertices, target.triangles)
+    tgt_edge = boundary_vertices(target.n_vertices, target.triangles)
+    tree = cKDTree(tgt_v)
+
+    ok = np.isfinite(landmarks_source).all(1) & np.isfinite(landmarks_target).all(1)
+    ls, lt = landmarks_source[ok], landmarks_target[ok] / diag
+    keep = consistent_pairs(ls, lt * diag)
+    ls, lt = ls[keep], lt[keep]
+    lhits = closest_points(reference, ls, candidates=32)
+    rows = np.repeat(np.arange(len(ls)), 3)
+    b = sp.csr_matrix(
+        (lhits.barycentric.ravel(), (rows, reference.triangles[lhits.triangles].ravel())), shape=(len(ls), n)
+    )
+
+    graph = deformation_graph(reference, options.node_spacing)
+    p, ltl = graph.interpolation, graph.bending
+    bp = (b @ p).tocsr()
+    d = sp.diags(data.astype(float))
+    ptdp = (p.T @ d @ p).tocsc()
+    bptbp = (bp.T @ bp).tocsc()
+    eye = sp.identity(p.shape[1], format="csc")
+    incidence = vertex_face_incidence(n, reference.triangles)
+    eps = 1e-6
+    u = np.zeros((p.shape[1], 3))
+    x = x0.copy()
+    cos_max = np.cos(np.radians(options.max_angle))
+    lm_scale = max(data.sum(), 1) / max(len(ls), 1)
+    lm_rhs = bp.T @ (lt - b @ x0)
+    matched = np.zeros(n, bool)
+    factorisations = iterations = 0
+    for alpha, beta in zip(options.stiffness, options.landmark_weight):
+        beta = beta * lm_scale
+        solve = cholesky_solver(alpha * ltl + ptdp + beta * bptbp + eps * eye)
+        factorisations += 1
+        for _ in range(options.iterations):
+            normals = _unit(incidence @ _face_normals(x, reference.triangles))
+            dist, j = tree.query(x, k=1)
+            compatible = np.einsum("ij,ij->i", normals, tgt_n[j]) >= cos_max
+            valid = data & compatible & ~tgt_edge[j] & (dist <= options.max_distance)
+            # point-to-plane: the projection of x on the target's tangent plane at its vertex
+            off = np.einsum("ij,ij->i", x - tgt_v[j], tgt_n[j])
+            t = x - off[:, None] * tgt_n[j]
+            r = np.abs(off) + 0.25 * dist  # mostly the plane distance, a little of the point's
+            w = np.where(valid, 1.0 / (1.0 + (r / options.sigma) ** 2) ** 2, 0.0)
+            t = x + w[:, None] * (t - x)
+            rhs = p.T @ (d @ (t - x0)) + beta * lm_rhs + eps * u
+            u = solve(np.ascontiguousarray(rhs))
+            x = x0 + p @ u
+            matched = valid
+            iterations += 1
+    mesh = reference.with_vertices(x * diag)
+    return Refinement(
+        mesh=mesh,
+        start=x0 * diag,
+        matched=matched,
+        levels=len(options.stiffness),
+        factorisations=factorisations,
+        iterations=iterations,
+        landmarks_used=int(len(ls)),
+        landmarks_dropped=int((~keep).sum()),
+    )
+
+
+def refined_hits(
+    refinement: Refinement, points: np.ndarray, normals: np.ndarray | None, max_distance: float, max_angle: float
+) -> tuple[SurfaceHits, np.ndarray]:
+    """Where target-space points land on the refined reference surface, and which of them are
+    matched: closer than ``max_distance`` (target units) and, when ``normals`` are given, with
+    normals within ``max_angle`` degrees. The triangles and barycentric coordinates index the
+    reference mesh."""
+    hits = closest_points(refinement.mesh, points)
+    ok = hits.distance <= max_distance
+    if normals is not None:
+        fn = refinement.mesh.triangle_normals[hits.triangles]
+        ok &= np.einsum("ij,ij->i", fn, normals) >= np.cos(np.radians(max_angle))
+    return hits, ok
+
+
+def inpaint_weights(triangles: np.ndarray, weights: np.ndarray, known: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+    """Weights of the unknown vertices by harmonic inpainting over the mesh (Laplace equation
+    with the known vertices as boundary values), one connected part at a time; a part with no
+    known vertex keeps ``fallback``. Rows are then clipped at zero and normalised."""
+    n = len(weights)
+    out = np.array(weights, dtype=np.float64)
+    unknown = ~np.asarray(known, bool)
+    if not unknown.any():
+        return out
+    lap = graph_laplacian(n, triangles)
+    adjacency = (lap != 0).astype(np.int8)
+    _, part = connected_components(adjacency, directed=False)
+    has_known = np.bincount(part, weights=(~unknown).astype(float), minlength=part.max() + 1) > 0
+    orphan = unknown & ~has_known[part]
+    out[orphan] = fallback[orphan]
+    solve_for = unknown & ~orphan
+    if solve_for.any():
+        u = np.nonzero(solve_for)[0]
+        k = np.nonzero(~solve_for)[0]
+        solve = splu(lap[u][:, u].tocsc()).solve
+        out[u] = solve(np.ascontiguousarray(-(lap[u][:, k] @ out[k])))
+    out = np.clip(out, 0.0, None)
+    s = out.sum(axis=1, keepdims=True)
+    return np.divide(out, s, out=np.array(fallback, dtype=np.float64), where=s > 0)
