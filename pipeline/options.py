@@ -77,6 +77,10 @@ class RigOptions:
     shape_method : {"deformation", "copy"}
         Deformation transfer, or plain barycentric delta copy
         (:func:`facerig.method.shapes.transfer_shapes`).
+    refine : bool
+        Refine the RBF registration densely (non-rigid ICP of the warped reference onto the
+        target, :mod:`facerig.method.refine`) before the feature points and weights are taken
+        from it (default ``True``; ``False`` is the registration alone).
 
     Raises
     ------
@@ -104,6 +108,7 @@ class RigOptions:
     warp_smoothing: float = RegisterOptions.smoothing
     shapes: str | tuple[str, ...] = "all"
     shape_method: str = "deformation"
+    refine: bool = True
 
     def __post_init__(self):
         self._set("resolution", _whole("resolution", self.resolution, MIN_RESOLUTION))
@@ -122,6 +127,8 @@ class RigOptions:
         self._set("pin", _pins(self.pin))
         self._set("shapes", parse_shape_choice(self.shapes) if isinstance(self.shapes, str) else tuple(self.shapes))
         _check_choice("shape_method", self.shape_method, SHAPE_METHODS)
+        if not isinstance(self.refine, bool):
+            raise InputError(f"refine must be true or false (got {self.refine!r})")
 
     def _set(self, name: str, value) -> None:
         # a frozen dataclass normalises its own fields this way while it is being made
@@ -165,6 +172,7 @@ class RigOptions:
             "warp_smoothing": self.warp_smoothing,
             "shapes": self.shapes if isinstance(self.shapes, str) else list(self.shapes),
             "shape_method": self.shape_method,
+            "refine": self.refine,
         }
 
 

@@ -41,6 +41,7 @@ from facerig.method.depth import (
     with_resolution,
 )
 from facerig.method.orient import orientation
+from facerig.method.refine import Refinement, inpaint_weights, refine, refined_hits
 from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
 from facerig.method.shapes import ExpressionShapes, transfer_shapes
 from facerig.method.transfer import (
@@ -242,12 +243,22 @@ def chosen_shapes(reference: Reference, choice) -> ExpressionShapes | None:
 
 
 def transfer_reference_shapes(
-    warp: Warp3D, hits: SurfaceHits, target: FaceMesh, reference: Reference, shapes: ExpressionShapes, options
+    warp: Warp3D,
+    hits: SurfaceHits,
+    target: FaceMesh,
+    reference: Reference,
+    shapes: ExpressionShapes,
+    options,
+    refinement: Refinement | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
-    the target triangles' gradients taken where their centroids land on the reference."""
+    the target triangles' gradients taken where their centroids land on the reference (on the
+    refined surface when there is one)."""
     centroids = target.vertices[target.triangles].mean(axis=1)
-    centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
+    if refinement is None:
+        centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
+    else:
+        centre_hits = closest_points(refinement.mesh, centroids)
     return transfer_shapes(
         shapes,
         reference.mesh.vertices,
@@ -260,13 +271,65 @@ def transfer_reference_shapes(
     )
 
 
-def transfer_weights(hits: SurfaceHits, reference: Reference, method, max_influences: int):
+def transfer_weights(
+    hits: SurfaceHits, reference: Reference, method, max_influences: int, matched=None, target: FaceMesh | None = None
+):
     """(V, J) CSR skin weights: ``method`` interpolates the reference's weights at each hit
-    from its triangle's corners, then each vertex keeps its ``max_influences`` largest."""
+    from its triangle's corners, then each vertex keeps its ``max_influences`` largest.
+
+    With ``matched`` (a (V,) mask) and the ``target``, the weights of the unmatched vertices are
+    inpainted from the matched ones over the target mesh instead
+    (:func:`facerig.method.refine.inpaint_weights`)."""
     corners = reference.mesh.triangles[hits.triangles]
     dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
-    dense = method(reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist)
-    return sparse_top_k(np.asarray(dense, dtype=np.float64), max_influences)
+    dense = np.asarray(method(reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist), np.float64)
+    if matched is not None and target is not None and not matched.all():
+        dense = inpaint_weights(target.triangles, dense, matched, dense)
+    return sparse_top_k(dense, max_influences)
+
+
+#: Weights after refinement: a target vertex takes the reference's weights where it lands on
+#: the refined surface when it lies within this fraction of the diagonal and its normal is
+#: within :data:`MATCH_ANGLE` degrees; the others are inpainted.
+MATCH_DISTANCE = 0.02
+MATCH_ANGLE = 60.0
+
+
+def refine_registration(
+    warp: Warp3D, pairs: LandmarkPairs, target: FaceMesh, reference: Reference, options
+) -> Refinement:
+    """The RBF-warped reference refined onto the target's imaged parts
+    (:func:`facerig.method.refine.refine`), with the registration's landmark pairs."""
+    ref = reference.mesh
+    warped = warp.source_to_target(ref.vertices)
+    data = np.ones(ref.n_vertices, bool)
+    if reference.depth_parts and ref.part_of_triangle is not None:
+        data = np.zeros(ref.n_vertices, bool)
+        data[np.unique(ref.triangles[ref.part_mask(reference.depth_parts)])] = True
+    return refine(ref, warped, target.restricted_to(options.depth_parts), pairs.source_3d, pairs.target_3d, data)
+
+
+def refined_rig(refinement: Refinement, rig: TransferredRig, target: FaceMesh, reference: Reference, options):
+    """The feature points carried by the refined surface (then snapped to the target; pinned
+    ones stay), and the joints moved as the surface near them moved."""
+    names = list(reference.feature_points)
+    carried = refinement.carry(reference.mesh, np.array([reference.feature_points[n] for n in names]))
+    snapped = snap_to_surface(target.restricted_to(options.depth_parts), carried)
+    feature_points = {n: snapped[i] for i, n in enumerate(names)}
+    feature_points.update({n: np.asarray(p, dtype=np.float64) for n, p in options.pin.items()})
+    joints = rig.joint_positions + refinement.displacement_at(rig.joint_positions)
+    for j, name in enumerate(reference.joint_names):
+        if name in feature_points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
+            joints[j] = feature_points[name]
+    return TransferredRig(feature_points, joints)
+
+
+def refined_dense_registration(refinement: Refinement, target: FaceMesh) -> tuple[SurfaceHits, np.ndarray]:
+    """Every target vertex on the refined reference surface, and which of them are matched
+    (:data:`MATCH_DISTANCE`, :data:`MATCH_ANGLE`)."""
+    return refined_hits(
+        refinement, target.vertices, target.vertex_normals, MATCH_DISTANCE * target.diagonal, MATCH_ANGLE
+    )
 
 
 def measure_quality(pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, reference: Reference) -> Quality:
@@ -373,15 +436,25 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     with _timed(timings, "transfer_feature_points"):
         warp = fit_warp(pairs, reference, options, src, tgt)
         rig = transfer_rig(warp, pairs, target, reference, options, src, tgt)
+    refinement = None
+    if options.refine:
+        with _timed(timings, "refine"):
+            refinement = refine_registration(warp, pairs, target, reference, options)
+            rig = refined_rig(refinement, rig, target, reference, options)
     with _timed(timings, "dense_registration"):
-        hits = dense_registration(warp, target, reference, options.projection)
+        if refinement is None:
+            hits, matched = dense_registration(warp, target, reference, options.projection), None
+        else:
+            hits, matched = refined_dense_registration(refinement, target)
     with _timed(timings, "weights"):
         method = registry.weight_methods()[options.weight_method]
-        weights = transfer_weights(hits, reference, method, options.max_influences)
+        weights = transfer_weights(hits, reference, method, options.max_influences, matched, target)
     shape_timings = {}
     if shapes is not None:
         with _timed(timings, "shapes"):
-            shapes, shape_timings = transfer_reference_shapes(warp, hits, target, reference, shapes, options)
+            shapes, shape_timings = transfer_reference_shapes(
+                warp, hits, target, reference, shapes, options, refinement
+            )
 
     quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference)
     return RigResult(

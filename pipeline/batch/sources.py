@@ -36,6 +36,7 @@ OPTION_TYPES = {
     "fp_transfer": str,
     "shapes": (str, list),
     "shape_method": str,
+    "refine": bool,
 }
 
 

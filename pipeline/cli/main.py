@@ -12,6 +12,7 @@ go to stderr. The library logs through ``logging.getLogger("facerig")`` and neve
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import dataclasses
 import logging
@@ -27,6 +28,9 @@ from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
 from facerig.errors import FacerigError, InputError
 
 log = logging.getLogger(__name__)
+
+#: ``--method``: the defaults, or the paper's variant of the method.
+METHODS = ("default", "paper")
 
 
 def _add_rig_options(p: CommandParser) -> None:
@@ -49,10 +53,24 @@ def _add_rig_options(p: CommandParser) -> None:
         help="joints per vertex at most; 4 for engines that read one JOINTS/WEIGHTS set",
     )
     g.add_argument(
+        "--method",
+        choices=METHODS,
+        default="default",
+        help="default: face framing, 3D RBF feature points and dense refinement; paper: the paper's "
+        "variant (bounding-box framing, 2D RBF feature points, no refinement)",
+    )
+    g.add_argument(
+        "--refine",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="refine the registration densely by non-rigid ICP (default: on, off with --method paper)",
+    )
+    g.add_argument(
         "--framing",
         choices=("face", "bbox"),
-        default="face",
-        help="frame the depth images by the face found in them, or by the bounding box (the paper)",
+        default=None,
+        help="frame the depth images by the face found in them (default), or by the bounding box "
+        "(the paper; the default with --method paper)",
     )
     g.add_argument(
         "--projection",
@@ -90,12 +108,14 @@ def _add_rig_options(p: CommandParser) -> None:
 def _rig_kwargs(args) -> dict:
     """The :class:`facerig.RigOptions` fields the method options set (the sequence only when
     given: its default is the method's)."""
+    paper = args.method == "paper"
     kw = dict(
         resolution=args.resolution,
         facing=args.facing,
         up=args.up,
         max_influences=args.max_influences,
-        framing=args.framing,
+        framing=args.framing or ("bbox" if paper else "face"),
+        refine=(not paper) if args.refine is None else args.refine,
         projection=args.projection,
         weight_method=args.weight_method,
         shapes=args.shapes,
@@ -103,6 +123,8 @@ def _rig_kwargs(args) -> dict:
     )
     if args.sequence:
         kw["sequence"] = args.sequence
+    if paper:
+        kw["fp_transfer"] = "rbf2d"
     return kw
 
 
