@@ -29,6 +29,15 @@ Usage::
     python benchmarks/accuracy.py --quick             # 8 targets of each seed, one speed run
     python benchmarks/accuracy.py --targets 40 --seeds 3 --resolution 384 --json out.json
     python benchmarks/accuracy.py --set fp_transfer=rbf2d --set rbf_smoothing=0.01   # rig_face options
+    python benchmarks/accuracy.py --variant registration --reference human   # no refinement
+    python benchmarks/accuracy.py --variant paper --reference human          # the paper's variant
+
+``--variant`` picks the method: ``refined`` (the defaults), ``registration`` (the defaults
+without the dense refinement, ``refine=False``) or ``paper`` (the paper's variant: bounding-box
+framing, feature points through the 2D RBF, no refinement); each writes its own JSON
+(``accuracy.json``, ``accuracy-registration.json``, ``accuracy-paper.json``), and the README's
+tables show the three side by side. A re-meshing invariance line rigs a few targets re-meshed
+three ways each and reports how far each FP moves between them.
 
 Needs the ICT Face Model (``../shared/data/ict-facekit`` beside the checkout, or
 ``$FACERIG_SHARED``). Prints tables and writes a JSON file; it asserts nothing.
@@ -64,6 +73,15 @@ TARGET_GROUPS = ("face", "whole")
 TRIANGLE_RANGE = (2000, 50000)
 SCALE_RANGE = (0.01, 100.0)
 SPEED_TRIANGLES = 25000
+#: ``--variant``: the rig_face options of each variant of the method.
+VARIANTS = {
+    "refined": {},
+    "registration": {"refine": False},
+    "paper": {"framing": "bbox", "fp_transfer": "rbf2d", "refine": False},
+}
+#: Re-meshing invariance: this many targets of each seed, each re-meshed to these triangle counts.
+INVARIANCE_TARGETS = 4
+INVARIANCE_TRIANGLES = (4000, 12000, 30000)
 
 #: Expressions never drawn alone: mouthClose is a corrective shape meant on top of jawOpen.
 SKIPPED_EXPRESSIONS = ("mouthClose",)
@@ -281,6 +299,107 @@ def print_self(rows):
         )
 
 
+def remesh_invariance(rig, model: dict, reference, seed: int, resolution: int, n: int = INVARIANCE_TARGETS) -> dict:
+    """The same face re-meshed three ways (:data:`INVARIANCE_TRIANGLES`), each rigged: how far
+    each FP moves between the three rigs (the largest pairwise distance, % of the diagonal)."""
+    spreads, failed = [], 0
+    for i in range(n):
+        face, _ = ict_face(model, np.random.default_rng([seed, 20_000 + i]).standard_normal(100), None, "face")
+        found = []
+        for k, tri in enumerate(INVARIANCE_TRIANGLES):
+            mesh = remesh(face, tri, seed=seed * 31 + 1000 * i + k)
+            try:
+                result = rig(mesh, reference, resolution=resolution)
+            except Exception:
+                failed += 1
+                continue
+            found.append(np.array([result.feature_points[f] for f in FP_NAMES]))
+        if len(found) < 2:
+            continue
+        f = np.stack(found)
+        pair = np.linalg.norm(f[:, None] - f[None], axis=3).max(axis=(0, 1))
+        spreads.append(100.0 * pair / face.diagonal)
+    if not spreads:
+        return {"targets": n, "failed": failed}
+    s = np.stack(spreads)
+    return {
+        "targets": n,
+        "triangles": list(INVARIANCE_TRIANGLES),
+        "failed": failed,
+        "fp_max_pct_mean": float(s.max(axis=1).mean()),
+        "fp_max_pct_worst": float(s.max()),
+        "fp_mean_pct": float(s.mean()),
+        "share_under_0_2_pct": float((s < 0.2).mean()),
+        "fp_max_pct": dict(zip(FP_NAMES, s.max(axis=0).tolist())),
+    }
+
+
+WEIGHT_TARGETS = 4
+WEIGHT_TRIANGLES = 10000
+
+
+def weight_error(rig, model: dict, reference, seed: int, resolution: int, n: int = WEIGHT_TARGETS) -> dict:
+    """Skin-weight error against the truth on re-meshed face-crop ICT identities.
+
+    The truth is the reference's own weights carried by the true correspondence: each target
+    vertex's closest point on the face before re-meshing, whose topology is the reference's.
+    The error of a vertex is the share of its weight on the wrong joints (half the L1 distance
+    of the two weight rows, 0 to 1).
+    """
+    from facerig.method.transfer import closest_points
+    from facerig.skinning.weights import sparse_top_k
+
+    dense = reference.dense_weights.astype(np.float64)
+    errors = []
+    for i in range(n):
+        face, _ = ict_face(model, np.random.default_rng([seed, 30_000 + i]).standard_normal(100), None, "face")
+        if face.n_vertices != reference.mesh.n_vertices:
+            return {"error": "the reference's topology is not the target's"}
+        mesh = remesh(face, WEIGHT_TRIANGLES, seed=seed * 37 + i)
+        hits = closest_points(face, mesh.vertices)
+        corners = face.triangles[hits.triangles]
+        truth = sparse_top_k(np.einsum("ij,ijk->ik", hits.barycentric, dense[corners]), 8).toarray()
+        try:
+            result = rig(mesh, reference, resolution=resolution)
+        except Exception:
+            continue
+        errors.append(0.5 * np.abs(result.weights.toarray() - truth).sum(axis=1))
+    if not errors:
+        return {"targets": n, "failed": n}
+    e = np.concatenate(errors)
+    return {
+        "targets": n,
+        "triangles": WEIGHT_TRIANGLES,
+        "failed": n - len(errors),
+        "mean": float(e.mean()),
+        "p95": float(np.percentile(e, 95)),
+        "share_over_0_2": float((e > 0.2).mean()),
+    }
+
+
+def print_weight_error(row: dict) -> None:
+    if "mean" not in row:
+        print(f"\nweight error: no runs ({row})")
+        return
+    print(
+        f"\nweight error ({row['targets']} face crops of {row['triangles']} triangles, against the reference's "
+        f"weights at the true correspondence): mean {row['mean']:.4f}, p95 {row['p95']:.4f}, "
+        f"{100 * row['share_over_0_2']:.2f} % of the vertices over 0.2"
+    )
+
+
+def print_invariance(row: dict) -> None:
+    if "fp_max_pct_mean" not in row:
+        print(f"\nre-meshing invariance: no runs ({row.get('failed', 0)} failed)")
+        return
+    print(
+        f"\nre-meshing invariance ({row['targets']} faces x {row['triangles']} triangles): FP moves by "
+        f"{row['fp_mean_pct']:.3f} % of the diagonal on average, the most-moving FP of a face "
+        f"{row['fp_max_pct_mean']:.3f} % (worst {row['fp_max_pct_worst']:.3f} %); "
+        f"{100 * row['share_under_0_2_pct']:.0f} % of the FP move by < 0.2 %"
+    )
+
+
 def speed(rig, model: dict, reference, seed: int, resolution: int, repeats: int) -> dict:
     """Median per-stage and total time of ``rig`` on a 25k-triangle face-only target."""
     target = make_target(model, seed, 10_000, group="face", crop="face", triangles=SPEED_TRIANGLES)
@@ -421,6 +540,10 @@ def run(
     }
     log(f"seed {seed}: self-transfer")
     self_rows = self_transfer(rig, references, seed, resolution)
+    log(f"seed {seed}: re-meshing invariance")
+    invariance = remesh_invariance(rig, model, references["face"], seed, resolution)
+    log(f"seed {seed}: weight error")
+    weights = weight_error(rig, model, references["face"], seed, resolution)
     print(f"\n== seed {seed} ({seed_role(seed)}) ==")
     print_targets(rows, targets)
     print_combinations(combos)
@@ -428,8 +551,12 @@ def run(
     print_combinations(by_crop)
     print_fp(combos)
     print_self(self_rows)
+    print_invariance(invariance)
+    print_weight_error(weights)
     print_stages(combos, None)
     return {
+        "remesh_invariance": invariance,
+        "weight_error": weights,
         "role": seed_role(seed),
         "targets": [t.describe() for t in targets.values()],
         "combinations": combos,
@@ -470,8 +597,8 @@ def main(argv=None) -> int:
     parser.add_argument(
         "--json",
         type=Path,
-        default=Path(__file__).resolve().parent / "results" / "accuracy.json",
-        help="where to write the JSON results",
+        default=None,
+        help="where to write the JSON results (default benchmarks/results/accuracy[-VARIANT].json)",
     )
     parser.add_argument("--quick", action="store_true", help="8 targets of each seed and a single speed run")
     parser.add_argument(
@@ -490,13 +617,23 @@ def main(argv=None) -> int:
         metavar="NAME|PATH",
         help="also rig every target from this reference (a built-in name or a package)",
     )
+    parser.add_argument(
+        "--variant",
+        choices=tuple(VARIANTS),
+        default="refined",
+        help="the method: refined (the defaults), registration (no dense refinement) or paper (the paper's "
+        "variant); each writes its own JSON",
+    )
     parser.add_argument("--speed-only", action="store_true", help="only the 25k-triangle speed line")
     parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
     args = parser.parse_args(argv)
     n = min(args.targets, 8) if args.quick else args.targets
     from facerig import rig_face
 
-    options = {}
+    if args.json is None:
+        suffix = "" if args.variant == "refined" else f"-{args.variant}"
+        args.json = Path(__file__).resolve().parent / "results" / f"accuracy{suffix}.json"
+    options = dict(VARIANTS[args.variant])
     for item in args.options:
         key, sep, value = item.partition("=")
         if not sep or not key:
@@ -518,6 +655,7 @@ def main(argv=None) -> int:
         "resolution": args.resolution,
         "quick": args.quick,
         "references": ["ICT face", "ICT whole head", *args.references],
+        "variant": args.variant,
         "rig_options": options,
         "ict_model": Path(ict_path).name,
     }

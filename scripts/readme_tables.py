@@ -54,34 +54,113 @@ def _f(x, fmt):
     return "-" if x is None else format(x, fmt)
 
 
+#: The variants of the method the accuracy benchmark measures (``--variant``), in table order,
+#: each from its own result file.
+ACCURACY_VARIANTS = {
+    "paper": ("accuracy-paper", "paper"),
+    "registration": ("accuracy-registration", "registration"),
+    "refined": ("accuracy", "refined (default)"),
+}
+
+
+def accuracy_variants(doc: dict) -> dict:
+    """``{variant: result}``: ``doc`` (the default, refined) and the other variants' committed
+    results beside it."""
+    out = {}
+    for key, (name, _) in ACCURACY_VARIANTS.items():
+        if key == "refined":
+            out[key] = doc
+        elif (RESULTS / f"{name}.json").is_file():
+            out[key] = load(name)
+    return out
+
+
 def accuracy_table(doc: dict) -> str:
     tune, held = _seeds(doc)
     n = doc["run"]["options"]["targets"]
     res = doc["run"]["options"]["resolution"]
+    variants = accuracy_variants(doc)
     lines = [
-        f"Measured at {res}^2 with the defaults on {provenance(doc)}: {n} targets of the seed the method "
-        f"was tuned on ({tune}) and {n} of a seed no tuning has looked at ({held}). Failed runs count "
-        f"as {doc['failed_runs_count_as']}.",
+        f"Measured at {res}^2 on {n} targets of the seed the method was tuned on ({tune}) and {n} of a seed no "
+        f"tuning has looked at ({held}), for each variant of the method (`--variant`): "
+        + "; ".join(f"{ACCURACY_VARIANTS[k][1]} on {provenance(d)}" for k, d in variants.items())
+        + f". Failed runs count as {doc['failed_runs_count_as']}.",
         "",
-        f"| reference / target | mean, seed {tune} | worst, seed {tune} | mean, seed {held} | median, seed {held} "
-        f"| worst, seed {held} | failed | mean error, % of diagonal | mean error, cm |",
-        "|---|---|---|---|---|---|---|---|---|",
+        f"| reference / target | method | mean, seed {tune} | worst, seed {tune} | mean, seed {held} "
+        f"| median, seed {held} | worst, seed {held} | failed | mean error, % of diagonal | worst FP, % of diagonal "
+        "| mean error, cm |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for key, label in COMBINATIONS.items():
-        a, b = doc["seeds"][tune]["combinations"].get(key), doc["seeds"][held]["combinations"].get(key)
-        if a is None or b is None:
-            continue
-        lines.append(
-            f"| {label} | {_f(a['metric_mean'], '.3f')} | {_f(a['metric_max'], '.2f')} | {_f(b['metric_mean'], '.3f')} "
-            f"| {_f(b['metric_median'], '.3f')} | {_f(b['metric_max'], '.2f')} | {a['failed'] + b['failed']} "
-            f"| {_f(a['mean_pct'], '.2f')} / {_f(b['mean_pct'], '.2f')} "
-            f"| {_f(a['mean_cm'], '.2f')} / {_f(b['mean_cm'], '.2f')} |"
-        )
+        for variant, d in variants.items():
+            a, b = d["seeds"][tune]["combinations"].get(key), d["seeds"][held]["combinations"].get(key)
+            if a is None or b is None:
+                continue
+            lines.append(
+                f"| {label} | {ACCURACY_VARIANTS[variant][1]} | {_f(a['metric_mean'], '.3f')} "
+                f"| {_f(a['metric_max'], '.2f')} | {_f(b['metric_mean'], '.3f')} | {_f(b['metric_median'], '.3f')} "
+                f"| {_f(b['metric_max'], '.2f')} | {a['failed'] + b['failed']} "
+                f"| {_f(a['mean_pct'], '.2f')} / {_f(b['mean_pct'], '.2f')} "
+                f"| {_f(a['worst_pct'], '.2f')} / {_f(b['worst_pct'], '.2f')} "
+                f"| {_f(a['mean_cm'], '.2f')} / {_f(b['mean_cm'], '.2f')} |"
+            )
     lines.append("")
     lines.append(
         f"(metric: the sum of the 20 feature-point errors over the target's bounding-box diagonal; errors: seed "
         f"{tune} / seed {held}.)"
     )
+    extra = [_invariance_line(k, d, tune, held) for k, d in variants.items()]
+    extra = [x for x in extra if x]
+    if extra:
+        lines += ["", *extra]
+    return "\n".join(lines)
+
+
+def _invariance_line(variant: str, doc: dict, tune: str, held: str) -> str:
+    parts = []
+    inv = [doc["seeds"][s].get("remesh_invariance", {}) for s in (tune, held)]
+    if all("fp_max_pct_mean" in x for x in inv):
+        parts.append(
+            "re-meshed three ways, the most-moving FP of a face moves by "
+            + " / ".join(f"{x['fp_max_pct_mean']:.2f} % (worst {x['fp_max_pct_worst']:.2f} %)" for x in inv)
+            + ", "
+            + " / ".join(f"{100 * x['share_under_0_2_pct']:.0f} %" for x in inv)
+            + " of the FP by less than 0.2 %"
+        )
+    we = [doc["seeds"][s].get("weight_error", {}) for s in (tune, held)]
+    if all("mean" in x for x in we):
+        parts.append(
+            "skin-weight error against the true correspondence "
+            + " / ".join(f"{x['mean']:.3f} (p95 {x['p95']:.3f})" for x in we)
+        )
+    if not parts:
+        return ""
+    return f"- {ACCURACY_VARIANTS[variant][1]}: " + "; ".join(parts) + f" (seed {tune} / seed {held})."
+
+
+#: The feature-point table: these combinations, every variant.
+FP_COMBINATIONS = ("face/face", "human/face")
+
+
+def accuracy_fp_table(doc: dict) -> str:
+    from facerig.conventions import FP_NAMES
+
+    tune, held = _seeds(doc)
+    variants = accuracy_variants(doc)
+    cols = [(c, v) for c in FP_COMBINATIONS for v in variants if c in doc["seeds"][tune]["combinations"]]
+    lines = [
+        f"Mean error of each feature point, % of the diagonal, seed {tune} / seed {held} (same runs as above).",
+        "",
+        "| FP | " + " | ".join(f"{COMBINATIONS[c]}, {ACCURACY_VARIANTS[v][1]}" for c, v in cols) + " |",
+        "|---|" + "---|" * len(cols),
+    ]
+    for fp in FP_NAMES:
+        cells = []
+        for c, v in cols:
+            a = variants[v]["seeds"][tune]["combinations"][c]["fp_pct"][fp]
+            b = variants[v]["seeds"][held]["combinations"][c]["fp_pct"][fp]
+            cells.append(f"{a:.2f} / {b:.2f}")
+        lines.append(f"| {fp} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -159,12 +238,23 @@ def authoring_table(doc: dict) -> str:
     return "\n".join(lines)
 
 
-TABLES = {"accuracy": accuracy_table, "selection": selection_table, "authoring": authoring_table}
+#: The result file of a table when it is not the table's name.
+SOURCES = {"accuracy_fp": "accuracy"}
+TABLES = {
+    "accuracy": accuracy_table,
+    "accuracy_fp": accuracy_fp_table,
+    "selection": selection_table,
+    "authoring": authoring_table,
+}
 
 
 def rendered() -> dict:
     """``{name: table}`` from the committed results."""
-    return {name: make(load(name)) for name, make in TABLES.items() if (RESULTS / f"{name}.json").is_file()}
+    return {
+        name: make(load(SOURCES.get(name, name)))
+        for name, make in TABLES.items()
+        if (RESULTS / f"{SOURCES.get(name, name)}.json").is_file()
+    }
 
 
 def _block(name: str) -> re.Pattern:
