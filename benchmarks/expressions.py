@@ -14,7 +14,7 @@ identity's face and scaled with it. Methods:
 Per expression and overall: the mean vertex error over the mean true motion (mean relative
 error) and the 95th percentile of the vertex error over the mean true motion (p95).
 
-    python benchmarks/expressions.py [--targets 3] [--triangles 20000] [--out expressions.json]
+    python benchmarks/expressions.py [--targets 3] [--triangles 20000] [--out expressions.json] [--no-refine]
 
 Needs the ICT Face Model (``../shared``). Prints a table and writes JSON; it asserts nothing.
 """
@@ -85,7 +85,7 @@ def errors(found: np.ndarray, truth: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return err.mean(axis=1) / motion, np.percentile(err, 95, axis=1) / motion
 
 
-def run(model, n_targets: int, triangles: int, seed: int, resolution: int) -> dict:
+def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refine: bool = True) -> dict:
     reference, ids = reference_with_shapes(model)
     names = reference.shapes.names
     rows = {m: {"mean": [], "p95": []} for m in METHODS}
@@ -96,7 +96,7 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int) -> di
             if method == "bbox-nearest":
                 found = bbox_nearest(reference, target)
             else:
-                r = rig_face(target, reference, resolution=resolution, shape_method=method)
+                r = rig_face(target, reference, resolution=resolution, shape_method=method, refine=refine)
                 found = r.shapes.deltas.astype(np.float64)
                 if method == "deformation":
                     timings.append({"triangles": target.n_triangles, "seconds": r.timings["shapes"]})
@@ -104,7 +104,8 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int) -> di
             rows[method]["mean"].append(mean)
             rows[method]["p95"].append(p95)
         print(f"target {i}: {target.n_triangles} triangles done", file=sys.stderr, flush=True)
-    out = {"names": list(names), "targets": n_targets, "triangles": triangles, "seed": seed, "timings": timings}
+    out = {"names": list(names), "targets": n_targets, "triangles": triangles, "seed": seed, "refine": refine}
+    out["timings"] = timings
     for m in METHODS:
         mean = np.nanmean(np.stack(rows[m]["mean"]), axis=0)
         p95 = np.nanmean(np.stack(rows[m]["p95"]), axis=0)
@@ -138,9 +139,15 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--resolution", type=int, default=320)
     ap.add_argument("--out", type=Path, default=Path("expressions.json"))
+    ap.add_argument(
+        "--refine",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="refine the registration densely (the default), or not (--no-refine: the registration alone)",
+    )
     a = ap.parse_args(argv)
     t0 = time.perf_counter()
-    res = run(ict_model(), a.targets, a.triangles, a.seed, a.resolution)
+    res = run(ict_model(), a.targets, a.triangles, a.seed, a.resolution, a.refine)
     res["seconds"] = time.perf_counter() - t0
     print_table(res)
     atomic_write_text(a.out, json.dumps(res, indent=1) + "\n")

@@ -395,7 +395,7 @@ def inpaint_weights(triangles: np.ndarray, weights: np.ndarray, known: np.ndarra
     if not unknown.any():
         return out
     lap = graph_laplacian(n, triangles)
-    adjacency = (lap != 0).astype(np.int8)
+    adjacency = (lap != 0).astype(np.float64) - sp.diags((lap.diagonal() != 0).astype(np.float64))
     _, part = connected_components(adjacency, directed=False)
     has_known = np.bincount(part, weights=(~unknown).astype(float), minlength=part.max() + 1) > 0
     orphan = unknown & ~has_known[part]
@@ -404,8 +404,11 @@ def inpaint_weights(triangles: np.ndarray, weights: np.ndarray, known: np.ndarra
     if solve_for.any():
         u = np.nonzero(solve_for)[0]
         k = np.nonzero(~solve_for)[0]
-        solve = splu(lap[u][:, u].tocsc()).solve
-        out[u] = solve(np.ascontiguousarray(-(lap[u][:, k] @ out[k])))
+        # the symmetric graph Laplacian D - A has the same harmonic solution, and a Cholesky
+        # factorisation
+        sym = (sp.diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()
+        solve = cholesky_solver(sym[u][:, u])
+        out[u] = solve(np.ascontiguousarray(-(sym[u][:, k] @ out[k])))
     out = np.clip(out, 0.0, None)
     s = out.sum(axis=1, keepdims=True)
     return np.divide(out, s, out=np.array(fallback, dtype=np.float64), where=s > 0)
