@@ -452,9 +452,11 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     shape_timings = {}
     if shapes is not None:
         with _timed(timings, "shapes"):
-            shapes, shape_timings = transfer_reference_shapes(
-                warp, hits, target, reference, shapes, options, refinement
-            )
+            # the shapes keep the registration's correspondence: measured on ICT identities, the
+            # refined one carries lip and lid motion to the wrong side more often
+            # (benchmarks/expressions.py: 46 % mean relative error against 29 %)
+            shape_hits = hits if refinement is None else dense_registration(warp, target, reference, options.projection)
+            shapes, shape_timings = transfer_reference_shapes(warp, shape_hits, target, reference, shapes, options)
 
     quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference)
     return RigResult(

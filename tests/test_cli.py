@@ -58,6 +58,24 @@ def test_rig_writes_a_report_that_matches_the_schema(tmp_path, ref_dir, target_o
 
 
 @pytest.mark.parametrize(
+    "flags,expected",
+    [
+        ((), {"refine": True, "framing": "face", "fp_transfer": "rbf3d"}),
+        (("--no-refine",), {"refine": False, "framing": "face", "fp_transfer": "rbf3d"}),
+        (("--method", "paper"), {"refine": False, "framing": "bbox", "fp_transfer": "rbf2d"}),
+        (("--method", "paper", "--refine", "--framing", "face"), {"refine": True, "framing": "face"}),
+    ],
+)
+def test_method_and_refine_flags_reach_the_report(tmp_path, ref_dir, target_obj, flags, expected):
+    rep = tmp_path / "report.json"
+    r = run("rig", target_obj, "--reference", ref_dir, "--report", rep, "--resolution", 128, "--shapes", "none", *flags)
+    assert r.returncode == 0, r.stderr
+    data = json.loads(rep.read_text())
+    assert {k: data["options"][k] for k in expected} == expected
+    assert ("refine" in data["timings"]) is expected["refine"]
+
+
+@pytest.mark.parametrize(
     "make,problem",
     [
         (lambda d: d / "nope.obj", "file not found"),
