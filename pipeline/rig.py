@@ -299,14 +299,20 @@ def refine_registration(
     warp: Warp3D, pairs: LandmarkPairs, target: FaceMesh, reference: Reference, options
 ) -> Refinement:
     """The RBF-warped reference refined onto the target's imaged parts
-    (:func:`facerig.method.refine.refine`), with the registration's landmark pairs."""
+    (:func:`facerig.method.refine.refine`), with the registration's landmark pairs and the
+    pinned feature points."""
     ref = reference.mesh
     warped = warp.source_to_target(ref.vertices)
     data = np.ones(ref.n_vertices, bool)
     if reference.depth_parts and ref.part_of_triangle is not None:
         data = np.zeros(ref.n_vertices, bool)
         data[np.unique(ref.triangles[ref.part_mask(reference.depth_parts)])] = True
-    return refine(ref, warped, target.restricted_to(options.depth_parts), pairs.source_3d, pairs.target_3d, data)
+    names = list(options.pin)
+    pins_source = np.array([reference.feature_points[n] for n in names]).reshape(-1, 3)
+    pins_target = np.array([options.pin[n] for n in names]).reshape(-1, 3)
+    restricted = target.restricted_to(options.depth_parts)
+    landmarks = (pairs.source_3d, pairs.target_3d)
+    return refine(ref, warped, restricted, *landmarks, data, pins_source=pins_source, pins_target=pins_target)
 
 
 def refined_rig(refinement: Refinement, rig: TransferredRig, target: FaceMesh, reference: Reference, options):
@@ -324,11 +330,14 @@ def refined_rig(refinement: Refinement, rig: TransferredRig, target: FaceMesh, r
     return TransferredRig(feature_points, joints)
 
 
-def refined_dense_registration(refinement: Refinement, target: FaceMesh) -> tuple[SurfaceHits, np.ndarray]:
-    """Every target vertex on the refined reference surface, and which of them are matched
-    (:data:`MATCH_DISTANCE`, :data:`MATCH_ANGLE`)."""
+def refined_dense_registration(
+    refinement: Refinement, target: FaceMesh, projection: str = "closest"
+) -> tuple[SurfaceHits, np.ndarray]:
+    """Every target vertex on the refined reference surface (``projection`` as in
+    :func:`dense_registration`), and which of them are matched (:data:`MATCH_DISTANCE`,
+    :data:`MATCH_ANGLE`)."""
     return refined_hits(
-        refinement, target.vertices, target.vertex_normals, MATCH_DISTANCE * target.diagonal, MATCH_ANGLE
+        refinement, target.vertices, target.vertex_normals, MATCH_DISTANCE * target.diagonal, MATCH_ANGLE, projection
     )
 
 
@@ -445,7 +454,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         if refinement is None:
             hits, matched = dense_registration(warp, target, reference, options.projection), None
         else:
-            hits, matched = refined_dense_registration(refinement, target)
+            hits, matched = refined_dense_registration(refinement, target, options.projection)
     with _timed(timings, "weights"):
         method = registry.weight_methods()[options.weight_method]
         weights = transfer_weights(hits, reference, method, options.max_influences, matched, target)

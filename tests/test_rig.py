@@ -77,9 +77,10 @@ def test_idw_and_spherical_options_rig_as_well_with_other_weights(reference):
     err = _errors(r, truth, target.diagonal)
     assert err.sum() < 1.0, err.sum()
     np.testing.assert_allclose(err, _errors(default, truth, target.diagonal), atol=1e-12)
-    # ... the weights do: another projection and interpolation (measured: mean L1 0.068 a vertex)
+    # ... the weights do: another projection and interpolation (measured: mean L1 0.068 a vertex
+    # from the registration alone, 0.019 on the refined surface, which lies on the target)
     change = np.abs((r.weights - default.weights).toarray()).sum(axis=1)
-    assert 0.02 < change.mean() < 0.3, change.mean()
+    assert 0.01 < change.mean() < 0.3, change.mean()
     # and they stay a skin of the same face: each joint's weight sits around its feature point
     for name in ("nose_tip", "chin", "mouth_corner_l"):
         j = reference.joint_names.index(name)

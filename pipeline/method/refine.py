@@ -43,7 +43,7 @@ from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
 from facerig.mesh import FaceMesh
-from facerig.method.transfer import SurfaceHits, closest_points
+from facerig.method.transfer import SurfaceHits, closest_points, spherical_projection
 
 
 @dataclass(frozen=True)
@@ -272,6 +272,10 @@ def cholesky_solver(matrix: sp.spmatrix):
     return cholesky(sp.csc_matrix(matrix))
 
 
+#: How much harder than a landmark (of the first level) a pinned point is held.
+PIN_WEIGHT = 10.0
+
+
 def refine(
     reference: FaceMesh,
     warped: np.ndarray,
@@ -280,6 +284,8 @@ def refine(
     landmarks_target: np.ndarray,
     data_vertices: np.ndarray | None = None,
     options: RefineOptions = RefineOptions(),
+    pins_source: np.ndarray | None = None,
+    pins_target: np.ndarray | None = None,
 ) -> Refinement:
     """Non-rigid ICP of the warped reference onto the target.
 
@@ -297,6 +303,9 @@ def refine(
     data_vertices : (V,) bool, optional
         Reference vertices that look for the target (default all); the others only follow.
     options : RefineOptions
+    pins_source, pins_target : (M, 3) arrays, optional
+        Points the user fixed (on the reference, and where they go on the target): never dropped,
+        and held :data:`PIN_WEIGHT` times as hard as a landmark of the first level at every level.
 
     Returns
     -------
@@ -315,6 +324,10 @@ def refine(
     ls, lt = landmarks_source[ok], landmarks_target[ok] / diag
     keep = consistent_pairs(ls, lt * diag)
     ls, lt = ls[keep], lt[keep]
+    n_pairs = len(ls)
+    if pins_source is not None and len(pins_source):
+        ls = np.vstack([ls, np.asarray(pins_source, np.float64)])
+        lt = np.vstack([lt, np.asarray(pins_target, np.float64) / diag])
     lhits = closest_points(reference, ls, candidates=32)
     rows = np.repeat(np.arange(len(ls)), 3)
     b = sp.csr_matrix(
@@ -326,20 +339,25 @@ def refine(
     bp = (b @ p).tocsr()
     d = sp.diags(data.astype(float))
     ptdp = (p.T @ d @ p).tocsc()
-    bptbp = (bp.T @ bp).tocsc()
+    is_pin = np.arange(len(ls)) >= n_pairs
+    bptbp = (bp.T @ sp.diags((~is_pin).astype(float)) @ bp).tocsc()
+    pin_matrix = (bp.T @ sp.diags(is_pin.astype(float)) @ bp).tocsc()
     eye = sp.identity(p.shape[1], format="csc")
     incidence = vertex_face_incidence(n, reference.triangles)
     eps = 1e-6
     u = np.zeros((p.shape[1], 3))
     x = x0.copy()
     cos_max = np.cos(np.radians(options.max_angle))
-    lm_scale = max(data.sum(), 1) / max(len(ls), 1)
-    lm_rhs = bp.T @ (lt - b @ x0)
+    lm_scale = max(data.sum(), 1) / max(n_pairs, 1)
+    lm_gap = lt - b @ x0
+    lm_rhs = bp.T @ (lm_gap * (~is_pin)[:, None])
+    pin_rhs = bp.T @ (lm_gap * is_pin[:, None])
+    pin_beta = PIN_WEIGHT * options.landmark_weight[0] * lm_scale
     matched = np.zeros(n, bool)
     factorisations = iterations = 0
     for alpha, beta in zip(options.stiffness, options.landmark_weight):
         beta = beta * lm_scale
-        solve = cholesky_solver(alpha * ltl + ptdp + beta * bptbp + eps * eye)
+        solve = cholesky_solver(alpha * ltl + ptdp + beta * bptbp + pin_beta * pin_matrix + eps * eye)
         factorisations += 1
         for _ in range(options.iterations):
             normals = _unit(incidence @ _face_normals(x, reference.triangles))
@@ -352,7 +370,7 @@ def refine(
             r = np.abs(off) + 0.25 * dist  # mostly the plane distance, a little of the point's
             w = np.where(valid, 1.0 / (1.0 + (r / options.sigma) ** 2) ** 2, 0.0)
             t = x + w[:, None] * (t - x)
-            rhs = p.T @ (d @ (t - x0)) + beta * lm_rhs + eps * u
+            rhs = p.T @ (d @ (t - x0)) + beta * lm_rhs + pin_beta * pin_rhs + eps * u
             u = solve(np.ascontiguousarray(rhs))
             x = x0 + p @ u
             matched = valid
@@ -365,19 +383,29 @@ def refine(
         levels=len(options.stiffness),
         factorisations=factorisations,
         iterations=iterations,
-        landmarks_used=int(len(ls)),
+        landmarks_used=int(n_pairs),
         landmarks_dropped=int((~keep).sum()),
     )
 
 
 def refined_hits(
-    refinement: Refinement, points: np.ndarray, normals: np.ndarray | None, max_distance: float, max_angle: float
+    refinement: Refinement,
+    points: np.ndarray,
+    normals: np.ndarray | None,
+    max_distance: float,
+    max_angle: float,
+    projection: str = "closest",
 ) -> tuple[SurfaceHits, np.ndarray]:
-    """Where target-space points land on the refined reference surface, and which of them are
-    matched: closer than ``max_distance`` (target units) and, when ``normals`` are given, with
-    normals within ``max_angle`` degrees. The triangles and barycentric coordinates index the
-    reference mesh."""
-    hits = closest_points(refinement.mesh, points)
+    """Where target-space points land on the refined reference surface (the closest point, or
+    along the ray from the surface's centre, ``"spherical"``), and which of them are matched:
+    closer than ``max_distance`` (target units) and, when ``normals`` are given, with normals
+    within ``max_angle`` degrees. The triangles and barycentric coordinates index the reference
+    mesh."""
+    if projection == "spherical":
+        mesh = refinement.mesh
+        hits = spherical_projection(mesh, points, mesh.bounds.mean(axis=0))
+    else:
+        hits = closest_points(refinement.mesh, points)
     ok = hits.distance <= max_distance
     if normals is not None:
         fn = refinement.mesh.triangle_normals[hits.triangles]
