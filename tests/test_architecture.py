@@ -29,6 +29,7 @@ LAYERS = (
     ("facerig.method.watershed",),
     ("facerig.method.register",),
     ("facerig.method.transfer",),
+    ("facerig.method.refine",),
     ("facerig.confidence",),
     ("facerig.method.shapes",),
     ("facerig.skinning",),
