@@ -110,7 +110,8 @@ class FaceMesh:
         """A :class:`scipy.spatial.cKDTree` of the triangle centroids (closest-point queries)."""
         from scipy.spatial import cKDTree
 
-        return cKDTree(self.vertices[self.triangles].mean(axis=1))
+        v, t = self.vertices, self.triangles
+        return cKDTree((v[t[:, 0]] + v[t[:, 1]] + v[t[:, 2]]) / 3.0)
 
     @cached_property
     def intersector(self):

@@ -87,7 +87,7 @@ def _shapes(result) -> dict:
         "method": shapes.method,
         "seconds": float(result.timings.get("shapes", 0.0)),
         "factorise_seconds": float(result.shape_timings.get("factorise", 0.0)),
-        "max_delta": float(np.linalg.norm(shapes.deltas, axis=2).max(initial=0.0)) if len(shapes) else 0.0,
+        "max_delta": max((float(np.linalg.norm(d, axis=1).max(initial=0.0)) for d in shapes.deltas), default=0.0),
     }
 
 

@@ -41,8 +41,13 @@ from facerig.method.depth import (
     with_resolution,
 )
 from facerig.method.orient import orientation
+from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, cluster_proxy
 from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
-from facerig.method.shapes import ExpressionShapes, transfer_shapes
+from facerig.method.shapes import (
+    ExpressionShapes,
+    shapes_through_proxy,
+    transfer_shapes,
+)
 from facerig.method.transfer import (
     SurfaceHits,
     Warp3D,
@@ -245,9 +250,14 @@ def transfer_reference_shapes(
     warp: Warp3D, hits: SurfaceHits, target: FaceMesh, reference: Reference, shapes: ExpressionShapes, options
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
-    the target triangles' gradients taken where their centroids land on the reference."""
-    centroids = target.vertices[target.triangles].mean(axis=1)
-    centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
+    the target triangles' gradients taken where their centroids land on the reference.
+
+    A target of more than :data:`facerig.method.proxy.PROXY_ABOVE` triangles gets them through
+    a proxy of about :data:`facerig.method.proxy.PROXY_TRIANGLES` (:func:`proxy_shapes`).
+    """
+    if options.shape_method == "deformation" and target.n_triangles > PROXY_ABOVE:
+        return proxy_shapes(warp, hits, target, reference, shapes, options)
+    centre_hits = dense_registration_points(warp, _centroids(target), reference, options.projection)
     return transfer_shapes(
         shapes,
         reference.mesh.vertices,
@@ -258,6 +268,37 @@ def transfer_reference_shapes(
         options.shape_method,
         centre_hits,
     )
+
+
+def _centroids(mesh: FaceMesh) -> np.ndarray:
+    v, t = mesh.vertices, mesh.triangles
+    return (v[t[:, 0]] + v[t[:, 1]] + v[t[:, 2]]) / 3.0
+
+
+def proxy_shapes(
+    warp: Warp3D,
+    hits: SurfaceHits,
+    target: FaceMesh,
+    reference: Reference,
+    shapes: ExpressionShapes,
+    options,
+    n_triangles: int = PROXY_TRIANGLES,
+) -> tuple[ExpressionShapes, dict]:
+    """The shapes of a dense target through a clustered proxy of it
+    (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex of the
+    target, plus what deformation transfer changes from the delta copy, solved on the proxy
+    and carried to each vertex (:func:`facerig.method.proxy.carry_to_full`). The Poisson
+    solve's cost stays that of the proxy."""
+    t0 = time.perf_counter()
+    proxy = cluster_proxy(target, n_triangles)
+    pmesh = proxy.mesh
+    p_hits = dense_registration_points(warp, pmesh.vertices, reference, options.projection)
+    p_centres = dense_registration_points(warp, _centroids(pmesh), reference, options.projection)
+    built = time.perf_counter() - t0
+    shapes, timings = shapes_through_proxy(
+        shapes, reference.mesh.vertices, reference.mesh.triangles, target, hits, proxy, p_hits, p_centres
+    )
+    return shapes, {"proxy": built, **timings}
 
 
 def transfer_weights(hits: SurfaceHits, reference: Reference, method, max_influences: int):

@@ -27,6 +27,7 @@ LAYERS = (
     ("facerig.method.watershed",),
     ("facerig.method.register",),
     ("facerig.method.transfer",),
+    ("facerig.method.proxy",),
     ("facerig.method.shapes",),
     ("facerig.skinning",),
     ("facerig.references",),

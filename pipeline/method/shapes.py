@@ -33,6 +33,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from facerig.errors import InputError
+from facerig.method.proxy import Proxy, carry_to_full
 from facerig.method.transfer import SurfaceHits
 
 SHAPE_METHODS = ("deformation", "copy")
@@ -186,7 +187,15 @@ class PoissonSolver:
         edges = vertices[triangles] - vertices[np.roll(triangles, 1, axis=1)]
         h2 = max(float(np.mean(np.linalg.norm(edges, axis=2)) ** 2), 1e-30)
         w = pull / h2 * vert_area
-        solve = spla.splu((lap + sp.diags(w)).tocsc()).solve
+        # symmetric positive definite: a minimum-degree ordering of A + A^T and no pivoting
+        # keep the factors about half as dense as SuperLU's defaults, and the solves as fast
+        factor = spla.splu(
+            (lap + sp.diags(w)).tocsc(),
+            permc_spec="MMD_AT_PLUS_A",
+            diag_pivot_thresh=0.0,
+            options={"SymmetricMode": True},
+        )
+        solve = factor.solve
         p = vertices[triangles]
         n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
@@ -195,11 +204,23 @@ class PoissonSolver:
     def deltas(self, target_gradients: np.ndarray, copy: np.ndarray) -> np.ndarray:
         """(V, 3) deltas whose triangle gradients best match ``target_gradients`` (T, 3, 3),
         pulled weakly toward ``copy`` (V, 3)."""
+        return self.deltas_many(target_gradients[None] - np.eye(3), copy[None])[0]
+
+    def deltas_many(self, jacobians: np.ndarray, copy: np.ndarray) -> np.ndarray:
+        """(S, V, 3) deltas of several shapes in one back-substitution: ``jacobians`` (S, T, 3, 3)
+        are the target gradients less the identity, ``copy`` (S, V, 3) the pulls' targets."""
+        n_shapes, n_tri = jacobians.shape[:2]
         proj = np.eye(3)[None] - self.normals[:, :, None] * self.normals[:, None, :]
-        # (G d)_t is the transpose of the Jacobian of d in the triangle's plane
-        b = proj @ np.swapaxes(target_gradients - np.eye(3)[None], 1, 2)
-        rhs = self.grad.T @ (np.repeat(self.areas, 3)[:, None] * b.reshape(-1, 3)) + self.pull[:, None] * copy
-        return self.solve(np.ascontiguousarray(rhs))
+        # (G d)_t is the transpose of the Jacobian of d in the triangle's plane: for each
+        # triangle, the projection applied to the 3 x 3S block of every shape's transposes
+        jt = np.swapaxes(jacobians, 2, 3).transpose(1, 2, 0, 3).reshape(n_tri, 3, 3 * n_shapes)
+        b = proj @ jt
+        b *= self.areas[:, None, None]
+        rhs = self.grad.T @ b.reshape(3 * n_tri, 3 * n_shapes)
+        rhs += (self.pull[:, None, None] * np.moveaxis(copy, 0, 1)).reshape(-1, 3 * n_shapes)
+        # one column at a time: SuperLU's multi-column back-substitution is slower than a loop
+        out = np.column_stack([self.solve(np.ascontiguousarray(rhs[:, j])) for j in range(rhs.shape[1])])
+        return np.moveaxis(out.reshape(-1, n_shapes, 3), 1, 0)
 
 
 def carried_gradients(
@@ -214,6 +235,10 @@ def carried_gradients(
         q = q_ref[:, hits.triangles[tgt_triangles]].mean(axis=2)  # (S, T, 3, 3)
     inv = np.linalg.inv(frame)
     return frame[None, None] @ q @ inv[None, None]
+
+
+#: Shapes back-substituted together (a bound on the right-hand sides' memory).
+SHAPES_PER_SOLVE = 8
 
 
 def transfer_shapes(
@@ -247,37 +272,107 @@ def transfer_shapes(
         :data:`NEGLIGIBLE` of the diagonal is zero) and timings in seconds (``factorise``,
         ``solve``).
     """
+    out, timings = transferred_deltas(
+        shapes, ref_vertices, ref_triangles, tgt_vertices, tgt_triangles, hits, method, centre_hits
+    )
+    return ExpressionShapes(shapes.names, cleaned_deltas(out, tgt_vertices), method), timings
+
+
+def transferred_deltas(
+    shapes: ExpressionShapes,
+    ref_vertices: np.ndarray,
+    ref_triangles: np.ndarray,
+    tgt_vertices: np.ndarray,
+    tgt_triangles: np.ndarray,
+    hits: SurfaceHits,
+    method: str = "deformation",
+    centre_hits: SurfaceHits | None = None,
+) -> tuple[np.ndarray, dict]:
+    """(S, V, 3) float64 deltas of :func:`transfer_shapes`, before the negligible ones are zeroed."""
     if method not in SHAPE_METHODS:
         raise InputError(f"shape method must be one of {', '.join(SHAPE_METHODS)}, not '{method}'")
     ref_vertices = np.asarray(ref_vertices, dtype=np.float64)
     tgt_vertices = np.asarray(tgt_vertices, dtype=np.float64)
     timings = {"factorise": 0.0, "solve": 0.0}
     if not len(shapes):
-        return ExpressionShapes((), np.zeros((0, len(tgt_vertices), 3), np.float32), method), timings
+        return np.zeros((0, len(tgt_vertices), 3)), timings
     frame = linear_part(hits, tgt_vertices)
     t0 = time.perf_counter()
     copy = delta_copy(shapes.deltas, ref_triangles, hits, frame)
     if method == "copy":
         timings["solve"] = time.perf_counter() - t0
-        return ExpressionShapes(shapes.names, _cleaned(copy, tgt_vertices), method), timings
+        return copy, timings
     solver = PoissonSolver.build(tgt_vertices, tgt_triangles)
     timings["factorise"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     out = np.zeros((len(shapes), len(tgt_vertices), 3))
-    for s in range(len(shapes)):
-        moved = np.abs(shapes.deltas[s]).max() > 0
-        if not moved:
-            continue
-        q = deformation_gradients(ref_vertices, ref_triangles, shapes.deltas[s : s + 1].astype(np.float64))
-        g = carried_gradients(q, tgt_triangles, hits, frame, centre_hits)[0]
-        out[s] = solver.deltas(g, copy[s])
+    moving = np.flatnonzero(np.abs(shapes.deltas).reshape(len(shapes), -1).max(axis=1) > 0)
+    inv = np.linalg.inv(frame)
+    for start in range(0, len(moving), SHAPES_PER_SOLVE):
+        chunk = moving[start : start + SHAPES_PER_SOLVE]
+        q = deformation_gradients(ref_vertices, ref_triangles, shapes.deltas[chunk].astype(np.float64))
+        # A (Q - I) A^-1 on the reference's triangles, then taken at the target's
+        jac_ref = frame[None, None] @ (q - np.eye(3)) @ inv[None, None]
+        if centre_hits is not None:
+            jac = jac_ref[:, centre_hits.triangles]
+        else:
+            jac = jac_ref[:, hits.triangles[tgt_triangles]].mean(axis=2)
+        out[chunk] = solver.deltas_many(jac, copy[chunk])
     timings["solve"] = time.perf_counter() - t0
-    return ExpressionShapes(shapes.names, _cleaned(out, tgt_vertices), method), timings
+    return out, timings
 
 
-def _cleaned(deltas: np.ndarray, vertices: np.ndarray) -> np.ndarray:
-    """float32 ``deltas`` with the negligible ones zero."""
+def shapes_through_proxy(
+    shapes: ExpressionShapes,
+    ref_vertices: np.ndarray,
+    ref_triangles: np.ndarray,
+    target,
+    hits: SurfaceHits,
+    proxy: Proxy,
+    proxy_hits: SurfaceHits,
+    proxy_centre_hits: SurfaceHits,
+) -> tuple[ExpressionShapes, dict]:
+    """Deformation transfer onto a dense ``target`` (a :class:`facerig.mesh.FaceMesh`) through
+    its ``proxy`` (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex
+    of the target (``hits``), plus what deformation transfer changes from the delta copy, both
+    computed on the proxy (``proxy_hits``, ``proxy_centre_hits``) and carried to each vertex
+    (:func:`facerig.method.proxy.carry_to_full`). Returns the shapes and timings (``factorise``,
+    ``solve``, ``carry``)."""
+    pv, pt = proxy.mesh.vertices, proxy.mesh.triangles
+    solved, timings = transferred_deltas(
+        shapes,
+        ref_vertices,
+        ref_triangles,
+        pv,
+        pt,
+        proxy_hits,
+        "deformation",
+        proxy_centre_hits,
+    )
+    copied, _ = transferred_deltas(shapes, ref_vertices, ref_triangles, pv, pt, proxy_hits, "copy")
+    t0 = time.perf_counter()
+    full = delta_copy_f32(shapes.deltas, ref_triangles, hits, linear_part(hits, target.vertices))
+    carry_to_full((solved - copied).astype(np.float32), proxy, target, add_to=full)
+    timings["carry"] = time.perf_counter() - t0
+    return ExpressionShapes(shapes.names, cleaned_deltas(full, target.vertices), "deformation"), timings
+
+
+def delta_copy_f32(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray) -> np.ndarray:
+    """(S, N, 3) float32 :func:`delta_copy`, one shape at a time (no float64 (S, N, 3) array)."""
+    out = np.empty((len(deltas), len(hits.triangles), 3), np.float32)
+    corners = ref_triangles[hits.triangles]
+    bary = hits.barycentric.astype(np.float32)
+    lin = frame.T.astype(np.float32)
+    for s in range(len(deltas)):
+        out[s] = np.einsum("nkc,nk->nc", np.asarray(deltas[s], np.float32)[corners], bary) @ lin
+    return out
+
+
+def cleaned_deltas(deltas: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """float32 ``deltas`` with the negligible ones (:data:`NEGLIGIBLE`) zero (float32 ``deltas``
+    are changed in place)."""
     diagonal = float(np.linalg.norm(np.ptp(vertices, axis=0)))
-    out = deltas.astype(np.float32)
-    out[np.linalg.norm(deltas, axis=2) < NEGLIGIBLE * diagonal] = 0.0
+    out = deltas.astype(np.float32, copy=False)
+    for s in range(len(out)):  # one shape at a time: no (S, V) temporaries
+        out[s][np.linalg.norm(deltas[s], axis=1) < NEGLIGIBLE * diagonal] = 0.0
     return out

@@ -90,27 +90,39 @@ class SurfaceHits:
     distance: np.ndarray
 
 
-def closest_points(mesh: FaceMesh, points: np.ndarray, candidates: int = 12) -> SurfaceHits:
+#: Points per block of the closest-point query (its candidates' memory is bounded by this).
+CLOSEST_POINT_BLOCK = 32_768
+
+
+def closest_points(
+    mesh: FaceMesh, points: np.ndarray, candidates: int = 12, block: int = CLOSEST_POINT_BLOCK
+) -> SurfaceHits:
     """Closest surface point of each point, among the ``candidates`` nearest triangles.
 
     Candidate triangles are the ones whose centroids are nearest (a cKDTree), and the exact
-    point-triangle closest point is computed for each candidate, vectorised.
+    point-triangle closest point is computed for each candidate, vectorised, ``block`` points at
+    a time (the answer does not depend on ``block``).
     """
     points = np.asarray(points, dtype=np.float64)
-    tri_xyz = mesh.vertices[mesh.triangles]
-    tree = mesh.centroid_tree
+    parts = [_closest_block(mesh, points[i : i + block], candidates) for i in range(0, max(len(points), 1), block)]
+    return SurfaceHits(
+        *(np.concatenate([getattr(p, f) for p in parts]) for f in ("points", "triangles", "barycentric", "distance"))
+    )
+
+
+def _closest_block(mesh: FaceMesh, points: np.ndarray, candidates: int) -> SurfaceHits:
     k = min(candidates, mesh.n_triangles)
-    _, cand = tree.query(points, k=k)
+    _, cand = mesh.centroid_tree.query(points, k=k)
     cand = cand.reshape(len(points), k)
     flat = cand.ravel()
     rep = np.repeat(points, k, axis=0)
-    cp = trimesh.triangles.closest_point(tri_xyz[flat], rep).reshape(len(points), k, 3)
+    cp = trimesh.triangles.closest_point(mesh.vertices[mesh.triangles[flat]], rep).reshape(len(points), k, 3)
     d = np.linalg.norm(cp - points[:, None], axis=2)
     best = np.argmin(d, axis=1)
     rows = np.arange(len(points))
     tri = cand[rows, best]
     p = cp[rows, best]
-    bary = trimesh.triangles.points_to_barycentric(tri_xyz[tri], p)
+    bary = trimesh.triangles.points_to_barycentric(mesh.vertices[mesh.triangles[tri]], p)
     return SurfaceHits(p, tri, _clean_bary(bary), d[rows, best])
 
 
@@ -146,10 +158,9 @@ def spherical_projection(mesh: FaceMesh, points: np.ndarray, centre: np.ndarray)
         best_loc[ray[first]] = loc[first]
     hit = best_tri >= 0
     out = closest_points(mesh, points) if not hit.all() else None
-    tri_xyz = mesh.vertices[mesh.triangles]
     tris = np.where(hit, best_tri, out.triangles if out is not None else 0)
     pts = np.where(hit[:, None], best_loc, out.points if out is not None else best_loc)
-    bary = _clean_bary(trimesh.triangles.points_to_barycentric(tri_xyz[tris], pts))
+    bary = _clean_bary(trimesh.triangles.points_to_barycentric(mesh.vertices[mesh.triangles[tris]], pts))
     return SurfaceHits(pts, tris, bary, np.linalg.norm(pts - points, axis=1))
 
 

@@ -1,0 +1,119 @@
+"""Step 7c: a coarse proxy of a dense target, for the steps that need not see every vertex.
+
+The expression shapes' Poisson solve (:mod:`facerig.method.shapes`) factorises a matrix of the
+target's size, and its cost grows faster than the target. A scan of a million triangles does not
+need it: expressions are smooth at the scale of a few millimetres. :func:`cluster_proxy` makes a
+proxy of about :data:`PROXY_TRIANGLES` triangles by vertex clustering (Rossignac and Borrel
+1993): the vertices of one cell of a regular grid, connected to each other inside the cell,
+become one vertex at their mean, and the triangles that keep three distinct corners remain.
+Clustering by connectivity inside a cell means that two sheets that only pass close to each
+other (closed lips, an eyelid over the eye) stay apart, and clustering by part keeps the parts
+(eyes, teeth) apart. It is linear in the target's size, and deterministic.
+
+:func:`carry_to_full` brings per-vertex values of the proxy back to every vertex of the target:
+each target vertex takes the barycentric interpolation of the values at its closest point on the
+proxy triangles of its own part. What is carried should be smooth: the shapes carry only what
+deformation transfer changes from the plain delta copy (computed on the proxy, both), and add it
+to the delta copy made on every vertex of the target (:func:`facerig.rig.proxy_shapes`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+
+from facerig.mesh import FaceMesh
+from facerig.method.transfer import closest_points
+
+#: The proxy's triangle count, about (vertex clustering lands within some 20 % of it).
+PROXY_TRIANGLES = 40_000
+#: Targets with more triangles than this get their shapes through a proxy (fewer: on the mesh).
+PROXY_ABOVE = 60_000
+
+
+@dataclass(frozen=True, eq=False)
+class Proxy:
+    """A coarse copy of a mesh: ``mesh`` and, for each vertex of the full mesh, its proxy vertex."""
+
+    mesh: FaceMesh
+    cluster: np.ndarray
+
+
+def vertex_parts(mesh: FaceMesh) -> np.ndarray:
+    """(V,) the part of each vertex (that of the last triangle using it; 0 for unused ones)."""
+    part = np.zeros(mesh.n_vertices, dtype=np.int64)
+    if mesh.part_of_triangle is not None:
+        part[mesh.triangles.ravel()] = np.repeat(mesh.part_of_triangle, 3)
+    return part
+
+
+def cell_size(mesh: FaceMesh, n_triangles: int) -> float:
+    """The grid step at which clustering leaves about ``n_triangles`` triangles (a regular
+    mesh of edge ``h`` has about 2 area / h^2 triangles of its own)."""
+    p = mesh.vertices[mesh.triangles]
+    area = 0.5 * float(np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1).sum())
+    return float(np.sqrt(2.0 * max(area, 1e-30) / max(int(n_triangles), 1)))
+
+
+def cluster_proxy(mesh: FaceMesh, n_triangles: int = PROXY_TRIANGLES) -> Proxy:
+    """A proxy of ``mesh`` with about ``n_triangles`` triangles (see the module notes)."""
+    h = cell_size(mesh, n_triangles)
+    cells = np.floor((mesh.vertices - mesh.vertices.min(axis=0)) / h).astype(np.int64)
+    _, cell = np.unique(np.column_stack([vertex_parts(mesh), cells]), axis=0, return_inverse=True)
+    cell = cell.ravel()
+    # the vertices of a cell that are connected inside it
+    e = np.concatenate([mesh.triangles[:, [0, 1]], mesh.triangles[:, [1, 2]], mesh.triangles[:, [2, 0]]])
+    inside = e[cell[e[:, 0]] == cell[e[:, 1]]]
+    n = mesh.n_vertices
+    graph = sp.coo_matrix((np.ones(len(inside), np.int8), (inside[:, 0], inside[:, 1])), shape=(n, n))
+    _, component = connected_components(graph, directed=False)
+    # number the clusters in the order of their first vertex (deterministic)
+    _, first, cluster = np.unique(component, return_index=True, return_inverse=True)
+    order = np.argsort(np.argsort(first, kind="stable"), kind="stable")
+    cluster = order[cluster.ravel()]
+    k = len(first)
+    counts = np.bincount(cluster, minlength=k).astype(np.float64)
+    verts = (
+        np.column_stack([np.bincount(cluster, mesh.vertices[:, i], minlength=k) for i in range(3)]) / counts[:, None]
+    )
+    tris = cluster[mesh.triangles]
+    keep = (tris[:, 0] != tris[:, 1]) & (tris[:, 1] != tris[:, 2]) & (tris[:, 2] != tris[:, 0])
+    _, unique_rows = np.unique(np.sort(tris[keep], axis=1), axis=0, return_index=True)
+    kept = np.flatnonzero(keep)[np.sort(unique_rows)]
+    part = None if mesh.part_of_triangle is None else mesh.part_of_triangle[kept]
+    proxy = FaceMesh(verts, tris[kept], part_of_triangle=part, part_names=mesh.part_names, source=mesh.source)
+    return Proxy(proxy, cluster)
+
+
+#: Target vertices carried per block (bounds the (S, block, 3, 3) corner values).
+CARRY_BLOCK = 16_384
+
+
+def carry_to_full(
+    values: np.ndarray, proxy: Proxy, full: FaceMesh, block: int = CARRY_BLOCK, add_to: np.ndarray | None = None
+) -> np.ndarray:
+    """(..., V, 3) per-vertex ``values`` (..., Vp, 3) of the proxy, on every vertex of ``full``:
+    interpolated at each vertex's closest point on the proxy triangles of its part (added to
+    ``add_to``, in place, when given)."""
+    values = np.asarray(values)
+    shape = (*values.shape[:-2], full.n_vertices, values.shape[-1])
+    out = np.zeros(shape, dtype=values.dtype) if add_to is None else add_to
+    vpart = vertex_parts(full)
+    pmesh = proxy.mesh
+    for p in np.unique(vpart):
+        sel = np.flatnonzero(vpart == p)
+        tri_mask = np.ones(pmesh.n_triangles, bool) if pmesh.part_of_triangle is None else pmesh.part_of_triangle == p
+        if not tri_mask.any():
+            out[..., sel, :] += values[..., proxy.cluster[sel], :]
+            continue
+        sub, keep = pmesh.submesh(tri_mask)
+        for start in range(0, len(sel), block):
+            rows = sel[start : start + block]
+            hits = closest_points(sub, full.vertices[rows], candidates=6)
+            corners = keep[sub.triangles[hits.triangles]]  # (N, 3) proxy vertex indices
+            bary = hits.barycentric.astype(values.dtype)
+            out[..., rows, :] += np.einsum("...nkc,nk->...nc", values[..., corners, :], bary)
+    return out

@@ -1,0 +1,100 @@
+"""Scan-scale paths: blocked closest points, the clustered proxy and shapes carried from it.
+
+The speed and memory they buy are measured by ``benchmarks/speed.py``; here, only that they give
+the answers of the paths they replace.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from facerig import load_reference
+from facerig.mesh import FaceMesh
+from facerig.method.proxy import carry_to_full, cluster_proxy
+from facerig.method.shapes import ExpressionShapes, shapes_through_proxy, transfer_shapes
+from facerig.method.transfer import closest_points
+
+
+@pytest.fixture(scope="module")
+def human():
+    return load_reference("human")
+
+
+@pytest.fixture(scope="module")
+def skin_target(human):
+    """The human's skin subdivided once (about 4x its triangles), its shapes on the skin."""
+    skin, _ = human.mesh.submesh(human.mesh.part_mask(("skin",)))
+    keep = np.unique(human.mesh.triangles[human.mesh.part_mask(("skin",))])
+    shapes = ExpressionShapes(human.shapes.names, human.shapes.deltas[:, keep])
+    v2, t2 = trimesh.remesh.subdivide(skin.vertices, skin.triangles)
+    return skin, shapes, FaceMesh(v2, t2)
+
+
+def test_closest_points_in_blocks_give_the_unblocked_answer(human):
+    rng = np.random.default_rng(0)
+    lo, hi = human.mesh.bounds
+    points = rng.uniform(lo, hi, size=(1000, 3))
+    whole = closest_points(human.mesh, points, block=len(points))
+    blocked = closest_points(human.mesh, points, block=37)
+    for name in ("points", "triangles", "barycentric", "distance"):
+        assert np.array_equal(getattr(whole, name), getattr(blocked, name)), name
+
+
+def test_the_proxy_is_deterministic_coarse_and_on_the_surface(skin_target):
+    _, _, target = skin_target
+    a, b = cluster_proxy(target, 4000), cluster_proxy(target, 4000)
+    assert np.array_equal(a.mesh.vertices, b.mesh.vertices) and np.array_equal(a.mesh.triangles, b.mesh.triangles)
+    assert 2000 < a.mesh.n_triangles < 6000 < target.n_triangles
+    assert a.cluster.shape == (target.n_vertices,) and a.cluster.max() < a.mesh.n_vertices
+    # every proxy vertex is the mean of its cluster, so it stays near the surface
+    gap = closest_points(target, a.mesh.vertices).distance
+    assert np.percentile(gap, 95) < 0.01 * target.diagonal
+
+
+def test_the_proxy_keeps_close_sheets_and_parts_apart():
+    # two parallel sheets 1e-3 apart: one grid cell holds both, but nothing connects them in it
+    u, v = np.meshgrid(np.linspace(0, 1, 40), np.linspace(0, 1, 40))
+    sheet = np.column_stack([u.ravel(), v.ravel(), np.zeros(u.size)])
+    ij = np.arange(1600).reshape(40, 40)
+    a, b, c, d = ij[:-1, :-1].ravel(), ij[:-1, 1:].ravel(), ij[1:, :-1].ravel(), ij[1:, 1:].ravel()
+    tris = np.concatenate([np.column_stack([a, b, d]), np.column_stack([a, d, c])])
+    mesh = FaceMesh(np.vstack([sheet, sheet + [0, 0, 1e-3]]), np.vstack([tris, tris + 1600]))
+    proxy = cluster_proxy(mesh, 400)
+    assert not set(proxy.cluster[:1600]) & set(proxy.cluster[1600:])
+    parts = FaceMesh(mesh.vertices, mesh.triangles, np.repeat([0, 1], len(tris)), ("skin", "eye"))
+    proxy = cluster_proxy(parts, 400)
+    assert not set(proxy.cluster[:1600]) & set(proxy.cluster[1600:])
+    assert set(np.unique(proxy.mesh.part_of_triangle)) == {0, 1}
+
+
+def test_carrying_from_the_proxy_reproduces_a_linear_field(skin_target):
+    _, _, target = skin_target
+    proxy = cluster_proxy(target, 4000)
+    field = np.stack([proxy.mesh.vertices @ np.diag([1.0, 2.0, -0.5]), proxy.mesh.vertices * 0.1])
+    carried = carry_to_full(field, proxy, target)
+    assert np.array_equal(carried, carry_to_full(field, proxy, target, block=101))
+    truth = np.stack([target.vertices @ np.diag([1.0, 2.0, -0.5]), target.vertices * 0.1])
+    err = np.linalg.norm(carried - truth, axis=2)
+    assert np.percentile(err, 95) < 0.01 * target.diagonal
+
+
+def test_shapes_through_the_proxy_follow_the_full_solve(human, skin_target):
+    skin, shapes, target = skin_target
+    shapes = shapes.select(("jawOpen", "mouthSmileLeft", "eyeBlinkLeft", "browInnerUp"))
+    ref_v, ref_t = skin.vertices, skin.triangles
+    hits = closest_points(skin, target.vertices)
+    centres = closest_points(skin, target.vertices[target.triangles].mean(axis=1))
+    full, _ = transfer_shapes(shapes, ref_v, ref_t, target.vertices, target.triangles, hits, "deformation", centres)
+    proxy = cluster_proxy(target, 24000)
+    pm = proxy.mesh
+    p_hits = closest_points(skin, pm.vertices)
+    p_centres = closest_points(skin, pm.vertices[pm.triangles].mean(axis=1))
+    carried, timings = shapes_through_proxy(shapes, ref_v, ref_t, target, hits, proxy, p_hits, p_centres)
+    assert carried.deltas.shape == full.deltas.shape and carried.deltas.dtype == np.float32
+    assert set(timings) == {"factorise", "solve", "carry"}
+    motion = np.linalg.norm(full.deltas, axis=2).mean(axis=1)
+    err = np.linalg.norm(carried.deltas - full.deltas, axis=2).mean(axis=1) / motion
+    # the proxy is coarser than the reference here: the localised shapes (blink, brow) lose most
+    assert err.max() < 0.2, err
