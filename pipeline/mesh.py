@@ -13,6 +13,9 @@ from functools import cached_property
 import numpy as np
 import trimesh
 
+#: The cached derived views of a :class:`FaceMesh` (:meth:`FaceMesh.clear_cache` forgets them).
+_DERIVED = ("bounds", "diagonal", "triangle_normals", "vertex_normals", "trimesh", "centroid_tree", "intersector")
+
 
 @dataclass(frozen=True, eq=False)
 class FaceMesh:
@@ -121,6 +124,20 @@ class FaceMesh:
         except Exception:  # pragma: no cover - embreex is a declared dependency
             from trimesh.ray.ray_triangle import RayMeshIntersector
         return RayMeshIntersector(self.trimesh)
+
+    def clear_cache(self) -> None:
+        """Forget the derived views computed so far (the ray intersector's BVH, the trimesh, the
+        tree...): they are made again on next use. A scan's views take hundreds of megabytes."""
+        for name in (
+            "bounds",
+            "diagonal",
+            "triangle_normals",
+            "vertex_normals",
+            "trimesh",
+            "centroid_tree",
+            "intersector",
+        ):
+            self.__dict__.pop(name, None)
 
     def part_mask(self, names) -> np.ndarray:
         """(T,) bool: triangles belonging to any of the named parts."""

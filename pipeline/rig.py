@@ -408,6 +408,8 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         src = reference_depth(reference, options.resolution, options.framing)
     with _timed(timings, "depth_target"):
         tgt, hypotheses = target_depth(target, reference, options, descriptors)
+        if tgt.mesh_c is not None and tgt.mesh_c is not target:
+            tgt.mesh_c.clear_cache()  # its ray intersector is done with: free it before the transfer
     options = replace(options, facing=tgt.orientation.facing, up=tgt.orientation.up)
     with _timed(timings, "register"):
         pairs, per_step = register(src, tgt, descriptors, options.register_options)

@@ -27,6 +27,7 @@ accessor for a shape that moves few enough vertices for it to be smaller.
 from __future__ import annotations
 
 import json
+import struct
 from pathlib import Path
 
 import numpy as np
@@ -167,7 +168,7 @@ def build_gltf(
         animations=animations,
     )
     doc.asset.extras = {"up_axis_source": result.up, "meters_per_unit_source": mpu, "reference": result.reference_name}
-    return doc, bytes(b.blob)
+    return doc, b.blob
 
 
 def _sparse_pays(moved: int, n_vertices: int) -> bool:
@@ -243,6 +244,24 @@ def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray
     return gl.Animation(name="animation", samplers=samplers, channels=channels)
 
 
+def write_glb(doc: gl.GLTF2, blob, path) -> None:
+    """Write ``doc`` and its one binary buffer ``blob`` as a GLB container (glTF 2.0, section 4.4),
+    streamed: the buffer is written as it is, never copied (pygltflib's ``save_binary`` copies
+    it twice, which at scan scale is hundreds of megabytes). The bytes are those
+    ``save_binary`` writes: the same chunk padding and the same compact JSON."""
+    pad = -len(blob) % 4
+    doc.buffers = [gl.Buffer(byteLength=len(blob) + pad)]
+    text = doc.gltf_to_json(separators=(",", ":"), indent=None).encode("utf-8")
+    text += b" " * (-len(text) % 4)
+    total = 12 + 8 + len(text) + 8 + len(blob) + pad
+    with open(path, "wb") as f:
+        f.write(b"glTF" + struct.pack("<II", 2, total))
+        f.write(struct.pack("<I", len(text)) + b"JSON" + text)
+        f.write(struct.pack("<I", len(blob) + pad) + b"BIN\0")
+        f.write(blob)
+        f.write(b"\0" * pad)
+
+
 class GltfExporter:
     """Writes ``.glb`` (one file) or ``.gltf`` (JSON + a ``.bin`` beside it)."""
 
@@ -264,8 +283,7 @@ class GltfExporter:
             result, max_influences=max_influences, animation=animation, meters_per_unit=meters_per_unit, name=name
         )
         if path.suffix.lower() == ".glb":
-            doc.set_binary_blob(blob)
-            atomic_write(path, lambda tmp: doc.save_binary(str(tmp)))
+            atomic_write(path, lambda tmp: write_glb(doc, blob, tmp))
             return [path]
         bin_path = path.with_suffix(".bin")
         doc.buffers[0].uri = bin_path.name
