@@ -30,6 +30,9 @@ from facerig.method.transfer import closest_points
 
 #: The proxy's triangle count, about (vertex clustering lands within some 20 % of it).
 PROXY_TRIANGLES = 40_000
+#: Clustering on a grid of step ``h`` keeps about 1.4 times the triangles of a regular mesh of
+#: edge ``h`` (measured on scans): the step is this much longer.
+CELL_FACTOR = 1.18
 #: Targets with more triangles than this get their shapes through a proxy (fewer: on the mesh).
 PROXY_ABOVE = 60_000
 
@@ -52,36 +55,31 @@ def vertex_parts(mesh: FaceMesh) -> np.ndarray:
 
 def cell_size(mesh: FaceMesh, n_triangles: int) -> float:
     """The grid step at which clustering leaves about ``n_triangles`` triangles (a regular
-    mesh of edge ``h`` has about 2 area / h^2 triangles of its own)."""
+    mesh of edge ``h`` has about 2 area / h^2 triangles; see :data:`CELL_FACTOR`)."""
     p = mesh.vertices[mesh.triangles]
     area = 0.5 * float(np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1).sum())
-    return float(np.sqrt(2.0 * max(area, 1e-30) / max(int(n_triangles), 1)))
+    return CELL_FACTOR * float(np.sqrt(2.0 * max(area, 1e-30) / max(int(n_triangles), 1)))
 
 
 def cluster_proxy(mesh: FaceMesh, n_triangles: int = PROXY_TRIANGLES) -> Proxy:
     """A proxy of ``mesh`` with about ``n_triangles`` triangles (see the module notes)."""
     h = cell_size(mesh, n_triangles)
     cells = np.floor((mesh.vertices - mesh.vertices.min(axis=0)) / h).astype(np.int64)
-    _, cell = np.unique(np.column_stack([vertex_parts(mesh), cells]), axis=0, return_inverse=True)
-    cell = cell.ravel()
+    cell = _row_keys(np.column_stack([vertex_parts(mesh), cells]))
     # the vertices of a cell that are connected inside it
     e = np.concatenate([mesh.triangles[:, [0, 1]], mesh.triangles[:, [1, 2]], mesh.triangles[:, [2, 0]]])
     inside = e[cell[e[:, 0]] == cell[e[:, 1]]]
     n = mesh.n_vertices
     graph = sp.coo_matrix((np.ones(len(inside), np.int8), (inside[:, 0], inside[:, 1])), shape=(n, n))
-    _, component = connected_components(graph, directed=False)
-    # number the clusters in the order of their first vertex (deterministic)
-    _, first, cluster = np.unique(component, return_index=True, return_inverse=True)
-    order = np.argsort(np.argsort(first, kind="stable"), kind="stable")
-    cluster = order[cluster.ravel()]
-    k = len(first)
+    # components are numbered in the order of their first vertex (deterministic)
+    k, cluster = connected_components(graph, directed=False)
     counts = np.bincount(cluster, minlength=k).astype(np.float64)
     verts = (
         np.column_stack([np.bincount(cluster, mesh.vertices[:, i], minlength=k) for i in range(3)]) / counts[:, None]
     )
     tris = cluster[mesh.triangles]
     keep = (tris[:, 0] != tris[:, 1]) & (tris[:, 1] != tris[:, 2]) & (tris[:, 2] != tris[:, 0])
-    _, unique_rows = np.unique(np.sort(tris[keep], axis=1), axis=0, return_index=True)
+    _, unique_rows = np.unique(_row_keys(np.sort(tris[keep], axis=1)), return_index=True)
     kept = np.flatnonzero(keep)[np.sort(unique_rows)]
     part = None if mesh.part_of_triangle is None else mesh.part_of_triangle[kept]
     proxy = FaceMesh(verts, tris[kept], part_of_triangle=part, part_names=mesh.part_names, source=mesh.source)
@@ -90,6 +88,17 @@ def cluster_proxy(mesh: FaceMesh, n_triangles: int = PROXY_TRIANGLES) -> Proxy:
 
 #: Target vertices carried per block (bounds the (S, block, 3, 3) corner values).
 CARRY_BLOCK = 16_384
+
+
+def _row_keys(rows: np.ndarray) -> np.ndarray:
+    """One int64 per row of non-negative integers, equal for equal rows (a mixed radix)."""
+    radix = [int(col.max(initial=0)) + 1 for col in rows.T]
+    if np.prod([float(r) for r in radix]) > 2.0**62:
+        return np.unique(rows, axis=0, return_inverse=True)[1].ravel()
+    key = np.zeros(len(rows), dtype=np.int64)
+    for col in rows.T:
+        key = key * (int(col.max(initial=0)) + 1) + col
+    return key
 
 
 def carry_to_full(
