@@ -20,8 +20,9 @@ number of joints and influences, the same morph targets as sparse accessors of t
 ratio of the rig to the floor and the log-log slope of the rig's time against the triangle
 count from 100k to 1.5M (a least-squares line through the sizes in that range).
 
-Writes ``benchmarks/results/speed.json`` (``--quick``: ``speed_quick.json``) with the
-provenance of :mod:`benchmarks.common`.
+Writes ``benchmarks/results/speed.json`` with the provenance of :mod:`benchmarks.common` (its
+options say which sizes and resolutions ran). ``--before OLD.json`` keeps the rows of an earlier
+run (another checkout's, say) beside the new ones, for the README's before/after columns.
 """
 
 from __future__ import annotations
@@ -378,6 +379,8 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--folder", default=str(Path(tempfile.gettempdir()) / "facerig-speed-targets"))
     ap.add_argument("--out")
+    ap.add_argument("--before", help="an earlier speed.json whose rows to keep as 'before'")
+    ap.add_argument("--before-source", default="an earlier run", help="what the --before run measured")
     ap.add_argument("--case", choices=("rig", "floor"), help=argparse.SUPPRESS)
     ap.add_argument("--target", help=argparse.SUPPRESS)
     ap.add_argument("--resolution", type=int, default=512, help=argparse.SUPPRESS)
@@ -411,8 +414,12 @@ def main(argv=None) -> int:
     options = {"sizes": [size_label(n) for n in sizes], "resolutions": list(resolutions), "repeat": repeat}
     options["scan"] = "../shared/data/faces/igea.ply"
     options["reference"] = "human"
-    out = Path(args.out) if args.out else RESULTS / ("speed_quick.json" if args.quick else "speed.json")
-    write_result(out, {"rows": rows, "slopes": slopes, "targets": met}, options)
+    out = Path(args.out) if args.out else RESULTS / "speed.json"
+    doc = {"rows": rows, "slopes": slopes, "targets": met}
+    if args.before:
+        old = json.loads(Path(args.before).read_text())
+        doc["before"] = {"source": args.before_source, "run": old["run"], "rows": old["rows"], "slopes": old["slopes"]}
+    write_result(out, doc, options)
     print(f"wrote {out}")
     return 0
 

@@ -159,7 +159,48 @@ def authoring_table(doc: dict) -> str:
     return "\n".join(lines)
 
 
-TABLES = {"accuracy": accuracy_table, "selection": selection_table, "authoring": authoring_table}
+def speed_table(doc: dict) -> str:
+    opts = doc["run"]["options"]
+    before = {(r["size"], r["resolution"]): r for r in doc.get("before", {}).get("rows", [])}
+    lines = [
+        f"`python benchmarks/speed.py` on {provenance(doc)}: the scan {opts['scan']} at each size, "
+        f"{opts['repeat']} run(s) a case, each in a fresh process, reference `{opts['reference']}`, GLB out. "
+        "Ratio: the rig over the I/O floor (trimesh load + the same GLB written with pygltflib), wall clock "
+        "and CPU time.",
+        "",
+        "| triangles | depth res | rig, s | floor, s | ratio | CPU ratio | peak RSS, MB | floor RSS, MB "
+        "| largest stages, s | before: rig, s / ratio / RSS, MB |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in doc["rows"]:
+        stages = sorted(r["rig"]["stages"].items(), key=lambda kv: -kv[1])[:3]
+        top = ", ".join(f"{k} {v:.1f}" for k, v in stages)
+        b = before.get((r["size"], r["resolution"]))
+        was = f"{b['rig']['total']:.1f} / {b['ratio']:.0f}x / {b['rig']['peak_rss_mb']:.0f}" if b else "-"
+        lines.append(
+            f"| {r['size']} | {r['resolution']} | {r['rig']['total']:.1f} | {r['floor']['total']:.2f} | "
+            f"{r['ratio']:.0f}x | {r['cpu_ratio']:.0f}x | {r['rig']['peak_rss_mb']:.0f} | "
+            f"{r['floor']['peak_rss_mb']:.0f} | {top} | {was} |"
+        )
+    slopes = [f"{s:.2f} at {res}^2" for res, s in doc["slopes"].items() if s is not None]
+    if slopes:
+        was = [f"{s:.2f}" for s in doc.get("before", {}).get("slopes", {}).values() if s is not None]
+        lines += ["", f"Log-log slope of the rig's time against triangles, 100k to 1.5M: {', '.join(slopes)}"]
+        lines[-1] += f" (before: {', '.join(was)})." if was else "."
+    if "before" in doc:
+        lines += ["", f"Before: {doc['before']['source']}, on {provenance(doc['before'])}."]
+    missed = [name for name, ok in doc["targets"].items() if not ok]
+    met = [name for name, ok in doc["targets"].items() if ok]
+    lines += ["", f"Issue targets met: {', '.join(met) or 'none'}; not met: {', '.join(missed) or 'none'}."]
+    return "\n".join(lines)
+
+
+TABLES = {
+    "accuracy": accuracy_table,
+    "selection": selection_table,
+    "authoring": authoring_table,
+    "speed": speed_table,
+}
 
 
 def rendered() -> dict:
