@@ -188,7 +188,11 @@ def speed_table(doc: dict) -> str:
         lines += ["", f"Log-log slope of the rig's time against triangles, 100k to 1.5M: {', '.join(slopes)}"]
         lines[-1] += f" (before: {', '.join(was)})." if was else "."
     if "before" in doc:
-        lines += ["", f"Before: {doc['before']['source']}, on {provenance(doc['before'])}."]
+        run = doc["before"]["run"]
+        m, load_avg = run["machine"], (run["machine"].get("load_average_at_start") or [None])[0]
+        busy = f", load {load_avg:.1f} at the start" if load_avg is not None else ""
+        where = f"{run['date'][:10]}; {m['cores']} cores, {m['cpu']}{busy}"
+        lines += ["", f"Before: {doc['before']['source']} ({where})."]
     missed = [name for name, ok in doc["targets"].items() if not ok]
     met = [name for name, ok in doc["targets"].items() if ok]
     lines += ["", f"Issue targets met: {', '.join(met) or 'none'}; not met: {', '.join(missed) or 'none'}."]

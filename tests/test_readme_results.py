@@ -10,7 +10,7 @@ from benchmarks.common import HELD_OUT_SEED, TUNING_SEED
 from scripts import readme_tables
 
 RESULTS = Path(__file__).resolve().parents[1] / "benchmarks" / "results"
-BENCHMARKS = ("accuracy", "selection", "authoring", "export_speed")
+BENCHMARKS = ("accuracy", "selection", "authoring", "export_speed", "speed")
 
 
 def test_readme_tables_are_the_committed_results():
