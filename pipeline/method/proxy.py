@@ -34,7 +34,7 @@ PROXY_TRIANGLES = 40_000
 #: edge ``h`` (measured on scans): the step is this much longer.
 CELL_FACTOR = 1.18
 #: Targets with more triangles than this get their shapes through a proxy (fewer: on the mesh).
-PROXY_ABOVE = 60_000
+PROXY_ABOVE = 150_000
 
 
 @dataclass(frozen=True, eq=False)
