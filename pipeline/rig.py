@@ -46,9 +46,14 @@ from facerig.method.depth import (
 from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, orientation, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
+from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, cluster_proxy
 from facerig.method.refine import Refinement, inpaint_weights, refine, refined_hits
 from facerig.method.register import feature_point_agreement, register, registration_residual, warp_2d
-from facerig.method.shapes import ExpressionShapes, transfer_shapes
+from facerig.method.shapes import (
+    ExpressionShapes,
+    shapes_through_proxy,
+    transfer_shapes,
+)
 from facerig.method.transfer import (
     SurfaceHits,
     Warp3D,
@@ -355,8 +360,14 @@ def transfer_reference_shapes(
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
     the target triangles' gradients taken where their centroids land on the reference (on the
-    refined surface when there is one)."""
-    centroids = target.vertices[target.triangles].mean(axis=1)
+    refined surface when there is one).
+
+    A target of more than :data:`facerig.method.proxy.PROXY_ABOVE` triangles gets them through
+    a proxy of about :data:`facerig.method.proxy.PROXY_TRIANGLES` (:func:`proxy_shapes`).
+    """
+    if options.shape_method == "deformation" and target.n_triangles > PROXY_ABOVE:
+        return proxy_shapes(warp, hits, target, reference, shapes, options)
+    centroids = _centroids(target)
     if refinement is None:
         centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
     else:
@@ -371,6 +382,37 @@ def transfer_reference_shapes(
         options.shape_method,
         centre_hits,
     )
+
+
+def _centroids(mesh: FaceMesh) -> np.ndarray:
+    v, t = mesh.vertices, mesh.triangles
+    return (v[t[:, 0]] + v[t[:, 1]] + v[t[:, 2]]) / 3.0
+
+
+def proxy_shapes(
+    warp: Warp3D,
+    hits: SurfaceHits,
+    target: FaceMesh,
+    reference: Reference,
+    shapes: ExpressionShapes,
+    options,
+    n_triangles: int = PROXY_TRIANGLES,
+) -> tuple[ExpressionShapes, dict]:
+    """The shapes of a dense target through a clustered proxy of it
+    (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex of the
+    target, plus what deformation transfer changes from the delta copy, solved on the proxy
+    and carried to each vertex (:func:`facerig.method.proxy.carry_to_full`). The Poisson
+    solve's cost stays that of the proxy."""
+    t0 = time.perf_counter()
+    proxy = cluster_proxy(target, n_triangles)
+    pmesh = proxy.mesh
+    p_hits = dense_registration_points(warp, pmesh.vertices, reference, options.projection)
+    p_centres = dense_registration_points(warp, _centroids(pmesh), reference, options.projection)
+    built = time.perf_counter() - t0
+    shapes, timings = shapes_through_proxy(
+        shapes, reference.mesh.vertices, reference.mesh.triangles, target, hits, proxy, p_hits, p_centres
+    )
+    return shapes, {"proxy": built, **timings}
 
 
 def transfer_weights(
@@ -597,6 +639,10 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         pose = target_pose(face, reference, options, descriptors, head.planes if head.is_whole else None)
     with _timed(timings, "depth_target"):
         tgt, hypotheses = target_depth(face, reference, options, descriptors, orient=pose.orientation)
+        # the ray casting is done with: free the intersectors (a scan's BVH) before the transfer
+        for mesh in (tgt.mesh_c, face):
+            if mesh is not None:
+                mesh.__dict__.pop("intersector", None)
     options = replace(options, facing=pose.facing, up=pose.up)
     with _timed(timings, "register"):
         pairs, per_step = register(src, tgt, descriptors, options.register_options)

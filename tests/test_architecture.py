@@ -29,6 +29,7 @@ LAYERS = (
     ("facerig.method.watershed",),
     ("facerig.method.register",),
     ("facerig.method.transfer",),
+    ("facerig.method.proxy",),
     ("facerig.method.refine",),
     ("facerig.confidence",),
     ("facerig.method.shapes",),
