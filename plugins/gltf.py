@@ -21,12 +21,20 @@ four (``max_influences=4`` keeps only the first set: three.js and most engines r
 Expression shapes become morph targets (``POSITION`` deltas) on every primitive of the skinned
 mesh (:func:`add_morph_targets`): their names in ``mesh.extras.targetNames`` and in each
 primitive's extras (importers read one or the other), default weights zero, and a sparse
-accessor for a shape that moves few enough vertices for it to be smaller.
+accessor for a shape that moves few enough vertices for it to be smaller. glTF has no
+inbetween shapes: a shape's inbetweens (which USD writes) are left out, the full shape is written
+and engines blend it linearly (a warning says so).
+
+An animation (:class:`~facerig.skinning.skeleton.JointAnimation` and/or
+:class:`~facerig.skinning.animation.ShapeAnimation`) becomes one glTF animation: translation,
+rotation (and scale) channels of the joint nodes and a ``weights`` channel of the mesh node, all
+``LINEAR``, samplers of the same times sharing one input accessor.
 """
 
 from __future__ import annotations
 
 import json
+import logging
 from pathlib import Path
 
 import numpy as np
@@ -36,9 +44,11 @@ from facerig.errors import InputError
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write, atomic_write_text
 from facerig.io.gltf import conversion_matrix  # noqa: F401 (the frame the exporter writes in)
+from facerig.skinning.animation import ShapeAnimation
 from facerig.skinning.skeleton import JointAnimation, Skeleton, decompose_trs, export_influences, rest_matrices
 
 GENERATOR = "facerig glTF exporter"
+log = logging.getLogger(__name__)
 
 
 class _Builder:
@@ -76,6 +86,7 @@ def build_gltf(
     meters_per_unit: float | None = None,
     name: str | None = None,
     sparse: bool = True,
+    shape_animation: ShapeAnimation | None = None,
 ) -> tuple[gl.GLTF2, bytes]:
     """The glTF document and its binary buffer for a :class:`facerig.result.RigResult`."""
     from facerig.outputs.export import resolve_meters_per_unit
@@ -150,9 +161,12 @@ def build_gltf(
     )
 
     animations = []
-    if animation is not None:
-        animation.check(sk)
-        animations.append(_animation(b, animation, sk, conv))
+    if animation is not None or shape_animation is not None:
+        if animation is not None:
+            animation.check(sk)
+        if shape_animation is not None:
+            shape_animation.check(getattr(result, "shapes", None))
+        animations.append(_animation(b, animation, sk, conv, shape_animation))
 
     doc = gl.GLTF2(
         asset=gl.Asset(version="2.0", generator=GENERATOR),
@@ -206,6 +220,9 @@ def add_morph_targets(b: _Builder, gmesh: gl.Mesh, shapes, lin: np.ndarray, spar
     targets of every primitive of ``gmesh``, converted by the exporter's linear map ``lin``."""
     if shapes is None or not len(shapes):
         return
+    if shapes.inbetweens:
+        which = sorted({n for n, _ in shapes.inbetweens})
+        log.warning("glTF has no inbetween shapes: those of %s are not written (the full shapes are)", ", ".join(which))
     accessors = [morph_accessor(b, shapes.deltas[s].astype(np.float64) @ lin.T, sparse) for s in range(len(shapes))]
     names = list(shapes.names)
     for prim in gmesh.primitives:
@@ -215,31 +232,53 @@ def add_morph_targets(b: _Builder, gmesh: gl.Mesh, shapes, lin: np.ndarray, spar
     gmesh.extras = {**(gmesh.extras or {}), "targetNames": names}
 
 
-def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray) -> gl.Animation:
-    inv = np.linalg.inv(conv)
-    mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
-    t, q, s = decompose_trs(mats)
-    times = b.accessor(anim.times.astype(np.float32), gl.SCALAR, gl.FLOAT, bounds=True)
+def _animation(
+    b: _Builder, anim: JointAnimation | None, sk: Skeleton, conv: np.ndarray, shapes: ShapeAnimation | None = None
+) -> gl.Animation:
+    """One animation: translation/rotation/scale channels of the animated joints and a
+    ``weights`` channel of the mesh node for the shapes (samplers of equal times share one
+    input accessor)."""
     samplers, channels = [], []
-    for a, jname in enumerate(anim.joint_names):
-        node = 1 + sk.names.index(jname)
-        for path, values, kind in (
-            ("translation", t[:, a], gl.VEC3),
-            ("rotation", q[:, a], gl.VEC4),
-            ("scale", s[:, a], gl.VEC3),
-        ):
-            if path == "scale" and np.allclose(values, 1.0, atol=1e-7):
-                continue
-            if path == "rotation" and np.allclose(values, [0, 0, 0, 1], atol=1e-9):
-                continue
-            values = values.astype(np.float32)
-            if path == "rotation":
-                values = (values / np.linalg.norm(values.astype(np.float64), axis=1, keepdims=True)).astype(np.float32)
-            out = b.accessor(values, kind, gl.FLOAT)
-            samplers.append(gl.AnimationSampler(input=times, output=out, interpolation="LINEAR"))
-            channels.append(
-                gl.AnimationChannel(sampler=len(samplers) - 1, target=gl.AnimationChannelTarget(node=node, path=path))
-            )
+    inputs: dict = {}
+
+    def times_accessor(times: np.ndarray) -> int:
+        key = times.astype(np.float32).tobytes()
+        if key not in inputs:
+            inputs[key] = b.accessor(times.astype(np.float32), gl.SCALAR, gl.FLOAT, bounds=True)
+        return inputs[key]
+
+    def channel(node: int, path: str, times: int, values: np.ndarray, kind: str) -> None:
+        out = b.accessor(values, kind, gl.FLOAT)
+        samplers.append(gl.AnimationSampler(input=times, output=out, interpolation="LINEAR"))
+        channels.append(
+            gl.AnimationChannel(sampler=len(samplers) - 1, target=gl.AnimationChannelTarget(node=node, path=path))
+        )
+
+    if anim is not None:
+        inv = np.linalg.inv(conv)
+        mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
+        t, q, s = decompose_trs(mats)
+        times = times_accessor(anim.times)
+        for a, jname in enumerate(anim.joint_names):
+            node = 1 + sk.names.index(jname)
+            for path, values, kind in (
+                ("translation", t[:, a], gl.VEC3),
+                ("rotation", q[:, a], gl.VEC4),
+                ("scale", s[:, a], gl.VEC3),
+            ):
+                if path == "scale" and np.allclose(values, 1.0, atol=1e-7):
+                    continue
+                if path == "rotation" and np.allclose(values, [0, 0, 0, 1], atol=1e-9):
+                    continue
+                values = values.astype(np.float32)
+                if path == "rotation":
+                    values = (values / np.linalg.norm(values.astype(np.float64), axis=1, keepdims=True)).astype(
+                        np.float32
+                    )
+                channel(node, path, times, values, kind)
+    if shapes is not None:
+        weights = np.ascontiguousarray(shapes.weights, dtype=np.float32).reshape(-1, 1)
+        channel(0, "weights", times_accessor(shapes.times), weights, gl.SCALAR)
     return gl.Animation(name="animation", samplers=samplers, channels=channels)
 
 
@@ -258,10 +297,16 @@ class GltfExporter:
         animation: JointAnimation | None = None,
         meters_per_unit: float | None = None,
         name: str | None = None,
+        shape_animation: ShapeAnimation | None = None,
     ) -> list[Path]:
         path = Path(path)
         doc, blob = build_gltf(
-            result, max_influences=max_influences, animation=animation, meters_per_unit=meters_per_unit, name=name
+            result,
+            max_influences=max_influences,
+            animation=animation,
+            meters_per_unit=meters_per_unit,
+            name=name,
+            shape_animation=shape_animation,
         )
         if path.suffix.lower() == ".glb":
             doc.set_binary_blob(blob)

@@ -10,7 +10,8 @@ Layout of the written stage (the SkelRoot is the default prim)::
                                  primvars:skel:jointIndices / jointWeights (vertex, elementSize K),
                                  primvars:skel:geomBindTransform (identity),
                                  skel:blendShapes / skel:blendShapeTargets (with shapes)
-    /<Name>/Mesh/<shape>         BlendShape: offsets of the moved points, pointIndices
+    /<Name>/Mesh/<shape>         BlendShape: offsets of the moved points, pointIndices,
+                                 inbetweens:inbetween<k> (the shape's inbetweens, with weights)
 
 The rig's coordinates and units are kept and declared: ``upAxis`` from the rig's up axis
 (+y -> "Y", +z -> "Z") and ``metersPerUnit`` from the mesh (centimetres when unknown, see
@@ -32,6 +33,7 @@ import numpy as np
 from facerig.errors import InputError
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write
+from facerig.skinning.animation import ShapeAnimation
 from facerig.skinning.skeleton import (
     JointAnimation,
     Skeleton,
@@ -71,6 +73,7 @@ def build_stage(
     animation: JointAnimation | None = None,
     meters_per_unit: float | None = None,
     name: str | None = None,
+    shape_animation: ShapeAnimation | None = None,
 ):
     """An in-memory :class:`pxr.Usd.Stage` holding the skinned rig."""
     from pxr import Gf, Kind, Sdf, Usd, UsdGeom, UsdSkel, Vt
@@ -139,12 +142,23 @@ def build_stage(
     binding.CreateJointIndicesPrimvar(False, k).Set(Vt.IntArray.FromNumpy(file_of_rig[idx].astype(np.int32).ravel()))
     binding.CreateJointWeightsPrimvar(False, k).Set(Vt.FloatArray.FromNumpy(w.ravel()))
     binding.CreateGeomBindTransformAttr(Gf.Matrix4d(1.0))
-    add_blend_shapes(stage, geom.GetPrim(), getattr(result, "shapes", None))
+    shape_tokens = add_blend_shapes(stage, geom.GetPrim(), getattr(result, "shapes", None))
 
+    if animation is not None or shape_animation is not None:
+        _add_animation(stage, skel, sk, animation, shape_animation, shape_tokens, result)
+    return stage
+
+
+def _add_animation(stage, skel, sk: Skeleton, animation, shape_animation, shape_tokens, result) -> None:
+    """A ``SkelAnimation`` under the skeleton, bound as its animation source: joint tracks
+    and/or blend shape weights, one time sample per frame (time code = seconds x 24)."""
+    from pxr import Usd, UsdSkel, Vt
+
+    anim = UsdSkel.Animation.Define(stage, skel.GetPath().AppendChild("Animation"))
+    all_tokens = joint_tokens(sk)
+    times = []
     if animation is not None:
         animation.check(sk)
-        anim = UsdSkel.Animation.Define(stage, skel.GetPath().AppendChild("Animation"))
-        all_tokens = joint_tokens(sk)
         anim.CreateJointsAttr(Vt.TokenArray([all_tokens[sk.names.index(n)] for n in animation.joint_names]))
         tr, ro, sc = anim.CreateTranslationsAttr(), anim.CreateRotationsAttr(), anim.CreateScalesAttr()
         codes = animation.times * TIME_CODES_PER_SECOND
@@ -153,21 +167,32 @@ def build_stage(
             tr.Set(Vt.Vec3fArray.FromNumpy(animation.translations[f].astype(np.float32)), time)
             ro.Set(Vt.QuatfArray.FromNumpy(animation.rotations[f].astype(np.float32)), time)
             sc.Set(Vt.Vec3hArray.FromNumpy(animation.scales[f].astype(np.float16)), time)
-        UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim.GetPath()])
-        stage.SetTimeCodesPerSecond(TIME_CODES_PER_SECOND)
-        stage.SetStartTimeCode(float(codes[0]))
-        stage.SetEndTimeCode(float(codes[-1]))
-    return stage
+        times.extend(codes)
+    else:
+        anim.CreateJointsAttr(Vt.TokenArray([]))
+    if shape_animation is not None:
+        shape_animation.check(getattr(result, "shapes", None))
+        anim.CreateBlendShapesAttr(Vt.TokenArray(shape_tokens))
+        bw = anim.CreateBlendShapeWeightsAttr()
+        codes = shape_animation.times * TIME_CODES_PER_SECOND
+        for f, code in enumerate(codes):
+            bw.Set(Vt.FloatArray.FromNumpy(shape_animation.weights[f].astype(np.float32)), Usd.TimeCode(float(code)))
+        times.extend(codes)
+    UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim.GetPath()])
+    stage.SetTimeCodesPerSecond(TIME_CODES_PER_SECOND)
+    stage.SetStartTimeCode(float(min(times)))
+    stage.SetEndTimeCode(float(max(times)))
 
 
-def add_blend_shapes(stage, mesh_prim, shapes) -> None:
+def add_blend_shapes(stage, mesh_prim, shapes) -> list[str]:
     """One ``UsdSkel.BlendShape`` per shape of ``shapes`` (:class:`~facerig.method.shapes.
     ExpressionShapes` or ``None``) under ``mesh_prim``, offsets of the moved points only (with
-    ``pointIndices``), bound through ``skel:blendShapes`` and ``skel:blendShapeTargets``."""
+    ``pointIndices``), bound through ``skel:blendShapes`` and ``skel:blendShapeTargets``;
+    returns the shapes' tokens."""
     from pxr import UsdSkel, Vt
 
     if shapes is None or not len(shapes):
-        return
+        return []
     binding = UsdSkel.BindingAPI.Apply(mesh_prim)
     tokens, paths, used = [], [], set()
     for name, deltas in zip(shapes.names, shapes.deltas):
@@ -176,15 +201,24 @@ def add_blend_shapes(stage, mesh_prim, shapes) -> None:
             token += "_"
         used.add(token)
         shape = UsdSkel.BlendShape.Define(stage, mesh_prim.GetPath().AppendChild(token))
-        moved = np.flatnonzero(np.any(deltas != 0, axis=1)).astype(np.int32)
+        steps = shapes.of(name)
+        moving = np.any(deltas != 0, axis=1)
+        for _, d in steps:
+            moving |= np.any(d != 0, axis=1)
+        moved = np.flatnonzero(moving).astype(np.int32)
         if not len(moved):
             moved = np.zeros(1, np.int32)
         shape.CreateOffsetsAttr(Vt.Vec3fArray.FromNumpy(np.ascontiguousarray(deltas[moved], dtype=np.float32)))
         shape.CreatePointIndicesAttr(Vt.IntArray.FromNumpy(moved))
+        for k, (weight, d) in enumerate(steps):
+            inbetween = shape.CreateInbetween(f"inbetween{k}")
+            inbetween.SetWeight(float(weight))
+            inbetween.SetOffsets(Vt.Vec3fArray.FromNumpy(np.ascontiguousarray(d[moved], dtype=np.float32)))
         tokens.append(token)
         paths.append(shape.GetPath())
     binding.CreateBlendShapesAttr(Vt.TokenArray(tokens))
     binding.CreateBlendShapeTargetsRel().SetTargets(paths)
+    return tokens
 
 
 class UsdExporter:
@@ -202,10 +236,16 @@ class UsdExporter:
         animation: JointAnimation | None = None,
         meters_per_unit: float | None = None,
         name: str | None = None,
+        shape_animation: ShapeAnimation | None = None,
     ) -> list[Path]:
         path = Path(path)
         stage = build_stage(
-            result, max_influences=max_influences, animation=animation, meters_per_unit=meters_per_unit, name=name
+            result,
+            max_influences=max_influences,
+            animation=animation,
+            meters_per_unit=meters_per_unit,
+            name=name,
+            shape_animation=shape_animation,
         )
         layer = stage.GetRootLayer()
         suffix = path.suffix.lower()

@@ -22,7 +22,7 @@ import traceback
 from pathlib import Path
 
 from facerig import __version__
-from facerig.cli import batch, references, review, validate
+from facerig.cli import animate, batch, references, review, validate
 from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
 from facerig.errors import FacerigError, InputError
 
@@ -238,6 +238,7 @@ def build_parser() -> CommandParser:
     validate.register(sub)
     batch.register(sub)
     review.register(sub)
+    animate.register(sub)
     return parser
 
 

@@ -58,11 +58,19 @@ class ExpressionShapes:
         Per-vertex offsets from the rest mesh, in the mesh's coordinates.
     method : str
         How they were made (``"faceunits01"``, ``"deformation"``, ...).
+    inbetweens : tuple of (str, float)
+        Intermediate shapes (USD ``BlendShape`` inbetweens): the shape each belongs to and the
+        weight at which it is reached, e.g. ``("jawOpen", 0.5)``; weights strictly between 0
+        and 1 (exclusive), distinct per shape.
+    inbetween_deltas : (N, V, 3) float32 array
+        The offsets of each inbetween at its weight.
     """
 
     names: tuple
     deltas: np.ndarray
     method: str = ""
+    inbetweens: tuple = ()
+    inbetween_deltas: np.ndarray | None = None
 
     def __post_init__(self):
         d = np.asarray(self.deltas, dtype=np.float32)
@@ -72,8 +80,18 @@ class ExpressionShapes:
             raise ValueError("shape names must be unique")
         if not np.all(np.isfinite(d)):
             raise ValueError("shape deltas must be finite")
-        object.__setattr__(self, "names", tuple(str(n) for n in self.names))
+        names = tuple(str(n) for n in self.names)
+        inb = tuple((str(n), float(w)) for n, w in self.inbetweens)
+        ib = np.zeros((0,) + d.shape[1:], np.float32) if self.inbetween_deltas is None else self.inbetween_deltas
+        ib = np.asarray(ib, dtype=np.float32).reshape(len(inb), d.shape[1], 3)
+        if any(n not in names for n, _ in inb) or len(set(inb)) != len(inb):
+            raise ValueError("an inbetween names no shape, or repeats a weight of its shape")
+        if not np.all(np.isfinite(ib)):
+            raise ValueError("inbetween deltas must be finite")
+        object.__setattr__(self, "names", names)
         object.__setattr__(self, "deltas", d)
+        object.__setattr__(self, "inbetweens", inb)
+        object.__setattr__(self, "inbetween_deltas", ib)
 
     def __len__(self) -> int:
         return len(self.names)
@@ -84,7 +102,47 @@ class ExpressionShapes:
         unknown = [n for n in names if n not in index]
         if unknown:
             raise InputError(f"unknown shapes {unknown} (the reference has: {', '.join(self.names)})")
-        return ExpressionShapes(tuple(names), self.deltas[[index[n] for n in names]], self.method)
+        keep = [k for k, (n, _) in enumerate(self.inbetweens) if n in names]
+        return ExpressionShapes(
+            tuple(names),
+            self.deltas[[index[n] for n in names]],
+            self.method,
+            tuple(self.inbetweens[k] for k in keep),
+            self.inbetween_deltas[keep],
+        )
+
+    def of(self, name: str) -> list[tuple[float, np.ndarray]]:
+        """``(weight, deltas)`` of the inbetweens of shape ``name``, by increasing weight."""
+        steps = [(w, self.inbetween_deltas[k]) for k, (n, w) in enumerate(self.inbetweens) if n == name]
+        return sorted(steps, key=lambda s: s[0])
+
+    def flattened(self) -> ExpressionShapes:
+        """The shapes and then the inbetweens as plain shapes (named ``shape@weight``), for
+        steps that treat every one alike (a transfer)."""
+        names = (*self.names, *(f"{n}@{w!r}" for n, w in self.inbetweens))
+        return ExpressionShapes(names, np.concatenate([self.deltas, self.inbetween_deltas]), self.method)
+
+    def unflattened(self, flat: ExpressionShapes) -> ExpressionShapes:
+        """``flat`` (what :meth:`flattened` became) split back into shapes and inbetweens."""
+        s = len(self.names)
+        return ExpressionShapes(self.names, flat.deltas[:s], flat.method, self.inbetweens, flat.deltas[s:])
+
+    def evaluate(self, weights) -> np.ndarray:
+        """(V, 3) offsets of the weighted shapes, inbetweens included (USD's rule: piecewise
+        linear through the inbetweens from weight 0 to 1, the end pieces extended beyond)."""
+        w = np.asarray(weights, dtype=np.float64).ravel()
+        out = np.zeros(self.deltas.shape[1:], dtype=np.float64)
+        for s, name in enumerate(self.names):
+            if w[s] == 0:
+                continue
+            steps = [(0.0, 0.0), *self.of(name), (1.0, self.deltas[s])]
+            k = 1
+            while k < len(steps) - 1 and steps[k][0] < w[s]:
+                k += 1
+            (w0, d0), (w1, d1) = steps[k - 1], steps[k]
+            t = (w[s] - w0) / (w1 - w0)
+            out += (1 - t) * np.asarray(d0, dtype=np.float64) + t * np.asarray(d1, dtype=np.float64)
+        return out
 
 
 def parse_shape_choice(text: str) -> str | tuple:
@@ -254,6 +312,11 @@ def transfer_shapes(
     timings = {"factorise": 0.0, "solve": 0.0}
     if not len(shapes):
         return ExpressionShapes((), np.zeros((0, len(tgt_vertices), 3), np.float32), method), timings
+    if shapes.inbetweens:  # each inbetween is carried like a shape of its own
+        flat, timings = transfer_shapes(
+            shapes.flattened(), ref_vertices, ref_triangles, tgt_vertices, tgt_triangles, hits, method, centre_hits
+        )
+        return shapes.unflattened(flat), timings
     frame = linear_part(hits, tgt_vertices)
     t0 = time.perf_counter()
     copy = delta_copy(shapes.deltas, ref_triangles, hits, frame)

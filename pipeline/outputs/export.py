@@ -55,7 +55,9 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
     **options
         Passed to the exporter: ``max_influences`` (int, or ``None`` for all stored),
         ``animation`` (:class:`facerig.skinning.skeleton.JointAnimation` or ``None``),
-        ``meters_per_unit`` (float or ``None``), ``name`` (name of the asset's root).
+        ``shape_animation`` (:class:`facerig.skinning.animation.ShapeAnimation` or ``None``:
+        weights of the rig's shapes over time), ``meters_per_unit`` (float or ``None``),
+        ``name`` (name of the asset's root).
 
     Returns
     -------
@@ -80,6 +82,12 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
     if anim is not None:
         try:
             anim.check(result)
+        except ValueError as exc:
+            raise InputError(str(exc), path) from None
+    shape_anim = options.get("shape_animation")
+    if shape_anim is not None:
+        try:
+            shape_anim.check(getattr(result, "shapes", None))
         except ValueError as exc:
             raise InputError(str(exc), path) from None
     written = exp.write(result, path, **options)

@@ -5,6 +5,8 @@ A reference package is a directory::
     reference.json   manifest: name, kind, units, facing axis, feature points, joints, files
     rig.npz          mesh (vertices, triangles, parts, uv) and skin weights (fixed-K influences),
                      and optionally expression shapes (``shape_names``, ``shape_deltas`` (S, V, 3))
+                     and their inbetweens (``inbetween_shapes``, ``inbetween_weights``,
+                     ``inbetween_deltas`` (N, V, 3))
 
 The manifest's ``shapes`` (optional) lists the shapes' names and says how they were made
 (``method``, ``description``, ``credits``).
@@ -220,7 +222,12 @@ def _shapes(arrays: dict, manifest: dict, rig_file: Path) -> ExpressionShapes | 
     if list(names) != list(info["names"]):
         raise InputError("the rig's shape names differ from the manifest's", rig_file)
     try:
-        return ExpressionShapes(names, arrays["shape_deltas"], info.get("method", ""))
+        inbetweens = ()
+        if "inbetween_shapes" in arrays:
+            inbetweens = tuple(zip((str(n) for n in arrays["inbetween_shapes"]), arrays["inbetween_weights"]))
+        return ExpressionShapes(
+            names, arrays["shape_deltas"], info.get("method", ""), inbetweens, arrays.get("inbetween_deltas")
+        )
     except ValueError as exc:
         raise InputError(f"bad expression shapes: {exc}", rig_file) from None
 
@@ -289,6 +296,10 @@ def save_reference(
     if ref.shapes is not None:
         arrays["shape_names"] = np.array(ref.shapes.names)
         arrays["shape_deltas"] = ref.shapes.deltas.astype(np.float32)
+        if ref.shapes.inbetweens:
+            arrays["inbetween_shapes"] = np.array([n for n, _ in ref.shapes.inbetweens])
+            arrays["inbetween_weights"] = np.array([w for _, w in ref.shapes.inbetweens], dtype=np.float64)
+            arrays["inbetween_deltas"] = ref.shapes.inbetween_deltas.astype(np.float32)
     save_arrays(directory / "rig.npz", arrays)
     manifest = reference_manifest(ref, "rig.npz", extra)
     manifest["max_influences"] = int(min(max_influences, manifest["max_influences"] or max_influences))

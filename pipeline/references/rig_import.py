@@ -4,6 +4,10 @@ Reads a skinned glTF 2.0 / GLB (through pygltflib) or a UsdSkel asset (through u
 mesh, the skeleton's joints at their rest (bind) positions and the skin weights. Nothing is
 re-weighted: joints and weights are kept exactly, only re-indexed.
 
+Expression shapes come along: a glTF mesh's morph targets (``POSITION`` deltas, named by
+``mesh.extras.targetNames`` or by the primitives' extras) and a UsdSkel mesh's bound
+``BlendShape`` prims (offsets with their ``pointIndices``; inbetweens kept).
+
 Joints map to the standard feature point (FP) names by their own name (``nose_tip``, matched
 without regard to case) or through a joint map ``{"joint name": "fp name"}``; a joint mapped to
 ``"root"`` becomes the root joint (else an unweighted root is added as joint 0). Joints with no
@@ -13,6 +17,7 @@ on the surface point nearest its joint (or where ``feature_points`` puts it).
 
 from __future__ import annotations
 
+import logging
 import os
 from pathlib import Path
 
@@ -25,10 +30,13 @@ from facerig.io.gltf import read_gltf
 from facerig.io.schemas import read_json
 from facerig.io.usd import mesh_triangles
 from facerig.mesh import FaceMesh
+from facerig.method.shapes import ExpressionShapes
 from facerig.method.transfer import snap_to_surface
 from facerig.references.package import Reference
 from facerig.skinning.skeleton import Skeleton, trs_matrices
 from facerig.skinning.weights import influences_to_csr, sparse_top_k
+
+log = logging.getLogger(__name__)
 
 
 def read_joint_map(path: str | os.PathLike | None) -> dict:
@@ -72,6 +80,7 @@ def _gltf_mesh(asset, mesh, path: Path) -> dict:
     out = {k: [] for k in ("vertices", "triangles", "influence_joints", "influence_weights", "part_of_triangle")}
     part_names = []
     seen = {}
+    targets = []  # per vertex set: the morph target accessors of its first primitive
     for k, prim in enumerate(mesh.primitives):
         attrs = prim.attributes
         if attrs.POSITION is None or attrs.JOINTS_0 is None or attrs.WEIGHTS_0 is None:
@@ -88,6 +97,7 @@ def _gltf_mesh(asset, mesh, path: Path) -> dict:
             out["vertices"].append(p)
             out["influence_joints"].append(np.hstack([asset.accessor(j) for j, _ in sets]).astype(np.int64))
             out["influence_weights"].append(np.hstack([asset.accessor(w) for _, w in sets]).astype(np.float64))
+            targets.append((len(p), [_position(t) for t in (prim.targets or [])]))
         start, count = seen[key]
         idx = asset.accessor(prim.indices).ravel().astype(np.int64) if prim.indices is not None else np.arange(count)
         out["triangles"].append(idx.reshape(-1, 3) + start)
@@ -95,7 +105,41 @@ def _gltf_mesh(asset, mesh, path: Path) -> dict:
         materials = asset.document.materials
         material = materials[prim.material].name if prim.material is not None and materials else None
         part_names.append(material or f"primitive{k}")
-    return {k: np.concatenate(v) for k, v in out.items()} | {"part_names": tuple(part_names)}
+    rig = {k: np.concatenate(v) for k, v in out.items()} | {"part_names": tuple(part_names)}
+    return rig | _gltf_shapes(asset, mesh, targets, path)
+
+
+def _position(target) -> int | None:
+    """The ``POSITION`` accessor of a morph target (pygltflib gives a dict or Attributes)."""
+    return target.get("POSITION") if isinstance(target, dict) else getattr(target, "POSITION", None)
+
+
+def _gltf_shapes(asset, mesh, targets: list, path: Path) -> dict:
+    """``shape_names`` and ``shape_deltas`` (S, V, 3) of a mesh's morph targets (none when its
+    vertex sets disagree on their number of targets)."""
+    counts = {len(t) for _, t in targets}
+    if counts == {0} or not targets:
+        return {}
+    if len(counts) != 1:
+        log.warning("%s: primitives have different numbers of morph targets; the shapes are not kept", path)
+        return {}
+    (n,) = counts
+    names = None
+    for extras in [mesh.extras, *(p.extras for p in mesh.primitives)]:
+        if isinstance(extras, dict) and isinstance(extras.get("targetNames"), list):
+            if len(extras["targetNames"]) == n:
+                names = [str(x) for x in extras["targetNames"]]
+                break
+    if names is None or len(set(names)) != n:
+        names = [f"target{k}" for k in range(n)]
+    deltas = []
+    for k in range(n):
+        parts = []
+        for count, accs in targets:
+            a = accs[k]
+            parts.append(np.zeros((count, 3)) if a is None else asset.accessor(a).astype(np.float64))
+        deltas.append(np.concatenate(parts))
+    return {"shape_names": names, "shape_deltas": np.stack(deltas)}
 
 
 def read_gltf_skin(path: str | os.PathLike) -> dict:
@@ -181,7 +225,11 @@ def read_usd_skin(path: str | os.PathLike) -> dict:
             pts = np.asarray(mesh.GetPointsAttr().Get(), dtype=np.float64)
             ji, jw = _usd_influences(skinning, len(pts), tokens)
             bind = np.asarray(skel.GetBindTransformsAttr().Get(), dtype=np.float64).transpose(0, 2, 1)
-            return {
+            try:
+                shapes = usd_blend_shapes(mesh.GetPrim(), len(pts))
+            except ValueError as exc:
+                raise InputError(str(exc), path) from None
+            return shapes | {
                 "vertices": pts @ geom_bind[:3, :3].T + geom_bind[:3, 3],
                 "triangles": tris,
                 "joint_names": [str(t).split("/")[-1] for t in tokens],
@@ -191,6 +239,49 @@ def read_usd_skin(path: str | os.PathLike) -> dict:
                 "influence_weights": jw,
             }
     raise InputError("USD file has no mesh bound to a UsdSkel skeleton", path)
+
+
+def _dense_offsets(offsets, indices: np.ndarray, n_points: int) -> np.ndarray:
+    """(V, 3) offsets of the points ``indices`` names, zero elsewhere."""
+    out = np.zeros((n_points, 3))
+    values = np.asarray(offsets, dtype=np.float64).reshape(-1, 3)
+    if len(values) != len(indices):
+        raise ValueError(f"a blend shape has {len(values)} offsets for {len(indices)} points")
+    out[indices] = values
+    return out
+
+
+def usd_blend_shapes(mesh_prim, n_points: int) -> dict:
+    """``shape_names``, ``shape_deltas`` (S, V, 3) and ``shape_inbetweens`` (name -> list of
+    ``(weight, (V, 3) deltas)``) of the BlendShapes bound to a mesh (``{}`` when none)."""
+    from pxr import UsdSkel
+
+    binding = UsdSkel.BindingAPI(mesh_prim)
+    tokens = binding.GetBlendShapesAttr().Get() if binding.GetBlendShapesAttr() else None
+    targets = binding.GetBlendShapeTargetsRel().GetTargets() if binding.GetBlendShapeTargetsRel() else []
+    if not tokens or len(tokens) != len(targets):
+        return {}
+    stage = mesh_prim.GetStage()
+    names, deltas, inbetweens = [], [], {}
+    for token, target in zip(tokens, targets):
+        shape = UsdSkel.BlendShape(stage.GetPrimAtPath(target))
+        if not shape:
+            continue
+        indices = shape.GetPointIndicesAttr().Get()
+        idx = np.arange(n_points) if not indices else np.asarray(indices, dtype=np.int64)
+
+        names.append(str(token))
+        deltas.append(_dense_offsets(shape.GetOffsetsAttr().Get(), idx, n_points))
+        steps = []
+        for ib in shape.GetInbetweens():
+            offsets = ib.GetOffsets()
+            if offsets is not None and len(offsets):
+                steps.append((float(ib.GetWeight()), _dense_offsets(offsets, idx, n_points)))
+        if steps:
+            inbetweens[str(token)] = sorted(steps, key=lambda s: s[0])
+    if not names:
+        return {}
+    return {"shape_names": names, "shape_deltas": np.stack(deltas), "shape_inbetweens": inbetweens}
 
 
 # -- the reference --------------------------------------------------------------------------
@@ -253,9 +344,33 @@ def import_rig(
         facing=facing,
         up=up,
         description=f"imported from {path.name}",
+        shapes=rig_shapes(rig, path),
     )
     ref.check()
     return ref
+
+
+def rig_shapes(rig: dict, path) -> ExpressionShapes | None:
+    """The expression shapes a read rig carries (``None``: none), inbetweens included."""
+    if "shape_names" not in rig:
+        return None
+    names = list(rig["shape_names"])
+    inbetweens, ib_deltas = [], []
+    for name, steps in rig.get("shape_inbetweens", {}).items():
+        for weight, deltas in steps:
+            if 0.0 < weight < 1.0:
+                inbetweens.append((name, weight))
+                ib_deltas.append(deltas)
+    try:
+        return ExpressionShapes(
+            tuple(names),
+            rig["shape_deltas"],
+            "imported",
+            tuple(inbetweens),
+            np.stack(ib_deltas) if ib_deltas else None,
+        )
+    except ValueError as exc:
+        raise InputError(f"bad expression shapes: {exc}", path) from None
 
 
 def _read_rig(path: Path) -> dict:

@@ -2,13 +2,15 @@
 
 The in-memory type is :class:`facerig.skinning.skeleton.JointAnimation`; this module reads and writes
 it as an ``animation.json`` document so that tracks made elsewhere (or by facerig from feature
-point motion) can be handed to the exporters.
+point motion) can be handed to the exporters. :class:`ShapeAnimation` holds the weights of a
+rig's expression shapes over time (what ``facerig animate`` writes beside the joint tracks).
 """
 
 from __future__ import annotations
 
 import json
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -78,3 +80,45 @@ def save_animation(anim: JointAnimation, path: str | os.PathLike, name: str | No
     doc = animation_document(anim, name)
     validate(doc, "animation", path)
     return atomic_write_text(path, json.dumps(doc, indent=1) + "\n")
+
+
+@dataclass(frozen=True, eq=False)
+class ShapeAnimation:
+    """Sampled weights of a rig's expression shapes over time (glTF ``weights`` channel, USD
+    ``SkelAnimation.blendShapeWeights``).
+
+    Parameters
+    ----------
+    names : tuple of str
+        The rig's shape names, in the rig's order (every shape, driven or not).
+    times : (F,) float64
+        Sample times in seconds, strictly increasing.
+    weights : (F, S) float64
+        The weight of each shape at each time.
+    """
+
+    names: tuple
+    times: np.ndarray
+    weights: np.ndarray
+
+    def __post_init__(self):
+        names = tuple(str(n) for n in self.names)
+        times = np.asarray(self.times, dtype=np.float64).ravel()
+        w = np.asarray(self.weights, dtype=np.float64).reshape(len(times), len(names))
+        if len(times) == 0 or len(names) == 0:
+            raise ValueError("a shape animation needs at least one time sample and one shape")
+        if len(set(names)) != len(names):
+            raise ValueError("a shape animation names a shape twice")
+        if len(times) > 1 and not np.all(np.diff(times) > 0):
+            raise ValueError("animation times must be strictly increasing")
+        if not (np.isfinite(times).all() and np.isfinite(w).all()):
+            raise ValueError("animation values must be finite")
+        for k, v in (("names", names), ("times", times), ("weights", w)):
+            object.__setattr__(self, k, v)
+
+    def check(self, shapes) -> None:
+        """Raise ``ValueError`` unless ``shapes`` (the rig's ExpressionShapes) has exactly these
+        names in this order."""
+        have = tuple(shapes.names) if shapes is not None else ()
+        if have != self.names:
+            raise ValueError(f"the shape animation's shapes {list(self.names)} are not the rig's {list(have)}")

@@ -1,0 +1,162 @@
+"""Reading a rig facerig wrote (GLB/glTF or UsdSkel) back as a :class:`~facerig.result.RigResult`.
+
+What ``facerig animate`` starts from: the mesh (in the rig's own coordinates and units again: a
+facerig glTF file records the up axis and unit it was converted from in ``asset.extras``), the
+skeleton at rest, the skin weights, the expression shapes (glTF morph targets, USD BlendShapes
+with their inbetweens), texture coordinates and normals. Writing the result again gives the same
+rig, so an animated file is the rig plus its animation.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+from facerig.conventions import FP_NAMES
+from facerig.errors import InputError
+
+#: Rig files facerig reads back.
+RIG_SUFFIXES = (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz")
+
+
+def read_rig(path: str | os.PathLike):
+    """The rig in ``path`` as a :class:`~facerig.result.RigResult`.
+
+    Raises
+    ------
+    InputError
+        The file is missing, of another kind, or holds no skinned mesh.
+    """
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in RIG_SUFFIXES:
+        raise InputError(f"not a rig file: expected one of {', '.join(RIG_SUFFIXES)}", path)
+    if not path.is_file():
+        raise InputError("rig file not found", path)
+    return _read_gltf(path) if suffix in (".glb", ".gltf") else _read_usd(path)
+
+
+def _result(rig: dict, mesh, up: str, reference: str, shapes):
+    from facerig.method.register import LandmarkPairs
+    from facerig.result import RigResult
+    from facerig.skinning.weights import influences_to_csr
+
+    names = tuple(str(n) for n in rig["joint_names"])
+    positions = np.asarray(rig["joint_positions"], dtype=np.float64)
+    z2, z3 = np.zeros((0, 2)), np.zeros((0, 3))
+    inf_j = np.asarray(rig["influence_joints"], dtype=np.int64)
+    inf_w = np.asarray(rig["influence_weights"], dtype=np.float64)
+    inf_j = np.where(inf_w > 0, inf_j, 0)
+    return RigResult(
+        mesh=mesh,
+        reference_name=reference,
+        feature_points={n: positions[names.index(n)] for n in FP_NAMES if n in names},
+        joint_names=names,
+        joint_parents=tuple(int(p) for p in rig["joint_parents"]),
+        joint_positions=positions,
+        weights=influences_to_csr(inf_j, inf_w, len(names)),
+        landmarks=LandmarkPairs(z2, z2, z3, z3, np.zeros(0, dtype=np.int32)),
+        up=up,
+        facing="-y" if up == "+z" else "+z",
+        shapes=shapes,
+    )
+
+
+def _read_gltf(path: Path):
+    from dataclasses import replace
+
+    from facerig.io.gltf import conversion_matrix, read_gltf
+    from facerig.mesh import FaceMesh
+    from facerig.references.rig_import import read_gltf_skin, rig_shapes
+
+    rig = read_gltf_skin(path)
+    asset = read_gltf(path)
+    doc = asset.document
+    extras = doc.asset.extras if isinstance(doc.asset.extras, dict) else {}
+    up = extras.get("up_axis_source") if extras.get("up_axis_source") in ("+y", "+z") else "+y"
+    mpu = extras.get("meters_per_unit_source")
+    mpu = float(mpu) if isinstance(mpu, (int, float)) and mpu > 0 else 1.0
+    lin = conversion_matrix(up, mpu)[:3, :3]
+    back = np.linalg.inv(lin)  # glTF's frame -> the rig's
+    node = next(n for n in doc.nodes if n.mesh is not None and n.skin is not None)
+    gmesh = doc.meshes[node.mesh]
+    first = gmesh.primitives[0].attributes
+    n = len(rig["vertices"])
+    uv = normals = None
+    if first.TEXCOORD_0 is not None and len(gmesh.primitives) >= 1:
+        t = asset.accessor(first.TEXCOORD_0).astype(np.float64)
+        uv = np.column_stack([t[:, 0], 1.0 - t[:, 1]]) if len(t) == n else None
+    if first.NORMAL is not None:
+        nn = asset.accessor(first.NORMAL).astype(np.float64)
+        normals = nn @ (back * mpu).T if len(nn) == n else None
+    parts = (gmesh.extras or {}).get("parts") if isinstance(gmesh.extras, dict) else None
+    part_names = tuple(parts) if parts and len(parts) == len(gmesh.primitives) else rig["part_names"]
+    distinct = len(part_names) > 1 and len(set(part_names)) == len(part_names)
+    mesh = FaceMesh(
+        rig["vertices"] @ back.T,
+        rig["triangles"],
+        part_of_triangle=rig["part_of_triangle"] if distinct else None,
+        part_names=part_names if distinct else ("mesh",),
+        uv=uv,
+        normals=normals,
+        up_axis=up[1].upper(),
+        meters_per_unit=mpu,
+        source=str(path),
+    )
+    rig = rig | {"joint_positions": np.asarray(rig["joint_positions"]) @ back.T}
+    shapes = rig_shapes(rig, path)
+    if shapes is not None:
+        shapes = replace(shapes, deltas=shapes.deltas.astype(np.float64) @ back.T, method="")
+    return _result(rig, mesh, up, str(extras.get("reference", "")), shapes)
+
+
+def _read_usd(path: Path):
+    from pxr import Usd, UsdGeom
+
+    from facerig.mesh import FaceMesh
+    from facerig.references.rig_import import read_usd_skin, rig_shapes
+
+    rig = read_usd_skin(path)
+    stage = Usd.Stage.Open(str(path))
+    up = "+z" if str(UsdGeom.GetStageUpAxis(stage)) == "Z" else "+y"
+    mpu = float(UsdGeom.GetStageMetersPerUnit(stage)) if stage.HasAuthoredMetadata("metersPerUnit") else None
+    mesh_prim = next(p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh))
+    geom = UsdGeom.Mesh(mesh_prim)
+    n = len(rig["vertices"])
+    normals = geom.GetNormalsAttr().Get()
+    normals = np.asarray(normals, dtype=np.float64) if normals is not None and len(normals) == n else None
+    st = UsdGeom.PrimvarsAPI(geom).GetPrimvar("st")
+    uv = np.asarray(st.Get(), dtype=np.float64) if st and st.Get() is not None and len(st.Get()) == n else None
+    parts, part_of = _usd_parts(geom, len(rig["triangles"]))
+    mesh = FaceMesh(
+        rig["vertices"],
+        rig["triangles"],
+        part_of_triangle=part_of,
+        part_names=parts,
+        uv=uv,
+        normals=normals,
+        up_axis=up[1].upper(),
+        meters_per_unit=mpu,
+        source=str(path),
+    )
+    reference = str((stage.GetRootLayer().customLayerData or {}).get("reference", ""))
+    return _result(rig, mesh, up, reference, rig_shapes(rig, path))
+
+
+def _usd_parts(geom, n_triangles: int):
+    """Part names and the part of each triangle from the mesh's ``part`` GeomSubsets (facerig
+    writes triangles only, so face indices are triangle indices)."""
+    from pxr import UsdGeom
+
+    subsets = UsdGeom.Subset.GetGeomSubsets(geom, UsdGeom.Tokens.face, "part")
+    counts = geom.GetFaceVertexCountsAttr().Get()
+    if not subsets or counts is None or len(counts) != n_triangles or any(c != 3 for c in counts):
+        return ("mesh",), None
+    part_of = np.full(n_triangles, -1, dtype=np.int32)
+    for k, subset in enumerate(subsets):
+        part_of[np.asarray(subset.GetIndicesAttr().Get(), dtype=np.int64)] = k
+    if (part_of < 0).any():
+        return ("mesh",), None
+    return tuple(s.GetPrim().GetName() for s in subsets), part_of
