@@ -74,6 +74,12 @@ def _register_author(sub) -> None:
         metavar="PARTS",
         help="comma-separated parts skinned smoothly and imaged in the depth image (default: all)",
     )
+    au.add_argument(
+        "--expressions",
+        metavar="DIR_OR_FILE",
+        help="expression shapes: a folder of meshes of MESH's topology (one a shape, named by the file, e.g. "
+        "jawOpen.obj), one such mesh, or a glTF/GLB of MESH with morph targets",
+    )
     au.add_argument("--facing", default="+z", metavar="AXIS", help=f"axis the face looks along: {AXIS_HELP}")
     au.add_argument("--up", default="+y", metavar="AXIS", help="the face's up axis")
     au.set_defaults(func=cmd_author)
@@ -179,10 +185,11 @@ def cmd_list(args) -> int:
 
 def cmd_author(args) -> int:
     from facerig.method.load import load_mesh
-    from facerig.references.authoring import author_reference
+    from facerig.references.authoring import author_reference, read_expressions
 
     mesh = load_mesh(args.mesh)
     fps = read_feature_points(args.feature_points)
+    shapes = read_expressions(args.expressions, mesh) if args.expressions else None
     parts = tuple(p for p in (args.skin_parts or "").split(",") if p)
     ref = author_reference(
         mesh,
@@ -194,12 +201,14 @@ def cmd_author(args) -> int:
         facing=args.facing,
         up=args.up,
         description=f"authored from {Path(args.mesh).name}",
+        shapes=shapes,
     )
     out = _write_package(ref, Path(args.out))
+    n_shapes = 0 if ref.shapes is None else len(ref.shapes)
     say(
         args,
-        f"wrote reference '{ref.name}' ({ref.kind}, {mesh.n_vertices} vertices, {len(ref.joint_names)} joints) "
-        f"to {out}",
+        f"wrote reference '{ref.name}' ({ref.kind}, {mesh.n_vertices} vertices, {len(ref.joint_names)} joints, "
+        f"{n_shapes} shapes) to {out}",
     )
     return 0
 
@@ -215,5 +224,9 @@ def cmd_add(args) -> int:
     from facerig.conventions import FP_NAMES
 
     extra = [n for n in ref.joint_names[1:] if n not in FP_NAMES]
-    say(args, f"wrote reference '{ref.name}' ({len(ref.joint_names)} joints, {len(extra)} extra) to {out}")
+    n_shapes = 0 if ref.shapes is None else len(ref.shapes)
+    say(
+        args,
+        f"wrote reference '{ref.name}' ({len(ref.joint_names)} joints, {len(extra)} extra, {n_shapes} shapes) to {out}",
+    )
     return 0

@@ -29,7 +29,9 @@ Parts other than the skin (eyes, teeth, tongue) are bound rigidly to one joint e
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
@@ -40,6 +42,7 @@ from scipy.spatial import cKDTree
 from facerig.conventions import FP_NAMES, ROOT_JOINT
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
+from facerig.method.shapes import ExpressionShapes
 from facerig.references.falloff import falloff_weights, nearest_gaps
 from facerig.references.package import Reference
 from facerig.skinning.skeleton import star_skeleton
@@ -500,6 +503,7 @@ def author_reference(
     description: str = "",
     credits: str = "",
     max_influences: int = 8,
+    shapes: ExpressionShapes | None = None,
     **options,
 ) -> Reference:
     """A :class:`~facerig.references.package.Reference` whose joints are the root and the FPs, with
@@ -532,6 +536,8 @@ def author_reference(
         Free text stored in the manifest.
     max_influences : int
         Joints per vertex at most (default 8).
+    shapes : ExpressionShapes, optional
+        Expression shapes on ``mesh`` (:func:`read_expressions`) carried with the reference.
     **options
         Passed on to :func:`author_weights` (``support``, ``fp_reach``, ...).
 
@@ -575,6 +581,86 @@ def author_reference(
         depth_parts=tuple(skin_parts if depth_parts is None else depth_parts),
         description=description,
         credits=credits,
+        shapes=shapes,
     )
     ref.check()
     return ref
+
+
+def read_expressions(path: str | os.PathLike, mesh: FaceMesh) -> ExpressionShapes:
+    """Expression shapes for ``mesh`` from ``path``.
+
+    ``path`` is a folder of expression meshes of the same topology (one file a shape, named by
+    the file: ``jawOpen.obj``), one such mesh file, or a glTF/GLB whose mesh carries morph
+    targets (named by ``mesh.extras.targetNames`` or the primitives' extras). Each shape is
+    its mesh's offsets from ``mesh``; a glTF's morph targets are matched to ``mesh``'s
+    vertices by their rest positions.
+
+    Raises
+    ------
+    InputError
+        No expression found, a mesh of another topology, or a glTF whose vertices are not
+        ``mesh``'s.
+    """
+    from facerig.method.load import LOADERS, load_mesh
+
+    path = Path(path)
+    if not path.exists():
+        raise InputError("expressions not found", path)
+    if path.is_dir():
+        files = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in LOADERS)
+        if not files:
+            raise InputError(f"the folder holds no expression mesh ({', '.join(sorted(LOADERS))})", path)
+    elif path.suffix.lower() in (".glb", ".gltf") and _has_morph_targets(path):
+        return _gltf_expressions(path, mesh)
+    else:
+        files = [path]
+    names, deltas = [], []
+    for f in files:
+        shape = load_mesh(f)
+        if shape.n_vertices != mesh.n_vertices or not np.array_equal(shape.triangles, mesh.triangles):
+            raise InputError(
+                f"not the topology of the mesh ({shape.n_vertices} vertices, {shape.n_triangles} triangles; "
+                f"the mesh has {mesh.n_vertices}, {mesh.n_triangles})",
+                f,
+            )
+        names.append(f.stem)
+        deltas.append(shape.vertices - mesh.vertices)
+    if len(set(names)) != len(names):
+        raise InputError("two expression files have the same name", path)
+    return ExpressionShapes(tuple(names), np.stack(deltas), "authored")
+
+
+def _has_morph_targets(path: Path) -> bool:
+    from facerig.io.gltf import read_gltf
+
+    doc = read_gltf(path).document
+    return any(p.targets for m in doc.meshes or [] for p in m.primitives)
+
+
+def _gltf_expressions(path: Path, mesh: FaceMesh) -> ExpressionShapes:
+    """The morph targets of a glTF's first mesh with targets, on ``mesh``'s vertices."""
+    from scipy.spatial import cKDTree
+
+    from facerig.io.gltf import read_gltf
+    from facerig.references.rig_import import _gltf_shapes, _position
+
+    asset = read_gltf(path)
+    gmesh = next(m for m in asset.document.meshes if any(p.targets for p in m.primitives))
+    seen, positions, targets = set(), [], []
+    for prim in gmesh.primitives:
+        if prim.attributes.POSITION in seen:
+            continue
+        seen.add(prim.attributes.POSITION)
+        p = asset.accessor(prim.attributes.POSITION).astype(np.float64)
+        positions.append(p)
+        targets.append((len(p), [_position(t) for t in (prim.targets or [])]))
+    shapes = _gltf_shapes(asset, gmesh, targets, path)
+    if not shapes:
+        raise InputError("the glTF's primitives disagree on their morph targets", path)
+    rest = np.concatenate(positions)
+    diagonal = float(np.linalg.norm(np.ptp(mesh.vertices, axis=0))) or 1.0
+    distance, match = cKDTree(rest).query(mesh.vertices)
+    if distance.max() > 1e-5 * diagonal:
+        raise InputError("the glTF's vertices are not the mesh's (give the same file as MESH)", path)
+    return ExpressionShapes(tuple(shapes["shape_names"]), shapes["shape_deltas"][:, match], "authored")

@@ -31,6 +31,8 @@ const mesh = meshes[0];
 const clip = gltf.animations[0];
 const mixer = new THREE.AnimationMixer(gltf.scene);
 const action = mixer.clipAction(clip);
+action.setLoop(THREE.LoopOnce); // the end of the clip is its last sample, not its first again
+action.clampWhenFinished = true;
 action.play();
 
 function skinned(m) {
