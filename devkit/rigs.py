@@ -7,12 +7,15 @@ eight largest kept, normalised).
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pygltflib
 import trimesh
 
 from facerig.conventions import FP_NAMES
 from facerig.mesh import FaceMesh
+from facerig.method.shapes import ExpressionShapes
 from facerig.result import LandmarkPairs, RigResult
 from facerig.skinning.skeleton import star_skeleton
 from facerig.skinning.weights import sparse_top_k
@@ -191,3 +194,22 @@ def write_skinned_glb(path, v, t, names, pos, joints, w, split=False):
     )
     gltf.set_binary_blob(b"".join(blobs))
     gltf.save_binary(str(path))
+
+
+#: The shapes of :func:`shaped_rig`.
+SHAPES = ("jawOpen", "eyeBlinkLeft", "mouthSmileLeft")
+
+
+def shaped_rig(inbetween: bool = False) -> RigResult:
+    """A small rig with three named shapes (jawOpen with an inbetween at 0.5 if asked)."""
+    rig = make_rig()
+    v = rig.mesh.vertices
+    rng = np.random.default_rng(3)
+    low = np.where((v[:, 1] < v[:, 1].mean())[:, None], [0.0, -1.0, 0.3], 0.0)
+    left = np.where((v[:, 0] > v[:, 0].mean())[:, None], rng.normal(scale=0.3, size=v.shape), 0.0)
+    wide = 0.05 * (v - v.mean(axis=0)) * [1.0, 0.0, 0.0]
+    deltas = np.stack([low, left, wide])
+    extra = {}
+    if inbetween:  # half way, the jaw has moved less than half and sideways
+        extra = dict(inbetweens=(("jawOpen", 0.5),), inbetween_deltas=(0.3 * low + [0.2, 0, 0] * (low != 0))[None])
+    return dataclasses.replace(rig, shapes=ExpressionShapes(SHAPES, deltas, "test", **extra))

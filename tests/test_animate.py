@@ -3,7 +3,6 @@ UsdSkel animation that three.js, Blender and UsdSkel play back as facerig evalua
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import subprocess
 
@@ -11,31 +10,13 @@ import numpy as np
 import pytest
 
 from devkit.captures import performance, timecode, write_live_link_csv
-from devkit.rigs import make_rig
+from devkit.rigs import SHAPES, make_rig, shaped_rig
 from facerig.capture import read_capture
 from facerig.capture.retarget import retarget
 from facerig.cli.main import main
-from facerig.method.shapes import ExpressionShapes
 from facerig.outputs.export import export_rig
 from facerig.outputs.readback import read_rig
 from facerig.skinning.skeleton import linear_blend_skinning, skinning_matrices
-
-SHAPES = ("jawOpen", "eyeBlinkLeft", "mouthSmileLeft")
-
-
-def shaped_rig(inbetween: bool = False):
-    """A small rig with three named shapes (jawOpen with an inbetween at 0.5 if asked)."""
-    rig = make_rig()
-    v = rig.mesh.vertices
-    rng = np.random.default_rng(3)
-    low = np.where((v[:, 1] < v[:, 1].mean())[:, None], [0.0, -1.0, 0.3], 0.0)
-    left = np.where((v[:, 0] > v[:, 0].mean())[:, None], rng.normal(scale=0.3, size=v.shape), 0.0)
-    wide = 0.05 * (v - v.mean(axis=0)) * [1.0, 0.0, 0.0]
-    deltas = np.stack([low, left, wide])
-    extra = {}
-    if inbetween:  # half way, the jaw has moved less than half and sideways
-        extra = dict(inbetweens=(("jawOpen", 0.5),), inbetween_deltas=(0.3 * low + [0.2, 0, 0] * (low != 0))[None])
-    return dataclasses.replace(rig, shapes=ExpressionShapes(SHAPES, deltas, "test", **extra))
 
 
 @pytest.fixture(scope="module")
