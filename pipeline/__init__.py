@@ -45,6 +45,7 @@ _EXPORTS = {
     "load_mesh": "facerig.method.load",
     "ingest": "facerig.ingest",
     "IngestResult": "facerig.ingest",
+    "animate_file": "facerig.animate",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
