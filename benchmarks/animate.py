@@ -82,10 +82,15 @@ def measure(rig_path: Path, capture: Path, folder: Path, repeat: int) -> dict:
     for suffix in (".glb", ".usdc"):
         out = folder / f"anim{suffix}"
         row = {"format": suffix}
-        row["animate_s"] = best_of(repeat, lambda out=out: animate_file(rig_path, capture, out))
-        row["bytes"] = out.stat().st_size
-        rep = validate_file(out, strict=True)
-        row.update(valid=rep.ok, validators=rep.validators, problems=(rep.errors + rep.warnings)[:3])
+        try:
+            row["animate_s"] = best_of(repeat, lambda out=out: animate_file(rig_path, capture, out))
+            row["bytes"] = out.stat().st_size
+            rep = validate_file(out, strict=True)
+            row.update(valid=rep.ok, validators=rep.validators, problems=(rep.errors + rep.warnings)[:3])
+            if not rep.ok:
+                row["error"] = "invalid: " + "; ".join(row["problems"])
+        except Exception as exc:  # a failure is a result of the benchmark too
+            row["error"] = f"{type(exc).__name__}: {exc}"
         rows.append(row)
     rig = read_rig(rig_path)
     drive = retarget(read_capture(capture), rig)
@@ -94,7 +99,8 @@ def measure(rig_path: Path, capture: Path, folder: Path, repeat: int) -> dict:
         _, blob = build_gltf(rig, animation=drive.joints, shape_animation=drive.shapes, sparse=sparse)
         _, still = build_gltf(rig, sparse=sparse)
         sizes["sparse" if sparse else "dense"] = {"animated_buffer_bytes": len(blob), "rig_buffer_bytes": len(still)}
-    return {"rows": rows, "gltf_buffers": sizes, "frames": int(read_capture(capture).n_frames)}
+    failed = sum("error" in r for r in rows)
+    return {"failed": failed, "rows": rows, "gltf_buffers": sizes, "frames": int(read_capture(capture).n_frames)}
 
 
 def main(argv=None):
@@ -121,6 +127,9 @@ def main(argv=None):
             )
             print(f"{'format':7} {'animate s':>9} {'MB':>7} valid")
             for r in result["rows"]:
+                if "error" in r and "animate_s" not in r:
+                    print(f"{r['format']:7} FAILED {r['error']}")
+                    continue
                 print(f"{r['format']:7} {r['animate_s']:>9.2f} {r['bytes'] / 1e6:>7.2f} {r['valid']}")
             for kind, s in result["gltf_buffers"].items():
                 print(
@@ -135,6 +144,7 @@ def main(argv=None):
         "shapes": len(rig.shapes),
         "seconds": args.seconds,
         "fps": args.fps,
+        "failed_count_as": "a failure in the failed column (no time)",
         "seeds": seeds,
     }
     path = write_result(args.out, doc, vars(args))
