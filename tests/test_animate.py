@@ -252,3 +252,39 @@ def test_feature_point_tracks_are_scaled_and_rotated_to_the_rig(tmp_path):
     (tmp_path / "fp.csv").write_text("\n".join(",".join(r) for r in [header, *rows]) + "\n")
     csv_drive = retarget(read_capture(tmp_path / "fp.csv"), rig)
     np.testing.assert_allclose(csv_drive.joints.translations, drive.joints.translations, atol=1e-5)
+
+
+def test_eye_rotations_turn_eye_joints_and_a_head_joint_takes_the_head(tmp_path):
+    from types import SimpleNamespace
+
+    from facerig.capture.retarget import face_frame, rotation_matrices
+
+    base = make_rig()
+    fps = {n: base.joint_positions[base.joint_names.index(n)] for n in base.feature_points}
+    names = (*base.joint_names, "head", "eye.L", "eye.R")
+    eye_l = (fps["eye_inner_l"] + fps["eye_outer_l"]) / 2 - [0, 0, 1.0]
+    eye_r = (fps["eye_inner_r"] + fps["eye_outer_r"]) / 2 - [0, 0, 1.0]
+    positions = np.vstack([base.joint_positions, [0.0, 0.0, -5.0], eye_l, eye_r])
+    rig = SimpleNamespace(
+        joint_names=names, joint_parents=(*base.joint_parents, 0, 21, 21), joint_positions=positions, shapes=None
+    )
+    t = np.arange(4) / 30.0
+    curves = {"leftEyeYaw": 0.2 * t, "leftEyePitch": -t, "headRoll": t, "rightEyeRoll": 0 * t}
+    doc = {"format_version": 1, "times": t.tolist(), "curves": {k: v.tolist() for k, v in curves.items()}}
+    (tmp_path / "eyes.json").write_text(json.dumps(doc))
+    drive = retarget(read_capture(tmp_path / "eyes.json"), rig)
+    assert drive.drove == {
+        "leftEyeYaw": "joint eye.L rotation",
+        "leftEyePitch": "joint eye.L rotation",
+        "rightEyeRoll": "joint eye.R rotation",
+        "headRoll": "joint head rotation",
+    }
+    from scipy.spatial.transform import Rotation
+
+    frame = face_frame(fps)
+    want = rotation_matrices(curves["leftEyeYaw"], curves["leftEyePitch"], 0 * t, frame)
+    got = Rotation.from_quat(drive.joints.rotations[:, drive.joints.joint_names.index("eye.L")]).as_matrix()
+    np.testing.assert_allclose(got, want, atol=1e-9)
+    # the eye turns about itself: its translation stays its rest offset from the head
+    k = drive.joints.joint_names.index("eye.L")
+    np.testing.assert_allclose(drive.joints.translations[:, k], np.broadcast_to(eye_l - positions[21], (4, 3)))

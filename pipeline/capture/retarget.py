@@ -9,7 +9,8 @@
   the face looks down), roll about its facing axis (positive: the top of the head tilts to the
   face's own right); the rotation is yaw, then pitch, then roll, each about the face's own axes.
 - **Eyes**: ``leftEyeYaw/Pitch/Roll`` and ``rightEye...`` rotate the joints named ``eye_l`` /
-  ``eye_r`` (or ``eye_left``, ``left_eye``, ``lefteye``, ``eyeball_l``, any case) about
+  ``eye_r`` (or ``eye.L`` as MakeHuman names them, ``eye_left``, ``left_eye``, ``lefteye``,
+  ``eyeball_l``, any case) about
   themselves, with the same axes.
 - **Feature points**: tracks of the standard feature points move the rig's joints of the same
   name. Positions (the capture's own frame and units) are first freed of the head's rigid
@@ -41,8 +42,8 @@ from facerig.skinning.skeleton import JointAnimation, Skeleton, rest_matrices
 HEAD_JOINTS = ("head", "neck")
 #: Joint names (lower case) each eye's rotation drives.
 EYE_JOINTS = {
-    "leftEye": ("eye_l", "eye_left", "left_eye", "lefteye", "eyeball_l"),
-    "rightEye": ("eye_r", "eye_right", "right_eye", "righteye", "eyeball_r"),
+    "leftEye": ("eye_l", "eye.l", "eye_left", "left_eye", "lefteye", "eyeball_l"),
+    "rightEye": ("eye_r", "eye.r", "eye_right", "right_eye", "righteye", "eyeball_r"),
 }
 #: Feature points the head's rigid motion is fitted on.
 RIGID_POINTS = ("eye_inner_l", "eye_inner_r", "eye_outer_l", "eye_outer_r", "nose_tip", "nostril_l", "nostril_r")
