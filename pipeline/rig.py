@@ -524,9 +524,15 @@ def embed_shapes(shapes, rows: np.ndarray):
     """Expression shapes made on the rows selected, with no motion on the others."""
     if shapes is None or rows.all():
         return shapes
-    deltas = np.zeros((shapes.deltas.shape[0], len(rows), 3), dtype=np.float32)
-    deltas[:, rows] = shapes.deltas
-    return replace(shapes, deltas=deltas)
+
+    def embedded(d):
+        full = np.zeros((d.shape[0], len(rows), 3), dtype=np.float32)
+        full[:, rows] = d
+        return full
+
+    if not shapes.inbetweens:
+        return replace(shapes, deltas=embedded(shapes.deltas))
+    return replace(shapes, deltas=embedded(shapes.deltas), inbetween_deltas=embedded(shapes.inbetween_deltas))
 
 
 def measure_confidence(src, tgt, pairs, reference: Reference, rig, pose: Pose, options: RigOptions) -> Confidence:

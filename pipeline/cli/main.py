@@ -23,7 +23,7 @@ import traceback
 from pathlib import Path
 
 from facerig import __version__
-from facerig.cli import batch, references, review, validate
+from facerig.cli import animate, batch, references, review, validate
 from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say, unit_float
 from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
 from facerig.errors import FacerigError, InputError
@@ -275,6 +275,7 @@ def build_parser() -> CommandParser:
     validate.register(sub)
     batch.register(sub)
     review.register(sub)
+    animate.register(sub)
     return parser
 
 
