@@ -67,6 +67,9 @@ def build_report(
         "shapes": _shapes(result, timings),
         "quality": quality.as_dict() if quality else {},
         "timings": _timings(result.timings) if timings else {},
+        "pose": result.pose.as_dict() if result.pose is not None else None,
+        "confidence": result.confidence.as_dict() if result.confidence is not None else None,
+        "head": result.head.as_dict(result.mesh) if result.head is not None else None,
         "warnings": warnings,
         "options": result.options.as_dict() if result.options else {},
         "outputs": [str(o) for o in outputs],
@@ -124,7 +127,7 @@ def _shapes(result, timings: bool = True) -> dict:
         "method": shapes.method,
         "seconds": float(result.timings.get("shapes", 0.0)) if timings else 0.0,
         "factorise_seconds": float(result.shape_timings.get("factorise", 0.0)) if timings else 0.0,
-        "max_delta": float(np.linalg.norm(shapes.deltas, axis=2).max(initial=0.0)) if len(shapes) else 0.0,
+        "max_delta": max((float(np.linalg.norm(d, axis=1).max(initial=0.0)) for d in shapes.deltas), default=0.0),
     }
 
 

@@ -30,18 +30,25 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.depth import (
     DepthImage,
+    bbox_framing,
     canonical_mesh,
     frame_candidates,
     frontal_depth,
     render_depth,
+    rotated_view,
     with_resolution,
 )
 from facerig.method.descriptors import laplacian_gaussian
-from facerig.method.orient import orientation
+from facerig.method.locate import HeadRegion, locate_head
+from facerig.method.orient import Orientation, orientation, rotation_orientation
+from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
+from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, cluster_proxy
+from facerig.method.refine import Refinement, inpaint_weights, refine, refined_hits
 from facerig.method.register import (
     SHAPE_RADIUS,
     feature_point_agreement,
@@ -49,7 +56,11 @@ from facerig.method.register import (
     registration_residual,
     warp_2d,
 )
-from facerig.method.shapes import ExpressionShapes, transfer_shapes
+from facerig.method.shapes import (
+    ExpressionShapes,
+    shapes_through_proxy,
+    transfer_shapes,
+)
 from facerig.method.transfer import (
     SurfaceHits,
     Warp3D,
@@ -119,8 +130,104 @@ def choose_hypothesis(agreement, residual) -> int:
     return int(np.argmax(hypothesis_scores(agreement, residual)))
 
 
+#: Framing hypotheses registered for each frame of the pose search.
+POSE_FRAMINGS = 2
+#: The residual :func:`pose_score` measures against (its value only shifts every score alike).
+RESIDUAL_UNIT = 0.01
+
+
+def pose_score(agreement: float, residual: float) -> float:
+    """:func:`hypothesis_scores` on an absolute scale, so that hypotheses scored apart (the
+    frames of the pose search) compare: differences are the same."""
+    return float(agreement - RESIDUAL_WEIGHT * np.log(max(residual, 1e-12) / RESIDUAL_UNIT))
+
+
+def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict):
+    """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
+    :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
+    src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
+    fp_uv = reference_feature_uv(reference, src)
+    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
+
+    def score(rotations):
+        out = []
+        for r in rotations:
+            orient = rotation_orientation(r)
+            mesh_c = rotated_view(mesh, orient.rotation)
+            best = (-np.inf, None)
+            try:
+                framings = frame_candidates(mesh_c, orient, HYPOTHESIS_RESOLUTION, POSE_FRAMINGS)
+            except InputError:  # this view sees (almost) nothing
+                framings = []
+            for fr in framings:
+                if fr.method != "face":
+                    continue
+                try:
+                    low = render_depth(mesh_c, fr, orient)
+                    pairs, _ = register(src, low, descriptors, quick)
+                except InputError:
+                    continue
+                res = registration_residual(src, low, pairs)
+                agree = feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)
+                value = pose_score(agree, res) if np.isfinite(res) else -np.inf
+                if value > best[0]:
+                    best = (value, pairs)
+            out.append(best)
+        return out
+
+    return score
+
+
+def target_pose(target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None) -> Pose:
+    """The target's pose: searched with ``"auto"`` axes, else the given (or the file's) axes,
+    checked against the search (:func:`facerig.method.pose.find_pose`). ``planes``: the
+    target's symmetry planes when already known."""
+    mesh = target.restricted_to(options.depth_parts)
+    images = (
+        reference_depth(reference, CHEAP_RESOLUTION, "face"),
+        reference_depth(reference, REFINE_RESOLUTION, "face"),
+    )
+    ref_orient = orientation(reference.facing, reference.up)
+    score = _pose_scorer(mesh, reference, options, descriptors)
+    given = None
+    if not options.auto_pose:
+        given = orientation(*options.given_axes, target.up_axis).rotation
+    if mesh is not target:
+        planes = None
+    default = orientation(None, None, target.up_axis).rotation
+    pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default)
+    return pose
+
+
+def posed_target(target: FaceMesh, options: RigOptions | None = None, reference: Reference | None = None) -> FaceMesh:
+    """The target's head turned into its pose (face towards +z, +y up), for what compares
+    faces in the canonical frame (the automatic choice of a reference). The pose is found
+    against ``reference`` (default: the built-in ``human``)."""
+    from facerig.references.registry import load_reference
+
+    options = options or RigOptions()
+    reference = reference or load_reference("human")
+    head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+    face = head.mesh(target)
+    pose = target_pose(face, reference, options, get_registry().descriptors(), head.planes if head.is_whole else None)
+    return replace(face, vertices=pose.orientation.to_canonical(face.vertices), normals=None, up_axis="Y")
+
+
+def pose_reasons(pose: Pose) -> tuple[str, ...]:
+    """What the pose search says against the pose kept: a distinct frame that scored better."""
+    if pose.margin is None or pose.margin >= 0 or pose.alternative is None:
+        return ()
+    alt = rotation_orientation(pose.alternative)
+    return (f"the face seems to look along {alt.facing} with {alt.up} up, not {pose.facing} with {pose.up} up",)
+
+
 def target_depth(
-    target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, max_candidates: int = 3
+    target: FaceMesh,
+    reference: Reference,
+    options: RigOptions,
+    descriptors: dict,
+    max_candidates: int = 3,
+    orient: Orientation | None = None,
 ) -> tuple[DepthImage, tuple[FramingHypothesis, ...]]:
     """The target's depth image, framed by the nose-tip hypothesis that registers best.
 
@@ -134,11 +241,12 @@ def target_depth(
     then the eyes land on a nose and the mouth corners on a chin. Returns the image and every
     hypothesis with its scores (none with ``"bbox"`` framing).
     """
-    facing, up, parts = options.facing, options.up, options.depth_parts
-    if options.framing == "bbox":
-        return frontal_depth(target, options.resolution, facing, up, parts, framing="bbox"), ()
-    orient = orientation(facing, up, target.up_axis)
+    parts = options.depth_parts
+    if orient is None:
+        orient = orientation(*options.given_axes, target.up_axis)
     mesh_c = canonical_mesh(target, orient, parts)
+    if options.framing == "bbox":
+        return render_depth(mesh_c, bbox_framing(mesh_c, options.resolution), orient), ()
     candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates)
     if len(candidates) > 1:
         residuals, agreements = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
@@ -255,12 +363,28 @@ def chosen_shapes(reference: Reference, choice) -> ExpressionShapes | None:
 
 
 def transfer_reference_shapes(
-    warp: Warp3D, hits: SurfaceHits, target: FaceMesh, reference: Reference, shapes: ExpressionShapes, options
+    warp: Warp3D,
+    hits: SurfaceHits,
+    target: FaceMesh,
+    reference: Reference,
+    shapes: ExpressionShapes,
+    options,
+    refinement: Refinement | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
-    the target triangles' gradients taken where their centroids land on the reference."""
-    centroids = target.vertices[target.triangles].mean(axis=1)
-    centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
+    the target triangles' gradients taken where their centroids land on the reference (on the
+    refined surface when there is one).
+
+    A target of more than :data:`facerig.method.proxy.PROXY_ABOVE` triangles gets them through
+    a proxy of about :data:`facerig.method.proxy.PROXY_TRIANGLES` (:func:`proxy_shapes`).
+    """
+    if options.shape_method == "deformation" and target.n_triangles > PROXY_ABOVE:
+        return proxy_shapes(warp, hits, target, reference, shapes, options)
+    centroids = _centroids(target)
+    if refinement is None:
+        centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
+    else:
+        centre_hits = closest_points(refinement.mesh, centroids)
     return transfer_shapes(
         shapes,
         reference.mesh.vertices,
@@ -273,13 +397,105 @@ def transfer_reference_shapes(
     )
 
 
-def transfer_weights(hits: SurfaceHits, reference: Reference, method, max_influences: int):
+def _centroids(mesh: FaceMesh) -> np.ndarray:
+    v, t = mesh.vertices, mesh.triangles
+    return (v[t[:, 0]] + v[t[:, 1]] + v[t[:, 2]]) / 3.0
+
+
+def proxy_shapes(
+    warp: Warp3D,
+    hits: SurfaceHits,
+    target: FaceMesh,
+    reference: Reference,
+    shapes: ExpressionShapes,
+    options,
+    n_triangles: int = PROXY_TRIANGLES,
+) -> tuple[ExpressionShapes, dict]:
+    """The shapes of a dense target through a clustered proxy of it
+    (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex of the
+    target, plus what deformation transfer changes from the delta copy, solved on the proxy
+    and carried to each vertex (:func:`facerig.method.proxy.carry_to_full`). The Poisson
+    solve's cost stays that of the proxy."""
+    t0 = time.perf_counter()
+    proxy = cluster_proxy(target, n_triangles)
+    pmesh = proxy.mesh
+    p_hits = dense_registration_points(warp, pmesh.vertices, reference, options.projection)
+    p_centres = dense_registration_points(warp, _centroids(pmesh), reference, options.projection)
+    built = time.perf_counter() - t0
+    shapes, timings = shapes_through_proxy(
+        shapes, reference.mesh.vertices, reference.mesh.triangles, target, hits, proxy, p_hits, p_centres
+    )
+    return shapes, {"proxy": built, **timings}
+
+
+def transfer_weights(
+    hits: SurfaceHits, reference: Reference, method, max_influences: int, matched=None, target: FaceMesh | None = None
+):
     """(V, J) CSR skin weights: ``method`` interpolates the reference's weights at each hit
-    from its triangle's corners, then each vertex keeps its ``max_influences`` largest."""
+    from its triangle's corners, then each vertex keeps its ``max_influences`` largest.
+
+    With ``matched`` (a (V,) mask) and the ``target``, the weights of the unmatched vertices are
+    inpainted from the matched ones over the target mesh instead
+    (:func:`facerig.method.refine.inpaint_weights`)."""
     corners = reference.mesh.triangles[hits.triangles]
     dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
-    dense = method(reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist)
-    return sparse_top_k(np.asarray(dense, dtype=np.float64), max_influences)
+    dense = np.asarray(method(reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist), np.float64)
+    if matched is not None and target is not None and not matched.all():
+        dense = inpaint_weights(target.triangles, dense, matched, dense)
+    return sparse_top_k(dense, max_influences)
+
+
+#: Weights after refinement: a target vertex takes the reference's weights where it lands on
+#: the refined surface when it lies within this fraction of the diagonal and its normal is
+#: within :data:`MATCH_ANGLE` degrees; the others are inpainted.
+MATCH_DISTANCE = 0.02
+MATCH_ANGLE = 60.0
+
+
+def refine_registration(
+    warp: Warp3D, pairs: LandmarkPairs, target: FaceMesh, reference: Reference, options
+) -> Refinement:
+    """The RBF-warped reference refined onto the target's imaged parts
+    (:func:`facerig.method.refine.refine`), with the registration's landmark pairs and the
+    pinned feature points."""
+    ref = reference.mesh
+    warped = warp.source_to_target(ref.vertices)
+    data = np.ones(ref.n_vertices, bool)
+    if reference.depth_parts and ref.part_of_triangle is not None:
+        data = np.zeros(ref.n_vertices, bool)
+        data[np.unique(ref.triangles[ref.part_mask(reference.depth_parts)])] = True
+    names = list(options.pin)
+    pins_source = np.array([reference.feature_points[n] for n in names]).reshape(-1, 3)
+    pins_target = np.array([options.pin[n] for n in names]).reshape(-1, 3)
+    restricted = target.restricted_to(options.depth_parts)
+    landmarks = (pairs.source_3d, pairs.target_3d)
+    return refine(ref, warped, restricted, *landmarks, data, pins_source=pins_source, pins_target=pins_target)
+
+
+def refined_rig(refinement: Refinement, rig: TransferredRig, target: FaceMesh, reference: Reference, options):
+    """The feature points carried by the refined surface (then snapped to the target; pinned
+    ones stay), and the joints moved as the surface near them moved."""
+    names = list(reference.feature_points)
+    carried = refinement.carry(reference.mesh, np.array([reference.feature_points[n] for n in names]))
+    snapped = snap_to_surface(target.restricted_to(options.depth_parts), carried)
+    feature_points = {n: snapped[i] for i, n in enumerate(names)}
+    feature_points.update({n: np.asarray(p, dtype=np.float64) for n, p in options.pin.items()})
+    joints = rig.joint_positions + refinement.displacement_at(rig.joint_positions)
+    for j, name in enumerate(reference.joint_names):
+        if name in feature_points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
+            joints[j] = feature_points[name]
+    return TransferredRig(feature_points, joints)
+
+
+def refined_dense_registration(
+    refinement: Refinement, target: FaceMesh, projection: str = "closest"
+) -> tuple[SurfaceHits, np.ndarray]:
+    """Every target vertex on the refined reference surface (``projection`` as in
+    :func:`dense_registration`), and which of them are matched (:data:`MATCH_DISTANCE`,
+    :data:`MATCH_ANGLE`)."""
+    return refined_hits(
+        refinement, target.vertices, target.vertex_normals, MATCH_DISTANCE * target.diagonal, MATCH_ANGLE, projection
+    )
 
 
 def measure_quality(
@@ -298,6 +514,63 @@ def measure_quality(
         projection_p95=float(np.percentile(hits.distance, 95) / diagonal),
         face=face,
     )
+
+
+def embed_rows(weights, rows: np.ndarray, root: int = 0):
+    """(V, J) CSR weights: ``weights`` on the ``rows`` selected, the root joint elsewhere."""
+    import scipy.sparse as sp
+
+    if rows.all():
+        return weights
+    n = len(rows)
+    full = sp.lil_matrix((n, weights.shape[1]), dtype=weights.dtype)
+    full[np.flatnonzero(~rows), root] = 1.0
+    out = sp.csr_matrix(full)
+    placed = sp.csr_matrix((weights.data, weights.indices, weights.indptr), shape=weights.shape)
+    selector = sp.csr_matrix(
+        (np.ones(rows.sum()), (np.flatnonzero(rows), np.arange(rows.sum()))), shape=(n, rows.sum())
+    )
+    out = out + selector @ placed
+    out = sp.csr_matrix(out, dtype=weights.dtype)
+    out.sort_indices()
+    return out
+
+
+def embed_shapes(shapes, rows: np.ndarray):
+    """Expression shapes made on the rows selected, with no motion on the others."""
+    if shapes is None or rows.all():
+        return shapes
+
+    def embedded(d):
+        full = np.zeros((d.shape[0], len(rows), 3), dtype=np.float32)
+        full[:, rows] = d
+        return full
+
+    if not shapes.inbetweens:
+        return replace(shapes, deltas=embedded(shapes.deltas))
+    return replace(shapes, deltas=embedded(shapes.deltas), inbetween_deltas=embedded(shapes.inbetween_deltas))
+
+
+def measure_confidence(src, tgt, pairs, reference: Reference, rig, pose: Pose, options: RigOptions) -> Confidence:
+    """The rig's :class:`facerig.confidence.Confidence` from the final registration."""
+    names = list(reference.feature_points)
+    signals = feature_point_signals(
+        src,
+        tgt,
+        pairs,
+        reference_feature_uv(reference, src),
+        names,
+        [rig.feature_points[n] for n in names],
+        pose.symmetry,
+        options.warp_smoothing,
+    )
+    return rig_confidence(signals, pose.confidence)
+
+
+def weak_registration(quality: Quality) -> tuple[str, ...]:
+    if quality.landmarks_on_surface < MIN_SURFACE_LANDMARKS:
+        return (f"only {quality.landmarks_on_surface} landmarks on the surface",)
+    return ()
 
 
 #: Fewer landmark pairs on the surface than this make a weak registration (a warning).
@@ -504,9 +777,18 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
 
     with _timed(timings, "depth_reference"):
         src = reference_depth(reference, options.resolution, options.framing)
+    with _timed(timings, "locate"):
+        head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+        face = head.mesh(target)
+    with _timed(timings, "pose"):
+        pose = target_pose(face, reference, options, descriptors, head.planes if head.is_whole else None)
     with _timed(timings, "depth_target"):
-        tgt, hypotheses = target_depth(target, reference, options, descriptors)
-    options = replace(options, facing=tgt.orientation.facing, up=tgt.orientation.up)
+        tgt, hypotheses = target_depth(face, reference, options, descriptors, orient=pose.orientation)
+        # the ray casting is done with: free the intersectors (a scan's BVH) before the transfer
+        for mesh in (tgt.mesh_c, face):
+            if mesh is not None:
+                mesh.__dict__.pop("intersector", None)
+    options = replace(options, facing=pose.facing, up=pose.up)
     with _timed(timings, "register"):
         pairs, per_step = register(src, tgt, descriptors, options.register_options)
         signals = face_signals(pairs, reference, options, src, tgt)
@@ -514,18 +796,38 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         check_face(signals, target.source)
     with _timed(timings, "transfer_feature_points"):
         warp = fit_warp(pairs, reference, options, src, tgt)
-        rig = transfer_rig(warp, pairs, target, reference, options, src, tgt)
+        rig = transfer_rig(warp, pairs, face, reference, options, src, tgt)
+    refinement = None
+    if options.refine:
+        with _timed(timings, "refine"):
+            refinement = refine_registration(warp, pairs, face, reference, options)
+            rig = refined_rig(refinement, rig, face, reference, options)
     with _timed(timings, "dense_registration"):
-        hits = dense_registration(warp, target, reference, options.projection)
+        inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
+        if refinement is None:
+            hits, matched = dense_registration(warp, face, reference, options.projection), None
+        else:
+            hits, matched = refined_dense_registration(refinement, face, options.projection)
     with _timed(timings, "weights"):
         method = registry.weight_methods()[options.weight_method]
-        weights = transfer_weights(hits, reference, method, options.max_influences)
+        weights = transfer_weights(hits, reference, method, options.max_influences, matched, face)
+        weights = embed_rows(weights, inside)
     shape_timings = {}
     if shapes is not None:
         with _timed(timings, "shapes"):
-            shapes, shape_timings = transfer_reference_shapes(warp, hits, target, reference, shapes, options)
+            # the shapes keep the registration's correspondence: measured on ICT identities, the
+            # refined one carries lip and lid motion to the wrong side more often
+            # (benchmarks/expressions.py: 46 % mean relative error against 29 %)
+            shape_hits = hits if refinement is None else dense_registration(warp, face, reference, options.projection)
+            shapes, shape_timings = transfer_reference_shapes(warp, shape_hits, face, reference, shapes, options)
+            shapes = embed_shapes(shapes, inside)
+    with _timed(timings, "confidence"):
+        confidence = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
 
     quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference, signals)
+    reasons = pose_reasons(pose) + weak_registration(quality)
+    warnings = quality_warnings(quality, options.framing)
+    warnings += check_confidence(confidence, options.min_confidence, options.warn_confidence, reasons, target.source)
     return RigResult(
         mesh=target,
         reference_name=reference.name,
@@ -537,11 +839,14 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         weights=weights,
         landmarks=pairs,
         timings=timings,
-        warnings=quality_warnings(quality, options.framing),
+        warnings=warnings,
         quality=quality,
         options=options,
         up=options.up,
         facing=options.facing,
+        pose=pose,
+        confidence=confidence,
+        head=head,
         shapes=shapes,
         shape_timings=shape_timings,
     )

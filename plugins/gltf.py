@@ -38,13 +38,20 @@ Expression shapes become morph targets (``POSITION`` deltas, in each mesh's own 
 primitive of the skinned face meshes (:func:`add_morph_targets`): their names in
 ``mesh.extras.targetNames`` and in each primitive's extras (importers read one or the other),
 default weights zero, and a sparse accessor for a shape that moves few enough vertices for it to
-be smaller.
+be smaller. glTF has no inbetween shapes: a shape's inbetweens (which USD writes) are left out,
+the full shape is written and engines blend it linearly (a warning says so).
+
+An animation (:class:`~facerig.skinning.skeleton.JointAnimation` and/or
+:class:`~facerig.skinning.animation.ShapeAnimation`) becomes one glTF animation: translation,
+rotation (and scale) channels of the joint nodes and a ``weights`` channel of each face mesh
+node, all ``LINEAR``, samplers of the same times sharing one input accessor.
 """
 
 from __future__ import annotations
 
 import copy
 import json
+import logging
 import struct
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -59,9 +66,11 @@ if TYPE_CHECKING:
     import pygltflib
 
     from facerig.io.scene import Asset, Scene
+    from facerig.skinning.animation import ShapeAnimation
     from facerig.skinning.skeleton import JointAnimation, Skeleton
 
 GENERATOR = "facerig glTF exporter"
+log = logging.getLogger(__name__)
 FLOAT, UNSIGNED_BYTE, UNSIGNED_SHORT, UNSIGNED_INT = 5126, 5121, 5123, 5125
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 _TYPES = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4", 16: "MAT4"}
@@ -376,7 +385,19 @@ def add_morph_targets(b: _Builder, mesh: dict, targets: dict, names: list[str]) 
 
 
 def _add_rig(
-    doc, b: _Builder, asset: Asset, result, conv, world, *, max_influences, animation, name, native, sparse=True
+    doc,
+    b: _Builder,
+    asset: Asset,
+    result,
+    conv,
+    world,
+    *,
+    max_influences,
+    animation,
+    name,
+    native,
+    sparse=True,
+    shape_animation=None,
 ):
     from facerig.skinning.skeleton import Skeleton, export_influences
 
@@ -395,7 +416,12 @@ def _add_rig(
     jtype = np.uint8 if len(sk) <= 256 else np.uint16
     p_joint = sk.positions @ lin.T + conv[:3, 3]
     skins: dict = {}
+    morphed: list[tuple[int, list[float]]] = []  # (node, weights of the targets it had) per face mesh
     scene_roots = set(roots_list)
+    shapes = getattr(result, "shapes", None)
+    if shapes is not None and shapes.inbetweens:
+        which = sorted({n for n, _ in shapes.inbetweens})
+        log.warning("glTF has no inbetween shapes: those of %s are not written (the full shapes are)", ", ".join(which))
     for i in sorted(asset.roles):
         role = asset.roles[i]
         if role == "static":
@@ -421,7 +447,7 @@ def _add_rig(
                     accessors[g][f"WEIGHTS_{s}"] = b.accessor(gw[:, 4 * s : 4 * s + 4], ARRAY_BUFFER)
             attrs = {k: v for k, v in prim["attributes"].items() if not k.startswith(("JOINTS_", "WEIGHTS_"))}
             prim["attributes"] = {**attrs, **accessors[g]}
-        shapes = getattr(result, "shapes", None)
+        had: list[float] | None = None
         if role == "face" and shapes is not None and len(shapes):
             local = np.linalg.inv(world[i][:3, :3]) @ lin
             targets = {}
@@ -431,6 +457,8 @@ def _add_rig(
                     count = doc["accessors"][prim["attributes"]["POSITION"]]["count"]
                     deltas = _morph_deltas(asset, i, g, count, shapes, local)
                     targets[g] = [morph_accessor(b, d, sparse) for d in deltas]
+            n_had = len(mesh["primitives"][0].get("targets", ()))
+            had = [float(x) for x in list(mesh.get("weights", [0.0] * n_had))[:n_had]]
             add_morph_targets(b, mesh, targets, list(shapes.names))
             if "weights" in node:
                 node["weights"] = list(node["weights"]) + [0.0] * len(shapes)
@@ -438,6 +466,8 @@ def _add_rig(
         skin = _skin(doc, b, skins, placement, joints, roots, p_joint, name)
         if n in scene_roots and _is_identity(node):  # a root without transform: skinned in place
             node["mesh"], node["skin"] = m, skin
+            if had is not None:
+                morphed.append((n, had))
             continue
         moved = {"name": f"{node.get('name', f'node{n}')}.skinned", "mesh": m, "skin": skin}
         if "weights" in node:
@@ -446,9 +476,15 @@ def _add_rig(
             node.pop(key, None)
         doc["nodes"].append(moved)
         roots_list.append(len(doc["nodes"]) - 1)
-    if animation is not None:
-        animation.check(sk)
-        doc.setdefault("animations", []).append(_animation(b, animation, sk, conv, joints))
+        if had is not None:
+            morphed.append((len(doc["nodes"]) - 1, had))
+    if animation is not None or shape_animation is not None:
+        if animation is not None:
+            animation.check(sk)
+        if shape_animation is not None:
+            shape_animation.check(shapes)
+        anim = _animation(b, animation, sk, conv, joints, shape_animation, morphed)
+        doc.setdefault("animations", []).append(anim)
 
 
 def _has_parent(doc: dict, i: int) -> bool:
@@ -483,26 +519,57 @@ def _skin(doc, b: _Builder, skins: dict, placement, joints, roots, p_joint, name
     return skins[key]
 
 
-def _animation(b: _Builder, anim: JointAnimation, sk: Skeleton, conv: np.ndarray, joints: list[int]) -> dict:
+def _animation(
+    b: _Builder,
+    anim: JointAnimation | None,
+    sk: Skeleton,
+    conv: np.ndarray,
+    joints: list[int],
+    shapes: ShapeAnimation | None = None,
+    morphed: list | None = None,
+) -> dict:
+    """One animation: translation/rotation/scale channels of the animated joints and a
+    ``weights`` channel of each face mesh node (``morphed``: the node and the weights of the
+    targets it had before the rig's, kept as they were); samplers of equal times share one
+    input accessor."""
     from facerig.skinning.skeleton import decompose_trs
 
-    inv = np.linalg.inv(conv)
-    mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
-    t, q, s = decompose_trs(mats)
-    times = b.accessor(anim.times.astype(np.float32).reshape(-1, 1), bounds=True)
     samplers, channels = [], []
-    for a, jname in enumerate(anim.joint_names):
-        node = joints[sk.names.index(jname)]
-        for path, values in (("translation", t[:, a]), ("rotation", q[:, a]), ("scale", s[:, a])):
-            if path == "scale" and np.allclose(values, 1.0, atol=1e-7):
-                continue
-            if path == "rotation" and np.allclose(values, [0, 0, 0, 1], atol=1e-9):
-                continue
-            values = values.astype(np.float32)
-            if path == "rotation":
-                values = (values / np.linalg.norm(values.astype(np.float64), axis=1, keepdims=True)).astype(np.float32)
-            samplers.append({"input": times, "output": b.accessor(values), "interpolation": "LINEAR"})
-            channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": path}})
+    inputs: dict = {}
+
+    def times_accessor(times: np.ndarray) -> int:
+        key = times.astype(np.float32).tobytes()
+        if key not in inputs:
+            inputs[key] = b.accessor(times.astype(np.float32).reshape(-1, 1), bounds=True)
+        return inputs[key]
+
+    def channel(node: int, path: str, times: int, values: np.ndarray) -> None:
+        samplers.append({"input": times, "output": b.accessor(values), "interpolation": "LINEAR"})
+        channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": path}})
+
+    if anim is not None:
+        inv = np.linalg.inv(conv)
+        mats = conv @ anim.local_matrices() @ inv  # local transforms in glTF's frame
+        t, q, s = decompose_trs(mats)
+        times = times_accessor(anim.times)
+        for a, jname in enumerate(anim.joint_names):
+            node = joints[sk.names.index(jname)]
+            for path, values in (("translation", t[:, a]), ("rotation", q[:, a]), ("scale", s[:, a])):
+                if path == "scale" and np.allclose(values, 1.0, atol=1e-7):
+                    continue
+                if path == "rotation" and np.allclose(values, [0, 0, 0, 1], atol=1e-9):
+                    continue
+                values = values.astype(np.float32)
+                if path == "rotation":
+                    norm = np.linalg.norm(values.astype(np.float64), axis=1, keepdims=True)
+                    values = (values / norm).astype(np.float32)
+                channel(node, path, times, values)
+    if shapes is not None:
+        times = times_accessor(shapes.times)
+        for node, had in morphed or ():
+            kept = np.broadcast_to(np.asarray(had, np.float64), (len(shapes.times), len(had)))
+            weights = np.hstack([kept, shapes.weights]).astype(np.float32).reshape(-1, 1)
+            channel(node, "weights", times, weights)
     return {"name": "animation", "samplers": samplers, "channels": channels}
 
 
@@ -515,6 +582,7 @@ def build_document(
     meters_per_unit: float | None = None,
     name: str | None = None,
     sparse: bool = True,
+    shape_animation: ShapeAnimation | None = None,
 ) -> tuple[dict, bytes]:
     """The glTF document (its JSON, as a dict) and its one binary buffer for a rig.
 
@@ -524,7 +592,7 @@ def build_document(
     asset : Asset, optional
         The asset the rig's mesh was read from (:func:`facerig.method.load.load_target`);
         without it the rig's mesh alone is written.
-    max_influences, animation, meters_per_unit, name
+    max_influences, animation, meters_per_unit, name, shape_animation
         As :func:`facerig.outputs.export.export_rig` says.
     sparse : bool
         Write a morph target as a sparse accessor when that is smaller (default).
@@ -541,7 +609,7 @@ def build_document(
         doc, b = _native_document(scene.native)
         world = scene.world_matrices()
     else:
-        conv = conversion_matrix(result.up, resolve_meters_per_unit(result, meters_per_unit))
+        conv = conversion_matrix(result.file_up, resolve_meters_per_unit(result, meters_per_unit))
         doc, b = _model_document(scene, conv, name)
         world = conv @ scene.world_matrices() @ np.linalg.inv(conv)
     _add_rig(
@@ -556,6 +624,7 @@ def build_document(
         name=name,
         native=native,
         sparse=sparse,
+        shape_animation=shape_animation,
     )
     facts = {"reference": result.reference_name}
     if native:
@@ -564,7 +633,7 @@ def build_document(
             doc["asset"]["extras"]["facerig"] = facts
     else:
         doc["asset"]["extras"] = {
-            "up_axis_source": result.up,
+            "up_axis_source": result.file_up,
             "meters_per_unit_source": float(resolve_meters_per_unit(result, meters_per_unit)),
             **facts,
         }
@@ -651,6 +720,7 @@ class GltfExporter:
         meters_per_unit: float | None = None,
         name: str | None = None,
         asset: Asset | None = None,
+        shape_animation: ShapeAnimation | None = None,
     ) -> list[Path]:
         path = Path(path)
         doc, blob = build_document(
@@ -660,6 +730,7 @@ class GltfExporter:
             animation=animation,
             meters_per_unit=meters_per_unit,
             name=name,
+            shape_animation=shape_animation,
         )
         if path.suffix.lower() == ".glb":
             atomic_write(path, lambda tmp: tmp.write_bytes(glb_bytes(doc, blob)))

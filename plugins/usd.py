@@ -23,13 +23,15 @@ What is added in both cases::
 
     <SkelRoot>/Skeleton            Skeleton: joints "root", "root/nose_tip", ...; bindTransforms
                                    and restTransforms in the skeleton's space
-    <SkelRoot>/Skeleton/Animation  SkelAnimation (only with an animation)
+    <SkelRoot>/Skeleton/Animation  SkelAnimation (only with an animation: joint tracks and/or
+                                   blendShapes / blendShapeWeights)
     every face Mesh                SkelBindingAPI: skel:skeleton, primvars:skel:jointIndices and
                                    jointWeights (vertex, elementSize K), geomBindTransform (the
                                    mesh's world transform, in the skeleton's space)
     every rigidly bound Mesh       the same, with constant interpolation: joint "root", weight 1
     <face Mesh>/<shape>            BlendShape per expression shape (offsets of the moved points,
-                                   pointIndices), bound by skel:blendShapes / blendShapeTargets
+                                   pointIndices, inbetweens:inbetween<k> with their weights),
+                                   bound by skel:blendShapes / blendShapeTargets
 
 so UsdSkel puts every vertex where it was. Joints are written parents first (UsdSkel requires
 it); the joint indices are remapped when the rig's own order differs. A rig written without
@@ -52,6 +54,7 @@ from facerig.io.atomic import atomic_write
 
 if TYPE_CHECKING:
     from facerig.io.scene import Asset
+    from facerig.skinning.animation import ShapeAnimation
     from facerig.skinning.skeleton import JointAnimation, Skeleton
 
 #: Time codes per second of an exported animation (when the stage does not say).
@@ -128,9 +131,9 @@ def _made_stage(asset: Asset, result, meters_per_unit, name: str, image_paths: d
 
     scene = asset.scene
     stage = Usd.Stage.CreateInMemory()
-    up = scene.up_axis or {"+y": "Y", "+z": "Z"}.get(result.up)
+    up = scene.up_axis or {"+y": "Y", "+z": "Z"}.get(result.file_up)
     if up not in ("Y", "Z"):
-        raise InputError(f"USD stages are Y-up or Z-up; this rig's up axis is {result.up}")
+        raise InputError(f"USD stages are Y-up or Z-up; this rig's up axis is {result.file_up}")
     UsdGeom.SetStageUpAxis(stage, up)
     UsdGeom.SetStageMetersPerUnit(stage, resolve_meters_per_unit(result, meters_per_unit))
     root = UsdSkel.Root.Define(stage, f"/{_identifier(name, 'Face')}")
@@ -308,7 +311,9 @@ def _skel_root(stage, prim_paths: list[str], notes: list[str], name: str) -> str
     return str(top)
 
 
-def _author_rig(stage, root_path: str, asset: Asset, mesh_paths: dict, result, *, max_influences, animation):
+def _author_rig(
+    stage, root_path: str, asset: Asset, mesh_paths: dict, result, *, max_influences, animation, shape_animation=None
+):
     from pxr import UsdSkel, Vt
 
     from facerig.skinning.skeleton import Skeleton, export_influences, translation_matrices
@@ -335,6 +340,7 @@ def _author_rig(stage, root_path: str, asset: Asset, mesh_paths: dict, result, *
     skel.CreateRestTransformsAttr(Vt.Matrix4dArray.FromNumpy(np.ascontiguousarray(np.swapaxes(rest[order], 1, 2))))
     idx, w = export_influences(result, max_influences)
     root_file = int(file_of_rig[0])
+    shape_tokens: list[str] = []
     for i in sorted(asset.roles):
         role = asset.roles[i]
         if role == "static" or i not in mesh_paths:
@@ -356,50 +362,72 @@ def _author_rig(stage, root_path: str, asset: Asset, mesh_paths: dict, result, *
                 shapes = getattr(result, "shapes", None)
                 if shapes is not None and len(shapes):
                     local = np.linalg.inv(_world(stage, path)[:3, :3])
-                    add_blend_shapes(stage, prim, shapes.names, _point_deltas(geom, shapes, a, z, local))
+                    inbetweens = [[(wt, _points(geom, d[a:z], local)) for wt, d in shapes.of(n)] for n in shapes.names]
+                    deltas = _point_deltas(geom, shapes, a, z, local)
+                    tokens_here = add_blend_shapes(stage, prim, shapes.names, deltas, inbetweens)
+                    shape_tokens = shape_tokens or tokens_here
             else:  # rigid: the whole mesh follows the root joint
                 binding.CreateJointIndicesPrimvar(True, 1).Set(Vt.IntArray([root_file]))
                 binding.CreateJointWeightsPrimvar(True, 1).Set(Vt.FloatArray([1.0]))
-    if animation is not None:
-        _author_animation(stage, skel, sk, animation, tokens, s_world)
+    if animation is not None or shape_animation is not None:
+        if shape_animation is not None:
+            shape_animation.check(getattr(result, "shapes", None))
+        _author_animation(stage, skel, sk, animation, tokens, s_world, shape_animation, shape_tokens)
     return skel
 
 
-def add_blend_shapes(stage, mesh_prim, names, deltas) -> None:
+def add_blend_shapes(stage, mesh_prim, names, deltas, inbetweens=None) -> list[str]:
     """One ``UsdSkel.BlendShape`` per shape under ``mesh_prim`` (``deltas``: (S, points, 3) in
     the mesh's own frame), offsets of the moved points only (with ``pointIndices``), bound
-    through ``skel:blendShapes`` and ``skel:blendShapeTargets``."""
+    through ``skel:blendShapes`` and ``skel:blendShapeTargets``; ``inbetweens`` (per shape, a
+    list of ``(weight, (points, 3) deltas)``) become the shape's ``inbetween<k>``. Returns the
+    shapes' tokens."""
     from pxr import UsdSkel, Vt
 
     if not len(names):
-        return
+        return []
+    inbetweens = inbetweens or [[] for _ in names]
     binding = UsdSkel.BindingAPI.Apply(mesh_prim)
     tokens, paths, used = [], [], {c.GetName() for c in mesh_prim.GetChildren()}
-    for name, d in zip(names, deltas):
+    for name, d, steps in zip(names, deltas, inbetweens):
         token = _identifier(name, "shape")
         while token in used:
             token += "_"
         used.add(token)
         shape = UsdSkel.BlendShape.Define(stage, mesh_prim.GetPath().AppendChild(token))
-        moved = np.flatnonzero(np.any(d != 0, axis=1)).astype(np.int32)
+        moving = np.any(d != 0, axis=1)
+        for _, step in steps:
+            moving |= np.any(step != 0, axis=1)
+        moved = np.flatnonzero(moving).astype(np.int32)
         if not len(moved):
             moved = np.zeros(1, np.int32)
         shape.CreateOffsetsAttr(Vt.Vec3fArray.FromNumpy(np.ascontiguousarray(d[moved], dtype=np.float32)))
         shape.CreatePointIndicesAttr(Vt.IntArray.FromNumpy(moved))
+        for k, (weight, step) in enumerate(steps):
+            inbetween = shape.CreateInbetween(f"inbetween{k}")
+            inbetween.SetWeight(float(weight))
+            inbetween.SetOffsets(Vt.Vec3fArray.FromNumpy(np.ascontiguousarray(step[moved], dtype=np.float32)))
         tokens.append(token)
         paths.append(shape.GetPath())
     binding.CreateBlendShapesAttr(Vt.TokenArray(tokens))
     binding.CreateBlendShapeTargetsRel().SetTargets(paths)
+    return tokens
 
 
 def _point_deltas(geom, shapes, a: int, z: int, local: np.ndarray) -> np.ndarray:
     """(S, points, 3): the shapes' deltas of the rig vertices ``a:z`` on one mesh's points, in
     its own frame (``local``: the linear map from the rig's frame)."""
-    d = shapes.deltas[:, a:z].astype(np.float64) @ local.T
+    return _points(geom, shapes.deltas[:, a:z], local)
+
+
+def _points(geom, deltas: np.ndarray, local: np.ndarray) -> np.ndarray:
+    """``(..., points, 3)``: per-vertex ``deltas`` (``(..., V, 3)``) on one mesh's points, in its
+    own frame (``local``: the linear map from the rig's frame)."""
+    d = np.asarray(deltas, dtype=np.float64) @ local.T
     if geom.point_of_vertex is None:
         return d
-    out = np.zeros((len(shapes), geom.n_points, 3))
-    out[:, geom.point_of_vertex] = d
+    out = np.zeros(d.shape[:-2] + (geom.n_points, 3))
+    out[..., geom.point_of_vertex, :] = d
     return out
 
 
@@ -418,13 +446,42 @@ def _per_point(geom, idx: np.ndarray, w: np.ndarray):
     return pi, pw
 
 
-def _author_animation(stage, skel, sk, animation, tokens, s_world):
+def _author_animation(stage, skel, sk, animation, tokens, s_world, shape_animation=None, shape_tokens=()):
+    """A ``SkelAnimation`` under the skeleton, bound as its animation source: joint tracks
+    (``animation``, in the rig's frame, turned into the skeleton's) and/or blend shape weights
+    (``shape_animation``, on the shapes ``shape_tokens``), a time sample per frame."""
     from pxr import Usd, UsdSkel, Vt
+
+    anim = UsdSkel.Animation.Define(stage, skel.GetPath().AppendChild("Animation"))
+    tcps = stage.GetTimeCodesPerSecond() if stage.HasAuthoredMetadata("timeCodesPerSecond") else TIME_CODES_PER_SECOND
+    codes = []
+    if animation is not None:
+        codes.extend(_joint_tracks(anim, sk, animation, tokens, s_world, tcps))
+    else:
+        anim.CreateJointsAttr(Vt.TokenArray([]))
+    if shape_animation is not None:
+        anim.CreateBlendShapesAttr(Vt.TokenArray(list(shape_tokens)))
+        bw = anim.CreateBlendShapeWeightsAttr()
+        times = shape_animation.times * tcps
+        for f, code in enumerate(times):
+            bw.Set(Vt.FloatArray.FromNumpy(shape_animation.weights[f].astype(np.float32)), Usd.TimeCode(float(code)))
+        codes.extend(times)
+    UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim.GetPath()])
+    stage.SetTimeCodesPerSecond(tcps)
+    lo, hi = float(min(codes)), float(max(codes))
+    if stage.HasAuthoredTimeCodeRange():
+        lo, hi = min(lo, stage.GetStartTimeCode()), max(hi, stage.GetEndTimeCode())
+    stage.SetStartTimeCode(lo)
+    stage.SetEndTimeCode(hi)
+
+
+def _joint_tracks(anim, sk, animation, tokens, s_world, tcps) -> np.ndarray:
+    """The joint tracks of ``animation`` on ``anim``; returns their time codes."""
+    from pxr import Usd, Vt
 
     from facerig.skinning.skeleton import decompose_trs
 
     animation.check(sk)
-    anim = UsdSkel.Animation.Define(stage, skel.GetPath().AppendChild("Animation"))
     anim.CreateJointsAttr(Vt.TokenArray([tokens[sk.names.index(n)] for n in animation.joint_names]))
     local = animation.local_matrices()
     lin = np.eye(4)
@@ -435,21 +492,13 @@ def _author_animation(stage, skel, sk, animation, tokens, s_world):
         local[:, a] = left @ local[:, a] @ lin
     t, r, s = decompose_trs(local)
     tr, ro, sc = anim.CreateTranslationsAttr(), anim.CreateRotationsAttr(), anim.CreateScalesAttr()
-    tcps = stage.GetTimeCodesPerSecond() if stage.HasAuthoredMetadata("timeCodesPerSecond") else TIME_CODES_PER_SECOND
     codes = animation.times * tcps
     for f, code in enumerate(codes):
         time = Usd.TimeCode(float(code))
         tr.Set(Vt.Vec3fArray.FromNumpy(t[f].astype(np.float32)), time)
         ro.Set(Vt.QuatfArray.FromNumpy(r[f].astype(np.float32)), time)
         sc.Set(Vt.Vec3hArray.FromNumpy(s[f].astype(np.float16)), time)
-    UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim.GetPath()])
-    stage.SetTimeCodesPerSecond(tcps)
-    stage.SetStartTimeCode(
-        min(float(codes[0]), stage.GetStartTimeCode()) if stage.HasAuthoredTimeCodeRange() else float(codes[0])
-    )
-    stage.SetEndTimeCode(
-        max(float(codes[-1]), stage.GetEndTimeCode()) if stage.HasAuthoredTimeCodeRange() else float(codes[-1])
-    )
+    return codes
 
 
 def _native_mesh_paths(stage, asset: Asset, notes: list[str]) -> dict:
@@ -479,6 +528,7 @@ def build_stage(
     name: str | None = None,
     image_paths: dict | None = None,
     notes: list | None = None,
+    shape_animation: ShapeAnimation | None = None,
 ):
     """An in-memory :class:`pxr.Usd.Stage` of the asset (or of the rig's mesh alone) with the
     rig added (see the module's docstring). ``image_paths`` gives the file of each embedded
@@ -528,7 +578,16 @@ def build_stage(
         "generator": "facerig USD exporter",
         "reference": str(result.reference_name),
     }
-    _author_rig(stage, root, asset, paths, result, max_influences=max_influences, animation=animation)
+    _author_rig(
+        stage,
+        root,
+        asset,
+        paths,
+        result,
+        max_influences=max_influences,
+        animation=animation,
+        shape_animation=shape_animation,
+    )
     return stage
 
 
@@ -590,6 +649,7 @@ class UsdExporter:
         meters_per_unit: float | None = None,
         name: str | None = None,
         asset: Asset | None = None,
+        shape_animation: ShapeAnimation | None = None,
     ) -> list[Path]:
         from pxr import UsdUtils
 
@@ -613,6 +673,7 @@ class UsdExporter:
                 meters_per_unit=meters_per_unit,
                 name=name,
                 image_paths={i: p for i, (p, _) in sidecars.items()},
+                shape_animation=shape_animation,
             )
         finally:
             delegate.TakeUncoalescedDiagnostics()

@@ -89,7 +89,9 @@ def test_the_output_mirrors_the_sources_and_the_summary_lists_every_asset(src, f
     for entry, source in zip(summary["assets"], SOURCES):
         stem = source.rsplit(".", 1)[0]
         assert entry["source"] == source and entry["root"] == str(src) and entry["status"] == "ok"
-        assert entry["error"] is None and entry["confidence"] is None  # the rig gives no confidence yet
+        assert entry["error"] is None
+        assert entry["confidence"] == json.loads((dst / entry["report"]).read_text())["confidence"]["overall"]
+        assert 0 < entry["confidence"] <= 1
         assert entry["outputs"] == [f"{stem}.glb", f"{stem}.usdc"] and entry["report"] == f"{stem}.report.json"
         report = json.loads((dst / entry["report"]).read_text())
         assert schema_errors(report, "rig-report") == []
@@ -222,7 +224,9 @@ def test_killed_with_sigkill_the_same_command_completes_the_rest_and_nothing_is_
     src, dst = tmp_path / "src", tmp_path / "rigged"
     layout = [(f"take{i}/head{i}.obj", "human", 40 + i) for i in range(5)]
     write_heads(src, layout)
+    # every head is rigged whatever its confidence: this is about the kill and the resume
     command = [sys.executable, "-m", "facerig", "batch", str(src), "--out", str(dst), "--resolution", "160"]
+    command += ["--min-confidence", "0"]
     proc = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=command_env())
     deadline = time.monotonic() + 120
     while not list(dst.rglob("*.facerig-hash")) and time.monotonic() < deadline and proc.poll() is None:

@@ -58,6 +58,24 @@ def test_rig_writes_a_report_that_matches_the_schema(tmp_path, ref_dir, target_o
 
 
 @pytest.mark.parametrize(
+    "flags,expected",
+    [
+        ((), {"refine": True, "framing": "face", "fp_transfer": "rbf3d"}),
+        (("--no-refine",), {"refine": False, "framing": "face", "fp_transfer": "rbf3d"}),
+        (("--method", "paper"), {"refine": False, "framing": "bbox", "fp_transfer": "rbf2d"}),
+        (("--method", "paper", "--refine", "--framing", "face"), {"refine": True, "framing": "face"}),
+    ],
+)
+def test_method_and_refine_flags_reach_the_report(tmp_path, ref_dir, target_obj, flags, expected):
+    rep = tmp_path / "report.json"
+    r = run("rig", target_obj, "--reference", ref_dir, "--report", rep, "--resolution", 128, "--shapes", "none", *flags)
+    assert r.returncode == 0, r.stderr
+    data = json.loads(rep.read_text())
+    assert {k: data["options"][k] for k in expected} == expected
+    assert ("refine" in data["timings"]) is expected["refine"]
+
+
+@pytest.mark.parametrize(
     "make,problem",
     [
         (lambda d: d / "nope.obj", "file not found"),
@@ -388,15 +406,19 @@ def test_the_library_logs_and_never_prints():
     assert r.returncode == 0 and r.stderr == ""
 
 
-def test_an_up_axis_the_formats_cannot_write_is_bad_input_and_writes_nothing(tmp_path):
+def test_an_up_axis_no_format_declares_leaves_the_file_coordinates_as_they_are(tmp_path):
+    """glTF is +Y up and USD Y- or Z-up: a head whose up is +x in its file is written in the
+    file's own coordinates (a Y-up file, as an OBJ/PLY is read), not refused, not turned."""
+    from pxr import Usd, UsdGeom
+
     mesh, _ = procedural_head(3, "human", subdivisions=4)
     target = tmp_path / "head.ply"
     trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(target)
-    for suffix in (".glb", ".usda"):
-        out = tmp_path / f"rig{suffix}"
-        proc = run(
-            "rig", target, "--reference", "human", "--facing", "+z", "--up", "+x", "--out", out, "--resolution", 160
-        )
-        assert proc.returncode == 2, proc.stderr
-        assert "up axis is +x" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
-        assert not out.exists()
+    glb, usd = tmp_path / "rig.glb", tmp_path / "rig.usda"
+    args = ["--facing", "+z", "--up", "+x", "--resolution", 160, "--min-confidence", 0, "-q"]
+    proc = run("rig", target, "--reference", "human", "--out", glb, "--out", usd, *args)
+    assert proc.returncode == 0, proc.stderr
+    scale = float(np.ptp(mesh.vertices[:, 1])) / float(np.ptp(trimesh.load(glb, force="mesh").vertices[:, 1]))
+    assert np.allclose(trimesh.load(glb, force="mesh").vertices * scale, mesh.vertices, atol=1e-4 * mesh.diagonal)
+    stage = Usd.Stage.Open(str(usd))
+    assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.y

@@ -14,6 +14,7 @@ go to stderr. The library logs through ``logging.getLogger("facerig")`` and neve
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import dataclasses
 import logging
@@ -24,8 +25,9 @@ import traceback
 from pathlib import Path
 
 from facerig import __version__
-from facerig.cli import batch, references, review, validate
-from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say
+from facerig.cli import animate, batch, references, review, validate
+from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say, unit_float
+from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
 from facerig.errors import FacerigError, InputError
 
 #: :data:`facerig.method.load.DEFAULT_MAX_TRIANGLES` (not imported: the loaders load numpy and
@@ -34,18 +36,33 @@ DEFAULT_MAX_TRIANGLES = 5_000_000
 
 log = logging.getLogger(__name__)
 
+#: ``--method``: the defaults, or the paper's variant of the method.
+METHODS = ("default", "paper")
+
 
 def _add_rig_options(p: CommandParser) -> None:
     g = p.add_argument_group("method options")
     g.add_argument("--resolution", type=positive_int, default=512, metavar="N", help="depth image size in pixels")
     g.add_argument(
         "--facing",
-        default=None,
+        default="auto",
         metavar="AXIS",
-        help=f"axis the target face looks along: {AXIS_HELP}; default +z, or -y for a USD file that declares Z up",
+        help=f"axis the target face looks along: {AXIS_HELP}, or auto: the pose (any rotation) is found from the "
+        "geometry",
     )
     g.add_argument(
-        "--up", default=None, metavar="AXIS", help="the target's up axis (default +y, or +z for a Z-up USD file)"
+        "--up",
+        default="auto",
+        metavar="AXIS",
+        help="the target's up axis, or auto (with one axis given, the other follows the file's up axis)",
+    )
+    g.add_argument(
+        "--min-confidence",
+        type=unit_float,
+        default=MIN_CONFIDENCE,
+        metavar="C",
+        help="refuse a rig whose overall confidence is below C (0 to 1; 0 keeps every rig); below "
+        f"{WARN_CONFIDENCE} it is kept with a warning",
     )
     g.add_argument(
         "--max-influences",
@@ -55,10 +72,24 @@ def _add_rig_options(p: CommandParser) -> None:
         help="joints per vertex at most; 4 for engines that read one JOINTS/WEIGHTS set",
     )
     g.add_argument(
+        "--method",
+        choices=METHODS,
+        default="default",
+        help="default: face framing, 3D RBF feature points and dense refinement; paper: the paper's "
+        "variant (bounding-box framing, 2D RBF feature points, no refinement)",
+    )
+    g.add_argument(
+        "--refine",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="refine the registration densely by non-rigid ICP (default: on, off with --method paper)",
+    )
+    g.add_argument(
         "--framing",
         choices=("face", "bbox"),
-        default="face",
-        help="frame the depth images by the face found in them, or by the bounding box (the paper)",
+        default=None,
+        help="frame the depth images by the face found in them (default), or by the bounding box "
+        "(the paper; the default with --method paper)",
     )
     g.add_argument(
         "--projection",
@@ -96,12 +127,16 @@ def _add_rig_options(p: CommandParser) -> None:
 def _rig_kwargs(args) -> dict:
     """The :class:`facerig.RigOptions` fields the method options set (the sequence only when
     given: its default is the method's)."""
+    paper = args.method == "paper"
     kw = dict(
         resolution=args.resolution,
         facing=args.facing,
         up=args.up,
+        min_confidence=args.min_confidence,
+        warn_confidence=max(WARN_CONFIDENCE, args.min_confidence),
         max_influences=args.max_influences,
-        framing=args.framing,
+        framing=args.framing or ("bbox" if paper else "face"),
+        refine=(not paper) if args.refine is None else args.refine,
         projection=args.projection,
         weight_method=args.weight_method,
         shapes=args.shapes,
@@ -111,6 +146,8 @@ def _rig_kwargs(args) -> dict:
         kw["require_face"] = False
     if args.sequence:
         kw["sequence"] = args.sequence
+    if paper:
+        kw["fp_transfer"] = "rbf2d"
     return kw
 
 
@@ -276,6 +313,7 @@ def build_parser() -> CommandParser:
     validate.register(sub)
     batch.register(sub)
     review.register(sub)
+    animate.register(sub)
     return parser
 
 

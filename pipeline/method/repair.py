@@ -63,8 +63,16 @@ class RepairedMesh:
         weights = result.weights[self.vertex_map].tocsr()
         shapes = getattr(result, "shapes", None)
         if shapes is not None:
-            shapes = replace(shapes, deltas=shapes.deltas[:, self.vertex_map])
-        return replace(result, mesh=self.original, weights=weights, shapes=shapes)
+            shapes = replace(
+                shapes,
+                deltas=shapes.deltas[:, self.vertex_map],
+                inbetween_deltas=shapes.inbetween_deltas[:, self.vertex_map],
+            )
+        head = getattr(result, "head", None)
+        if head is not None:  # the original's triangles whose corners are all in the head
+            inside = head.vertices(self.mesh)[self.vertex_map]
+            head = replace(head, triangles=inside[self.original.triangles].all(axis=1))
+        return replace(result, mesh=self.original, weights=weights, shapes=shapes, head=head)
 
 
 def _duplicates(mesh: FaceMesh) -> tuple[np.ndarray, int]:

@@ -132,9 +132,11 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
     **options
         Passed to the exporter: ``max_influences`` (int, or ``None`` for all stored),
         ``animation`` (:class:`facerig.skinning.skeleton.JointAnimation` or ``None``),
-        ``meters_per_unit`` (float or ``None``), ``name`` (name of the asset's root),
-        ``asset`` (the :class:`facerig.io.scene.Asset` the rig's mesh was read from, so that
-        the whole asset is written back; given only to exporters whose ``write`` takes it).
+        ``shape_animation`` (:class:`facerig.skinning.animation.ShapeAnimation` or ``None``:
+        weights of the rig's shapes over time), ``meters_per_unit`` (float or ``None``),
+        ``name`` (name of the asset's root), ``asset`` (the :class:`facerig.io.scene.Asset` the
+        rig's mesh was read from, so that the whole asset is written back; given only to
+        exporters whose ``write`` takes it).
 
     Returns
     -------
@@ -156,6 +158,12 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
     if anim is not None:
         try:
             anim.check(result)
+        except ValueError as exc:
+            raise InputError(str(exc), path) from None
+    shape_anim = options.get("shape_animation")
+    if shape_anim is not None:
+        try:
+            shape_anim.check(getattr(result, "shapes", None))
         except ValueError as exc:
             raise InputError(str(exc), path) from None
     if "asset" in options and not _takes(exp.write, "asset"):
