@@ -355,7 +355,9 @@ CORPUS = [
         {},
     ),
     ("a sphere", shape("sphere", trimesh.creation.icosphere(4)), "no face found", {}),
-    ("a cube", shape("cube", trimesh.creation.box()), "no face found", {}),
+    # a cube passes the face check's signals at 128 px (its edges crease like a face's) and is
+    # refused by the rig's confidence instead
+    ("a cube", shape("cube", trimesh.creation.box()), "could not be registered", {}),
     ("a plane", shape("plane", trimesh.Trimesh(*_grid())), "no face found", {}),
     ("a teapot-like shape", lambda d: shape("teapot", _teapot())(d), "no face found", {}),
     ("a torus", shape("torus", trimesh.creation.torus(1.0, 0.3)), "no face found", {}),

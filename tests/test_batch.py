@@ -224,9 +224,10 @@ def test_killed_with_sigkill_the_same_command_completes_the_rest_and_nothing_is_
     src, dst = tmp_path / "src", tmp_path / "rigged"
     layout = [(f"take{i}/head{i}.obj", "human", 40 + i) for i in range(5)]
     write_heads(src, layout)
-    # every head is rigged whatever its confidence: this is about the kill and the resume
+    # the heads' pose given and every rig kept whatever its confidence: this is about the kill and
+    # the resume, not the pose search (which takes one of these small heads the wrong way)
     command = [sys.executable, "-m", "facerig", "batch", str(src), "--out", str(dst), "--resolution", "160"]
-    command += ["--min-confidence", "0"]
+    command += ["--facing", "+z", "--up", "+y", "--min-confidence", "0"]
     proc = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=command_env())
     deadline = time.monotonic() + 120
     while not list(dst.rglob("*.facerig-hash")) and time.monotonic() < deadline and proc.poll() is None:

@@ -62,7 +62,7 @@ def test_a_back_of_the_head_or_upside_down_rig_never_passes_silently(reference, 
     # holds, or kept with a low-confidence warning
     try:
         kept = rig_face(mesh, reference, resolution=256, min_confidence=0.0, **axes)
-    except InputError as exc:
-        assert "could not be registered" in str(exc)
+    except InputError as exc:  # by the confidence, or already by the face check
+        assert "could not be registered" in str(exc) or "no face found" in str(exc)
     else:
         assert kept.confidence.overall < WARN_CONFIDENCE and any("confidence" in w for w in kept.warnings)
