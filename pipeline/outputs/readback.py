@@ -29,13 +29,24 @@ def read_rig(path: str | os.PathLike):
     InputError
         The file is missing, of another kind, or holds no skinned mesh.
     """
+    path = checked_rig_path(path)
+    return _read_gltf(path) if path.suffix.lower() in (".glb", ".gltf") else _read_usd(path)
+
+
+def checked_rig_path(path: str | os.PathLike) -> Path:
+    """``path`` as a :class:`~pathlib.Path`, once it is known to be a rig file that exists.
+
+    Raises
+    ------
+    InputError
+        Another kind of file, or none.
+    """
     path = Path(path)
-    suffix = path.suffix.lower()
-    if suffix not in RIG_SUFFIXES:
+    if path.suffix.lower() not in RIG_SUFFIXES:
         raise InputError(f"not a rig file: expected one of {', '.join(RIG_SUFFIXES)}", path)
     if not path.is_file():
         raise InputError("rig file not found", path)
-    return _read_gltf(path) if suffix in (".glb", ".gltf") else _read_usd(path)
+    return path
 
 
 def _result(rig: dict, mesh, up: str, reference: str, shapes):

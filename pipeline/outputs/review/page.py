@@ -27,7 +27,6 @@ log = logging.getLogger(__name__)
 
 HERE = Path(__file__).resolve().parent
 #: Suffixes ``facerig review`` reads.
-RIG_SUFFIXES = (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz")
 PAGE_SUFFIXES = (".html", ".htm")
 
 
@@ -88,13 +87,10 @@ def read_rig_file(path) -> RigFile:
     InputError
         The file is missing, of another kind, or holds no skinned mesh.
     """
-    path = Path(path)
-    suffix = path.suffix.lower()
-    if suffix not in RIG_SUFFIXES:
-        raise InputError(f"not a rig file: expected one of {', '.join(RIG_SUFFIXES)}", path)
-    if not path.is_file():
-        raise InputError("no such file", path)
-    if suffix in (".glb", ".gltf"):
+    from facerig.outputs.readback import checked_rig_path
+
+    path = checked_rig_path(path)
+    if path.suffix.lower() in (".glb", ".gltf"):
         return _read_gltf(path)
     return _read_usd(path)
 
