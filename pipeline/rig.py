@@ -178,10 +178,13 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
     return score
 
 
-def target_pose(target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None) -> Pose:
+def target_pose(
+    target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None, up=None
+) -> Pose:
     """The target's pose: searched with ``"auto"`` axes, else the given (or the file's) axes,
     checked against the search (:func:`facerig.method.pose.find_pose`). ``planes``: the
-    target's symmetry planes when already known."""
+    target's symmetry planes when already known; ``up``: the up of the body the head was cut
+    from (:attr:`facerig.method.locate.HeadRegion.up`)."""
     mesh = target.restricted_to(options.depth_parts)
     images = (
         reference_depth(reference, CHEAP_RESOLUTION, "face"),
@@ -195,7 +198,7 @@ def target_pose(target: FaceMesh, reference: Reference, options: RigOptions, des
     if mesh is not target:
         planes = None
     default = orientation(None, None, target.up_axis).rotation
-    pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default)
+    pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default, up=up)
     return pose
 
 
@@ -209,7 +212,8 @@ def posed_target(target: FaceMesh, options: RigOptions | None = None, reference:
     reference = reference or load_reference("human")
     head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
     face = head.mesh(target)
-    pose = target_pose(face, reference, options, get_registry().descriptors(), head.planes if head.is_whole else None)
+    planes = head.planes if head.is_whole else None
+    pose = target_pose(face, reference, options, get_registry().descriptors(), planes, head.up)
     return replace(face, vertices=pose.orientation.to_canonical(face.vertices), normals=None, up_axis="Y")
 
 
@@ -781,7 +785,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
         face = head.mesh(target)
     with _timed(timings, "pose"):
-        pose = target_pose(face, reference, options, descriptors, head.planes if head.is_whole else None)
+        pose = target_pose(face, reference, options, descriptors, head.planes if head.is_whole else None, head.up)
     with _timed(timings, "depth_target"):
         tgt, hypotheses = target_depth(face, reference, options, descriptors, orient=pose.orientation)
         # the ray casting is done with: free the intersectors (a scan's BVH) before the transfer

@@ -83,3 +83,16 @@ def test_the_heads_of_the_shared_whole_characters_are_found_above_their_necks():
         centroids = mesh.vertices[mesh.triangles[region.triangles]].mean(axis=1)
         assert np.percentile(centroids[:, 1], 5) > head_bottom  # nothing of the chest
         assert region.up[1] > 0.95
+
+
+def test_the_head_of_a_whole_character_is_rigged_the_right_way_up():
+    """A head alone is as plausible upside down as not to the pose search's cheap score; on a
+    body the head sits on the neck, so frames turned far from the body's up are not searched."""
+    from facerig.references.registry import load_reference
+
+    mesh = load_mesh(shared_file("data", "faces", "homer_body.obj"))
+    result = rig_face(mesh, load_reference("cartoon"), resolution=128, shapes="none", min_confidence=0.0)
+    assert result.head.method == "silhouette" and result.pose.up == "+y"
+    fp = result.feature_points
+    eyes = np.mean([fp[n][1] for n in ("eye_inner_r", "eye_inner_l", "eye_outer_r", "eye_outer_l")])
+    assert eyes > fp["nose_tip"][1] > fp["chin"][1]

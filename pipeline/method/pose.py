@@ -53,6 +53,9 @@ CHEAP_FRAMINGS = 2
 #: feature points more): assets are mostly authored in it, and between faces far apart
 #: (a cartoon target, a human reference) the registration's scores are noisy.
 DEFAULT_PRIOR = 0.5
+#: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
+#: can be bowed or tilted, not carried upside down).
+MAX_UP_DEG = 60.0
 #: Candidates registered after the cheap score (and the file's own default frame, always).
 SHORTLIST = 3
 #: The in-plane angle of each shortlisted candidate is refined on the cheap score to within
@@ -391,6 +394,12 @@ def pose_confidence(margin: float | None) -> float:
     return float(1.0 / (1.0 + np.exp(-(margin - CONFIDENCE_MARGIN) / CONFIDENCE_SCALE)))
 
 
+def _up_agrees(rotation: np.ndarray, up) -> bool:
+    """Whether the frame's up (its +y, in mesh coordinates) is within :data:`MAX_UP_DEG` of ``up``."""
+    u = np.asarray(up, dtype=np.float64)
+    return bool(rotation[1] @ u >= np.cos(np.radians(MAX_UP_DEG)) * np.linalg.norm(u))
+
+
 def _distinct(rotations: list[np.ndarray], r: np.ndarray) -> bool:
     return all(rotation_angle(r, q) >= DISTINCT_DEG * 0.5 for q in rotations)
 
@@ -403,6 +412,7 @@ def find_pose(
     given=None,
     planes: list[SymmetryPlane] | None = None,
     default=None,
+    up=None,
 ) -> tuple[Pose, object]:
     """Search the frontal pose of ``mesh``.
 
@@ -426,6 +436,10 @@ def find_pose(
     default : (3, 3) array, optional
         The frame the file declares (+z/+y, or -y/+z for Z up): always registered too, since
         most assets are authored in it.
+    up : (3,) array, optional
+        The up direction of the character the head was cut from (mesh coordinates): the head
+        sits on the neck, so frames whose up turns more than :data:`MAX_UP_DEG` away from it
+        are not searched (a head alone is as plausible upside down as not to the cheap score).
 
     Returns
     -------
@@ -440,6 +454,10 @@ def find_pose(
     candidates = plane_frames(plane.normal)
     if len(planes) > 1 and planes[1].residual < 1.3 * plane.residual:
         candidates += plane_frames(planes[1].normal)
+    if up is not None:
+        candidates = [r for r in candidates if _up_agrees(r, up)] or candidates
+        if default is not None and not _up_agrees(np.asarray(default, dtype=np.float64), up):
+            default = None
     cheap = np.array([cheap_score(mesh, r, coarse, outward) for r in candidates])
     shortlist: list[np.ndarray] = []
     for k in np.argsort(cheap, kind="stable"):
@@ -448,6 +466,8 @@ def find_pose(
         if len(shortlist) == SHORTLIST:
             break
     shortlist = [refine_angle(mesh, r, r[0], fine, outward)[0] for r in shortlist]
+    if up is not None:
+        shortlist = [r for r in shortlist if _up_agrees(r, up)]
     if default is not None and given is None:
         default = np.asarray(default, dtype=np.float64)
         shortlist = [default] + [r for r in shortlist if rotation_angle(r, default) >= DISTINCT_DEG * 0.5]
@@ -470,7 +490,7 @@ def find_pose(
         method = "auto"
         for _ in range(REFINE_ROUNDS if best_pairs is not None else 0):
             refined = refine_rotation(rotation, best_pairs, reference_orientation, plane)
-            if rotation_angle(refined, rotation) < 0.5:
+            if rotation_angle(refined, rotation) < 0.5 or (up is not None and not _up_agrees(refined, up)):
                 break
             new_score, new_pairs = score([refined])[0]
             if new_score <= best_score + REFINE_GAIN:
