@@ -638,7 +638,7 @@ def build_document(
             **facts,
         }
     doc["buffers"] = [{"byteLength": len(b.blob)}]
-    return doc, bytes(b.blob)
+    return doc, b.blob
 
 
 def build_gltf(result, **options) -> tuple[pygltflib.GLTF2, bytes]:
@@ -649,16 +649,20 @@ def build_gltf(result, **options) -> tuple[pygltflib.GLTF2, bytes]:
     return pygltflib.GLTF2.gltf_from_json(json.dumps(doc)), blob
 
 
-def glb_bytes(doc: dict, blob: bytes) -> bytes:
-    """A GLB file: the 12-byte header, the JSON chunk (padded with spaces), the BIN chunk."""
+def write_glb(doc: dict, blob, path) -> None:
+    """Write a GLB file (glTF 2.0, section 4.4): the 12-byte header, the JSON chunk (padded with
+    spaces), the BIN chunk (padded with zeros). Streamed: the buffer is written as it is, never
+    copied (at scan scale it is hundreds of megabytes)."""
     text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False).encode("utf-8")
     text += b" " * (-len(text) % 4)
-    binary = bytes(blob) + b"\0" * (-len(blob) % 4)
-    length = 12 + 8 + len(text) + (8 + len(binary) if binary else 0)
-    out = struct.pack("<4sII", b"glTF", 2, length) + struct.pack("<II", len(text), 0x4E4F534A) + text
-    if binary:
-        out += struct.pack("<II", len(binary), 0x004E4942) + binary
-    return out
+    pad = -len(blob) % 4
+    length = 12 + 8 + len(text) + (8 + len(blob) + pad if len(blob) else 0)
+    with open(path, "wb") as f:
+        f.write(struct.pack("<4sII", b"glTF", 2, length) + struct.pack("<II", len(text), 0x4E4F534A) + text)
+        if len(blob):
+            f.write(struct.pack("<II", len(blob) + pad, 0x004E4942))
+            f.write(memoryview(blob))
+            f.write(b"\0" * pad)
 
 
 def changes(asset: Asset | None, path) -> list[str]:
@@ -733,7 +737,7 @@ class GltfExporter:
             shape_animation=shape_animation,
         )
         if path.suffix.lower() == ".glb":
-            atomic_write(path, lambda tmp: tmp.write_bytes(glb_bytes(doc, blob)))
+            atomic_write(path, lambda tmp: write_glb(doc, blob, tmp))
             return [path]
         bin_path = path.with_suffix(".bin")
         doc["buffers"][0]["uri"] = bin_path.name
