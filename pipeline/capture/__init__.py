@@ -53,6 +53,16 @@ def read_capture(path: str | os.PathLike, fps: float | None = None):
     raise InputError(f"unknown capture format '{suffix or '(no suffix)'}' (known: .csv, .json)", path)
 
 
+def csv_rows(path: Path, text: str | None = None) -> list[list[str]]:
+    """The non-blank rows of the CSV capture ``path`` (or of ``text``, its content when read
+    already)."""
+    import csv
+
+    if text is None:
+        text = _text(path)
+    return [r for r in csv.reader(text.lstrip("\ufeff").split("\n")) if any(c.strip() for c in r)]
+
+
 def _text(path: Path) -> str:
     try:
         text = path.read_text(encoding="utf-8-sig")

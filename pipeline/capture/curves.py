@@ -172,14 +172,11 @@ def timecode_rate(seconds: np.ndarray, frames: np.ndarray) -> float | None:
 
 def read_live_link_csv(path, fps: float | None = None, text: str | None = None) -> Capture:
     """A Live Link Face CSV export as a :class:`Capture` (see the module notes)."""
-    import csv
 
     path = Path(path)
-    if text is None:
-        from facerig.capture import _text
+    from facerig.capture import csv_rows
 
-        text = _text(path)
-    rows = [r for r in csv.reader(text.lstrip("\ufeff").split("\n")) if any(c.strip() for c in r)]
+    rows = csv_rows(path, text)
     header = [c.strip() for c in rows[0]]
     if len(header) < 3 or header[0].lower() != "timecode" or header[1].lower() != "blendshapecount":
         raise InputError("not a Live Link Face CSV: the header must start with Timecode,BlendShapeCount", path)

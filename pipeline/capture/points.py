@@ -18,7 +18,6 @@ positions, without one they are taken to be in the rig's frame and units already
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
@@ -48,11 +47,9 @@ def points_from_document(doc, path, fps: float | None = None) -> Capture:
 def read_points_csv(path, fps: float | None = None, text: str | None = None) -> Capture:
     """A feature-point CSV (see the module notes) as a :class:`Capture`."""
     path = Path(path)
-    if text is None:
-        from facerig.capture import _text
+    from facerig.capture import csv_rows
 
-        text = _text(path)
-    rows = [r for r in csv.reader(text.lstrip("\ufeff").split("\n")) if any(c.strip() for c in r)]
+    rows = csv_rows(path, text)
     header = [c.strip() for c in rows[0]]
     clock = header[0].lower()
     if clock not in ("time", "frame"):
