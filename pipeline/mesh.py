@@ -125,18 +125,11 @@ class FaceMesh:
             from trimesh.ray.ray_triangle import RayMeshIntersector
         return RayMeshIntersector(self.trimesh)
 
-    def clear_cache(self) -> None:
-        """Forget the derived views computed so far (the ray intersector's BVH, the trimesh, the
-        tree...): they are made again on next use. A scan's views take hundreds of megabytes."""
-        for name in (
-            "bounds",
-            "diagonal",
-            "triangle_normals",
-            "vertex_normals",
-            "trimesh",
-            "centroid_tree",
-            "intersector",
-        ):
+    def clear_cache(self, *names: str) -> None:
+        """Forget the derived views ``names`` (default: all of :data:`_DERIVED`: the ray
+        intersector's BVH, the trimesh, the tree...): they are made again on next use. A scan's
+        views take hundreds of megabytes."""
+        for name in names or _DERIVED:
             self.__dict__.pop(name, None)
 
     def part_mask(self, names) -> np.ndarray:

@@ -791,7 +791,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         # the ray casting is done with: free the intersectors (a scan's BVH) before the transfer
         for mesh in (tgt.mesh_c, face):
             if mesh is not None:
-                mesh.__dict__.pop("intersector", None)
+                mesh.clear_cache("intersector")
     options = replace(options, facing=pose.facing, up=pose.up)
     with _timed(timings, "register"):
         pairs, per_step = register(src, tgt, descriptors, options.register_options)
