@@ -136,10 +136,31 @@ POSE_FRAMINGS = 2
 RESIDUAL_UNIT = 0.01
 
 
-def pose_score(agreement: float, residual: float) -> float:
+def pose_score(agreement: float, residual: float, concave_area: float | None = None) -> float:
     """:func:`hypothesis_scores` on an absolute scale, so that hypotheses scored apart (the
-    frames of the pose search) compare: differences are the same."""
-    return float(agreement - RESIDUAL_WEIGHT * np.log(max(residual, 1e-12) / RESIDUAL_UNIT))
+    frames of the pose search) compare: differences are the same. A view that curves inwards
+    almost nowhere (``concave_area`` below the face check's minimum: the back or the top of a
+    skull) loses :data:`NO_FACE_PENALTY`."""
+    value = float(agreement - RESIDUAL_WEIGHT * np.log(max(residual, 1e-12) / RESIDUAL_UNIT))
+    if concave_area is not None and concave_area < FACE_THRESHOLDS["min_concave_area"]:
+        value -= NO_FACE_PENALTY
+    return value
+
+
+#: What a frame of the pose search that shows no face (see :func:`pose_score`) loses: twenty
+#: agreeing feature points.
+NO_FACE_PENALTY = 1.0
+
+
+def balanced_agreement(sign_s: np.ndarray, sign_t: np.ndarray) -> float:
+    """The feature-point agreement with the concave and the convex points weighed alike: the
+    mean over the two kinds of the fraction that agrees. A reference whose feature points are
+    mostly convex at :data:`facerig.method.register.SHAPE_RADIUS` (the built-in ``human``: 18
+    of 20) agrees nine times in ten with a bare skull by the plain fraction; by this, half."""
+    kinds = [sign_s == k for k in (-1.0, 1.0) if np.any(sign_s == k)]
+    if not kinds:
+        return 0.0
+    return float(np.mean([np.mean(sign_t[k] == sign_s[k]) for k in kinds]))
 
 
 def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict):
@@ -147,6 +168,7 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
     :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
     fp_uv = reference_feature_uv(reference, src)
+    sign_s = np.sign(src.sample(laplacian_gaussian(src.depth, src.mask, src.face_scale_px, SHAPE_RADIUS), fp_uv))
     quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
 
     def score(rotations):
@@ -168,8 +190,11 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
                 except InputError:
                     continue
                 res = registration_residual(src, low, pairs)
-                agree = feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)
-                value = pose_score(agree, res) if np.isfinite(res) else -np.inf
+                shape_t = laplacian_gaussian(low.depth, low.mask, low.face_scale_px, SHAPE_RADIUS)
+                moved = warp_2d(pairs.source_2d, pairs.target_2d, quick.smoothing)(fp_uv)
+                agree = balanced_agreement(sign_s, np.sign(low.sample(shape_t, moved)))
+                concave = float(np.mean(shape_t[low.mask] > CONCAVE_LEVEL)) if low.mask.any() else 0.0
+                value = pose_score(agree, res, concave) if np.isfinite(res) else -np.inf
                 if value > best[0]:
                     best = (value, pairs)
             out.append(best)

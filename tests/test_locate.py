@@ -8,7 +8,6 @@ from devkit.corpus import LabelledFace, in_scene, on_body
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import rig_face
 from facerig.conventions import FP_NAMES
-from facerig.errors import InputError
 from facerig.method.load import load_mesh
 from facerig.method.locate import locate_head, neck_row
 
@@ -49,12 +48,6 @@ def test_the_head_on_a_body_is_found_and_rigged_the_rest_keeps_the_root(referenc
     assert found[n_head:].mean() < 0.15  # hardly any of the body (the top of the neck)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=InputError,
-    reason="on this body the pose search takes the back of the head (facing -z, confidence 0.0004), "
-    "which the face check refuses: 'no face found'",
-)
 def test_the_head_on_a_body_is_rigged_on_its_face_and_the_rest_keeps_the_root(reference, head):
     body = on_body(head)
     result = rig_face(body.mesh, reference, resolution=256, min_confidence=0.0)

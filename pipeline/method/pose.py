@@ -10,7 +10,8 @@ assets arrive Z-up, tilted or turned any way, so the pose is searched for:
    :data:`IN_PLANE_STEP_DEG` within that plane, for both left-right senses (a face is the same
    up to the mirror, not up to a turn).
 3. **A cheap score** of every candidate (:func:`depth_residual`): a small framed depth image
-   compared pixel for pixel with the reference's; the :data:`SHORTLIST` best go on.
+   compared pixel for pixel with the reference's, and a penalty for a view that curves inwards
+   nowhere (:func:`no_face_penalty`: no eye sockets, no face); the :data:`SHORTLIST` best go on.
 4. **The registration's own signals** on the shortlist: each candidate is registered against
    the reference at low resolution and scored by feature-point agreement and residual (the
    caller's ``score`` function, :func:`facerig.rig.hypothesis_scores`).
@@ -46,6 +47,16 @@ IN_PLANE_STEP_DEG = 15.0
 #: Resolution of the cheap score's images, and of its framing probe.
 CHEAP_RESOLUTION = 40
 CHEAP_PROBE = 56
+#: A cheap view curving inwards (the shape descriptor above :data:`CONCAVE_LEVEL`, as in the
+#: face check of :mod:`facerig.rig`) on less than :data:`MIN_CONCAVE_AREA` of its window shows
+#: no eye sockets, nostrils or mouth (the back or the top of a skull) and loses
+#: :data:`CHEAP_NO_FACE_PENALTY` (as much as no overlap at all with the reference). Without it
+#: a bare skull can match a reference's overall relief better than a face of other proportions
+#: (a procedural head against the built-in human: the true frame ranked 5th to 40th of the
+#: cheap scores; with it, first on 7 of 8 rotated procedural heads).
+CONCAVE_LEVEL = 0.5
+MIN_CONCAVE_AREA = 0.01
+CHEAP_NO_FACE_PENALTY = 0.05
 #: Nose-tip hypotheses of the cheap score (a cartoon's eyes or lips can protrude more than its
 #: nose).
 CHEAP_FRAMINGS = 2
@@ -302,8 +313,20 @@ def cheap_score(mesh: FaceMesh, rotation: np.ndarray, reference_image, outward: 
             nz = mesh_c.triangle_normals[img.triangle[img.mask], 2] * outward
             if np.mean(nz > 0) < 0.5:
                 return float("inf")
-        best = min(best, depth_residual(reference_image, img))
+        best = min(best, depth_residual(reference_image, img) + no_face_penalty(img))
     return best
+
+
+def no_face_penalty(image) -> float:
+    """:data:`CHEAP_NO_FACE_PENALTY` when ``image`` curves inwards almost nowhere, else 0."""
+    from facerig.method.descriptors import laplacian_gaussian
+    from facerig.method.register import SHAPE_RADIUS
+
+    if not image.mask.any():
+        return CHEAP_NO_FACE_PENALTY
+    shape = laplacian_gaussian(image.depth, image.mask, image.face_scale_px, SHAPE_RADIUS)
+    concave = float(np.mean(shape[image.mask] > CONCAVE_LEVEL))
+    return CHEAP_NO_FACE_PENALTY if concave < MIN_CONCAVE_AREA else 0.0
 
 
 def refine_angle(mesh, rotation, normal, reference_image, outward, step_deg=IN_PLANE_STEP_DEG) -> tuple:
@@ -468,8 +491,10 @@ def find_pose(
     shortlist = [refine_angle(mesh, r, r[0], fine, outward)[0] for r in shortlist]
     if up is not None:
         shortlist = [r for r in shortlist if _up_agrees(r, up)]
+    near: list[np.ndarray] = []  # frames near the declared one, registered only when it fails
     if default is not None and given is None:
         default = np.asarray(default, dtype=np.float64)
+        near = [r for r in shortlist if 0.5 <= rotation_angle(r, default) < DISTINCT_DEG * 0.5]
         shortlist = [default] + [r for r in shortlist if rotation_angle(r, default) >= DISTINCT_DEG * 0.5]
     if given is not None:
         given = np.asarray(given, dtype=np.float64)
@@ -477,6 +502,10 @@ def find_pose(
     if not shortlist:
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
     scored = score(shortlist)
+    if near and not np.isfinite(scored[0][0]):
+        # the declared frame does not register at all (a neck stub framed as the face): the
+        # shortlisted frames near it stand in for it
+        shortlist, scored = shortlist + near, scored + score(near)
     values = [s for s, _ in scored]
     if not np.isfinite(values).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
