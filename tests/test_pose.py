@@ -126,3 +126,34 @@ def test_a_head_upside_down_in_its_file_is_written_as_the_file_has_it(reference,
     assert np.allclose(
         np.array(UsdGeom.Mesh(mesh_prim).GetPointsAttr().Get()), turned.vertices, atol=1e-4 * turned.diagonal
     )
+
+
+@pytest.fixture(scope="module")
+def human():
+    from facerig.references.registry import load_reference
+
+    return load_reference("human")
+
+
+def _pose_of(mesh, reference):
+    from facerig.options import RigOptions
+    from facerig.pluginmanager import get_registry
+    from facerig.rig import target_pose
+
+    return target_pose(mesh, reference, RigOptions(), get_registry().descriptors())
+
+
+@pytest.mark.parametrize("seed", [42, 8])
+def test_a_small_procedural_head_is_found_on_its_face_against_the_built_in_human(human, seed):
+    """A 5.7k-triangle procedural head: the built-in human's feature points are mostly convex,
+    so a bare skull (the top or back of the head) must not outscore the face."""
+    mesh, _ = procedural_head(seed, "human", subdivisions=4)
+    pose = _pose_of(mesh, human)
+    assert (pose.facing, pose.up, pose.method) == ("+z", "+y", "auto-axis") and pose.confidence > 0.5
+
+
+def test_a_turned_small_procedural_head_is_not_held_to_its_files_axes(human):
+    mesh, _ = procedural_head(40, "human", subdivisions=4)
+    r = random_rotation(np.random.default_rng(40))
+    turned, _ = _turned(mesh, {}, r, [3.0, -1.0, 2.0])
+    assert rotation_angle(_pose_of(turned, human).rotation, r.T) < 10.0
