@@ -12,18 +12,18 @@ Goals (issue 10): the rotated mean within 1.2 times the frontal one, no target m
 
 Usage::
 
-    python benchmarks/pose.py                   # 12 ICT + 6 synthetic targets, seed 1
-    python benchmarks/pose.py --quick           # 4 + 2
-    python benchmarks/pose.py --seed 2 --json out.json
+    python benchmarks/pose.py                   # 12 ICT + 6 synthetic targets, seeds 0 and 5151
+    python benchmarks/pose.py --quick           # 4 + 2 (+ 1 MakeHuman head)
+    python benchmarks/pose.py --seeds 1 --json out.json
 
-Seeds: 0 was used to tune the pose search, 1 (the default) is the reported set.
-Prints a table and writes JSON; asserts nothing.
+Seeds: the tuning seed (0: the pose search was tuned on it) and the held-out one (5151,
+``benchmarks/common.py``). Prints a table per seed and writes ``benchmarks/results/pose.json``
+(the README's ``pose`` table, ``scripts/readme_tables.py``); asserts nothing.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -32,10 +32,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, seed_role, write_result  # noqa: E402
 from devkit.corpus import LabelledFace, ict_labelled, makehuman_labelled, posed  # noqa: E402
 from devkit.datasets import ict_model, ict_model_path, ict_reference  # noqa: E402
 from facerig.conventions import FP_NAMES  # noqa: E402
-from facerig.io.atomic import atomic_write_text  # noqa: E402
 from facerig.method.orient import rotation_angle  # noqa: E402
 
 
@@ -143,45 +143,59 @@ def print_summary(name, s):
     )
 
 
+def kind_of(row: dict) -> str:
+    """The target kind a row is summarised under: ``ict``, ``procedural_human``,
+    ``procedural_cartoon`` or ``makehuman``."""
+    return "ict" if row["kind"].startswith("ict") else row["kind"]
+
+
+def run_seed(seed: int, n_ict: int, n_syn: int, resolution: int, model, ict_ref, human, procedural) -> dict:
+    from facerig import rig_face
+
+    rows = []
+    for i in range(n_ict):
+        face = ict_labelled(model, seed, i, crop=("whole", "face")[i % 2])
+        rows.append(run_target(rig_face, face, ict_ref, seed * 1000 + i, resolution))
+        print(f"  {face.name} done", file=sys.stderr, flush=True)
+    for j, face in enumerate(synthetic(seed, n_syn)):
+        ref = procedural[face.kind.split("_")[1]] if face.kind.startswith("procedural") else human
+        rows.append(run_target(rig_face, face, ref, seed * 1000 + 500 + j, resolution))
+        print(f"  {face.name} done", file=sys.stderr, flush=True)
+    groups = {k: summarize([r for r in rows if kind_of(r) == k]) for k in dict.fromkeys(map(kind_of, rows))}
+    groups["synthetic"] = summarize([r for r in rows if kind_of(r) != "ict"])
+    groups["all"] = summarize(rows)
+    return {"role": seed_role(seed), "rows": rows, "summary": groups}
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--ict", type=int, default=12, help="ICT targets (default 12)")
     parser.add_argument("--synthetic", type=int, default=6, help="procedural targets (default 6)")
-    parser.add_argument("--seed", type=int, default=1, help="seed of the set (default 1, the reported one; 0 tuned)")
+    parser.add_argument(
+        "--seeds", default=f"{TUNING_SEED},{HELD_OUT_SEED}", help="comma-separated seeds (default: tuning, held out)"
+    )
     parser.add_argument("--resolution", type=int, default=512)
     parser.add_argument("--quick", action="store_true", help="4 ICT and 2 synthetic targets")
-    parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "pose.json")
+    parser.add_argument("--json", type=Path, default=RESULTS / "pose.json")
     args = parser.parse_args(argv)
     n_ict, n_syn = (4, 2) if args.quick else (args.ict, args.synthetic)
-    from facerig import rig_face
+    from devkit.procedural import procedural_reference
     from facerig.references.registry import load_reference
 
     model = ict_model(ict_model_path(__file__))
     ict_ref = ict_reference(model, "face")
     human = load_reference("human")
-    rows = []
-    for i in range(n_ict):
-        face = ict_labelled(model, args.seed, i, crop=("whole", "face")[i % 2])
-        rows.append(run_target(rig_face, face, ict_ref, args.seed * 1000 + i, args.resolution))
-        print(f"  {face.name} done", file=sys.stderr, flush=True)
-    from devkit.procedural import procedural_reference
-
     procedural = {k: procedural_reference(None, k) for k in ("human", "cartoon")}
-    for j, face in enumerate(synthetic(args.seed, n_syn)):
-        ref = procedural[face.kind.split("_")[1]] if face.kind.startswith("procedural") else human
-        rows.append(run_target(rig_face, face, ref, args.seed * 1000 + 500 + j, args.resolution))
-        print(f"  {face.name} done", file=sys.stderr, flush=True)
-    print_rows(rows)
-    groups = {
-        "ict": summarize([r for r in rows if r["kind"].startswith("ict")]),
-        "synthetic": summarize([r for r in rows if not r["kind"].startswith("ict")]),
-        "all": summarize(rows),
-    }
-    print()
-    for k, s in groups.items():
-        print_summary(k, s)
-    out = {"benchmark": "pose", "seed": args.seed, "resolution": args.resolution, "rows": rows, "summary": groups}
-    atomic_write_text(args.json, json.dumps(out, indent=1) + "\n")
+    seeds = {}
+    for seed in (int(x) for x in args.seeds.split(",") if x):
+        seeds[str(seed)] = run_seed(seed, n_ict, n_syn, args.resolution, model, ict_ref, human, procedural)
+        print(f"\nseed {seed} ({seed_role(seed)})")
+        print_rows(seeds[str(seed)]["rows"])
+        print()
+        for k, s in seeds[str(seed)]["summary"].items():
+            print_summary(k, s)
+    options = {"ict": n_ict, "synthetic": n_syn, "resolution": args.resolution}
+    write_result(args.json, {"benchmark": "pose", "seeds": seeds}, options)
     print(f"\nwrote {args.json}")
     return 0
 
