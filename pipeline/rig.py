@@ -139,28 +139,24 @@ RESIDUAL_UNIT = 0.01
 def pose_score(agreement: float, residual: float, concave_area: float | None = None) -> float:
     """:func:`hypothesis_scores` on an absolute scale, so that hypotheses scored apart (the
     frames of the pose search) compare: differences are the same. A view that curves inwards
-    almost nowhere (``concave_area`` below the face check's minimum: the back or the top of a
-    skull) loses :data:`NO_FACE_PENALTY`."""
+    on little of its window (``concave_area``: the back, the top or the underside of a head)
+    loses up to :data:`NO_FACE_PENALTY`: all of it below the face check's minimum, none above
+    :data:`FACE_CONCAVE_AREA`, in proportion between."""
     value = float(agreement - RESIDUAL_WEIGHT * np.log(max(residual, 1e-12) / RESIDUAL_UNIT))
-    if concave_area is not None and concave_area < FACE_THRESHOLDS["min_concave_area"]:
-        value -= NO_FACE_PENALTY
+    if concave_area is not None:
+        low = FACE_THRESHOLDS["min_concave_area"]
+        value -= NO_FACE_PENALTY * float(np.clip((FACE_CONCAVE_AREA - concave_area) / (FACE_CONCAVE_AREA - low), 0, 1))
     return value
 
 
 #: What a frame of the pose search that shows no face (see :func:`pose_score`) loses: twenty
-#: agreeing feature points.
+#: agreeing feature points. Against the built-in human (18 of its 20 feature points convex at
+#: the shape radius) a bare skull agrees nine times in ten, more than many a face.
 NO_FACE_PENALTY = 1.0
-
-
-def balanced_agreement(sign_s: np.ndarray, sign_t: np.ndarray) -> float:
-    """The feature-point agreement with the concave and the convex points weighed alike: the
-    mean over the two kinds of the fraction that agrees. A reference whose feature points are
-    mostly convex at :data:`facerig.method.register.SHAPE_RADIUS` (the built-in ``human``: 18
-    of 20) agrees nine times in ten with a bare skull by the plain fraction; by this, half."""
-    kinds = [sign_s == k for k in (-1.0, 1.0) if np.any(sign_s == k)]
-    if not kinds:
-        return 0.0
-    return float(np.mean([np.mean(sign_t[k] == sign_s[k]) for k in kinds]))
+#: A view curving inwards on this much of its window shows a face (eye sockets, nostrils, the
+#: mouth line): the faces measured curve inwards on 11 to 22 % at 160 px, the underside of a
+#: small procedural head on 2 %.
+FACE_CONCAVE_AREA = 0.03
 
 
 def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict):
@@ -192,7 +188,7 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
                 res = registration_residual(src, low, pairs)
                 shape_t = laplacian_gaussian(low.depth, low.mask, low.face_scale_px, SHAPE_RADIUS)
                 moved = warp_2d(pairs.source_2d, pairs.target_2d, quick.smoothing)(fp_uv)
-                agree = balanced_agreement(sign_s, np.sign(low.sample(shape_t, moved)))
+                agree = float(np.mean(np.sign(low.sample(shape_t, moved)) == sign_s))
                 concave = float(np.mean(shape_t[low.mask] > CONCAVE_LEVEL)) if low.mask.any() else 0.0
                 value = pose_score(agree, res, concave) if np.isfinite(res) else -np.inf
                 if value > best[0]:
