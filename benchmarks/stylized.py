@@ -17,6 +17,7 @@ Usage::
     python benchmarks/stylized.py                      # 2 faces per kind, seed 1 (reported)
     python benchmarks/stylized.py --quick              # 1 face per kind
     python benchmarks/stylized.py --seed 0 --calibrate # the tuning set: fit the model's coefficients
+    python benchmarks/stylized.py --rescore run.json   # an earlier run's rigs, today's confidence
 
 Seeds: 0 is the tuning set (``--calibrate`` fits ``facerig.confidence.COEFFICIENTS`` and the
 pose confidence on it), 1 (the default) the reported one. Runs against whatever facerig is
@@ -259,14 +260,23 @@ def _irls(x: np.ndarray, y: np.ndarray, ridge: float = 1e-2, iterations: int = 5
     return w
 
 
-def fit(rows: list[dict]) -> dict:
-    """The coefficients of the FP model and of the pose confidence, fitted on ``rows``."""
-    from facerig.confidence import GOOD_ERROR, SCALES, SIGNALS
+def _pose_confidence(margin, pose: dict | None) -> float:
+    if margin is None or pose is None or not pose.get("CONFIDENCE_SCALE"):
+        return 1.0
+    return float(1.0 / (1.0 + np.exp(-(margin - pose["CONFIDENCE_MARGIN"]) / pose["CONFIDENCE_SCALE"])))
+
+
+def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
+    """The coefficients of the FP model, of the pose confidence and of the overall model,
+    fitted on ``rows`` (in that order: each on the one before). ``keep_fp_model``: the
+    installed FP model is kept (fitted on a larger set than a quick run) and only the other
+    two are fitted."""
+    from facerig.confidence import COEFFICIENTS, GOOD_ERROR, GOOD_RIG_ERROR, SCALES, SIGNALS, logistic, logit
 
     ok = [r for r in rows if "error" not in r and "signals" in r]
     x = np.array([[r["signals"][n][k] / s for k, s in zip(SIGNALS, SCALES)] for r in ok for n in FP_NAMES])
     y = np.array([r["fp_error"][n] < GOOD_ERROR for r in ok for n in FP_NAMES], dtype=float)
-    coef = _irls(x, y)
+    coef = np.asarray(COEFFICIENTS) if keep_fp_model else _irls(x, y)
     margins = [(r["pose_margin"], r["rotation_error_deg"] < 20) for r in ok if r.get("pose_margin") is not None]
     pose = None
     if margins:
@@ -276,12 +286,44 @@ def fit(rows: list[dict]) -> dict:
         # 1 / (1 + exp(-(w0 + w1 m / 0.04))) = 1 / (1 + exp(-(m - c) / s))
         scale = 0.04 / w[1] if w[1] > 0 else None
         pose = {"CONFIDENCE_MARGIN": float(-w[0] * scale) if scale else None, "CONFIDENCE_SCALE": scale}
+    fp_mean = np.array(
+        [np.mean(logistic(x[i * len(FP_NAMES) : (i + 1) * len(FP_NAMES)], coef)) for i in range(len(ok))]
+    )
+    pose_c = np.array([_pose_confidence(r.get("pose_margin"), pose) for r in ok])
+    good = np.array([r["mean_pct"] < 100 * GOOD_RIG_ERROR for r in ok], dtype=float)
+    rig = _irls(np.column_stack([logit(fp_mean), logit(pose_c)]), good)
+    overall = logistic(np.column_stack([logit(fp_mean), logit(pose_c)]), rig)
+    # the thresholds: warn below the most confident wrong rig (none passes silently), refuse
+    # below the least confident good one (none is refused), each with a margin of a quarter
+    wrong_top = float(overall[good == 0].max()) if (good == 0).any() else 0.0
+    good_low = float(overall[good == 1].min()) if (good == 1).any() else 1.0
     return {
+        "thresholds": {"warn_above_wrong": round(1.25 * wrong_top, 3), "refuse_below_good": round(0.75 * good_low, 3)},
         "COEFFICIENTS": [round(float(c), 3) for c in coef],
-        "pose": pose,
+        "pose": None if pose is None else {k: round(float(v), 4) for k, v in pose.items() if v is not None},
+        "RIG_COEFFICIENTS": [round(float(c), 3) for c in rig],
         "fp_rows": int(len(y)),
         "fp_good_fraction": float(y.mean()),
+        "rigs": len(ok),
+        "good_rig_fraction": float(good.mean()),
     }
+
+
+def rescored(rows: list[dict]) -> list[dict]:
+    """``rows`` with their confidences recomputed from their signals and pose margins by the
+    installed facerig's models (its coefficients and the pose confidence), as a rig would now
+    report them: a new calibration is measured on a run without rigging again."""
+    from facerig.confidence import rig_confidence
+    from facerig.method.pose import pose_confidence
+
+    out = []
+    for r in rows:
+        if "error" in r or "signals" not in r:
+            out.append(r)
+            continue
+        c = rig_confidence(r["signals"], pose_confidence(r.get("pose_margin")))
+        out.append({**r, "confidence": c.overall, "pose_confidence": c.pose, "fp_confidence": dict(c.feature_points)})
+    return out
 
 
 def main(argv=None) -> int:
@@ -294,6 +336,14 @@ def main(argv=None) -> int:
     parser.add_argument("--no-calibration", action="store_true", help="skip the wrong-pose rigs")
     parser.add_argument("--calibrate", action="store_true", help="fit the confidence model on this set and print it")
     parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "stylized.json")
+    parser.add_argument(
+        "--keep-fp-model", action="store_true", help="with --calibrate: fit the pose and overall models only"
+    )
+    parser.add_argument(
+        "--rescore",
+        type=Path,
+        help="no rigging: the rows of this earlier run (its JSON), their confidences recomputed by the installed models",
+    )
     args = parser.parse_args(argv)
     per = 1 if args.quick else args.per_kind
     kinds = tuple(k for k in args.kinds.split(",") if k)
@@ -301,7 +351,12 @@ def main(argv=None) -> int:
     def log(msg):
         print(msg, file=sys.stderr, flush=True)
 
-    rows = run(args.seed, per, args.resolution, not args.no_calibration, kinds, log)
+    if args.rescore is not None:
+        earlier = json.loads(args.rescore.read_text())
+        args.seed, per = earlier["seed"], earlier["per_kind"]
+        rows = rescored(earlier["rows"])
+    else:
+        rows = run(args.seed, per, args.resolution, not args.no_calibration, kinds, log)
     table = per_kind_table(rows)
     print_kinds(table)
     calib = calibration_table(rows)
@@ -315,7 +370,7 @@ def main(argv=None) -> int:
         "rows": rows,
     }
     if args.calibrate:
-        out["fit"] = fit(rows)
+        out["fit"] = fit(rows, args.keep_fp_model)
         print("\nfitted on this set:", json.dumps(out["fit"]))
     atomic_write_text(args.json, json.dumps(out, indent=1) + "\n")
     print(f"\nwrote {args.json}")

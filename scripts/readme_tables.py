@@ -278,6 +278,48 @@ def speed_table(doc: dict) -> str:
     return "\n".join(lines)
 
 
+POSE_KINDS = {
+    "ict": "ICT identities (ICT reference)",
+    "procedural_human": "procedural human (procedural reference)",
+    "procedural_cartoon": "procedural cartoon (procedural reference)",
+    "makehuman": "MakeHuman head (built-in human)",
+    "synthetic": "all synthetic",
+    "all": "**all**",
+}
+
+
+def pose_table(doc: dict) -> str:
+    opts = doc["run"]["options"]
+    lines = [
+        f"`python benchmarks/pose.py` on {provenance(doc)}: {opts['ict']} ICT and {opts['synthetic']} synthetic "
+        f"targets a seed at {opts['resolution']} px, each rigged frontal with the axes given, frontal with `auto` "
+        "and under a seeded random rotation (full SO(3)) and translation with `auto`. Mean FP error in % of the "
+        "diagonal; loss: the worst target's rotated minus frontal error (goal: ratio at most 1.2, loss at most "
+        "1 point); failed: targets with a rig refused or not registered in one of the three poses.",
+        "",
+        "| seed | targets | n | failed | frontal, given | frontal, auto | rotated, auto | ratio | worst loss "
+        "| rotation error, median / max |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for seed, run in doc["seeds"].items():
+        for key, label in POSE_KINDS.items():
+            s = run["summary"].get(key)
+            if s is None:
+                continue
+            if "rotated_mean_pct" not in s:
+                head = f"| {seed} ({run['role']}) | {label} | {s['targets']} | {s['failed']} |"
+                lines.append(head + " - | - | - | - | - | - |")
+                continue
+            lines.append(
+                f"| {seed} ({run['role']}) | {label} | {s['targets']} | {s['failed']} | "
+                f"{s['frontal_given_mean_pct']:.2f} % | {s['frontal_auto_mean_pct']:.2f} % | "
+                f"{s['rotated_mean_pct']:.2f} % | "
+                f"{s['ratio_rotated_to_frontal']:.2f} | {s['worst_loss_points']:+.2f} | "
+                f"{s['rotation_error_median_deg']:.1f} / {s['rotation_error_max_deg']:.1f} deg |"
+            )
+    return "\n".join(lines)
+
+
 #: The result file of a table when it is not the table's name.
 SOURCES = {"accuracy_fp": "accuracy"}
 TABLES = {
@@ -286,6 +328,7 @@ TABLES = {
     "selection": selection_table,
     "authoring": authoring_table,
     "speed": speed_table,
+    "pose": pose_table,
 }
 
 
