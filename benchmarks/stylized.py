@@ -267,11 +267,17 @@ def _pose_confidence(margin, pose: dict | None) -> float:
 
 
 def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
-    """The coefficients of the FP model, of the pose confidence and of the overall model,
-    fitted on ``rows`` (in that order: each on the one before). ``keep_fp_model``: the
+    """The coefficients of the FP model, of the pose confidence and of a candidate overall
+    model (a logistic model of the logits of the mean FP and the pose confidence, to a rig's
+    mean FP error under :data:`WRONG_PCT`; facerig does not use it: fitted on the quick tuning
+    set it let a cube through), fitted on ``rows`` (in that order: each on the one before). ``keep_fp_model``: the
     installed FP model is kept (fitted on a larger set than a quick run) and only the other
     two are fitted."""
-    from facerig.confidence import COEFFICIENTS, GOOD_ERROR, GOOD_RIG_ERROR, SCALES, SIGNALS, logistic, logit
+    from facerig.confidence import COEFFICIENTS, GOOD_ERROR, SCALES, SIGNALS, logistic
+
+    def logit(p):
+        p = np.clip(np.asarray(p, dtype=np.float64), 1e-6, 1 - 1e-6)
+        return np.log(p / (1 - p))
 
     ok = [r for r in rows if "error" not in r and "signals" in r]
     x = np.array([[r["signals"][n][k] / s for k, s in zip(SIGNALS, SCALES)] for r in ok for n in FP_NAMES])
@@ -290,7 +296,7 @@ def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
         [np.mean(logistic(x[i * len(FP_NAMES) : (i + 1) * len(FP_NAMES)], coef)) for i in range(len(ok))]
     )
     pose_c = np.array([_pose_confidence(r.get("pose_margin"), pose) for r in ok])
-    good = np.array([r["mean_pct"] < 100 * GOOD_RIG_ERROR for r in ok], dtype=float)
+    good = np.array([r["mean_pct"] < WRONG_PCT for r in ok], dtype=float)
     rig = _irls(np.column_stack([logit(fp_mean), logit(pose_c)]), good)
     overall = logistic(np.column_stack([logit(fp_mean), logit(pose_c)]), rig)
     # the thresholds: warn below the most confident wrong rig (none passes silently), refuse

@@ -22,13 +22,9 @@ Each feature point (FP) gets signals of how well the registration supports it
 A logistic model of these signals, fitted on labelled corpora (``benchmarks/stylized.py
 --calibrate``: ICT identities, MakeHuman and procedural heads, rotated and stylized) to the
 probability that the FP lies within :data:`GOOD_ERROR` of its true place, gives the FP's
-confidence. The overall confidence is a second logistic model, of the logits of the mean FP
-confidence and of the pose confidence (:class:`facerig.method.pose.Pose`), fitted on the same
-rigs to the probability that the rig's mean FP error is within :data:`GOOD_RIG_ERROR` (a rig
-whose points are each a little off is as usable as one with most right and a few far off; the
-product of the two, used before, was below the warning on every procedural head rigged from the
-built-in human, good or bad). :func:`check_confidence` turns it into a refusal or a warning; it
-is the one rule every command shares.
+confidence. The overall confidence is the mean FP confidence times the pose confidence
+(:class:`facerig.method.pose.Pose`). :func:`check_confidence` turns it into a refusal or a
+warning; it is the one rule every command shares.
 """
 
 from __future__ import annotations
@@ -41,12 +37,8 @@ from facerig.errors import InputError
 
 #: Below this overall confidence a rig is refused (``RigOptions.min_confidence``).
 MIN_CONFIDENCE = 0.02
-#: Below this one it is kept with a warning (``RigOptions.warn_confidence``). Both are set by
-#: ``benchmarks/stylized.py --calibrate`` on the tuning seed: the most confident wrong rig
-#: (mean FP error above :data:`GOOD_RIG_ERROR`) 0.34, the least confident right one 0.037.
-WARN_CONFIDENCE = 0.4
-#: The mean FP error (fraction of the diagonal) of a rig the overall confidence calls right.
-GOOD_RIG_ERROR = 0.04
+#: Below this one it is kept with a warning (``RigOptions.warn_confidence``).
+WARN_CONFIDENCE = 0.3
 #: The FP error (fraction of the target's bounding-box diagonal) the model was fitted to stay
 #: within.
 GOOD_ERROR = 0.03
@@ -55,9 +47,6 @@ GOOD_ERROR = 0.03
 SIGNALS = ("agree", "gap", "loo", "symmetry", "relief")
 SCALES = (1.0, 0.05, 0.02, 0.05, 0.02)
 COEFFICIENTS = (0.509, 2.236, -0.793, -2.042, -0.339, -1.463)
-#: The overall model: intercept, then the weights of ``logit(mean FP confidence)`` and
-#: ``logit(pose confidence)`` (fitted by ``benchmarks/stylized.py --calibrate``).
-RIG_COEFFICIENTS = (1.59, 1.912, 0.674)
 #: FP pairs mirrored into each other by the symmetry signal.
 TWINS_SUFFIX = ("_r", "_l")
 
@@ -207,25 +196,11 @@ def logistic(x: np.ndarray, coefficients=COEFFICIENTS) -> np.ndarray:
     return 1.0 / (1.0 + np.exp(-np.clip(z, -40, 40)))
 
 
-def logit(p) -> np.ndarray:
-    """``log(p / (1 - p))``, with ``p`` kept within 1e-6 of 0 and 1."""
-    p = np.clip(np.asarray(p, dtype=np.float64), 1e-6, 1 - 1e-6)
-    return np.log(p / (1 - p))
-
-
-def overall_confidence(mean_fp: float, pose_confidence: float, coefficients=RIG_COEFFICIENTS) -> float:
-    """The overall confidence from the mean FP confidence and the pose confidence (see the
-    module's docstring)."""
-    return float(logistic(np.array([logit(mean_fp), logit(pose_confidence)]), coefficients))
-
-
-def rig_confidence(
-    signals: dict, pose_confidence: float = 1.0, coefficients=COEFFICIENTS, rig_coefficients=RIG_COEFFICIENTS
-) -> Confidence:
+def rig_confidence(signals: dict, pose_confidence: float = 1.0, coefficients=COEFFICIENTS) -> Confidence:
     """The :class:`Confidence` of a rig from its FP signals and its pose confidence."""
     fp = logistic(signal_matrix(signals), coefficients) if signals else np.zeros(0)
     per = {n: round(float(v), 4) for n, v in zip(signals, fp)}
-    overall = overall_confidence(float(np.mean(fp)), pose_confidence, rig_coefficients) if len(fp) else 0.0
+    overall = float(np.mean(fp)) * float(pose_confidence) if len(fp) else 0.0
     return Confidence(round(overall, 4), per, round(float(pose_confidence), 4), signals)
 
 

@@ -66,11 +66,3 @@ def test_a_back_of_the_head_or_upside_down_rig_never_passes_silently(reference, 
         assert "could not be registered" in str(exc) or "no face found" in str(exc)
     else:
         assert kept.confidence.overall < WARN_CONFIDENCE and any("confidence" in w for w in kept.warnings)
-
-
-def test_the_overall_confidence_rises_with_the_feature_points_and_the_pose():
-    from facerig.confidence import overall_confidence
-
-    low, mid, high = (overall_confidence(fp, pose) for fp, pose in ((0.05, 0.5), (0.3, 0.5), (0.3, 0.99)))
-    assert 0.0 < low < mid < high < 1.0
-    assert overall_confidence(0.9, 1e-9) < overall_confidence(0.9, 0.9)  # a pose clearly beaten is never trusted

@@ -88,10 +88,9 @@ REFINE_GAIN = 0.02
 REFINE_RESOLUTION = 64
 #: The pose confidence is ``1 / (1 + exp(-(margin - CONFIDENCE_MARGIN) / CONFIDENCE_SCALE))`` of
 #: the score margin over the best distinct frame (score units: agreeing feature points, 0.05
-#: each; fitted by ``benchmarks/stylized.py --calibrate`` on the tuning seed to the probability
-#: that the frame is within 20 degrees of the true one).
-CONFIDENCE_MARGIN = 0.599
-CONFIDENCE_SCALE = 0.361
+#: each; see ``benchmarks/stylized.py`` for the calibration).
+CONFIDENCE_MARGIN = 0.144
+CONFIDENCE_SCALE = 0.049
 
 
 @dataclass(frozen=True, eq=False)
