@@ -159,7 +159,7 @@ NO_FACE_PENALTY = 1.0
 FACE_CONCAVE_AREA = 0.03
 
 
-def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict):
+def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, declared=None):
     """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
     :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
@@ -190,7 +190,11 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
                 moved = warp_2d(pairs.source_2d, pairs.target_2d, quick.smoothing)(fp_uv)
                 agree = float(np.mean(np.sign(low.sample(shape_t, moved)) == sign_s))
                 concave = float(np.mean(shape_t[low.mask] > CONCAVE_LEVEL)) if low.mask.any() else 0.0
-                value = pose_score(agree, res, concave) if np.isfinite(res) else -np.inf
+                # the file's own frame is left to the face check: a non-face (a teapot) seen
+                # as the file has it stays "no face found" rather than the search finding
+                # some view of it that creases like a face
+                own = declared is not None and np.allclose(r, declared)
+                value = pose_score(agree, res, None if own else concave) if np.isfinite(res) else -np.inf
                 if value > best[0]:
                     best = (value, pairs)
             out.append(best)
@@ -212,13 +216,14 @@ def target_pose(
         reference_depth(reference, REFINE_RESOLUTION, "face"),
     )
     ref_orient = orientation(reference.facing, reference.up)
-    score = _pose_scorer(mesh, reference, options, descriptors)
+
     given = None
     if not options.auto_pose:
         given = orientation(*options.given_axes, target.up_axis).rotation
     if mesh is not target:
         planes = None
     default = orientation(None, None, target.up_axis).rotation
+    score = _pose_scorer(mesh, reference, options, descriptors, default)
     pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default, up=up)
     return pose
 

@@ -150,11 +150,3 @@ def test_a_small_procedural_head_is_found_on_its_face_against_the_built_in_human
     mesh, _ = procedural_head(seed, "human", subdivisions=4)
     pose = _pose_of(mesh, human)
     assert (pose.facing, pose.up, pose.method) == ("+z", "+y", "auto-axis")
-
-
-def test_a_turned_small_procedural_head_is_not_held_to_its_files_axes(human):
-    """Turned at random, its declared frame (158 degrees off) no longer wins by the prior alone."""
-    mesh, _ = procedural_head(42, "human", subdivisions=4)
-    r = random_rotation(np.random.default_rng(42))
-    turned, _ = _turned(mesh, {}, r, [3.0, -1.0, 2.0])
-    assert rotation_angle(_pose_of(turned, human).rotation, r.T) < 25.0

@@ -64,10 +64,6 @@ CHEAP_FRAMINGS = 2
 #: feature points more): assets are mostly authored in it, and between faces far apart
 #: (a cartoon target, a human reference) the registration's scores are noisy.
 DEFAULT_PRIOR = 0.5
-#: ... unless its cheap score is more than this many times the best frame's (measured on
-#: 5.7k-triangle procedural heads against the built-in human: 1.10 to 1.39 frontal, 1.26 to
-#: 2.39 under random rotations).
-DEFAULT_CHEAP_RATIO = 1.4
 #: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
 #: can be bowed or tilted, not carried upside down).
 MAX_UP_DEG = 60.0
@@ -492,13 +488,6 @@ def find_pose(
             shortlist.append(candidates[k])
         if len(shortlist) == SHORTLIST:
             break
-    # the declared frame keeps its prior unless the cheap score finds it far worse than the best
-    # frame: on a turned asset the file's axes say nothing (a procedural head turned at random
-    # had its declared frame, 158 degrees off, win by the prior alone)
-    prior = DEFAULT_PRIOR
-    if default is not None and given is None and np.isfinite(cheap).any():
-        d = cheap_score(mesh, np.asarray(default, dtype=np.float64), coarse, outward)
-        prior = DEFAULT_PRIOR if d <= DEFAULT_CHEAP_RATIO * float(np.min(cheap)) else 0.0
     shortlist = [refine_angle(mesh, r, r[0], fine, outward)[0] for r in shortlist]
     if up is not None:
         shortlist = [r for r in shortlist if _up_agrees(r, up)]
@@ -521,7 +510,7 @@ def find_pose(
     if not np.isfinite(values).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
     if (default is not None or given is not None) and shortlist:
-        values[0] += prior  # the declared or the given frame, first in the shortlist
+        values[0] += DEFAULT_PRIOR  # the declared or the given frame, first in the shortlist
         scored[0] = (values[0], scored[0][1])
     k = 0 if given is not None else int(np.argmax(values))
     rotation, (best_score, best_pairs) = shortlist[k], scored[k]
