@@ -33,6 +33,7 @@ import numpy as np
 from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
+from facerig.method.correspond import fit_reference
 from facerig.method.depth import (
     DepthImage,
     bbox_framing,
@@ -376,19 +377,19 @@ def transfer_reference_shapes(
     refinement: Refinement | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
-    the target triangles' gradients taken where their centroids land on the reference (on the
-    refined surface when there is one).
+    through the surface-aware correspondence of :func:`shape_correspondence` (or, given a
+    ``refinement``, through ``hits`` and the refined surface), the target triangles' gradients
+    taken where their centroids land on the reference.
 
     A target of more than :data:`facerig.method.proxy.PROXY_ABOVE` triangles gets them through
     a proxy of about :data:`facerig.method.proxy.PROXY_TRIANGLES` (:func:`proxy_shapes`).
     """
     if options.shape_method == "deformation" and target.n_triangles > PROXY_ABOVE:
-        return proxy_shapes(warp, hits, target, reference, shapes, options)
-    centroids = _centroids(target)
+        return proxy_shapes(warp, target, reference, shapes, options)
     if refinement is None:
-        centre_hits = dense_registration_points(warp, centroids, reference, options.projection)
+        hits, centre_hits = shape_correspondence(warp, target, reference)
     else:
-        centre_hits = closest_points(refinement.mesh, centroids)
+        centre_hits = closest_points(refinement.mesh, _centroids(target))
     return transfer_shapes(
         shapes,
         reference.mesh.vertices,
@@ -401,6 +402,29 @@ def transfer_reference_shapes(
     )
 
 
+def in_reference_frame(warp: Warp3D, mesh: FaceMesh) -> tuple[np.ndarray, np.ndarray]:
+    """A target mesh's vertices and unit vertex normals carried into the reference's
+    coordinates by the warp (the normals through a step of a thousandth of the diagonal)."""
+    back = warp.target_to_source(mesh.vertices)
+    step = 1e-3 * mesh.diagonal
+    normals = warp.target_to_source(mesh.vertices + step * mesh.vertex_normals) - back
+    return back, normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-30)
+
+
+def shape_match(warp: Warp3D, mesh: FaceMesh, reference: Reference):
+    """The reference fitted onto ``mesh`` (:func:`facerig.method.correspond.fit_reference`),
+    with the mesh's vertices and normals in the reference's coordinates."""
+    back, normals = in_reference_frame(warp, mesh)
+    return fit_reference(reference.mesh, back, mesh.triangles, normals), back, normals
+
+
+def shape_correspondence(warp: Warp3D, mesh: FaceMesh, reference: Reference) -> tuple[SurfaceHits, SurfaceHits]:
+    """Where the shapes find each vertex and each triangle centroid of ``mesh`` on the
+    reference: surface-aware at the lips and lids (:mod:`facerig.method.correspond`)."""
+    match, back, normals = shape_match(warp, mesh, reference)
+    return match.mesh_hits(back, mesh.triangles, normals)
+
+
 def _centroids(mesh: FaceMesh) -> np.ndarray:
     v, t = mesh.vertices, mesh.triangles
     return (v[t[:, 0]] + v[t[:, 1]] + v[t[:, 2]]) / 3.0
@@ -408,7 +432,6 @@ def _centroids(mesh: FaceMesh) -> np.ndarray:
 
 def proxy_shapes(
     warp: Warp3D,
-    hits: SurfaceHits,
     target: FaceMesh,
     reference: Reference,
     shapes: ExpressionShapes,
@@ -423,8 +446,9 @@ def proxy_shapes(
     t0 = time.perf_counter()
     proxy = cluster_proxy(target, n_triangles)
     pmesh = proxy.mesh
-    p_hits = dense_registration_points(warp, pmesh.vertices, reference, options.projection)
-    p_centres = dense_registration_points(warp, _centroids(pmesh), reference, options.projection)
+    match, back, normals = shape_match(warp, pmesh, reference)
+    p_hits, p_centres = match.mesh_hits(back, pmesh.triangles, normals)
+    hits, _ = match.mesh_hits(*in_reference_frame(warp, target), target.triangles, centres=False)
     built = time.perf_counter() - t0
     shapes, timings = shapes_through_proxy(
         shapes, reference.mesh.vertices, reference.mesh.triangles, target, hits, proxy, p_hits, p_centres
@@ -819,11 +843,10 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     shape_timings = {}
     if shapes is not None:
         with _timed(timings, "shapes"):
-            # the shapes keep the registration's correspondence: measured on ICT identities, the
-            # refined one carries lip and lid motion to the wrong side more often
-            # (benchmarks/expressions.py: 46 % mean relative error against 29 %)
-            shape_hits = hits if refinement is None else dense_registration(warp, face, reference, options.projection)
-            shapes, shape_timings = transfer_reference_shapes(warp, shape_hits, face, reference, shapes, options)
+            # the shapes use their own surface-aware correspondence, not the refined one: the
+            # refinement's graph nodes carry lip and lid motion across the mouth slit and the lid
+            # gaps (benchmarks/expressions.py)
+            shapes, shape_timings = transfer_reference_shapes(warp, hits, face, reference, shapes, options)
             shapes = embed_shapes(shapes, inside)
     with _timed(timings, "confidence"):
         confidence = measure_confidence(src, tgt, pairs, reference, rig, pose, options)

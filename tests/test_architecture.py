@@ -32,6 +32,7 @@ LAYERS = (
     ("facerig.method.transfer",),
     ("facerig.method.proxy",),
     ("facerig.method.refine",),
+    ("facerig.method.correspond",),
     ("facerig.confidence",),
     ("facerig.method.shapes",),
     ("facerig.skinning",),

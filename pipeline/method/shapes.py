@@ -43,8 +43,10 @@ SHAPE_METHODS = ("deformation", "copy")
 NEGLIGIBLE = 1e-4
 
 #: Weight of the pull toward the delta copy, per vertex, relative to the Laplacian (scaled by
-#: the squared mean edge length): small enough that the shape's detail comes from gradients.
-COPY_PULL = 0.02
+#: the squared mean edge length): the detail finer than a few edges comes from the gradients,
+#: the rest from the copy (measured on ICT identities by benchmarks/expressions.py: 0.02 left
+#: errors of the correspondence to spread as low-frequency drift, 17.0 % against 13.9 %).
+COPY_PULL = 1.0
 
 
 @dataclass(frozen=True, eq=False)

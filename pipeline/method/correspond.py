@@ -1,0 +1,368 @@
+"""Step 7a: the surface-aware correspondence the expression shapes are carried through.
+
+Expression motion is concentrated where the face has gaps: the lips either side of the mouth
+slit and the lids over the eyeballs. A target vertex whose point on the reference lands on the
+wrong side of such a gap (an upper-lip vertex on the lower lip, a lid vertex on the eyeball)
+takes the wrong motion altogether. The dense registration (the RBF warp back, then the closest
+point on the reference) lands a few per cent of the face off there. This step matches the two
+surfaces so that motion stays on its side:
+
+- connected components: each target component (the skin, each eyeball, ...) is paired with
+  the reference component most of its vertices land on, and only ever lands there;
+- non-rigid ICP on the reference mesh itself (after Amberg et al. 2007, with one unknown
+  displacement per reference vertex): the stiffness couples vertices joined by a mesh edge
+  only, so the upper and lower lip, or a lid and its eyeball, never drag one another across a
+  gap; the data term is point-to-plane to the nearest target vertex of the paired component
+  with compatible normals and robust weights, and the vertices of inner boundary loops (the
+  mouth slit, the lid openings: every loop but the longest of its component) are pulled point
+  to point onto the target's inner loops, which fixes the lip and lid contours along the
+  surface where point-to-plane lets them slide; the stiffness decreases level by level;
+- the final projection: each target vertex (and each triangle centroid, for the gradients) on
+  the fitted reference, among the triangles of its paired component whose normal agrees with
+  its own; the hit is expressed on the reference's rest surface (same triangle, same
+  barycentric coordinates).
+
+Everything is in the reference's coordinates: the target comes back through the RBF warp.
+Measured by ``benchmarks/expressions.py`` (ICT identities, re-meshed).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import scipy.sparse as sp
+import trimesh
+from scipy.sparse.csgraph import connected_components
+from scipy.sparse.linalg import splu
+from scipy.spatial import cKDTree
+
+from facerig.mesh import FaceMesh
+from facerig.method.transfer import SurfaceHits, _clean_bary
+
+
+@dataclass(frozen=True)
+class MatchOptions:
+    """The fit's schedule and thresholds (distances in units of the reference's diagonal).
+
+    Attributes
+    ----------
+    stiffness : tuple of float
+        Weight of the edge stiffness at each level, stiff to soft (relative to one vertex's
+        data term).
+    iterations : int
+        ICP iterations per level.
+    max_distance : float
+        Correspondences farther than this are dropped.
+    min_cos : float
+        Correspondences of the fit whose normals make a cosine below this are dropped.
+    sigma : float
+        Scale of the Geman-McClure kernel of the data term.
+    loop_weight : float
+        Weight of the point-to-point pull of an inner boundary loop's vertex.
+    reverse_weight : float
+        Weight of the pull of each target vertex on its nearest reference vertex (point to
+        point: what slides along the surface, at the jaw line and the crop's sides).
+    project_cos : float
+        The final projection prefers triangles whose normal makes at least this cosine with the
+        point's normal.
+    candidates : int
+        Triangles (nearest centroids) the projection considers per point.
+    """
+
+    stiffness: tuple[float, ...] = (30.0, 10.0, 3.0, 1.0, 0.3)
+    iterations: int = 3
+    max_distance: float = 0.08
+    min_cos: float = 0.5
+    sigma: float = 0.04
+    loop_weight: float = 10.0
+    reverse_weight: float = 0.0
+    project_cos: float = 0.3
+    candidates: int = 16
+
+
+def mesh_edges(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The unique edges (E, 2) of a triangle mesh, sorted, and how many triangles share each."""
+    e = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
+    n = int(triangles.max()) + 1 if len(triangles) else 1
+    keys, count = np.unique(e[:, 0].astype(np.int64) * n + e[:, 1], return_counts=True)
+    return np.column_stack([keys // n, keys % n]), count
+
+
+def vertex_components(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
+    """(V,) the connected component of each vertex (through triangle edges)."""
+    e, _ = mesh_edges(triangles)
+    graph = sp.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n_vertices, n_vertices))
+    return connected_components(graph, directed=False)[1]
+
+
+def boundary_loops(n_vertices: int, triangles: np.ndarray) -> list[np.ndarray]:
+    """The inner boundary loops of a mesh, each as its vertices in order along the loop: every
+    loop but the longest of its component (a mouth slit, the lid openings; not the crop's
+    outer edge). Loops that are not simple cycles are left out."""
+    e, count = mesh_edges(triangles)
+    border = e[count == 1]
+    if not len(border):
+        return []
+    graph = sp.coo_matrix((np.ones(len(border)), (border[:, 0], border[:, 1])), shape=(n_vertices, n_vertices))
+    graph = (graph + graph.T).tocsr()
+    loop = connected_components(graph, directed=False)[1]
+    component = vertex_components(n_vertices, triangles)
+    on = np.unique(border)
+    out = []
+    for c in np.unique(component[on]):
+        mine = on[component[on] == c]
+        loops, sizes = np.unique(loop[mine], return_counts=True)
+        longest = loops[np.argmax(sizes)]  # ties: the first loop (deterministic)
+        for lid in loops[loops != longest]:
+            ordered = _walk(graph, mine[loop[mine] == lid])
+            if ordered is not None:
+                out.append(ordered)
+    return out
+
+
+def _walk(graph: sp.csr_matrix, vertices: np.ndarray) -> np.ndarray | None:
+    """``vertices`` (one boundary loop) in order along the loop, or None if it is no simple
+    cycle."""
+    degree = np.diff(graph.indptr)[vertices]
+    if np.any(degree != 2) or len(vertices) < 3:
+        return None
+    order = [int(vertices.min())]
+    previous = -1
+    while True:
+        a, b = graph.indices[graph.indptr[order[-1]] : graph.indptr[order[-1] + 1]]
+        nxt = int(b) if a == previous else int(a)
+        if nxt == order[0]:
+            break
+        previous = order[-1]
+        order.append(nxt)
+        if len(order) > len(vertices):
+            return None
+    return np.array(order) if len(order) == len(vertices) else None
+
+
+def inner_loop_vertices(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
+    """(V,) bool: the vertices of the inner boundary loops (:func:`boundary_loops`)."""
+    out = np.zeros(n_vertices, bool)
+    for loop in boundary_loops(n_vertices, triangles):
+        out[loop] = True
+    return out
+
+
+def _arc(points: np.ndarray) -> np.ndarray:
+    """Arc-length fraction of each point of a closed polyline, from its first point."""
+    step = np.linalg.norm(np.diff(points, axis=0, append=points[:1]), axis=1)
+    return np.concatenate([[0.0], np.cumsum(step)[:-1]]) / max(float(step.sum()), 1e-30)
+
+
+def _vector_area(centred: np.ndarray) -> np.ndarray:
+    return np.cross(centred, np.roll(centred, -1, axis=0)).sum(axis=0)
+
+
+def loop_goals(
+    ref_vertices: np.ndarray, ref_loops: list, tgt_vertices: np.ndarray, tgt_loops: list, reach: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Contour landmarks: each reference inner loop paired with the nearest target inner loop
+    (centroids within ``reach``), both started at their extreme point along the reference
+    loop's main axis and run the same way round, and each reference loop vertex given the
+    target loop's point at the same arc-length fraction. Returns the vertices and their goals."""
+    which, goals = [], []
+    if not tgt_loops:
+        return np.zeros(0, np.int64), np.zeros((0, 3))
+    centres = np.array([tgt_vertices[t].mean(axis=0) for t in tgt_loops])
+    for loop in ref_loops:
+        p = ref_vertices[loop]
+        dist = np.linalg.norm(centres - p.mean(axis=0), axis=1)
+        k = int(np.argmin(dist))
+        if dist[k] > reach:
+            continue
+        q = tgt_vertices[tgt_loops[k]]
+        centred, qc = p - p.mean(axis=0), q - q.mean(axis=0)
+        axis = np.linalg.svd(centred, full_matrices=False)[2][0]
+        if np.dot(_vector_area(centred), _vector_area(qc)) < 0:  # run the same way round
+            q, qc = q[::-1], qc[::-1]
+        p_start, q_start = int(np.argmax(centred @ axis)), int(np.argmax(qc @ axis))
+        order_p = np.roll(np.arange(len(p)), -p_start)
+        q = np.roll(q, -q_start, axis=0)
+        s_p, s_q = _arc(p[order_p]), _arc(q)
+        closed_q = np.vstack([q, q[:1]])
+        s_closed = np.append(s_q, 1.0)
+        goal = np.column_stack([np.interp(s_p, s_closed, closed_q[:, c]) for c in range(3)])
+        which.append(np.asarray(loop)[order_p])
+        goals.append(goal)
+    if not which:
+        return np.zeros(0, np.int64), np.zeros((0, 3))
+    return np.concatenate(which), np.vstack(goals)
+
+
+def border_vertices(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
+    """(V,) bool: the vertices on a boundary edge."""
+    e, count = mesh_edges(triangles)
+    out = np.zeros(n_vertices, bool)
+    out[e[count == 1].ravel()] = True
+    return out
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-30)
+
+
+def triangle_normals(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    p = vertices[triangles]
+    return _unit(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]))
+
+
+def vertex_normals(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    p = vertices[triangles]
+    fn = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    n = np.column_stack([np.bincount(triangles.ravel(), np.repeat(fn[:, k], 3), len(vertices)) for k in range(3)])
+    return _unit(n)
+
+
+@dataclass(frozen=True, eq=False)
+class SurfaceMatch:
+    """The reference fitted onto a target (both in the reference's coordinates).
+
+    Attributes
+    ----------
+    reference : FaceMesh
+        The reference at rest.
+    fitted : (V, 3) array
+        Its vertices moved onto the target.
+    options : MatchOptions
+    """
+
+    reference: FaceMesh
+    fitted: np.ndarray
+    options: MatchOptions
+
+    @cached_property
+    def _triangle_component(self) -> np.ndarray:
+        return vertex_components(self.reference.n_vertices, self.reference.triangles)[self.reference.triangles[:, 0]]
+
+    @cached_property
+    def _fitted_normals(self) -> np.ndarray:
+        return triangle_normals(self.fitted, self.reference.triangles)
+
+    @cached_property
+    def _centroid_tree(self) -> cKDTree:
+        return cKDTree(self.fitted[self.reference.triangles].mean(axis=1))
+
+    def project(self, points: np.ndarray, normals: np.ndarray, component=None) -> SurfaceHits:
+        """Each point on the fitted reference: the closest point among the ``candidates``
+        nearest triangles whose normal agrees with the point's (``project_cos``) and, when
+        ``component`` (a reference component a point) is given, of that component; the closest
+        of all when none qualifies. The hits are on the reference at rest."""
+        ref = self.reference
+        tri = ref.triangles
+        k = min(self.options.candidates, len(tri))
+        points = np.asarray(points, np.float64)
+        _, cand = self._centroid_tree.query(points, k=k)
+        cand = cand.reshape(len(points), k)
+        rep = np.repeat(points, k, axis=0)
+        cp = trimesh.triangles.closest_point(self.fitted[tri[cand.ravel()]], rep).reshape(len(points), k, 3)
+        dist = np.linalg.norm(cp - points[:, None], axis=2)
+        bad = np.einsum("nkc,nc->nk", self._fitted_normals[cand], normals) < self.options.project_cos
+        if component is not None:
+            bad |= self._triangle_component[cand] != np.asarray(component)[:, None]
+        rows = np.arange(len(points))
+        best = np.argmin(np.where(bad, np.inf, dist), axis=1)
+        none = bad[rows, best]
+        best[none] = np.argmin(dist[none], axis=1)
+        t = cand[rows, best]
+        bary = _clean_bary(trimesh.triangles.points_to_barycentric(self.fitted[tri[t]], cp[rows, best]))
+        rest = np.einsum("nkc,nk->nc", ref.vertices[tri[t]], bary)
+        return SurfaceHits(rest, t, bary, dist[rows, best])
+
+    def mesh_hits(
+        self, vertices: np.ndarray, triangles: np.ndarray, normals: np.ndarray, centres: bool = True
+    ) -> tuple[SurfaceHits, SurfaceHits | None]:
+        """Hits of a target mesh's vertices and (``centres``) of its triangles' centroids (the
+        mesh brought into the reference's coordinates, its vertex ``normals`` with it), each of
+        its components landing on its paired reference component (:func:`paired_components`)."""
+        component = vertex_components(len(vertices), triangles)
+        pairing = paired_components(self.reference, self.fitted, vertices, component)
+        hits = self.project(vertices, normals, pairing[component])
+        if not centres:
+            return hits, None
+        centroids = vertices[triangles].mean(axis=1)
+        centres = self.project(centroids, triangle_normals(vertices, triangles), pairing[component[triangles[:, 0]]])
+        return hits, centres
+
+
+def paired_components(reference: FaceMesh, fitted: np.ndarray, vertices, component: np.ndarray) -> np.ndarray:
+    """For each target component, the reference component whose (``fitted``) vertices are the
+    nearest to most of its vertices."""
+    ref_component = vertex_components(reference.n_vertices, reference.triangles)
+    landed = ref_component[cKDTree(fitted).query(vertices)[1]]
+    n = int(component.max()) + 1 if len(component) else 0
+    return np.array([np.bincount(landed[component == c]).argmax() for c in range(n)], dtype=np.int64)
+
+
+def fit_reference(
+    reference: FaceMesh,
+    vertices: np.ndarray,
+    triangles: np.ndarray,
+    normals: np.ndarray,
+    options: MatchOptions | None = None,
+) -> SurfaceMatch:
+    """The reference moved onto a target mesh (``vertices``, ``triangles`` and vertex
+    ``normals`` already in the reference's coordinates) by the non-rigid ICP of the module
+    notes."""
+    options = options or MatchOptions()
+    rest = np.asarray(reference.vertices, np.float64)
+    tri = reference.triangles
+    vertices = np.asarray(vertices, np.float64)
+    n = len(rest)
+    diagonal = float(np.linalg.norm(np.ptp(rest, axis=0)))
+    edges, _ = mesh_edges(tri)
+    rows = np.repeat(np.arange(len(edges)), 2)
+    incidence = sp.csr_matrix((np.tile([1.0, -1.0], len(edges)), (rows, edges.ravel())), shape=(len(edges), n))
+    stiffness = (incidence.T @ incidence).tocsc()
+
+    # components paired once, from the start
+    target_component = vertex_components(len(vertices), triangles)
+    pairing = paired_components(reference, rest, vertices, target_component)
+    ref_component = vertex_components(n, tri)
+    wanted = np.full(int(ref_component.max()) + 1, -1)
+    wanted[pairing] = np.arange(len(pairing))  # the reference component's target component
+
+    usable = ~border_vertices(len(vertices), triangles)
+    tree = cKDTree(vertices)
+    reach = options.max_distance * diagonal
+    ref_loops = boundary_loops(n, tri)
+    tgt_loops = boundary_loops(len(vertices), triangles)
+    on_loop, loop_goal = loop_goals(rest, ref_loops, vertices, tgt_loops, 2.0 * reach)
+
+    x = rest.copy()
+    sigma2 = (options.sigma * diagonal) ** 2
+    for alpha in options.stiffness:
+        for _ in range(options.iterations):
+            d, j = tree.query(x)
+            nx = vertex_normals(x, tri)
+            ok = (d < reach) & usable[j] & (np.einsum("nc,nc->n", nx, normals[j]) > options.min_cos)
+            ok &= wanted[ref_component] == target_component[j]
+            goal = x - np.einsum("nc,nc->n", x - vertices[j], normals[j])[:, None] * normals[j]
+            w = np.where(ok, (sigma2 / (sigma2 + d**2)) ** 2, 0.0)
+            if options.reverse_weight > 0:
+                dr, i = cKDTree(x).query(vertices)
+                okr = (dr < reach) & usable & (np.einsum("nc,nc->n", nx[i], normals) > options.min_cos)
+                okr &= wanted[ref_component[i]] == target_component
+                wr = np.where(okr, options.reverse_weight * (sigma2 / (sigma2 + dr**2)) ** 2, 0.0)
+                pulled = np.column_stack([np.bincount(i, wr * vertices[:, c], n) for c in range(3)])
+                total = w + np.bincount(i, wr, n)
+                goal = (w[:, None] * goal + pulled) / np.maximum(total, 1e-30)[:, None]
+                w = total
+            goal[on_loop] = loop_goal
+            w[on_loop] = options.loop_weight
+            # symmetric positive definite: no pivoting, a symmetric ordering (as the shapes' solve)
+            solve = splu(
+                (alpha * stiffness + sp.diags(w + 1e-9)).tocsc(),
+                permc_spec="MMD_AT_PLUS_A",
+                diag_pivot_thresh=0.0,
+                options={"SymmetricMode": True},
+            ).solve
+            rhs = w[:, None] * (goal - rest)
+            x = rest + np.column_stack([solve(np.ascontiguousarray(rhs[:, c])) for c in range(3)])
+    return SurfaceMatch(reference, x, options)
