@@ -14,16 +14,26 @@ identity's face and scaled with it. Methods:
 Per expression and overall: the mean vertex error over the mean true motion (mean relative
 error) and the 95th percentile of the vertex error over the mean true motion (p95).
 
-    python benchmarks/expressions.py [--targets 3] [--triangles 20000] [--out expressions.json] [--no-refine]
+Where the error is: per region (``lips``, ``lids``, ``brows``, ``jaw``, ``nose`` and ``other``:
+the group of the ICT 68 landmarks nearest a vertex's true point on the reference, within 6 %
+of the reference's diagonal), the share of the mean relative error made there (the regions'
+shares sum to the mean); and the correspondence error itself: the distance of the point each
+target vertex takes its motion from (``facerig.rig.shape_correspondence``) to its true ICT
+point, in % of the reference's diagonal. ``true-correspondence copy`` is the delta copy through
+the true points: what the registration's frame (the target's proportions) leaves.
 
-Needs the ICT Face Model (``../shared``). Prints a table and writes JSON; it asserts nothing.
+    python benchmarks/expressions.py [--targets 3] [--triangles 20000] [--seed N] [--out FILE] [--no-refine]
+
+On the tuning seed and, beside it, the held-out one (:mod:`benchmarks.common`); a target whose
+registration is refused is counted (``refused``), not measured. Needs the ICT Face Model
+(``../shared``). Prints the tables and writes ``benchmarks/results/expressions.json``; it
+asserts nothing.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import sys
 import time
 from pathlib import Path
@@ -33,15 +43,29 @@ from scipy.spatial import cKDTree
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+import facerig.rig  # noqa: E402
+from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, seed_role, write_result  # noqa: E402
 from devkit.datasets import ict_face, ict_model, ict_reference, ict_vertex_ids  # noqa: E402
 from devkit.remesh import remesh  # noqa: E402
 from facerig import rig_face  # noqa: E402
-from facerig.io.atomic import atomic_write_text  # noqa: E402
-from facerig.method.shapes import ExpressionShapes  # noqa: E402
-from facerig.method.transfer import closest_points  # noqa: E402
+from facerig.confidence import RigRefused  # noqa: E402
+from facerig.method.shapes import ExpressionShapes, delta_copy, linear_part  # noqa: E402
+from facerig.method.transfer import SurfaceHits, closest_points  # noqa: E402
 
 METHODS = ("deformation", "copy", "bbox-nearest")
 CROP = "face"
+ORACLE = "true-correspondence copy"
+#: The ICT 68 landmarks (Multi-PIE order) of each region.
+REGIONS = {
+    "jaw": range(0, 17),
+    "brows": range(17, 27),
+    "nose": range(27, 36),
+    "lids": range(36, 48),
+    "lips": range(48, 68),
+}
+REGION_NAMES = ("lips", "lids", "brows", "jaw", "nose", "other")
+#: A vertex farther than this (fraction of the reference's diagonal) from every landmark is "other".
+REGION_REACH = 0.06
 
 
 def reference_with_shapes(model):
@@ -65,7 +89,47 @@ def make_target(model, ids, seed: int, index: int, triangles: int):
     deltas = model["expression_deltas"][:, ids].astype(np.float64)
     truth = np.einsum("snkc,nk->snc", deltas[:, corners], hits.barycentric) * scale
     placed = dataclasses.replace(mesh, vertices=mesh.vertices * scale + offset, normals=None, meters_per_unit=None)
-    return placed, truth
+    return placed, truth, hits
+
+
+def vertex_regions(model, ids, reference, true_hits) -> np.ndarray:
+    """(V,) region name of each target vertex, from its true point on the reference."""
+    mesh = reference.mesh
+    at = np.searchsorted(ids, model["landmarks68_jaw_substituted"])
+    group = np.empty(68, object)
+    for name, rows in REGIONS.items():
+        group[list(rows)] = name
+    true_points = np.einsum("nkc,nk->nc", mesh.vertices[mesh.triangles[true_hits.triangles]], true_hits.barycentric)
+    dist, nearest = cKDTree(mesh.vertices[at]).query(true_points)
+    return np.where(dist > REGION_REACH * mesh.diagonal, "other", group[nearest]).astype(str), true_points
+
+
+def region_shares(found: np.ndarray, truth: np.ndarray, regions: np.ndarray) -> dict:
+    """Per region, its vertices' part of the mean relative error (the parts sum to the mean)."""
+    motion = np.linalg.norm(truth, axis=2).mean(axis=1)
+    err = np.linalg.norm(found - truth, axis=2)
+    motion = np.where(motion > 0, motion, np.nan)
+    return {r: float(np.nanmean(err[:, regions == r].sum(axis=1) / (err.shape[1] * motion))) for r in REGION_NAMES}
+
+
+class CorrespondenceProbe:
+    """Records the hits of :func:`facerig.rig.shape_correspondence` while a rig runs."""
+
+    def __init__(self):
+        self.hits = None
+        self._original = facerig.rig.shape_correspondence
+
+    def __enter__(self):
+        def recording(*args, **kwargs):
+            out = self._original(*args, **kwargs)
+            self.hits = out[0]
+            return out
+
+        facerig.rig.shape_correspondence = recording
+        return self
+
+    def __exit__(self, *exc):
+        facerig.rig.shape_correspondence = self._original
 
 
 def bbox_nearest(reference, target) -> np.ndarray:
@@ -85,28 +149,62 @@ def errors(found: np.ndarray, truth: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return err.mean(axis=1) / motion, np.percentile(err, 95, axis=1) / motion
 
 
+def rigged(target, reference, method: str, resolution: int, refine: bool):
+    """The rig of ``target`` with ``method``'s shapes, and the hits its shapes went through."""
+    with CorrespondenceProbe() as probe:
+        r = rig_face(target, reference, resolution=resolution, shape_method=method, refine=refine)
+    return r, probe.hits
+
+
 def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refine: bool = True) -> dict:
     reference, ids = reference_with_shapes(model)
     names = reference.shapes.names
-    rows = {m: {"mean": [], "p95": []} for m in METHODS}
-    timings = []
+    methods = (*METHODS, ORACLE)
+    rows = {m: {"mean": [], "p95": [], "regions": []} for m in methods}
+    corr = {"mean": [], "regions": []}
+    timings, refused = [], []
+    diagonal = reference.mesh.diagonal
     for i in range(n_targets):
-        target, truth = make_target(model, ids, seed, i, triangles)
-        for method in METHODS:
+        target, truth, true_hits = make_target(model, ids, seed, i, triangles)
+        regions, true_points = vertex_regions(model, ids, reference, true_hits)
+        try:
+            rigs = {m: rigged(target, reference, m, resolution, refine) for m in ("deformation", "copy")}
+        except RigRefused as e:  # counted, not measured: the registration's failure, not the shapes'
+            refused.append({"target": i, "reason": str(e)})
+            print(f"target {i}: refused ({e})", file=sys.stderr, flush=True)
+            continue
+        for method in methods:
             if method == "bbox-nearest":
                 found = bbox_nearest(reference, target)
+            elif method == ORACLE:
+                hits = SurfaceHits(true_points, true_hits.triangles, true_hits.barycentric, true_hits.distance)
+                frame = linear_part(hits, target.vertices)
+                found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, frame)
             else:
-                r = rig_face(target, reference, resolution=resolution, shape_method=method, refine=refine)
+                r, hits = rigs[method]
                 found = r.shapes.deltas.astype(np.float64)
+                timings.append({"method": method, "triangles": target.n_triangles, "seconds": r.timings["shapes"]})
                 if method == "deformation":
-                    timings.append({"triangles": target.n_triangles, "seconds": r.timings["shapes"]})
+                    miss = np.linalg.norm(hits.points - true_points, axis=1) / diagonal
+                    corr["mean"].append(float(miss.mean()))
+                    corr["regions"].append({g: float(miss[regions == g].mean()) for g in REGION_NAMES})
             mean, p95 = errors(found, truth)
             rows[method]["mean"].append(mean)
             rows[method]["p95"].append(p95)
+            rows[method]["regions"].append(region_shares(found, truth, regions))
         print(f"target {i}: {target.n_triangles} triangles done", file=sys.stderr, flush=True)
     out = {"names": list(names), "targets": n_targets, "triangles": triangles, "seed": seed, "refine": refine}
     out["timings"] = timings
-    for m in METHODS:
+    out["refused"] = refused
+    out["measured"] = n_targets - len(refused)
+    out["methods"] = list(methods)
+    out["regions"] = list(REGION_NAMES)
+    out["correspondence"] = {
+        "per_target_mean": corr["mean"],
+        "mean": float(np.mean(corr["mean"])),
+        "regions": {g: float(np.mean([c[g] for c in corr["regions"]])) for g in REGION_NAMES},
+    }
+    for m in methods:
         mean = np.nanmean(np.stack(rows[m]["mean"]), axis=0)
         p95 = np.nanmean(np.stack(rows[m]["p95"]), axis=0)
         out[m] = {
@@ -114,31 +212,48 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
             "per_expression_p95": p95.tolist(),
             "mean": float(np.nanmean(mean)),
             "p95": float(np.nanmean(p95)),
+            "per_target_mean": [float(np.nanmean(x)) for x in rows[m]["mean"]],
+            "regions": {g: float(np.mean([x[g] for x in rows[m]["regions"]])) for g in REGION_NAMES},
         }
     return out
 
 
 def print_table(res: dict) -> None:
-    head = f"{'expression':24s}" + "".join(f"{m + ' mean':>20s}{'p95':>8s}" for m in METHODS)
+    methods = res.get("methods", METHODS)
+    head = f"{'expression':24s}" + "".join(f"{m + ' mean':>20s}{'p95':>8s}" for m in methods)
     print(head)
     for i, n in enumerate(res["names"]):
         cells = "".join(
             f"{100 * res[m]['per_expression_mean'][i]:19.1f}%{100 * res[m]['per_expression_p95'][i]:7.0f}%"
-            for m in METHODS
+            for m in methods
         )
         print(f"{n:24s}{cells}")
-    print(f"{'overall':24s}" + "".join(f"{100 * res[m]['mean']:19.1f}%{100 * res[m]['p95']:7.0f}%" for m in METHODS))
+    print(f"{'overall':24s}" + "".join(f"{100 * res[m]['mean']:19.1f}%{100 * res[m]['p95']:7.0f}%" for m in methods))
+    print()
+    print(f"{'share of the mean, by region':32s}" + "".join(f"{g:>8s}" for g in res["regions"]))
+    for m in methods:
+        print(f"{m:32s}" + "".join(f"{100 * res[m]['regions'][g]:7.1f}%" for g in res["regions"]))
+    c = res["correspondence"]
+    print(
+        f"{'correspondence error (% diag.)':32s}"
+        + "".join(f"{100 * c['regions'][g]:7.2f}%" for g in res["regions"])
+        + f"   mean {100 * c['mean']:.2f} %"
+    )
+    for t in res.get("refused", []):
+        print(f"target {t['target']} refused: {t['reason']}")
     for t in res["timings"]:
-        print(f"deformation transfer of {len(res['names'])} shapes on {t['triangles']} triangles: {t['seconds']:.2f} s")
+        print(f"{t['method']} of {len(res['names'])} shapes on {t['triangles']} triangles: {t['seconds']:.2f} s")
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--targets", type=int, default=3)
     ap.add_argument("--triangles", type=int, default=20000)
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument(
+        "--seed", type=int, default=None, help="one seed only (default: the tuning seed, then the held-out one)"
+    )
     ap.add_argument("--resolution", type=int, default=320)
-    ap.add_argument("--out", type=Path, default=Path("expressions.json"))
+    ap.add_argument("--out", type=Path, default=RESULTS / "expressions.json")
     ap.add_argument(
         "--refine",
         action=argparse.BooleanOptionalAction,
@@ -146,11 +261,19 @@ def main(argv=None) -> int:
         help="refine the registration densely (the default), or not (--no-refine: the registration alone)",
     )
     a = ap.parse_args(argv)
-    t0 = time.perf_counter()
-    res = run(ict_model(), a.targets, a.triangles, a.seed, a.resolution, a.refine)
-    res["seconds"] = time.perf_counter() - t0
-    print_table(res)
-    atomic_write_text(a.out, json.dumps(res, indent=1) + "\n")
+    seeds = (TUNING_SEED, HELD_OUT_SEED) if a.seed is None else (a.seed,)
+    model = ict_model()
+    doc = {}
+    for seed in seeds:
+        t0 = time.perf_counter()
+        res = run(model, a.targets, a.triangles, seed, a.resolution, a.refine)
+        res["seconds"] = time.perf_counter() - t0
+        print(f"seed {seed} ({seed_role(seed)}), {res['measured']} of {res['targets']} targets measured")
+        print_table(res)
+        print()
+        doc[seed_role(seed).replace(" ", "_")] = res
+    options = {"targets": a.targets, "triangles": a.triangles, "resolution": a.resolution, "refine": a.refine}
+    write_result(a.out, doc, options)
     return 0
 
 
