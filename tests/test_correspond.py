@@ -1,0 +1,65 @@
+"""The shapes' surface-aware correspondence (facerig.method.correspond) on an ICT identity."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from devkit.datasets import ict_face, ict_reference, ict_vertex_ids
+from devkit.remesh import remesh
+from facerig.method.correspond import boundary_loops, fit_reference
+from facerig.method.shapes import ExpressionShapes, delta_copy, linear_part
+from facerig.method.transfer import closest_points
+
+CROP = "narrow"
+
+
+@pytest.fixture(scope="module")
+def pair(model):
+    """The ICT neutral with its 53 expressions, another identity re-meshed (in the same frame:
+    a perfect warp), and that identity's true deltas on its new vertices."""
+    ids = ict_vertex_ids(model, CROP)
+    reference = ict_reference(model, CROP)
+    names = tuple(str(n) for n in model["expression_names"])
+    deltas = model["expression_deltas"][:, ids].astype(np.float64)
+    reference = dataclasses.replace(reference, shapes=ExpressionShapes(names, deltas, "ICT expressions"))
+    face, _ = ict_face(model, np.random.default_rng(3).standard_normal(100), None, CROP)
+    target = remesh(face, 5000, seed=3, iterations=2)
+    true = closest_points(face, target.vertices)
+    truth = np.einsum("snkc,nk->snc", deltas[:, face.triangles[true.triangles]], true.barycentric)
+    return reference, target, truth, face.part_of_triangle[true.triangles]
+
+
+def _copy_error(reference, target, hits, truth) -> float:
+    frame = linear_part(hits, target.vertices)
+    found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, frame)
+    motion = np.linalg.norm(truth, axis=2).mean(axis=1)
+    return float((np.linalg.norm(found - truth, axis=2).mean(axis=1) / motion).mean())
+
+
+def test_the_ict_face_has_its_mouth_and_lids_as_inner_loops(pair):
+    reference, target, _, _ = pair
+    for mesh in (reference.mesh, target):
+        loops = boundary_loops(mesh.n_vertices, mesh.triangles)
+        centres = np.array([mesh.vertices[loop].mean(axis=0) for loop in loops])
+        assert len(loops) == 3  # the mouth slit and the two lid openings, not the crop's edge
+        assert np.sum(centres[:, 1] < centres[:, 1].max() - 3.0) == 1  # one loop well below (cm)
+
+
+def test_lip_and_lid_motion_stays_on_its_side(pair):
+    """The closest point (the registration's projection) sends lid vertices onto the eyeballs
+    and lip vertices across the slit: the fitted correspondence carries the 53 expressions with
+    a third of its mean relative error (measured 13.8 % against 44.5 % on this narrow crop at
+    5,000 triangles)."""
+    reference, target, truth, true_part = pair
+    nearest = closest_points(reference.mesh, target.vertices)
+    match = fit_reference(reference.mesh, target.vertices, target.triangles, target.vertex_normals)
+    hits, centres = match.mesh_hits(target.vertices, target.triangles, target.vertex_normals)
+    assert len(centres.triangles) == target.n_triangles
+    part = reference.mesh.part_of_triangle
+    wrong_part = np.sum(part[nearest.triangles] != true_part), np.sum(part[hits.triangles] != true_part)
+    assert wrong_part[0] > 20 and wrong_part[1] <= 2, wrong_part  # each component on its own
+    base, fitted = _copy_error(reference, target, nearest, truth), _copy_error(reference, target, hits, truth)
+    assert fitted < 0.18 and fitted < 0.4 * base, (fitted, base)
