@@ -430,6 +430,10 @@ def _centroids(mesh: FaceMesh) -> np.ndarray:
     return (v[t[:, 0]] + v[t[:, 1]] + v[t[:, 2]]) / 3.0
 
 
+#: Candidate triangles of the shapes' projection of each vertex of a target shaped through a proxy.
+PROXY_CANDIDATES = 8
+
+
 def proxy_shapes(
     warp: Warp3D,
     target: FaceMesh,
@@ -441,14 +445,18 @@ def proxy_shapes(
     """The shapes of a dense target through a clustered proxy of it
     (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex of the
     target, plus what deformation transfer changes from the delta copy, solved on the proxy
-    and carried to each vertex (:func:`facerig.method.proxy.carry_to_full`). The Poisson
-    solve's cost stays that of the proxy."""
+    and carried to each vertex (:func:`facerig.method.proxy.carry_to_full`), all through the
+    reference fitted onto the proxy (:func:`shape_match`). The Poisson solve's and the fit's
+    cost stay those of the proxy."""
     t0 = time.perf_counter()
     proxy = cluster_proxy(target, n_triangles)
     pmesh = proxy.mesh
     match, back, normals = shape_match(warp, pmesh, reference)
     p_hits, p_centres = match.mesh_hits(back, pmesh.triangles, normals)
-    hits, _ = match.mesh_hits(*in_reference_frame(warp, target), target.triangles, centres=False)
+    back, normals = in_reference_frame(warp, target)
+    # every vertex of the scan: fewer candidate triangles (the reference is the coarser mesh)
+    dense = replace(match, options=replace(match.options, candidates=PROXY_CANDIDATES))
+    hits, _ = dense.mesh_hits(back, target.triangles, normals, centres=False)
     built = time.perf_counter() - t0
     shapes, timings = shapes_through_proxy(
         shapes, reference.mesh.vertices, reference.mesh.triangles, target, hits, proxy, p_hits, p_centres

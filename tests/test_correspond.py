@@ -63,3 +63,23 @@ def test_lip_and_lid_motion_stays_on_its_side(pair):
     assert wrong_part[0] > 20 and wrong_part[1] <= 2, wrong_part  # each component on its own
     base, fitted = _copy_error(reference, target, nearest, truth), _copy_error(reference, target, hits, truth)
     assert fitted < 0.18 and fitted < 0.4 * base, (fitted, base)
+
+
+def test_a_dense_target_gets_its_shapes_through_the_proxy_alike(monkeypatch):
+    """The path of scans above facerig.method.proxy.PROXY_ABOVE triangles (lowered here to take
+    it on a small head): the correspondence is fitted on the proxy, the delta copy made on every
+    vertex; the shapes agree with the direct solve's."""
+    import facerig.rig
+    from devkit.procedural import procedural_head
+    from facerig import load_reference, rig_face
+
+    human = load_reference("human")
+    target, _ = procedural_head(4, "human", subdivisions=4)
+    direct = rig_face(target, human, resolution=160, shapes="jawOpen,eyeBlinkLeft")
+    monkeypatch.setattr(facerig.rig, "PROXY_ABOVE", target.n_triangles - 1)
+    proxied = rig_face(target, human, resolution=160, shapes="jawOpen,eyeBlinkLeft")
+    assert "proxy" in proxied.shape_timings and "proxy" not in direct.shape_timings
+    a, b = direct.shapes.deltas.astype(np.float64), proxied.shapes.deltas.astype(np.float64)
+    motion = np.linalg.norm(a, axis=2).mean(axis=1)
+    assert np.all(motion > 0)
+    assert np.all(np.linalg.norm(a - b, axis=2).mean(axis=1) < 0.25 * motion)

@@ -39,7 +39,7 @@ from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
 from facerig.mesh import FaceMesh
-from facerig.method.transfer import SurfaceHits, _clean_bary
+from facerig.method.transfer import CLOSEST_POINT_BLOCK, SurfaceHits, _clean_bary
 
 
 @dataclass(frozen=True)
@@ -253,11 +253,26 @@ class SurfaceMatch:
         """Each point on the fitted reference: the closest point among the ``candidates``
         nearest triangles whose normal agrees with the point's (``project_cos``) and, when
         ``component`` (a reference component a point) is given, of that component; the closest
-        of all when none qualifies. The hits are on the reference at rest."""
+        of all when none qualifies. The hits are on the reference at rest. Done
+        :data:`facerig.method.transfer.CLOSEST_POINT_BLOCK` points at a time (bounded memory)."""
+        points = np.asarray(points, np.float64)
+        normals = np.asarray(normals, np.float64)
+        component = None if component is None else np.asarray(component)
+        parts = [
+            self._project_block(
+                points[i : i + CLOSEST_POINT_BLOCK],
+                normals[i : i + CLOSEST_POINT_BLOCK],
+                None if component is None else component[i : i + CLOSEST_POINT_BLOCK],
+            )
+            for i in range(0, max(len(points), 1), CLOSEST_POINT_BLOCK)
+        ]
+        fields = ("points", "triangles", "barycentric", "distance")
+        return SurfaceHits(*(np.concatenate([getattr(p, f) for p in parts]) for f in fields))
+
+    def _project_block(self, points: np.ndarray, normals: np.ndarray, component) -> SurfaceHits:
         ref = self.reference
         tri = ref.triangles
         k = min(self.options.candidates, len(tri))
-        points = np.asarray(points, np.float64)
         _, cand = self._centroid_tree.query(points, k=k)
         cand = cand.reshape(len(points), k)
         rep = np.repeat(points, k, axis=0)
@@ -265,7 +280,7 @@ class SurfaceMatch:
         dist = np.linalg.norm(cp - points[:, None], axis=2)
         bad = np.einsum("nkc,nc->nk", self._fitted_normals[cand], normals) < self.options.project_cos
         if component is not None:
-            bad |= self._triangle_component[cand] != np.asarray(component)[:, None]
+            bad |= self._triangle_component[cand] != component[:, None]
         rows = np.arange(len(points))
         best = np.argmin(np.where(bad, np.inf, dist), axis=1)
         none = bad[rows, best]
