@@ -196,6 +196,7 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
     out = {"names": list(names), "targets": n_targets, "triangles": triangles, "seed": seed, "refine": refine}
     out["timings"] = timings
     out["refused"] = refused
+    out["failed"] = len(refused)
     out["measured"] = n_targets - len(refused)
     out["methods"] = list(methods)
     out["regions"] = list(REGION_NAMES)
@@ -271,7 +272,7 @@ def main(argv=None) -> int:
         print(f"seed {seed} ({seed_role(seed)}), {res['measured']} of {res['targets']} targets measured")
         print_table(res)
         print()
-        doc[seed_role(seed).replace(" ", "_")] = res
+        doc.setdefault("seeds", {})[str(seed)] = {"role": seed_role(seed), **res}
     options = {"targets": a.targets, "triangles": a.triangles, "resolution": a.resolution, "refine": a.refine}
     write_result(a.out, doc, options)
     return 0

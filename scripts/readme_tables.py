@@ -278,6 +278,43 @@ def speed_table(doc: dict) -> str:
     return "\n".join(lines)
 
 
+EXPRESSION_ROWS = (
+    ("deformation", "**deformation transfer** (the default)"),
+    ("copy", "delta copy"),
+    ("bbox-nearest", "bounding-box-aligned nearest-vertex copy"),
+    ("true-correspondence copy", "delta copy through the true correspondence (the floor)"),
+)
+
+
+def expressions_table(doc: dict) -> str:
+    tune, held = _seeds(doc)
+    t, h = doc["seeds"][tune], doc["seeds"][held]
+    opts = doc["run"]["options"]
+    lines = [
+        f"`python benchmarks/expressions.py` on {provenance(doc)}: the ICT neutral with its "
+        f"{len(t['names'])} expressions as the reference, {opts['targets']} other identities a seed re-meshed to "
+        f"{opts['triangles']:,} triangles, scaled and moved (measured: {t['measured']} on seed {tune}, "
+        f"{h['measured']} on the held-out seed {held}; the others' registration was refused). Mean relative "
+        "vertex error (p95), then each region's share of the deformation transfer's mean.",
+        "",
+        f"| method | seed {tune} | held out ({held}) |",
+        "|---|---|---|",
+    ]
+    for key, label in EXPRESSION_ROWS:
+        cells = " | ".join(f"{100 * d[key]['mean']:.1f} % ({100 * d[key]['p95']:.0f} %)" for d in (t, h))
+        lines.append(f"| {label} | {cells} |")
+    for region in t["regions"]:
+        cells = " | ".join(
+            f"{100 * d['deformation']['regions'][region]:.1f} points; correspondence off by "
+            f"{100 * d['correspondence']['regions'][region]:.2f} % of the diagonal"
+            for d in (t, h)
+        )
+        lines.append(f"| {region} | {cells} |")
+    cells = " | ".join(f"{100 * d['correspondence']['mean']:.2f} % of the diagonal" for d in (t, h))
+    lines.append(f"| correspondence error, mean | {cells} |")
+    return "\n".join(lines)
+
+
 #: The result file of a table when it is not the table's name.
 SOURCES = {"accuracy_fp": "accuracy"}
 TABLES = {
@@ -286,6 +323,7 @@ TABLES = {
     "selection": selection_table,
     "authoring": authoring_table,
     "speed": speed_table,
+    "expressions": expressions_table,
 }
 
 
