@@ -156,6 +156,14 @@ def _arc(points: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(step)[:-1]]) / max(float(step.sum()), 1e-30)
 
 
+#: A reference loop and a target loop pair only when their perimeters' ratio is in this range.
+LOOP_RATIO = (0.5, 2.0)
+
+
+def _perimeter(points: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(points, axis=0, append=points[:1]), axis=1).sum())
+
+
 def _vector_area(centred: np.ndarray) -> np.ndarray:
     return np.cross(centred, np.roll(centred, -1, axis=0)).sum(axis=0)
 
@@ -164,19 +172,22 @@ def loop_goals(
     ref_vertices: np.ndarray, ref_loops: list, tgt_vertices: np.ndarray, tgt_loops: list, reach: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """Contour landmarks: each reference inner loop paired with the nearest target inner loop
-    (centroids within ``reach``), both started at their extreme point along the reference
-    loop's main axis and run the same way round, and each reference loop vertex given the
-    target loop's point at the same arc-length fraction. Returns the vertices and their goals."""
+    (centroids within ``reach``, perimeters within :data:`LOOP_RATIO` of each other), both
+    started at their extreme point along the reference loop's main axis and run the same way
+    round, and each reference loop vertex given the target loop's point at the same arc-length
+    fraction. Returns the vertices and their goals."""
     which, goals = [], []
     if not tgt_loops:
         return np.zeros(0, np.int64), np.zeros((0, 3))
     centres = np.array([tgt_vertices[t].mean(axis=0) for t in tgt_loops])
+    perimeters = np.array([_perimeter(tgt_vertices[t]) for t in tgt_loops])
     for loop in ref_loops:
         p = ref_vertices[loop]
         dist = np.linalg.norm(centres - p.mean(axis=0), axis=1)
         k = int(np.argmin(dist))
-        if dist[k] > reach:
-            continue
+        ratio = perimeters[k] / max(_perimeter(p), 1e-30)
+        if dist[k] > reach or not LOOP_RATIO[0] <= ratio <= LOOP_RATIO[1]:
+            continue  # no loop there, or one of another size (a hole in a scan, not the slit)
         q = tgt_vertices[tgt_loops[k]]
         centred, qc = p - p.mean(axis=0), q - q.mean(axis=0)
         axis = np.linalg.svd(centred, full_matrices=False)[2][0]
