@@ -164,7 +164,7 @@ def run_seed(seed: int, n_ict: int, n_syn: int, resolution: int, model, ict_ref,
     groups = {k: summarize([r for r in rows if kind_of(r) == k]) for k in dict.fromkeys(map(kind_of, rows))}
     groups["synthetic"] = summarize([r for r in rows if kind_of(r) != "ict"])
     groups["all"] = summarize(rows)
-    return {"role": seed_role(seed), "rows": rows, "summary": groups}
+    return {"role": seed_role(seed), "failed": groups["all"].get("failed", len(rows)), "rows": rows, "summary": groups}
 
 
 def main(argv=None) -> int:
