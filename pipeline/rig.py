@@ -251,7 +251,7 @@ def target_depth(
     mesh_c = canonical_mesh(target, orient, parts)
     if options.framing == "bbox":
         return render_depth(mesh_c, bbox_framing(mesh_c, options.resolution), orient), ()
-    candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates)
+    candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates, uncapped=True)
     if len(candidates) > 1:
         residuals, agreements = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
         best = choose_hypothesis(agreements, residuals)

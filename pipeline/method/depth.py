@@ -34,6 +34,9 @@ WINDOW_CENTER_ABOVE_NOSE = 0.12
 FRONT_FACING_DEG = 60.0
 #: The face front reaches at most this far behind the nose tip, in units of its width W.
 FACE_DEPTH_CAP = 0.5
+#: With ``uncapped=True``, a nose candidate also gets the window of the uncapped W when the cap
+#: narrowed W by more than this share (a scale hypothesis for the registration to judge).
+UNCAPPED_MIN_GAIN = 0.1
 
 
 @dataclass(frozen=True)
@@ -299,8 +302,12 @@ def _band_width(region: np.ndarray, r0: int, px: float) -> float | None:
     return None if len(cols) == 0 else (cols.max() - cols.min() + 1) * px
 
 
-def _framing_at(p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, method: str = "face") -> Framing | None:
-    """The face window around the nose tip at probe pixel (r0, c0), or None."""
+def _face_widths(p: _Probe, r0: int, c0: int) -> tuple[float, float] | None:
+    """W at probe pixel (r0, c0) as read with and without the depth cap (None: no face front).
+
+    Both are floored at half the silhouette's width; they differ only where the cap narrowed
+    the front, which is either hair beside the cheeks or a face whose cheeks lie steeply
+    behind a long nose."""
     probe = p.image
     px = probe.framing.pixel_size
     lab = p.front[r0, c0]
@@ -314,16 +321,29 @@ def _framing_at(p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, 
     depth_world = p.smooth * (2.0 * probe.framing.half_size)
     relief = depth_world - depth_world[r0, c0]
     capped = _band_width(region & (relief < FACE_DEPTH_CAP * width), r0, px)
-    if capped is not None:
-        width = min(width, capped)
+    capped = width if capped is None else min(width, capped)
     # a protruding snout or jaw can leave only a narrow front at the tip's height: the face is
     # never narrower than half the head's silhouette there
     sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
-    width = max(width, 0.5 * (sil.max() - sil.min() + 1) * px)
-    if width <= 2 * px:
-        return None
-    nose_xy = probe.framing.uv_to_xy(probe.framing.pixel_to_uv(np.array([r0, c0], dtype=float)))
-    return _window(mesh_c, nose_xy, width, resolution, method)
+    floor = 0.5 * (sil.max() - sil.min() + 1) * px
+    return max(capped, floor), max(width, floor)
+
+
+def _framings_at(
+    p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, uncapped: bool = False
+) -> list[Framing]:
+    """The face windows around the nose tip at probe pixel (r0, c0): the capped W's, and with
+    ``uncapped`` also the uncapped W's when the cap narrowed it by more than
+    :data:`UNCAPPED_MIN_GAIN`."""
+    widths = _face_widths(p, r0, c0)
+    px = p.image.framing.pixel_size
+    if widths is None or widths[0] <= 2 * px:
+        return []
+    nose_xy = p.image.framing.uv_to_xy(p.image.framing.pixel_to_uv(np.array([r0, c0], dtype=float)))
+    out = [_window(mesh_c, nose_xy, widths[0], resolution, "face")]
+    if uncapped and widths[1] > (1.0 + UNCAPPED_MIN_GAIN) * widths[0]:
+        out.append(_window(mesh_c, nose_xy, widths[1], resolution, "face"))
+    return out
 
 
 def _window(mesh_c: FaceMesh, nose_xy, width: float, resolution: int, method: str) -> Framing:
@@ -340,7 +360,12 @@ def with_resolution(framing: Framing, resolution: int) -> Framing:
 
 
 def frame_candidates(
-    mesh_c: FaceMesh, orient: Orientation, resolution: int = 512, max_candidates: int = 3, probe_resolution: int = 192
+    mesh_c: FaceMesh,
+    orient: Orientation,
+    resolution: int = 512,
+    max_candidates: int = 3,
+    probe_resolution: int = 192,
+    uncapped: bool = False,
 ) -> list[Framing]:
     """Face windows for the most likely nose tips, most protruding first.
 
@@ -358,6 +383,11 @@ def frame_candidates(
        silhouette's width;
     4. the window is a square of half size ``WINDOW_HALF_SIZE * W``, centred on the candidate
        horizontally and ``WINDOW_CENTER_ABOVE_NOSE * W`` above it.
+
+    ``max_candidates`` nose tips are kept. With ``uncapped``, a tip whose W the depth cap of
+    step 3 narrowed by more than :data:`UNCAPPED_MIN_GAIN` also gets the window of the uncapped
+    W, right after its capped one: the cap cannot tell hair beside the cheeks from cheeks that
+    lie steeply behind a long nose, and the registration can.
 
     Returns at least one framing: the bounding box (``method="bbox"``) when no face front can
     be found.
@@ -379,12 +409,12 @@ def frame_candidates(
     if len(peaks):
         depth_at = p.smooth[peaks[:, 0], peaks[:, 1]]
         peaks = peaks[np.lexsort((peaks[:, 1], peaks[:, 0], depth_at))]
-    out = []
+    out, noses = [], 0
     for r0, c0 in peaks:
-        fr = _framing_at(p, mesh_c, int(r0), int(c0), resolution)
-        if fr is not None:
-            out.append(fr)
-        if len(out) == max_candidates:
+        found = _framings_at(p, mesh_c, int(r0), int(c0), resolution, uncapped)
+        out.extend(found)
+        noses += bool(found)
+        if noses == max_candidates:
             break
     return out or [bbox_framing(mesh_c, resolution)]
 
