@@ -31,12 +31,16 @@ Usage::
     python benchmarks/accuracy.py --set fp_transfer=rbf2d --set rbf_smoothing=0.01   # rig_face options
     python benchmarks/accuracy.py --variant registration --reference human   # no refinement
     python benchmarks/accuracy.py --variant paper --reference human          # the paper's variant
+    python benchmarks/accuracy.py --variant meshmonk --reference human --targets 8 --no-extras
 
 ``--variant`` picks the method: ``refined`` (the defaults), ``registration`` (the defaults
 without the dense refinement, ``refine=False``) or ``paper`` (the paper's variant: bounding-box
 framing, feature points through the 2D RBF, no refinement); each writes its own JSON
 (``accuracy.json``, ``accuracy-registration.json``, ``accuracy-paper.json``), and the README's
-tables show the three side by side. A re-meshing invariance line rigs a few targets re-meshed
+tables show the three side by side. ``meshmonk`` is not facerig: MeshMonk's own pipeline
+(``meshmonk`` on PyPI: rigid pre-alignment, then pyramid non-rigid ICP of the reference onto the
+target) on the same pairs, for comparison (``accuracy-meshmonk.json``; it needs ``meshmonk``
+installed, which facerig itself never imports). A re-meshing invariance line rigs a few targets re-meshed
 three ways each and reports how far each FP moves between them.
 
 Needs the ICT Face Model (``../shared/data/ict-facekit`` beside the checkout, or
@@ -79,6 +83,12 @@ VARIANTS = {
     "registration": {"refine": False},
     "paper": {"framing": "bbox", "fp_transfer": "rbf2d", "refine": False},
 }
+#: ``--variant meshmonk``: not facerig; MeshMonk's pyramid non-rigid ICP of the reference onto
+#: the target after its own rigid pre-alignment (:func:`meshmonk_rig`), for comparison.
+EXTERNAL_VARIANTS = ("meshmonk",)
+#: MeshMonk's defaults are set for faces in millimetres: the pair is registered with the
+#: reference's diagonal scaled to this many units.
+MESHMONK_DIAGONAL = 250.0
 #: Re-meshing invariance: this many targets of each seed, each re-meshed to these triangle counts.
 INVARIANCE_TARGETS = 4
 INVARIANCE_TRIANGLES = (4000, 12000, 30000)
@@ -154,6 +164,65 @@ def make_target(
     return Target(index, group, crop, expression, n_tri, scale, offset * scale, mesh, truth)
 
 
+@dataclass(frozen=True)
+class ExternalRig:
+    """What :func:`run_one` reads of a rig, from a method other than facerig's."""
+
+    feature_points: dict
+    landmarks: tuple = ()
+    timings: dict | None = None
+    warnings: tuple = ()
+
+
+def _meshmonk_features(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    import trimesh
+
+    normals = trimesh.Trimesh(vertices, triangles, process=False).vertex_normals
+    return np.hstack([vertices, normals]).astype(np.float32)
+
+
+def meshmonk_rig(target: FaceMesh, reference, resolution: int | None = None) -> ExternalRig:
+    """The reference's feature points carried onto ``target`` by MeshMonk (``meshmonk`` on PyPI).
+
+    MeshMonk's own pipeline: a rigid pre-alignment (the bounding-box centres and diagonals
+    matched, then its rigid ICP with scaling), then its pyramid non-rigid registration of the
+    reference (floating) onto the target, all with its default parameters, in a frame where the
+    reference's diagonal is :data:`MESHMONK_DIAGONAL`. Each feature point rides on its closest
+    point of the reference surface and is snapped to the target. ``resolution`` is ignored.
+    """
+    import meshmonk
+
+    from facerig.method.transfer import closest_points, snap_to_surface
+
+    t0 = time.perf_counter()
+    ref = reference.mesh
+    s = MESHMONK_DIAGONAL / ref.diagonal
+    r_center, t_center = ref.bounds.mean(axis=0), target.bounds.mean(axis=0)
+    k = target.diagonal / ref.diagonal  # target units per reference unit
+    floating = (ref.vertices - r_center) * s
+    tgt = (target.vertices - t_center) / k * s
+    ft = _meshmonk_features(tgt, target.triangles)
+    ff = _meshmonk_features(floating, ref.triangles)
+    faces_f, faces_t = ref.triangles.astype(np.int32), target.triangles.astype(np.int32)
+    rigid = meshmonk.rigid_register(
+        floating_features=ff, target_features=ft, floating_faces=faces_f, target_faces=faces_t, use_scaling=True
+    )
+    t1 = time.perf_counter()
+    ff = _meshmonk_features(np.asarray(rigid.aligned_vertices, dtype=np.float64), ref.triangles)
+    result = meshmonk.pyramid_register(
+        floating_features=ff, target_features=ft, floating_faces=faces_f, target_faces=faces_t
+    )
+    t2 = time.perf_counter()
+    moved = np.asarray(result.aligned_vertices, dtype=np.float64) / s * k + t_center
+    names = list(reference.feature_points)
+    hits = closest_points(ref, np.array([reference.feature_points[n] for n in names]))
+    corners = ref.triangles[hits.triangles]
+    carried = np.einsum("ij,ijk->ik", hits.barycentric, moved[corners])
+    snapped = snap_to_surface(target, carried)
+    timings = {"rigid": t1 - t0, "nonrigid": t2 - t1, "project": time.perf_counter() - t2}
+    return ExternalRig(dict(zip(names, snapped)), timings=timings)
+
+
 def fp_errors(found: dict, truth: dict, diagonal: float, scale: float) -> dict:
     """The paper's metric and per-FP errors of one rigged target."""
     d = np.array([np.linalg.norm(np.asarray(found[n], float) - truth[n]) for n in FP_NAMES])
@@ -196,7 +265,7 @@ def run_one(rig, target: Target, reference, resolution: int) -> dict:
     row["seconds"] = time.perf_counter() - t0
     row.update(fp_errors(result.feature_points, target.truth, target.mesh.diagonal, target.scale))
     row["landmarks"] = len(result.landmarks)
-    row["timings"] = {k: float(v) for k, v in result.timings.items()}
+    row["timings"] = {k: float(v) for k, v in (result.timings or {}).items()}
     row["warnings"] = list(result.warnings)
     return row
 
@@ -363,6 +432,8 @@ def weight_error(rig, model: dict, reference, seed: int, resolution: int, n: int
             result = rig(mesh, reference, resolution=resolution)
         except Exception:
             continue
+        if not hasattr(result, "weights"):
+            return {"error": "the method gives no skin weights"}
         errors.append(0.5 * np.abs(result.weights.toarray() - truth).sum(axis=1))
     if not errors:
         return {"targets": n, "failed": n}
@@ -508,9 +579,11 @@ def run(
     ict_path=None,
     extra_references: dict | None = None,
     log=_progress,
+    extras: bool = True,
 ) -> dict:
     """Build the targets of one seed, rig each from every reference and summarise (returns the
-    seed's part of the JSON)."""
+    seed's part of the JSON). ``extras=False`` leaves out the self-transfer, re-meshing
+    invariance and skin-weight lines (``--no-extras``)."""
     ict_path = ict_path or ict_model_path(__file__)
     model = ict_model(ict_path)
     references = {crop: ict_reference(model, crop) for crop in REFERENCE_CROPS}
@@ -538,12 +611,15 @@ def run(
         c: summarize([x for x in rows if targets[x["target"]].crop == c], targets)
         for c in sorted({t.crop for t in targets.values()})
     }
-    log(f"seed {seed}: self-transfer")
-    self_rows = self_transfer(rig, references, seed, resolution)
-    log(f"seed {seed}: re-meshing invariance")
-    invariance = remesh_invariance(rig, model, references["face"], seed, resolution)
-    log(f"seed {seed}: weight error")
-    weights = weight_error(rig, model, references["face"], seed, resolution)
+    if extras:
+        log(f"seed {seed}: self-transfer")
+        self_rows = self_transfer(rig, references, seed, resolution)
+        log(f"seed {seed}: re-meshing invariance")
+        invariance = remesh_invariance(rig, model, references["face"], seed, resolution)
+        log(f"seed {seed}: weight error")
+        weights = weight_error(rig, model, references["face"], seed, resolution)
+    else:
+        self_rows, invariance, weights = [], {"targets": 0, "failed": 0}, {"error": "not measured"}
     print(f"\n== seed {seed} ({seed_role(seed)}) ==")
     print_targets(rows, targets)
     print_combinations(combos)
@@ -619,12 +695,17 @@ def main(argv=None) -> int:
     )
     parser.add_argument(
         "--variant",
-        choices=tuple(VARIANTS),
+        choices=(*VARIANTS, *EXTERNAL_VARIANTS),
         default="refined",
-        help="the method: refined (the defaults), registration (no dense refinement) or paper (the paper's "
-        "variant); each writes its own JSON",
+        help="the method: refined (the defaults), registration (no dense refinement), paper (the paper's "
+        "variant) or meshmonk (MeshMonk's registration, for comparison); each writes its own JSON",
     )
     parser.add_argument("--speed-only", action="store_true", help="only the 25k-triangle speed line")
+    parser.add_argument(
+        "--no-extras",
+        action="store_true",
+        help="only the targets: no self-transfer, re-meshing invariance or skin-weight lines (a slow method)",
+    )
     parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
     args = parser.parse_args(argv)
     n = min(args.targets, 8) if args.quick else args.targets
@@ -633,7 +714,7 @@ def main(argv=None) -> int:
     if args.json is None:
         suffix = "" if args.variant == "refined" else f"-{args.variant}"
         args.json = Path(__file__).resolve().parent / "results" / f"accuracy{suffix}.json"
-    options = dict(VARIANTS[args.variant])
+    options = dict(VARIANTS.get(args.variant, {}))
     for item in args.options:
         key, sep, value = item.partition("=")
         if not sep or not key:
@@ -642,7 +723,14 @@ def main(argv=None) -> int:
             options[key] = json.loads(value)
         except json.JSONDecodeError:
             options[key] = value
-    if options:
+    if args.variant == "meshmonk":
+        try:
+            import meshmonk  # noqa: F401
+        except ImportError as exc:
+            print(f"error: --variant meshmonk needs the meshmonk package ({exc})", file=sys.stderr)
+            return 2
+        rig_face = meshmonk_rig
+    elif options:
         base_rig = rig_face
 
         def rig_face(target, reference, **kwargs):
@@ -656,6 +744,7 @@ def main(argv=None) -> int:
         "quick": args.quick,
         "references": ["ICT face", "ICT whole head", *args.references],
         "variant": args.variant,
+        "extras": not args.no_extras,
         "rig_options": options,
         "ict_model": Path(ict_path).name,
     }
@@ -677,7 +766,13 @@ def main(argv=None) -> int:
             extra[ref.name] = ref
         seeds = {
             str(seed): run(
-                rig_face, n_targets=n, seed=seed, resolution=args.resolution, ict_path=ict_path, extra_references=extra
+                rig_face,
+                n_targets=n,
+                seed=seed,
+                resolution=args.resolution,
+                ict_path=ict_path,
+                extra_references=extra,
+                extras=not args.no_extras,
             )
             for seed in args.seeds
         }
