@@ -78,3 +78,44 @@ def test_ogre_head_is_rigged_on_its_face_not_around_its_lips(reference):
     assert abs(fp["nose_tip"][1] - 28.2) < 0.4
     assert min(fp[n][1] for n in ("eye_inner_r", "eye_inner_l", "eye_outer_r", "eye_outer_l")) > 28.6
     assert max(fp[n][1] for n in ("mouth_corner_r", "mouth_corner_l", "lip_upper")) < 28.0
+
+
+def _deep_head():
+    """A procedural head and the same head 1.5 times deeper: the same face width, but cheeks
+    that lie steeply behind a long nose, which the framing's depth cap takes for hair."""
+    from devkit.procedural import procedural_head
+
+    mesh, _ = procedural_head(3, "human", subdivisions=4)
+    c = mesh.vertices.mean(axis=0)
+    return mesh, mesh.with_vertices((mesh.vertices - c) * [1.0, 1.0, 1.5] + c)
+
+
+def test_a_face_whose_width_the_depth_cap_narrowed_also_gets_the_uncapped_window():
+    from facerig.method.depth import canonical_mesh, frame_candidates
+    from facerig.method.orient import orientation
+
+    o = orientation("+z", "+y", "Y")
+    flat, deep = (canonical_mesh(m, o) for m in _deep_head())
+    # the cap does not bite on the head as made: one window with or without uncapped
+    (normal,) = frame_candidates(flat, o, 128, 1, uncapped=True)
+    capped = frame_candidates(deep, o, 128, 1)
+    both = frame_candidates(deep, o, 128, 1, uncapped=True)
+    assert len(capped) == 1 and len(both) == 2
+    assert both[0].half_size == capped[0].half_size
+    assert both[0].nose_uv is not None and both[1].center[0] == both[0].center[0]
+    # the uncapped window is the wider one, nearer the head's true width
+    assert capped[0].half_size < both[1].half_size < normal.half_size
+    assert normal.half_size - both[1].half_size < 0.75 * (normal.half_size - capped[0].half_size)
+
+
+def test_the_registration_chooses_the_uncapped_window_of_a_deep_face():
+    from facerig.options import RigOptions
+    from facerig.rig import target_depth
+
+    ref = procedural_reference(3, "human", subdivisions=4)
+    _, deep = _deep_head()
+    image, hyp = target_depth(deep, ref, RigOptions(resolution=128), get_registry().descriptors())
+    assert len(hyp) >= 2
+    chosen = [h for h in hyp if h.chosen]
+    assert chosen[0].half_size == max(h.half_size for h in hyp[:2])
+    assert image.framing.half_size == pytest.approx(chosen[0].half_size)
