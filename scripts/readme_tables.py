@@ -60,6 +60,7 @@ ACCURACY_VARIANTS = {
     "paper": ("accuracy-paper", "paper"),
     "registration": ("accuracy-registration", "registration"),
     "refined": ("accuracy", "refined (default)"),
+    "meshmonk": ("accuracy-meshmonk", "MeshMonk"),
 }
 
 
@@ -75,6 +76,13 @@ def accuracy_variants(doc: dict) -> dict:
     return out
 
 
+def _variant_label(variant: str, doc: dict, n: int) -> str:
+    """The variant's name, with its target count when it ran on fewer targets than the table."""
+    label = ACCURACY_VARIANTS[variant][1]
+    m = doc["run"]["options"]["targets"]
+    return label if m == n else f"{label} ({m} targets)"
+
+
 def accuracy_table(doc: dict) -> str:
     tune, held = _seeds(doc)
     n = doc["run"]["options"]["targets"]
@@ -83,13 +91,13 @@ def accuracy_table(doc: dict) -> str:
     lines = [
         f"Measured at {res}^2 on {n} targets of the seed the method was tuned on ({tune}) and {n} of a seed no "
         f"tuning has looked at ({held}), for each variant of the method (`--variant`): "
-        + "; ".join(f"{ACCURACY_VARIANTS[k][1]} on {provenance(d)}" for k, d in variants.items())
+        + "; ".join(f"{_variant_label(k, d, n)} on {provenance(d)}" for k, d in variants.items())
         + f". Failed runs count as {doc['failed_runs_count_as']}.",
         "",
         f"| reference / target | method | mean, seed {tune} | worst, seed {tune} | mean, seed {held} "
         f"| median, seed {held} | worst, seed {held} | failed | mean error, % of diagonal | worst FP, % of diagonal "
-        "| mean error, cm |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| mean error, cm | seconds per rig |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for key, label in COMBINATIONS.items():
         for variant, d in variants.items():
@@ -97,17 +105,18 @@ def accuracy_table(doc: dict) -> str:
             if a is None or b is None:
                 continue
             lines.append(
-                f"| {label} | {ACCURACY_VARIANTS[variant][1]} | {_f(a['metric_mean'], '.3f')} "
+                f"| {label} | {_variant_label(variant, d, n)} | {_f(a['metric_mean'], '.3f')} "
                 f"| {_f(a['metric_max'], '.2f')} | {_f(b['metric_mean'], '.3f')} | {_f(b['metric_median'], '.3f')} "
                 f"| {_f(b['metric_max'], '.2f')} | {a['failed'] + b['failed']} "
                 f"| {_f(a['mean_pct'], '.2f')} / {_f(b['mean_pct'], '.2f')} "
                 f"| {_f(a['worst_pct'], '.2f')} / {_f(b['worst_pct'], '.2f')} "
-                f"| {_f(a['mean_cm'], '.2f')} / {_f(b['mean_cm'], '.2f')} |"
+                f"| {_f(a['mean_cm'], '.2f')} / {_f(b['mean_cm'], '.2f')} "
+                f"| {_f(a.get('seconds_mean'), '.1f')} / {_f(b.get('seconds_mean'), '.1f')} |"
             )
     lines.append("")
     lines.append(
-        f"(metric: the sum of the 20 feature-point errors over the target's bounding-box diagonal; errors: seed "
-        f"{tune} / seed {held}.)"
+        f"(metric: the sum of the 20 feature-point errors over the target's bounding-box diagonal; errors and "
+        f"seconds: seed {tune} / seed {held}; seconds are wall-clock on the loaded machine named above.)"
     )
     extra = [_invariance_line(k, d, tune, held) for k, d in variants.items()]
     extra = [x for x in extra if x]
