@@ -580,17 +580,20 @@ def run(
     extra_references: dict | None = None,
     log=_progress,
     extras: bool = True,
+    only=None,
 ) -> dict:
     """Build the targets of one seed, rig each from every reference and summarise (returns the
     seed's part of the JSON). ``extras=False`` leaves out the self-transfer, re-meshing
-    invariance and skin-weight lines (``--no-extras``)."""
+    invariance and skin-weight lines (``--no-extras``); ``only``: these target indices of the
+    seed's set instead of the first ``n_targets`` (``--only``: the same pairs, to re-measure a
+    few)."""
     ict_path = ict_path or ict_model_path(__file__)
     model = ict_model(ict_path)
     references = {crop: ict_reference(model, crop) for crop in REFERENCE_CROPS}
     references.update(extra_references or {})
     t0 = time.perf_counter()
     targets = {}
-    for i in range(n_targets):
+    for i in only if only is not None else range(n_targets):
         targets[i] = make_target(model, seed, i)
     log(f"seed {seed}: built {n_targets} targets in {time.perf_counter() - t0:.1f} s")
     rows = []
@@ -702,6 +705,13 @@ def main(argv=None) -> int:
     )
     parser.add_argument("--speed-only", action="store_true", help="only the 25k-triangle speed line")
     parser.add_argument(
+        "--only",
+        type=parse_seeds,
+        default=None,
+        metavar="I,J,...",
+        help="rig only these targets of each seed's set (the same targets as in a full run)",
+    )
+    parser.add_argument(
         "--no-extras",
         action="store_true",
         help="only the targets: no self-transfer, re-meshing invariance or skin-weight lines (a slow method)",
@@ -745,6 +755,7 @@ def main(argv=None) -> int:
         "references": ["ICT face", "ICT whole head", *args.references],
         "variant": args.variant,
         "extras": not args.no_extras,
+        "only": args.only,
         "rig_options": options,
         "ict_model": Path(ict_path).name,
     }
@@ -773,6 +784,7 @@ def main(argv=None) -> int:
                 ict_path=ict_path,
                 extra_references=extra,
                 extras=not args.no_extras,
+                only=args.only,
             )
             for seed in args.seeds
         }
