@@ -155,12 +155,13 @@ def accuracy_fp_table(doc: dict) -> str:
     from facerig.conventions import FP_NAMES
 
     tune, held = _seeds(doc)
+    n = doc["run"]["options"]["targets"]
     variants = accuracy_variants(doc)
-    cols = [(c, v) for c in FP_COMBINATIONS for v in variants if c in doc["seeds"][tune]["combinations"]]
+    cols = [(c, v) for c in FP_COMBINATIONS for v in variants if c in variants[v]["seeds"][tune]["combinations"]]
     lines = [
         f"Mean error of each feature point, % of the diagonal, seed {tune} / seed {held} (same runs as above).",
         "",
-        "| FP | " + " | ".join(f"{COMBINATIONS[c]}, {ACCURACY_VARIANTS[v][1]}" for c, v in cols) + " |",
+        "| FP | " + " | ".join(f"{COMBINATIONS[c]}, {_variant_label(v, variants[v], n)}" for c, v in cols) + " |",
         "|---|" + "---|" * len(cols),
     ]
     for fp in FP_NAMES:
