@@ -35,7 +35,8 @@ FRONT_FACING_DEG = 60.0
 #: The face front reaches at most this far behind the nose tip, in units of its width W.
 FACE_DEPTH_CAP = 0.5
 #: With ``uncapped=True``, a nose candidate also gets the window of the uncapped W when the cap
-#: narrowed W by more than this share (a scale hypothesis for the registration to judge).
+#: narrowed W: the uncapped W is wider than the capped one by more than this share (a scale
+#: hypothesis for the registration to judge).
 UNCAPPED_MIN_GAIN = 0.1
 
 
@@ -385,9 +386,9 @@ def frame_candidates(
        horizontally and ``WINDOW_CENTER_ABOVE_NOSE * W`` above it.
 
     ``max_candidates`` nose tips are kept. With ``uncapped``, a tip whose W the depth cap of
-    step 3 narrowed by more than :data:`UNCAPPED_MIN_GAIN` also gets the window of the uncapped
-    W, right after its capped one: the cap cannot tell hair beside the cheeks from cheeks that
-    lie steeply behind a long nose, and the registration can.
+    step 3 narrowed (the uncapped W wider by more than :data:`UNCAPPED_MIN_GAIN`) also gets the
+    window of the uncapped W, right after its capped one: the cap cannot tell hair beside the
+    cheeks from cheeks that lie steeply behind a long nose, and the registration can.
 
     Returns at least one framing: the bounding box (``method="bbox"``) when no face front can
     be found.
