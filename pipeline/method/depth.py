@@ -334,7 +334,7 @@ def _framings_at(
     p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, uncapped: bool = False
 ) -> list[Framing]:
     """The face windows around the nose tip at probe pixel (r0, c0): the capped W's, and with
-    ``uncapped`` also the uncapped W's when the cap narrowed it by more than
+    ``uncapped`` also the uncapped W's when that is wider by more than
     :data:`UNCAPPED_MIN_GAIN`."""
     widths = _face_widths(p, r0, c0)
     px = p.image.framing.pixel_size
