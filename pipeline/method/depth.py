@@ -37,7 +37,7 @@ FACE_DEPTH_CAP = 0.5
 #: With ``uncapped=True``, a nose candidate also gets the window of the uncapped W when the cap
 #: narrowed W: the uncapped W is wider than the capped one by more than this share (a scale
 #: hypothesis for the registration to judge).
-UNCAPPED_MIN_GAIN = 0.1
+UNCAPPED_MIN_GAIN = 0.15
 
 
 @dataclass(frozen=True)
