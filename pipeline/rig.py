@@ -137,17 +137,35 @@ POSE_FRAMINGS = 2
 RESIDUAL_UNIT = 0.01
 
 
-def pose_score(agreement: float, residual: float) -> float:
+def pose_score(agreement: float, residual: float, concave_area: float | None = None) -> float:
     """:func:`hypothesis_scores` on an absolute scale, so that hypotheses scored apart (the
-    frames of the pose search) compare: differences are the same."""
-    return float(agreement - RESIDUAL_WEIGHT * np.log(max(residual, 1e-12) / RESIDUAL_UNIT))
+    frames of the pose search) compare: differences are the same. A view that curves inwards
+    on little of its window (``concave_area``: the back, the top or the underside of a head)
+    loses up to :data:`NO_FACE_PENALTY`: all of it below the face check's minimum, none above
+    :data:`FACE_CONCAVE_AREA`, in proportion between."""
+    value = float(agreement - RESIDUAL_WEIGHT * np.log(max(residual, 1e-12) / RESIDUAL_UNIT))
+    if concave_area is not None:
+        low = FACE_THRESHOLDS["min_concave_area"]
+        value -= NO_FACE_PENALTY * float(np.clip((FACE_CONCAVE_AREA - concave_area) / (FACE_CONCAVE_AREA - low), 0, 1))
+    return value
 
 
-def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict):
+#: What a frame of the pose search that shows no face (see :func:`pose_score`) loses: twenty
+#: agreeing feature points. Against the built-in human (18 of its 20 feature points convex at
+#: the shape radius) a bare skull agrees nine times in ten, more than many a face.
+NO_FACE_PENALTY = 1.0
+#: A view curving inwards on this much of its window shows a face (eye sockets, nostrils, the
+#: mouth line): the faces measured curve inwards on 11 to 22 % at 160 px, the underside of a
+#: small procedural head on 2 %.
+FACE_CONCAVE_AREA = 0.03
+
+
+def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, declared=None):
     """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
     :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
     fp_uv = reference_feature_uv(reference, src)
+    sign_s = np.sign(src.sample(laplacian_gaussian(src.depth, src.mask, src.face_scale_px, SHAPE_RADIUS), fp_uv))
     quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
 
     def score(rotations):
@@ -169,8 +187,15 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
                 except InputError:
                     continue
                 res = registration_residual(src, low, pairs)
-                agree = feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)
-                value = pose_score(agree, res) if np.isfinite(res) else -np.inf
+                shape_t = laplacian_gaussian(low.depth, low.mask, low.face_scale_px, SHAPE_RADIUS)
+                moved = warp_2d(pairs.source_2d, pairs.target_2d, quick.smoothing)(fp_uv)
+                agree = float(np.mean(np.sign(low.sample(shape_t, moved)) == sign_s))
+                concave = float(np.mean(shape_t[low.mask] > CONCAVE_LEVEL)) if low.mask.any() else 0.0
+                # the file's own frame is left to the face check: a non-face (a teapot) seen
+                # as the file has it stays "no face found" rather than the search finding
+                # some view of it that creases like a face
+                own = declared is not None and np.allclose(r, declared)
+                value = pose_score(agree, res, None if own else concave) if np.isfinite(res) else -np.inf
                 if value > best[0]:
                     best = (value, pairs)
             out.append(best)
@@ -192,13 +217,14 @@ def target_pose(
         reference_depth(reference, REFINE_RESOLUTION, "face"),
     )
     ref_orient = orientation(reference.facing, reference.up)
-    score = _pose_scorer(mesh, reference, options, descriptors)
+
     given = None
     if not options.auto_pose:
         given = orientation(*options.given_axes, target.up_axis).rotation
     if mesh is not target:
         planes = None
     default = orientation(None, None, target.up_axis).rotation
+    score = _pose_scorer(mesh, reference, options, descriptors, default)
     pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default, up=up)
     return pose
 
