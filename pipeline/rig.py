@@ -23,6 +23,7 @@ can be used alone.
 
 from __future__ import annotations
 
+import logging
 import time
 import weakref
 from contextlib import contextmanager
@@ -30,7 +31,7 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence
+from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence, twin
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.depth import (
@@ -40,6 +41,7 @@ from facerig.method.depth import (
     frame_candidates,
     frontal_depth,
     render_depth,
+    rescaled,
     rotated_view,
     with_resolution,
 )
@@ -76,6 +78,8 @@ from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
 from facerig.skinning.weights import sparse_top_k
 
 _REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
+
+log = logging.getLogger(__name__)
 
 
 def reference_depth(reference: Reference, resolution: int, framing: str) -> DepthImage:
@@ -225,6 +229,45 @@ def pose_reasons(pose: Pose) -> tuple[str, ...]:
     return (f"the face seems to look along {alt.facing} with {alt.up} up, not {pose.facing} with {pose.up} up",)
 
 
+#: Windows tried around the chosen nose tip, as ``(scale, stretch, lower)`` of
+#: :func:`facerig.method.depth.rescaled`, when the chosen window's width was set by the head's
+#: silhouette (:func:`_proportions_unsure`): a creature's ears or snout make the measured face
+#: width a poor guide.
+WINDOW_VARIANTS = ((0.75, 1.0, 1.0), (1.25, 1.0, 1.0))
+#: A variant window is taken only when this many more of the feature points agree (a fraction:
+#: 0.2 is 4 of 20) than in the measured window, and it scores better too
+#: (:func:`hypothesis_scores`): on a human face the measured window is right and a variant's
+#: agreement differs from it by a point or two either way.
+VARIANT_GAIN = 0.2
+
+
+def _proportions_unsure(framing) -> bool:
+    """Whether the measured face width is a poor guide to the window: it was set by the head's
+    silhouette rather than the face front (ears wider than the face, a snout), see
+    :attr:`facerig.method.depth.Framing.width_from`. A human face's window is never varied."""
+    return framing.width_from == "silhouette"
+
+
+def choose_variant(best: int, agreement, residual, n_measured: int) -> int:
+    """The window to keep: the variant (hypotheses from ``n_measured`` on) of the best
+    agreement when it is clearly better than the measured window ``best`` (see
+    :data:`VARIANT_GAIN`), else ``best``."""
+    if len(agreement) <= n_measured:
+        return best
+    scores = hypothesis_scores(agreement, residual)
+    k = n_measured + int(np.argmax(np.asarray(agreement[n_measured:]) + 1e-6 * scores[n_measured:]))
+    log.debug(
+        "window variants: agreement %s against %.2f, score %s against %.3f",
+        np.round(agreement[n_measured:], 2),
+        agreement[best],
+        np.round(scores[n_measured:], 3),
+        scores[best],
+    )
+    if agreement[k] >= agreement[best] + VARIANT_GAIN - 1e-9 and scores[k] > scores[best]:
+        return k
+    return best
+
+
 def target_depth(
     target: FaceMesh,
     reference: Reference,
@@ -252,9 +295,13 @@ def target_depth(
     if options.framing == "bbox":
         return render_depth(mesh_c, bbox_framing(mesh_c, options.resolution), orient), ()
     candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates)
-    if len(candidates) > 1:
+    if candidates[0].method == "face":
         residuals, agreements = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
         best = choose_hypothesis(agreements, residuals)
+        variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if _proportions_unsure(candidates[best])]
+        more_res, more_agree = _score_candidates(mesh_c, orient, variants, reference, options, descriptors)
+        best = choose_variant(best, agreements + more_agree, residuals + more_res, len(candidates))
+        candidates, residuals, agreements = candidates + variants, residuals + more_res, agreements + more_agree
     else:
         residuals = agreements = [None]
         best = 0
@@ -340,6 +387,47 @@ def transfer_rig(
         if name in feature_points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
             joints[j] = feature_points[name]
     return TransferredRig(feature_points, joints)
+
+
+#: A left/right pair of feature points is repaired when one lies farther than this (fraction of
+#: the face window) from the mirror image of the other across the target's symmetry plane.
+SYMMETRY_TOLERANCE = 0.10
+
+
+def symmetric_pins(rig: TransferredRig, confidence: Confidence, pose: Pose, target: FaceMesh, tgt, options) -> dict:
+    """Feature points to pin so that left/right twins mirror each other.
+
+    A face is left/right symmetric about its symmetry plane (:attr:`Pose.symmetry`). When a
+    point lies farther than :data:`SYMMETRY_TOLERANCE` of the window from the mirror image of
+    its twin, the registration got one side wrong (an eye corner on the brow): the less
+    confident of the two is pinned at the mirror image of the other, snapped to the surface,
+    and the warp is fitted again with it. Points the user pinned are kept as given.
+    """
+    plane = pose.symmetry
+    if plane is None:
+        return {}
+    width = 2.0 * tgt.framing.half_size
+    fp = rig.feature_points
+    wrong = {}
+    for name in fp:
+        other = twin(name)
+        if other not in fp or name in options.pin or name in wrong or other in wrong:
+            continue
+        mirrored = plane.mirror(np.asarray(fp[other]))
+        off = float(np.linalg.norm(mirrored - fp[name]) / width)
+        log.debug("symmetry: %s is %.3f of the window from its twin's mirror image", name, off)
+        if off <= SYMMETRY_TOLERANCE:
+            continue
+        keep, move = (other, name)
+        if confidence.feature_points.get(name, 0.0) > confidence.feature_points.get(other, 0.0):
+            keep, move = name, other
+        if move not in options.pin:
+            wrong[move] = plane.mirror(np.asarray(fp[keep]))
+    if not wrong:
+        return {}
+    names = list(wrong)
+    snapped = snap_to_surface(target.restricted_to(options.depth_parts), np.array([wrong[n] for n in names]))
+    return {n: tuple(float(x) for x in snapped[i]) for i, n in enumerate(names)}
 
 
 def dense_registration(warp: Warp3D, target: FaceMesh, reference: Reference, projection: str) -> SurfaceHits:
@@ -801,6 +889,12 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     with _timed(timings, "transfer_feature_points"):
         warp = fit_warp(pairs, reference, options, src, tgt)
         rig = transfer_rig(warp, pairs, face, reference, options, src, tgt)
+        first = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
+        pins = symmetric_pins(rig, first, pose, face, tgt, options)
+        if pins:
+            mirrored = replace(options, pin={**pins, **options.pin})
+            warp = fit_warp(pairs, reference, mirrored, src, tgt)
+            rig = transfer_rig(warp, pairs, face, reference, mirrored, src, tgt)
     refinement = None
     if options.refine:
         with _timed(timings, "refine"):

@@ -16,7 +16,7 @@ so images of the same face at any scale are identical.
 from __future__ import annotations
 
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 import numpy as np
@@ -50,18 +50,27 @@ class Framing:
     resolution: int
     nose_uv: tuple = (0.5, 0.5)
     method: str = "face"
+    stretch: float = 1.0  # the window's height over its width (a face longer than usual: > 1)
+    #: What set the face width W (:func:`frame_candidates`): ``"front"``, the face front at the
+    #: nose's height; ``"silhouette"``, half the head's silhouette there (a front narrower than
+    #: that: a snout, or ears that widen the silhouette).
+    width_from: str = "front"
 
     @property
     def pixel_size(self) -> float:
         return 2.0 * self.half_size / self.resolution
 
+    @property
+    def _extent(self) -> np.ndarray:
+        return 2.0 * self.half_size * np.array([1.0, self.stretch])
+
     def xy_to_uv(self, xy: np.ndarray) -> np.ndarray:
         xy = np.asarray(xy, dtype=np.float64)
-        return (xy - np.asarray(self.center)) / (2.0 * self.half_size) + 0.5
+        return (xy - np.asarray(self.center)) / self._extent + 0.5
 
     def uv_to_xy(self, uv: np.ndarray) -> np.ndarray:
         uv = np.asarray(uv, dtype=np.float64)
-        return (uv - 0.5) * (2.0 * self.half_size) + np.asarray(self.center)
+        return (uv - 0.5) * self._extent + np.asarray(self.center)
 
     def uv_to_pixel(self, uv: np.ndarray) -> np.ndarray:
         """Continuous (row, col) of normalised coordinates."""
@@ -319,11 +328,13 @@ def _framing_at(p: _Probe, mesh_c: FaceMesh, r0: int, c0: int, resolution: int, 
     # a protruding snout or jaw can leave only a narrow front at the tip's height: the face is
     # never narrower than half the head's silhouette there
     sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
-    width = max(width, 0.5 * (sil.max() - sil.min() + 1) * px)
+    floor = 0.5 * (sil.max() - sil.min() + 1) * px
+    width_from = "silhouette" if floor > width else "front"
+    width = max(width, floor)
     if width <= 2 * px:
         return None
     nose_xy = probe.framing.uv_to_xy(probe.framing.pixel_to_uv(np.array([r0, c0], dtype=float)))
-    return _window(mesh_c, nose_xy, width, resolution, method)
+    return replace(_window(mesh_c, nose_xy, width, resolution, method), width_from=width_from)
 
 
 def _window(mesh_c: FaceMesh, nose_xy, width: float, resolution: int, method: str) -> Framing:
@@ -336,7 +347,29 @@ def _window(mesh_c: FaceMesh, nose_xy, width: float, resolution: int, method: st
 
 def with_resolution(framing: Framing, resolution: int) -> Framing:
     """The same window sampled at another resolution."""
-    return Framing(framing.center, framing.half_size, framing.z_top, int(resolution), framing.nose_uv, framing.method)
+    return replace(framing, resolution=int(resolution))
+
+
+def rescaled(framing: Framing, scale: float = 1.0, stretch: float = 1.0, lower: float = 1.0) -> Framing:
+    """The face window of the same nose tip for a face of other proportions than the rule of
+    :func:`frame_candidates` measured (ears that widen the face front, a long jaw).
+
+    The window is ``scale`` times the size and ``stretch`` times as tall for its width, placed
+    by the same proportions around the nose; then its bottom edge is moved so that it lies
+    ``lower`` times as far below the nose (the top edge stays): with the nose a landmark of the
+    first warp, a lower face that is long for its upper face maps onto the reference's.
+    """
+    nose_xy = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
+    width = scale * framing.half_size / WINDOW_HALF_SIZE
+    half = float(WINDOW_HALF_SIZE * width)
+    stretch = stretch * framing.stretch
+    center_y = nose_xy[1] + WINDOW_CENTER_ABOVE_NOSE * width * stretch
+    top, bottom = center_y + half * stretch, center_y - half * stretch
+    bottom = nose_xy[1] - lower * (nose_xy[1] - bottom)
+    stretch = (top - bottom) / (2.0 * half)
+    center = (float(nose_xy[0]), float(0.5 * (top + bottom)))
+    fr = replace(framing, center=center, half_size=half, stretch=float(stretch))
+    return replace(fr, nose_uv=tuple(float(c) for c in fr.xy_to_uv(nose_xy)))
 
 
 def frame_candidates(

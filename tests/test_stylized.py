@@ -1,0 +1,99 @@
+"""Stylized heads: windows fitted to the face's own proportions, left/right twins repaired by
+symmetry, a head on a body never searched upside down."""
+
+import numpy as np
+import pytest
+import trimesh
+
+from devkit.clients import shared_file
+from facerig.confidence import Confidence
+from facerig.mesh import FaceMesh
+from facerig.method.depth import Framing, rescaled
+from facerig.method.load import load_mesh
+from facerig.method.pose import MAX_UP_DEG, SymmetryPlane, _up_agrees, given_pose
+from facerig.options import RigOptions
+from facerig.rig import SYMMETRY_TOLERANCE, TransferredRig, symmetric_pins
+
+
+def test_a_rescaled_window_keeps_the_nose_where_it_was():
+    fr = Framing((1.0, 2.0), 3.0, 10.0, 64, nose_uv=(0.5, 0.4))
+    nose = fr.uv_to_xy(np.array(fr.nose_uv))
+    for scale, stretch in ((0.75, 1.0), (1.0, 1.4), (1.25, 0.85)):
+        out = rescaled(fr, scale, stretch)
+        assert out.half_size == pytest.approx(scale * fr.half_size)
+        assert out.stretch == pytest.approx(stretch)
+        np.testing.assert_allclose(out.uv_to_xy(np.array(out.nose_uv)), nose, atol=1e-12)
+        uv = np.array([[0.1, 0.9], [0.7, 0.2]])
+        np.testing.assert_allclose(out.xy_to_uv(out.uv_to_xy(uv)), uv, atol=1e-12)
+    # a taller window shows more of the face below and above the nose, not more to the sides
+    tall = rescaled(fr, 1.0, 1.4)
+    lo, hi = tall.uv_to_xy(np.array([0.0, 0.0])), tall.uv_to_xy(np.array([1.0, 1.0]))
+    assert hi[0] - lo[0] == pytest.approx(2 * fr.half_size)
+    assert hi[1] - lo[1] == pytest.approx(1.4 * 2 * fr.half_size)
+
+
+def test_a_frame_upside_down_on_a_body_is_not_searched():
+    up = np.array([0.0, 1.0, 0.0])
+    assert _up_agrees(np.eye(3), up)
+    assert not _up_agrees(np.diag([1.0, -1.0, -1.0]), up)
+    tilted = np.radians(MAX_UP_DEG - 5)
+    r = np.array([[1, 0, 0], [0, np.cos(tilted), -np.sin(tilted)], [0, np.sin(tilted), np.cos(tilted)]])
+    assert _up_agrees(r, up)
+
+
+def _sphere() -> FaceMesh:
+    s = trimesh.creation.icosphere(3)
+    return FaceMesh(np.asarray(s.vertices), np.asarray(s.faces))
+
+
+def test_the_less_sure_of_two_twins_that_do_not_mirror_is_pinned_at_the_others_mirror():
+    mesh = _sphere()
+    plane = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.001)
+    pose = given_pose(np.eye(3), symmetry=plane)
+    eye_l = np.array([0.4, 0.3, 0.866])
+    eye_r = np.array([-0.4, 0.6, 0.7])  # on the brow: 0.3 above the mirror of the left eye
+    rig = TransferredRig({"eye_outer_l": eye_l, "eye_outer_r": eye_r, "nose_tip": np.array([0, 0, 1.0])}, None)
+    sure = Confidence(0.5, {"eye_outer_l": 0.9, "eye_outer_r": 0.2, "nose_tip": 0.9})
+
+    class Image:  # the face window of the target's depth image: 2 units wide
+        framing = Framing((0.0, 0.0), 1.0, 2.0, 64)
+
+    pins = symmetric_pins(rig, sure, pose, mesh, Image, RigOptions())
+    assert set(pins) == {"eye_outer_r"}
+    np.testing.assert_allclose(pins["eye_outer_r"], [-0.4, 0.3, 0.866], atol=0.05)
+    # within the tolerance nothing moves; a point the user pinned is never moved
+    near = dict(rig.feature_points, eye_outer_r=np.array([-0.4, 0.3 + SYMMETRY_TOLERANCE, 0.866]))
+    assert symmetric_pins(TransferredRig(near, None), sure, pose, mesh, Image, RigOptions()) == {}
+    pinned = RigOptions(pin={"eye_outer_r": tuple(eye_r)})
+    assert symmetric_pins(rig, sure, pose, mesh, Image, pinned) == {}
+
+
+@pytest.mark.slow
+def test_the_head_of_a_whole_character_is_rigged_the_right_way_up():
+    from facerig import rig_face
+    from facerig.references.registry import load_reference
+
+    mesh = load_mesh(shared_file("data", "faces", "homer_body.obj"))
+    result = rig_face(mesh, load_reference("cartoon"), resolution=128, shapes="none", min_confidence=0.0)
+    assert result.head.method == "silhouette"
+    assert result.pose.up == "+y"
+    fp = result.feature_points
+    eyes = np.mean([fp[n][1] for n in ("eye_inner_r", "eye_inner_l", "eye_outer_r", "eye_outer_l")])
+    assert eyes > fp["nose_tip"][1] > fp["chin"][1]
+
+
+@pytest.mark.slow
+def test_a_creature_with_ears_wider_than_its_face_registers_in_a_narrower_window():
+    # measured 4.2 % at this resolution with the narrower window (8.9 % at 256 pixels without it)
+    from devkit.corpus import labelled
+    from facerig import rig_face
+    from facerig.conventions import FP_NAMES
+    from facerig.references.registry import load_reference
+
+    face = labelled("creature_ears", 0, 0)
+    result = rig_face(face.mesh, load_reference("human"), resolution=192, shapes="none", min_confidence=0.0)
+    chosen = [h for h in result.quality.target_hypotheses if h.chosen][0]
+    widest = max(h.half_size for h in result.quality.target_hypotheses[:3])
+    assert chosen.half_size < 0.8 * widest
+    err = [np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) for n in FP_NAMES]
+    assert 100 * np.mean(err) / face.mesh.diagonal < 6.0
