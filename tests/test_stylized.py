@@ -97,3 +97,25 @@ def test_a_creature_with_ears_wider_than_its_face_registers_in_a_narrower_window
     assert chosen.half_size < 0.8 * widest
     err = [np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) for n in FP_NAMES]
     assert 100 * np.mean(err) / face.mesh.diagonal < 6.0
+
+
+def test_only_a_window_the_silhouette_widened_is_varied_and_a_variant_must_be_clearly_better():
+    from devkit.corpus import labelled
+    from devkit.procedural import procedural_head
+    from facerig.method.depth import frame_candidates
+    from facerig.method.orient import orientation
+    from facerig.rig import VARIANT_GAIN, _proportions_unsure, canonical_mesh, choose_variant
+
+    o = orientation("+z", "+y", "Y")
+    human, _ = procedural_head(21, "human", subdivisions=3)
+    ears = labelled("creature_ears", 0, 0).mesh
+    first = [frame_candidates(canonical_mesh(m, o, ()), o, 64)[0] for m in (human, ears)]
+    assert [f.width_from for f in first] == ["front", "silhouette"]
+    assert not _proportions_unsure(first[0]) and _proportions_unsure(first[1])
+    # two measured windows (the first chosen), two variants: a point or two more is not enough
+    residual = [0.03, 0.05, 0.03, 0.03]
+    assert choose_variant(0, [0.6, 0.3, 0.7, 0.75], residual, 2) == 0
+    assert choose_variant(0, [0.6, 0.3, 0.6 + VARIANT_GAIN, 0.7], residual, 2) == 2
+    # ... nor more agreement with a much worse residual
+    assert choose_variant(0, [0.6, 0.3, 0.9, 0.7], [0.03, 0.05, 0.3, 0.03], 2) == 0
+    assert choose_variant(1, [0.6, 0.3], residual[:2], 2) == 1
