@@ -430,6 +430,14 @@ def symmetric_pins(rig: TransferredRig, confidence: Confidence, pose: Pose, targ
     return {n: tuple(float(x) for x in snapped[i]) for i, n in enumerate(names)}
 
 
+def symmetry_warnings(pins: dict) -> tuple[str, ...]:
+    """The warning that names the feature points :func:`symmetric_pins` placed: the
+    registration had them elsewhere, so the rig deserves a look there."""
+    if not pins:
+        return ()
+    return (f"placed by left/right symmetry (the registration had them off the mirror): {', '.join(pins)}",)
+
+
 def dense_registration(warp: Warp3D, target: FaceMesh, reference: Reference, projection: str) -> SurfaceHits:
     """Where each target vertex, sent through ``RBF_tar->src``, lands on the reference surface:
     the closest point, or along the ray from the reference's centre (``"spherical"``)."""
@@ -924,7 +932,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
 
     quality = measure_quality(pairs, per_step, src, tgt, hypotheses, hits, reference, signals)
     reasons = pose_reasons(pose) + weak_registration(quality)
-    warnings = quality_warnings(quality, options.framing)
+    warnings = quality_warnings(quality, options.framing) + symmetry_warnings(pins)
     warnings += check_confidence(confidence, options.min_confidence, options.warn_confidence, reasons, target.source)
     return RigResult(
         mesh=target,

@@ -12,7 +12,7 @@ from facerig.method.depth import Framing, rescaled
 from facerig.method.load import load_mesh
 from facerig.method.pose import MAX_UP_DEG, SymmetryPlane, _up_agrees, given_pose
 from facerig.options import RigOptions
-from facerig.rig import SYMMETRY_TOLERANCE, TransferredRig, symmetric_pins
+from facerig.rig import SYMMETRY_TOLERANCE, TransferredRig, symmetric_pins, symmetry_warnings
 
 
 def test_a_rescaled_window_keeps_the_nose_where_it_was():
@@ -66,6 +66,9 @@ def test_the_less_sure_of_two_twins_that_do_not_mirror_is_pinned_at_the_others_m
     assert symmetric_pins(TransferredRig(near, None), sure, pose, mesh, Image, RigOptions()) == {}
     pinned = RigOptions(pin={"eye_outer_r": tuple(eye_r)})
     assert symmetric_pins(rig, sure, pose, mesh, Image, pinned) == {}
+    # the rig says which points were placed so
+    assert symmetry_warnings({}) == ()
+    assert "eye_outer_r" in symmetry_warnings(pins)[0]
 
 
 @pytest.mark.slow
