@@ -391,7 +391,7 @@ def transfer_rig(
 
 #: A left/right pair of feature points is repaired when one lies farther than this (fraction of
 #: the face window) from the mirror image of the other across the target's symmetry plane.
-SYMMETRY_TOLERANCE = 0.075
+SYMMETRY_TOLERANCE = 0.10
 
 
 def symmetric_pins(rig: TransferredRig, confidence: Confidence, pose: Pose, target: FaceMesh, tgt, options) -> dict:
