@@ -16,7 +16,7 @@ so images of the same face at any scale are identical.
 from __future__ import annotations
 
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 import numpy as np
@@ -54,18 +54,27 @@ class Framing:
     resolution: int
     nose_uv: tuple = (0.5, 0.5)
     method: str = "face"
+    stretch: float = 1.0  # the window's height over its width (a face longer than usual: > 1)
+    #: What set the face width W (:func:`frame_candidates`): ``"front"``, the face front at the
+    #: nose's height; ``"silhouette"``, half the head's silhouette there (a front narrower than
+    #: that: a snout, or ears that widen the silhouette).
+    width_from: str = "front"
 
     @property
     def pixel_size(self) -> float:
         return 2.0 * self.half_size / self.resolution
 
+    @property
+    def _extent(self) -> np.ndarray:
+        return 2.0 * self.half_size * np.array([1.0, self.stretch])
+
     def xy_to_uv(self, xy: np.ndarray) -> np.ndarray:
         xy = np.asarray(xy, dtype=np.float64)
-        return (xy - np.asarray(self.center)) / (2.0 * self.half_size) + 0.5
+        return (xy - np.asarray(self.center)) / self._extent + 0.5
 
     def uv_to_xy(self, uv: np.ndarray) -> np.ndarray:
         uv = np.asarray(uv, dtype=np.float64)
-        return (uv - 0.5) * (2.0 * self.half_size) + np.asarray(self.center)
+        return (uv - 0.5) * self._extent + np.asarray(self.center)
 
     def uv_to_pixel(self, uv: np.ndarray) -> np.ndarray:
         """Continuous (row, col) of normalised coordinates."""
@@ -303,7 +312,7 @@ def _band_width(region: np.ndarray, r0: int, px: float) -> float | None:
     return None if len(cols) == 0 else (cols.max() - cols.min() + 1) * px
 
 
-def _face_widths(p: _Probe, r0: int, c0: int) -> tuple[float, float] | None:
+def _face_widths(p: _Probe, r0: int, c0: int) -> tuple[tuple[float, str], tuple[float, str]] | None:
     """W at probe pixel (r0, c0) as read with and without the depth cap (None: no face front).
 
     Both are floored at half the silhouette's width; they differ only where the cap narrowed
@@ -327,7 +336,12 @@ def _face_widths(p: _Probe, r0: int, c0: int) -> tuple[float, float] | None:
     # never narrower than half the head's silhouette there
     sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
     floor = 0.5 * (sil.max() - sil.min() + 1) * px
-    return max(capped, floor), max(width, floor)
+    return (max(capped, floor), _width_from(capped, floor)), (max(width, floor), _width_from(width, floor))
+
+
+def _width_from(width: float, floor: float) -> str:
+    """What set the face width: the face front, or the silhouette floor (ears, a snout)."""
+    return "silhouette" if floor > width else "front"
 
 
 def _framings_at(
@@ -338,12 +352,13 @@ def _framings_at(
     :data:`UNCAPPED_MIN_GAIN`."""
     widths = _face_widths(p, r0, c0)
     px = p.image.framing.pixel_size
-    if widths is None or widths[0] <= 2 * px:
+    if widths is None or widths[0][0] <= 2 * px:
         return []
     nose_xy = p.image.framing.uv_to_xy(p.image.framing.pixel_to_uv(np.array([r0, c0], dtype=float)))
-    out = [_window(mesh_c, nose_xy, widths[0], resolution, "face")]
-    if uncapped and widths[1] > (1.0 + UNCAPPED_MIN_GAIN) * widths[0]:
-        out.append(_window(mesh_c, nose_xy, widths[1], resolution, "face"))
+    (capped, capped_from), (full, full_from) = widths
+    out = [replace(_window(mesh_c, nose_xy, capped, resolution, "face"), width_from=capped_from)]
+    if uncapped and full > (1.0 + UNCAPPED_MIN_GAIN) * capped:
+        out.append(replace(_window(mesh_c, nose_xy, full, resolution, "face"), width_from=full_from))
     return out
 
 
@@ -357,7 +372,29 @@ def _window(mesh_c: FaceMesh, nose_xy, width: float, resolution: int, method: st
 
 def with_resolution(framing: Framing, resolution: int) -> Framing:
     """The same window sampled at another resolution."""
-    return Framing(framing.center, framing.half_size, framing.z_top, int(resolution), framing.nose_uv, framing.method)
+    return replace(framing, resolution=int(resolution))
+
+
+def rescaled(framing: Framing, scale: float = 1.0, stretch: float = 1.0, lower: float = 1.0) -> Framing:
+    """The face window of the same nose tip for a face of other proportions than the rule of
+    :func:`frame_candidates` measured (ears that widen the face front, a long jaw).
+
+    The window is ``scale`` times the size and ``stretch`` times as tall for its width, placed
+    by the same proportions around the nose; then its bottom edge is moved so that it lies
+    ``lower`` times as far below the nose (the top edge stays): with the nose a landmark of the
+    first warp, a lower face that is long for its upper face maps onto the reference's.
+    """
+    nose_xy = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
+    width = scale * framing.half_size / WINDOW_HALF_SIZE
+    half = float(WINDOW_HALF_SIZE * width)
+    stretch = stretch * framing.stretch
+    center_y = nose_xy[1] + WINDOW_CENTER_ABOVE_NOSE * width * stretch
+    top, bottom = center_y + half * stretch, center_y - half * stretch
+    bottom = nose_xy[1] - lower * (nose_xy[1] - bottom)
+    stretch = (top - bottom) / (2.0 * half)
+    center = (float(nose_xy[0]), float(0.5 * (top + bottom)))
+    fr = replace(framing, center=center, half_size=half, stretch=float(stretch))
+    return replace(fr, nose_uv=tuple(float(c) for c in fr.xy_to_uv(nose_xy)))
 
 
 def frame_candidates(
