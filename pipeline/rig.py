@@ -23,8 +23,10 @@ can be used alone.
 
 from __future__ import annotations
 
+import hashlib
 import time
 import weakref
+from collections import OrderedDict
 from contextlib import contextmanager
 from dataclasses import dataclass, fields, replace
 
@@ -178,6 +180,82 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
     return score
 
 
+def mesh_digest(mesh: FaceMesh) -> str:
+    """A digest of what a mesh's head region and pose depend on: its vertices, triangles,
+    parts, normals and axes (not its uv, units or source)."""
+    h = hashlib.blake2b(digest_size=20)
+    for a in (mesh.vertices, mesh.triangles, mesh.part_of_triangle, mesh.normals):
+        if a is None:
+            h.update(b"-")
+            continue
+        a = np.ascontiguousarray(a)
+        h.update(f"{a.dtype.str}{a.shape}".encode())
+        h.update(memoryview(a).cast("B"))
+    h.update(repr((mesh.part_names, mesh.up_axis)).encode())
+    return h.hexdigest()
+
+
+_REF_DIGEST: weakref.WeakKeyDictionary[Reference, str] = weakref.WeakKeyDictionary()
+
+
+def _reference_pose_key(reference: Reference) -> str:
+    """What a target's pose depends on in ``reference``: its mesh, axes, depth parts and
+    feature points (two objects read from the same package give the same key)."""
+    key = _REF_DIGEST.get(reference)
+    if key is None:
+        fps = sorted((n, tuple(float(x) for x in p)) for n, p in reference.feature_points.items())
+        extra = repr((reference.facing, reference.up, tuple(reference.depth_parts), fps))
+        key = _REF_DIGEST[reference] = mesh_digest(reference.mesh) + extra
+    return key
+
+
+#: The head regions and poses found lately, by target, reference and the options they depend
+#: on: choosing a reference (``auto``) finds the target's pose before the rig does, and the
+#: rig reuses it instead of searching again. A few entries: a batch rigs one target at a time.
+_FOUND: OrderedDict = OrderedDict()
+FOUND_KEPT = 4
+
+
+def _remembered(key: tuple, compute):
+    hit = _FOUND.get(key)
+    if hit is None:
+        hit = _FOUND[key] = compute()
+        while len(_FOUND) > FOUND_KEPT:
+            _FOUND.popitem(last=False)
+    else:
+        _FOUND.move_to_end(key)
+    return hit
+
+
+def target_head(target: FaceMesh, options: RigOptions, digest: str | None = None) -> HeadRegion:
+    """The part of ``target`` to rig (:func:`facerig.method.locate.locate_head`; the whole mesh
+    without ``options.locate``), remembered for the same mesh (``digest``: its
+    :func:`mesh_digest`, when known)."""
+    if not options.locate:
+        return HeadRegion(np.ones(target.n_triangles, bool), "whole")
+    return _remembered(("head", digest or mesh_digest(target)), lambda: locate_head(target))
+
+
+def head_pose(
+    target: FaceMesh,
+    head: HeadRegion,
+    face: FaceMesh,
+    reference: Reference,
+    options: RigOptions,
+    descriptors: dict,
+    digest: str | None = None,
+) -> Pose:
+    """:func:`target_pose` of ``face``, the mesh of ``head`` in ``target``, remembered for the
+    same target, reference and the options the search depends on (it is deterministic: the
+    same pose)."""
+    pose_options = (options.locate, options.auto_pose, options.given_axes, tuple(options.depth_parts))
+    pose_options += (options.register_options, tuple(options.sequence))
+    key = ("pose", digest or mesh_digest(target), _reference_pose_key(reference), pose_options)
+    key += (tuple(sorted(descriptors.items())),)
+    planes = head.planes if head.is_whole else None
+    return _remembered(key, lambda: target_pose(face, reference, options, descriptors, planes, head.up))
+
+
 def target_pose(
     target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None, up=None
 ) -> Pose:
@@ -210,10 +288,10 @@ def posed_target(target: FaceMesh, options: RigOptions | None = None, reference:
 
     options = options or RigOptions()
     reference = reference or load_reference("human")
-    head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+    digest = mesh_digest(target)
+    head = target_head(target, options, digest)
     face = head.mesh(target)
-    planes = head.planes if head.is_whole else None
-    pose = target_pose(face, reference, options, get_registry().descriptors(), planes, head.up)
+    pose = head_pose(target, head, face, reference, options, get_registry().descriptors(), digest)
     return replace(face, vertices=pose.orientation.to_canonical(face.vertices), normals=None, up_axis="Y")
 
 
@@ -782,10 +860,11 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     with _timed(timings, "depth_reference"):
         src = reference_depth(reference, options.resolution, options.framing)
     with _timed(timings, "locate"):
-        head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+        digest = mesh_digest(target)
+        head = target_head(target, options, digest)
         face = head.mesh(target)
     with _timed(timings, "pose"):
-        pose = target_pose(face, reference, options, descriptors, head.planes if head.is_whole else None, head.up)
+        pose = head_pose(target, head, face, reference, options, descriptors, digest)
     with _timed(timings, "depth_target"):
         tgt, hypotheses = target_depth(face, reference, options, descriptors, orient=pose.orientation)
         # the ray casting is done with: free the intersectors (a scan's BVH) before the transfer

@@ -25,7 +25,7 @@ from skimage.feature import peak_local_max
 
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
-from facerig.method.orient import Orientation, orientation
+from facerig.method.orient import Orientation, orientation, rows_times
 
 #: Window proportions, in units of the face width W measured at the nose tip's height.
 WINDOW_HALF_SIZE = 0.78
@@ -174,15 +174,15 @@ class _RotatedIntersector:
     def intersects_id(self, origins, directions, multiple_hits=True, max_hits=20, return_locations=False):
         r = self.rotation
         out = self.base.intersects_id(
-            np.asarray(origins, dtype=np.float64) @ r,
-            np.asarray(directions, dtype=np.float64) @ r,
+            rows_times(origins, r),
+            rows_times(directions, r),
             multiple_hits=multiple_hits,
             max_hits=max_hits,
             return_locations=return_locations,
         )
         if return_locations:
             tri, ray, loc = out
-            return tri, ray, np.asarray(loc, dtype=np.float64).reshape(-1, 3) @ r.T
+            return tri, ray, rows_times(np.asarray(loc, dtype=np.float64).reshape(-1, 3), r.T)
         return out
 
 
@@ -194,14 +194,14 @@ def rotated_view(mesh: FaceMesh, rotation: np.ndarray) -> FaceMesh:
     intersector (built once per mesh, whatever the number of rotations); its triangle normals
     and bounds come from ``mesh``'s too."""
     r = np.asarray(rotation, dtype=np.float64)
-    view = FaceMesh(mesh.vertices @ r.T, mesh.triangles, source=mesh.source)
+    view = FaceMesh(rows_times(mesh.vertices, r.T), mesh.triangles, source=mesh.source)
     used = _USED_VERTICES.get(mesh)
     if used is None:
         used = _USED_VERTICES.setdefault(mesh, np.unique(mesh.triangles))
     # the slots of the view's cached properties, filled from the mesh's
     slots = view.__dict__
     slots["intersector"] = mesh.intersector if np.allclose(r, np.eye(3)) else _RotatedIntersector(mesh.intersector, r)
-    slots["triangle_normals"] = mesh.triangle_normals @ r.T
+    slots["triangle_normals"] = rows_times(mesh.triangle_normals, r.T)
     if len(used):
         corners = view.vertices[used]
         slots["bounds"] = np.stack([corners.min(0), corners.max(0)])

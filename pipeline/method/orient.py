@@ -58,6 +58,29 @@ def frame_rotation(facing: str = "+z", up: str = "+y") -> np.ndarray:
     return np.stack([left, u, f])  # rows: where each canonical axis points in mesh coords
 
 
+#: Rows per block of :func:`rows_times`.
+ROW_BLOCK = 4096
+
+
+def rows_times(points, matrix: np.ndarray) -> np.ndarray:
+    """``points @ matrix`` for many rows of a few coordinates (points turned by a 3x3), in
+    blocks of :data:`ROW_BLOCK` rows.
+
+    Each row's result is the same as the product in one call (the products of a row do not
+    depend on the others), but a block is too small for BLAS to start its threads: for three
+    columns those cost far more than they save (a scan's 134k vertices turned 20 times faster
+    on two busy cores), and the pose search turns the target dozens of times.
+    """
+    points = np.asarray(points, dtype=np.float64)
+    matrix = np.asarray(matrix, dtype=np.float64)
+    if points.ndim != 2 or len(points) <= ROW_BLOCK:
+        return points @ matrix
+    out = np.empty((len(points), matrix.shape[1]), dtype=np.float64)
+    for start in range(0, len(points), ROW_BLOCK):
+        np.matmul(points[start : start + ROW_BLOCK], matrix, out=out[start : start + ROW_BLOCK])
+    return out
+
+
 @dataclass(frozen=True)
 class Orientation:
     """How a mesh's coordinates map to the canonical frame: ``canonical = R @ p``."""
@@ -67,10 +90,10 @@ class Orientation:
     rotation: np.ndarray
 
     def to_canonical(self, points: np.ndarray) -> np.ndarray:
-        return np.asarray(points, dtype=np.float64) @ self.rotation.T
+        return rows_times(points, self.rotation.T)
 
     def from_canonical(self, points: np.ndarray) -> np.ndarray:
-        return np.asarray(points, dtype=np.float64) @ self.rotation
+        return rows_times(points, self.rotation)
 
 
 def orientation(facing: str | None = None, up: str | None = None, file_up_axis: str = "Y") -> Orientation:
