@@ -129,14 +129,12 @@ def feature_point_signals(src, tgt, pairs, source_uv, names, target_points, symm
     ``source_uv`` are the reference's FP in its image, ``target_points`` the transferred FP
     (target mesh coordinates), ``symmetry`` the target's :class:`facerig.method.pose.SymmetryPlane`.
     """
-    from facerig.method.descriptors import laplacian_gaussian
-    from facerig.method.register import SHAPE_RADIUS, warp_2d
+    from facerig.method.register import shape_image, warp_2d
 
     source_uv = np.asarray(source_uv, dtype=np.float64).reshape(-1, 2)
     forward = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)
     moved = forward(source_uv)
-    shape_s = laplacian_gaussian(src.depth, src.mask, src.face_scale_px, SHAPE_RADIUS)
-    shape_t = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, SHAPE_RADIUS)
+    shape_s, shape_t = shape_image(src), shape_image(tgt)
     agree = (np.sign(src.sample(shape_s, source_uv)) == np.sign(tgt.sample(shape_t, moved))).astype(float)
     surf = pairs.on_surface
     s2 = pairs.source_2d[surf]

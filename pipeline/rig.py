@@ -45,17 +45,16 @@ from facerig.method.depth import (
     rotated_view,
     with_resolution,
 )
-from facerig.method.descriptors import laplacian_gaussian
 from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, orientation, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
 from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, cluster_proxy
 from facerig.method.refine import Refinement, inpaint_weights, refine, refined_hits
 from facerig.method.register import (
-    SHAPE_RADIUS,
     feature_point_agreement,
     register,
     registration_residual,
+    shape_image,
     warp_2d,
 )
 from facerig.method.shapes import (
@@ -722,7 +721,7 @@ def face_signals(pairs: LandmarkPairs, reference: Reference, options: RigOptions
     if len(pairs) >= 3:
         agreement = float(feature_point_agreement(src, tgt, pairs, reference_feature_uv(reference, src)))
         residual = float(registration_residual(src, tgt, pairs))
-    shape = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, SHAPE_RADIUS)
+    shape = shape_image(tgt)
     concave = float(np.mean(shape[tgt.mask] > CONCAVE_LEVEL)) if tgt.mask.any() else 0.0
     return FaceSignals(tgt.framing.method, int(on.sum()), spread, agreement, concave, residual)
 

@@ -266,6 +266,22 @@ def registration_residual(
 SHAPE_RADIUS = 0.06
 
 
+_SHAPES: weakref.WeakKeyDictionary[DepthImage, dict] = weakref.WeakKeyDictionary()
+
+
+def shape_image(image: DepthImage, radius: float = SHAPE_RADIUS) -> np.ndarray:
+    """The Laplacian of ``image``'s depth at ``radius`` (:func:`facerig.method.descriptors.
+    laplacian_gaussian`): positive where the surface curves inwards. Kept (read-only) as long
+    as the image lives: the framing hypotheses, the face check and the confidence all read it."""
+    cache = _SHAPES.setdefault(image, {})
+    out = cache.get(float(radius))
+    if out is None:
+        out = laplacian_gaussian(image.depth, image.mask, image.face_scale_px, radius)
+        out.flags.writeable = False
+        cache[float(radius)] = out
+    return out
+
+
 def feature_point_agreement(
     src: DepthImage,
     tgt: DepthImage,
@@ -289,8 +305,7 @@ def feature_point_agreement(
     if len(source_uv) == 0:
         return 0.0
     forward = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)
-    shape_s = laplacian_gaussian(src.depth, src.mask, src.face_scale_px, radius)
-    shape_t = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, radius)
+    shape_s, shape_t = shape_image(src, radius), shape_image(tgt, radius)
     a = np.sign(src.sample(shape_s, source_uv))
     b = np.sign(tgt.sample(shape_t, forward(source_uv)))
     return float(np.mean(a == b))
