@@ -23,7 +23,6 @@ can be used alone.
 
 from __future__ import annotations
 
-import hashlib
 import time
 import weakref
 from collections import OrderedDict
@@ -72,6 +71,7 @@ from facerig.method.transfer import (
 )
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
+from facerig.references.cache import mesh_digest, reference_image
 from facerig.references.package import Reference
 from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
 from facerig.skinning.weights import sparse_top_k
@@ -87,15 +87,19 @@ def reference_depth(reference: Reference, resolution: int, framing: str) -> Dept
     cache = _REF_DEPTH.setdefault(reference, {})
     key = (int(resolution), framing)
     if key not in cache:
-        cache[key] = frontal_depth(
-            reference.mesh,
-            resolution,
-            reference.facing,
-            reference.up,
-            reference.depth_parts,
-            framing=framing,
-            nose_tip=reference.feature_points.get("nose_tip"),
-        )
+
+        def compute():
+            return frontal_depth(
+                reference.mesh,
+                resolution,
+                reference.facing,
+                reference.up,
+                reference.depth_parts,
+                framing=framing,
+                nose_tip=reference.feature_points.get("nose_tip"),
+            )
+
+        cache[key] = reference_image(reference, int(resolution), framing, compute)
     return cache[key]
 
 
@@ -177,21 +181,6 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
         return out
 
     return score
-
-
-def mesh_digest(mesh: FaceMesh) -> str:
-    """A digest of what a mesh's head region and pose depend on: its vertices, triangles,
-    parts, normals and axes (not its uv, units or source)."""
-    h = hashlib.blake2b(digest_size=20)
-    for a in (mesh.vertices, mesh.triangles, mesh.part_of_triangle, mesh.normals):
-        if a is None:
-            h.update(b"-")
-            continue
-        a = np.ascontiguousarray(a)
-        h.update(f"{a.dtype.str}{a.shape}".encode())
-        h.update(memoryview(a).cast("B"))
-    h.update(repr((mesh.part_names, mesh.up_axis)).encode())
-    return h.hexdigest()
 
 
 _REF_DIGEST: weakref.WeakKeyDictionary[Reference, str] = weakref.WeakKeyDictionary()

@@ -105,21 +105,36 @@ class RegisterOptions:
 
 
 _SEGMENTATIONS: weakref.WeakKeyDictionary[DepthImage, dict] = weakref.WeakKeyDictionary()
+_STORES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def keep_segmentations(image: DepthImage, store) -> None:
+    """Read and write ``image``'s segmentations through ``store`` as well (an object with
+    ``basins(descriptor, step, min_distance)``, ``None`` when it has none, and
+    ``put_basins(descriptor, step, min_distance, basins)``): the reference cache on disk,
+    :mod:`facerig.references.cache`."""
+    _STORES[image] = store
 
 
 def segmented(image: DepthImage, descriptor, step: Step, min_distance: float) -> Basins:
     """Watershed basins of one descriptor of a depth image, kept as long as the image lives.
 
     A reference's depth image is itself kept per reference, so its segmentations are
-    computed once, not once per target.
+    computed once, not once per target (and once per machine: :func:`keep_segmentations`).
     """
     cache = _SEGMENTATIONS.setdefault(image, {})
     key = (step.descriptor, float(step.radius), float(min_distance), id(descriptor))
     hit = cache.get(key)
     if hit is None or hit[0] is not descriptor:
-        md = int(round(min_distance * image.face_scale_px))
-        desc = descriptor(image.depth, image.mask, image.face_scale_px, step.radius)
-        hit = (descriptor, watershed_basins(desc, image.mask, md))
+        store = _STORES.get(image)
+        basins = None if store is None else store.basins(descriptor, step, min_distance)
+        if basins is None:
+            md = int(round(min_distance * image.face_scale_px))
+            desc = descriptor(image.depth, image.mask, image.face_scale_px, step.radius)
+            basins = watershed_basins(desc, image.mask, md)
+            if store is not None:
+                store.put_basins(descriptor, step, min_distance, basins)
+        hit = (descriptor, basins)
         cache[key] = hit
     return hit[1]
 
