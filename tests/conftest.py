@@ -1,6 +1,7 @@
 """Fixtures shared by several test modules."""
 
 import os
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -14,6 +15,12 @@ REPO = Path(__file__).resolve().parents[1]
 _NODE_MODULES = REPO / ".tools" / "node" / "node_modules"
 if "FACERIG_NODE_MODULES" not in os.environ and _NODE_MODULES.is_dir():
     os.environ["FACERIG_NODE_MODULES"] = str(_NODE_MODULES)
+
+
+# the reference cache (facerig.references.cache) in a folder of this run's own, never the user's:
+# the suite starts cold wherever it runs, and its rigs (in-process and subprocesses) share it
+if "FACERIG_CACHE_DIR" not in os.environ:
+    os.environ["FACERIG_CACHE_DIR"] = tempfile.mkdtemp(prefix="facerig-test-cache-")
 
 
 @pytest.fixture(scope="session")
