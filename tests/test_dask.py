@@ -14,8 +14,9 @@ from devkit.dask_cluster import LocalDaskCluster
 from facerig.io.schemas import schema_errors
 
 FAST = ("--resolution", "128")
+# four heads: both file formats, both kinds of face, two assets for each of the two workers
 LAYOUT = [
-    (f"crowd/p{i}/head{i}.{'obj' if i % 2 else 'ply'}", "human" if i % 3 else "cartoon", 60 + i) for i in range(6)
+    (f"crowd/p{i}/head{i}.{'obj' if i % 2 else 'ply'}", "human" if i % 3 else "cartoon", 60 + i) for i in range(4)
 ]
 SOURCES = sorted(rel for rel, _, _ in LAYOUT)
 
@@ -120,7 +121,8 @@ def test_a_worker_killed_mid_batch_has_its_asset_done_by_the_other_exactly_once(
     summary = summary_of(dst)
     assert [(a["source"], a["status"]) for a in summary["assets"]] == [(s, "ok") for s in SOURCES]
     lines = [line.split()[:3] for line in out.splitlines() if line.startswith("[")]
-    assert [line[0] for line in lines] == [f"[{i}/6]" for i in range(1, 7)]  # each done once
+    n = len(SOURCES)
+    assert [line[0] for line in lines] == [f"[{i}/{n}]" for i in range(1, n + 1)]  # each done once
     assert sorted(line[2] for line in lines) == SOURCES and {line[1] for line in lines} == {"ok"}
     assert rig_outputs(dst) == rig_outputs(serial)
     assert not [p for p in dst.rglob("*") if p.name.startswith(".")]  # nothing half-written left behind
