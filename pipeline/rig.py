@@ -211,7 +211,10 @@ def _remembered(key: tuple, compute):
         while len(_FOUND) > FOUND_KEPT:
             _FOUND.popitem(last=False)
     else:
-        _FOUND.move_to_end(key)
+        try:
+            _FOUND.move_to_end(key)
+        except KeyError:  # dropped meanwhile by another thread's rig
+            pass
     return hit
 
 
