@@ -170,7 +170,7 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
     :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
     fp_uv = reference_feature_uv(reference, src)
-    sign_s = np.sign(src.sample(laplacian_gaussian(src.depth, src.mask, src.face_scale_px, SHAPE_RADIUS), fp_uv))
+    sign_s = np.sign(src.sample(shape_image(src), fp_uv))
     quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
 
     def score(rotations):
@@ -192,7 +192,7 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
                 except InputError:
                     continue
                 res = registration_residual(src, low, pairs)
-                shape_t = laplacian_gaussian(low.depth, low.mask, low.face_scale_px, SHAPE_RADIUS)
+                shape_t = shape_image(low)
                 moved = warp_2d(pairs.source_2d, pairs.target_2d, quick.smoothing)(fp_uv)
                 agree = float(np.mean(np.sign(low.sample(shape_t, moved)) == sign_s))
                 concave = float(np.mean(shape_t[low.mask] > CONCAVE_LEVEL)) if low.mask.any() else 0.0
