@@ -26,6 +26,7 @@ from __future__ import annotations
 import logging
 import time
 import weakref
+from collections import OrderedDict
 from contextlib import contextmanager
 from dataclasses import dataclass, fields, replace
 
@@ -46,17 +47,16 @@ from facerig.method.depth import (
     rotated_view,
     with_resolution,
 )
-from facerig.method.descriptors import laplacian_gaussian
 from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, orientation, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
 from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, cluster_proxy
 from facerig.method.refine import Refinement, inpaint_weights, refine, refined_hits
 from facerig.method.register import (
-    SHAPE_RADIUS,
     feature_point_agreement,
     register,
     registration_residual,
+    shape_image,
     warp_2d,
 )
 from facerig.method.shapes import (
@@ -74,6 +74,7 @@ from facerig.method.transfer import (
 )
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
+from facerig.references.cache import mesh_digest, reference_image
 from facerig.references.package import Reference
 from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
 from facerig.skinning.weights import sparse_top_k
@@ -91,15 +92,19 @@ def reference_depth(reference: Reference, resolution: int, framing: str) -> Dept
     cache = _REF_DEPTH.setdefault(reference, {})
     key = (int(resolution), framing)
     if key not in cache:
-        cache[key] = frontal_depth(
-            reference.mesh,
-            resolution,
-            reference.facing,
-            reference.up,
-            reference.depth_parts,
-            framing=framing,
-            nose_tip=reference.feature_points.get("nose_tip"),
-        )
+
+        def compute():
+            return frontal_depth(
+                reference.mesh,
+                resolution,
+                reference.facing,
+                reference.up,
+                reference.depth_parts,
+                framing=framing,
+                nose_tip=reference.feature_points.get("nose_tip"),
+            )
+
+        cache[key] = reference_image(reference, int(resolution), framing, compute)
     return cache[key]
 
 
@@ -169,7 +174,7 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
     :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
     fp_uv = reference_feature_uv(reference, src)
-    sign_s = np.sign(src.sample(laplacian_gaussian(src.depth, src.mask, src.face_scale_px, SHAPE_RADIUS), fp_uv))
+    sign_s = np.sign(src.sample(shape_image(src), fp_uv))
     quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
 
     def score(rotations):
@@ -191,7 +196,7 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
                 except InputError:
                     continue
                 res = registration_residual(src, low, pairs)
-                shape_t = laplacian_gaussian(low.depth, low.mask, low.face_scale_px, SHAPE_RADIUS)
+                shape_t = shape_image(low)
                 moved = warp_2d(pairs.source_2d, pairs.target_2d, quick.smoothing)(fp_uv)
                 agree = float(np.mean(np.sign(low.sample(shape_t, moved)) == sign_s))
                 concave = float(np.mean(shape_t[low.mask] > CONCAVE_LEVEL)) if low.mask.any() else 0.0
@@ -206,6 +211,70 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
         return out
 
     return score
+
+
+_REF_DIGEST: weakref.WeakKeyDictionary[Reference, str] = weakref.WeakKeyDictionary()
+
+
+def _reference_pose_key(reference: Reference) -> str:
+    """What a target's pose depends on in ``reference``: its mesh, axes, depth parts and
+    feature points (two objects read from the same package give the same key)."""
+    key = _REF_DIGEST.get(reference)
+    if key is None:
+        fps = sorted((n, tuple(float(x) for x in p)) for n, p in reference.feature_points.items())
+        extra = repr((reference.facing, reference.up, tuple(reference.depth_parts), fps))
+        key = _REF_DIGEST[reference] = mesh_digest(reference.mesh) + extra
+    return key
+
+
+#: The head regions and poses found lately, by target, reference and the options they depend
+#: on: choosing a reference (``auto``) finds the target's pose before the rig does, and the
+#: rig reuses it instead of searching again. A few entries: a batch rigs one target at a time.
+_FOUND: OrderedDict = OrderedDict()
+FOUND_KEPT = 4
+
+
+def _remembered(key: tuple, compute):
+    hit = _FOUND.get(key)
+    if hit is None:
+        hit = _FOUND[key] = compute()
+        while len(_FOUND) > FOUND_KEPT:
+            _FOUND.popitem(last=False)
+    else:
+        try:
+            _FOUND.move_to_end(key)
+        except KeyError:  # dropped meanwhile by another thread's rig
+            pass
+    return hit
+
+
+def target_head(target: FaceMesh, options: RigOptions, digest: str | None = None) -> HeadRegion:
+    """The part of ``target`` to rig (:func:`facerig.method.locate.locate_head`; the whole mesh
+    without ``options.locate``), remembered for the same mesh (``digest``: its
+    :func:`mesh_digest`, when known)."""
+    if not options.locate:
+        return HeadRegion(np.ones(target.n_triangles, bool), "whole")
+    return _remembered(("head", digest or mesh_digest(target)), lambda: locate_head(target))
+
+
+def head_pose(
+    target: FaceMesh,
+    head: HeadRegion,
+    face: FaceMesh,
+    reference: Reference,
+    options: RigOptions,
+    descriptors: dict,
+    digest: str | None = None,
+) -> Pose:
+    """:func:`target_pose` of ``face``, the mesh of ``head`` in ``target``, remembered for the
+    same target, reference and the options the search depends on (it is deterministic: the
+    same pose)."""
+    pose_options = (options.locate, options.auto_pose, options.given_axes, tuple(options.depth_parts))
+    pose_options += (options.register_options, tuple(options.sequence))
+    key = ("pose", digest or mesh_digest(target), _reference_pose_key(reference), pose_options)
+    key += (tuple(sorted(descriptors.items())),)
+    planes = head.planes if head.is_whole else None
+    return _remembered(key, lambda: target_pose(face, reference, options, descriptors, planes, head.up))
 
 
 def target_pose(
@@ -241,10 +310,10 @@ def posed_target(target: FaceMesh, options: RigOptions | None = None, reference:
 
     options = options or RigOptions()
     reference = reference or load_reference("human")
-    head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+    digest = mesh_digest(target)
+    head = target_head(target, options, digest)
     face = head.mesh(target)
-    planes = head.planes if head.is_whole else None
-    pose = target_pose(face, reference, options, get_registry().descriptors(), planes, head.up)
+    pose = head_pose(target, head, face, reference, options, get_registry().descriptors(), digest)
     return replace(face, vertices=pose.orientation.to_canonical(face.vertices), normals=None, up_axis="Y")
 
 
@@ -798,7 +867,7 @@ def face_signals(pairs: LandmarkPairs, reference: Reference, options: RigOptions
     if len(pairs) >= 3:
         agreement = float(feature_point_agreement(src, tgt, pairs, reference_feature_uv(reference, src)))
         residual = float(registration_residual(src, tgt, pairs))
-    shape = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, SHAPE_RADIUS)
+    shape = shape_image(tgt)
     concave = float(np.mean(shape[tgt.mask] > CONCAVE_LEVEL)) if tgt.mask.any() else 0.0
     return FaceSignals(tgt.framing.method, int(on.sum()), spread, agreement, concave, residual)
 
@@ -936,10 +1005,11 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     with _timed(timings, "depth_reference"):
         src = reference_depth(reference, options.resolution, options.framing)
     with _timed(timings, "locate"):
-        head = locate_head(target) if options.locate else HeadRegion(np.ones(target.n_triangles, bool), "whole")
+        digest = mesh_digest(target)
+        head = target_head(target, options, digest)
         face = head.mesh(target)
     with _timed(timings, "pose"):
-        pose = target_pose(face, reference, options, descriptors, head.planes if head.is_whole else None, head.up)
+        pose = head_pose(target, head, face, reference, options, descriptors, digest)
     with _timed(timings, "depth_target"):
         tgt, hypotheses = target_depth(face, reference, options, descriptors, orient=pose.orientation)
         # the ray casting is done with: free the intersectors (a scan's BVH) before the transfer

@@ -105,21 +105,36 @@ class RegisterOptions:
 
 
 _SEGMENTATIONS: weakref.WeakKeyDictionary[DepthImage, dict] = weakref.WeakKeyDictionary()
+_STORES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def keep_segmentations(image: DepthImage, store) -> None:
+    """Read and write ``image``'s segmentations through ``store`` as well (an object with
+    ``basins(descriptor, step, min_distance)``, ``None`` when it has none, and
+    ``put_basins(descriptor, step, min_distance, basins)``): the reference cache on disk,
+    :mod:`facerig.references.cache`."""
+    _STORES[image] = store
 
 
 def segmented(image: DepthImage, descriptor, step: Step, min_distance: float) -> Basins:
     """Watershed basins of one descriptor of a depth image, kept as long as the image lives.
 
     A reference's depth image is itself kept per reference, so its segmentations are
-    computed once, not once per target.
+    computed once, not once per target (and once per machine: :func:`keep_segmentations`).
     """
     cache = _SEGMENTATIONS.setdefault(image, {})
     key = (step.descriptor, float(step.radius), float(min_distance), id(descriptor))
     hit = cache.get(key)
     if hit is None or hit[0] is not descriptor:
-        md = int(round(min_distance * image.face_scale_px))
-        desc = descriptor(image.depth, image.mask, image.face_scale_px, step.radius)
-        hit = (descriptor, watershed_basins(desc, image.mask, md))
+        store = _STORES.get(image)
+        basins = None if store is None else store.basins(descriptor, step, min_distance)
+        if basins is None:
+            md = int(round(min_distance * image.face_scale_px))
+            desc = descriptor(image.depth, image.mask, image.face_scale_px, step.radius)
+            basins = watershed_basins(desc, image.mask, md)
+            if store is not None:
+                store.put_basins(descriptor, step, min_distance, basins)
+        hit = (descriptor, basins)
         cache[key] = hit
     return hit[1]
 
@@ -266,6 +281,22 @@ def registration_residual(
 SHAPE_RADIUS = 0.06
 
 
+_SHAPES: weakref.WeakKeyDictionary[DepthImage, dict] = weakref.WeakKeyDictionary()
+
+
+def shape_image(image: DepthImage, radius: float = SHAPE_RADIUS) -> np.ndarray:
+    """The Laplacian of ``image``'s depth at ``radius`` (:func:`facerig.method.descriptors.
+    laplacian_gaussian`): positive where the surface curves inwards. Kept (read-only) as long
+    as the image lives: the framing hypotheses, the face check and the confidence all read it."""
+    cache = _SHAPES.setdefault(image, {})
+    out = cache.get(float(radius))
+    if out is None:
+        out = laplacian_gaussian(image.depth, image.mask, image.face_scale_px, radius)
+        out.flags.writeable = False
+        cache[float(radius)] = out
+    return out
+
+
 def feature_point_agreement(
     src: DepthImage,
     tgt: DepthImage,
@@ -289,8 +320,7 @@ def feature_point_agreement(
     if len(source_uv) == 0:
         return 0.0
     forward = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)
-    shape_s = laplacian_gaussian(src.depth, src.mask, src.face_scale_px, radius)
-    shape_t = laplacian_gaussian(tgt.depth, tgt.mask, tgt.face_scale_px, radius)
+    shape_s, shape_t = shape_image(src, radius), shape_image(tgt, radius)
     a = np.sign(src.sample(shape_s, source_uv))
     b = np.sign(tgt.sample(shape_t, forward(source_uv)))
     return float(np.mean(a == b))
