@@ -39,6 +39,7 @@ from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
 from facerig.mesh import FaceMesh
+from facerig.method.refine import vertex_normals
 from facerig.method.transfer import CLOSEST_POINT_BLOCK, SurfaceHits, _clean_bary
 
 
@@ -222,13 +223,6 @@ def _unit(v: np.ndarray) -> np.ndarray:
 def triangle_normals(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     p = vertices[triangles]
     return _unit(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]))
-
-
-def vertex_normals(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    p = vertices[triangles]
-    fn = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-    n = np.column_stack([np.bincount(triangles.ravel(), np.repeat(fn[:, k], 3), len(vertices)) for k in range(3)])
-    return _unit(n)
 
 
 @dataclass(frozen=True, eq=False)
