@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from facerig.capture.curves import Capture, _document_times, _fps, check_times, check_values
+from facerig.capture.curves import Capture, _document_times, _fps, _is_float, check_times, check_values
 from facerig.errors import InputError
 
 
@@ -98,11 +98,3 @@ def _point_columns(header: list, path) -> dict:
     if not found:
         raise InputError("the CSV has no point columns", path)
     return found
-
-
-def _is_float(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
