@@ -150,3 +150,14 @@ def test_a_small_procedural_head_is_found_on_its_face_against_the_built_in_human
     mesh, _ = procedural_head(seed, "human", subdivisions=4)
     pose = _pose_of(mesh, human)
     assert (pose.facing, pose.up, pose.method) == ("+z", "+y", "auto-axis")
+
+
+def test_a_head_turned_40_degrees_from_its_file_axes_is_found_and_not_taken_as_them(reference, head):
+    """The file's frame keeps its prior over the frames turned away from it, not over a frame
+    looking at the same side of the head that registers much better."""
+    mesh, _ = head
+    t = np.radians(40.0)
+    r = np.array([[np.cos(t), 0.0, np.sin(t)], [0.0, 1.0, 0.0], [-np.sin(t), 0.0, np.cos(t)]])
+    pose = _pose_of(FaceMesh(mesh.vertices @ r.T, mesh.triangles), reference)
+    assert pose.method == "auto"
+    assert rotation_angle(pose.rotation, r.T) < 3.0

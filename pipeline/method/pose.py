@@ -64,6 +64,18 @@ CHEAP_FRAMINGS = 2
 #: feature points more): assets are mostly authored in it, and between faces far apart
 #: (a cartoon target, a human reference) the registration's scores are noisy.
 DEFAULT_PRIOR = 0.5
+#: A frame within :data:`DISTINCT_DEG` of the declared one (the same side of the head) whose
+#: cheap score is at most 1 / :data:`NEAR_CHEAP_RATIO` of the declared frame's shares its prior,
+#: less :data:`NEAR_PRIOR_LOSS` (three feature points): the prior says which side the face is
+#: on, not that an asset whose face is framed far better a little turned is axis-aligned.
+#: Without it an ICT head turned at random had its declared frame, 32.5 degrees off (registered
+#: score 0.02, cheap score 0.087), kept over a frame 2.7 degrees off (0.42, 0.014) by the prior
+#: alone. The ratio keeps the axis-aligned frame of small procedural heads against the built-in
+#: human, whose frames 30 to 45 degrees off register better but frame no better (cheap ratios
+#: 0.9 to 1.3), and of an upside-down head (a frame 17 degrees off the file's, upside down as
+#: well: 2.3).
+NEAR_PRIOR_LOSS = 0.15
+NEAR_CHEAP_RATIO = 3.0
 #: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
 #: can be bowed or tilted, not carried upside down).
 MAX_UP_DEG = 60.0
@@ -423,6 +435,22 @@ def _up_agrees(rotation: np.ndarray, up) -> bool:
     return bool(rotation[1] @ u >= np.cos(np.radians(MAX_UP_DEG)) * np.linalg.norm(u))
 
 
+def declared_priors(frames: list[np.ndarray], cheap: list[float]) -> list[float]:
+    """The prior of each frame of the pose search, the declared (or given) one first:
+    :data:`DEFAULT_PRIOR` for it; that less :data:`NEAR_PRIOR_LOSS` for a frame within
+    :data:`DISTINCT_DEG` of it whose :func:`cheap_score` is at most 1 / :data:`NEAR_CHEAP_RATIO`
+    of its own (the same side of the head, clearly better framed); 0 for the rest."""
+    out = [DEFAULT_PRIOR]
+    for r, c in zip(frames[1:], cheap[1:]):
+        near = rotation_angle(r, frames[0]) < DISTINCT_DEG
+        out.append(DEFAULT_PRIOR - NEAR_PRIOR_LOSS if near and NEAR_CHEAP_RATIO * c <= cheap[0] else 0.0)
+    log.debug(
+        "pose priors: %s",
+        ", ".join(f"{rotation_angle(r, frames[0]):.1f} deg cheap {c:.4f} prior {p:.2f}" for r, c, p in zip(frames, cheap, out)),
+    )
+    return out
+
+
 def _distinct(rotations: list[np.ndarray], r: np.ndarray) -> bool:
     return all(rotation_angle(r, q) >= DISTINCT_DEG * 0.5 for q in rotations)
 
@@ -506,18 +534,21 @@ def find_pose(
         # the declared frame does not register at all (a neck stub framed as the face): the
         # shortlisted frames near it stand in for it
         shortlist, scored = shortlist + near, scored + score(near)
-    values = [s for s, _ in scored]
-    if not np.isfinite(values).any():
+    raw = [s for s, _ in scored]
+    if not np.isfinite(raw).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
-    if (default is not None or given is not None) and shortlist:
-        values[0] += DEFAULT_PRIOR  # the declared or the given frame, first in the shortlist
-        scored[0] = (values[0], scored[0][1])
+    declared = given if given is not None else default
+    priors = [0.0] * len(shortlist)
+    if declared is not None:
+        priors = declared_priors(shortlist, [cheap_score(mesh, r, coarse, outward) for r in shortlist])
+    values = [v + p for v, p in zip(raw, priors)]
     k = 0 if given is not None else int(np.argmax(values))
     rotation, (best_score, best_pairs) = shortlist[k], scored[k]
     method = "given"
     if given is None:
         method = "auto"
-        for _ in range(REFINE_ROUNDS if best_pairs is not None else 0):
+        # the declared frame itself is kept as it is (assets are authored axis-aligned)
+        for _ in range(REFINE_ROUNDS if best_pairs is not None and not (k == 0 and priors[0]) else 0):
             refined = refine_rotation(rotation, best_pairs, reference_orientation, plane)
             if rotation_angle(refined, rotation) < 0.5 or (up is not None and not _up_agrees(refined, up)):
                 break
@@ -525,9 +556,12 @@ def find_pose(
             if new_score <= best_score + REFINE_GAIN:
                 break
             rotation, best_score, best_pairs = refined, new_score, new_pairs
+        best_score += priors[k]
         snapped, was_snapped = snap_to_axes(rotation)
         if was_snapped:
             rotation, method = snapped, "auto-axis"
+    else:
+        best_score += priors[0]
     others = [(v, r) for v, r in zip(values, shortlist) if rotation_angle(r, rotation) >= DISTINCT_DEG]
     margin = alternative = None
     if others:
