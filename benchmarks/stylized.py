@@ -122,11 +122,76 @@ def corpus(seed: int, per_kind: int, kinds=KINDS):
     return out
 
 
+#: The non-faces of the calibration (``benchmarks/face_detection.py``), beside a torso without
+#: its head: none may pass, and the overall model is fitted to refuse them.
+NON_FACES = ("sphere", "ellipsoid", "cube", "box", "capsule", "cylinder", "teapot-like")
+NON_FACE_BLOBS = 2
+
+
+def non_faces(seed: int) -> list:
+    """Meshes that are not faces, as ``(name, mesh)``: :data:`NON_FACES`, random blobs, a
+    procedural body without its head, and the cube turned at random (the pose search sees
+    every side of it)."""
+    import importlib.util
+
+    from devkit.corpus import LabelledFace, procedural_body
+    from devkit.procedural import procedural_head
+    from facerig.mesh import FaceMesh
+
+    spec = importlib.util.spec_from_file_location("face_detection", Path(__file__).with_name("face_detection.py"))
+    fd = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(fd)
+    shapes = dict((name, mesh) for _, name, mesh in fd.non_faces(seed))
+    blobs = [n for n in shapes if n.startswith("random blob")][:NON_FACE_BLOBS]
+    out = [(n, shapes[n]) for n in (*NON_FACES, *blobs)]
+    parts = procedural_body(procedural_head(seed, "human", subdivisions=4)[0], seed)
+    offsets = np.cumsum([0] + [len(v) for _, v, _ in parts])[:-1]
+    torso = FaceMesh(
+        np.concatenate([v for _, v, _ in parts]),
+        np.concatenate([t + o for (_, _, t), o in zip(parts, offsets)]),
+        source="a body without its head",
+    )
+    out.append(("body without head", torso))
+    cube = LabelledFace("non-face", "cube", shapes["cube"], {})
+    out.append(("cube, turned", posed(cube, seed).mesh))
+    return out
+
+
+def rig_non_face(name: str, mesh, reference, resolution: int) -> dict:
+    """A non-face rigged as a face would be (every threshold off): its confidence, or the
+    refusal (``no face found``)."""
+    from facerig import rig_face
+
+    row = {"name": name, "kind": "non-face", "variant": "non-face", "reference": reference.name}
+    kw = {"resolution": resolution}
+    if "min_confidence" in _options():
+        kw["min_confidence"] = 0.0
+    try:
+        result = rig_face(mesh, reference, **kw)
+    except Exception as exc:
+        row["error"] = f"{type(exc).__name__}: {exc}"
+        return row
+    conf = result.confidence
+    row.update(
+        confidence=conf.overall,
+        pose_confidence=conf.pose,
+        fp_confidence=dict(conf.feature_points),
+        signals={n: {k: float(v) for k, v in s.items()} for n, s in conf.signals.items()},
+        pose_margin=result.pose.margin,
+    )
+    return row
+
+
 def run(seed: int, per_kind: int, resolution: int, calibration: bool, kinds=KINDS, log=print) -> list[dict]:
     from facerig.references.registry import load_reference
 
     references = {n: load_reference(n) for n in ("human", "cartoon")}
     rows = []
+    if calibration:
+        for name, mesh in non_faces(seed):
+            row = rig_non_face(name, mesh, references["human"], resolution)
+            rows.append(row)
+            log(f"  {name:<32} {'non-face':<12} conf {row.get('confidence', float('nan')):.2f} {row.get('error', '')}")
     for k, face in enumerate(corpus(seed, per_kind, kinds)):
         turned = posed(face, seed * 1000 + k)
         ref = choose(face.mesh, references)
@@ -145,7 +210,7 @@ def run(seed: int, per_kind: int, resolution: int, calibration: bool, kinds=KIND
 
 def per_kind_table(rows: list[dict]) -> dict:
     table = {}
-    for kind in dict.fromkeys(r["kind"] for r in rows):
+    for kind in dict.fromkeys(r["kind"] for r in rows if r["kind"] != "non-face"):
         cell = {}
         for variant in ("frontal", "rotated"):
             sel = [r for r in rows if r["kind"] == kind and r["variant"] == variant]
@@ -182,10 +247,13 @@ def _spearman(a, b) -> float:
 
 def calibration_table(rows: list[dict]) -> dict:
     """How well the confidence predicts the error, and what the thresholds pass and refuse."""
-    ok = [r for r in rows if "error" not in r and "confidence" in r]
+    ok = [r for r in rows if "error" not in r and "confidence" in r and r["kind"] != "non-face"]
     if not ok:
         return {}
     from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
+
+    odd = [r for r in rows if r["kind"] == "non-face"]
+    odd_conf = np.array([r["confidence"] for r in odd if "confidence" in r])
 
     conf = np.array([r["confidence"] for r in ok])
     err = np.array([r["mean_pct"] for r in ok])
@@ -219,6 +287,12 @@ def calibration_table(rows: list[dict]) -> dict:
         "wrong_pose_rigs": int(wrong_pose.sum()),
         "wrong_pose_passed_silently": int((wrong_pose & passed).sum()),
         "good_refused": int((~wrong & refused).sum()),
+        "non_faces": len(odd),
+        "non_faces_no_face_found": len(odd) - len(odd_conf),
+        "non_faces_not_refused": int((odd_conf >= MIN_CONFIDENCE).sum()),
+        "non_faces_passed_silently": int((odd_conf >= WARN_CONFIDENCE).sum()),
+        "non_face_confidence_max": float(odd_conf.max()) if len(odd_conf) else None,
+        "back_confidence_max": float(conf[wrong_pose].max()) if wrong_pose.any() else None,
     }
 
 
@@ -243,6 +317,13 @@ def print_calibration(c: dict) -> None:
         f"  wrong rigs {c['wrong_rigs']}, passed silently {c['wrong_passed_silently']}; wrong-pose rigs "
         f"{c['wrong_pose_rigs']}, passed silently {c['wrong_pose_passed_silently']}; good rigs refused {c['good_refused']}"
     )
+    if c.get("non_faces"):
+        top = c["non_face_confidence_max"]
+        print(
+            f"  non-faces {c['non_faces']}: no face found {c['non_faces_no_face_found']}, not refused "
+            f"{c['non_faces_not_refused']}, passed silently {c['non_faces_passed_silently']}; highest confidence "
+            + ("-" if top is None else f"{top:.3f}")
+        )
 
 
 def _irls(x: np.ndarray, y: np.ndarray, ridge: float = 1e-2, iterations: int = 50) -> np.ndarray:
@@ -279,7 +360,8 @@ def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
         p = np.clip(np.asarray(p, dtype=np.float64), 1e-6, 1 - 1e-6)
         return np.log(p / (1 - p))
 
-    ok = [r for r in rows if "error" not in r and "signals" in r]
+    odd = [r for r in rows if "error" not in r and "signals" in r and r["kind"] == "non-face"]
+    ok = [r for r in rows if "error" not in r and "signals" in r and r["kind"] != "non-face"]
     x = np.array([[r["signals"][n][k] / s for k, s in zip(SIGNALS, SCALES)] for r in ok for n in FP_NAMES])
     y = np.array([r["fp_error"][n] < GOOD_ERROR for r in ok for n in FP_NAMES], dtype=float)
     coef = np.asarray(COEFFICIENTS) if keep_fp_model else _irls(x, y)
@@ -292,11 +374,14 @@ def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
         # 1 / (1 + exp(-(w0 + w1 m / 0.04))) = 1 / (1 + exp(-(m - c) / s))
         scale = 0.04 / w[1] if w[1] > 0 else None
         pose = {"CONFIDENCE_MARGIN": float(-w[0] * scale) if scale else None, "CONFIDENCE_SCALE": scale}
+    # the overall model also learns from the non-faces (never good): without them it let a cube through
+    every = ok + odd
+    x_all = np.array([[r["signals"][n][k] / s for k, s in zip(SIGNALS, SCALES)] for r in every for n in FP_NAMES])
     fp_mean = np.array(
-        [np.mean(logistic(x[i * len(FP_NAMES) : (i + 1) * len(FP_NAMES)], coef)) for i in range(len(ok))]
+        [np.mean(logistic(x_all[i * len(FP_NAMES) : (i + 1) * len(FP_NAMES)], coef)) for i in range(len(every))]
     )
-    pose_c = np.array([_pose_confidence(r.get("pose_margin"), pose) for r in ok])
-    good = np.array([r["mean_pct"] < WRONG_PCT for r in ok], dtype=float)
+    pose_c = np.array([_pose_confidence(r.get("pose_margin"), pose) for r in every])
+    good = np.array([r["mean_pct"] < WRONG_PCT for r in ok] + [False] * len(odd), dtype=float)
     rig = _irls(np.column_stack([logit(fp_mean), logit(pose_c)]), good)
     overall = logistic(np.column_stack([logit(fp_mean), logit(pose_c)]), rig)
     # the thresholds: warn below the most confident wrong rig (none passes silently), refuse
@@ -311,7 +396,8 @@ def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
         "fp_rows": int(len(y)),
         "fp_good_fraction": float(y.mean()),
         "rigs": len(ok),
-        "good_rig_fraction": float(good.mean()),
+        "non_faces": len(odd),
+        "good_rig_fraction": float(good[: len(ok)].mean()),
     }
 
 

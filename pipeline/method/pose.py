@@ -446,7 +446,9 @@ def declared_priors(frames: list[np.ndarray], cheap: list[float]) -> list[float]
         out.append(DEFAULT_PRIOR - NEAR_PRIOR_LOSS if near and NEAR_CHEAP_RATIO * c <= cheap[0] else 0.0)
     log.debug(
         "pose priors: %s",
-        ", ".join(f"{rotation_angle(r, frames[0]):.1f} deg cheap {c:.4f} prior {p:.2f}" for r, c, p in zip(frames, cheap, out)),
+        ", ".join(
+            f"{rotation_angle(r, frames[0]):.1f} deg cheap {c:.4f} prior {p:.2f}" for r, c, p in zip(frames, cheap, out)
+        ),
     )
     return out
 
