@@ -47,6 +47,11 @@ GOOD_ERROR = 0.03
 SIGNALS = ("agree", "gap", "loo", "symmetry", "relief")
 SCALES = (1.0, 0.05, 0.02, 0.05, 0.02)
 COEFFICIENTS = (0.509, 2.236, -0.793, -2.042, -0.339, -1.463)
+#: The overall model: ``None``, the mean FP confidence times the pose confidence; else the
+#: coefficients (intercept first) of a logistic model of the logits of the two, fitted by
+#: ``benchmarks/stylized.py --calibrate`` to the probability that a rig's mean FP error is under
+#: 4 % of the diagonal, non-faces counted as never good.
+RIG_COEFFICIENTS: tuple | None = None
 #: FP pairs mirrored into each other by the symmetry signal.
 TWINS_SUFFIX = ("_r", "_l")
 
@@ -194,11 +199,26 @@ def logistic(x: np.ndarray, coefficients=COEFFICIENTS) -> np.ndarray:
     return 1.0 / (1.0 + np.exp(-np.clip(z, -40, 40)))
 
 
-def rig_confidence(signals: dict, pose_confidence: float = 1.0, coefficients=COEFFICIENTS) -> Confidence:
+def _logit(p: float) -> float:
+    p = min(max(float(p), 1e-6), 1.0 - 1e-6)
+    return float(np.log(p / (1.0 - p)))
+
+
+def overall_confidence(fp_mean: float, pose_confidence: float, rig_coefficients=RIG_COEFFICIENTS) -> float:
+    """The overall confidence from the mean FP confidence and the pose confidence (see
+    :data:`RIG_COEFFICIENTS`)."""
+    if rig_coefficients is None:
+        return float(fp_mean) * float(pose_confidence)
+    return float(logistic(np.array([_logit(fp_mean), _logit(pose_confidence)]), rig_coefficients))
+
+
+def rig_confidence(
+    signals: dict, pose_confidence: float = 1.0, coefficients=COEFFICIENTS, rig_coefficients=RIG_COEFFICIENTS
+) -> Confidence:
     """The :class:`Confidence` of a rig from its FP signals and its pose confidence."""
     fp = logistic(signal_matrix(signals), coefficients) if signals else np.zeros(0)
     per = {n: round(float(v), 4) for n, v in zip(signals, fp)}
-    overall = float(np.mean(fp)) * float(pose_confidence) if len(fp) else 0.0
+    overall = overall_confidence(float(np.mean(fp)), pose_confidence, rig_coefficients) if len(fp) else 0.0
     return Confidence(round(overall, 4), per, round(float(pose_confidence), 4), signals)
 
 

@@ -66,3 +66,18 @@ def test_a_back_of_the_head_or_upside_down_rig_never_passes_silently(reference, 
         assert "could not be registered" in str(exc) or "no face found" in str(exc)
     else:
         assert kept.confidence.overall < WARN_CONFIDENCE and any("confidence" in w for w in kept.warnings)
+
+
+def test_a_body_without_its_head_is_refused():
+    """A non-face of the calibration corpus: neck, torso, arms and legs, no head."""
+    from devkit.corpus import procedural_body
+    from facerig.mesh import FaceMesh
+    from facerig.references.registry import load_reference
+
+    parts = procedural_body(procedural_head(1, "human", subdivisions=4)[0], 1)
+    offsets = np.cumsum([0] + [len(v) for _, v, _ in parts])[:-1]
+    body = FaceMesh(
+        np.concatenate([v for _, v, _ in parts]), np.concatenate([t + o for (_, _, t), o in zip(parts, offsets)])
+    )
+    with pytest.raises(InputError, match="could not be registered|no face found"):
+        rig_face(body, load_reference("human"), resolution=256)
