@@ -6,7 +6,9 @@ cartoon warp), the built-in cartoon re-meshed, and procedural creatures (ears wi
 face, a snout, a ball nose, a monkey-like muzzle), each with its 20 true feature points (FP).
 Every face is rigged as a user would (``--reference auto``, default options) frontal and under
 a seeded random rotation; for the calibration also with a wrong pose given on purpose (the
-back of the head: ``facing=-z``; upside down: ``up=-y``), which must never pass silently.
+back of the head: ``facing=-z``; upside down: ``up=-y``), which must never pass silently,
+and shapes that are not faces (:data:`NON_FACES`, random blobs, a body without its head, a
+turned cube), which must be refused.
 
 Tables: the mean FP error (% of the bounding-box diagonal) per kind, frontal and rotated; the
 confidence calibration: the correlation of the confidence with the error (per rig and per FP),
