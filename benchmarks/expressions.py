@@ -22,7 +22,18 @@ target vertex takes its motion from (``facerig.rig.shape_correspondence``) to it
 point, in % of the reference's diagonal. ``true-correspondence copy`` is the delta copy through
 the true points: what the registration's frame (the target's proportions) leaves.
 
-    python benchmarks/expressions.py [--targets 3] [--triangles 20000] [--seed N] [--out FILE] [--no-refine]
+Across models (``--cross``, the default when the anny wheel is there): the MakeHuman head
+(the built-in ``human`` reference, its 52 ``faceunits01`` ARKit shapes) onto the ICT targets,
+the truth the target identity's ICT expression of the same ARKit name (``eyeBlink_L`` is
+``eyeBlinkLeft``; an ARKit shape ICT splits in halves, ``browInnerUp``, ``cheekPuff``, the sum of
+both); and back: the ICT reference onto seeded MakeHuman heads (random face-shape modifiers of
+the anny wheel, on the base mesh's head topology, scaled and moved), the truth the head's own
+face units. These rows measure the transfer and the two models' different ideas of each shape
+together: there is no true correspondence between the two topologies, hence no floor; no motion
+at all scores 100 %. ``amplitude fitted``: the same with each shape's size fitted to the truth
+(one gain per shape), what is left of the form.
+
+    python benchmarks/expressions.py [--targets 3] [--triangles 20000] [--seed N] [--out FILE] [--no-refine] [--no-cross]
 
 On the tuning seed and, beside it, the held-out one (:mod:`benchmarks.common`); a target whose
 registration is refused is counted (``refused``), not measured. Needs the ICT Face Model
@@ -68,6 +79,27 @@ REGION_NAMES = ("lips", "lids", "brows", "jaw", "nose", "other")
 REGION_REACH = 0.06
 
 
+def arkit_name(ict_name: str) -> str:
+    """The ARKit spelling of an ICT expression name (``eyeBlink_L`` -> ``eyeBlinkLeft``)."""
+    for end, side in (("_L", "Left"), ("_R", "Right")):
+        if ict_name.endswith(end):
+            return ict_name[: -len(end)] + side
+    return ict_name
+
+
+def ict_truth_by_arkit(model, ids) -> dict:
+    """ARKit name -> (V_ict, 3) ICT deltas on the ``ids`` vertices (halves summed where ICT
+    splits an ARKit shape in two)."""
+    deltas = model["expression_deltas"][:, ids].astype(np.float64)
+    out = {}
+    for k, n in enumerate(str(x) for x in model["expression_names"]):
+        out[arkit_name(n)] = deltas[k]
+        whole = n[:-2]
+        if n.endswith(("_L", "_R")) and not whole.endswith(("Left", "Right")):
+            out[whole] = out.get(whole, 0.0) + deltas[k]
+    return out
+
+
 def reference_with_shapes(model):
     ref = ict_reference(model, CROP)
     ids = ict_vertex_ids(model, CROP)
@@ -90,6 +122,13 @@ def make_target(model, ids, seed: int, index: int, triangles: int):
     truth = np.einsum("snkc,nk->snc", deltas[:, corners], hits.barycentric) * scale
     placed = dataclasses.replace(mesh, vertices=mesh.vertices * scale + offset, normals=None, meters_per_unit=None)
     return placed, truth, hits
+
+
+def target_scale(seed: int, index: int) -> float:
+    """The scale :func:`make_target` gave target ``index`` of ``seed``."""
+    rng = np.random.default_rng([seed, index])
+    rng.standard_normal(100)
+    return float(10 ** rng.uniform(-1.0, 1.0))
 
 
 def vertex_regions(model, ids, reference, true_hits) -> np.ndarray:
@@ -219,6 +258,95 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
     return out
 
 
+def _scaled_and_moved(mesh, rng):
+    scale = float(10 ** rng.uniform(-1.0, 1.0))
+    offset = rng.uniform(-1.0, 1.0, 3) * 50.0 * scale
+    return dataclasses.replace(mesh, vertices=mesh.vertices * scale + offset, normals=None, meters_per_unit=None), scale
+
+
+def _measure_pair(target, reference, names, truth, resolution: int, refine: bool, row: dict) -> bool:
+    """Adds the errors of the shapes ``names`` (truth (S, V, 3) on ``target``) to ``row``;
+    False when the registration is refused."""
+    try:
+        rigs = {
+            m: rig_face(target, reference, resolution=resolution, shape_method=m, refine=refine) for m in METHODS[:2]
+        }
+    except RigRefused as e:
+        print(f"refused ({e})", file=sys.stderr, flush=True)
+        return False
+    index = {n: i for i, n in enumerate(reference.shapes.names)}
+    pick = [index[n] for n in names]
+    for m in METHODS:
+        found = bbox_nearest(reference, target) if m == "bbox-nearest" else rigs[m].shapes.deltas
+        found = np.asarray(found, np.float64)[pick]
+        mean, p95 = errors(found, truth)
+        # each shape's amplitude fitted (the two models' shapes differ in size as much as in form)
+        gain = np.einsum("svc,svc->s", found, truth) / np.maximum(np.einsum("svc,svc->s", found, found), 1e-30)
+        fitted, _ = errors(gain[:, None, None] * found, truth)
+        row.setdefault(m, {"mean": [], "p95": [], "fitted": []})
+        row[m]["mean"].append(mean)
+        row[m]["p95"].append(p95)
+        row[m]["fitted"].append(fitted)
+    return True
+
+
+def _summarised(row: dict, names, n_targets: int, measured: int) -> dict:
+    out = {"names": list(names), "targets": n_targets, "measured": measured}
+    for m in METHODS:
+        if m not in row:
+            continue
+        mean = np.nanmean(np.stack(row[m]["mean"]), axis=0)
+        p95 = np.nanmean(np.stack(row[m]["p95"]), axis=0)
+        fitted = np.nanmean(np.stack(row[m]["fitted"]), axis=0)
+        out[m] = {
+            "per_expression_mean": mean.tolist(),
+            "per_expression_p95": p95.tolist(),
+            "per_expression_fitted": fitted.tolist(),
+            "mean": float(np.nanmean(mean)),
+            "p95": float(np.nanmean(p95)),
+            "fitted": float(np.nanmean(fitted)),
+        }
+    return out
+
+
+def cross_model(model, wheel, n_targets: int, triangles: int, seed: int, resolution: int, refine: bool) -> dict:
+    """The MakeHuman head onto ICT identities and the ICT face onto MakeHuman heads."""
+    from devkit.makehuman import head_of, synthetic_head_on_base_topology
+    from facerig.references.registry import load_reference
+
+    ict_ref, ids = reference_with_shapes(model)
+    human = load_reference("human")
+    by_arkit = ict_truth_by_arkit(model, ids)
+    names = [n for n in human.shapes.names if n in by_arkit]
+    row, measured = {}, 0
+    for i in range(n_targets):
+        target, _, hits = make_target(model, ids, seed, i, triangles)
+        scale = target_scale(seed, i)
+        truth = np.stack([interpolate_truth(by_arkit[n], ict_ref.mesh.triangles, hits) * scale for n in names])
+        measured += _measure_pair(target, human, names, truth, resolution, refine, row)
+        print(f"makehuman -> ict target {i} done", file=sys.stderr, flush=True)
+    out = {"makehuman to ict": _summarised(row, names, n_targets, measured)}
+
+    head = head_of(wheel.base_mesh)
+    units = {n.split("/", 1)[1]: n for n in wheel.target_names("faceunits")}
+    back = [n for n in ict_ref.shapes.names if arkit_name(n) in units]
+    row, measured = {}, 0
+    for i in range(n_targets):
+        rng = np.random.default_rng([seed, 100 + i])
+        mesh = synthetic_head_on_base_topology(wheel, int(rng.integers(1 << 30)), "human", expressions=False)
+        target, scale = _scaled_and_moved(mesh, rng)
+        truth = np.stack([wheel.target(units[arkit_name(n)])[head.vertex_ids] * scale for n in back])
+        measured += _measure_pair(target, ict_ref, back, truth, resolution, refine, row)
+        print(f"ict -> makehuman target {i} done", file=sys.stderr, flush=True)
+    out["ict to makehuman"] = _summarised(row, back, n_targets, measured)
+    return out
+
+
+def interpolate_truth(deltas: np.ndarray, triangles: np.ndarray, hits) -> np.ndarray:
+    """(V, 3) per-vertex ``deltas`` of a face carried to the points ``hits`` found on it."""
+    return np.einsum("nkc,nk->nc", deltas[triangles[hits.triangles]], hits.barycentric)
+
+
 def print_table(res: dict) -> None:
     methods = res.get("methods", METHODS)
     head = f"{'expression':24s}" + "".join(f"{m + ' mean':>20s}{'p95':>8s}" for m in methods)
@@ -244,6 +372,13 @@ def print_table(res: dict) -> None:
         print(f"target {t['target']} refused: {t['reason']}")
     for t in res["timings"]:
         print(f"{t['method']} of {len(res['names'])} shapes on {t['triangles']} triangles: {t['seconds']:.2f} s")
+    for pair, r in res.get("cross", {}).items():
+        cells = "".join(
+            f"{m}: {100 * r[m]['mean']:.1f} % ({100 * r[m]['p95']:.0f} %; amplitude fitted {100 * r[m]['fitted']:.1f} %)   "
+            for m in METHODS
+            if m in r
+        )
+        print(f"{pair} ({r['measured']} of {r['targets']} targets, {len(r['names'])} shapes): {cells}")
 
 
 def main(argv=None) -> int:
@@ -261,19 +396,36 @@ def main(argv=None) -> int:
         default=True,
         help="refine the registration densely (the default), or not (--no-refine: the registration alone)",
     )
+    ap.add_argument(
+        "--cross",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="also the MakeHuman head onto ICT and back (default: when the anny wheel is there)",
+    )
     a = ap.parse_args(argv)
+    wheel = None
+    if a.cross is not False:
+        from devkit.makehuman import AnnyWheel, default_wheel_path
+
+        path = default_wheel_path()
+        if path is None and a.cross:
+            ap.error("--cross needs the anny wheel (.cache/anny/ or $FACERIG_ANNY_WHEEL; bash .ci/anny.sh)")
+        wheel = None if path is None else AnnyWheel(path)
     seeds = (TUNING_SEED, HELD_OUT_SEED) if a.seed is None else (a.seed,)
     model = ict_model()
     doc = {}
     for seed in seeds:
         t0 = time.perf_counter()
         res = run(model, a.targets, a.triangles, seed, a.resolution, a.refine)
+        if wheel is not None:
+            res["cross"] = cross_model(model, wheel, a.targets, a.triangles, seed, a.resolution, a.refine)
         res["seconds"] = time.perf_counter() - t0
         print(f"seed {seed} ({seed_role(seed)}), {res['measured']} of {res['targets']} targets measured")
         print_table(res)
         print()
         doc.setdefault("seeds", {})[str(seed)] = {"role": seed_role(seed), **res}
     options = {"targets": a.targets, "triangles": a.triangles, "resolution": a.resolution, "refine": a.refine}
+    options["cross"] = wheel is not None
     write_result(a.out, doc, options)
     return 0
 

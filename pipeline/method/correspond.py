@@ -17,6 +17,12 @@ surfaces so that motion stays on its side:
   mouth slit, the lid openings: every loop but the longest of its component) are pulled point
   to point onto the target's inner loops, which fixes the lip and lid contours along the
   surface where point-to-plane lets them slide; the stiffness decreases level by level;
+- a last stage of true point-to-plane steps (the data term weighs the distance along the
+  target's normal only, the three coordinates solved together): the levels before fix each
+  vertex's place along the surface where it stood at the start of each iteration, so that the
+  loops' corrections spread into the smooth skin by a few edges per iteration; with the
+  tangential motion free, one solve carries them as far as the stiffness takes them (the
+  correspondence on the jaw line and the lips' skin improves by a tenth: benchmarks/expressions.py);
 - the final projection: each target vertex (and each triangle centroid, for the gradients) on
   the fitted reference, among the triangles of its paired component whose normal agrees with
   its own; the hit is expressed on the reference's rest surface (same triangle, same
@@ -70,6 +76,8 @@ class MatchOptions:
         point's normal.
     candidates : int
         Triangles (nearest centroids) the projection considers per point.
+    plane_stiffness : tuple of float
+        Stiffness of each step of the last stage, true point-to-plane (one iteration each).
     """
 
     stiffness: tuple[float, ...] = (30.0, 10.0, 3.0, 1.0, 0.3)
@@ -81,6 +89,7 @@ class MatchOptions:
     reverse_weight: float = 0.0
     project_cos: float = 0.3
     candidates: int = 16
+    plane_stiffness: tuple[float, ...] = (0.1, 0.1)
 
 
 def mesh_edges(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -357,14 +366,20 @@ def fit_reference(
 
     x = rest.copy()
     sigma2 = (options.sigma * diagonal) ** 2
+
+    def data_term(x):
+        """Weights, goals and the target normals of the current correspondences."""
+        d, j = tree.query(x)
+        nx = vertex_normals(x, tri)
+        ok = (d < reach) & usable[j] & (np.einsum("nc,nc->n", nx, normals[j]) > options.min_cos)
+        ok &= wanted[ref_component] == target_component[j]
+        goal = x - np.einsum("nc,nc->n", x - vertices[j], normals[j])[:, None] * normals[j]
+        w = np.where(ok, (sigma2 / (sigma2 + d**2)) ** 2, 0.0)
+        return w, goal, normals[j], nx
+
     for alpha in options.stiffness:
         for _ in range(options.iterations):
-            d, j = tree.query(x)
-            nx = vertex_normals(x, tri)
-            ok = (d < reach) & usable[j] & (np.einsum("nc,nc->n", nx, normals[j]) > options.min_cos)
-            ok &= wanted[ref_component] == target_component[j]
-            goal = x - np.einsum("nc,nc->n", x - vertices[j], normals[j])[:, None] * normals[j]
-            w = np.where(ok, (sigma2 / (sigma2 + d**2)) ** 2, 0.0)
+            w, goal, _, nx = data_term(x)
             if options.reverse_weight > 0:
                 dr, i = cKDTree(x).query(vertices)
                 okr = (dr < reach) & usable & (np.einsum("nc,nc->n", nx[i], normals) > options.min_cos)
@@ -376,13 +391,34 @@ def fit_reference(
                 w = total
             goal[on_loop] = loop_goal
             w[on_loop] = options.loop_weight
-            # symmetric positive definite: no pivoting, a symmetric ordering (as the shapes' solve)
-            solve = splu(
-                (alpha * stiffness + sp.diags(w + 1e-9)).tocsc(),
-                permc_spec="MMD_AT_PLUS_A",
-                diag_pivot_thresh=0.0,
-                options={"SymmetricMode": True},
-            ).solve
             rhs = w[:, None] * (goal - rest)
-            x = rest + np.column_stack([solve(np.ascontiguousarray(rhs[:, c])) for c in range(3)])
+            x = rest + _spd_solve(alpha * stiffness + sp.diags(w + 1e-9), rhs)
+    if options.plane_stiffness:
+        stiffness3 = sp.kron(stiffness, sp.identity(3), format="csr")
+    for alpha in options.plane_stiffness:
+        w, goal, nj, _ = data_term(x)
+        blocks = w[:, None, None] * nj[:, :, None] * nj[:, None, :]
+        blocks[on_loop] = options.loop_weight * np.eye(3)
+        goal[on_loop] = loop_goal
+        blocks += 1e-9 * np.eye(3)
+        rhs = np.einsum("nij,nj->ni", blocks, goal - rest).reshape(-1, 1)
+        x = rest + _spd_solve(alpha * stiffness3 + _block_diagonal(blocks), rhs).reshape(n, 3)
     return SurfaceMatch(reference, x, options)
+
+
+def _block_diagonal(blocks: np.ndarray) -> sp.csr_matrix:
+    """The (3N, 3N) sparse matrix of N 3x3 ``blocks`` on its diagonal."""
+    n = len(blocks)
+    base = 3 * np.arange(n)[:, None, None]
+    rows = np.broadcast_to(base + np.arange(3)[None, :, None], blocks.shape)
+    cols = np.broadcast_to(base + np.arange(3)[None, None, :], blocks.shape)
+    return sp.csr_matrix((blocks.ravel(), (rows.ravel(), cols.ravel())), shape=(3 * n, 3 * n))
+
+
+def _spd_solve(matrix: sp.spmatrix, rhs: np.ndarray) -> np.ndarray:
+    """``matrix`` (symmetric positive definite) solved for each column of ``rhs``: no pivoting,
+    a symmetric ordering (as the shapes' solve)."""
+    solve = splu(
+        matrix.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}
+    ).solve
+    return np.column_stack([solve(np.ascontiguousarray(rhs[:, c])) for c in range(rhs.shape[1])])

@@ -44,9 +44,11 @@ NEGLIGIBLE = 1e-4
 
 #: Weight of the pull toward the delta copy, per vertex, relative to the Laplacian (scaled by
 #: the squared mean edge length): the detail finer than a few edges comes from the gradients,
-#: the rest from the copy (measured on ICT identities by benchmarks/expressions.py: 0.02 left
-#: errors of the correspondence to spread as low-frequency drift, 17.0 % against 13.9 %).
-COPY_PULL = 1.0
+#: the rest from the copy (measured on ICT identities by benchmarks/expressions.py, seed 0: 0.02
+#: left errors of the correspondence to spread as low-frequency drift, 17.0 %; with the
+#: point-to-plane correspondence 1.0 scored 11.4 %, 3.0 11.2 % and 10.0 11.1 %, the gradients
+#: spreading the blinks' few millimetres of lid motion onto the eyeball's side of the gap).
+COPY_PULL = 10.0
 
 
 @dataclass(frozen=True, eq=False)
