@@ -364,7 +364,31 @@ def expressions_table(doc: dict) -> str:
         lines.append(f"| {region} | {cells} |")
     cells = " | ".join(f"{100 * d['correspondence']['mean']:.2f} % of the diagonal" for d in (t, h))
     lines.append(f"| correspondence error, mean | {cells} |")
+    for label, prefix in EXPRESSION_KINDS:
+        cells = " | ".join(f"{100 * _kind_mean(d, 'deformation', prefix):.1f} %" for d in (t, h))
+        lines.append(f"| {label} (deformation transfer) | {cells} |")
+    for pair, label in CROSS_ROWS:
+        if pair not in t.get("cross", {}) or pair not in h.get("cross", {}):
+            continue
+        for key, method in (("deformation", "deformation transfer"), ("bbox-nearest", "bounding-box nearest copy")):
+            cells = " | ".join(
+                f"{100 * d['cross'][pair][key]['mean']:.0f} % ({100 * d['cross'][pair][key]['fitted']:.0f} % "
+                f"amplitude fitted; {d['cross'][pair]['measured']} of {d['cross'][pair]['targets']})"
+                for d in (t, h)
+            )
+            lines.append(f"| {label}, {method} | {cells} |")
     return "\n".join(lines)
+
+
+#: Expression kinds the table gives apart: (label, name prefix).
+EXPRESSION_KINDS = (("blinks", "eyeBlink"), ("lip rolls", "mouthRoll"), ("jaw", "jaw"), ("smiles", "mouthSmile"))
+#: The benchmark's cross-model pairs.
+CROSS_ROWS = (("makehuman to ict", "MakeHuman head onto ICT"), ("ict to makehuman", "ICT face onto MakeHuman heads"))
+
+
+def _kind_mean(seed_doc: dict, method: str, prefix: str) -> float:
+    values = [v for n, v in zip(seed_doc["names"], seed_doc[method]["per_expression_mean"]) if n.startswith(prefix)]
+    return sum(values) / len(values)
 
 
 #: The result file of a table when it is not the table's name.

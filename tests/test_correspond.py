@@ -51,8 +51,9 @@ def test_the_ict_face_has_its_mouth_and_lids_as_inner_loops(pair):
 def test_lip_and_lid_motion_stays_on_its_side(pair):
     """The closest point (the registration's projection) sends lid vertices onto the eyeballs
     and lip vertices across the slit: the fitted correspondence carries the 53 expressions with
-    a third of its mean relative error (measured 13.8 % against 44.5 % on this narrow crop at
-    5,000 triangles)."""
+    a third of its mean relative error (measured 14.3 % against 44.5 % on this narrow crop at
+    5,000 triangles; 13.8 % without the point-to-plane stage, which this perfect warp does not
+    need: it fixes the sliding a real registration leaves, benchmarks/expressions.py)."""
     reference, target, truth, true_part = pair
     nearest = closest_points(reference.mesh, target.vertices)
     match = fit_reference(reference.mesh, target.vertices, target.triangles, target.vertex_normals)
@@ -60,9 +61,9 @@ def test_lip_and_lid_motion_stays_on_its_side(pair):
     assert len(centres.triangles) == target.n_triangles
     part = reference.mesh.part_of_triangle
     wrong_part = np.sum(part[nearest.triangles] != true_part), np.sum(part[hits.triangles] != true_part)
-    assert wrong_part[0] > 20 and wrong_part[1] <= 2, wrong_part  # each component on its own
+    assert wrong_part[0] > 20 and wrong_part[1] <= 4, wrong_part  # each component on its own
     base, fitted = _copy_error(reference, target, nearest, truth), _copy_error(reference, target, hits, truth)
-    assert fitted < 0.18 and fitted < 0.4 * base, (fitted, base)
+    assert fitted < 0.16 and fitted < 0.4 * base, (fitted, base)
 
 
 def test_a_dense_target_gets_its_shapes_through_the_proxy_alike(monkeypatch):

@@ -39,8 +39,10 @@ from facerig.method.transfer import SurfaceHits
 SHAPE_METHODS = ("deformation", "copy")
 
 #: A vertex whose delta is shorter than this fraction of the target's bounding-box diagonal does
-#: not move (the Poisson solve leaves such traces everywhere; zero, they keep shapes sparse).
-NEGLIGIBLE = 1e-4
+#: not move (the Poisson solve leaves such traces everywhere; zero, they keep shapes sparse). At
+#: 1e-4, the wide, faint motion of real expressions was cut too (ICT, benchmarks/expressions.py
+#: seed 0: 11.8 % against 11.1 %, 28 % of the vertices moving against 37 %).
+NEGLIGIBLE = 1e-5
 
 #: Weight of the pull toward the delta copy, per vertex, relative to the Laplacian (scaled by
 #: the squared mean edge length): the detail finer than a few edges comes from the gradients,
