@@ -11,14 +11,16 @@ subdivided once, 1.5M is 94k subdivided twice. They are made once into a tempora
 
 Each case runs in a fresh Python process (its peak RSS is its own): ``rig_file`` of the target
 with the built-in human reference into a GLB, every stage timed by the exclusive time of the
-functions it is made of (load, orient, depth, descriptors, watershed, register, refine when the
-method has it, transfer, shapes, export; ``other`` is the rest: the report, the reference's
-resolution). The I/O floor, in its own fresh process, loads the same file with trimesh and
+functions it is made of (load: the asset read by ``load_target``; orient; pose: the head's
+region and the pose search; depth, descriptors, watershed, register, refine when the method has
+it, transfer, shapes, export; ``other`` is the rest: the report, the reference's resolution). The I/O floor, in its own fresh process, loads the same file with trimesh and
 writes the same GLB with pygltflib and nothing else: positions, normals, indices, the same
 number of joints and influences, the same morph targets as sparse accessors of the same sizes
 (zeros). Times are the median of ``--repeat`` runs; peak RSS the largest. The table gives the
 ratio of the rig to the floor and the log-log slope of the rig's time against the triangle
-count from 100k to 1.5M (a least-squares line through the sizes in that range).
+count from 100k to 1.5M (a least-squares line through the sizes in that range). Sizes above
+``--large-above`` (default 300k) run ``--large-repeat`` times (default 1): a 1.5M-triangle case
+takes minutes.
 
 Writes ``benchmarks/results/speed.json`` with the provenance of :mod:`benchmarks.common` (its
 options say which sizes and resolutions ran). ``--before OLD.json`` keeps the rows of an earlier
@@ -52,6 +54,7 @@ SUBDIVIDED = {300_000: (75_000, 1), 1_500_000: (94_000, 2)}
 STAGES = (
     "load",
     "orient",
+    "pose",
     "depth",
     "descriptors",
     "watershed",
@@ -155,9 +158,12 @@ def instrument() -> StageClock:
     import facerig.rig as rig
 
     clock = StageClock()
-    clock.wrap(load, "load_mesh", "load")
+    for name in ("load_target", "load_mesh"):  # rig_file reads the whole asset (load_target)
+        clock.wrap(load, name, "load")
     for name in ("orientation", "canonical_mesh"):
         clock.wrap(rig, name, "orient")
+    for name in ("target_head", "head_pose", "posed_target"):  # the head's region and its pose search
+        clock.wrap(rig, name, "pose")
     for name in ("reference_depth", "frame_candidates", "render_depth", "frontal_depth"):
         clock.wrap(rig, name, "depth")
     clock.wrap(register, "segmented", "descriptors")
@@ -310,19 +316,20 @@ def slope(rows: list[dict], resolution: int) -> float | None:
     return float(np.polyfit(x, y, 1)[0])
 
 
-def measure(sizes, resolutions, repeat: int, folder: Path) -> list[dict]:
+def measure(sizes, resolutions, repeat: int, folder: Path, large_above=None, large_repeat: int = 1) -> list[dict]:
     rows = []
     for n in sizes:
         path = target_path(n, folder)
-        for res in resolutions:
+        runs_of = repeat if large_above is None or n <= large_above else max(1, min(repeat, large_repeat))
+        for res in resolutions if not isinstance(resolutions, dict) else resolutions.get(n, ()):
             runs = [
-                in_subprocess("--case", "rig", "--target", str(path), "--resolution", str(res)) for _ in range(repeat)
+                in_subprocess("--case", "rig", "--target", str(path), "--resolution", str(res)) for _ in range(runs_of)
             ]
             layout = {k: runs[0][k] for k in ("joints", "influences", "moved")}
             floors = [in_subprocess("--case", "floor", "--target", str(path), "--layout", json.dumps(layout))]
             floors += [
                 in_subprocess("--case", "floor", "--target", str(path), "--layout", json.dumps(layout))
-                for _ in range(repeat - 1)
+                for _ in range(runs_of - 1)
             ]
             rig, floor = median_case(runs), median_case(floors)
             row = {
@@ -332,6 +339,7 @@ def measure(sizes, resolutions, repeat: int, folder: Path) -> list[dict]:
                 "resolution": res,
                 "rig": rig,
                 "floor": floor,
+                "runs": runs_of,
                 "ratio": rig["total"] / floor["total"],
                 "cpu_ratio": rig["cpu"] / floor["cpu"],
                 "fp": runs[0]["fp"],
@@ -377,6 +385,12 @@ def main(argv=None) -> int:
     ap.add_argument("--sizes", help="comma-separated triangle counts (2k,10k,1.5M, ...)")
     ap.add_argument("--resolutions", help="comma-separated depth resolutions")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--large-above", default="300k", help="sizes above this run --large-repeat times")
+    ap.add_argument("--large-repeat", type=int, default=1)
+    ap.add_argument(
+        "--extra-resolutions",
+        help="more resolutions for some sizes only: SIZE:RES[+RES...],... (e.g. 25k:256+1024)",
+    )
     ap.add_argument("--folder", default=str(Path(tempfile.gettempdir()) / "facerig-speed-targets"))
     ap.add_argument("--out")
     ap.add_argument("--before", help="an earlier speed.json whose rows to keep as 'before'")
@@ -402,16 +416,25 @@ def main(argv=None) -> int:
     folder.mkdir(parents=True, exist_ok=True)
     from benchmarks.common import RESULTS, write_result
 
+    large_above = parse_size(args.large_above)
+    plan = {n: list(resolutions) for n in sizes}
+    for item in (args.extra_resolutions or "").split(","):
+        if item.strip():
+            size, more = item.split(":")
+            plan.setdefault(parse_size(size), []).extend(int(r) for r in more.split("+"))
+    plan = {n: sorted(set(r)) for n, r in plan.items()}
     print(HEADER, flush=True)
-    rows = measure(sizes, resolutions, repeat, folder)
-    slopes = {str(r): slope(rows, r) for r in resolutions}
+    rows = measure(sorted(plan), plan, repeat, folder, large_above, args.large_repeat)
+    slopes = {str(r): slope(rows, r) for r in sorted({r for rs in plan.values() for r in rs})}
     for res, s in slopes.items():
         if s is not None:
             print(f"log-log slope of the rig's time against triangles, 100k-1.5M @{res}: {s:.2f}")
     met = targets_met(rows, slopes)
     for name, ok in met.items():
         print(f"{'met' if ok else 'NOT met'}: {name}")
-    options = {"sizes": [size_label(n) for n in sizes], "resolutions": list(resolutions), "repeat": repeat}
+    options = {"sizes": [size_label(n) for n in sorted(plan)], "resolutions": list(resolutions), "repeat": repeat}
+    options["large_above"], options["large_repeat"] = size_label(large_above), args.large_repeat
+    options["extra_resolutions"] = args.extra_resolutions
     options["scan"] = "../shared/data/faces/igea.ply"
     options["reference"] = "human"
     out = Path(args.out) if args.out else RESULTS / "speed.json"

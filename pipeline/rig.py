@@ -50,8 +50,8 @@ from facerig.method.depth import (
 from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, orientation, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
-from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, cluster_proxy
-from facerig.method.refine import Refinement, inpaint_weights, refine, refined_hits
+from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, SCAN_PROXY_ABOVE, proxy_of
+from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights, refine, refined_hits
 from facerig.method.register import (
     feature_point_agreement,
     register,
@@ -274,7 +274,18 @@ def head_pose(
     key = ("pose", digest or mesh_digest(target), _reference_pose_key(reference), pose_options)
     key += (tuple(sorted(descriptors.items())),)
     planes = head.planes if head.is_whole else None
-    return _remembered(key, lambda: target_pose(face, reference, options, descriptors, planes, head.up))
+    return _remembered(key, lambda: target_pose(pose_mesh(face), reference, options, descriptors, planes, head.up))
+
+
+def pose_mesh(face: FaceMesh) -> FaceMesh:
+    """The mesh the pose is searched on: ``face``, or above
+    :data:`facerig.method.proxy.SCAN_PROXY_ABOVE` triangles its proxy
+    (:func:`facerig.method.proxy.proxy_of`): the search renders dozens of low-resolution views
+    (40 to 160 pixels), which a 40k-triangle proxy fills as the scan does, with a ray-casting
+    structure and rotated copies of a proxy's size."""
+    if face.n_triangles <= SCAN_PROXY_ABOVE:
+        return face
+    return proxy_of(face).mesh
 
 
 def target_pose(
@@ -640,7 +651,7 @@ def proxy_shapes(
     reference fitted onto the proxy (:func:`shape_match`). The Poisson solve's and the fit's
     cost stay those of the proxy."""
     t0 = time.perf_counter()
-    proxy = cluster_proxy(target, n_triangles)
+    proxy = proxy_of(target, n_triangles)
     pmesh = proxy.mesh
     match, back, normals = shape_match(warp, pmesh, reference)
     p_hits, p_centres = match.mesh_hits(back, pmesh.triangles, normals)
@@ -655,6 +666,10 @@ def proxy_shapes(
     return shapes, {"proxy": built, **timings}
 
 
+#: Target vertices whose weights :func:`transfer_weights` interpolates at a time.
+WEIGHT_BLOCK = 65_536
+
+
 def transfer_weights(
     hits: SurfaceHits, reference: Reference, method, max_influences: int, matched=None, target: FaceMesh | None = None
 ):
@@ -663,12 +678,21 @@ def transfer_weights(
 
     With ``matched`` (a (V,) mask) and the ``target``, the weights of the unmatched vertices are
     inpainted from the matched ones over the target mesh instead
-    (:func:`facerig.method.refine.inpaint_weights`)."""
-    corners = reference.mesh.triangles[hits.triangles]
-    dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[:, None], axis=2)
-    dense = np.asarray(method(reference.dense_weights.astype(np.float64), corners, hits.barycentric, dist), np.float64)
+    (:func:`facerig.method.refine.inpaint_weights`; on a target of more than
+    :data:`facerig.method.proxy.SCAN_PROXY_ABOVE` triangles, over its proxy:
+    :func:`facerig.method.refine.inpaint_on_proxy`)."""
+    ref_weights = reference.dense_weights.astype(np.float64)
+    dense = np.empty((len(hits.triangles), ref_weights.shape[1]))
+    for start in range(0, len(dense), WEIGHT_BLOCK):  # rows apart: bounds the (block, 3, J) gather
+        rows = slice(start, start + WEIGHT_BLOCK)
+        corners = reference.mesh.triangles[hits.triangles[rows]]
+        dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[rows, None], axis=2)
+        dense[rows] = method(ref_weights, corners, hits.barycentric[rows], dist)
     if matched is not None and target is not None and not matched.all():
-        dense = inpaint_weights(target.triangles, dense, matched, dense)
+        if target.n_triangles > SCAN_PROXY_ABOVE:
+            dense = inpaint_on_proxy(target, dense, matched, dense, proxy_of(target))
+        else:
+            dense = inpaint_weights(target.triangles, dense, matched, dense)
     return sparse_top_k(dense, max_influences)
 
 

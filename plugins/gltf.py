@@ -359,13 +359,17 @@ def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
     return len(b.doc["accessors"]) - 1
 
 
-def _morph_deltas(asset: Asset, node: int, geometry: int, n_vertices: int, shapes, local: np.ndarray) -> list:
+def _morph_deltas(asset: Asset, node: int, geometry: int, n_vertices: int, shapes, local: np.ndarray):
     """Each shape's deltas for one geometry of a skinned node, in the mesh's own frame
-    (``local``: the linear map from the rig's frame to it); zero off the face."""
+    (``local``: the linear map from the rig's frame to it); zero off the face. One shape at a
+    time (a generator): a scan's float64 deltas of every shape at once would be gigabytes."""
     if (node, geometry) not in asset.face_vertices:
-        return [np.zeros((n_vertices, 3)) for _ in range(len(shapes))]
+        for _ in range(len(shapes)):
+            yield np.zeros((n_vertices, 3))
+        return
     a, z = asset.face_vertices[(node, geometry)]
-    return [shapes.deltas[s, a:z].astype(np.float64) @ local.T for s in range(len(shapes))]
+    for s in range(len(shapes)):
+        yield shapes.deltas[s, a:z].astype(np.float64) @ local.T
 
 
 def add_morph_targets(b: _Builder, mesh: dict, targets: dict, names: list[str]) -> None:

@@ -377,7 +377,7 @@ def _author_rig(
 
 
 def add_blend_shapes(stage, mesh_prim, names, deltas, inbetweens=None) -> list[str]:
-    """One ``UsdSkel.BlendShape`` per shape under ``mesh_prim`` (``deltas``: (S, points, 3) in
+    """One ``UsdSkel.BlendShape`` per shape under ``mesh_prim`` (``deltas``: each shape's (points, 3), in
     the mesh's own frame), offsets of the moved points only (with ``pointIndices``), bound
     through ``skel:blendShapes`` and ``skel:blendShapeTargets``; ``inbetweens`` (per shape, a
     list of ``(weight, (points, 3) deltas)``) become the shape's ``inbetween<k>``. Returns the
@@ -414,10 +414,12 @@ def add_blend_shapes(stage, mesh_prim, names, deltas, inbetweens=None) -> list[s
     return tokens
 
 
-def _point_deltas(geom, shapes, a: int, z: int, local: np.ndarray) -> np.ndarray:
-    """(S, points, 3): the shapes' deltas of the rig vertices ``a:z`` on one mesh's points, in
-    its own frame (``local``: the linear map from the rig's frame)."""
-    return _points(geom, shapes.deltas[:, a:z], local)
+def _point_deltas(geom, shapes, a: int, z: int, local: np.ndarray):
+    """The shapes' (points, 3) deltas of the rig vertices ``a:z`` on one mesh's points, in its
+    own frame (``local``: the linear map from the rig's frame), one shape at a time (a
+    generator: a scan's float64 deltas of every shape at once would be gigabytes)."""
+    for s in range(len(shapes)):
+        yield _points(geom, shapes.deltas[s, a:z], local)
 
 
 def _points(geom, deltas: np.ndarray, local: np.ndarray) -> np.ndarray:

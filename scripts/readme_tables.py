@@ -253,21 +253,24 @@ def speed_table(doc: dict) -> str:
     before = {(r["size"], r["resolution"]): r for r in doc.get("before", {}).get("rows", [])}
     lines = [
         f"`python benchmarks/speed.py` on {provenance(doc)}: the scan {opts['scan']} at each size, "
-        f"{opts['repeat']} run(s) a case, each in a fresh process, reference `{opts['reference']}`, GLB out. "
+        f"the median of the runs given (each in a fresh process), reference `{opts['reference']}`, GLB out. "
         "Ratio: the rig over the I/O floor (trimesh load + the same GLB written with pygltflib), wall clock "
         "and CPU time.",
         "",
-        "| triangles | depth res | rig, s | floor, s | ratio | CPU ratio | peak RSS, MB | floor RSS, MB "
-        "| largest stages, s | before: rig, s / ratio / RSS, MB |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| triangles | depth res | runs | rig, s | load, s | pose, s | floor, s | ratio | CPU ratio | peak RSS, MB "
+        "| floor RSS, MB | largest stages, s | before: rig, s / ratio / RSS, MB |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in doc["rows"]:
-        stages = sorted(r["rig"]["stages"].items(), key=lambda kv: -kv[1])[:3]
+        st = r["rig"]["stages"]
+        stages = sorted(((k, v) for k, v in st.items() if k not in ("load", "pose")), key=lambda kv: -kv[1])[:3]
         top = ", ".join(f"{k} {v:.1f}" for k, v in stages)
         b = before.get((r["size"], r["resolution"]))
         was = f"{b['rig']['total']:.1f} / {b['ratio']:.0f}x / {b['rig']['peak_rss_mb']:.0f}" if b else "-"
+        pose = f"{st['pose']:.1f}" if "pose" in st else "-"
         lines.append(
-            f"| {r['size']} | {r['resolution']} | {r['rig']['total']:.1f} | {r['floor']['total']:.2f} | "
+            f"| {r['size']} | {r['resolution']} | {r.get('runs', opts['repeat'])} | {r['rig']['total']:.1f} | "
+            f"{st['load']:.2f} | {pose} | {r['floor']['total']:.2f} | "
             f"{r['ratio']:.0f}x | {r['cpu_ratio']:.0f}x | {r['rig']['peak_rss_mb']:.0f} | "
             f"{r['floor']['peak_rss_mb']:.0f} | {top} | {was} |"
         )

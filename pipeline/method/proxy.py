@@ -19,6 +19,7 @@ to the delta copy made on every vertex of the target (:func:`facerig.rig.proxy_s
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,6 +36,12 @@ PROXY_TRIANGLES = 40_000
 CELL_FACTOR = 1.18
 #: Targets with more triangles than this get their shapes through a proxy (fewer: on the mesh).
 PROXY_ABOVE = 150_000
+#: Targets with more triangles than this are also posed, and their unmatched weights inpainted,
+#: on the proxy (:func:`facerig.rig.pose_mesh`, :func:`facerig.method.refine.inpaint_on_proxy`):
+#: the pose search renders a view of every triangle dozens of times, and the inpainting's sparse
+#: factorisation grows faster than the target (on a 1.5M-triangle scan it took minutes and
+#: most of the memory).
+SCAN_PROXY_ABOVE = 500_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,8 +89,24 @@ def cluster_proxy(mesh: FaceMesh, n_triangles: int = PROXY_TRIANGLES) -> Proxy:
     _, unique_rows = np.unique(_row_keys(np.sort(tris[keep], axis=1)), return_index=True)
     kept = np.flatnonzero(keep)[np.sort(unique_rows)]
     part = None if mesh.part_of_triangle is None else mesh.part_of_triangle[kept]
-    proxy = FaceMesh(verts, tris[kept], part_of_triangle=part, part_names=mesh.part_names, source=mesh.source)
+    proxy = FaceMesh(
+        verts, tris[kept], part_of_triangle=part, part_names=mesh.part_names, up_axis=mesh.up_axis, source=mesh.source
+    )
     return Proxy(proxy, cluster)
+
+
+_PROXIES: weakref.WeakKeyDictionary[FaceMesh, dict] = weakref.WeakKeyDictionary()
+
+
+def proxy_of(mesh: FaceMesh, n_triangles: int | None = None) -> Proxy:
+    """:func:`cluster_proxy` of ``mesh`` (``n_triangles``: default :data:`PROXY_TRIANGLES`),
+    made once per mesh object and size (the pose search, the weights and the shapes of one rig
+    share it; it goes with the mesh)."""
+    made = _PROXIES.setdefault(mesh, {})
+    key = int(PROXY_TRIANGLES if n_triangles is None else n_triangles)
+    if key not in made:
+        made[key] = cluster_proxy(mesh, key)
+    return made[key]
 
 
 #: Target vertices carried per block (bounds the (S, block, 3, 3) corner values).
@@ -102,19 +125,34 @@ def _row_keys(rows: np.ndarray) -> np.ndarray:
 
 
 def carry_to_full(
-    values: np.ndarray, proxy: Proxy, full: FaceMesh, block: int = CARRY_BLOCK, add_to: np.ndarray | None = None
+    values: np.ndarray,
+    proxy: Proxy,
+    full: FaceMesh,
+    block: int = CARRY_BLOCK,
+    add_to: np.ndarray | None = None,
+    only: np.ndarray | None = None,
+    labels: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> np.ndarray:
-    """(..., V, 3) per-vertex ``values`` (..., Vp, 3) of the proxy, on every vertex of ``full``:
+    """(..., V, C) per-vertex ``values`` (..., Vp, C) of the proxy, on every vertex of ``full``:
     interpolated at each vertex's closest point on the proxy triangles of its part (added to
-    ``add_to``, in place, when given)."""
+    ``add_to``, in place, when given). With ``only`` (a (V,) mask), only those vertices are
+    carried (the others stay zero, or as they are in ``add_to``). ``labels``, ``(per vertex of
+    full, per proxy triangle)``, stand for the parts when given (the connected components, say)."""
     values = np.asarray(values)
     shape = (*values.shape[:-2], full.n_vertices, values.shape[-1])
     out = np.zeros(shape, dtype=values.dtype) if add_to is None else add_to
-    vpart = vertex_parts(full)
+    vpart = vertex_parts(full) if labels is None else labels[0]
     pmesh = proxy.mesh
-    for p in np.unique(vpart):
-        sel = np.flatnonzero(vpart == p)
-        tri_mask = np.ones(pmesh.n_triangles, bool) if pmesh.part_of_triangle is None else pmesh.part_of_triangle == p
+    tpart = pmesh.part_of_triangle if labels is None else labels[1]
+    if only is not None:  # vertices of each label, without a pass over all of them per label
+        rows_of = np.flatnonzero(only)
+        order = np.argsort(vpart[rows_of], kind="stable")
+        rows_of = rows_of[order]
+        uniq, starts = np.unique(vpart[rows_of], return_index=True)
+        groups = dict(zip(uniq.tolist(), np.split(rows_of, starts[1:])))
+    for p in np.unique(vpart) if only is None else groups:
+        sel = np.flatnonzero(vpart == p) if only is None else groups[p]
+        tri_mask = np.ones(pmesh.n_triangles, bool) if tpart is None else tpart == p
         if not tri_mask.any():
             out[..., sel, :] += values[..., proxy.cluster[sel], :]
             continue

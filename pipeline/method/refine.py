@@ -43,6 +43,7 @@ from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
 from facerig.mesh import FaceMesh
+from facerig.method.proxy import Proxy, carry_to_full
 from facerig.method.transfer import SurfaceHits, closest_points, spherical_projection
 
 
@@ -437,6 +438,102 @@ def inpaint_weights(triangles: np.ndarray, weights: np.ndarray, known: np.ndarra
         sym = (sp.diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()
         solve = cholesky_solver(sym[u][:, u])
         out[u] = solve(np.ascontiguousarray(-(sym[u][:, k] @ out[k])))
+    out = np.clip(out, 0.0, None)
+    s = out.sum(axis=1, keepdims=True)
+    return np.divide(out, s, out=np.array(fallback, dtype=np.float64), where=s > 0)
+
+
+#: The weights inpainted on a proxy are solved again on the mesh itself within this many proxy
+#: cells of the known vertices (in rings of mesh edges: this times the proxy's cell over the
+#: mesh's edge), with the proxy's values held beyond: the harmonic solution changes fastest
+#: next to the known weights, where a proxy cell averages known and unknown vertices.
+BAND_CELLS = 4.0
+
+
+def mesh_adjacency(mesh: FaceMesh) -> sp.csr_matrix:
+    """(V, V) float32 CSR: 1 between the two ends of each edge of ``mesh`` (both ways)."""
+    n = mesh.n_vertices
+    t = mesh.triangles.astype(np.int32)
+    rows = np.concatenate([t[:, 0], t[:, 1], t[:, 2], t[:, 1], t[:, 2], t[:, 0]])
+    cols = np.concatenate([t[:, 1], t[:, 2], t[:, 0], t[:, 0], t[:, 1], t[:, 2]])
+    del t
+    keep = rows != cols
+    adjacency = sp.csr_matrix((np.ones(int(keep.sum()), np.float32), (rows[keep], cols[keep])), shape=(n, n))
+    adjacency.sum_duplicates()
+    adjacency.data[:] = 1.0  # an edge shared by two triangles counts once
+    return adjacency
+
+
+def rings_from(adjacency: sp.csr_matrix, seeds: np.ndarray, rings: int) -> np.ndarray:
+    """(V,) bool: the vertices within ``rings`` edges of the ``seeds`` (a (V,) mask)."""
+    reached = np.asarray(seeds, bool).copy()
+    front = reached.astype(np.float32)
+    for _ in range(int(rings)):
+        new = (adjacency @ front > 0) & ~reached
+        if not new.any():
+            break
+        reached |= new
+        front = new.astype(np.float32)
+    return reached
+
+
+def inpaint_on_proxy(
+    mesh: FaceMesh, weights: np.ndarray, known: np.ndarray, fallback: np.ndarray, proxy: Proxy
+) -> np.ndarray:
+    """:func:`inpaint_weights` of a dense ``mesh`` solved on its ``proxy``
+    (:func:`facerig.method.proxy.cluster_proxy`), carried back, and solved again on the mesh
+    next to the known vertices.
+
+    A proxy vertex is known when one of the mesh vertices it stands for is, with their mean
+    weights; the harmonic inpainting runs on the proxy, and each unknown vertex of the mesh
+    takes the inpainted weights at its closest point on the proxy
+    (:func:`facerig.method.proxy.carry_to_full`). Within :data:`BAND_CELLS` proxy cells of the
+    known vertices the Laplace equation is then solved on the mesh itself, with the carried
+    weights as boundary values beyond the band. Known vertices keep their weights, and a
+    connected part of the mesh with no known vertex keeps ``fallback``, as in
+    :func:`inpaint_weights`. The factorisations are those of the proxy and of a band along the
+    known region, not of the whole unknown region.
+    """
+    out = np.array(weights, dtype=np.float64)
+    known = np.asarray(known, bool)
+    unknown = ~known
+    if not unknown.any():
+        return out
+    n = mesh.n_vertices
+    adjacency = mesh_adjacency(mesh)
+    _, part = connected_components(adjacency, directed=False)
+    has_known = np.bincount(part, weights=known.astype(float), minlength=part.max() + 1) > 0
+    orphan = unknown & ~has_known[part]
+    out[orphan] = fallback[orphan]
+    solve_for = unknown & ~orphan
+    if solve_for.any():
+        k = proxy.mesh.n_vertices
+        count = np.bincount(proxy.cluster[known], minlength=k).astype(np.float64)
+        members = np.bincount(proxy.cluster, minlength=k).astype(np.float64)
+        p_weights = np.empty((k, out.shape[1]))
+        p_fallback = np.empty((k, out.shape[1]))
+        for j in range(out.shape[1]):
+            p_weights[:, j] = np.bincount(proxy.cluster[known], out[known, j], minlength=k) / np.maximum(count, 1.0)
+            p_fallback[:, j] = np.bincount(proxy.cluster, fallback[:, j], minlength=k) / np.maximum(members, 1.0)
+        p_out = inpaint_weights(proxy.mesh.triangles, p_weights, count > 0, p_fallback)
+        rings = int(np.ceil(BAND_CELLS * np.sqrt(n / max(k, 1))))
+        in_band = solve_for & rings_from(adjacency, known, rings)
+        carried = solve_for & ~in_band
+        out[carried] = 0.0
+        # each vertex takes the weights of its own connected part (a proxy vertex stands for
+        # connected vertices: one part)
+        p_part = np.empty(k, dtype=part.dtype)
+        p_part[proxy.cluster] = part
+        labels = (part, p_part[proxy.mesh.triangles[:, 0]])
+        carry_to_full(p_out, proxy, mesh, add_to=out, only=carried, labels=labels)
+        # the band's rows of the symmetric Laplacian D - A, with what lies beyond held
+        band = np.flatnonzero(in_band)
+        rows = adjacency[band].astype(np.float64)
+        del adjacency
+        inner = rows[:, band]
+        degree = np.asarray(rows.sum(axis=1)).ravel()
+        solve = cholesky_solver((sp.diags(degree) - inner).tocsc())
+        out[band] = solve(np.ascontiguousarray(rows[:, np.flatnonzero(~in_band)] @ out[~in_band]))
     out = np.clip(out, 0.0, None)
     s = out.sum(axis=1, keepdims=True)
     return np.divide(out, s, out=np.array(fallback, dtype=np.float64), where=s > 0)
