@@ -23,6 +23,7 @@ can be used alone.
 
 from __future__ import annotations
 
+import gc
 import logging
 import time
 import weakref
@@ -559,6 +560,15 @@ def dense_registration_points(warp: Warp3D, points, reference: Reference, projec
     return closest_points(reference.mesh, back)
 
 
+def free_scan_caches(mesh: FaceMesh) -> None:
+    """Forget a scan's trimesh and centroid tree once the weights are made (its vertex normals
+    stay): at 1.5M triangles the trimesh's caches are a quarter of a gigabyte, which the
+    shapes and the export would otherwise carry. The trimesh's reference cycles are collected
+    at once."""
+    mesh.clear_cache("trimesh", "centroid_tree")
+    gc.collect()
+
+
 def chosen_shapes(reference: Reference, choice) -> ExpressionShapes | None:
     """The reference's shapes picked by ``choice`` (``"all"``, ``"none"`` or names); ``None``
     when there is nothing to transfer."""
@@ -1070,6 +1080,8 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         method = registry.weight_methods()[options.weight_method]
         weights = transfer_weights(hits, reference, method, options.max_influences, matched, face)
         weights = embed_rows(weights, inside)
+    if face.n_triangles > PROXY_ABOVE:
+        free_scan_caches(face)
     shape_timings = {}
     if shapes is not None:
         with _timed(timings, "shapes"):
