@@ -98,3 +98,76 @@ def test_shapes_through_the_proxy_follow_the_full_solve(human, skin_target):
     err = np.linalg.norm(carried.deltas - full.deltas, axis=2).mean(axis=1) / motion
     # the proxy is coarser than the reference here: the localised shapes (blink, brow) lose most
     assert err.max() < 0.2, err
+
+
+def _inpainting_case(mesh: FaceMesh, joints: int = 5):
+    """Smooth weights on ``mesh`` known on the half with x < 0.3 of the width (the rest to
+    inpaint), and a far-off fallback."""
+    rng = np.random.default_rng(1)
+    centres = mesh.vertices[rng.choice(mesh.n_vertices, joints, replace=False)]
+    d = np.linalg.norm(mesh.vertices[:, None] - centres[None], axis=2) / mesh.diagonal
+    weights = np.exp(-((d / 0.25) ** 2))
+    weights /= weights.sum(axis=1, keepdims=True)
+    lo, hi = mesh.bounds
+    known = mesh.vertices[:, 0] < lo[0] + 0.3 * (hi[0] - lo[0])
+    fallback = np.zeros_like(weights)
+    fallback[:, 0] = 1.0
+    return weights, known, fallback
+
+
+def test_weights_inpainted_on_the_proxy_follow_the_inpainting_on_the_mesh(skin_target):
+    from facerig.method.refine import inpaint_on_proxy, inpaint_weights
+
+    _, _, target = skin_target
+    weights, known, fallback = _inpainting_case(target)
+    full = inpaint_weights(target.triangles, weights, known, fallback)
+    errors = []
+    for size in (2000, 8000):
+        proxied = inpaint_on_proxy(target, weights, known, fallback, cluster_proxy(target, size))
+        assert np.array_equal(proxied[known], full[known])  # the known weights are kept
+        assert np.allclose(proxied.sum(axis=1), 1.0) and proxied.min() >= 0.0
+        errors.append(np.abs(proxied - full).max(axis=1)[~known])
+    # both are harmonic fills of the uniform graph Laplacian, on meshes of other densities: they
+    # agree within a few hundredths, closer on a finer proxy (measured: mean 0.025 and 0.012)
+    assert errors[1].max() < 0.06 and errors[1].mean() < 0.02, (errors[1].max(), errors[1].mean())
+    assert errors[1].mean() < 0.75 * errors[0].mean()
+    # and no seam where the band solved on the mesh meets the weights carried from the proxy
+    e = np.concatenate([target.triangles[:, [0, 1]], target.triangles[:, [1, 2]], target.triangles[:, [2, 0]]])
+    jump = np.abs(proxied[e[:, 0]] - proxied[e[:, 1]]).max()
+    assert jump <= np.abs(full[e[:, 0]] - full[e[:, 1]]).max() + 0.01
+
+
+def test_a_part_with_no_known_weight_keeps_the_fallback_through_the_proxy(skin_target):
+    from facerig.method.refine import inpaint_on_proxy
+
+    _, _, target = skin_target
+    far = target.vertices + np.array([10.0 * target.diagonal, 0.0, 0.0])
+    both = FaceMesh(np.vstack([target.vertices, far]), np.vstack([target.triangles, target.triangles + len(far)]))
+    weights, known, fallback = _inpainting_case(both)
+    known[target.n_vertices :] = False  # the copy far off: nothing known
+    out = inpaint_on_proxy(both, weights, known, fallback, cluster_proxy(both, 4000))
+    assert np.array_equal(out[target.n_vertices :], fallback[target.n_vertices :])
+
+
+def test_a_dense_target_is_posed_on_its_proxy_as_on_itself(monkeypatch):
+    import facerig.method.proxy as proxy_module
+    import facerig.rig as rig_module
+    from devkit.procedural import procedural_head
+    from facerig.options import RigOptions
+    from facerig.rig import head_pose, pose_mesh, target_head
+
+    human = load_reference("human")
+    target, _ = procedural_head(5, "human", subdivisions=4)
+    options, descriptors = RigOptions(), rig_module.get_registry().descriptors()
+    head = target_head(target, options)
+    assert pose_mesh(target) is target  # a target of this size is posed on itself
+    rig_module._FOUND.clear()
+    itself = head_pose(target, head, target, human, options, descriptors)
+    monkeypatch.setattr(rig_module, "SCAN_PROXY_ABOVE", target.n_triangles - 1)  # counted dense
+    monkeypatch.setattr(proxy_module, "PROXY_TRIANGLES", 1500)
+    assert pose_mesh(target).n_triangles < target.n_triangles / 4
+    rig_module._FOUND.clear()
+    proxied = head_pose(target, head, target, human, options, descriptors)
+    rig_module._FOUND.clear()
+    angle = np.degrees(np.arccos(np.clip((np.trace(itself.rotation.T @ proxied.rotation) - 1) / 2, -1, 1)))
+    assert angle < 3.0 and (proxied.facing, proxied.up) == (itself.facing, itself.up)
