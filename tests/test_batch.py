@@ -17,7 +17,11 @@ from devkit.assets import command_env, write_bad, write_head, write_heads
 from facerig.io.schemas import schema_errors
 from facerig.outputs.transaction import STAGING_PREFIX
 
-FAST = ("--resolution", "128")
+#: What these tests check is the batch (which assets are done, skipped or failed, what is written
+#: and when), not the rig: no expression shapes and no dense refinement, about a third less
+#: work an asset.
+LEAN = ("--shapes", "none", "--no-refine")
+FAST = ("--resolution", "128", *LEAN)
 SOURCES = ["carl.obj", "crowd/anna.obj", "crowd/extras/ben.ply"]  # in the order found
 
 
@@ -107,11 +111,20 @@ def test_the_output_mirrors_the_sources_and_the_summary_lists_every_asset(src, f
     assert lines[-1] == f"summary: {dst}/summary.json, index: {dst}/index.html"
 
 
-def test_a_bad_asset_fails_alone_with_one_line_and_exit_3(src, tmp_path):
-    shutil.copytree(src, tmp_path / "src")
-    bad = write_bad(tmp_path / "src" / "crowd" / "broken.obj")
-    dst = tmp_path / "rigged"
-    r = run("batch", tmp_path / "src", "--out", dst, *FAST, "--format", "glb")
+@pytest.fixture(scope="module")
+def with_bad(src, tmp_path_factory):
+    """One run over ``src`` and a file that is not a mesh, with review pages, for the test of
+    the failure and for that of the index page: (sources, the bad file, dst, completed process).
+    Tests that run again do it on a copy of dst."""
+    root = tmp_path_factory.mktemp("bad")
+    shutil.copytree(src, root / "src")
+    bad = write_bad(root / "src" / "crowd" / "broken.obj")
+    dst = root / "rigged"
+    return root / "src", bad, dst, run("batch", root / "src", "--out", dst, *FAST, "--format", "glb", "--review")
+
+
+def test_a_bad_asset_fails_alone_with_one_line_and_exit_3(with_bad):
+    _, bad, dst, r = with_bad
     assert r.returncode == 3, r.stderr
     summary = summary_of(dst)
     assert statuses(summary) == {**dict.fromkeys(SOURCES, "ok"), "crowd/broken.obj": "failed"}
@@ -153,7 +166,7 @@ def test_what_changed_is_done_again(src, first, tmp_path):
     (dst / "crowd" / "anna.glb").unlink()  # an output was removed
     r = run("batch", tmp_path / "src", "--out", dst, *FAST)
     assert statuses(summary_of(dst)) == {**dict.fromkeys(SOURCES, "skipped"), "crowd/anna.obj": "ok"}
-    r = run("batch", tmp_path / "src", "--out", dst, "--resolution", "144")  # other options: all again
+    r = run("batch", tmp_path / "src", "--out", dst, "--resolution", "144", *LEAN)  # other options: all again
     assert statuses(summary_of(dst)) == dict.fromkeys(SOURCES, "ok")
 
 
@@ -336,17 +349,14 @@ def test_a_worker_process_that_dies_fails_its_asset_after_one_retry_and_the_batc
     assert visible == []  # nothing of it but the hidden staging of the killed process
 
 
-def test_the_index_page_lists_every_asset_and_with_review_links_each_page(src, tmp_path):
+def test_the_index_page_lists_every_asset_and_with_review_links_each_page(with_bad, tmp_path):
     from devkit.browser import browser, open_page
 
-    shutil.copytree(src, tmp_path / "src")
-    write_bad(tmp_path / "src" / "broken.obj")
-    dst = tmp_path / "rigged"
-    r = run("batch", tmp_path / "src", "--out", dst, *FAST, "--format", "glb", "--review")
+    sources, _, dst, r = with_bad
     assert r.returncode == 3, r.stderr
     summary = summary_of(dst)
     pages = {a["source"]: a["review"] for a in summary["assets"]}
-    assert pages == {**{s: f"{s.rsplit('.', 1)[0]}.review.html" for s in SOURCES}, "broken.obj": None}
+    assert pages == {**{s: f"{s.rsplit('.', 1)[0]}.review.html" for s in SOURCES}, "crowd/broken.obj": None}
     assert all((dst / p).stat().st_size > 0 for p in pages.values() if p)
     assert json.loads((dst / "carl.facerig-hash").read_text())["record"]["review"] is True
     with browser() as b:
@@ -355,9 +365,10 @@ def test_the_index_page_lists_every_asset_and_with_review_links_each_page(src, t
         links = page.eval_on_selector_all("a.review", "as => as.map(a => a.getAttribute('href'))")
         text = page.inner_text("#assets")
         assert log.problems() == []
-    assert sorted(rows) == sorted([*SOURCES, "broken.obj"])  # every asset, the failed one too
+    assert sorted(rows) == sorted([*SOURCES, "crowd/broken.obj"])  # every asset, the failed one too
     assert sorted(links) == sorted(p for p in pages.values() if p)  # each rigged asset's page
     assert "cannot read the mesh" in text
-    again = run("batch", tmp_path / "src", "--out", dst, *FAST, "--format", "glb", "--review")
-    assert statuses(summary_of(dst)) == {**dict.fromkeys(SOURCES, "skipped"), "broken.obj": "failed"}
+    dst = copy_of(dst, tmp_path)
+    again = run("batch", sources, "--out", dst, *FAST, "--format", "glb", "--review")
+    assert statuses(summary_of(dst)) == {**dict.fromkeys(SOURCES, "skipped"), "crowd/broken.obj": "failed"}
     assert {a["source"]: a["review"] for a in summary_of(dst)["assets"]} == pages and again.returncode == 3

@@ -13,7 +13,8 @@ from devkit.clients import require_module
 from devkit.dask_cluster import LocalDaskCluster
 from facerig.io.schemas import schema_errors
 
-FAST = ("--resolution", "128")
+#: The scheduler is what is tested, not the rig: no expression shapes, no dense refinement.
+FAST = ("--resolution", "128", "--shapes", "none", "--no-refine")
 # four heads: both file formats, both kinds of face, two assets for each of the two workers
 LAYOUT = [
     (f"crowd/p{i}/head{i}.{'obj' if i % 2 else 'ply'}", "human" if i % 3 else "cartoon", 60 + i) for i in range(4)

@@ -14,7 +14,10 @@ from facerig.io.hashing import asset_files, referenced_files
 from facerig.io.schemas import schema_errors
 from facerig.outputs.transaction import STAGING_PREFIX, StagedOutputs, remove_stale_staging
 
-FAST = {"resolution": 128}
+#: What is tested is the ingest (outputs, stamps, failures, resume), not the rig: no expression
+#: shapes, no dense refinement.
+LEAN = {"shapes": "none", "refine": False}
+FAST = {"resolution": 128, **LEAN}
 
 
 @pytest.fixture(scope="module")
@@ -125,13 +128,13 @@ def test_resume_skips_what_did_not_change_and_redoes_what_did(tmp_path):
     again = ingest(head, out, formats="glb", resume=True, **FAST)
     assert again.status == "skipped" and again.outputs == first.outputs and again.inputs_hash == first.inputs_hash
     assert again.report == first.report and (out / "head.glb").stat().st_mtime_ns == glb_time
-    assert ingest(head, out, formats="glb", resume=True, resolution=144).status == "ok"  # other options
-    assert ingest(head, out, formats="glb", resume=True, resolution=144).status == "skipped"
-    assert ingest(head, out, formats="glb", resume=False, resolution=144).status == "ok"  # not asked to resume
+    assert ingest(head, out, formats="glb", resume=True, resolution=144, **LEAN).status == "ok"  # other options
+    assert ingest(head, out, formats="glb", resume=True, resolution=144, **LEAN).status == "skipped"
+    assert ingest(head, out, formats="glb", resume=False, resolution=144, **LEAN).status == "ok"  # not asked to resume
     (out / "head.glb").write_bytes(b"edited by hand")  # an output changed since: done again
-    assert ingest(head, out, formats="glb", resume=True, resolution=144).status == "ok"
+    assert ingest(head, out, formats="glb", resume=True, resolution=144, **LEAN).status == "ok"
     write_head(head, "human", seed=6)  # the asset changed
-    assert ingest(head, out, formats="glb", resume=True, resolution=144).status == "ok"
+    assert ingest(head, out, formats="glb", resume=True, resolution=144, **LEAN).status == "ok"
 
 
 def test_the_hash_covers_every_file_an_obj_refers_to(tmp_path):

@@ -28,16 +28,16 @@ def test_the_rig_reuses_the_pose_the_reference_choice_found_for_the_same_target(
     human = load_reference("human")
     posed_target(target, RigOptions(), human)  # what `--reference auto` does first
     assert len(calls) == 1
-    first = rig_face(target, human, resolution=96, shapes="none")
+    first = rig_face(target, human, resolution=96, shapes="none", refine=False)
     assert len(calls) == 1  # the same target, reference and pose options: not searched again
     copy = replace(target, vertices=target.vertices.copy())  # another object, the same content
-    again = rig_face(copy, human, resolution=128, shapes="none")  # the resolution is not the pose's
+    again = rig_face(copy, human, resolution=128, shapes="none", refine=False)  # the resolution is not the pose's
     assert len(calls) == 1 and np.array_equal(again.pose.rotation, first.pose.rotation)
     moved = replace(target, vertices=target.vertices + np.array([0.0, 0.0, 1e-6]))
     posed_target(moved, RigOptions(), human)  # another mesh: searched
     assert len(calls) == 2
     rig_module._FOUND.clear()
-    fresh = rig_face(target, human, resolution=96, shapes="none")  # searched afresh: the same rig
+    fresh = rig_face(target, human, resolution=96, shapes="none", refine=False)  # searched afresh: the same rig
     assert len(calls) == 3
     assert np.array_equal(fresh.pose.rotation, first.pose.rotation) and fresh.pose.facing == first.pose.facing
     assert (fresh.weights != first.weights).nnz == 0
