@@ -171,7 +171,8 @@ def instrument() -> StageClock:
     clock.wrap(rig, "register", "register")
     for name in ("refine", "refine_registration", "dense_refinement"):
         clock.wrap(rig, name, "refine")
-    for name in ("fit_warp", "transfer_rig", "dense_registration", "transfer_weights", "measure_quality"):
+    transfer = ("fit_warp", "transfer_rig", "dense_registration", "refined_dense_registration", "refined_rig")
+    for name in (*transfer, "transfer_weights", "measure_quality"):
         clock.wrap(rig, name, "transfer")
     clock.wrap(rig, "transfer_reference_shapes", "shapes")
     clock.wrap(export, "export_rig", "export")
