@@ -311,9 +311,10 @@ def summarize(rows: list[dict], targets: dict) -> dict:
     return out
 
 
-#: What each run keeps in the JSON (the per-FP errors and stage times are in the summaries).
+#: What each run keeps in the JSON (the stage times are in the summaries; the per-FP errors
+#: let two runs be compared point by point).
 RUN_FIELDS = ("target", "reference", "combination", "metric", "mean_pct", "worst_pct", "worst_fp", "mean_cm")
-RUN_FIELDS += ("landmarks", "seconds", "warnings", "error")
+RUN_FIELDS += ("landmarks", "seconds", "warnings", "error", "fp_pct")
 
 
 def compact_run(row: dict) -> dict:

@@ -53,11 +53,15 @@ from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_
 from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, cluster_proxy
 from facerig.method.refine import Refinement, inpaint_weights, refine, refined_hits
 from facerig.method.register import (
+    MirrorPlane,
     feature_point_agreement,
+    mirror_inconsistent,
     register,
     registration_residual,
     shape_image,
+    twin_plane,
     warp_2d,
+    without,
 )
 from facerig.method.shapes import (
     ExpressionShapes,
@@ -485,19 +489,110 @@ def transfer_rig(
     return TransferredRig(feature_points, joints)
 
 
+#: Feature points on the reference's midline (on its symmetry plane).
+MIDLINE_POINTS = ("nose_tip", "lip_upper", "lip_lower", "chin")
+#: Drop the landmark pairs that contradict the faces' left/right symmetry before the warp
+#: (:func:`symmetric_landmarks`).
+PAIR_SYMMETRY = True
+
+
+def reference_plane(reference: Reference) -> MirrorPlane | None:
+    """The reference's symmetry plane, fitted to its left/right feature point twins
+    (:func:`facerig.method.register.twin_plane`); ``None`` with fewer than three twins."""
+    fp = reference.feature_points
+    right = [n for n in fp if twin(n) in fp and n.endswith("_r")]
+    if len(right) < 3:
+        return None
+    middle = np.array([fp[n] for n in MIDLINE_POINTS if n in fp]).reshape(-1, 3)
+    return twin_plane(np.array([fp[n] for n in right]), np.array([fp[twin(n)] for n in right]), middle)
+
+
+def symmetric_landmarks(pairs: LandmarkPairs, reference: Reference, src, tgt) -> tuple[LandmarkPairs, int]:
+    """The landmark pairs less those that contradict the two faces' left/right symmetry
+    (:func:`facerig.method.register.mirror_inconsistent`), and how many were dropped."""
+    plane = reference_plane(reference) if PAIR_SYMMETRY else None
+    if plane is None:
+        return pairs, 0
+    drop = mirror_inconsistent(pairs, plane, 2.0 * src.framing.half_size, 2.0 * tgt.framing.half_size)
+    if drop.any():
+        log.debug("symmetry: %d landmark pairs dropped (their mirror partners disagree)", int(drop.sum()))
+    return without(pairs, drop), int(drop.sum())
+
+
 #: A left/right pair of feature points is repaired when one lies farther than this (fraction of
 #: the face window) from the mirror image of the other across the target's symmetry plane.
 SYMMETRY_TOLERANCE = 0.10
+#: Between this and :data:`SYMMETRY_TOLERANCE` a pair is repaired only when the confidence and
+#: the layout (:func:`layout_residuals`) both say which twin is wrong: the confidence lower by
+#: :data:`CONFIDENCE_MARGIN` and the layout residual :data:`LAYOUT_RATIO` times larger.
+SYMMETRY_AGREED_TOLERANCE = 0.05
+CONFIDENCE_MARGIN = 0.1
+LAYOUT_RATIO = 1.3
 
 
-def symmetric_pins(rig: TransferredRig, confidence: Confidence, pose: Pose, target: FaceMesh, tgt, options) -> dict:
+def similarity_fit(a: np.ndarray, b: np.ndarray):
+    """The similarity transform (rotation, uniform scale, translation; Umeyama) taking the
+    points ``a`` closest to ``b``, as a function of points."""
+    ma, mb = a.mean(axis=0), b.mean(axis=0)
+    u, sv, vt = np.linalg.svd((b - mb).T @ (a - ma))
+    d = np.diag([1.0, 1.0, np.sign(np.linalg.det(u @ vt))])
+    rotation = u @ d @ vt
+    scale = float((sv * np.diag(d)).sum() / max(((a - ma) ** 2).sum(), 1e-300))
+    return lambda p: scale * (np.asarray(p, dtype=np.float64) - ma) @ rotation.T + mb
+
+
+def layout_residuals(points: dict, reference_points: dict, names: tuple[str, ...]) -> np.ndarray:
+    """How far each of ``names`` lies from where the other feature points put it: the
+    reference's layout of feature points is fitted (:func:`similarity_fit`) to the target's
+    without ``names``, and the distance of each of ``names`` from its fitted place returned
+    (mesh units). Of two twins that do not mirror each other, the wrong one is usually the
+    one the rest of the face disagrees with."""
+    rest = [n for n in points if n not in names and n in reference_points]
+    fit = similarity_fit(
+        np.array([reference_points[n] for n in rest], dtype=np.float64),
+        np.array([points[n] for n in rest], dtype=np.float64),
+    )
+    return np.array([np.linalg.norm(fit(reference_points[n]) - points[n]) for n in names])
+
+
+def twin_to_move(pair: tuple[str, str], off: float, confidence: Confidence, residuals: np.ndarray | None) -> str | None:
+    """Which of two twins ``off`` (of the window) from each other's mirror image is repaired,
+    or ``None`` (see :data:`SYMMETRY_TOLERANCE` and :data:`SYMMETRY_AGREED_TOLERANCE`): the one
+    the layout disagrees with (``residuals``, :func:`layout_residuals`), without it the less
+    confident."""
+    c = np.array([confidence.feature_points.get(n, 0.0) for n in pair])
+    by_confidence = pair[int(np.argmin(c))] if abs(c[0] - c[1]) >= CONFIDENCE_MARGIN else None
+    if residuals is None:
+        return pair[0 if c[0] <= c[1] else 1] if off > SYMMETRY_TOLERANCE else None
+    by_layout = pair[int(np.argmax(residuals))]
+    if off > SYMMETRY_TOLERANCE:
+        return by_layout
+    clear = residuals.max() >= LAYOUT_RATIO * residuals.min()
+    if off > SYMMETRY_AGREED_TOLERANCE and clear and by_layout == by_confidence:
+        return by_layout
+    return None
+
+
+def symmetric_pins(
+    rig: TransferredRig,
+    confidence: Confidence,
+    pose: Pose,
+    target: FaceMesh,
+    tgt,
+    options,
+    reference_points: dict | None = None,
+) -> dict:
     """Feature points to pin so that left/right twins mirror each other.
 
     A face is left/right symmetric about its symmetry plane (:attr:`Pose.symmetry`). When a
     point lies farther than :data:`SYMMETRY_TOLERANCE` of the window from the mirror image of
-    its twin, the registration got one side wrong (an eye corner on the brow): the less
-    confident of the two is pinned at the mirror image of the other, snapped to the surface,
-    and the warp is fitted again with it. Points the user pinned are kept as given.
+    its twin, the registration got one side wrong (an eye corner on the brow): the one the
+    layout of the other feature points disagrees with (:func:`layout_residuals` against
+    ``reference_points``, the reference's feature points; without them the less confident) is
+    pinned at the mirror image of the other, snapped to the surface, and the warp is fitted
+    again with it. From :data:`SYMMETRY_AGREED_TOLERANCE` a pair is repaired when the layout
+    and the confidence agree on the wrong twin (:func:`twin_to_move`). Points the user pinned
+    are kept as given.
     """
     plane = pose.symmetry
     if plane is None:
@@ -507,21 +602,21 @@ def symmetric_pins(rig: TransferredRig, confidence: Confidence, pose: Pose, targ
     wrong = {}
     for name in fp:
         other = twin(name)
-        if other not in fp or name in options.pin or name in wrong or other in wrong:
+        if other not in fp or name > other or (name in options.pin and other in options.pin):
             continue
         mirrored = plane.mirror(np.asarray(fp[other]))
         off = float(np.linalg.norm(mirrored - fp[name]) / width)
         log.debug("symmetry: %s is %.3f of the window from its twin's mirror image", name, off)
-        if off <= SYMMETRY_TOLERANCE:
+        if off <= SYMMETRY_AGREED_TOLERANCE:
             continue
-        keep, move = (other, name)
-        if confidence.feature_points.get(name, 0.0) > confidence.feature_points.get(other, 0.0):
-            keep, move = name, other
-        if move not in options.pin:
+        residuals = None if reference_points is None else layout_residuals(fp, reference_points, (name, other))
+        move = twin_to_move((name, other), off, confidence, residuals)
+        if move is not None and move not in options.pin:
+            keep = other if move == name else name
             wrong[move] = plane.mirror(np.asarray(fp[keep]))
     if not wrong:
         return {}
-    names = list(wrong)
+    names = [n for n in fp if n in wrong]
     snapped = snap_to_surface(target.restricted_to(options.depth_parts), np.array([wrong[n] for n in names]))
     return {n: tuple(float(x) for x in snapped[i]) for i, n in enumerate(names)}
 
@@ -1019,6 +1114,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     options = replace(options, facing=pose.facing, up=pose.up)
     with _timed(timings, "register"):
         pairs, per_step = register(src, tgt, descriptors, options.register_options)
+        pairs, _ = symmetric_landmarks(pairs, reference, src, tgt)
         signals = face_signals(pairs, reference, options, src, tgt)
     if options.require_face:
         check_face(signals, target.source)
@@ -1026,7 +1122,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         warp = fit_warp(pairs, reference, options, src, tgt)
         rig = transfer_rig(warp, pairs, face, reference, options, src, tgt)
         first = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
-        pins = symmetric_pins(rig, first, pose, face, tgt, options)
+        pins = symmetric_pins(rig, first, pose, face, tgt, options, reference.feature_points)
         if pins:
             mirrored = replace(options, pin={**pins, **options.pin})
             warp = fit_warp(pairs, reference, mirrored, src, tgt)

@@ -2,7 +2,15 @@ import numpy as np
 
 from devkit.procedural import procedural_head
 from facerig.method.depth import frontal_depth
-from facerig.method.register import RegisterOptions, match_basins, register, warp_2d
+from facerig.method.register import (
+    LandmarkPairs,
+    MirrorPlane,
+    RegisterOptions,
+    match_basins,
+    mirror_inconsistent,
+    register,
+    warp_2d,
+)
 from facerig.method.watershed import Basins
 from facerig.pluginmanager import get_registry
 
@@ -64,3 +72,23 @@ def test_more_steps_give_more_landmarks():
     few, _ = register(src, tgt, d, RegisterOptions(sequence=RegisterOptions().sequence[:2]))
     many, _ = register(src, tgt, d)
     assert len(many) > len(few)
+
+
+def test_a_pair_its_mirror_partner_contradicts_is_dropped():
+    """A symmetric grid of landmarks on both faces (the target wider and shifted); one target
+    landmark moved 0.1 of the window away: that pair, not its mirror partner, is dropped."""
+    u, v = np.meshgrid(np.linspace(0.15, 0.85, 6), np.linspace(0.15, 0.85, 6))
+    uv = np.column_stack([u.ravel(), v.ravel()])
+    source_3d = np.column_stack([uv - 0.5, np.zeros(len(uv))])
+    target_3d = source_3d * [1.2, 1.0, 1.0] + [0.3, 0.1, 0.0]
+    target_uv = uv * [1.2, 1.0] + [-0.1, 0.0]
+    bad = 14
+    target_3d[bad, 1] += 0.1
+    target_uv[bad, 1] += 0.1
+    pairs = LandmarkPairs(uv, target_uv, source_3d, target_3d, np.zeros(len(uv), int))
+    plane = MirrorPlane(np.array([1.0, 0.0, 0.0]), 0.0)
+    drop = mirror_inconsistent(pairs, plane, 1.0, 1.2)
+    assert np.nonzero(drop)[0].tolist() == [bad]
+    # symmetric targets: nothing is dropped
+    pairs = LandmarkPairs(uv, uv, source_3d, source_3d * [1.2, 1.0, 1.0], np.zeros(len(uv), int))
+    assert not mirror_inconsistent(pairs, plane, 1.0, 1.2).any()

@@ -31,3 +31,16 @@ def test_background_is_not_segmented():
 def test_empty_mask():
     b = watershed_basins(np.zeros((16, 16)), np.zeros((16, 16), bool))
     assert len(b) == 0
+
+
+def test_seeds_lie_within_their_pixel_where_the_bump_is():
+    y, x = np.mgrid[0:64, 0:64].astype(float)
+    centres = [(20.3, 17.8), (44.6, 40.2)]
+    img = np.zeros_like(x)
+    for r, c in centres:
+        img -= np.exp(-((x - c) ** 2 + (y - r) ** 2) / (2 * 4.0**2))
+    b = watershed_basins(img, np.ones_like(img, bool), min_distance=5)
+    found = sorted(map(tuple, b.points.tolist()))
+    # a Gaussian is nearly a parabola at its bottom: within 0.05 pixel, against 0.3 when rounded
+    np.testing.assert_allclose(found, sorted(centres), atol=0.05)
+    assert np.abs(b.offsets).max() <= 0.5

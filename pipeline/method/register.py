@@ -99,6 +99,7 @@ class RegisterOptions:
     min_separation: float = 0.012
     min_distance: float = 0.02
     smoothing: float = 1e-4
+    subpixel: bool = True
 
     def __post_init__(self):
         object.__setattr__(self, "sequence", as_sequence(self.sequence))
@@ -153,15 +154,23 @@ def _label_at(basins: Basins, image: DepthImage, uv: np.ndarray) -> np.ndarray:
     return out
 
 
-def match_basins(src_basins: Basins, tgt_basins: Basins, src: DepthImage, tgt: DepthImage, forward, inverse):
+def seed_points(basins: Basins, subpixel: bool = True) -> np.ndarray:
+    """The basins' seeds in pixels (float ``(row, col)``): within their pixel with
+    ``subpixel``, else at its centre."""
+    return basins.points if subpixel else basins.seeds.astype(np.float64)
+
+
+def match_basins(
+    src_basins: Basins, tgt_basins: Basins, src: DepthImage, tgt: DepthImage, forward, inverse, subpixel: bool = True
+):
     """Bidirectional basin matching (paper, Fig. 2a).
 
     Returns ``(i, j)`` index arrays into the seeds of ``src_basins`` and ``tgt_basins``.
     """
     if len(src_basins) == 0 or len(tgt_basins) == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    src_uv = src.framing.pixel_to_uv(src_basins.seeds.astype(float))
-    tgt_uv = tgt.framing.pixel_to_uv(tgt_basins.seeds.astype(float))
+    src_uv = src.framing.pixel_to_uv(seed_points(src_basins, subpixel))
+    tgt_uv = tgt.framing.pixel_to_uv(seed_points(tgt_basins, subpixel))
     j_of_i = _label_at(tgt_basins, tgt, forward(src_uv)) - 1  # basin of the target each source seed falls in
     i_of_j = _label_at(src_basins, src, inverse(tgt_uv)) - 1
     i = np.nonzero(j_of_i >= 0)[0]
@@ -202,11 +211,11 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
             raise InputError(f"unknown descriptor '{step.descriptor}' (known: {', '.join(sorted(descriptors))})")
         bs = segmented(src, fn, step, options.min_distance)
         bt = segmented(tgt, fn, step, options.min_distance)
-        i, j = match_basins(bs, bt, src, tgt, forward, inverse)
+        i, j = match_basins(bs, bt, src, tgt, forward, inverse, options.subpixel)
         added = 0
         if len(i):
-            pu = src.framing.pixel_to_uv(bs.seeds[i].astype(float))
-            qu = tgt.framing.pixel_to_uv(bt.seeds[j].astype(float))
+            pu = src.framing.pixel_to_uv(seed_points(bs, options.subpixel)[i])
+            qu = tgt.framing.pixel_to_uv(seed_points(bt, options.subpixel)[j])
             keep = _new_pairs(pu, qu, forward(pu), sl, tl, _shift_limit(step, src, options), options.min_separation)
             pu, qu = pu[keep], qu[keep]
             added = len(pu)
@@ -225,6 +234,118 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
     t3[surf] = tgt.surface_points(tl[surf])
     pairs = LandmarkPairs(sl, tl, s3, t3, np.concatenate(steps))
     return pairs, per_step
+
+
+@dataclass(frozen=True)
+class MirrorPlane:
+    """A mirror plane ``normal . p = offset`` (mesh coordinates)."""
+
+    normal: np.ndarray
+    offset: float
+
+    def mirror(self, points: np.ndarray) -> np.ndarray:
+        p = np.asarray(points, dtype=np.float64)
+        return p - 2.0 * (p @ self.normal - self.offset)[..., None] * self.normal
+
+
+def twin_plane(right: np.ndarray, left: np.ndarray, middle: np.ndarray | None = None) -> MirrorPlane:
+    """The plane that mirrors ``right[k]`` onto ``left[k]`` best, robustly: the normal is the
+    mean direction of the 70 % of ``right - left`` closest to their median direction, the offset
+    the median of the pairs' midpoints (and of the ``middle`` points, which lie on the plane)
+    along it.
+
+    Examples
+    --------
+    >>> r = np.array([[1.0, 0, 0], [2.0, 1, 0], [1.5, 2, 1]])
+    >>> plane = twin_plane(r, r * [-1, 1, 1] + [0.2, 0, 0])
+    >>> plane.normal.round(6).tolist(), round(plane.offset, 6)
+    ([1.0, 0.0, 0.0], 0.1)
+    """
+    d = np.asarray(right, dtype=np.float64) - np.asarray(left, dtype=np.float64)
+    u = d / np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-300)
+    n = np.median(u, axis=0)
+    n /= max(float(np.linalg.norm(n)), 1e-300)
+    close = u @ n >= np.quantile(u @ n, 0.3)
+    n = u[close].mean(axis=0)
+    n /= max(float(np.linalg.norm(n)), 1e-300)
+    mids = 0.5 * (np.asarray(right) + np.asarray(left))
+    if middle is not None and len(middle):
+        mids = np.vstack([mids, middle])
+    return MirrorPlane(n, float(np.median(mids @ n)))
+
+
+def mirror_partners(points: np.ndarray, plane: MirrorPlane, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """Mutual mirror partners among ``points``: ``(k, m)`` with ``k < m``, where ``points[m]``
+    is the point nearest to the mirror image of ``points[k]`` (within ``radius``) and the other
+    way round. Points nearer than ``radius`` to the plane have no partner but themselves and
+    are left out. Non-finite points are ignored."""
+    points = np.asarray(points, dtype=np.float64)
+    ok = np.isfinite(points).all(axis=1) & (np.abs(points @ plane.normal - plane.offset) > radius)
+    idx = np.nonzero(ok)[0]
+    if len(idx) < 2:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    p = points[idx]
+    d = np.linalg.norm(plane.mirror(p)[:, None] - p[None], axis=2)
+    nearest = np.argmin(d, axis=1)
+    near = d[np.arange(len(p)), nearest] <= radius
+    mutual = near & (nearest[nearest] == np.arange(len(p)))
+    k = np.nonzero(mutual & (np.arange(len(p)) < nearest))[0]
+    return idx[k], idx[nearest[k]]
+
+
+#: A landmark pair and its mirror partner (the pair whose source landmark is the mirror image
+#: of its own, :func:`mirror_partners`) disagree when the target of one lies farther than this
+#: (fraction of the target's window) from the mirror image of the other's target, beyond the
+#: two source landmarks' own asymmetry.
+MIRROR_TOLERANCE = 0.04
+#: Source landmarks within this distance (fraction of the reference's window) of each other's
+#: mirror image are mirror partners.
+MIRROR_RADIUS = 0.02
+
+
+def mirror_inconsistent(
+    pairs: LandmarkPairs,
+    source_plane: MirrorPlane,
+    source_window: float,
+    target_window: float,
+    tolerance: float = MIRROR_TOLERANCE,
+    radius: float = MIRROR_RADIUS,
+    smoothing: float = 1e-4,
+) -> np.ndarray:
+    """Which landmark pairs contradict the left/right symmetry of the two faces (a boolean
+    mask over ``pairs``).
+
+    The reference is left/right symmetric about ``source_plane``, the target about a plane
+    fitted (:func:`twin_plane`) to the targets of the pairs whose source landmarks are mirror
+    partners. A partner couple whose targets do not mirror each other within ``tolerance`` of
+    the target window (beyond the mismatch of the two sources) holds one wrong pair: the one
+    that the 2D warp of all the other pairs predicts worse. Landmarks off the surface (the
+    frame) are never marked.
+    """
+    out = np.zeros(len(pairs), bool)
+    k, m = mirror_partners(pairs.source_3d, source_plane, radius * source_window)
+    if len(k) < 3:
+        return out
+    t3, s3 = pairs.target_3d, pairs.source_3d
+    target_plane = twin_plane(t3[k], t3[m])
+    src_off = np.linalg.norm(s3[m] - source_plane.mirror(s3[k]), axis=1) / source_window
+    tgt_off = np.linalg.norm(t3[m] - target_plane.mirror(t3[k]), axis=1) / target_window
+    for a, b in zip(k[tgt_off - src_off > tolerance], m[tgt_off - src_off > tolerance]):
+        rest = np.ones(len(pairs), bool)
+        rest[[a, b]] = False
+        rest &= ~out
+        forward = warp_2d(pairs.source_2d[rest], pairs.target_2d[rest], smoothing)
+        miss = np.linalg.norm(forward(pairs.source_2d[[a, b]]) - pairs.target_2d[[a, b]], axis=1)
+        out[a if miss[0] >= miss[1] else b] = True
+    return out
+
+
+def without(pairs: LandmarkPairs, drop: np.ndarray) -> LandmarkPairs:
+    """``pairs`` less those marked in ``drop``."""
+    keep = ~np.asarray(drop, bool)
+    return LandmarkPairs(
+        pairs.source_2d[keep], pairs.target_2d[keep], pairs.source_3d[keep], pairs.target_3d[keep], pairs.step[keep]
+    )
 
 
 def _shift_limit(step: Step, src: DepthImage, options: RegisterOptions) -> float:

@@ -25,13 +25,55 @@ class Basins:
         Basin number of each pixel (1..N; 0 on the background).
     seeds : (N, 2) int64
         ``(row, col)`` of each basin's seed; ``seeds[k]`` belongs to basin ``k + 1``.
+    offsets : (N, 2) float64 or None
+        Where each seed's minimum lies within its pixel (rows, columns; -0.5..0.5), from a
+        parabola through the seed and its neighbours (:func:`subpixel_offsets`); ``None``:
+        at the pixel centre.
     """
 
     labels: np.ndarray
     seeds: np.ndarray
+    offsets: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.seeds)
+
+    @property
+    def points(self) -> np.ndarray:
+        """The seeds' positions ``(row, col)`` in pixels, with their sub-pixel offsets."""
+        points = self.seeds.astype(np.float64)
+        return points if self.offsets is None else points + self.offsets
+
+
+def subpixel_offsets(image: np.ndarray, mask: np.ndarray, seeds: np.ndarray) -> np.ndarray:
+    """Where the minimum of ``image`` lies around each integer seed, along each axis: the
+    vertex of the parabola through the seed and its two neighbours, clipped to half a pixel
+    (0 where a neighbour is off ``mask`` or the parabola does not open upwards).
+
+    Examples
+    --------
+    >>> y, x = np.mgrid[0:9, 0:9]
+    >>> img = (y - 4.2) ** 2 + (x - 3.7) ** 2
+    >>> subpixel_offsets(img, np.ones_like(img, bool), np.array([[4, 4]])).round(3).tolist()
+    [[0.2, -0.3]]
+    """
+    seeds = np.asarray(seeds, dtype=np.int64).reshape(-1, 2)
+    out = np.zeros(seeds.shape, dtype=np.float64)
+    n_rows, n_cols = image.shape
+    for axis, size in enumerate((n_rows, n_cols)):
+        step = np.eye(2, dtype=np.int64)[axis]
+        lo, hi = seeds - step, seeds + step
+        inside = (lo[:, axis] >= 0) & (hi[:, axis] < size)
+        k = np.nonzero(inside)[0]
+        k = k[mask[lo[k, 0], lo[k, 1]] & mask[hi[k, 0], hi[k, 1]]]
+        f0 = image[seeds[k, 0], seeds[k, 1]]
+        fm, fp = image[lo[k, 0], lo[k, 1]], image[hi[k, 0], hi[k, 1]]
+        curvature = fm - 2.0 * f0 + fp
+        ok = curvature > 0
+        d = np.zeros(len(k))
+        d[ok] = 0.5 * (fm[ok] - fp[ok]) / curvature[ok]
+        out[k, axis] = np.clip(d, -0.5, 0.5)
+    return out
 
 
 def watershed_basins(image: np.ndarray, mask: np.ndarray, min_distance: int = 3) -> Basins:
@@ -72,4 +114,5 @@ def watershed_basins(image: np.ndarray, mask: np.ndarray, min_distance: int = 3)
     markers = np.zeros(image.shape, dtype=np.int32)
     markers[seeds[:, 0], seeds[:, 1]] = np.arange(1, len(seeds) + 1)
     labels = watershed(image, markers=markers, mask=mask).astype(np.int32)
-    return Basins(labels, seeds.astype(np.int64))
+    seeds = seeds.astype(np.int64)
+    return Basins(labels, seeds, subpixel_offsets(image, mask, seeds))

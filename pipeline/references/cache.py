@@ -152,11 +152,14 @@ class ImageStore:
         data = self._read(_basins_name(key))
         if data is None or str(data.get("key", "")) != key:
             return None
-        return Basins(data["labels"], data["seeds"])
+        return Basins(data["labels"], data["seeds"], data.get("offsets"))
 
     def put_basins(self, descriptor, step, min_distance: float, basins: Basins) -> None:
         key = basins_key(descriptor, step, min_distance)
-        self._write(_basins_name(key), {"key": np.array(key), "labels": basins.labels, "seeds": basins.seeds})
+        arrays = {"key": np.array(key), "labels": basins.labels, "seeds": basins.seeds}
+        if basins.offsets is not None:
+            arrays["offsets"] = basins.offsets
+        self._write(_basins_name(key), arrays)
 
 
 def _basins_name(key: str) -> str:
