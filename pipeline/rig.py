@@ -528,6 +528,10 @@ SYMMETRY_TOLERANCE = 0.10
 SYMMETRY_AGREED_TOLERANCE = 0.05
 CONFIDENCE_MARGIN = 0.1
 LAYOUT_RATIO = 1.3
+#: ... and only on a weak registration, of fewer landmarks on the surface than this: where the
+#: landmarks are many (the ICT benchmark's rigs have 21 to 80) a pair 5 to 10 % off the mirror
+#: is more often an asymmetric face or expression than a wrong point.
+AGREED_BELOW_LANDMARKS = 20
 
 
 def similarity_fit(a: np.ndarray, b: np.ndarray):
@@ -555,11 +559,17 @@ def layout_residuals(points: dict, reference_points: dict, names: tuple[str, ...
     return np.array([np.linalg.norm(fit(reference_points[n]) - points[n]) for n in names])
 
 
-def twin_to_move(pair: tuple[str, str], off: float, confidence: Confidence, residuals: np.ndarray | None) -> str | None:
+def twin_to_move(
+    pair: tuple[str, str],
+    off: float,
+    confidence: Confidence,
+    residuals: np.ndarray | None,
+    agreed_tolerance: float | None = SYMMETRY_AGREED_TOLERANCE,
+) -> str | None:
     """Which of two twins ``off`` (of the window) from each other's mirror image is repaired,
-    or ``None`` (see :data:`SYMMETRY_TOLERANCE` and :data:`SYMMETRY_AGREED_TOLERANCE`): the one
-    the layout disagrees with (``residuals``, :func:`layout_residuals`), without it the less
-    confident."""
+    or ``None`` (see :data:`SYMMETRY_TOLERANCE` and ``agreed_tolerance``, ``None``: not used):
+    the one the layout disagrees with (``residuals``, :func:`layout_residuals`), without it the
+    less confident."""
     c = np.array([confidence.feature_points.get(n, 0.0) for n in pair])
     by_confidence = pair[int(np.argmin(c))] if abs(c[0] - c[1]) >= CONFIDENCE_MARGIN else None
     if residuals is None:
@@ -568,7 +578,7 @@ def twin_to_move(pair: tuple[str, str], off: float, confidence: Confidence, resi
     if off > SYMMETRY_TOLERANCE:
         return by_layout
     clear = residuals.max() >= LAYOUT_RATIO * residuals.min()
-    if off > SYMMETRY_AGREED_TOLERANCE and clear and by_layout == by_confidence:
+    if agreed_tolerance is not None and off > agreed_tolerance and clear and by_layout == by_confidence:
         return by_layout
     return None
 
@@ -581,6 +591,7 @@ def symmetric_pins(
     tgt,
     options,
     reference_points: dict | None = None,
+    agreed_tolerance: float | None = None,
 ) -> dict:
     """Feature points to pin so that left/right twins mirror each other.
 
@@ -590,9 +601,10 @@ def symmetric_pins(
     layout of the other feature points disagrees with (:func:`layout_residuals` against
     ``reference_points``, the reference's feature points; without them the less confident) is
     pinned at the mirror image of the other, snapped to the surface, and the warp is fitted
-    again with it. From :data:`SYMMETRY_AGREED_TOLERANCE` a pair is repaired when the layout
-    and the confidence agree on the wrong twin (:func:`twin_to_move`). Points the user pinned
-    are kept as given.
+    again with it. From ``agreed_tolerance`` (:data:`SYMMETRY_AGREED_TOLERANCE` on a weak
+    registration, :data:`AGREED_BELOW_LANDMARKS`; ``None``: not used) a pair is repaired when
+    the layout and the confidence agree on the wrong twin (:func:`twin_to_move`). Points the
+    user pinned are kept as given.
     """
     plane = pose.symmetry
     if plane is None:
@@ -607,10 +619,10 @@ def symmetric_pins(
         mirrored = plane.mirror(np.asarray(fp[other]))
         off = float(np.linalg.norm(mirrored - fp[name]) / width)
         log.debug("symmetry: %s is %.3f of the window from its twin's mirror image", name, off)
-        if off <= SYMMETRY_AGREED_TOLERANCE:
+        if off <= min(SYMMETRY_TOLERANCE, agreed_tolerance or SYMMETRY_TOLERANCE):
             continue
         residuals = None if reference_points is None else layout_residuals(fp, reference_points, (name, other))
-        move = twin_to_move((name, other), off, confidence, residuals)
+        move = twin_to_move((name, other), off, confidence, residuals, agreed_tolerance)
         if move is not None and move not in options.pin:
             keep = other if move == name else name
             wrong[move] = plane.mirror(np.asarray(fp[keep]))
@@ -1122,7 +1134,9 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         warp = fit_warp(pairs, reference, options, src, tgt)
         rig = transfer_rig(warp, pairs, face, reference, options, src, tgt)
         first = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
-        pins = symmetric_pins(rig, first, pose, face, tgt, options, reference.feature_points)
+        weak = int(pairs.on_surface.sum()) < AGREED_BELOW_LANDMARKS
+        agreed = SYMMETRY_AGREED_TOLERANCE if weak else None
+        pins = symmetric_pins(rig, first, pose, face, tgt, options, reference.feature_points, agreed)
         if pins:
             mirrored = replace(options, pin={**pins, **options.pin})
             warp = fit_warp(pairs, reference, mirrored, src, tgt)

@@ -9,7 +9,13 @@ from facerig.mesh import FaceMesh
 from facerig.method.depth import Framing
 from facerig.method.pose import SymmetryPlane, given_pose
 from facerig.options import RigOptions
-from facerig.rig import TransferredRig, layout_residuals, reference_plane, symmetric_pins
+from facerig.rig import (
+    SYMMETRY_AGREED_TOLERANCE,
+    TransferredRig,
+    layout_residuals,
+    reference_plane,
+    symmetric_pins,
+)
 
 #: A symmetric layout of feature points on the unit sphere (x to the subject's left).
 LAYOUT = {
@@ -58,16 +64,19 @@ def test_the_twin_the_other_points_disagree_with_is_repaired_even_when_more_conf
     assert set(symmetric_pins(rig, sure, pose, mesh, _Image, RigOptions())) == {"eye_outer_r"}
 
 
-def test_a_smaller_asymmetry_is_repaired_only_when_layout_and_confidence_agree():
+def test_a_smaller_asymmetry_is_repaired_only_on_a_weak_registration_when_layout_and_confidence_agree():
     mesh, reference, target, pose = _case()
     target["eye_outer_l"] = _on_sphere(0.45, 0.39)  # 0.14 above: 7 % of the window
     rig = TransferredRig(target, None)
     agreeing = Confidence(0.5, {n: 0.5 for n in target} | {"eye_outer_l": 0.1})
-    assert set(symmetric_pins(rig, agreeing, pose, mesh, _Image, RigOptions(), reference)) == {"eye_outer_l"}
+    weak = SYMMETRY_AGREED_TOLERANCE  # the tolerance a weak registration is repaired from
+    assert set(symmetric_pins(rig, agreeing, pose, mesh, _Image, RigOptions(), reference, weak)) == {"eye_outer_l"}
+    # not on a registration of many landmarks
+    assert symmetric_pins(rig, agreeing, pose, mesh, _Image, RigOptions(), reference) == {}
     disagreeing = Confidence(0.5, {n: 0.5 for n in target} | {"eye_outer_r": 0.1})
-    assert symmetric_pins(rig, disagreeing, pose, mesh, _Image, RigOptions(), reference) == {}
+    assert symmetric_pins(rig, disagreeing, pose, mesh, _Image, RigOptions(), reference, weak) == {}
     unsure = Confidence(0.5, {n: 0.5 for n in target})
-    assert symmetric_pins(rig, unsure, pose, mesh, _Image, RigOptions(), reference) == {}
+    assert symmetric_pins(rig, unsure, pose, mesh, _Image, RigOptions(), reference, weak) == {}
 
 
 def test_the_reference_plane_is_fitted_to_its_twins():
