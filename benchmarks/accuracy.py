@@ -311,10 +311,10 @@ def summarize(rows: list[dict], targets: dict) -> dict:
     return out
 
 
-#: What each run keeps in the JSON (the stage times are in the summaries; the per-FP errors
-#: let two runs be compared point by point).
+#: What each run keeps in the JSON (the per-FP errors and stage times are in the summaries: a
+#: committed result stays under 100 kB).
 RUN_FIELDS = ("target", "reference", "combination", "metric", "mean_pct", "worst_pct", "worst_fp", "mean_cm")
-RUN_FIELDS += ("landmarks", "seconds", "warnings", "error", "fp_pct")
+RUN_FIELDS += ("landmarks", "seconds", "warnings", "error")
 
 
 def compact_run(row: dict) -> dict:

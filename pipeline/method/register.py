@@ -99,7 +99,7 @@ class RegisterOptions:
     min_separation: float = 0.012
     min_distance: float = 0.02
     smoothing: float = 1e-4
-    subpixel: bool = True
+    subpixel: bool = False
 
     def __post_init__(self):
         object.__setattr__(self, "sequence", as_sequence(self.sequence))
@@ -154,14 +154,14 @@ def _label_at(basins: Basins, image: DepthImage, uv: np.ndarray) -> np.ndarray:
     return out
 
 
-def seed_points(basins: Basins, subpixel: bool = True) -> np.ndarray:
+def seed_points(basins: Basins, subpixel: bool = False) -> np.ndarray:
     """The basins' seeds in pixels (float ``(row, col)``): within their pixel with
     ``subpixel``, else at its centre."""
     return basins.points if subpixel else basins.seeds.astype(np.float64)
 
 
 def match_basins(
-    src_basins: Basins, tgt_basins: Basins, src: DepthImage, tgt: DepthImage, forward, inverse, subpixel: bool = True
+    src_basins: Basins, tgt_basins: Basins, src: DepthImage, tgt: DepthImage, forward, inverse, subpixel: bool = False
 ):
     """Bidirectional basin matching (paper, Fig. 2a).
 
