@@ -311,7 +311,8 @@ def summarize(rows: list[dict], targets: dict) -> dict:
     return out
 
 
-#: What each run keeps in the JSON (the per-FP errors and stage times are in the summaries).
+#: What each run keeps in the JSON (the per-FP errors and stage times are in the summaries: a
+#: committed result stays under 100 kB).
 RUN_FIELDS = ("target", "reference", "combination", "metric", "mean_pct", "worst_pct", "worst_fp", "mean_cm")
 RUN_FIELDS += ("landmarks", "seconds", "warnings", "error")
 
