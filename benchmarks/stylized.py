@@ -95,15 +95,19 @@ def rig_one(face, reference, variant: str, resolution: int) -> dict:
     if conf is not None:
         from facerig.method.orient import rotation_angle
 
-        row.update(
-            confidence=conf.overall,
-            pose_confidence=conf.pose,
-            fp_confidence=dict(conf.feature_points),
-            signals={n: {k: float(v) for k, v in s.items()} for n, s in conf.signals.items()},
-            pose_margin=result.pose.margin,
-            rotation_error_deg=rotation_angle(result.rotation, face.rotation),
-        )
+        row.update(_confidence_fields(result), rotation_error_deg=rotation_angle(result.rotation, face.rotation))
     return row
+
+
+def _confidence_fields(result) -> dict:
+    conf = result.confidence
+    return dict(
+        confidence=conf.overall,
+        pose_confidence=conf.pose,
+        fp_confidence=dict(conf.feature_points),
+        signals={n: {k: float(v) for k, v in s.items()} for n, s in conf.signals.items()},
+        pose_margin=result.pose.margin,
+    )
 
 
 def corpus(seed: int, per_kind: int, kinds=KINDS):
@@ -173,14 +177,7 @@ def rig_non_face(name: str, mesh, reference, resolution: int) -> dict:
     except Exception as exc:
         row["error"] = f"{type(exc).__name__}: {exc}"
         return row
-    conf = result.confidence
-    row.update(
-        confidence=conf.overall,
-        pose_confidence=conf.pose,
-        fp_confidence=dict(conf.feature_points),
-        signals={n: {k: float(v) for k, v in s.items()} for n, s in conf.signals.items()},
-        pose_margin=result.pose.margin,
-    )
+    row.update(_confidence_fields(result))
     return row
 
 
