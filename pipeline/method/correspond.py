@@ -45,7 +45,7 @@ from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
 from facerig.mesh import FaceMesh
-from facerig.method.refine import vertex_normals
+from facerig.method.refine import _face_normals, _unit, mesh_edges, vertex_normals
 from facerig.method.transfer import CLOSEST_POINT_BLOCK, SurfaceHits, _clean_bary
 
 
@@ -90,14 +90,6 @@ class MatchOptions:
     project_cos: float = 0.3
     candidates: int = 16
     plane_stiffness: tuple[float, ...] = (0.1, 0.1)
-
-
-def mesh_edges(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The unique edges (E, 2) of a triangle mesh, sorted, and how many triangles share each."""
-    e = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
-    n = int(triangles.max()) + 1 if len(triangles) else 1
-    keys, count = np.unique(e[:, 0].astype(np.int64) * n + e[:, 1], return_counts=True)
-    return np.column_stack([keys // n, keys % n]), count
 
 
 def vertex_components(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
@@ -225,13 +217,8 @@ def border_vertices(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
     return out
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-30)
-
-
 def triangle_normals(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    p = vertices[triangles]
-    return _unit(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]))
+    return _unit(_face_normals(vertices, triangles))
 
 
 @dataclass(frozen=True, eq=False)

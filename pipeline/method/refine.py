@@ -203,15 +203,19 @@ def graph_laplacian(n: int, triangles: np.ndarray) -> sp.csr_matrix:
     return (sp.diags((deg > 0).astype(float)) - sp.diags(inv) @ a).tocsr()
 
 
+def mesh_edges(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The unique edges (E, 2) of a triangle mesh, sorted, and how many triangles share each."""
+    e = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
+    n = int(triangles.max()) + 1 if len(triangles) else 1
+    keys, count = np.unique(e[:, 0].astype(np.int64) * n + e[:, 1], return_counts=True)
+    return np.column_stack([keys // n, keys % n]), count
+
+
 def boundary_vertices(n: int, triangles: np.ndarray) -> np.ndarray:
     """(n,) bool: vertices on an edge used by one triangle only (the mesh's open border)."""
-    e = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
-    key = e[:, 0].astype(np.int64) * n + e[:, 1]
-    uniq, counts = np.unique(key, return_counts=True)
-    once = uniq[counts == 1]
+    edges, count = mesh_edges(triangles)
     out = np.zeros(n, bool)
-    out[once // n] = True
-    out[once % n] = True
+    out[edges[count == 1].ravel()] = True
     return out
 
 
