@@ -170,26 +170,35 @@ class AnnyWheel:
 # -- the head -------------------------------------------------------------------------------
 
 #: The 20 standard feature points placed on the base mesh hm08 (FP name -> vertex index),
-#: chosen on frontal renders of the neutral base mesh; left = right mirrored by hm08.mirror.
+#: chosen on frontal and profile renders of the neutral base mesh; left = right mirrored by
+#: hm08.mirror. Where the convention's point is a place of the surface's shape, the vertex is
+#: that place: ``nose_tip`` (MPEG-4 9.3, Multi-PIE 30) is the nose's most protruding midline
+#: vertex (pronasale; 294, 0.6 cm higher on the dorsum, was used before); ``chin`` (MPEG-4 2.1,
+#: "bottom of the chin", Multi-PIE 8, the lowest point of the frontal outline) is the gnathion,
+#: the midline vertex where the chin's front turns into its underside (normal 45 deg down; 5211,
+#: 0.8 cm higher on the chin's front, before); ``brow_outer_*`` (MPEG-4 4.5/4.6, Multi-PIE
+#: 17/26: the brow's outer end) lie where the line from the nostril through the outer eye
+#: corner crosses the brow's height (the classic proportion of the brow's tail; 207/6982, just
+#: above the eye corner, before).
 FEATURE_POINT_VERTICES = {
     "brow_inner_r": 208,
     "brow_inner_l": 6983,
-    "brow_outer_r": 207,
-    "brow_outer_l": 6982,
+    "brow_outer_r": 255,
+    "brow_outer_l": 7024,
     "eye_outer_r": 19,
     "eye_inner_r": 4891,
     "eye_inner_l": 11509,
     "eye_outer_l": 6803,
     "eyelid_upper_r": 3,
     "eyelid_upper_l": 6787,
-    "nose_tip": 294,
+    "nose_tip": 297,
     "nostril_r": 319,
     "nostril_l": 7081,
     "mouth_corner_r": 368,
     "mouth_corner_l": 7128,
     "lip_upper": 362,
     "lip_lower": 496,
-    "chin": 5211,
+    "chin": 5225,
     "jaw_r": 737,
     "jaw_l": 7457,
 }
