@@ -1,5 +1,7 @@
 """The head is found on a whole character and in a scene; the rest keeps the root joint."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -10,6 +12,7 @@ from facerig import rig_face
 from facerig.conventions import FP_NAMES
 from facerig.method.load import load_mesh
 from facerig.method.locate import locate_head, neck_row
+from facerig.outputs.preview import head_frame, thumbnail
 
 
 @pytest.fixture(scope="module")
@@ -59,6 +62,20 @@ def test_the_head_on_a_body_is_rigged_on_its_face_and_the_rest_keeps_the_root(re
     feet = np.argsort(body.mesh.vertices[:, 1])[:50]
     assert np.allclose(weights[feet].toarray()[:, 0], 1.0)
     assert result.report()["head"]["method"] == "silhouette"
+    # the preview shows the head, not a matchstick body: most of the picture is the head
+    assert len(head_frame(result)) == region_vertices(result)
+    lit = [coverage(thumbnail(r, size=96)) for r in (result, replace(result, head=None))]
+    assert lit[0] > max(0.3, 2.5 * lit[1]), lit
+
+
+def region_vertices(result) -> int:
+    return int(result.head.vertices(result.mesh).sum())
+
+
+def coverage(picture) -> float:
+    """The share of a picture's pixels that show the mesh (not the flat background)."""
+    px = np.asarray(picture, dtype=np.int16).reshape(-1, 3)
+    return float((np.abs(px - px[0]).sum(axis=1) > 6).mean())
 
 
 def test_a_part_named_head_in_a_scene_is_the_head(head):

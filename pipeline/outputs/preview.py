@@ -159,6 +159,7 @@ def render_view(
     labels: bool = False,
     background=(0.12, 0.12, 0.12),
     rotation: np.ndarray | None = None,
+    frame: np.ndarray | None = None,
 ) -> Image.Image:
     """An orthographic shaded picture of ``mesh``.
 
@@ -184,12 +185,18 @@ def render_view(
     rotation : (3, 3) array, optional
         The mesh's pose (``canonical = R @ p``, any rotation: a rig's ``result.rotation``);
         it overrides ``facing`` and ``up``.
+    frame : (N, 3) array, optional
+        Points (mesh coordinates) whose extent the picture shows: the head of a whole
+        character (default: the whole mesh).
     """
     o = orientation(facing, up, mesh.up_axis) if rotation is None else rotation_orientation(rotation)
     r = _view_rotation(view)
     v = o.to_canonical(mesh.vertices) @ r.T
     m = FaceMesh(v, mesh.triangles)
-    lo, hi = m.bounds
+    lo, hi = m.bounds.copy()
+    if frame is not None:
+        shown = o.to_canonical(np.asarray(frame, dtype=np.float64)) @ r.T
+        lo[:2], hi[:2] = shown[:, :2].min(axis=0), shown[:, :2].max(axis=0)
     half = 0.52 * max(hi[0] - lo[0], hi[1] - lo[1])
     c = (lo[:2] + hi[:2]) / 2
     framing = Framing(tuple(c), float(half), float(hi[2] + 1.0 + 0.1 * m.diagonal), int(size))
@@ -295,11 +302,12 @@ def preview_rig(result, size: int = 512, confidence: dict | None = None) -> Imag
 
     Left pair: the feature points, labelled, coloured by confidence (``confidence``, else the
     result's own, :func:`feature_point_confidence`; neutral when neither has one), hidden where
-    the surface is in front of them. Right pair: the weights (:func:`weight_colors`).
+    the surface is in front of them. Right pair: the weights (:func:`weight_colors`). On a whole
+    character (the rig's head found on a body) the views show the head.
     """
     mesh = result.mesh
     conf = confidence if confidence is not None else feature_point_confidence(result)
-    kw = dict(size=size, rotation=result.rotation)
+    kw = dict(size=size, rotation=result.rotation, frame=head_frame(result))
     palette = joint_palette(result.joint_names)
     cols = weight_colors(result.weights, result.joint_names)
     fp = dict(points=result.feature_points, point_colors=point_colors(result.feature_points, conf), labels=True)
@@ -318,10 +326,18 @@ def preview_rig(result, size: int = 512, confidence: dict | None = None) -> Imag
     return out
 
 
+def head_frame(result) -> np.ndarray | None:
+    """The vertices of a rig's head when it was found on a larger asset, else None."""
+    head = getattr(result, "head", None)
+    if head is None or head.is_whole:
+        return None
+    return result.mesh.vertices[head.vertices(result.mesh)]
+
+
 def thumbnail(result, size: int = 192) -> Image.Image:
     """A small front view of a rig with its weights painted on (the batch index's thumbnail)."""
     cols = weight_colors(result.weights, result.joint_names)
-    return render_view(result.mesh, size=size, rotation=result.rotation, vertex_colors=cols)
+    return render_view(result.mesh, size=size, rotation=result.rotation, vertex_colors=cols, frame=head_frame(result))
 
 
 # -- registration pictures ------------------------------------------------------------------
