@@ -48,7 +48,7 @@ def test_the_head_on_a_body_is_found_and_rigged_the_rest_keeps_the_root(referenc
     n_head = head.mesh.n_triangles
     found = region.triangles
     assert found[:n_head].mean() > 0.9  # the head's own triangles (they come first)
-    assert found[n_head:].mean() < 0.15  # hardly any of the body (the top of the neck)
+    assert found[n_head:].mean() < 0.2  # hardly any of the body (the neck under the jaw)
 
 
 def test_the_head_on_a_body_is_rigged_on_its_face_and_the_rest_keeps_the_root(reference, head):
@@ -86,7 +86,9 @@ def test_a_part_named_head_in_a_scene_is_the_head(head):
 
 
 def test_the_heads_of_the_shared_whole_characters_are_found_above_their_necks():
-    for name, head_bottom in (("ogre_body", 24.0), ("homer_body", 0.7)):
+    # the head and the neck under it, nothing of the chest (the shoulders start at y 24.3 on
+    # the ogre, 0.66 on Homer)
+    for name, head_bottom in (("ogre_body", 24.0), ("homer_body", 0.65)):
         mesh = load_mesh(shared_file("data", "faces", f"{name}.obj"))
         region = locate_head(mesh)
         assert region.method == "silhouette"

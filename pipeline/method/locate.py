@@ -13,7 +13,8 @@ of the bounding box). :func:`locate_head` finds the part to rig:
    is cut in rows from each end of that axis; in each row the run through the symmetry axis
    gives the width. From the head end the width grows (the skull), shrinks (the neck) and jumps
    (the shoulders); from the feet end the symmetry axis runs between the legs. The head is what
-   lies above the narrowest row between the skull's widest row and the shoulders, within a
+   lies above the narrowest row between the skull's widest row and the shoulders, and a little
+   below it (:data:`BELOW_NECK`: a jaw can hang lower than the neck's narrowest row), within a
    cylinder around the head's axis (so a hand raised beside the head stays out).
 3. Nothing found (a head, a bust, a mask): the whole mesh is the head.
 
@@ -53,6 +54,10 @@ MIN_BODY_RATIO = 1.5
 MAX_NAMED_EXTENT = 0.7
 #: Surface samples of the silhouette.
 SAMPLES = 20000
+#: The face hangs below the neck's narrowest row (a chin in front of the neck, a heavy jaw that
+#: sits on the chest): the head is rigged down to this fraction of its height (top to neck)
+#: below that row, within the head's cylinder.
+BELOW_NECK = 0.4
 
 
 @dataclass(frozen=True, eq=False)
@@ -246,7 +251,8 @@ def _head_above_neck(mesh: FaceMesh, pts: np.ndarray, plane) -> HeadRegion | Non
         return None
     sense, neck = best
     up = sense * height
-    level = float((sense * h).max() - (neck + 0.5) * cell)
+    top = float((sense * h).max())
+    level = top - (neck + 0.5) * cell
     above = pts[sense * h >= level]
     axis_point = above.mean(axis=0)
     flat = above - axis_point
@@ -255,8 +261,9 @@ def _head_above_neck(mesh: FaceMesh, pts: np.ndarray, plane) -> HeadRegion | Non
     centroids = mesh.vertices[mesh.triangles].mean(axis=1)
     rel = centroids - axis_point
     side = np.linalg.norm(rel - np.outer(rel @ up, up), axis=1)
-    keep = (centroids @ up >= level) & (side <= radius)
+    cut = level - BELOW_NECK * (top - level)
+    keep = (centroids @ up >= cut) & (side <= radius)
     if keep.sum() < 200:
         return None
     log.info("head found above the neck: %d of %d triangles", int(keep.sum()), mesh.n_triangles)
-    return HeadRegion(keep, "silhouette", up, level)
+    return HeadRegion(keep, "silhouette", up, cut)
