@@ -173,13 +173,14 @@ class AnnyWheel:
 #: chosen on frontal and profile renders of the neutral base mesh; left = right mirrored by
 #: hm08.mirror. Where the convention's point is a place of the surface's shape, the vertex is
 #: that place: ``nose_tip`` (MPEG-4 9.3, Multi-PIE 30) is the nose's most protruding midline
-#: vertex (pronasale; 294, 0.6 cm higher on the dorsum, was used before); ``chin`` (MPEG-4 2.1,
-#: "bottom of the chin", Multi-PIE 8, the lowest point of the frontal outline) is the gnathion,
-#: the midline vertex where the chin's front turns into its underside (normal 45 deg down; 5211,
-#: 0.8 cm higher on the chin's front, before); ``brow_outer_*`` (MPEG-4 4.5/4.6, Multi-PIE
-#: 17/26: the brow's outer end) lie where the line from the nostril through the outer eye
-#: corner crosses the brow's height (the classic proportion of the brow's tail; 207/6982, just
-#: above the eye corner, before).
+#: vertex (pronasale; 294, 0.6 cm higher on the dorsum, was used before); ``brow_outer_*``
+#: (MPEG-4 4.5/4.6, Multi-PIE 17/26: the brow's outer end) lie where the line from the nostril
+#: through the outer eye corner crosses the brow's height (the classic proportion of the brow's
+#: tail; 207/6982, just above the eye corner, before). ``chin`` (5211) sits on the chin's front,
+#: about 0.8 cm above the gnathion that "bottom of the chin" (MPEG-4 2.1) names; the gnathion
+#: (5225) lies on the outline of the frontal depth image, where the feature points' vote on the
+#: target's framing (:func:`facerig.rig.target_depth`) reads no shape, and moving it there
+#: changed framings that vote had chosen right, so it stays.
 FEATURE_POINT_VERTICES = {
     "brow_inner_r": 208,
     "brow_inner_l": 6983,
@@ -198,7 +199,7 @@ FEATURE_POINT_VERTICES = {
     "mouth_corner_l": 7128,
     "lip_upper": 362,
     "lip_lower": 496,
-    "chin": 5225,
+    "chin": 5211,
     "jaw_r": 737,
     "jaw_l": 7457,
 }

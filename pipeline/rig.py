@@ -127,23 +127,6 @@ def reference_feature_uv(reference: Reference, image: DepthImage) -> np.ndarray:
     return image.uv_of([reference.feature_points[n] for n in reference.feature_points])
 
 
-#: A feature point votes on a framing hypothesis only where the reference's surface is clearly
-#: concave or convex: its Laplacian (:func:`facerig.method.register.shape_image`) at least this
-#: fraction of the image's mean absolute Laplacian. A point on the image's outline (a chin's
-#: underside, a jaw seen edge-on) has no sign of its own and would vote at random.
-UNDECIDED_SHAPE = 0.05
-
-
-def voting_feature_uv(reference: Reference, image: DepthImage) -> np.ndarray:
-    """The reference's feature points that vote on a framing (:data:`UNDECIDED_SHAPE`), in
-    normalised coordinates of its depth image (all of them when none is decided)."""
-    uv = reference_feature_uv(reference, image)
-    shape = shape_image(image)
-    scale = float(np.abs(shape[image.mask]).mean()) if image.mask.any() else 0.0
-    decided = np.abs(image.sample(shape, uv)) >= UNDECIDED_SHAPE * scale
-    return uv[decided] if decided.any() else uv
-
-
 def hypothesis_scores(agreement, residual) -> np.ndarray:
     """The score of each framing hypothesis (higher is better).
 
@@ -451,7 +434,7 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
     """The registration residual and feature-point agreement of each framing candidate, at
     :data:`HYPOTHESIS_RESOLUTION` with the first :data:`HYPOTHESIS_STEPS` of the sequence."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
-    fp_uv = voting_feature_uv(reference, src)
+    fp_uv = reference_feature_uv(reference, src)
     quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
     residuals, agreements = [], []
     for fr in candidates:
