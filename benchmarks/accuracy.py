@@ -32,6 +32,7 @@ Usage::
     python benchmarks/accuracy.py --variant registration --reference human   # no refinement
     python benchmarks/accuracy.py --variant paper --reference human          # the paper's variant
     python benchmarks/accuracy.py --variant meshmonk --reference human --targets 8 --no-extras
+    python benchmarks/accuracy.py --reference human --no-ict-references --no-extras   # the human alone
 
 ``--variant`` picks the method: ``refined`` (the defaults), ``registration`` (the defaults
 without the dense refinement, ``refine=False``) or ``paper`` (the paper's variant: bounding-box
@@ -582,6 +583,7 @@ def run(
     log=_progress,
     extras: bool = True,
     only=None,
+    ict_references: bool = True,
 ) -> dict:
     """Build the targets of one seed, rig each from every reference and summarise (returns the
     seed's part of the JSON). ``extras=False`` leaves out the self-transfer, re-meshing
@@ -590,7 +592,7 @@ def run(
     few)."""
     ict_path = ict_path or ict_model_path(__file__)
     model = ict_model(ict_path)
-    references = {crop: ict_reference(model, crop) for crop in REFERENCE_CROPS}
+    references = {crop: ict_reference(model, crop) for crop in REFERENCE_CROPS} if ict_references else {}
     references.update(extra_references or {})
     t0 = time.perf_counter()
     targets = {}
@@ -717,6 +719,12 @@ def main(argv=None) -> int:
         action="store_true",
         help="only the targets: no self-transfer, re-meshing invariance or skin-weight lines (a slow method)",
     )
+    parser.add_argument(
+        "--no-ict-references",
+        action="store_true",
+        help="rig only from the --reference references, not from the two ICT ones (re-measuring a built-in "
+        "reference alone; needs --no-extras, whose lines use the ICT face reference)",
+    )
     parser.add_argument("--ict", type=Path, default=None, help="the ICT Face Model npz (default: shared data)")
     args = parser.parse_args(argv)
     n = min(args.targets, 8) if args.quick else args.targets
@@ -757,9 +765,12 @@ def main(argv=None) -> int:
         "variant": args.variant,
         "extras": not args.no_extras,
         "only": args.only,
+        "ict_references": not args.no_ict_references,
         "rig_options": options,
         "ict_model": Path(ict_path).name,
     }
+    if args.no_ict_references and not (args.references and args.no_extras):
+        parser.error("--no-ict-references needs a --reference and --no-extras")
     if args.speed_only:
         model = ict_model(ict_path)
         row = speed(
@@ -786,11 +797,14 @@ def main(argv=None) -> int:
                 extra_references=extra,
                 extras=not args.no_extras,
                 only=args.only,
+                ict_references=not args.no_ict_references,
             )
             for seed in args.seeds
         }
         model = ict_model(ict_path)
         try:
+            if args.no_ict_references:
+                raise LookupError("not measured (--no-ict-references)")
             speed_row = speed(
                 rig_face, model, ict_reference(model, "face"), args.seeds[0], args.resolution, 1 if args.quick else 3
             )
