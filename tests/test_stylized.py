@@ -122,3 +122,21 @@ def test_only_a_window_the_silhouette_widened_is_varied_and_a_variant_must_be_cl
     # ... nor more agreement with a much worse residual
     assert choose_variant(0, [0.6, 0.3, 0.9, 0.7], [0.03, 0.05, 0.3, 0.03], 2) == 0
     assert choose_variant(1, [0.6, 0.3], residual[:2], 2) == 1
+
+
+def test_a_ball_nose_cut_off_from_the_cheeks_is_framed_by_the_face_front(monkeypatch):
+    # steep sides round the ball nose cut it off from the cheeks at the probe's usual
+    # smoothing: the window fell back to half the silhouette (measured: half size 5.56, rigged
+    # at 512 pixels 12.0 % mean FP error); the more smoothed front gives 7.70 (3.3 %)
+    from devkit.corpus import labelled
+    from facerig.method import depth
+    from facerig.method.orient import orientation
+
+    face = labelled("creature_ballnose", 0, 0)
+    o = orientation("+z", "+y")
+    mesh_c = depth.canonical_mesh(face.mesh, o)
+    first = depth.frame_candidates(mesh_c, o, 512, 3, 192, uncapped=True)[0]
+    assert first.width_from == "front"
+    monkeypatch.setattr(depth, "WIDE_FRONT_SMOOTHING", 1.0)
+    before = depth.frame_candidates(mesh_c, o, 512, 3, 192, uncapped=True)[0]
+    assert before.width_from == "silhouette" and first.half_size > 1.25 * before.half_size

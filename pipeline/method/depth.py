@@ -38,6 +38,9 @@ FACE_DEPTH_CAP = 0.5
 #: narrowed W: the uncapped W is wider than the capped one by more than this share (a scale
 #: hypothesis for the registration to judge).
 UNCAPPED_MIN_GAIN = 0.15
+#: Where the face front at a nose candidate is narrower than half the silhouette, it is read
+#: again on the surface smoothed this many times more (see :func:`_face_widths`).
+WIDE_FRONT_SMOOTHING = 2.0
 
 
 @dataclass(frozen=True)
@@ -283,26 +286,35 @@ class _Probe:
     image: DepthImage
     smooth: np.ndarray  # lightly smoothed depth, inf off the face
     front: np.ndarray  # labels of the connected front-facing regions
+    wide_front: np.ndarray  # the same of the surface smoothed WIDE_FRONT_SMOOTHING times more
+
+
+def _smoothed(probe: DepthImage, sigma: float) -> np.ndarray:
+    num = ndimage.gaussian_filter(np.where(probe.mask, probe.depth, 0.0), sigma)
+    den = ndimage.gaussian_filter(probe.mask.astype(float), sigma)
+    return np.where(probe.mask & (den > 0.3), num / np.maximum(den, 1e-9), np.inf)
+
+
+def _front_labels(probe: DepthImage, smooth: np.ndarray) -> np.ndarray:
+    """Labels of the connected parts of ``probe`` facing the viewer, by the normals of the
+    smoothed surface: small folds (lips, wrinkles, scan noise) do not cut the face front into
+    pieces the way the raw triangle normals would."""
+    px = probe.framing.pixel_size
+    gy, gx = np.gradient(np.where(np.isfinite(smooth), smooth, np.nan), px / (2.0 * probe.framing.half_size))
+    slope2 = np.nan_to_num(gx**2 + gy**2, nan=np.inf)
+    front = probe.mask & (1.0 / np.sqrt(1.0 + slope2) > np.cos(np.radians(FRONT_FACING_DEG)))
+    return ndimage.label(front)[0]
 
 
 def _probe(mesh_c: FaceMesh, orient: Orientation, probe_resolution: int) -> _Probe | None:
     probe = render_depth(mesh_c, bbox_framing(mesh_c, probe_resolution), orient)
-    n = probe_resolution
-    px = probe.framing.pixel_size
     # smoothing of 1 % of the probe width: enough to ignore a spike, not enough to move the nose
-    sigma = max(1.0, 0.01 * n)
-    num = ndimage.gaussian_filter(np.where(probe.mask, probe.depth, 0.0), sigma)
-    den = ndimage.gaussian_filter(probe.mask.astype(float), sigma)
-    smooth = np.where(probe.mask & (den > 0.3), num / np.maximum(den, 1e-9), np.inf)
+    sigma = max(1.0, 0.01 * probe_resolution)
+    smooth = _smoothed(probe, sigma)
     if not np.isfinite(smooth).any():
         return None
-    # normals of the smoothed surface: small folds (lips, wrinkles, scan noise) do not cut the
-    # face front into pieces the way the raw triangle normals would
-    gy, gx = np.gradient(np.where(np.isfinite(smooth), smooth, np.nan), px / (2.0 * probe.framing.half_size))
-    slope2 = np.nan_to_num(gx**2 + gy**2, nan=np.inf)
-    front = probe.mask & (1.0 / np.sqrt(1.0 + slope2) > np.cos(np.radians(FRONT_FACING_DEG)))
-    labels, _ = ndimage.label(front)
-    return _Probe(probe, smooth, labels)
+    wide = _front_labels(probe, _smoothed(probe, WIDE_FRONT_SMOOTHING * sigma))
+    return _Probe(probe, smooth, _front_labels(probe, smooth), wide)
 
 
 def _band_width(region: np.ndarray, r0: int, px: float) -> float | None:
@@ -325,6 +337,17 @@ def _face_widths(p: _Probe, r0: int, c0: int) -> tuple[tuple[float, str], tuple[
         return None
     region = p.front == lab
     width = _band_width(region, r0, px)
+    sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
+    floor = 0.5 * (sil.max() - sil.min() + 1) * px
+    wide = p.wide_front[r0, c0]
+    if width < floor and wide:
+        # steep sides round a big nose can cut it off from the cheeks at this smoothing (it
+        # is a share of the bounding box: a head and shoulders is smoothed more than the head
+        # alone); the front of the more smoothed surface joins them again
+        wide_region = p.wide_front == wide
+        wide_width = _band_width(wide_region, r0, px)
+        if wide_width > width:
+            region, width = wide_region, wide_width
     # Hair, a hood or a scan's rim beside the cheeks can face the viewer too, but lies far
     # behind the nose tip: keep only the front within FACE_DEPTH_CAP * W of the tip's depth
     # (one pass: a bald head's W does not change).
@@ -334,8 +357,6 @@ def _face_widths(p: _Probe, r0: int, c0: int) -> tuple[tuple[float, str], tuple[
     capped = width if capped is None else min(width, capped)
     # a protruding snout or jaw can leave only a narrow front at the tip's height: the face is
     # never narrower than half the head's silhouette there
-    sil = np.nonzero(probe.mask[max(0, r0 - 1) : r0 + 2].any(axis=0))[0]
-    floor = 0.5 * (sil.max() - sil.min() + 1) * px
     return (max(capped, floor), _width_from(capped, floor)), (max(width, floor), _width_from(width, floor))
 
 
@@ -418,7 +439,9 @@ def frame_candidates(
        a head turn away, so ears and the back of the head do not count, and a face-only crop
        gives about the same W as a whole head), leaving out what lies more than
        ``FACE_DEPTH_CAP * W`` behind the tip (hair beside the cheeks), but at least half the
-       silhouette's width;
+       silhouette's width; a front narrower than that is read again on the surface smoothed
+       :data:`WIDE_FRONT_SMOOTHING` times more (a big nose's steep sides can cut it off from
+       the cheeks);
     4. the window is a square of half size ``WINDOW_HALF_SIZE * W``, centred on the candidate
        horizontally and ``WINDOW_CENTER_ABOVE_NOSE * W`` above it.
 
