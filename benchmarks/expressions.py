@@ -20,7 +20,8 @@ of the reference's diagonal), the share of the mean relative error made there (t
 shares sum to the mean); and the correspondence error itself: the distance of the point each
 target vertex takes its motion from (``facerig.rig.shape_correspondence``) to its true ICT
 point, in % of the reference's diagonal. ``true-correspondence copy`` is the delta copy through
-the true points: what the registration's frame (the target's proportions) leaves.
+the true points, in the shapes' frame (``facerig.method.shapes.shape_frame``): what following
+the target's proportions across the face leaves (ICT's deltas are the same on every identity).
 
 Across models (``--cross``, the default when the anny wheel is there): the MakeHuman head
 (the built-in ``human`` reference, its 52 ``faceunits01`` ARKit shapes) onto the ICT targets,
@@ -60,7 +61,8 @@ from devkit.datasets import ict_face, ict_model, ict_reference, ict_vertex_ids  
 from devkit.remesh import remesh  # noqa: E402
 from facerig import rig_face  # noqa: E402
 from facerig.confidence import RigRefused  # noqa: E402
-from facerig.method.shapes import ExpressionShapes, delta_copy, linear_part  # noqa: E402
+from facerig.method.orient import parse_axis  # noqa: E402
+from facerig.method.shapes import ExpressionShapes, delta_copy, shape_frame  # noqa: E402
 from facerig.method.transfer import SurfaceHits, closest_points  # noqa: E402
 
 METHODS = ("deformation", "copy", "bbox-nearest")
@@ -217,7 +219,7 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
                 found = bbox_nearest(reference, target)
             elif method == ORACLE:
                 hits = SurfaceHits(true_points, true_hits.triangles, true_hits.barycentric, true_hits.distance)
-                frame = linear_part(hits, target.vertices)
+                frame = shape_frame(hits, target.vertices, parse_axis(reference.facing))
                 found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, frame)
             else:
                 r, hits = rigs[method]

@@ -49,7 +49,7 @@ from facerig.method.depth import (
     with_resolution,
 )
 from facerig.method.locate import HeadRegion, locate_head
-from facerig.method.orient import Orientation, orientation, rotation_orientation
+from facerig.method.orient import Orientation, orientation, parse_axis, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
 from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, SCAN_PROXY_ABOVE, proxy_of
 from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights, refine, refined_hits
@@ -718,6 +718,7 @@ def transfer_reference_shapes(
         hits,
         options.shape_method,
         centre_hits,
+        parse_axis(reference.facing),
     )
 
 
@@ -778,7 +779,15 @@ def proxy_shapes(
     hits, _ = dense.mesh_hits(back, target.triangles, normals, centres=False)
     built = time.perf_counter() - t0
     shapes, timings = shapes_through_proxy(
-        shapes, reference.mesh.vertices, reference.mesh.triangles, target, hits, proxy, p_hits, p_centres
+        shapes,
+        reference.mesh.vertices,
+        reference.mesh.triangles,
+        target,
+        hits,
+        proxy,
+        p_hits,
+        p_centres,
+        parse_axis(reference.facing),
     )
     return shapes, {"proxy": built, **timings}
 

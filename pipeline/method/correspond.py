@@ -10,9 +10,13 @@ surfaces so that motion stays on its side:
 - connected components: each target component (the skin, each eyeball, ...) is paired with
   the reference component most of its vertices land on, and only ever lands there;
 - non-rigid ICP on the reference mesh itself (after Amberg et al. 2007, with one unknown
-  displacement per reference vertex): the stiffness couples vertices joined by a mesh edge
+  displacement per reference vertex): the stiffness couples vertices joined by mesh edges
   only, so the upper and lower lip, or a lid and its eyeball, never drag one another across a
-  gap; the data term is point-to-plane to the nearest target vertex of the paired component
+  gap; it resists bending more than stretching (the squared graph Laplacian beside the plain
+  one), so that a face of other proportions, a steadily growing displacement, costs little and
+  the smooth skin between the features follows them evenly (the correspondence's drift on the
+  cheeks, the jaw line and the lips' skin drops by a tenth, the shapes' error by a point:
+  benchmarks/expressions.py); the data term is point-to-plane to the nearest target vertex of the paired component
   with compatible normals and robust weights, and the vertices of inner boundary loops (the
   mouth slit, the lid openings: every loop but the longest of its component) are pulled point
   to point onto the target's inner loops, which fixes the lip and lid contours along the
@@ -78,6 +82,15 @@ class MatchOptions:
         Triangles (nearest centroids) the projection considers per point.
     plane_stiffness : tuple of float
         Stiffness of each step of the last stage, true point-to-plane (one iteration each).
+    membrane : float
+        Weight of the membrane term of the stiffness (``L``: the graph Laplacian of the
+        reference's edges, which resists any change of the displacement along an edge).
+    bending : float
+        Weight of the bending term (``L^2``, which resists changes of the displacement's
+        gradient only): a face of other proportions is a displacement that grows steadily
+        across the face, which bending lets through and the membrane spreads unevenly between
+        the loops (the correspondence's drift on the smooth skin). Each stiffness above
+        multiplies ``membrane L + bending L^2``.
     """
 
     stiffness: tuple[float, ...] = (30.0, 10.0, 3.0, 1.0, 0.3)
@@ -90,6 +103,8 @@ class MatchOptions:
     project_cos: float = 0.3
     candidates: int = 16
     plane_stiffness: tuple[float, ...] = (0.1, 0.1)
+    membrane: float = 0.5
+    bending: float = 10.0
 
 
 def vertex_components(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
@@ -335,7 +350,8 @@ def fit_reference(
     edges, _ = mesh_edges(tri)
     rows = np.repeat(np.arange(len(edges)), 2)
     incidence = sp.csr_matrix((np.tile([1.0, -1.0], len(edges)), (rows, edges.ravel())), shape=(len(edges), n))
-    stiffness = (incidence.T @ incidence).tocsc()
+    laplacian = (incidence.T @ incidence).tocsr()
+    stiffness = (options.membrane * laplacian + options.bending * (laplacian @ laplacian)).tocsc()
 
     # components paired once, from the start
     target_component = vertex_components(len(vertices), triangles)

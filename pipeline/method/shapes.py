@@ -10,14 +10,16 @@ Two methods:
     Deformation transfer (Sumner and Popovic 2004, in its gradient-domain form). Each
     reference triangle's deformation gradient ``Q`` (the 3x3 map of its edges and scaled normal
     from rest to expression) is carried to the target triangles whose corners landed on it,
-    expressed in the target's frame by the registration's global linear part ``A``
-    (``A Q A^-1``), and the target's deltas solve the sparse Poisson system
+    expressed in the target's frame by ``A``, the registration's global linear part with its
+    stretch kept across the face only (:func:`shape_frame`; ``A Q A^-1``), and the target's
+    deltas solve the sparse Poisson system
     ``(L + w M) d = G^T M_T b + w M d_copy``: ``G`` the target's per-triangle gradient
     operator, ``L = G^T M_T G`` its cotangent Laplacian, ``b`` the carried gradients less the
     identity, and a weak pull (``w``) toward the delta copy that fixes what gradients cannot:
     the translation of rigid parts (teeth, eyes) and of each connected component. The matrix
     depends on the target alone: it is factorised once and back-substituted per shape. Shapes
-    follow the target's proportions: a smile on a wider face is wider by as much.
+    follow the target's proportions across the face: a smile on a wider face is wider by as
+    much.
 ``"copy"``
     Plain delta copy, the baseline: each target vertex takes the barycentric interpolation of
     the reference deltas at its hit, mapped by ``A``.
@@ -173,6 +175,31 @@ def linear_part(hits: SurfaceHits, target_vertices: np.ndarray) -> np.ndarray:
     return sol.T
 
 
+def in_plane_frame(linear: np.ndarray, depth_axis) -> np.ndarray:
+    """The shapes' frame: the registration's linear part ``linear`` (``A``, reference to target)
+    with its stretch kept in the face's plane only. ``A = R S`` (a rotation after a symmetric
+    stretch); the stretch is kept across the face (the target's width and height: a smile on a
+    wider face is wider by as much) and replaced by the uniform scale ``det(A)^(1/3)`` along the
+    reference's ``depth_axis`` (its facing direction) and between depth and plane. The depth
+    stretch of a fit to a face is mostly that of its crop (how much of the sides and of the
+    neck the mesh holds), not of the face: taken whole, it scales lid and lip motion along the
+    depth by it (ICT identities, benchmarks/expressions.py seed 0: 9.6 % against 9.9 %)."""
+    u, sv, vt = np.linalg.svd(linear)
+    rotation = u @ vt
+    stretch = vt.T @ np.diag(sv) @ vt
+    n = np.asarray(depth_axis, dtype=np.float64)
+    n = n / np.linalg.norm(n)
+    plane = np.eye(3) - np.outer(n, n)
+    return rotation @ (plane @ stretch @ plane + float(np.prod(sv)) ** (1.0 / 3.0) * np.outer(n, n))
+
+
+def shape_frame(hits: SurfaceHits, target_vertices: np.ndarray, depth_axis=None) -> np.ndarray:
+    """The 3x3 map of the shapes from the reference to the target: :func:`linear_part`, its
+    stretch kept in the face's plane (:func:`in_plane_frame`) when ``depth_axis`` is given."""
+    linear = linear_part(hits, target_vertices)
+    return linear if depth_axis is None else in_plane_frame(linear, depth_axis)
+
+
 def interpolate_at_hits(values: np.ndarray, triangles: np.ndarray, hits: SurfaceHits) -> np.ndarray:
     """Barycentric interpolation of per-vertex ``values`` (..., V, 3) at the hits."""
     corners = triangles[hits.triangles]  # (N, 3)
@@ -314,6 +341,7 @@ def transfer_shapes(
     hits: SurfaceHits,
     method: str = "deformation",
     centre_hits: SurfaceHits | None = None,
+    depth_axis=None,
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target.
 
@@ -328,6 +356,9 @@ def transfer_shapes(
     method : {"deformation", "copy"}
     centre_hits : SurfaceHits, optional
         Where each target triangle's centroid landed (sharper gradients than the corners').
+    depth_axis : (3,) array, optional
+        The reference's facing direction: the shapes follow the target's proportions across
+        the face only (:func:`shape_frame`); without it, along every axis.
 
     Returns
     -------
@@ -338,11 +369,19 @@ def transfer_shapes(
     """
     if shapes.inbetweens:  # each inbetween is carried like a shape of its own
         flat, timings = transfer_shapes(
-            shapes.flattened(), ref_vertices, ref_triangles, tgt_vertices, tgt_triangles, hits, method, centre_hits
+            shapes.flattened(),
+            ref_vertices,
+            ref_triangles,
+            tgt_vertices,
+            tgt_triangles,
+            hits,
+            method,
+            centre_hits,
+            depth_axis,
         )
         return shapes.unflattened(flat), timings
     out, timings = transferred_deltas(
-        shapes, ref_vertices, ref_triangles, tgt_vertices, tgt_triangles, hits, method, centre_hits
+        shapes, ref_vertices, ref_triangles, tgt_vertices, tgt_triangles, hits, method, centre_hits, depth_axis
     )
     return ExpressionShapes(shapes.names, cleaned_deltas(out, tgt_vertices), method), timings
 
@@ -356,6 +395,7 @@ def transferred_deltas(
     hits: SurfaceHits,
     method: str = "deformation",
     centre_hits: SurfaceHits | None = None,
+    depth_axis=None,
 ) -> tuple[np.ndarray, dict]:
     """(S, V, 3) float64 deltas of :func:`transfer_shapes`, before the negligible ones are zeroed."""
     if method not in SHAPE_METHODS:
@@ -365,7 +405,7 @@ def transferred_deltas(
     timings = {"factorise": 0.0, "solve": 0.0}
     if not len(shapes):
         return np.zeros((0, len(tgt_vertices), 3)), timings
-    frame = linear_part(hits, tgt_vertices)
+    frame = shape_frame(hits, tgt_vertices, depth_axis)
     t0 = time.perf_counter()
     copy = delta_copy(shapes.deltas, ref_triangles, hits, frame)
     if method == "copy":
@@ -400,6 +440,7 @@ def shapes_through_proxy(
     proxy: Proxy,
     proxy_hits: SurfaceHits,
     proxy_centre_hits: SurfaceHits,
+    depth_axis=None,
 ) -> tuple[ExpressionShapes, dict]:
     """Deformation transfer onto a dense ``target`` (a :class:`facerig.mesh.FaceMesh`) through
     its ``proxy`` (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex
@@ -409,7 +450,15 @@ def shapes_through_proxy(
     ``solve``, ``carry``)."""
     if shapes.inbetweens:  # each inbetween is carried like a shape of its own
         flat, timings = shapes_through_proxy(
-            shapes.flattened(), ref_vertices, ref_triangles, target, hits, proxy, proxy_hits, proxy_centre_hits
+            shapes.flattened(),
+            ref_vertices,
+            ref_triangles,
+            target,
+            hits,
+            proxy,
+            proxy_hits,
+            proxy_centre_hits,
+            depth_axis,
         )
         return shapes.unflattened(flat), timings
     pv, pt = proxy.mesh.vertices, proxy.mesh.triangles
@@ -422,10 +471,11 @@ def shapes_through_proxy(
         proxy_hits,
         "deformation",
         proxy_centre_hits,
+        depth_axis,
     )
-    copied, _ = transferred_deltas(shapes, ref_vertices, ref_triangles, pv, pt, proxy_hits, "copy")
+    copied, _ = transferred_deltas(shapes, ref_vertices, ref_triangles, pv, pt, proxy_hits, "copy", None, depth_axis)
     t0 = time.perf_counter()
-    full = delta_copy_f32(shapes.deltas, ref_triangles, hits, linear_part(hits, target.vertices))
+    full = delta_copy_f32(shapes.deltas, ref_triangles, hits, shape_frame(hits, target.vertices, depth_axis))
     carry_to_full((solved - copied).astype(np.float32), proxy, target, add_to=full)
     timings["carry"] = time.perf_counter() - t0
     return ExpressionShapes(shapes.names, cleaned_deltas(full, target.vertices), "deformation"), timings
