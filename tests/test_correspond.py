@@ -9,8 +9,8 @@ import pytest
 
 from devkit.datasets import ict_face, ict_reference, ict_vertex_ids
 from devkit.remesh import remesh
-from facerig.method.correspond import boundary_loops, fit_reference
-from facerig.method.shapes import ExpressionShapes, delta_copy, linear_part
+from facerig.method.correspond import MatchOptions, boundary_loops, fit_reference
+from facerig.method.shapes import ExpressionShapes, delta_copy, in_plane_frame, linear_part
 from facerig.method.transfer import closest_points
 
 CROP = "narrow"
@@ -32,6 +32,16 @@ def pair(model):
     return reference, target, truth, face.part_of_triangle[true.triangles]
 
 
+@pytest.fixture(scope="module")
+def true_points(model, pair):
+    """Where each of the pair's target vertices truly is on the reference (the same ICT vertex)."""
+    reference, target, _, _ = pair
+    face, _ = ict_face(model, np.random.default_rng(3).standard_normal(100), None, CROP)
+    true = closest_points(face, target.vertices)
+    mesh = reference.mesh
+    return np.einsum("nkc,nk->nc", mesh.vertices[mesh.triangles[true.triangles]], true.barycentric)
+
+
 def _copy_error(reference, target, hits, truth) -> float:
     frame = linear_part(hits, target.vertices)
     found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, frame)
@@ -51,9 +61,10 @@ def test_the_ict_face_has_its_mouth_and_lids_as_inner_loops(pair):
 def test_lip_and_lid_motion_stays_on_its_side(pair):
     """The closest point (the registration's projection) sends lid vertices onto the eyeballs
     and lip vertices across the slit: the fitted correspondence carries the 53 expressions with
-    a third of its mean relative error (measured 14.3 % against 44.5 % on this narrow crop at
-    5,000 triangles; 13.8 % without the point-to-plane stage, which this perfect warp does not
-    need: it fixes the sliding a real registration leaves, benchmarks/expressions.py)."""
+    a third of its mean relative error (measured 14.6 % against 44.5 % on this narrow crop at
+    5,000 triangles; 13.8 % without the point-to-plane stage and 14.3 % without the bending
+    term, which this perfect warp does not need: they fix the sliding a real registration
+    leaves, benchmarks/expressions.py)."""
     reference, target, truth, true_part = pair
     nearest = closest_points(reference.mesh, target.vertices)
     match = fit_reference(reference.mesh, target.vertices, target.triangles, target.vertex_normals)
@@ -64,6 +75,35 @@ def test_lip_and_lid_motion_stays_on_its_side(pair):
     assert wrong_part[0] > 20 and wrong_part[1] <= 4, wrong_part  # each component on its own
     base, fitted = _copy_error(reference, target, nearest, truth), _copy_error(reference, target, hits, truth)
     assert fitted < 0.16 and fitted < 0.4 * base, (fitted, base)
+
+
+def test_bending_keeps_a_face_of_other_proportions_from_drifting(pair, true_points):
+    """The identity widened steadily from chin to brow (a displacement that grows across the
+    face): resisting bending more than stretching lands its vertices nearer their true points
+    than the membrane alone (measured 1.08 % of the diagonal against 1.21 %)."""
+    reference, target, _, _ = pair
+    v = target.vertices
+    height = (v[:, 1] - v[:, 1].min()) / np.ptp(v[:, 1])
+    wide = v.copy()
+    wide[:, 0] = v[:, 0].mean() + (v[:, 0] - v[:, 0].mean()) * (1.0 + 0.3 * (height - 0.5))
+    widened = dataclasses.replace(target, vertices=wide, normals=None)
+    miss = []
+    for options in (MatchOptions(membrane=1.0, bending=0.0), MatchOptions()):
+        match = fit_reference(reference.mesh, wide, target.triangles, widened.vertex_normals, options)
+        hits, _ = match.mesh_hits(wide, target.triangles, widened.vertex_normals, centres=False)
+        miss.append(float(np.linalg.norm(hits.points - true_points, axis=1).mean() / reference.mesh.diagonal))
+    assert miss[1] < 0.0115 and miss[1] < 0.95 * miss[0], miss
+
+
+def test_the_shapes_follow_the_proportions_across_the_face_only():
+    """The shapes' frame keeps the registration's stretch in the face's plane and its rotation,
+    and scales the depth by the stretch's mean (its cube root)."""
+    turn = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    linear = turn @ np.diag([1.3, 1.1, 2.0])
+    frame = in_plane_frame(linear, (0.0, 0.0, 1.0))
+    np.testing.assert_allclose(frame @ [1.0, 0.0, 0.0], linear @ [1.0, 0.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(frame @ [0.0, 1.0, 0.0], linear @ [0.0, 1.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(frame @ [0.0, 0.0, 1.0], [0.0, 0.0, (1.3 * 1.1 * 2.0) ** (1 / 3)], atol=1e-12)
 
 
 def test_a_dense_target_gets_its_shapes_through_the_proxy_alike(monkeypatch):
