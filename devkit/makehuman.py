@@ -170,19 +170,29 @@ class AnnyWheel:
 # -- the head -------------------------------------------------------------------------------
 
 #: The 20 standard feature points placed on the base mesh hm08 (FP name -> vertex index),
-#: chosen on frontal renders of the neutral base mesh; left = right mirrored by hm08.mirror.
+#: chosen on frontal and profile renders of the neutral base mesh; left = right mirrored by
+#: hm08.mirror. Where the convention's point is a place of the surface's shape, the vertex is
+#: that place: ``nose_tip`` (MPEG-4 9.3, Multi-PIE 30) is the nose's most protruding midline
+#: vertex (pronasale; 294, 0.6 cm higher on the dorsum, was used before); ``brow_outer_*``
+#: (MPEG-4 4.5/4.6, Multi-PIE 17/26: the brow's outer end) lie where the line from the nostril
+#: through the outer eye corner crosses the brow's height (the classic proportion of the brow's
+#: tail; 207/6982, just above the eye corner, before). ``chin`` (5211) sits on the chin's front,
+#: about 0.8 cm above the gnathion that "bottom of the chin" (MPEG-4 2.1) names; the gnathion
+#: (5225) lies on the outline of the frontal depth image, where the feature points' vote on the
+#: target's framing (:func:`facerig.rig.target_depth`) reads no shape, and moving it there
+#: changed framings that vote had chosen right, so it stays.
 FEATURE_POINT_VERTICES = {
     "brow_inner_r": 208,
     "brow_inner_l": 6983,
-    "brow_outer_r": 207,
-    "brow_outer_l": 6982,
+    "brow_outer_r": 255,
+    "brow_outer_l": 7024,
     "eye_outer_r": 19,
     "eye_inner_r": 4891,
     "eye_inner_l": 11509,
     "eye_outer_l": 6803,
     "eyelid_upper_r": 3,
     "eyelid_upper_l": 6787,
-    "nose_tip": 294,
+    "nose_tip": 297,
     "nostril_r": 319,
     "nostril_l": 7081,
     "mouth_corner_r": 368,
