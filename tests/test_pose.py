@@ -161,3 +161,15 @@ def test_a_head_turned_40_degrees_from_its_file_axes_is_found_and_not_taken_as_t
     pose = _pose_of(FaceMesh(mesh.vertices @ r.T, mesh.triangles), reference)
     assert pose.method == "auto"
     assert rotation_angle(pose.rotation, r.T) < 3.0
+
+
+def test_a_turned_head_whose_file_axes_show_the_back_of_it_is_not_kept_in_them():
+    """The file's frame loses its prior to a distinct frame that frames and registers the face
+    far better (a procedural head turned at random, its file axes 151 degrees off the face's)."""
+    from devkit.corpus import LabelledFace, posed
+
+    mesh, truth = procedural_head(100, "human", subdivisions=5)
+    turned = posed(LabelledFace("procedural_human", "p", mesh, truth), 1500)
+    pose = _pose_of(turned.mesh, procedural_reference(None, "human"))
+    assert pose.method == "auto"
+    assert rotation_angle(pose.rotation, turned.rotation) < 5.0

@@ -76,6 +76,13 @@ DEFAULT_PRIOR = 0.5
 #: well: 2.3).
 NEAR_PRIOR_LOSS = 0.15
 NEAR_CHEAP_RATIO = 3.0
+#: The declared frame loses its prior (:func:`declared_outdone`) to a distinct frame that frames
+#: the face this many times better by the cheap score and registers better too. A procedural
+#: head turned at random had its declared frame, 151 degrees off (cheap score 0.131, registered
+#: -0.14), kept over the true one (0.025, 0.12) by the prior alone; the declared frames of the
+#: meshes in ``../shared/data/faces`` (all right) frame at most 2.8 times worse than the best
+#: distinct frame.
+DECLARED_CHEAP_RATIO = 4.0
 #: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
 #: can be bowed or tilted, not carried upside down).
 MAX_UP_DEG = 60.0
@@ -453,6 +460,16 @@ def declared_priors(frames: list[np.ndarray], cheap: list[float]) -> list[float]
     return out
 
 
+def declared_outdone(frames: list[np.ndarray], cheap: list[float], raw: list[float]) -> bool:
+    """Whether a frame distinct from the declared one (``frames[0]``) both frames the face
+    :data:`DECLARED_CHEAP_RATIO` times better (:func:`cheap_score`) and registers better
+    (``raw``): the file's axes are then not the face's, and the declared frame loses its prior."""
+    return any(
+        rotation_angle(r, frames[0]) >= DISTINCT_DEG and DECLARED_CHEAP_RATIO * c <= cheap[0] and v > raw[0]
+        for r, c, v in zip(frames[1:], cheap[1:], raw[1:])
+    )
+
+
 def _distinct(rotations: list[np.ndarray], r: np.ndarray) -> bool:
     return all(rotation_angle(r, q) >= DISTINCT_DEG * 0.5 for q in rotations)
 
@@ -542,7 +559,10 @@ def find_pose(
     declared = given if given is not None else default
     priors = [0.0] * len(shortlist)
     if declared is not None:
-        priors = declared_priors(shortlist, [cheap_score(mesh, r, coarse, outward) for r in shortlist])
+        cheap_kept = [cheap_score(mesh, r, coarse, outward) for r in shortlist]
+        priors = declared_priors(shortlist, cheap_kept)
+        if given is None and declared_outdone(shortlist, cheap_kept, raw):
+            priors = [0.0] * len(shortlist)
     values = [v + p for v, p in zip(raw, priors)]
     k = 0 if given is not None else int(np.argmax(values))
     rotation, (best_score, best_pairs) = shortlist[k], scored[k]
