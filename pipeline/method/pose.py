@@ -83,15 +83,6 @@ NEAR_CHEAP_RATIO = 3.0
 #: meshes in ``../shared/data/faces`` (all right) frame at most 2.8 times worse than the best
 #: distinct frame.
 DECLARED_CHEAP_RATIO = 4.0
-#: Nor has the declared frame a prior when its left-right axis is more than this (degrees) from
-#: the normal of the face's symmetry plane: a face authored in its file's axes is symmetric
-#: about the file's x = const plane, a face turned in its file mostly not (a random turn leaves
-#: the plane within 15 degrees of it one time in thirty). The scanned statue turned at random
-#: had its file frame, 180 degrees off (the back of the head: cheap score 0.086, registered
-#: 0.13), kept over the true one (0.022, 0.51), and the two scores alone cannot tell: the back
-#: of the cartoon Homer's head, in its file's axes, frames 2.4 times better than his face and
-#: registers 0.34 better.
-DECLARED_PLANE_DEG = 15.0
 #: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
 #: can be bowed or tilted, not carried upside down).
 MAX_UP_DEG = 60.0
@@ -479,12 +470,6 @@ def declared_outdone(frames: list[np.ndarray], cheap: list[float], raw: list[flo
     )
 
 
-def _plane_agrees(rotation: np.ndarray, plane: SymmetryPlane) -> bool:
-    """Whether the frame's left-right axis (its +x, in mesh coordinates) is within
-    :data:`DECLARED_PLANE_DEG` of the symmetry plane's normal."""
-    return bool(abs(float(np.asarray(rotation)[0] @ plane.normal)) >= np.cos(np.radians(DECLARED_PLANE_DEG)))
-
-
 def _distinct(rotations: list[np.ndarray], r: np.ndarray) -> bool:
     return all(rotation_angle(r, q) >= DISTINCT_DEG * 0.5 for q in rotations)
 
@@ -576,7 +561,7 @@ def find_pose(
     if declared is not None:
         cheap_kept = [cheap_score(mesh, r, coarse, outward) for r in shortlist]
         priors = declared_priors(shortlist, cheap_kept)
-        if given is None and (declared_outdone(shortlist, cheap_kept, raw) or not _plane_agrees(declared, plane)):
+        if given is None and declared_outdone(shortlist, cheap_kept, raw):
             priors = [0.0] * len(shortlist)
     values = [v + p for v, p in zip(raw, priors)]
     k = 0 if given is not None else int(np.argmax(values))
