@@ -200,7 +200,8 @@ def test_a_bug_in_one_exporter_keeps_the_earlier_outputs(rerun, failing_site):
 def failing_site(tmp_path_factory):
     """A third-party plugin (an entry point of group ``facerig``): ``.boom`` fails with a bug;
     ``.block`` waits on the FIFO ``$BLOCKING_FIFO`` before writing (so a test can interrupt
-    the export stage at a moment it knows)."""
+    the export stage at a moment it knows); with ``$BLOCKING_PREVIEW`` set the preview waits on
+    it too."""
     site = tmp_path_factory.mktemp("site")
     (site / "test_exporters.py").write_text(
         textwrap.dedent("""
@@ -223,6 +224,19 @@ def failing_site(tmp_path_factory):
                     with open(os.environ["BLOCKING_FIFO"], "rb") as fifo:  # blocks until a writer opens it
                         tmp.write_bytes(fifo.read())
                 atomic_write(path, wait)
+
+        if os.environ.get("BLOCKING_PREVIEW"):
+            # the preview waits on the FIFO too (so a test can interrupt it at a moment it knows)
+            import facerig.outputs.preview as preview
+
+            render = preview.preview_rig
+
+            def blocked(*args, **kwargs):
+                with open(os.environ["BLOCKING_FIFO"], "rb") as fifo:
+                    fifo.read()
+                return render(*args, **kwargs)
+
+            preview.preview_rig = blocked
 
         @hookimpl
         def facerig_exporters():
@@ -293,9 +307,10 @@ def test_sigint_at_any_stage_keeps_the_earlier_outputs_and_leaves_nothing(
     os.mkfifo(fifo)
     blocking = ["--out", "x.block"] if stage == "export" else []  # written after face.glb and face.usda
     args = ["rig", target, *RIG, *_outputs_args(), *blocking, "-v"]
-    proc = _start(args, rerun, failing_site, env={"BLOCKING_FIFO": str(fifo)})
+    env = {"BLOCKING_FIFO": str(fifo), **({"BLOCKING_PREVIEW": "1"} if stage == "preview" else {})}
+    proc = _start(args, rerun, failing_site, env=env)
     _wait_for(proc, starts)
-    if stage != "export":
+    if stage not in ("export", "preview"):
         time.sleep(0.1)
     proc.send_signal(signal.SIGINT)
     _, rest = proc.communicate(timeout=120)
