@@ -820,6 +820,22 @@ MATCH_DISTANCE = 0.02
 MATCH_ANGLE = 60.0
 
 
+#: The refinement starts from a 3D RBF at least this smooth (``rbf_smoothing``): the sharper warp
+#: of the feature points follows each landmark's noise, which the refinement cannot slide back
+#: along the surface, so the same face re-meshed moved its feature points by up to 1 % of the
+#: diagonal (``benchmarks/accuracy.py``, re-meshing invariance).
+REFINE_START_SMOOTHING = 1.0
+
+
+def refinement_start(warp: Warp3D, pairs: LandmarkPairs, reference: Reference, options) -> Warp3D:
+    """The warp the refinement starts from: ``warp`` refitted to the same pairs (and pins) with
+    a smoothing of at least :data:`REFINE_START_SMOOTHING`."""
+    if options.rbf_smoothing >= REFINE_START_SMOOTHING:
+        return warp
+    smooth = replace(options, rbf_smoothing=REFINE_START_SMOOTHING)
+    return fit_warp(pairs, reference, smooth, warp.src, warp.tgt)
+
+
 def refine_registration(
     warp: Warp3D, pairs: LandmarkPairs, target: FaceMesh, reference: Reference, options
 ) -> Refinement:
@@ -1178,7 +1194,9 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     refinement = None
     if options.refine:
         with _timed(timings, "refine"):
-            refinement = refine_registration(warp, pairs, face, reference, options)
+            start = refinement_start(warp, pairs, reference, replace(options, pin={**pins, **options.pin}))
+            refinement = refine_registration(start, pairs, face, reference, options)
+            rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, options)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)

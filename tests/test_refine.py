@@ -46,7 +46,7 @@ def test_a_known_deformation_is_recovered():
 def test_the_factorisation_is_made_once_per_level():
     ref = _grid(15)
     tgt = ref.with_vertices(_bump(ref.vertices))
-    opts = RefineOptions(stiffness=(1e3, 1e2, 10.0), landmark_weight=(0.1, 0.05, 0.02), iterations=5)
+    opts = RefineOptions(stiffness=(1e3, 1e2, 10.0), landmark_weight=(0.1, 0.05, 0.02), iterations=5, tolerance=0.0)
     out = refine(ref, ref.vertices, tgt, np.zeros((0, 3)), np.zeros((0, 3)), options=opts)
     assert out.levels == 3 and out.factorisations == 3 and out.iterations == 15
 

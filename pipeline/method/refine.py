@@ -59,7 +59,12 @@ class RefineOptions:
         ``beta`` of each level (per landmark, relative to one vertex's data term times the
         number of data vertices over the number of landmarks).
     iterations : int
-        ICP iterations per level (the level's factorisation is reused for each).
+        Most ICP iterations per level (the level's factorisation is reused for each).
+    tolerance : float
+        A level stops early once no vertex moved more than this in an iteration: four
+        iterations a level left the coarse alignment unconverged, and the feature points then
+        kept the landmarks' noise (how far they move when the same face is re-meshed,
+        ``benchmarks/accuracy.py``).
     sigma : float
         Scale of the Geman-McClure kernel.
     max_distance : float
@@ -73,7 +78,8 @@ class RefineOptions:
 
     stiffness: tuple[float, ...] = (1e4, 3e3, 1e3, 300.0, 100.0)
     landmark_weight: tuple[float, ...] = (0.03, 0.015, 0.006, 0.003, 0.0015)
-    iterations: int = 4
+    iterations: int = 12
+    tolerance: float = 2e-4
     sigma: float = 0.04
     max_distance: float = 0.08
     max_angle: float = 60.0
@@ -377,9 +383,11 @@ def refine(
             t = x + w[:, None] * (t - x)
             rhs = p.T @ (d @ (t - x0)) + beta * lm_rhs + pin_beta * pin_rhs + eps * u
             u = solve(np.ascontiguousarray(rhs))
-            x = x0 + p @ u
+            x, previous = x0 + p @ u, x
             matched = valid
             iterations += 1
+            if np.abs(x - previous).max() < options.tolerance:
+                break
     mesh = reference.with_vertices(x * diag)
     return Refinement(
         mesh=mesh,
