@@ -32,6 +32,7 @@ Usage::
     python benchmarks/accuracy.py --variant registration --reference human   # no refinement
     python benchmarks/accuracy.py --variant paper --reference human          # the paper's variant
     python benchmarks/accuracy.py --variant meshmonk --reference human --targets 8 --no-extras
+    python benchmarks/accuracy.py --invariance-only   # the re-meshing invariance line alone
 
 ``--variant`` picks the method: ``refined`` (the defaults), ``registration`` (the defaults
 without the dense refinement, ``refine=False``) or ``paper`` (the paper's variant: bounding-box
@@ -41,7 +42,9 @@ tables show the three side by side. ``meshmonk`` is not facerig: MeshMonk's own 
 (``meshmonk`` on PyPI: rigid pre-alignment, then pyramid non-rigid ICP of the reference onto the
 target) on the same pairs, for comparison (``accuracy-meshmonk.json``; it needs ``meshmonk``
 installed, which facerig itself never imports). A re-meshing invariance line rigs a few targets re-meshed
-three ways each and reports how far each FP moves between them.
+three ways each and reports how far each FP moves between them, beside its floor: how far the
+true FP, projected onto each re-meshed surface, moves (``--invariance-only``: that line alone,
+``accuracy-invariance.json``).
 
 Needs the ICT Face Model (``../shared/data/ict-facekit`` beside the checkout, or
 ``$FACERIG_SHARED``). Prints tables and writes a JSON file; it asserts nothing.
@@ -371,27 +374,33 @@ def print_self(rows):
 
 def remesh_invariance(rig, model: dict, reference, seed: int, resolution: int, n: int = INVARIANCE_TARGETS) -> dict:
     """The same face re-meshed three ways (:data:`INVARIANCE_TRIANGLES`), each rigged: how far
-    each FP moves between the three rigs (the largest pairwise distance, % of the diagonal)."""
-    spreads, failed = [], 0
+    each FP moves between the three rigs (the largest pairwise distance, % of the diagonal).
+
+    ``floor_*`` is the same measure for the true FP projected onto each re-meshed surface (its
+    closest point): how far the re-meshed surfaces themselves move a point that stays on them,
+    which no method that puts its FP on the target's surface can go below."""
+    from facerig.method.transfer import closest_points
+
+    spreads, floors, failed = [], [], 0
     for i in range(n):
-        face, _ = ict_face(model, np.random.default_rng([seed, 20_000 + i]).standard_normal(100), None, "face")
-        found = []
+        face, fp = ict_face(model, np.random.default_rng([seed, 20_000 + i]).standard_normal(100), None, "face")
+        truth = np.array([fp[f] for f in FP_NAMES])
+        found, projected = [], []
         for k, tri in enumerate(INVARIANCE_TRIANGLES):
             mesh = remesh(face, tri, seed=seed * 31 + 1000 * i + k)
+            projected.append(closest_points(mesh, truth, candidates=32).points)
             try:
                 result = rig(mesh, reference, resolution=resolution)
             except Exception:
                 failed += 1
                 continue
             found.append(np.array([result.feature_points[f] for f in FP_NAMES]))
-        if len(found) < 2:
-            continue
-        f = np.stack(found)
-        pair = np.linalg.norm(f[:, None] - f[None], axis=3).max(axis=(0, 1))
-        spreads.append(100.0 * pair / face.diagonal)
+        floors.append(_largest_move(projected, face.diagonal))
+        if len(found) >= 2:
+            spreads.append(_largest_move(found, face.diagonal))
     if not spreads:
         return {"targets": n, "failed": failed}
-    s = np.stack(spreads)
+    s, g = np.stack(spreads), np.stack(floors)
     return {
         "targets": n,
         "triangles": list(INVARIANCE_TRIANGLES),
@@ -401,7 +410,18 @@ def remesh_invariance(rig, model: dict, reference, seed: int, resolution: int, n
         "fp_mean_pct": float(s.mean()),
         "share_under_0_2_pct": float((s < 0.2).mean()),
         "fp_max_pct": dict(zip(FP_NAMES, s.max(axis=0).tolist())),
+        "floor_fp_max_pct_mean": float(g.max(axis=1).mean()),
+        "floor_fp_max_pct_worst": float(g.max()),
+        "floor_fp_mean_pct": float(g.mean()),
+        "floor_share_under_0_2_pct": float((g < 0.2).mean()),
+        "floor_fp_max_pct": dict(zip(FP_NAMES, g.max(axis=0).tolist())),
     }
+
+
+def _largest_move(points: list, diagonal: float) -> np.ndarray:
+    """(F,) the largest pairwise distance of each FP over the runs, % of ``diagonal``."""
+    f = np.stack(points)
+    return 100.0 * np.linalg.norm(f[:, None] - f[None], axis=3).max(axis=(0, 1)) / diagonal
 
 
 WEIGHT_TARGETS = 4
@@ -470,6 +490,12 @@ def print_invariance(row: dict) -> None:
         f"{row['fp_max_pct_mean']:.3f} % (worst {row['fp_max_pct_worst']:.3f} %); "
         f"{100 * row['share_under_0_2_pct']:.0f} % of the FP move by < 0.2 %"
     )
+    if "floor_fp_max_pct_mean" in row:
+        print(
+            f"  floor (the true FP projected onto each re-meshed surface): the most-moving FP of a face "
+            f"{row['floor_fp_max_pct_mean']:.3f} % (worst {row['floor_fp_max_pct_worst']:.3f} %); "
+            f"{100 * row['floor_share_under_0_2_pct']:.0f} % of the FP move by < 0.2 %"
+        )
 
 
 def speed(rig, model: dict, reference, seed: int, resolution: int, repeats: int) -> dict:
@@ -706,6 +732,11 @@ def main(argv=None) -> int:
     )
     parser.add_argument("--speed-only", action="store_true", help="only the 25k-triangle speed line")
     parser.add_argument(
+        "--invariance-only",
+        action="store_true",
+        help="only the re-meshing invariance line of each seed (default JSON: accuracy-invariance.json)",
+    )
+    parser.add_argument(
         "--only",
         type=parse_seeds,
         default=None,
@@ -722,6 +753,8 @@ def main(argv=None) -> int:
     n = min(args.targets, 8) if args.quick else args.targets
     from facerig import rig_face
 
+    if args.json is None and args.invariance_only:
+        args.json = Path(__file__).resolve().parent / "results" / "accuracy-invariance.json"
     if args.json is None:
         suffix = "" if args.variant == "refined" else f"-{args.variant}"
         args.json = Path(__file__).resolve().parent / "results" / f"accuracy{suffix}.json"
@@ -756,10 +789,23 @@ def main(argv=None) -> int:
         "references": ["ICT face", "ICT whole head", *args.references],
         "variant": args.variant,
         "extras": not args.no_extras,
+        "invariance_only": args.invariance_only,
         "only": args.only,
         "rig_options": options,
         "ict_model": Path(ict_path).name,
     }
+    if args.invariance_only:
+        model = ict_model(ict_path)
+        reference = ict_reference(model, "face")
+        seeds = {}
+        for seed in args.seeds:
+            row = remesh_invariance(rig_face, model, reference, seed, args.resolution)
+            print(f"\n== seed {seed} ({seed_role(seed)}) ==")
+            print_invariance(row)
+            seeds[str(seed)] = {"role": seed_role(seed), "remesh_invariance": row}
+        write_result(args.json, {"benchmark": "accuracy-invariance", "seeds": seeds}, config)
+        print(f"\nwrote {args.json}")
+        return 0
     if args.speed_only:
         model = ict_model(ict_path)
         row = speed(
