@@ -51,6 +51,18 @@ def test_the_factorisation_is_made_once_per_level():
     assert out.levels == 3 and out.factorisations == 3 and out.iterations == 15
 
 
+def test_a_level_stops_once_no_vertex_moves_and_lands_where_running_on_would():
+    ref = _grid(21)
+    tgt = _grid(33).with_vertices(_bump(_grid(33).vertices))
+    corners = np.array([[-0.5, -0.5, 0], [0.5, -0.5, 0], [0.5, 0.5, 0], [-0.5, 0.5, 0], [0, 0, 0]], float)
+    fixed = RefineOptions(iterations=30, tolerance=0.0)
+    early = RefineOptions(iterations=30, tolerance=1e-4)
+    ran_on = refine(ref, ref.vertices, tgt, corners, _bump(corners), options=fixed)
+    stopped = refine(ref, ref.vertices, tgt, corners, _bump(corners), options=early)
+    assert stopped.iterations < ran_on.iterations == 30 * ran_on.levels
+    assert np.abs(stopped.mesh.vertices - ran_on.mesh.vertices).max() < 0.01 * tgt.diagonal
+
+
 def test_the_crop_edge_does_not_pull_the_surface():
     """A target cropped to half the sheet: the reference's other half keeps its shape instead of
     collapsing onto the crop's edge."""
