@@ -394,11 +394,49 @@ def _kind_mean(seed_doc: dict, method: str, prefix: str) -> float:
     return sum(values) / len(values)
 
 
+def invariance_table(doc: dict) -> str:
+    """The re-meshing invariance of each seed beside its floor, and the most-moving FP per FP."""
+    from facerig.conventions import FP_NAMES
+
+    tune, held = _seeds(doc)
+    inv = [doc["seeds"][s]["remesh_invariance"] for s in (tune, held)]
+    first = inv[0]
+    lines = [
+        f"Measured at {doc['run']['options']['resolution']}^2 on {provenance(doc)}: {first['targets']} ICT "
+        f"face crops of each seed, each re-meshed to {', '.join(f'{t:,}' for t in first['triangles'])} triangles "
+        "and rigged from the ICT face reference; how far each feature point moves between the three rigs "
+        "(the largest pairwise distance, % of the diagonal). The floor is the same for the true feature "
+        "points projected onto each re-meshed surface.",
+        "",
+        "| seed | most-moving FP of a face, mean (worst) | FP moving < 0.2 % | floor: most-moving FP (worst) "
+        "| floor: FP < 0.2 % | failed |",
+        "|---|---|---|---|---|---|",
+    ]
+    for seed, x in zip((tune, held), inv):
+        lines.append(
+            f"| {seed} ({doc['seeds'][seed]['role']}) | {x['fp_max_pct_mean']:.2f} % ({x['fp_max_pct_worst']:.2f} %) "
+            f"| {100 * x['share_under_0_2_pct']:.0f} % | {x['floor_fp_max_pct_mean']:.2f} % "
+            f"({x['floor_fp_max_pct_worst']:.2f} %) | {100 * x['floor_share_under_0_2_pct']:.0f} % | {x['failed']} |"
+        )
+    lines += [
+        "",
+        f"| FP | moves at most, seed {tune} / {held} | floor, seed {tune} / {held} |",
+        "|---|---|---|",
+    ]
+    for fp in FP_NAMES:
+        lines.append(
+            f"| {fp} | {inv[0]['fp_max_pct'][fp]:.2f} / {inv[1]['fp_max_pct'][fp]:.2f} "
+            f"| {inv[0]['floor_fp_max_pct'][fp]:.2f} / {inv[1]['floor_fp_max_pct'][fp]:.2f} |"
+        )
+    return "\n".join(lines)
+
+
 #: The result file of a table when it is not the table's name.
-SOURCES = {"accuracy_fp": "accuracy"}
+SOURCES = {"accuracy_fp": "accuracy", "accuracy_invariance": "accuracy-invariance"}
 TABLES = {
     "accuracy": accuracy_table,
     "accuracy_fp": accuracy_fp_table,
+    "accuracy_invariance": invariance_table,
     "selection": selection_table,
     "authoring": authoring_table,
     "speed": speed_table,

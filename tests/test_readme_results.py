@@ -10,7 +10,17 @@ from benchmarks.common import HELD_OUT_SEED, TUNING_SEED
 from scripts import readme_tables
 
 RESULTS = Path(__file__).resolve().parents[1] / "benchmarks" / "results"
-BENCHMARKS = ("accuracy", "selection", "authoring", "export_speed", "speed", "animate", "expressions", "pose")
+BENCHMARKS = (
+    "accuracy",
+    "accuracy-invariance",
+    "selection",
+    "authoring",
+    "export_speed",
+    "speed",
+    "animate",
+    "expressions",
+    "pose",
+)
 
 
 def test_readme_tables_are_the_committed_results():
@@ -33,13 +43,16 @@ def test_every_result_says_where_when_and_what_it_measured(name):
     assert (RESULTS / f"{name}.json").stat().st_size < 100_000  # small enough to commit
 
 
-@pytest.mark.parametrize("name", ["accuracy", "selection", "export_speed", "animate", "expressions", "pose"])
+@pytest.mark.parametrize(
+    "name", ["accuracy", "accuracy-invariance", "selection", "export_speed", "animate", "expressions", "pose"]
+)
 def test_every_result_has_the_held_out_seed_beside_the_tuning_one_and_counts_failures(name):
     doc = json.loads((RESULTS / f"{name}.json").read_text())
     roles = {d["role"]: seed for seed, d in doc["seeds"].items()}
     assert roles == {"tuning": str(TUNING_SEED), "held out": str(HELD_OUT_SEED)}
     for part in doc["seeds"].values():
         summaries = part.get("combinations", {}).values() if name == "accuracy" else [part]
+        summaries = [part["remesh_invariance"]] if name == "accuracy-invariance" else summaries
         assert all("failed" in s for s in summaries)
 
 
