@@ -137,3 +137,21 @@ def test_a_rig_carries_the_chosen_shapes_and_reports_them(human):
     assert rep["options"]["shapes"] == ["jawOpen", "eyeBlinkLeft"]
     none = rig_face(target, human, resolution=160, shapes="none")
     assert none.shapes is None and none.report()["shapes"]["names"] == []
+
+
+def test_a_vertex_carried_with_another_part_takes_its_neighbours_motion_and_an_edge_between_parts_stays():
+    from facerig.method.refine import mesh_edges
+    from facerig.method.shapes import despiked
+
+    grid = trimesh.creation.box(extents=[1, 1, 1]).subdivide().subdivide().subdivide()
+    v, t = np.asarray(grid.vertices), np.asarray(grid.faces)
+    edges = mesh_edges(t)[0]
+    # the lower half moves down (a jaw), the upper half stays: a step between two parts
+    deltas = np.where(v[:, 1:2] < 0.0, [0.0, -0.2, 0.0], 0.0).astype(np.float32)
+    step = deltas.copy()
+    assert despiked(deltas, edges, 1.7) == 0 and np.array_equal(deltas, step)
+    # one vertex of the still half carried with the moving one, far from the step
+    spike = int(np.argmin(np.linalg.norm(v - [0.0, 0.5, 0.5], axis=1)))
+    deltas[spike] = [0.0, -0.2, 0.0]
+    assert despiked(deltas, edges, 1.7) == 1
+    assert np.array_equal(deltas, step)

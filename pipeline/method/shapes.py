@@ -36,6 +36,7 @@ import scipy.sparse.linalg as spla
 
 from facerig.errors import InputError
 from facerig.method.proxy import Proxy, carry_to_full
+from facerig.method.refine import mesh_edges
 from facerig.method.transfer import SurfaceHits
 
 SHAPE_METHODS = ("deformation", "copy")
@@ -53,6 +54,13 @@ NEGLIGIBLE = 1e-5
 #: point-to-plane correspondence 1.0 scored 11.4 %, 3.0 11.2 % and 10.0 11.1 %, the gradients
 #: spreading the blinks' few millimetres of lid motion onto the eyeball's side of the gap).
 COPY_PULL = 10.0
+#: A vertex whose motion differs from every neighbour's by more than :data:`SPIKE_RATIO` of its
+#: own and by :data:`SPIKE_MIN` of the diagonal took the motion of another part (a vertex of
+#: the upper lip carried with the jaw): it takes its neighbours' median motion
+#: (:func:`despiked`). A vertex on the edge of a moving part keeps its motion: some neighbour
+#: moves with it.
+SPIKE_RATIO = 0.5
+SPIKE_MIN = 0.01
 
 
 @dataclass(frozen=True, eq=False)
@@ -383,7 +391,7 @@ def transfer_shapes(
     out, timings = transferred_deltas(
         shapes, ref_vertices, ref_triangles, tgt_vertices, tgt_triangles, hits, method, centre_hits, depth_axis
     )
-    return ExpressionShapes(shapes.names, cleaned_deltas(out, tgt_vertices), method), timings
+    return ExpressionShapes(shapes.names, cleaned_deltas(out, tgt_vertices, tgt_triangles), method), timings
 
 
 def transferred_deltas(
@@ -478,7 +486,8 @@ def shapes_through_proxy(
     full = delta_copy_f32(shapes.deltas, ref_triangles, hits, shape_frame(hits, target.vertices, depth_axis))
     carry_to_full((solved - copied).astype(np.float32), proxy, target, add_to=full)
     timings["carry"] = time.perf_counter() - t0
-    return ExpressionShapes(shapes.names, cleaned_deltas(full, target.vertices), "deformation"), timings
+    cleaned = cleaned_deltas(full, target.vertices, target.triangles)
+    return ExpressionShapes(shapes.names, cleaned, "deformation"), timings
 
 
 def delta_copy_f32(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray) -> np.ndarray:
@@ -492,11 +501,33 @@ def delta_copy_f32(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceH
     return out
 
 
-def cleaned_deltas(deltas: np.ndarray, vertices: np.ndarray) -> np.ndarray:
-    """float32 ``deltas`` with the negligible ones (:data:`NEGLIGIBLE`) zero (float32 ``deltas``
-    are changed in place)."""
+def despiked(deltas: np.ndarray, edges: np.ndarray, diagonal: float) -> int:
+    """Give each spike of one shape's (V, 3) ``deltas`` (:data:`SPIKE_RATIO`) its neighbours'
+    median motion, in place; ``edges`` (E, 2) the mesh's. Returns how many vertices changed."""
+    diff = np.linalg.norm(deltas[edges[:, 0]] - deltas[edges[:, 1]], axis=1)
+    nearest = np.full(len(deltas), np.inf, np.float32)
+    np.minimum.at(nearest, edges[:, 0], diff)
+    np.minimum.at(nearest, edges[:, 1], diff)
+    size = np.linalg.norm(deltas, axis=1)
+    spikes = np.flatnonzero((nearest > SPIKE_RATIO * size) & (nearest > SPIKE_MIN * diagonal) & np.isfinite(nearest))
+    if len(spikes):
+        around = edges[np.isin(edges[:, 0], spikes) | np.isin(edges[:, 1], spikes)]
+        pairs = np.concatenate([around, around[:, ::-1]])
+        pairs = pairs[np.isin(pairs[:, 0], spikes)]
+        medians = [np.median(deltas[pairs[pairs[:, 0] == v, 1]], axis=0) for v in spikes]
+        deltas[spikes] = np.asarray(medians, dtype=deltas.dtype)
+    return len(spikes)
+
+
+def cleaned_deltas(deltas: np.ndarray, vertices: np.ndarray, triangles: np.ndarray | None = None) -> np.ndarray:
+    """float32 ``deltas`` without spikes (:func:`despiked`, when the ``triangles`` are given)
+    and with the negligible ones (:data:`NEGLIGIBLE`) zero (float32 ``deltas`` are changed in
+    place)."""
     diagonal = float(np.linalg.norm(np.ptp(vertices, axis=0)))
     out = deltas.astype(np.float32, copy=False)
+    edges = None if triangles is None or not len(triangles) else mesh_edges(triangles)[0]
     for s in range(len(out)):  # one shape at a time: no (S, V) temporaries
-        out[s][np.linalg.norm(deltas[s], axis=1) < NEGLIGIBLE * diagonal] = 0.0
+        if edges is not None:
+            despiked(out[s], edges, diagonal)
+        out[s][np.linalg.norm(out[s], axis=1) < NEGLIGIBLE * diagonal] = 0.0
     return out
