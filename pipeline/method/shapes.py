@@ -504,11 +504,19 @@ def delta_copy_f32(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceH
 def despiked(deltas: np.ndarray, edges: np.ndarray, diagonal: float) -> int:
     """Give each spike of one shape's (V, 3) ``deltas`` (:data:`SPIKE_RATIO`) its neighbours'
     median motion, in place; ``edges`` (E, 2) the mesh's. Returns how many vertices changed."""
-    diff = np.linalg.norm(deltas[edges[:, 0]] - deltas[edges[:, 1]], axis=1)
-    nearest = np.full(len(deltas), np.inf, np.float32)
-    np.minimum.at(nearest, edges[:, 0], diff)
-    np.minimum.at(nearest, edges[:, 1], diff)
     size = np.linalg.norm(deltas, axis=1)
+    # a spike moves, or all its neighbours move, by more than half SPIKE_MIN (it differs from
+    # each by more than SPIKE_MIN): only the edges touching such motion are read
+    moving = size > 0.5 * SPIKE_MIN * diagonal
+    touching = moving[edges[:, 0]] | moving[edges[:, 1]]
+    near = edges[touching]
+    diff = np.linalg.norm(deltas[near[:, 0]] - deltas[near[:, 1]], axis=1)
+    nearest = np.full(len(deltas), np.inf, np.float32)
+    np.minimum.at(nearest, near[:, 0], diff)
+    np.minimum.at(nearest, near[:, 1], diff)
+    # a still vertex with a still neighbour is no spike (their edge was not read)
+    still_edge = edges[~touching]
+    nearest[still_edge.ravel()] = 0.0
     spikes = np.flatnonzero((nearest > SPIKE_RATIO * size) & (nearest > SPIKE_MIN * diagonal) & np.isfinite(nearest))
     if len(spikes):
         around = edges[np.isin(edges[:, 0], spikes) | np.isin(edges[:, 1], spikes)]
