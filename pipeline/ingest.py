@@ -27,6 +27,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
+from facerig import interrupts
 from facerig.errors import InputError
 
 log = logging.getLogger(__name__)
@@ -374,6 +375,7 @@ def rig_file(
         mesh, asset = loaded.mesh, loaded.asset
         for note in asset.scene.notes:
             log.info("%s: %s", target, note)
+    interrupts.check()  # a Ctrl-C that a library swallowed while it was imported stops here
     log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
     if chosen is None:
         chosen = resolve(reference, mesh, options.get("facing", "auto"), options.get("up", "auto"))

@@ -33,6 +33,7 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from facerig import interrupts
 from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence, twin
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
@@ -1107,6 +1108,7 @@ def quality_warnings(quality: Quality, framing: str) -> tuple[str, ...]:
 
 @contextmanager
 def _timed(timings: dict, name: str):
+    interrupts.check()  # a Ctrl-C a library swallowed stops the run here
     t0 = time.perf_counter()
     yield
     timings[name] = timings.get(name, 0.0) + time.perf_counter() - t0

@@ -16,7 +16,7 @@ REPO = Path(__file__).resolve().parents[1]
 #: Layers in data-flow order: a module may import from its own layer and the ones above it in
 #: this list, never from a later one (imports under ``if TYPE_CHECKING:`` are annotations only).
 LAYERS = (
-    ("facerig._version", "facerig.errors", "facerig.conventions", "facerig.hookspecs"),
+    ("facerig._version", "facerig.errors", "facerig.interrupts", "facerig.conventions", "facerig.hookspecs"),
     ("facerig.io",),
     ("facerig.pluginmanager",),
     ("facerig.mesh",),

@@ -319,6 +319,51 @@ def test_sigint_at_any_stage_keeps_the_earlier_outputs_and_leaves_nothing(
     assert snapshot(rerun) == before
 
 
+# Ctrl-C while trimesh first imports its optional parts (scipy's KD-tree): trimesh catches
+# BaseException there; the run must stop all the same (it went on and wrote its outputs)
+CTRL_C_IN_TRIMESH_IMPORT = textwrap.dedent(
+    """
+    import importlib.abc, os, signal, sys
+
+    class CtrlC(importlib.abc.MetaPathFinder):
+        def find_spec(self, name, path, target=None):
+            if name == "scipy.spatial" and "trimesh" in sys.modules:
+                sys.meta_path.remove(self)
+                os.kill(os.getpid(), signal.SIGINT)
+            return None
+
+    sys.meta_path.insert(0, CtrlC())
+    from facerig.cli import main
+
+    sys.exit(main(sys.argv[1:]))
+    """
+)
+
+
+def test_sigint_a_library_swallows_still_stops_the_run(rerun):
+    before = snapshot(rerun)
+    args = ["rig", "face.ply", *RIG, *_outputs_args(), "-v"]
+    command = [sys.executable, "-c", CTRL_C_IN_TRIMESH_IMPORT, *args]
+    r = subprocess.run(command, capture_output=True, text=True, cwd=rerun, env=_env())
+    assert r.returncode == 130, r.stderr
+    assert "loading" in r.stderr and "rigging" not in r.stderr and "Traceback" not in r.stderr, r.stderr
+    assert snapshot(rerun) == before
+
+
+def test_a_swallowed_signal_is_raised_again_at_the_next_check():
+    from facerig import interrupts
+
+    with interrupts.raising_on_signals():
+        interrupts.check()  # nothing received: nothing raised
+        try:
+            signal.raise_signal(signal.SIGTERM)
+        except BaseException:  # what trimesh does round its optional imports
+            pass
+        with pytest.raises(interrupts.Terminated):
+            interrupts.check()
+    interrupts.check()  # outside: forgotten
+
+
 def test_kill_9_leaves_at_most_hidden_temporaries(rerun):
     before = snapshot(rerun)
     proc = _start(["rig", "face.ply", *RIG, *_outputs_args(), "-v"], rerun)

@@ -24,7 +24,7 @@ import time
 import traceback
 from pathlib import Path
 
-from facerig import __version__
+from facerig import __version__, interrupts
 from facerig.cli import animate, batch, references, review, validate
 from facerig.cli.common import AXIS_HELP, CommandParser, positive_int, say, unit_float
 from facerig.confidence import MIN_CONFIDENCE, WARN_CONFIDENCE
@@ -362,7 +362,7 @@ def _run(args) -> int:
     except FacerigError as exc:  # InputError among them: bad input
         _print_error(args, f"facerig: error: {exc}")
         return 2
-    except _Terminated:
+    except interrupts.Terminated:
         return 143
     except KeyboardInterrupt:
         return 130
@@ -385,33 +385,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.func is None:
         parser.print_help()
         return 2
-    with _log_to_stderr(_log_level(args)), _terminate_as_interrupt():
+    with _log_to_stderr(_log_level(args)), interrupts.raising_on_signals():
         return _run(args)
-
-
-class _Terminated(KeyboardInterrupt):
-    """SIGTERM, raised where the program is, so that it unwinds as Ctrl-C does (the run's
-    transaction removes its temporaries) and exits 143."""
-
-
-@contextlib.contextmanager
-def _terminate_as_interrupt():
-    """While inside, SIGTERM raises :class:`_Terminated` (main thread only)."""
-    import signal
-    import threading
-
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-
-    def handler(signum, frame):
-        raise _Terminated()
-
-    old = signal.signal(signal.SIGTERM, handler)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, old)
 
 
 if __name__ == "__main__":

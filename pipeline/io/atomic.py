@@ -42,12 +42,12 @@ import contextlib
 import contextvars
 import os
 import shutil
-import signal
 import socket
 import tempfile
-import threading
 from collections.abc import Callable
 from pathlib import Path
+
+from facerig import interrupts
 
 #: Every hidden file or folder a transaction makes beside the outputs has this in its name.
 TEMP_MARK = ".facerig-"
@@ -55,7 +55,6 @@ TEMP_MARK = ".facerig-"
 STAGING_PREFIX = ".facerig-staging-"
 
 _CURRENT: contextvars.ContextVar[Transaction | None] = contextvars.ContextVar("facerig_transaction", default=None)
-_HELD_SIGNALS = tuple(s for s in (getattr(signal, n, None) for n in ("SIGINT", "SIGTERM", "SIGHUP")) if s is not None)
 
 
 def _umask() -> int:
@@ -236,7 +235,8 @@ class Transaction:
         put back the files replaced so far and raise."""
         if self.done:
             raise ValueError("the transaction is already finished")
-        with _signals_held():
+        interrupts.check()  # a Ctrl-C some library swallowed: nothing goes in place
+        with interrupts.signals_held():
             backups: dict[Path, tuple[bool, Path | None]] = {}
             try:
                 for tmp, final in self.staged():
@@ -307,20 +307,6 @@ def _restore(backups: dict[Path, tuple[bool, Path | None]]) -> None:
                 os.replace(link, final)
             elif not existed and final.is_file():
                 final.unlink()
-
-
-@contextlib.contextmanager
-def _signals_held():
-    """Hold SIGINT, SIGTERM and SIGHUP while inside (main thread, POSIX); they are delivered
-    on leaving."""
-    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, _HELD_SIGNALS)
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def atomic_write(path: str | os.PathLike, write: Callable[[Path], None]) -> Path:

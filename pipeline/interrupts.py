@@ -1,0 +1,79 @@
+"""Ctrl-C and SIGTERM that are never lost.
+
+Python turns Ctrl-C into a :class:`KeyboardInterrupt` raised wherever the program is. Some
+libraries catch it by accident: trimesh wraps its optional imports (scipy's KD-tree, embreex)
+in ``try: ... except BaseException:``, and the memoryview code Cython compiles into scikit-image
+and scipy ignores any exception while it registers its types, so a Ctrl-C landing while such a
+module is first imported (the first seconds of a run) would be dropped and the run would go on.
+
+The command line therefore raises through :func:`raising_on_signals`, which also records each
+signal, and the pipeline calls :func:`check` between its stages and before any file is put in
+place: a signal that was recorded but swallowed is raised again there.
+:func:`signals_held` defers the signals round a step that must not be cut in half.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import threading
+
+#: The signals a run unwinds on (those this platform has).
+SIGNALS = tuple(s for s in (getattr(signal, n, None) for n in ("SIGINT", "SIGTERM", "SIGHUP")) if s is not None)
+
+_received: list[int] = []
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (or SIGHUP), raised where the program is, so that it unwinds as Ctrl-C does (the
+    run's transaction removes its temporaries); the command line exits 143."""
+
+
+def _main_thread() -> bool:
+    return threading.current_thread() is threading.main_thread()
+
+
+def _exception(signum: int) -> KeyboardInterrupt:
+    return KeyboardInterrupt() if signum == signal.SIGINT else Terminated()
+
+
+@contextlib.contextmanager
+def raising_on_signals():
+    """While inside, each of :data:`SIGNALS` is recorded and raised (Ctrl-C as
+    :class:`KeyboardInterrupt`, the others as :class:`Terminated`). Main thread only."""
+    if not _main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        _received.append(signum)
+        raise _exception(signum)
+
+    _received.clear()
+    old = {s: signal.signal(s, handler) for s in SIGNALS}
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+        _received.clear()
+
+
+def check() -> None:
+    """Raise again a signal received inside :func:`raising_on_signals` (one a library swallowed:
+    had it not been, the program would not be here)."""
+    if _received:
+        raise _exception(_received[0])
+
+
+@contextlib.contextmanager
+def signals_held():
+    """Hold :data:`SIGNALS` while inside (main thread, POSIX); they are delivered on leaving."""
+    if not hasattr(signal, "pthread_sigmask") or not _main_thread():
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
