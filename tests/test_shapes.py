@@ -155,3 +155,17 @@ def test_a_vertex_carried_with_another_part_takes_its_neighbours_motion_and_an_e
     deltas[spike] = [0.0, -0.2, 0.0]
     assert despiked(deltas, edges, 1.7) == 1
     assert np.array_equal(deltas, step)
+
+
+def test_the_sparse_delta_copy_is_the_barycentric_interpolation(human):
+    from facerig.method.shapes import delta_copy, delta_copy_f32, interpolate_at_hits
+
+    rng = np.random.default_rng(3)
+    mesh = human.mesh
+    points = mesh.vertices[rng.choice(mesh.n_vertices, 500, replace=False)] + rng.normal(0, 1e-3, (500, 3))
+    hits = closest_points(mesh, points)
+    deltas = human.shapes.deltas[:4]
+    frame = np.diag([1.1, 0.9, 1.0])
+    direct = interpolate_at_hits(deltas.astype(np.float64), mesh.triangles, hits) @ frame.T
+    assert np.allclose(delta_copy(deltas, mesh.triangles, hits, frame), direct, rtol=0, atol=1e-12)
+    assert np.allclose(delta_copy_f32(deltas, mesh.triangles, hits, frame), direct, rtol=0, atol=1e-6)

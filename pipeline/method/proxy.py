@@ -150,6 +150,7 @@ def carry_to_full(
         rows_of = rows_of[order]
         uniq, starts = np.unique(vpart[rows_of], return_index=True)
         groups = dict(zip(uniq.tolist(), np.split(rows_of, starts[1:])))
+    flat = np.moveaxis(values, -2, 0).reshape(values.shape[-2], -1)  # (Vp, ...) for the products
     for p in np.unique(vpart) if only is None else groups:
         sel = np.flatnonzero(vpart == p) if only is None else groups[p]
         tri_mask = np.ones(pmesh.n_triangles, bool) if tpart is None else tpart == p
@@ -160,7 +161,17 @@ def carry_to_full(
         for start in range(0, len(sel), block):
             rows = sel[start : start + block]
             hits = closest_points(sub, full.vertices[rows], candidates=6)
-            corners = keep[sub.triangles[hits.triangles]]  # (N, 3) proxy vertex indices
-            bary = hits.barycentric.astype(values.dtype)
-            out[..., rows, :] += np.einsum("...nkc,nk->...nc", values[..., corners, :], bary)
+            out[..., rows, :] += _interpolated(flat, keep[sub.triangles[hits.triangles]], hits.barycentric, values)
     return out
+
+
+def _interpolated(flat: np.ndarray, corners: np.ndarray, bary: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """(..., N, C) ``values`` (..., Vp, C) interpolated with weights ``bary`` (N, 3) at the proxy
+    vertices ``corners`` (N, 3), through a sparse (N, Vp) matrix and ``flat``, the values as one
+    (Vp, ...) array: no (..., N, 3, C) corner values."""
+    n = len(corners)
+    at = sp.csr_matrix(
+        (bary.astype(values.dtype).ravel(), corners.ravel(), np.arange(0, 3 * n + 1, 3)), (n, values.shape[-2])
+    )
+    got = (at @ flat).reshape(n, *values.shape[:-2], values.shape[-1])
+    return np.moveaxis(got, 0, -2)

@@ -214,9 +214,21 @@ def interpolate_at_hits(values: np.ndarray, triangles: np.ndarray, hits: Surface
     return np.einsum("...nkc,nk->...nc", values[..., corners, :], hits.barycentric)
 
 
+def hit_matrix(ref_triangles: np.ndarray, hits: SurfaceHits, n_vertices: int, dtype=np.float64) -> sp.csr_matrix:
+    """(N, V) sparse barycentric interpolation at the hits: its product with per-vertex values
+    (V, C) of the reference is :func:`interpolate_at_hits`, without the (N, 3, C) corner values."""
+    n = len(hits.triangles)
+    data = np.asarray(hits.barycentric, dtype=dtype).ravel()
+    return sp.csr_matrix((data, ref_triangles[hits.triangles].ravel(), np.arange(0, 3 * n + 1, 3)), (n, n_vertices))
+
+
 def delta_copy(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray) -> np.ndarray:
     """(S, N, 3) the reference deltas at each hit, mapped by ``frame`` (the baseline)."""
-    return interpolate_at_hits(np.asarray(deltas, dtype=np.float64), ref_triangles, hits) @ frame.T
+    # mapped on the reference's vertices, then interpolated (the same, linear, and cheaper)
+    d = np.asarray(deltas, dtype=np.float64) @ frame.T
+    n_shapes, n_ref = d.shape[:2]
+    flat = hit_matrix(ref_triangles, hits, n_ref) @ d.transpose(1, 0, 2).reshape(n_ref, 3 * n_shapes)
+    return np.ascontiguousarray(flat.reshape(-1, n_shapes, 3).transpose(1, 0, 2))
 
 
 def _frames(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
@@ -493,31 +505,41 @@ def shapes_through_proxy(
 def delta_copy_f32(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray) -> np.ndarray:
     """(S, N, 3) float32 :func:`delta_copy`, one shape at a time (no float64 (S, N, 3) array)."""
     out = np.empty((len(deltas), len(hits.triangles), 3), np.float32)
-    corners = ref_triangles[hits.triangles]
-    bary = hits.barycentric.astype(np.float32)
+    at_hits = hit_matrix(ref_triangles, hits, np.shape(deltas)[1], np.float32)
     lin = frame.T.astype(np.float32)
-    for s in range(len(deltas)):
-        out[s] = np.einsum("nkc,nk->nc", np.asarray(deltas[s], np.float32)[corners], bary) @ lin
+    for s in range(len(deltas)):  # mapped on the reference's vertices (fewer), then interpolated
+        out[s] = at_hits @ (np.asarray(deltas[s], np.float32) @ lin)
     return out
 
 
-def despiked(deltas: np.ndarray, edges: np.ndarray, diagonal: float) -> int:
+def row_norms(x: np.ndarray) -> np.ndarray:
+    """(N,) Euclidean norms of the rows of ``x`` (N, 3), in its dtype (no (N, 3) temporary)."""
+    return np.sqrt(np.einsum("ij,ij->i", x, x))
+
+
+def despiked(deltas: np.ndarray, edges: np.ndarray, diagonal: float, degree: np.ndarray | None = None) -> int:
     """Give each spike of one shape's (V, 3) ``deltas`` (:data:`SPIKE_RATIO`) its neighbours'
-    median motion, in place; ``edges`` (E, 2) the mesh's. Returns how many vertices changed."""
-    size = np.linalg.norm(deltas, axis=1)
+    median motion, in place; ``edges`` (E, 2) the mesh's, ``degree`` (V,) how many of them each
+    vertex has (counted when not given). Returns how many vertices changed."""
+    size = row_norms(deltas)
     # a spike moves, or all its neighbours move, by more than half SPIKE_MIN (it differs from
     # each by more than SPIKE_MIN): only the edges touching such motion are read
     moving = size > 0.5 * SPIKE_MIN * diagonal
+    if not moving.any():
+        return 0
+    if degree is None:
+        degree = np.bincount(edges.ravel(), minlength=len(deltas))
     touching = moving[edges[:, 0]] | moving[edges[:, 1]]
     near = edges[touching]
-    diff = np.linalg.norm(deltas[near[:, 0]] - deltas[near[:, 1]], axis=1)
+    diff = row_norms(deltas[near[:, 0]] - deltas[near[:, 1]])
     nearest = np.full(len(deltas), np.inf, np.float32)
     np.minimum.at(nearest, near[:, 0], diff)
     np.minimum.at(nearest, near[:, 1], diff)
-    # a still vertex with a still neighbour is no spike (their edge was not read)
-    still_edge = edges[~touching]
-    nearest[still_edge.ravel()] = 0.0
-    spikes = np.flatnonzero((nearest > SPIKE_RATIO * size) & (nearest > SPIKE_MIN * diagonal) & np.isfinite(nearest))
+    # a still vertex with a still neighbour is no spike: a spike has every edge read
+    every_edge_read = np.bincount(near.ravel(), minlength=len(deltas)) == degree
+    spikes = np.flatnonzero(
+        every_edge_read & (nearest > SPIKE_RATIO * size) & (nearest > SPIKE_MIN * diagonal) & np.isfinite(nearest)
+    )
     if len(spikes):
         around = edges[np.isin(edges[:, 0], spikes) | np.isin(edges[:, 1], spikes)]
         pairs = np.concatenate([around, around[:, ::-1]])
@@ -534,8 +556,9 @@ def cleaned_deltas(deltas: np.ndarray, vertices: np.ndarray, triangles: np.ndarr
     diagonal = float(np.linalg.norm(np.ptp(vertices, axis=0)))
     out = deltas.astype(np.float32, copy=False)
     edges = None if triangles is None or not len(triangles) else mesh_edges(triangles)[0]
+    degree = None if edges is None else np.bincount(edges.ravel(), minlength=out.shape[1])
     for s in range(len(out)):  # one shape at a time: no (S, V) temporaries
         if edges is not None:
-            despiked(out[s], edges, diagonal)
-        out[s][np.linalg.norm(out[s], axis=1) < NEGLIGIBLE * diagonal] = 0.0
+            despiked(out[s], edges, diagonal, degree)
+        out[s][row_norms(out[s]) < NEGLIGIBLE * diagonal] = 0.0
     return out
