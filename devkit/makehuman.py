@@ -180,21 +180,35 @@ class AnnyWheel:
 #: about 0.8 cm above the gnathion that "bottom of the chin" (MPEG-4 2.1) names; the gnathion
 #: (5225) lies on the outline of the frontal depth image, where the feature points' vote on the
 #: target's framing (:func:`facerig.rig.target_depth`) reads no shape, and moving it there
-#: changed framings that vote had chosen right, so it stays.
+#: changed framings that vote had chosen right, so it stays. The eye corners ``eye_inner_*`` /
+#: ``eye_outer_*`` (MPEG-4 3.11-3.12 / 3.7-3.8, Multi-PIE 39/42 and 36/45: the corners of the
+#: eye, where the upper and lower lid margins meet) are the two ends of the palpebral fissure on
+#: the frontal depth image (the eyeball and the pocket of the lids round it, skin more than
+#: 0.3 mm behind the surface smoothed over 4 mm): the medial one is the tip of the pocket
+#: medial of the eyeball (70/6854; 4891/11509, 0.37 cm higher and 0.12 cm forward on the
+#: upper lid's fold, were used before), the lateral one where the lids close over the eyeball
+#: (1061/7753; 19/6803, 0.2 cm farther out on the fold, before). ``eyelid_upper_*`` stay on
+#: the upper lid's fold, 0.14 cm above its margin (the margin vertex over the middle of the
+#: fissure, 1056/7748, samples the eyeball's convexity on the low-resolution depth image, and
+#: the feature points' framing vote then chose a window too small on narrow ICT crops). The
+#: nostrils ``nostril_*`` (MPEG-4 9.1/9.2, Multi-PIE 31/35: the outer ends of the nose's lower
+#: outline) are the alar base, where the wing's outer edge meets the nose's lower border on the
+#: frontal render (5136/11750; 319/7081, on the wing's side 0.5 cm higher, as high as the nose
+#: tip, before).
 FEATURE_POINT_VERTICES = {
     "brow_inner_r": 208,
     "brow_inner_l": 6983,
     "brow_outer_r": 255,
     "brow_outer_l": 7024,
-    "eye_outer_r": 19,
-    "eye_inner_r": 4891,
-    "eye_inner_l": 11509,
-    "eye_outer_l": 6803,
+    "eye_outer_r": 1061,
+    "eye_inner_r": 70,
+    "eye_inner_l": 6854,
+    "eye_outer_l": 7753,
     "eyelid_upper_r": 3,
     "eyelid_upper_l": 6787,
     "nose_tip": 297,
-    "nostril_r": 319,
-    "nostril_l": 7081,
+    "nostril_r": 5136,
+    "nostril_l": 11750,
     "mouth_corner_r": 368,
     "mouth_corner_l": 7128,
     "lip_upper": 362,
