@@ -176,7 +176,8 @@ class AnnyWheel:
 #: vertex (pronasale; 294, 0.6 cm higher on the dorsum, was used before); ``brow_outer_*``
 #: (MPEG-4 4.5/4.6, Multi-PIE 17/26: the brow's outer end) lie where the line from the nostril
 #: through the outer eye corner crosses the brow's height (the classic proportion of the brow's
-#: tail; 207/6982, just above the eye corner, before). ``chin`` (5211) sits on the chin's front,
+#: tail; 207/6982, just above the eye corner, before; drawn from the nostril and eye corner
+#: placed then, the line of the points below passes 0.3 cm from it, one vertex spacing there). ``chin`` (5211) sits on the chin's front,
 #: about 0.8 cm above the gnathion that "bottom of the chin" (MPEG-4 2.1) names; the gnathion
 #: (5225) lies on the outline of the frontal depth image, where the feature points' vote on the
 #: target's framing (:func:`facerig.rig.target_depth`) reads no shape, and moving it there

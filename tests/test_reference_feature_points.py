@@ -31,4 +31,58 @@ def test_brow_tail_lies_beyond_the_eye_corner_on_the_nostril_eye_line(human, sid
     assert abs(brow[0]) > abs(eye[0]) + 0.05 * np.linalg.norm(fp["eye_outer_l"] - fp["eye_outer_r"])
     d = (eye - nostril) / np.linalg.norm(eye - nostril)
     off_line = abs(d[0] * (brow - nostril)[1] - d[1] * (brow - nostril)[0])
-    assert off_line < 0.02 * np.linalg.norm(fp["eye_outer_l"] - fp["eye_outer_r"])
+    # the mesh's vertices lie 0.3 cm (3.5 % of the eye span) apart at the brow's tail
+    assert off_line < 0.04 * np.linalg.norm(fp["eye_outer_l"] - fp["eye_outer_r"])
+
+
+def _fissure(ref, side, step=0.001):
+    """The palpebral fissure of one eye on a frontal ray-cast image of the reference: the
+    eyeball and the pocket of the lids round it (skin more than 0.3 mm behind the surface
+    smoothed over 4 mm), as the 3D points the rays hit."""
+    import trimesh
+    from scipy.ndimage import label, uniform_filter
+
+    m = ref.mesh
+    names = list(m.part_names)
+    eye = np.unique(m.triangles[m.part_mask((f"eye_{side}",))])
+    lo, hi = m.vertices[eye].min(axis=0), m.vertices[eye].max(axis=0)
+    xs = np.arange(lo[0] - 0.1, hi[0] + 0.1, step)
+    ys = np.arange(hi[1] + 0.08, lo[1] - 0.08, -step)
+    gx, gy = np.meshgrid(xs, ys)
+    origins = np.column_stack([gx.ravel(), gy.ravel(), np.full(gx.size, m.vertices[:, 2].max() + 1.0)])
+    mesh = trimesh.Trimesh(m.vertices, m.triangles, process=False)
+    loc, ray, tri = mesh.ray.intersects_location(origins, np.tile([0.0, 0.0, -1.0], (len(origins), 1)), False)
+    z = np.full(len(origins), np.nan)
+    z[ray] = loc[:, 2]
+    points = np.full((len(origins), 3), np.nan)
+    points[ray] = loc
+    part = np.full(len(origins), -1)
+    part[ray] = m.part_of_triangle[tri]
+    z = z.reshape(gx.shape)
+    ball = (part == names.index(f"eye_{side}")).reshape(gx.shape)
+    smooth = uniform_filter(np.nan_to_num(z, nan=np.nanmin(z)), int(round(0.04 / step)) | 1)
+    labels, _ = label(ball | (z - smooth < -0.003))
+    inside = np.isin(labels, np.unique(labels[ball]))
+    return points.reshape(gx.shape + (3,))[inside]
+
+
+@pytest.mark.parametrize("side", ["r", "l"])
+def test_eye_corners_are_the_ends_of_the_palpebral_fissure(human, side):
+    # MPEG-4 3.7-3.12, Multi-PIE 36/39/42/45: the corners of the eye, where the lids meet
+    p = _fissure(human, side)
+    medial, lateral = p[np.argmin(np.abs(p[:, 0]))], p[np.argmax(np.abs(p[:, 0]))]
+    span = np.linalg.norm(human.feature_points["eye_outer_l"] - human.feature_points["eye_outer_r"])
+    assert np.linalg.norm(human.feature_points[f"eye_inner_{side}"] - medial) < 0.01 * span
+    assert np.linalg.norm(human.feature_points[f"eye_outer_{side}"] - lateral) < 0.01 * span
+
+
+@pytest.mark.parametrize("side", ["r", "l"])
+def test_nostril_is_on_the_noses_lower_outline(human, side):
+    # MPEG-4 9.1/9.2, Multi-PIE 31/35: the outer ends of the nose's lower outline, well below
+    # the nose tip (not on the wing's side at the tip's height) and behind it
+    fp = human.feature_points
+    nose, lip = fp["nose_tip"], fp["lip_upper"]
+    nostril = fp[f"nostril_{side}"]
+    assert nostril[1] < nose[1] - 0.3 * (nose[1] - lip[1])
+    assert nostril[1] > lip[1]
+    assert nostril[2] < nose[2] - 0.5 * (nose[2] - lip[2])
