@@ -177,8 +177,9 @@ class AnnyWheel:
 #: (MPEG-4 4.5/4.6, Multi-PIE 17/26: the brow's outer end) lie where the line from the nostril
 #: through the outer eye corner crosses the brow's height (the classic proportion of the brow's
 #: tail; 207/6982, just above the eye corner, before; drawn from the nostril and eye corner
-#: placed then, the line of the points below passes 0.3 cm from it, one vertex spacing there). ``chin`` (5211) sits on the chin's front,
-#: about 0.8 cm above the gnathion that "bottom of the chin" (MPEG-4 2.1) names; the gnathion
+#: placed then, the line of the points below passes 0.3 cm from it, one vertex spacing
+#: there). ``chin`` (5211) sits on the chin's front, about 0.8 cm above the gnathion that
+#: "bottom of the chin" (MPEG-4 2.1) names; the gnathion
 #: (5225) lies on the outline of the frontal depth image, where the feature points' vote on the
 #: target's framing (:func:`facerig.rig.target_depth`) reads no shape, and moving it there
 #: changed framings that vote had chosen right, so it stays. The eye corners ``eye_inner_*`` /
@@ -186,7 +187,7 @@ class AnnyWheel:
 #: eye, where the upper and lower lid margins meet) are the two ends of the palpebral fissure on
 #: the frontal depth image (the eyeball and the pocket of the lids round it, skin more than
 #: 0.3 mm behind the surface smoothed over 4 mm): the medial one is the tip of the pocket
-#: medial of the eyeball (70/6854; 4891/11509, 0.37 cm higher and 0.12 cm forward on the
+#: medial of the eyeball (70/6854; 4891/11509, 0.36 cm higher and 0.12 cm forward on the
 #: upper lid's fold, were used before), the lateral one where the lids close over the eyeball
 #: (1061/7753; 19/6803, 0.2 cm farther out on the fold, before). ``eyelid_upper_*`` stay on
 #: the upper lid's fold, 0.14 cm above its margin (the margin vertex over the middle of the
