@@ -355,9 +355,10 @@ CORPUS = [
         {},
     ),
     ("a sphere", shape("sphere", trimesh.creation.icosphere(4)), "no face found", {}),
-    # a cube passes the face check's signals at 128 px (its edges crease like a face's) and is
-    # refused by the rig's confidence instead
-    ("a cube", shape("cube", trimesh.creation.box()), "could not be registered", {}),
+    # a cube is refused by the face check at 128 px: the view the pose search keeps curves
+    # inwards nowhere (with the built-in human's eye corners on the lids' fold it kept one whose
+    # edges creased like a face's, and the rig's confidence refused it instead)
+    ("a cube", shape("cube", trimesh.creation.box()), "no face found", {}),
     ("a plane", shape("plane", trimesh.Trimesh(*_grid())), "no face found", {}),
     ("a teapot-like shape", lambda d: shape("teapot", _teapot())(d), "no face found", {}),
     ("a torus", shape("torus", trimesh.creation.torus(1.0, 0.3)), "no face found", {}),
