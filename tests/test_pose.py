@@ -173,3 +173,26 @@ def test_a_turned_head_whose_file_axes_show_the_back_of_it_is_not_kept_in_them()
     pose = _pose_of(turned.mesh, procedural_reference(None, "human"))
     assert pose.method == "auto"
     assert rotation_angle(pose.rotation, turned.rotation) < 5.0
+
+
+def test_the_declared_frame_yields_to_a_frame_that_frames_a_face_far_better_and_registers_better():
+    """Measured cheap and registered scores: an ICT head turned at random (its declared frame 38
+    degrees off the face's), the teapot-like non-face (no view of it frames like a face), a
+    small procedural head whose right declared frame registers worse than a turned one."""
+    from facerig.method.pose import declared_outdone
+
+    declared, turned = np.eye(3), frame_rotation("+z", "+y") @ random_rotation(np.random.default_rng(5))
+    assert declared_outdone([declared, turned], [0.054, 0.0251], [0.283, 0.701])
+    assert not declared_outdone([declared, turned], [0.119, 0.0476], [0.040, 0.385])
+    assert not declared_outdone([declared, turned], [0.030, 0.025], [0.30, 0.60])
+
+
+def test_an_ict_head_turned_at_random_near_its_file_axes_is_found(model):
+    """Its declared frame, 38 degrees off the face's, had kept its prior over a frame 1.5 degrees
+    off that framed twice better and registered 0.42 better."""
+    from devkit.corpus import ict_labelled, posed
+    from devkit.datasets import ict_reference
+
+    turned = posed(ict_labelled(model, 0, 4), 4)
+    pose = _pose_of(turned.mesh, ict_reference(model, "face"))
+    assert pose.method == "auto" and rotation_angle(pose.rotation, turned.rotation) < 5.0

@@ -11,7 +11,9 @@ assets arrive Z-up, tilted or turned any way, so the pose is searched for:
    up to the mirror, not up to a turn).
 3. **A cheap score** of every candidate (:func:`depth_residual`): a small framed depth image
    compared pixel for pixel with the reference's, and a penalty for a view that curves inwards
-   nowhere (:func:`no_face_penalty`: no eye sockets, no face); the :data:`SHORTLIST` best go on.
+   nowhere (:func:`no_face_penalty`: no eye sockets, no face); of the
+   :data:`SHORTLIST_POOL` best, each turned half a grid step either way when that frames it
+   better, the :data:`SHORTLIST` best go on (:func:`shortlisted`).
 4. **The registration's own signals** on the shortlist: each candidate is registered against
    the reference at low resolution and scored by feature-point agreement and residual (the
    caller's ``score`` function, :func:`facerig.rig.hypothesis_scores`).
@@ -83,11 +85,33 @@ NEAR_CHEAP_RATIO = 3.0
 #: meshes in ``../shared/data/faces`` (all right) frame at most 2.8 times worse than the best
 #: distinct frame.
 DECLARED_CHEAP_RATIO = 4.0
+#: The declared frame also loses its prior to any frame that frames the face
+#: :data:`YIELD_CHEAP_RATIO` times better by the cheap score and registers
+#: :data:`YIELD_GAP` better (four feature points; :func:`declared_outdone`), however near it:
+#: an ICT head turned at random had its declared frame, 38 degrees off (cheap 0.054, registered
+#: 0.28), kept over a frame 1.5 degrees off (0.025, 0.70), and the statue turned at random its
+#: declared frame 47 degrees off (0.063, 0.21) over one 3.8 degrees off (0.028, 0.47). The
+#: small procedural heads whose frames 30 to 45 degrees off register better than their
+#: (right) declared one frame no better (cheap ratios 0.9 to 1.3). The frame must also frame
+#: like a face, at a cheap score of :data:`YIELD_CHEAP_LEVEL` or less (faces in their frame:
+#: 0.014 to 0.028): the teapot-like non-face of the bad-input corpus has views that frame 2.5
+#: times better than its file's (0.048 against 0.119) and register 0.35 better, and must stay
+#: "no face found" in its file's frame.
+YIELD_CHEAP_RATIO = 2.0
+YIELD_CHEAP_LEVEL = 0.03
+YIELD_GAP = 0.2
 #: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
 #: can be bowed or tilted, not carried upside down).
 MAX_UP_DEG = 60.0
 #: Candidates registered after the cheap score (and the file's own default frame, always).
 SHORTLIST = 3
+#: The :data:`SHORTLIST` are chosen from the :data:`SHORTLIST_POOL` best distinct candidates
+#: of the grid, each first turned half a grid step either way when that frames it better: the
+#: cheap score is steep in the angle, and a face between two grid angles ranks below frames
+#: that merely fall on one (the statue turned at random: its nearest candidate, 5.2 degrees
+#: off, ranked 4th at 0.052 against a frame 131 degrees off at 0.044; turned 7.5 degrees it
+#: frames at 0.03).
+SHORTLIST_POOL = 6
 #: The in-plane angle of each shortlisted candidate is refined on the cheap score to within
 #: this (degrees) before registering.
 ANGLE_TOLERANCE_DEG = 1.5
@@ -463,11 +487,50 @@ def declared_priors(frames: list[np.ndarray], cheap: list[float]) -> list[float]
 def declared_outdone(frames: list[np.ndarray], cheap: list[float], raw: list[float]) -> bool:
     """Whether a frame distinct from the declared one (``frames[0]``) both frames the face
     :data:`DECLARED_CHEAP_RATIO` times better (:func:`cheap_score`) and registers better
-    (``raw``): the file's axes are then not the face's, and the declared frame loses its prior."""
-    return any(
-        rotation_angle(r, frames[0]) >= DISTINCT_DEG and DECLARED_CHEAP_RATIO * c <= cheap[0] and v > raw[0]
-        for r, c, v in zip(frames[1:], cheap[1:], raw[1:])
-    )
+    (``raw``), or any other frame frames it as a face (:data:`YIELD_CHEAP_LEVEL`) and
+    :data:`YIELD_CHEAP_RATIO` times better and registers :data:`YIELD_GAP` better: the file's
+    axes are then not the face's, and the declared frame loses its prior."""
+
+    def outdoes(r, c, v):
+        if rotation_angle(r, frames[0]) >= DISTINCT_DEG and DECLARED_CHEAP_RATIO * c <= cheap[0] and v > raw[0]:
+            return True
+        return c <= min(YIELD_CHEAP_LEVEL, cheap[0] / YIELD_CHEAP_RATIO) and v >= raw[0] + YIELD_GAP
+
+    return any(outdoes(r, c, v) for r, c, v in zip(frames[1:], cheap[1:], raw[1:]))
+
+
+def turned_in_plane(rotation: np.ndarray, deg: float) -> np.ndarray:
+    """``rotation`` with its view direction turned by ``deg`` about its x axis."""
+    t = np.radians(deg)
+    x, f0 = rotation[0], rotation[2]
+    return frame_from(x, np.cos(t) * f0 + np.sin(t) * np.cross(x, f0))
+
+
+def shortlisted(mesh, candidates, cheap, reference_image, outward, step_deg=IN_PLANE_STEP_DEG) -> list[np.ndarray]:
+    """The :data:`SHORTLIST` frames to register: of the :data:`SHORTLIST_POOL` best distinct
+    ``candidates`` by their ``cheap`` scores, each turned half a grid step either way when that
+    frames it better, the best."""
+    pool: list[tuple[float, np.ndarray]] = []
+    for k in np.argsort(cheap, kind="stable"):
+        if np.isfinite(cheap[k]) and _distinct([r for _, r in pool], candidates[k]):
+            pool.append((float(cheap[k]), candidates[k]))
+        if len(pool) == SHORTLIST_POOL:
+            break
+    better = []
+    for c, r in pool:
+        for deg in (-0.5 * step_deg, 0.5 * step_deg):
+            turned = turned_in_plane(r, deg)
+            v = cheap_score(mesh, turned, reference_image, outward)
+            if v < c:
+                c, r = v, turned
+        better.append((c, r))
+    out: list[np.ndarray] = []
+    for _, r in sorted(better, key=lambda x: x[0]):
+        if _distinct(out, r):
+            out.append(r)
+        if len(out) == SHORTLIST:
+            break
+    return out
 
 
 def _distinct(rotations: list[np.ndarray], r: np.ndarray) -> bool:
@@ -529,12 +592,7 @@ def find_pose(
         if default is not None and not _up_agrees(np.asarray(default, dtype=np.float64), up):
             default = None
     cheap = np.array([cheap_score(mesh, r, coarse, outward) for r in candidates])
-    shortlist: list[np.ndarray] = []
-    for k in np.argsort(cheap, kind="stable"):
-        if np.isfinite(cheap[k]) and _distinct(shortlist, candidates[k]):
-            shortlist.append(candidates[k])
-        if len(shortlist) == SHORTLIST:
-            break
+    shortlist = shortlisted(mesh, candidates, cheap, coarse, outward)
     shortlist = [refine_angle(mesh, r, r[0], fine, outward)[0] for r in shortlist]
     if up is not None:
         shortlist = [r for r in shortlist if _up_agrees(r, up)]
