@@ -185,6 +185,12 @@ def test_the_declared_frame_yields_to_a_frame_that_frames_a_face_far_better_and_
     assert declared_outdone([declared, turned], [0.054, 0.0251], [0.283, 0.701])
     assert not declared_outdone([declared, turned], [0.119, 0.0476], [0.040, 0.385])
     assert not declared_outdone([declared, turned], [0.030, 0.025], [0.30, 0.60])
+    # a frontal cartoon: its back of the head and a frame 35 degrees off both frame like a face
+    t = np.radians(35.0)
+    off = np.array([[np.cos(t), 0.0, np.sin(t)], [0.0, 1.0, 0.0], [-np.sin(t), 0.0, np.cos(t)]])
+    back = frame_rotation("-z", "+y")
+    assert declared_outdone([declared, off], [0.0593, 0.0277], [0.293, 0.574])
+    assert not declared_outdone([declared, back, off], [0.0593, 0.0267, 0.0277], [0.293, 0.531, 0.574])
 
 
 def test_an_ict_head_turned_at_random_near_its_file_axes_is_found(model):

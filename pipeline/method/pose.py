@@ -488,13 +488,21 @@ def declared_outdone(frames: list[np.ndarray], cheap: list[float], raw: list[flo
     """Whether a frame distinct from the declared one (``frames[0]``) both frames the face
     :data:`DECLARED_CHEAP_RATIO` times better (:func:`cheap_score`) and registers better
     (``raw``), or any other frame frames it as a face (:data:`YIELD_CHEAP_LEVEL`) and
-    :data:`YIELD_CHEAP_RATIO` times better and registers :data:`YIELD_GAP` better: the file's
-    axes are then not the face's, and the declared frame loses its prior."""
+    :data:`YIELD_CHEAP_RATIO` times better, registers :data:`YIELD_GAP` better and best of
+    all, and is the only frame (of those apart by :data:`DISTINCT_DEG`) that frames like a
+    face: the file's axes are then not the face's, and the declared frame loses its prior. A
+    frontal procedural cartoon has two such frames, its back of the head (cheap 0.027,
+    registered 0.53) and a frame 35 degrees off (0.028, 0.57), against its right declared frame
+    (0.059, 0.29): the cheap score does not single the face out, and the prior holds."""
 
     def outdoes(r, c, v):
         if rotation_angle(r, frames[0]) >= DISTINCT_DEG and DECLARED_CHEAP_RATIO * c <= cheap[0] and v > raw[0]:
             return True
-        return c <= min(YIELD_CHEAP_LEVEL, cheap[0] / YIELD_CHEAP_RATIO) and v >= raw[0] + YIELD_GAP
+        framed = c <= min(YIELD_CHEAP_LEVEL, cheap[0] / YIELD_CHEAP_RATIO)
+        alone = not any(
+            rotation_angle(q, r) >= DISTINCT_DEG and d <= YIELD_CHEAP_LEVEL for q, d in zip(frames[1:], cheap[1:])
+        )
+        return framed and alone and v >= raw[0] + YIELD_GAP and v >= max(raw)
 
     return any(outdoes(r, c, v) for r, c, v in zip(frames[1:], cheap[1:], raw[1:]))
 
