@@ -36,7 +36,7 @@ import numpy as np
 from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence, twin
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
-from facerig.method.correspond import fit_reference
+from facerig.method.correspond import LANDMARKS, fit_reference
 from facerig.method.depth import (
     DepthImage,
     bbox_framing,
@@ -694,6 +694,7 @@ def transfer_reference_shapes(
     shapes: ExpressionShapes,
     options,
     refinement: Refinement | None = None,
+    feature_points: dict | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
     through the surface-aware correspondence of :func:`shape_correspondence` (or, given a
@@ -704,9 +705,9 @@ def transfer_reference_shapes(
     a proxy of about :data:`facerig.method.proxy.PROXY_TRIANGLES` (:func:`proxy_shapes`).
     """
     if options.shape_method == "deformation" and target.n_triangles > PROXY_ABOVE:
-        return proxy_shapes(warp, target, reference, shapes, options)
+        return proxy_shapes(warp, target, reference, shapes, options, feature_points=feature_points)
     if refinement is None:
-        hits, centre_hits = shape_correspondence(warp, target, reference)
+        hits, centre_hits = shape_correspondence(warp, target, reference, feature_points)
     else:
         centre_hits = closest_points(refinement.mesh, _centroids(target))
     return transfer_shapes(
@@ -731,17 +732,33 @@ def in_reference_frame(warp: Warp3D, mesh: FaceMesh) -> tuple[np.ndarray, np.nda
     return back, normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-30)
 
 
-def shape_match(warp: Warp3D, mesh: FaceMesh, reference: Reference):
+def shape_landmarks(warp: Warp3D, reference: Reference, feature_points: dict | None):
+    """The fit's soft landmarks (:data:`facerig.method.correspond.LANDMARKS`): the reference
+    vertex nearest each of those feature points the reference has, and the target's feature
+    point in the reference's coordinates; ``None`` without target feature points."""
+    names = [n for n in LANDMARKS if n in reference.feature_points and n in (feature_points or {})]
+    if not names:
+        return None
+    at = np.array([reference.feature_points[n] for n in names], np.float64)
+    ids = np.argmin(((reference.mesh.vertices[None] - at[:, None]) ** 2).sum(axis=2), axis=1)
+    return ids, warp.target_to_source(np.array([feature_points[n] for n in names], np.float64))
+
+
+def shape_match(warp: Warp3D, mesh: FaceMesh, reference: Reference, feature_points: dict | None = None):
     """The reference fitted onto ``mesh`` (:func:`facerig.method.correspond.fit_reference`),
-    with the mesh's vertices and normals in the reference's coordinates."""
+    with the mesh's vertices and normals in the reference's coordinates; the target's
+    ``feature_points`` at the jaw as soft landmarks (:func:`shape_landmarks`)."""
     back, normals = in_reference_frame(warp, mesh)
-    return fit_reference(reference.mesh, back, mesh.triangles, normals), back, normals
+    landmarks = shape_landmarks(warp, reference, feature_points)
+    return fit_reference(reference.mesh, back, mesh.triangles, normals, landmarks=landmarks), back, normals
 
 
-def shape_correspondence(warp: Warp3D, mesh: FaceMesh, reference: Reference) -> tuple[SurfaceHits, SurfaceHits]:
+def shape_correspondence(
+    warp: Warp3D, mesh: FaceMesh, reference: Reference, feature_points: dict | None = None
+) -> tuple[SurfaceHits, SurfaceHits]:
     """Where the shapes find each vertex and each triangle centroid of ``mesh`` on the
     reference: surface-aware at the lips and lids (:mod:`facerig.method.correspond`)."""
-    match, back, normals = shape_match(warp, mesh, reference)
+    match, back, normals = shape_match(warp, mesh, reference, feature_points)
     return match.mesh_hits(back, mesh.triangles, normals)
 
 
@@ -761,6 +778,7 @@ def proxy_shapes(
     shapes: ExpressionShapes,
     options,
     n_triangles: int = PROXY_TRIANGLES,
+    feature_points: dict | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """The shapes of a dense target through a clustered proxy of it
     (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex of the
@@ -771,7 +789,7 @@ def proxy_shapes(
     t0 = time.perf_counter()
     proxy = proxy_of(target, n_triangles)
     pmesh = proxy.mesh
-    match, back, normals = shape_match(warp, pmesh, reference)
+    match, back, normals = shape_match(warp, pmesh, reference, feature_points)
     p_hits, p_centres = match.mesh_hits(back, pmesh.triangles, normals)
     back, normals = in_reference_frame(warp, target)
     # every vertex of the scan: fewer candidate triangles (the reference is the coarser mesh)
@@ -1225,7 +1243,9 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             # the shapes use their own surface-aware correspondence, not the refined one: the
             # refinement's graph nodes carry lip and lid motion across the mouth slit and the lid
             # gaps (benchmarks/expressions.py)
-            shapes, shape_timings = transfer_reference_shapes(warp, hits, face, reference, shapes, options)
+            shapes, shape_timings = transfer_reference_shapes(
+                warp, hits, face, reference, shapes, options, feature_points=rig.feature_points
+            )
             shapes = embed_shapes(shapes, inside)
     with _timed(timings, "confidence"):
         confidence = measure_confidence(src, tgt, pairs, reference, rig, pose, options)

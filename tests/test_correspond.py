@@ -9,7 +9,7 @@ import pytest
 
 from devkit.datasets import ict_face, ict_reference, ict_vertex_ids
 from devkit.remesh import remesh
-from facerig.method.correspond import MatchOptions, boundary_loops, fit_reference
+from facerig.method.correspond import MatchOptions, boundary_loops, fit_reference, loop_goals
 from facerig.method.shapes import ExpressionShapes, delta_copy, in_plane_frame, linear_part
 from facerig.method.transfer import closest_points
 
@@ -61,7 +61,7 @@ def test_the_ict_face_has_its_mouth_and_lids_as_inner_loops(pair):
 def test_lip_and_lid_motion_stays_on_its_side(pair):
     """The closest point (the registration's projection) sends lid vertices onto the eyeballs
     and lip vertices across the slit: the fitted correspondence carries the 53 expressions with
-    a third of its mean relative error (measured 14.6 % against 44.5 % on this narrow crop at
+    a third of its mean relative error (measured 14.59 % against 44.5 % on this narrow crop at
     5,000 triangles; 13.8 % without the point-to-plane stage and 14.3 % without the bending
     term, which this perfect warp does not need: they fix the sliding a real registration
     leaves, benchmarks/expressions.py)."""
@@ -74,7 +74,7 @@ def test_lip_and_lid_motion_stays_on_its_side(pair):
     wrong_part = np.sum(part[nearest.triangles] != true_part), np.sum(part[hits.triangles] != true_part)
     assert wrong_part[0] > 20 and wrong_part[1] <= 4, wrong_part  # each component on its own
     base, fitted = _copy_error(reference, target, nearest, truth), _copy_error(reference, target, hits, truth)
-    assert fitted < 0.16 and fitted < 0.4 * base, (fitted, base)
+    assert fitted < 0.152 and fitted < 0.4 * base, (fitted, base)
 
 
 def test_bending_keeps_a_face_of_other_proportions_from_drifting(pair, true_points):
@@ -124,3 +124,41 @@ def test_a_dense_target_gets_its_shapes_through_the_proxy_alike(monkeypatch):
     motion = np.linalg.norm(a, axis=2).mean(axis=1)
     assert np.all(motion > 0)
     assert np.all(np.linalg.norm(a - b, axis=2).mean(axis=1) < 0.25 * motion)
+
+
+def _loop(upper: float, n: int) -> np.ndarray:
+    """A closed loop in the z = 0 plane from the corner (1, 0) round to (-1, 0) and back: the
+    upper half bulging ``upper`` high, the lower half 0.3 low, ``n`` points a half."""
+    t = np.linspace(0.0, np.pi, n, endpoint=False)
+    top = np.column_stack([np.cos(t), upper * np.sin(t), np.zeros(n)])
+    bottom = np.column_stack([-np.cos(t), -0.3 * np.sin(t), np.zeros(n)])
+    return np.vstack([top, bottom])
+
+
+def test_a_loop_meets_the_other_at_both_corners():
+    """A mouth slit whose upper lip is much longer on the target than on the reference: the
+    reference's far corner goes to the target's far corner (by arc length over the whole loop
+    it would land on the upper lip), and every reference point stays on its own half."""
+    ref, tgt = _loop(0.3, 40), _loop(1.2, 25)
+    which, goals = loop_goals(ref, [np.arange(80)], tgt, [np.arange(50)], reach=1.0)
+    goal = dict(zip(which.tolist(), goals))
+    np.testing.assert_allclose(goal[0], [1.0, 0.0, 0.0], atol=1e-9)
+    np.testing.assert_allclose(goal[40], [-1.0, 0.0, 0.0], atol=1e-9)
+    upper = np.array([goal[i][1] for i in range(1, 40)])
+    lower = np.array([goal[i][1] for i in range(41, 80)])
+    assert np.all(upper > 0) and np.all(lower < 0)
+
+
+def test_a_feature_point_landmark_pulls_its_reference_vertex(pair):
+    """A soft landmark (a target feature point) moves its reference vertex onto it along the
+    surface, where the data term alone leaves it (measured 0.15 cm from it against 0.27)."""
+    reference, target, _, _ = pair
+    mesh = reference.mesh
+    vertex = int(np.argmin(np.linalg.norm(mesh.vertices - mesh.vertices.mean(axis=0), axis=1)))
+    fit = fit_reference(mesh, target.vertices, target.triangles, target.vertex_normals)
+    goal = fit.fitted[vertex] + 0.01 * mesh.diagonal * np.array([1.0, 0.0, 0.0])
+    pulled = fit_reference(
+        mesh, target.vertices, target.triangles, target.vertex_normals, landmarks=(np.array([vertex]), goal[None])
+    )
+    before, after = (float(np.linalg.norm(f.fitted[vertex] - goal)) for f in (fit, pulled))
+    assert after < 0.7 * before, (before, after)

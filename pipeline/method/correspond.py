@@ -20,7 +20,12 @@ surfaces so that motion stays on its side:
   with compatible normals and robust weights, and the vertices of inner boundary loops (the
   mouth slit, the lid openings: every loop but the longest of its component) are pulled point
   to point onto the target's inner loops, which fixes the lip and lid contours along the
-  surface where point-to-plane lets them slide; the stiffness decreases level by level;
+  surface where point-to-plane lets them slide; the two loops meet at both their corners (the
+  extremes along the loop's main axis), each half evenly in arc length (an upper lip longer
+  than the lower on one face and not the other would otherwise slide one lip's contour round
+  the corner onto the other: the lips' share of the error drops by a twentieth); the target's
+  feature points at the jaw (:data:`LANDMARKS`, where the skin between the features drifts the
+  most) pull the reference's as soft landmarks; the stiffness decreases level by level;
 - a last stage of true point-to-plane steps (the data term weighs the distance along the
   target's normal only, the three coordinates solved together): the levels before fix each
   vertex's place along the surface where it stood at the start of each iteration, so that the
@@ -91,6 +96,9 @@ class MatchOptions:
         across the face, which bending lets through and the membrane spreads unevenly between
         the loops (the correspondence's drift on the smooth skin). Each stiffness above
         multiplies ``membrane L + bending L^2``.
+    landmark_weight : float
+        Weight of the point-to-point pull of a feature point's reference vertex onto the
+        target's feature point (``landmarks`` of :func:`fit_reference`).
     """
 
     stiffness: tuple[float, ...] = (30.0, 10.0, 3.0, 1.0, 0.3)
@@ -105,6 +113,13 @@ class MatchOptions:
     plane_stiffness: tuple[float, ...] = (0.1, 0.1)
     membrane: float = 0.5
     bending: float = 10.0
+    landmark_weight: float = 3.0
+
+
+#: The feature points the fit takes as soft landmarks: the jaw line and the chin, where the smooth
+#: skin drifts the most (the other feature points are on the loops, or nearer their truth
+#: already than the registration finds them; all of them: 9.46 -> 9.41 %, these: 9.39 %).
+LANDMARKS = ("chin", "jaw_r", "jaw_l")
 
 
 def vertex_components(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
@@ -177,6 +192,16 @@ def _arc(points: np.ndarray) -> np.ndarray:
 LOOP_RATIO = (0.5, 2.0)
 
 
+def _halves(s: np.ndarray, along: np.ndarray) -> np.ndarray:
+    """Arc-length fractions ``s`` of a closed loop started at its extreme point along an axis
+    (``along``: each point's coordinate on it), remapped so that the opposite extreme is at
+    one half: each half of the loop evenly in arc length."""
+    k = int(np.argmin(along))
+    if k == 0 or not 0.0 < s[k] < 1.0:
+        return s
+    return np.where(s <= s[k], 0.5 * s / s[k], 0.5 + 0.5 * (s - s[k]) / (1.0 - s[k]))
+
+
 def _perimeter(points: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(points, axis=0, append=points[:1]), axis=1).sum())
 
@@ -192,7 +217,8 @@ def loop_goals(
     (centroids within ``reach``, perimeters within :data:`LOOP_RATIO` of each other), both
     started at their extreme point along the reference loop's main axis and run the same way
     round, and each reference loop vertex given the target loop's point at the same arc-length
-    fraction. Returns the vertices and their goals."""
+    fraction of its half (the halves split at the opposite extreme: the two corners meet).
+    Returns the vertices and their goals."""
     which, goals = [], []
     if not tgt_loops:
         return np.zeros(0, np.int64), np.zeros((0, 3))
@@ -213,7 +239,7 @@ def loop_goals(
         p_start, q_start = int(np.argmax(centred @ axis)), int(np.argmax(qc @ axis))
         order_p = np.roll(np.arange(len(p)), -p_start)
         q = np.roll(q, -q_start, axis=0)
-        s_p, s_q = _arc(p[order_p]), _arc(q)
+        s_p, s_q = _halves(_arc(p[order_p]), p[order_p] @ axis), _halves(_arc(q), q @ axis)
         closed_q = np.vstack([q, q[:1]])
         s_closed = np.append(s_q, 1.0)
         goal = np.column_stack([np.interp(s_p, s_closed, closed_q[:, c]) for c in range(3)])
@@ -337,10 +363,12 @@ def fit_reference(
     triangles: np.ndarray,
     normals: np.ndarray,
     options: MatchOptions | None = None,
+    landmarks: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> SurfaceMatch:
     """The reference moved onto a target mesh (``vertices``, ``triangles`` and vertex
     ``normals`` already in the reference's coordinates) by the non-rigid ICP of the module
-    notes."""
+    notes; ``landmarks`` (reference vertices, (K, 3) goals) pull those vertices onto their
+    goals (``landmark_weight``)."""
     options = options or MatchOptions()
     rest = np.asarray(reference.vertices, np.float64)
     tri = reference.triangles
@@ -366,6 +394,11 @@ def fit_reference(
     ref_loops = boundary_loops(n, tri)
     tgt_loops = boundary_loops(len(vertices), triangles)
     on_loop, loop_goal = loop_goals(rest, ref_loops, vertices, tgt_loops, 2.0 * reach)
+    pin_weight = np.full(len(on_loop), options.loop_weight)
+    if landmarks is not None and len(landmarks[0]) and options.landmark_weight > 0:
+        on_loop = np.concatenate([on_loop, np.asarray(landmarks[0], np.int64)])
+        loop_goal = np.vstack([loop_goal, np.asarray(landmarks[1], np.float64)])
+        pin_weight = np.concatenate([pin_weight, np.full(len(landmarks[0]), options.landmark_weight)])
 
     x = rest.copy()
     sigma2 = (options.sigma * diagonal) ** 2
@@ -393,7 +426,7 @@ def fit_reference(
                 goal = (w[:, None] * goal + pulled) / np.maximum(total, 1e-30)[:, None]
                 w = total
             goal[on_loop] = loop_goal
-            w[on_loop] = options.loop_weight
+            w[on_loop] = pin_weight
             rhs = w[:, None] * (goal - rest)
             x = rest + _spd_solve(alpha * stiffness + sp.diags(w + 1e-9), rhs)
     if options.plane_stiffness:
@@ -401,7 +434,7 @@ def fit_reference(
     for alpha in options.plane_stiffness:
         w, goal, nj, _ = data_term(x)
         blocks = w[:, None, None] * nj[:, :, None] * nj[:, None, :]
-        blocks[on_loop] = options.loop_weight * np.eye(3)
+        blocks[on_loop] = pin_weight[:, None, None] * np.eye(3)
         goal[on_loop] = loop_goal
         blocks += 1e-9 * np.eye(3)
         rhs = np.einsum("nij,nj->ni", blocks, goal - rest).reshape(-1, 1)
