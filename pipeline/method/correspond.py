@@ -23,7 +23,7 @@ surfaces so that motion stays on its side:
   surface where point-to-plane lets them slide; the two loops meet at both their corners (the
   extremes along the loop's main axis), each half evenly in arc length (an upper lip longer
   than the lower on one face and not the other would otherwise slide one lip's contour round
-  the corner onto the other: the lips' share of the error drops by a twentieth); the target's
+  the corner onto the other: the lips' share of the error 2.1 -> 2.0 points, benchmarks/expressions.py); the target's
   feature points at the jaw (:data:`LANDMARKS`, where the skin between the features drifts the
   most) pull the reference's as soft landmarks; the stiffness decreases level by level;
 - a last stage of true point-to-plane steps (the data term weighs the distance along the
@@ -118,7 +118,7 @@ class MatchOptions:
 
 #: The feature points the fit takes as soft landmarks: the jaw line and the chin, where the smooth
 #: skin drifts the most (the other feature points are on the loops, or nearer their truth
-#: already than the registration finds them; all of them: 9.46 -> 9.41 %, these: 9.39 %).
+#: already than the registration finds them; before the loops' halves, all of them: 9.46 -> 9.41 %, these: 9.39 %).
 LANDMARKS = ("chin", "jaw_r", "jaw_l")
 
 
