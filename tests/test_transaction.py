@@ -261,7 +261,7 @@ def _start(args, cwd, site=None, env=None):
     )
 
 
-def _wait_for(proc, text: str, timeout: float = 120.0) -> str:
+def _wait_for(proc, text: str, timeout: float = 240.0) -> str:
     """The stderr read until a line containing ``text`` (the process keeps running)."""
     seen = []
     deadline = time.monotonic() + timeout
@@ -297,6 +297,7 @@ STAGES = [
 ]
 
 
+@pytest.mark.timeout(300)  # a rig in a subprocess: minutes on a loaded machine
 @pytest.mark.parametrize("stage,starts,next_stage", STAGES, ids=[s[0] for s in STAGES])
 def test_sigint_at_any_stage_keeps_the_earlier_outputs_and_leaves_nothing(
     rerun, failing_site, big_target, stage, starts, next_stage
@@ -313,7 +314,7 @@ def test_sigint_at_any_stage_keeps_the_earlier_outputs_and_leaves_nothing(
     if stage not in ("export", "preview"):
         time.sleep(0.1)
     proc.send_signal(signal.SIGINT)
-    _, rest = proc.communicate(timeout=120)
+    _, rest = proc.communicate(timeout=240)
     assert proc.returncode == 130, rest
     assert next_stage not in rest and "Traceback" not in rest, rest
     assert snapshot(rerun) == before
@@ -364,6 +365,7 @@ def test_a_swallowed_signal_is_raised_again_at_the_next_check():
     interrupts.check()  # outside: forgotten
 
 
+@pytest.mark.timeout(300)  # a rig in a subprocess: minutes on a loaded machine
 def test_kill_9_leaves_at_most_hidden_temporaries(rerun):
     before = snapshot(rerun)
     proc = _start(["rig", "face.ply", *RIG, *_outputs_args(), "-v"], rerun)
@@ -379,11 +381,12 @@ def test_kill_9_leaves_at_most_hidden_temporaries(rerun):
     assert not [n for n in left if (rerun / n).exists()], "the next run in the folder removes the dead run's staging"
 
 
+@pytest.mark.timeout(300)  # a rig in a subprocess: minutes on a loaded machine
 def test_sigterm_unwinds_as_ctrl_c_does(rerun):
     before = snapshot(rerun)
     proc = _start(["rig", "face.ply", *RIG, *_outputs_args(), "-v"], rerun)
     _wait_for(proc, "rendering the preview")
     proc.send_signal(signal.SIGTERM)
-    _, rest = proc.communicate(timeout=120)
+    _, rest = proc.communicate(timeout=240)
     assert proc.returncode == 143 and "Traceback" not in rest, rest
     assert snapshot(rerun) == before
