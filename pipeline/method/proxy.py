@@ -165,13 +165,20 @@ def carry_to_full(
     return out
 
 
+def barycentric_matrix(corners: np.ndarray, bary: np.ndarray, n_vertices: int, dtype=np.float64) -> sp.csr_matrix:
+    """(N, V) sparse interpolation: row i holds the weights ``bary[i]`` (N, 3) at the vertices
+    ``corners[i]`` (N, 3) of a mesh of ``n_vertices``; its product with per-vertex values (V, C)
+    interpolates them without gathering (N, 3, C) corner values."""
+    n = len(corners)
+    data = np.asarray(bary, dtype=dtype).ravel()
+    return sp.csr_matrix((data, np.asarray(corners).ravel(), np.arange(0, 3 * n + 1, 3)), (n, n_vertices))
+
+
 def _interpolated(flat: np.ndarray, corners: np.ndarray, bary: np.ndarray, values: np.ndarray) -> np.ndarray:
     """(..., N, C) ``values`` (..., Vp, C) interpolated with weights ``bary`` (N, 3) at the proxy
-    vertices ``corners`` (N, 3), through a sparse (N, Vp) matrix and ``flat``, the values as one
-    (Vp, ...) array: no (..., N, 3, C) corner values."""
+    vertices ``corners`` (N, 3) (:func:`barycentric_matrix`), ``flat`` the values as one
+    (Vp, ...) array."""
     n = len(corners)
-    at = sp.csr_matrix(
-        (bary.astype(values.dtype).ravel(), corners.ravel(), np.arange(0, 3 * n + 1, 3)), (n, values.shape[-2])
-    )
+    at = barycentric_matrix(corners, bary, values.shape[-2], values.dtype)
     got = (at @ flat).reshape(n, *values.shape[:-2], values.shape[-1])
     return np.moveaxis(got, 0, -2)

@@ -35,7 +35,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from facerig.errors import InputError
-from facerig.method.proxy import Proxy, carry_to_full
+from facerig.method.proxy import Proxy, barycentric_matrix, carry_to_full
 from facerig.method.refine import mesh_edges
 from facerig.method.transfer import SurfaceHits
 
@@ -216,10 +216,8 @@ def interpolate_at_hits(values: np.ndarray, triangles: np.ndarray, hits: Surface
 
 def hit_matrix(ref_triangles: np.ndarray, hits: SurfaceHits, n_vertices: int, dtype=np.float64) -> sp.csr_matrix:
     """(N, V) sparse barycentric interpolation at the hits: its product with per-vertex values
-    (V, C) of the reference is :func:`interpolate_at_hits`, without the (N, 3, C) corner values."""
-    n = len(hits.triangles)
-    data = np.asarray(hits.barycentric, dtype=dtype).ravel()
-    return sp.csr_matrix((data, ref_triangles[hits.triangles].ravel(), np.arange(0, 3 * n + 1, 3)), (n, n_vertices))
+    (V, C) of the reference is :func:`interpolate_at_hits` (:func:`facerig.method.proxy.barycentric_matrix`)."""
+    return barycentric_matrix(ref_triangles[hits.triangles], hits.barycentric, n_vertices, dtype)
 
 
 def delta_copy(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray) -> np.ndarray:
