@@ -18,14 +18,16 @@ import contextlib
 import signal
 import threading
 
-#: The signals a run unwinds on (those this platform has).
+#: The signals held round a step that must not be cut in half (those this platform has).
 SIGNALS = tuple(s for s in (getattr(signal, n, None) for n in ("SIGINT", "SIGTERM", "SIGHUP")) if s is not None)
+#: The signals the command line unwinds on: Ctrl-C (exit 130) and SIGTERM (exit 143).
+RAISED = (signal.SIGINT, signal.SIGTERM)
 
 _received: list[int] = []
 
 
 class Terminated(KeyboardInterrupt):
-    """SIGTERM (or SIGHUP), raised where the program is, so that it unwinds as Ctrl-C does (the
+    """SIGTERM, raised where the program is, so that it unwinds as Ctrl-C does (the
     run's transaction removes its temporaries); the command line exits 143."""
 
 
@@ -39,8 +41,8 @@ def _exception(signum: int) -> KeyboardInterrupt:
 
 @contextlib.contextmanager
 def raising_on_signals():
-    """While inside, each of :data:`SIGNALS` is recorded and raised (Ctrl-C as
-    :class:`KeyboardInterrupt`, the others as :class:`Terminated`). Main thread only."""
+    """While inside, each of :data:`RAISED` is recorded and raised (Ctrl-C as
+    :class:`KeyboardInterrupt`, SIGTERM as :class:`Terminated`). Main thread only."""
     if not _main_thread():
         yield
         return
@@ -50,7 +52,7 @@ def raising_on_signals():
         raise _exception(signum)
 
     _received.clear()
-    old = {s: signal.signal(s, handler) for s in SIGNALS}
+    old = {s: signal.signal(s, handler) for s in RAISED}
     try:
         yield
     finally:
