@@ -34,10 +34,14 @@ together: there is no true correspondence between the two topologies, hence no f
 at all scores 100 %. ``amplitude fitted``: the same with each shape's size fitted to the truth
 (one gain per shape), what is left of the form.
 
-    python benchmarks/expressions.py [--targets 3] [--triangles 20000] [--seed N] [--out FILE] [--no-refine] [--no-cross]
+    python benchmarks/expressions.py [--targets 5] [--cross-targets 3] [--triangles 20000] [--seed N]
+        [--out FILE] [--no-refine] [--no-cross]
 
 On the tuning seed and, beside it, the held-out one (:mod:`benchmarks.common`); a target whose
-registration is refused is counted (``refused``), not measured. Needs the ICT Face Model
+registration is refused is a failure of its own, listed with its reason (``per_target``,
+``refused``, ``failed``) and not measured: five targets a seed, so that no one target decides
+the mean. Each target is rigged once: the delta copy goes through the deformation transfer's
+correspondence (what ``--shape-method copy`` makes). Needs the ICT Face Model
 (``../shared``). Prints the tables and writes ``benchmarks/results/expressions.json``; it
 asserts nothing.
 """
@@ -62,7 +66,7 @@ from devkit.remesh import remesh  # noqa: E402
 from facerig import rig_face  # noqa: E402
 from facerig.confidence import RigRefused  # noqa: E402
 from facerig.method.orient import parse_axis  # noqa: E402
-from facerig.method.shapes import ExpressionShapes, delta_copy, shape_frame  # noqa: E402
+from facerig.method.shapes import ExpressionShapes, delta_copy, shape_frame, transfer_shapes  # noqa: E402
 from facerig.method.transfer import SurfaceHits, closest_points  # noqa: E402
 
 METHODS = ("deformation", "copy", "bbox-nearest")
@@ -154,16 +158,17 @@ def region_shares(found: np.ndarray, truth: np.ndarray, regions: np.ndarray) -> 
 
 
 class CorrespondenceProbe:
-    """Records the hits of :func:`facerig.rig.shape_correspondence` while a rig runs."""
+    """Records the hits of :func:`facerig.rig.shape_correspondence` (the vertices' and the
+    triangle centroids') while a rig runs."""
 
     def __init__(self):
-        self.hits = None
+        self.hits = self.centres = None
         self._original = facerig.rig.shape_correspondence
 
     def __enter__(self):
         def recording(*args, **kwargs):
             out = self._original(*args, **kwargs)
-            self.hits = out[0]
+            self.hits, self.centres = out
             return out
 
         facerig.rig.shape_correspondence = recording
@@ -190,11 +195,29 @@ def errors(found: np.ndarray, truth: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return err.mean(axis=1) / motion, np.percentile(err, 95, axis=1) / motion
 
 
-def rigged(target, reference, method: str, resolution: int, refine: bool):
-    """The rig of ``target`` with ``method``'s shapes, and the hits its shapes went through."""
+def rigged(target, reference, resolution: int, refine: bool) -> tuple[dict, SurfaceHits]:
+    """The rig of ``target`` with deformation-transferred shapes and, through the same
+    correspondence, the delta copy's (what ``--shape-method copy`` makes: everything before
+    the shapes is the same; one registration instead of two); the rigs by method, and the
+    hits the shapes went through."""
     with CorrespondenceProbe() as probe:
-        r = rig_face(target, reference, resolution=resolution, shape_method=method, refine=refine)
-    return r, probe.hits
+        r = rig_face(target, reference, resolution=resolution, shape_method="deformation", refine=refine)
+    if probe.hits is None or not r.head.is_whole:  # another path (the proxy, a head cut out): rig again
+        with CorrespondenceProbe() as again:
+            copy = rig_face(target, reference, resolution=resolution, shape_method="copy", refine=refine)
+        return {"deformation": r, "copy": copy}, (probe.hits if probe.hits is not None else again.hits)
+    shapes, _ = transfer_shapes(
+        reference.shapes,
+        reference.mesh.vertices,
+        reference.mesh.triangles,
+        target.vertices,
+        target.triangles,
+        probe.hits,
+        "copy",
+        probe.centres,
+        parse_axis(reference.facing),
+    )
+    return {"deformation": r, "copy": dataclasses.replace(r, shapes=shapes)}, probe.hits
 
 
 def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refine: bool = True) -> dict:
@@ -203,17 +226,19 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
     methods = (*METHODS, ORACLE)
     rows = {m: {"mean": [], "p95": [], "regions": []} for m in methods}
     corr = {"mean": [], "regions": []}
-    timings, refused = [], []
+    timings, refused, per_target = [], [], []
     diagonal = reference.mesh.diagonal
     for i in range(n_targets):
         target, truth, true_hits = make_target(model, ids, seed, i, triangles)
         regions, true_points = vertex_regions(model, ids, reference, true_hits)
         try:
-            rigs = {m: rigged(target, reference, m, resolution, refine) for m in ("deformation", "copy")}
-        except RigRefused as e:  # counted, not measured: the registration's failure, not the shapes'
+            rigs, hits = rigged(target, reference, resolution, refine)
+        except RigRefused as e:  # a failure of the target, kept apart: the registration's, not the shapes'
             refused.append({"target": i, "reason": str(e)})
+            per_target.append({"target": i, "status": "refused", "reason": str(e)})
             print(f"target {i}: refused ({e})", file=sys.stderr, flush=True)
             continue
+        entry = {"target": i, "status": "measured", "confidence": rigs["deformation"].confidence.overall}
         for method in methods:
             if method == "bbox-nearest":
                 found = bbox_nearest(reference, target)
@@ -222,9 +247,10 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
                 frame = shape_frame(hits, target.vertices, parse_axis(reference.facing))
                 found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, frame)
             else:
-                r, hits = rigs[method]
+                r = rigs[method]
                 found = r.shapes.deltas.astype(np.float64)
-                timings.append({"method": method, "triangles": target.n_triangles, "seconds": r.timings["shapes"]})
+                if method == "deformation":
+                    timings.append({"method": method, "triangles": target.n_triangles, "seconds": r.timings["shapes"]})
                 if method == "deformation":
                     miss = np.linalg.norm(hits.points - true_points, axis=1) / diagonal
                     corr["mean"].append(float(miss.mean()))
@@ -233,11 +259,14 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
             rows[method]["mean"].append(mean)
             rows[method]["p95"].append(p95)
             rows[method]["regions"].append(region_shares(found, truth, regions))
+            entry[method] = float(np.nanmean(mean))
+        per_target.append(entry)
         print(f"target {i}: {target.n_triangles} triangles done", file=sys.stderr, flush=True)
     out = {"names": list(names), "targets": n_targets, "triangles": triangles, "seed": seed, "refine": refine}
     out["timings"] = timings
     out["refused"] = refused
     out["failed"] = len(refused)
+    out["per_target"] = per_target
     out["measured"] = n_targets - len(refused)
     out["methods"] = list(methods)
     out["regions"] = list(REGION_NAMES)
@@ -270,9 +299,7 @@ def _measure_pair(target, reference, names, truth, resolution: int, refine: bool
     """Adds the errors of the shapes ``names`` (truth (S, V, 3) on ``target``) to ``row``;
     False when the registration is refused."""
     try:
-        rigs = {
-            m: rig_face(target, reference, resolution=resolution, shape_method=m, refine=refine) for m in METHODS[:2]
-        }
+        rigs, _ = rigged(target, reference, resolution, refine)
     except RigRefused as e:
         print(f"refused ({e})", file=sys.stderr, flush=True)
         return False
@@ -370,8 +397,12 @@ def print_table(res: dict) -> None:
         + "".join(f"{100 * c['regions'][g]:7.2f}%" for g in res["regions"])
         + f"   mean {100 * c['mean']:.2f} %"
     )
-    for t in res.get("refused", []):
-        print(f"target {t['target']} refused: {t['reason']}")
+    for t in res.get("per_target", []):
+        if t["status"] == "refused":
+            print(f"target {t['target']}: FAILED, registration refused: {t['reason']}")
+        else:
+            cells = ", ".join(f"{m} {100 * t[m]:.2f} %" for m in METHODS if m in t)
+            print(f"target {t['target']}: confidence {t['confidence']:.2f}; {cells}")
     for t in res["timings"]:
         print(f"{t['method']} of {len(res['names'])} shapes on {t['triangles']} triangles: {t['seconds']:.2f} s")
     for pair, r in res.get("cross", {}).items():
@@ -385,7 +416,10 @@ def print_table(res: dict) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--targets", type=int, default=3)
+    ap.add_argument("--targets", type=int, default=5, help="ICT identities a seed (default 5)")
+    ap.add_argument(
+        "--cross-targets", type=int, default=3, help="targets a seed of each cross-model pair (default 3; 0: none)"
+    )
     ap.add_argument("--triangles", type=int, default=20000)
     ap.add_argument(
         "--seed", type=int, default=None, help="one seed only (default: the tuning seed, then the held-out one)"
@@ -419,15 +453,16 @@ def main(argv=None) -> int:
     for seed in seeds:
         t0 = time.perf_counter()
         res = run(model, a.targets, a.triangles, seed, a.resolution, a.refine)
-        if wheel is not None:
-            res["cross"] = cross_model(model, wheel, a.targets, a.triangles, seed, a.resolution, a.refine)
+        if wheel is not None and a.cross_targets > 0:
+            res["cross"] = cross_model(model, wheel, a.cross_targets, a.triangles, seed, a.resolution, a.refine)
         res["seconds"] = time.perf_counter() - t0
         print(f"seed {seed} ({seed_role(seed)}), {res['measured']} of {res['targets']} targets measured")
         print_table(res)
         print()
         doc.setdefault("seeds", {})[str(seed)] = {"role": seed_role(seed), **res}
     options = {"targets": a.targets, "triangles": a.triangles, "resolution": a.resolution, "refine": a.refine}
-    options["cross"] = wheel is not None
+    options["cross"] = wheel is not None and a.cross_targets > 0
+    options["cross_targets"] = a.cross_targets if options["cross"] else 0
     write_result(a.out, doc, options)
     return 0
 

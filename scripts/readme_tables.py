@@ -349,8 +349,9 @@ def expressions_table(doc: dict) -> str:
         f"`python benchmarks/expressions.py` on {provenance(doc)}: the ICT neutral with its "
         f"{len(t['names'])} expressions as the reference, {opts['targets']} other identities a seed re-meshed to "
         f"{opts['triangles']:,} triangles, scaled and moved (measured: {t['measured']} on seed {tune}, "
-        f"{h['measured']} on the held-out seed {held}; the others' registration was refused). Mean relative "
-        "vertex error (p95), then each region's share of the deformation transfer's mean.",
+        f"{h['measured']} on the held-out seed {held}; a target whose registration is refused is a failure, "
+        "listed, not measured). Mean relative vertex error (p95), then each region's share of the deformation "
+        "transfer's mean.",
         "",
         f"| method | seed {tune} | held out ({held}) |",
         "|---|---|---|",
@@ -370,6 +371,9 @@ def expressions_table(doc: dict) -> str:
     for label, prefix in EXPRESSION_KINDS:
         cells = " | ".join(f"{100 * _kind_mean(d, 'deformation', prefix):.1f} %" for d in (t, h))
         lines.append(f"| {label} (deformation transfer) | {cells} |")
+    if "per_target" in t and "per_target" in h:
+        cells = " | ".join(_per_target(d) for d in (t, h))
+        lines.append(f"| each target (deformation transfer; registration confidence) | {cells} |")
     for pair, label in CROSS_ROWS:
         if pair not in t.get("cross", {}) or pair not in h.get("cross", {}):
             continue
@@ -387,6 +391,18 @@ def expressions_table(doc: dict) -> str:
 EXPRESSION_KINDS = (("blinks", "eyeBlink"), ("lip rolls", "mouthRoll"), ("jaw", "jaw"), ("smiles", "mouthSmile"))
 #: The benchmark's cross-model pairs.
 CROSS_ROWS = (("makehuman to ict", "MakeHuman head onto ICT"), ("ict to makehuman", "ICT face onto MakeHuman heads"))
+
+
+def _per_target(seed_doc: dict) -> str:
+    """Each target's mean, or its failure: ``9.2 % (0.41), FAILED (refused: confidence 0.02)``."""
+    cells = []
+    for t in seed_doc["per_target"]:
+        if t["status"] == "measured":
+            cells.append(f"{100 * t['deformation']:.1f} % ({t['confidence']:.2f})")
+        else:
+            found = re.search(r"confidence ([0-9.]+) is below", t["reason"])
+            cells.append(f"FAILED (refused: confidence {found.group(1)})" if found else "FAILED (refused)")
+    return ", ".join(cells)
 
 
 def _kind_mean(seed_doc: dict, method: str, prefix: str) -> float:
