@@ -81,7 +81,11 @@ BAD = {
     "header only": ("take.csv", GOOD_HEADER, "no frames"),
     "columns": ("take.csv", GOOD_HEADER + "00:00:00:00.000,2,0.1\n", "row 2 has 3 columns"),
     "nan": ("take.csv", GOOD_HEADER + "00:00:00:00.000,2,0.1,0\n00:00:00:01.000,2,nan,0\n", "row 3: jawOpen"),
-    "duplicate": ("take.csv", GOOD_HEADER + "00:00:00:01.000,2,0,0\n00:00:00:01.000,2,0,0\n", "duplicate time"),
+    "duplicate": (
+        "take.csv",
+        GOOD_HEADER + "00:00:00:01.000,2,0,0\n00:00:00:01.000,2,0,0\n",
+        "duplicate time 00:00:00:01.000",
+    ),
     "backwards": ("take.csv", GOOD_HEADER + "00:00:00:02.000,2,0,0\n00:00:00:01.000,2,0,0\n", "backwards"),
     "timecode": ("take.csv", GOOD_HEADER + "0:1,2,0,0\n", "HH:MM:SS:FF"),
     "nothing matches": (

@@ -116,10 +116,15 @@ class Capture:
         )
 
 
-def check_times(times, path, what: str = "row", first: int = 1) -> np.ndarray:
+def check_times(times, path, what: str = "row", first: int = 1, labels=None) -> np.ndarray:
     """``times`` as float64 when finite and strictly increasing, else :class:`InputError`
-    naming the first bad ``what`` (numbered from ``first``)."""
+    naming the first bad ``what`` (numbered from ``first``) and its time as the file spells it
+    (``labels``, a Live Link timecode) or in seconds."""
     t = np.asarray(times, dtype=np.float64).ravel()
+
+    def at(k: int) -> str:
+        return str(labels[k]) if labels is not None else f"{t[k]:.6g} s"
+
     if len(t) == 0:
         raise InputError("capture has no samples", path)
     bad = np.flatnonzero(~np.isfinite(t))
@@ -128,10 +133,10 @@ def check_times(times, path, what: str = "row", first: int = 1) -> np.ndarray:
     d = np.diff(t)
     if (d == 0).any():
         k = int(np.flatnonzero(d == 0)[0]) + 1
-        raise InputError(f"{what} {k + first}: duplicate time {t[k]:.6g} s (the same as the {what} before)", path)
+        raise InputError(f"{what} {k + first}: duplicate time {at(k)} (the same as the {what} before)", path)
     if (d < 0).any():
         k = int(np.flatnonzero(d < 0)[0]) + 1
-        raise InputError(f"{what} {k + first}: time goes backwards ({t[k]:.6g} s after {t[k - 1]:.6g} s)", path)
+        raise InputError(f"{what} {k + first}: time goes backwards ({at(k)} after {at(k - 1)})", path)
     return t
 
 
@@ -207,7 +212,7 @@ def read_live_link_csv(path, fps: float | None = None, text: str | None = None) 
         raise InputError("the timecodes never cross a second, so their frame rate is unknown: give --fps", path)
     if fps is None and frames.max() >= rate:
         raise InputError(f"a frame number ({frames.max():.0f}) is beyond the frame rate {rate:g}", path)
-    absolute = check_times(seconds + frames / rate, path, first=2)
+    absolute = check_times(seconds + frames / rate, path, first=2, labels=[r[0].strip() for r in rows[1:]])
     table = np.asarray(values, dtype=np.float64)
     curves = {n: check_values(n, table[:, c], path, first=2) for c, n in enumerate(names)}
     return Capture(str(path), "live-link-csv", absolute - absolute[0], curves, fps=rate)
