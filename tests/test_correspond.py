@@ -9,7 +9,7 @@ import pytest
 
 from devkit.datasets import ict_face, ict_reference, ict_vertex_ids
 from devkit.remesh import remesh
-from facerig.method.correspond import MatchOptions, boundary_loops, fit_reference, loop_goals
+from facerig.method.correspond import MatchOptions, boundary_loops, fit_reference, loop_goals, mean_curvature
 from facerig.method.shapes import ExpressionShapes, delta_copy, in_plane_frame, linear_part
 from facerig.method.transfer import closest_points
 
@@ -61,10 +61,10 @@ def test_the_ict_face_has_its_mouth_and_lids_as_inner_loops(pair):
 def test_lip_and_lid_motion_stays_on_its_side(pair):
     """The closest point (the registration's projection) sends lid vertices onto the eyeballs
     and lip vertices across the slit: the fitted correspondence carries the 53 expressions with
-    a third of its mean relative error (measured 14.59 % against 44.5 % on this narrow crop at
-    5,000 triangles; 13.8 % without the point-to-plane stage and 14.3 % without the bending
-    term, which this perfect warp does not need: they fix the sliding a real registration
-    leaves, benchmarks/expressions.py)."""
+    a third of its mean relative error (measured 14.22 % against 44.5 % on this narrow crop at
+    5,000 triangles, 14.59 % without the curvature in the search; 13.8 % without the
+    point-to-plane stage and 14.3 % without the bending term, which this perfect warp does not
+    need: they fix the sliding a real registration leaves, benchmarks/expressions.py)."""
     reference, target, truth, true_part = pair
     nearest = closest_points(reference.mesh, target.vertices)
     match = fit_reference(reference.mesh, target.vertices, target.triangles, target.vertex_normals)
@@ -74,7 +74,7 @@ def test_lip_and_lid_motion_stays_on_its_side(pair):
     wrong_part = np.sum(part[nearest.triangles] != true_part), np.sum(part[hits.triangles] != true_part)
     assert wrong_part[0] > 20 and wrong_part[1] <= 4, wrong_part  # each component on its own
     base, fitted = _copy_error(reference, target, nearest, truth), _copy_error(reference, target, hits, truth)
-    assert fitted < 0.152 and fitted < 0.4 * base, (fitted, base)
+    assert fitted < 0.147 and fitted < 0.4 * base, (fitted, base)
 
 
 def test_bending_keeps_a_face_of_other_proportions_from_drifting(pair, true_points):
@@ -162,3 +162,16 @@ def test_a_feature_point_landmark_pulls_its_reference_vertex(pair):
     )
     before, after = (float(np.linalg.norm(f.fitted[vertex] - goal)) for f in (fit, pulled))
     assert after < 0.7 * before, (before, after)
+
+
+def test_mean_curvature_is_the_same_at_every_resolution():
+    """The curvature the fit's search compares (times the diagonal) does not depend on the mesh's
+    resolution: a sphere of radius R has -1/R (convex) at every subdivision."""
+    import trimesh
+
+    for subdivisions in (3, 5):
+        sphere = trimesh.creation.icosphere(subdivisions=subdivisions, radius=2.0)
+        k = mean_curvature(sphere.vertices, sphere.faces, 0.005)
+        np.testing.assert_allclose(k, -2.0 * np.sqrt(3.0), rtol=0.02)  # diagonal 4 sqrt(3), R 2
+    box = trimesh.creation.box().subdivide().subdivide()
+    assert mean_curvature(box.vertices, box.faces, 0.05).max() < 1e-9  # convex: no crease anywhere

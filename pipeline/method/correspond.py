@@ -26,6 +26,16 @@ surfaces so that motion stays on its side:
   the corner onto the other: the lips' share of the error 2.1 -> 2.0 points, benchmarks/expressions.py); the target's
   feature points at the jaw (:data:`LANDMARKS`, where the skin between the features drifts the
   most) pull the reference's as soft landmarks; the stiffness decreases level by level;
+- the data term's nearest target vertex is sought with the two surfaces' mean curvature
+  beside the coordinates (:func:`mean_curvature`, averaged over half a per cent of the
+  diagonal, so that meshes of other resolutions compare), a curvature difference of 100
+  (over the diagonal) weighing as one per cent of the diagonal: the target's own creases (the
+  lid folds, the nasolabial folds, the groove under the lower lip) draw the reference's, which
+  the distance alone slides past (benchmarks/expressions.py, the delta copy through the same
+  registrations, five identities a seed: seed 0 9.45 -> 9.45 %, 1 10.45 -> 10.16 %, 2 9.27 ->
+  9.17 %, 3 11.22 -> 11.08 %, 13 identities of 20 better, blinks 0.2-1.0 points; half the
+  weight 9.24 % on seed 2; on seed 0's first three, 9.30 -> 9.22 %, three times the weight
+  9.42 %, a hundred times 11.6 %, the curvature averaged over one per cent 9.31 %);
 - a last stage of true point-to-plane steps (the data term weighs the distance along the
   target's normal only, the three coordinates solved together): the levels before fix each
   vertex's place along the surface where it stood at the start of each iteration, so that the
@@ -99,6 +109,14 @@ class MatchOptions:
     landmark_weight : float
         Weight of the point-to-point pull of a feature point's reference vertex onto the
         target's feature point (``landmarks`` of :func:`fit_reference`).
+    crease_weight : float
+        The data term's nearest target vertex is found with each surface's mean curvature
+        (:func:`mean_curvature`) beside the three coordinates, a difference of curvature (in
+        units of one over the diagonal) of 100 counting as ``crease_weight`` diagonals'
+        distance: the creases (the lid folds, the nasolabial folds, the groove under the lower
+        lip) seek the target's creases and the ridges its ridges; 0 leaves the curvature out.
+    crease_scale : float
+        Radius (fraction of the diagonal) the curvature is averaged over.
     """
 
     stiffness: tuple[float, ...] = (30.0, 10.0, 3.0, 1.0, 0.3)
@@ -114,6 +132,40 @@ class MatchOptions:
     membrane: float = 0.5
     bending: float = 10.0
     landmark_weight: float = 3.0
+    crease_weight: float = 0.01
+    crease_scale: float = 0.005
+
+
+#: Mean curvatures (units of one over the diagonal) are clipped to this for the data term's
+#: search (an ear's folds would otherwise outweigh the distance).
+CURVATURE_CLIP = 60.0
+
+
+def mean_curvature(vertices: np.ndarray, triangles: np.ndarray, scale: float) -> np.ndarray:
+    """(V,) signed mean curvature of each vertex, times the mesh's diagonal (positive in a
+    crease: the surface bends towards its normal), from the umbrella operator and averaged,
+    area weighted, over the vertices within ``scale`` diagonals (so that meshes of other
+    resolutions compare)."""
+    v = np.asarray(vertices, np.float64)
+    n = len(v)
+    e, _ = mesh_edges(triangles)
+    both = (np.concatenate([e[:, 0], e[:, 1]]), np.concatenate([e[:, 1], e[:, 0]]))
+    adjacency = sp.csr_matrix((np.ones(2 * len(e)), both), shape=(n, n))
+    degree = np.maximum(np.diff(adjacency.indptr), 1)
+    umbrella = (adjacency @ v) / degree[:, None] - v
+    squared = np.linalg.norm(v[e[:, 0]] - v[e[:, 1]], axis=1) ** 2
+    area = (np.bincount(e[:, 0], squared, n) + np.bincount(e[:, 1], squared, n)) / degree
+    point = 2.0 * np.einsum("nc,nc->n", umbrella, vertex_normals(v, triangles)) / np.maximum(area, 1e-30)
+    diagonal = float(np.linalg.norm(np.ptp(v, axis=0)))
+    pairs = cKDTree(v).query_pairs(scale * diagonal, output_type="ndarray")
+    ball = sp.csr_matrix(
+        (
+            np.ones(2 * len(pairs)),
+            (np.concatenate([pairs[:, 0], pairs[:, 1]]), np.concatenate([pairs[:, 1], pairs[:, 0]])),
+        ),
+        shape=(n, n),
+    ) + sp.identity(n, format="csr")
+    return (ball @ (area * point)) / np.maximum(ball @ area, 1e-30) * diagonal
 
 
 #: The feature points the fit takes as soft landmarks: the jaw line and the chin, where the smooth
@@ -389,8 +441,15 @@ def fit_reference(
     wanted[pairing] = np.arange(len(pairing))  # the reference component's target component
 
     usable = ~border_vertices(len(vertices), triangles)
-    tree = cKDTree(vertices)
     reach = options.max_distance * diagonal
+    if options.crease_weight > 0:  # the curvature as a fourth coordinate of the search
+        lift = options.crease_weight * diagonal / 100.0
+        clip = (-CURVATURE_CLIP, CURVATURE_CLIP)
+        tgt_curvature = lift * np.clip(mean_curvature(vertices, triangles, options.crease_scale), *clip)
+        ref_curvature = lift * np.clip(mean_curvature(rest, tri, options.crease_scale), *clip)
+        tree = cKDTree(np.column_stack([vertices, tgt_curvature]))
+    else:
+        tree = cKDTree(vertices)
     ref_loops = boundary_loops(n, tri)
     tgt_loops = boundary_loops(len(vertices), triangles)
     on_loop, loop_goal = loop_goals(rest, ref_loops, vertices, tgt_loops, 2.0 * reach)
@@ -405,7 +464,11 @@ def fit_reference(
 
     def data_term(x):
         """Weights, goals and the target normals of the current correspondences."""
-        d, j = tree.query(x)
+        if options.crease_weight > 0:
+            j = tree.query(np.column_stack([x, ref_curvature]))[1]
+            d = np.linalg.norm(x - vertices[j], axis=1)
+        else:
+            d, j = tree.query(x)
         nx = vertex_normals(x, tri)
         ok = (d < reach) & usable[j] & (np.einsum("nc,nc->n", nx, normals[j]) > options.min_cos)
         ok &= wanted[ref_component] == target_component[j]
