@@ -9,7 +9,10 @@ identity's face and scaled with it. Methods:
 - ``deformation``: facerig's deformation transfer (``--shape-method deformation``);
 - ``copy``: barycentric delta copy through the same dense registration (``--shape-method copy``);
 - ``bbox-nearest``: the target's bounding box aligned on the reference's, each target vertex
-  takes the delta of its nearest reference vertex, scaled by the boxes' size ratio.
+  takes the delta of its nearest reference vertex, scaled by the boxes' size ratio;
+- ``joint fit``: no shapes, the joints alone: each joint's translation fitted to the truth
+  (least squares) through the rig's transferred skin weights, the best a feature-point drive of
+  the joint rig can do.
 
 Per expression and overall: the mean vertex error over the mean true motion (mean relative
 error) and the 95th percentile of the vertex error over the mean true motion (p95).
@@ -72,6 +75,7 @@ from facerig.method.transfer import SurfaceHits, closest_points  # noqa: E402
 METHODS = ("deformation", "copy", "bbox-nearest")
 CROP = "face"
 ORACLE = "true-correspondence copy"
+JOINTS = "joint fit"
 #: The ICT 68 landmarks (Multi-PIE order) of each region.
 REGIONS = {
     "jaw": range(0, 17),
@@ -187,6 +191,17 @@ def bbox_nearest(reference, target) -> np.ndarray:
     return reference.shapes.deltas[:, nearest].astype(np.float64) * ratio
 
 
+def joint_fit(weights, truth: np.ndarray) -> np.ndarray:
+    """(S, V, 3) the best the rig's joints alone do for each expression: each joint's
+    translation fitted (least squares, to the truth itself) through the rig's skin weights
+    ``weights`` (V, J), the paper's drive of a transferred rig by feature-point motion."""
+    w = np.asarray(weights.todense(), dtype=np.float64)
+    s, v, _ = truth.shape
+    motion = np.moveaxis(truth, 0, 1).reshape(v, 3 * s)
+    translations = np.linalg.lstsq(w, motion, rcond=None)[0]
+    return np.moveaxis((w @ translations).reshape(v, s, 3), 1, 0)
+
+
 def errors(found: np.ndarray, truth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per expression: mean and p95 vertex error over the mean true motion."""
     motion = np.linalg.norm(truth, axis=2).mean(axis=1)
@@ -223,7 +238,7 @@ def rigged(target, reference, resolution: int, refine: bool) -> tuple[dict, Surf
 def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refine: bool = True) -> dict:
     reference, ids = reference_with_shapes(model)
     names = reference.shapes.names
-    methods = (*METHODS, ORACLE)
+    methods = (*METHODS, ORACLE, JOINTS)
     rows = {m: {"mean": [], "p95": [], "regions": []} for m in methods}
     corr = {"mean": [], "regions": []}
     timings, refused, per_target = [], [], []
@@ -242,6 +257,8 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
         for method in methods:
             if method == "bbox-nearest":
                 found = bbox_nearest(reference, target)
+            elif method == JOINTS:
+                found = joint_fit(rigs["deformation"].weights, truth)
             elif method == ORACLE:
                 hits = SurfaceHits(true_points, true_hits.triangles, true_hits.barycentric, true_hits.distance)
                 frame = shape_frame(hits, target.vertices, parse_axis(reference.facing))

@@ -338,6 +338,7 @@ EXPRESSION_ROWS = (
     ("copy", "delta copy"),
     ("bbox-nearest", "bounding-box-aligned nearest-vertex copy"),
     ("true-correspondence copy", "delta copy through the true correspondence (the floor)"),
+    ("joint fit", "no shapes: the joints' translations fitted to the truth through the skin weights"),
 )
 
 
@@ -357,6 +358,8 @@ def expressions_table(doc: dict) -> str:
         "|---|---|---|",
     ]
     for key, label in EXPRESSION_ROWS:
+        if key not in t or key not in h:
+            continue
         cells = " | ".join(f"{100 * d[key]['mean']:.1f} % ({100 * d[key]['p95']:.0f} %)" for d in (t, h))
         lines.append(f"| {label} | {cells} |")
     for region in t["regions"]:
