@@ -338,7 +338,7 @@ EXPRESSION_ROWS = (
     ("copy", "delta copy"),
     ("bbox-nearest", "bounding-box-aligned nearest-vertex copy"),
     ("true-correspondence copy", "delta copy through the true correspondence (the floor)"),
-    ("joint fit", "no shapes: the joints' translations fitted to the truth through the skin weights"),
+    ("joint fit", "no shapes: the joints' translations fitted to the truth through the transferred stand-in weights"),
 )
 
 
