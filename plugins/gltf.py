@@ -369,7 +369,20 @@ def _morph_deltas(asset: Asset, node: int, geometry: int, n_vertices: int, shape
         return
     a, z = asset.face_vertices[(node, geometry)]
     for s in range(len(shapes)):
-        yield shapes.deltas[s, a:z].astype(np.float64) @ local.T
+        yield _linear(shapes.deltas[s, a:z], local)
+
+
+def _linear(x: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """(N, 3) ``x`` (float64) mapped by the 3x3 ``m`` (``x @ m.T``), column by column: a
+    matrix product this thin costs more in the BLAS call than in arithmetic (at scan scale,
+    a fifth of a second a shape, most of the export)."""
+    out = np.empty((len(x), 3))
+    for i in range(3):
+        col = out[:, i]
+        np.multiply(x[:, 0], m[i, 0], out=col)
+        col += x[:, 1] * m[i, 1]
+        col += x[:, 2] * m[i, 2]
+    return out
 
 
 def add_morph_targets(b: _Builder, mesh: dict, targets: dict, names: list[str]) -> None:

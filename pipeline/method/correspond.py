@@ -55,7 +55,7 @@ from scipy.spatial import cKDTree
 
 from facerig.mesh import FaceMesh
 from facerig.method.refine import _face_normals, _unit, mesh_edges, vertex_normals
-from facerig.method.transfer import CLOSEST_POINT_BLOCK, SurfaceHits, _clean_bary
+from facerig.method.transfer import CLOSEST_POINT_BLOCK, SurfaceHits, _clean_bary, closest_on_triangles
 
 
 @dataclass(frozen=True)
@@ -318,7 +318,7 @@ class SurfaceMatch:
         _, cand = self._centroid_tree.query(points, k=k)
         cand = cand.reshape(len(points), k)
         rep = np.repeat(points, k, axis=0)
-        cp = trimesh.triangles.closest_point(self.fitted[tri[cand.ravel()]], rep).reshape(len(points), k, 3)
+        cp = closest_on_triangles(self.fitted[tri[cand.ravel()]], rep).reshape(len(points), k, 3)
         dist = np.linalg.norm(cp - points[:, None], axis=2)
         bad = np.einsum("nkc,nc->nk", self._fitted_normals[cand], normals) < self.options.project_cos
         if component is not None:
