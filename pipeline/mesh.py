@@ -17,6 +17,14 @@ import trimesh
 _DERIVED = ("bounds", "diagonal", "triangle_normals", "vertex_normals", "trimesh", "centroid_tree", "intersector")
 
 
+def used_vertices(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
+    """The sorted indices of the vertices ``triangles`` use (``np.unique(triangles)``, by a
+    mask: at scan scale a tenth of the time)."""
+    used = np.zeros(n_vertices, bool)
+    used[triangles.ravel()] = True
+    return np.flatnonzero(used)
+
+
 @dataclass(frozen=True, eq=False)
 class FaceMesh:
     """A triangle mesh, possibly made of several named parts (skin, eyes, teeth, lashes).
@@ -80,7 +88,7 @@ class FaceMesh:
     @cached_property
     def bounds(self) -> np.ndarray:
         """(2, 3) min and max corner of the vertices that triangles use."""
-        used = self.vertices[np.unique(self.triangles)] if len(self.triangles) else self.vertices
+        used = self.vertices[used_vertices(self.n_vertices, self.triangles)] if len(self.triangles) else self.vertices
         return np.stack([used.min(0), used.max(0)])
 
     @cached_property
@@ -157,7 +165,7 @@ class FaceMesh:
     def submesh(self, triangle_mask: np.ndarray) -> tuple[FaceMesh, np.ndarray]:
         """The mesh of the selected triangles and the original index of each kept vertex."""
         tris = self.triangles[triangle_mask]
-        keep = np.unique(tris)
+        keep = used_vertices(self.n_vertices, tris)
         remap = np.full(self.n_vertices, -1, dtype=np.int64)
         remap[keep] = np.arange(len(keep))
         part = None if self.part_of_triangle is None else self.part_of_triangle[triangle_mask]

@@ -334,7 +334,8 @@ def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
     sparse when that is smaller; a shape that moves nothing stores one zero."""
     deltas = np.ascontiguousarray(deltas, dtype=np.float32)
     n = len(deltas)
-    moved = np.flatnonzero(np.any(deltas != 0, axis=1)).astype(np.uint32)
+    nonzero = deltas != 0
+    moved = np.flatnonzero(nonzero[:, 0] | nonzero[:, 1] | nonzero[:, 2]).astype(np.uint32)
     lo = [float(x) for x in deltas.min(axis=0)]
     hi = [float(x) for x in deltas.max(axis=0)]
     if not (sparse and _sparse_pays(len(moved), n)):

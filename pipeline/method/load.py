@@ -18,7 +18,7 @@ import numpy as np
 
 from facerig.errors import InputError
 from facerig.io.scene import Asset, Scene, assign_roles, face_mesh
-from facerig.mesh import FaceMesh
+from facerig.mesh import FaceMesh, used_vertices
 
 #: A mesh with more triangles than this is refused before it is rigged (the method's memory
 #: grows about linearly, some 2.5 kB a triangle at the default resolution: this is about
@@ -86,7 +86,7 @@ def check_mesh(mesh: FaceMesh, path, max_triangles: int | None = DEFAULT_MAX_TRI
         raise InputError("a triangle refers to a vertex that does not exist", path)
     if not mesh.diagonal > 0:
         raise InputError("the mesh has no extent (all its vertices are at one point)", path)
-    scale = np.abs(mesh.vertices[np.unique(mesh.triangles)]).max()
+    scale = np.abs(mesh.vertices[used_vertices(mesh.n_vertices, mesh.triangles)]).max()
     tri = mesh.vertices[mesh.triangles] / scale  # scaled: tiny or huge meshes alike
     area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
     if not area > 1e-12 * (mesh.diagonal / scale) ** 2:

@@ -107,7 +107,8 @@ def repair_mesh(mesh: FaceMesh) -> RepairedMesh:
     keep_tri = ~degenerate
     used = np.zeros(mesh.n_vertices, bool)
     used[tris[keep_tri].ravel()] = True
-    unreferenced = ~np.isin(np.arange(mesh.n_vertices), mesh.triangles.ravel())
+    unreferenced = np.ones(mesh.n_vertices, bool)
+    unreferenced[mesh.triangles.ravel()] = False
     if unreferenced.any():
         n = int(unreferenced.sum())
         repairs.append(Repair("unreferenced_vertices", n, f"{n} vertices no triangle uses left out"))
