@@ -171,3 +171,41 @@ def test_a_dense_target_is_posed_on_its_proxy_as_on_itself(monkeypatch):
     rig_module._FOUND.clear()
     angle = np.degrees(np.arccos(np.clip((np.trace(itself.rotation.T @ proxied.rotation) - 1) / 2, -1, 1)))
     assert angle < 3.0 and (proxied.facing, proxied.up) == (itself.facing, itself.up)
+
+
+def test_closest_on_triangles_is_trimesh_closest_point_bit_for_bit():
+    from facerig.method.transfer import closest_on_triangles
+
+    rng = np.random.default_rng(3)
+    tri = rng.normal(size=(6000, 3, 3))
+    tri[:500, 1] = tri[:500, 0]  # A = B: a segment
+    tri[500:800, 2] = tri[500:800, 0]  # A = C
+    tri[800:900] = tri[800:900, :1]  # a point
+    tri[900:1000, 2] = 2 * tri[900:1000, 1] - tri[900:1000, 0]  # collinear corners
+    points = rng.normal(size=(6000, 3)) * rng.choice([0.1, 1.0, 10.0], size=(6000, 1))
+    with np.errstate(all="ignore"):
+        expected = trimesh.triangles.closest_point(tri, points)
+    assert np.array_equal(closest_on_triangles(tri, points), expected, equal_nan=True)
+
+
+def test_the_refinement_search_finds_the_nearest_target_vertex_within_the_cut_off():
+    from scipy.spatial import cKDTree
+
+    from facerig.method.refine import _closest_vertex, point_tree
+
+    rng = np.random.default_rng(4)
+    surface = rng.uniform(-1, 1, size=(20000, 3)) * [1.0, 1.0, 0.01]
+    x = rng.uniform(-1.5, 1.5, size=(3000, 3)) * [1.0, 1.0, 0.2]
+    dist, j = _closest_vertex(point_tree(surface), x, 0.1)
+    d_all, j_all = cKDTree(surface).query(x)
+    near = d_all <= 0.1
+    assert near.any() and not near.all()
+    assert np.array_equal(dist[near], d_all[near]) and np.array_equal(j[near], j_all[near])
+    assert np.isinf(dist[~near]).all() and (j[~near] == 0).all()
+
+
+def test_used_vertices_are_those_np_unique_finds():
+    from facerig.mesh import used_vertices
+
+    triangles = np.random.default_rng(5).integers(0, 500, size=(300, 3))
+    assert np.array_equal(used_vertices(700, triangles), np.unique(triangles))
