@@ -61,6 +61,7 @@ import numpy as np
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write
 from facerig.io.gltf import conversion_matrix  # noqa: F401 (the frame the exporter writes in)
+from facerig.method.orient import rows_times
 
 if TYPE_CHECKING:
     import pygltflib
@@ -363,27 +364,16 @@ def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
 def _morph_deltas(asset: Asset, node: int, geometry: int, n_vertices: int, shapes, local: np.ndarray):
     """Each shape's deltas for one geometry of a skinned node, in the mesh's own frame
     (``local``: the linear map from the rig's frame to it); zero off the face. One shape at a
-    time (a generator): a scan's float64 deltas of every shape at once would be gigabytes."""
+    time (a generator): a scan's float64 deltas of every shape at once would be gigabytes. Turned
+    in blocks of rows (:func:`facerig.method.orient.rows_times`: the same values; one product
+    of a scan's rows started BLAS's threads, a fifth of a second a shape, most of the export)."""
     if (node, geometry) not in asset.face_vertices:
         for _ in range(len(shapes)):
             yield np.zeros((n_vertices, 3))
         return
     a, z = asset.face_vertices[(node, geometry)]
     for s in range(len(shapes)):
-        yield _linear(shapes.deltas[s, a:z], local)
-
-
-def _linear(x: np.ndarray, m: np.ndarray) -> np.ndarray:
-    """(N, 3) ``x`` (float64) mapped by the 3x3 ``m`` (``x @ m.T``), column by column: a
-    matrix product this thin costs more in the BLAS call than in arithmetic (at scan scale,
-    a fifth of a second a shape, most of the export)."""
-    out = np.empty((len(x), 3))
-    for i in range(3):
-        col = out[:, i]
-        np.multiply(x[:, 0], m[i, 0], out=col)
-        col += x[:, 1] * m[i, 1]
-        col += x[:, 2] * m[i, 2]
-    return out
+        yield rows_times(shapes.deltas[s, a:z], local.T)
 
 
 def add_morph_targets(b: _Builder, mesh: dict, targets: dict, names: list[str]) -> None:

@@ -51,6 +51,7 @@ import numpy as np
 from facerig.errors import InputError
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write
+from facerig.method.orient import rows_times
 
 if TYPE_CHECKING:
     from facerig.io.scene import Asset
@@ -425,7 +426,7 @@ def _point_deltas(geom, shapes, a: int, z: int, local: np.ndarray):
 def _points(geom, deltas: np.ndarray, local: np.ndarray) -> np.ndarray:
     """``(..., points, 3)``: per-vertex ``deltas`` (``(..., V, 3)``) on one mesh's points, in its
     own frame (``local``: the linear map from the rig's frame)."""
-    d = np.asarray(deltas, dtype=np.float64) @ local.T
+    d = rows_times(deltas, local.T)  # in blocks of rows: no BLAS threads for three columns
     if geom.point_of_vertex is None:
         return d
     out = np.zeros(d.shape[:-2] + (geom.n_points, 3))
