@@ -15,6 +15,11 @@ Usage::
     python benchmarks/pose.py                   # 12 ICT + 6 synthetic targets, seeds 0 and 5151
     python benchmarks/pose.py --quick           # 4 + 2 (+ 1 MakeHuman head)
     python benchmarks/pose.py --seeds 1 --json out.json
+    python benchmarks/pose.py --planes --seeds 1,2,3   # the symmetry plane alone (no rigs)
+
+``--planes`` measures the symmetry plane (:func:`facerig.method.pose.symmetry_plane`) of the
+rotated procedural cartoons and creatures of each seed: the angle between the plane found and
+the true one, and its CPU time (``benchmarks/results/pose-planes.json``).
 
 Seeds: the tuning seed (0: the pose search was tuned on it) and the held-out one (5151,
 ``benchmarks/common.py``). Prints a table per seed and writes ``benchmarks/results/pose.json``
@@ -149,6 +154,49 @@ def kind_of(row: dict) -> str:
     return "ict" if row["kind"].startswith("ict") else row["kind"]
 
 
+def plane_targets(seed: int) -> list:
+    """The rotated procedural cartoons (the odd ones of :func:`synthetic`, turned as in
+    :func:`run_seed`) and creatures of ``seed``."""
+    from devkit.corpus import CREATURES, creature_labelled
+    from devkit.procedural import procedural_head
+
+    out = []
+    for i in (1, 3, 5):
+        mesh, truth = procedural_head(seed * 100 + i, "cartoon", subdivisions=5)
+        face = LabelledFace("procedural_cartoon", f"procedural-cartoon-{seed}-{i}", mesh, truth)
+        out.append(posed(face, seed * 1000 + 500 + i))
+    for j, kind in enumerate(CREATURES):
+        out.append(posed(creature_labelled(kind, seed * 100), seed * 1000 + 700 + j))
+    return out
+
+
+def run_planes(seeds: list[int]) -> dict:
+    from facerig.method.pose import symmetry_plane
+
+    rows = []
+    for seed in seeds:
+        for face in plane_targets(seed):
+            t0 = time.process_time()
+            plane = symmetry_plane(face.mesh)
+            cpu = time.process_time() - t0
+            error = float(np.degrees(np.arccos(min(1.0, abs(float(plane.normal @ face.rotation[0]))))))
+            rows.append({"name": face.name, "kind": face.kind, "seed": seed, "error_deg": error, "cpu_s": cpu})
+            print(f"{face.name:<28} plane error {error:6.2f} deg  cpu {cpu:.2f} s", flush=True)
+    errors = np.array([r["error_deg"] for r in rows])
+    summary = {
+        "targets": len(rows),
+        "error_median_deg": float(np.median(errors)),
+        "error_max_deg": float(errors.max()),
+        "over_3_deg": int((errors > 3.0).sum()),
+        "cpu_mean_s": float(np.mean([r["cpu_s"] for r in rows])),
+    }
+    print(
+        f"\n{summary['targets']} heads: plane error median {summary['error_median_deg']:.2f} deg, "
+        f"max {summary['error_max_deg']:.2f}, {summary['over_3_deg']} over 3 deg; cpu {summary['cpu_mean_s']:.2f} s"
+    )
+    return {"rows": rows, "summary": summary}
+
+
 def run_seed(seed: int, n_ict: int, n_syn: int, resolution: int, model, ict_ref, human, procedural) -> dict:
     from facerig import rig_face
 
@@ -177,7 +225,14 @@ def main(argv=None) -> int:
     parser.add_argument("--resolution", type=int, default=512)
     parser.add_argument("--quick", action="store_true", help="4 ICT and 2 synthetic targets")
     parser.add_argument("--json", type=Path, default=RESULTS / "pose.json")
+    parser.add_argument("--planes", action="store_true", help="measure the symmetry plane only")
     args = parser.parse_args(argv)
+    if args.planes:
+        seeds = [int(x) for x in args.seeds.split(",") if x]
+        json_path = RESULTS / "pose-planes.json" if args.json == RESULTS / "pose.json" else args.json
+        write_result(json_path, {"benchmark": "pose-planes", **run_planes(seeds)}, {"seeds": seeds})
+        print(f"wrote {json_path}")
+        return 0
     n_ict, n_syn = (4, 2) if args.quick else (args.ict, args.synthetic)
     from devkit.procedural import procedural_reference
     from facerig.references.registry import load_reference

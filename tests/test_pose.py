@@ -3,14 +3,22 @@
 import numpy as np
 import pytest
 
-from devkit.corpus import random_rotation
+from devkit.corpus import LabelledFace, posed, random_rotation
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import rig_face
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.orient import frame_rotation, rotation_angle, rotation_orientation
-from facerig.method.pose import IN_PLANE_STEP_DEG, plane_frames, similarity_rotation, snap_to_axes, symmetry_plane
+from facerig.method.pose import (
+    IN_PLANE_STEP_DEG,
+    plane_frames,
+    plane_grid,
+    similarity_rotation,
+    snap_to_axes,
+    surface_samples_normals,
+    symmetry_plane,
+)
 
 
 @pytest.fixture(scope="module")
@@ -39,6 +47,20 @@ def test_symmetry_plane_of_a_turned_head_is_its_left_right_axis(head):
     plane = symmetry_plane(turned)
     assert np.degrees(np.arccos(min(1.0, abs(float(plane.normal @ r[:, 0]))))) < 2.0
     assert plane.residual < 0.01
+
+
+def test_the_symmetry_plane_of_a_turned_cartoon_is_found_globally_not_in_a_local_optimum():
+    # mirror ICP from the principal and file axes alone ends 89 degrees off on this one
+    mesh, truth = procedural_head(201, "cartoon", subdivisions=5)
+    face = posed(LabelledFace("procedural_cartoon", "c", mesh, truth), 2501)
+    true_normal = face.rotation[0]
+    cloud, normals = surface_samples_normals(face.mesh, 4000)
+    from scipy.spatial import cKDTree
+
+    (grid_normal, _), *_ = plane_grid(cloud, normals, cKDTree(cloud))
+    assert np.degrees(np.arccos(min(1.0, abs(float(grid_normal @ true_normal))))) < 6.0
+    plane = symmetry_plane(face.mesh)
+    assert np.degrees(np.arccos(min(1.0, abs(float(plane.normal @ true_normal))))) < 2.0
 
 
 def test_candidate_frames_are_rotations_about_the_plane_normal_and_include_the_file_axes():

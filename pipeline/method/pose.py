@@ -4,8 +4,10 @@ The method images a face looking down +z with +y up (:mod:`facerig.method.orient
 assets arrive Z-up, tilted or turned any way, so the pose is searched for:
 
 1. **The bilateral symmetry plane** (:func:`symmetry_plane`): mirror ICP on area-weighted
-   surface samples, started from the principal axes and the file's axes; the plane whose mirror
-   image lies closest to the surface wins. Its normal is the face's left-right axis.
+   surface samples, started from the principal axes, the file's axes and the best planes of a
+   global search (:func:`plane_grid`: a Fibonacci hemisphere of normals scored at once by the
+   mirrored samples' distance and normal agreement); the plane whose mirror image lies closest
+   to the surface wins. Its normal is the face's left-right axis.
 2. **Candidate frames** (:func:`plane_frames`): the view direction turned in steps of
    :data:`IN_PLANE_STEP_DEG` within that plane, for both left-right senses (a face is the same
    up to the mirror, not up to a turn).
@@ -44,6 +46,20 @@ log = logging.getLogger(__name__)
 #: Surface samples mirrored, and those they are compared with, in the symmetry search.
 MIRRORED_SAMPLES = 800
 SURFACE_SAMPLES = 4000
+#: The global symmetry search (:func:`plane_grid`): plane normals on a Fibonacci hemisphere,
+#: the samples mirrored for each, the offsets tried about the samples' centroid (fractions of
+#: the diagonal), the weight of the normals' disagreement beside the (capped) distance, and how
+#: many of its best distinct planes start a mirror ICP. On rotated procedural cartoons and
+#: creatures of the tuning seeds 1 to 3 (21 heads) ICP from the principal and file axes alone
+#: found the plane 0.24 degrees off at the median but 10 to 89 degrees off on 4 of them (the
+#: cartoons' round skulls have local optima); with the grid's starts the worst is 10.4 degrees
+#: and one other above 3 (``benchmarks/pose.py --planes``).
+GRID_NORMALS = 400
+GRID_SAMPLES = 200
+GRID_OFFSETS = (-0.01, 0.0, 0.01)
+GRID_CAP = 0.03
+GRID_NORMAL_WEIGHT = 0.05
+GRID_STARTS = 3
 #: Step (degrees) of the view direction within the symmetry plane.
 IN_PLANE_STEP_DEG = 15.0
 #: Resolution of the cheap score's images, and of its framing probe.
@@ -200,8 +216,14 @@ def given_pose(rotation, confidence: float = 1.0, margin=None, alternative=None,
 
 def surface_samples(mesh: FaceMesh, n: int, seed: int = 0) -> np.ndarray:
     """``n`` area-weighted points on the surface (seeded: the same mesh gives the same points)."""
+    return surface_samples_normals(mesh, n, seed)[0]
+
+
+def surface_samples_normals(mesh: FaceMesh, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`surface_samples` and the unit normal of the triangle each lies on."""
     tri = mesh.vertices[mesh.triangles]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    area = 0.5 * np.linalg.norm(cross, axis=1)
     total = area.sum()
     if not np.isfinite(total) or total <= 0:
         raise InputError("the mesh has no surface area", mesh.source)
@@ -210,7 +232,8 @@ def surface_samples(mesh: FaceMesh, n: int, seed: int = 0) -> np.ndarray:
     r1, r2 = rng.random((2, n))
     s = np.sqrt(r1)
     w = np.stack([1.0 - s, s * (1.0 - r2), s * r2], axis=1)
-    return np.einsum("nk,nkc->nc", w, tri[pick])
+    normals = cross[pick] / np.maximum(2.0 * area[pick], 1e-300)[:, None]
+    return np.einsum("nk,nkc->nc", w, tri[pick]), normals
 
 
 def principal_axes(points: np.ndarray) -> np.ndarray:
@@ -218,6 +241,47 @@ def principal_axes(points: np.ndarray) -> np.ndarray:
     q = points - points.mean(axis=0)
     _, vectors = np.linalg.eigh(q.T @ q)
     return vectors[:, ::-1].T
+
+
+def fibonacci_hemisphere(n: int) -> np.ndarray:
+    """(n, 3) unit vectors spread evenly over the hemisphere ``z > 0`` (a plane's normal and its
+    opposite are one plane)."""
+    i = np.arange(n) + 0.5
+    z = i / n
+    phi = np.pi * (1.0 + np.sqrt(5.0)) * i
+    r = np.sqrt(1.0 - z * z)
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
+
+
+def plane_grid(cloud: np.ndarray, normals: np.ndarray, tree: cKDTree, count: int = GRID_STARTS) -> list[tuple]:
+    """The ``count`` best distinct (15 degrees apart) planes ``(normal, offset)`` of a global
+    search: every plane of :data:`GRID_NORMALS` normals through the centroid of ``cloud``
+    (shifted by :data:`GRID_OFFSETS`) scored at once on :data:`GRID_SAMPLES` samples by the
+    mirrored samples' distance to the nearest sample (capped at :data:`GRID_CAP` of the
+    diagonal) plus :data:`GRID_NORMAL_WEIGHT` times how much the mirrored surface normal
+    (``normals``, per sample) disagrees with that sample's."""
+    diagonal = float(np.linalg.norm(np.ptp(cloud, axis=0))) or 1.0
+    step = max(1, len(cloud) // GRID_SAMPLES)
+    pts, pn = cloud[::step], normals[::step]
+    grid = fibonacci_hemisphere(GRID_NORMALS)
+    offsets = (grid @ cloud.mean(axis=0))[:, None] + np.asarray(GRID_OFFSETS)[None] * diagonal  # (G, O)
+    h = pts @ grid.T  # (P, G)
+    mirrored = pts[None, None] - 2.0 * (h.T[:, None, :] - offsets[:, :, None])[..., None] * grid[:, None, None]
+    dist, j = tree.query(mirrored.reshape(-1, 3))
+    dist, j = dist.reshape(mirrored.shape[:3]), j.reshape(mirrored.shape[:3])
+    turned = pn[None] - 2.0 * (pn @ grid.T).T[..., None] * grid[:, None]  # (G, P, 3)
+    agree = np.abs(np.einsum("gpc,gopc->gop", turned, normals[j]))
+    score = np.minimum(dist, GRID_CAP * diagonal).mean(axis=2) / diagonal
+    score = score + GRID_NORMAL_WEIGHT * (1.0 - agree).mean(axis=2)  # (G, O)
+    best_offset = np.argmin(score, axis=1)
+    value = score[np.arange(len(grid)), best_offset]
+    out: list[tuple] = []
+    for g in np.argsort(value, kind="stable"):
+        if all(abs(float(grid[g] @ n)) < np.cos(np.radians(15.0)) for n, _ in out):
+            out.append((grid[g], float(offsets[g, best_offset[g]])))
+        if len(out) == count:
+            break
+    return out
 
 
 def _mirror_icp(points, tree, normal, offset, iterations: int = 30):
@@ -244,20 +308,21 @@ def _mirror_icp(points, tree, normal, offset, iterations: int = 30):
 
 def symmetry_planes(mesh: FaceMesh, seed: int = 0) -> list[SymmetryPlane]:
     """Mirror planes of the surface, best first (one per distinct local optimum found from the
-    principal axes and the file's axes)."""
-    cloud = surface_samples(mesh, SURFACE_SAMPLES, seed)
+    principal axes, the file's axes and the best planes of :func:`plane_grid`)."""
+    cloud, normals = surface_samples_normals(mesh, SURFACE_SAMPLES, seed)
     points = cloud[:: max(1, SURFACE_SAMPLES // MIRRORED_SAMPLES)]
     tree = cKDTree(cloud)
     diagonal = float(np.linalg.norm(np.ptp(cloud, axis=0))) or 1.0
     centre = cloud.mean(axis=0)
     pca = principal_axes(cloud)
-    starts = list(pca)
-    starts += [a for a in np.eye(3) if all(abs(float(a @ p)) < np.cos(np.radians(15.0)) for p in pca)]
+    starts = [(a, centre @ a) for a in pca]
+    starts += [(a, centre @ a) for a in np.eye(3) if all(abs(float(a @ p)) < np.cos(np.radians(15.0)) for p in pca)]
+    starts += plane_grid(cloud, normals, tree)
     found: list[SymmetryPlane] = []
-    for start in starts:
+    for start, offset in starts:
         start = np.asarray(start, dtype=np.float64)
         start /= np.linalg.norm(start)
-        n, off, res = _mirror_icp(points, tree, start, centre @ start)
+        n, off, res = _mirror_icp(points, tree, start, offset)
         plane = SymmetryPlane(n, off, res / diagonal)
         if all(abs(float(p.normal @ n)) < np.cos(np.radians(10.0)) for p in found):
             found.append(plane)
