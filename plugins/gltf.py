@@ -61,6 +61,7 @@ import numpy as np
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write
 from facerig.io.gltf import conversion_matrix  # noqa: F401 (the frame the exporter writes in)
+from facerig.method.orient import rows_times
 
 if TYPE_CHECKING:
     import pygltflib
@@ -334,7 +335,8 @@ def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
     sparse when that is smaller; a shape that moves nothing stores one zero."""
     deltas = np.ascontiguousarray(deltas, dtype=np.float32)
     n = len(deltas)
-    moved = np.flatnonzero(np.any(deltas != 0, axis=1)).astype(np.uint32)
+    nonzero = deltas != 0
+    moved = np.flatnonzero(nonzero[:, 0] | nonzero[:, 1] | nonzero[:, 2]).astype(np.uint32)
     lo = [float(x) for x in deltas.min(axis=0)]
     hi = [float(x) for x in deltas.max(axis=0)]
     if not (sparse and _sparse_pays(len(moved), n)):
@@ -362,14 +364,16 @@ def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
 def _morph_deltas(asset: Asset, node: int, geometry: int, n_vertices: int, shapes, local: np.ndarray):
     """Each shape's deltas for one geometry of a skinned node, in the mesh's own frame
     (``local``: the linear map from the rig's frame to it); zero off the face. One shape at a
-    time (a generator): a scan's float64 deltas of every shape at once would be gigabytes."""
+    time (a generator): a scan's float64 deltas of every shape at once would be gigabytes. Turned
+    in blocks of rows (:func:`facerig.method.orient.rows_times`: the same values; one product
+    of a scan's rows started BLAS's threads, a fifth of a second a shape, most of the export)."""
     if (node, geometry) not in asset.face_vertices:
         for _ in range(len(shapes)):
             yield np.zeros((n_vertices, 3))
         return
     a, z = asset.face_vertices[(node, geometry)]
     for s in range(len(shapes)):
-        yield shapes.deltas[s, a:z].astype(np.float64) @ local.T
+        yield rows_times(shapes.deltas[s, a:z], local.T)
 
 
 def add_morph_targets(b: _Builder, mesh: dict, targets: dict, names: list[str]) -> None:
