@@ -226,11 +226,20 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="4 ICT and 2 synthetic targets")
     parser.add_argument("--json", type=Path, default=RESULTS / "pose.json")
     parser.add_argument("--planes", action="store_true", help="measure the symmetry plane only")
+    parser.add_argument("--grid-starts", type=int, help="with --planes: facerig.method.pose.GRID_STARTS")
     args = parser.parse_args(argv)
     if args.planes:
+        if args.grid_starts is not None:
+            import facerig.method.pose as pose_module
+
+            pose_module.GRID_STARTS = args.grid_starts
         seeds = [int(x) for x in args.seeds.split(",") if x]
         json_path = RESULTS / "pose-planes.json" if args.json == RESULTS / "pose.json" else args.json
-        write_result(json_path, {"benchmark": "pose-planes", **run_planes(seeds)}, {"seeds": seeds})
+        write_result(
+            json_path,
+            {"benchmark": "pose-planes", **run_planes(seeds)},
+            {"seeds": seeds, "grid_starts": args.grid_starts},
+        )
         print(f"wrote {json_path}")
         return 0
     n_ict, n_syn = (4, 2) if args.quick else (args.ict, args.synthetic)

@@ -4,10 +4,9 @@ The method images a face looking down +z with +y up (:mod:`facerig.method.orient
 assets arrive Z-up, tilted or turned any way, so the pose is searched for:
 
 1. **The bilateral symmetry plane** (:func:`symmetry_plane`): mirror ICP on area-weighted
-   surface samples, started from the principal axes, the file's axes and the best planes of a
-   global search (:func:`plane_grid`: a Fibonacci hemisphere of normals scored at once by the
-   mirrored samples' distance and normal agreement); the plane whose mirror image lies closest
-   to the surface wins. Its normal is the face's left-right axis.
+   surface samples, started from the principal axes and the file's axes (and, when
+   :data:`GRID_STARTS` is set, the best planes of the global search :func:`plane_grid`); the
+   plane whose mirror image lies closest to the surface wins. Its normal is the face's left-right axis.
 2. **Candidate frames** (:func:`plane_frames`): the view direction turned in steps of
    :data:`IN_PLANE_STEP_DEG` within that plane, for both left-right senses (a face is the same
    up to the mirror, not up to a turn).
@@ -53,13 +52,17 @@ SURFACE_SAMPLES = 4000
 #: creatures of the tuning seeds 1 to 3 (21 heads) ICP from the principal and file axes alone
 #: found the plane 0.24 degrees off at the median but 10 to 89 degrees off on 4 of them (the
 #: cartoons' round skulls have local optima); with the grid's starts the worst is 10.4 degrees
-#: and one other above 3 (``benchmarks/pose.py --planes``).
+#: and one other above 3 (``benchmarks/pose.py --planes --grid-starts 3``). It is off (0
+#: starts): with it the pose benchmark regressed (``benchmarks/pose.py``: an ICT head of seed 0
+#: rotated was rigged 178.4 degrees off, a procedural cartoon of seed 5151 21.9 degrees off;
+#: ratios 3.16 and 1.68 against 1.03 and 1.04), the better planes feeding frames the cheap
+#: score then ranks wrongly.
 GRID_NORMALS = 400
 GRID_SAMPLES = 200
 GRID_OFFSETS = (-0.01, 0.0, 0.01)
 GRID_CAP = 0.03
 GRID_NORMAL_WEIGHT = 0.05
-GRID_STARTS = 3
+GRID_STARTS = 0
 #: Step (degrees) of the view direction within the symmetry plane.
 IN_PLANE_STEP_DEG = 15.0
 #: Resolution of the cheap score's images, and of its framing probe.
@@ -253,7 +256,7 @@ def fibonacci_hemisphere(n: int) -> np.ndarray:
     return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
 
 
-def plane_grid(cloud: np.ndarray, normals: np.ndarray, tree: cKDTree, count: int = GRID_STARTS) -> list[tuple]:
+def plane_grid(cloud: np.ndarray, normals: np.ndarray, tree: cKDTree, count: int = 3) -> list[tuple]:
     """The ``count`` best distinct (15 degrees apart) planes ``(normal, offset)`` of a global
     search: every plane of :data:`GRID_NORMALS` normals through the centroid of ``cloud``
     (shifted by :data:`GRID_OFFSETS`) scored at once on :data:`GRID_SAMPLES` samples by the
@@ -317,7 +320,7 @@ def symmetry_planes(mesh: FaceMesh, seed: int = 0) -> list[SymmetryPlane]:
     pca = principal_axes(cloud)
     starts = [(a, centre @ a) for a in pca]
     starts += [(a, centre @ a) for a in np.eye(3) if all(abs(float(a @ p)) < np.cos(np.radians(15.0)) for p in pca)]
-    starts += plane_grid(cloud, normals, tree)
+    starts += plane_grid(cloud, normals, tree) if GRID_STARTS > 0 else []
     found: list[SymmetryPlane] = []
     for start, offset in starts:
         start = np.asarray(start, dtype=np.float64)
