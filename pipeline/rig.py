@@ -55,9 +55,13 @@ from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_
 from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, SCAN_PROXY_ABOVE, proxy_of
 from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights, refine, refined_hits
 from facerig.method.register import (
+    EYE_MISS_MAX,
     MirrorPlane,
+    eye_miss,
+    eye_windows,
     feature_point_agreement,
     mirror_inconsistent,
+    pits_around,
     register,
     registration_residual,
     shape_image,
@@ -381,6 +385,22 @@ def choose_variant(best: int, agreement, residual, n_measured: int) -> int:
     return best
 
 
+def choose_by_eyes(best: int, agreement, residual, misses) -> int:
+    """The window to keep when the eyes are known: ``best`` unless it sends the reference's
+    eye pits farther than :data:`facerig.method.register.EYE_MISS_MAX` from the target's (a
+    window around a snout's end or a muzzle's lips), then the best scoring
+    (:func:`hypothesis_scores`) of the hypotheses that do not; ``best`` when none qualifies or
+    its eyes are not known."""
+    if misses[best] is None or misses[best] <= EYE_MISS_MAX:
+        return best
+    near = [k for k, m in enumerate(misses) if m is not None and m <= EYE_MISS_MAX]
+    if not near:
+        return best
+    scores = hypothesis_scores(agreement, residual)
+    log.debug("window %d misses the eyes (%.2f): taken %s", best, misses[best], max(near, key=lambda k: scores[k]))
+    return max(near, key=lambda k: scores[k])
+
+
 def target_depth(
     target: FaceMesh,
     reference: Reference,
@@ -409,12 +429,19 @@ def target_depth(
         return render_depth(mesh_c, bbox_framing(mesh_c, options.resolution), orient), ()
     candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates, uncapped=True)
     if len(candidates) > 1 or (candidates[0].method == "face" and _proportions_unsure(candidates[0])):
-        residuals, agreements = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
+        residuals, agreements, misses = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
         best = choose_hypothesis(agreements, residuals)
         variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if _proportions_unsure(candidates[best])]
-        more_res, more_agree = _score_candidates(mesh_c, orient, variants, reference, options, descriptors)
-        best = choose_variant(best, agreements + more_agree, residuals + more_res, len(candidates))
-        candidates, residuals, agreements = candidates + variants, residuals + more_res, agreements + more_agree
+        src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
+        eyes = eye_windows(mesh_c, orient, candidates, src, HYPOTHESIS_RESOLUTION)
+        more_res, more_agree, more_miss = _score_candidates(
+            mesh_c, orient, variants + eyes, reference, options, descriptors
+        )
+        best = choose_variant(
+            best, agreements + more_agree[: len(variants)], residuals + more_res[: len(variants)], len(candidates)
+        )
+        candidates, residuals, agreements = candidates + variants + eyes, residuals + more_res, agreements + more_agree
+        best = choose_by_eyes(best, agreements, residuals, misses + more_miss)
     else:
         residuals = agreements = [None]
         best = 0
@@ -432,18 +459,22 @@ def target_depth(
 
 
 def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions, descriptors: dict):
-    """The registration residual and feature-point agreement of each framing candidate, at
-    :data:`HYPOTHESIS_RESOLUTION` with the first :data:`HYPOTHESIS_STEPS` of the sequence."""
+    """The registration residual, feature-point agreement and eye miss
+    (:func:`facerig.method.register.eye_miss`, None without eye pits) of each framing
+    candidate, at :data:`HYPOTHESIS_RESOLUTION` with the first :data:`HYPOTHESIS_STEPS` of the
+    sequence."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
     fp_uv = reference_feature_uv(reference, src)
     quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
-    residuals, agreements = [], []
+    residuals, agreements, misses = [], [], []
     for fr in candidates:
         low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
         pairs, _ = register(src, low, descriptors, quick)
         residuals.append(float(registration_residual(src, low, pairs)))
         agreements.append(float(feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)))
-    return residuals, agreements
+        pits = pits_around(mesh_c, orient, fr, HYPOTHESIS_RESOLUTION) if fr.method == "face" else None
+        misses.append(eye_miss(src, low, pairs, pits, quick.smoothing))
+    return residuals, agreements, misses
 
 
 @dataclass(frozen=True, eq=False)

@@ -60,7 +60,8 @@ class Framing:
     stretch: float = 1.0  # the window's height over its width (a face longer than usual: > 1)
     #: What set the face width W (:func:`frame_candidates`): ``"front"``, the face front at the
     #: nose's height; ``"silhouette"``, half the head's silhouette there (a front narrower than
-    #: that: a snout, or ears that widen the silhouette).
+    #: that: a snout, or ears that widen the silhouette); ``"eyes"``, the eye pits
+    #: (:func:`eye_window`).
     width_from: str = "front"
 
     @property
@@ -416,6 +417,41 @@ def rescaled(framing: Framing, scale: float = 1.0, stretch: float = 1.0, lower: 
     center = (float(nose_xy[0]), float(0.5 * (top + bottom)))
     fr = replace(framing, center=center, half_size=half, stretch=float(stretch))
     return replace(fr, nose_uv=tuple(float(c) for c in fr.xy_to_uv(nose_xy)))
+
+
+#: The height-for-width of an eye-placed window (:func:`eye_window`) is kept within this range.
+EYE_STRETCH = (0.7, 1.5)
+
+
+def eye_window(framing: Framing, pits, reference_pits, reference_nose_uv) -> Framing:
+    """The window around ``framing``'s nose tip that shows the eyes where the reference shows
+    its own: a face whose eyes lie far above a snout or a muzzle, or far apart, for the width
+    measured at the nose (:func:`frame_candidates`).
+
+    ``pits`` are the target's two eye pits (canonical ``(x, y)``, subject's right first) and
+    ``reference_pits``, ``reference_nose_uv`` the reference's eye pits and nose tip in its
+    window's normalised coordinates. The window is as wide as makes the two pits as far apart
+    as the reference's, and as tall (``stretch``, within :data:`EYE_STRETCH`) as makes the
+    eyes as high above the nose; the nose tip lies where the reference's does.
+
+    Examples
+    --------
+    >>> fr = Framing((0.0, 0.0), 1.0, 5.0, 64, nose_uv=(0.5, 0.4))
+    >>> w = eye_window(fr, [(-1.0, 1.2), (1.0, 1.2)], [(0.4, 0.6), (0.6, 0.6)], (0.5, 0.4))
+    >>> round(w.half_size, 3), round(w.stretch, 3), [round(c, 3) for c in w.nose_uv]
+    (5.0, 0.7, [0.5, 0.4])
+    """
+    right, left = (np.asarray(p, dtype=np.float64) for p in pits)
+    (ur, vr), (ul, vl) = reference_pits
+    un, vn = reference_nose_uv
+    nose = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
+    width = float(left[0] - right[0]) / max(ul - ur, 1e-6)
+    rise = 0.5 * (right[1] + left[1]) - nose[1]
+    stretch = float(np.clip(rise / max(0.5 * (vr + vl) - vn, 1e-6) / width, *EYE_STRETCH))
+    height = stretch * width
+    center = (float(nose[0] - (un - 0.5) * width), float(nose[1] - (vn - 0.5) * height))
+    fr = replace(framing, center=center, half_size=0.5 * width, stretch=stretch, width_from="eyes")
+    return replace(fr, nose_uv=tuple(float(c) for c in fr.xy_to_uv(nose)))
 
 
 def frame_candidates(

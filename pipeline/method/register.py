@@ -28,7 +28,15 @@ import numpy as np
 from scipy.interpolate import RBFInterpolator
 
 from facerig.errors import InputError
-from facerig.method.depth import DepthImage
+from facerig.method.depth import (
+    WINDOW_HALF_SIZE,
+    DepthImage,
+    Framing,
+    eye_window,
+    render_depth,
+    rescaled,
+    with_resolution,
+)
 from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence, laplacian_gaussian
 from facerig.method.watershed import Basins, watershed_basins
 
@@ -445,3 +453,161 @@ def feature_point_agreement(
     a = np.sign(src.sample(shape_s, source_uv))
     b = np.sign(tgt.sample(shape_t, forward(source_uv)))
     return float(np.mean(a == b))
+
+
+#: Eye pits (:func:`eye_pits`): the radius of the Laplacian that finds them (a fraction of the
+#: face width W), how far apart the two may lie (fractions of W), how high above the nose tip
+#: (fractions of W), and how far off the mirror image of each other across the nose's column
+#: and level with each other (fractions of their distance).
+EYE_PIT_RADIUS = 0.06
+EYE_SEPARATION = (0.2, 0.9)
+EYE_HEIGHT = (0.1, 1.2)
+EYE_ASYMMETRY = 0.15
+#: The strongest concave peaks looked at.
+EYE_PEAKS = 12
+
+
+@dataclass(frozen=True)
+class EyePits:
+    """Two eye pits, canonical ``(x, y)`` (``right``: the subject's right, smaller x), and the
+    weaker pit's concavity (the Laplacian of :func:`eye_pits`)."""
+
+    right: tuple
+    left: tuple
+    strength: float
+
+
+def eye_pits(image: DepthImage, nose_xy, width: float, radius: float = EYE_PIT_RADIUS) -> EyePits | None:
+    """The eye pits of a face whose nose tip lies at ``nose_xy`` and whose face width is
+    ``width`` (canonical units), seen in ``image`` (a window large enough to hold the eyes).
+
+    The pits are the pair of the most concave points of the depth (a Laplacian of ``radius``
+    times ``width``, :func:`facerig.method.descriptors.laplacian_gaussian`) that mirror each
+    other across the nose tip's column, level with each other, above the nose and a plausible
+    distance apart (:data:`EYE_SEPARATION`, :data:`EYE_HEIGHT`, :data:`EYE_ASYMMETRY`): the
+    eye sockets and inner eye corners, which a snout, a muzzle or a ball nose leave where they
+    are. The sides of the face (concave where the cheeks meet the ears) lie too far apart.
+    None when no pair qualifies.
+    """
+    from skimage.feature import peak_local_max
+
+    scale = width / image.framing.pixel_size
+    lap = laplacian_gaussian(image.depth, image.mask, scale, radius)
+    inner = image.mask & (lap > 0)
+    if not inner.any():
+        return None
+    peaks = peak_local_max(
+        np.where(inner, lap, 0.0),
+        min_distance=max(2, int(round(0.05 * scale))),
+        num_peaks=EYE_PEAKS,
+        exclude_border=2,
+    )
+    if len(peaks) < 2:
+        return None
+    xy = image.framing.uv_to_xy(image.framing.pixel_to_uv(peaks.astype(np.float64)))
+    strength = lap[peaks[:, 0], peaks[:, 1]]
+    nose = np.asarray(nose_xy, dtype=np.float64)
+    best = None
+    for a in range(len(xy)):
+        for b in range(a + 1, len(xy)):
+            right, left = (xy[a], xy[b]) if xy[a][0] < xy[b][0] else (xy[b], xy[a])
+            sep = left[0] - right[0]
+            rise = 0.5 * (right[1] + left[1]) - nose[1]
+            if not EYE_SEPARATION[0] * width <= sep <= EYE_SEPARATION[1] * width:
+                continue
+            if not EYE_HEIGHT[0] * width <= rise <= EYE_HEIGHT[1] * width:
+                continue
+            if abs(left[1] - right[1]) > EYE_ASYMMETRY * sep:
+                continue
+            if abs(0.5 * (right[0] + left[0]) - nose[0]) > EYE_ASYMMETRY * sep:
+                continue
+            weaker = float(min(strength[a], strength[b]))
+            if best is None or weaker > best.strength:
+                best = EyePits(tuple(float(c) for c in right), tuple(float(c) for c in left), weaker)
+    return best
+
+
+#: The eye pits are searched in a window this many times as large as the measured one (around
+#: the same nose tip), rendered at the resolution of the window compared.
+EYE_SEARCH_SCALE = 2.0
+#: An eye-placed window is tried only where it differs from the measured one: by this share in
+#: size or height for width, or a centre this share of the half size away.
+EYE_WINDOW_CHANGE = 0.1
+
+_PITS: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDictionary()
+
+
+def pits_around(mesh_c, orient, framing: Framing, resolution: int) -> EyePits | None:
+    """The eye pits (:func:`eye_pits`) of the face around ``framing``'s nose tip, looked for
+    in a window :data:`EYE_SEARCH_SCALE` times as large."""
+    big = render_depth(mesh_c, with_resolution(rescaled(framing, EYE_SEARCH_SCALE), resolution), orient)
+    nose = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
+    return eye_pits(big, nose, framing.half_size / WINDOW_HALF_SIZE)
+
+
+def reference_pits(src: DepthImage) -> tuple | None:
+    """The reference's eye pits in its window's normalised coordinates ``((u, v), (u, v))``
+    (subject's right first), found as a target's are; kept as long as the image lives."""
+    hit = _PITS.get(src)
+    if hit is None:
+        pits = pits_around(src.mesh_c, src.orientation, src.framing, src.resolution)
+        uv = (
+            None
+            if pits is None
+            else tuple(tuple(float(c) for c in src.framing.xy_to_uv(p)) for p in (pits.right, pits.left))
+        )
+        hit = _PITS[src] = (uv,)
+    return hit[0]
+
+
+def _differs(a: Framing, b: Framing) -> bool:
+    shift = np.linalg.norm(np.subtract(a.center, b.center)) / b.half_size
+    return bool(
+        abs(a.half_size / b.half_size - 1.0) > EYE_WINDOW_CHANGE
+        or abs(a.stretch / b.stretch - 1.0) > EYE_WINDOW_CHANGE
+        or shift > EYE_WINDOW_CHANGE
+    )
+
+
+def eye_windows(mesh_c, orient, candidates, src: DepthImage, resolution: int) -> list[Framing]:
+    """For each face window of ``candidates`` whose eye pits are found, the window that puts
+    them where the reference ``src`` has its own (:func:`facerig.method.depth.eye_window`), as
+    wide as the geometric mean of that window and the measured one, when it differs from the
+    measured one (:data:`EYE_WINDOW_CHANGE`): framing hypotheses for faces whose proportions
+    the width at the nose does not tell (a snout, a muzzle)."""
+    ref = reference_pits(src)
+    if ref is None:
+        return []
+    out = []
+    for fr in candidates:
+        if fr.method != "face":
+            continue
+        pits = pits_around(mesh_c, orient, fr, resolution)
+        if pits is None:
+            continue
+        window = eye_window(fr, (pits.right, pits.left), ref, src.framing.nose_uv)
+        # the pits' width is that of a human's inner eye corners (the deepest points of its
+        # sockets); a creature's or a cartoon's sockets are deepest farther out: between the
+        # two estimates of the width
+        w = rescaled(window, float(np.sqrt(fr.half_size / window.half_size)))
+        if _differs(w, fr):
+            out.append(w)
+    return out
+
+
+#: A framing hypothesis misses the eyes when the registration sends the reference's eye pits
+#: farther than this (a fraction of the window's width, mean of the two) from the target's.
+EYE_MISS_MAX = 0.25
+
+
+def eye_miss(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, pits: EyePits | None, smoothing: float = 1e-4):
+    """How far (fraction of ``tgt``'s window width, mean of the two eyes) the 2D warp of
+    ``pairs`` sends the reference's eye pits (:func:`reference_pits`) from the target's
+    ``pits``; None when either has none. A window around a snout's end or a muzzle's lips can
+    register its relief as well as the face's window, but sends the eyes onto the snout."""
+    ref = reference_pits(src)
+    if ref is None or pits is None:
+        return None
+    moved = tgt.framing.uv_to_xy(warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(np.asarray(ref)))
+    found = np.array([pits.right, pits.left])
+    return float(np.mean(np.linalg.norm(moved - found, axis=1)) / (2.0 * tgt.framing.half_size))
