@@ -1,0 +1,72 @@
+"""Stylized heads framed by their eye pits: a snout or a muzzle protrudes more than the nose
+and sets the measured window, but the eyes stay where they are."""
+
+import numpy as np
+import pytest
+
+from facerig.method.depth import EYE_STRETCH, Framing, eye_window
+from facerig.method.orient import orientation
+from facerig.method.register import EYE_MISS_MAX
+from facerig.rig import choose_by_eyes
+
+
+def test_an_eye_window_puts_the_pits_and_the_nose_where_the_reference_has_them():
+    fr = Framing((0.3, -1.0), 2.0, 5.0, 64, nose_uv=(0.5, 0.45))
+    nose = fr.uv_to_xy(np.array(fr.nose_uv))
+    pits = [(-0.9, nose[1] + 1.8), (1.5, nose[1] + 1.8)]
+    ref_pits, ref_nose = [(0.4, 0.6), (0.6, 0.6)], (0.5, 0.42)
+    w = eye_window(fr, pits, ref_pits, ref_nose)
+    assert w.width_from == "eyes" and EYE_STRETCH[0] <= w.stretch <= EYE_STRETCH[1]
+    np.testing.assert_allclose(w.xy_to_uv(np.array(pits)), ref_pits, atol=1e-9)
+    np.testing.assert_allclose(w.uv_to_xy(np.array(w.nose_uv)), nose, atol=1e-9)
+    assert w.nose_uv[1] == pytest.approx(ref_nose[1])
+
+
+def test_a_window_that_misses_the_eyes_gives_way_to_the_best_that_does_not():
+    agreement, residual = [0.75, 0.5, 0.6, 0.65], [0.08, 0.12, 0.09, 0.09]
+    far = EYE_MISS_MAX + 0.2
+    assert choose_by_eyes(0, agreement, residual, [far, 0.1, 0.08, 0.05]) == 3
+    # the eyes agree, or are not known: the choice stands
+    assert choose_by_eyes(0, agreement, residual, [0.05, 0.1, 0.02, 0.01]) == 0
+    assert choose_by_eyes(0, agreement, residual, [None, 0.1, 0.02, 0.01]) == 0
+    assert choose_by_eyes(0, agreement, residual, [far, far, None, far]) == 0
+
+
+def test_the_eye_pits_of_a_snouted_creature_are_its_eye_sockets():
+    from devkit.corpus import labelled
+    from facerig.method.depth import canonical_mesh, frame_candidates
+    from facerig.method.register import pits_around
+
+    face = labelled("creature_snout", 0, 0)
+    o = orientation("+z", "+y")
+    mesh_c = canonical_mesh(face.mesh, o)
+    t = face.truth
+    nose = t["nose_tip"][:2]
+    candidates = frame_candidates(mesh_c, o, 96, 3, 96, uncapped=True)
+    at_nose = min(candidates, key=lambda f: np.linalg.norm(f.uv_to_xy(np.array(f.nose_uv)) - nose))
+    pits = pits_around(mesh_c, o, at_nose, 96)
+    assert pits is not None
+    for pit, inner, outer in ((pits.right, "eye_inner_r", "eye_outer_r"), (pits.left, "eye_inner_l", "eye_outer_l")):
+        lo, hi = sorted((abs(t[inner][0]), abs(t[outer][0])))
+        assert lo - 0.3 <= abs(pit[0]) <= hi
+        assert abs(pit[1] - t[inner][1]) < 0.5
+    # a window around the snout's end finds no pits that high above its "nose", or others
+    assert pits.right[1] > nose[1] + 2.0
+
+
+@pytest.mark.slow
+def test_a_snouted_creature_is_framed_by_its_eyes():
+    # measured at 512 pixels: 15.4 % mean FP error framed around the snout's end, 4.5 % by the
+    # eye pits; 192 pixels here
+    from devkit.corpus import labelled
+    from facerig import rig_face
+    from facerig.conventions import FP_NAMES
+    from facerig.references.registry import load_reference
+
+    face = labelled("creature_snout", 0, 0)
+    result = rig_face(face.mesh, load_reference("human"), resolution=192, shapes="none", min_confidence=0.0)
+    eyes = [n for n in FP_NAMES if n.startswith(("eye_", "brow_", "eyelid_"))]
+    diag = face.mesh.diagonal
+    err = {n: np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) / diag for n in FP_NAMES}
+    assert 100 * np.mean([err[n] for n in eyes]) < 6.0
+    assert 100 * np.mean(list(err.values())) < 8.0
