@@ -432,16 +432,19 @@ def target_depth(
         residuals, agreements, misses = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
         best = choose_hypothesis(agreements, residuals)
         variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if _proportions_unsure(candidates[best])]
-        src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
-        eyes = eye_windows(mesh_c, orient, candidates, src, HYPOTHESIS_RESOLUTION)
-        more_res, more_agree, more_miss = _score_candidates(
-            mesh_c, orient, variants + eyes, reference, options, descriptors
-        )
-        best = choose_variant(
-            best, agreements + more_agree[: len(variants)], residuals + more_res[: len(variants)], len(candidates)
-        )
-        candidates, residuals, agreements = candidates + variants + eyes, residuals + more_res, agreements + more_agree
-        best = choose_by_eyes(best, agreements, residuals, misses + more_miss)
+        more_res, more_agree, more_miss = _score_candidates(mesh_c, orient, variants, reference, options, descriptors)
+        best = choose_variant(best, agreements + more_agree, residuals + more_res, len(candidates))
+        candidates, residuals, agreements = candidates + variants, residuals + more_res, agreements + more_agree
+        misses = misses + more_miss
+        if misses[best] is not None and misses[best] > EYE_MISS_MAX:
+            # the window misses the eyes: windows placed by them compete too
+            src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
+            eyes = eye_windows(
+                mesh_c, orient, candidates[: len(candidates) - len(variants)], src, HYPOTHESIS_RESOLUTION
+            )
+            more_res, more_agree, more_miss = _score_candidates(mesh_c, orient, eyes, reference, options, descriptors)
+            candidates, residuals, agreements = candidates + eyes, residuals + more_res, agreements + more_agree
+            best = choose_by_eyes(best, agreements, residuals, misses + more_miss)
     else:
         residuals = agreements = [None]
         best = 0
