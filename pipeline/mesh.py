@@ -17,12 +17,17 @@ import trimesh
 _DERIVED = ("bounds", "diagonal", "triangle_normals", "vertex_normals", "trimesh", "centroid_tree", "intersector")
 
 
+def used_mask(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
+    """(n_vertices,) whether each vertex is a corner of one of ``triangles``."""
+    used = np.zeros(n_vertices, bool)
+    used[np.asarray(triangles).ravel()] = True
+    return used
+
+
 def used_vertices(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
     """The sorted indices of the vertices ``triangles`` use (``np.unique(triangles)``, by a
-    mask: at scan scale a tenth of the time)."""
-    used = np.zeros(n_vertices, bool)
-    used[triangles.ravel()] = True
-    return np.flatnonzero(used)
+    mask, :func:`used_mask`: at scan scale a tenth of the time)."""
+    return np.flatnonzero(used_mask(n_vertices, triangles))
 
 
 @dataclass(frozen=True, eq=False)

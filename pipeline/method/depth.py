@@ -24,7 +24,7 @@ from scipy import ndimage
 from skimage.feature import peak_local_max
 
 from facerig.errors import InputError
-from facerig.mesh import FaceMesh
+from facerig.mesh import FaceMesh, used_vertices
 from facerig.method.orient import Orientation, orientation, rows_times
 
 #: Window proportions, in units of the face width W measured at the nose tip's height.
@@ -214,7 +214,7 @@ def rotated_view(mesh: FaceMesh, rotation: np.ndarray) -> FaceMesh:
     view = FaceMesh(rows_times(mesh.vertices, r.T), mesh.triangles, source=mesh.source)
     used = _USED_VERTICES.get(mesh)
     if used is None:
-        used = _USED_VERTICES.setdefault(mesh, np.unique(mesh.triangles))
+        used = _USED_VERTICES.setdefault(mesh, used_vertices(mesh.n_vertices, mesh.triangles))
     # the slots of the view's cached properties, filled from the mesh's
     slots = view.__dict__
     slots["intersector"] = mesh.intersector if np.allclose(r, np.eye(3)) else _RotatedIntersector(mesh.intersector, r)

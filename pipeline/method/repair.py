@@ -21,7 +21,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from facerig.mesh import FaceMesh
+from facerig.mesh import FaceMesh, used_mask
 
 
 @dataclass(frozen=True)
@@ -105,10 +105,8 @@ def repair_mesh(mesh: FaceMesh) -> RepairedMesh:
         n = int(degenerate.sum())
         repairs.append(Repair("degenerate_triangles", n, f"{n} triangles without area left out"))
     keep_tri = ~degenerate
-    used = np.zeros(mesh.n_vertices, bool)
-    used[tris[keep_tri].ravel()] = True
-    unreferenced = np.ones(mesh.n_vertices, bool)
-    unreferenced[mesh.triangles.ravel()] = False
+    used = used_mask(mesh.n_vertices, tris[keep_tri])
+    unreferenced = ~used_mask(mesh.n_vertices, mesh.triangles)
     if unreferenced.any():
         n = int(unreferenced.sum())
         repairs.append(Repair("unreferenced_vertices", n, f"{n} vertices no triangle uses left out"))
