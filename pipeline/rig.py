@@ -429,20 +429,24 @@ def target_depth(
         return render_depth(mesh_c, bbox_framing(mesh_c, options.resolution), orient), ()
     candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates, uncapped=True)
     if len(candidates) > 1 or (candidates[0].method == "face" and _proportions_unsure(candidates[0])):
-        residuals, agreements, misses = _score_candidates(mesh_c, orient, candidates, reference, options, descriptors)
+        residuals, agreements, misses, pits = _score_candidates(
+            mesh_c, orient, candidates, reference, options, descriptors
+        )
         best = choose_hypothesis(agreements, residuals)
         variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if _proportions_unsure(candidates[best])]
-        more_res, more_agree, more_miss = _score_candidates(mesh_c, orient, variants, reference, options, descriptors)
+        more_res, more_agree, more_miss, _ = _score_candidates(
+            mesh_c, orient, variants, reference, options, descriptors
+        )
         best = choose_variant(best, agreements + more_agree, residuals + more_res, len(candidates))
         candidates, residuals, agreements = candidates + variants, residuals + more_res, agreements + more_agree
         misses = misses + more_miss
         if misses[best] is not None and misses[best] > EYE_MISS_MAX:
             # the window misses the eyes: windows placed by them compete too
             src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
-            eyes = eye_windows(
-                mesh_c, orient, candidates[: len(candidates) - len(variants)], src, HYPOTHESIS_RESOLUTION
+            eyes = eye_windows(candidates[: len(pits)], pits, src)  # the measured windows' pits
+            more_res, more_agree, more_miss, _ = _score_candidates(
+                mesh_c, orient, eyes, reference, options, descriptors
             )
-            more_res, more_agree, more_miss = _score_candidates(mesh_c, orient, eyes, reference, options, descriptors)
             candidates, residuals, agreements = candidates + eyes, residuals + more_res, agreements + more_agree
             best = choose_by_eyes(best, agreements, residuals, misses + more_miss)
     else:
@@ -462,14 +466,15 @@ def target_depth(
 
 
 def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions, descriptors: dict):
-    """The registration residual, feature-point agreement and eye miss
-    (:func:`facerig.method.register.eye_miss`, None without eye pits) of each framing
+    """The registration residual, feature-point agreement, eye miss
+    (:func:`facerig.method.register.eye_miss`, None without eye pits) and eye pits
+    (:func:`facerig.method.register.pits_around`, face windows only) of each framing
     candidate, at :data:`HYPOTHESIS_RESOLUTION` with the first :data:`HYPOTHESIS_STEPS` of the
     sequence."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
     fp_uv = reference_feature_uv(reference, src)
     quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
-    residuals, agreements, misses = [], [], []
+    residuals, agreements, misses, found = [], [], [], []
     for fr in candidates:
         low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
         pairs, _ = register(src, low, descriptors, quick)
@@ -477,7 +482,8 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
         agreements.append(float(feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)))
         pits = pits_around(mesh_c, orient, fr, HYPOTHESIS_RESOLUTION) if fr.method == "face" else None
         misses.append(eye_miss(src, low, pairs, pits, quick.smoothing))
-    return residuals, agreements, misses
+        found.append(pits)
+    return residuals, agreements, misses, found
 
 
 @dataclass(frozen=True, eq=False)

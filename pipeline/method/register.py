@@ -569,23 +569,21 @@ def _differs(a: Framing, b: Framing) -> bool:
     )
 
 
-def eye_windows(mesh_c, orient, candidates, src: DepthImage, resolution: int) -> list[Framing]:
-    """For each face window of ``candidates`` whose eye pits are found, the window that puts
-    them where the reference ``src`` has its own (:func:`facerig.method.depth.eye_window`), as
-    wide as the geometric mean of that window and the measured one, when it differs from the
-    measured one (:data:`EYE_WINDOW_CHANGE`): framing hypotheses for faces whose proportions
-    the width at the nose does not tell (a snout, a muzzle)."""
+def eye_windows(candidates, pits, src: DepthImage) -> list[Framing]:
+    """For each face window of ``candidates`` whose eye pits were found (``pits``, one per
+    candidate: :func:`pits_around`, None where none), the window that puts them where the
+    reference ``src`` has its own (:func:`facerig.method.depth.eye_window`), as wide as the
+    geometric mean of that window and the measured one, when it differs from the measured one
+    (:data:`EYE_WINDOW_CHANGE`): framing hypotheses for faces whose proportions the width at
+    the nose does not tell (a snout, a muzzle)."""
     ref = reference_pits(src)
     if ref is None:
         return []
     out = []
-    for fr in candidates:
-        if fr.method != "face":
+    for fr, found in zip(candidates, pits, strict=True):
+        if fr.method != "face" or found is None:
             continue
-        pits = pits_around(mesh_c, orient, fr, resolution)
-        if pits is None:
-            continue
-        window = eye_window(fr, (pits.right, pits.left), ref, src.framing.nose_uv)
+        window = eye_window(fr, (found.right, found.left), ref, src.framing.nose_uv)
         # the pits' width is that of a human's inner eye corners (the deepest points of its
         # sockets); a creature's or a cartoon's sockets are deepest farther out: between the
         # two estimates of the width
