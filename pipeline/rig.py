@@ -480,7 +480,7 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
         pairs, _ = register(src, low, descriptors, quick)
         residuals.append(float(registration_residual(src, low, pairs)))
         agreements.append(float(feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)))
-        pits = pits_around(mesh_c, orient, fr, HYPOTHESIS_RESOLUTION) if fr.method == "face" else None
+        pits = pits_around(mesh_c, orient, fr, HYPOTHESIS_RESOLUTION, below=True) if fr.method == "face" else None
         misses.append(eye_miss(src, low, pairs, pits, quick.smoothing))
         found.append(pits)
     return residuals, agreements, misses, found

@@ -70,3 +70,35 @@ def test_a_snouted_creature_is_framed_by_its_eyes():
     err = {n: np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) / diag for n in FP_NAMES}
     assert 100 * np.mean([err[n] for n in eyes]) < 6.0
     assert 100 * np.mean(list(err.values())) < 8.0
+
+
+def test_a_brow_taken_for_a_nose_has_the_eyes_below_it_and_misses_them():
+    # the monkey-muzzled creature of seed 0: its heavy brow protrudes most, and the window
+    # around it registers better than the one around its nose
+    from devkit.corpus import labelled
+    from facerig.method.depth import canonical_mesh, frame_candidates
+    from facerig.method.register import EYE_BELOW_MISS, pits_around
+
+    face = labelled("creature_monkey", 0, 0)
+    o = orientation("+z", "+y")
+    mesh_c = canonical_mesh(face.mesh, o)
+    t = face.truth
+    brow = 0.5 * (t["brow_inner_r"][:2] + t["brow_inner_l"][:2])
+    candidates = frame_candidates(mesh_c, o, 96, 3, 96, uncapped=True)
+    at_brow = min(candidates, key=lambda f: np.linalg.norm(f.uv_to_xy(np.array(f.nose_uv)) - brow))
+    nose_y = at_brow.uv_to_xy(np.array(at_brow.nose_uv))[1]
+    assert nose_y > t["eye_inner_r"][1]
+    assert pits_around(mesh_c, o, at_brow, 96) is None  # nothing above a brow
+    pits = pits_around(mesh_c, o, at_brow, 96, below=True)
+    assert pits is not None and pits.below
+    for pit, inner in ((pits.right, "eye_inner_r"), (pits.left, "eye_inner_l")):
+        assert abs(pit[1] - t[inner][1]) < 1.0 and np.sign(pit[0]) == np.sign(t[inner][0])
+    # the nose's own window finds the eyes above it, as before
+    nose = t["nose_tip"][:2]
+    at_nose = min(candidates, key=lambda f: np.linalg.norm(f.uv_to_xy(np.array(f.nose_uv)) - nose))
+    above = pits_around(mesh_c, o, at_nose, 96, below=True)
+    assert above is not None and not above.below
+    # eyes below the "nose" miss them by definition: the brow's window, which scores better
+    # (agreement 0.6 against 0.4 at 512 pixels), gives way to the nose's
+    assert EYE_BELOW_MISS > EYE_MISS_MAX
+    assert choose_by_eyes(0, [0.6, 0.4], [0.124, 0.078], [EYE_BELOW_MISS, 0.14]) == 1

@@ -469,17 +469,23 @@ EYE_PEAKS = 12
 
 @dataclass(frozen=True)
 class EyePits:
-    """Two eye pits, canonical ``(x, y)`` (``right``: the subject's right, smaller x), and the
-    weaker pit's concavity (the Laplacian of :func:`eye_pits`)."""
+    """Two eye pits, canonical ``(x, y)`` (``right``: the subject's right, smaller x), the
+    weaker pit's concavity (the Laplacian of :func:`eye_pits`), and whether they lie below the
+    nose candidate (``below``: a brow or a forehead taken for a nose, see :func:`pits_around`)."""
 
     right: tuple
     left: tuple
     strength: float
+    below: bool = False
 
 
-def eye_pits(image: DepthImage, nose_xy, width: float, radius: float = EYE_PIT_RADIUS) -> EyePits | None:
+def eye_pits(
+    image: DepthImage, nose_xy, width: float, radius: float = EYE_PIT_RADIUS, below: bool = False
+) -> EyePits | None:
     """The eye pits of a face whose nose tip lies at ``nose_xy`` and whose face width is
     ``width`` (canonical units), seen in ``image`` (a window large enough to hold the eyes).
+    With ``below``, the pair is looked for as far below the nose candidate instead (the eyes
+    of a face whose brow or forehead was taken for its nose).
 
     The pits are the pair of the most concave points of the depth (a Laplacian of ``radius``
     times ``width``, :func:`facerig.method.descriptors.laplacian_gaussian`) that mirror each
@@ -512,7 +518,7 @@ def eye_pits(image: DepthImage, nose_xy, width: float, radius: float = EYE_PIT_R
         for b in range(a + 1, len(xy)):
             right, left = (xy[a], xy[b]) if xy[a][0] < xy[b][0] else (xy[b], xy[a])
             sep = left[0] - right[0]
-            rise = 0.5 * (right[1] + left[1]) - nose[1]
+            rise = (-1.0 if below else 1.0) * (0.5 * (right[1] + left[1]) - nose[1])
             if not EYE_SEPARATION[0] * width <= sep <= EYE_SEPARATION[1] * width:
                 continue
             if not EYE_HEIGHT[0] * width <= rise <= EYE_HEIGHT[1] * width:
@@ -523,7 +529,7 @@ def eye_pits(image: DepthImage, nose_xy, width: float, radius: float = EYE_PIT_R
                 continue
             weaker = float(min(strength[a], strength[b]))
             if best is None or weaker > best.strength:
-                best = EyePits(tuple(float(c) for c in right), tuple(float(c) for c in left), weaker)
+                best = EyePits(tuple(float(c) for c in right), tuple(float(c) for c in left), weaker, below)
     return best
 
 
@@ -537,12 +543,17 @@ EYE_WINDOW_CHANGE = 0.1
 _PITS: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDictionary()
 
 
-def pits_around(mesh_c, orient, framing: Framing, resolution: int) -> EyePits | None:
+def pits_around(mesh_c, orient, framing: Framing, resolution: int, below: bool = False) -> EyePits | None:
     """The eye pits (:func:`eye_pits`) of the face around ``framing``'s nose tip, looked for
-    in a window :data:`EYE_SEARCH_SCALE` times as large."""
+    in a window :data:`EYE_SEARCH_SCALE` times as large. With ``below``, where no pair lies
+    above the nose candidate, a pair below it is looked for too (``EyePits.below``): a heavy
+    brow or a forehead that protrudes more than the nose is taken for a nose tip, and its
+    window shows the eyes under it."""
     big = render_depth(mesh_c, with_resolution(rescaled(framing, EYE_SEARCH_SCALE), resolution), orient)
     nose = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
-    return eye_pits(big, nose, framing.half_size / WINDOW_HALF_SIZE)
+    width = framing.half_size / WINDOW_HALF_SIZE
+    pits = eye_pits(big, nose, width)
+    return eye_pits(big, nose, width, below=True) if pits is None and below else pits
 
 
 def reference_pits(src: DepthImage) -> tuple | None:
@@ -581,7 +592,7 @@ def eye_windows(candidates, pits, src: DepthImage) -> list[Framing]:
         return []
     out = []
     for fr, found in zip(candidates, pits, strict=True):
-        if fr.method != "face" or found is None:
+        if fr.method != "face" or found is None or found.below:
             continue
         window = eye_window(fr, (found.right, found.left), ref, src.framing.nose_uv)
         # the pits' width is that of a human's inner eye corners (the deepest points of its
@@ -596,16 +607,22 @@ def eye_windows(candidates, pits, src: DepthImage) -> list[Framing]:
 #: A framing hypothesis misses the eyes when the registration sends the reference's eye pits
 #: farther than this (a fraction of the window's width, mean of the two) from the target's.
 EYE_MISS_MAX = 0.25
+#: The eye miss of a window whose eye pits lie below its nose candidate (``EyePits.below``): a
+#: brow or a forehead is not a nose, however well its window registers.
+EYE_BELOW_MISS = 1.0
 
 
 def eye_miss(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, pits: EyePits | None, smoothing: float = 1e-4):
     """How far (fraction of ``tgt``'s window width, mean of the two eyes) the 2D warp of
     ``pairs`` sends the reference's eye pits (:func:`reference_pits`) from the target's
-    ``pits``; None when either has none. A window around a snout's end or a muzzle's lips can
-    register its relief as well as the face's window, but sends the eyes onto the snout."""
+    ``pits``; None when either has none, :data:`EYE_BELOW_MISS` when the target's lie below
+    its nose candidate. A window around a snout's end or a muzzle's lips can register its
+    relief as well as the face's window, but sends the eyes onto the snout."""
     ref = reference_pits(src)
     if ref is None or pits is None:
         return None
+    if pits.below:
+        return EYE_BELOW_MISS
     moved = tgt.framing.uv_to_xy(warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(np.asarray(ref)))
     found = np.array([pits.right, pits.left])
     return float(np.mean(np.linalg.norm(moved - found, axis=1)) / (2.0 * tgt.framing.half_size))
