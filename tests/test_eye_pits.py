@@ -102,3 +102,21 @@ def test_a_brow_taken_for_a_nose_has_the_eyes_below_it_and_misses_them():
     # (agreement 0.6 against 0.4 at 512 pixels), gives way to the nose's
     assert EYE_BELOW_MISS > EYE_MISS_MAX
     assert choose_by_eyes(0, [0.6, 0.4], [0.124, 0.078], [EYE_BELOW_MISS, 0.14]) == 1
+
+
+@pytest.mark.slow
+def test_a_monkey_muzzle_under_a_heavy_brow_is_framed_at_its_nose():
+    # the window around its brow registered best and was "no face found"; measured at 192
+    # pixels: 3.5 % mean FP error, the eyes and brows 3.5 %
+    from devkit.corpus import labelled
+    from facerig import rig_face
+    from facerig.conventions import FP_NAMES
+    from facerig.references.registry import load_reference
+
+    face = labelled("creature_monkey", 0, 0)
+    result = rig_face(face.mesh, load_reference("human"), resolution=192, shapes="none", min_confidence=0.0)
+    eyes = [n for n in FP_NAMES if n.startswith(("eye_", "brow_", "eyelid_"))]
+    diag = face.mesh.diagonal
+    err = {n: np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) / diag for n in FP_NAMES}
+    assert 100 * np.mean([err[n] for n in eyes]) < 6.0
+    assert 100 * np.mean(list(err.values())) < 6.0
