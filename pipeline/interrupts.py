@@ -70,12 +70,33 @@ def check() -> None:
 
 @contextlib.contextmanager
 def signals_held():
-    """Hold :data:`SIGNALS` while inside (main thread, POSIX); they are delivered on leaving."""
-    if not hasattr(signal, "pthread_sigmask") or not _main_thread():
+    """Hold :data:`SIGNALS` while inside (main thread); they are delivered on leaving, in the
+    order they came.
+
+    The main thread's signal mask holds a signal sent to it; one the system hands to another
+    thread (a process gets Ctrl-C once, on any thread that does not block it, and numpy's BLAS
+    and OpenUSD start threads of their own) reaches Python's handler all the same, so the
+    handlers are swapped meanwhile for one that only notes the signal.
+    """
+    if not _main_thread():
         yield
         return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
+    pending: list[int] = []
+
+    def note(signum, frame):
+        if signum not in pending:
+            pending.append(signum)
+
+    handlers = {s: h for s in SIGNALS if (h := signal.getsignal(s)) is not None}  # None: set in C
+    for s in handlers:
+        signal.signal(s, note)
+    mask = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS) if hasattr(signal, "pthread_sigmask") else None
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        if mask is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)  # what the mask held is noted now
+        for s, h in handlers.items():
+            signal.signal(s, h)
+        for s in pending:
+            signal.raise_signal(s)

@@ -51,6 +51,7 @@ import numpy as np
 from facerig.errors import InputError
 from facerig.hookspecs import Exporter, hookimpl
 from facerig.io.atomic import atomic_write
+from facerig.io.usd import load_pxr
 from facerig.method.orient import rows_times
 
 if TYPE_CHECKING:
@@ -63,6 +64,7 @@ TIME_CODES_PER_SECOND = 24.0
 
 
 def _identifier(name: str, fallback: str) -> str:
+    load_pxr()
     from pxr import Tf
 
     ident = Tf.MakeValidIdentifier(str(name)) if name else fallback
@@ -383,6 +385,7 @@ def add_blend_shapes(stage, mesh_prim, names, deltas, inbetweens=None) -> list[s
     through ``skel:blendShapes`` and ``skel:blendShapeTargets``; ``inbetweens`` (per shape, a
     list of ``(weight, (points, 3) deltas)``) become the shape's ``inbetween<k>``. Returns the
     shapes' tokens."""
+    load_pxr()
     from pxr import UsdSkel, Vt
 
     if not len(names):
@@ -536,6 +539,7 @@ def build_stage(
     """An in-memory :class:`pxr.Usd.Stage` of the asset (or of the rig's mesh alone) with the
     rig added (see the module's docstring). ``image_paths`` gives the file of each embedded
     image of a made stage; ``notes`` collects what the report should say."""
+    load_pxr()
     from pxr import Sdf
 
     from facerig.io.scene import scene_of_mesh
@@ -654,6 +658,7 @@ class UsdExporter:
         asset: Asset | None = None,
         shape_animation: ShapeAnimation | None = None,
     ) -> list[Path]:
+        load_pxr()
         from pxr import UsdUtils
 
         path = Path(path)

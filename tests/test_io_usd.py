@@ -83,3 +83,41 @@ def test_loader_and_importer_triangulate_alike_and_face_outwards(tmp_path, orien
         assert mesh.n_triangles == 12
         centres = mesh.vertices[mesh.triangles].mean(axis=1)
         assert (np.einsum("ij,ij->i", mesh.triangle_normals, centres) > 0).all(), "a triangle faces inwards"
+
+
+_INTERRUPTED_IMPORT = """
+import builtins, os, signal, sys
+real = builtins.__import__
+sent = []
+def spying(name, *args, **kwargs):
+    # Ctrl-C in the middle of OpenUSD's own module loading (after Tf, before the rest)
+    if name.startswith("pxr") and not sent and "pxr.Tf" in sys.modules:
+        sent.append(True)
+        os.kill(os.getpid(), signal.SIGINT)
+    return real(name, *args, **kwargs)
+builtins.__import__ = spying
+try:
+    if sys.argv[1] == "held":
+        from facerig.io.usd import load_pxr
+        load_pxr()
+    from pxr import Usd, UsdSkel
+except KeyboardInterrupt:
+    print("interrupted", sent, "pxr.UsdSkel" in sys.modules)
+"""
+
+
+@pytest.mark.parametrize("way", ["plain", "held"])
+def test_ctrl_c_while_openusd_loads(way):
+    """OpenUSD prints a page of "Error loading lib ... module" warnings when a Ctrl-C lands
+    while it loads its modules; load_pxr holds the signal until they are in, then it is
+    raised as usual (the first case shows the test reaches the loader)."""
+    import subprocess
+    import sys
+
+    run = subprocess.run([sys.executable, "-c", _INTERRUPTED_IMPORT, way], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    if way == "plain":
+        assert "Error loading lib" in run.stderr
+        return
+    assert run.stdout.strip() == "interrupted [True] True"
+    assert "Error loading" not in run.stderr and "Traceback" not in run.stderr, run.stderr

@@ -24,6 +24,8 @@ import struct
 from pathlib import Path
 from urllib.parse import unquote
 
+from facerig.io.usd import load_pxr
+
 log = logging.getLogger(__name__)
 
 HASH_VERSION = 1
@@ -106,6 +108,7 @@ def _usd_references(path: Path) -> list[Path]:
     if path.suffix.lower() == ".usdz":
         return []  # a package holds what it uses
     try:
+        load_pxr()
         from pxr import Sdf, UsdUtils
 
         layers, assets, unresolved = UsdUtils.ComputeAllDependencies(Sdf.AssetPath(str(path)))

@@ -1,8 +1,43 @@
-"""Reading USD geometry: the triangles of a ``UsdGeom.Mesh``'s polygons."""
+"""OpenUSD's Python modules, loaded once with Ctrl-C held, and the triangles of a ``UsdGeom.Mesh``'s
+polygons."""
 
 from __future__ import annotations
 
+import importlib
+import importlib.util
+
 import numpy as np
+
+from facerig.interrupts import signals_held
+
+#: OpenUSD's Python modules facerig uses, loaded together by :func:`load_pxr`.
+PXR_MODULES = ("Tf", "Gf", "Vt", "Sdf", "Ar", "Kind", "Usd", "UsdGeom", "UsdShade", "UsdSkel", "UsdUtils")
+#: Modules some usd-core builds lack; loaded with the others when present.
+PXR_OPTIONAL = ("UsdValidation",)
+
+
+def load_pxr() -> None:
+    """Import OpenUSD's Python modules once, with Ctrl-C and SIGTERM held while they load.
+
+    OpenUSD loads the modules a library depends on from C++ and reports any exception raised
+    inside one of those imports as a page of "Error loading lib ...'s module" warnings before
+    going on. A Ctrl-C landing in the first half second of USD work would print them; held
+    here, it is delivered just after the modules are in place, where Python raises it as usual
+    (and the run unwinds with its files intact). Every function that works with ``pxr`` calls
+    this first; after the first call it costs a dictionary lookup.
+    """
+    if _loaded:
+        return
+    with signals_held():
+        for name in PXR_MODULES:
+            importlib.import_module(f"pxr.{name}")
+        for name in PXR_OPTIONAL:
+            if importlib.util.find_spec(f"pxr.{name}") is not None:
+                importlib.import_module(f"pxr.{name}")
+    _loaded.append(True)
+
+
+_loaded: list[bool] = []
 
 
 def fan_triangles(counts, indices, *, left_handed: bool = False) -> np.ndarray:

@@ -16,6 +16,7 @@ import numpy as np
 
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
+from facerig.io.usd import load_pxr
 
 #: Rig files facerig reads back.
 RIG_SUFFIXES = (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz")
@@ -124,6 +125,7 @@ def _read_gltf(path: Path):
 
 
 def _read_usd(path: Path):
+    load_pxr()
     from pxr import Usd, UsdGeom
 
     from facerig.mesh import FaceMesh

@@ -28,7 +28,7 @@ from facerig.conventions import FP_NAMES, ROOT_JOINT
 from facerig.errors import InputError
 from facerig.io.gltf import read_gltf
 from facerig.io.schemas import read_json
-from facerig.io.usd import mesh_triangles
+from facerig.io.usd import load_pxr, mesh_triangles
 from facerig.mesh import FaceMesh
 from facerig.method.shapes import ExpressionShapes
 from facerig.method.transfer import snap_to_surface
@@ -171,6 +171,7 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
 
 def _usd_skinned_mesh(binding):
     """The first Mesh a UsdSkel binding skins, with its skinning query (None, None if none)."""
+    load_pxr()
     from pxr import UsdGeom
 
     for skinning in binding.GetSkinningTargets():
@@ -196,6 +197,7 @@ def _usd_influences(skinning, n_points: int, joint_order: list) -> tuple[np.ndar
 
 def read_usd_skin(path: str | os.PathLike) -> dict:
     """Mesh, joints and weights of the first skinned mesh of a UsdSkel asset."""
+    load_pxr()
     from pxr import Usd, UsdSkel
 
     try:
@@ -254,6 +256,7 @@ def _dense_offsets(offsets, indices: np.ndarray, n_points: int) -> np.ndarray:
 def usd_blend_shapes(mesh_prim, n_points: int) -> dict:
     """``shape_names``, ``shape_deltas`` (S, V, 3) and ``shape_inbetweens`` (name -> list of
     ``(weight, (V, 3) deltas)``) of the BlendShapes bound to a mesh (``{}`` when none)."""
+    load_pxr()
     from pxr import UsdSkel
 
     binding = UsdSkel.BindingAPI(mesh_prim)

@@ -24,6 +24,7 @@ import numpy as np
 
 from facerig.errors import InputError
 from facerig.io.scene import Geometry, Image, Material, Node, Primitive, Scene, SceneMesh, TextureRef
+from facerig.io.usd import load_pxr
 
 log = logging.getLogger(__name__)
 
@@ -80,6 +81,7 @@ def _usd_stderr_to_log():
 def open_stage(path: Path):
     """The composed stage of ``path``; a file USD cannot read is an :class:`InputError` that
     says so in a line (USD's own diagnostic is kept for ``--debug``)."""
+    load_pxr()
     from pxr import Sdf, Usd, UsdUtils
 
     delegate = UsdUtils.CoalescingDiagnosticDelegate()
@@ -295,6 +297,7 @@ def read_usd_scene(path: str | Path) -> Scene:
     InputError
         A file USD cannot open, or whose values cannot be read (a damaged binary file).
     """
+    load_pxr()
     from pxr import Tf, UsdUtils
 
     path = Path(path)

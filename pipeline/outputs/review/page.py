@@ -22,6 +22,7 @@ import numpy as np
 from facerig import __version__
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
+from facerig.io.usd import load_pxr
 
 log = logging.getLogger(__name__)
 
@@ -155,6 +156,7 @@ def _read_usd(path: Path) -> RigFile:
 
 def _usd_stage_facts(path: Path, joint_names):
     """Up axis, metres per unit and the bound SkelAnimation (as a JointAnimation, or None)."""
+    load_pxr()
     from pxr import Usd, UsdGeom, UsdSkel
 
     from facerig.skinning.skeleton import JointAnimation

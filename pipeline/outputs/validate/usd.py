@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from facerig.io.usd import load_pxr
 from facerig.outputs.validate import ValidationReport, check_influences
 from facerig.skinning.skeleton import (
     Skeleton,
@@ -20,6 +21,7 @@ from facerig.skinning.skeleton import (
 
 def validate_usd(path: Path, tolerance: float = 1e-5, seed: int = 0) -> ValidationReport:
     """The report of a ``.usda``/``.usdc``/``.usdz`` file (see :mod:`facerig.outputs.validate`)."""
+    load_pxr()
     from pxr import Sdf, Usd, UsdUtils
 
     rep = ValidationReport(str(path), "usd")
