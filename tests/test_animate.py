@@ -50,6 +50,11 @@ def test_frame_rate_from_timecodes_or_given(tmp_path):
     with pytest.raises(Exception, match="give --fps"):
         read_capture(path)
     assert read_capture(path, fps=60.0).times[-1] == pytest.approx(9 / 60.0)
+    rows = [line.split(",") for line in path.read_text().splitlines()]
+    rows[4][rows[0].index("JawOpen")] = "nan"  # the NaN is told, not the frame rate
+    path.write_text("\n".join(",".join(r) for r in rows) + "\n")
+    with pytest.raises(Exception, match="row 5: jawOpen"):
+        read_capture(path)
     path = write_live_link_csv(tmp_path / "long.csv", np.arange(80) / 50.0, {"jawOpen": np.zeros(80)}, fps=50.0)
     assert read_capture(path).fps == 50.0
 

@@ -206,6 +206,9 @@ def read_live_link_csv(path, fps: float | None = None, text: str | None = None) 
         except ValueError:
             bad = next(c for c in row[2:] if not _is_float(c))
             raise InputError(f"row {k}: {bad.strip()!r} is not a number", path) from None
+    table = np.asarray(values, dtype=np.float64)
+    # the values before the rate: a short take with a NaN is told of the NaN, not asked for --fps
+    curves = {n: check_values(n, table[:, c], path, first=2) for c, n in enumerate(names)}
     seconds, frames = np.asarray(seconds, dtype=np.float64), np.asarray(frames, dtype=np.float64)
     rate = float(fps) if fps else timecode_rate(seconds, frames)
     if rate is None:
@@ -213,8 +216,6 @@ def read_live_link_csv(path, fps: float | None = None, text: str | None = None) 
     if fps is None and frames.max() >= rate:
         raise InputError(f"a frame number ({frames.max():.0f}) is beyond the frame rate {rate:g}", path)
     absolute = check_times(seconds + frames / rate, path, first=2, labels=[r[0].strip() for r in rows[1:]])
-    table = np.asarray(values, dtype=np.float64)
-    curves = {n: check_values(n, table[:, c], path, first=2) for c, n in enumerate(names)}
     return Capture(str(path), "live-link-csv", absolute - absolute[0], curves, fps=rate)
 
 
