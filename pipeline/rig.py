@@ -64,6 +64,7 @@ from facerig.method.register import (
     pits_around,
     register,
     registration_residual,
+    same_eyes,
     shape_image,
     twin_plane,
     warp_2d,
@@ -385,15 +386,24 @@ def choose_variant(best: int, agreement, residual, n_measured: int) -> int:
     return best
 
 
-def choose_by_eyes(best: int, agreement, residual, misses) -> int:
+def choose_by_eyes(best: int, agreement, residual, misses, pits=None) -> int:
     """The window to keep when the eyes are known: ``best`` unless it sends the reference's
     eye pits farther than :data:`facerig.method.register.EYE_MISS_MAX` from the target's (a
     window around a snout's end or a muzzle's lips), then the best scoring
     (:func:`hypothesis_scores`) of the hypotheses that do not; ``best`` when none qualifies or
-    its eyes are not known."""
+    its eyes are not known.
+
+    When ``best``'s eye pits lie below its nose candidate (``pits``, one
+    :class:`facerig.method.register.EyePits` or None a hypothesis: a brow or a forehead taken
+    for a nose), only a window whose own pits are those eyes
+    (:func:`facerig.method.register.same_eyes`) qualifies: the nose under them. A human nose
+    whose window shows no pits above it but a pair below (the mouth) keeps its window unless
+    another one has its eyes there."""
     if misses[best] is None or misses[best] <= EYE_MISS_MAX:
         return best
     near = [k for k, m in enumerate(misses) if m is not None and m <= EYE_MISS_MAX]
+    if pits is not None and pits[best] is not None and pits[best].below:
+        near = [k for k in near if pits[k] is not None and same_eyes(pits[k], pits[best])]
     if not near:
         return best
     scores = hypothesis_scores(agreement, residual)
@@ -434,21 +444,21 @@ def target_depth(
         )
         best = choose_hypothesis(agreements, residuals)
         variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if _proportions_unsure(candidates[best])]
-        more_res, more_agree, more_miss, _ = _score_candidates(
+        more_res, more_agree, more_miss, more_pits = _score_candidates(
             mesh_c, orient, variants, reference, options, descriptors
         )
         best = choose_variant(best, agreements + more_agree, residuals + more_res, len(candidates))
         candidates, residuals, agreements = candidates + variants, residuals + more_res, agreements + more_agree
-        misses = misses + more_miss
+        misses, found = misses + more_miss, pits + more_pits
         if misses[best] is not None and misses[best] > EYE_MISS_MAX:
             # the window misses the eyes: windows placed by them compete too
             src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
             eyes = eye_windows(candidates[: len(pits)], pits, src)  # the measured windows' pits
-            more_res, more_agree, more_miss, _ = _score_candidates(
+            more_res, more_agree, more_miss, more_pits = _score_candidates(
                 mesh_c, orient, eyes, reference, options, descriptors
             )
             candidates, residuals, agreements = candidates + eyes, residuals + more_res, agreements + more_agree
-            best = choose_by_eyes(best, agreements, residuals, misses + more_miss)
+            best = choose_by_eyes(best, agreements, residuals, misses + more_miss, found + more_pits)
     else:
         residuals = agreements = [None]
         best = 0

@@ -77,7 +77,7 @@ def test_a_brow_taken_for_a_nose_has_the_eyes_below_it_and_misses_them():
     # around it registers better than the one around its nose
     from devkit.corpus import labelled
     from facerig.method.depth import canonical_mesh, frame_candidates
-    from facerig.method.register import EYE_BELOW_MISS, pits_around
+    from facerig.method.register import EYE_BELOW_MISS, EyePits, pits_around, same_eyes
 
     face = labelled("creature_monkey", 0, 0)
     o = orientation("+z", "+y")
@@ -100,8 +100,15 @@ def test_a_brow_taken_for_a_nose_has_the_eyes_below_it_and_misses_them():
     assert above is not None and not above.below
     # eyes below the "nose" miss them by definition: the brow's window, which scores better
     # (agreement 0.6 against 0.4 at 512 pixels), gives way to the nose's
-    assert EYE_BELOW_MISS > EYE_MISS_MAX
-    assert choose_by_eyes(0, [0.6, 0.4], [0.124, 0.078], [EYE_BELOW_MISS, 0.14]) == 1
+    # when they are the same eyes as the nose's window has above it
+    assert EYE_BELOW_MISS > EYE_MISS_MAX and same_eyes(above, pits)
+    agreement, residual, misses = [0.6, 0.4], [0.124, 0.078], [EYE_BELOW_MISS, 0.14]
+    assert choose_by_eyes(0, agreement, residual, misses, [pits, above]) == 1
+    # a nose whose window shows a pair below it (a mouth) and none above keeps its window
+    # unless the other window's eyes are that pair
+    mouth = EyePits(pits.right, pits.left, pits.strength, below=True)
+    elsewhere = EyePits((above.right[0], above.right[1] + 3.0), (above.left[0], above.left[1] + 3.0), 1.0)
+    assert choose_by_eyes(0, agreement, residual, misses, [mouth, elsewhere]) == 0
 
 
 @pytest.mark.slow

@@ -533,6 +533,30 @@ def eye_pits(
     return best
 
 
+#: Two pairs of eye pits are the same eyes (:func:`same_eyes`) when each pit lies within this
+#: share of the pair's separation of its counterpart.
+SAME_EYES = 0.25
+
+
+def same_eyes(a: EyePits, b: EyePits, tolerance: float = SAME_EYES) -> bool:
+    """Whether the pairs ``a`` and ``b`` are the same two eyes: each pit within ``tolerance``
+    times ``b``'s separation of its counterpart (the pits of a brow's window, found below it,
+    and those of the nose's window under them).
+
+    Examples
+    --------
+    >>> same_eyes(EyePits((-1.0, 1.0), (1.0, 1.0), 1.0), EyePits((-1.1, 0.9), (1.0, 1.1), 1.0, below=True))
+    True
+    >>> same_eyes(EyePits((-1.0, 1.0), (1.0, 1.0), 1.0), EyePits((-1.0, 0.0), (1.0, 0.0), 1.0, below=True))
+    False
+    """
+    sep = abs(b.left[0] - b.right[0])
+    return bool(
+        np.linalg.norm(np.subtract(a.right, b.right)) <= tolerance * sep
+        and np.linalg.norm(np.subtract(a.left, b.left)) <= tolerance * sep
+    )
+
+
 #: The eye pits are searched in a window this many times as large as the measured one (around
 #: the same nose tip), rendered at the resolution of the window compared.
 EYE_SEARCH_SCALE = 2.0
