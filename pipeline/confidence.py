@@ -258,15 +258,27 @@ def check_confidence(
     why = "; ".join(reasons)
     tail = f" ({why})" if why else ""
     if confidence.overall < min_confidence:
+        shown, limit = _apart(confidence.overall, min_confidence)
         raise RigRefused(
-            f"the face could not be registered: confidence {confidence.overall:.2f} is below "
-            f"{min_confidence:.2f}{tail}; check the pose (--facing, --up) or lower --min-confidence",
+            f"the face could not be registered: confidence {shown} is below "
+            f"{limit}{tail}; check the pose (--facing, --up) or lower --min-confidence",
             source,
         )
     if confidence.overall < warn_confidence:
         weak = sorted(confidence.feature_points, key=confidence.feature_points.get)[:3]
+        shown, limit = _apart(confidence.overall, warn_confidence)
         return (
-            f"low confidence {confidence.overall:.2f} (below {warn_confidence:.2f}){tail}; least sure: "
+            f"low confidence {shown} (below {limit}){tail}; least sure: "
             + ", ".join(f"{n} {confidence.feature_points[n]:.2f}" for n in weak),
         )
     return ()
+
+
+def _apart(value: float, threshold: float) -> tuple[str, str]:
+    """``value`` and ``threshold`` with two decimals, or as many more (up to five) as it takes
+    to tell them apart ("0.0195 is below 0.0200", not "0.02 is below 0.02")."""
+    for digits in range(2, 6):
+        a, b = f"{value:.{digits}f}", f"{threshold:.{digits}f}"
+        if a != b:
+            return a, b
+    return a, b

@@ -29,6 +29,10 @@ def test_check_confidence_refuses_warns_or_passes():
     assert check_confidence(Confidence(0.8, fp), 0.3, 0.6) == ()
     assert check_confidence(None) == ()
     assert check_confidence(Confidence(0.1, fp), 0.0, 0.0) == ()
+    with pytest.raises(RigRefused, match="confidence 0.019 is below 0.020;"):  # never "0.02 below 0.02"
+        check_confidence(Confidence(0.0195, fp), 0.02, 0.3)
+    (warning,) = check_confidence(Confidence(0.2996, fp), 0.02, 0.3)
+    assert "low confidence 0.300 (below 0.300)" not in warning and "low confidence 0.2996 (below 0.3000)" in warning
 
 
 def test_twins_pair_left_and_right():
