@@ -11,6 +11,7 @@ HELD = textwrap.dedent(
     import os, signal, sys, threading, time
     from facerig.interrupts import signals_held
 
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # a background job starts with it ignored
     waiting = threading.Event()
     if sys.argv[1] == "other-thread":
         # a thread started before the hold does not block the signal: the system gives it the

@@ -87,6 +87,7 @@ def test_loader_and_importer_triangulate_alike_and_face_outwards(tmp_path, orien
 
 _INTERRUPTED_IMPORT = """
 import builtins, os, signal, sys
+signal.signal(signal.SIGINT, signal.default_int_handler)  # a background job starts with it ignored
 real = builtins.__import__
 sent = []
 def spying(name, *args, **kwargs):
