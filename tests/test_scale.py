@@ -14,7 +14,7 @@ from facerig import load_reference
 from facerig.mesh import FaceMesh
 from facerig.method.proxy import carry_to_full, cluster_proxy
 from facerig.method.shapes import ExpressionShapes, shapes_through_proxy, transfer_shapes
-from facerig.method.transfer import closest_points
+from facerig.method.transfer import block_threads, closest_points, in_blocks
 
 
 @pytest.fixture(scope="module")
@@ -40,6 +40,22 @@ def test_closest_points_in_blocks_give_the_unblocked_answer(human):
     blocked = closest_points(human.mesh, points, block=37)
     for name in ("points", "triangles", "barycentric", "distance"):
         assert np.array_equal(getattr(whole, name), getattr(blocked, name)), name
+
+
+def test_blocks_on_threads_come_back_in_order():
+    import threading
+    import time
+
+    seen = set()
+
+    def work(i):
+        time.sleep(0.01 * (i % 3))  # later blocks finish first
+        seen.add(threading.get_ident())
+        return i
+
+    assert in_blocks(work, 20, 2) == list(range(0, 20, 2))
+    assert len(seen) == block_threads()
+    assert in_blocks(work, 0, 5) == [0]  # at least one call, as one block of nothing
 
 
 def test_the_proxy_is_deterministic_coarse_and_on_the_surface(skin_target):

@@ -65,7 +65,15 @@ from scipy.spatial import cKDTree
 
 from facerig.mesh import FaceMesh
 from facerig.method.refine import _face_normals, _unit, mesh_edges, vertex_normals
-from facerig.method.transfer import CLOSEST_POINT_BLOCK, SurfaceHits, _clean_bary, closest_on_triangles
+from facerig.method.transfer import (
+    CLOSEST_POINT_BLOCK,
+    SurfaceHits,
+    _clean_bary,
+    closest_on_triangles,
+    in_blocks,
+    joined_hits,
+    shared_block,
+)
 
 
 @dataclass(frozen=True)
@@ -348,20 +356,19 @@ class SurfaceMatch:
         nearest triangles whose normal agrees with the point's (``project_cos``) and, when
         ``component`` (a reference component a point) is given, of that component; the closest
         of all when none qualifies. The hits are on the reference at rest. Done
-        :data:`facerig.method.transfer.CLOSEST_POINT_BLOCK` points at a time (bounded memory)."""
+        :data:`facerig.method.transfer.CLOSEST_POINT_BLOCK` points at a time (bounded memory), the
+        blocks on two threads (:func:`facerig.method.transfer.in_blocks`)."""
         points = np.asarray(points, np.float64)
         normals = np.asarray(normals, np.float64)
         component = None if component is None else np.asarray(component)
-        parts = [
-            self._project_block(
-                points[i : i + CLOSEST_POINT_BLOCK],
-                normals[i : i + CLOSEST_POINT_BLOCK],
-                None if component is None else component[i : i + CLOSEST_POINT_BLOCK],
-            )
-            for i in range(0, max(len(points), 1), CLOSEST_POINT_BLOCK)
-        ]
-        fields = ("points", "triangles", "barycentric", "distance")
-        return SurfaceHits(*(np.concatenate([getattr(p, f) for p in parts]) for f in fields))
+        _ = self._centroid_tree, self._fitted_normals, self._triangle_component  # made once, before the blocks
+        block = shared_block(CLOSEST_POINT_BLOCK)
+
+        def work(i):
+            part = None if component is None else component[i : i + block]
+            return self._project_block(points[i : i + block], normals[i : i + block], part)
+
+        return joined_hits(in_blocks(work, len(points), block))
 
     def _project_block(self, points: np.ndarray, normals: np.ndarray, component) -> SurfaceHits:
         ref = self.reference

@@ -15,6 +15,10 @@ distance), then pruned to the K largest and renormalised.
 
 from __future__ import annotations
 
+import ctypes
+import os
+from collections import deque
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -104,10 +108,84 @@ def closest_points(
     a time (the answer does not depend on ``block``).
     """
     points = np.asarray(points, dtype=np.float64)
-    parts = [_closest_block(mesh, points[i : i + block], candidates) for i in range(0, max(len(points), 1), block)]
-    return SurfaceHits(
-        *(np.concatenate([getattr(p, f) for p in parts]) for f in ("points", "triangles", "barycentric", "distance"))
-    )
+    _ = mesh.centroid_tree  # built once, before the blocks share it
+    block = shared_block(block)
+    parts = in_blocks(lambda i: _closest_block(mesh, points[i : i + block], candidates), len(points), block)
+    return joined_hits(parts)
+
+
+def joined_hits(parts: list[SurfaceHits]) -> SurfaceHits:
+    """The hits of consecutive blocks of points as one."""
+    fields = ("points", "triangles", "barycentric", "distance")
+    if len(parts) == 1:
+        return parts[0]
+    return SurfaceHits(*(np.concatenate([getattr(p, f) for p in parts]) for f in fields))
+
+
+#: Threads the blocks of a closest-point query run on (:func:`in_blocks`): numpy's array
+#: arithmetic and cKDTree's queries release the GIL, so two blocks run at once on two cores.
+BLOCK_THREADS = 2
+
+
+def block_threads() -> int:
+    """How many threads :func:`in_blocks` uses: :data:`BLOCK_THREADS`, at most the cores
+    this process may run on."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(BLOCK_THREADS, cores))
+
+
+def shared_block(block: int) -> int:
+    """``block`` split between the :func:`block_threads` threads: the blocks in work at once
+    hold the memory one block did."""
+    return max(1, block // block_threads())
+
+
+def in_blocks(work, n: int, block: int) -> list:
+    """``[work(0), work(block), work(2 * block), ...]`` over ``n`` items (at least one call),
+    on :func:`block_threads` threads when there are several blocks (:func:`blocks_in_order`)."""
+    return list(blocks_in_order(work, n, block))
+
+
+def blocks_in_order(work, n: int, block: int):
+    """``work(0), work(block), work(2 * block), ...`` over ``n`` items (at least one call), one
+    at a time as they come: on :func:`block_threads` threads when there are several blocks, at
+    most one block ahead of each thread (the results waiting stay few). Each block's result is
+    its own and they come in order: the answer is the same as one block at a time, bit for bit."""
+    starts = range(0, max(n, 1), block)
+    threads = min(block_threads(), len(starts))
+    if threads == 1:
+        yield from (work(i) for i in starts)
+        return
+    try:
+        with ThreadPoolExecutor(threads) as pool:
+            pending = deque(pool.submit(work, i) for i in starts[: 2 * threads])
+            for i in starts[2 * threads :]:
+                yield pending.popleft().result()
+                pending.append(pool.submit(work, i))
+            while pending:
+                yield pending.popleft().result()
+    finally:
+        _give_back_thread_heaps()
+
+
+def _give_back_thread_heaps() -> None:
+    """Return the memory the worker threads freed to the system: glibc keeps a heap per thread
+    and holds on to what the blocks' arrays freed in it (on a 1.5M-triangle scan, 120 MB more
+    at the peak than one thread). Nothing where there is no glibc."""
+    global _MALLOC_TRIM
+    if _MALLOC_TRIM is None:
+        try:
+            _MALLOC_TRIM = ctypes.CDLL("libc.so.6").malloc_trim
+        except (OSError, AttributeError):
+            _MALLOC_TRIM = False
+    if _MALLOC_TRIM:
+        _MALLOC_TRIM(0)
+
+
+_MALLOC_TRIM = None
 
 
 def _closest_block(mesh: FaceMesh, points: np.ndarray, candidates: int) -> SurfaceHits:
