@@ -37,7 +37,7 @@ import scipy.sparse.linalg as spla
 from facerig.errors import InputError
 from facerig.method.proxy import Proxy, barycentric_matrix, carry_to_full
 from facerig.method.refine import mesh_edges
-from facerig.method.transfer import SurfaceHits
+from facerig.method.transfer import SurfaceHits, blocks_in_order
 
 SHAPE_METHODS = ("deformation", "copy")
 
@@ -511,24 +511,50 @@ def delta_copy_f32(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceH
 
 
 def row_norms(x: np.ndarray) -> np.ndarray:
-    """(N,) Euclidean norms of the rows of ``x`` (N, 3), in its dtype (no (N, 3) temporary)."""
-    return np.sqrt(np.einsum("ij,ij->i", x, x))
+    """(N,) Euclidean norms of the rows of ``x`` (N, 3), in its dtype (no (N, 3) temporary;
+    the squares summed in the order x, y, z, as ``einsum("ij,ij->i")`` does, twice as fast)."""
+    s = x[:, 0] * x[:, 0]
+    s += x[:, 1] * x[:, 1]
+    s += x[:, 2] * x[:, 2]
+    return np.sqrt(s, out=s)
 
 
 def despiked(deltas: np.ndarray, edges: np.ndarray, diagonal: float, degree: np.ndarray | None = None) -> int:
     """Give each spike of one shape's (V, 3) ``deltas`` (:data:`SPIKE_RATIO`) its neighbours'
     median motion, in place; ``edges`` (E, 2) the mesh's, ``degree`` (V,) how many of them each
     vertex has (counted when not given). Returns how many vertices changed."""
-    size = row_norms(deltas)
-    # a spike moves, or all its neighbours move, by more than half SPIKE_MIN (it differs from
-    # each by more than SPIKE_MIN): only the edges touching such motion are read
-    moving = size > 0.5 * SPIKE_MIN * diagonal
-    if not moving.any():
-        return 0
     if degree is None:
         degree = np.bincount(edges.ravel(), minlength=len(deltas))
-    touching = moving[edges[:, 0]] | moving[edges[:, 1]]
-    near = edges[touching]
+    return len(_despiked(deltas, edges, diagonal, edge_incidence(edges, degree))[0])
+
+
+def edge_incidence(edges: np.ndarray, degree: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(degree, starts, edge ids)``: the edges of vertex ``v`` are
+    ``ids[starts[v] : starts[v] + degree[v]]`` (``degree``: how many edges each vertex has)."""
+    starts = np.concatenate([[0], np.cumsum(degree)[:-1]])
+    return degree, starts, np.argsort(edges.ravel(), kind="stable") // 2
+
+
+def _edges_of(vertices: np.ndarray, incidence) -> np.ndarray:
+    """The ids of the edges touching any of ``vertices``, sorted, each once."""
+    degree, starts, ids = incidence
+    count = degree[vertices]
+    first = np.cumsum(count) - count
+    return np.unique(ids[np.arange(int(count.sum())) + np.repeat(starts[vertices] - first, count)])
+
+
+def _despiked(deltas, edges, diagonal, incidence) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`despiked`, given the mesh's :func:`edge_incidence`, returning the spikes and the
+    (V,) motion of every vertex before (of the others, after: only the spikes change)."""
+    size = row_norms(deltas)
+    # a spike moves, or all its neighbours move, by more than half SPIKE_MIN (it differs from
+    # each by more than SPIKE_MIN): only the edges touching such motion are read (found from
+    # the moving vertices, a few per cent of a shape's, not by a pass over every edge)
+    moving = size > 0.5 * SPIKE_MIN * diagonal
+    if not moving.any():
+        return np.zeros(0, np.int64), size
+    degree = incidence[0]
+    near = edges[_edges_of(np.flatnonzero(moving), incidence)]
     diff = row_norms(deltas[near[:, 0]] - deltas[near[:, 1]])
     nearest = np.full(len(deltas), np.inf, np.float32)
     np.minimum.at(nearest, near[:, 0], diff)
@@ -539,12 +565,12 @@ def despiked(deltas: np.ndarray, edges: np.ndarray, diagonal: float, degree: np.
         every_edge_read & (nearest > SPIKE_RATIO * size) & (nearest > SPIKE_MIN * diagonal) & np.isfinite(nearest)
     )
     if len(spikes):
-        around = edges[np.isin(edges[:, 0], spikes) | np.isin(edges[:, 1], spikes)]
+        around = edges[_edges_of(spikes, incidence)]
         pairs = np.concatenate([around, around[:, ::-1]])
         pairs = pairs[np.isin(pairs[:, 0], spikes)]
         medians = [np.median(deltas[pairs[pairs[:, 0] == v, 1]], axis=0) for v in spikes]
         deltas[spikes] = np.asarray(medians, dtype=deltas.dtype)
-    return len(spikes)
+    return spikes, size
 
 
 def cleaned_deltas(deltas: np.ndarray, vertices: np.ndarray, triangles: np.ndarray | None = None) -> np.ndarray:
@@ -554,9 +580,19 @@ def cleaned_deltas(deltas: np.ndarray, vertices: np.ndarray, triangles: np.ndarr
     diagonal = float(np.linalg.norm(np.ptp(vertices, axis=0)))
     out = deltas.astype(np.float32, copy=False)
     edges = None if triangles is None or not len(triangles) else mesh_edges(triangles)[0]
-    degree = None if edges is None else np.bincount(edges.ravel(), minlength=out.shape[1])
-    for s in range(len(out)):  # one shape at a time: no (S, V) temporaries
-        if edges is not None:
-            despiked(out[s], edges, diagonal, degree)
-        out[s][row_norms(out[s]) < NEGLIGIBLE * diagonal] = 0.0
+    if edges is not None:
+        incidence = edge_incidence(edges, np.bincount(edges.ravel(), minlength=out.shape[1]))
+
+    def clean(s):
+        if edges is None:
+            size = row_norms(out[s])
+        else:  # the motion despiked measured, again at the spikes only
+            spikes, size = _despiked(out[s], edges, diagonal, incidence)
+            size[spikes] = row_norms(out[s][spikes])
+        np.copyto(out[s], np.float32(0.0), where=(size < NEGLIGIBLE * diagonal)[:, None])
+
+    # one shape at a time (no (S, V) temporaries), two at once: each shape's rows are its own
+    if len(out):
+        for _ in blocks_in_order(clean, len(out), 1):
+            pass
     return out
