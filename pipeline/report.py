@@ -127,8 +127,19 @@ def _shapes(result, timings: bool = True) -> dict:
         "method": shapes.method,
         "seconds": float(result.timings.get("shapes", 0.0)) if timings else 0.0,
         "factorise_seconds": float(result.shape_timings.get("factorise", 0.0)) if timings else 0.0,
-        "max_delta": max((float(np.linalg.norm(d, axis=1).max(initial=0.0)) for d in shapes.deltas), default=0.0),
+        "max_delta": max((_longest(d) for d in shapes.deltas), default=0.0),
     }
+
+
+def _longest(deltas: np.ndarray) -> float:
+    """The longest row of (V, 3) ``deltas``: the square root of the largest sum of squares
+    (summed in the order x, y, z, as ``np.linalg.norm(axis=1)`` does; one square root, not V)."""
+    if not len(deltas):
+        return 0.0
+    s = deltas[:, 0] * deltas[:, 0]
+    s += deltas[:, 1] * deltas[:, 1]
+    s += deltas[:, 2] * deltas[:, 2]
+    return float(np.sqrt(s.max()))
 
 
 def _timings(timings: dict) -> dict:

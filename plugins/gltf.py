@@ -337,8 +337,7 @@ def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
     n = len(deltas)
     nonzero = deltas != 0
     moved = np.flatnonzero(nonzero[:, 0] | nonzero[:, 1] | nonzero[:, 2]).astype(np.uint32)
-    lo = [float(x) for x in deltas.min(axis=0)]
-    hi = [float(x) for x in deltas.max(axis=0)]
+    lo, hi = _bounds(deltas, moved)
     if not (sparse and _sparse_pays(len(moved), n)):
         acc = b.accessor(deltas, ARRAY_BUFFER)
         b.doc["accessors"][acc].update(min=lo, max=hi)
@@ -359,6 +358,20 @@ def morph_accessor(b: _Builder, deltas: np.ndarray, sparse: bool = True) -> int:
     }
     b.doc.setdefault("accessors", []).append(acc)
     return len(b.doc["accessors"]) - 1
+
+
+def _bounds(deltas: np.ndarray, moved: np.ndarray) -> tuple[list[float], list[float]]:
+    """Per-axis min and max of (V, 3) ``deltas`` whose rows ``moved`` are the only ones not all
+    zero: read from those rows (a scan's shape moves a fraction of its vertices), the rows at
+    rest counting as zero. An axis whose bound is a zero (0.0 or -0.0, whichever the full
+    reduction keeps) is taken over every row, as are all of them when every row moves."""
+    if len(moved) == len(deltas) or not len(moved):
+        return [float(x) for x in deltas.min(axis=0)], [float(x) for x in deltas.max(axis=0)]
+    some = deltas[moved]
+    lo, hi = some.min(axis=0), some.max(axis=0)
+    lo = [float(lo[c]) if lo[c] < 0 else float(deltas[:, c].min()) for c in range(3)]
+    hi = [float(hi[c]) if hi[c] > 0 else float(deltas[:, c].max()) for c in range(3)]
+    return lo, hi
 
 
 def _morph_deltas(asset: Asset, node: int, geometry: int, n_vertices: int, shapes, local: np.ndarray):

@@ -28,12 +28,20 @@ def csr_to_influences(weights: sp.csr_matrix, k: int) -> tuple[np.ndarray, np.nd
     return top_k_influences(dense, k)
 
 
+#: Rows :func:`top_k_influences` sorts at a time: a scan's (V, J) sort order and negated
+#: weights were a quarter of a gigabyte at once.
+TOP_K_BLOCK = 65_536
+
+
 def top_k_influences(dense: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     """Keep the ``k`` largest of each row of a dense ``(V, J)`` weight array, renormalised."""
     v, j = dense.shape
     k = min(k, j)
     # stable sort on -w keeps the lower joint index first among equal weights
-    order = np.argsort(-dense, axis=1, kind="stable")[:, :k]
+    order = np.empty((v, k), np.int64)
+    for start in range(0, v, TOP_K_BLOCK):
+        rows = slice(start, start + TOP_K_BLOCK)
+        order[rows] = np.argsort(-dense[rows], axis=1, kind="stable")[:, :k]
     vals = np.take_along_axis(dense, order, axis=1)
     vals = np.where(vals > 0, vals, 0.0)
     sums = vals.sum(axis=1, keepdims=True)
