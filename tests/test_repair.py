@@ -77,3 +77,22 @@ def test_the_rig_of_the_repaired_mesh_goes_back_to_every_vertex():
         repaired.vertex_map[-3:], repaired.vertex_map[:3]
     )  # the copies go with their originals
     assert repair_mesh(face).mesh is face and not repair_mesh(face).repairs  # nothing to repair: the mesh itself
+
+
+def test_the_winding_check_is_trimesh_s():
+    import trimesh
+
+    from facerig.method.repair import winding_consistent
+
+    rng = np.random.default_rng(3)
+    sphere = trimesh.creation.icosphere(3)
+    faces = np.asarray(sphere.faces)
+    cases = [faces, faces[:-40], faces[:1], np.vstack([faces, faces[:5]])]  # closed, open, one, edges of 3+
+    for k in (1, 7):  # some triangles turned
+        turned = faces.copy()
+        pick = rng.choice(len(faces), k, replace=False)
+        turned[pick] = turned[pick][:, ::-1]
+        cases.append(turned)
+    for tris in cases:
+        mesh = trimesh.Trimesh(sphere.vertices, tris, process=False, validate=False)
+        assert winding_consistent(tris) == mesh.is_winding_consistent

@@ -87,11 +87,27 @@ def check_mesh(mesh: FaceMesh, path, max_triangles: int | None = DEFAULT_MAX_TRI
     if not mesh.diagonal > 0:
         raise InputError("the mesh has no extent (all its vertices are at one point)", path)
     scale = np.abs(mesh.vertices[used_vertices(mesh.n_vertices, mesh.triangles)]).max()
-    tri = mesh.vertices[mesh.triangles] / scale  # scaled: tiny or huge meshes alike
-    area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
-    if not area > 1e-12 * (mesh.diagonal / scale) ** 2:
+    if not _has_area(mesh, scale, 1e-12 * (mesh.diagonal / scale) ** 2):
         raise InputError("the mesh has no area (its vertices lie on a line)", path)
     return mesh
+
+
+#: Triangles whose area :func:`check_mesh` sums at a time.
+AREA_BLOCK = 65_536
+
+
+def _has_area(mesh: FaceMesh, scale: float, least: float) -> bool:
+    """Whether the triangles of ``mesh`` scaled by ``1 / scale`` (tiny or huge meshes alike)
+    have more than ``least`` area between them: summed a block at a time, done as soon as the
+    sum passes ``least`` (on a real mesh, the first block; the areas are not negative, so the
+    answer is that of the whole sum)."""
+    area = 0.0
+    for start in range(0, mesh.n_triangles, AREA_BLOCK):
+        tri = mesh.vertices[mesh.triangles[start : start + AREA_BLOCK]] / scale
+        area += float(np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
+        if area > least:
+            return True
+    return False
 
 
 @dataclass(frozen=True, eq=False)

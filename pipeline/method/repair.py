@@ -88,6 +88,30 @@ def _duplicates(mesh: FaceMesh) -> tuple[np.ndarray, int]:
     return rep, int(mesh.n_vertices - len(first))
 
 
+def winding_consistent(triangles: np.ndarray) -> bool:
+    """Whether every edge two triangles share is run one way by one and the other way by the
+    other (edges of one triangle or of three and more are not looked at):
+    :attr:`trimesh.Trimesh.is_winding_consistent` of a mesh of at least one triangle, by one
+    sort of the edges' keys instead of trimesh's grouping of edge rows (a third of the time
+    on a scan)."""
+    if not len(triangles):
+        return False
+    t = np.asarray(triangles, np.int64)
+    u = t.ravel()
+    v = t[:, [1, 2, 0]].ravel()
+    n = int(t.max()) + 1
+    # the unordered edge, and which way the triangle runs it, in one sortable key
+    key = np.sort((np.minimum(u, v) * n + np.maximum(u, v)) * 2 + (u < v))
+    edge = key >> 1
+    same = edge[1:] == edge[:-1]
+    # pairs (i, i + 1) of one edge that no third occurrence joins
+    pair = same.copy()
+    pair[1:] &= ~same[:-1]
+    pair[:-1] &= ~same[1:]
+    i = np.flatnonzero(pair)
+    return bool(np.all(key[i + 1] - key[i] == 1))
+
+
 def repair_mesh(mesh: FaceMesh) -> RepairedMesh:
     """Repair ``mesh`` for the method (see the module's docstring)."""
     import trimesh
@@ -115,8 +139,8 @@ def repair_mesh(mesh: FaceMesh) -> RepairedMesh:
     remap[kept] = np.arange(len(kept))
     new_tris = remap[tris[keep_tri]]
     part = None if mesh.part_of_triangle is None else mesh.part_of_triangle[keep_tri]
-    fixed = trimesh.Trimesh(mesh.vertices[kept], new_tris, process=False, validate=False)
-    if not fixed.is_winding_consistent:
+    if not winding_consistent(new_tris):
+        fixed = trimesh.Trimesh(mesh.vertices[kept], new_tris, process=False, validate=False)
         before = fixed.faces.copy()
         trimesh.repair.fix_winding(fixed)
         flipped = int((fixed.faces != before).any(axis=1).sum())
