@@ -159,15 +159,16 @@ def blocks_in_order(work, n: int, block: int):
     if threads == 1:
         yield from (work(i) for i in starts)
         return
+    pool = ThreadPoolExecutor(threads)
     try:
-        with ThreadPoolExecutor(threads) as pool:
-            pending = deque(pool.submit(work, i) for i in starts[: 2 * threads])
-            for i in starts[2 * threads :]:
-                yield pending.popleft().result()
-                pending.append(pool.submit(work, i))
-            while pending:
-                yield pending.popleft().result()
-    finally:
+        pending = deque(pool.submit(work, i) for i in starts[: 2 * threads])
+        for i in starts[2 * threads :]:
+            yield pending.popleft().result()
+            pending.append(pool.submit(work, i))
+        while pending:
+            yield pending.popleft().result()
+    finally:  # on an error or an interrupt, the blocks not started are not started
+        pool.shutdown(wait=True, cancel_futures=True)
         _give_back_thread_heaps()
 
 
