@@ -10,9 +10,10 @@ that turns it back into the frontal pose (``canonical = rotation @ p``). Kinds:
     the cartoon warp, for the exaggerated kind).
 ``cartoon``
     The built-in cartoon reference's own mesh, re-meshed (its FP are the reference's).
-``creature_ears``, ``creature_snout``, ``creature_ballnose``, ``creature_monkey``
+``creature_ears``, ``creature_snout``, ``creature_ballnose``, ``creature_monkey``, ``creature_ogre``
     Procedural heads (:mod:`devkit.procedural`): ears much wider than the face, a snout, a
-    ball nose, a monkey-like muzzle with close-set eyes under a heavy brow.
+    ball nose, a monkey-like muzzle with close-set eyes under a heavy brow, an ogre's long lower
+    face with a heavy protruding lower lip under a big nose.
 
 :func:`posed` turns and moves any of them (seeded, full SO(3)); :func:`on_body` puts a head
 on a procedural body (arms in T-pose, legs); :func:`in_scene` adds other meshes around.
@@ -37,6 +38,7 @@ KINDS = (
     "creature_snout",
     "creature_ballnose",
     "creature_monkey",
+    "creature_ogre",
 )
 
 
@@ -138,6 +140,19 @@ CREATURES = {
     "creature_ballnose": dict(ball_nose=2.2, nose_amp=1.0, nose_length=3.2),
     "creature_monkey": dict(
         muzzle_amp=3.0, eye_x=2.4, eye_half_width=1.0, socket_amp=1.8, brow_amp=1.8, nose_amp=0.8, mouth_half_width=3.0
+    ),
+    "creature_ogre": dict(
+        radii=(7.8, 11.0, 9.0),
+        nose_amp=3.6,
+        mouth_y=-5.6,
+        chin_y=-9.6,
+        lip_amp=0.9,
+        lower_lip_amp=1.4,
+        mouth_half_width=2.9,
+        chin_amp=0.5,
+        jaw_x=5.9,
+        brow_amp=1.3,
+        socket_amp=1.4,
     ),
 }
 

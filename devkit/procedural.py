@@ -52,6 +52,8 @@ class HeadParams:
     muzzle_amp: float = 0.0
     #: a ball nose of this radius on the tip (0: none)
     ball_nose: float = 0.0
+    #: an ogre's heavy lower lip: a forward bulge hanging below the mouth line (0: none)
+    lower_lip_amp: float = 0.0
 
     def varied(self, rng: np.random.Generator, amount: float = 0.08) -> HeadParams:
         """The same head with every parameter scaled by ``1 + N(0, amount)``."""
@@ -92,6 +94,10 @@ CARTOON = HeadParams(
 )
 
 
+#: How far below the mouth line a heavy lower lip (``lower_lip_amp``) bulges most (cm).
+LOWER_LIP_DROP = 0.9
+
+
 def _g(x, y, cx, cy, sx, sy):
     return np.exp(-(((x - cx) / sx) ** 2 + ((y - cy) / sy) ** 2) / 2.0)
 
@@ -118,6 +124,9 @@ def _front_offset(x: np.ndarray, y: np.ndarray, p: HeadParams) -> np.ndarray:
     z += p.chin_amp * _g(x, y, 0.0, p.chin_y + 0.4, 1.7, 1.0)
     if p.muzzle_amp:
         z += p.muzzle_amp * _g(x, y, 0.0, 0.5 * (tip_y + p.mouth_y), 1.2 * p.mouth_half_width, 0.6 * (tip_y - p.chin_y))
+    if p.lower_lip_amp:
+        y0 = p.mouth_y - LOWER_LIP_DROP
+        z += p.lower_lip_amp * _g(x, y, 0.0, y0, 0.95 * p.mouth_half_width, 0.75)
     if p.ball_nose:
         r2 = (x**2 + (y - tip_y) ** 2) / p.ball_nose**2
         z += p.ball_nose * np.sqrt(np.clip(1.0 - r2, 0.0, None))
@@ -152,7 +161,7 @@ def _feature_xy(p: HeadParams) -> dict:
         "mouth_corner_r": (-p.mouth_half_width, p.mouth_y),
         "mouth_corner_l": (p.mouth_half_width, p.mouth_y),
         "lip_upper": (0.0, p.mouth_y + 0.4),
-        "lip_lower": (0.0, p.mouth_y - 0.5),
+        "lip_lower": (0.0, p.mouth_y - (LOWER_LIP_DROP if p.lower_lip_amp else 0.5)),
         "chin": (0.0, p.chin_y),
         "jaw_r": (-p.jaw_x, p.chin_y + 2.3),
         "jaw_l": (p.jaw_x, p.chin_y + 2.3),

@@ -185,7 +185,7 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
     fp_uv = reference_feature_uv(reference, src)
     sign_s = np.sign(src.sample(shape_image(src), fp_uv))
-    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
+    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS], lower_face=False)
 
     def score(rotations):
         out = []
@@ -473,7 +473,7 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
     sequence."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
     fp_uv = reference_feature_uv(reference, src)
-    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS])
+    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS], lower_face=False)
     residuals, agreements, misses, found = [], [], [], []
     for fr in candidates:
         low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)

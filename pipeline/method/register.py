@@ -1,7 +1,10 @@
 """Step 5 — register: landmark correspondence by a sequence of watershed segmentations (paper, §2).
 
 Step 0 puts landmarks on the frame of each depth image (its corners and edge midpoints, and the
-nose tip the framing found), so the first warp is the correspondence of the two frames. Then,
+nose tip the framing found), so the first warp is the correspondence of the two frames (when
+the target's mouth line lies much lower for its window than the reference's, the target is
+seen in a window reaching lower, its bottom landmarks moved down and the two mouth lines
+matched too: :func:`lower_face_window`). Then,
 for each step of the descriptor sequence, both descriptor images are segmented by watershed, and
 basin i (source) and basin j (target) match when
 
@@ -22,7 +25,7 @@ ill-conditioning).
 from __future__ import annotations
 
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.interpolate import RBFInterpolator
@@ -108,6 +111,9 @@ class RegisterOptions:
     min_distance: float = 0.02
     smoothing: float = 1e-4
     subpixel: bool = False
+    #: Register a lower face that is long for its upper face in a window reaching lower
+    #: (:func:`lower_face_window`).
+    lower_face: bool = True
 
     def __post_init__(self):
         object.__setattr__(self, "sequence", as_sequence(self.sequence))
@@ -206,10 +212,25 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
     per_step : list of StepSummary
         For each step: its label, the basin counts and the number of pairs added.
     """
+    shown = lower_face_window(src, tgt) if options.lower_face else None
     s_uv = [FRAME_UV, np.array([src.framing.nose_uv])]
-    t_uv = [FRAME_UV, np.array([tgt.framing.nose_uv])]
     steps = [np.full(len(FRAME_UV), -1), np.array([-1])]
     on_surface = [np.zeros(len(FRAME_UV), bool), np.array([True])]
+    if shown is None:
+        image = tgt
+        t_uv = [FRAME_UV, np.array([tgt.framing.nose_uv])]
+    else:
+        # the mouth lines' centres correspond too
+        image, source_mouth, target_mouth = shown
+        # the frame's top and middle rows stay where they were, its bottom row moves down
+        frame = image.framing.xy_to_uv(tgt.framing.uv_to_xy(FRAME_UV))
+        frame[FRAME_UV[:, 1] == 0.0, 1] = 0.0
+        t_uv = [frame, np.array([image.framing.nose_uv])]
+        s_uv.append(np.array([source_mouth]))
+        t_uv.append(np.array([target_mouth]))
+        steps.append(np.array([-1]))
+        on_surface.append(np.array([MOUTH_ON_SURFACE]))
+    tgt_shown, tgt = tgt, image
     per_step = []
     sl, tl = np.concatenate(s_uv), np.concatenate(t_uv)
     forward, inverse = warp_2d(sl, tl, options.smoothing), warp_2d(tl, sl, options.smoothing)
@@ -240,6 +261,8 @@ def register(src: DepthImage, tgt: DepthImage, descriptors: dict, options: Regis
     t3 = np.full((len(tl), 3), np.nan)
     s3[surf] = src.surface_points(sl[surf])
     t3[surf] = tgt.surface_points(tl[surf])
+    if tgt is not tgt_shown:  # back to the coordinates of the target's own window
+        tl = tgt_shown.framing.xy_to_uv(tgt.framing.uv_to_xy(tl))
     pairs = LandmarkPairs(sl, tl, s3, t3, np.concatenate(steps))
     return pairs, per_step
 
@@ -609,3 +632,134 @@ def eye_miss(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, pits: EyePi
     moved = tgt.framing.uv_to_xy(warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(np.asarray(ref)))
     found = np.array([pits.right, pits.left])
     return float(np.mean(np.linalg.norm(moved - found, axis=1)) / (2.0 * tgt.framing.half_size))
+
+
+#: The mouth line (:func:`mouth_line`): the radius of the Laplacian that finds it (a fraction of
+#: the face width W), the half width of the band around the nose's column it is averaged over
+#: and how far below the nose tip it is looked for (fractions of W: below the nostrils' crease,
+#: above the chin's lower border).
+MOUTH_RADIUS = 0.015
+MOUTH_BAND = 0.08
+MOUTH_BELOW_NOSE = (0.15, 0.7)
+#: The mouth line is the highest crease at least this share as concave as the deepest.
+MOUTH_STRENGTH = 0.5
+#: Concavities are counted up to this quantile of the face's: a depth step (the chin over the
+#: neck) is not a deeper crease than a closed mouth; an open mouth's slit counts more.
+MOUTH_CAP = 0.95
+
+
+def mouth_line(image: DepthImage, radius: float = MOUTH_RADIUS) -> float | None:
+    """The height (normalised ``v`` of ``image``'s window) of the mouth line: a horizontal
+    crease below the nose tip, across the nose's column.
+
+    The Laplacian of the depth (``radius`` times the face width W,
+    :func:`facerig.method.descriptors.laplacian_gaussian`; positive where the surface curves
+    inwards) is averaged over each row of a band :data:`MOUTH_BAND` wide on each side of the
+    nose tip's column, from 0.15 to 0.7 W below the nose (:data:`MOUTH_BELOW_NOSE`: below the
+    nostrils' crease). The creases are the rows where that profile peaks; the mouth line is
+    the highest one at least half as deep as the deepest (:data:`MOUTH_STRENGTH`): the crease
+    between the lower lip and the chin, which can be deeper than a closed mouth's, lies below
+    it. An open mouth (a hole of the face) counts as deeper than any crease, and the
+    Laplacian is capped at its 95th percentile on the face (:data:`MOUTH_CAP`), so that the
+    step where a chin overhangs the neck is not taken for one. A creature's heavy lower lip
+    or long jaw leave the mouth line where it is, while they move the chin and the bottom of
+    the face. None when no crease is found.
+    """
+    fr = image.framing
+    scale = image.face_scale_px
+    lap = laplacian_gaussian(image.depth, image.mask, scale, radius)
+    n = image.resolution
+    nose_rc = fr.uv_to_pixel(np.asarray(fr.nose_uv, dtype=np.float64))
+    half = max(1, int(round(MOUTH_BAND * scale)))
+    col = int(round(nose_rc[1]))
+    cols = slice(max(0, col - half), min(n, col + half + 1))
+    rows_per_width = scale / fr.stretch
+    start = int(np.ceil(nose_rc[0] + MOUTH_BELOW_NOSE[0] * rows_per_width))
+    stop = min(n, int(np.floor(nose_rc[0] + MOUTH_BELOW_NOSE[1] * rows_per_width)) + 1)
+    if start >= stop - 1:
+        return None
+    from scipy import ndimage
+
+    filled = ndimage.binary_fill_holes(image.mask)
+    cap = float(np.quantile(lap[image.mask], MOUTH_CAP))
+    slit = max(float(lap[image.mask].max()), 2.0 * cap)
+    values = np.where(image.mask, np.minimum(lap, cap), np.where(filled, slit, np.nan))
+    band = values[start:stop, cols]
+    if band.shape[0] < 3:
+        return None
+    full = np.isfinite(band).all(axis=1)
+    profile = np.where(full, np.mean(np.where(full[:, None], band, 0.0), axis=1), -np.inf)
+    # a crease is a local maximum of the concavity: the flank of the nose where the band
+    # starts is not one
+    peaks = np.nonzero((profile[1:-1] >= profile[:-2]) & (profile[1:-1] > profile[2:]))[0] + 1
+    if not len(peaks) or profile[peaks].max() <= 0:
+        return None
+    # the highest of the deep ones: the crease between the lower lip and the chin can be
+    # deeper than a closed mouth's, and lies below it
+    k = int(peaks[profile[peaks] >= MOUTH_STRENGTH * profile[peaks].max()][0])
+    return float(fr.pixel_to_uv(np.array([start + k, col], dtype=np.float64))[1])
+
+
+#: A lower face is long for its upper face (:func:`lower_face_window`) when its mouth line lies
+#: this many times as far below the nose, for the window, as the reference's.
+LOWER_FACE_RATIO = 1.3
+#: The mouth lines' pair is a landmark of the 3D warp too.
+MOUTH_ON_SURFACE = True
+
+
+def lower_face_window(src: DepthImage, tgt: DepthImage, ratio: float = LOWER_FACE_RATIO):
+    """The target seen in a window reaching lower, when its lower face is long for the rest.
+
+    The window is placed by the nose and the face's width (:func:`facerig.method.depth.
+    frame_candidates`): the step-0 frame landmarks make the reference's bottom edge, below its
+    chin, the target's. A creature's long jaw or heavy lower lip then reaches below the window,
+    the warp squeezes the reference's lower face into the part shown, and its basins match the
+    wrong ones (the chin on the lower lip, the mouth corners on the upper lip). The mouth line
+    (:func:`mouth_line`) tells: when the target's lies more than ``ratio`` times as far below
+    the nose (a share of the window's height) as the reference's, the target is rendered again
+    in a window whose bottom edge lies that many times as far below the nose
+    (:func:`reaching_lower`; the top edge, the width and the nose stay). The frame's bottom
+    landmarks go to the new bottom edge, its others stay where they were, and the two mouth
+    lines' centres are matched as a landmark.
+
+    Returns
+    -------
+    None, or ``(image, source_mouth, target_mouth)``
+        The target rendered in the lower window, and the two mouth lines' centres (normalised
+        coordinates of ``src`` and of the new window) to be matched as a landmark.
+    """
+    if tgt.mesh_c is None:
+        return None
+    ms, mt = mouth_line(src), mouth_line(tgt)
+    if ms is None or mt is None:
+        return None
+    below_s = src.framing.nose_uv[1] - ms
+    below_t = tgt.framing.nose_uv[1] - mt
+    if below_s <= 0 or below_t <= ratio * below_s:
+        return None
+    lower = reaching_lower(tgt.framing, below_t / below_s)
+    image = render_depth(tgt.mesh_c, lower, tgt.orientation)
+    mouth_xy = tgt.framing.uv_to_xy(np.array([tgt.framing.nose_uv[0], mt]))
+    return image, (float(src.framing.nose_uv[0]), float(ms)), tuple(float(c) for c in lower.xy_to_uv(mouth_xy))
+
+
+def reaching_lower(framing: Framing, lower: float) -> Framing:
+    """``framing`` with its bottom edge ``lower`` times as far below the nose tip (its top
+    edge, width and the nose tip's place stay).
+
+    Examples
+    --------
+    >>> fr = Framing((0.0, 0.0), 1.0, 5.0, 64, nose_uv=(0.5, 0.5))
+    >>> w = reaching_lower(fr, 2.0)
+    >>> w.center, w.stretch, w.nose_uv
+    ((0.0, -0.5), 1.5, (0.5, 0.6666666666666666))
+    """
+    nose = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
+    top = framing.center[1] + framing.half_size * framing.stretch
+    bottom = nose[1] - lower * (nose[1] - (framing.center[1] - framing.half_size * framing.stretch))
+    fr = replace(
+        framing,
+        center=(float(framing.center[0]), float(0.5 * (top + bottom))),
+        stretch=float((top - bottom) / (2.0 * framing.half_size)),
+    )
+    return replace(fr, nose_uv=tuple(float(c) for c in fr.xy_to_uv(nose)))
