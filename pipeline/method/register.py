@@ -701,8 +701,11 @@ def mouth_line(image: DepthImage, radius: float = MOUTH_RADIUS) -> float | None:
 
 
 #: A lower face is long for its upper face (:func:`lower_face_window`) when its mouth line lies
-#: this many times as far below the nose, for the window, as the reference's.
+#: this many times as far below the nose, for the window, as the reference's; a mouth line
+#: found more than :data:`LOWER_FACE_MAX` times as low is taken for the chin's crease (a
+#: cartoon's big closed lips), and the window is left as it is.
 LOWER_FACE_RATIO = 1.3
+LOWER_FACE_MAX = 2.0
 #: The mouth lines' pair is a landmark of the 3D warp too.
 MOUTH_ON_SURFACE = True
 
@@ -735,7 +738,7 @@ def lower_face_window(src: DepthImage, tgt: DepthImage, ratio: float = LOWER_FAC
         return None
     below_s = src.framing.nose_uv[1] - ms
     below_t = tgt.framing.nose_uv[1] - mt
-    if below_s <= 0 or below_t <= ratio * below_s:
+    if below_s <= 0 or not ratio * below_s < below_t <= LOWER_FACE_MAX * below_s:
         return None
     lower = reaching_lower(tgt.framing, below_t / below_s)
     image = render_depth(tgt.mesh_c, lower, tgt.orientation)
