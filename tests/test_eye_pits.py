@@ -54,24 +54,6 @@ def test_the_eye_pits_of_a_snouted_creature_are_its_eye_sockets():
     assert pits.right[1] > nose[1] + 2.0
 
 
-@pytest.mark.slow
-def test_a_snouted_creature_is_framed_by_its_eyes():
-    # measured at 512 pixels: 15.4 % mean FP error framed around the snout's end, 4.5 % by the
-    # eye pits; 192 pixels here
-    from devkit.corpus import labelled
-    from facerig import rig_face
-    from facerig.conventions import FP_NAMES
-    from facerig.references.registry import load_reference
-
-    face = labelled("creature_snout", 0, 0)
-    result = rig_face(face.mesh, load_reference("human"), resolution=192, shapes="none", min_confidence=0.0)
-    eyes = [n for n in FP_NAMES if n.startswith(("eye_", "brow_", "eyelid_"))]
-    diag = face.mesh.diagonal
-    err = {n: np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) / diag for n in FP_NAMES}
-    assert 100 * np.mean([err[n] for n in eyes]) < 6.0
-    assert 100 * np.mean(list(err.values())) < 8.0
-
-
 def test_a_brow_taken_for_a_nose_has_the_eyes_below_it_and_misses_them():
     # the monkey-muzzled creature of seed 0: its heavy brow protrudes most, and the window
     # around it registers better than the one around its nose
@@ -111,19 +93,35 @@ def test_a_brow_taken_for_a_nose_has_the_eyes_below_it_and_misses_them():
     assert choose_by_eyes(0, agreement, residual, misses, [mouth, elsewhere]) == 0
 
 
-@pytest.mark.slow
-def test_a_monkey_muzzle_under_a_heavy_brow_is_framed_at_its_nose():
-    # the window around its brow registered best and was "no face found"; measured at 192
-    # pixels: 3.5 % mean FP error, the eyes and brows 3.5 %
+def _creature_errors(kind: str) -> tuple[float, float]:
+    """Mean FP error (% of the diagonal) of the eyes and brows, and of all 20, of a creature of
+    ``kind`` (seed 0) rigged from the built-in human at 192 pixels."""
     from devkit.corpus import labelled
     from facerig import rig_face
     from facerig.conventions import FP_NAMES
     from facerig.references.registry import load_reference
 
-    face = labelled("creature_monkey", 0, 0)
+    face = labelled(kind, 0, 0)
     result = rig_face(face.mesh, load_reference("human"), resolution=192, shapes="none", min_confidence=0.0)
     eyes = [n for n in FP_NAMES if n.startswith(("eye_", "brow_", "eyelid_"))]
     diag = face.mesh.diagonal
     err = {n: np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) / diag for n in FP_NAMES}
-    assert 100 * np.mean([err[n] for n in eyes]) < 6.0
-    assert 100 * np.mean(list(err.values())) < 6.0
+    return 100 * np.mean([err[n] for n in eyes]), 100 * np.mean(list(err.values()))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "kind,overall",
+    [
+        # measured at 512 pixels: 15.4 % mean FP error framed around the snout's end, 4.5 % by
+        # the eye pits
+        ("creature_snout", 8.0),
+        # the window around its brow registered best and was "no face found"; at 192 pixels
+        # 3.5 % mean FP error, the eyes and brows 3.5 %
+        ("creature_monkey", 6.0),
+    ],
+)
+def test_a_creature_is_framed_by_its_eyes(kind, overall):
+    eyes, every = _creature_errors(kind)
+    assert eyes < 6.0
+    assert every < overall
