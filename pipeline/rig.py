@@ -180,13 +180,19 @@ NO_FACE_PENALTY = 1.0
 FACE_CONCAVE_AREA = 0.03
 
 
+def _quick_options(options: RigOptions):
+    """The registration options that score framing hypotheses and poses: the first
+    :data:`HYPOTHESIS_STEPS` of the sequence, the window as framed (no lower-face window)."""
+    return replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS], lower_face=False)
+
+
 def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, declared=None):
     """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
     :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
     fp_uv = reference_feature_uv(reference, src)
     sign_s = np.sign(src.sample(shape_image(src), fp_uv))
-    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS], lower_face=False)
+    quick = _quick_options(options)
 
     def score(rotations):
         out = []
@@ -407,8 +413,9 @@ def choose_by_eyes(best: int, agreement, residual, misses, pits=None) -> int:
     if not near:
         return best
     scores = hypothesis_scores(agreement, residual)
-    log.debug("window %d misses the eyes (%.2f): taken %s", best, misses[best], max(near, key=lambda k: scores[k]))
-    return max(near, key=lambda k: scores[k])
+    taken = max(near, key=lambda k: scores[k])
+    log.debug("window %d misses the eyes (%.2f): taken %d", best, misses[best], taken)
+    return taken
 
 
 def target_depth(
@@ -483,7 +490,7 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
     sequence."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
     fp_uv = reference_feature_uv(reference, src)
-    quick = replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS], lower_face=False)
+    quick = _quick_options(options)
     residuals, agreements, misses, found = [], [], [], []
     for fr in candidates:
         low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)

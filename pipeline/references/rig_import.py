@@ -171,7 +171,6 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
 
 def _usd_skinned_mesh(binding):
     """The first Mesh a UsdSkel binding skins, with its skinning query (None, None if none)."""
-    load_pxr()
     from pxr import UsdGeom
 
     for skinning in binding.GetSkinningTargets():
