@@ -222,3 +222,25 @@ def test_an_ict_head_turned_at_random_near_its_file_axes_is_found(model):
     turned = posed(ict_labelled(model, 0, 4), 4)
     pose = _pose_of(turned.mesh, ict_reference(model, "face"))
     assert pose.method == "auto" and rotation_angle(pose.rotation, turned.rotation) < 5.0
+
+
+def test_the_declared_frame_has_a_prior_only_when_the_symmetry_plane_is_one_of_the_files():
+    from facerig.method.pose import ALIGNED_PLANE_DEG, SymmetryPlane, plane_aligned
+
+    def plane(deg):
+        t = np.radians(deg)
+        return SymmetryPlane(np.array([np.cos(t), np.sin(t), 0.0]), 0.0, 0.01)
+
+    assert plane_aligned(plane(0.0)) and plane_aligned(plane(ALIGNED_PLANE_DEG - 1.0))
+    assert plane_aligned(SymmetryPlane(np.array([0.0, 0.0, -1.0]), 0.0, 0.01))
+    assert not plane_aligned(plane(ALIGNED_PLANE_DEG + 1.0)) and not plane_aligned(plane(45.0))
+
+
+def test_an_ict_head_turned_at_random_is_not_held_in_its_arbitrary_file_frame(model, human):
+    """Stylized seed 2's ICT head turned at random: its declared frame (the symmetry plane far
+    from every file axis) had been kept by its prior, 162.6 degrees off the face's."""
+    from devkit.corpus import ict_labelled, posed
+
+    turned = posed(ict_labelled(model, 2, 0), 2000)
+    pose = _pose_of(turned.mesh, human)
+    assert pose.method == "auto" and rotation_angle(pose.rotation, turned.rotation) < 10.0

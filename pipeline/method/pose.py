@@ -119,6 +119,15 @@ DECLARED_CHEAP_RATIO = 4.0
 YIELD_CHEAP_RATIO = 2.0
 YIELD_CHEAP_LEVEL = 0.03
 YIELD_GAP = 0.2
+#: The declared frame has its prior only when the face's symmetry plane is one of the file's
+#: (its normal within this many degrees of a file axis): a face authored in the file's axes
+#: has its left-right axis on one of them. The meshes of ``../shared/data/faces`` have theirs
+#: 0.1 to 4.3 degrees off an axis; a head turned at random has its plane more than 12 degrees
+#: off every axis nine times in ten, and its declared frame is then as arbitrary as any other.
+#: Turned at random (stylized seed 0), the big-eared, snouted, ball-nosed, monkey-muzzled and
+#: ogre-like creatures all had their declared frame, 108 to 177 degrees off, kept by the prior
+#: alone.
+ALIGNED_PLANE_DEG = 12.0
 #: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
 #: can be bowed or tilted, not carried upside down).
 MAX_UP_DEG = 60.0
@@ -528,6 +537,11 @@ def pose_confidence(margin: float | None) -> float:
     return float(1.0 / (1.0 + np.exp(-(margin - CONFIDENCE_MARGIN) / CONFIDENCE_SCALE)))
 
 
+def plane_aligned(plane: SymmetryPlane) -> bool:
+    """Whether ``plane``'s normal lies within :data:`ALIGNED_PLANE_DEG` of a file axis."""
+    return bool(np.max(np.abs(plane.normal)) >= np.cos(np.radians(ALIGNED_PLANE_DEG)))
+
+
 def _up_agrees(rotation: np.ndarray, up) -> bool:
     """Whether the frame's up (its +y, in mesh coordinates) is within :data:`MAX_UP_DEG` of ``up``."""
     u = np.asarray(up, dtype=np.float64)
@@ -607,6 +621,27 @@ def shortlisted(mesh, candidates, cheap, reference_image, outward, step_deg=IN_P
         if len(out) == SHORTLIST:
             break
     return out
+
+
+def refined_frames(shortlist, scored, score, reference_orientation, plane, up=None) -> tuple[list, list]:
+    """Every registered frame of ``shortlist`` refined once by its landmarks
+    (:func:`refine_rotation`, registered together), the refined frame kept where it scores
+    :data:`REFINE_GAIN` better: with no declared frame to prefer, the frames compete at their
+    best angle. The registration's score is steep in the angle (a big-eared creature turned at
+    random: its true frame -0.09, a frame 4.3 degrees off -0.19; a ball-nosed one 0.21 and 0.05
+    3 degrees off), so a near frame loses to wrong ones that happen to register well."""
+    todo = []
+    for i, (r, (v, pairs)) in enumerate(zip(shortlist, scored)):
+        if pairs is None or not np.isfinite(v):
+            continue
+        q = refine_rotation(r, pairs, reference_orientation, plane)
+        if rotation_angle(q, r) >= 0.5 and (up is None or _up_agrees(q, up)):
+            todo.append((i, q))
+    shortlist, scored = list(shortlist), list(scored)
+    for (i, q), new in zip(todo, score([q for _, q in todo]) if todo else []):
+        if new[0] > scored[i][0] + REFINE_GAIN:
+            shortlist[i], scored[i] = q, new
+    return shortlist, scored
 
 
 def _distinct(rotations: list[np.ndarray], r: np.ndarray) -> bool:
@@ -690,7 +725,11 @@ def find_pose(
     raw = [s for s, _ in scored]
     if not np.isfinite(raw).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
-    declared = given if given is not None else default
+    declared = given if given is not None else (default if plane_aligned(plane) else None)
+    refined_all = given is None and declared is None
+    if refined_all:
+        shortlist, scored = refined_frames(shortlist, scored, score, reference_orientation, plane, up)
+        raw = [s for s, _ in scored]
     priors = [0.0] * len(shortlist)
     if declared is not None:
         cheap_kept = [cheap_score(mesh, r, coarse, outward) for r in shortlist]
@@ -704,7 +743,8 @@ def find_pose(
     if given is None:
         method = "auto"
         # the declared frame itself is kept as it is (assets are authored axis-aligned)
-        for _ in range(REFINE_ROUNDS if best_pairs is not None and not (k == 0 and priors[0]) else 0):
+        rounds = 0 if refined_all or best_pairs is None or (k == 0 and priors[0]) else REFINE_ROUNDS
+        for _ in range(rounds):
             refined = refine_rotation(rotation, best_pairs, reference_orientation, plane)
             if rotation_angle(refined, rotation) < 0.5 or (up is not None and not _up_agrees(refined, up)):
                 break
