@@ -741,6 +741,18 @@ def mouth_line(image: DepthImage, radius: float = MOUTH_RADIUS) -> float | None:
     return float(fr.pixel_to_uv(np.array([start + k, col], dtype=np.float64))[1])
 
 
+_MOUTHS: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDictionary()
+
+
+def reference_mouth_line(src: DepthImage) -> float | None:
+    """The reference's mouth line (:func:`mouth_line`), kept as long as its image lives: the
+    reference is the same for every target."""
+    hit = _MOUTHS.get(src)
+    if hit is None:
+        hit = _MOUTHS[src] = (mouth_line(src),)
+    return hit[0]
+
+
 #: A lower face is long for its upper face (:func:`lower_face_window`) when its mouth line lies
 #: this many times as far below the nose, for the window, as the reference's; a mouth line
 #: found more than :data:`LOWER_FACE_MAX` times as low is taken for the chin's crease (a
@@ -774,7 +786,7 @@ def lower_face_window(src: DepthImage, tgt: DepthImage, ratio: float = LOWER_FAC
     """
     if tgt.mesh_c is None:
         return None
-    ms, mt = mouth_line(src), mouth_line(tgt)
+    ms, mt = reference_mouth_line(src), mouth_line(tgt)
     if ms is None or mt is None:
         return None
     below_s = src.framing.nose_uv[1] - ms
