@@ -128,6 +128,11 @@ YIELD_GAP = 0.2
 #: ogre-like creatures all had their declared frame, 108 to 177 degrees off, kept by the prior
 #: alone.
 ALIGNED_PLANE_DEG = 12.0
+#: The second-best symmetry plane is searched too (its candidate frames), and counts as the
+#: face's for :data:`ALIGNED_PLANE_DEG`, when it mirrors the surface nearly as well: within this
+#: ratio of the best plane's residual (a cube's diagonal plane and its axis plane mirror it
+#: alike; the faces measured have their second plane 1.3 to 1.9 times the first).
+SECOND_PLANE_RATIO = 1.3
 #: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
 #: can be bowed or tilted, not carried upside down).
 MAX_UP_DEG = 60.0
@@ -696,7 +701,7 @@ def find_pose(
     plane = planes[0]
     outward = outward_sign(mesh)
     candidates = plane_frames(plane.normal)
-    if len(planes) > 1 and planes[1].residual < 1.3 * plane.residual:
+    if len(planes) > 1 and planes[1].residual < SECOND_PLANE_RATIO * plane.residual:
         candidates += plane_frames(planes[1].normal)
     if up is not None:
         candidates = [r for r in candidates if _up_agrees(r, up)] or candidates
@@ -725,7 +730,8 @@ def find_pose(
     raw = [s for s, _ in scored]
     if not np.isfinite(raw).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
-    declared = given if given is not None else (default if plane_aligned(plane) else None)
+    searched = [plane] + [p for p in planes[1:2] if p.residual < SECOND_PLANE_RATIO * plane.residual]
+    declared = given if given is not None else (default if any(map(plane_aligned, searched)) else None)
     refined_all = given is None and declared is None
     if refined_all:
         shortlist, scored = refined_frames(shortlist, scored, score, reference_orientation, plane, up)
