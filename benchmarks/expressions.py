@@ -25,6 +25,11 @@ target vertex takes its motion from (``facerig.rig.shape_correspondence``) to it
 point, in % of the reference's diagonal. ``true-correspondence copy`` is the delta copy through
 the true points, in the shapes' frame (``facerig.method.shapes.shape_frame``): what following
 the target's proportions across the face leaves (ICT's deltas are the same on every identity).
+``true-frame copy`` is the other half: the delta copy through the method's own correspondence
+in the true frame (the scale the target was given, no turn), what the correspondence alone
+costs; ``per_target`` gives each target's frame beside it (``frame_scale``: the shapes' scale
+over the true one, an identity larger or smaller than the reference's; ``frame_turn``: the
+frame's rotation in degrees, where the target is not turned).
 
 Across models (``--cross``, the default when the anny wheel is there): the MakeHuman head
 (the built-in ``human`` reference, its 52 ``faceunits01`` ARKit shapes) onto the ICT targets,
@@ -75,6 +80,7 @@ from facerig.method.transfer import SurfaceHits, closest_points  # noqa: E402
 METHODS = ("deformation", "copy", "bbox-nearest")
 CROP = "face"
 ORACLE = "true-correspondence copy"
+TRUE_FRAME = "true-frame copy"
 JOINTS = "joint fit"
 #: The ICT 68 landmarks (Multi-PIE order) of each region.
 REGIONS = {
@@ -139,6 +145,15 @@ def target_scale(seed: int, index: int) -> float:
     rng = np.random.default_rng([seed, index])
     rng.standard_normal(100)
     return float(10 ** rng.uniform(-1.0, 1.0))
+
+
+def frame_of(hits, target, reference, scale: float) -> dict:
+    """The shapes' frame through ``hits`` against the true one (``scale`` times the identity):
+    its scale over the true one and its rotation in degrees."""
+    frame = shape_frame(hits, target.vertices, parse_axis(reference.facing))
+    u, sv, vt = np.linalg.svd(frame)
+    turn = float(np.degrees(np.arccos(np.clip((np.trace(u @ vt) - 1.0) / 2.0, -1.0, 1.0))))
+    return {"frame_scale": float(np.prod(sv)) ** (1.0 / 3.0) / scale, "frame_turn": turn}
 
 
 def vertex_regions(model, ids, reference, true_hits) -> np.ndarray:
@@ -238,7 +253,7 @@ def rigged(target, reference, resolution: int, refine: bool) -> tuple[dict, Surf
 def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refine: bool = True) -> dict:
     reference, ids = reference_with_shapes(model)
     names = reference.shapes.names
-    methods = (*METHODS, ORACLE, JOINTS)
+    methods = (*METHODS, TRUE_FRAME, ORACLE, JOINTS)
     rows = {m: {"mean": [], "p95": [], "regions": []} for m in methods}
     corr = {"mean": [], "regions": []}
     timings, refused, per_target = [], [], []
@@ -259,10 +274,14 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
                 found = bbox_nearest(reference, target)
             elif method == JOINTS:
                 found = joint_fit(rigs["deformation"].weights, truth)
+            elif method == TRUE_FRAME:
+                scale = target_scale(seed, i)
+                found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, scale * np.eye(3))
+                entry.update(frame_of(hits, target, reference, scale))
             elif method == ORACLE:
-                hits = SurfaceHits(true_points, true_hits.triangles, true_hits.barycentric, true_hits.distance)
-                frame = shape_frame(hits, target.vertices, parse_axis(reference.facing))
-                found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, frame)
+                true = SurfaceHits(true_points, true_hits.triangles, true_hits.barycentric, true_hits.distance)
+                frame = shape_frame(true, target.vertices, parse_axis(reference.facing))
+                found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, true, frame)
             else:
                 r = rigs[method]
                 found = r.shapes.deltas.astype(np.float64)
@@ -418,8 +437,11 @@ def print_table(res: dict) -> None:
         if t["status"] == "refused":
             print(f"target {t['target']}: FAILED, registration refused: {t['reason']}")
         else:
-            cells = ", ".join(f"{m} {100 * t[m]:.2f} %" for m in METHODS if m in t)
-            print(f"target {t['target']}: confidence {t['confidence']:.2f}; {cells}")
+            cells = ", ".join(f"{m} {100 * t[m]:.2f} %" for m in (*METHODS, TRUE_FRAME, ORACLE) if m in t)
+            frame = (
+                f"; frame scale {t['frame_scale']:.3f}, turn {t['frame_turn']:.1f} deg" if "frame_scale" in t else ""
+            )
+            print(f"target {t['target']}: confidence {t['confidence']:.2f}; {cells}{frame}")
     for t in res["timings"]:
         print(f"{t['method']} of {len(res['names'])} shapes on {t['triangles']} triangles: {t['seconds']:.2f} s")
     for pair, r in res.get("cross", {}).items():

@@ -338,6 +338,7 @@ EXPRESSION_ROWS = (
     ("copy", "delta copy"),
     ("bbox-nearest", "bounding-box-aligned nearest-vertex copy"),
     ("true-correspondence copy", "delta copy through the true correspondence (the floor)"),
+    ("true-frame copy", "delta copy through the method's correspondence in the true frame (its cost alone)"),
     ("joint fit", "no shapes: the joints' translations fitted to the truth through the transferred stand-in weights"),
 )
 
@@ -377,6 +378,14 @@ def expressions_table(doc: dict) -> str:
     if "per_target" in t and "per_target" in h:
         cells = " | ".join(_per_target(d) for d in (t, h))
         lines.append(f"| each target (deformation transfer; registration confidence) | {cells} |")
+    if all("frame_scale" in x for d in (t, h) for x in d.get("per_target", []) if x["status"] == "measured"):
+        cells = " | ".join(
+            ", ".join(
+                f"{x['frame_scale']:.3f}, {x['frame_turn']:.1f}°" for x in d["per_target"] if x["status"] == "measured"
+            )
+            for d in (t, h)
+        )
+        lines.append(f"| each target's shape frame (its scale over the true one, its turn) | {cells} |")
     for pair, label in CROSS_ROWS:
         if pair not in t.get("cross", {}) or pair not in h.get("cross", {}):
             continue
