@@ -381,7 +381,7 @@ def expressions_table(doc: dict) -> str:
     if all("frame_scale" in x for d in (t, h) for x in d.get("per_target", []) if x["status"] == "measured"):
         cells = " | ".join(
             ", ".join(
-                f"{x['frame_scale']:.3f}, {x['frame_turn']:.1f}°" for x in d["per_target"] if x["status"] == "measured"
+                f"{x['frame_scale']:.3f} ({x['frame_turn']:.1f}°)" for x in d["per_target"] if x["status"] == "measured"
             )
             for d in (t, h)
         )
