@@ -32,6 +32,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
+from scipy import ndimage
 
 from facerig import interrupts
 from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence, twin
@@ -482,6 +483,56 @@ def target_depth(
     return render_depth(mesh_c, with_resolution(candidates[best], options.resolution), orient), hypotheses
 
 
+#: How far (a fraction of the face width W) a feature point must lie from its depth image's
+#: outline to vote on the framing (:func:`framing_agreement`): 1.3 times the shape radius
+#: (:data:`facerig.method.register.SHAPE_RADIUS`), where the Laplacian reads mostly the face
+#: rather than the fall-off at the outline. The built-in human's feature points lie 0.10 W
+#: (the outer brows) or more inside it, but for its jaw points (on it); the cartoon's chin
+#: lies 0.07 W inside.
+OUTLINE_MARGIN = 0.08
+#: A side seen this steeply (depth change per unit across the image, 3: within 18 degrees of
+#: edge-on) is outline too: a narrow crop's cheek, a chin over the neck.
+OUTLINE_SLOPE = 3.0
+
+
+def outline_distance(image: DepthImage) -> np.ndarray:
+    """Each pixel's distance (a fraction of the face width W) to ``image``'s outline: the
+    background round the face, and the sides seen edge-on (:data:`OUTLINE_SLOPE`) that reach
+    it: the silhouette's fall-off, and the jumps of depth where the face hides what lies
+    behind it (a chin over the neck)."""
+    outside = ~ndimage.binary_fill_holes(image.mask)  # a hole in the face (eyes, mouth) is no outline
+    gy, gx = np.gradient(image.depth)
+    steep = image.mask & (np.hypot(gx, gy) * image.resolution > OUTLINE_SLOPE)
+    # steep sides that reach the silhouette: a ball nose's sides, within the face, stay face
+    parts, _ = ndimage.label(outside | steep)
+    outline = np.isin(parts, np.unique(parts[outside]))
+    if outline.all() or not outline.any():
+        return np.full(outline.shape, 0.0 if outline.all() else np.inf)
+    return ndimage.distance_transform_edt(~outline) / image.face_scale_px
+
+
+def framing_agreement(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, source_uv, smoothing: float) -> float:
+    """The framing vote's :func:`facerig.method.register.feature_point_agreement`, read only
+    off the outline: a feature point on or next to an outline (within :data:`OUTLINE_MARGIN`,
+    see :func:`outline_distance`) reads the fall-off there, convex, or the background, and
+    agrees between windows by construction, not because the match is right. The reference's
+    feature points near its own outline do not vote (the built-in human's jaw points); the
+    others agree only where they land on surface of their own kind clear of the target's
+    outline (a point sent onto the target's outline cannot show that the match is right: a
+    window too large puts the brows, the mouth corners and the chin there). The fraction of
+    the voting points that agree; :func:`facerig.method.register.feature_point_agreement`
+    when none of the reference's votes."""
+    source_uv = np.asarray(source_uv, dtype=np.float64).reshape(-1, 2)
+    voting = src.sample(outline_distance(src), source_uv) >= OUTLINE_MARGIN
+    if not voting.any():
+        return float(feature_point_agreement(src, tgt, pairs, source_uv, smoothing))
+    uv = source_uv[voting]
+    moved = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(uv)
+    same = np.sign(src.sample(shape_image(src), uv)) == np.sign(tgt.sample(shape_image(tgt), moved))
+    clear = tgt.sample(outline_distance(tgt), moved) >= OUTLINE_MARGIN
+    return float(np.mean(same & clear))
+
+
 def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions, descriptors: dict):
     """The registration residual, feature-point agreement, eye miss
     (:func:`facerig.method.register.eye_miss`, None without eye pits) and eye pits
@@ -496,7 +547,7 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
         low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
         pairs, _ = register(src, low, descriptors, quick)
         residuals.append(float(registration_residual(src, low, pairs)))
-        agreements.append(float(feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)))
+        agreements.append(framing_agreement(src, low, pairs, fp_uv, quick.smoothing))
         pits = pits_around(mesh_c, orient, fr, HYPOTHESIS_RESOLUTION, below=True) if fr.method == "face" else None
         misses.append(eye_miss(src, low, pairs, pits, quick.smoothing))
         found.append(pits)

@@ -1,5 +1,7 @@
 """Which nose-tip hypothesis frames the target: lips that protrude more than the nose."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -10,7 +12,15 @@ from facerig.method.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
 from facerig.method.register import feature_point_agreement, register
 from facerig.pluginmanager import get_registry
 from facerig.references.registry import resolve_reference
-from facerig.rig import choose_hypothesis, reference_depth, reference_feature_uv, rig_face
+from facerig.rig import (
+    OUTLINE_MARGIN,
+    choose_hypothesis,
+    framing_agreement,
+    outline_distance,
+    reference_depth,
+    reference_feature_uv,
+    rig_face,
+)
 
 
 def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth():
@@ -28,6 +38,26 @@ def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth()
     pairs, _ = register(src, low, desc)
     assert abs(mouth[1] - fr.center[1]) > 0.2 * width
     assert feature_point_agreement(src, low, pairs, uv) <= 0.8
+
+
+def test_the_framing_vote_leaves_out_the_feature_points_on_the_outline():
+    ref, _ = resolve_reference("human")
+    src = reference_depth(ref, 160, "face")
+    uv = reference_feature_uv(ref, src)
+    names = list(ref.feature_points)
+    near = src.sample(outline_distance(src), uv) < OUTLINE_MARGIN
+    # the jaw points lie on the frontal outline (where any window puts them), every other clear
+    assert [n for n, x in zip(names, near) if x] == ["jaw_r", "jaw_l"]
+    pairs, _ = register(src, src, get_registry().descriptors())
+    assert framing_agreement(src, src, pairs, uv, 1e-4) == 1.0
+    # the same image with a notch cut from its side to the outer brow: the brow reads convex
+    # there as before (the fall-off), but it lies on the outline now and does not agree
+    rc = np.rint(src.framing.uv_to_pixel(uv[names.index("brow_outer_r")])).astype(int)
+    mask = src.mask.copy()
+    mask[rc[0] - 2 : rc[0] + 3, : rc[1] + 1] = False
+    notched = replace(src, mask=mask, depth=np.where(mask, src.depth, src.depth[src.mask].max()))
+    assert outline_distance(notched)[rc[0], rc[1]] == 0.0
+    assert framing_agreement(src, notched, pairs, uv, 1e-4) == pytest.approx(17 / 18)
 
 
 def test_choose_hypothesis_weighs_agreement_against_residual():
