@@ -196,7 +196,12 @@ class AnnyWheel:
 #: nostrils ``nostril_*`` (MPEG-4 9.1/9.2, Multi-PIE 31/35: the outer ends of the nose's lower
 #: outline) are the alar base, where the wing's outer edge meets the nose's lower border on the
 #: frontal render (5136/11750; 319/7081, on the wing's side 0.5 cm higher, as high as the nose
-#: tip, before).
+#: tip, before). The jaw points ``jaw_*`` (MPEG-4 2.14/2.13, Multi-PIE 4/12: on the face's
+#: outline in a frontal view, on the lower jaw's contour) are where the outline of the frontal
+#: depth image crosses the height of the chin crease (:func:`jaw_outline_vertices`: the
+#: mentolabial sulcus, the midline profile's point farthest behind the line from ``lip_lower``
+#: to ``chin``): 741/7461 (737/7457, on the cheek's front at the lower lip's height, 1.0 cm in
+#: front of the outline, 0.8 cm higher and 0.35 cm nearer the midline, before).
 FEATURE_POINT_VERTICES = {
     "brow_inner_r": 208,
     "brow_inner_l": 6983,
@@ -216,8 +221,8 @@ FEATURE_POINT_VERTICES = {
     "lip_upper": 362,
     "lip_lower": 496,
     "chin": 5211,
-    "jaw_r": 737,
-    "jaw_l": 7457,
+    "jaw_r": 741,
+    "jaw_l": 7461,
 }
 
 #: Head parts: name -> base-mesh vertex group (the skin is the body group above the neck cut).
@@ -228,6 +233,61 @@ HEAD_PARTS = {
     "teeth_lower": "helper-lower-teeth",
     "tongue": "helper-tongue",
 }
+
+
+def _frontal_hits(vertices: np.ndarray, triangles: np.ndarray, origins_xy: np.ndarray) -> np.ndarray:
+    """The depth (``z``) of the first surface hit of rays along ``-z`` through ``origins_xy``
+    (NaN where a ray misses)."""
+    import trimesh
+
+    mesh = trimesh.Trimesh(vertices, triangles, process=False)
+    o = np.column_stack([origins_xy, np.full(len(origins_xy), vertices[:, 2].max() + 1.0)])
+    d = np.tile([0.0, 0.0, -1.0], (len(o), 1))
+    loc, ray, _ = mesh.ray.intersects_location(o, d, multiple_hits=False)
+    z = np.full(len(o), np.nan)
+    z[ray] = loc[:, 2]
+    return z
+
+
+def chin_crease_height(vertices: np.ndarray, triangles: np.ndarray, lip_lower, chin, step: float = 1e-3) -> float:
+    """The height of the mentolabial sulcus: on the midline's front profile between the lower
+    lip and the chin, the point farthest behind the straight line joining them (base-mesh units,
+    ``step`` 0.1 mm)."""
+    lip_lower, chin = np.asarray(lip_lower, float), np.asarray(chin, float)
+    ys = np.arange(chin[1], lip_lower[1], step)
+    z = _frontal_hits(vertices, triangles, np.column_stack([np.full(len(ys), 0.5 * (lip_lower[0] + chin[0])), ys]))
+    line = chin[2] + (ys - chin[1]) * (lip_lower[2] - chin[2]) / (lip_lower[1] - chin[1])
+    return float(ys[np.nanargmax(line - z)])
+
+
+def face_outline_point(
+    vertices: np.ndarray, triangles: np.ndarray, height: float, side: int, step: float = 2e-4, jump: float = 0.05
+) -> np.ndarray:
+    """Where the face's outline in a frontal view crosses ``height`` on ``side`` (+1 the
+    subject's left): following the frontal depth image's row outward from the midline, the last
+    surface point before the depth jumps back by more than ``jump`` (5 mm; the neck behind the
+    jaw) or the rays miss."""
+    xs = side * np.arange(0.0, 1.0, step)
+    z = _frontal_hits(vertices, triangles, np.column_stack([xs, np.full(len(xs), height)]))
+    last = int(np.flatnonzero(~(np.abs(np.diff(z)) < jump))[0])
+    return np.array([xs[last], height, z[last]])
+
+
+def jaw_outline_vertices(base: BaseMesh) -> dict:
+    """``{"jaw_r": i, "jaw_l": j}``: the skin vertices of the base mesh nearest the face's
+    frontal outline (:func:`face_outline_point`) at the chin crease's height
+    (:func:`chin_crease_height`, from the base mesh's ``lip_lower`` and ``chin``)."""
+    head = head_of(base)
+    skin = head.vertex_ids[head.triangles[head.part_of_triangle == head.part_names.index("skin")]]
+    v = base.vertices
+    lip, chin = v[FEATURE_POINT_VERTICES["lip_lower"]], v[FEATURE_POINT_VERTICES["chin"]]
+    height = chin_crease_height(v, skin, lip, chin)
+    ids = np.unique(skin)
+    out = {}
+    for name, side in (("jaw_r", -1), ("jaw_l", 1)):
+        p = face_outline_point(v, skin, height, side)
+        out[name] = int(ids[np.argmin(np.linalg.norm(v[ids] - p, axis=1))])
+    return out
 
 
 def _neck_keep(v: np.ndarray) -> np.ndarray:

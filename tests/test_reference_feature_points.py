@@ -86,3 +86,38 @@ def test_nostril_is_on_the_noses_lower_outline(human, side):
     assert nostril[1] < nose[1] - 0.3 * (nose[1] - lip[1])
     assert nostril[1] > lip[1]
     assert nostril[2] < nose[2] - 0.5 * (nose[2] - lip[2])
+
+
+def _frontal_z(ref, xy):
+    """Depth of the first hit of frontal rays (along -z) through the (N, 2) points ``xy``."""
+    import trimesh
+
+    m = ref.mesh
+    mesh = trimesh.Trimesh(m.vertices, m.triangles[m.part_mask(("skin",))], process=False)
+    origins = np.column_stack([xy, np.full(len(xy), m.vertices[:, 2].max() + 1.0)])
+    loc, ray, _ = mesh.ray.intersects_location(origins, np.tile([0.0, 0.0, -1.0], (len(xy), 1)), False)
+    z = np.full(len(xy), np.nan)
+    z[ray] = loc[:, 2]
+    return z
+
+
+@pytest.mark.parametrize("side", ["r", "l"])
+def test_jaw_point_is_on_the_frontal_outline_at_the_chin_crease(human, side):
+    # MPEG-4 2.14/2.13, Multi-PIE 4/12: on the face's outline in a frontal view, on the lower
+    # jaw's contour, about level with the chin crease (the mentolabial sulcus)
+    fp = human.feature_points
+    jaw, lip, chin = (np.asarray(fp[n]) for n in (f"jaw_{side}", "lip_lower", "chin"))
+    ys = np.arange(chin[1], lip[1], 0.001)
+    z = _frontal_z(human, np.column_stack([np.zeros(len(ys)), ys]))
+    line = chin[2] + (ys - chin[1]) * (lip[2] - chin[2]) / (lip[1] - chin[1])
+    crease = ys[np.nanargmax(line - z)]
+    assert chin[1] + 0.2 * (lip[1] - chin[1]) < crease < lip[1] - 0.2 * (lip[1] - chin[1])
+    assert abs(jaw[1] - crease) < 0.03  # one vertex spacing (0.3 cm) of the base mesh there
+    # the outline on the frontal depth image's row through the point: followed outward from the
+    # midline, the last surface point before the depth jumps back by 5 mm (the neck) or the rays miss
+    xs = np.sign(jaw[0]) * np.arange(0.0, 1.0, 0.0002)
+    row = _frontal_z(human, np.column_stack([xs, np.full(len(xs), jaw[1])]))
+    last = np.flatnonzero(~(np.abs(np.diff(row)) < 0.05))[0]
+    outline = np.array([xs[last], jaw[1], row[last]])
+    assert abs(abs(jaw[0]) - abs(outline[0])) < 0.01
+    assert np.linalg.norm(jaw - outline) < 0.03

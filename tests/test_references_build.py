@@ -14,7 +14,7 @@ import pytest
 
 from devkit.clients import require
 from devkit.helpers import anny_wheel
-from devkit.makehuman import FEATURE_POINT_VERTICES, synthetic_head
+from devkit.makehuman import FEATURE_POINT_VERTICES, jaw_outline_vertices, synthetic_head
 from facerig.io.resources import data_dir
 
 CONSTRAINTS = Path(__file__).resolve().parents[1] / ".ci" / "constraints.txt"
@@ -98,3 +98,9 @@ def test_sample_face_rebuilds_identically_and_is_not_a_reference(tmp_path):
     sample = load_mesh(data_dir("samples") / "face.ply")
     human = read_reference_package(data_dir("references") / "human")
     assert sample.n_vertices != human.mesh.n_vertices
+
+
+def test_jaw_points_are_the_outline_vertices_of_the_rule():
+    # the authored jaw vertices are what the geometric rule finds on the base mesh
+    found = jaw_outline_vertices(anny_wheel().base_mesh)
+    assert found == {n: FEATURE_POINT_VERTICES[n] for n in ("jaw_r", "jaw_l")}
