@@ -189,9 +189,10 @@ def _quick_options(options: RigOptions):
 
 def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, declared=None):
     """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
-    :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
+    :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing. The
+    reference's feature points on its outline do not vote (:func:`voting_feature_uv`)."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
-    fp_uv = reference_feature_uv(reference, src)
+    fp_uv = voting_feature_uv(src, reference_feature_uv(reference, src))
     sign_s = np.sign(src.sample(shape_image(src), fp_uv))
     quick = _quick_options(options)
 
@@ -483,15 +484,15 @@ def target_depth(
     return render_depth(mesh_c, with_resolution(candidates[best], options.resolution), orient), hypotheses
 
 
-#: How far (a fraction of the face width W) a feature point must lie from its depth image's
-#: outline to vote on the framing (:func:`framing_agreement`): 1.3 times the shape radius
-#: (:data:`facerig.method.register.SHAPE_RADIUS`), where the Laplacian reads mostly the face
-#: rather than the fall-off at the outline. The built-in human's feature points lie 0.10 W
-#: (the outer brows) or more inside it, but for its jaw points (on it); the cartoon's chin
-#: lies 0.07 W inside.
-OUTLINE_MARGIN = 0.08
+#: A reference's feature point this near its depth image's outline (a fraction of the face
+#: width W, half the shape radius :data:`facerig.method.register.SHAPE_RADIUS`) lies on it and
+#: does not vote on the framing (:func:`framing_agreement`). The built-in human's and the
+#: cartoon's jaw points lie on it, every other of their points 0.07 W (the cartoon's chin) or
+#: more inside.
+OUTLINE_ON = 0.03
 #: A side seen this steeply (depth change per unit across the image, 3: within 18 degrees of
-#: edge-on) is outline too: a narrow crop's cheek, a chin over the neck.
+#: edge-on) is outline too where it reaches the silhouette: a narrow crop's cheek, a chin over
+#: the neck.
 OUTLINE_SLOPE = 3.0
 
 
@@ -511,26 +512,23 @@ def outline_distance(image: DepthImage) -> np.ndarray:
     return ndimage.distance_transform_edt(~outline) / image.face_scale_px
 
 
-def framing_agreement(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, source_uv, smoothing: float) -> float:
-    """The framing vote's :func:`facerig.method.register.feature_point_agreement`, read only
-    off the outline: a feature point on or next to an outline (within :data:`OUTLINE_MARGIN`,
-    see :func:`outline_distance`) reads the fall-off there, convex, or the background, and
-    agrees between windows by construction, not because the match is right. The reference's
-    feature points near its own outline do not vote (the built-in human's jaw points); the
-    others agree only where they land on surface of their own kind clear of the target's
-    outline (a point sent onto the target's outline cannot show that the match is right: a
-    window too large puts the brows, the mouth corners and the chin there). The fraction of
-    the voting points that agree; :func:`facerig.method.register.feature_point_agreement`
-    when none of the reference's votes."""
+def voting_feature_uv(src: DepthImage, source_uv) -> np.ndarray:
+    """The reference's feature points (normalised coordinates of its image ``src``) that vote
+    on the framing: those not on its outline (:data:`OUTLINE_ON`, :func:`outline_distance`).
+    A point on the outline reads the outline's rim or the background there, and where a
+    target's window puts its outline or its background it agrees by construction, not because
+    the match is right: the built-in human's jaw points, on the frontal outline as the
+    convention defines them, made a window 1.5 times too large agree best on the scanned
+    statue ``igea.ply``. All of them when every point lies on the outline."""
     source_uv = np.asarray(source_uv, dtype=np.float64).reshape(-1, 2)
-    voting = src.sample(outline_distance(src), source_uv) >= OUTLINE_MARGIN
-    if not voting.any():
-        return float(feature_point_agreement(src, tgt, pairs, source_uv, smoothing))
-    uv = source_uv[voting]
-    moved = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(uv)
-    same = np.sign(src.sample(shape_image(src), uv)) == np.sign(tgt.sample(shape_image(tgt), moved))
-    clear = tgt.sample(outline_distance(tgt), moved) >= OUTLINE_MARGIN
-    return float(np.mean(same & clear))
+    voting = src.sample(outline_distance(src), source_uv) >= OUTLINE_ON
+    return source_uv[voting] if voting.any() else source_uv
+
+
+def framing_agreement(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, source_uv, smoothing: float) -> float:
+    """The framing vote: :func:`facerig.method.register.feature_point_agreement` of the
+    reference's feature points off its outline (:func:`voting_feature_uv`)."""
+    return float(feature_point_agreement(src, tgt, pairs, voting_feature_uv(src, source_uv), smoothing))
 
 
 def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions, descriptors: dict):

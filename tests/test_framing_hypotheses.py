@@ -1,7 +1,5 @@
 """Which nose-tip hypothesis frames the target: lips that protrude more than the nose."""
 
-from dataclasses import replace
-
 import numpy as np
 import pytest
 
@@ -13,13 +11,14 @@ from facerig.method.register import feature_point_agreement, register
 from facerig.pluginmanager import get_registry
 from facerig.references.registry import resolve_reference
 from facerig.rig import (
-    OUTLINE_MARGIN,
+    OUTLINE_ON,
     choose_hypothesis,
     framing_agreement,
     outline_distance,
     reference_depth,
     reference_feature_uv,
     rig_face,
+    voting_feature_uv,
 )
 
 
@@ -45,19 +44,19 @@ def test_the_framing_vote_leaves_out_the_feature_points_on_the_outline():
     src = reference_depth(ref, 160, "face")
     uv = reference_feature_uv(ref, src)
     names = list(ref.feature_points)
-    near = src.sample(outline_distance(src), uv) < OUTLINE_MARGIN
+    on = src.sample(outline_distance(src), uv) < OUTLINE_ON
     # the jaw points lie on the frontal outline (where any window puts them), every other clear
-    assert [n for n, x in zip(names, near) if x] == ["jaw_r", "jaw_l"]
-    pairs, _ = register(src, src, get_registry().descriptors())
-    assert framing_agreement(src, src, pairs, uv, 1e-4) == 1.0
-    # the same image with a notch cut from its side to the outer brow: the brow reads convex
-    # there as before (the fall-off), but it lies on the outline now and does not agree
-    rc = np.rint(src.framing.uv_to_pixel(uv[names.index("brow_outer_r")])).astype(int)
-    mask = src.mask.copy()
-    mask[rc[0] - 2 : rc[0] + 3, : rc[1] + 1] = False
-    notched = replace(src, mask=mask, depth=np.where(mask, src.depth, src.depth[src.mask].max()))
-    assert outline_distance(notched)[rc[0], rc[1]] == 0.0
-    assert framing_agreement(src, notched, pairs, uv, 1e-4) == pytest.approx(17 / 18)
+    assert [n for n, x in zip(names, on) if x] == ["jaw_r", "jaw_l"]
+    assert np.array_equal(voting_feature_uv(src, uv), uv[~on])
+    # the face in a window 1.5 times as large, shifted down: its outline and the background
+    # lie where the jaw points land, and the vote is that of the other 18 points alone
+    fr = src.framing
+    window = Framing((fr.center[0], fr.center[1] - 0.1), 1.5 * fr.half_size, fr.z_top, 160, fr.nose_uv)
+    low = frontal_depth(ref.mesh, 160, framing=window)
+    pairs, _ = register(src, low, get_registry().descriptors())
+    vote = framing_agreement(src, low, pairs, uv, 1e-4)
+    assert vote == feature_point_agreement(src, low, pairs, uv[~on], 1e-4)
+    assert vote * 18 == pytest.approx(round(vote * 18))
 
 
 def test_choose_hypothesis_weighs_agreement_against_residual():
