@@ -32,6 +32,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
+from scipy import ndimage
 
 from facerig import interrupts
 from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence, twin
@@ -188,9 +189,10 @@ def _quick_options(options: RigOptions):
 
 def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, declared=None):
     """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
-    :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing."""
+    :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing. The
+    reference's feature points on its outline do not vote (:func:`voting_feature_uv`)."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
-    fp_uv = reference_feature_uv(reference, src)
+    fp_uv = voting_feature_uv(src, reference_feature_uv(reference, src))
     sign_s = np.sign(src.sample(shape_image(src), fp_uv))
     quick = _quick_options(options)
 
@@ -482,6 +484,53 @@ def target_depth(
     return render_depth(mesh_c, with_resolution(candidates[best], options.resolution), orient), hypotheses
 
 
+#: A reference's feature point this near its depth image's outline (a fraction of the face
+#: width W, half the shape radius :data:`facerig.method.register.SHAPE_RADIUS`) lies on it and
+#: does not vote on the framing (:func:`framing_agreement`). The built-in human's and the
+#: cartoon's jaw points lie on it, every other of their points 0.07 W (the cartoon's chin) or
+#: more inside.
+OUTLINE_ON = 0.03
+#: A side seen this steeply (depth change per unit across the image, 3: within 18 degrees of
+#: edge-on) is outline too where it reaches the silhouette: a narrow crop's cheek, a chin over
+#: the neck.
+OUTLINE_SLOPE = 3.0
+
+
+def outline_distance(image: DepthImage) -> np.ndarray:
+    """Each pixel's distance (a fraction of the face width W) to ``image``'s outline: the
+    background round the face, and the sides seen edge-on (:data:`OUTLINE_SLOPE`) that reach
+    it: the silhouette's fall-off, and the jumps of depth where the face hides what lies
+    behind it (a chin over the neck)."""
+    outside = ~ndimage.binary_fill_holes(image.mask)  # a hole in the face (eyes, mouth) is no outline
+    gy, gx = np.gradient(image.depth)
+    steep = image.mask & (np.hypot(gx, gy) * image.resolution > OUTLINE_SLOPE)
+    # steep sides that reach the silhouette: a ball nose's sides, within the face, stay face
+    parts, _ = ndimage.label(outside | steep)
+    outline = np.isin(parts, np.unique(parts[outside]))
+    if outline.all() or not outline.any():
+        return np.full(outline.shape, 0.0 if outline.all() else np.inf)
+    return ndimage.distance_transform_edt(~outline) / image.face_scale_px
+
+
+def voting_feature_uv(src: DepthImage, source_uv) -> np.ndarray:
+    """The reference's feature points (normalised coordinates of its image ``src``) that vote
+    on the framing: those not on its outline (:data:`OUTLINE_ON`, :func:`outline_distance`).
+    A point on the outline reads the outline's rim or the background there, and where a
+    target's window puts its outline or its background it agrees by construction, not because
+    the match is right: the built-in human's jaw points, on the frontal outline as the
+    convention defines them, made a window 1.5 times too large agree best on the scanned
+    statue ``igea.ply``. All of them when every point lies on the outline."""
+    source_uv = np.asarray(source_uv, dtype=np.float64).reshape(-1, 2)
+    voting = src.sample(outline_distance(src), source_uv) >= OUTLINE_ON
+    return source_uv[voting] if voting.any() else source_uv
+
+
+def framing_agreement(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, source_uv, smoothing: float) -> float:
+    """The framing vote: :func:`facerig.method.register.feature_point_agreement` of the
+    reference's feature points off its outline (:func:`voting_feature_uv`)."""
+    return float(feature_point_agreement(src, tgt, pairs, voting_feature_uv(src, source_uv), smoothing))
+
+
 def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions, descriptors: dict):
     """The registration residual, feature-point agreement, eye miss
     (:func:`facerig.method.register.eye_miss`, None without eye pits) and eye pits
@@ -496,7 +545,7 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
         low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)
         pairs, _ = register(src, low, descriptors, quick)
         residuals.append(float(registration_residual(src, low, pairs)))
-        agreements.append(float(feature_point_agreement(src, low, pairs, fp_uv, quick.smoothing)))
+        agreements.append(framing_agreement(src, low, pairs, fp_uv, quick.smoothing))
         pits = pits_around(mesh_c, orient, fr, HYPOTHESIS_RESOLUTION, below=True) if fr.method == "face" else None
         misses.append(eye_miss(src, low, pairs, pits, quick.smoothing))
         found.append(pits)
