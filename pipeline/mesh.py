@@ -14,7 +14,16 @@ import numpy as np
 import trimesh
 
 #: The cached derived views of a :class:`FaceMesh` (:meth:`FaceMesh.clear_cache` forgets them).
-_DERIVED = ("bounds", "diagonal", "triangle_normals", "vertex_normals", "trimesh", "centroid_tree", "intersector")
+_DERIVED = (
+    "bounds",
+    "diagonal",
+    "triangle_normals",
+    "vertex_normals",
+    "trimesh",
+    "centroid_tree",
+    "triangle_tree",
+    "intersector",
+)
 
 
 def used_mask(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
@@ -128,6 +137,16 @@ class FaceMesh:
 
         v, t = self.vertices, self.triangles
         return cKDTree((v[t[:, 0]] + v[t[:, 1]] + v[t[:, 2]]) / 3.0)
+
+    @cached_property
+    def triangle_tree(self):
+        """A bounding-box tree of the triangles (:class:`igl.AABB`, libigl): exact closest
+        points (:func:`facerig.method.transfer.closest_points`)."""
+        import igl
+
+        tree = igl.AABB()
+        tree.init(self.vertices, np.ascontiguousarray(self.triangles, dtype=np.int64))
+        return tree
 
     @cached_property
     def intersector(self):

@@ -225,3 +225,63 @@ def test_used_vertices_are_those_np_unique_finds():
 
     triangles = np.random.default_rng(5).integers(0, 500, size=(300, 3))
     assert np.array_equal(used_vertices(700, triangles), np.unique(triangles))
+
+
+def test_exact_closest_points_are_never_farther_than_the_candidate_search(human):
+    """libigl's AABB tree finds the closest point of the whole mesh: where the twelve nearest
+    centroids held it, the same point; elsewhere a nearer one."""
+    rng = np.random.default_rng(1)
+    mesh = human.mesh
+    near = mesh.vertices[rng.integers(0, mesh.n_vertices, 2000)] + rng.normal(0, 0.02 * mesh.diagonal, (2000, 3))
+    exact = closest_points(mesh, near)
+    searched = closest_points(mesh, near, candidates=12)
+    assert np.all(exact.distance <= searched.distance + 1e-12)
+    same = exact.distance >= searched.distance - 1e-12
+    assert same.mean() > 0.95
+    np.testing.assert_allclose(exact.points[same], searched.points[same], atol=1e-9 * mesh.diagonal)
+
+
+def test_the_correspondence_projection_finds_the_closest_qualifying_triangle(human):
+    """The projection onto the fitted reference: never farther than the search among the
+    nearest centroids' triangles did (the exact closest triangle of the point's component when
+    its normal agrees, that search where it does not), and on a triangle that qualifies."""
+    from facerig.method.correspond import MatchOptions, SurfaceMatch, vertex_components
+
+    rng = np.random.default_rng(2)
+    mesh = human.mesh
+    fitted = mesh.vertices + rng.normal(0, 1e-3 * mesh.diagonal, mesh.vertices.shape)
+    match = SurfaceMatch(mesh, fitted, MatchOptions())
+    pick = rng.integers(0, mesh.n_vertices, 3000)
+    points = fitted[pick] + rng.normal(0, 0.01 * mesh.diagonal, (3000, 3))
+    normals = mesh.vertex_normals[pick] + rng.normal(0, 0.5, (3000, 3))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    component = vertex_components(mesh.n_vertices, mesh.triangles)[pick]
+    got = match.project(points, normals, component)
+    old = match._project_block(points, normals, component)
+    vertex_component = vertex_components(mesh.n_vertices, mesh.triangles)
+
+    def qualifies(hits):
+        cos = np.einsum("nc,nc->n", match._fitted_normals[hits.triangles], normals)
+        return (cos >= match.options.project_cos) & (vertex_component[mesh.triangles[hits.triangles, 0]] == component)
+
+    found = qualifies(old)  # the search found a qualifying triangle: one at least as near
+    assert np.all(qualifies(got)[found]) and np.all(got.distance[found] <= old.distance[found] + 1e-12)
+    assert np.mean(np.abs(got.distance - old.distance) < 1e-12) > 0.9
+    # the hits are on the reference at rest, at the same barycentric coordinates
+    rest = np.einsum("nk,nkd->nd", got.barycentric, mesh.vertices[mesh.triangles[got.triangles]])
+    np.testing.assert_allclose(got.points, rest, atol=1e-12 * mesh.diagonal)
+
+
+def test_row_norms_leave_out_subnormal_squares_and_keep_the_bits():
+    from facerig.method.shapes import row_norms
+
+    rng = np.random.default_rng(3)
+    x = rng.normal(0, 1e-3, (1000, 3)).astype(np.float32)
+    x[::3, 1] = 1e-22  # a component whose square is subnormal, beside normal ones
+    x[1::7] = np.float32(3e-21)  # a row of such components only
+    plain = np.sqrt(x[:, 0] * x[:, 0] + x[:, 1] * x[:, 1] + x[:, 2] * x[:, 2])
+    got = row_norms(x)
+    tiny = np.zeros(len(x), bool)
+    tiny[1::7] = True
+    assert np.array_equal(got[~tiny], plain[~tiny])
+    assert np.all(got[tiny] == 0.0) and got.dtype == np.float32

@@ -70,10 +70,13 @@ from facerig.method.transfer import (
     SurfaceHits,
     _clean_bary,
     closest_on_triangles,
-    in_blocks,
     joined_hits,
-    shared_block,
 )
+
+
+def _dot_rows(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Row-wise dot products of (N, 3) arrays."""
+    return np.einsum("nc,nc->n", u, v)
 
 
 @dataclass(frozen=True)
@@ -351,24 +354,84 @@ class SurfaceMatch:
     def _centroid_tree(self) -> cKDTree:
         return cKDTree(self.fitted[self.reference.triangles].mean(axis=1))
 
+    @cached_property
+    def _component_trees(self) -> dict:
+        """``{component: (its triangles, libigl's AABB tree of them on the fitted reference)}``."""
+        import igl
+
+        tri = self.reference.triangles
+        out = {}
+        for c in np.unique(self._triangle_component):
+            ids = np.flatnonzero(self._triangle_component == c)
+            faces = np.ascontiguousarray(tri[ids])
+            tree = igl.AABB()
+            tree.init(self._fitted, faces)
+            out[int(c)] = (ids, faces, tree)
+        return out
+
+    @cached_property
+    def _fitted(self) -> np.ndarray:
+        return np.ascontiguousarray(self.fitted, dtype=np.float64)
+
     def project(self, points: np.ndarray, normals: np.ndarray, component=None) -> SurfaceHits:
-        """Each point on the fitted reference: the closest point among the ``candidates``
-        nearest triangles whose normal agrees with the point's (``project_cos``) and, when
-        ``component`` (a reference component a point) is given, of that component; the closest
-        of all when none qualifies. The hits are on the reference at rest. Done
-        :data:`facerig.method.transfer.CLOSEST_POINT_BLOCK` points at a time (bounded memory), the
-        blocks on two threads (:func:`facerig.method.transfer.in_blocks`)."""
+        """Each point on the fitted reference: the closest point among the triangles (of the
+        reference component ``component`` gives each point, when given) whose normal agrees
+        with the point's (``project_cos``); the closest of all the ``candidates`` nearest
+        triangles when none of them qualifies. The hits are on the reference at rest.
+
+        The closest triangle of the point's component is found exactly (libigl's AABB tree,
+        :data:`facerig.method.transfer.CLOSEST_POINT_BLOCK` points at a time); where its normal
+        disagrees, the ``candidates`` triangles whose centroids are nearest are searched
+        (:meth:`_project_block`) for the closest one that qualifies."""
         points = np.asarray(points, np.float64)
         normals = np.asarray(normals, np.float64)
         component = None if component is None else np.asarray(component)
-        _ = self._centroid_tree, self._fitted_normals, self._triangle_component  # made once, before the blocks
-        block = shared_block(CLOSEST_POINT_BLOCK)
+        n = len(points)
+        tri = np.zeros(n, np.int64)
+        cp = np.zeros((n, 3))
+        groups = self._component_trees if component is not None else {None: self._whole_tree}
+        for c, (ids, faces, tree) in groups.items():
+            rows = np.arange(n) if c is None else np.flatnonzero(component == c)
+            for i in range(0, len(rows), CLOSEST_POINT_BLOCK):
+                r = rows[i : i + CLOSEST_POINT_BLOCK]
+                _, t, p = tree.squared_distance(self._fitted, faces, np.ascontiguousarray(points[r]))
+                tri[r], cp[r] = ids[t], p
+        if component is not None:  # points of a component the reference lacks: the old search
+            missing = ~np.isin(component, list(groups))
+        else:
+            missing = np.zeros(n, bool)
+        bad = missing | (_dot_rows(self._fitted_normals[tri], normals) < self.options.project_cos)
+        ref = self.reference
+        bary = _clean_bary(trimesh.triangles.points_to_barycentric(self._fitted[ref.triangles[tri]], cp))
+        rest = np.einsum("nkc,nk->nc", ref.vertices[ref.triangles[tri]], bary)
+        hits = SurfaceHits(rest, tri, bary, np.linalg.norm(cp - points, axis=1))
+        redo = np.flatnonzero(bad)
+        if not len(redo):
+            return hits
+        _ = self._centroid_tree
+        part = None if component is None else component[redo]
+        again = joined_hits(
+            [
+                self._project_block(
+                    points[redo[i : i + CLOSEST_POINT_BLOCK]],
+                    normals[redo[i : i + CLOSEST_POINT_BLOCK]],
+                    None if part is None else part[i : i + CLOSEST_POINT_BLOCK],
+                )
+                for i in range(0, len(redo), CLOSEST_POINT_BLOCK)
+            ]
+        )
+        for name in ("points", "triangles", "barycentric", "distance"):
+            getattr(hits, name)[redo] = getattr(again, name)
+        return hits
 
-        def work(i):
-            part = None if component is None else component[i : i + block]
-            return self._project_block(points[i : i + block], normals[i : i + block], part)
+    @cached_property
+    def _whole_tree(self) -> tuple:
+        import igl
 
-        return joined_hits(in_blocks(work, len(points), block))
+        faces = np.ascontiguousarray(self.reference.triangles, dtype=np.int64)
+        tree = igl.AABB()
+        tree.init(self._fitted, faces)
+        return (np.arange(len(faces)), faces, tree)
 
     def _project_block(self, points: np.ndarray, normals: np.ndarray, component) -> SurfaceHits:
         ref = self.reference

@@ -27,7 +27,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
 from facerig.mesh import FaceMesh
-from facerig.method.transfer import blocks_in_order, closest_points
+from facerig.method.transfer import closest_points
 
 #: The proxy's triangle count, about (vertex clustering lands within some 20 % of it).
 PROXY_TRIANGLES = 40_000
@@ -158,15 +158,10 @@ def carry_to_full(
             out[..., sel, :] += values[..., proxy.cluster[sel], :]
             continue
         sub, keep = pmesh.submesh(tri_mask)
-        _ = sub.centroid_tree  # built once, before the blocks share it
-
-        def carried(start, sel=sel, sub=sub, keep=keep):
+        for start in range(0, len(sel), block):  # exact closest points (libigl's AABB tree)
             rows = sel[start : start + block]
-            hits = closest_points(sub, full.vertices[rows], candidates=6)
-            return rows, _interpolated(flat, keep[sub.triangles[hits.triangles]], hits.barycentric, values)
-
-        for rows, got in blocks_in_order(carried, len(sel), block):  # two blocks at once, added in order
-            out[..., rows, :] += got
+            hits = closest_points(sub, full.vertices[rows])
+            out[..., rows, :] += _interpolated(flat, keep[sub.triangles[hits.triangles]], hits.barycentric, values)
     return out
 
 

@@ -99,19 +99,36 @@ CLOSEST_POINT_BLOCK = 32_768
 
 
 def closest_points(
-    mesh: FaceMesh, points: np.ndarray, candidates: int = 12, block: int = CLOSEST_POINT_BLOCK
+    mesh: FaceMesh, points: np.ndarray, candidates: int | None = None, block: int = CLOSEST_POINT_BLOCK
 ) -> SurfaceHits:
-    """Closest surface point of each point, among the ``candidates`` nearest triangles.
+    """Closest surface point of each point.
 
-    Candidate triangles are the ones whose centroids are nearest (a cKDTree), and the exact
-    point-triangle closest point is computed for each candidate, vectorised, ``block`` points at
-    a time (the answer does not depend on ``block``).
+    By default the exact closest point of the whole mesh, found in a bounding-box tree of its
+    triangles (libigl's AABB, :attr:`facerig.mesh.FaceMesh.triangle_tree`, made once per mesh),
+    ``block`` points at a time. Given ``candidates``, the closest among that many triangles
+    whose centroids are nearest (a cKDTree), the exact point-triangle closest point computed
+    for each candidate, vectorised, the blocks on :func:`block_threads` threads. Either way
+    the answer does not depend on ``block``.
     """
     points = np.asarray(points, dtype=np.float64)
+    if candidates is None:
+        tree = mesh.triangle_tree
+        return joined_hits(
+            [_exact_block(mesh, tree, points[i : i + block]) for i in range(0, max(len(points), 1), block)]
+        )
     _ = mesh.centroid_tree  # built once, before the blocks share it
     block = shared_block(block)
     parts = in_blocks(lambda i: _closest_block(mesh, points[i : i + block], candidates), len(points), block)
     return joined_hits(parts)
+
+
+def _exact_block(mesh: FaceMesh, tree, points: np.ndarray) -> SurfaceHits:
+    """:func:`closest_points` of one block, exact (libigl's AABB tree ``tree`` of ``mesh``)."""
+    if not len(points):
+        return SurfaceHits(np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros(0))
+    _, tri, p = tree.squared_distance(mesh.vertices, mesh.triangles, np.ascontiguousarray(points))
+    bary = trimesh.triangles.points_to_barycentric(mesh.vertices[mesh.triangles[tri]], p)
+    return SurfaceHits(p, tri, _clean_bary(bary), np.linalg.norm(p - points, axis=1))
 
 
 def joined_hits(parts: list[SurfaceHits]) -> SurfaceHits:
