@@ -510,12 +510,23 @@ def delta_copy_f32(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceH
     return out
 
 
+#: Components below this (the square root of float32's smallest normal number) count as zero
+#: in :func:`row_norms`: their squares would be subnormal, which the processor computes a
+#: hundred times slower (a scan's carried shapes are mostly such components, 1e-20 and less,
+#: where the Poisson solve left them: 4 of the 6 s of cleaning 52 shapes on 750k vertices).
+SQUARE_TINY = np.float32(np.sqrt(np.finfo(np.float32).tiny))
+
+
 def row_norms(x: np.ndarray) -> np.ndarray:
     """(N,) Euclidean norms of the rows of ``x`` (N, 3), in its dtype (no (N, 3) temporary;
-    the squares summed in the order x, y, z, as ``einsum("ij,ij->i")`` does, twice as fast)."""
-    s = x[:, 0] * x[:, 0]
-    s += x[:, 1] * x[:, 1]
-    s += x[:, 2] * x[:, 2]
+    the squares summed in the order x, y, z, as ``einsum("ij,ij->i")`` does, twice as fast).
+    Components smaller than :data:`SQUARE_TINY` are left out of the sum: a norm with one
+    larger component is the same bits, one without any is zero instead of 1e-19 or less."""
+    s = np.zeros(len(x), x.dtype)
+    for c in range(x.shape[1]):
+        col = x[:, c]
+        col = np.where(np.abs(col) < SQUARE_TINY, x.dtype.type(0), col)
+        s += col * col
     return np.sqrt(s, out=s)
 
 
@@ -540,7 +551,9 @@ def _edges_of(vertices: np.ndarray, incidence) -> np.ndarray:
     degree, starts, ids = incidence
     count = degree[vertices]
     first = np.cumsum(count) - count
-    return np.unique(ids[np.arange(int(count.sum())) + np.repeat(starts[vertices] - first, count)])
+    seen = np.zeros(len(ids) // 2, bool)  # a mask, not np.unique: no sort of the ids
+    seen[ids[np.arange(int(count.sum())) + np.repeat(starts[vertices] - first, count)]] = True
+    return np.flatnonzero(seen)
 
 
 def _despiked(deltas, edges, diagonal, incidence) -> tuple[np.ndarray, np.ndarray]:
