@@ -151,3 +151,9 @@ def test_spherical_projection_falls_back_to_the_closest_point_when_the_line_miss
     closest = closest_points(sheet, beside)
     np.testing.assert_allclose(hits.points[2:], closest.points, atol=1e-12)
     np.testing.assert_array_equal(hits.triangles[2:], closest.triangles)
+
+
+def test_closest_points_refuse_points_that_are_not_finite():
+    mesh = _sphere(2)
+    with pytest.raises(ValueError, match="non-finite"):
+        closest_points(mesh, np.array([[0.0, np.nan, 0.0]]))

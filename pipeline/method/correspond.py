@@ -70,6 +70,7 @@ from facerig.method.transfer import (
     SurfaceHits,
     _clean_bary,
     closest_on_triangles,
+    finite_points,
     joined_hits,
 )
 
@@ -386,6 +387,7 @@ class SurfaceMatch:
         points = np.asarray(points, np.float64)
         normals = np.asarray(normals, np.float64)
         component = None if component is None else np.asarray(component)
+        finite_points(points)
         n = len(points)
         tri = np.zeros(n, np.int64)
         cp = np.zeros((n, 3))

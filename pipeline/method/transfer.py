@@ -112,6 +112,7 @@ def closest_points(
     """
     points = np.asarray(points, dtype=np.float64)
     if candidates is None:
+        finite_points(points)
         tree = mesh.triangle_tree
         return joined_hits(
             [_exact_block(mesh, tree, points[i : i + block]) for i in range(0, max(len(points), 1), block)]
@@ -120,6 +121,13 @@ def closest_points(
     block = shared_block(block)
     parts = in_blocks(lambda i: _closest_block(mesh, points[i : i + block], candidates), len(points), block)
     return joined_hits(parts)
+
+
+def finite_points(points: np.ndarray) -> None:
+    """Raise ValueError when ``points`` hold a NaN or an infinity (the AABB tree's answer for
+    one would be no triangle at all; the centroids' cKDTree refused them so)."""
+    if not np.isfinite(points).all():
+        raise ValueError("closest points of non-finite points: check for nan or inf values")
 
 
 def _exact_block(mesh: FaceMesh, tree, points: np.ndarray) -> SurfaceHits:
