@@ -161,7 +161,11 @@ def carry_to_full(
         for start in range(0, len(sel), block):  # exact closest points (libigl's AABB tree)
             rows = sel[start : start + block]
             hits = closest_points(sub, full.vertices[rows])
-            out[..., rows, :] += _interpolated(flat, keep[sub.triangles[hits.triangles]], hits.barycentric, values)
+            got = _interpolated(flat, keep[sub.triangles[hits.triangles]], hits.barycentric, values)
+            if rows[-1] - rows[0] + 1 == len(rows):  # consecutive rows (a part of one piece): no gather
+                out[..., rows[0] : rows[-1] + 1, :] += got
+            else:
+                out[..., rows, :] += got
     return out
 
 
