@@ -10,7 +10,16 @@ from facerig.method.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
 from facerig.method.register import feature_point_agreement, register
 from facerig.pluginmanager import get_registry
 from facerig.references.registry import resolve_reference
-from facerig.rig import choose_hypothesis, reference_depth, reference_feature_uv, rig_face
+from facerig.rig import (
+    OUTLINE_ON,
+    choose_hypothesis,
+    framing_agreement,
+    outline_distance,
+    reference_depth,
+    reference_feature_uv,
+    rig_face,
+    voting_feature_uv,
+)
 
 
 def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth():
@@ -28,6 +37,26 @@ def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth()
     pairs, _ = register(src, low, desc)
     assert abs(mouth[1] - fr.center[1]) > 0.2 * width
     assert feature_point_agreement(src, low, pairs, uv) <= 0.8
+
+
+def test_the_framing_vote_leaves_out_the_feature_points_on_the_outline():
+    ref, _ = resolve_reference("human")
+    src = reference_depth(ref, 160, "face")
+    uv = reference_feature_uv(ref, src)
+    names = list(ref.feature_points)
+    on = src.sample(outline_distance(src), uv) < OUTLINE_ON
+    # the jaw points lie on the frontal outline (where any window puts them), every other clear
+    assert [n for n, x in zip(names, on) if x] == ["jaw_r", "jaw_l"]
+    assert np.array_equal(voting_feature_uv(src, uv), uv[~on])
+    # the face in a window 1.5 times as large, shifted down: its outline and the background
+    # lie where the jaw points land, and the vote is that of the other 18 points alone
+    fr = src.framing
+    window = Framing((fr.center[0], fr.center[1] - 0.1), 1.5 * fr.half_size, fr.z_top, 160, fr.nose_uv)
+    low = frontal_depth(ref.mesh, 160, framing=window)
+    pairs, _ = register(src, low, get_registry().descriptors())
+    vote = framing_agreement(src, low, pairs, uv, 1e-4)
+    assert vote == feature_point_agreement(src, low, pairs, uv[~on], 1e-4)
+    assert vote * 18 == pytest.approx(round(vote * 18))
 
 
 def test_choose_hypothesis_weighs_agreement_against_residual():
