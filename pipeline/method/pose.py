@@ -700,9 +700,9 @@ def find_pose(
     planes = planes or symmetry_planes(mesh)
     plane = planes[0]
     outward = outward_sign(mesh)
-    candidates = plane_frames(plane.normal)
-    if len(planes) > 1 and planes[1].residual < SECOND_PLANE_RATIO * plane.residual:
-        candidates += plane_frames(planes[1].normal)
+    # the best plane, and the second where it mirrors the surface nearly as well
+    searched = [plane] + [p for p in planes[1:2] if p.residual < SECOND_PLANE_RATIO * plane.residual]
+    candidates = [r for p in searched for r in plane_frames(p.normal)]
     if up is not None:
         candidates = [r for r in candidates if _up_agrees(r, up)] or candidates
         if default is not None and not _up_agrees(np.asarray(default, dtype=np.float64), up):
@@ -730,7 +730,6 @@ def find_pose(
     raw = [s for s, _ in scored]
     if not np.isfinite(raw).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
-    searched = [plane] + [p for p in planes[1:2] if p.residual < SECOND_PLANE_RATIO * plane.residual]
     declared = given if given is not None else (default if any(map(plane_aligned, searched)) else None)
     refined_all = given is None and declared is None
     if refined_all:
