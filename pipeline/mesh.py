@@ -26,6 +26,17 @@ _DERIVED = (
 )
 
 
+def aabb_tree(vertices: np.ndarray, faces: np.ndarray):
+    """libigl's bounding-box tree (:class:`igl.AABB`) of ``faces`` over ``vertices``: exact
+    closest points, queried with the same two arrays (``tree.squared_distance(vertices,
+    faces, points)``)."""
+    import igl
+
+    tree = igl.AABB()
+    tree.init(vertices, faces)
+    return tree
+
+
 def used_mask(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
     """(n_vertices,) whether each vertex is a corner of one of ``triangles``."""
     used = np.zeros(n_vertices, bool)
@@ -142,11 +153,7 @@ class FaceMesh:
     def triangle_tree(self):
         """A bounding-box tree of the triangles (:class:`igl.AABB`, libigl): exact closest
         points (:func:`facerig.method.transfer.closest_points`)."""
-        import igl
-
-        tree = igl.AABB()
-        tree.init(self.vertices, np.ascontiguousarray(self.triangles, dtype=np.int64))
-        return tree
+        return aabb_tree(self.vertices, np.ascontiguousarray(self.triangles, dtype=np.int64))
 
     @cached_property
     def intersector(self):

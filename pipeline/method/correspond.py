@@ -63,21 +63,17 @@ from scipy.sparse.csgraph import connected_components
 from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
-from facerig.mesh import FaceMesh
+from facerig.mesh import FaceMesh, aabb_tree
 from facerig.method.refine import _face_normals, _unit, mesh_edges, vertex_normals
 from facerig.method.transfer import (
     CLOSEST_POINT_BLOCK,
     SurfaceHits,
     _clean_bary,
+    _dot,
     closest_on_triangles,
     finite_points,
     joined_hits,
 )
-
-
-def _dot_rows(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Row-wise dot products of (N, 3) arrays."""
-    return np.einsum("nc,nc->n", u, v)
 
 
 @dataclass(frozen=True)
@@ -358,16 +354,12 @@ class SurfaceMatch:
     @cached_property
     def _component_trees(self) -> dict:
         """``{component: (its triangles, libigl's AABB tree of them on the fitted reference)}``."""
-        import igl
-
         tri = self.reference.triangles
         out = {}
         for c in np.unique(self._triangle_component):
             ids = np.flatnonzero(self._triangle_component == c)
             faces = np.ascontiguousarray(tri[ids])
-            tree = igl.AABB()
-            tree.init(self._fitted, faces)
-            out[int(c)] = (ids, faces, tree)
+            out[int(c)] = (ids, faces, aabb_tree(self._fitted, faces))
         return out
 
     @cached_property
@@ -402,7 +394,7 @@ class SurfaceMatch:
             missing = ~np.isin(component, list(groups))
         else:
             missing = np.zeros(n, bool)
-        bad = missing | (_dot_rows(self._fitted_normals[tri], normals) < self.options.project_cos)
+        bad = missing | (_dot(self._fitted_normals[tri], normals) < self.options.project_cos)
         ref = self.reference
         bary = _clean_bary(trimesh.triangles.points_to_barycentric(self._fitted[ref.triangles[tri]], cp))
         rest = np.einsum("nkc,nk->nc", ref.vertices[ref.triangles[tri]], bary)
@@ -428,12 +420,8 @@ class SurfaceMatch:
 
     @cached_property
     def _whole_tree(self) -> tuple:
-        import igl
-
         faces = np.ascontiguousarray(self.reference.triangles, dtype=np.int64)
-        tree = igl.AABB()
-        tree.init(self._fitted, faces)
-        return (np.arange(len(faces)), faces, tree)
+        return (np.arange(len(faces)), faces, aabb_tree(self._fitted, faces))
 
     def _project_block(self, points: np.ndarray, normals: np.ndarray, component) -> SurfaceHits:
         ref = self.reference
