@@ -653,46 +653,6 @@ LAYOUT_RATIO = 1.3
 AGREED_BELOW_LANDMARKS = 20
 
 
-#: A landmark pair is left out of the 3D warp and the refinement where either face's surface
-#: under it turns from the view by more than this: the cosine of the angle between the imaged
-#: triangle's normal and the view direction is below it. There a pixel spans a long stretch of
-#: the surface along the view, and a landmark a pixel or two off in the image lies several per
-#: cent of the diagonal off in depth (on the ICT benchmark's narrow crops, pairs at cosines
-#: 0.05 to 0.16 were 10 to 22 % off, along the view; the jaw points followed them).
-GRAZING_COS = 0.3
-#: ... unless that would leave fewer pairs on both surfaces than this.
-GRAZING_KEEP_AT_LEAST = 12
-
-
-def facing_cosines(image: DepthImage, uv: np.ndarray) -> np.ndarray:
-    """(N,) cosine of the angle between the view and the normal of the triangle imaged at each
-    normalised point of ``image`` (NaN off the face or without the imaged mesh)."""
-    out = np.full(len(uv), np.nan)
-    if image.mesh_c is None or not len(uv):
-        return out
-    rc = np.clip(np.rint(image.framing.uv_to_pixel(uv)).astype(np.int64), 0, image.resolution - 1)
-    tri = image.triangle[rc[:, 0], rc[:, 1]]
-    hit = tri >= 0
-    corners = image.mesh_c.vertices[image.mesh_c.triangles[tri[hit]]]
-    n = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-    length = np.linalg.norm(n, axis=1)
-    out[hit] = np.divide(n[:, 2], length, out=np.zeros(len(n)), where=length > 0)
-    return out
-
-
-def grazing_pairs(pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage, threshold: float | None = None) -> np.ndarray:
-    """(N,) bool: pairs on both surfaces where either surface faces the view by less than
-    ``threshold`` (:data:`GRAZING_COS`), none when that would leave fewer than
-    :data:`GRAZING_KEEP_AT_LEAST` pairs on both surfaces."""
-    threshold = GRAZING_COS if threshold is None else threshold
-    on = pairs.on_surface
-    facing = np.fmin(facing_cosines(src, pairs.source_2d), facing_cosines(tgt, pairs.target_2d))
-    drop = on & (facing < threshold)
-    if (on & ~drop).sum() < GRAZING_KEEP_AT_LEAST:
-        return np.zeros(len(pairs), bool)
-    return drop
-
-
 def similarity_fit(a: np.ndarray, b: np.ndarray):
     """The similarity transform (rotation, uniform scale, translation; Umeyama) taking the
     points ``a`` closest to ``b``, as a function of points."""
@@ -1355,10 +1315,8 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         signals = face_signals(pairs, reference, options, src, tgt)
     if options.require_face:
         check_face(signals, target.source)
-    # the 3D warp and the refinement leave out the pairs on surfaces seen edge-on
-    surface_pairs = without(pairs, grazing_pairs(pairs, src, tgt)) if GRAZING_COS > 0 else pairs
     with _timed(timings, "transfer_feature_points"):
-        warp = fit_warp(surface_pairs, reference, options, src, tgt)
+        warp = fit_warp(pairs, reference, options, src, tgt)
         rig = transfer_rig(warp, pairs, face, reference, options, src, tgt)
         first = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
         weak = int(pairs.on_surface.sum()) < AGREED_BELOW_LANDMARKS
@@ -1366,13 +1324,13 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         pins = symmetric_pins(rig, first, pose, face, tgt, options, reference.feature_points, agreed)
         if pins:
             mirrored = replace(options, pin={**pins, **options.pin})
-            warp = fit_warp(surface_pairs, reference, mirrored, src, tgt)
+            warp = fit_warp(pairs, reference, mirrored, src, tgt)
             rig = transfer_rig(warp, pairs, face, reference, mirrored, src, tgt)
     refinement = None
     if options.refine:
         with _timed(timings, "refine"):
-            start = refinement_start(warp, surface_pairs, reference, replace(options, pin={**pins, **options.pin}))
-            refinement = refine_registration(start, surface_pairs, face, reference, options)
+            start = refinement_start(warp, pairs, reference, replace(options, pin={**pins, **options.pin}))
+            refinement = refine_registration(start, pairs, face, reference, options)
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, options)
     with _timed(timings, "dense_registration"):
