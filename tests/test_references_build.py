@@ -3,9 +3,12 @@
 Two builds in one run must agree whatever the versions; the committed bytes are compared only
 with the versions that made them (``.ci/constraints.txt``, which CI installs): another scipy or
 pymeshlab may change a float32's last bit. With other versions installed the comparison is
-skipped with the versions named (and fails in CI, where the pins are installed).
+skipped with the versions named (and fails in CI, where the pins are installed). On another
+processor the same versions may round a float's last bit differently (:func:`assert_rebuilt`):
+the committed arrays are then compared to :data:`ROUND_OFF` units of the last place.
 """
 
+import json
 from importlib import metadata
 from pathlib import Path
 
@@ -65,8 +68,68 @@ def test_rebuild_gives_identical_bytes(tmp_path):
     require_pinned_versions()
     for name in ("human", "cartoon"):
         for f in sorted(p.name for p in (tmp_path / "a" / name).iterdir()):
-            a = (tmp_path / "a" / name / f).read_bytes()
-            assert a == (data_dir("references") / name / f).read_bytes(), f"committed {name}/{f} is out of date"
+            assert_rebuilt(tmp_path / "a" / name / f, data_dir("references") / name / f)
+
+
+#: How far apart a rebuilt float may lie from the committed one, in units of the last place
+#: (the dtype's epsilon) at the array's largest magnitude: the same pinned libraries on another
+#: processor pick other BLAS kernels (OpenBLAS chooses by the CPU), which round the last bits
+#: differently (seen between an Intel and an AMD machine: one of the human's 37,648 skin
+#: weights 3e-11 apart, 12 of the cartoon's vertices by one ulp). A change of the build moves
+#: values by far more.
+ROUND_OFF = 4
+
+
+def _without_digests(value):
+    """A parsed JSON value without its ``rig_sha256`` entries (digests of the rig file's bytes)."""
+    if isinstance(value, dict):
+        return {k: _without_digests(v) for k, v in value.items() if k != "rig_sha256"}
+    if isinstance(value, list):
+        return [_without_digests(v) for v in value]
+    return value
+
+
+def assert_rebuilt(built: Path, committed: Path) -> None:
+    """``built`` is the committed file: the same bytes, or, where another processor rounds
+    differently, the same arrays to :data:`ROUND_OFF` units in the last place (integers exactly) and the same JSON but
+    for the rig file's digest."""
+    a, b = built.read_bytes(), committed.read_bytes()
+    if a == b:
+        return
+    where = f"committed {committed.parent.name}/{committed.name} is out of date"
+    if committed.suffix == ".json":
+        assert _without_digests(json.loads(a)) == _without_digests(json.loads(b)), where
+        return
+    assert committed.suffix == ".npz", where
+    with np.load(built) as x, np.load(committed) as y:
+        assert sorted(x.files) == sorted(y.files), where
+        for key in y.files:
+            u, v = x[key], y[key]
+            assert (u.dtype, u.shape) == (v.dtype, v.shape), f"{where}: {key}"
+            if v.dtype.kind != "f":
+                assert np.array_equal(u, v), f"{where}: {key}"
+            else:
+                scale = max(1.0, float(np.abs(v).max(initial=0.0)))
+                atol = ROUND_OFF * float(np.finfo(v.dtype).eps) * scale
+                assert np.allclose(u, v, rtol=0.0, atol=atol), f"{where}: {key}"
+
+
+def test_round_off_is_told_from_a_change(tmp_path):
+    weights = np.linspace(0.0, 1.0, 40, dtype=np.float32).reshape(10, 4)
+    np.savez(tmp_path / "committed.npz", weights=weights)
+    np.savez(tmp_path / "rounded.npz", weights=np.nextafter(weights, np.float32(2.0)))
+    assert_rebuilt(tmp_path / "rounded.npz", tmp_path / "committed.npz")
+    changed = weights.copy()
+    changed[3, 1] += 1e-4
+    np.savez(tmp_path / "changed.npz", weights=changed)
+    with pytest.raises(AssertionError, match="out of date"):
+        assert_rebuilt(tmp_path / "changed.npz", tmp_path / "committed.npz")
+    (tmp_path / "committed.json").write_text('{"rig_sha256": "ab", "values": [0.1]}')
+    (tmp_path / "rounded.json").write_text('{"rig_sha256": "cd", "values": [0.1]}')
+    assert_rebuilt(tmp_path / "rounded.json", tmp_path / "committed.json")
+    (tmp_path / "changed.json").write_text('{"rig_sha256": "cd", "values": [0.2]}')
+    with pytest.raises(AssertionError, match="out of date"):
+        assert_rebuilt(tmp_path / "changed.json", tmp_path / "committed.json")
 
 
 def test_synthetic_heads_carry_no_base_mesh_indices():
