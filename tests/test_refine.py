@@ -131,3 +131,27 @@ def test_the_refined_rig_is_at_least_as_good_on_an_ict_face(model):
     assert "refine" in refined.timings and "refine" not in plain.timings
     assert refined.options.as_dict()["refine"] is True
     assert error(refined) <= error(plain) + 1e-4
+
+
+def _scrambled_mesh(seed: int = 0):
+    """A sheet with its vertices renumbered and some triangles repeated (edges of 3 and more)."""
+    grid = _grid(13)
+    rng = np.random.default_rng(seed)
+    perm = rng.permutation(grid.n_vertices)
+    tris = np.argsort(perm)[grid.triangles]
+    return np.vstack([tris, tris[rng.choice(len(tris), 9, replace=False)]])
+
+
+def test_the_edges_are_those_of_one_sort_of_the_edge_keys():
+    from facerig.method.refine import mesh_edges
+
+    tris = _scrambled_mesh()
+    e = np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1)
+    n = int(tris.max()) + 1
+    keys, count = np.unique(e[:, 0] * n + e[:, 1], return_counts=True)
+    edges, got = mesh_edges(tris)
+    assert edges.dtype == np.int64 and got.dtype == np.int64
+    assert np.array_equal(edges, np.column_stack([keys // n, keys % n]))
+    assert np.array_equal(got, count) and set(got.tolist()) >= {1, 2, 3}
+    none, zero = mesh_edges(np.zeros((0, 3), np.int64))
+    assert none.shape == (0, 2) and zero.shape == (0,)
