@@ -155,3 +155,17 @@ def test_the_edges_are_those_of_one_sort_of_the_edge_keys():
     assert np.array_equal(got, count) and set(got.tolist()) >= {1, 2, 3}
     none, zero = mesh_edges(np.zeros((0, 3), np.int64))
     assert none.shape == (0, 2) and zero.shape == (0,)
+
+
+def test_the_nearest_vertex_is_looked_for_only_where_asked():
+    from facerig.method.refine import _closest_vertex, point_tree
+
+    rng = np.random.default_rng(1)
+    tree = point_tree(_grid(21).vertices)
+    x = rng.uniform(-0.7, 0.7, (200, 3)) * [1, 1, 0.2]
+    only = rng.random(200) < 0.6
+    dist, j = _closest_vertex(tree, x, 0.1)
+    d_only, j_only = _closest_vertex(tree, x, 0.1, only)
+    assert np.array_equal(d_only[only], dist[only]) and np.array_equal(j_only[only], j[only])
+    assert np.all(np.isinf(d_only[~only])) and np.all(j_only[~only] == 0)
+    assert np.isinf(dist).any() and np.isfinite(dist[only]).any()  # some beyond the bound, some not

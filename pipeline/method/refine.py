@@ -307,13 +307,21 @@ def point_tree(points: np.ndarray) -> cKDTree:
     return cKDTree(points, compact_nodes=False, balanced_tree=False)
 
 
-def _closest_vertex(tree: cKDTree, x: np.ndarray, max_distance: float) -> tuple[np.ndarray, np.ndarray]:
+def _closest_vertex(
+    tree: cKDTree, x: np.ndarray, max_distance: float, only: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """The distance to, and index of, the tree's point nearest each of ``x``, looked for only
     within ``max_distance`` (beyond it the distance is ``inf`` and the index 0): a vertex that
     far from a dense target has no correspondence anyway, and a search of the whole of a scan
     for it visits a number of points that grows with the scan's density (on a 1.5M-triangle
-    scan, 2 ms a vertex 0.1 to 1 diagonal away)."""
-    dist, j = tree.query(x, k=1, distance_upper_bound=max_distance * (1.0 + 1e-6))
+    scan, 2 ms a vertex 0.1 to 1 diagonal away). With ``only`` (a (N,) mask), the other points
+    are not looked for (``inf`` and 0, as if nothing were that near)."""
+    bound = max_distance * (1.0 + 1e-6)
+    if only is None or only.all():
+        dist, j = tree.query(x, k=1, distance_upper_bound=bound)
+    else:
+        dist, j = np.full(len(x), np.inf), np.full(len(x), tree.n, dtype=np.intp)
+        dist[only], j[only] = tree.query(x[only], k=1, distance_upper_bound=bound)
     j[j >= tree.n] = 0
     return dist, j
 
@@ -407,7 +415,7 @@ def refine(
         factorisations += 1
         for _ in range(options.iterations):
             normals = _unit(incidence @ _face_normals(x, reference.triangles))
-            dist, j = _closest_vertex(tree, x, options.max_distance)
+            dist, j = _closest_vertex(tree, x, options.max_distance, data)
             compatible = np.einsum("ij,ij->i", normals, tgt_n[j]) >= cos_max
             valid = data & compatible & ~tgt_edge[j] & (dist <= options.max_distance)
             # point-to-plane: the projection of x on the target's tangent plane at its vertex
