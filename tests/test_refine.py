@@ -169,3 +169,16 @@ def test_the_nearest_vertex_is_looked_for_only_where_asked():
     assert np.array_equal(d_only[only], dist[only]) and np.array_equal(j_only[only], j[only])
     assert np.all(np.isinf(d_only[~only])) and np.all(j_only[~only] == 0)
     assert np.isinf(dist).any() and np.isfinite(dist[only]).any()  # some beyond the bound, some not
+
+
+def test_the_proxy_cells_sum_their_vertices_as_bincount_does():
+    from facerig.method.refine import _cell_sums
+
+    rng = np.random.default_rng(2)
+    n, k = 5000, 70
+    cluster = rng.integers(0, k, n)
+    values = rng.random((n, 6)) * (rng.random((n, 6)) < 0.3)
+    rows = np.flatnonzero(rng.random(n) < 0.7)
+    sums = _cell_sums(cluster, rows, k, n) @ values
+    for j in range(values.shape[1]):
+        assert np.array_equal(sums[:, j], np.bincount(cluster[rows], values[rows, j], minlength=k))

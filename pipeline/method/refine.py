@@ -532,6 +532,12 @@ def rings_from(adjacency: sp.csr_matrix, seeds: np.ndarray, rings: int) -> np.nd
     return reached
 
 
+def _cell_sums(cluster: np.ndarray, rows: np.ndarray, k: int, n: int) -> sp.csr_matrix:
+    """(k, n) CSR: 1 at (the proxy vertex of each of ``rows``, that row); its product with
+    per-vertex values sums them per proxy vertex, the rows of each added in increasing order."""
+    return sp.csr_matrix((np.ones(len(rows)), (cluster[rows], rows)), shape=(k, n))
+
+
 def inpaint_on_proxy(
     mesh: FaceMesh, weights: np.ndarray, known: np.ndarray, fallback: np.ndarray, proxy: Proxy
 ) -> np.ndarray:
@@ -565,11 +571,14 @@ def inpaint_on_proxy(
         k = proxy.mesh.n_vertices
         count = np.bincount(proxy.cluster[known], minlength=k).astype(np.float64)
         members = np.bincount(proxy.cluster, minlength=k).astype(np.float64)
-        p_weights = np.empty((k, out.shape[1]))
-        p_fallback = np.empty((k, out.shape[1]))
-        for j in range(out.shape[1]):
-            p_weights[:, j] = np.bincount(proxy.cluster[known], out[known, j], minlength=k) / np.maximum(count, 1.0)
-            p_fallback[:, j] = np.bincount(proxy.cluster, fallback[:, j], minlength=k) / np.maximum(members, 1.0)
+        # the sums over each cell's (known) vertices, as sparse (k, n) products: every joint's
+        # column in one pass over the rows, added in the order of the vertices as np.bincount
+        # adds them (the same sums), not a gather and a bincount per joint (on a 1.5M-triangle
+        # scan with 21 joints, 0.55 s against 0.06 s)
+        known_sums = _cell_sums(proxy.cluster, np.flatnonzero(known), k, n) @ out
+        all_sums = _cell_sums(proxy.cluster, np.arange(n), k, n) @ np.asarray(fallback, np.float64)
+        p_weights = known_sums / np.maximum(count, 1.0)[:, None]
+        p_fallback = all_sums / np.maximum(members, 1.0)[:, None]
         p_out = inpaint_weights(proxy.mesh.triangles, p_weights, count > 0, p_fallback)
         rings = int(np.ceil(BAND_CELLS * np.sqrt(n / max(k, 1))))
         in_band = solve_for & rings_from(adjacency, known, rings)
