@@ -96,3 +96,20 @@ def test_the_winding_check_is_trimesh_s():
     for tris in cases:
         mesh = trimesh.Trimesh(sphere.vertices, tris, process=False, validate=False)
         assert winding_consistent(tris) == mesh.is_winding_consistent
+
+
+def test_duplicates_are_found_as_np_unique_finds_them():
+    from facerig.mesh import FaceMesh
+    from facerig.method.repair import _duplicates
+
+    rng = np.random.default_rng(4)
+    v = np.round(rng.random((400, 3)), 1)  # many equal positions
+    uv = np.round(rng.random((400, 2)), 0)  # that not every equal position is a duplicate
+    v[7] = -0.0 * v[7]  # -0.0 equals 0.0
+    tris = rng.integers(0, 400, (300, 3))
+    for mesh in (FaceMesh(v, tris), FaceMesh(v, tris, uv=uv)):
+        key = np.hstack([mesh.vertices] + ([mesh.uv] if mesh.uv is not None else []))
+        _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+        rep, n_dup = _duplicates(mesh)
+        assert np.array_equal(rep, first[inverse.ravel()])
+        assert n_dup == 400 - len(first) > 0
