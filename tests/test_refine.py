@@ -153,6 +153,7 @@ def test_the_edges_are_those_of_one_sort_of_the_edge_keys():
     assert edges.dtype == np.int64 and got.dtype == np.int64
     assert np.array_equal(edges, np.column_stack([keys // n, keys % n]))
     assert np.array_equal(got, count) and set(got.tolist()) >= {1, 2, 3}
+    assert np.array_equal(edges, np.unique(e, axis=0))  # graph_laplacian's edges before
     none, zero = mesh_edges(np.zeros((0, 3), np.int64))
     assert none.shape == (0, 2) and zero.shape == (0,)
 

@@ -200,8 +200,7 @@ def _unit(a: np.ndarray) -> np.ndarray:
 def graph_laplacian(n: int, triangles: np.ndarray) -> sp.csr_matrix:
     """The uniform graph Laplacian ``I - D^-1 A`` of a triangle mesh (rows sum to zero;
     isolated vertices have a zero row)."""
-    e = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
-    e = np.unique(np.sort(e, axis=1), axis=0)
+    e = mesh_edges(triangles)[0]  # the unique sorted edges, as np.unique(axis=0) of the sorted pairs
     a = sp.coo_matrix((np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n))
     a = a.tocsr()
     deg = np.asarray(a.sum(axis=1)).ravel()
