@@ -131,3 +131,55 @@ def test_the_refined_rig_is_at_least_as_good_on_an_ict_face(model):
     assert "refine" in refined.timings and "refine" not in plain.timings
     assert refined.options.as_dict()["refine"] is True
     assert error(refined) <= error(plain) + 1e-4
+
+
+def _scrambled_mesh(seed: int = 0):
+    """A sheet with its vertices renumbered and some triangles repeated (edges of 3 and more)."""
+    grid = _grid(13)
+    rng = np.random.default_rng(seed)
+    perm = rng.permutation(grid.n_vertices)
+    tris = np.argsort(perm)[grid.triangles]
+    return np.vstack([tris, tris[rng.choice(len(tris), 9, replace=False)]])
+
+
+def test_the_edges_are_those_of_one_sort_of_the_edge_keys():
+    from facerig.method.refine import mesh_edges
+
+    tris = _scrambled_mesh()
+    e = np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1)
+    n = int(tris.max()) + 1
+    keys, count = np.unique(e[:, 0] * n + e[:, 1], return_counts=True)
+    edges, got = mesh_edges(tris)
+    assert edges.dtype == np.int64 and got.dtype == np.int64
+    assert np.array_equal(edges, np.column_stack([keys // n, keys % n]))
+    assert np.array_equal(got, count) and set(got.tolist()) >= {1, 2, 3}
+    assert np.array_equal(edges, np.unique(e, axis=0))  # graph_laplacian's edges before
+    none, zero = mesh_edges(np.zeros((0, 3), np.int64))
+    assert none.shape == (0, 2) and zero.shape == (0,)
+
+
+def test_the_nearest_vertex_is_looked_for_only_where_asked():
+    from facerig.method.refine import _closest_vertex, point_tree
+
+    rng = np.random.default_rng(1)
+    tree = point_tree(_grid(21).vertices)
+    x = rng.uniform(-0.7, 0.7, (200, 3)) * [1, 1, 0.2]
+    only = rng.random(200) < 0.6
+    dist, j = _closest_vertex(tree, x, 0.1)
+    d_only, j_only = _closest_vertex(tree, x, 0.1, only)
+    assert np.array_equal(d_only[only], dist[only]) and np.array_equal(j_only[only], j[only])
+    assert np.all(np.isinf(d_only[~only])) and np.all(j_only[~only] == 0)
+    assert np.isinf(dist).any() and np.isfinite(dist[only]).any()  # some beyond the bound, some not
+
+
+def test_the_proxy_cells_sum_their_vertices_as_bincount_does():
+    from facerig.method.refine import _cell_sums
+
+    rng = np.random.default_rng(2)
+    n, k = 5000, 70
+    cluster = rng.integers(0, k, n)
+    values = rng.random((n, 6)) * (rng.random((n, 6)) < 0.3)
+    rows = np.flatnonzero(rng.random(n) < 0.7)
+    sums = _cell_sums(cluster, rows, k, n) @ values
+    for j in range(values.shape[1]):
+        assert np.array_equal(sums[:, j], np.bincount(cluster[rows], values[rows, j], minlength=k))
