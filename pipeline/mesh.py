@@ -7,6 +7,8 @@ returns a new mesh.
 
 from __future__ import annotations
 
+import atexit
+import itertools
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 
@@ -26,15 +28,40 @@ _DERIVED = (
 )
 
 
-def aabb_tree(vertices: np.ndarray, faces: np.ndarray):
-    """libigl's bounding-box tree (:class:`igl.AABB`) of ``faces`` over ``vertices``: exact
-    closest points, queried with the same two arrays (``tree.squared_distance(vertices,
-    faces, points)``)."""
-    import igl
+#: The libigl trees alive, by their :class:`AabbTree`'s key. Emptied at exit (before the
+#: interpreter unloads libigl, which reports the trees still alive then as leaked).
+_TREES: dict[int, object] = {}
+_TREE_KEYS = itertools.count()
+atexit.register(_TREES.clear)
 
-    tree = igl.AABB()
-    tree.init(vertices, faces)
-    return tree
+
+class AabbTree:
+    """libigl's bounding-box tree (:class:`igl.AABB`) of ``faces`` over ``vertices``: exact
+    closest points, queried with the same two arrays (``tree.squared_distance(vertices, faces,
+    points)``). The tree itself lives in a module table this object owns, so that none
+    outlives the interpreter's exit, wherever the object is still referenced then."""
+
+    __slots__ = ("_key",)
+
+    def __init__(self, vertices: np.ndarray, faces: np.ndarray) -> None:
+        import igl
+
+        tree = igl.AABB()
+        tree.init(vertices, faces)
+        self._key = next(_TREE_KEYS)
+        _TREES[self._key] = tree
+
+    def squared_distance(self, vertices: np.ndarray, faces: np.ndarray, points: np.ndarray):
+        """``(squared distances, closest triangles, closest points)`` of ``points``."""
+        return _TREES[self._key].squared_distance(vertices, faces, points)
+
+    def __del__(self, _trees=_TREES) -> None:  # the table bound here: still there at exit
+        _trees.pop(getattr(self, "_key", None), None)
+
+
+def aabb_tree(vertices: np.ndarray, faces: np.ndarray) -> AabbTree:
+    """libigl's bounding-box tree of ``faces`` over ``vertices`` (:class:`AabbTree`)."""
+    return AabbTree(vertices, faces)
 
 
 def used_mask(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
