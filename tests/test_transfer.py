@@ -157,3 +157,31 @@ def test_closest_points_refuse_points_that_are_not_finite():
     mesh = _sphere(2)
     with pytest.raises(ValueError, match="non-finite"):
         closest_points(mesh, np.array([[0.0, np.nan, 0.0]]))
+
+
+def test_a_mesh_s_tree_lives_as_long_as_its_owner_and_no_longer():
+    import gc
+    import subprocess
+    import sys
+
+    from facerig import mesh as mesh_module
+
+    mesh = _sphere()
+    copy = FaceMesh(mesh.vertices.copy(), mesh.triangles.copy())
+    before = len(mesh_module._TREES)
+    tree = copy.triangle_tree
+    assert len(mesh_module._TREES) == before + 1
+    assert tree.squared_distance(copy.vertices, copy.triangles.astype(np.int64), copy.vertices[:3])[0].max() < 1e-20
+    del tree, copy
+    gc.collect()
+    assert len(mesh_module._TREES) == before
+    # a tree still referenced at exit is gone before libigl is unloaded: nothing reported
+    code = (
+        "import sys, numpy as np\n"
+        "from facerig.mesh import FaceMesh\n"
+        "m = FaceMesh(np.eye(3), np.array([[0, 1, 2]]))\n"
+        "m.triangle_tree\n"
+        "sys.kept = m\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0 and "leak" not in done.stderr.lower(), done.stderr
