@@ -189,11 +189,17 @@ def labelled(kind: str, seed: int, index: int = 0, model=None, wheel=None) -> La
     raise ValueError(f"unknown kind {kind!r}")
 
 
-def procedural_body(head: FaceMesh, seed: int = 0) -> list[tuple[str, np.ndarray, np.ndarray]]:
+def procedural_body(head: FaceMesh, seed: int = 0, hunched: bool = False) -> list[tuple[str, np.ndarray, np.ndarray]]:
     """A body under ``head`` (frontal, +y up): neck, torso, arms in T-pose, legs, as parts.
 
     Sizes follow the head's height H: a neck of 0.45 H diameter, a torso 1.6 H wide and 3 H
-    tall, arms 3.2 H long, legs 4 H long."""
+    tall, arms 3.2 H long, legs 4 H long. ``hunched``: a creature's posture instead (the Beast's,
+    an ogre's), the head thrust forward and sunk between the shoulders: the torso's top at the
+    head's mouth and behind it (the chin hangs in front of the chest), a thick neck from the back
+    of the skull, and the trapezius rising from the shoulders to behind the cheeks, so that seen
+    from the front the silhouette widens from the cheekbones down."""
+    if hunched:
+        return _hunched_body(head, seed)
     rng = np.random.default_rng(seed)
     lo, hi = head.bounds
     h = hi[1] - lo[1]
@@ -240,10 +246,49 @@ def procedural_body(head: FaceMesh, seed: int = 0) -> list[tuple[str, np.ndarray
     return parts
 
 
-def on_body(face: LabelledFace, seed: int = 0) -> LabelledFace:
-    """``face`` (frontal) on a procedural body."""
-    mesh = _with_parts(face.mesh, procedural_body(face.mesh, seed))
-    return LabelledFace(face.kind, f"{face.name}-body", replace(mesh, source=f"{face.name} on a body"), face.truth)
+def _capsule(name, a, b, radius):
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    c = trimesh.creation.capsule(height=float(np.linalg.norm(b - a)), radius=radius, count=[16, 16])
+    rot = trimesh.geometry.align_vectors([0.0, 0.0, 1.0], (b - a) / np.linalg.norm(b - a))[:3, :3]
+    return (name, np.asarray(c.vertices) @ rot.T + 0.5 * (a + b), np.asarray(c.faces))
+
+
+def _hunched_body(head: FaceMesh, seed: int) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """The hunched body of :func:`procedural_body`."""
+    rng = np.random.default_rng(seed)
+    lo, hi = head.bounds
+    h = hi[1] - lo[1]
+    cx, cz = 0.5 * (lo[0] + hi[0]), 0.5 * (lo[2] + hi[2])
+    k = 1.0 + 0.1 * rng.standard_normal()
+    shoulder = lo[1] + 0.15 * h  # the torso's top, at the mouth's height
+    back = cz - 0.55 * h  # the chest behind the chin
+    torso_h = 3.0 * h * k
+    box = trimesh.creation.box(extents=[1.7 * h * k, torso_h, 0.8 * h])
+    parts = [
+        _capsule("neck", [cx, lo[1] + 0.55 * h, cz - 0.2 * h], [cx, shoulder, back], 0.3 * h),
+        ("torso", np.asarray(box.vertices) + [cx, shoulder - 0.5 * torso_h, back], np.asarray(box.faces)),
+    ]
+    for s, side in ((-1, "r"), (1, "l")):
+        top = [cx + s * 0.2 * h, lo[1] + 0.4 * h, cz - 0.3 * h]
+        parts.append(_capsule(f"trapezius_{side}", [cx + s * 0.75 * h, shoulder - 0.1 * h, back], top, 0.15 * h))
+        parts.append(
+            _capsule(
+                f"arm_{side}",
+                [cx + s * 0.75 * h, shoulder - 0.2 * h, back],
+                [cx + s * 3.9 * h * k, shoulder - 0.35 * h, back],
+                0.2 * h,
+            )
+        )
+        hip = [cx + s * 0.45 * h, shoulder - torso_h, back]
+        parts.append(_capsule(f"leg_{side}", hip, [cx + s * 0.55 * h, shoulder - torso_h - 4.0 * h, back], 0.27 * h))
+    return parts
+
+
+def on_body(face: LabelledFace, seed: int = 0, hunched: bool = False) -> LabelledFace:
+    """``face`` (frontal) on a procedural body (``hunched``: see :func:`procedural_body`)."""
+    mesh = _with_parts(face.mesh, procedural_body(face.mesh, seed, hunched))
+    what, tag = ("a hunched body", "hunched") if hunched else ("a body", "body")
+    return LabelledFace(face.kind, f"{face.name}-{tag}", replace(mesh, source=f"{face.name} on {what}"), face.truth)
 
 
 def in_scene(face: LabelledFace, seed: int = 0) -> LabelledFace:

@@ -78,6 +78,26 @@ def coverage(picture) -> float:
     return float((np.abs(px - px[0]).sum(axis=1) > 6).mean())
 
 
+def test_a_head_sunk_between_its_shoulders_is_found_down_to_its_chin(head):
+    """A creature's trapezius rises to behind its cheeks and its jaw hangs in front of the chest
+    (the Beast): seen from the front the silhouette is narrowest at the eyes, far above the chin;
+    the head's midline profile finds the chin."""
+    body = on_body(head, hunched=True)
+    region = locate_head(body.mesh)
+    assert region.method == "silhouette"
+    n = head.mesh.n_triangles
+    assert region.triangles[:n].mean() > 0.9  # the lower face too (the neck's row alone: 0.72)
+    assert region.triangles[n:].mean() < 0.3
+    lower = [n for n in FP_NAMES if n.startswith(("mouth", "lip", "chin", "jaw"))]
+    _, nearest = head.mesh.centroid_tree.query(np.array([head.truth[n] for n in lower]))
+    assert region.triangles[nearest].all()  # the true surface of the mouth, the chin and the jaw
+    # hardly anything of the arms or the torso (by area: the torso's top lies under the chin)
+    area = body.mesh.trimesh.area_faces
+    for name in ("arm_l", "arm_r", "torso"):
+        part = body.mesh.part_of_triangle == body.mesh.part_names.index(name)
+        assert area[part & region.triangles].sum() < 0.1 * area[part].sum(), name
+
+
 def test_a_part_named_head_in_a_scene_is_the_head(head):
     scene = in_scene(head)
     region = locate_head(scene.mesh)

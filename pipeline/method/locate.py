@@ -15,7 +15,10 @@ of the bounding box). :func:`locate_head` finds the part to rig:
    (the shoulders); from the feet end the symmetry axis runs between the legs. The head is what
    lies above the narrowest row between the skull's widest row and the shoulders, and a little
    below it (:data:`BELOW_NECK`: a jaw can hang lower than the neck's narrowest row), within a
-   cylinder around the head's axis (so a hand raised beside the head stays out).
+   cylinder around the head's axis (so a hand raised beside the head stays out). A head sunk
+   between its shoulders (a creature whose trapezius rises to its ears) narrows at the eyes, and
+   its jaw hangs far below that row in front of the chest: the head's midline profile then finds
+   the chin (:func:`chin_cut`) and the head goes down to it.
 3. Nothing found (a head, a bust, a mask): the whole mesh is the head.
 
 The rest of the asset is kept; its vertices get the root joint.
@@ -58,6 +61,25 @@ SAMPLES = 20000
 #: sits on the chest): the head is rigged down to this fraction of its height (top to neck)
 #: below that row, within the head's cylinder.
 BELOW_NECK = 0.4
+#: The head's midline profile (:func:`chin_cut`) is read in steps of this fraction of the head's
+#: depth (the profile's front to back above the neck's row) ...
+PROFILE_STEP = 0.02
+#: ... down to this many head depths below the neck's row;
+CHIN_REACH = 1.0
+#: the face goes on below the neck's row when the profile there is within this fraction of the
+#: head's depth of the head's foremost point above it;
+FACE_AT_NECK = 0.15
+#: it ends (under the chin) where the profile falls back by this fraction of the head's depth
+#: from its foremost point below the neck's row ...
+CHIN_RETREAT = 0.25
+#: ... for at least this fraction of the head's depth (not an open mouth, not a nose's tip);
+CHIN_GAP = 0.06
+#: the head is cut this fraction of the head's depth below the chin (its underside).
+UNDER_CHIN = 0.05
+#: Below the neck's row a head that goes on to its chin is no wider than this many times the
+#: silhouette at that row (the skull at the eyes; a heavy jaw's jowls are wider, the shoulders
+#: rising beside it wider still).
+JAW_WIDTH = 1.6
 
 
 @dataclass(frozen=True, eq=False)
@@ -246,10 +268,10 @@ def _head_above_neck(mesh: FaceMesh, pts: np.ndarray, plane) -> HeadRegion | Non
         ):
             continue  # a head on a body has more body than head
         if best is None or neck < best[1]:
-            best = (sense, neck)
+            best = (sense, neck, float(front[neck]) * cell)
     if best is None:
         return None
-    sense, neck = best
+    sense, neck, neck_width = best
     up = sense * height
     top = float((sense * h).max())
     level = top - (neck + 0.5) * cell
@@ -262,8 +284,95 @@ def _head_above_neck(mesh: FaceMesh, pts: np.ndarray, plane) -> HeadRegion | Non
     rel = centroids - axis_point
     side = np.linalg.norm(rel - np.outer(rel @ up, up), axis=1)
     cut = level - BELOW_NECK * (top - level)
-    keep = (centroids @ up >= cut) & (side <= radius)
+    across = np.cross(up, n)
+    chin = chin_cut(mesh, up, across / np.linalg.norm(across), axis_point, top, level, radius)
+    keep = side <= radius
+    if chin is not None and chin < cut:
+        # the shoulders rise beside the jaw: below the neck's row the head is a column no wider
+        # than the silhouette there
+        log.info("the face goes on below the neck's row: cut at the chin, %.3g below", level - chin)
+        cut = chin
+        keep &= (centroids @ up >= level) | (np.abs(centroids @ n - plane.offset) <= 0.5 * JAW_WIDTH * neck_width)
+    keep &= centroids @ up >= cut
     if keep.sum() < 200:
         return None
     log.info("head found above the neck: %d of %d triangles", int(keep.sum()), mesh.n_triangles)
     return HeadRegion(keep, "silhouette", up, cut)
+
+
+def midline_profile(mesh: FaceMesh, up, across, centre, heights, radius) -> np.ndarray:
+    """(2, H): how far the surface reaches from the head's axis along ``+across`` and
+    ``-across`` at each of ``heights`` (along ``up``), within ``radius`` of the axis.
+
+    Rays cast towards the axis from outside the cylinder of ``radius`` around it (through
+    ``centre``, along ``up``), on the symmetry plane and a tenth of the radius to either side of
+    it; per height and side the farthest first hit, no farther than ``radius`` (a body wider
+    than the cylinder fills it; ``-inf``: no surface)."""
+    normal = np.cross(across, up)
+    base = centre - np.dot(centre, up) * up
+    lateral = np.array([-0.1, 0.0, 0.1]) * radius
+    out = np.full((2, len(heights)), -np.inf)
+    for k, sign in enumerate((1.0, -1.0)):
+        direction = sign * across
+        origins = (
+            base[None, None]
+            + np.asarray(heights, float)[:, None, None] * up
+            + lateral[None, :, None] * normal
+            + 2.0 * radius * direction
+        ).reshape(-1, 3)
+        dirs = np.broadcast_to(-direction, origins.shape)
+        hits, rays, _ = mesh.intersector.intersects_location(origins, dirs, multiple_hits=False)
+        reach = np.full(len(origins), -np.inf)
+        reach[rays] = np.minimum((hits - centre) @ direction, radius)
+        out[k] = reach.reshape(len(heights), len(lateral)).max(axis=1)
+    return out
+
+
+def chin_cut(mesh: FaceMesh, up, across, centre, top: float, level: float, radius: float) -> float | None:
+    """Where a face that goes on below the neck's row ends (under the chin), along ``up``; or None.
+
+    The head's midline profile (:func:`midline_profile`) is read from the top down, from each
+    side of the head (``across``: in the symmetry plane, across ``up``; either side may be the
+    face). Under a face the profile falls back from the chin to the neck or the chest; behind
+    the head it does not. A side whose profile at the neck's row (``level``) is near its
+    foremost point above it (:data:`FACE_AT_NECK`: the row cuts through the face, not the neck)
+    is followed down while it stays within :data:`CHIN_RETREAT` of its foremost point below the
+    row; the chin is the last height before it falls back for :data:`CHIN_GAP`, and the head is
+    cut :data:`UNDER_CHIN` below it. A body jutting out beyond the head, or a profile that does
+    not fall back within :data:`CHIN_REACH`, finds no chin. Lengths are fractions of the head's
+    depth: the profile's front and back reach above the row.
+    """
+    if top <= level:
+        return None
+    coarse = np.linspace(top, level, 24)
+    depth = float(np.clip(midline_profile(mesh, up, across, centre, coarse, radius).max(axis=1), 0, None).sum())
+    if depth <= 0:
+        return None
+    step = PROFILE_STEP * depth
+    heights = np.arange(top - 0.5 * step, level - CHIN_REACH * depth, -step)
+    first = int(np.searchsorted(-heights, -level))  # the first height below the neck's row
+    if first < 1 or first >= len(heights):
+        return None
+    gap = max(2, int(np.ceil(CHIN_GAP / PROFILE_STEP)))
+    found = []
+    for reach in midline_profile(mesh, up, across, centre, heights, radius):
+        front = reach[:first].max()
+        foremost = max(reach[first - 1], reach[first])
+        if not np.isfinite(front) or foremost < front - FACE_AT_NECK * depth:
+            continue  # the row cuts through the neck (or behind the head): the face is above it
+        last, out = None, 0
+        for i in range(first, len(heights)):
+            if reach[i] > front + CHIN_RETREAT * depth:
+                last = None
+                break  # the body juts out beyond the head: no face
+            if reach[i] >= foremost - CHIN_RETREAT * depth:
+                foremost, last, out = max(foremost, reach[i]), i, 0
+            else:
+                out += 1
+                if out >= gap:
+                    break
+        else:
+            last = None  # the profile never fell back: no chin within reach
+        if last is not None:
+            found.append(float(heights[last] - UNDER_CHIN * depth))
+    return min(found) if found else None
