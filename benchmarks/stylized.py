@@ -20,14 +20,9 @@ Usage::
     python benchmarks/stylized.py --quick              # 1 face per kind
     python benchmarks/stylized.py --seed 0 --calibrate # the tuning set: fit the model's coefficients
     python benchmarks/stylized.py --rescore run.json   # an earlier run's rigs, today's confidence
-    python benchmarks/stylized.py --seed 0 --kinds "" --no-calibration --accuracy-targets 6 --json acc0.json
-    python benchmarks/stylized.py --calibrate-on s0.json s2.json acc0.json   # fit on runs together
 
-Seeds: 0, 2 and 3 are the tuning sets (``--calibrate`` fits ``facerig.confidence.COEFFICIENTS``
-and the pose confidence on one run, ``--calibrate-on`` on several together), 1 (the default)
-the reported one. ``--accuracy-targets`` adds the accuracy benchmark's targets of the seed
-(``benchmarks/accuracy.py``: re-meshed ICT face crops and whole heads) rigged from the built-in
-human and the whole-head ICT reference, the rigs its refusals come from. Runs against whatever facerig is
+Seeds: 0 is the tuning set (``--calibrate`` fits ``facerig.confidence.COEFFICIENTS`` and the
+pose confidence on it), 1 (the default) the reported one. Runs against whatever facerig is
 installed (an older one too: the "before" columns), prints tables and writes JSON.
 """
 
@@ -186,61 +181,11 @@ def rig_non_face(name: str, mesh, reference, resolution: int) -> dict:
     return row
 
 
-#: The accuracy benchmark's references (``benchmarks/accuracy.py``) whose rigs of its targets
-#: join the calibration (``--accuracy-targets``): the built-in human and the whole-head ICT
-#: neutral, each onto face crops and whole heads.
-ACCURACY_REFERENCES = ("human", "ict-whole")
-
-
-def accuracy_targets(seed: int, n) -> list:
-    """The first ``n`` targets of the accuracy benchmark's set of ``seed`` (re-meshed, scaled,
-    translated ICT identities, face crops and whole heads, some with expressions), or those
-    of the indices ``n`` when a sequence, as :class:`devkit.corpus.LabelledFace` of kind
-    ``accuracy``."""
-    from benchmarks.accuracy import make_target
-    from devkit.corpus import LabelledFace
-    from devkit.datasets import ict_model, ict_model_path
-
-    model = ict_model(ict_model_path(__file__))
-    out = []
-    for i in range(n) if isinstance(n, int) else n:
-        t = make_target(model, seed, i)
-        out.append(LabelledFace("accuracy", f"accuracy-{seed}-{i} ({t.crop})", t.mesh, t.truth))
-    return out
-
-
-def accuracy_reference(name: str):
-    from devkit.datasets import ict_model, ict_model_path, ict_reference
-    from facerig.references.registry import load_reference
-
-    if name.startswith("ict-"):
-        return ict_reference(ict_model(ict_model_path(__file__)), name[4:])
-    return load_reference(name)
-
-
-def run(
-    seed: int,
-    per_kind: int,
-    resolution: int,
-    calibration: bool,
-    kinds=KINDS,
-    log=print,
-    accuracy=0,
-    accuracy_references=ACCURACY_REFERENCES,
-) -> list[dict]:
+def run(seed: int, per_kind: int, resolution: int, calibration: bool, kinds=KINDS, log=print) -> list[dict]:
     from facerig.references.registry import load_reference
 
     references = {n: load_reference(n) for n in ("human", "cartoon")}
     rows = []
-    if accuracy:
-        refs = [accuracy_reference(n) for n in accuracy_references]
-        for face in accuracy_targets(seed, accuracy):
-            for reference in refs:
-                row = rig_one(face, reference, "frontal", resolution)
-                rows.append(row)
-                log(
-                    f"  {face.name:<32} {reference.name:<12} {row.get('mean_pct', float('nan')):6.2f} % conf {row.get('confidence', float('nan')):.3f}"
-                )
     if calibration:
         for name, mesh in non_faces(seed):
             row = rig_non_face(name, mesh, references["human"], resolution)
@@ -442,19 +387,8 @@ def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
     # below the least confident good one (none is refused), each with a margin of a quarter
     wrong_top = float(overall[good == 0].max()) if (good == 0).any() else 0.0
     good_low = float(overall[good == 1].min()) if (good == 1).any() else 1.0
-    # the same for the overall confidence facerig uses: the mean FP times the installed pose
-    # confidence; the warning above every back-of-the-head, upside-down or non-face rig
-    from facerig.method.pose import pose_confidence
-
-    product = fp_mean * np.array([pose_confidence(r.get("pose_margin")) for r in every])
-    posed_wrong = np.array([r["variant"] in ("back", "upside_down", "non-face") for r in every])
     return {
         "thresholds": {"warn_above_wrong": round(1.25 * wrong_top, 3), "refuse_below_good": round(0.75 * good_low, 3)},
-        "product_thresholds": {
-            "warn_above_wrong": round(1.25 * float(product[good == 0].max()), 3) if (good == 0).any() else None,
-            "warn_above_wrong_pose": round(1.25 * float(product[posed_wrong].max()), 3) if posed_wrong.any() else None,
-            "refuse_below_good": round(0.75 * float(product[good == 1].min()), 3) if (good == 1).any() else None,
-        },
         "COEFFICIENTS": [round(float(c), 3) for c in coef],
         "pose": None if pose is None else {k: round(float(v), 4) for k, v in pose.items() if v is not None},
         "RIG_COEFFICIENTS": [round(float(c), 3) for c in rig],
@@ -464,19 +398,6 @@ def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
         "non_faces": len(odd),
         "good_rig_fraction": float(good[: len(ok)].mean()),
     }
-
-
-def with_face_relief(rows: list[dict]) -> list[dict]:
-    """``rows`` whose signals lack ``face_relief`` (runs made before it was a signal) given it:
-    the rig's mean ``relief``, as :func:`facerig.confidence.feature_point_signals` computes it."""
-    out = []
-    for r in rows:
-        sig = r.get("signals")
-        if sig and any("face_relief" not in s for s in sig.values()):
-            mean = float(np.mean([s["relief"] for s in sig.values()]))
-            r = {**r, "signals": {n: {**s, "face_relief": mean} for n, s in sig.items()}}
-        out.append(r)
-    return out
 
 
 def rescored(rows: list[dict]) -> list[dict]:
@@ -504,30 +425,10 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="one face per kind")
     parser.add_argument("--kinds", default=",".join(KINDS), help="comma-separated kinds (default: all)")
     parser.add_argument("--no-calibration", action="store_true", help="skip the wrong-pose rigs")
-    parser.add_argument(
-        "--accuracy-targets",
-        type=lambda t: [int(i) for i in t.split(",")] if "," in t else int(t),
-        default=0,
-        metavar="N|I,J,...",
-        help="also rig the first N targets of benchmarks/accuracy.py's set of this seed (or those of these "
-        "indices) from its references",
-    )
-    parser.add_argument(
-        "--accuracy-references",
-        default=",".join(ACCURACY_REFERENCES),
-        help=f"with --accuracy-targets: comma-separated references (default {','.join(ACCURACY_REFERENCES)})",
-    )
     parser.add_argument("--calibrate", action="store_true", help="fit the confidence model on this set and print it")
     parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "stylized.json")
     parser.add_argument(
         "--keep-fp-model", action="store_true", help="with --calibrate: fit the pose and overall models only"
-    )
-    parser.add_argument(
-        "--calibrate-on",
-        type=Path,
-        nargs="+",
-        metavar="RUN",
-        help="no rigging: fit the confidence model on the rows of these earlier runs (their JSON) together",
     )
     parser.add_argument(
         "--rescore",
@@ -541,26 +442,12 @@ def main(argv=None) -> int:
     def log(msg):
         print(msg, file=sys.stderr, flush=True)
 
-    if args.calibrate_on:
-        rows = with_face_relief([r for run_json in args.calibrate_on for r in json.loads(run_json.read_text())["rows"]])
-        fitted = fit(rows, args.keep_fp_model)
-        print(json.dumps({"runs": [str(p) for p in args.calibrate_on], "fit": fitted}))
-        return 0
     if args.rescore is not None:
         earlier = json.loads(args.rescore.read_text())
         args.seed, per = earlier["seed"], earlier["per_kind"]
-        rows = rescored(with_face_relief(earlier["rows"]))
+        rows = rescored(earlier["rows"])
     else:
-        rows = run(
-            args.seed,
-            per,
-            args.resolution,
-            not args.no_calibration,
-            kinds,
-            log,
-            args.accuracy_targets,
-            tuple(n for n in args.accuracy_references.split(",") if n),
-        )
+        rows = run(args.seed, per, args.resolution, not args.no_calibration, kinds, log)
     table = per_kind_table(rows)
     print_kinds(table)
     calib = calibration_table(rows)
@@ -569,7 +456,6 @@ def main(argv=None) -> int:
         "benchmark": "stylized",
         "seed": args.seed,
         "per_kind": per,
-        "accuracy_targets": args.accuracy_targets,
         "kinds": table,
         "calibration": calib,
         "rows": rows,

@@ -16,21 +16,11 @@ Each feature point (FP) gets signals of how well the registration supports it
 ``symmetry``
     how far the FP is from the mirror image of its left/right twin across the target's
     symmetry plane (a centre FP: from the plane), over the face width;
-``relief_local``
-    how differently shaped the two faces are around the FP once registered: the depth
-    difference over a small grid about the FP, less its own median (over the window);
 ``relief``
-    the same less the two faces' overall depth offset instead: a face whose nose stands out
-    further than the reference's, or a crop framed wider, differs here where it is well
-    registered, so the model does not read it per FP (kept in the signals for the record);
-``face_relief``
-    the rig's mean ``relief``, the same for every FP: how differently deep the two faces are
-    over the whole face once registered (high on a back-of-the-head or upside-down rig).
+    how differently deep the two faces are around the FP once registered, over the window.
 
-A logistic model of ``agree``, ``gap``, ``loo``, ``symmetry``, ``relief_local`` and
-``face_relief`` (:data:`SIGNALS`), fitted on labelled corpora (``benchmarks/stylized.py
---calibrate-on``: ICT identities and the accuracy benchmark's re-meshed ICT targets, MakeHuman
-and procedural heads, rotated and stylized, back-of-the-head and upside-down) to the
+A logistic model of these signals, fitted on labelled corpora (``benchmarks/stylized.py
+--calibrate``: ICT identities, MakeHuman and procedural heads, rotated and stylized) to the
 probability that the FP lies within :data:`GOOD_ERROR` of its true place, gives the FP's
 confidence. The overall confidence is the mean FP confidence times the pose confidence
 (:class:`facerig.method.pose.Pose`). :func:`check_confidence` turns it into a refusal or a
@@ -45,27 +35,18 @@ import numpy as np
 
 from facerig.errors import InputError
 
-#: Below this overall confidence a rig is refused (``RigOptions.min_confidence``). On the tuning
-#: rigs (see :data:`COEFFICIENTS`) the least confident good one (mean FP error under 4 %) is at
-#: 0.075: a quarter under it is the most this could be; it stays at 0.02, a refusal being the
-#: costlier mistake.
+#: Below this overall confidence a rig is refused (``RigOptions.min_confidence``).
 MIN_CONFIDENCE = 0.02
-#: Below this one it is kept with a warning (``RigOptions.warn_confidence``): a quarter above
-#: the most confident back-of-the-head or upside-down tuning rig (0.48, an upside-down ICT head
-#: whose pose confidence is 0.84), so that none passes silently.
-WARN_CONFIDENCE = 0.6
+#: Below this one it is kept with a warning (``RigOptions.warn_confidence``).
+WARN_CONFIDENCE = 0.3
 #: The FP error (fraction of the target's bounding-box diagonal) the model was fitted to stay
 #: within.
 GOOD_ERROR = 0.03
 #: Signals, their scales and the logistic model's coefficients (intercept first), fitted by
-#: ``benchmarks/stylized.py --calibrate-on`` on 67 tuning rigs together: stylized seed 0 (one
-#: face a kind, 256 px, with its back-of-the-head, upside-down and non-face rigs), seed 2 (one
-#: face a kind, 256 px, frontal and rotated) and the first 6 targets of the accuracy benchmark's
-#: tuning seed 0, each rigged from the built-in human and from the whole-head ICT reference
-#: (512 px; ``--accuracy-targets 6``).
-SIGNALS = ("agree", "gap", "loo", "symmetry", "relief_local", "face_relief")
-SCALES = (1.0, 0.05, 0.02, 0.05, 0.02, 0.02)
-COEFFICIENTS = (3.54, 0.37, -0.265, 0.11, -1.267, -0.062, -1.228)
+#: ``benchmarks/stylized.py --calibrate`` on the tuning seed.
+SIGNALS = ("agree", "gap", "loo", "symmetry", "relief")
+SCALES = (1.0, 0.05, 0.02, 0.05, 0.02)
+COEFFICIENTS = (0.509, 2.236, -0.793, -2.042, -0.339, -1.463)
 #: The overall model: ``None``, the mean FP confidence times the pose confidence; else the
 #: coefficients (intercept first) of a logistic model of the logits of the two, fitted by
 #: ``benchmarks/stylized.py --calibrate`` to the probability that a rig's mean FP error is under
@@ -171,8 +152,7 @@ def feature_point_signals(src, tgt, pairs, source_uv, names, target_points, symm
     else:
         gap = np.full(len(source_uv), 1.0)
         loo = np.full(len(source_uv), 0.1)
-    relief, relief_local = _relief(src, tgt, source_uv, forward)
-    face_relief = float(np.mean(relief))
+    relief = _relief(src, tgt, source_uv, forward)
     width = 2.0 * tgt.framing.half_size
     sym = np.zeros(len(names))
     if symmetry is not None:
@@ -184,23 +164,15 @@ def feature_point_signals(src, tgt, pairs, source_uv, names, target_points, symm
             else:
                 sym[i] = 2.0 * abs(float(pts[n] @ symmetry.normal - symmetry.offset)) / width
     return {
-        n: {
-            "agree": agree[i],
-            "gap": gap[i],
-            "loo": loo[i],
-            "symmetry": sym[i],
-            "relief": relief[i],
-            "relief_local": relief_local[i],
-            "face_relief": face_relief,
-        }
+        n: {"agree": agree[i], "gap": gap[i], "loo": loo[i], "symmetry": sym[i], "relief": relief[i]}
         for i, n in enumerate(names)
     }
 
 
-def _relief(src, tgt, source_uv, forward, radius: float = 0.04) -> tuple[np.ndarray, np.ndarray]:
+def _relief(src, tgt, source_uv, forward, radius: float = 0.04) -> np.ndarray:
     """Per FP: the median absolute depth difference of the two images over a small grid around
     it (in the source) and its image by the warp (in the target), less the faces' overall
-    depth offset (``relief``) and less the FP's own median difference (``relief_local``)."""
+    depth offset."""
     offsets = np.stack(np.meshgrid(*[np.linspace(-radius, radius, 5)] * 2), axis=-1).reshape(-1, 2)
     uv = source_uv[:, None] + offsets[None]
     flat = uv.reshape(-1, 2)
@@ -209,13 +181,11 @@ def _relief(src, tgt, source_uv, forward, radius: float = 0.04) -> tuple[np.ndar
     seen = src.sample(src.mask, flat) & tgt.sample(tgt.mask, forward(flat))
     diff = np.where(seen, d_t - d_s, np.nan)
     centre = np.nanmedian(diff) if np.isfinite(diff).any() else 0.0
-    per = diff.reshape(len(source_uv), -1)
-    ok = np.isfinite(per).any(axis=1)
-    out, local = np.full(len(source_uv), 0.1), np.full(len(source_uv), 0.1)
-    out[ok] = np.nanmedian(np.abs(per[ok] - centre), axis=1)
-    own = np.nanmedian(per[ok], axis=1, keepdims=True)
-    local[ok] = np.nanmedian(np.abs(per[ok] - own), axis=1)
-    return out, local
+    dev = np.abs(diff - centre).reshape(len(source_uv), -1)
+    out = np.full(len(source_uv), 0.1)
+    ok = np.isfinite(dev).any(axis=1)
+    out[ok] = np.nanmedian(dev[ok], axis=1)
+    return out
 
 
 def signal_matrix(signals: dict) -> np.ndarray:

@@ -85,23 +85,3 @@ def test_a_body_without_its_head_is_refused():
     )
     with pytest.raises(InputError, match="could not be registered|no face found"):
         rig_face(body, load_reference("human"), resolution=256)
-
-
-def test_a_face_deeper_than_the_reference_is_confident(reference, head):
-    """A face that stands out 1.5 times further than the reference (nose, brow, chin), well
-    registered: its depth differs from the reference's around every feature point by how far
-    that point stands out, which the confidence must not read as a misregistration point by
-    point (it did: 0.14, a warning, for a rig 0.94 % of the diagonal off)."""
-    from facerig.conventions import FP_NAMES
-
-    mesh, truth = head
-    centre = mesh.bounds.mean(axis=0)
-    stretch = np.array([1.0, 1.0, 1.5])
-    deeper = mesh.with_vertices((mesh.vertices - centre) * stretch + centre)
-    result = rig_face(deeper, reference, resolution=256)
-    moved = {n: (np.asarray(truth[n]) - centre) * stretch + centre for n in FP_NAMES}
-    error = np.mean([np.linalg.norm(result.feature_points[n] - moved[n]) for n in FP_NAMES]) / deeper.diagonal
-    assert error < 0.02
-    signals = result.confidence.signals.values()
-    assert np.mean([s["relief_local"] for s in signals]) < 0.5 * np.mean([s["relief"] for s in signals])
-    assert result.confidence.overall >= WARN_CONFIDENCE and not any("confidence" in w for w in result.warnings)
