@@ -35,6 +35,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from facerig.errors import InputError
+from facerig.mesh import used_vertices
 from facerig.method.proxy import Proxy, barycentric_matrix, carry_to_full
 from facerig.method.refine import mesh_edges
 from facerig.method.transfer import SurfaceHits, blocks_in_order
@@ -551,9 +552,8 @@ def _edges_of(vertices: np.ndarray, incidence) -> np.ndarray:
     degree, starts, ids = incidence
     count = degree[vertices]
     first = np.cumsum(count) - count
-    seen = np.zeros(len(ids) // 2, bool)  # a mask, not np.unique: no sort of the ids
-    seen[ids[np.arange(int(count.sum())) + np.repeat(starts[vertices] - first, count)]] = True
-    return np.flatnonzero(seen)
+    # every edge is listed at both its ends: len(ids) // 2 edges; a mask, not np.unique (no sort)
+    return used_vertices(len(ids) // 2, ids[np.arange(int(count.sum())) + np.repeat(starts[vertices] - first, count)])
 
 
 def _despiked(deltas, edges, diagonal, incidence) -> tuple[np.ndarray, np.ndarray]:
