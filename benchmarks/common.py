@@ -147,3 +147,13 @@ def mean_with_failures(values, failed_value) -> float | None:
 
 #: The provenance of this run, taken when the benchmark imported this module.
 STARTED = _provenance()
+
+
+def mean_error(found: dict, truth: dict, diagonal: float) -> float:
+    """The mean distance of the 20 feature points ``found`` from their ``truth``, in % of
+    ``diagonal``."""
+    import numpy as np
+
+    from facerig.conventions import FP_NAMES
+
+    return float(np.mean([np.linalg.norm(np.asarray(found[n]) - truth[n]) for n in FP_NAMES]) / diagonal * 100)

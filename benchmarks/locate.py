@@ -31,7 +31,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, seed_role, write_result  # noqa: E402
+from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, mean_error, seed_role, write_result  # noqa: E402
 from devkit.corpus import LabelledFace, creature_labelled, on_body  # noqa: E402
 from facerig.conventions import FP_NAMES  # noqa: E402
 
@@ -47,10 +47,6 @@ def head(kind: str, seed: int) -> LabelledFace:
         mesh, truth = procedural_head(seed, kind.split("_")[1], subdivisions=5)
         return LabelledFace(kind, f"{kind}-{seed}", mesh, truth)
     return creature_labelled(kind, seed)
-
-
-def mean_error(found: dict, truth: dict, diagonal: float) -> float:
-    return float(np.mean([np.linalg.norm(np.asarray(found[n]) - truth[n]) for n in FP_NAMES]) / diagonal * 100)
 
 
 def measure(face: LabelledFace, body: str, reference, resolution: int, seed: int) -> dict:

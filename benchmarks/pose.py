@@ -37,15 +37,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, seed_role, write_result  # noqa: E402
+from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, mean_error, seed_role, write_result  # noqa: E402
 from devkit.corpus import LabelledFace, ict_labelled, makehuman_labelled, posed  # noqa: E402
 from devkit.datasets import ict_model, ict_model_path, ict_reference  # noqa: E402
-from facerig.conventions import FP_NAMES  # noqa: E402
 from facerig.method.orient import rotation_angle  # noqa: E402
-
-
-def mean_error(found: dict, truth: dict, diagonal: float) -> float:
-    return float(np.mean([np.linalg.norm(np.asarray(found[n]) - truth[n]) for n in FP_NAMES]) / diagonal * 100)
 
 
 def synthetic(seed: int, n: int) -> list[LabelledFace]:
