@@ -211,24 +211,15 @@ def procedural_body(head: FaceMesh, seed: int = 0, hunched: bool = False) -> lis
         b = trimesh.creation.box(extents=size)
         return (name, np.asarray(b.vertices) + centre, np.asarray(b.faces))
 
-    def capsule(name, a, b, radius):
-        a, b = np.asarray(a, float), np.asarray(b, float)
-        c = trimesh.creation.capsule(height=float(np.linalg.norm(b - a)), radius=radius, count=[16, 16])
-        v = np.asarray(c.vertices)
-        axis = (b - a) / np.linalg.norm(b - a)
-        z = np.array([0.0, 0.0, 1.0])
-        rot = trimesh.geometry.align_vectors(z, axis)[:3, :3]
-        return (name, v @ rot.T + 0.5 * (a + b), np.asarray(c.faces))
-
     shoulder = bottom - 0.45 * h
     torso_h = 3.0 * h * k
     parts = [
-        capsule("neck", [cx, bottom + 0.15 * h, cz], [cx, shoulder, cz], 0.22 * h),
+        _capsule("neck", [cx, bottom + 0.15 * h, cz], [cx, shoulder, cz], 0.22 * h),
         box("torso", [cx, shoulder - 0.5 * torso_h, cz], [1.6 * h * k, torso_h, 0.8 * h]),
     ]
     for s in (-1, 1):
         parts.append(
-            capsule(
+            _capsule(
                 f"arm_{'l' if s > 0 else 'r'}",
                 [cx + s * 0.7 * h * k, shoulder - 0.2 * h, cz],
                 [cx + s * 3.9 * h * k, shoulder - 0.25 * h, cz],
@@ -236,7 +227,7 @@ def procedural_body(head: FaceMesh, seed: int = 0, hunched: bool = False) -> lis
             )
         )
         parts.append(
-            capsule(
+            _capsule(
                 f"leg_{'l' if s > 0 else 'r'}",
                 [cx + s * 0.45 * h, shoulder - torso_h, cz],
                 [cx + s * 0.55 * h, shoulder - torso_h - 4.0 * h, cz],
