@@ -67,7 +67,7 @@ import numpy as np
 # the checkout's own code)
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.common import HELD_OUT_SEED, TUNING_SEED, seed_role, write_result  # noqa: E402
+from benchmarks.common import HELD_OUT_SEED, TUNING_SEED, bbox_feature_points, seed_role, write_result  # noqa: E402
 from devkit.datasets import ict_face, ict_model, ict_model_path, ict_reference  # noqa: E402
 from devkit.remesh import remesh  # noqa: E402
 from facerig.conventions import FP_NAMES  # noqa: E402
@@ -244,21 +244,10 @@ def fp_errors(found: dict, truth: dict, diagonal: float, scale: float) -> dict:
     }
 
 
-def bbox_baseline(target: FaceMesh, reference) -> dict:
-    """The reference FP moved by the map of the reference's bounding box onto the target's.
-
-    Not a method: the floor any registration has to beat (the paper's step 0 uses the same
-    bounding boxes), printed next to the method so that the metric can be read against it.
-    """
-    rl, rh = reference.mesh.bounds
-    tl, th = target.bounds
-    return {n: tl + (np.asarray(p) - rl) / (rh - rl) * (th - tl) for n, p in reference.feature_points.items()}
-
-
 def run_one(rig, target: Target, reference, resolution: int) -> dict:
     """Rig one target from one reference and measure it (a failure is recorded, not raised)."""
     row = {"target": target.index, "reference": reference.name, "combination": None}
-    base = fp_errors(bbox_baseline(target.mesh, reference), target.truth, target.mesh.diagonal, target.scale)
+    base = fp_errors(bbox_feature_points(target.mesh, reference), target.truth, target.mesh.diagonal, target.scale)
     row["baseline"] = {k: base[k] for k in ("metric", "mean_pct", "mean_cm", "fp_pct", "fp_cm")}
     t0 = time.perf_counter()
     try:

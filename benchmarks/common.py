@@ -137,12 +137,24 @@ def _rounded(x, digits: int = 5):
     return x
 
 
-def mean_with_failures(values, failed_value) -> float | None:
-    """The mean of ``values`` where a ``None`` (a failed run) counts as ``failed_value``."""
-    values = list(values)
-    if not values:
-        return None
-    return float(sum(failed_value if v is None else v for v in values) / len(values))
+def bbox_feature_points(mesh, reference) -> dict:
+    """The reference's feature points moved by the map of its bounding box onto ``mesh``'s.
+
+    Not a method: the floor any registration has to beat (the paper's step 0 uses the same
+    bounding boxes), and what a run that fails counts as in a benchmark's means.
+    """
+    import numpy as np
+
+    rl, rh = reference.mesh.bounds
+    tl, th = mesh.bounds
+    return {n: tl + (np.asarray(p) - rl) / (rh - rl) * (th - tl) for n, p in reference.feature_points.items()}
+
+
+def mean_counting_failures(rows, key: str = "mean_pct", baseline: str = "baseline_pct") -> float | None:
+    """The mean of ``row[key]`` over ``rows``, a failed run (a row without ``key``) counted as its
+    target's bounding-box baseline ``row[baseline]``: failures stay in the means."""
+    values = [r[key] if key in r else r[baseline] for r in rows]
+    return float(sum(values) / len(values)) if values else None
 
 
 #: The provenance of this run, taken when the benchmark imported this module.

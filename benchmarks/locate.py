@@ -8,7 +8,10 @@ trapezius rising behind the cheeks: the Beast's posture). Per target the table g
 head was found (:func:`facerig.method.locate.locate_head`): the share of the head's own
 triangles in the region and of the body's, the true feature points (FP) whose surface lies in
 the region, and the mean FP error of the rig in % of the head's bounding-box diagonal (the
-same measure alone and on a body, so the columns compare).
+same measure alone and on a body, so the columns compare). A rig that fails stays in the
+means: it counts as the bounding-box baseline (the reference's feature points mapped by the
+whole target's bounding box, what no registration gives), and the ``failed`` count says how
+many there were.
 
 Usage::
 
@@ -31,7 +34,16 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, mean_error, seed_role, write_result  # noqa: E402
+from benchmarks.common import (  # noqa: E402
+    HELD_OUT_SEED,
+    RESULTS,
+    TUNING_SEED,
+    bbox_feature_points,
+    mean_counting_failures,
+    mean_error,
+    seed_role,
+    write_result,
+)
 from devkit.corpus import LabelledFace, creature_labelled, on_body  # noqa: E402
 from facerig.conventions import FP_NAMES  # noqa: E402
 
@@ -66,6 +78,7 @@ def measure(face: LabelledFace, body: str, reference, resolution: int, seed: int
         fp_in_region=int(region.triangles[nearest].sum()),
         locate_seconds=time.perf_counter() - t0,
     )
+    row["baseline_pct"] = mean_error(bbox_feature_points(target.mesh, reference), face.truth, face.mesh.diagonal)
     try:
         result = rig_face(
             target.mesh, reference, resolution=resolution, min_confidence=0.0, require_face=False, shapes="none"
@@ -87,7 +100,7 @@ def summarize(rows: list[dict]) -> dict:
         out[body] = {
             "targets": len(sel),
             "failed": len(sel) - len(ok),
-            "mean_pct": float(np.mean([r["mean_pct"] for r in ok])) if ok else None,
+            "mean_pct": mean_counting_failures(sel),
             "head_found_min": float(min(r["head_found"] for r in sel)) if sel else None,
             "body_found_max": float(max(r["body_found"] for r in sel)) if sel else None,
             "fp_in_region_min": int(min(r["fp_in_region"] for r in sel)) if sel else None,

@@ -8,7 +8,8 @@ pose found (``auto``, the default), and turned by a seeded random rotation (full
 moved, with ``auto``. Errors are the mean feature-point (FP) error in % of the target's
 bounding-box diagonal; ``rot err`` is the angle between the pose found and the true one.
 Goals (issue 10): the rotated mean within 1.2 times the frontal one, no target more than
-1 point of % worse.
+1 point of % worse. A rig that fails stays in the means as its target's bounding-box baseline
+(what no registration gives); ``failed`` counts the targets with a failed rig.
 
 Usage::
 
@@ -37,7 +38,15 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, mean_error, seed_role, write_result  # noqa: E402
+from benchmarks.common import (  # noqa: E402
+    HELD_OUT_SEED,
+    RESULTS,
+    TUNING_SEED,
+    bbox_feature_points,
+    mean_error,
+    seed_role,
+    write_result,
+)
 from devkit.corpus import LabelledFace, ict_labelled, makehuman_labelled, posed  # noqa: E402
 from devkit.datasets import ict_model, ict_model_path, ict_reference  # noqa: E402
 from facerig.method.orient import rotation_angle  # noqa: E402
@@ -62,19 +71,21 @@ def synthetic(seed: int, n: int) -> list[LabelledFace]:
     return out
 
 
+#: The three ways each target is rigged: frontal with the axes given, frontal with ``auto``,
+#: rotated with ``auto``.
+LABELS = ("given", "auto", "rotated")
+
+
 def run_target(rig, face: LabelledFace, reference, seed: int, resolution: int) -> dict:
     row = {"name": face.name, "kind": face.kind, "triangles": face.mesh.n_triangles}
     turned = posed(face, seed)
-    for label, target, kw in (
-        ("given", face, dict(facing="+z", up="+y")),
-        ("auto", face, {}),
-        ("rotated", turned, {}),
-    ):
+    for label, target, kw in zip(LABELS, (face, face, turned), (dict(facing="+z", up="+y"), {}, {})):
+        baseline = mean_error(bbox_feature_points(target.mesh, reference), target.truth, target.mesh.diagonal)
         t0 = time.perf_counter()
         try:
             result = rig(target.mesh, reference, resolution=resolution, min_confidence=0.0, **kw)
         except Exception as exc:
-            row[label] = {"error": f"{type(exc).__name__}: {exc}"}
+            row[label] = {"error": f"{type(exc).__name__}: {exc}", "baseline_pct": baseline}
             continue
         row[label] = {
             "mean_pct": mean_error(result.feature_points, target.truth, target.mesh.diagonal),
@@ -89,12 +100,12 @@ def run_target(rig, face: LabelledFace, reference, seed: int, resolution: int) -
 
 
 def summarize(rows: list[dict]) -> dict:
+    """The means of a group of targets; a failed rig counts as its bounding-box baseline (the
+    rotation errors and times are of the rigs that did not fail)."""
     ok = [r for r in rows if all("error" not in r[k] for k in ("given", "auto", "rotated"))]
     if not ok:
         return {"targets": len(rows), "failed": len(rows)}
-    given = np.array([r["given"]["mean_pct"] for r in ok])
-    auto = np.array([r["auto"]["mean_pct"] for r in ok])
-    rot = np.array([r["rotated"]["mean_pct"] for r in ok])
+    given, auto, rot = (np.array([r[k].get("mean_pct", r[k].get("baseline_pct")) for r in rows]) for k in LABELS)
     return {
         "targets": len(rows),
         "failed": len(rows) - len(ok),

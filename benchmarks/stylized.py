@@ -12,7 +12,9 @@ turned cube), which must be refused.
 
 Tables: the mean FP error (% of the bounding-box diagonal) per kind, frontal and rotated; the
 confidence calibration: the correlation of the confidence with the error (per rig and per FP),
-and the error of the rigs it passes, warns about and refuses.
+and the error of the rigs it passes, warns about and refuses. A rig that fails (an error, not
+a refusal by the confidence) stays in the per-kind means as its bounding-box baseline (what no
+registration gives); ``failed`` says how many there were.
 
 Usage::
 
@@ -39,6 +41,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from benchmarks.common import bbox_feature_points, mean_counting_failures, mean_error  # noqa: E402
 from devkit.corpus import KINDS, labelled, posed  # noqa: E402
 from facerig.conventions import FP_NAMES  # noqa: E402
 from facerig.io.atomic import atomic_write_text  # noqa: E402
@@ -77,6 +80,7 @@ def rig_one(face, reference, variant: str, resolution: int) -> dict:
     elif variant == "upside_down":
         kw.update(facing="+z", up="-y")
     row = {"name": face.name, "kind": face.kind, "variant": variant, "reference": reference.name}
+    row["baseline_pct"] = mean_error(bbox_feature_points(face.mesh, reference), face.truth, face.mesh.diagonal)
     t0 = time.perf_counter()
     try:
         result = rig_face(face.mesh, reference, **kw)
@@ -217,8 +221,8 @@ def per_kind_table(rows: list[dict]) -> dict:
             cell[variant] = {
                 "n": len(sel),
                 "failed": len(sel) - len(ok),
-                "mean_pct": float(np.mean([r["mean_pct"] for r in ok])) if ok else None,
-                "worst_pct": float(np.max([r["mean_pct"] for r in ok])) if ok else None,
+                "mean_pct": mean_counting_failures(sel),
+                "worst_pct": float(max(r.get("mean_pct", r["baseline_pct"]) for r in sel)) if sel else None,
                 "confidence": float(np.mean([r["confidence"] for r in ok])) if ok and "confidence" in ok[0] else None,
             }
         table[kind] = cell

@@ -67,3 +67,22 @@ def test_authoring_reports_a_held_out_half_and_a_reach_chosen_without_it():
 
     for names in doc["split"]["held_out"].values():
         assert not {expression_group(n) for n in names} & tuning_groups
+
+
+def test_a_failed_rig_stays_in_the_benchmarks_means_as_its_bounding_box_baseline():
+    from benchmarks import locate, pose, stylized
+
+    good, bad = {"mean_pct": 2.0, "baseline_pct": 30.0}, {"error": "InputError: no face", "baseline_pct": 30.0}
+    rows = [dict(good, body=b, head_found=1.0, body_found=0.0, fp_in_region=20) for b in locate.BODIES]
+    rows += [dict(bad, body=b, head_found=0.5, body_found=0.1, fp_in_region=10) for b in locate.BODIES]
+    summary = locate.summarize(rows)
+    assert all(s["mean_pct"] == 16.0 and s["failed"] == 1 for s in summary.values())
+
+    done = {"mean_pct": 2.0, "rotation_error_deg": 1.0, "pose_seconds": 0.1}
+    rows = [{k: dict(done) for k in pose.LABELS}, {**{k: dict(done) for k in pose.LABELS}, "rotated": bad}]
+    summary = pose.summarize(rows)
+    assert summary["failed"] == 1 and summary["rotated_mean_pct"] == 16.0 and summary["frontal_given_mean_pct"] == 2.0
+
+    rows = [dict(good, kind="cartoon", variant="frontal", confidence=0.5), dict(bad, kind="cartoon", variant="frontal")]
+    cell = stylized.per_kind_table(rows)["cartoon"]["frontal"]
+    assert (cell["mean_pct"], cell["worst_pct"], cell["failed"]) == (16.0, 30.0, 1)
