@@ -2,6 +2,10 @@
 
 import sys
 
+from facerig import interrupts
 from facerig.cli import main
 
-sys.exit(main())
+code = main()
+if code in (130, 143):  # interrupted: exit with the code, not killed by the signal at exit
+    interrupts.forget_unhandled()
+sys.exit(code)

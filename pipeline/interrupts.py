@@ -68,6 +68,20 @@ def check() -> None:
         raise _exception(_received[0])
 
 
+def forget_unhandled() -> None:
+    """Tell CPython that the last interrupt was handled, before a ``python -m`` run exits.
+
+    CPython marks a :class:`KeyboardInterrupt` that ends code it runs from a string (``exec``
+    and ``eval`` of source text; dataclasses and namedtuples build their methods so, while the
+    modules that declare them are first imported) as unhandled, even when it is caught; a
+    ``python -m`` run so marked kills itself with SIGINT at exit, and its parent sees the
+    signal instead of the exit code (130) the command returned. Every run of a string starts by
+    clearing the mark, so an empty one clears it. (The ``facerig`` executable exits with its
+    code either way.)
+    """
+    exec("")
+
+
 @contextlib.contextmanager
 def signals_held():
     """Hold :data:`SIGNALS` while inside (main thread); they are delivered on leaving, in the

@@ -351,6 +351,37 @@ def test_sigint_a_library_swallows_still_stops_the_run(rerun):
     assert snapshot(rerun) == before
 
 
+# Ctrl-C inside code Python runs from a string (dataclasses and namedtuples build their methods
+# so, while the modules that declare them are first imported: the first seconds of a run).
+# CPython marks such an interrupt as unhandled even when it is caught, and a ``python -m`` run so
+# marked killed itself with SIGINT at exit: its parent saw -2 instead of the 130 it returned.
+CTRL_C_IN_EXEC = textwrap.dedent(
+    """
+    import sys
+
+    import facerig.cli.main
+
+    cli = sys.modules["facerig.cli.main"]  # the package's ``main`` is the function
+
+
+    def _run(args, run=cli._run):
+        def interrupted(args):
+            exec("import os, signal\\nos.kill(os.getpid(), signal.SIGINT)\\nwhile True: pass")
+
+        args.func = interrupted
+        return run(args)
+
+    cli._run = _run
+    """
+)
+
+
+def test_python_m_exits_130_after_a_ctrl_c_in_code_run_from_a_string(rerun, tmp_path):
+    (tmp_path / "sitecustomize.py").write_text(CTRL_C_IN_EXEC)
+    r = run("rig", "face.ply", *RIG, *_outputs_args(), cwd=rerun, site=tmp_path)
+    assert r.returncode == 130, r.stderr
+
+
 def test_a_swallowed_signal_is_raised_again_at_the_next_check():
     from facerig import interrupts
 
