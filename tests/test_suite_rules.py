@@ -61,6 +61,7 @@ def test_ci_exports_ci_and_runs_the_readme_command_with_timeouts_and_durations()
     assert "export CI=true" in run and run.rstrip().endswith("bash .ci/setup.sh && pytest")
     pytest_ini = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["pytest"]["ini_options"]
     assert "-rs" in pytest_ini["addopts"].split() and "--durations=25" in pytest_ini["addopts"].split()
+    assert "-n auto" in pytest_ini["addopts"]  # every core: the suite fits its time on two
     assert 0 < int(pytest_ini["timeout"]) <= 300
     assert any(m.startswith("slow:") for m in pytest_ini["markers"])
 
