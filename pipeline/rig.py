@@ -40,6 +40,7 @@ from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.correspond import LANDMARKS, fit_reference
 from facerig.method.depth import (
+    WINDOW_HALF_SIZE,
     DepthImage,
     bbox_framing,
     canonical_mesh,
@@ -61,6 +62,7 @@ from facerig.method.register import (
     eye_miss,
     eye_windows,
     feature_point_agreement,
+    is_crease,
     mirror_inconsistent,
     pits_around,
     register,
@@ -437,7 +439,8 @@ def target_depth(
     depths agree once registered (:func:`facerig.method.register.registration_residual`).
     :func:`choose_hypothesis` keeps the best. Depth alone is not enough: lips or a snout that
     protrude more than the nose can register about as well, or better, around the mouth, but
-    then the eyes land on a nose and the mouth corners on a chin. Returns the image and every
+    then the eyes land on a nose and the mouth corners on a chin; a window around lips under
+    the nose (:func:`lips_taken_for_a_nose`) gives way to the nose's. Returns the image and every
     hypothesis with its scores (none with ``"bbox"`` framing).
     """
     parts = options.depth_parts
@@ -452,6 +455,13 @@ def target_depth(
             mesh_c, orient, candidates, reference, options, descriptors
         )
         best = choose_hypothesis(agreements, residuals)
+        lips = lips_taken_for_a_nose(candidates, pits)
+        if best in lips and agreements[lips[best]] >= agreements[best]:
+            # the lips' window gives way to the nose's above it; the pair is a mouth, neither's eyes
+            log.debug("window %d frames lips under the nose of window %d", best, lips[best])
+            for k in (best, lips[best]):
+                misses[k] = pits[k] = None
+            best = lips[best]
         variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if _proportions_unsure(candidates[best])]
         more_res, more_agree, more_miss, more_pits = _score_candidates(
             mesh_c, orient, variants, reference, options, descriptors
@@ -550,6 +560,39 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
         misses.append(eye_miss(src, low, pairs, pits, quick.smoothing))
         found.append(pits)
     return residuals, agreements, misses, found
+
+
+#: Pits at most this high above a nose candidate (a fraction of its face width W), when they
+#: are the two ends of one crease, may be the corners of the mouth beside lips taken for a nose
+#: (:func:`lips_taken_for_a_nose`); a face's eyes lie higher (0.17 W and more on the faces
+#: measured, the built-in cartoon's 0.22 W), Homer's mouth corners 0.15 W above his lower lip.
+MOUTH_RISE = 0.3
+
+
+def lips_taken_for_a_nose(candidates, pits) -> dict:
+    """The framing windows around lips taken for a nose, each with the window of the nose
+    above them: ``{lips: nose}``.
+
+    A window whose pits are found below its nose candidate is taken for a brow's
+    (:func:`choose_by_eyes`); but when those pits are the two ends of one crease
+    (:func:`facerig.method.register.is_crease`) and another window has the same pair
+    (:func:`facerig.method.register.same_eyes`) beside its own nose candidate, at most
+    :data:`MOUTH_RISE` above it, the pair is a mouth line and that other candidate its lips:
+    a cartoon's eyes that bulge leave no pits above its nose, and the lips of its muzzle, which
+    protrude more than the nose, see the corners of the mouth as "eyes" beside them."""
+    out = {}
+    for a, pa in enumerate(pits):
+        if pa is None or not pa.below or not is_crease(pa):
+            continue
+        for b, pb in enumerate(pits):
+            if b == a or pb is None or pb.below or not is_crease(pb) or not same_eyes(pb, pa):
+                continue
+            fr = candidates[b]
+            nose = fr.uv_to_xy(np.asarray(fr.nose_uv, dtype=np.float64))
+            rise = 0.5 * (pb.right[1] + pb.left[1]) - nose[1]
+            if rise <= MOUTH_RISE * fr.half_size / WINDOW_HALF_SIZE:
+                out[b] = a
+    return out
 
 
 @dataclass(frozen=True, eq=False)

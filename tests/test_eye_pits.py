@@ -4,6 +4,7 @@ and sets the measured window, but the eyes stay where they are."""
 import numpy as np
 import pytest
 
+from devkit.clients import shared_file
 from facerig.method.depth import EYE_STRETCH, Framing, eye_window
 from facerig.method.orient import orientation
 from facerig.method.register import EYE_MISS_MAX
@@ -125,3 +126,78 @@ def test_a_creature_is_framed_by_its_eyes(kind, overall):
     eyes, every = _creature_errors(kind)
     assert eyes < 6.0
     assert every < overall
+
+
+def test_the_ends_of_a_mouth_line_are_one_crease_and_eye_pits_are_not():
+    from facerig.method.depth import DepthImage, Framing
+    from facerig.method.register import crease_between
+
+    fr = Framing((0.0, 0.0), 1.0, 5.0, 64, nose_uv=(0.5, 0.5))
+    mask = np.ones((64, 64), bool)
+    image = DepthImage(np.zeros((64, 64)), mask, np.zeros((64, 64), int), np.zeros((64, 64, 3)), fr, orientation())
+    y, x = np.mgrid[0:64, 0:64]
+    # a crease along row 40 (a mouth line), deepest at two points of it; two pits on row 20
+    # with a ridge between them (eyes on either side of the bridge of the nose)
+    lap = np.where(abs(y - 40) <= 1, 1.0, -0.2)
+    lap = lap + 0.2 * (np.exp(-((x - 20) ** 2 + (y - 40) ** 2) / 8.0) + np.exp(-((x - 44) ** 2 + (y - 40) ** 2) / 8.0))
+    for cx in (20, 44):
+        lap = lap + 1.2 * np.exp(-((x - cx) ** 2 + (y - 20) ** 2) / 8.0)
+    row = fr.pixel_to_uv(np.array([[40.0, 20.0], [40.0, 44.0], [20.0, 20.0], [20.0, 44.0]]))
+    mouth_r, mouth_l, eye_r, eye_l = fr.uv_to_xy(row)
+    assert crease_between(image, lap, mouth_r, mouth_l) == pytest.approx(1.0)
+    assert crease_between(image, lap, eye_r, eye_l) < 0
+    # off the surface: no crease
+    image_cut = DepthImage(image.depth, mask & (x != 32), image.triangle, image.points, fr, image.orientation)
+    assert crease_between(image_cut, lap, mouth_r, mouth_l) == float("-inf")
+
+
+def test_lips_taken_for_a_nose_are_told_by_the_mouth_line_both_windows_see():
+    from facerig.method.depth import Framing
+    from facerig.method.register import MOUTH_CREASE, EyePits
+    from facerig.rig import MOUTH_RISE, lips_taken_for_a_nose
+
+    # W = 1: the nose's window (nose at y 0) and the lips' (y -0.85): the mouth corners at
+    # y -0.8 lie below the nose and 0.05 W above the lips
+    nose = Framing((0.0, 0.12), 0.78, 5.0, 64, nose_uv=(0.5, 0.5 - 0.12 / 1.56))
+    lips = Framing((0.0, -0.73), 0.78, 5.0, 64, nose_uv=(0.5, 0.5 - 0.12 / 1.56))
+    creased = MOUTH_CREASE + 0.3
+    below = EyePits((-0.3, -0.8), (0.3, -0.8), 1.0, below=True, crease=creased)
+    beside = EyePits((-0.3, -0.8), (0.3, -0.8), 1.0, crease=creased)
+    assert lips_taken_for_a_nose([nose, lips], [below, beside]) == {1: 0}
+    # two eye pits parted by the bridge of the nose are eyes under a brow, as before
+    parted = [replace_crease(below, -0.5), replace_crease(beside, -0.5)]
+    assert lips_taken_for_a_nose([nose, lips], parted) == {}
+    # pits well above the lower window's nose tip are its eyes, whatever joins them
+    high = Framing((0.0, -1.3), 0.78, 5.0, 64, nose_uv=(0.5, 0.5 - 0.12 / 1.56))
+    assert (-0.8 - (-1.42)) > MOUTH_RISE
+    assert lips_taken_for_a_nose([nose, high], [below, beside]) == {}
+    # nothing below the upper window: nothing to tell
+    assert lips_taken_for_a_nose([nose, lips], [None, beside]) == {}
+
+
+def replace_crease(pits, crease):
+    from dataclasses import replace
+
+    return replace(pits, crease=crease)
+
+
+def test_a_cartoon_whose_eyes_bulge_is_framed_on_its_nose_not_on_the_lips_of_its_muzzle():
+    # Homer: no eye pits above his ball nose (the eyeballs bulge), and his muzzle's lower lip
+    # protrudes most and registers best; the corners of his mouth are the "eyes" beside it and
+    # the pits below the nose. Framed on the muzzle the rig had every point on it (confidence
+    # 0.07); on the nose the eyes, brows and nose are in place
+    from facerig.method.load import load_mesh
+    from facerig.options import RigOptions
+    from facerig.pluginmanager import get_registry
+    from facerig.references.registry import load_reference
+    from facerig.rig import target_depth, target_head
+
+    mesh = load_mesh(shared_file("data", "faces", "homer_body.obj"))
+    options = RigOptions(facing="+z", up="+y")
+    face = target_head(mesh, options).mesh(mesh)
+    o = orientation("+z", "+y")
+    tgt, hypotheses = target_depth(face, load_reference("cartoon"), options, get_registry().descriptors(), orient=o)
+    nose = tgt.framing.uv_to_xy(np.array(tgt.framing.nose_uv))
+    # the ball nose's tip at y 0.84, the muzzle's lower lip at 0.74, the mouth line at 0.75
+    assert nose[1] > 0.8
+    assert sum(h.chosen for h in hypotheses) == 1

@@ -493,13 +493,17 @@ EYE_PEAKS = 12
 @dataclass(frozen=True)
 class EyePits:
     """Two eye pits, canonical ``(x, y)`` (``right``: the subject's right, smaller x), the
-    weaker pit's concavity (the Laplacian of :func:`eye_pits`), and whether they lie below the
-    nose candidate (``below``: a brow or a forehead taken for a nose, see :func:`pits_around`)."""
+    weaker pit's concavity (the Laplacian of :func:`eye_pits`), whether they lie below the
+    nose candidate (``below``: a brow or a forehead taken for a nose, see :func:`pits_around`),
+    and how concave the surface stays on the way from one to the other (``crease``: the least
+    concavity between them over ``strength``, :func:`crease_between`; near 1 where a crease
+    joins them, the two ends of a mouth line, negative where a bridge of the nose parts them)."""
 
     right: tuple
     left: tuple
     strength: float
     below: bool = False
+    crease: float = 0.0
 
 
 def eye_pits(
@@ -553,7 +557,27 @@ def eye_pits(
             weaker = float(min(strength[a], strength[b]))
             if best is None or weaker > best.strength:
                 best = EyePits(tuple(float(c) for c in right), tuple(float(c) for c in left), weaker, below)
-    return best
+    if best is None:
+        return None
+    return replace(best, crease=crease_between(image, lap, best.right, best.left) / best.strength)
+
+
+#: Points sampled between two pits by :func:`crease_between` (their inner part: a pit's own
+#: hollow is left out, :data:`CREASE_INNER` of the way from each end).
+CREASE_SAMPLES = 9
+CREASE_INNER = 0.2
+
+
+def crease_between(image: DepthImage, lap: np.ndarray, a, b) -> float:
+    """The least of ``lap`` (an image on ``image``'s grid) on the segment between the canonical
+    points ``a`` and ``b``, leaving out :data:`CREASE_INNER` of it at each end; ``-inf`` where
+    the segment leaves the surface."""
+    t = np.linspace(CREASE_INNER, 1.0 - CREASE_INNER, CREASE_SAMPLES)[:, None]
+    xy = (1.0 - t) * np.asarray(a, dtype=np.float64) + t * np.asarray(b, dtype=np.float64)
+    uv = image.framing.xy_to_uv(xy)
+    if not image.sample(image.mask, uv).all():
+        return float("-inf")
+    return float(image.sample(lap, uv).min())
 
 
 #: Two pairs of eye pits are the same eyes (:func:`same_eyes`) when each pit lies within this
@@ -673,6 +697,18 @@ def eye_miss(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, pits: EyePi
     moved = tgt.framing.uv_to_xy(warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(np.asarray(ref)))
     found = np.array([pits.right, pits.left])
     return float(np.mean(np.linalg.norm(moved - found, axis=1)) / (2.0 * tgt.framing.half_size))
+
+
+#: Two pits joined by a crease this concave (the least concavity between them over the weaker
+#: pit's, :attr:`EyePits.crease`) are the two ends of one crease, a mouth line, rather than two
+#: eyes (a bridge of the nose parts those: -0.1 to -3 on the faces measured; Homer's mouth
+#: 0.9).
+MOUTH_CREASE = 0.5
+
+
+def is_crease(pits: EyePits | None) -> bool:
+    """Whether ``pits`` are the two ends of one crease (:data:`MOUTH_CREASE`): a mouth line."""
+    return pits is not None and pits.crease >= MOUTH_CREASE
 
 
 #: The mouth line (:func:`mouth_line`): the radius of the Laplacian that finds it (a fraction of
