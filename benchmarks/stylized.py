@@ -20,9 +20,14 @@ Usage::
     python benchmarks/stylized.py --quick              # 1 face per kind
     python benchmarks/stylized.py --seed 0 --calibrate # the tuning set: fit the model's coefficients
     python benchmarks/stylized.py --rescore run.json   # an earlier run's rigs, today's confidence
+    python benchmarks/stylized.py --seed 0 --kinds "" --no-calibration --accuracy-targets 6 --json acc0.json
+    python benchmarks/stylized.py --calibrate-on s0.json s2.json acc0.json   # fit on runs together
 
-Seeds: 0 is the tuning set (``--calibrate`` fits ``facerig.confidence.COEFFICIENTS`` and the
-pose confidence on it), 1 (the default) the reported one. Runs against whatever facerig is
+Seeds: 0, 2 and 3 are the tuning sets (``--calibrate`` fits ``facerig.confidence.COEFFICIENTS``
+and the pose confidence on one run, ``--calibrate-on`` on several together), 1 (the default)
+the reported one. ``--accuracy-targets`` adds the accuracy benchmark's targets of the seed
+(``benchmarks/accuracy.py``: re-meshed ICT face crops and whole heads) rigged from the built-in
+human and the whole-head ICT reference, the rigs its refusals come from. Runs against whatever facerig is
 installed (an older one too: the "before" columns), prints tables and writes JSON.
 """
 
@@ -107,6 +112,7 @@ def _confidence_fields(result) -> dict:
         fp_confidence=dict(conf.feature_points),
         signals={n: {k: float(v) for k, v in s.items()} for n, s in conf.signals.items()},
         pose_margin=result.pose.margin,
+        pose_signals={k: float(v) for k, v in getattr(conf, "pose_signals", {}).items()},
     )
 
 
@@ -181,11 +187,61 @@ def rig_non_face(name: str, mesh, reference, resolution: int) -> dict:
     return row
 
 
-def run(seed: int, per_kind: int, resolution: int, calibration: bool, kinds=KINDS, log=print) -> list[dict]:
+#: The accuracy benchmark's references (``benchmarks/accuracy.py``) whose rigs of its targets
+#: join the calibration (``--accuracy-targets``): the built-in human and the whole-head ICT
+#: neutral, each onto face crops and whole heads.
+ACCURACY_REFERENCES = ("human", "ict-whole")
+
+
+def accuracy_targets(seed: int, n) -> list:
+    """The first ``n`` targets of the accuracy benchmark's set of ``seed`` (re-meshed, scaled,
+    translated ICT identities, face crops and whole heads, some with expressions), or those
+    of the indices ``n`` when a sequence, as :class:`devkit.corpus.LabelledFace` of kind
+    ``accuracy``."""
+    from benchmarks.accuracy import make_target
+    from devkit.corpus import LabelledFace
+    from devkit.datasets import ict_model, ict_model_path
+
+    model = ict_model(ict_model_path(__file__))
+    out = []
+    for i in range(n) if isinstance(n, int) else n:
+        t = make_target(model, seed, i)
+        out.append(LabelledFace("accuracy", f"accuracy-{seed}-{i} ({t.crop})", t.mesh, t.truth))
+    return out
+
+
+def accuracy_reference(name: str):
+    from devkit.datasets import ict_model, ict_model_path, ict_reference
+    from facerig.references.registry import load_reference
+
+    if name.startswith("ict-"):
+        return ict_reference(ict_model(ict_model_path(__file__)), name[4:])
+    return load_reference(name)
+
+
+def run(
+    seed: int,
+    per_kind: int,
+    resolution: int,
+    calibration: bool,
+    kinds=KINDS,
+    log=print,
+    accuracy=0,
+    accuracy_references=ACCURACY_REFERENCES,
+) -> list[dict]:
     from facerig.references.registry import load_reference
 
     references = {n: load_reference(n) for n in ("human", "cartoon")}
     rows = []
+    if accuracy:
+        refs = [accuracy_reference(n) for n in accuracy_references]
+        for face in accuracy_targets(seed, accuracy):
+            for reference in refs:
+                row = rig_one(face, reference, "frontal", resolution)
+                rows.append(row)
+                log(
+                    f"  {face.name:<32} {reference.name:<12} {row.get('mean_pct', float('nan')):6.2f} % conf {row.get('confidence', float('nan')):.3f}"
+                )
     if calibration:
         for name, mesh in non_faces(seed):
             row = rig_non_face(name, mesh, references["human"], resolution)
@@ -244,6 +300,13 @@ def _spearman(a, b) -> float:
     return float(np.corrcoef(ra, rb)[0, 1])
 
 
+def wrongly_posed(row: dict) -> bool:
+    """A back-of-the-head or upside-down rig, or a rotated one whose pose was found more than 20
+    degrees off and that is wrong (:data:`WRONG_PCT`)."""
+    turned = row.get("rotation_error_deg", 0.0) > 20.0 and row.get("mean_pct", 0.0) > WRONG_PCT
+    return row["variant"] in ("back", "upside_down") or turned
+
+
 def calibration_table(rows: list[dict]) -> dict:
     """How well the confidence predicts the error, and what the thresholds pass and refuse."""
     ok = [r for r in rows if "error" not in r and "confidence" in r and r["kind"] != "non-face"]
@@ -262,7 +325,7 @@ def calibration_table(rows: list[dict]) -> dict:
     warned = (conf >= MIN_CONFIDENCE) & (conf < WARN_CONFIDENCE)
     passed = conf >= WARN_CONFIDENCE
     wrong = err > WRONG_PCT
-    wrong_pose = np.array([r["variant"] in ("back", "upside_down") for r in ok])
+    wrong_pose = np.array([wrongly_posed(r) for r in ok])
 
     def group(mask):
         return {
@@ -347,12 +410,12 @@ def _pose_confidence(margin, pose: dict | None) -> float:
 
 
 def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
-    """The coefficients of the FP model, of the pose confidence and of a candidate overall
-    model (a logistic model of the logits of the mean FP and the pose confidence, to a rig's
-    mean FP error under :data:`WRONG_PCT`; facerig does not use it: fitted on the quick tuning
-    set it let a cube through), fitted on ``rows`` (in that order: each on the one before). ``keep_fp_model``: the
-    installed FP model is kept (fitted on a larger set than a quick run) and only the other
-    two are fitted."""
+    """The coefficients of the FP model, of the pose confidence and of the overall model (a
+    logistic model of :func:`facerig.confidence.rig_features`, the installed pose confidence
+    multiplying it, to a rig's mean FP error under :data:`WRONG_PCT`, non-faces never good),
+    fitted on ``rows`` (in that order: each on the one before), and the thresholds they
+    suggest. ``keep_fp_model``: the installed FP model is kept and only the other two are
+    fitted."""
     from facerig.confidence import COEFFICIENTS, GOOD_ERROR, SCALES, SIGNALS, logistic
 
     def logit(p):
@@ -373,22 +436,32 @@ def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
         # 1 / (1 + exp(-(w0 + w1 m / 0.04))) = 1 / (1 + exp(-(m - c) / s))
         scale = 0.04 / w[1] if w[1] > 0 else None
         pose = {"CONFIDENCE_MARGIN": float(-w[0] * scale) if scale else None, "CONFIDENCE_SCALE": scale}
-    # the overall model also learns from the non-faces (never good): without them it let a cube through
+    # the overall model also learns from the non-faces (never good): without them it let a cube
+    # through. Its inputs are facerig.confidence.rig_features: the logits of the mean FP and of
+    # the installed pose confidence, and the pose signals the rig recorded.
+    from facerig.confidence import rig_features
+    from facerig.method.pose import pose_confidence
+
     every = ok + odd
     x_all = np.array([[r["signals"][n][k] / s for k, s in zip(SIGNALS, SCALES)] for r in every for n in FP_NAMES])
     fp_mean = np.array(
         [np.mean(logistic(x_all[i * len(FP_NAMES) : (i + 1) * len(FP_NAMES)], coef)) for i in range(len(every))]
     )
-    pose_c = np.array([_pose_confidence(r.get("pose_margin"), pose) for r in every])
+    features = np.array([rig_features(f, _pose_signals(r)) for f, r in zip(fp_mean, every)])
     good = np.array([r["mean_pct"] < WRONG_PCT for r in ok] + [False] * len(odd), dtype=float)
-    rig = _irls(np.column_stack([logit(fp_mean), logit(pose_c)]), good)
-    overall = logistic(np.column_stack([logit(fp_mean), logit(pose_c)]), rig)
-    # the thresholds: warn below the most confident wrong rig (none passes silently), refuse
-    # below the least confident good one (none is refused), each with a margin of a quarter
-    wrong_top = float(overall[good == 0].max()) if (good == 0).any() else 0.0
+    rig = _irls(features, good)
+    overall = logistic(features, rig) * np.array([pose_confidence(r.get("pose_margin")) for r in every])
+    # the thresholds: warn above the most confident back-of-the-head, upside-down, non-face or
+    # wrongly turned rig (none passes silently), refuse below the least confident good one (none is refused), each
+    # with a margin of a quarter
+    posed_wrong = np.array([r["variant"] == "non-face" or wrongly_posed(r) for r in every])
+    wrong_top = float(overall[posed_wrong].max()) if posed_wrong.any() else 0.0
     good_low = float(overall[good == 1].min()) if (good == 1).any() else 1.0
     return {
-        "thresholds": {"warn_above_wrong": round(1.25 * wrong_top, 3), "refuse_below_good": round(0.75 * good_low, 3)},
+        "thresholds": {
+            "warn_above_wrong_pose": round(1.25 * wrong_top, 3),
+            "refuse_below_good": round(0.75 * good_low, 3),
+        },
         "COEFFICIENTS": [round(float(c), 3) for c in coef],
         "pose": None if pose is None else {k: round(float(v), 4) for k, v in pose.items() if v is not None},
         "RIG_COEFFICIENTS": [round(float(c), 3) for c in rig],
@@ -398,6 +471,14 @@ def fit(rows: list[dict], keep_fp_model: bool = False) -> dict:
         "non_faces": len(odd),
         "good_rig_fraction": float(good[: len(ok)].mean()),
     }
+
+
+def _pose_signals(row: dict) -> dict:
+    """The row's pose signals; ``given`` (the axes given) read from its variant when the run did
+    not record it (the back-of-the-head and upside-down rigs have their axes given)."""
+    ps = dict(row.get("pose_signals") or {})
+    ps.setdefault("given", 1.0 if row.get("variant") in ("back", "upside_down") else 0.0)
+    return ps
 
 
 def rescored(rows: list[dict]) -> list[dict]:
@@ -412,7 +493,7 @@ def rescored(rows: list[dict]) -> list[dict]:
         if "error" in r or "signals" not in r:
             out.append(r)
             continue
-        c = rig_confidence(r["signals"], pose_confidence(r.get("pose_margin")))
+        c = rig_confidence(r["signals"], pose_confidence(r.get("pose_margin")), pose_signals=_pose_signals(r))
         out.append({**r, "confidence": c.overall, "pose_confidence": c.pose, "fp_confidence": dict(c.feature_points)})
     return out
 
@@ -425,10 +506,30 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="one face per kind")
     parser.add_argument("--kinds", default=",".join(KINDS), help="comma-separated kinds (default: all)")
     parser.add_argument("--no-calibration", action="store_true", help="skip the wrong-pose rigs")
+    parser.add_argument(
+        "--accuracy-targets",
+        type=lambda t: [int(i) for i in t.split(",")] if "," in t else int(t),
+        default=0,
+        metavar="N|I,J,...",
+        help="also rig the first N targets of benchmarks/accuracy.py's set of this seed (or those of these "
+        "indices) from its references",
+    )
+    parser.add_argument(
+        "--accuracy-references",
+        default=",".join(ACCURACY_REFERENCES),
+        help=f"with --accuracy-targets: comma-separated references (default {','.join(ACCURACY_REFERENCES)})",
+    )
     parser.add_argument("--calibrate", action="store_true", help="fit the confidence model on this set and print it")
     parser.add_argument("--json", type=Path, default=Path(__file__).resolve().parent / "results" / "stylized.json")
     parser.add_argument(
         "--keep-fp-model", action="store_true", help="with --calibrate: fit the pose and overall models only"
+    )
+    parser.add_argument(
+        "--calibrate-on",
+        type=Path,
+        nargs="+",
+        metavar="RUN",
+        help="no rigging: fit the confidence model on the rows of these earlier runs (their JSON) together",
     )
     parser.add_argument(
         "--rescore",
@@ -442,12 +543,26 @@ def main(argv=None) -> int:
     def log(msg):
         print(msg, file=sys.stderr, flush=True)
 
+    if args.calibrate_on:
+        rows = [r for run_json in args.calibrate_on for r in json.loads(run_json.read_text())["rows"]]
+        fitted = fit(rows, args.keep_fp_model)
+        print(json.dumps({"runs": [str(p) for p in args.calibrate_on], "fit": fitted}))
+        return 0
     if args.rescore is not None:
         earlier = json.loads(args.rescore.read_text())
         args.seed, per = earlier["seed"], earlier["per_kind"]
         rows = rescored(earlier["rows"])
     else:
-        rows = run(args.seed, per, args.resolution, not args.no_calibration, kinds, log)
+        rows = run(
+            args.seed,
+            per,
+            args.resolution,
+            not args.no_calibration,
+            kinds,
+            log,
+            args.accuracy_targets,
+            tuple(n for n in args.accuracy_references.split(",") if n),
+        )
     table = per_kind_table(rows)
     print_kinds(table)
     calib = calibration_table(rows)
@@ -456,6 +571,7 @@ def main(argv=None) -> int:
         "benchmark": "stylized",
         "seed": args.seed,
         "per_kind": per,
+        "accuracy_targets": args.accuracy_targets,
         "kinds": table,
         "calibration": calib,
         "rows": rows,

@@ -17,14 +17,27 @@ Each feature point (FP) gets signals of how well the registration supports it
     how far the FP is from the mirror image of its left/right twin across the target's
     symmetry plane (a centre FP: from the plane), over the face width;
 ``relief``
-    how differently deep the two faces are around the FP once registered, over the window.
+    how differently deep the two faces are around the FP once registered, less their overall
+    depth offset (over the window; kept in the signals for the record);
+``relief_local``
+    the same less the FP's own median depth difference instead: how differently *shaped* the
+    faces are about the FP. A face whose nose stands out further than the reference's, well
+    registered, differs in ``relief`` at every FP but not in ``relief_local``.
 
-A logistic model of these signals, fitted on labelled corpora (``benchmarks/stylized.py
---calibrate``: ICT identities, MakeHuman and procedural heads, rotated and stylized) to the
-probability that the FP lies within :data:`GOOD_ERROR` of its true place, gives the FP's
-confidence. The overall confidence is the mean FP confidence times the pose confidence
-(:class:`facerig.method.pose.Pose`). :func:`check_confidence` turns it into a refusal or a
-warning; it is the one rule every command shares.
+A logistic model of ``agree``, ``gap``, ``loo``, ``symmetry`` and ``relief_local``
+(:data:`SIGNALS`), fitted on labelled corpora (``benchmarks/stylized.py --calibrate-on``: ICT
+identities, MakeHuman and procedural heads, rotated and stylized, back-of-the-head and
+upside-down) to the probability that the FP lies within :data:`GOOD_ERROR` of its true place,
+gives the FP's confidence.
+
+The overall confidence is the pose confidence (:class:`facerig.method.pose.Pose`: how clearly
+the kept frame beat the frames turned away from it, its prior included) times a logistic model
+(:data:`RIG_COEFFICIENTS`) of the mean FP confidence and, when the axes were given, of the pose
+search's margin without the prior (:func:`pose_signals`, :func:`rig_features`): nothing but
+the registration vouches for given axes, and a given frame that registers worse than a frame
+turned away from it (``--facing=-z`` on a face that looks along +z) is doubtful however well
+its feature points seem placed. :func:`check_confidence` turns the overall confidence into a
+refusal or a warning; it is the one rule every command shares.
 """
 
 from __future__ import annotations
@@ -35,23 +48,35 @@ import numpy as np
 
 from facerig.errors import InputError
 
-#: Below this overall confidence a rig is refused (``RigOptions.min_confidence``).
+#: Below this overall confidence a rig is refused (``RigOptions.min_confidence``). On the tuning
+#: rigs (see :data:`COEFFICIENTS`) the least confident good one (mean FP error under 4 %, a
+#: rotated ogre-like creature found with pose confidence 0.19) is at 0.031; a quarter under it
+#: is 0.023.
 MIN_CONFIDENCE = 0.02
-#: Below this one it is kept with a warning (``RigOptions.warn_confidence``).
-WARN_CONFIDENCE = 0.3
+#: Below this one it is kept with a warning (``RigOptions.warn_confidence``): above every
+#: tuning rig that is wrong (mean FP error over 4 %: the most confident, 0.72, a frontal
+#: ogre-like creature 5.4 % off, its lower face misregistered), back-of-the-head, upside-down or
+#: turned wrong (the most confident 0.27), or not a face (0.01).
+WARN_CONFIDENCE = 0.75
 #: The FP error (fraction of the target's bounding-box diagonal) the model was fitted to stay
 #: within.
 GOOD_ERROR = 0.03
 #: Signals, their scales and the logistic model's coefficients (intercept first), fitted by
-#: ``benchmarks/stylized.py --calibrate`` on the tuning seed.
-SIGNALS = ("agree", "gap", "loo", "symmetry", "relief")
+#: ``benchmarks/stylized.py --calibrate-on`` on 70 tuning rigs and 3 non-faces together: the
+#: stylized seeds 0 and 2 (``--quick --resolution 256``: one face a kind, frontal, turned at
+#: random, back of the head and upside down, and the non-faces). Seed 3 and the accuracy
+#: benchmark's tuning seed 0 check it, not fitted on.
+SIGNALS = ("agree", "gap", "loo", "symmetry", "relief_local")
 SCALES = (1.0, 0.05, 0.02, 0.05, 0.02)
-COEFFICIENTS = (0.509, 2.236, -0.793, -2.042, -0.339, -1.463)
+COEFFICIENTS = (1.18, 0.542, -0.289, -0.692, -1.758, -1.038)
 #: The overall model: ``None``, the mean FP confidence times the pose confidence; else the
-#: coefficients (intercept first) of a logistic model of the logits of the two, fitted by
-#: ``benchmarks/stylized.py --calibrate`` to the probability that a rig's mean FP error is under
-#: 4 % of the diagonal, non-faces counted as never good.
-RIG_COEFFICIENTS: tuple | None = None
+#: coefficients (intercept first) of a logistic model of :func:`rig_features`
+#: (:data:`RIG_SIGNALS`) that the pose confidence multiplies, fitted by the same
+#: ``--calibrate-on`` to the probability that a rig's mean FP error is under 4 % of the
+#: diagonal, non-faces counted as never good.
+RIG_COEFFICIENTS: tuple | None = (1.496, 2.395, 10.02)
+#: The overall model's inputs (:func:`rig_features`).
+RIG_SIGNALS = ("fp", "given_margin")
 #: FP pairs mirrored into each other by the symmetry signal.
 TWINS_SUFFIX = ("_r", "_l")
 
@@ -71,12 +96,15 @@ class Confidence:
         The pose's own confidence (1 when nothing was searched).
     signals : dict of str to dict
         The raw signals of each FP (:func:`feature_point_signals`), for calibration.
+    pose_signals : dict of str to float
+        The rig's pose signals (:func:`pose_signals`).
     """
 
     overall: float
     feature_points: dict = field(default_factory=dict)
     pose: float = 1.0
     signals: dict = field(default_factory=dict, repr=False, compare=False)
+    pose_signals: dict = field(default_factory=dict, repr=False, compare=False)
 
     def as_dict(self) -> dict:
         """The ``confidence`` of the rig report."""
@@ -84,6 +112,7 @@ class Confidence:
             "overall": float(self.overall),
             "pose": float(self.pose),
             "feature_points": {k: float(v) for k, v in self.feature_points.items()},
+            "pose_signals": {k: float(v) for k, v in self.pose_signals.items()},
         }
 
 
@@ -152,7 +181,7 @@ def feature_point_signals(src, tgt, pairs, source_uv, names, target_points, symm
     else:
         gap = np.full(len(source_uv), 1.0)
         loo = np.full(len(source_uv), 0.1)
-    relief = _relief(src, tgt, source_uv, forward)
+    relief, relief_local = _relief(src, tgt, source_uv, forward)
     width = 2.0 * tgt.framing.half_size
     sym = np.zeros(len(names))
     if symmetry is not None:
@@ -164,15 +193,22 @@ def feature_point_signals(src, tgt, pairs, source_uv, names, target_points, symm
             else:
                 sym[i] = 2.0 * abs(float(pts[n] @ symmetry.normal - symmetry.offset)) / width
     return {
-        n: {"agree": agree[i], "gap": gap[i], "loo": loo[i], "symmetry": sym[i], "relief": relief[i]}
+        n: {
+            "agree": agree[i],
+            "gap": gap[i],
+            "loo": loo[i],
+            "symmetry": sym[i],
+            "relief": relief[i],
+            "relief_local": relief_local[i],
+        }
         for i, n in enumerate(names)
     }
 
 
-def _relief(src, tgt, source_uv, forward, radius: float = 0.04) -> np.ndarray:
+def _relief(src, tgt, source_uv, forward, radius: float = 0.04) -> tuple[np.ndarray, np.ndarray]:
     """Per FP: the median absolute depth difference of the two images over a small grid around
     it (in the source) and its image by the warp (in the target), less the faces' overall
-    depth offset."""
+    depth offset (``relief``) and less the FP's own median difference (``relief_local``)."""
     offsets = np.stack(np.meshgrid(*[np.linspace(-radius, radius, 5)] * 2), axis=-1).reshape(-1, 2)
     uv = source_uv[:, None] + offsets[None]
     flat = uv.reshape(-1, 2)
@@ -181,11 +217,32 @@ def _relief(src, tgt, source_uv, forward, radius: float = 0.04) -> np.ndarray:
     seen = src.sample(src.mask, flat) & tgt.sample(tgt.mask, forward(flat))
     diff = np.where(seen, d_t - d_s, np.nan)
     centre = np.nanmedian(diff) if np.isfinite(diff).any() else 0.0
-    dev = np.abs(diff - centre).reshape(len(source_uv), -1)
-    out = np.full(len(source_uv), 0.1)
-    ok = np.isfinite(dev).any(axis=1)
-    out[ok] = np.nanmedian(dev[ok], axis=1)
-    return out
+    per = diff.reshape(len(source_uv), -1)
+    ok = np.isfinite(per).any(axis=1)
+    out, local = np.full(len(source_uv), 0.1), np.full(len(source_uv), 0.1)
+    out[ok] = np.nanmedian(np.abs(per[ok] - centre), axis=1)
+    own = np.nanmedian(per[ok], axis=1, keepdims=True)
+    local[ok] = np.nanmedian(np.abs(per[ok] - own), axis=1)
+    return out, local
+
+
+def pose_signals(pose=None) -> dict:
+    """Rig-level signals of the pose (``{name: value}``), for the overall model:
+
+    ``margin`` and ``raw_margin``
+        the pose search's score margin of the kept frame over the best distinct one, with and
+        without the declared or given frame's prior (:class:`facerig.method.pose.Pose`; 0 when
+        nothing else was registered);
+    ``given``
+        1 when the axes were given (``--facing``, ``--up``), 0 when the pose was searched.
+    """
+    margin = None if pose is None else pose.margin
+    raw = None if pose is None else getattr(pose, "raw_margin", None)
+    return {
+        "margin": 0.0 if margin is None else float(margin),
+        "raw_margin": 0.0 if raw is None else float(raw),
+        "given": 1.0 if pose is not None and pose.method == "given" else 0.0,
+    }
 
 
 def signal_matrix(signals: dict) -> np.ndarray:
@@ -204,22 +261,47 @@ def _logit(p: float) -> float:
     return float(np.log(p / (1.0 - p)))
 
 
-def overall_confidence(fp_mean: float, pose_confidence: float, rig_coefficients=RIG_COEFFICIENTS) -> float:
-    """The overall confidence from the mean FP confidence and the pose confidence (see
-    :data:`RIG_COEFFICIENTS`)."""
+def rig_features(fp_mean: float, pose_signals: dict | None = None) -> np.ndarray:
+    """The overall model's inputs in :data:`RIG_SIGNALS` order: ``fp`` the logit of the mean FP
+    confidence; ``given_margin`` the pose search's margin without the prior (``raw_margin`` of
+    :func:`pose_signals`, within -1..1) when the axes were given, else 0: given axes have
+    nothing but the registration to vouch for them, and a given frame that registers worse
+    than one turned away from it (the back of the head given for the face, the face given
+    upside down) is doubtful whatever the prior says."""
+    ps = pose_signals or {}
+    given = float(ps.get("given", 0.0))
+    values = {
+        "fp": _logit(fp_mean),
+        "given_margin": given * float(np.clip(ps.get("raw_margin", 0.0), -1.0, 1.0)),
+    }
+    return np.array([values[k] for k in RIG_SIGNALS])
+
+
+def overall_confidence(
+    fp_mean: float, pose_confidence: float, rig_coefficients=RIG_COEFFICIENTS, pose_signals: dict | None = None
+) -> float:
+    """The overall confidence: the pose confidence times the mean FP confidence, or times the
+    overall model of :data:`RIG_COEFFICIENTS` (the mean FP confidence and the pose signals)."""
     if rig_coefficients is None:
         return float(fp_mean) * float(pose_confidence)
-    return float(logistic(np.array([_logit(fp_mean), _logit(pose_confidence)]), rig_coefficients))
+    return float(pose_confidence) * float(logistic(rig_features(fp_mean, pose_signals), rig_coefficients))
 
 
 def rig_confidence(
-    signals: dict, pose_confidence: float = 1.0, coefficients=COEFFICIENTS, rig_coefficients=RIG_COEFFICIENTS
+    signals: dict,
+    pose_confidence: float = 1.0,
+    coefficients=COEFFICIENTS,
+    rig_coefficients=RIG_COEFFICIENTS,
+    pose_signals: dict | None = None,
 ) -> Confidence:
-    """The :class:`Confidence` of a rig from its FP signals and its pose confidence."""
+    """The :class:`Confidence` of a rig from its FP signals, its pose confidence and its pose
+    signals (:func:`pose_signals`)."""
     fp = logistic(signal_matrix(signals), coefficients) if signals else np.zeros(0)
     per = {n: round(float(v), 4) for n, v in zip(signals, fp)}
-    overall = overall_confidence(float(np.mean(fp)), pose_confidence, rig_coefficients) if len(fp) else 0.0
-    return Confidence(round(overall, 4), per, round(float(pose_confidence), 4), signals)
+    overall = (
+        overall_confidence(float(np.mean(fp)), pose_confidence, rig_coefficients, pose_signals) if len(fp) else 0.0
+    )
+    return Confidence(round(overall, 4), per, round(float(pose_confidence), 4), signals, dict(pose_signals or {}))
 
 
 def check_confidence(

@@ -35,7 +35,14 @@ import numpy as np
 from scipy import ndimage
 
 from facerig import interrupts
-from facerig.confidence import Confidence, check_confidence, feature_point_signals, rig_confidence, twin
+from facerig.confidence import (
+    Confidence,
+    check_confidence,
+    feature_point_signals,
+    pose_signals,
+    rig_confidence,
+    twin,
+)
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.correspond import LANDMARKS, fit_reference
@@ -1082,7 +1089,7 @@ def measure_confidence(src, tgt, pairs, reference: Reference, rig, pose: Pose, o
         pose.symmetry,
         options.warp_smoothing,
     )
-    return rig_confidence(signals, pose.confidence)
+    return rig_confidence(signals, pose.confidence, pose_signals=pose_signals(pose))
 
 
 def weak_registration(quality: Quality) -> tuple[str, ...]:

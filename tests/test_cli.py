@@ -163,7 +163,10 @@ def test_auto_reference_picks_the_right_kind_and_reports_every_candidate(tmp_pat
         target = tmp_path / "toon.obj"
         trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).export(target)
     rep = tmp_path / "r.json"
-    r = run("rig", target, "--report", rep, "--resolution", 160)  # --reference defaults to auto
+    # --reference defaults to auto; the small cartoon at 160 px is not registered (its eyes and
+    # brows below its eyeballs, confidence 0.0007) and refused: kept here, since the choice of
+    # reference is what is tested
+    r = run("rig", target, "--report", rep, "--resolution", 160, "--min-confidence", 0)
     assert r.returncode == 0, r.stderr
     data = json.loads(rep.read_text())
     names = {c["name"] for c in data["reference_candidates"]}

@@ -85,3 +85,30 @@ def test_a_body_without_its_head_is_refused():
     )
     with pytest.raises(InputError, match="could not be registered|no face found"):
         rig_face(body, load_reference("human"), resolution=256)
+
+
+def test_given_axes_are_vouched_for_by_the_registration_alone():
+    """The overall model reads the pose search's margin without the prior only when the axes
+    were given: a searched pose keeps its prior (assets are authored in their file's axes)."""
+    from facerig.confidence import overall_confidence
+
+    given = {"given": 1.0, "raw_margin": -0.3, "margin": 0.2}
+    searched = {**given, "given": 0.0}
+    assert overall_confidence(0.5, 1.0, pose_signals=given) < 0.25 * overall_confidence(0.5, 1.0, pose_signals=searched)
+    better = {"given": 1.0, "raw_margin": 0.3, "margin": 0.8}
+    assert overall_confidence(0.5, 1.0, pose_signals=better) > overall_confidence(0.5, 1.0, pose_signals=searched)
+    assert overall_confidence(0.5, 0.5, rig_coefficients=None) == 0.25  # the product, without a model
+
+
+def test_the_sample_face_given_upside_down_is_refused():
+    """``--up=-y`` on the built-in sample face (which looks along +z with +y up): the face check
+    passes it (its features still read as a face's) and the given frame keeps its prior over
+    the upright one, but it registers 0.38 worse than the upright frame: refused (it was only
+    warned, at confidence 0.065, when the prior alone vouched for given axes)."""
+    from facerig import load_mesh
+    from facerig.io.resources import data_dir
+    from facerig.references.registry import load_reference
+
+    mesh = load_mesh(data_dir("samples") / "face.ply")
+    with pytest.raises(RigRefused, match="could not be registered"):
+        rig_face(mesh, load_reference("human"), resolution=192, facing="+z", up="-y")

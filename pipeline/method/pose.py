@@ -199,6 +199,9 @@ class Pose:
         The score margin the confidence comes from.
     alternative : (3, 3) float64 or None
         The best distinct frame (for messages: where else the face might look).
+    raw_margin : float or None
+        :attr:`margin` without the priors of the declared or given frame: how much better the
+        kept frame registered than the best distinct one, by the registration alone.
     """
 
     rotation: np.ndarray
@@ -209,6 +212,7 @@ class Pose:
     symmetry: SymmetryPlane | None = None
     margin: float | None = None
     alternative: np.ndarray | None = None
+    raw_margin: float | None = None
 
     @property
     def orientation(self):
@@ -763,12 +767,14 @@ def find_pose(
             rotation, method = snapped, "auto-axis"
     else:
         best_score += priors[0]
-    others = [(v, r) for v, r in zip(values, shortlist) if rotation_angle(r, rotation) >= DISTINCT_DEG]
-    margin = alternative = None
+    others = [(v, r, w) for v, r, w in zip(values, shortlist, raw) if rotation_angle(r, rotation) >= DISTINCT_DEG]
+    margin = alternative = raw_margin = None
     if others:
-        v, alternative = max(others, key=lambda x: x[0])
+        v, alternative, _ = max(others, key=lambda x: x[0])
         margin = float(best_score - v)
+        own = best_score - (priors[k] if given is None else priors[0])
+        raw_margin = float(own - max(w for _, _, w in others))
     o = rotation_orientation(rotation)
-    pose = Pose(o.rotation, o.facing, o.up, pose_confidence(margin), method, plane, margin, alternative)
+    pose = Pose(o.rotation, o.facing, o.up, pose_confidence(margin), method, plane, margin, alternative, raw_margin)
     log.debug("pose %s/%s (%s), margin %s, symmetry residual %.4f", o.facing, o.up, method, margin, plane.residual)
     return pose, best_pairs
