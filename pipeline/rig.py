@@ -653,55 +653,6 @@ LAYOUT_RATIO = 1.3
 AGREED_BELOW_LANDMARKS = 20
 
 
-#: A landmark pair is left out of the 3D warp and the refinement's landmark term where one of
-#: its two surfaces faces the view by less than this cosine (of the angle between the imaged
-#: triangle's normal and the view direction) ...
-FACING_LOW = 0.3
-#: ... and the other faces it much more: the smaller cosine is less than this fraction of the
-#: larger. Seen edge-on on one face only, the two points of a pair lie on different slopes: a
-#: pixel there spans a long stretch of the surface along the view, and the pair is off in depth
-#: (on the ICT benchmark's narrow crops such pairs, at cosines 0.16 / 0.37, 0.14 / 0.33 and
-#: 0.05 / 0.44, were 10 to 22 % of the diagonal off, along the view, and the jaw points followed
-#: them). A pair seen edge-on on both faces is kept: it is what holds the jaw where the two faces'
-#: shapes differ (a creature's, the built-in human's).
-FACING_RATIO = 0.45
-#: None is left out when fewer pairs than this would remain on both surfaces: a weak
-#: registration keeps every pair it has (the procedural creature with ears of the stylized
-#: tuning set, 14 pairs from the built-in human, would lose two at the top and bottom of its
-#: head: 1.48 -> 1.65 % mean FP error with 12 here).
-FACING_KEEP_AT_LEAST = 13
-
-
-def facing_cosines(image: DepthImage, uv: np.ndarray) -> np.ndarray:
-    """(N,) absolute cosine of the angle between the view and the normal of the triangle imaged
-    at each normalised point of ``image`` (NaN off the face or without the imaged mesh)."""
-    out = np.full(len(uv), np.nan)
-    if image.mesh_c is None or not len(uv):
-        return out
-    rc = np.clip(np.rint(image.framing.uv_to_pixel(uv)).astype(np.int64), 0, image.resolution - 1)
-    tri = image.triangle[rc[:, 0], rc[:, 1]]
-    hit = tri >= 0
-    corners = image.mesh_c.vertices[image.mesh_c.triangles[tri[hit]]]
-    n = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-    length = np.linalg.norm(n, axis=1)
-    out[hit] = np.abs(np.divide(n[:, 2], length, out=np.zeros(len(n)), where=length > 0))
-    return out
-
-
-def unlike_facing_pairs(pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage) -> np.ndarray:
-    """(N,) bool: the pairs on both surfaces seen edge-on on one face and not on the other
-    (:data:`FACING_LOW`, :data:`FACING_RATIO`); none when fewer than
-    :data:`FACING_KEEP_AT_LEAST` pairs on both surfaces would remain."""
-    cs, ct = facing_cosines(src, pairs.source_2d), facing_cosines(tgt, pairs.target_2d)
-    lo, hi = np.fmin(cs, ct), np.fmax(cs, ct)
-    judged = pairs.on_surface & np.isfinite(lo) & (lo < FACING_LOW) & (hi > 0)
-    ratio = np.divide(lo, hi, out=np.ones(len(pairs)), where=judged)
-    drop = judged & (ratio < FACING_RATIO)
-    if (pairs.on_surface & ~drop).sum() < FACING_KEEP_AT_LEAST:
-        return np.zeros(len(pairs), bool)
-    return drop
-
-
 def similarity_fit(a: np.ndarray, b: np.ndarray):
     """The similarity transform (rotation, uniform scale, translation; Umeyama) taking the
     points ``a`` closest to ``b``, as a function of points."""
@@ -1020,16 +971,11 @@ def refinement_start(warp: Warp3D, pairs: LandmarkPairs, reference: Reference, o
 
 
 def refine_registration(
-    warp: Warp3D,
-    pairs: LandmarkPairs,
-    target: FaceMesh,
-    reference: Reference,
-    options,
-    left_out: np.ndarray | None = None,
+    warp: Warp3D, pairs: LandmarkPairs, target: FaceMesh, reference: Reference, options
 ) -> Refinement:
     """The RBF-warped reference refined onto the target's imaged parts
-    (:func:`facerig.method.refine.refine`), with the registration's landmark pairs (less those
-    marked ``left_out``) and the pinned feature points."""
+    (:func:`facerig.method.refine.refine`), with the registration's landmark pairs and the
+    pinned feature points."""
     ref = reference.mesh
     warped = warp.source_to_target(ref.vertices)
     data = np.ones(ref.n_vertices, bool)
@@ -1041,10 +987,7 @@ def refine_registration(
     pins_target = np.array([options.pin[n] for n in names]).reshape(-1, 3)
     restricted = target.restricted_to(options.depth_parts)
     landmarks = (pairs.source_3d, pairs.target_3d)
-    lw = None if left_out is None else (~np.asarray(left_out, bool)).astype(np.float64)
-    return refine(
-        ref, warped, restricted, *landmarks, data, pins_source=pins_source, pins_target=pins_target, landmark_weights=lw
-    )
+    return refine(ref, warped, restricted, *landmarks, data, pins_source=pins_source, pins_target=pins_target)
 
 
 def refined_rig(refinement: Refinement, rig: TransferredRig, target: FaceMesh, reference: Reference, options):
@@ -1372,12 +1315,8 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         signals = face_signals(pairs, reference, options, src, tgt)
     if options.require_face:
         check_face(signals, target.source)
-    # the 3D warp and the refinement leave out the pairs seen edge-on on one face only; the 2D
-    # warp, the confidence and the face checks keep them
-    unlike = unlike_facing_pairs(pairs, src, tgt)
-    surface_pairs = without(pairs, unlike)
     with _timed(timings, "transfer_feature_points"):
-        warp = fit_warp(surface_pairs, reference, options, src, tgt)
+        warp = fit_warp(pairs, reference, options, src, tgt)
         rig = transfer_rig(warp, pairs, face, reference, options, src, tgt)
         first = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
         weak = int(pairs.on_surface.sum()) < AGREED_BELOW_LANDMARKS
@@ -1385,13 +1324,13 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         pins = symmetric_pins(rig, first, pose, face, tgt, options, reference.feature_points, agreed)
         if pins:
             mirrored = replace(options, pin={**pins, **options.pin})
-            warp = fit_warp(surface_pairs, reference, mirrored, src, tgt)
+            warp = fit_warp(pairs, reference, mirrored, src, tgt)
             rig = transfer_rig(warp, pairs, face, reference, mirrored, src, tgt)
     refinement = None
     if options.refine:
         with _timed(timings, "refine"):
-            start = refinement_start(warp, surface_pairs, reference, replace(options, pin={**pins, **options.pin}))
-            refinement = refine_registration(start, pairs, face, reference, options, unlike)
+            start = refinement_start(warp, pairs, reference, replace(options, pin={**pins, **options.pin}))
+            refinement = refine_registration(start, pairs, face, reference, options)
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, options)
     with _timed(timings, "dense_registration"):

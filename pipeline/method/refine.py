@@ -339,7 +339,6 @@ def refine(
     options: RefineOptions = RefineOptions(),
     pins_source: np.ndarray | None = None,
     pins_target: np.ndarray | None = None,
-    landmark_weights: np.ndarray | None = None,
 ) -> Refinement:
     """Non-rigid ICP of the warped reference onto the target.
 
@@ -360,9 +359,6 @@ def refine(
     pins_source, pins_target : (M, 3) arrays, optional
         Points the user fixed (on the reference, and where they go on the target): never dropped,
         and held :data:`PIN_WEIGHT` times as hard as a landmark of the first level at every level.
-    landmark_weights : (N,) array, optional
-        How hard each landmark pair is held, relative to the others (default 1 each; a pair of
-        weight 0 counts as left out).
 
     Returns
     -------
@@ -379,9 +375,8 @@ def refine(
 
     ok = np.isfinite(landmarks_source).all(1) & np.isfinite(landmarks_target).all(1)
     ls, lt = landmarks_source[ok], landmarks_target[ok] / diag
-    lw = np.ones(len(ls)) if landmark_weights is None else np.asarray(landmark_weights, np.float64)[ok]
     keep = consistent_pairs(ls, lt * diag)
-    ls, lt, lw = ls[keep], lt[keep], lw[keep]
+    ls, lt = ls[keep], lt[keep]
     n_pairs = len(ls)
     if pins_source is not None and len(pins_source):
         ls = np.vstack([ls, np.asarray(pins_source, np.float64)])
@@ -398,8 +393,7 @@ def refine(
     d = sp.diags(data.astype(float))
     ptdp = (p.T @ d @ p).tocsc()
     is_pin = np.arange(len(ls)) >= n_pairs
-    held = np.concatenate([lw, np.zeros(len(ls) - n_pairs)])
-    bptbp = (bp.T @ sp.diags(held) @ bp).tocsc()
+    bptbp = (bp.T @ sp.diags((~is_pin).astype(float)) @ bp).tocsc()
     pin_matrix = (bp.T @ sp.diags(is_pin.astype(float)) @ bp).tocsc()
     eye = sp.identity(p.shape[1], format="csc")
     incidence = vertex_face_incidence(n, reference.triangles)
@@ -407,9 +401,9 @@ def refine(
     u = np.zeros((p.shape[1], 3))
     x = x0.copy()
     cos_max = np.cos(np.radians(options.max_angle))
-    lm_scale = max(data.sum(), 1) / max(lw.sum(), 1)
+    lm_scale = max(data.sum(), 1) / max(n_pairs, 1)
     lm_gap = lt - b @ x0
-    lm_rhs = bp.T @ (lm_gap * held[:, None])
+    lm_rhs = bp.T @ (lm_gap * (~is_pin)[:, None])
     pin_rhs = bp.T @ (lm_gap * is_pin[:, None])
     pin_beta = PIN_WEIGHT * options.landmark_weight[0] * lm_scale
     matched = np.zeros(n, bool)
