@@ -19,8 +19,9 @@ from facerig.outputs.transaction import STAGING_PREFIX
 
 #: What these tests check is the batch (which assets are done, skipped or failed, what is written
 #: and when), not the rig: no expression shapes and no dense refinement, about a third less
-#: work an asset.
-LEAN = ("--shapes", "none", "--no-refine")
+#: work an asset, and every rig kept (the cartoon head rigged at 128 pixels without refinement
+#: reads wrong and its confidence refuses it).
+LEAN = ("--shapes", "none", "--no-refine", "--min-confidence", "0")
 FAST = ("--resolution", "128", *LEAN)
 SOURCES = ["carl.obj", "crowd/anna.obj", "crowd/extras/ben.ply"]  # in the order found
 
