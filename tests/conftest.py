@@ -23,6 +23,16 @@ if "FACERIG_CACHE_DIR" not in os.environ:
     os.environ["FACERIG_CACHE_DIR"] = tempfile.mkdtemp(prefix="facerig-test-cache-")
 
 
+def pytest_xdist_auto_num_workers(config):
+    """``-n auto`` (the suite's default): one test process per core this run may use, at most 8
+    (each takes up to about 0.8 GB). pytest-xdist would count psutil's physical cores, which a
+    two-vCPU machine can report as one; ``PYTEST_XDIST_AUTO_NUM_WORKERS`` still overrides."""
+    if os.environ.get("PYTEST_XDIST_AUTO_NUM_WORKERS"):
+        return None  # pytest-xdist's own rule reads it
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    return max(1, min(8, cores))
+
+
 @pytest.fixture(scope="session")
 def model():
     """The ICT Face Model arrays (../shared beside the checkout, or $FACERIG_SHARED)."""
