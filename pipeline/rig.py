@@ -47,7 +47,6 @@ from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.correspond import LANDMARKS, fit_reference
 from facerig.method.depth import (
-    WINDOW_HALF_SIZE,
     DepthImage,
     bbox_framing,
     canonical_mesh,
@@ -595,9 +594,8 @@ def lips_taken_for_a_nose(candidates, pits) -> dict:
             if b == a or pb is None or pb.below or not is_crease(pb) or not same_eyes(pb, pa):
                 continue
             fr = candidates[b]
-            nose = fr.uv_to_xy(np.asarray(fr.nose_uv, dtype=np.float64))
-            rise = 0.5 * (pb.right[1] + pb.left[1]) - nose[1]
-            if rise <= MOUTH_RISE * fr.half_size / WINDOW_HALF_SIZE:
+            rise = 0.5 * (pb.right[1] + pb.left[1]) - fr.nose_xy[1]
+            if rise <= MOUTH_RISE * fr.face_width:
                 out[b] = a
     return out
 

@@ -69,6 +69,17 @@ class Framing:
         return 2.0 * self.half_size / self.resolution
 
     @property
+    def nose_xy(self) -> np.ndarray:
+        """The nose candidate the window is placed around, canonical ``(x, y)``."""
+        return self.uv_to_xy(np.asarray(self.nose_uv, dtype=np.float64))
+
+    @property
+    def face_width(self) -> float:
+        """The face width W the window was made for (its half size is
+        :data:`WINDOW_HALF_SIZE` times W)."""
+        return self.half_size / WINDOW_HALF_SIZE
+
+    @property
     def _extent(self) -> np.ndarray:
         return 2.0 * self.half_size * np.array([1.0, self.stretch])
 
@@ -406,7 +417,7 @@ def rescaled(framing: Framing, scale: float = 1.0, stretch: float = 1.0, lower: 
     ``lower`` times as far below the nose (the top edge stays): with the nose a landmark of the
     first warp, a lower face that is long for its upper face maps onto the reference's.
     """
-    nose_xy = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
+    nose_xy = framing.nose_xy
     width = scale * framing.half_size / WINDOW_HALF_SIZE
     half = float(WINDOW_HALF_SIZE * width)
     stretch = stretch * framing.stretch
@@ -444,7 +455,7 @@ def eye_window(framing: Framing, pits, reference_pits, reference_nose_uv) -> Fra
     right, left = (np.asarray(p, dtype=np.float64) for p in pits)
     (ur, vr), (ul, vl) = reference_pits
     un, vn = reference_nose_uv
-    nose = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
+    nose = framing.nose_xy
     width = float(left[0] - right[0]) / max(ul - ur, 1e-6)
     rise = 0.5 * (right[1] + left[1]) - nose[1]
     stretch = float(np.clip(rise / max(0.5 * (vr + vl) - vn, 1e-6) / width, *EYE_STRETCH))
@@ -533,7 +544,7 @@ def frame_at_nose(mesh_c: FaceMesh, orient: Orientation, nose_tip_c: np.ndarray,
         return bbox_framing(mesh_c, resolution)
 
     def miss(fr: Framing) -> float:
-        nose_xy = fr.uv_to_xy(np.asarray(fr.nose_uv))
+        nose_xy = fr.nose_xy
         return float(np.linalg.norm(nose_xy - np.asarray(nose_tip_c)[:2]) / fr.half_size)
 
     return min(candidates, key=miss)

@@ -32,7 +32,6 @@ from scipy.interpolate import RBFInterpolator
 
 from facerig.errors import InputError
 from facerig.method.depth import (
-    WINDOW_HALF_SIZE,
     DepthImage,
     Framing,
     eye_window,
@@ -621,8 +620,7 @@ def pits_around(mesh_c, orient, framing: Framing, resolution: int, below: bool =
     brow or a forehead that protrudes more than the nose is taken for a nose tip, and its
     window shows the eyes under it."""
     big = render_depth(mesh_c, with_resolution(rescaled(framing, EYE_SEARCH_SCALE), resolution), orient)
-    nose = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
-    width = framing.half_size / WINDOW_HALF_SIZE
+    nose, width = framing.nose_xy, framing.face_width
     pits = eye_pits(big, nose, width)
     return eye_pits(big, nose, width, below=True) if pits is None and below else pits
 
@@ -846,7 +844,7 @@ def reaching_lower(framing: Framing, lower: float) -> Framing:
     >>> w.center, w.stretch, w.nose_uv
     ((0.0, -0.5), 1.5, (0.5, 0.6666666666666666))
     """
-    nose = framing.uv_to_xy(np.asarray(framing.nose_uv, dtype=np.float64))
+    nose = framing.nose_xy
     top = framing.center[1] + framing.half_size * framing.stretch
     bottom = nose[1] - lower * (nose[1] - (framing.center[1] - framing.half_size * framing.stretch))
     fr = replace(
