@@ -237,7 +237,7 @@ def pose_signals(pose=None) -> dict:
         1 when the axes were given (``--facing``, ``--up``), 0 when the pose was searched.
     """
     margin = None if pose is None else pose.margin
-    raw = None if pose is None else getattr(pose, "raw_margin", None)
+    raw = None if pose is None else pose.raw_margin
     return {
         "margin": 0.0 if margin is None else float(margin),
         "raw_margin": 0.0 if raw is None else float(raw),

@@ -772,8 +772,7 @@ def find_pose(
     if others:
         v, alternative, _ = max(others, key=lambda x: x[0])
         margin = float(best_score - v)
-        own = best_score - (priors[k] if given is None else priors[0])
-        raw_margin = float(own - max(w for _, _, w in others))
+        raw_margin = float(best_score - priors[k] - max(w for _, _, w in others))  # k is 0 when given
     o = rotation_orientation(rotation)
     pose = Pose(o.rotation, o.facing, o.up, pose_confidence(margin), method, plane, margin, alternative, raw_margin)
     log.debug("pose %s/%s (%s), margin %s, symmetry residual %.4f", o.facing, o.up, method, margin, plane.residual)
