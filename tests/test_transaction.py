@@ -261,22 +261,41 @@ def _start(args, cwd, site=None, env=None):
     )
 
 
+_UNREAD: dict[int, bytes] = {}  # per process: stderr read past the line waited for
+
+
 def _wait_for(proc, text: str, timeout: float = 240.0) -> str:
-    """The stderr read until a line containing ``text`` (the process keeps running)."""
-    seen = []
+    """The stderr read until a line containing ``text`` (the process keeps running).
+
+    It reads the pipe itself (``os.read``), not through ``proc.stderr``'s buffer: lines written
+    together arrive in one read, and a line left in the file object's buffer is one ``select``
+    does not see, so the wait would last until the process wrote again (the end of the stage).
+    """
+    data = _UNREAD.pop(proc.pid, b"")
     deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        ready, _, _ = select.select([proc.stderr], [], [], 1.0)
-        if not ready:
-            continue
-        line = proc.stderr.readline()
-        if not line:
+    fd = proc.stderr.fileno()
+    while True:
+        lines = data.split(b"\n")
+        for i, line in enumerate(lines[:-1]):
+            if text.encode() in line:
+                _UNREAD[proc.pid] = b"\n".join(lines[i + 1 :])
+                return b"\n".join(lines[: i + 1]).decode() + "\n"
+        if time.monotonic() > deadline:
             break
-        seen.append(line)
-        if text in line:
-            return "".join(seen)
+        ready, _, _ = select.select([fd], [], [], 1.0)
+        if ready:
+            chunk = os.read(fd, 65536)
+            if not chunk:
+                break
+            data += chunk
     proc.kill()
-    raise AssertionError(f"never saw {text!r}; stderr: {''.join(seen)}")
+    raise AssertionError(f"never saw {text!r}; stderr: {data.decode(errors='replace')}")
+
+
+def _rest(proc, timeout: float = 240.0) -> str:
+    """The rest of the stderr, from the line :func:`_wait_for` saw, once the process ends."""
+    _, rest = proc.communicate(timeout=timeout)
+    return _UNREAD.pop(proc.pid, b"").decode() + rest
 
 
 @pytest.fixture(scope="module")
@@ -314,7 +333,7 @@ def test_sigint_at_any_stage_keeps_the_earlier_outputs_and_leaves_nothing(
     if stage not in ("export", "preview"):
         time.sleep(0.1)
     proc.send_signal(signal.SIGINT)
-    _, rest = proc.communicate(timeout=240)
+    rest = _rest(proc)
     assert proc.returncode == 130, rest
     assert next_stage not in rest and "Traceback" not in rest, rest
     assert snapshot(rerun) == before
@@ -418,6 +437,6 @@ def test_sigterm_unwinds_as_ctrl_c_does(rerun):
     proc = _start(["rig", "face.ply", *RIG, *_outputs_args(), "-v"], rerun)
     _wait_for(proc, "rendering the preview")
     proc.send_signal(signal.SIGTERM)
-    _, rest = proc.communicate(timeout=240)
+    rest = _rest(proc)
     assert proc.returncode == 143 and "Traceback" not in rest, rest
     assert snapshot(rerun) == before
