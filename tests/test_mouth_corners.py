@@ -176,3 +176,14 @@ def test_a_crease_much_shorter_on_one_side_is_not_trusted():
     assert _ends(_image(_face(lopsided(0.3, 0.3 * CORNER_BALANCE - 0.05)))) is None
     ends = _ends(_image(_face(lopsided(0.3, 0.25))))
     np.testing.assert_allclose([ends.right[0], ends.left[0]], [-0.3, 0.25], atol=0.03)
+
+
+def test_an_open_mouths_slit_wins_over_a_crease_above_it():
+    # the upper lip point carried up onto the crease under the nose, as concave as the mouth
+    x, y = _grid()
+    under_nose = _straight(0.2, y0=-0.05)
+    slit = (np.abs(y + 0.25) < 0.012) & (np.abs(x) < 0.25)
+    image = _image(_face(lambda x, y: np.maximum(under_nose(x, y), _straight(0.3)(x, y))), mask=~slit)
+    upper, lower = (image.framing.xy_to_uv(np.array(p)) for p in ((0.0, -0.03), (0.0, -0.3)))
+    ends = mouth_ends(image, upper, lower)
+    assert ends.right[1] == pytest.approx(-0.25, abs=0.02) and ends.left[1] == pytest.approx(-0.25, abs=0.02)

@@ -850,7 +850,8 @@ def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADI
     (:data:`CORNER_GAP`), and no steeper than :data:`CORNER_SLOPE`: a crease that turns down
     into a fold of the cheek or a crack at the corner of the mouth is left there. The
     Laplacian is capped at its :data:`MOUTH_CAP` quantile on the face and the slit of an open
-    mouth (a hole inside the face) counts as the cap, as in :func:`mouth_line`. None when
+    mouth (a hole inside the face) counts as the cap, as in :func:`mouth_line`; a slit between
+    the lip points is the crease's centre before any crease as concave. None when
     the crease is not clear (its centre less than :data:`CORNER_CLEAR` of the cap: a closed
     mouth without a crease, a muzzle), a half of it is shorter than :data:`CORNER_SHORTEST` W,
     or one half is less than :data:`CORNER_BALANCE` times as long as the other.
@@ -865,14 +866,16 @@ def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADI
     cap = float(np.quantile(lap[image.mask], MOUTH_CAP))
     if cap <= 0:
         return None
-    filled = ndimage.binary_fill_holes(image.mask)
-    values = np.where(image.mask, np.minimum(lap, cap), np.where(filled, cap, -np.inf))
+    hole = ndimage.binary_fill_holes(image.mask) & ~image.mask
+    values = np.where(image.mask, np.minimum(lap, cap), np.where(hole, cap, -np.inf))
     n = image.resolution
     a, b = (np.clip(np.rint(fr.uv_to_pixel(np.asarray(uv, dtype=np.float64))), 0, n - 1) for uv in (upper_uv, lower_uv))
     k = max(2, int(abs(b[0] - a[0])) + 1)
     rows = np.rint(np.linspace(a[0], b[0], k)).astype(np.int64)
     cols = np.rint(np.linspace(a[1], b[1], k)).astype(np.int64)
-    i = int(np.argmax(values[rows, cols]))
+    # an open mouth's slit is the mouth line, before any crease as concave (the nose's base
+    # between lip points carried too high)
+    i = int(np.argmax(values[rows, cols] + cap * hole[rows, cols]))
     centre, peak = (int(rows[i]), int(cols[i])), float(values[rows[i], cols[i]])
     if not peak >= CORNER_CLEAR * cap:
         return None
