@@ -6,12 +6,14 @@ import numpy as np
 import pytest
 
 from devkit.clients import shared_file
-from devkit.corpus import LabelledFace, in_scene, on_body
+from devkit.corpus import LabelledFace, creature_labelled, in_scene, on_body
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import rig_face
 from facerig.conventions import FP_NAMES
+from facerig.method.depth import canonical_mesh, frame_candidates, is_tip
 from facerig.method.load import load_mesh
-from facerig.method.locate import locate_head, neck_row
+from facerig.method.locate import locate_head, neck_row, shoulder_row
+from facerig.method.orient import orientation
 from facerig.outputs.preview import head_frame, thumbnail
 
 
@@ -34,6 +36,64 @@ def test_neck_is_the_narrow_row_between_skull_and_shoulders():
     # a head alone (no shoulders), or legs (the run through the axis breaks)
     assert neck_row(np.array(skull + [10, 8, 6], float)) is None
     assert neck_row(np.array([0, 0, 9, 9, 9, 9, 9, 9], float)) is None
+
+
+def test_the_shoulders_are_the_first_row_twice_as_wide_as_the_skull():
+    skull = [6, 12, 16, 18, 19, 19, 18, 16, 13]
+    widths = np.array(skull + [11, 10, 11, 20, 34, 40, 40], float)
+    assert shoulder_row(widths, neck_row(widths)) == 14
+    assert shoulder_row(np.array(skull + [10, 9, 0, 40], float), 10) is None  # the run broke first
+
+
+def test_a_nose_tip_protrudes_every_way_a_ridge_does_not():
+    dome = np.add.outer(np.arange(-8.0, 9.0) ** 2, np.arange(-8.0, 9.0) ** 2) / 200.0
+    assert is_tip(dome, 8, 8, 4)
+    assert not is_tip(np.tile(dome[8], (17, 1)), 8, 8, 4)  # level along a cylinder's front
+    assert not is_tip(dome, 8, 5, 4)  # on the dome's slope
+
+
+@pytest.fixture(scope="module")
+def ogre():
+    """A creature with a long nose (it reaches out of the head's cylinder round its axis)."""
+    return creature_labelled("creature_ogre", 0)
+
+
+def test_the_head_on_an_upright_body_is_cut_at_the_shoulders_with_its_nose(ogre):
+    body = on_body(ogre)
+    region = locate_head(body.mesh)
+    n = ogre.mesh.n_triangles
+    assert region.triangles[:n].all()  # the nose tip too (main: 46 of its triangles left out)
+    for name in ("arm_l", "arm_r", "torso"):  # main: the arms' roots and the chest's top
+        part = body.mesh.part_of_triangle == body.mesh.part_names.index(name)
+        assert not (part & region.triangles).any(), name
+
+
+def test_no_nose_is_looked_for_on_the_neck_under_a_head(ogre):
+    """The neck's front is a ridge, level along the neck, and its open end (where the head was
+    cut from the body) rises to the outline: neither is a nose tip, and a window round either
+    registers with a low residual (it shows little but background)."""
+    body = on_body(ogre)
+    orient = orientation("+z", "+y", "Y")
+    mesh_c = canonical_mesh(locate_head(body.mesh).mesh(body.mesh), orient)
+    noses = [fr.nose_xy[1] for fr in frame_candidates(mesh_c, orient, 128, 3) if fr.method == "face"]
+    chin = ogre.truth["chin"][1]
+    assert noses and min(noses) > chin, noses  # main: two on the neck, 0.9 and 1.3 head heights down
+
+
+@pytest.mark.parametrize("kind", ["cartoon", "creature_ogre"])
+def test_a_stylized_head_on_an_upright_body_is_rigged_on_its_face(reference, kind):
+    if kind == "cartoon":
+        mesh, truth = procedural_head(0, "cartoon", subdivisions=5)
+        face = LabelledFace(kind, kind, mesh, truth)
+    else:
+        face = creature_labelled(kind, 0)
+    result = rig_face(on_body(face).mesh, reference, resolution=128, min_confidence=0.0, shapes="none")
+    d = face.mesh.diagonal
+    err = {n: np.linalg.norm(result.feature_points[n] - face.truth[n]) / d for n in FP_NAMES}
+    # main: the face framed on the neck, every point 30 to 50 % of the diagonal off
+    assert err["nose_tip"] < 0.04 and err["lip_upper"] < 0.04, err
+    assert max(err[n] for n in ("eye_inner_r", "eye_inner_l", "eye_outer_r", "eye_outer_l")) < 0.1, err
+    assert np.mean(list(err.values())) < 0.08, err
 
 
 def test_a_head_alone_is_rigged_whole(head):
@@ -64,8 +124,10 @@ def test_the_head_on_a_body_is_rigged_on_its_face_and_the_rest_keeps_the_root(re
     assert result.report()["head"]["method"] == "silhouette"
     # the preview shows the head, not a matchstick body: most of the picture is the head
     assert len(head_frame(result)) == region_vertices(result)
+    # (0.39 against 0.16 whole: the head's frame ends at the shoulders, the chest's top that
+    # filled the bottom of the picture is no longer in it)
     lit = [coverage(thumbnail(r, size=96)) for r in (result, replace(result, head=None))]
-    assert lit[0] > max(0.3, 2.5 * lit[1]), lit
+    assert lit[0] > max(0.3, 2.2 * lit[1]), lit
 
 
 def region_vertices(result) -> int:

@@ -41,6 +41,17 @@ UNCAPPED_MIN_GAIN = 0.15
 #: Where the face front at a nose candidate is narrower than half the silhouette, it is read
 #: again on the surface smoothed this many times more (see :func:`_face_widths`).
 WIDE_FRONT_SMOOTHING = 2.0
+#: A nose-tip candidate this near the silhouette's outer edge (a fraction of the coarse view's
+#: size) is none: a surface that rises towards the viewer up to its outline was cut there (the open
+#: end of a neck under a head cut from its body, the rim of a crop), a nose tip lies inside
+#: the face.
+OUTLINE_CLEARANCE = 0.02
+#: A nose tip protrudes from the surface round it in every direction: the lightly smoothed
+#: depth this far (a fraction of the coarse view's size) above, below and to either side of a
+#: candidate lies at least :data:`TIP_RELIEF` (of the view's size) behind it; a ridge along
+#: which the depth does not change (the front of a cylindrical neck) is no tip.
+TIP_REACH = 0.03
+TIP_RELIEF = 0.001
 
 
 @dataclass(frozen=True)
@@ -465,6 +476,25 @@ def eye_window(framing: Framing, pits, reference_pits, reference_nose_uv) -> Fra
     return replace(fr, nose_uv=tuple(float(c) for c in fr.xy_to_uv(nose)))
 
 
+def is_tip(smooth: np.ndarray, r0: int, c0: int, reach: int) -> bool:
+    """Whether pixel ``(r0, c0)`` of the depth ``smooth`` (inf off the surface) protrudes from
+    the surface ``reach`` pixels above, below and to either side of it by :data:`TIP_RELIEF`
+    (the depth's unit is the view's size).
+
+    Examples
+    --------
+    >>> dome = np.add.outer(np.arange(-5.0, 6.0) ** 2, np.arange(-5.0, 6.0) ** 2) / 100.0
+    >>> is_tip(dome, 5, 5, 3), is_tip(np.tile(dome[5], (11, 1)), 5, 5, 3)
+    (True, False)
+    """
+    n_rows, n_cols = smooth.shape
+    around = smooth[
+        [max(r0 - reach, 0), min(r0 + reach, n_rows - 1), r0, r0],
+        [c0, c0, max(c0 - reach, 0), min(c0 + reach, n_cols - 1)],
+    ]
+    return bool((around - smooth[r0, c0] >= TIP_RELIEF).all())
+
+
 def frame_candidates(
     mesh_c: FaceMesh,
     orient: Orientation,
@@ -479,7 +509,9 @@ def frame_candidates(
 
     1. nose-tip candidates are the most protruding local minima of the lightly smoothed depth
        (a cartoon's snout, lips or chin can protrude more than its nose, so more than one is
-       kept; :func:`facerig.rig.rig_face` keeps the one that registers best);
+       kept; :func:`facerig.rig.rig_face` keeps the one that registers best), not within
+       :data:`OUTLINE_CLEARANCE` of the silhouette's edge (where the surface was cut), and
+       protruding in every direction (:func:`is_tip`: a ridge is no tip);
     2. the front-facing surface is where the smoothed surface's normal is within 60 degrees of
        the view direction; its connected part around the candidate is the face front;
     3. W, the width of that face front at the candidate's height (cheek to cheek: the sides of
@@ -517,8 +549,13 @@ def frame_candidates(
     if len(peaks):
         depth_at = p.smooth[peaks[:, 0], peaks[:, 1]]
         peaks = peaks[np.lexsort((peaks[:, 1], peaks[:, 0], depth_at))]
+    clearance = max(2, int(round(OUTLINE_CLEARANCE * n)))
+    # (a hole in the face, an open mouth or an eye socket, is no outline)
+    near_outline = ndimage.binary_dilation(~ndimage.binary_fill_holes(p.image.mask), iterations=clearance)
     out, noses = [], 0
     for r0, c0 in peaks:
+        if near_outline[r0, c0] or not is_tip(p.smooth, int(r0), int(c0), max(1, int(round(TIP_REACH * n)))):
+            continue  # the surface ends there, cut, or runs on level: no nose tip
         found = _framings_at(p, mesh_c, int(r0), int(c0), resolution, uncapped)
         out.extend(found)
         noses += bool(found)

@@ -14,8 +14,13 @@ of the bounding box). :func:`locate_head` finds the part to rig:
    gives the width. From the head end the width grows (the skull), shrinks (the neck) and jumps
    (the shoulders); from the feet end the symmetry axis runs between the legs. The head is what
    lies above the narrowest row between the skull's widest row and the shoulders, and a little
-   below it (:data:`BELOW_NECK`: a jaw can hang lower than the neck's narrowest row), within a
-   cylinder around the head's axis (so a hand raised beside the head stays out). A head sunk
+   below it (:data:`BELOW_NECK`: a jaw can hang lower than the neck's narrowest row) but never
+   below the top of the shoulders' first row (:func:`shoulder_row`: a short neck puts the
+   shoulders within that reach, and the chest's top and the arms' roots would be rigged as
+   the face), within a cylinder around the head's axis (so a hand raised beside the head
+   stays out) and, above the neck's row, what reaches beyond it in front or behind while the
+   side view shows it joined to the head (a long nose, a snout: cut off, its tip left a hole
+   that the framing took for the nose). A head sunk
    between its shoulders (a creature whose trapezius rises to its ears) narrows at the eyes, and
    its jaw hangs far below that row in front of the chest: the head's midline profile then finds
    the chin (:func:`chin_cut`) and the head goes down to it.
@@ -208,15 +213,51 @@ def neck_row(widths: np.ndarray, min_rows: int = 4, reach: float = 1.0) -> int |
     return int(rows[(len(rows) - 1) // 2])
 
 
-def _profile(u: np.ndarray, h: np.ndarray, cell: float, centre: float) -> np.ndarray:
-    """Per row (from the top of ``h``), the width of the silhouette run through ``centre``."""
+def shoulder_row(widths: np.ndarray, neck: int) -> int | None:
+    """The shoulders in a width profile read from the top: the first row below ``neck`` at
+    least :data:`SHOULDER_RATIO` times as wide as the widest row above it (the skull), or None
+    (the run through the axis breaks first, or no row is that wide)."""
+    if not (widths > 0).any():
+        return None
+    first = int(np.argmax(widths > 0))
+    skull = widths[first:neck].max() if neck > first else widths[first]
+    for r in range(neck + 1, len(widths)):
+        if widths[r] == 0:
+            return None
+        if widths[r] >= SHOULDER_RATIO * skull:
+            return r
+    return None
+
+
+def _grid(u: np.ndarray, h: np.ndarray, cell: float, centre: float) -> tuple[np.ndarray, int]:
+    """The silhouette of samples at ``u`` across and ``h`` along the height, in cells of
+    ``cell`` (rows from the top of ``h``), and the column of ``centre``."""
     rows = np.clip(((h.max() - h) / cell).astype(int), 0, ROWS - 1)
     half = int(np.ceil(np.abs(u - centre).max() / cell)) + 1
     cols = np.clip(((u - centre) / cell).astype(int) + half, 0, 2 * half)
     grid = np.zeros((ROWS, 2 * half + 1), bool)
     grid[rows, cols] = True
-    grid = ndimage.binary_closing(grid, np.ones((3, 3)), iterations=2) | grid
+    return ndimage.binary_closing(grid, np.ones((3, 3)), iterations=2) | grid, half
+
+
+def _profile(u: np.ndarray, h: np.ndarray, cell: float, centre: float) -> np.ndarray:
+    """Per row (from the top of ``h``), the width of the silhouette run through ``centre``."""
+    grid, half = _grid(u, h, cell, centre)
     return _run_widths(grid, half)
+
+
+def in_run(grid: np.ndarray, col: int, rows: np.ndarray, cols: np.ndarray, margin: int = 1) -> np.ndarray:
+    """Whether each cell ``(rows, cols)`` lies on its row's run of filled cells through column
+    ``col`` of ``grid``, or within ``margin`` cells of its ends (False on a row the run misses)."""
+    n_rows, n_cols = grid.shape
+    lo = np.full(n_rows, n_cols)
+    hi = np.full(n_rows, -1)
+    for r in np.unique(rows):
+        if grid[r, col]:
+            lab, _ = ndimage.label(grid[r])
+            where = np.nonzero(lab == lab[col])[0]
+            lo[r], hi[r] = where[0], where[-1]
+    return (cols >= lo[rows] - margin) & (cols <= hi[rows] + margin)
 
 
 def locate_head(mesh: FaceMesh, seed: int = 0) -> HeadRegion:
@@ -268,10 +309,10 @@ def _head_above_neck(mesh: FaceMesh, pts: np.ndarray, plane) -> HeadRegion | Non
         ):
             continue  # a head on a body has more body than head
         if best is None or neck < best[1]:
-            best = (sense, neck, float(front[neck]) * cell)
+            best = (sense, neck, float(front[neck]) * cell, shoulder_row(front, neck))
     if best is None:
         return None
-    sense, neck, neck_width = best
+    sense, neck, neck_width, shoulders = best
     up = sense * height
     top = float((sense * h).max())
     level = top - (neck + 0.5) * cell
@@ -284,9 +325,20 @@ def _head_above_neck(mesh: FaceMesh, pts: np.ndarray, plane) -> HeadRegion | Non
     rel = centroids - axis_point
     side = np.linalg.norm(rel - np.outer(rel @ up, up), axis=1)
     cut = level - BELOW_NECK * (top - level)
+    if shoulders is not None:
+        # not into the shoulders: the chest's top and the arms' roots are no jaw
+        cut = max(cut, top - shoulders * cell)
     across = np.cross(up, n)
-    chin = chin_cut(mesh, up, across / np.linalg.norm(across), axis_point, top, level, radius)
-    keep = side <= radius
+    across /= np.linalg.norm(across)
+    chin = chin_cut(mesh, up, across, axis_point, top, level, radius)
+    # the cylinder, and above the neck's row what sticks out of it in front or behind while the
+    # side view shows it joined to the head: a long nose, a snout (a hand raised beside the
+    # head lies to the side; below the row the back and the trapezius join the head too)
+    grid, half = _grid(pts @ across, sense * h, cell, float(axis_point @ across))
+    rows = np.clip(((top - centroids @ up) / cell).astype(int), 0, ROWS - 1)
+    cols = np.clip((rel @ across / cell).astype(int) + half, 0, 2 * half)
+    joined = in_run(grid, half, rows, cols) & (np.abs(rel @ n) <= radius) & (centroids @ up >= level)
+    keep = (side <= radius) | joined
     if chin is not None and chin < cut:
         # the shoulders rise beside the jaw: below the neck's row the head is a column no wider
         # than the silhouette there
