@@ -45,11 +45,12 @@ def test_the_shoulders_are_the_first_row_twice_as_wide_as_the_skull():
     assert shoulder_row(np.array(skull + [10, 9, 0, 40], float), 10) is None  # the run broke first
 
 
-def test_a_nose_tip_protrudes_every_way_a_ridge_does_not():
+def test_a_ridge_is_no_nose_tip():
     dome = np.add.outer(np.arange(-8.0, 9.0) ** 2, np.arange(-8.0, 9.0) ** 2) / 200.0
-    assert is_tip(dome, 8, 8, 4)
-    assert not is_tip(np.tile(dome[8], (17, 1)), 8, 8, 4)  # level along a cylinder's front
-    assert not is_tip(dome, 8, 5, 4)  # on the dome's slope
+    assert is_tip(dome, 8, 8, 2)
+    assert not is_tip(np.tile(dome[8], (17, 1)), 8, 8, 2)  # level along a cylinder's front
+    assert not is_tip(np.tile(dome[:, [8]], (1, 17)), 8, 8, 2)  # a horizontal one
+    assert is_tip(np.zeros((17, 17)), 8, 8, 2)  # a plateau is left to the registration
 
 
 @pytest.fixture(scope="module")

@@ -46,12 +46,12 @@ WIDE_FRONT_SMOOTHING = 2.0
 #: end of a neck under a head cut from its body, the rim of a crop), a nose tip lies inside
 #: the face.
 OUTLINE_CLEARANCE = 0.02
-#: A nose tip protrudes from the surface round it in every direction: the lightly smoothed
-#: depth this far (a fraction of the coarse view's size) above, below and to either side of a
-#: candidate lies at least :data:`TIP_RELIEF` (of the view's size) behind it; a ridge along
-#: which the depth does not change (the front of a cylindrical neck) is no tip.
-TIP_REACH = 0.03
-TIP_RELIEF = 0.001
+#: A nose tip falls away every way: the lightly smoothed depth this far (a fraction of the
+#: coarse view's size) above and below a candidate, and to either side of it, lies behind it (by
+#: :data:`TIP_RELIEF` of the view's size). A ridge, level one way while it falls away the
+#: other (the front of a cylindrical neck), is no tip (:func:`is_tip`).
+TIP_REACH = 0.01
+TIP_RELIEF = 1e-5
 
 
 @dataclass(frozen=True)
@@ -477,9 +477,12 @@ def eye_window(framing: Framing, pits, reference_pits, reference_nose_uv) -> Fra
 
 
 def is_tip(smooth: np.ndarray, r0: int, c0: int, reach: int) -> bool:
-    """Whether pixel ``(r0, c0)`` of the depth ``smooth`` (inf off the surface) protrudes from
-    the surface ``reach`` pixels above, below and to either side of it by :data:`TIP_RELIEF`
-    (the depth's unit is the view's size).
+    """Whether the local minimum ``(r0, c0)`` of the depth ``smooth`` (inf off the surface) is
+    no ridge: the surface ``reach`` pixels above and below it lies behind it (by
+    :data:`TIP_RELIEF`; the depth's unit is the view's size) as it does to either side, or
+    neither does. A ridge, level one way while it falls away the other, is the front of a
+    cylinder (a neck under a head, a limb); a plateau, level every way (a box's face), is left
+    to the registration to judge, as any protruding surface.
 
     Examples
     --------
@@ -492,7 +495,8 @@ def is_tip(smooth: np.ndarray, r0: int, c0: int, reach: int) -> bool:
         [max(r0 - reach, 0), min(r0 + reach, n_rows - 1), r0, r0],
         [c0, c0, max(c0 - reach, 0), min(c0 + reach, n_cols - 1)],
     ]
-    return bool((around - smooth[r0, c0] >= TIP_RELIEF).all())
+    behind = around - smooth[r0, c0] >= TIP_RELIEF
+    return bool(behind[:2].all() == behind[2:].all())
 
 
 def frame_candidates(
@@ -510,8 +514,8 @@ def frame_candidates(
     1. nose-tip candidates are the most protruding local minima of the lightly smoothed depth
        (a cartoon's snout, lips or chin can protrude more than its nose, so more than one is
        kept; :func:`facerig.rig.rig_face` keeps the one that registers best), not within
-       :data:`OUTLINE_CLEARANCE` of the silhouette's edge (where the surface was cut), and
-       protruding in every direction (:func:`is_tip`: a ridge is no tip);
+       :data:`OUTLINE_CLEARANCE` of the silhouette's edge (where the surface was cut), nor on
+       a ridge (:func:`is_tip`: the front of a cylindrical neck);
     2. the front-facing surface is where the smoothed surface's normal is within 60 degrees of
        the view direction; its connected part around the candidate is the face front;
     3. W, the width of that face front at the candidate's height (cheek to cheek: the sides of
