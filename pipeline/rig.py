@@ -446,7 +446,10 @@ def target_depth(
     :func:`choose_hypothesis` keeps the best. Depth alone is not enough: lips or a snout that
     protrude more than the nose can register about as well, or better, around the mouth, but
     then the eyes land on a nose and the mouth corners on a chin; a window around lips under
-    the nose (:func:`lips_taken_for_a_nose`) gives way to the nose's. Returns the image and every
+    the nose (:func:`lips_taken_for_a_nose`) gives way to the nose's. No nose is looked for on
+    a ridge (``ridges=False``: a cylindrical neck under the head, whose window shows little but
+    background and registers with a low residual); the pose search keeps them (a whole body's
+    limbs and torso are the surface it frames the views by). Returns the image and every
     hypothesis with its scores (none with ``"bbox"`` framing).
     """
     parts = options.depth_parts
@@ -455,7 +458,7 @@ def target_depth(
     mesh_c = canonical_mesh(target, orient, parts)
     if options.framing == "bbox":
         return render_depth(mesh_c, bbox_framing(mesh_c, options.resolution), orient), ()
-    candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates, uncapped=True)
+    candidates = frame_candidates(mesh_c, orient, options.resolution, max_candidates, uncapped=True, ridges=False)
     if len(candidates) > 1 or (candidates[0].method == "face" and _proportions_unsure(candidates[0])):
         residuals, agreements, misses, pits = _score_candidates(
             mesh_c, orient, candidates, reference, options, descriptors

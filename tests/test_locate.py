@@ -76,7 +76,7 @@ def test_no_nose_is_looked_for_on_the_neck_under_a_head(ogre):
     body = on_body(ogre)
     orient = orientation("+z", "+y", "Y")
     mesh_c = canonical_mesh(locate_head(body.mesh).mesh(body.mesh), orient)
-    noses = [fr.nose_xy[1] for fr in frame_candidates(mesh_c, orient, 128, 3) if fr.method == "face"]
+    noses = [fr.nose_xy[1] for fr in frame_candidates(mesh_c, orient, 128, 3, ridges=False) if fr.method == "face"]
     chin = ogre.truth["chin"][1]
     assert noses and min(noses) > chin, noses  # main: two on the neck, 0.9 and 1.3 head heights down
 

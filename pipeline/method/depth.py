@@ -506,6 +506,7 @@ def frame_candidates(
     max_candidates: int = 3,
     probe_resolution: int = 192,
     uncapped: bool = False,
+    ridges: bool = True,
 ) -> list[Framing]:
     """Face windows for the most likely nose tips, most protruding first.
 
@@ -514,8 +515,8 @@ def frame_candidates(
     1. nose-tip candidates are the most protruding local minima of the lightly smoothed depth
        (a cartoon's snout, lips or chin can protrude more than its nose, so more than one is
        kept; :func:`facerig.rig.rig_face` keeps the one that registers best), not within
-       :data:`OUTLINE_CLEARANCE` of the silhouette's edge (where the surface was cut), nor on
-       a ridge (:func:`is_tip`: the front of a cylindrical neck);
+       :data:`OUTLINE_CLEARANCE` of the silhouette's edge (where the surface was cut), and
+       without ``ridges`` not on a ridge (:func:`is_tip`: the front of a cylindrical neck);
     2. the front-facing surface is where the smoothed surface's normal is within 60 degrees of
        the view direction; its connected part around the candidate is the face front;
     3. W, the width of that face front at the candidate's height (cheek to cheek: the sides of
@@ -558,8 +559,10 @@ def frame_candidates(
     near_outline = ndimage.binary_dilation(~ndimage.binary_fill_holes(p.image.mask), iterations=clearance)
     out, noses = [], 0
     for r0, c0 in peaks:
-        if near_outline[r0, c0] or not is_tip(p.smooth, int(r0), int(c0), max(1, int(round(TIP_REACH * n)))):
-            continue  # the surface ends there, cut, or runs on level: no nose tip
+        if near_outline[r0, c0]:
+            continue  # the surface ends there, cut: no nose tip
+        if not ridges and not is_tip(p.smooth, int(r0), int(c0), max(1, int(round(TIP_REACH * n)))):
+            continue  # it runs on level one way: no nose tip
         found = _framings_at(p, mesh_c, int(r0), int(c0), resolution, uncapped)
         out.extend(found)
         noses += bool(found)
