@@ -41,6 +41,17 @@ UNCAPPED_MIN_GAIN = 0.15
 #: Where the face front at a nose candidate is narrower than half the silhouette, it is read
 #: again on the surface smoothed this many times more (see :func:`_face_widths`).
 WIDE_FRONT_SMOOTHING = 2.0
+#: A nose-tip candidate this near the silhouette's outer edge (a fraction of the coarse view's
+#: size) is none: a surface that rises towards the viewer up to its outline was cut there (the open
+#: end of a neck under a head cut from its body, the rim of a crop), a nose tip lies inside
+#: the face.
+OUTLINE_CLEARANCE = 0.02
+#: A nose tip falls away every way: the lightly smoothed depth this far (a fraction of the
+#: coarse view's size) above and below a candidate, and to either side of it, lies behind it (by
+#: :data:`TIP_RELIEF` of the view's size). A ridge, level one way while it falls away the
+#: other (the front of a cylindrical neck), is no tip (:func:`is_tip`).
+TIP_REACH = 0.01
+TIP_RELIEF = 1e-5
 
 
 @dataclass(frozen=True)
@@ -465,6 +476,29 @@ def eye_window(framing: Framing, pits, reference_pits, reference_nose_uv) -> Fra
     return replace(fr, nose_uv=tuple(float(c) for c in fr.xy_to_uv(nose)))
 
 
+def is_tip(smooth: np.ndarray, r0: int, c0: int, reach: int) -> bool:
+    """Whether the local minimum ``(r0, c0)`` of the depth ``smooth`` (inf off the surface) is
+    no ridge: the surface ``reach`` pixels above and below it lies behind it (by
+    :data:`TIP_RELIEF`; the depth's unit is the view's size) as it does to either side, or
+    neither does. A ridge, level one way while it falls away the other, is the front of a
+    cylinder (a neck under a head, a limb); a plateau, level every way (a box's face), is left
+    to the registration to judge, as any protruding surface.
+
+    Examples
+    --------
+    >>> dome = np.add.outer(np.arange(-5.0, 6.0) ** 2, np.arange(-5.0, 6.0) ** 2) / 100.0
+    >>> is_tip(dome, 5, 5, 3), is_tip(np.tile(dome[5], (11, 1)), 5, 5, 3)
+    (True, False)
+    """
+    n_rows, n_cols = smooth.shape
+    around = smooth[
+        [max(r0 - reach, 0), min(r0 + reach, n_rows - 1), r0, r0],
+        [c0, c0, max(c0 - reach, 0), min(c0 + reach, n_cols - 1)],
+    ]
+    behind = around - smooth[r0, c0] >= TIP_RELIEF
+    return bool(behind[:2].all() == behind[2:].all())
+
+
 def frame_candidates(
     mesh_c: FaceMesh,
     orient: Orientation,
@@ -472,6 +506,7 @@ def frame_candidates(
     max_candidates: int = 3,
     probe_resolution: int = 192,
     uncapped: bool = False,
+    ridges: bool = True,
 ) -> list[Framing]:
     """Face windows for the most likely nose tips, most protruding first.
 
@@ -479,7 +514,9 @@ def frame_candidates(
 
     1. nose-tip candidates are the most protruding local minima of the lightly smoothed depth
        (a cartoon's snout, lips or chin can protrude more than its nose, so more than one is
-       kept; :func:`facerig.rig.rig_face` keeps the one that registers best);
+       kept; :func:`facerig.rig.rig_face` keeps the one that registers best), not within
+       :data:`OUTLINE_CLEARANCE` of the silhouette's edge (where the surface was cut), and
+       without ``ridges`` not on a ridge (:func:`is_tip`: the front of a cylindrical neck);
     2. the front-facing surface is where the smoothed surface's normal is within 60 degrees of
        the view direction; its connected part around the candidate is the face front;
     3. W, the width of that face front at the candidate's height (cheek to cheek: the sides of
@@ -517,8 +554,15 @@ def frame_candidates(
     if len(peaks):
         depth_at = p.smooth[peaks[:, 0], peaks[:, 1]]
         peaks = peaks[np.lexsort((peaks[:, 1], peaks[:, 0], depth_at))]
+    clearance = max(2, int(round(OUTLINE_CLEARANCE * n)))
+    # (a hole in the face, an open mouth or an eye socket, is no outline)
+    near_outline = ndimage.binary_dilation(~ndimage.binary_fill_holes(p.image.mask), iterations=clearance)
     out, noses = [], 0
     for r0, c0 in peaks:
+        if near_outline[r0, c0]:
+            continue  # the surface ends there, cut: no nose tip
+        if not ridges and not is_tip(p.smooth, int(r0), int(c0), max(1, int(round(TIP_REACH * n)))):
+            continue  # it runs on level one way: no nose tip
         found = _framings_at(p, mesh_c, int(r0), int(c0), resolution, uncapped)
         out.extend(found)
         noses += bool(found)
