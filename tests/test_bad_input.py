@@ -355,10 +355,11 @@ CORPUS = [
         {},
     ),
     ("a sphere", shape("sphere", trimesh.creation.icosphere(4)), "no face found", {}),
-    # a cube is refused by the face check at 128 px: the view the pose search keeps curves
-    # inwards nowhere (with the built-in human's eye corners on the lids' fold it kept one whose
-    # edges creased like a face's, and the rig's confidence refused it instead)
-    ("a cube", shape("cube", trimesh.creation.box()), "no face found", {}),
+    # a cube is refused by the rig's confidence (0.00): its corners lie on the silhouette's
+    # outline and are no nose-tip candidates, and the view it is then framed in passes the
+    # face check (before the outline rule a corner was framed as a nose and the face check
+    # refused it, "no face found"; benchmarks/face_detection.py: the same verdicts)
+    ("a cube", shape("cube", trimesh.creation.box()), "the face could not be registered", {}),
     ("a plane", shape("plane", trimesh.Trimesh(*_grid())), "no face found", {}),
     ("a teapot-like shape", lambda d: shape("teapot", _teapot())(d), "no face found", {}),
     ("a torus", shape("torus", trimesh.creation.torus(1.0, 0.3)), "no face found", {}),
