@@ -70,6 +70,7 @@ from facerig.method.register import (
     feature_point_agreement,
     is_crease,
     mirror_inconsistent,
+    mouth_ends,
     pits_around,
     register,
     registration_residual,
@@ -1056,6 +1057,64 @@ def refined_rig(refinement: Refinement, rig: TransferredRig, target: FaceMesh, r
     return TransferredRig(feature_points, joints)
 
 
+#: The feature points at the two ends of the mouth line (subject's right first), and the lip
+#: points between which its crease is looked for (:func:`corners_on_mouth_line`).
+MOUTH_CORNERS = ("mouth_corner_r", "mouth_corner_l")
+MOUTH_LIPS = ("lip_upper", "lip_lower")
+#: Slide the mouth corners onto the ends of the target's mouth line after the refinement.
+CORNERS_ON_MOUTH_LINE = True
+#: ... when the end lies within this share of the face width W of the corner carried there.
+CORNER_REACH = 0.2
+
+
+def corners_on_mouth_line(
+    rig: TransferredRig, tgt: DepthImage, target: FaceMesh, reference: Reference, options
+) -> TransferredRig:
+    """The rig with its mouth corners on the two ends of the target's mouth line.
+
+    The registration carries the mouth corners with the cheeks around them, and the warp of a
+    few landmarks can leave them out on a cheek (a scan whose registration is weak) or inside
+    big lips; the refinement pulls the surface, not the points, onto the target. The mouth
+    line is a crease of the target's depth image between the lips: it is found between the
+    carried ``lip_upper`` and ``lip_lower`` and followed to each end
+    (:func:`facerig.method.register.mouth_ends`), and each corner moves to the end on its side
+    when that lies within :data:`CORNER_REACH` of the face width from where it was carried:
+    across the image to the end, at least as near the camera as it was (the slit of an open
+    mouth shows the mouth's inside), then onto the target's surface. Where no crease is clear
+    (a closed smiling mouth, a muzzle), or a corner was pinned, the corners stay; a joint that
+    sat at its corner moves with it.
+    """
+    fp = rig.feature_points
+    if not CORNERS_ON_MOUTH_LINE or any(n not in fp for n in (*MOUTH_CORNERS, *MOUTH_LIPS)):
+        return rig
+    upper, lower = (tgt.uv_of(fp[n])[0] for n in MOUTH_LIPS)
+    ends = mouth_ends(tgt, upper, lower)
+    if ends is None:
+        return rig
+    reach = CORNER_REACH * tgt.framing.face_width
+    slid = {}
+    for name, end in zip(MOUTH_CORNERS, (ends.right, ends.left), strict=True):
+        carried = tgt.orientation.to_canonical(np.asarray(fp[name], dtype=np.float64).reshape(1, 3))[0]
+        if name in options.pin or np.linalg.norm(np.subtract(end, carried[:2])) > reach:
+            continue
+        # the end seen through an open mouth's slit is the mouth's inside: the corner stays at
+        # least as near the camera as it was carried (on the lips' skin), then snaps
+        hit = tgt.surface_points(tgt.framing.xy_to_uv(np.asarray(end))[None], canonical=True)[0]
+        slid[name] = np.array([end[0], end[1], max(hit[2], carried[2])])
+    if not slid:
+        return rig
+    names = list(slid)
+    moved = tgt.orientation.from_canonical(np.array([slid[n] for n in names]))
+    snapped = snap_to_surface(target.restricted_to(options.depth_parts), moved)
+    log.debug("mouth corners slid to the mouth line's ends: %s", ", ".join(names))
+    feature_points = {**fp, **{n: snapped[i] for i, n in enumerate(names)}}
+    joints = rig.joint_positions.copy()
+    for j, name in enumerate(reference.joint_names):
+        if name in slid and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
+            joints[j] = feature_points[name]
+    return TransferredRig(feature_points, joints)
+
+
 def refined_dense_registration(
     refinement: Refinement, target: FaceMesh, projection: str = "closest"
 ) -> tuple[SurfaceHits, np.ndarray]:
@@ -1384,6 +1443,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             refinement = refine_registration(start, pairs, face, reference, options)
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, options)
+            rig = corners_on_mouth_line(rig, tgt, face, reference, options)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:

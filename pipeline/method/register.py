@@ -775,6 +775,126 @@ def mouth_line(image: DepthImage, radius: float = MOUTH_RADIUS) -> float | None:
     return float(fr.pixel_to_uv(np.array([start + k, col], dtype=np.float64))[1])
 
 
+#: The mouth's ends (:func:`mouth_ends`): the crease between the lips is followed from its
+#: centre while it stays at least :data:`CORNER_KEEP` as concave as there (the Laplacian of
+#: :data:`MOUTH_RADIUS`, capped at its :data:`MOUTH_CAP` quantile on the face, the slit of an
+#: open mouth counting as the cap), across dips up to :data:`CORNER_GAP` long (a fraction of
+#: W: the lip's own relief breaks a shallow crease), and no steeper than :data:`CORNER_SLOPE`
+#: over :data:`CORNER_SLOPE_RUN` (fractions of W: it stops where the crease turns down into a
+#: fold of the cheek or a crack).
+CORNER_KEEP = 0.35
+CORNER_GAP = 0.02
+CORNER_SLOPE = 0.7
+CORNER_SLOPE_RUN = 0.03
+#: The crease is clear when its centre is at least this share of the cap: a face without a
+#: mouth line there (a closed smiling mouth, a muzzle) has none to follow.
+CORNER_CLEAR = 0.4
+#: Each half of the crease is at least this long (a fraction of W), at most
+#: :data:`CORNER_LONGEST`.
+CORNER_SHORTEST = 0.08
+CORNER_LONGEST = 0.6
+#: ... and at least this share as long as the other: a mouth is about as long on each side of
+#: its centre between the lips, and a crease much shorter on one side stopped short of the
+#: corner there (at the rim of a coarse mesh's open mouth, where the slit shows its inside).
+CORNER_BALANCE = 0.7
+
+
+@dataclass(frozen=True)
+class MouthEnds:
+    """The two ends of the crease between the lips, canonical ``(x, y)`` (``right``: the
+    subject's right, smaller x), and how concave its centre is (``strength``: a share of the
+    face's capped concavity, :data:`CORNER_CLEAR`)."""
+
+    right: tuple
+    left: tuple
+    strength: float
+
+
+def _follow(values: np.ndarray, start, step: int, floor: float, gap: int, run: int, slope: float, longest: int):
+    """The pixels of a crease of ``values`` followed from ``start`` (row, col) one column at a
+    time in the direction ``step`` (-1 or +1), to the last at least ``floor``: each step goes
+    to the most concave of the three pixels beside the last, across at most ``gap`` weaker
+    ones, and stops where the crease rises or falls more than ``slope`` rows a column over
+    ``run`` columns."""
+    r, c = int(start[0]), int(start[1])
+    path, last, weak = [(r, c)], 0, 0
+    n_rows, n_cols = values.shape
+    while len(path) <= longest:
+        c += step
+        if not 0 <= c < n_cols:
+            break
+        rows = np.arange(max(0, r - 1), min(n_rows, r + 2))
+        column = values[rows, c]
+        k = int(np.argmax(column - 1e-9 * np.abs(rows - r)))  # ties: stay on the row
+        if not np.isfinite(column[k]) or (len(path) >= run and abs(rows[k] - path[-run][0]) > slope * run):
+            break
+        weak = 0 if column[k] >= floor else weak + 1
+        if weak > gap:
+            break
+        r = int(rows[k])
+        path.append((r, c))
+        if weak == 0:
+            last = len(path) - 1
+    return path[: last + 1]
+
+
+def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADIUS) -> MouthEnds | None:
+    """The two ends of the mouth line: the concave crease between the lips, found between the
+    upper and the lower lip (``upper_uv``, ``lower_uv``: normalised coordinates of ``image``)
+    and followed to each side.
+
+    The crease's centre is the most concave point of the Laplacian of the depth (``radius``
+    times the face width W, :func:`shape_image`) on the segment between the two lip points;
+    from there the crease is followed column by column to each side (:func:`_follow`) while
+    it stays at least :data:`CORNER_KEEP` as concave as at its centre, across short dips
+    (:data:`CORNER_GAP`), and no steeper than :data:`CORNER_SLOPE`: a crease that turns down
+    into a fold of the cheek or a crack at the corner of the mouth is left there. The
+    Laplacian is capped at its :data:`MOUTH_CAP` quantile on the face and the slit of an open
+    mouth (a hole inside the face) counts as the cap, as in :func:`mouth_line`; a slit between
+    the lip points is the crease's centre before any crease as concave. None when
+    the crease is not clear (its centre less than :data:`CORNER_CLEAR` of the cap: a closed
+    mouth without a crease, a muzzle), a half of it is shorter than :data:`CORNER_SHORTEST` W,
+    or one half is less than :data:`CORNER_BALANCE` times as long as the other.
+    """
+    fr = image.framing
+    scale = image.face_scale_px
+    lap = shape_image(image, radius)
+    if not image.mask.any():
+        return None
+    from scipy import ndimage
+
+    cap = float(np.quantile(lap[image.mask], MOUTH_CAP))
+    if cap <= 0:
+        return None
+    hole = ndimage.binary_fill_holes(image.mask) & ~image.mask
+    values = np.where(image.mask, np.minimum(lap, cap), np.where(hole, cap, -np.inf))
+    n = image.resolution
+    a, b = (np.clip(np.rint(fr.uv_to_pixel(np.asarray(uv, dtype=np.float64))), 0, n - 1) for uv in (upper_uv, lower_uv))
+    k = max(2, int(abs(b[0] - a[0])) + 1)
+    rows = np.rint(np.linspace(a[0], b[0], k)).astype(np.int64)
+    cols = np.rint(np.linspace(a[1], b[1], k)).astype(np.int64)
+    # an open mouth's slit is the mouth line, before any crease as concave (the nose's base
+    # between lip points carried too high)
+    i = int(np.argmax(values[rows, cols] + cap * hole[rows, cols]))
+    centre, peak = (int(rows[i]), int(cols[i])), float(values[rows[i], cols[i]])
+    if not peak >= CORNER_CLEAR * cap:
+        return None
+    run = max(2, int(round(CORNER_SLOPE_RUN * scale)))
+    gap = int(round(CORNER_GAP * scale))
+    # the slope in canonical units: a row of a window taller than wide is taller than a column
+    slope = CORNER_SLOPE / fr.stretch
+    follow = dict(floor=CORNER_KEEP * peak, gap=gap, run=run, slope=slope, longest=int(CORNER_LONGEST * scale))
+    halves = [_follow(values, centre, step, **follow) for step in (-1, 1)]
+    if min(len(h) - 1 for h in halves) < CORNER_SHORTEST * scale:
+        return None
+    middle = fr.uv_to_xy(fr.pixel_to_uv(np.array(centre, float)))
+    right, left = (fr.uv_to_xy(fr.pixel_to_uv(np.array(h[-1], float))) for h in halves)
+    lengths = np.linalg.norm(right - middle), np.linalg.norm(left - middle)
+    if min(lengths) < CORNER_BALANCE * max(lengths):
+        return None
+    return MouthEnds(tuple(float(x) for x in right), tuple(float(x) for x in left), peak / cap)
+
+
 _MOUTHS: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDictionary()
 
 

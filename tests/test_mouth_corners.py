@@ -1,0 +1,189 @@
+"""The mouth corners sit on the two ends of the mouth line: the crease between the lips is
+followed from its centre to each end, and corners carried out onto a cheek slide there."""
+
+import numpy as np
+import pytest
+
+from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing, frontal_depth
+from facerig.method.orient import orientation
+from facerig.method.register import CORNER_BALANCE, CORNER_SHORTEST, mouth_ends
+
+N = 160
+
+
+def _image(depth: np.ndarray, mask: np.ndarray | None = None) -> DepthImage:
+    """A synthetic face window of face width W = 1 (canonical x, y in units of W)."""
+    n = depth.shape[0]
+    mask = np.ones(depth.shape, bool) if mask is None else mask
+    framing = Framing((0.0, 0.0), WINDOW_HALF_SIZE, 1.0, n)
+    return DepthImage(depth, mask, np.zeros(depth.shape, np.int64), np.zeros((*depth.shape, 3)), framing, orientation())
+
+
+def _grid(n: int = N):
+    """Canonical (x, y) of each pixel centre, y up."""
+    t = (np.arange(n) + 0.5) / n * 2.0 * WINDOW_HALF_SIZE - WINDOW_HALF_SIZE
+    return t[None, :].repeat(n, axis=0), t[::-1, None].repeat(n, axis=1)
+
+
+def _face(groove, n: int = N) -> np.ndarray:
+    """A rounded face (convex: deeper away from the centre) with two eye sockets and a groove
+    ``groove(x, y)`` (its depth profile: 1 on the crease, 0 off it)."""
+    x, y = _grid(n)
+    depth = 0.3 * (x**2 + y**2)
+    for ex in (-0.22, 0.22):
+        depth = depth + 0.02 * np.exp(-((x - ex) ** 2 + (y - 0.35) ** 2) / 0.08**2)
+    return depth + 0.01 * groove(x, y)
+
+
+def _straight(half: float, y0: float = -0.25):
+    return lambda x, y: np.exp(-(((y - y0) / 0.02) ** 2)) * (np.abs(x) < half)
+
+
+def _ends(image, upper=(0.5, 0.36), lower=(0.5, 0.29)):
+    return mouth_ends(image, upper, lower)
+
+
+def test_the_ends_of_a_straight_mouth_line():
+    ends = _ends(_image(_face(_straight(0.3))))
+    assert ends is not None
+    np.testing.assert_allclose(ends.right, (-0.3, -0.25), atol=0.03)
+    np.testing.assert_allclose(ends.left, (0.3, -0.25), atol=0.03)
+    assert ends.strength >= 0.99
+
+
+def test_the_lip_points_need_only_bracket_the_crease():
+    # the crease is found between the lips, wherever along the segment it lies
+    image = _image(_face(_straight(0.3, y0=-0.2)))
+    ends = _ends(image, upper=(0.48, 0.4), lower=(0.52, 0.25))
+    np.testing.assert_allclose([ends.right[0], ends.left[0]], [-0.3, 0.3], atol=0.03)
+    assert ends.right[1] == pytest.approx(-0.2, abs=0.02)
+
+
+def test_a_crease_turning_down_into_a_fold_ends_at_the_turn():
+    # the subject's left end turns down and out into a fold of the cheek, at 45 degrees (a
+    # statue's crack): followed, it would end 0.25 W farther out and lower
+    def groove(x, y):
+        line = np.exp(-(((y + 0.25) / 0.02) ** 2)) * (np.abs(x) < 0.25)
+        across = np.abs((x - 0.25) + (y + 0.25)) / np.sqrt(2.0)
+        fold = np.exp(-((across / 0.02) ** 2)) * (x > 0.25) * (x < 0.5)
+        return np.maximum(line, fold)
+
+    ends = _ends(_image(_face(groove)))
+    np.testing.assert_allclose(ends.left, (0.25, -0.25), atol=0.05)
+    np.testing.assert_allclose(ends.right, (-0.25, -0.25), atol=0.03)
+
+
+def test_a_slit_of_an_open_mouth_is_part_of_the_line():
+    # the middle of the mouth is a hole in the face (the depth image sees through it)
+    x, y = _grid()
+    slit = (np.abs(y + 0.25) < 0.012) & (np.abs(x) < 0.15)
+    ends = _ends(_image(_face(_straight(0.3)), mask=~slit))
+    np.testing.assert_allclose([ends.right[0], ends.left[0]], [-0.3, 0.3], atol=0.03)
+
+
+def test_shallow_breaks_in_the_crease_are_crossed():
+    def groove(x, y):
+        line = np.exp(-(((y + 0.25) / 0.02) ** 2)) * (np.abs(x) < 0.3)
+        return line * (1.0 - 0.8 * (np.abs(np.abs(x) - 0.12) < 0.006))
+
+    ends = _ends(_image(_face(groove)))
+    np.testing.assert_allclose([ends.right[0], ends.left[0]], [-0.3, 0.3], atol=0.03)
+
+
+def test_no_crease_no_ends():
+    # a closed mouth without a crease between the lips (or a muzzle): nothing to follow
+    assert _ends(_image(_face(lambda x, y: 0.0 * x))) is None
+    # a faint dent between the lips, far shallower than the eye sockets: not clear enough
+    assert _ends(_image(_face(lambda x, y: 0.05 * _straight(0.3)(x, y)))) is None
+
+
+def test_a_crease_too_short_for_a_mouth_is_not_one():
+    assert _ends(_image(_face(_straight(0.5 * CORNER_SHORTEST)))) is None
+    assert _ends(_image(_face(_straight(2.0 * CORNER_SHORTEST)))) is not None
+
+
+def _labelled(kind: str = "creature_ears"):
+    from devkit.corpus import labelled
+
+    face = labelled(kind, 0, 0)
+    return face, frontal_depth(face.mesh, N, nose_tip=face.truth["nose_tip"])
+
+
+def test_a_procedural_faces_mouth_ends_are_its_corners():
+    face, image = _labelled()
+    lips = [image.uv_of([face.truth[n]])[0] for n in ("lip_upper", "lip_lower")]
+    ends = mouth_ends(image, *lips)
+    truth = image.orientation.to_canonical(np.array([face.truth["mouth_corner_r"], face.truth["mouth_corner_l"]]))
+    found = np.array([ends.right, ends.left])
+    assert np.linalg.norm(found - truth[:, :2], axis=1).max() < 0.03 * image.framing.face_width
+
+
+def test_corners_carried_onto_the_cheeks_slide_to_the_mouth_lines_ends():
+    from facerig.options import RigOptions
+    from facerig.references.registry import load_reference
+    from facerig.rig import CORNER_REACH, TransferredRig, corners_on_mouth_line
+
+    face, image = _labelled()
+    reference = load_reference("human")
+    truth = {n: np.asarray(face.truth[n], dtype=np.float64) for n in reference.feature_points}
+    width = image.framing.face_width
+    # the warp left both corners out and up on the cheeks, a tenth of the face width off
+    rotation = image.orientation.from_canonical
+    off = {"mouth_corner_r": (-0.07, 0.07, 0.0), "mouth_corner_l": (0.07, 0.07, 0.0)}
+    carried = dict(truth)
+    for n, d in off.items():
+        carried[n] = truth[n] + rotation(np.array([d]))[0] * width - rotation(np.zeros((1, 3)))[0] * width
+    joints = np.array([carried.get(n, reference.joint_positions[j]) for j, n in enumerate(reference.joint_names)])
+    rig = TransferredRig(carried, joints)
+
+    out = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions())
+    for n in off:
+        before = np.linalg.norm(carried[n] - truth[n]) / width
+        after = np.linalg.norm(out.feature_points[n] - truth[n]) / width
+        assert before > 0.09 and after < 0.04, (n, before, after)
+        j = reference.joint_names.index(n)
+        np.testing.assert_array_equal(out.joint_positions[j], out.feature_points[n])
+    # every other point and joint stays
+    for n in truth:
+        if n not in off:
+            np.testing.assert_array_equal(out.feature_points[n], carried[n])
+    assert np.array_equal(
+        np.delete(out.joint_positions, [reference.joint_names.index(n) for n in off], axis=0),
+        np.delete(joints, [reference.joint_names.index(n) for n in off], axis=0),
+    )
+
+    # a pinned corner stays where it was given; a corner farther than the reach stays too
+    pinned = corners_on_mouth_line(
+        rig, image, face.mesh, reference, RigOptions(pin={"mouth_corner_r": carried["mouth_corner_r"]})
+    )
+    np.testing.assert_array_equal(pinned.feature_points["mouth_corner_r"], carried["mouth_corner_r"])
+    assert np.linalg.norm(pinned.feature_points["mouth_corner_l"] - truth["mouth_corner_l"]) < 0.04 * width
+    far = dict(
+        carried,
+        mouth_corner_l=truth["mouth_corner_l"]
+        + rotation(np.array([[2 * CORNER_REACH, 0, 0]]))[0] * width
+        - rotation(np.zeros((1, 3)))[0] * width,
+    )
+    kept = corners_on_mouth_line(TransferredRig(far, joints), image, face.mesh, reference, RigOptions())
+    np.testing.assert_array_equal(kept.feature_points["mouth_corner_l"], far["mouth_corner_l"])
+
+
+def test_a_crease_much_shorter_on_one_side_is_not_trusted():
+    # the crease stopped short of one corner (the rim of a coarse mesh's open mouth)
+    def lopsided(right, left):
+        return lambda x, y: np.exp(-(((y + 0.25) / 0.02) ** 2)) * (x > -right) * (x < left)
+
+    assert _ends(_image(_face(lopsided(0.3, 0.3 * CORNER_BALANCE - 0.05)))) is None
+    ends = _ends(_image(_face(lopsided(0.3, 0.25))))
+    np.testing.assert_allclose([ends.right[0], ends.left[0]], [-0.3, 0.25], atol=0.03)
+
+
+def test_an_open_mouths_slit_wins_over_a_crease_above_it():
+    # the upper lip point carried up onto the crease under the nose, as concave as the mouth
+    x, y = _grid()
+    under_nose = _straight(0.2, y0=-0.05)
+    slit = (np.abs(y + 0.25) < 0.012) & (np.abs(x) < 0.25)
+    image = _image(_face(lambda x, y: np.maximum(under_nose(x, y), _straight(0.3)(x, y))), mask=~slit)
+    upper, lower = (image.framing.xy_to_uv(np.array(p)) for p in ((0.0, -0.03), (0.0, -0.3)))
+    ends = mouth_ends(image, upper, lower)
+    assert ends.right[1] == pytest.approx(-0.25, abs=0.02) and ends.left[1] == pytest.approx(-0.25, abs=0.02)
