@@ -1082,7 +1082,11 @@ def corners_on_mouth_line(
     across the image to the end, at least as near the camera as it was (the slit of an open
     mouth shows the mouth's inside), then onto the target's surface. Where no crease is clear
     (a closed smiling mouth, a muzzle), or a corner was pinned, the corners stay; a joint that
-    sat at its corner moves with it.
+    sat at its corner moves with it. :func:`rig_face` calls it on a weak registration only
+    (fewer than :data:`AGREED_BELOW_LANDMARKS` landmarks on the surface, as the left/right
+    repair): where the landmarks are many the corners are carried to within a fraction of a
+    per cent of the diagonal, and the crease of a coarse mesh's open mouth, traced short at the
+    slit's rim, would move them away.
     """
     fp = rig.feature_points
     if not CORNERS_ON_MOUTH_LINE or any(n not in fp for n in (*MOUTH_CORNERS, *MOUTH_LIPS)):
@@ -1443,7 +1447,8 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             refinement = refine_registration(start, pairs, face, reference, options)
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, options)
-            rig = corners_on_mouth_line(rig, tgt, face, reference, options)
+            if weak:  # a registration of many landmarks carries the corners well: they stay
+                rig = corners_on_mouth_line(rig, tgt, face, reference, options)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:
