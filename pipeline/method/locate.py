@@ -163,17 +163,23 @@ def _named_head(mesh: FaceMesh) -> np.ndarray | None:
     return np.all((centroids >= lo - pad) & (centroids <= hi + pad), axis=1)
 
 
+def _run_bounds(grid: np.ndarray, col: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per row, the first and last column of the run of filled cells through column ``col``
+    (``grid.shape[1]`` and -1 on a row where ``col`` is empty)."""
+    n_rows, n_cols = grid.shape
+    lo = np.full(n_rows, n_cols)
+    hi = np.full(n_rows, -1)
+    for r in np.nonzero(grid[:, col])[0]:
+        lab, _ = ndimage.label(grid[r])
+        where = np.nonzero(lab == lab[col])[0]
+        lo[r], hi[r] = where[0], where[-1]
+    return lo, hi
+
+
 def _run_widths(grid: np.ndarray, col: int) -> np.ndarray:
     """Per row, the length of the run of filled cells through column ``col`` (0: empty)."""
-    rows, cols = grid.shape
-    out = np.zeros(rows)
-    for r in range(rows):
-        line = grid[r]
-        if not line[col]:
-            continue
-        lab, _ = ndimage.label(line)
-        out[r] = np.count_nonzero(lab == lab[col])
-    return out
+    lo, hi = _run_bounds(grid, col)
+    return np.maximum(hi - lo + 1, 0).astype(np.float64)
 
 
 def neck_row(widths: np.ndarray, min_rows: int = 4, reach: float = 1.0) -> int | None:
@@ -249,14 +255,7 @@ def _profile(u: np.ndarray, h: np.ndarray, cell: float, centre: float) -> np.nda
 def in_run(grid: np.ndarray, col: int, rows: np.ndarray, cols: np.ndarray, margin: int = 1) -> np.ndarray:
     """Whether each cell ``(rows, cols)`` lies on its row's run of filled cells through column
     ``col`` of ``grid``, or within ``margin`` cells of its ends (False on a row the run misses)."""
-    n_rows, n_cols = grid.shape
-    lo = np.full(n_rows, n_cols)
-    hi = np.full(n_rows, -1)
-    for r in np.unique(rows):
-        if grid[r, col]:
-            lab, _ = ndimage.label(grid[r])
-            where = np.nonzero(lab == lab[col])[0]
-            lo[r], hi[r] = where[0], where[-1]
+    lo, hi = _run_bounds(grid, col)
     return (cols >= lo[rows] - margin) & (cols <= hi[rows] + margin)
 
 
