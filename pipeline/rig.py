@@ -627,6 +627,15 @@ def fit_warp(pairs: LandmarkPairs, reference: Reference, options: RigOptions, sr
         ) from None
 
 
+def joints_at_points(joints: np.ndarray, reference: Reference, points: dict) -> np.ndarray:
+    """``joints`` (J, 3), changed in place and returned, with each joint that sits at its
+    feature point in ``reference`` put at that point's place in ``points``."""
+    for j, name in enumerate(reference.joint_names):
+        if name in points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
+            joints[j] = points[name]
+    return joints
+
+
 def transfer_rig(
     warp: Warp3D,
     pairs: LandmarkPairs,
@@ -654,10 +663,7 @@ def transfer_rig(
     feature_points = {n: snapped[i] for i, n in enumerate(names)}
     feature_points.update({n: np.asarray(p, dtype=np.float64) for n, p in options.pin.items()})
     joints = warp.source_to_target(reference.joint_positions)
-    for j, name in enumerate(reference.joint_names):
-        if name in feature_points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
-            joints[j] = feature_points[name]
-    return TransferredRig(feature_points, joints)
+    return TransferredRig(feature_points, joints_at_points(joints, reference, feature_points))
 
 
 #: Feature points on the reference's midline (on its symmetry plane).
@@ -1051,10 +1057,7 @@ def refined_rig(refinement: Refinement, rig: TransferredRig, target: FaceMesh, r
     feature_points = {n: snapped[i] for i, n in enumerate(names)}
     feature_points.update({n: np.asarray(p, dtype=np.float64) for n, p in options.pin.items()})
     joints = rig.joint_positions + refinement.displacement_at(rig.joint_positions)
-    for j, name in enumerate(reference.joint_names):
-        if name in feature_points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
-            joints[j] = feature_points[name]
-    return TransferredRig(feature_points, joints)
+    return TransferredRig(feature_points, joints_at_points(joints, reference, feature_points))
 
 
 #: The feature points at the two ends of the mouth line (subject's right first), and the lip
@@ -1112,11 +1115,8 @@ def corners_on_mouth_line(
     snapped = snap_to_surface(target.restricted_to(options.depth_parts), moved)
     log.debug("mouth corners slid to the mouth line's ends: %s", ", ".join(names))
     feature_points = {**fp, **{n: snapped[i] for i, n in enumerate(names)}}
-    joints = rig.joint_positions.copy()
-    for j, name in enumerate(reference.joint_names):
-        if name in slid and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
-            joints[j] = feature_points[name]
-    return TransferredRig(feature_points, joints)
+    moved_points = {n: feature_points[n] for n in slid}
+    return TransferredRig(feature_points, joints_at_points(rig.joint_positions.copy(), reference, moved_points))
 
 
 def refined_dense_registration(
