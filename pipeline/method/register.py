@@ -742,7 +742,7 @@ def mouth_line(image: DepthImage, radius: float = MOUTH_RADIUS) -> float | None:
     """
     fr = image.framing
     scale = image.face_scale_px
-    lap = laplacian_gaussian(image.depth, image.mask, scale, radius)
+    lap = shape_image(image, radius)  # the same Laplacian mouth_ends reads, made once
     n = image.resolution
     nose_rc = fr.uv_to_pixel(np.asarray(fr.nose_uv, dtype=np.float64))
     half = max(1, int(round(MOUTH_BAND * scale)))
@@ -858,9 +858,9 @@ def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADI
     """
     fr = image.framing
     scale = image.face_scale_px
-    lap = shape_image(image, radius)
     if not image.mask.any():
         return None
+    lap = shape_image(image, radius)
     from scipy import ndimage
 
     cap = float(np.quantile(lap[image.mask], MOUTH_CAP))
