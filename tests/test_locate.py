@@ -38,6 +38,16 @@ def test_neck_is_the_narrow_row_between_skull_and_shoulders():
     assert neck_row(np.array([0, 0, 9, 9, 9, 9, 9, 9], float)) is None
 
 
+def test_a_skull_that_stops_widening_within_a_cell_has_a_neck():
+    """A head sunk between its shoulders (the ogre-like creature on the hunched body): the
+    skull widens by a cell every few rows down to where the trapezius joins it, no row
+    narrower than one above (main: no neck, the whole body rigged as the head)."""
+    widths = [6, 8, 10, 11, 12, 13, 13, 14, 14, 14, 15, 19, 22, 24, 27, 31, 34, 79, 121, 157, 160, 161, 35]
+    assert neck_row(np.array(widths, float)) == 8  # the middle of the skull's last rows, 14 wide
+    # a surface that keeps widening a cell a row has no neck
+    assert neck_row(np.array(list(range(6, 20)) + [40, 60, 80], float)) is None
+
+
 def test_the_shoulders_are_the_first_row_twice_as_wide_as_the_skull():
     skull = [6, 12, 16, 18, 19, 19, 18, 16, 13]
     widths = np.array(skull + [11, 10, 11, 20, 34, 40, 40], float)
@@ -159,6 +169,19 @@ def test_a_head_sunk_between_its_shoulders_is_found_down_to_its_chin(head):
     for name in ("arm_l", "arm_r", "torso"):
         part = body.mesh.part_of_triangle == body.mesh.part_names.index(name)
         assert area[part & region.triangles].sum() < 0.1 * area[part].sum(), name
+
+
+def test_a_creature_head_sunk_between_its_shoulders_is_found(ogre):
+    """The ogre-like creature's skull widens down to its trapezius without narrowing."""
+    body = on_body(ogre, hunched=True)
+    region = locate_head(body.mesh)
+    assert region.method == "silhouette"  # main: "whole", the rig refused at confidence 0.00
+    n = ogre.mesh.n_triangles
+    _, nearest = ogre.mesh.centroid_tree.query(np.array([ogre.truth[k] for k in FP_NAMES]))
+    # the eyes, brows and mouth; the long nose's tip and the heavy jaw's chin reach out of the
+    # head's cylinder below the neck's row and are left out
+    assert region.triangles[nearest].sum() >= 18
+    assert region.triangles[n:].mean() < 0.3
 
 
 def test_a_part_named_head_in_a_scene_is_the_head(head):

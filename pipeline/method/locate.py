@@ -190,7 +190,10 @@ def neck_row(widths: np.ndarray, min_rows: int = 4, reach: float = 1.0) -> int |
     wide as the widest row above ``r`` (the skull), which lies at least three rows above ``r``
     (a surface that only widens, a cone or a round head seen from its nose, has no neck). Of
     those rows the neck is the middle of the narrowest stretch; a muscular neck as wide as the
-    skull still qualifies, the legs (the run through the axis breaks) never do.
+    skull still qualifies, the legs (the run through the axis breaks) never do. When no row
+    qualifies, the skull's widest row is taken as the first within one cell of it
+    (:data:`SKULL_SLACK`): a head sunk between its shoulders widens by a cell every few rows
+    down to where the trapezius joins it, no row narrower than one above.
     """
     if not (widths > 0).any():
         return None
@@ -198,12 +201,29 @@ def neck_row(widths: np.ndarray, min_rows: int = 4, reach: float = 1.0) -> int |
     # a horn, a tuft)
     first = int(np.argmax(widths > 0))
     top = first + int(np.argmax(widths[first:] >= 0.3 * widths[first : first + 2 * min_rows].max()))
+    ratios = _neck_ratios(widths, top, min_rows, reach, 0) or _neck_ratios(widths, top, min_rows, reach, SKULL_SLACK)
+    if not ratios:
+        return None
+    # the middle of the narrowest stretch (a neck is often as narrow for several rows)
+    least = min(ratios.values())
+    rows = [r for r, v in ratios.items() if v <= least + 0.02]
+    return int(rows[(len(rows) - 1) // 2])
+
+
+#: Cells of the skull's width within which a row counts as its widest when no neck is found
+#: otherwise (:func:`neck_row`).
+SKULL_SLACK = 1
+
+
+def _neck_ratios(widths: np.ndarray, top: int, min_rows: int, reach: float, slack: int) -> dict:
+    """The rows that can be the neck (:func:`neck_row`) and their width over the skull's, the
+    skull's widest row the first within ``slack`` cells of it."""
     ratios = {}
     for r in range(top + min_rows, len(widths)):
         if widths[r] == 0:
             break  # the run through the axis broke: below the crotch, or not a head on a neck
         skull = widths[top:r].max()
-        widest = top + int(np.argmax(widths[top:r]))
+        widest = top + int(np.argmax(widths[top:r] >= skull - slack))
         ahead = widths[r + 1 : r + 1 + max(min_rows, int(reach * (r - top)))]
         ratio = widths[r] / skull
         # the skull stopped widening a few rows above (a surface that only widens is no head)
@@ -211,12 +231,7 @@ def neck_row(widths: np.ndarray, min_rows: int = 4, reach: float = 1.0) -> int |
             ratios[r] = ratio
         if widths[r] >= SHOULDER_RATIO * skull and ratios:
             break  # past the shoulders
-    if not ratios:
-        return None
-    # the middle of the narrowest stretch (a neck is often as narrow for several rows)
-    least = min(ratios.values())
-    rows = [r for r, v in ratios.items() if v <= least + 0.02]
-    return int(rows[(len(rows) - 1) // 2])
+    return ratios
 
 
 def shoulder_row(widths: np.ndarray, neck: int) -> int | None:
