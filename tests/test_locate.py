@@ -107,6 +107,20 @@ def test_a_stylized_head_on_an_upright_body_is_rigged_on_its_face(reference, kin
     assert np.mean(list(err.values())) < 0.08, err
 
 
+def test_a_head_on_an_upright_body_is_not_framed_bowed():
+    """The monkey-like creature's face sits low on an egg-shaped skull: at 512 px a frame bowed
+    52.5 degrees from the body's up scored best (main: 15 % of the diagonal off, its eyes on
+    its brow, confidence 0.66); a head on a body is bowed at most ``MAX_UP_DEG``, 45 degrees."""
+    from facerig import load_reference
+
+    face = creature_labelled("creature_monkey", 0)
+    human = load_reference("human")
+    result = rig_face(on_body(face).mesh, human, resolution=512, min_confidence=0.0, shapes="none")
+    d = face.mesh.diagonal
+    err = [np.linalg.norm(result.feature_points[n] - face.truth[n]) / d for n in FP_NAMES]
+    assert np.mean(err) < 0.06, np.mean(err)
+
+
 def test_a_head_alone_is_rigged_whole(head):
     region = locate_head(head.mesh)
     assert region.method == "whole" and region.is_whole

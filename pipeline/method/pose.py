@@ -134,8 +134,9 @@ ALIGNED_PLANE_DEG = 12.0
 #: alike; the faces measured have their second plane 1.3 to 1.9 times the first).
 SECOND_PLANE_RATIO = 1.3
 #: On a whole character, a frame's up is at most this far (degrees) from the body's up (a head
-#: can be bowed or tilted, not carried upside down).
-MAX_UP_DEG = 60.0
+#: can be bowed or tilted, not carried upside down; at 60 degrees the monkey-like creature on
+#: the upright procedural body was framed bowed 52.5 degrees, its eyes on its brow).
+MAX_UP_DEG = 45.0
 #: Candidates registered after the cheap score (and the file's own default frame, always).
 SHORTLIST = 3
 #: The :data:`SHORTLIST` are chosen from the :data:`SHORTLIST_POOL` best distinct candidates
