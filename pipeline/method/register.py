@@ -802,12 +802,24 @@ CORNER_BALANCE = 0.7
 @dataclass(frozen=True)
 class MouthEnds:
     """The two ends of the crease between the lips, canonical ``(x, y)`` (``right``: the
-    subject's right, smaller x), and how concave its centre is (``strength``: a share of the
-    face's capped concavity, :data:`CORNER_CLEAR`)."""
+    subject's right, smaller x), how concave its centre is (``strength``: a share of the
+    face's capped concavity, :data:`CORNER_CLEAR`) and the crease followed between them
+    (``line``: canonical ``(x, y)`` of its pixels from the right end to the left one; empty:
+    not known)."""
 
     right: tuple
     left: tuple
     strength: float
+    line: tuple = ()
+
+    def height_at(self, x: float) -> float:
+        """The crease's height (canonical y) at ``x``; beyond an end, the end's (the line
+        from ``right`` to ``left`` when it was not kept)."""
+        line = np.asarray(self.line, dtype=np.float64).reshape(-1, 2)
+        if len(line) < 2:
+            line = np.array([self.right, self.left], dtype=np.float64)
+        order = np.argsort(line[:, 0], kind="stable")
+        return float(np.interp(x, line[order, 0], line[order, 1]))
 
 
 def _follow(values: np.ndarray, start, step: int, floor: float, gap: int, run: int, slope: float, longest: int):
@@ -887,12 +899,14 @@ def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADI
     halves = [_follow(values, centre, step, **follow) for step in (-1, 1)]
     if min(len(h) - 1 for h in halves) < CORNER_SHORTEST * scale:
         return None
-    middle = fr.uv_to_xy(fr.pixel_to_uv(np.array(centre, float)))
-    right, left = (fr.uv_to_xy(fr.pixel_to_uv(np.array(h[-1], float))) for h in halves)
+    pixels = np.array(halves[0][::-1] + halves[1][1:], dtype=np.float64)
+    line = fr.uv_to_xy(fr.pixel_to_uv(pixels))
+    middle, right, left = line[len(halves[0]) - 1], line[0], line[-1]
     lengths = np.linalg.norm(right - middle), np.linalg.norm(left - middle)
     if min(lengths) < CORNER_BALANCE * max(lengths):
         return None
-    return MouthEnds(tuple(float(x) for x in right), tuple(float(x) for x in left), peak / cap)
+    kept = tuple((float(x), float(y)) for x, y in line)
+    return MouthEnds(tuple(float(x) for x in right), tuple(float(x) for x in left), peak / cap, kept)
 
 
 _MOUTHS: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDictionary()
