@@ -1068,10 +1068,14 @@ MOUTH_LIPS = ("lip_upper", "lip_lower")
 CORNERS_ON_MOUTH_LINE = True
 #: ... when the end lies within this share of the face width W of the corner carried there.
 CORNER_REACH = 0.2
+#: On a registration of many landmarks (not weak) a corner slides only when it was carried at
+#: least this share of W above or below the mouth line at its x (off the crease: on a lip or
+#: the cheek); one carried onto the line stays, wherever its trace ends.
+CORNER_OFF_LINE = 0.025
 
 
 def corners_on_mouth_line(
-    rig: TransferredRig, tgt: DepthImage, target: FaceMesh, reference: Reference, options
+    rig: TransferredRig, tgt: DepthImage, target: FaceMesh, reference: Reference, options, weak: bool = True
 ) -> TransferredRig:
     """The rig with its mouth corners on the two ends of the target's mouth line.
 
@@ -1085,11 +1089,16 @@ def corners_on_mouth_line(
     across the image to the end, at least as near the camera as it was (the slit of an open
     mouth shows the mouth's inside), then onto the target's surface. Where no crease is clear
     (a closed smiling mouth, a muzzle), or a corner was pinned, the corners stay; a joint that
-    sat at its corner moves with it. :func:`rig_face` calls it on a weak registration only
-    (fewer than :data:`AGREED_BELOW_LANDMARKS` landmarks on the surface, as the left/right
-    repair): where the landmarks are many the corners are carried to within a fraction of a
-    per cent of the diagonal, and the crease of a coarse mesh's open mouth, traced short at the
-    slit's rim, would move them away.
+    sat at its corner moves with it.
+
+    ``weak``: the registration is weak (:func:`rig_face`: fewer than
+    :data:`AGREED_BELOW_LANDMARKS` landmarks on the surface, as the left/right repair), and
+    every corner within reach slides. Otherwise a corner slides only when it was carried off
+    the mouth line, at least :data:`CORNER_OFF_LINE` of W above or below the crease at its x
+    (:meth:`facerig.method.register.MouthEnds.height_at`; a reference's lips carried onto a
+    face of other proportions leave the corners on a lip): a corner carried onto the line
+    stays, for the crease of a coarse mesh's open mouth is traced short at the slit's rim and
+    its end would pull a right corner in along the line.
     """
     fp = rig.feature_points
     if not CORNERS_ON_MOUTH_LINE or any(n not in fp for n in (*MOUTH_CORNERS, *MOUTH_LIPS)):
@@ -1104,6 +1113,8 @@ def corners_on_mouth_line(
         carried = tgt.orientation.to_canonical(np.asarray(fp[name], dtype=np.float64).reshape(1, 3))[0]
         if name in options.pin or np.linalg.norm(np.subtract(end, carried[:2])) > reach:
             continue
+        if not weak and abs(carried[1] - ends.height_at(carried[0])) < CORNER_OFF_LINE * tgt.framing.face_width:
+            continue  # on the mouth line already: the trace may end short of it
         # the end seen through an open mouth's slit is the mouth's inside: the corner stays at
         # least as near the camera as it was carried (on the lips' skin), then snaps
         hit = tgt.surface_points(tgt.framing.xy_to_uv(np.asarray(end))[None], canonical=True)[0]
@@ -1447,8 +1458,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             refinement = refine_registration(start, pairs, face, reference, options)
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, options)
-            if weak:  # a registration of many landmarks carries the corners well: they stay
-                rig = corners_on_mouth_line(rig, tgt, face, reference, options)
+            rig = corners_on_mouth_line(rig, tgt, face, reference, options, weak=weak)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:

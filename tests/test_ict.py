@@ -64,3 +64,20 @@ def test_random_identities_meet_the_bound(model, references, index, crop, triang
     assert err.sum() < METRIC_BOUND, f"metric {err.sum():.3f}, worst {FP_NAMES[int(err.argmax())]}"
     assert err.max() < FP_BOUND, f"{FP_NAMES[int(err.argmax())]} is {100 * err.max():.2f} % of the diagonal away"
     assert len(result.landmarks) >= 40  # measured 59 to 103
+
+
+def test_mouth_corners_carried_onto_a_lip_slide_onto_the_mouth_line(model):
+    # the built-in human registers an ICT face on many landmarks (42, not a weak registration)
+    # and carries the corners up onto the upper lip, 0.9 and 1.1 % of the diagonal off: off
+    # the mouth line, they slide to its ends (0.17 and 0.58 %)
+    from facerig.references.registry import load_reference
+    from facerig.rig import AGREED_BELOW_LANDMARKS
+
+    rng = np.random.default_rng([2024, 3])
+    face, truth = ict_face(model, identity=rng.standard_normal(100), crop="face")
+    target = remesh(face, 3000, seed=3)
+    result = rig_face(target, load_reference("human"))
+    assert result.quality.landmarks_on_surface >= AGREED_BELOW_LANDMARKS
+    for n in ("mouth_corner_r", "mouth_corner_l"):
+        err = np.linalg.norm(result.feature_points[n] - truth[n]) / target.diagonal
+        assert err < 0.008, f"{n} is {100 * err:.2f} % of the diagonal away"

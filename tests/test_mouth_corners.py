@@ -9,6 +9,7 @@ from facerig.method.orient import orientation
 from facerig.method.register import CORNER_BALANCE, CORNER_SHORTEST, mouth_ends
 
 N = 160
+MOUTH = ("mouth_corner_r", "mouth_corner_l")
 
 
 def _image(depth: np.ndarray, mask: np.ndarray | None = None) -> DepthImage:
@@ -187,3 +188,59 @@ def test_an_open_mouths_slit_wins_over_a_crease_above_it():
     upper, lower = (image.framing.xy_to_uv(np.array(p)) for p in ((0.0, -0.03), (0.0, -0.3)))
     ends = mouth_ends(image, upper, lower)
     assert ends.right[1] == pytest.approx(-0.25, abs=0.02) and ends.left[1] == pytest.approx(-0.25, abs=0.02)
+
+
+def test_the_mouth_line_runs_from_the_right_end_to_the_left():
+    ends = _ends(_image(_face(_straight(0.3))))
+    line = np.array(ends.line)
+    np.testing.assert_array_equal(line[0], ends.right)
+    np.testing.assert_array_equal(line[-1], ends.left)
+    assert np.all(np.diff(line[:, 0]) > 0)  # one point a column, right to left
+    assert ends.height_at(0.0) == pytest.approx(-0.25, abs=0.02)
+    # beyond an end: the end's height
+    assert ends.height_at(5.0) == ends.left[1] and ends.height_at(-5.0) == ends.right[1]
+
+
+def _carried_rig(face, image, reference, off: dict):
+    """The creature's true feature points as a rig, with the corners moved by ``off``
+    (canonical offsets in units of the face width W)."""
+    from facerig.rig import TransferredRig
+
+    width = image.framing.face_width
+    rotation = image.orientation.from_canonical
+    carried = {n: np.asarray(face.truth[n], dtype=np.float64) for n in reference.feature_points}
+    for n, d in off.items():
+        carried[n] = carried[n] + (rotation(np.array([d]))[0] - rotation(np.zeros((1, 3)))[0]) * width
+    joints = np.array([carried.get(n, reference.joint_positions[j]) for j, n in enumerate(reference.joint_names)])
+    return TransferredRig(carried, joints)
+
+
+def test_a_well_registered_rigs_corners_slide_only_from_off_the_mouth_line():
+    from facerig.options import RigOptions
+    from facerig.references.registry import load_reference
+    from facerig.rig import CORNER_OFF_LINE, corners_on_mouth_line
+
+    face, image = _labelled()
+    reference = load_reference("human")
+    width = image.framing.face_width
+    truth = {n: np.asarray(face.truth[n], dtype=np.float64) for n in MOUTH}
+
+    def error(rig, n):
+        return np.linalg.norm(rig.feature_points[n] - truth[n]) / width
+
+    # carried up onto the upper lip (the ogre's): off the line, they slide down to its ends
+    up = {"mouth_corner_r": (0.0, 2 * CORNER_OFF_LINE, 0.0), "mouth_corner_l": (0.0, 2 * CORNER_OFF_LINE, 0.0)}
+    rig = _carried_rig(face, image, reference, up)
+    out = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions(), weak=False)
+    for n in up:
+        assert error(rig, n) > 0.045 and error(out, n) < 0.03, (n, error(rig, n), error(out, n))
+    # carried onto the line, out beyond where its trace ends (the rim of a coarse head's open
+    # mouth stops it short): they stay on a registration of many landmarks, and a weak one's
+    # still slide
+    along = {"mouth_corner_r": (-0.05, 0.0, 0.0), "mouth_corner_l": (0.05, 0.0, 0.0)}
+    rig = _carried_rig(face, image, reference, along)
+    kept = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions(), weak=False)
+    slid = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions(), weak=True)
+    for n in along:
+        np.testing.assert_array_equal(kept.feature_points[n], rig.feature_points[n])
+        assert not np.array_equal(slid.feature_points[n], rig.feature_points[n])
