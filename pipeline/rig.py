@@ -66,6 +66,7 @@ from facerig.method.register import (
     EYE_MISS_MAX,
     MirrorPlane,
     eye_miss,
+    eye_pit_pairs,
     eye_windows,
     feature_point_agreement,
     is_crease,
@@ -78,6 +79,7 @@ from facerig.method.register import (
     shape_image,
     twin_plane,
     warp_2d,
+    with_pairs,
     without,
 )
 from facerig.method.shapes import (
@@ -709,6 +711,8 @@ LAYOUT_RATIO = 1.3
 #: landmarks are many (the ICT benchmark's rigs have 21 to 80) a pair 5 to 10 % off the mirror
 #: is more often an asymmetric face or expression than a wrong point.
 AGREED_BELOW_LANDMARKS = 20
+#: On a weak registration the two faces' eye pits are a landmark pair each (:func:`eye_pit_pairs`).
+EYE_PIT_LANDMARKS = True
 
 
 def similarity_fit(a: np.ndarray, b: np.ndarray):
@@ -808,6 +812,18 @@ def symmetric_pins(
     names = [n for n in fp if n in wrong]
     snapped = snap_to_surface(target.restricted_to(options.depth_parts), np.array([wrong[n] for n in names]))
     return {n: tuple(float(x) for x in snapped[i]) for i, n in enumerate(names)}
+
+
+def eye_pit_landmarks(pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage, options) -> LandmarkPairs:
+    """``pairs`` and, when :data:`EYE_PIT_LANDMARKS`, the two faces' eye pits as a landmark pair
+    each (:func:`facerig.method.register.eye_pit_pairs`): a weak registration can leave an eye
+    without a landmark, and the warp then carries the reference's eye where the reference has
+    it, not where the target's is (the statue's right eye on its brow)."""
+    found = eye_pit_pairs(src, tgt, pairs, options.warp_smoothing) if EYE_PIT_LANDMARKS else None
+    if found is None:
+        return pairs
+    log.debug("eye pits: matched as landmarks")
+    return with_pairs(pairs, src, tgt, *found)
 
 
 def symmetry_warnings(pins: dict) -> tuple[str, ...]:
@@ -1430,21 +1446,24 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
     if options.require_face:
         check_face(signals, target.source)
     with _timed(timings, "transfer_feature_points"):
-        warp = fit_warp(pairs, reference, options, src, tgt)
-        rig = transfer_rig(warp, pairs, face, reference, options, src, tgt)
-        first = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
         weak = int(pairs.on_surface.sum()) < AGREED_BELOW_LANDMARKS
+        # the warp's landmarks: on a weak registration, the eye pits' pair too (the
+        # confidence and the quality read the registration's own landmarks)
+        anchored = eye_pit_landmarks(pairs, src, tgt, options) if weak else pairs
+        warp = fit_warp(anchored, reference, options, src, tgt)
+        rig = transfer_rig(warp, anchored, face, reference, options, src, tgt)
+        first = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
         agreed = SYMMETRY_AGREED_TOLERANCE if weak else None
         pins = symmetric_pins(rig, first, pose, face, tgt, options, reference.feature_points, agreed)
         if pins:
             mirrored = replace(options, pin={**pins, **options.pin})
-            warp = fit_warp(pairs, reference, mirrored, src, tgt)
-            rig = transfer_rig(warp, pairs, face, reference, mirrored, src, tgt)
+            warp = fit_warp(anchored, reference, mirrored, src, tgt)
+            rig = transfer_rig(warp, anchored, face, reference, mirrored, src, tgt)
     refinement = None
     if options.refine:
         with _timed(timings, "refine"):
-            start = refinement_start(warp, pairs, reference, replace(options, pin={**pins, **options.pin}))
-            refinement = refine_registration(start, pairs, face, reference, options)
+            start = refinement_start(warp, anchored, reference, replace(options, pin={**pins, **options.pin}))
+            refinement = refine_registration(start, anchored, face, reference, options)
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, options)
             if weak:  # a registration of many landmarks carries the corners well: they stay

@@ -973,3 +973,69 @@ def reaching_lower(framing: Framing, lower: float) -> Framing:
         stretch=float((top - bottom) / (2.0 * framing.half_size)),
     )
     return replace(fr, nose_uv=tuple(float(c) for c in fr.xy_to_uv(nose)))
+
+
+#: The eye pits (:func:`eye_pit_pairs`) are taken only when the registration sends the
+#: reference's within this share of the window's width of the target's (farther, the two pairs
+#: of pits are not the same features: a creature's sockets, a cartoon's eyeballs) ...
+EYE_PIT_REACH = 0.25
+#: ... and a pit only where no landmark of the registration lies within this share of the
+#: window's width of it: an eye the registration found landmarks on is carried by them.
+EYE_PIT_SUPPORT = 0.1
+
+
+def eye_pit_pairs(
+    src: DepthImage,
+    tgt: DepthImage,
+    pairs: LandmarkPairs,
+    smoothing: float = 1e-4,
+    reach: float = EYE_PIT_REACH,
+    support: float = EYE_PIT_SUPPORT,
+):
+    """The eye pits (:func:`eye_pits`, each face's found in its own window) that no landmark of
+    ``pairs`` supports, as landmark pairs: ``(source_uv, target_uv)``, each ``(k, 2)`` (the
+    subject's right first), or None.
+
+    None when the target's window was placed by its eye pits (``Framing.width_from ==
+    "eyes"``: they are matched already, and a creature's, the centres of its sockets, are not
+    a human's inner eye corners), when either face has no pair of pits above its nose, when
+    the target's are the two
+    ends of one crease (:func:`is_crease`: a mouth line), when the warp of ``pairs`` sends
+    either of the reference's farther than ``reach`` (of the window's width,
+    :data:`EYE_PIT_REACH`) from the target's, or when each of the target's has a landmark on
+    the surface within ``support`` of it (:data:`EYE_PIT_SUPPORT`).
+    """
+    if tgt.framing.width_from == "eyes":
+        return None
+    found = []
+    for image in (src, tgt):
+        fr = image.framing
+        pits = eye_pits(image, fr.nose_xy, fr.face_width)
+        if pits is None or is_crease(pits):
+            return None
+        found.append(fr.xy_to_uv(np.array([pits.right, pits.left])))
+    s_uv, t_uv = found
+    width = 2.0 * tgt.framing.half_size
+    pits_xy = tgt.framing.uv_to_xy(t_uv)
+    moved = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(s_uv)
+    if np.linalg.norm(tgt.framing.uv_to_xy(moved) - pits_xy, axis=1).max() > reach * width:
+        return None
+    landmarks = tgt.framing.uv_to_xy(pairs.target_2d[pairs.on_surface]).reshape(-1, 1, 2)
+    nearest = np.linalg.norm(landmarks - pits_xy[None], axis=2).min(axis=0, initial=np.inf)
+    bare = nearest > support * width
+    if not bare.any():
+        return None
+    return s_uv[bare], t_uv[bare]
+
+
+def with_pairs(pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage, source_uv, target_uv) -> LandmarkPairs:
+    """``pairs`` and the landmark pairs ``source_uv`` -> ``target_uv`` (normalised coordinates
+    of ``src`` and ``tgt``), re-projected on both surfaces (step -1, as the frame's)."""
+    s, t = np.asarray(source_uv, dtype=np.float64), np.asarray(target_uv, dtype=np.float64)
+    return LandmarkPairs(
+        np.concatenate([pairs.source_2d, s]),
+        np.concatenate([pairs.target_2d, t]),
+        np.concatenate([pairs.source_3d, src.surface_points(s)]),
+        np.concatenate([pairs.target_3d, tgt.surface_points(t)]),
+        np.concatenate([pairs.step, np.full(len(s), -1)]),
+    )
