@@ -201,15 +201,10 @@ class AnnyWheel:
 #: depth image crosses the height of the chin crease (:func:`jaw_outline_vertices`: the
 #: mentolabial sulcus, the midline profile's point farthest behind the line from ``lip_lower``
 #: to ``chin``): 741/7461 (737/7457, on the cheek's front at the lower lip's height, 1.0 cm in
-#: front of the outline, 0.8 cm higher and 0.35 cm nearer the midline, before). The brows'
-#: inner ends ``brow_inner_*`` (MPEG-4 4.2/4.1, Multi-PIE 21/22) are not vertices: the mesh has
-#: no brow hair, and they are placed by the convention's own mean proportion
-#: (:func:`brow_inner_surface_points`, :data:`FEATURE_POINT_SURFACE`); the vertex listed for
-#: them here is the nearest one (208/6983, directly above the inner eye corner, 0.4 cm farther
-#: from the midline, was used before).
+#: front of the outline, 0.8 cm higher and 0.35 cm nearer the midline, before).
 FEATURE_POINT_VERTICES = {
-    "brow_inner_r": 209,
-    "brow_inner_l": 6984,
+    "brow_inner_r": 208,
+    "brow_inner_l": 6983,
     "brow_outer_r": 255,
     "brow_outer_l": 7024,
     "eye_outer_r": 1061,
@@ -229,92 +224,6 @@ FEATURE_POINT_VERTICES = {
     "jaw_r": 741,
     "jaw_l": 7461,
 }
-
-#: The convention's mean shape at the eyes and brows: the mean of the 68-point annotations
-#: (Multi-PIE 68 / iBUG 300-W, as used to align faces for dlib's and OpenFace's 68-point models;
-#: image coordinates, ``x`` to the image's right, ``y`` down, the face's box 0..1) of the eye
-#: corners 36, 39, 42, 45 and the brows' inner ends 21, 22.
-MEAN_SHAPE_68 = {
-    36: (0.2524, 0.3311),
-    39: (0.4037, 0.3387),
-    42: (0.6313, 0.3341),
-    45: (0.7829, 0.3213),
-    21: (0.4393, 0.2331),
-    22: (0.5864, 0.2281),
-}
-
-#: Feature points that are not base-mesh vertices: FP name -> (three base-mesh vertex indices of
-#: a triangle, their barycentric weights); what :func:`brow_inner_surface_points` finds, with the
-#: weights rounded to 1e-4.
-FEATURE_POINT_SURFACE = {
-    "brow_inner_r": ((208, 209, 221), (0.6071, 0.0154, 0.3775)),
-    "brow_inner_l": ((6983, 6995, 6984), (0.6071, 0.3775, 0.0154)),
-}
-
-
-def feature_point_positions(vertices: np.ndarray) -> dict:
-    """The 20 FP on the base mesh's ``vertices`` (the base mesh's own, varied or cartoon-deformed):
-    the vertices of :data:`FEATURE_POINT_VERTICES`, the points of :data:`FEATURE_POINT_SURFACE`
-    on their triangles."""
-    out = {}
-    for name, i in FEATURE_POINT_VERTICES.items():
-        if name in FEATURE_POINT_SURFACE:
-            ids, w = FEATURE_POINT_SURFACE[name]
-            out[name] = np.asarray(w, dtype=np.float64) @ vertices[np.asarray(ids)]
-        else:
-            out[name] = vertices[i].copy()
-    return out
-
-
-def _similarity_2d(src: np.ndarray, dst: np.ndarray):
-    """The 2D similarity ``p -> s R p + t`` that maps ``src`` onto ``dst`` in least squares
-    (Umeyama), as a function of ``(N, 2)`` points."""
-    ms, md = src.mean(axis=0), dst.mean(axis=0)
-    a, b = src - ms, dst - md
-    u, sv, vt = np.linalg.svd(a.T @ b)
-    d = np.diag([1.0, np.sign(np.linalg.det(u @ vt))])
-    rot = (u @ d @ vt).T
-    scale = float((sv * np.diag(d)).sum() / (a * a).sum())
-    return lambda p: (np.asarray(p, dtype=np.float64) - ms) @ rot.T * scale + md
-
-
-def brow_inner_surface_points(base: BaseMesh) -> dict:
-    """``{"brow_inner_r": (ids, weights), "brow_inner_l": ...}``: the brows' inner ends on the
-    skin of the base mesh, by the convention's mean proportion.
-
-    The mean shape's four eye corners (:data:`MEAN_SHAPE_68`, image ``y`` turned up; the
-    subject's right on the image's left, at ``-x``) are fitted to the base mesh's
-    ``eye_outer_*`` / ``eye_inner_*`` in the frontal view (a 2D similarity, least squares), its
-    points 21 / 22 mapped with it and made mirror-symmetric (the mean ``|x|`` and height of the
-    two), and cast along ``-z`` onto the skin: the triangle hit and the barycentric weights of
-    the hit (rounded to 1e-4).
-    """
-    import trimesh
-
-    head = head_of(base)
-    skin = head.vertex_ids[head.triangles[head.part_of_triangle == head.part_names.index("skin")]]
-    v = base.vertices
-    corners = ("eye_outer_r", "eye_inner_r", "eye_inner_l", "eye_outer_l")
-    mean = {k: np.array([x, -y]) for k, (x, y) in MEAN_SHAPE_68.items()}
-    fit = _similarity_2d(
-        np.array([mean[k] for k in (36, 39, 42, 45)]), np.array([v[FEATURE_POINT_VERTICES[c], :2] for c in corners])
-    )
-    r, l = fit(np.array([mean[21], mean[22]]))
-    x, y = 0.5 * (abs(r[0]) + abs(l[0])), 0.5 * (r[1] + l[1])
-    mesh = trimesh.Trimesh(v, skin, process=False)
-    origins = np.array([[-x, y, v[:, 2].max() + 1.0], [x, y, v[:, 2].max() + 1.0]])
-    loc, ray, tri = mesh.ray.intersects_location(origins, np.tile([0.0, 0.0, -1.0], (2, 1)), multiple_hits=False)
-    out = {}
-    for name, k in (("brow_inner_r", 0), ("brow_inner_l", 1)):
-        j = int(np.flatnonzero(ray == k)[0])
-        ids = skin[tri[j]]
-        w = trimesh.triangles.points_to_barycentric(v[ids][None], loc[j][None])[0]
-        w = np.round(w, 4)
-        top = int(np.argmax(w))
-        w[top] = round(1.0 - w.sum() + w[top], 4)  # rounded weights that still sum to one
-        out[name] = (tuple(int(i) for i in ids), tuple(float(a) for a in w))
-    return out
-
 
 #: Head parts: name -> base-mesh vertex group (the skin is the body group above the neck cut).
 HEAD_PARTS = {
@@ -407,7 +316,7 @@ class Head:
         )
 
     def feature_points(self, base_vertices: np.ndarray) -> dict:
-        return feature_point_positions(base_vertices)
+        return {n: base_vertices[i].copy() for n, i in FEATURE_POINT_VERTICES.items()}
 
 
 def head_of(base: BaseMesh) -> Head:
@@ -631,7 +540,7 @@ def synthetic_head(
         meters_per_unit=METERS_PER_UNIT,
         source=f"synthetic-{kind}-{seed}",
     )
-    fp_raw = np.array(list(feature_point_positions(v).values()))
+    fp_raw = np.array([v[i] for i in FEATURE_POINT_VERTICES.values()])
     skin_only, _ = result.submesh(result.part_of_triangle == 0)
     on, *_ = skin_only.trimesh.nearest.on_surface(fp_raw)
     return result, dict(zip(FEATURE_POINT_VERTICES, np.asarray(on, dtype=np.float64)))

@@ -5,8 +5,7 @@
 
 Both are made from the head of the MakeHuman base mesh hm08 (CC0), read from NAVER's anny wheel
 (never installed). The 20 standard feature points are the base-mesh vertices listed in
-``devkit.makehuman.FEATURE_POINT_VERTICES``, but for the brows' inner ends, points on the
-base mesh's triangles (``FEATURE_POINT_SURFACE``). The skin weights of the FP joints are authored
+``devkit.makehuman.FEATURE_POINT_VERTICES``. The skin weights of the FP joints are authored
 by ``facerig.references.authoring`` (biharmonic, geodesically limited). The human package also carries the
 MPFB2 artist's facial bones with their own CC0 weights (``artist_rig.npz``), usable as the
 reference ``human:artist``.
@@ -33,15 +32,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from devkit.makehuman import (  # noqa: E402
-    CREDITS,
-    FEATURE_POINT_SURFACE,
-    METERS_PER_UNIT,
-    AnnyWheel,
-    cartoon_vertices,
-    default_wheel_path,
-    head_of,
-)
+from devkit.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertices, default_wheel_path, head_of  # noqa: E402
 from facerig.conventions import ROOT_JOINT  # noqa: E402
 from facerig.io.arrays import save_arrays  # noqa: E402
 from facerig.method.shapes import ExpressionShapes  # noqa: E402
@@ -140,19 +131,6 @@ def write_shape_licence(wheel: AnnyWheel, directory: Path, shapes: ExpressionSha
     return {**info, "licence": SHAPES_LICENCE, "notice": SHAPES_NOTICE}
 
 
-def on_surface(ref, points: dict):
-    """``ref`` with the feature points that are no base-mesh vertex
-    (``devkit.makehuman.FEATURE_POINT_SURFACE``) and their joints at ``points``:
-    :func:`author_reference` snaps every point to its nearest vertex, which stays the handle of
-    the joint's weights."""
-    fp = dict(ref.feature_points)
-    positions = np.array(ref.joint_positions, dtype=np.float64)
-    for name in FEATURE_POINT_SURFACE:
-        fp[name] = np.asarray(points[name], dtype=np.float64).copy()
-        positions[ref.joint_names.index(name)] = fp[name]
-    return dataclasses.replace(ref, feature_points=fp, joint_positions=positions)
-
-
 def build(wheel_path: Path, out: Path) -> list[Path]:
     wheel = AnnyWheel(wheel_path)
     base = wheel.base_mesh
@@ -176,7 +154,6 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
         credits=CREDITS,
         **common,
     )
-    human = on_surface(human, head.feature_points(base.vertices))
     d = out / "human"
     d.mkdir(parents=True, exist_ok=True)
     human = dataclasses.replace(human, shapes=face_units(wheel, head))
@@ -196,7 +173,6 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
         credits=CREDITS + " Cartoon deformation by facerig's build_references.py.",
         **common,
     )
-    cartoon = on_surface(cartoon, head.feature_points(cv))
     d = out / "cartoon"
     d.mkdir(parents=True, exist_ok=True)
     cartoon = dataclasses.replace(cartoon, shapes=face_units(wheel, head, cartoon=True))

@@ -121,30 +121,3 @@ def test_jaw_point_is_on_the_frontal_outline_at_the_chin_crease(human, side):
     outline = np.array([xs[last], jaw[1], row[last]])
     assert abs(abs(jaw[0]) - abs(outline[0])) < 0.01
     assert np.linalg.norm(jaw - outline) < 0.03
-
-
-def test_brow_inner_ends_are_at_the_conventions_mean_proportion(human):
-    # MPEG-4 4.2/4.1, Multi-PIE 21/22: the inner ends of the brows. The mesh has no brow hair:
-    # the points sit where the convention's mean 68-point shape, fitted to the four eye corners
-    # in the frontal view, puts them (medial of the inner eye corners), on the skin
-    from devkit.makehuman import MEAN_SHAPE_68
-
-    fp = {k: np.asarray(p, dtype=np.float64) for k, p in human.feature_points.items()}
-    corners = ("eye_outer_r", "eye_inner_r", "eye_inner_l", "eye_outer_l")
-    src = np.array([MEAN_SHAPE_68[k] for k in (36, 39, 42, 45)]) * [1.0, -1.0]
-    dst = np.array([fp[c][:2] for c in corners])
-    # x' = a x - b y + tx, y' = b x + a y + ty, least squares
-    rows = [[x, -y, 1.0, 0.0] for x, y in src] + [[y, x, 0.0, 1.0] for x, y in src]
-    a, b, tx, ty = np.linalg.lstsq(np.array(rows), np.concatenate([dst[:, 0], dst[:, 1]]), rcond=None)[0]
-    mapped = {
-        n: np.array([a * x + b * y + tx, b * x - a * y + ty])  # (x, -y) mapped
-        for n, (x, y) in (("brow_inner_r", MEAN_SHAPE_68[21]), ("brow_inner_l", MEAN_SHAPE_68[22]))
-    }
-    span = np.linalg.norm(fp["eye_outer_l"] - fp["eye_outer_r"])
-    want_x = 0.5 * (abs(mapped["brow_inner_r"][0]) + abs(mapped["brow_inner_l"][0]))
-    want_y = 0.5 * (mapped["brow_inner_r"][1] + mapped["brow_inner_l"][1])
-    for name, side in (("brow_inner_r", -1.0), ("brow_inner_l", 1.0)):
-        p = fp[name]
-        assert np.linalg.norm(p[:2] - [side * want_x, want_y]) < 0.005 * span
-        assert abs(p[0]) < abs(fp[name.replace("brow", "eye")][0]) - 0.04 * span  # medial of the eye corner
-        assert abs(p[2] - _frontal_z(human, p[None, :2])[0]) < 1e-4  # on the skin

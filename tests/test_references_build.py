@@ -17,14 +17,7 @@ import pytest
 
 from devkit.clients import require
 from devkit.helpers import anny_wheel
-from devkit.makehuman import (
-    FEATURE_POINT_SURFACE,
-    FEATURE_POINT_VERTICES,
-    brow_inner_surface_points,
-    feature_point_positions,
-    jaw_outline_vertices,
-    synthetic_head,
-)
+from devkit.makehuman import FEATURE_POINT_VERTICES, jaw_outline_vertices, synthetic_head
 from facerig.io.resources import data_dir
 
 CONSTRAINTS = Path(__file__).resolve().parents[1] / ".ci" / "constraints.txt"
@@ -174,22 +167,3 @@ def test_jaw_points_are_the_outline_vertices_of_the_rule():
     # the authored jaw vertices are what the geometric rule finds on the base mesh
     found = jaw_outline_vertices(anny_wheel().base_mesh)
     assert found == {n: FEATURE_POINT_VERTICES[n] for n in ("jaw_r", "jaw_l")}
-
-
-def test_brow_inner_points_are_the_surface_points_of_the_rule():
-    # the authored inner brow points are what the mean-proportion rule finds on the base mesh,
-    # mirror images of each other, and the built references carry them (not a snapped vertex)
-    base = anny_wheel().base_mesh
-    assert brow_inner_surface_points(base) == FEATURE_POINT_SURFACE
-    p = feature_point_positions(base.vertices)
-    np.testing.assert_allclose(p["brow_inner_l"], p["brow_inner_r"] * [-1.0, 1.0, 1.0], atol=1e-4)
-    for name, (ids, _) in FEATURE_POINT_SURFACE.items():
-        assert (
-            FEATURE_POINT_VERTICES[name] == ids[np.argmin(np.linalg.norm(base.vertices[list(ids)] - p[name], axis=1))]
-        )
-    from facerig.references.package import read_reference_package
-
-    human = read_reference_package(data_dir("references") / "human")
-    for name in FEATURE_POINT_SURFACE:
-        np.testing.assert_allclose(human.feature_points[name], p[name], atol=1e-5)
-        np.testing.assert_allclose(human.joint_positions[human.joint_names.index(name)], p[name], atol=1e-5)
