@@ -15,6 +15,8 @@ from facerig.method.register import (
     FRAME_UV,
     LandmarkPairs,
     eye_pit_pairs,
+    own_pits,
+    reference_own_pits,
     with_pairs,
 )
 
@@ -154,3 +156,17 @@ def test_eyes_a_weak_registration_left_on_the_brow_come_back_to_the_targets_eyes
     # outer corners on the brow); the pits bring every eye point within 0.02 W
     assert before.max() > 0.05, before
     assert after.max() < 0.02, after
+
+
+def test_a_references_own_eye_pits_are_found_once_per_image(monkeypatch):
+    import facerig.method.register as register
+
+    src, tgt = _image(0.35), _image(0.25)
+    calls = []
+    found = register.eye_pits
+    monkeypatch.setattr(register, "eye_pits", lambda *a, **k: calls.append(1) or found(*a, **k))
+    first = eye_pit_pairs(src, tgt, _frame_pairs())
+    again = eye_pit_pairs(src, tgt, _frame_pairs())
+    assert len(calls) == 3  # the reference's once, the target's each time
+    np.testing.assert_array_equal(first[0], again[0])
+    np.testing.assert_array_equal(reference_own_pits(src), own_pits(src))

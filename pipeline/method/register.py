@@ -692,9 +692,16 @@ def eye_miss(src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, pits: EyePi
         return None
     if pits.below:
         return EYE_BELOW_MISS
-    moved = tgt.framing.uv_to_xy(warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(np.asarray(ref)))
     found = np.array([pits.right, pits.left])
-    return float(np.mean(np.linalg.norm(moved - found, axis=1)) / (2.0 * tgt.framing.half_size))
+    return float(np.mean(pit_misses(ref, tgt, pairs, found, smoothing)) / (2.0 * tgt.framing.half_size))
+
+
+def pit_misses(source_uv, tgt: DepthImage, pairs: LandmarkPairs, found_xy, smoothing: float = 1e-4) -> np.ndarray:
+    """How far (``tgt``'s depth-plane units) the 2D warp of ``pairs`` sends each of the
+    reference's eye pits ``source_uv`` (normalised coordinates of its window) from the
+    target's ``found_xy``, one per eye."""
+    moved = tgt.framing.uv_to_xy(warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(np.asarray(source_uv)))
+    return np.linalg.norm(moved - np.asarray(found_xy), axis=1)
 
 
 #: Two pits joined by a crease this concave (the least concavity between them over the weaker
@@ -1021,18 +1028,12 @@ def eye_pit_pairs(
     """
     if tgt.framing.width_from == "eyes":
         return None
-    found = []
-    for image in (src, tgt):
-        fr = image.framing
-        pits = eye_pits(image, fr.nose_xy, fr.face_width)
-        if pits is None or is_crease(pits):
-            return None
-        found.append(fr.xy_to_uv(np.array([pits.right, pits.left])))
-    s_uv, t_uv = found
+    s_uv, t_uv = reference_own_pits(src), own_pits(tgt)
+    if s_uv is None or t_uv is None:
+        return None
     width = 2.0 * tgt.framing.half_size
     pits_xy = tgt.framing.uv_to_xy(t_uv)
-    moved = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(s_uv)
-    if np.linalg.norm(tgt.framing.uv_to_xy(moved) - pits_xy, axis=1).max() > reach * width:
+    if pit_misses(s_uv, tgt, pairs, pits_xy, smoothing).max() > reach * width:
         return None
     landmarks = tgt.framing.uv_to_xy(pairs.target_2d[pairs.on_surface]).reshape(-1, 1, 2)
     nearest = np.linalg.norm(landmarks - pits_xy[None], axis=2).min(axis=0, initial=np.inf)
@@ -1040,6 +1041,29 @@ def eye_pit_pairs(
     if not bare.any():
         return None
     return s_uv[bare], t_uv[bare]
+
+
+def own_pits(image: DepthImage) -> np.ndarray | None:
+    """(2, 2) normalised coordinates of ``image``'s eye pits found in its own window
+    (:func:`eye_pits`; the subject's right first), or None when it has no pair above its nose
+    or the pair is the two ends of one crease (:func:`is_crease`)."""
+    fr = image.framing
+    pits = eye_pits(image, fr.nose_xy, fr.face_width)
+    if pits is None or is_crease(pits):
+        return None
+    return fr.xy_to_uv(np.array([pits.right, pits.left]))
+
+
+_OWN_PITS: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDictionary()
+
+
+def reference_own_pits(src: DepthImage) -> np.ndarray | None:
+    """:func:`own_pits` of a reference's image, kept as long as the image lives (every weak
+    rig of a batch asks for them)."""
+    hit = _OWN_PITS.get(src)
+    if hit is None:
+        hit = _OWN_PITS[src] = (own_pits(src),)
+    return hit[0]
 
 
 def with_pairs(pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage, source_uv, target_uv) -> LandmarkPairs:
