@@ -72,6 +72,7 @@ from facerig.method.register import (
     is_crease,
     mirror_inconsistent,
     mouth_ends,
+    nose_base_pairs,
     pits_around,
     register,
     registration_residual,
@@ -826,6 +827,59 @@ def eye_pit_landmarks(pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage, op
     return with_pairs(pairs, src, tgt, *found)
 
 
+#: Match the nose's base as landmarks where the registration misses it, and place the
+#: reference's nostrils by it (:func:`nose_base_landmarks`).
+NOSE_BASE_LANDMARKS = True
+#: The feature points placed by the nose's base: each keeps its offset from the nearest point
+#: of the base (the reference's offset, in the window's normalised coordinates) ...
+NOSE_BASE_POINTS = ("nostril_r", "nostril_l")
+#: ... and those placed by the nose's tip (the window's nose candidate, the most protruding
+#: point), from which each keeps the reference's offset.
+NOSE_TIP_POINTS = ("nose_tip",)
+
+
+def nose_base_landmarks(
+    pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage, reference: Reference, face: FaceMesh, options
+) -> tuple[LandmarkPairs, dict]:
+    """``pairs`` and, when :data:`NOSE_BASE_LANDMARKS` and the registration misses it, the two
+    faces' nose bases as landmark pairs, less the landmarks they contradict
+    (:func:`facerig.method.register.nose_base_pairs`); and the places of the nostrils
+    (:data:`NOSE_BASE_POINTS`) by the target's base and of the nose tip
+    (:data:`NOSE_TIP_POINTS`) by its nose candidate, as pins (name to mesh point; empty when
+    the base is not matched).
+
+    A ball nose that overhangs a long upper lip had the reference's nostrils carried onto the
+    lip, about a tenth of the face width below the nose (the ogre's): the warp stretches the
+    reference's short upper lip over the target's long one, and the nostrils, just under the
+    reference's nose, follow the lip; the reference's small nose, refined onto the big one,
+    left its tip on the hidden side of the ball. Placed by the base, each nostril keeps the
+    reference's offset from the nearest point of its own base, and the tip its offset from the
+    reference's nose candidate; pinned points (``options.pin``) stay.
+    """
+    names = [n for n in NOSE_BASE_POINTS if n in reference.feature_points]
+    if not NOSE_BASE_LANDMARKS or len(names) != len(NOSE_BASE_POINTS):
+        return pairs, {}
+    fp_uv = src.uv_of(np.array([reference.feature_points[n] for n in names]))
+    found = nose_base_pairs(src, tgt, pairs, fp_uv, options.warp_smoothing)
+    if found is None:
+        return pairs, {}
+    log.debug("nose base: matched as landmarks, %d contradicting landmarks dropped", int(found.drop.sum()))
+    anchored = with_pairs(without(pairs, found.drop), src, tgt, found.source_uv, found.target_uv)
+    place = dict(zip(names, found.placed_uv, strict=True))
+    for name in NOSE_TIP_POINTS:
+        if name in reference.feature_points:
+            offset = src.uv_of(reference.feature_points[name])[0] - np.asarray(src.framing.nose_uv, dtype=np.float64)
+            ratio = [1.0, src.framing.stretch / tgt.framing.stretch]
+            place[name] = np.asarray(tgt.framing.nose_uv, dtype=np.float64) + offset * ratio
+    place = {n: uv for n, uv in place.items() if n not in options.pin}
+    if not place:
+        return anchored, {}
+    names = list(place)
+    points = tgt.surface_points(np.array([place[n] for n in names]))
+    placed = snap_to_surface(face.restricted_to(options.depth_parts), points)
+    return anchored, {n: tuple(float(x) for x in placed[i]) for i, n in enumerate(names)}
+
+
 def symmetry_warnings(pins: dict) -> tuple[str, ...]:
     """The warning that names the feature points :func:`symmetric_pins` placed: the
     registration had them elsewhere, so the rig deserves a look there."""
@@ -1112,9 +1166,11 @@ def corners_on_mouth_line(
     every corner within reach slides. Otherwise a corner slides only when it was carried off
     the mouth line, at least :data:`CORNER_OFF_LINE` of W above or below the crease at its x
     (:meth:`facerig.method.register.MouthEnds.height_at`; a reference's lips carried onto a
-    face of other proportions leave the corners on a lip): a corner carried onto the line
-    stays, for the crease of a coarse mesh's open mouth is traced short at the slit's rim and
-    its end would pull a right corner in along the line.
+    face of other proportions leave the corners on a lip), or carried onto the line but
+    short of its end (the end lies farther out from the mouth's middle by more than
+    :data:`CORNER_OFF_LINE` of W: a wide mouth's corner carried inside it): a corner carried
+    onto the line at or beyond the end stays, for the crease of a coarse mesh's open mouth is
+    traced short at the slit's rim and its end would pull a right corner in along the line.
     """
     fp = rig.feature_points
     if not CORNERS_ON_MOUTH_LINE or any(n not in fp for n in (*MOUTH_CORNERS, *MOUTH_LIPS)):
@@ -1124,12 +1180,15 @@ def corners_on_mouth_line(
     if ends is None:
         return rig
     reach = CORNER_REACH * tgt.framing.face_width
+    middle = 0.5 * (ends.right[0] + ends.left[0])
     slid = {}
     for name, end in zip(MOUTH_CORNERS, (ends.right, ends.left), strict=True):
         carried = tgt.orientation.to_canonical(np.asarray(fp[name], dtype=np.float64).reshape(1, 3))[0]
         if name in options.pin or np.linalg.norm(np.subtract(end, carried[:2])) > reach:
             continue
-        if not weak and abs(carried[1] - ends.height_at(carried[0])) < CORNER_OFF_LINE * tgt.framing.face_width:
+        on_line = abs(carried[1] - ends.height_at(carried[0])) < CORNER_OFF_LINE * tgt.framing.face_width
+        outward = abs(end[0] - middle) > abs(carried[0] - middle) + CORNER_OFF_LINE * tgt.framing.face_width
+        if not weak and on_line and not outward:
             continue  # on the mouth line already: the trace may end short of it
         # the end seen through an open mouth's slit is the mouth's inside: the corner stays at
         # least as near the camera as it was carried (on the lips' skin), then snaps
@@ -1461,23 +1520,27 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
         # the warp's landmarks: on a weak registration, the eye pits' pair too (the
         # confidence and the quality read the registration's own landmarks)
         anchored = eye_pit_landmarks(pairs, src, tgt, options) if weak else pairs
-        warp = fit_warp(anchored, reference, options, src, tgt)
-        rig = transfer_rig(warp, anchored, face, reference, options, src, tgt)
+        anchored, nostrils = nose_base_landmarks(anchored, src, tgt, reference, face, options)
+        # the nostrils placed by the nose's base are held as pins by the warp and the
+        # refinement (the options returned keep the user's pins alone)
+        placing = replace(options, pin={**nostrils, **options.pin}) if nostrils else options
+        warp = fit_warp(anchored, reference, placing, src, tgt)
+        rig = transfer_rig(warp, anchored, face, reference, placing, src, tgt)
         first = measure_confidence(src, tgt, pairs, reference, rig, pose, options)
         agreed = SYMMETRY_AGREED_TOLERANCE if weak else None
-        pins = symmetric_pins(rig, first, pose, face, tgt, options, reference.feature_points, agreed)
+        pins = symmetric_pins(rig, first, pose, face, tgt, placing, reference.feature_points, agreed)
         if pins:
-            mirrored = replace(options, pin={**pins, **options.pin})
+            mirrored = replace(placing, pin={**pins, **placing.pin})
             warp = fit_warp(anchored, reference, mirrored, src, tgt)
             rig = transfer_rig(warp, anchored, face, reference, mirrored, src, tgt)
     refinement = None
     if options.refine:
         with _timed(timings, "refine"):
-            start = refinement_start(warp, anchored, reference, replace(options, pin={**pins, **options.pin}))
-            refinement = refine_registration(start, anchored, face, reference, options)
+            start = refinement_start(warp, anchored, reference, replace(placing, pin={**pins, **placing.pin}))
+            refinement = refine_registration(start, anchored, face, reference, placing)
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
-            rig = refined_rig(refinement, rig, face, reference, options)
-            rig = corners_on_mouth_line(rig, tgt, face, reference, options, weak=weak)
+            rig = refined_rig(refinement, rig, face, reference, placing)
+            rig = corners_on_mouth_line(rig, tgt, face, reference, placing, weak=weak)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:

@@ -1053,3 +1053,130 @@ def with_pairs(pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage, source_uv
         np.concatenate([pairs.target_3d, tgt.surface_points(t)]),
         np.concatenate([pairs.step, np.full(len(s), -1)]),
     )
+
+
+#: The nose's base (:func:`nose_base`): the columns its profile is read in (the nose tip's and
+#: this share of the face width W to each side), each averaged over a band of
+#: :data:`NOSE_BASE_BAND` of W on each side of it ...
+NOSE_BASE_SIDE = 0.1
+NOSE_BASE_BAND = 0.02
+#: ... from the nose tip's row down to :data:`NOSE_BASE_REACH` of W below it, and at most half
+#: way to the mouth line (:func:`mouth_line`): the upper lip's own relief lies below.
+NOSE_BASE_REACH = 0.3
+#: The base is the first row where the depth has risen this share of the way from the tip's
+#: row to the deepest of the profile: where the nose has come down onto the upper lip.
+NOSE_BASE_RISE = 0.95
+#: A column whose depth rises less than this (a share of W) shows no nose over the lip.
+NOSE_BASE_MIN_RISE = 0.02
+
+
+def nose_base(image: DepthImage) -> np.ndarray | None:
+    """Where the nose comes down onto the upper lip, below its tip, in ``image``'s normalised
+    coordinates: ``(3, 2)``, the subject's right side, the nose's column, the left side
+    (:data:`NOSE_BASE_SIDE`); a row of NaN where a column shows no nose over the lip.
+
+    In each column (a band :data:`NOSE_BASE_BAND` wide) the depth is read down from the nose
+    tip's row to :data:`NOSE_BASE_REACH` of the face width W below it, and at most half way
+    to the mouth line; the base is the first row where it has risen
+    :data:`NOSE_BASE_RISE` of the way to its deepest, when it rises at least
+    :data:`NOSE_BASE_MIN_RISE` of W. Under a big nose that overhangs the lip (a ball nose,
+    a creature's) that is the depth step at its lower outline; under a small one, where its
+    slope meets the lip. None when the nose's own column shows none.
+    """
+    fr = image.framing
+    scale = image.face_scale_px
+    n = image.resolution
+    nose_rc = fr.uv_to_pixel(np.asarray(fr.nose_uv, dtype=np.float64))
+    rows_per_width = scale / fr.stretch
+    r0 = int(round(nose_rc[0]))
+    stop = nose_rc[0] + NOSE_BASE_REACH * rows_per_width
+    mouth = mouth_line(image)
+    if mouth is not None:
+        mouth_row = fr.uv_to_pixel(np.array([0.5, mouth]))[0]
+        if mouth_row > nose_rc[0]:
+            stop = min(stop, 0.5 * (nose_rc[0] + mouth_row))
+    stop = min(n, int(np.floor(stop)) + 1)
+    if r0 < 0 or stop - r0 < 3:
+        return None
+    # depth in units of W (the image's is in units of the window, 2 * half_size)
+    depth = image.depth * (2.0 * fr.half_size / fr.face_width)
+    half = max(1, int(round(NOSE_BASE_BAND * scale)))
+    out = np.full((3, 2), np.nan)
+    for i, side in enumerate((-NOSE_BASE_SIDE, 0.0, NOSE_BASE_SIDE)):
+        col = int(round(nose_rc[1] + side * scale))
+        cols = slice(max(0, col - half), min(n, col + half + 1))
+        band_mask = image.mask[r0:stop, cols]
+        if band_mask.shape[1] == 0 or not band_mask.all():
+            continue  # off the face (a hole, the outline): no reading
+        profile = depth[r0:stop, cols].mean(axis=1)
+        deepest = int(np.argmax(profile))
+        rise = profile[deepest] - profile[0]
+        if rise < NOSE_BASE_MIN_RISE:
+            continue
+        k = int(np.nonzero(profile[: deepest + 1] >= profile[0] + NOSE_BASE_RISE * rise)[0][0])
+        out[i] = fr.pixel_to_uv(np.array([r0 + k, nose_rc[1] + side * scale], dtype=np.float64))
+    return None if not np.isfinite(out[1]).all() else out
+
+
+#: The nose's base (:func:`nose_base_pairs`) is matched as landmarks where the registration
+#: sends the reference's farther than this share of the face width W (mean of the columns
+#: both faces read) from the target's ...
+NOSE_BASE_MISS = 0.03
+#: ... and the registration's landmarks whose reference point lies within this share of W of
+#: a point of the reference's base and that the base's pairs contradict (their target farther
+#: than :data:`NOSE_BASE_MISS` from where the base's nearest pair's shift puts it) are dropped.
+NOSE_BASE_RADIUS = 0.1
+
+
+def nose_base_pairs(
+    src: DepthImage, tgt: DepthImage, pairs: LandmarkPairs, points_uv, smoothing: float = 1e-4
+) -> NoseBasePairs | None:
+    """The nose's base (:func:`nose_base`) of both faces as landmark pairs, when the
+    registration carries the reference's points ``points_uv`` (normalised, ``(k, 2)``: its
+    nostrils, which lie at or just under its nose's base) below the target's base: a
+    :class:`NoseBasePairs`, or None.
+
+    A nose much bigger than the reference's (a ball nose) overhangs its upper lip: the
+    registration matches the lip and the mouth (the mouth line, the lips' creases) and the
+    nose's tip, and the reference's nostrils, between them, are carried onto the upper lip
+    below the target's nose (the ogre's, a tenth of the face width). Each point is placed
+    where it keeps its offset from the nearest point of the reference's base from the
+    target's (``placed_uv``); the base is matched, and the points placed, only when the 2D
+    warp of ``pairs`` carries them farther than :data:`NOSE_BASE_MISS` of W below those
+    places (mean over the points: a face whose nostrils the registration leaves on the nose,
+    or above its base, keeps them). None when either face shows no base.
+    """
+    s_base, t_base = nose_base(src), nose_base(tgt)
+    points_uv = np.asarray(points_uv, dtype=np.float64).reshape(-1, 2)
+    if s_base is None or t_base is None or not len(points_uv):
+        return None
+    both = np.isfinite(s_base).all(axis=1) & np.isfinite(t_base).all(axis=1)
+    s_uv, t_uv = s_base[both], t_base[both]
+    to_w = 2.0 * tgt.framing.half_size / tgt.framing.face_width
+    ratio = [1.0, src.framing.stretch / tgt.framing.stretch]
+    at = np.argmin(np.linalg.norm(points_uv[:, None] - s_uv[None], axis=2), axis=1)
+    placed = t_uv[at] + (points_uv - s_uv[at]) * ratio
+    carried = warp_2d(pairs.source_2d, pairs.target_2d, smoothing)(points_uv)
+    below = (placed[:, 1] - carried[:, 1]) * tgt.framing.stretch * to_w
+    if float(np.mean(below)) <= NOSE_BASE_MISS:
+        return None
+    src_w = 2.0 * src.framing.half_size / src.framing.face_width
+    gap = np.linalg.norm(pairs.source_2d[:, None] - s_uv[None], axis=2) * src_w
+    nearest = np.argmin(gap, axis=1)
+    expected = t_uv[nearest] + (pairs.source_2d - s_uv[nearest]) * ratio
+    off = np.linalg.norm((pairs.target_2d - expected) * [1.0, tgt.framing.stretch], axis=1) * to_w
+    drop = (gap.min(axis=1) <= NOSE_BASE_RADIUS) & (off > NOSE_BASE_MISS) & (pairs.step >= 0)
+    return NoseBasePairs(s_uv, t_uv, drop, placed)
+
+
+@dataclass(frozen=True, eq=False)
+class NoseBasePairs:
+    """The two faces' nose bases matched (:func:`nose_base_pairs`): the pairs' normalised
+    points (``source_uv``, ``target_uv``, ``(k, 2)``), the registration's landmarks they
+    contradict (``drop``, bool per pair) and where the points asked about go on the target
+    (``placed_uv``, normalised, one per point)."""
+
+    source_uv: np.ndarray
+    target_uv: np.ndarray
+    drop: np.ndarray
+    placed_uv: np.ndarray
