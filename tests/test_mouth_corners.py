@@ -244,3 +244,22 @@ def test_a_well_registered_rigs_corners_slide_only_from_off_the_mouth_line():
     for n in along:
         np.testing.assert_array_equal(kept.feature_points[n], rig.feature_points[n])
         assert not np.array_equal(slid.feature_points[n], rig.feature_points[n])
+
+
+def test_a_well_registered_rigs_corners_carried_inside_the_mouth_slide_out_to_its_ends():
+    from facerig.options import RigOptions
+    from facerig.references.registry import load_reference
+    from facerig.rig import corners_on_mouth_line
+
+    face, image = _labelled()
+    reference = load_reference("human")
+    width = image.framing.face_width
+    # carried onto the line but well inside the mouth (the ogre's wide mouth from the cartoon:
+    # 0.14 W in): they slide out to the ends
+    inside = {"mouth_corner_r": (0.1, 0.0, 0.0), "mouth_corner_l": (-0.1, 0.0, 0.0)}
+    rig = _carried_rig(face, image, reference, inside)
+    out = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions(), weak=False)
+    for n in inside:
+        before = np.linalg.norm(rig.feature_points[n] - face.truth[n]) / width
+        after = np.linalg.norm(out.feature_points[n] - face.truth[n]) / width
+        assert before > 0.09 and after < 0.03, (n, before, after)
