@@ -1119,9 +1119,10 @@ def nose_base(image: DepthImage) -> np.ndarray | None:
 
 
 #: The nose's base (:func:`nose_base_pairs`) is matched as landmarks where the registration
-#: sends the reference's farther than this share of the face width W (mean of the columns
-#: both faces read) from the target's ...
-NOSE_BASE_MISS = 0.03
+#: carries the reference's nostrils farther than this share of the face width W (mean of
+#: the two) below where the target's base puts them (the ogre's, from the cartoon: 0.074; an
+#: ICT identity's, from the human: 0.031) ...
+NOSE_BASE_MISS = 0.05
 #: ... and the registration's landmarks whose reference point lies within this share of W of
 #: a point of the reference's base and that the base's pairs contradict (their target farther
 #: than :data:`NOSE_BASE_MISS` from where the base's nearest pair's shift puts it) are dropped.
