@@ -67,3 +67,15 @@ def test_an_entry_is_named_by_everything_it_depends_on():
     assert image_key(procedural_reference(3, "human", subdivisions=4), RES, "face") != key  # another face
     moved = dict(ref.feature_points, nose_tip=ref.feature_points["nose_tip"] + 1e-3)
     assert image_key(replace(ref, feature_points=moved), RES, "face") != key
+
+
+def test_an_entry_keeps_the_whole_framing(monkeypatch):
+    from facerig.references.cache import _image_arrays, _image_from
+    from facerig.rig import reference_depth
+
+    monkeypatch.setenv(CACHE_ENV, "off")
+    reference = procedural_reference(None, "human", subdivisions=4)
+    image = reference_depth(reference, 32, "face")
+    stretched = replace(image, framing=replace(image.framing, stretch=1.3, width_from="silhouette"))
+    read = _image_from({k: np.asarray(v) for k, v in _image_arrays(stretched).items()}, reference)
+    assert read.framing == stretched.framing

@@ -186,6 +186,8 @@ def _image_arrays(image: DepthImage) -> dict:
         "resolution": np.int64(fr.resolution),
         "nose_uv": np.asarray(fr.nose_uv, dtype=np.float64),
         "method": np.array(fr.method),
+        "stretch": np.float64(fr.stretch),
+        "width_from": np.array(fr.width_from),
         "facing": np.array(o.facing),
         "up": np.array(o.up),
         "rotation": o.rotation,
@@ -201,6 +203,8 @@ def _image_from(data: dict, reference) -> DepthImage:
         int(data["resolution"]),
         tuple(float(x) for x in data["nose_uv"]),
         str(data["method"]),
+        float(data["stretch"]),
+        str(data["width_from"]),
     )
     mesh_c = canonical_mesh(reference.mesh, o, reference.depth_parts)
     return DepthImage(data["depth"], data["mask"], data["triangle"], data["points"], fr, o, mesh_c)
