@@ -32,6 +32,7 @@ from scipy.interpolate import RBFInterpolator
 
 from facerig.errors import InputError
 from facerig.method.depth import (
+    WINDOW_HALF_SIZE,
     DepthImage,
     Framing,
     eye_window,
@@ -1122,8 +1123,8 @@ def nose_base(image: DepthImage) -> np.ndarray | None:
     stop = min(n, int(np.floor(stop)) + 1)
     if r0 < 0 or stop - r0 < 3:
         return None
-    # depth in units of W (the image's is in units of the window, 2 * half_size)
-    depth = image.depth * (2.0 * fr.half_size / fr.face_width)
+    # depth in units of W (the image's is in units of the window's width, 2 * WINDOW_HALF_SIZE W)
+    depth = image.depth * (2.0 * WINDOW_HALF_SIZE)
     half = max(1, int(round(NOSE_BASE_BAND * scale)))
     out = np.full((3, 2), np.nan)
     for i, side in enumerate((-NOSE_BASE_SIDE, 0.0, NOSE_BASE_SIDE)):
@@ -1177,7 +1178,7 @@ def nose_base_pairs(
         return None
     both = np.isfinite(s_base).all(axis=1) & np.isfinite(t_base).all(axis=1)
     s_uv, t_uv = s_base[both], t_base[both]
-    to_w = 2.0 * tgt.framing.half_size / tgt.framing.face_width
+    to_w = 2.0 * WINDOW_HALF_SIZE  # normalised window coordinates to face widths W
     ratio = [1.0, src.framing.stretch / tgt.framing.stretch]
     at = np.argmin(np.linalg.norm(points_uv[:, None] - s_uv[None], axis=2), axis=1)
     placed = t_uv[at] + (points_uv - s_uv[at]) * ratio
@@ -1185,8 +1186,7 @@ def nose_base_pairs(
     below = (placed[:, 1] - carried[:, 1]) * tgt.framing.stretch * to_w
     if float(np.mean(below)) <= NOSE_BASE_MISS:
         return None
-    src_w = 2.0 * src.framing.half_size / src.framing.face_width
-    gap = np.linalg.norm(pairs.source_2d[:, None] - s_uv[None], axis=2) * src_w
+    gap = np.linalg.norm(pairs.source_2d[:, None] - s_uv[None], axis=2) * to_w
     nearest = np.argmin(gap, axis=1)
     expected = t_uv[nearest] + (pairs.source_2d - s_uv[nearest]) * ratio
     off = np.linalg.norm((pairs.target_2d - expected) * [1.0, tgt.framing.stretch], axis=1) * to_w
