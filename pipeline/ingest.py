@@ -368,25 +368,33 @@ def rig_file(
     from facerig.rig import rig_face
 
     asset = None
+    before: dict = {}  # the seconds of the steps before the rig: what the report adds to its own
     if given:
         mesh = target
     else:
+        t = time.perf_counter()
         loaded = load_target(target, max_triangles=DEFAULT_MAX_TRIANGLES if max_triangles is None else max_triangles)
         mesh, asset = loaded.mesh, loaded.asset
+        before["load"] = time.perf_counter() - t
         for note in asset.scene.notes:
             log.info("%s: %s", target, note)
     interrupts.check()  # a Ctrl-C that a library swallowed while it was imported stops here
     log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
     if chosen is None:
+        t = time.perf_counter()  # with auto axes, the head's region and its pose are found here
         chosen = resolve(reference, mesh, options.get("facing", "auto"), options.get("up", "auto"))
+        before["choose_reference"] = time.perf_counter() - t
         _check_pin(pin, chosen.reference, pin_file)
         if motion is not None:
             _check_animation(motion, chosen.reference, animation)
+    t = time.perf_counter()
     repaired = repair_mesh(mesh)
+    before["repair"] = time.perf_counter() - t
     for r in repaired.repairs:
         log.warning("%s: repaired: %s", mesh.source or target, r.message)
     log.info("rigging %s from reference '%s'", mesh.source or "the mesh", chosen.reference.name)
     result = repaired.restore(rig_face(repaired.mesh, chosen.reference, **({"pin": pin} if pin else {}), **options))
+    result = dataclasses.replace(result, timings={**before, **result.timings})
     if chosen.candidates:
         result = dataclasses.replace(result, reference_candidates=type(result.reference_candidates)(chosen.candidates))
     _log_result(result)

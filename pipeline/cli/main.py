@@ -156,6 +156,7 @@ def cmd_rig(args) -> int:
     written in one transaction (:func:`facerig.ingest.rig_file`)."""
     from facerig.ingest import rig_file
 
+    t0 = time.perf_counter()
     if not args.report and not args.out and not args.review:
         raise InputError("nothing to write: give --report FILE, --out FILE and/or --review PAGE.html")
     if args.animation and not args.out:
@@ -177,7 +178,7 @@ def cmd_rig(args) -> int:
     say(
         args,
         f"rigged {args.target}: {len(result.feature_points)} feature points, {len(result.landmarks)} landmarks, "
-        f"{sum(result.timings.values()):.2f} s",
+        f"{time.perf_counter() - t0:.2f} s",  # from the check of the arguments to the files in place
     )
     return 0
 
