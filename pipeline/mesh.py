@@ -77,6 +77,21 @@ def used_vertices(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
     return np.flatnonzero(used_mask(n_vertices, triangles))
 
 
+def corner_bounds(points: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
+    """(2, 3) the least and greatest of each column of ``points`` (N, 3) (of its ``rows`` when
+    given): ``np.stack([points.min(0), points.max(0)])``, exactly, but a column at a time (a
+    reduction across the rows of an (N, 3) array is several times slower than along a
+    contiguous one; the pose search takes the bounds of dozens of turned copies of a mesh).
+
+    >>> corner_bounds(np.array([[0.0, 2.0, -1.0], [1.0, -3.0, 4.0]])).tolist()
+    [[0.0, -3.0, -1.0], [1.0, 2.0, 4.0]]
+    """
+    if rows is not None and len(rows) < len(points):
+        points = points[rows]  # (rows are sorted and unique: all of them is every row)
+    cols = np.ascontiguousarray(points.T)
+    return np.stack([cols.min(axis=1), cols.max(axis=1)])
+
+
 @dataclass(frozen=True, eq=False)
 class FaceMesh:
     """A triangle mesh, possibly made of several named parts (skin, eyes, teeth, lashes).
@@ -140,8 +155,8 @@ class FaceMesh:
     @cached_property
     def bounds(self) -> np.ndarray:
         """(2, 3) min and max corner of the vertices that triangles use."""
-        used = self.vertices[used_vertices(self.n_vertices, self.triangles)] if len(self.triangles) else self.vertices
-        return np.stack([used.min(0), used.max(0)])
+        used = used_vertices(self.n_vertices, self.triangles) if len(self.triangles) else None
+        return corner_bounds(self.vertices, used)
 
     @cached_property
     def diagonal(self) -> float:

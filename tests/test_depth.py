@@ -111,3 +111,25 @@ def test_triangle_and_barycentric_buffers_map_pixels_back_to_the_mesh():
     rebuilt = np.einsum("pk,pkc->pc", b, img.mesh_c.vertices[tri])
     assert np.allclose(rebuilt, img.points[m], atol=1e-9 * mesh.diagonal)
     assert np.isnan(img.barycentric[~m]).all()
+
+
+def test_a_turned_view_has_the_bounds_of_the_turned_mesh():
+    from scipy.spatial.transform import Rotation
+
+    from facerig.mesh import corner_bounds
+    from facerig.method.depth import rotated_view
+
+    rng = np.random.default_rng(3)
+    points = rng.normal(size=(500, 3))
+    rows = np.sort(rng.choice(500, 200, replace=False))
+    assert np.array_equal(corner_bounds(points), np.stack([points.min(0), points.max(0)]))
+    assert np.array_equal(corner_bounds(points, rows), np.stack([points[rows].min(0), points[rows].max(0)]))
+    head, _ = procedural_head(1, "human", subdivisions=3)
+    # a vertex no triangle uses lies outside the head: neither bounds may count it
+    spare = FaceMesh(np.vstack([head.vertices, [[50.0, 50.0, 50.0]]]), head.triangles)
+    for mesh in (head, spare):
+        r = Rotation.from_euler("xyz", [30, -70, 110], degrees=True).as_matrix()
+        view = rotated_view(mesh, r)
+        turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles)
+        assert np.array_equal(view.bounds, turned.bounds)
+        assert np.all(view.bounds[1] < 40.0)

@@ -24,7 +24,7 @@ from scipy import ndimage
 from skimage.feature import peak_local_max
 
 from facerig.errors import InputError
-from facerig.mesh import FaceMesh, used_vertices
+from facerig.mesh import FaceMesh, corner_bounds, used_vertices
 from facerig.method.orient import Orientation, orientation, rows_times
 
 #: Window proportions, in units of the face width W measured at the nose tip's height.
@@ -242,8 +242,7 @@ def rotated_view(mesh: FaceMesh, rotation: np.ndarray) -> FaceMesh:
     slots["intersector"] = mesh.intersector if np.allclose(r, np.eye(3)) else _RotatedIntersector(mesh.intersector, r)
     slots["triangle_normals"] = rows_times(mesh.triangle_normals, r.T)
     if len(used):
-        corners = view.vertices[used]
-        slots["bounds"] = np.stack([corners.min(0), corners.max(0)])
+        slots["bounds"] = corner_bounds(view.vertices, used)
     return view
 
 
