@@ -23,7 +23,8 @@ of the reference's diagonal), the share of the mean relative error made there (t
 shares sum to the mean); and the correspondence error itself: the distance of the point each
 target vertex takes its motion from (``facerig.rig.shape_correspondence``) to its true ICT
 point, in % of the reference's diagonal. ``true-correspondence copy`` is the delta copy through
-the true points, in the shapes' frame (``facerig.method.shapes.shape_frame``): what following
+the true points, in the shapes' frame (``facerig.method.shapes.shape_frame``, turned as the
+rig turned the shapes, ``facerig.rig.shape_turn``): what following
 the target's proportions across the face leaves (ICT's deltas are the same on every identity).
 ``true-frame copy`` is the other half: the delta copy through the method's own correspondence
 in the true frame (the scale the target was given, no turn), what the correspondence alone
@@ -76,6 +77,7 @@ from facerig.confidence import RigRefused  # noqa: E402
 from facerig.method.orient import parse_axis  # noqa: E402
 from facerig.method.shapes import ExpressionShapes, delta_copy, shape_frame, transfer_shapes  # noqa: E402
 from facerig.method.transfer import SurfaceHits, closest_points  # noqa: E402
+from facerig.rig import shape_turn  # noqa: E402
 
 METHODS = ("deformation", "copy", "bbox-nearest")
 CROP = "face"
@@ -147,10 +149,11 @@ def target_scale(seed: int, index: int) -> float:
     return float(10 ** rng.uniform(-1.0, 1.0))
 
 
-def frame_of(hits, target, reference, scale: float) -> dict:
-    """The shapes' frame through ``hits`` against the true one (``scale`` times the identity):
-    its scale over the true one and its rotation in degrees."""
-    frame = shape_frame(hits, target.vertices, parse_axis(reference.facing))
+def frame_of(hits, target, reference, scale: float, turn=None) -> dict:
+    """The shapes' frame through ``hits`` (``turn``: the rig's :func:`facerig.rig.shape_turn`)
+    against the true one (``scale`` times the identity): its scale over the true one and its
+    rotation in degrees."""
+    frame = shape_frame(hits, target.vertices, parse_axis(reference.facing), turn)
     u, sv, vt = np.linalg.svd(frame)
     turn = float(np.degrees(np.arccos(np.clip((np.trace(u @ vt) - 1.0) / 2.0, -1.0, 1.0))))
     return {"frame_scale": float(np.prod(sv)) ** (1.0 / 3.0) / scale, "frame_turn": turn}
@@ -246,6 +249,7 @@ def rigged(target, reference, resolution: int, refine: bool) -> tuple[dict, Surf
         "copy",
         probe.centres,
         parse_axis(reference.facing),
+        shape_turn(r.pose, reference),
     )
     return {"deformation": r, "copy": dataclasses.replace(r, shapes=shapes)}, probe.hits
 
@@ -269,6 +273,7 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
             print(f"target {i}: refused ({e})", file=sys.stderr, flush=True)
             continue
         entry = {"target": i, "status": "measured", "confidence": rigs["deformation"].confidence.overall}
+        turn = shape_turn(rigs["deformation"].pose, reference)
         for method in methods:
             if method == "bbox-nearest":
                 found = bbox_nearest(reference, target)
@@ -277,10 +282,10 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
             elif method == TRUE_FRAME:
                 scale = target_scale(seed, i)
                 found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, scale * np.eye(3))
-                entry.update(frame_of(hits, target, reference, scale))
+                entry.update(frame_of(hits, target, reference, scale, turn))
             elif method == ORACLE:
                 true = SurfaceHits(true_points, true_hits.triangles, true_hits.barycentric, true_hits.distance)
-                frame = shape_frame(true, target.vertices, parse_axis(reference.facing))
+                frame = shape_frame(true, target.vertices, parse_axis(reference.facing), turn)
                 found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, true, frame)
             else:
                 r = rigs[method]

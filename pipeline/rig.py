@@ -58,7 +58,7 @@ from facerig.method.depth import (
     with_resolution,
 )
 from facerig.method.locate import HeadRegion, locate_head
-from facerig.method.orient import Orientation, orientation, parse_axis, rotation_orientation
+from facerig.method.orient import Orientation, frame_rotation, orientation, parse_axis, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
 from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, SCAN_PROXY_ABOVE, proxy_of
 from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights, refine, refined_hits
@@ -921,6 +921,21 @@ def chosen_shapes(reference: Reference, choice) -> ExpressionShapes | None:
     return reference.shapes if choice == "all" else reference.shapes.select(choice)
 
 
+def shape_turn(pose: Pose, reference: Reference) -> np.ndarray | None:
+    """The rotation that takes the reference's shapes into the target's coordinates, when both
+    heads lie in axis-aligned frames: the reference's declared axes, and the target's pose
+    given or found to be its file's axes (``"given"``, ``"auto-axis"``, within
+    :data:`facerig.method.pose.SNAP_DEG`); None for a head turned in its file, whose shapes
+    take the registration's own rotation (:func:`facerig.method.shapes.in_plane_frame`).
+
+    Measured with benchmarks/expressions.py, seed 0: the registration's rotation turned the
+    shapes of five ICT identities that are not turned 0.7 to 1.9 degrees (with the true
+    correspondence too), 9.4 % of the motion off on average against 9.0 % with this one."""
+    if pose.method not in ("given", "auto-axis"):
+        return None
+    return pose.rotation.T @ frame_rotation(reference.facing, reference.up)
+
+
 def transfer_reference_shapes(
     warp: Warp3D,
     hits: SurfaceHits,
@@ -930,17 +945,18 @@ def transfer_reference_shapes(
     options,
     refinement: Refinement | None = None,
     feature_points: dict | None = None,
+    turn: np.ndarray | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target (:func:`facerig.method.shapes.transfer_shapes`),
     through the surface-aware correspondence of :func:`shape_correspondence` (or, given a
     ``refinement``, through ``hits`` and the refined surface), the target triangles' gradients
-    taken where their centroids land on the reference.
+    taken where their centroids land on the reference; ``turn``: :func:`shape_turn`.
 
     A target of more than :data:`facerig.method.proxy.PROXY_ABOVE` triangles gets them through
     a proxy of about :data:`facerig.method.proxy.PROXY_TRIANGLES` (:func:`proxy_shapes`).
     """
     if options.shape_method == "deformation" and target.n_triangles > PROXY_ABOVE:
-        return proxy_shapes(warp, target, reference, shapes, options, feature_points=feature_points)
+        return proxy_shapes(warp, target, reference, shapes, options, feature_points=feature_points, turn=turn)
     if refinement is None:
         hits, centre_hits = shape_correspondence(warp, target, reference, feature_points)
     else:
@@ -955,6 +971,7 @@ def transfer_reference_shapes(
         options.shape_method,
         centre_hits,
         parse_axis(reference.facing),
+        turn,
     )
 
 
@@ -1014,6 +1031,7 @@ def proxy_shapes(
     options,
     n_triangles: int = PROXY_TRIANGLES,
     feature_points: dict | None = None,
+    turn: np.ndarray | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """The shapes of a dense target through a clustered proxy of it
     (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex of the
@@ -1041,6 +1059,7 @@ def proxy_shapes(
         p_hits,
         p_centres,
         parse_axis(reference.facing),
+        turn,
     )
     return shapes, {"proxy": built, **timings}
 
@@ -1560,7 +1579,14 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             # refinement's graph nodes carry lip and lid motion across the mouth slit and the lid
             # gaps (benchmarks/expressions.py)
             shapes, shape_timings = transfer_reference_shapes(
-                warp, hits, face, reference, shapes, options, feature_points=rig.feature_points
+                warp,
+                hits,
+                face,
+                reference,
+                shapes,
+                options,
+                feature_points=rig.feature_points,
+                turn=shape_turn(pose, reference),
             )
             shapes = embed_shapes(shapes, inside)
     with _timed(timings, "confidence"):

@@ -106,6 +106,32 @@ def test_the_shapes_follow_the_proportions_across_the_face_only():
     np.testing.assert_allclose(frame @ [0.0, 0.0, 1.0], [0.0, 0.0, (1.3 * 1.1 * 2.0) ** (1 / 3)], atol=1e-12)
 
 
+def test_the_shapes_turn_as_the_heads_do_when_both_lie_in_their_axes():
+    """A known turn replaces the registration's rotation (its stretch kept); the rig knows it
+    when the target's pose is its file's axes (given or snapped), not for a head turned in its
+    file."""
+    from facerig.method.orient import frame_rotation
+    from facerig.method.pose import Pose
+    from facerig.rig import shape_turn
+
+    tilt = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(0.03), -np.sin(0.03)], [0.0, np.sin(0.03), np.cos(0.03)]])
+    linear = tilt @ np.diag([1.3, 1.1, 2.0])  # an identity's shape tilts the fit a little
+    frame = in_plane_frame(linear, (0.0, 0.0, 1.0), np.eye(3))
+    np.testing.assert_allclose(frame, np.diag([1.3, 1.1, (1.3 * 1.1 * 2.0) ** (1 / 3)]), atol=1e-12)
+
+    class Ref:
+        facing, up = "+z", "+y"
+
+    # a target lying on its back (facing +y, up -z in its file): +z of the reference is its +y
+    r = frame_rotation("+y", "-z")
+    for method, expected in (("given", True), ("auto-axis", True), ("auto", False)):
+        turn = shape_turn(Pose(r, "+y", "-z", 1.0, method), Ref())
+        assert (turn is not None) is expected
+        if expected:
+            np.testing.assert_allclose(turn @ [0.0, 0.0, 1.0], [0.0, 1.0, 0.0], atol=1e-12)
+            np.testing.assert_allclose(turn @ [0.0, 1.0, 0.0], [0.0, 0.0, -1.0], atol=1e-12)
+
+
 def test_a_dense_target_gets_its_shapes_through_the_proxy_alike(monkeypatch):
     """The path of scans above facerig.method.proxy.PROXY_ABOVE triangles (lowered here to take
     it on a small head): the correspondence is fitted on the proxy, the delta copy made on every

@@ -184,7 +184,7 @@ def linear_part(hits: SurfaceHits, target_vertices: np.ndarray) -> np.ndarray:
     return sol.T
 
 
-def in_plane_frame(linear: np.ndarray, depth_axis) -> np.ndarray:
+def in_plane_frame(linear: np.ndarray, depth_axis, turn: np.ndarray | None = None) -> np.ndarray:
     """The shapes' frame: the registration's linear part ``linear`` (``A``, reference to target)
     with its stretch kept in the face's plane only. ``A = R S`` (a rotation after a symmetric
     stretch); the stretch is kept across the face (the target's width and height: a smile on a
@@ -192,9 +192,15 @@ def in_plane_frame(linear: np.ndarray, depth_axis) -> np.ndarray:
     reference's ``depth_axis`` (its facing direction) and between depth and plane. The depth
     stretch of a fit to a face is mostly that of its crop (how much of the sides and of the
     neck the mesh holds), not of the face: taken whole, it scales lid and lip motion along the
-    depth by it (ICT identities, benchmarks/expressions.py seed 0: 9.6 % against 9.9 %)."""
+    depth by it (ICT identities, benchmarks/expressions.py seed 0: 9.6 % against 9.9 %).
+
+    ``turn``, when given, replaces ``R``: the rotation from the reference to the target that
+    the rig already knows (:func:`facerig.rig.shape_turn`: both heads in axis-aligned frames).
+    ``R`` of a fit to another identity turns with that identity's shape (a longer chin, a
+    flatter forehead), not only with its head: 0.7 to 1.9 degrees on the ICT identities of
+    benchmarks/expressions.py seed 0, where the heads are not turned at all."""
     u, sv, vt = np.linalg.svd(linear)
-    rotation = u @ vt
+    rotation = u @ vt if turn is None else np.asarray(turn, dtype=np.float64)
     stretch = vt.T @ np.diag(sv) @ vt
     n = np.asarray(depth_axis, dtype=np.float64)
     n = n / np.linalg.norm(n)
@@ -202,11 +208,12 @@ def in_plane_frame(linear: np.ndarray, depth_axis) -> np.ndarray:
     return rotation @ (plane @ stretch @ plane + float(np.prod(sv)) ** (1.0 / 3.0) * np.outer(n, n))
 
 
-def shape_frame(hits: SurfaceHits, target_vertices: np.ndarray, depth_axis=None) -> np.ndarray:
+def shape_frame(hits: SurfaceHits, target_vertices: np.ndarray, depth_axis=None, turn=None) -> np.ndarray:
     """The 3x3 map of the shapes from the reference to the target: :func:`linear_part`, its
-    stretch kept in the face's plane (:func:`in_plane_frame`) when ``depth_axis`` is given."""
+    stretch kept in the face's plane (:func:`in_plane_frame`, turned by ``turn`` when given)
+    when ``depth_axis`` is given."""
     linear = linear_part(hits, target_vertices)
-    return linear if depth_axis is None else in_plane_frame(linear, depth_axis)
+    return linear if depth_axis is None else in_plane_frame(linear, depth_axis, turn)
 
 
 def interpolate_at_hits(values: np.ndarray, triangles: np.ndarray, hits: SurfaceHits) -> np.ndarray:
@@ -361,6 +368,7 @@ def transfer_shapes(
     method: str = "deformation",
     centre_hits: SurfaceHits | None = None,
     depth_axis=None,
+    turn: np.ndarray | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """The reference's ``shapes`` on the target.
 
@@ -378,6 +386,9 @@ def transfer_shapes(
     depth_axis : (3,) array, optional
         The reference's facing direction: the shapes follow the target's proportions across
         the face only (:func:`shape_frame`); without it, along every axis.
+    turn : (3, 3) array, optional
+        The rotation from the reference to the target when the rig knows it
+        (:func:`facerig.rig.shape_turn`); without it, the registration's (:func:`in_plane_frame`).
 
     Returns
     -------
@@ -397,10 +408,11 @@ def transfer_shapes(
             method,
             centre_hits,
             depth_axis,
+            turn,
         )
         return shapes.unflattened(flat), timings
     out, timings = transferred_deltas(
-        shapes, ref_vertices, ref_triangles, tgt_vertices, tgt_triangles, hits, method, centre_hits, depth_axis
+        shapes, ref_vertices, ref_triangles, tgt_vertices, tgt_triangles, hits, method, centre_hits, depth_axis, turn
     )
     return ExpressionShapes(shapes.names, cleaned_deltas(out, tgt_vertices, tgt_triangles), method), timings
 
@@ -415,6 +427,7 @@ def transferred_deltas(
     method: str = "deformation",
     centre_hits: SurfaceHits | None = None,
     depth_axis=None,
+    turn: np.ndarray | None = None,
 ) -> tuple[np.ndarray, dict]:
     """(S, V, 3) float64 deltas of :func:`transfer_shapes`, before the negligible ones are zeroed."""
     if method not in SHAPE_METHODS:
@@ -424,7 +437,7 @@ def transferred_deltas(
     timings = {"factorise": 0.0, "solve": 0.0}
     if not len(shapes):
         return np.zeros((0, len(tgt_vertices), 3)), timings
-    frame = shape_frame(hits, tgt_vertices, depth_axis)
+    frame = shape_frame(hits, tgt_vertices, depth_axis, turn)
     t0 = time.perf_counter()
     copy = delta_copy(shapes.deltas, ref_triangles, hits, frame)
     if method == "copy":
@@ -460,6 +473,7 @@ def shapes_through_proxy(
     proxy_hits: SurfaceHits,
     proxy_centre_hits: SurfaceHits,
     depth_axis=None,
+    turn: np.ndarray | None = None,
 ) -> tuple[ExpressionShapes, dict]:
     """Deformation transfer onto a dense ``target`` (a :class:`facerig.mesh.FaceMesh`) through
     its ``proxy`` (:func:`facerig.method.proxy.cluster_proxy`): the delta copy on every vertex
@@ -478,6 +492,7 @@ def shapes_through_proxy(
             proxy_hits,
             proxy_centre_hits,
             depth_axis,
+            turn,
         )
         return shapes.unflattened(flat), timings
     pv, pt = proxy.mesh.vertices, proxy.mesh.triangles
@@ -491,10 +506,13 @@ def shapes_through_proxy(
         "deformation",
         proxy_centre_hits,
         depth_axis,
+        turn,
     )
-    copied, _ = transferred_deltas(shapes, ref_vertices, ref_triangles, pv, pt, proxy_hits, "copy", None, depth_axis)
+    copied, _ = transferred_deltas(
+        shapes, ref_vertices, ref_triangles, pv, pt, proxy_hits, "copy", None, depth_axis, turn
+    )
     t0 = time.perf_counter()
-    full = delta_copy_f32(shapes.deltas, ref_triangles, hits, shape_frame(hits, target.vertices, depth_axis))
+    full = delta_copy_f32(shapes.deltas, ref_triangles, hits, shape_frame(hits, target.vertices, depth_axis, turn))
     carry_to_full((solved - copied).astype(np.float32), proxy, target, add_to=full)
     timings["carry"] = time.perf_counter() - t0
     cleaned = cleaned_deltas(full, target.vertices, target.triangles)
