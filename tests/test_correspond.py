@@ -175,3 +175,37 @@ def test_mean_curvature_is_the_same_at_every_resolution():
         np.testing.assert_allclose(k, -2.0 * np.sqrt(3.0), rtol=0.02)  # diagonal 4 sqrt(3), R 2
     box = trimesh.creation.box().subdivide().subdivide()
     assert mean_curvature(box.vertices, box.faces, 0.05).max() < 1e-9  # convex: no crease anywhere
+
+
+def test_the_fit_is_the_same_with_its_search_bounded_and_its_reference_side_kept(pair, monkeypatch):
+    """The levels' search stops at the reach (a vertex with nothing within it has no
+    correspondence either way) and the reference's own terms are made once per mesh: the fit of
+    half a face, where much of the reference finds nothing within reach, is the same to the
+    bit as with an unbounded search and every term made anew."""
+    import weakref
+
+    from scipy.spatial import cKDTree
+
+    from facerig.method import correspond
+
+    reference, target, _, _ = pair
+    centres_x = target.vertices[target.triangles].mean(axis=1)[:, 0]
+    half, _ = target.submesh(centres_x > np.median(target.vertices[:, 0]))
+    mesh = reference.mesh
+    short = MatchOptions(stiffness=(30.0, 1.0), iterations=2, plane_stiffness=(0.1,))  # the schedule, shortened
+    bounded = fit_reference(mesh, half.vertices, half.triangles, half.vertex_normals, short)
+    side = correspond.reference_side(mesh, MatchOptions())
+    assert side is correspond.reference_side(mesh, MatchOptions())
+    missed = []
+
+    class Unbounded(cKDTree):
+        def query(self, x, k=1, eps=0, p=2, distance_upper_bound=np.inf, workers=1):
+            missed.append(int(np.isinf(super().query(x, distance_upper_bound=distance_upper_bound)[0]).sum()))
+            return super().query(x)
+
+    monkeypatch.setattr(correspond, "cKDTree", Unbounded)
+    monkeypatch.setattr(correspond, "_SIDES", weakref.WeakKeyDictionary())
+    unbounded = fit_reference(mesh, half.vertices, half.triangles, half.vertex_normals, short)
+    assert correspond.reference_side(mesh, MatchOptions()) is not side
+    assert max(missed) > 0.1 * mesh.n_vertices  # the bound did leave vertices out
+    assert np.array_equal(bounded.fitted, unbounded.fitted)

@@ -169,3 +169,52 @@ def test_the_sparse_delta_copy_is_the_barycentric_interpolation(human):
     direct = interpolate_at_hits(deltas.astype(np.float64), mesh.triangles, hits) @ frame.T
     assert np.allclose(delta_copy(deltas, mesh.triangles, hits, frame), direct, rtol=0, atol=1e-12)
     assert np.allclose(delta_copy_f32(deltas, mesh.triangles, hits, frame), direct, rtol=0, atol=1e-6)
+
+
+def _skin(human):
+    skin, _ = human.mesh.submesh(human.mesh.part_mask(("skin",)))
+    keep = np.unique(human.mesh.triangles[human.mesh.part_mask(("skin",))])
+    return skin, ExpressionShapes(human.shapes.names, human.shapes.deltas[:, keep])
+
+
+@pytest.mark.parametrize("dense_rows", [0, 64, 1024])
+def test_the_level_back_substitution_is_superlus_column_by_column(human, monkeypatch, dense_rows):
+    """All right-hand sides back-substituted together, level by level of the elimination tree
+    (with the rows nearest the root as one dense block, or none), solve the same system as
+    SuperLU one column at a time."""
+    from facerig.method import shapes as shapes_module
+
+    monkeypatch.setattr(shapes_module, "DENSE_ROWS", dense_rows)
+    skin, _ = _skin(human)
+    v, t = trimesh.remesh.subdivide(skin.vertices, skin.triangles)
+    solver = shapes_module.PoissonSolver.build(v, t)
+    levels = shapes_module.LevelSolver.of(solver.factor)
+    rhs = np.random.default_rng(5).standard_normal((len(v), 12))
+    one_by_one = np.column_stack([solver.solve(np.ascontiguousarray(rhs[:, j])) for j in range(rhs.shape[1])])
+    together = levels.solve(rhs)
+    assert np.abs(together - one_by_one).max() <= 1e-10 * np.abs(one_by_one).max()
+    assert len(levels.lower.blocks) > 10 and (len(levels.upper.dense[0]) > 0) == (dense_rows > 0)
+    assert np.array_equal(solver.solve_columns(rhs), together)  # from LEVEL_COLUMNS columns on
+
+
+@pytest.mark.parametrize("centred", [True, False])
+def test_the_right_hand_sides_as_one_product_are_the_per_triangle_gradients(human, centred):
+    """The gradient term made for every shape by one sparse product with the reference
+    triangles' Jacobians equals the per-target-triangle construction (each triangle's carried
+    Jacobian, projected onto its plane, through ``G^T M_T``)."""
+    from facerig.method.shapes import PoissonSolver, deformation_gradients, delta_copy, transferred_deltas
+
+    skin, shapes = _skin(human)
+    shapes = shapes.select(shapes.names[:6])
+    v2, t2 = trimesh.remesh.subdivide(skin.vertices, skin.triangles)
+    frame = np.diag([1.3, 1.0, 0.9]) * 2.0
+    target = v2 @ frame.T
+    hits = closest_points(skin, v2)
+    centres = closest_points(skin, v2[t2].mean(axis=1)) if centred else None
+    found, _ = transferred_deltas(shapes, skin.vertices, skin.triangles, target, t2, hits, "deformation", centres)
+    q = deformation_gradients(skin.vertices.astype(np.float64), skin.triangles, shapes.deltas.astype(np.float64))
+    jac = frame[None, None] @ (q - np.eye(3)) @ np.linalg.inv(frame)[None, None]
+    jac = jac[:, centres.triangles] if centred else jac[:, hits.triangles[t2]].mean(axis=2)
+    copy = delta_copy(shapes.deltas, skin.triangles, hits, frame)
+    expected = PoissonSolver.build(target, t2).deltas_many(jac, copy)
+    assert np.abs(found - expected).max() <= 1e-10 * np.abs(expected).max()

@@ -53,6 +53,7 @@ Measured by ``benchmarks/expressions.py`` (ICT identities, re-meshed).
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -460,13 +461,72 @@ class SurfaceMatch:
         return hits, centres
 
 
-def paired_components(reference: FaceMesh, fitted: np.ndarray, vertices, component: np.ndarray) -> np.ndarray:
+def paired_components(
+    reference: FaceMesh, fitted: np.ndarray, vertices, component: np.ndarray, ref_component: np.ndarray | None = None
+) -> np.ndarray:
     """For each target component, the reference component whose (``fitted``) vertices are the
-    nearest to most of its vertices."""
-    ref_component = vertex_components(reference.n_vertices, reference.triangles)
+    nearest to most of its vertices (``ref_component``: the reference's
+    :func:`vertex_components`, counted when not given)."""
+    if ref_component is None:
+        ref_component = vertex_components(reference.n_vertices, reference.triangles)
     landed = ref_component[cKDTree(fitted).query(vertices)[1]]
     n = int(component.max()) + 1 if len(component) else 0
     return np.array([np.bincount(landed[component == c]).argmax() for c in range(n)], dtype=np.int64)
+
+
+@dataclass(frozen=True, eq=False)
+class ReferenceSide:
+    """What :func:`fit_reference` needs of the reference mesh alone, made once per mesh
+    (:func:`reference_side`): every target's fit reuses it.
+
+    Attributes
+    ----------
+    stiffness : (V, V) sparse matrix, CSC
+        ``membrane L + bending L^2`` (:class:`MatchOptions`).
+    components : (V,) int array
+        The connected component of each vertex (:func:`vertex_components`).
+    loops : list of arrays
+        The inner boundary loops (:func:`boundary_loops`).
+    curvature : (V,) array or None
+        The mean curvature at ``crease_scale`` (:func:`mean_curvature`), unclipped; ``None``
+        when ``crease_weight`` is 0.
+    """
+
+    stiffness: sp.csc_matrix
+    components: np.ndarray
+    loops: list
+    curvature: np.ndarray | None
+
+    @cached_property
+    def stiffness3(self) -> sp.csr_matrix:
+        """The stiffness on the three coordinates of each vertex together (the last stage's)."""
+        return sp.kron(self.stiffness, sp.identity(3), format="csr")
+
+
+_SIDES: weakref.WeakKeyDictionary[FaceMesh, dict] = weakref.WeakKeyDictionary()
+
+
+def reference_side(reference: FaceMesh, options: MatchOptions) -> ReferenceSide:
+    """:class:`ReferenceSide` of ``reference`` for ``options`` (its stiffness and crease
+    terms), made once per mesh object (it goes with the mesh)."""
+    key = (float(options.membrane), float(options.bending), float(options.crease_scale), options.crease_weight > 0)
+    made = _SIDES.setdefault(reference, {})
+    if key not in made:
+        made[key] = _reference_side(reference, options)
+    return made[key]
+
+
+def _reference_side(reference: FaceMesh, options: MatchOptions) -> ReferenceSide:
+    rest = np.asarray(reference.vertices, np.float64)
+    tri = reference.triangles
+    n = len(rest)
+    edges, _ = mesh_edges(tri)
+    rows = np.repeat(np.arange(len(edges)), 2)
+    incidence = sp.csr_matrix((np.tile([1.0, -1.0], len(edges)), (rows, edges.ravel())), shape=(len(edges), n))
+    laplacian = (incidence.T @ incidence).tocsr()
+    stiffness = (options.membrane * laplacian + options.bending * (laplacian @ laplacian)).tocsc()
+    curvature = mean_curvature(rest, tri, options.crease_scale) if options.crease_weight > 0 else None
+    return ReferenceSide(stiffness, vertex_components(n, tri), boundary_loops(n, tri), curvature)
 
 
 def fit_reference(
@@ -487,16 +547,12 @@ def fit_reference(
     vertices = np.asarray(vertices, np.float64)
     n = len(rest)
     diagonal = float(np.linalg.norm(np.ptp(rest, axis=0)))
-    edges, _ = mesh_edges(tri)
-    rows = np.repeat(np.arange(len(edges)), 2)
-    incidence = sp.csr_matrix((np.tile([1.0, -1.0], len(edges)), (rows, edges.ravel())), shape=(len(edges), n))
-    laplacian = (incidence.T @ incidence).tocsr()
-    stiffness = (options.membrane * laplacian + options.bending * (laplacian @ laplacian)).tocsc()
+    side = reference_side(reference, options)
 
     # components paired once, from the start
     target_component = vertex_components(len(vertices), triangles)
-    pairing = paired_components(reference, rest, vertices, target_component)
-    ref_component = vertex_components(n, tri)
+    ref_component = side.components
+    pairing = paired_components(reference, rest, vertices, target_component, ref_component)
     wanted = np.full(int(ref_component.max()) + 1, -1)
     wanted[pairing] = np.arange(len(pairing))  # the reference component's target component
 
@@ -506,11 +562,16 @@ def fit_reference(
         lift = options.crease_weight * diagonal / 100.0
         clip = (-CURVATURE_CLIP, CURVATURE_CLIP)
         tgt_curvature = lift * np.clip(mean_curvature(vertices, triangles, options.crease_scale), *clip)
-        ref_curvature = lift * np.clip(mean_curvature(rest, tri, options.crease_scale), *clip)
+        ref_curvature = lift * np.clip(side.curvature, *clip)
         tree = cKDTree(np.column_stack([vertices, tgt_curvature]))
+        # a nearest vertex farther than this in the search's four coordinates is farther than
+        # the reach in the three (the curvatures differ by at most twice the clip): no
+        # correspondence, sought no further
+        bound = np.sqrt(reach**2 + (2.0 * lift * CURVATURE_CLIP) ** 2) * (1.0 + 1e-9)
     else:
         tree = cKDTree(vertices)
-    ref_loops = boundary_loops(n, tri)
+        bound = reach * (1.0 + 1e-9)
+    ref_loops = side.loops
     tgt_loops = boundary_loops(len(vertices), triangles)
     on_loop, loop_goal = loop_goals(rest, ref_loops, vertices, tgt_loops, 2.0 * reach)
     pin_weight = np.full(len(on_loop), options.loop_weight)
@@ -522,15 +583,20 @@ def fit_reference(
     x = rest.copy()
     sigma2 = (options.sigma * diagonal) ** 2
 
-    def data_term(x):
-        """Weights, goals and the target normals of the current correspondences."""
+    def data_term(x, bounded=True):
+        """Weights, goals and the target normals of the current correspondences. ``bounded``:
+        the search goes no farther than the reach, and a vertex with nothing within it takes
+        its goal from the target's first vertex (the levels weigh such goals by zero); the
+        last stage weighs every goal by 1e-9 at least (which holds the parts the data term
+        does not reach), so it searches without a bound."""
+        query = np.column_stack([x, ref_curvature]) if options.crease_weight > 0 else x
+        d, j = tree.query(query, distance_upper_bound=bound if bounded else np.inf)
+        found = np.isfinite(d)
+        j = np.where(found, j, 0)
         if options.crease_weight > 0:
-            j = tree.query(np.column_stack([x, ref_curvature]))[1]
             d = np.linalg.norm(x - vertices[j], axis=1)
-        else:
-            d, j = tree.query(x)
         nx = vertex_normals(x, tri)
-        ok = (d < reach) & usable[j] & (np.einsum("nc,nc->n", nx, normals[j]) > options.min_cos)
+        ok = found & (d < reach) & usable[j] & (np.einsum("nc,nc->n", nx, normals[j]) > options.min_cos)
         ok &= wanted[ref_component] == target_component[j]
         goal = x - np.einsum("nc,nc->n", x - vertices[j], normals[j])[:, None] * normals[j]
         w = np.where(ok, (sigma2 / (sigma2 + d**2)) ** 2, 0.0)
@@ -551,17 +617,15 @@ def fit_reference(
             goal[on_loop] = loop_goal
             w[on_loop] = pin_weight
             rhs = w[:, None] * (goal - rest)
-            x = rest + _spd_solve(alpha * stiffness + sp.diags(w + 1e-9), rhs)
-    if options.plane_stiffness:
-        stiffness3 = sp.kron(stiffness, sp.identity(3), format="csr")
+            x = rest + _spd_solve(alpha * side.stiffness + sp.diags(w + 1e-9), rhs)
     for alpha in options.plane_stiffness:
-        w, goal, nj, _ = data_term(x)
+        w, goal, nj, _ = data_term(x, bounded=False)
         blocks = w[:, None, None] * nj[:, :, None] * nj[:, None, :]
         blocks[on_loop] = pin_weight[:, None, None] * np.eye(3)
         goal[on_loop] = loop_goal
         blocks += 1e-9 * np.eye(3)
         rhs = np.einsum("nij,nj->ni", blocks, goal - rest).reshape(-1, 1)
-        x = rest + _spd_solve(alpha * stiffness3 + _block_diagonal(blocks), rhs).reshape(n, 3)
+        x = rest + _spd_solve(alpha * side.stiffness3 + _block_diagonal(blocks), rhs).reshape(n, 3)
     return SurfaceMatch(reference, x, options)
 
 
