@@ -17,6 +17,7 @@ from facerig.method.register import (
     LandmarkPairs,
     nose_base,
     nose_base_pairs,
+    reference_nose_base,
     with_pairs,
     without,
 )
@@ -44,6 +45,14 @@ def _ball_image(radius: float, n: int = 128, drop: float = 0.0) -> DepthImage:
     mask = np.ones((n, n), bool)
     points = np.zeros((n, n, 3))
     return DepthImage(depth / (2 * WINDOW_HALF_SIZE), mask, np.zeros((n, n), np.int64), points, framing, orientation())
+
+
+def test_a_references_nose_base_is_found_once_per_image():
+    image = _ball_image(0.13)
+    kept = reference_nose_base(image)
+    np.testing.assert_array_equal(kept, nose_base(image))
+    assert reference_nose_base(image) is kept
+    assert reference_nose_base(_ball_image(0.0)) is None  # none is kept too
 
 
 def test_a_ball_noses_base_is_its_lower_outline():

@@ -1143,6 +1143,18 @@ def nose_base(image: DepthImage) -> np.ndarray | None:
     return None if not np.isfinite(out[1]).all() else out
 
 
+_NOSE_BASES: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDictionary()
+
+
+def reference_nose_base(src: DepthImage) -> np.ndarray | None:
+    """:func:`nose_base` of a reference's image, kept as long as the image lives (as
+    :func:`reference_own_pits`: every rig of a batch asks for it)."""
+    hit = _NOSE_BASES.get(src)
+    if hit is None:
+        hit = _NOSE_BASES[src] = (nose_base(src),)
+    return hit[0]
+
+
 #: The nose's base (:func:`nose_base_pairs`) is matched as landmarks where the registration
 #: carries the reference's nostrils farther than this share of the face width W (mean of
 #: the two) below where the target's base puts them (the ogre's, from the cartoon: 0.074; an
@@ -1172,7 +1184,7 @@ def nose_base_pairs(
     places (mean over the points: a face whose nostrils the registration leaves on the nose,
     or above its base, keeps them). None when either face shows no base.
     """
-    s_base, t_base = nose_base(src), nose_base(tgt)
+    s_base, t_base = reference_nose_base(src), nose_base(tgt)
     points_uv = np.asarray(points_uv, dtype=np.float64).reshape(-1, 2)
     if s_base is None or t_base is None or not len(points_uv):
         return None

@@ -247,14 +247,23 @@ def _frames(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     return np.stack([e1, e2, n], axis=-1)
 
 
-def deformation_gradients(rest: np.ndarray, triangles: np.ndarray, deltas: np.ndarray) -> np.ndarray:
-    """(S, T, 3, 3) per-triangle deformation gradients ``Q`` of each shape (identity on
-    degenerate triangles)."""
+def rest_frames_inverse(rest: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(T, 3, 3) the inverse of each rest triangle's frame (:func:`deformation_gradients`; zero
+    on degenerate triangles) and the (T,) mask of the others."""
     v0 = _frames(rest, triangles)
     det = np.abs(np.linalg.det(v0))
     ok = det > 1e-12 * max(float(np.median(det)), 1e-30)
     inv = np.zeros_like(v0)
     inv[ok] = np.linalg.inv(v0[ok])
+    return inv, ok
+
+
+def deformation_gradients(
+    rest: np.ndarray, triangles: np.ndarray, deltas: np.ndarray, rest_inverse: tuple | None = None
+) -> np.ndarray:
+    """(S, T, 3, 3) per-triangle deformation gradients ``Q`` of each shape (identity on
+    degenerate triangles); ``rest_inverse``: :func:`rest_frames_inverse`, when made already."""
+    inv, ok = rest_frames_inverse(rest, triangles) if rest_inverse is None else rest_inverse
     q = _frames(rest[None] + deltas, triangles) @ inv[None]
     q[:, ~ok] = np.eye(3)
     return q
@@ -636,10 +645,11 @@ def transferred_deltas(
     moving = np.flatnonzero(np.abs(shapes.deltas).reshape(n_shapes, -1).max(axis=1) > 0)
     columns = (3 * moving[:, None] + np.arange(3)).ravel()
     rhs = np.empty((len(tgt_vertices), len(columns)))
+    rest_inverse = rest_frames_inverse(ref_vertices, ref_triangles)
     for start in range(0, len(moving), SHAPES_PER_SOLVE):
         chunk = moving[start : start + SHAPES_PER_SOLVE]
         cols = slice(3 * start, 3 * start + 3 * len(chunk))
-        jac = jacobian_columns(ref_vertices, ref_triangles, shapes.deltas[chunk], frame)
+        jac = jacobian_columns(ref_vertices, ref_triangles, shapes.deltas[chunk], frame, rest_inverse)
         rhs[:, cols] = carried @ jac
         rhs[:, cols] += solver.pull[:, None] * copy[:, columns[cols]]
     out = np.zeros((n_shapes, len(tgt_vertices), 3))
@@ -648,13 +658,24 @@ def transferred_deltas(
     return out, timings
 
 
-def jacobian_columns(ref_vertices: np.ndarray, ref_triangles: np.ndarray, deltas: np.ndarray, frame: np.ndarray):
+def jacobian_columns(
+    ref_vertices: np.ndarray,
+    ref_triangles: np.ndarray,
+    deltas: np.ndarray,
+    frame: np.ndarray,
+    rest_inverse: tuple | None = None,
+):
     """(3 T_ref, 3S) the shapes' deformation gradients less the identity on the reference's
     triangles, in the target's frame (``A (Q - I) A^-1``), laid out for
     :meth:`PoissonSolver.gradient_operator`: row ``k T_ref + r`` holds column ``k`` of triangle
-    ``r``'s Jacobian, column ``3 s + c`` its row ``c`` for shape ``s``."""
-    q = deformation_gradients(ref_vertices, ref_triangles, np.asarray(deltas, dtype=np.float64))
-    jac = frame[None, None] @ (q - np.eye(3)) @ np.linalg.inv(frame)[None, None]  # (S, T_ref, c, k)
+    ``r``'s Jacobian, column ``3 s + c`` its row ``c`` for shape ``s`` (``rest_inverse``:
+    :func:`rest_frames_inverse`, when made already)."""
+    q = deformation_gradients(ref_vertices, ref_triangles, np.asarray(deltas, dtype=np.float64), rest_inverse)
+    q -= np.eye(3)
+    # A (Q - I) A^-1 is linear in the nine entries of Q - I: one (9, 9) map for all triangles
+    # (numpy's own loop: a BLAS call of this size waits on its threads where cores are busy)
+    conjugation = np.einsum("ca,bk->ckab", frame, np.linalg.inv(frame)).reshape(9, 9)
+    jac = np.einsum("nj,ij->ni", q.reshape(-1, 9), conjugation).reshape(q.shape)  # (S, T_ref, c, k)
     n_shapes, n_tri = jac.shape[:2]
     return jac.transpose(3, 1, 0, 2).reshape(3 * n_tri, 3 * n_shapes)
 
