@@ -441,10 +441,26 @@ class LevelSolver:
         gather[np.asarray(factor.perm_r)] = np.arange(n)
         return cls(gather, np.asarray(factor.perm_c), lower, upper)
 
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """(n, C) solutions for the columns of ``rhs`` (n, C)."""
-        y = np.asarray(rhs, dtype=np.float64)[self.gather]
-        return self.upper.solve(self.lower.solve(y))[self.perm_c]
+    def solve(self, rhs: np.ndarray, overwrite: bool = False) -> np.ndarray:
+        """(n, C) solutions for the columns of ``rhs`` (n, C); ``overwrite`` (a float64 C-ordered
+        ``rhs``): solved in place, no copy of its size made (the rows permuted a few columns at
+        a time)."""
+        if not (overwrite and rhs.dtype == np.float64 and rhs.flags.c_contiguous):
+            rhs = np.array(rhs, dtype=np.float64, order="C")
+        _permute_rows(rhs, self.gather)
+        self.upper.solve(self.lower.solve(rhs))
+        _permute_rows(rhs, self.perm_c)
+        return rhs
+
+
+#: Columns whose rows :func:`_permute_rows` moves at a time.
+PERMUTE_COLUMNS = 16
+
+
+def _permute_rows(values: np.ndarray, rows: np.ndarray) -> None:
+    """``values[:] = values[rows]``, in place, :data:`PERMUTE_COLUMNS` columns at a time."""
+    for c in range(0, values.shape[1], PERMUTE_COLUMNS):
+        values[:, c : c + PERMUTE_COLUMNS] = values[rows, c : c + PERMUTE_COLUMNS]
 
 
 @dataclass(frozen=True, eq=False)
@@ -503,11 +519,12 @@ class PoissonSolver:
         carried = sp.csr_matrix((w, (rows, tri.ravel())), shape=(n_tri, n_reference))
         return sp.hstack([(self.grad[k::3].T @ carried) for k in range(3)], format="csr")
 
-    def solve_columns(self, rhs: np.ndarray) -> np.ndarray:
+    def solve_columns(self, rhs: np.ndarray, overwrite: bool = False) -> np.ndarray:
         """(V, C) solutions of the system for each column of ``rhs`` (V, C): together, level by
-        level (:class:`LevelSolver`), from :data:`LEVEL_COLUMNS` columns on."""
+        level (:class:`LevelSolver`; in ``rhs`` itself with ``overwrite``), from
+        :data:`LEVEL_COLUMNS` columns on."""
         if rhs.shape[1] >= LEVEL_COLUMNS and self.levels is not None:
-            return self.levels.solve(rhs)
+            return self.levels.solve(rhs, overwrite)
         # one column at a time: SuperLU's multi-column back-substitution is slower than a loop
         out = np.empty_like(rhs, dtype=np.float64)
         for j in range(rhs.shape[1]):
@@ -644,6 +661,8 @@ def transferred_deltas(
     n_shapes = len(shapes)
     moving = np.flatnonzero(np.abs(shapes.deltas).reshape(n_shapes, -1).max(axis=1) > 0)
     columns = (3 * moving[:, None] + np.arange(3)).ravel()
+    if len(columns) >= LEVEL_COLUMNS:  # laid out before the right-hand sides take their memory
+        _ = solver.levels
     rhs = np.empty((len(tgt_vertices), len(columns)))
     rest_inverse = rest_frames_inverse(ref_vertices, ref_triangles)
     for start in range(0, len(moving), SHAPES_PER_SOLVE):
@@ -652,8 +671,11 @@ def transferred_deltas(
         jac = jacobian_columns(ref_vertices, ref_triangles, shapes.deltas[chunk], frame, rest_inverse)
         rhs[:, cols] = carried @ jac
         rhs[:, cols] += solver.pull[:, None] * copy[:, columns[cols]]
+    del copy
+    solved = solver.solve_columns(rhs, overwrite=True)
+    del rhs
     out = np.zeros((n_shapes, len(tgt_vertices), 3))
-    out[moving] = solver.solve_columns(rhs).reshape(len(tgt_vertices), len(moving), 3).transpose(1, 0, 2)
+    out[moving] = solved.reshape(len(tgt_vertices), len(moving), 3).transpose(1, 0, 2)
     timings["solve"] = time.perf_counter() - t0
     return out, timings
 
