@@ -177,26 +177,6 @@ def _skin(human):
     return skin, ExpressionShapes(human.shapes.names, human.shapes.deltas[:, keep])
 
 
-@pytest.mark.parametrize("dense_rows", [0, 64, 1024])
-def test_the_level_back_substitution_is_superlus_column_by_column(human, monkeypatch, dense_rows):
-    """All right-hand sides back-substituted together, level by level of the elimination tree
-    (with the rows nearest the root as one dense block, or none), solve the same system as
-    SuperLU one column at a time."""
-    from facerig.method import shapes as shapes_module
-
-    monkeypatch.setattr(shapes_module, "DENSE_ROWS", dense_rows)
-    skin, _ = _skin(human)
-    v, t = trimesh.remesh.subdivide(skin.vertices, skin.triangles)
-    solver = shapes_module.PoissonSolver.build(v, t)
-    levels = shapes_module.LevelSolver.of(solver.factor)
-    rhs = np.random.default_rng(5).standard_normal((len(v), 12))
-    one_by_one = np.column_stack([solver.solve(np.ascontiguousarray(rhs[:, j])) for j in range(rhs.shape[1])])
-    together = levels.solve(rhs)
-    assert np.abs(together - one_by_one).max() <= 1e-10 * np.abs(one_by_one).max()
-    assert len(levels.lower.blocks) > 10 and (len(levels.upper.dense[0]) > 0) == (dense_rows > 0)
-    assert np.array_equal(solver.solve_columns(rhs), together)  # from LEVEL_COLUMNS columns on
-
-
 @pytest.mark.parametrize("centred", [True, False])
 def test_the_right_hand_sides_as_one_product_are_the_per_triangle_gradients(human, centred):
     """The gradient term made for every shape by one sparse product with the reference

@@ -29,10 +29,8 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
-import scipy.linalg
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
@@ -293,176 +291,6 @@ def gradient_operator(vertices: np.ndarray, triangles: np.ndarray) -> tuple[sp.c
     return grad, np.where(ok, 0.5 * twice, 0.0)
 
 
-#: Right-hand sides from which :class:`LevelSolver` back-substitutes them together (fewer: one
-#: at a time through SuperLU).
-LEVEL_COLUMNS = 8
-
-
-def _forest_levels(parent: np.ndarray, up: bool) -> np.ndarray:
-    """(n,) each node's height (``up``: the longest path from a leaf below it) or depth (the
-    path to its root) in the forest ``parent`` (``parent[j] > j``; ``n`` for a root)."""
-    n = len(parent)
-    par = parent.tolist()
-    level = [0] * (n + 1)
-    if up:
-        for j in range(n):
-            if level[j] >= level[par[j]]:
-                level[par[j]] = level[j] + 1
-    else:
-        for j in range(n - 1, -1, -1):
-            level[j] = level[par[j]] + 1 if par[j] < n else 0
-    return np.array(level[:n], dtype=np.int64)
-
-
-#: The factor's rows nearest its root (at most this many, the levels of few rows: the last
-#: separators, whose rows depend on each other in a chain) are solved together as one dense
-#: triangular block.
-DENSE_ROWS = 1024
-
-
-@dataclass(frozen=True, eq=False)
-class _Levels:
-    """One triangular factor by levels: ``blocks``, each level's rows and their off-diagonal
-    entries (CSR), in the order of the pass; ``dense``, the rows nearest the root (in their
-    order: each needs only the rows before it), their off-diagonal entries outside them (CSR)
-    and the dense unit lower triangular block of those inside; the diagonal's inverse
-    (``None``: a unit diagonal, else the off-diagonal entries are divided by it)."""
-
-    blocks: list
-    dense: tuple
-    root_last: bool
-    inverse_diagonal: np.ndarray | None
-
-    @classmethod
-    def of(cls, factor: sp.spmatrix, levels: np.ndarray, unit: bool, root_last: bool) -> _Levels:
-        matrix = factor.tocsr()
-        n = matrix.shape[0]
-        rows = np.repeat(np.arange(n), np.diff(matrix.indptr))
-        off = rows != matrix.indices
-        if not np.all(levels[rows[off]] > levels[matrix.indices[off]]):
-            raise ValueError("the levels do not order the factor")  # each row needs lower levels only
-        diagonal = np.ones(n)
-        diagonal[rows[~off]] = matrix.data[~off]
-        inverse = None if unit else 1.0 / diagonal
-        data = np.where(off, matrix.data if unit else matrix.data * inverse[rows], 0.0)
-        matrix = sp.csr_matrix((data, matrix.indices, matrix.indptr), shape=(n, n))
-        order = np.argsort(levels, kind="stable")
-        counts = np.bincount(levels, minlength=int(levels.max(initial=0)) + 1)
-        bounds = np.concatenate([[0], np.cumsum(counts)]).tolist()
-        # the most levels at the root's end whose rows number DENSE_ROWS at most
-        k = len(counts)
-        if root_last:
-            while k > 0 and n - bounds[k - 1] <= DENSE_ROWS:
-                k -= 1
-            dense_rows, spans = order[bounds[k] :], list(zip(bounds[:k], bounds[1 : k + 1]))
-        else:
-            k = 0
-            while k < len(counts) and bounds[k + 1] <= DENSE_ROWS:
-                k += 1
-            dense_rows, spans = order[: bounds[k]], list(zip(bounds[k:-1], bounds[k + 1 :]))
-        blocks = []
-        for a, b in spans:
-            rows_of = order[a:b]
-            part = matrix[rows_of]
-            if part.nnz:
-                blocks.append((rows_of, part))
-        return cls(blocks, cls._dense_block(matrix, dense_rows), root_last, inverse)
-
-    @staticmethod
-    def _dense_block(matrix: sp.csr_matrix, rows: np.ndarray) -> tuple:
-        if not len(rows):
-            return rows, None, None
-        part = matrix[rows]
-        where = np.full(matrix.shape[0], -1, dtype=np.int64)
-        where[rows] = np.arange(len(rows))
-        inside = where[part.indices] >= 0
-        block = np.eye(len(rows))
-        at = np.repeat(np.arange(len(rows)), np.diff(part.indptr))
-        block[at[inside], where[part.indices[inside]]] = part.data[inside]
-        left = sp.csr_matrix((np.where(inside, 0.0, part.data), part.indices, part.indptr), shape=part.shape)
-        return rows, left, block
-
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """The factor solved for ``rhs`` (n, C), in place."""
-        if self.inverse_diagonal is not None:
-            rhs *= self.inverse_diagonal[:, None]
-        if not self.root_last:  # the roots first
-            self._solve_dense(rhs)
-        for rows, part in self.blocks:  # each level's rows need only the levels before
-            rhs[rows] -= part @ rhs
-        if self.root_last:
-            self._solve_dense(rhs)
-        return rhs
-
-    def _solve_dense(self, rhs: np.ndarray) -> None:
-        rows, left, block = self.dense
-        if not len(rows):
-            return
-        r = rhs[rows] - left @ rhs
-        rhs[rows] = scipy.linalg.solve_triangular(block, r, lower=True, unit_diagonal=True, check_finite=False)
-
-
-@dataclass(frozen=True, eq=False)
-class LevelSolver:
-    """The back-substitution of a SuperLU factorisation ``P A P^T = L U`` of a symmetric
-    matrix (no pivoting, one symmetric permutation), for many right-hand sides at once.
-
-    SuperLU back-substitutes one column at a time (its multi-column solve is slower still):
-    each pass reads the whole factor for one column. Here each triangular solve runs level by
-    level of the factor's elimination tree (Anderson and Saad 1989): the rows of one level
-    depend only on the levels before, so one sparse product solves them for every column, and
-    each pass over the factor serves all columns. The rows nearest the root, a chain of levels
-    of a row or two (the last separators), are one dense triangular block instead. On a
-    100k-triangle target's Poisson system (50k unknowns, 1.7M entries in each factor), 156
-    columns take 0.4 s, and laying the levels out 0.35 s, against 1.2 s for SuperLU's loop.
-    The same arithmetic in another order: the solutions agree with SuperLU's to rounding
-    (1e-15 relative).
-    """
-
-    gather: np.ndarray  # the system's rows in the factor's order
-    perm_c: np.ndarray
-    lower: _Levels
-    upper: _Levels
-
-    @classmethod
-    def of(cls, factor) -> LevelSolver:
-        lower_factor = factor.L.tocsc()
-        n = lower_factor.shape[0]
-        rows = lower_factor.indices.astype(np.int64)
-        cols = np.repeat(np.arange(n), np.diff(lower_factor.indptr))
-        below = rows > cols
-        parent = np.full(n, n, dtype=np.int64)  # the elimination tree
-        np.minimum.at(parent, cols[below], rows[below])
-        # the lower pass from the leaves up (a row needs its descendants), the upper one from
-        # the roots down (its ancestors)
-        lower = _Levels.of(lower_factor, _forest_levels(parent, up=True), unit=True, root_last=True)
-        upper = _Levels.of(factor.U, _forest_levels(parent, up=False), unit=False, root_last=False)
-        gather = np.empty(n, dtype=np.int64)
-        gather[np.asarray(factor.perm_r)] = np.arange(n)
-        return cls(gather, np.asarray(factor.perm_c), lower, upper)
-
-    def solve(self, rhs: np.ndarray, overwrite: bool = False) -> np.ndarray:
-        """(n, C) solutions for the columns of ``rhs`` (n, C); ``overwrite`` (a float64 C-ordered
-        ``rhs``): solved in place, no copy of its size made (the rows permuted a few columns at
-        a time)."""
-        if not (overwrite and rhs.dtype == np.float64 and rhs.flags.c_contiguous):
-            rhs = np.array(rhs, dtype=np.float64, order="C")
-        _permute_rows(rhs, self.gather)
-        self.upper.solve(self.lower.solve(rhs))
-        _permute_rows(rhs, self.perm_c)
-        return rhs
-
-
-#: Columns whose rows :func:`_permute_rows` moves at a time.
-PERMUTE_COLUMNS = 16
-
-
-def _permute_rows(values: np.ndarray, rows: np.ndarray) -> None:
-    """``values[:] = values[rows]``, in place, :data:`PERMUTE_COLUMNS` columns at a time."""
-    for c in range(0, values.shape[1], PERMUTE_COLUMNS):
-        values[:, c : c + PERMUTE_COLUMNS] = values[rows, c : c + PERMUTE_COLUMNS]
-
-
 @dataclass(frozen=True, eq=False)
 class PoissonSolver:
     """The target's factorised system ``(G^T M_T G + w M) d = rhs`` (built once per target)."""
@@ -472,12 +300,6 @@ class PoissonSolver:
     normals: np.ndarray
     pull: np.ndarray
     solve: object
-    factor: object = None
-
-    @cached_property
-    def levels(self) -> LevelSolver | None:
-        """:class:`LevelSolver` of the factorisation (``None``: none to hand)."""
-        return None if self.factor is None else LevelSolver.of(self.factor)
 
     @classmethod
     def build(cls, vertices: np.ndarray, triangles: np.ndarray, pull: float = COPY_PULL) -> PoissonSolver:
@@ -502,7 +324,7 @@ class PoissonSolver:
         p = vertices[triangles]
         n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
-        return cls(grad, areas, n, w, solve, factor)
+        return cls(grad, areas, n, w, solve)
 
     def gradient_operator(self, reference_triangles: np.ndarray, weights: np.ndarray, n_reference: int):
         """(V, 3 T_ref) sparse ``H``: the gradient term ``G^T M_T b`` of the right-hand side
@@ -519,13 +341,9 @@ class PoissonSolver:
         carried = sp.csr_matrix((w, (rows, tri.ravel())), shape=(n_tri, n_reference))
         return sp.hstack([(self.grad[k::3].T @ carried) for k in range(3)], format="csr")
 
-    def solve_columns(self, rhs: np.ndarray, overwrite: bool = False) -> np.ndarray:
-        """(V, C) solutions of the system for each column of ``rhs`` (V, C): together, level by
-        level (:class:`LevelSolver`; in ``rhs`` itself with ``overwrite``), from
-        :data:`LEVEL_COLUMNS` columns on."""
-        if rhs.shape[1] >= LEVEL_COLUMNS and self.levels is not None:
-            return self.levels.solve(rhs, overwrite)
-        # one column at a time: SuperLU's multi-column back-substitution is slower than a loop
+    def solve_columns(self, rhs: np.ndarray) -> np.ndarray:
+        """(V, C) solutions of the system for each column of ``rhs`` (V, C), one SuperLU
+        back-substitution each (its multi-column solve is slower than this loop)."""
         out = np.empty_like(rhs, dtype=np.float64)
         for j in range(rhs.shape[1]):
             out[:, j] = self.solve(np.ascontiguousarray(rhs[:, j], dtype=np.float64))
@@ -661,8 +479,6 @@ def transferred_deltas(
     n_shapes = len(shapes)
     moving = np.flatnonzero(np.abs(shapes.deltas).reshape(n_shapes, -1).max(axis=1) > 0)
     columns = (3 * moving[:, None] + np.arange(3)).ravel()
-    if len(columns) >= LEVEL_COLUMNS:  # laid out before the right-hand sides take their memory
-        _ = solver.levels
     rhs = np.empty((len(tgt_vertices), len(columns)))
     rest_inverse = rest_frames_inverse(ref_vertices, ref_triangles)
     for start in range(0, len(moving), SHAPES_PER_SOLVE):
@@ -672,7 +488,7 @@ def transferred_deltas(
         rhs[:, cols] = carried @ jac
         rhs[:, cols] += solver.pull[:, None] * copy[:, columns[cols]]
     del copy
-    solved = solver.solve_columns(rhs, overwrite=True)
+    solved = solver.solve_columns(rhs)
     del rhs
     out = np.zeros((n_shapes, len(tgt_vertices), 3))
     out[moving] = solved.reshape(len(tgt_vertices), len(moving), 3).transpose(1, 0, 2)
