@@ -230,11 +230,17 @@ def hit_matrix(ref_triangles: np.ndarray, hits: SurfaceHits, n_vertices: int, dt
 
 def delta_copy(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray) -> np.ndarray:
     """(S, N, 3) the reference deltas at each hit, mapped by ``frame`` (the baseline)."""
+    flat = delta_copy_columns(deltas, ref_triangles, hits, frame)
+    return np.ascontiguousarray(flat.reshape(-1, len(deltas), 3).transpose(1, 0, 2))
+
+
+def delta_copy_columns(deltas: np.ndarray, ref_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray):
+    """(N, 3S) :func:`delta_copy` with one column per shape and coordinate (column ``3 s + c``:
+    coordinate ``c`` of shape ``s``), the layout of the Poisson solve's right-hand sides."""
     # mapped on the reference's vertices, then interpolated (the same, linear, and cheaper)
     d = np.asarray(deltas, dtype=np.float64) @ frame.T
     n_shapes, n_ref = d.shape[:2]
-    flat = hit_matrix(ref_triangles, hits, n_ref) @ d.transpose(1, 0, 2).reshape(n_ref, 3 * n_shapes)
-    return np.ascontiguousarray(flat.reshape(-1, n_shapes, 3).transpose(1, 0, 2))
+    return hit_matrix(ref_triangles, hits, n_ref) @ d.transpose(1, 0, 2).reshape(n_ref, 3 * n_shapes)
 
 
 def _frames(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
@@ -246,14 +252,23 @@ def _frames(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     return np.stack([e1, e2, n], axis=-1)
 
 
-def deformation_gradients(rest: np.ndarray, triangles: np.ndarray, deltas: np.ndarray) -> np.ndarray:
-    """(S, T, 3, 3) per-triangle deformation gradients ``Q`` of each shape (identity on
-    degenerate triangles)."""
+def rest_frames_inverse(rest: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(T, 3, 3) the inverse of each rest triangle's frame (:func:`deformation_gradients`; zero
+    on degenerate triangles) and the (T,) mask of the others."""
     v0 = _frames(rest, triangles)
     det = np.abs(np.linalg.det(v0))
     ok = det > 1e-12 * max(float(np.median(det)), 1e-30)
     inv = np.zeros_like(v0)
     inv[ok] = np.linalg.inv(v0[ok])
+    return inv, ok
+
+
+def deformation_gradients(
+    rest: np.ndarray, triangles: np.ndarray, deltas: np.ndarray, rest_inverse: tuple | None = None
+) -> np.ndarray:
+    """(S, T, 3, 3) per-triangle deformation gradients ``Q`` of each shape (identity on
+    degenerate triangles); ``rest_inverse``: :func:`rest_frames_inverse`, when made already."""
+    inv, ok = rest_frames_inverse(rest, triangles) if rest_inverse is None else rest_inverse
     q = _frames(rest[None] + deltas, triangles) @ inv[None]
     q[:, ~ok] = np.eye(3)
     return q
@@ -318,6 +333,29 @@ class PoissonSolver:
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
         return cls(grad, areas, n, w, solve)
 
+    def gradient_operator(self, reference_triangles: np.ndarray, weights: np.ndarray, n_reference: int):
+        """(V, 3 T_ref) sparse ``H``: the gradient term ``G^T M_T b`` of the right-hand side
+        as a product ``H @ J`` with the reference triangles' Jacobians (:func:`jacobian_columns`)
+        when each target triangle ``t`` takes the Jacobian ``sum_k weights[t, k]
+        J[reference_triangles[t, k]]`` ((T, K) both). One sparse product then makes the
+        right-hand sides of every shape, without a (S, T, 3, 3) array of the target's size. The
+        projection onto each triangle's plane that ``b`` would carry is left out: the rows of
+        ``G`` lie in that plane already (``G^T P = G^T``)."""
+        n_tri = len(self.areas)
+        tri = np.asarray(reference_triangles, dtype=np.int64).reshape(n_tri, -1)
+        w = (np.asarray(weights, dtype=np.float64).reshape(tri.shape) * self.areas[:, None]).ravel()
+        rows = np.repeat(np.arange(n_tri), tri.shape[1])
+        carried = sp.csr_matrix((w, (rows, tri.ravel())), shape=(n_tri, n_reference))
+        return sp.hstack([(self.grad[k::3].T @ carried) for k in range(3)], format="csr")
+
+    def solve_columns(self, rhs: np.ndarray) -> np.ndarray:
+        """(V, C) solutions of the system for each column of ``rhs`` (V, C), one SuperLU
+        back-substitution each (its multi-column solve is slower than this loop)."""
+        out = np.empty_like(rhs, dtype=np.float64)
+        for j in range(rhs.shape[1]):
+            out[:, j] = self.solve(np.ascontiguousarray(rhs[:, j], dtype=np.float64))
+        return out
+
     def deltas(self, target_gradients: np.ndarray, copy: np.ndarray) -> np.ndarray:
         """(V, 3) deltas whose triangle gradients best match ``target_gradients`` (T, 3, 3),
         pulled weakly toward ``copy`` (V, 3)."""
@@ -335,8 +373,7 @@ class PoissonSolver:
         b *= self.areas[:, None, None]
         rhs = self.grad.T @ b.reshape(3 * n_tri, 3 * n_shapes)
         rhs += (self.pull[:, None, None] * np.moveaxis(copy, 0, 1)).reshape(-1, 3 * n_shapes)
-        # one column at a time: SuperLU's multi-column back-substitution is slower than a loop
-        out = np.column_stack([self.solve(np.ascontiguousarray(rhs[:, j])) for j in range(rhs.shape[1])])
+        out = self.solve_columns(rhs)
         return np.moveaxis(out.reshape(-1, n_shapes, 3), 1, 0)
 
 
@@ -354,7 +391,7 @@ def carried_gradients(
     return frame[None, None] @ q @ inv[None, None]
 
 
-#: Shapes back-substituted together (a bound on the right-hand sides' memory).
+#: Shapes whose deformation gradients on the reference are made together (a bound on their memory).
 SHAPES_PER_SOLVE = 8
 
 
@@ -439,28 +476,59 @@ def transferred_deltas(
         return np.zeros((0, len(tgt_vertices), 3)), timings
     frame = shape_frame(hits, tgt_vertices, depth_axis, turn)
     t0 = time.perf_counter()
-    copy = delta_copy(shapes.deltas, ref_triangles, hits, frame)
+    copy = delta_copy_columns(shapes.deltas, ref_triangles, hits, frame)  # (V, 3S)
     if method == "copy":
         timings["solve"] = time.perf_counter() - t0
-        return copy, timings
+        return np.ascontiguousarray(copy.reshape(-1, len(shapes), 3).transpose(1, 0, 2)), timings
+    n_ref_tri = len(ref_triangles)
     solver = PoissonSolver.build(tgt_vertices, tgt_triangles)
+    if centre_hits is not None:  # the gradient where the centroid landed
+        carried = solver.gradient_operator(centre_hits.triangles[:, None], np.ones((len(tgt_triangles), 1)), n_ref_tri)
+    else:  # the mean of those where the corners landed
+        corners = hits.triangles[tgt_triangles]
+        carried = solver.gradient_operator(corners, np.full(corners.shape, 1.0 / 3.0), n_ref_tri)
     timings["factorise"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    out = np.zeros((len(shapes), len(tgt_vertices), 3))
-    moving = np.flatnonzero(np.abs(shapes.deltas).reshape(len(shapes), -1).max(axis=1) > 0)
-    inv = np.linalg.inv(frame)
+    n_shapes = len(shapes)
+    moving = np.flatnonzero(np.abs(shapes.deltas).reshape(n_shapes, -1).max(axis=1) > 0)
+    columns = (3 * moving[:, None] + np.arange(3)).ravel()
+    rhs = np.empty((len(tgt_vertices), len(columns)))
+    rest_inverse = rest_frames_inverse(ref_vertices, ref_triangles)
     for start in range(0, len(moving), SHAPES_PER_SOLVE):
         chunk = moving[start : start + SHAPES_PER_SOLVE]
-        q = deformation_gradients(ref_vertices, ref_triangles, shapes.deltas[chunk].astype(np.float64))
-        # A (Q - I) A^-1 on the reference's triangles, then taken at the target's
-        jac_ref = frame[None, None] @ (q - np.eye(3)) @ inv[None, None]
-        if centre_hits is not None:
-            jac = jac_ref[:, centre_hits.triangles]
-        else:
-            jac = jac_ref[:, hits.triangles[tgt_triangles]].mean(axis=2)
-        out[chunk] = solver.deltas_many(jac, copy[chunk])
+        cols = slice(3 * start, 3 * start + 3 * len(chunk))
+        jac = jacobian_columns(ref_vertices, ref_triangles, shapes.deltas[chunk], frame, rest_inverse)
+        rhs[:, cols] = carried @ jac
+        rhs[:, cols] += solver.pull[:, None] * copy[:, columns[cols]]
+    del copy
+    solved = solver.solve_columns(rhs)
+    del rhs
+    out = np.zeros((n_shapes, len(tgt_vertices), 3))
+    out[moving] = solved.reshape(len(tgt_vertices), len(moving), 3).transpose(1, 0, 2)
     timings["solve"] = time.perf_counter() - t0
     return out, timings
+
+
+def jacobian_columns(
+    ref_vertices: np.ndarray,
+    ref_triangles: np.ndarray,
+    deltas: np.ndarray,
+    frame: np.ndarray,
+    rest_inverse: tuple | None = None,
+):
+    """(3 T_ref, 3S) the shapes' deformation gradients less the identity on the reference's
+    triangles, in the target's frame (``A (Q - I) A^-1``), laid out for
+    :meth:`PoissonSolver.gradient_operator`: row ``k T_ref + r`` holds column ``k`` of triangle
+    ``r``'s Jacobian, column ``3 s + c`` its row ``c`` for shape ``s`` (``rest_inverse``:
+    :func:`rest_frames_inverse`, when made already)."""
+    q = deformation_gradients(ref_vertices, ref_triangles, np.asarray(deltas, dtype=np.float64), rest_inverse)
+    q -= np.eye(3)
+    # A (Q - I) A^-1 is linear in the nine entries of Q - I: one (9, 9) map for all triangles
+    # (numpy's own loop: a BLAS call of this size waits on its threads where cores are busy)
+    conjugation = np.einsum("ca,bk->ckab", frame, np.linalg.inv(frame)).reshape(9, 9)
+    jac = np.einsum("nj,ij->ni", q.reshape(-1, 9), conjugation).reshape(q.shape)  # (S, T_ref, c, k)
+    n_shapes, n_tri = jac.shape[:2]
+    return jac.transpose(3, 1, 0, 2).reshape(3 * n_tri, 3 * n_shapes)
 
 
 def shapes_through_proxy(
