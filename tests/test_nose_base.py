@@ -11,12 +11,14 @@ from devkit.procedural import HUMAN, procedural_head
 from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing, frontal_depth
 from facerig.method.orient import orientation
 from facerig.method.register import (
+    NOSE_BASE_LIP_RATIO,
     NOSE_BASE_MISS,
     NOSE_BASE_RADIUS,
     NOSE_BASE_SIDE,
     LandmarkPairs,
     nose_base,
     nose_base_pairs,
+    upper_lip,
     with_pairs,
     without,
 )
@@ -30,15 +32,15 @@ def _head(**params):
     return mesh, truth, frontal_depth(mesh, RESOLUTION, nose_tip=truth["nose_tip"])
 
 
-def _ball_image(radius: float, n: int = 128, drop: float = 0.0) -> DepthImage:
+def _ball_image(radius: float, n: int = 128, drop: float = 0.0, mouth: float = 0.45) -> DepthImage:
     """A face front (1 W wide, the window 1.56 W) with a half ball of ``radius`` (of W) on the
-    nose candidate, a mouth crease 0.45 W below it, and everything under the ball's centre
-    ``drop`` (of W) deeper."""
+    nose candidate, a mouth crease ``mouth`` (of W) below it, and everything under the ball's
+    centre ``drop`` (of W) deeper."""
     framing = Framing((0.0, 0.0), WINDOW_HALF_SIZE, 1.0, n, nose_uv=(0.5, 0.5))
     rows, cols = np.mgrid[0:n, 0:n].astype(np.float64)
     xy = framing.uv_to_xy(framing.pixel_to_uv(np.stack([rows, cols], axis=-1)))
     x, y = xy[..., 0], xy[..., 1]
-    depth = 0.3 + 0.02 * np.exp(-(((y + 0.45) / 0.02) ** 2)) + drop * (y < 0)
+    depth = 0.3 + 0.02 * np.exp(-(((y + mouth) / 0.02) ** 2)) + drop * (y < 0)
     if radius > 0:
         depth = depth - radius * np.sqrt(np.clip(1.0 - (x**2 + y**2) / radius**2, 0.0, None))
     mask = np.ones((n, n), bool)
@@ -77,30 +79,53 @@ def _nostrils(image: DepthImage) -> np.ndarray:
     return nose_base(image)[[0, 2]] - [0.0, 0.01]
 
 
+#: The reference's upper lip (nose tip to mouth line, of W) and a long one, the ogre's share of
+#: it (1.6 times the cartoon's).
+SHORT_LIP, LONG_LIP = 0.28, 0.45
+
+
+def test_the_upper_lip_is_the_nose_tip_to_the_mouth_line():
+    pixel = 2 * WINDOW_HALF_SIZE / 128  # of W
+    for lip in (SHORT_LIP, LONG_LIP):
+        assert upper_lip(_ball_image(0.13, mouth=lip)) == pytest.approx(lip, abs=2 * pixel)
+        assert upper_lip(_ball_image(0.13, mouth=lip), reference=True) == pytest.approx(lip, abs=2 * pixel)
+
+
 def test_nostrils_the_registration_leaves_in_place_are_not_moved():
-    image = _ball_image(0.13)
-    assert nose_base_pairs(image, image, _grid_pairs(image, 0.0), _nostrils(image)) is None
+    src, tgt = _ball_image(0.13, mouth=SHORT_LIP), _ball_image(0.13, mouth=LONG_LIP)
+    assert nose_base_pairs(src, tgt, _grid_pairs(tgt, 0.0), _nostrils(src)) is None
     # nor carried lower by a fifth of the miss allowed
     small = 0.2 * NOSE_BASE_MISS / (2 * WINDOW_HALF_SIZE)
-    assert nose_base_pairs(image, image, _grid_pairs(image, small), _nostrils(image)) is None
+    assert nose_base_pairs(src, tgt, _grid_pairs(tgt, small), _nostrils(src)) is None
 
 
 def test_nostrils_carried_below_the_base_are_placed_on_it_and_contradicting_landmarks_dropped():
-    image = _ball_image(0.13)
-    pairs = _grid_pairs(image, 0.08)
-    found = nose_base_pairs(image, image, pairs, _nostrils(image))
+    src, tgt = _ball_image(0.13, mouth=SHORT_LIP), _ball_image(0.13, mouth=LONG_LIP)
+    pairs = _grid_pairs(tgt, 0.08)
+    found = nose_base_pairs(src, tgt, pairs, _nostrils(src))
     assert found is not None
-    np.testing.assert_allclose(found.source_uv, nose_base(image))
-    np.testing.assert_allclose(found.target_uv, nose_base(image))
+    np.testing.assert_allclose(found.source_uv, nose_base(src))
+    np.testing.assert_allclose(found.target_uv, nose_base(tgt))
     # each keeps its offset from the base: here, where it was
-    np.testing.assert_allclose(found.placed_uv, _nostrils(image))
+    np.testing.assert_allclose(found.placed_uv, _nostrils(tgt))
     # the pushed landmarks beside the base are dropped, and only those
     near = np.linalg.norm(pairs.source_2d[:, None] - found.source_uv[None], axis=2).min(axis=1)
     pushed = pairs.target_2d[:, 1] != pairs.source_2d[:, 1]
     assert found.drop.any()
     np.testing.assert_array_equal(found.drop, pushed & (near * 2 * WINDOW_HALF_SIZE <= NOSE_BASE_RADIUS))
-    merged = with_pairs(without(pairs, found.drop), image, image, found.source_uv, found.target_uv)
+    merged = with_pairs(without(pairs, found.drop), src, tgt, found.source_uv, found.target_uv)
     assert len(merged) == len(pairs) - found.drop.sum() + 3
+
+
+def test_nostrils_carried_below_the_base_of_a_face_with_the_references_upper_lip_are_left():
+    # the same miss on a face of the reference's proportions (an upper lip shorter than
+    # NOSE_BASE_LIP_RATIO times the reference's) is the base's reading, not the warp's: left
+    src = _ball_image(0.13, mouth=SHORT_LIP)
+    for lip in (SHORT_LIP, 0.97 * NOSE_BASE_LIP_RATIO * SHORT_LIP):
+        tgt = _ball_image(0.13, mouth=lip)
+        assert nose_base_pairs(src, tgt, _grid_pairs(tgt, 0.08), _nostrils(src)) is None, lip
+    tgt = _ball_image(0.13, mouth=1.05 * NOSE_BASE_LIP_RATIO * SHORT_LIP)
+    assert nose_base_pairs(src, tgt, _grid_pairs(tgt, 0.08), _nostrils(src)) is not None
 
 
 @pytest.mark.slow

@@ -1152,6 +1152,21 @@ NOSE_BASE_MISS = 0.05
 #: a point of the reference's base and that the base's pairs contradict (their target farther
 #: than :data:`NOSE_BASE_MISS` from where the base's nearest pair's shift puts it) are dropped.
 NOSE_BASE_RADIUS = 0.1
+#: ... and only on a long upper lip: the target's (:func:`upper_lip`) at least this many times
+#: the reference's, the ratio at which a lower face is long for its upper face
+#: (:data:`LOWER_FACE_RATIO`; the ogre's from the cartoon 1.61, its whole body's 1.70, an ICT
+#: identity's from the ICT or the built-in references 0.76 to 1.17).
+NOSE_BASE_LIP_RATIO = LOWER_FACE_RATIO
+
+
+def upper_lip(image: DepthImage, reference: bool = False) -> float | None:
+    """How far the mouth line (:func:`mouth_line`; a reference's kept,
+    :func:`reference_mouth_line`) lies below the nose tip in ``image``, in face widths W;
+    None when no mouth line is found."""
+    mouth = reference_mouth_line(image) if reference else mouth_line(image)
+    if mouth is None:
+        return None
+    return float((image.framing.nose_uv[1] - mouth) * image.framing.stretch * 2.0 * WINDOW_HALF_SIZE)
 
 
 def nose_base_pairs(
@@ -1170,8 +1185,16 @@ def nose_base_pairs(
     target's (``placed_uv``); the base is matched, and the points placed, only when the 2D
     warp of ``pairs`` carries them farther than :data:`NOSE_BASE_MISS` of W below those
     places (mean over the points: a face whose nostrils the registration leaves on the nose,
-    or above its base, keeps them). None when either face shows no base.
+    or above its base, keeps them), and only when the target's upper lip (:func:`upper_lip`)
+    is at least :data:`NOSE_BASE_LIP_RATIO` times as long as the reference's: on a face of
+    the reference's proportions the side columns of the base cross the nostrils (an ICT
+    identity's read their rims or their tops, 0.05 W apart on its two sides) and a nostril
+    placed by them is no better than the warp's. None when either face shows no base or no
+    mouth line.
     """
+    s_lip, t_lip = upper_lip(src, reference=True), upper_lip(tgt)
+    if s_lip is None or t_lip is None or not t_lip >= NOSE_BASE_LIP_RATIO * s_lip > 0:
+        return None
     s_base, t_base = nose_base(src), nose_base(tgt)
     points_uv = np.asarray(points_uv, dtype=np.float64).reshape(-1, 2)
     if s_base is None or t_base is None or not len(points_uv):
