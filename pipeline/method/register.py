@@ -1155,7 +1155,7 @@ NOSE_BASE_RADIUS = 0.1
 #: ... and only on a long upper lip: the target's (:func:`upper_lip`) at least this many times
 #: the reference's, the ratio at which a lower face is long for its upper face
 #: (:data:`LOWER_FACE_RATIO`; the ogre's from the cartoon 1.61, its whole body's 1.70, an ICT
-#: identity's from the ICT or the built-in references 0.76 to 1.17).
+#: identity's from the ICT or the built-in references 0.72 to 1.21).
 NOSE_BASE_LIP_RATIO = LOWER_FACE_RATIO
 
 
