@@ -78,15 +78,16 @@ def used_vertices(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
 
 
 def corner_bounds(points: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
-    """(2, 3) the least and greatest of each column of ``points`` (N, 3) (of its ``rows`` when
-    given): ``np.stack([points.min(0), points.max(0)])``, exactly, but a column at a time (a
+    """(2, 3) the least and greatest of each column of ``points`` (N, 3) (of its ``rows``, sorted
+    unique indices such as :func:`used_vertices` gives, or a mask, when given):
+    ``np.stack([points.min(0), points.max(0)])``, exactly, but a column at a time (a
     reduction across the rows of an (N, 3) array is several times slower than along a
     contiguous one; the pose search takes the bounds of dozens of turned copies of a mesh).
 
     >>> corner_bounds(np.array([[0.0, 2.0, -1.0], [1.0, -3.0, 4.0]])).tolist()
     [[0.0, -3.0, -1.0], [1.0, 2.0, 4.0]]
     """
-    if rows is not None and len(rows) < len(points):
+    if rows is not None and (np.asarray(rows).dtype == bool or len(rows) < len(points)):
         points = points[rows]  # (rows are sorted and unique: all of them is every row)
     cols = np.ascontiguousarray(points.T)
     return np.stack([cols.min(axis=1), cols.max(axis=1)])

@@ -113,7 +113,8 @@ class RigResult:
         Skin weights: non-negative, rows sum to 1, at most ``max_influences`` non-zeros a row.
     landmarks : LandmarkPairs
     timings : dict of str to float
-        Seconds per stage.
+        Seconds per stage (:func:`facerig.ingest.rig_file` puts ``load``, ``choose_reference``
+        and ``repair`` first when it did them).
     warnings : tuple of str
     quality : Quality or None
         Signals the method reports about itself (landmark counts per step, residuals).

@@ -181,7 +181,7 @@ def test_auto_reference_picks_the_right_kind_and_reports_every_candidate(tmp_pat
     assert t["choose_reference"] > t["pose"]
     assert t["total"] == pytest.approx(sum(v for k, v in t.items() if k != "total"))
     said = float(r.stdout.strip().splitlines()[-1].rsplit(",", 1)[1].removesuffix(" s"))
-    assert said >= t["total"]
+    assert said >= t["total"] - 0.01  # printed to the hundredth
 
 
 @pytest.mark.slow

@@ -124,6 +124,9 @@ def test_a_turned_view_has_the_bounds_of_the_turned_mesh():
     rows = np.sort(rng.choice(500, 200, replace=False))
     assert np.array_equal(corner_bounds(points), np.stack([points.min(0), points.max(0)]))
     assert np.array_equal(corner_bounds(points, rows), np.stack([points[rows].min(0), points[rows].max(0)]))
+    mask = np.zeros(500, bool)
+    mask[rows] = True
+    assert np.array_equal(corner_bounds(points, mask), corner_bounds(points, rows))
     head, _ = procedural_head(1, "human", subdivisions=3)
     # a vertex no triangle uses lies outside the head: neither bounds may count it
     spare = FaceMesh(np.vstack([head.vertices, [[50.0, 50.0, 50.0]]]), head.triangles)

@@ -11,7 +11,8 @@ Two methods:
     reference triangle's deformation gradient ``Q`` (the 3x3 map of its edges and scaled normal
     from rest to expression) is carried to the target triangles whose corners landed on it,
     expressed in the target's frame by ``A``, the registration's global linear part with its
-    stretch kept across the face only (:func:`shape_frame`; ``A Q A^-1``), and the target's
+    stretch kept across the face only and its rotation the heads' own turn when the rig knows it
+    (:func:`shape_frame`, :func:`facerig.rig.shape_turn`; ``A Q A^-1``), and the target's
     deltas solve the sparse Poisson system
     ``(L + w M) d = G^T M_T b + w M d_copy``: ``G`` the target's per-triangle gradient
     operator, ``L = G^T M_T G`` its cotangent Laplacian, ``b`` the carried gradients less the
@@ -375,20 +376,6 @@ class PoissonSolver:
         rhs += (self.pull[:, None, None] * np.moveaxis(copy, 0, 1)).reshape(-1, 3 * n_shapes)
         out = self.solve_columns(rhs)
         return np.moveaxis(out.reshape(-1, n_shapes, 3), 1, 0)
-
-
-def carried_gradients(
-    q_ref: np.ndarray, tgt_triangles: np.ndarray, hits: SurfaceHits, frame: np.ndarray, centre_hits=None
-):
-    """(S, T, 3, 3) gradients for the target triangles, in the target's frame (``A Q A^-1``):
-    the reference gradient where the triangle's centroid landed (``centre_hits``), or else the
-    mean of those where its three corners landed."""
-    if centre_hits is not None:
-        q = q_ref[:, centre_hits.triangles]
-    else:
-        q = q_ref[:, hits.triangles[tgt_triangles]].mean(axis=2)  # (S, T, 3, 3)
-    inv = np.linalg.inv(frame)
-    return frame[None, None] @ q @ inv[None, None]
 
 
 #: Shapes whose deformation gradients on the reference are made together (a bound on their memory).
