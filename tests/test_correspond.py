@@ -107,9 +107,9 @@ def test_the_shapes_follow_the_proportions_across_the_face_only():
 
 
 def test_the_shapes_turn_as_the_heads_do_when_both_lie_in_their_axes():
-    """A known turn replaces the registration's rotation (its stretch kept); the rig knows it
-    when the target's pose is its file's axes (given or snapped), not for a head turned in its
-    file."""
+    """A known turn replaces the registration's rotation (its stretch kept) where the two agree;
+    the rig knows it when the target's pose is its file's axes (given or snapped), not for a
+    head turned in its file."""
     from facerig.method.orient import frame_rotation
     from facerig.method.pose import Pose
     from facerig.rig import shape_turn
@@ -118,6 +118,12 @@ def test_the_shapes_turn_as_the_heads_do_when_both_lie_in_their_axes():
     linear = tilt @ np.diag([1.3, 1.1, 2.0])  # an identity's shape tilts the fit a little
     frame = in_plane_frame(linear, (0.0, 0.0, 1.0), np.eye(3))
     np.testing.assert_allclose(frame, np.diag([1.3, 1.1, (1.3 * 1.1 * 2.0) ** (1 / 3)]), atol=1e-12)
+    # a fit turned farther from the axes than TURN_AGREEMENT follows a head tilted in its file
+    tilted = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(0.09), -np.sin(0.09)], [0.0, np.sin(0.09), np.cos(0.09)]])
+    linear = tilted @ np.diag([1.3, 1.1, 2.0])
+    np.testing.assert_allclose(
+        in_plane_frame(linear, (0.0, 0.0, 1.0), np.eye(3)), in_plane_frame(linear, (0.0, 0.0, 1.0)), atol=1e-12
+    )
 
     class Ref:
         facing, up = "+z", "+y"

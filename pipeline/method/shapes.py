@@ -37,6 +37,7 @@ import scipy.sparse.linalg as spla
 
 from facerig.errors import InputError
 from facerig.mesh import used_vertices
+from facerig.method.orient import rotation_angle
 from facerig.method.proxy import Proxy, barycentric_matrix, carry_to_full
 from facerig.method.refine import mesh_edges
 from facerig.method.transfer import SurfaceHits, blocks_in_order
@@ -185,6 +186,14 @@ def linear_part(hits: SurfaceHits, target_vertices: np.ndarray) -> np.ndarray:
     return sol.T
 
 
+#: Degrees within which the heads' known turn replaces the registration's rotation
+#: (:func:`in_plane_frame`). The fit's rotation strays 0.7 to 1.9 degrees on the unturned ICT
+#: identities of benchmarks/expressions.py seed 0 (the turn takes their mean error 9.4 -> 9.0 %);
+#: the same identities tilted 4 degrees in their files, and rigged in the files' axes, fit 2.3
+#: to 5.6 degrees off the axes (the axes' turn alone: 10.0 -> 11.7 %).
+TURN_AGREEMENT = 2.5
+
+
 def in_plane_frame(linear: np.ndarray, depth_axis, turn: np.ndarray | None = None) -> np.ndarray:
     """The shapes' frame: the registration's linear part ``linear`` (``A``, reference to target)
     with its stretch kept in the face's plane only. ``A = R S`` (a rotation after a symmetric
@@ -195,13 +204,16 @@ def in_plane_frame(linear: np.ndarray, depth_axis, turn: np.ndarray | None = Non
     neck the mesh holds), not of the face: taken whole, it scales lid and lip motion along the
     depth by it (ICT identities, benchmarks/expressions.py seed 0: 9.6 % against 9.9 %).
 
-    ``turn``, when given, replaces ``R``: the rotation from the reference to the target that
-    the rig already knows (:func:`facerig.rig.shape_turn`: both heads in axis-aligned frames).
-    ``R`` of a fit to another identity turns with that identity's shape (a longer chin, a
-    flatter forehead), not only with its head: 0.7 to 1.9 degrees on the ICT identities of
-    benchmarks/expressions.py seed 0, where the heads are not turned at all."""
+    ``turn``, when given, replaces ``R`` where the two agree within :data:`TURN_AGREEMENT`:
+    the rotation from the reference to the target that the rig already knows
+    (:func:`facerig.rig.shape_turn`: both heads in axis-aligned frames). ``R`` of a fit to
+    another identity turns with that identity's shape (a longer chin, a flatter forehead), not
+    only with its head; but a head tilted a few degrees in its file is rigged in its file's
+    axes, and there ``R`` follows the tilt and the axes do not."""
     u, sv, vt = np.linalg.svd(linear)
-    rotation = u @ vt if turn is None else np.asarray(turn, dtype=np.float64)
+    rotation = u @ vt
+    if turn is not None and rotation_angle(rotation, turn) <= TURN_AGREEMENT:
+        rotation = np.asarray(turn, dtype=np.float64)
     stretch = vt.T @ np.diag(sv) @ vt
     n = np.asarray(depth_axis, dtype=np.float64)
     n = n / np.linalg.norm(n)
