@@ -917,16 +917,22 @@ def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADI
     return MouthEnds(tuple(float(x) for x in right), tuple(float(x) for x in left), peak / cap, kept)
 
 
+def _kept(cache: weakref.WeakKeyDictionary, image: DepthImage, compute):
+    """``compute(image)``, kept in ``cache`` as long as ``image`` lives (None too: a reference
+    without the feature is asked again by every rig of a batch)."""
+    hit = cache.get(image)
+    if hit is None:
+        hit = cache[image] = (compute(image),)
+    return hit[0]
+
+
 _MOUTHS: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDictionary()
 
 
 def reference_mouth_line(src: DepthImage) -> float | None:
     """The reference's mouth line (:func:`mouth_line`), kept as long as its image lives: the
     reference is the same for every target."""
-    hit = _MOUTHS.get(src)
-    if hit is None:
-        hit = _MOUTHS[src] = (mouth_line(src),)
-    return hit[0]
+    return _kept(_MOUTHS, src, mouth_line)
 
 
 #: A lower face is long for its upper face (:func:`lower_face_window`) when its mouth line lies
@@ -1061,10 +1067,7 @@ _OWN_PITS: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDiction
 def reference_own_pits(src: DepthImage) -> np.ndarray | None:
     """:func:`own_pits` of a reference's image, kept as long as the image lives (every weak
     rig of a batch asks for them)."""
-    hit = _OWN_PITS.get(src)
-    if hit is None:
-        hit = _OWN_PITS[src] = (own_pits(src),)
-    return hit[0]
+    return _kept(_OWN_PITS, src, own_pits)
 
 
 def with_pairs(pairs: LandmarkPairs, src: DepthImage, tgt: DepthImage, source_uv, target_uv) -> LandmarkPairs:
@@ -1149,10 +1152,7 @@ _NOSE_BASES: weakref.WeakKeyDictionary[DepthImage, tuple] = weakref.WeakKeyDicti
 def reference_nose_base(src: DepthImage) -> np.ndarray | None:
     """:func:`nose_base` of a reference's image, kept as long as the image lives (as
     :func:`reference_own_pits`: every rig of a batch asks for it)."""
-    hit = _NOSE_BASES.get(src)
-    if hit is None:
-        hit = _NOSE_BASES[src] = (nose_base(src),)
-    return hit[0]
+    return _kept(_NOSE_BASES, src, nose_base)
 
 
 #: The nose's base (:func:`nose_base_pairs`) is matched as landmarks where the registration
