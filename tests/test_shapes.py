@@ -196,5 +196,16 @@ def test_the_right_hand_sides_as_one_product_are_the_per_triangle_gradients(huma
     jac = frame[None, None] @ (q - np.eye(3)) @ np.linalg.inv(frame)[None, None]
     jac = jac[:, centres.triangles] if centred else jac[:, hits.triangles[t2]].mean(axis=2)
     copy = delta_copy(shapes.deltas, skin.triangles, hits, frame)
-    expected = PoissonSolver.build(target, t2).deltas_many(jac, copy)
+    solver = PoissonSolver.build(target, t2)
+    # per target triangle: (G d)_t is the transpose of d's Jacobian in the triangle's plane
+    p = target[t2]
+    n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    proj = np.eye(3)[None] - n[:, :, None] * n[:, None, :]
+    n_shapes, n_tri = jac.shape[:2]
+    b = proj @ np.swapaxes(jac, 2, 3).transpose(1, 2, 0, 3).reshape(n_tri, 3, 3 * n_shapes)
+    b *= solver.areas[:, None, None]
+    rhs = solver.grad.T @ b.reshape(3 * n_tri, 3 * n_shapes)
+    rhs += (solver.pull[:, None, None] * np.moveaxis(copy, 0, 1)).reshape(-1, 3 * n_shapes)
+    expected = np.moveaxis(solver.solve_columns(rhs).reshape(-1, n_shapes, 3), 1, 0)
     assert np.abs(found - expected).max() <= 1e-10 * np.abs(expected).max()

@@ -317,7 +317,6 @@ class PoissonSolver:
 
     grad: sp.csr_matrix
     areas: np.ndarray
-    normals: np.ndarray
     pull: np.ndarray
     solve: object
 
@@ -340,11 +339,7 @@ class PoissonSolver:
             diag_pivot_thresh=0.0,
             options={"SymmetricMode": True},
         )
-        solve = factor.solve
-        p = vertices[triangles]
-        n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
-        return cls(grad, areas, n, w, solve)
+        return cls(grad, areas, w, factor.solve)
 
     def gradient_operator(self, reference_triangles: np.ndarray, weights: np.ndarray, n_reference: int):
         """(V, 3 T_ref) sparse ``H``: the gradient term ``G^T M_T b`` of the right-hand side
@@ -368,26 +363,6 @@ class PoissonSolver:
         for j in range(rhs.shape[1]):
             out[:, j] = self.solve(np.ascontiguousarray(rhs[:, j], dtype=np.float64))
         return out
-
-    def deltas(self, target_gradients: np.ndarray, copy: np.ndarray) -> np.ndarray:
-        """(V, 3) deltas whose triangle gradients best match ``target_gradients`` (T, 3, 3),
-        pulled weakly toward ``copy`` (V, 3)."""
-        return self.deltas_many(target_gradients[None] - np.eye(3), copy[None])[0]
-
-    def deltas_many(self, jacobians: np.ndarray, copy: np.ndarray) -> np.ndarray:
-        """(S, V, 3) deltas of several shapes in one back-substitution: ``jacobians`` (S, T, 3, 3)
-        are the target gradients less the identity, ``copy`` (S, V, 3) the pulls' targets."""
-        n_shapes, n_tri = jacobians.shape[:2]
-        proj = np.eye(3)[None] - self.normals[:, :, None] * self.normals[:, None, :]
-        # (G d)_t is the transpose of the Jacobian of d in the triangle's plane: for each
-        # triangle, the projection applied to the 3 x 3S block of every shape's transposes
-        jt = np.swapaxes(jacobians, 2, 3).transpose(1, 2, 0, 3).reshape(n_tri, 3, 3 * n_shapes)
-        b = proj @ jt
-        b *= self.areas[:, None, None]
-        rhs = self.grad.T @ b.reshape(3 * n_tri, 3 * n_shapes)
-        rhs += (self.pull[:, None, None] * np.moveaxis(copy, 0, 1)).reshape(-1, 3 * n_shapes)
-        out = self.solve_columns(rhs)
-        return np.moveaxis(out.reshape(-1, n_shapes, 3), 1, 0)
 
 
 #: Shapes whose deformation gradients on the reference are made together (a bound on their memory).
