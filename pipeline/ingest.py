@@ -365,31 +365,29 @@ def rig_file(
     log.info("checked the arguments in %.2f s; loading %s", time.perf_counter() - t0, target)
     from facerig.method.load import DEFAULT_MAX_TRIANGLES, load_target
     from facerig.method.repair import repair_mesh
-    from facerig.rig import rig_face
+    from facerig.rig import _timed, rig_face
 
     asset = None
     before: dict = {}  # the seconds of the steps before the rig: what the report adds to its own
     if given:
         mesh = target
     else:
-        t = time.perf_counter()
-        loaded = load_target(target, max_triangles=DEFAULT_MAX_TRIANGLES if max_triangles is None else max_triangles)
+        limit = DEFAULT_MAX_TRIANGLES if max_triangles is None else max_triangles
+        with _timed(before, "load"):
+            loaded = load_target(target, max_triangles=limit)
         mesh, asset = loaded.mesh, loaded.asset
-        before["load"] = time.perf_counter() - t
         for note in asset.scene.notes:
             log.info("%s: %s", target, note)
     interrupts.check()  # a Ctrl-C that a library swallowed while it was imported stops here
     log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
     if chosen is None:
-        t = time.perf_counter()  # with auto axes, the head's region and its pose are found here
-        chosen = resolve(reference, mesh, options.get("facing", "auto"), options.get("up", "auto"))
-        before["choose_reference"] = time.perf_counter() - t
+        with _timed(before, "choose_reference"):  # with auto axes, the head's region and its pose too
+            chosen = resolve(reference, mesh, options.get("facing", "auto"), options.get("up", "auto"))
         _check_pin(pin, chosen.reference, pin_file)
         if motion is not None:
             _check_animation(motion, chosen.reference, animation)
-    t = time.perf_counter()
-    repaired = repair_mesh(mesh)
-    before["repair"] = time.perf_counter() - t
+    with _timed(before, "repair"):
+        repaired = repair_mesh(mesh)
     for r in repaired.repairs:
         log.warning("%s: repaired: %s", mesh.source or target, r.message)
     log.info("rigging %s from reference '%s'", mesh.source or "the mesh", chosen.reference.name)
