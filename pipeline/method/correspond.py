@@ -341,8 +341,13 @@ class SurfaceMatch:
     options: MatchOptions
 
     @cached_property
+    def _vertex_component(self) -> np.ndarray:
+        """The reference's :func:`vertex_components`, as its fit kept them (:func:`reference_side`)."""
+        return reference_side(self.reference, self.options).components
+
+    @cached_property
     def _triangle_component(self) -> np.ndarray:
-        return vertex_components(self.reference.n_vertices, self.reference.triangles)[self.reference.triangles[:, 0]]
+        return self._vertex_component[self.reference.triangles[:, 0]]
 
     @cached_property
     def _fitted_normals(self) -> np.ndarray:
@@ -452,7 +457,7 @@ class SurfaceMatch:
         mesh brought into the reference's coordinates, its vertex ``normals`` with it), each of
         its components landing on its paired reference component (:func:`paired_components`)."""
         component = vertex_components(len(vertices), triangles)
-        pairing = paired_components(self.reference, self.fitted, vertices, component)
+        pairing = paired_components(self.reference, self.fitted, vertices, component, self._vertex_component)
         hits = self.project(vertices, normals, pairing[component])
         if not centres:
             return hits, None
