@@ -1157,10 +1157,85 @@ MOUTH_LIPS = ("lip_upper", "lip_lower")
 CORNERS_ON_MOUTH_LINE = True
 #: ... when the end lies within this share of the face width W of the corner carried there.
 CORNER_REACH = 0.2
-#: On a registration of many landmarks (not weak) a corner slides only when it was carried at
-#: least this share of W above or below the mouth line at its x (off the crease: on a lip or
-#: the cheek); one carried onto the line stays, wherever its trace ends.
-CORNER_OFF_LINE = 0.025
+#: On a registration of many landmarks (not weak) a corner slides as far as the evidence that
+#: it was carried wrong: how far it lies above or below the mouth line at its x (off the
+#: crease: on a lip or the cheek) and how far the line's end lies farther out from the mouth's
+#: middle than it (a wide mouth's corner carried inside it), each a share of W. Each gives a
+#: weight rising smoothly from 0 to 1 over :data:`CORNER_RAMP` times its value on each side of
+#: it (:func:`corner_slide_weight`); the corner moves that share of the way to the end.
+CORNER_OFF_LINE = 0.03
+CORNER_OUTWARD = 0.035
+CORNER_RAMP = 0.5
+#: The corner slid to a mouth line's end sits on the surface there, seen with the gaps narrower
+#: than twice this share of W closed over (:func:`closed_depth`: an open mouth's slit) ...
+CORNER_SLIT = 0.02
+#: ... raised towards the depth it was carried at by at most this share of W, then snapped
+#: onto the surface (a corner carried on the lips' front comes down onto the lips' rim by the
+#: end, not back along the lip).
+CORNER_LIFT = 0.03
+
+
+def corner_slide_weight(off_line: float, outward: float) -> float:
+    """How far (0 to 1) a well-registered rig's mouth corner moves to its mouth line's end, from
+    how far it was carried off the line (``off_line``) and how far the end lies farther out
+    (``outward``), shares of W: the larger of two smooth steps, each from
+    ``(1 - CORNER_RAMP)`` to ``(1 + CORNER_RAMP)`` times its threshold
+    (:data:`CORNER_OFF_LINE`, :data:`CORNER_OUTWARD`). No jump: a corner near a threshold
+    moves part of the way, and a re-meshing that moves the evidence a little moves the corner a
+    little.
+
+    Examples
+    --------
+    >>> corner_slide_weight(0.0, 0.0), corner_slide_weight(CORNER_OFF_LINE, 0.0), corner_slide_weight(0.0, 1.0)
+    (0.0, 0.5, 1.0)
+    """
+
+    def step(value: float, threshold: float) -> float:
+        lo, hi = (1.0 - CORNER_RAMP) * threshold, (1.0 + CORNER_RAMP) * threshold
+        u = min(max((value - lo) / (hi - lo), 0.0), 1.0)
+        return u * u * (3.0 - 2.0 * u)
+
+    return max(step(off_line, CORNER_OFF_LINE), step(outward, CORNER_OUTWARD))
+
+
+def closed_depth(image: DepthImage, xy, radius: float) -> float:
+    """The canonical depth (z, larger nearer the camera) of ``image``'s surface at canonical
+    ``xy`` once every gap narrower than a disk of ``radius`` (canonical units) is closed over:
+    the grey closing of the hit points' z (the largest z within ``radius`` of each pixel, then
+    the smallest of those within ``radius``; background pixels do not count).
+
+    On a surface without narrow gaps it is the surface's own depth (a concave crease wider
+    than the disk is raised by little); at a pixel that sees through an open mouth's slit, the
+    lips' depth beside it, not the mouth's inside. It changes continuously with ``xy``.
+
+    Examples
+    --------
+    >>> from facerig.method.depth import Framing
+    >>> from facerig.method.orient import orientation
+    >>> z = np.zeros((9, 9)); z[:, 4] = -1.0  # a slit one pixel wide, seen through
+    >>> points = np.stack(np.broadcast_arrays(0.0, 0.0, z), axis=-1)
+    >>> image = DepthImage(z, np.ones((9, 9), bool), np.zeros((9, 9), np.int64), points,
+    ...                    Framing((0.0, 0.0), 0.5, 1.0, 9), orientation())
+    >>> closed_depth(image, (0.0, 0.0), 0.12), closed_depth(image, (0.0, 0.0), 0.0)
+    (0.0, -1.0)
+    """
+    fr = image.framing
+    n = image.resolution
+    rc = np.clip(np.rint(fr.uv_to_pixel(fr.xy_to_uv(np.asarray(xy, dtype=np.float64)))).astype(np.int64), 0, n - 1)
+    r = int(round(radius / fr.pixel_size))
+    if r < 1:
+        return float(image.surface_points(fr.xy_to_uv(np.asarray(xy, dtype=np.float64))[None], canonical=True)[0, 2])
+    lo, hi = np.maximum(rc - 2 * r, 0), np.minimum(rc + 2 * r + 1, n)
+    patch = (slice(lo[0], hi[0]), slice(lo[1], hi[1]))
+    z = np.where(image.mask[patch], image.points[patch][..., 2], -np.inf)
+    yy, xx = np.mgrid[-r : r + 1, -r : r + 1]
+    disk = yy**2 + xx**2 <= r * r
+    top = ndimage.grey_dilation(z, footprint=disk, mode="constant", cval=-np.inf)
+    closed = ndimage.grey_erosion(np.where(np.isfinite(top), top, np.inf), footprint=disk, mode="constant", cval=np.inf)
+    value = closed[rc[0] - lo[0], rc[1] - lo[1]]
+    if not np.isfinite(value):  # no surface within reach: the nearest face pixel's
+        return float(image.surface_points(fr.xy_to_uv(np.asarray(xy, dtype=np.float64))[None], canonical=True)[0, 2])
+    return float(value)
 
 
 def corners_on_mouth_line(
@@ -1175,21 +1250,23 @@ def corners_on_mouth_line(
     carried ``lip_upper`` and ``lip_lower`` and followed to each end
     (:func:`facerig.method.register.mouth_ends`), and each corner moves to the end on its side
     when that lies within :data:`CORNER_REACH` of the face width from where it was carried:
-    across the image to the end, at least as near the camera as it was (the slit of an open
-    mouth shows the mouth's inside), then onto the target's surface. Where no crease is clear
-    (a closed smiling mouth, a muzzle), or a corner was pinned, the corners stay; a joint that
-    sat at its corner moves with it.
+    onto the surface at the end, the slit of an open mouth closed over (:func:`closed_depth`,
+    :data:`CORNER_SLIT`: seen through the slit, the end is the mouth's inside) and at most
+    :data:`CORNER_LIFT` of W nearer the camera when it was carried nearer, then snapped onto
+    the target's surface. Where no crease is clear (a closed smiling mouth, a muzzle), or a
+    corner was pinned, the corners stay; a joint that sat at its corner moves with it.
 
     ``weak``: the registration is weak (:func:`rig_face`: fewer than
     :data:`AGREED_BELOW_LANDMARKS` landmarks on the surface, as the left/right repair), and
-    every corner within reach slides. Otherwise a corner slides only when it was carried off
-    the mouth line, at least :data:`CORNER_OFF_LINE` of W above or below the crease at its x
+    every corner within reach slides all the way. Otherwise a corner moves the share of the
+    way to the end that :func:`corner_slide_weight` gives: all of it when it was carried off
+    the mouth line, 0.045 W or more above or below the crease at its x
     (:meth:`facerig.method.register.MouthEnds.height_at`; a reference's lips carried onto a
     face of other proportions leave the corners on a lip), or carried onto the line but
-    short of its end (the end lies farther out from the mouth's middle by more than
-    :data:`CORNER_OFF_LINE` of W: a wide mouth's corner carried inside it): a corner carried
-    onto the line at or beyond the end stays, for the crease of a coarse mesh's open mouth is
-    traced short at the slit's rim and its end would pull a right corner in along the line.
+    0.0525 W or more short of its end (a wide mouth's corner carried inside it); none when it
+    was carried within 0.015 W of the line and the end lies less than 0.0175 W farther out,
+    for the crease of a coarse mesh's open mouth is traced short at the slit's rim and its end
+    would pull a right corner in along the line; part of it in between.
     """
     fp = rig.feature_points
     if not CORNERS_ON_MOUTH_LINE or any(n not in fp for n in (*MOUTH_CORNERS, *MOUTH_LIPS)):
@@ -1198,26 +1275,33 @@ def corners_on_mouth_line(
     ends = mouth_ends(tgt, upper, lower)
     if ends is None:
         return rig
-    reach = CORNER_REACH * tgt.framing.face_width
+    width = tgt.framing.face_width
     middle = 0.5 * (ends.right[0] + ends.left[0])
+    surface = target.restricted_to(options.depth_parts)
     slid = {}
     for name, end in zip(MOUTH_CORNERS, (ends.right, ends.left), strict=True):
         carried = tgt.orientation.to_canonical(np.asarray(fp[name], dtype=np.float64).reshape(1, 3))[0]
-        if name in options.pin or np.linalg.norm(np.subtract(end, carried[:2])) > reach:
+        if name in options.pin or np.linalg.norm(np.subtract(end, carried[:2])) > CORNER_REACH * width:
             continue
-        on_line = abs(carried[1] - ends.height_at(carried[0])) < CORNER_OFF_LINE * tgt.framing.face_width
-        outward = abs(end[0] - middle) > abs(carried[0] - middle) + CORNER_OFF_LINE * tgt.framing.face_width
-        if not weak and on_line and not outward:
-            continue  # on the mouth line already: the trace may end short of it
-        # the end seen through an open mouth's slit is the mouth's inside: the corner stays at
-        # least as near the camera as it was carried (on the lips' skin), then snaps
-        hit = tgt.surface_points(tgt.framing.xy_to_uv(np.asarray(end))[None], canonical=True)[0]
-        slid[name] = np.array([end[0], end[1], max(hit[2], carried[2])])
+        off_line = abs(carried[1] - ends.height_at(carried[0])) / width
+        outward = (abs(end[0] - middle) - abs(carried[0] - middle)) / width
+        weight = 1.0 if weak else corner_slide_weight(off_line, outward)
+        if weight <= 0.0:
+            continue  # on the mouth line already, at or beyond its end: the trace may end short
+        # on the surface at the end, the slit of an open mouth closed over (seen through it,
+        # the end is the mouth's inside: the lips' skin beside it), a little nearer the camera
+        # when it was carried so, then snapped
+        depth = closed_depth(tgt, end, CORNER_SLIT * width)
+        depth += min(max(carried[2] - depth, 0.0), CORNER_LIFT * width)
+        at_end = tgt.orientation.to_canonical(
+            snap_to_surface(surface, tgt.orientation.from_canonical(np.array([[end[0], end[1], depth]])))
+        )[0]
+        slid[name] = carried + weight * (at_end - carried)
     if not slid:
         return rig
     names = list(slid)
     moved = tgt.orientation.from_canonical(np.array([slid[n] for n in names]))
-    snapped = snap_to_surface(target.restricted_to(options.depth_parts), moved)
+    snapped = snap_to_surface(surface, moved)
     log.debug("mouth corners slid to the mouth line's ends: %s", ", ".join(names))
     feature_points = {**fp, **{n: snapped[i] for i, n in enumerate(names)}}
     moved_points = {n: feature_points[n] for n in slid}

@@ -263,3 +263,93 @@ def test_a_well_registered_rigs_corners_carried_inside_the_mouth_slide_out_to_it
         before = np.linalg.norm(rig.feature_points[n] - face.truth[n]) / width
         after = np.linalg.norm(out.feature_points[n] - face.truth[n]) / width
         assert before > 0.09 and after < 0.03, (n, before, after)
+
+
+def test_a_corner_slid_from_the_lips_front_sits_on_the_surface_at_the_end():
+    # carried onto the mouth line 0.14 W inside the mouth, on the lips' front (0.07 W nearer the
+    # camera than the corner's dimple, the ogre's): it slides onto the surface by the line's
+    # end (0.014 W from it), not to the surface point nearest the end seen at the lips' depth
+    # (0.027 to 0.031 W back along the lip)
+    from facerig.options import RigOptions
+    from facerig.references.registry import load_reference
+    from facerig.rig import TransferredRig, corners_on_mouth_line
+
+    face, image = _labelled()
+    reference = load_reference("human")
+    width = image.framing.face_width
+    inside = {"mouth_corner_r": (0.14, 0.0, 0.0), "mouth_corner_l": (-0.14, 0.0, 0.0)}
+    rig = _carried_rig(face, image, reference, inside)
+    on_lips = {n: image.surface_points(image.uv_of([rig.feature_points[n]]))[0] for n in MOUTH}
+    rig = TransferredRig({**rig.feature_points, **on_lips}, rig.joint_positions)
+    lips = [image.uv_of([face.truth[n]])[0] for n in ("lip_upper", "lip_lower")]
+    ends = mouth_ends(image, *lips)
+    out = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions(), weak=False)
+    for n, end in zip(MOUTH, (ends.right, ends.left), strict=True):
+        carried = image.orientation.to_canonical(on_lips[n][None])[0]
+        found = image.orientation.to_canonical(np.asarray(out.feature_points[n])[None])[0]
+        assert carried[2] > found[2] + 0.03 * width  # the lips' front is nearer the camera
+        assert np.linalg.norm(found[:2] - end) < 0.02 * width, (n, found[:2] / width, np.asarray(end) / width)
+        assert np.linalg.norm(out.feature_points[n] - face.truth[n]) < 0.045 * width
+
+
+def _height_field(depth: np.ndarray):
+    """The surface of a synthetic depth image (``_image``'s window, W = 1) as a mesh, and the
+    image with its hit points on it (canonical z = -depth: larger nearer the camera)."""
+    from facerig.mesh import FaceMesh
+
+    n = depth.shape[0]
+    x, y = _grid(n)
+    points = np.stack([x, y, -depth], axis=-1)
+    idx = np.arange(n * n).reshape(n, n)
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel()
+    triangles = np.concatenate([np.stack([a, c, b], 1), np.stack([b, c, d], 1)])
+    mesh = FaceMesh(points.reshape(-1, 3), triangles)
+    image = _image(depth)
+    return mesh, DepthImage(depth, image.mask, image.triangle, points, image.framing, image.orientation)
+
+
+def test_the_depth_at_a_slid_corner_closes_over_an_open_mouths_slit():
+    # a whole head's open mouth: the depth image sees through the slit (0.016 W high) onto the
+    # mouth's inside 0.1 W behind the lips; a corner slid to a point of the slit takes the lips'
+    # depth beside it (the crease 0.01 W deep along the lips closed over too), and a corner on
+    # the skin its own surface's
+    from facerig.rig import CORNER_SLIT, closed_depth
+
+    x, y = _grid()
+    slit = (np.abs(y + 0.25) < 0.008) & (np.abs(x) < 0.3)
+    skin = _face(_straight(0.3))
+    _, image = _height_field(skin + 0.1 * slit)
+    rows, cols = np.nonzero(slit)
+    for r, c in zip(rows[::7], cols[::7], strict=True):
+        seen = closed_depth(image, (x[r, c], y[r, c]), 0.0)  # the pixel's own hit
+        closed = closed_depth(image, (x[r, c], y[r, c]), CORNER_SLIT)
+        assert seen == pytest.approx(-skin[r, c] - 0.1)
+        assert closed == pytest.approx(-skin[r, c], abs=0.012), (r, c)
+    # off the slit and its crease, on the cheek and the chin: the surface itself
+    for xy in ((0.36, -0.25), (-0.36, -0.25), (0.3, -0.1), (0.0, -0.4)):
+        r, c = np.rint(image.framing.uv_to_pixel(image.framing.xy_to_uv(np.array(xy)))).astype(int)
+        assert closed_depth(image, xy, CORNER_SLIT) == pytest.approx(-skin[r, c], abs=0.002), xy
+
+
+def test_a_well_registered_rigs_corners_slide_without_a_jump():
+    # carried higher and higher above the mouth line, 0.004 W at a time: the corners move
+    # further to the line's ends by degrees (a hard threshold moved them 0.03 W at once, and a
+    # re-meshing that moved the evidence across it moved the corner so)
+    from facerig.options import RigOptions
+    from facerig.references.registry import load_reference
+    from facerig.rig import corners_on_mouth_line
+
+    face, image = _labelled()
+    reference = load_reference("human")
+    width = image.framing.face_width
+    found = []
+    for dy in np.arange(0.0, 0.061, 0.004):
+        rig = _carried_rig(face, image, reference, {n: (0.0, dy, 0.0) for n in MOUTH})
+        out = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions(), weak=False)
+        found.append([out.feature_points[n] for n in MOUTH])
+    steps = np.linalg.norm(np.diff(np.array(found), axis=0), axis=2) / width
+    assert steps.max() < 0.015, steps.max()
+    # on the line they stay; far off it they are at the ends
+    truth = np.array([face.truth[n] for n in MOUTH])
+    np.testing.assert_array_equal(found[0], truth)
+    assert np.linalg.norm(np.array(found[-1]) - truth, axis=1).max() < 0.025 * width
