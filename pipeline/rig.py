@@ -65,6 +65,7 @@ from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights,
 from facerig.method.register import (
     EYE_MISS_MAX,
     MirrorPlane,
+    eye_ends,
     eye_miss,
     eye_pit_pairs,
     eye_windows,
@@ -73,6 +74,7 @@ from facerig.method.register import (
     mirror_inconsistent,
     mouth_ends,
     nose_base_pairs,
+    own_pits,
     pits_around,
     register,
     registration_residual,
@@ -1224,6 +1226,76 @@ def corners_on_mouth_line(
     return TransferredRig(feature_points, joints_at_points(rig.joint_positions.copy(), reference, moved_points))
 
 
+#: Each eye's feature points (subject's right first): its inner corner, its outer corner (placed
+#: on the outer end of the eye's opening) and its upper lid (placed by the two corners), see
+#: :func:`eyes_on_opening`.
+EYE_POINTS = (("eye_inner_r", "eye_outer_r", "eyelid_upper_r"), ("eye_inner_l", "eye_outer_l", "eyelid_upper_l"))
+#: Slide the outer eye corners onto the ends of the target's eye openings after the refinement
+#: of a weak registration.
+EYES_ON_OPENING = True
+#: ... a corner carried farther than this share of the face width W from the end on its side
+#: (nearer, it is on the corner already: the trace's end is no better) ...
+EYE_CORNER_OFF = 0.05
+#: ... and within this share of W of it (farther, the end is another feature's).
+EYE_CORNER_REACH = 0.15
+
+
+def eyes_on_opening(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, target: FaceMesh, reference: Reference, options
+) -> TransferredRig:
+    """The rig with each eye's outer corner on the end of the eye's opening in the target's
+    depth image, and its upper lid placed by the corners.
+
+    A weak registration (fewer than :data:`AGREED_BELOW_LANDMARKS` landmarks on the surface)
+    can leave an eye without a landmark, and the warp's smoothing carries the reference's eye
+    corners where the reference has them (the statue's outer corner on the fold above its lid),
+    which the refinement does not undo. Each eye's opening is the crease between its lids,
+    started by the eye pit of the target's own window (:func:`facerig.method.register.own_pits`)
+    and followed away from the nose to its outer end (:func:`facerig.method.register.eye_ends`).
+    The outer corner moves to that end when it was carried farther than :data:`EYE_CORNER_OFF`
+    of the face width from it, and within :data:`EYE_CORNER_REACH`; the eye's upper lid then
+    keeps its place relative to the two corners as the reference has it (the similarity of the
+    image plane taking the reference's inner and outer corner to the target's). The inner
+    corner stays: the crease runs on beside the nose past it. Nothing moves where the target's window
+    was placed by its eye pits (a creature's sockets), where either pit or crease is not found,
+    or for pinned points; a joint that sat at a moved point moves with it.
+    """
+    fp = rig.feature_points
+    names = [n for eye in EYE_POINTS for n in eye]
+    if not EYES_ON_OPENING or tgt.framing.width_from == "eyes" or any(n not in fp for n in names):
+        return rig
+    pits = own_pits(tgt)
+    if pits is None:
+        return rig
+    width = tgt.framing.face_width
+    moved = {}
+    for (inner, outer, lid), pit, outward in zip(EYE_POINTS, pits, (-1, 1), strict=True):
+        ends = eye_ends(tgt, pit, outward)
+        if ends is None:
+            continue
+        at = tgt.orientation.to_canonical(np.array([fp[inner], fp[outer]], dtype=np.float64))[:, :2]
+        off = float(np.linalg.norm(np.subtract(ends.outer, at[1])))
+        if outer in options.pin or not EYE_CORNER_OFF * width < off <= EYE_CORNER_REACH * width:
+            continue
+        moved[outer] = np.asarray(ends.outer, dtype=np.float64)
+        if lid not in options.pin:
+            own = src.orientation.to_canonical(np.array([reference.feature_points[n] for n in (inner, outer, lid)]))
+            a, b, c = (complex(*p[:2]) for p in own)
+            ti, to = complex(*at[0]), complex(*moved[outer])
+            placed = ti + (c - a) * (to - ti) / (b - a)
+            moved[lid] = np.array([placed.real, placed.imag])
+    if not moved:
+        return rig
+    names = list(moved)
+    uv = tgt.framing.xy_to_uv(np.array([moved[n] for n in names]))
+    points = tgt.surface_points(uv)
+    snapped = snap_to_surface(target.restricted_to(options.depth_parts), points)
+    log.debug("eye points slid to the eyes' openings: %s", ", ".join(names))
+    feature_points = {**fp, **{n: snapped[i] for i, n in enumerate(names)}}
+    moved_points = {n: feature_points[n] for n in names}
+    return TransferredRig(feature_points, joints_at_points(rig.joint_positions.copy(), reference, moved_points))
+
+
 def refined_dense_registration(
     refinement: Refinement, target: FaceMesh, projection: str = "closest"
 ) -> tuple[SurfaceHits, np.ndarray]:
@@ -1560,6 +1632,8 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, placing)
             rig = corners_on_mouth_line(rig, tgt, face, reference, placing, weak=weak)
+            if weak:
+                rig = eyes_on_opening(rig, src, tgt, face, reference, placing)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:

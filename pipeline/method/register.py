@@ -40,7 +40,7 @@ from facerig.method.depth import (
     rescaled,
     with_resolution,
 )
-from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence, laplacian_gaussian
+from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence, laplacian_gaussian, masked_gaussian
 from facerig.method.watershed import Basins, watershed_basins
 
 
@@ -915,6 +915,113 @@ def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADI
         return None
     kept = tuple((float(x), float(y)) for x, y in line)
     return MouthEnds(tuple(float(x) for x in right), tuple(float(x) for x in left), peak / cap, kept)
+
+
+#: The eye's opening (:func:`eye_ends`): the crease between the lids is read in the depth's
+#: second derivative across the rows (a horizontal crease: the lid margins and the corners
+#: where they meet), smoothed over this share of the face width W ...
+EYE_CREASE_RADIUS = 0.006
+#: ... from its most concave point within this share of W of the eye pit (the inner corner's
+#: hollow, :func:`own_pits`) ...
+EYE_START_REACH = 0.05
+#: ... which is at least this share of the face's capped concavity (:data:`MOUTH_CAP`): an eye
+#: without a crease there (a creature's socket, a cartoon's eyeball) has no opening to follow.
+EYE_CLEAR = 1.0
+#: The crease is followed (:func:`_follow`) while it stays at least this share as concave as at
+#: its start (counted up to :data:`EYE_PEAK` times the cap: the inner corner's hollow can be far
+#: deeper than the lids' margins), across dips up to :data:`CORNER_GAP` of W, at most
+#: :data:`EYE_SLOPE` rows a column (the lid margins curve from the inner corner) ...
+EYE_KEEP = 0.2
+EYE_PEAK = 4.0
+EYE_SLOPE = 1.0
+#: ... and is at least :data:`EYE_SHORTEST` and at most :data:`EYE_LONGEST` of W long (a human
+#: eye's opening is about a quarter of the face width).
+EYE_SHORTEST = 0.12
+EYE_LONGEST = 0.4
+
+
+@dataclass(frozen=True)
+class EyeEnds:
+    """The two ends of an eye's opening, canonical ``(x, y)``: ``inner`` (the hollow of the
+    inner corner, where the crease was started) and ``outer``; how concave the crease is at its
+    start (``strength``: a share of the face's capped concavity, :data:`EYE_CLEAR`) and the
+    crease followed (``line``: canonical ``(x, y)`` of its pixels from the inner end to the
+    outer one)."""
+
+    inner: tuple
+    outer: tuple
+    strength: float
+    line: tuple = ()
+
+
+def row_creases(image: DepthImage, radius: float = EYE_CREASE_RADIUS) -> np.ndarray:
+    """How concave ``image``'s depth is across its rows: minus its second derivative along the
+    columns (a Gaussian of ``radius`` times the face width W, :func:`facerig.method.descriptors.
+    masked_gaussian`), in units of W; positive on a horizontal crease, ``-inf`` off the face
+    and on its border. Kept (read-only) as long as the image lives."""
+    cache = _SHAPES.setdefault(image, {})
+    key = ("rows", float(radius))
+    out = cache.get(key)
+    if out is None:
+        from scipy import ndimage
+
+        scale = image.face_scale_px
+        second = masked_gaussian(image.depth, image.mask, radius * scale, order=(2, 0))
+        inner = ndimage.binary_erosion(image.mask, iterations=3)
+        out = np.where(inner, -second * scale, -np.inf)
+        out.flags.writeable = False
+        cache[key] = out
+    return out
+
+
+def eye_ends(image: DepthImage, pit_uv, outward: int) -> EyeEnds | None:
+    """The two ends of the opening of the eye whose pit is at ``pit_uv`` (normalised
+    coordinates of ``image``; ``outward``: -1 for the subject's right eye, whose outer corner
+    has the smaller x, +1 for the left).
+
+    The crease between the lids (:func:`row_creases`) is started at its most concave point
+    within :data:`EYE_START_REACH` of W of the pit (the hollow of the inner corner: ``inner``)
+    and followed column by column away from the nose (:func:`_follow`) while it stays at least
+    :data:`EYE_KEEP` as concave as there (a share of the face's capped concavity,
+    :data:`MOUTH_CAP`, counted up to :data:`EYE_PEAK`), at most :data:`EYE_SLOPE` rows a
+    column: along a lid's margin to the outer corner, where the lids meet (``outer``). Towards
+    the nose the crease runs on beside it, past the inner corner, and is not followed.
+
+    None when the start is less concave than :data:`EYE_CLEAR` of the cap (no crease: a
+    socket, an eyeball), or the crease followed is shorter than :data:`EYE_SHORTEST` or longer
+    than :data:`EYE_LONGEST` of W (it ran on into a fold of the cheek or the brow).
+    """
+    if not image.mask.any():
+        return None
+    fr, scale, n = image.framing, image.face_scale_px, image.resolution
+    values = row_creases(image)
+    face = np.isfinite(values)
+    if not face.any():
+        return None
+    cap = float(np.quantile(values[face], MOUTH_CAP))
+    if cap <= 0:
+        return None
+    capped = np.minimum(values, cap)
+    pit = fr.uv_to_pixel(np.asarray(pit_uv, dtype=np.float64))
+    rows, cols = np.ogrid[:n, :n]
+    near = (rows - pit[0]) ** 2 + (cols - pit[1]) ** 2 <= (EYE_START_REACH * scale) ** 2
+    start = np.unravel_index(int(np.argmax(np.where(near, values, -np.inf))), values.shape)
+    strength = float(values[start]) / cap
+    if not strength >= EYE_CLEAR:
+        return None
+    follow = dict(
+        floor=EYE_KEEP * min(strength, EYE_PEAK) * cap,
+        gap=int(round(CORNER_GAP * scale)),
+        run=max(2, int(round(CORNER_SLOPE_RUN * scale))),
+        slope=EYE_SLOPE / fr.stretch,
+        longest=int(EYE_LONGEST * scale) + 1,
+    )
+    path = _follow(capped, start, outward, **follow)
+    if not EYE_SHORTEST * scale <= len(path) - 1 <= EYE_LONGEST * scale:
+        return None
+    line = fr.uv_to_xy(fr.pixel_to_uv(np.array(path, dtype=np.float64)))
+    kept = tuple((float(x), float(y)) for x, y in line)
+    return EyeEnds(kept[0], kept[-1], strength, kept)
 
 
 def _kept(cache: weakref.WeakKeyDictionary, image: DepthImage, compute):
