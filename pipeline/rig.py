@@ -1233,11 +1233,32 @@ EYE_POINTS = (("eye_inner_r", "eye_outer_r", "eyelid_upper_r"), ("eye_inner_l", 
 #: Slide the outer eye corners onto the ends of the target's eye openings after the refinement
 #: of a weak registration.
 EYES_ON_OPENING = True
-#: ... a corner carried farther than this share of the face width W from the end on its side
-#: (nearer, it is on the corner already: the trace's end is no better) ...
-EYE_CORNER_OFF = 0.05
+#: ... a corner carried farther than this share of the face width W from the crease followed
+#: (on the lid or the fold above it, on the cheek); one carried onto the crease stays, wherever
+#: along it, for past the corner a crease of the skin can carry the trace on ...
+EYE_CORNER_OFF = 0.06
 #: ... and within this share of W of it (farther, the end is another feature's).
 EYE_CORNER_REACH = 0.15
+
+
+def distance_to_line(point, line: np.ndarray) -> float:
+    """The distance of the 2D ``point`` from the polyline ``line`` ((k, 2), k >= 1).
+
+    Examples
+    --------
+    >>> distance_to_line((1.0, 1.0), np.array([[0.0, 0.0], [2.0, 0.0]]))
+    1.0
+    >>> distance_to_line((3.0, 0.0), np.array([[0.0, 0.0]]))
+    3.0
+    """
+    p = np.asarray(point, dtype=np.float64)
+    line = np.asarray(line, dtype=np.float64).reshape(-1, 2)
+    a, b = line[:-1], line[1:]
+    if len(a) == 0:
+        return float(np.linalg.norm(p - line[0]))
+    ab = b - a
+    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0.0, 1.0)
+    return float(np.min(np.linalg.norm(a + t[:, None] * ab - p, axis=1)))
 
 
 def eyes_on_opening(
@@ -1252,8 +1273,10 @@ def eyes_on_opening(
     which the refinement does not undo. Each eye's opening is the crease between its lids,
     started by the eye pit of the target's own window (:func:`facerig.method.register.own_pits`)
     and followed away from the nose to its outer end (:func:`facerig.method.register.eye_ends`).
-    The outer corner moves to that end when it was carried farther than :data:`EYE_CORNER_OFF`
-    of the face width from it, and within :data:`EYE_CORNER_REACH`; the eye's upper lid then
+    The outer corner moves to that end when it was carried off the crease, farther than
+    :data:`EYE_CORNER_OFF` of the face width from it (a corner on the crease stays: past the
+    corner a shallower crease of the skin can carry the trace on), and within
+    :data:`EYE_CORNER_REACH` of the end; the eye's upper lid then
     keeps its place relative to the two corners as the reference has it (the similarity of the
     image plane taking the reference's inner and outer corner to the target's). The inner
     corner stays: the crease runs on beside the nose past it. Nothing moves where the target's window
@@ -1274,8 +1297,9 @@ def eyes_on_opening(
         if ends is None:
             continue
         at = tgt.orientation.to_canonical(np.array([fp[inner], fp[outer]], dtype=np.float64))[:, :2]
-        off = float(np.linalg.norm(np.subtract(ends.outer, at[1])))
-        if outer in options.pin or not EYE_CORNER_OFF * width < off <= EYE_CORNER_REACH * width:
+        off = distance_to_line(at[1], np.array(ends.line))
+        reach = float(np.linalg.norm(np.subtract(ends.outer, at[1])))
+        if outer in options.pin or off <= EYE_CORNER_OFF * width or reach > EYE_CORNER_REACH * width:
             continue
         moved[outer] = np.asarray(ends.outer, dtype=np.float64)
         if lid not in options.pin:

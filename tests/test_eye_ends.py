@@ -17,10 +17,11 @@ PIT = (0.15, 0.22)
 OUTER = (0.4, 0.25)
 
 
-def _depth(x, y, opening=True, reach: float = OUTER[0]):
+def _depth(x, y, opening=True, reach: float = OUTER[0], run_on: float = 0.0):
     """Distance from the camera of a rounded face with two eye sockets by the nose and, with
     ``opening``, a narrow crease from each socket out to ``reach`` (the lids' meeting line, a
-    little higher at its outer end, as a face's)."""
+    little higher at its outer end, as a face's), and from there a crease a fifth as deep for
+    ``run_on`` more (a fold of the skin beyond the outer corner)."""
     depth = 0.3 * (x**2 + y**2)
     for side in (-1.0, 1.0):
         depth = depth + 0.02 * np.exp(-((x - side * PIT[0]) ** 2 + (y - PIT[1]) ** 2) / 0.05**2)
@@ -29,6 +30,8 @@ def _depth(x, y, opening=True, reach: float = OUTER[0]):
             line = PIT[1] + t * (OUTER[1] - PIT[1])
             inside = (side * x > PIT[0]) & (side * x < reach)
             depth = depth + 0.004 * np.exp(-(((y - line) / 0.012) ** 2)) * inside
+            beyond = (side * x >= reach) & (side * x < reach + run_on)
+            depth = depth + 0.0008 * np.exp(-(((y - OUTER[1]) / 0.012) ** 2)) * beyond
     return depth
 
 
@@ -70,6 +73,13 @@ def test_the_opening_runs_from_the_inner_corner_to_the_outer_one(face):
         np.testing.assert_array_equal(line[-1], ends.outer)
         assert np.all(outward * np.diff(line[:, 0]) > 0)  # one point a column, outwards
         assert ends.strength >= 1.0
+
+
+def test_a_shallow_crease_beyond_the_outer_corner_is_not_the_opening():
+    _, image = _target(run_on=0.15)
+    for side, outward in ((-1.0, -1), (1.0, 1)):
+        ends = eye_ends(image, _pit(image, side), outward)
+        np.testing.assert_allclose(ends.outer, (side * OUTER[0], OUTER[1]), atol=0.02)
 
 
 def test_no_opening_no_ends():
@@ -139,10 +149,12 @@ def test_an_outer_corner_carried_onto_the_fold_slides_to_the_openings_end(face):
         if n not in ("eye_outer_r", "eyelid_upper_r"):
             np.testing.assert_array_equal(out.feature_points[n], rig.feature_points[n])
 
-    # a corner nearer its end than EYE_CORNER_OFF stays; so does a pinned one (its lid too)
-    near = _rig(mesh, image, reference, off_r=(0.0, 0.8 * EYE_CORNER_OFF))
-    kept = eyes_on_opening(near, src, image, mesh, reference, RigOptions())
-    np.testing.assert_array_equal(kept.feature_points["eye_outer_r"], near.feature_points["eye_outer_r"])
+    # a corner carried nearer the crease than EYE_CORNER_OFF stays, and so does one carried onto
+    # it short of the end (a trace can run on past the corner); so does a pinned one, its lid too
+    for off in ((0.0, 0.8 * EYE_CORNER_OFF), (0.08, 0.0)):
+        near = _rig(mesh, image, reference, off_r=off)
+        kept = eyes_on_opening(near, src, image, mesh, reference, RigOptions())
+        np.testing.assert_array_equal(kept.feature_points["eye_outer_r"], near.feature_points["eye_outer_r"])
     pinned = RigOptions(pin={"eye_outer_r": tuple(rig.feature_points["eye_outer_r"])})
     held = eyes_on_opening(rig, src, image, mesh, reference, pinned)
     for n in ("eye_outer_r", "eyelid_upper_r"):

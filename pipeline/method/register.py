@@ -924,16 +924,19 @@ EYE_CREASE_RADIUS = 0.006
 #: ... from its most concave point within this share of W of the eye pit (the inner corner's
 #: hollow, :func:`own_pits`) ...
 EYE_START_REACH = 0.05
-#: ... which is at least this share of the face's capped concavity (:data:`MOUTH_CAP`): an eye
-#: without a crease there (a creature's socket, a cartoon's eyeball) has no opening to follow.
+#: ... which is at least this share of the cap (the face's concavity at its :data:`MOUTH_CAP`
+#: quantile): an eye without a crease there (a creature's socket, a cartoon's eyeball) has no
+#: opening to follow.
 EYE_CLEAR = 1.0
-#: The crease is followed (:func:`_follow`) while it stays at least this share as concave as at
-#: its start (counted up to :data:`EYE_PEAK` times the cap: the inner corner's hollow can be far
-#: deeper than the lids' margins), across dips up to :data:`CORNER_GAP` of W, at most
-#: :data:`EYE_SLOPE` rows a column (the lid margins curve from the inner corner) ...
-EYE_KEEP = 0.2
-EYE_PEAK = 4.0
+#: The crease is followed (:func:`_follow`) while it stays at least this share of the cap, across
+#: dips up to :data:`CORNER_GAP` of W, at most :data:`EYE_SLOPE` rows a column (the lid margins
+#: curve from the inner corner) ...
+EYE_KEEP = 0.35
 EYE_SLOPE = 1.0
+#: ... and ends at its last point at least this share as concave as the crease followed is (its
+#: median): past the outer corner a faint crease of the skin can run on, far shallower than the
+#: lids' margins ...
+EYE_END = 0.5
 #: ... and is at least :data:`EYE_SHORTEST` and at most :data:`EYE_LONGEST` of W long (a human
 #: eye's opening is about a quarter of the face width).
 EYE_SHORTEST = 0.12
@@ -944,7 +947,8 @@ EYE_LONGEST = 0.4
 class EyeEnds:
     """The two ends of an eye's opening, canonical ``(x, y)``: ``inner`` (the hollow of the
     inner corner, where the crease was started) and ``outer``; how concave the crease is at its
-    start (``strength``: a share of the face's capped concavity, :data:`EYE_CLEAR`) and the
+    start (``strength``: a share of the face's concavity at its :data:`MOUTH_CAP` quantile,
+    :data:`EYE_CLEAR`) and the
     crease followed (``line``: canonical ``(x, y)`` of its pixels from the inner end to the
     outer one)."""
 
@@ -982,14 +986,15 @@ def eye_ends(image: DepthImage, pit_uv, outward: int) -> EyeEnds | None:
     The crease between the lids (:func:`row_creases`) is started at its most concave point
     within :data:`EYE_START_REACH` of W of the pit (the hollow of the inner corner: ``inner``)
     and followed column by column away from the nose (:func:`_follow`) while it stays at least
-    :data:`EYE_KEEP` as concave as there (a share of the face's capped concavity,
-    :data:`MOUTH_CAP`, counted up to :data:`EYE_PEAK`), at most :data:`EYE_SLOPE` rows a
-    column: along a lid's margin to the outer corner, where the lids meet (``outer``). Towards
+    :data:`EYE_KEEP` of the cap (the face's concavity at its :data:`MOUTH_CAP` quantile), at most
+    :data:`EYE_SLOPE` rows a column: along a lid's margin to the outer corner, where the lids
+    meet (``outer``: the last point followed at least :data:`EYE_END` as concave as the
+    crease's median, for a shallower crease of the skin can run on from the corner). Towards
     the nose the crease runs on beside it, past the inner corner, and is not followed.
 
     None when the start is less concave than :data:`EYE_CLEAR` of the cap (no crease: a
-    socket, an eyeball), or the crease followed is shorter than :data:`EYE_SHORTEST` or longer
-    than :data:`EYE_LONGEST` of W (it ran on into a fold of the cheek or the brow).
+    socket, an eyeball), or when the crease to its end is shorter than :data:`EYE_SHORTEST` or
+    longer than :data:`EYE_LONGEST` of W (it ran on into a fold of the cheek or the brow).
     """
     if not image.mask.any():
         return None
@@ -1001,7 +1006,6 @@ def eye_ends(image: DepthImage, pit_uv, outward: int) -> EyeEnds | None:
     cap = float(np.quantile(values[face], MOUTH_CAP))
     if cap <= 0:
         return None
-    capped = np.minimum(values, cap)
     pit = fr.uv_to_pixel(np.asarray(pit_uv, dtype=np.float64))
     rows, cols = np.ogrid[:n, :n]
     near = (rows - pit[0]) ** 2 + (cols - pit[1]) ** 2 <= (EYE_START_REACH * scale) ** 2
@@ -1010,13 +1014,15 @@ def eye_ends(image: DepthImage, pit_uv, outward: int) -> EyeEnds | None:
     if not strength >= EYE_CLEAR:
         return None
     follow = dict(
-        floor=EYE_KEEP * min(strength, EYE_PEAK) * cap,
+        floor=EYE_KEEP * cap,
         gap=int(round(CORNER_GAP * scale)),
         run=max(2, int(round(CORNER_SLOPE_RUN * scale))),
         slope=EYE_SLOPE / fr.stretch,
         longest=int(EYE_LONGEST * scale) + 1,
     )
-    path = _follow(capped, start, outward, **follow)
+    path = _follow(values, start, outward, **follow)
+    crease = values[tuple(np.array(path).T)]
+    path = path[: int(np.flatnonzero(crease >= EYE_END * np.median(crease))[-1]) + 1]
     if not EYE_SHORTEST * scale <= len(path) - 1 <= EYE_LONGEST * scale:
         return None
     line = fr.uv_to_xy(fr.pixel_to_uv(np.array(path, dtype=np.float64)))
