@@ -1276,12 +1276,13 @@ def eyes_on_opening(
     The outer corner moves to that end when it was carried off the crease, farther than
     :data:`EYE_CORNER_OFF` of the face width from it (a corner on the crease stays: past the
     corner a shallower crease of the skin can carry the trace on), and within
-    :data:`EYE_CORNER_REACH` of the end; the eye's upper lid then
-    keeps its place relative to the two corners as the reference has it (the similarity of the
-    image plane taking the reference's inner and outer corner to the target's). The inner
-    corner stays: the crease runs on beside the nose past it. Nothing moves where the target's window
-    was placed by its eye pits (a creature's sockets), where either pit or crease is not found,
-    or for pinned points; a joint that sat at a moved point moves with it.
+    :data:`EYE_CORNER_REACH` of the end; the eye's upper lid then keeps its place relative to
+    the two corners as the reference has it (the similarity of the image plane taking the
+    reference's inner and outer corner to the target's). The inner corner stays: the crease
+    runs on beside the nose past it. Nothing moves where the target's window was placed by its
+    eye pits (a creature's sockets), where either pit or crease is not found, or for pinned
+    points; a joint that sat at a moved point moves with it. The skin weights stay as the
+    refinement carried them.
     """
     fp = rig.feature_points
     names = [n for eye in EYE_POINTS for n in eye]
