@@ -341,7 +341,7 @@ class PoissonSolver:
         )
         return cls(grad, areas, w, factor.solve)
 
-    def gradient_operator(self, reference_triangles: np.ndarray, weights: np.ndarray, n_reference: int):
+    def carrying_operator(self, reference_triangles: np.ndarray, weights: np.ndarray, n_reference: int):
         """(V, 3 T_ref) sparse ``H``: the gradient term ``G^T M_T b`` of the right-hand side
         as a product ``H @ J`` with the reference triangles' Jacobians (:func:`jacobian_columns`)
         when each target triangle ``t`` takes the Jacobian ``sum_k weights[t, k]
@@ -457,10 +457,10 @@ def transferred_deltas(
     n_ref_tri = len(ref_triangles)
     solver = PoissonSolver.build(tgt_vertices, tgt_triangles)
     if centre_hits is not None:  # the gradient where the centroid landed
-        carried = solver.gradient_operator(centre_hits.triangles[:, None], np.ones((len(tgt_triangles), 1)), n_ref_tri)
+        carried = solver.carrying_operator(centre_hits.triangles[:, None], np.ones((len(tgt_triangles), 1)), n_ref_tri)
     else:  # the mean of those where the corners landed
         corners = hits.triangles[tgt_triangles]
-        carried = solver.gradient_operator(corners, np.full(corners.shape, 1.0 / 3.0), n_ref_tri)
+        carried = solver.carrying_operator(corners, np.full(corners.shape, 1.0 / 3.0), n_ref_tri)
     timings["factorise"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     n_shapes = len(shapes)
@@ -492,7 +492,7 @@ def jacobian_columns(
 ):
     """(3 T_ref, 3S) the shapes' deformation gradients less the identity on the reference's
     triangles, in the target's frame (``A (Q - I) A^-1``), laid out for
-    :meth:`PoissonSolver.gradient_operator`: row ``k T_ref + r`` holds column ``k`` of triangle
+    :meth:`PoissonSolver.carrying_operator`: row ``k T_ref + r`` holds column ``k`` of triangle
     ``r``'s Jacobian, column ``3 s + c`` its row ``c`` for shape ``s`` (``rest_inverse``:
     :func:`rest_frames_inverse`, when made already)."""
     q = deformation_gradients(ref_vertices, ref_triangles, np.asarray(deltas, dtype=np.float64), rest_inverse)
