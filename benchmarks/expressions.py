@@ -30,7 +30,9 @@ the target's proportions across the face leaves (ICT's deltas are the same on ev
 in the true frame (the scale the target was given, no turn), what the correspondence alone
 costs; ``per_target`` gives each target's frame beside it (``frame_scale``: the shapes' scale
 over the true one, an identity larger or smaller than the reference's; ``frame_turn``: the
-frame's rotation in degrees, where the target is not turned).
+frame's rotation in degrees, where the target is not turned; ``fit_turn``: the rotation of
+the registration's own fit, which the shapes take where the rig's axes do not agree with it,
+:data:`facerig.method.shapes.TURN_AGREEMENT`).
 
 Across models (``--cross``, the default when the anny wheel is there): the MakeHuman head
 (the built-in ``human`` reference, its 52 ``faceunits01`` ARKit shapes) onto the ICT targets,
@@ -153,10 +155,20 @@ def frame_of(hits, target, reference, scale: float, turn=None) -> dict:
     """The shapes' frame through ``hits`` (``turn``: the rig's :func:`facerig.rig.shape_turn`)
     against the true one (``scale`` times the identity): its scale over the true one and its
     rotation in degrees."""
-    frame = shape_frame(hits, target.vertices, parse_axis(reference.facing), turn)
-    u, sv, vt = np.linalg.svd(frame)
-    turn = float(np.degrees(np.arccos(np.clip((np.trace(u @ vt) - 1.0) / 2.0, -1.0, 1.0))))
-    return {"frame_scale": float(np.prod(sv)) ** (1.0 / 3.0) / scale, "frame_turn": turn}
+    axis = parse_axis(reference.facing)
+    frame = shape_frame(hits, target.vertices, axis, turn)
+    _, sv, _ = np.linalg.svd(frame)
+    return {
+        "frame_scale": float(np.prod(sv)) ** (1.0 / 3.0) / scale,
+        "frame_turn": rotation_degrees(frame),
+        "fit_turn": rotation_degrees(shape_frame(hits, target.vertices, axis)),
+    }
+
+
+def rotation_degrees(frame: np.ndarray) -> float:
+    """The angle, in degrees, of the rotation in ``frame`` (3, 3) (its polar decomposition)."""
+    u, _, vt = np.linalg.svd(frame)
+    return float(np.degrees(np.arccos(np.clip((np.trace(u @ vt) - 1.0) / 2.0, -1.0, 1.0))))
 
 
 def vertex_regions(model, ids, reference, true_hits) -> np.ndarray:
@@ -444,7 +456,9 @@ def print_table(res: dict) -> None:
         else:
             cells = ", ".join(f"{m} {100 * t[m]:.2f} %" for m in (*METHODS, TRUE_FRAME, ORACLE) if m in t)
             frame = (
-                f"; frame scale {t['frame_scale']:.3f}, turn {t['frame_turn']:.1f} deg" if "frame_scale" in t else ""
+                f"; frame scale {t['frame_scale']:.3f}, turn {t['frame_turn']:.1f} deg (the fit's {t['fit_turn']:.1f})"
+                if "fit_turn" in t
+                else ""
             )
             print(f"target {t['target']}: confidence {t['confidence']:.2f}; {cells}{frame}")
     for t in res["timings"]:
