@@ -1224,6 +1224,97 @@ def corners_on_mouth_line(
     return TransferredRig(feature_points, joints_at_points(rig.joint_positions.copy(), reference, moved_points))
 
 
+#: The jaw's feature points (subject's right first): Multi-PIE 68 points 4 and 12, on the
+#: face's outline in a frontal view, at the lower jaw's contour (:func:`jaw_on_outline`).
+JAW_POINTS = ("jaw_r", "jaw_l")
+#: Take the jaw points to the target's outline at their height after the refinement, where the
+#: reference's lie on its own outline.
+JAW_ON_OUTLINE = True
+#: ... the outline within this share of the face width W of the point carried there.
+JAW_REACH = 0.07
+#: A reference's jaw point lies on its outline when the outline point at its height is this
+#: near it (a share of W): the built-in human's and cartoon's are the outline point itself,
+#: the ICT faces' lie 0.06 W in front of it.
+JAW_AT_OUTLINE = 0.01
+
+
+def jaw_on_outline(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, reference: Reference, options
+) -> TransferredRig:
+    """The rig with its jaw points on the target's outline, where the reference has its own.
+
+    The jaw points lie where the face turns edge-on to a frontal view, and there a point
+    carried by the registration a little nearer the midline than the outline lies well in
+    front of it: the side of the jaw runs nearly along the view, so that 1 % of the face width
+    across the image is several per cent of it in depth (the built-in human's, on the outline
+    of its own depth image, came 1-2 cm in front of the ICT faces' outline on their cheeks).
+    Where the reference's jaw point is the outline point of its own face at its height
+    (:func:`outline_at` within :data:`JAW_REACH` finds it within :data:`JAW_AT_OUTLINE` of W:
+    the built-in human's and cartoon's), the target's moves on its surface, along the
+    horizontal section of the imaged mesh through it, to the section's point farthest out
+    from the midline (the nose tip's side) within :data:`JAW_REACH` of W: the outline at its
+    height, or the crop's edge where a narrow crop ends on the jaw's side. A reference whose
+    jaw points lie in front of its outline (the ICT faces' landmarks, 0.06 W in front of it
+    on the jaw's steep side) keeps them where the registration carried them, as do pinned
+    points; a joint that sat at its point moves with it.
+    """
+    fp = rig.feature_points
+    names = [n for n in JAW_POINTS if n in fp and n in reference.feature_points and n not in options.pin]
+    if not JAW_ON_OUTLINE or not names or tgt.mesh_c is None or src.mesh_c is None or "nose_tip" not in fp:
+        return rig
+    names = [n for n in names if reference_jaw_on_outline(src, reference, n)]
+    to_c = tgt.orientation.to_canonical
+    midline = to_c(np.asarray(fp["nose_tip"], dtype=np.float64).reshape(1, 3))[0, 0]
+    reach = JAW_REACH * tgt.framing.face_width
+    moved = {}
+    for name in names:
+        p = to_c(np.asarray(fp[name], dtype=np.float64).reshape(1, 3))[0]
+        q = outline_at(tgt.mesh_c, p, np.sign(p[0] - midline), reach)
+        if q is not None:
+            moved[name] = q
+    if not moved:
+        return rig
+    log.debug("jaw points taken to the outline at their height: %s", ", ".join(moved))
+    points = tgt.orientation.from_canonical(np.array(list(moved.values())))
+    feature_points = {**fp, **{n: points[i] for i, n in enumerate(moved)}}
+    moved_points = {n: feature_points[n] for n in moved}
+    return TransferredRig(feature_points, joints_at_points(rig.joint_positions.copy(), reference, moved_points))
+
+
+def reference_jaw_on_outline(src: DepthImage, reference: Reference, name: str) -> bool:
+    """Whether the reference's feature point ``name`` is the outline point of its face at its
+    height (:func:`outline_at`, within :data:`JAW_AT_OUTLINE` of the face width W), on its
+    depth image ``src``."""
+    if "nose_tip" not in reference.feature_points:
+        return False
+    to_c = src.orientation.to_canonical
+    p = to_c(np.asarray(reference.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+    midline = to_c(np.asarray(reference.feature_points["nose_tip"], dtype=np.float64).reshape(1, 3))[0, 0]
+    width = src.framing.face_width
+    q = outline_at(src.mesh_c, p, np.sign(p[0] - midline), JAW_REACH * width)
+    return q is not None and float(np.linalg.norm(q - p)) <= JAW_AT_OUTLINE * width
+
+
+def outline_at(mesh: FaceMesh, point: np.ndarray, side: float, reach: float) -> np.ndarray | None:
+    """The point of ``mesh``'s horizontal section through ``point`` (canonical coordinates: +y
+    up, the face looking down +z) within ``reach`` of it that lies farthest along ``side`` (the
+    sign of x away from the midline): the outline of the frontal view at that height, on the
+    surface. None when the section has no point within reach."""
+    import trimesh
+
+    near = np.linalg.norm(mesh.vertices - point, axis=1) <= 2.0 * reach
+    triangles = mesh.triangles[near[mesh.triangles].any(axis=1)]
+    if not len(triangles) or side == 0:
+        return None
+    lines = trimesh.intersections.mesh_plane(
+        trimesh.Trimesh(mesh.vertices, triangles, process=False), [0.0, 1.0, 0.0], point
+    ).reshape(-1, 3)
+    lines = lines[np.linalg.norm(lines - point, axis=1) <= reach]
+    if not len(lines):
+        return None
+    return lines[np.argmax(side * lines[:, 0])]
+
+
 def refined_dense_registration(
     refinement: Refinement, target: FaceMesh, projection: str = "closest"
 ) -> tuple[SurfaceHits, np.ndarray]:
@@ -1560,6 +1651,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             rig = replace(rig, joint_positions=start.source_to_target(reference.joint_positions))
             rig = refined_rig(refinement, rig, face, reference, placing)
             rig = corners_on_mouth_line(rig, tgt, face, reference, placing, weak=weak)
+            rig = jaw_on_outline(rig, src, tgt, reference, placing)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:
