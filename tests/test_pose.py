@@ -234,15 +234,6 @@ def test_the_declared_frame_has_a_prior_only_when_the_symmetry_plane_is_one_of_t
     assert plane_aligned(plane(0.0)) and plane_aligned(plane(ALIGNED_PLANE_DEG - 1.0))
     assert plane_aligned(SymmetryPlane(np.array([0.0, 0.0, -1.0]), 0.0, 0.01))
     assert not plane_aligned(plane(ALIGNED_PLANE_DEG + 1.0)) and not plane_aligned(plane(45.0))
-    # against a declared frame: its own left-right axis only (a +y-up file's frame, a +z-up one's)
-    y_up, z_up = np.eye(3), np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
-    for frame in (y_up, z_up):
-        assert plane_aligned(plane(0.0), frame) and plane_aligned(plane(ALIGNED_PLANE_DEG - 1.0), frame)
-        assert plane_aligned(plane(180.0 - ALIGNED_PLANE_DEG + 1.0), frame)
-        assert not plane_aligned(plane(ALIGNED_PLANE_DEG + 1.0), frame)
-        # a plane on another file axis is not the frame's: the file's axes are not the face's
-        assert not plane_aligned(plane(90.0), frame)
-        assert not plane_aligned(SymmetryPlane(np.array([0.0, 0.0, -1.0]), 0.0, 0.01), frame)
 
 
 def test_an_ict_head_turned_at_random_is_not_held_in_its_arbitrary_file_frame(model, human):

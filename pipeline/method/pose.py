@@ -119,17 +119,14 @@ DECLARED_CHEAP_RATIO = 4.0
 YIELD_CHEAP_RATIO = 2.0
 YIELD_CHEAP_LEVEL = 0.03
 YIELD_GAP = 0.2
-#: The declared frame has its prior only when the face's symmetry plane is that frame's own
-#: (its normal within this many degrees of the declared frame's left-right axis, the file's x
-#: for a +y-up or a +z-up file): a face authored in the file's axes has its left-right axis
-#: there. The meshes of ``../shared/data/faces`` have theirs 0.1 to 4.3 degrees off it; a head
-#: turned at random has its plane more than 12 degrees off every axis nine times in ten, and
-#: its declared frame is then as arbitrary as any other. Turned at random (stylized seed 0),
-#: the big-eared, snouted, ball-nosed, monkey-muzzled and ogre-like creatures all had their
-#: declared frame, 108 to 177 degrees off, kept by the prior alone; a plane near another file
-#: axis counted too until an ICT whole head turned at random (pose benchmark, seed 5151 #10)
-#: had its plane near one and its declared frame, 120 degrees off, kept by the prior and
-#: refused ("the face could not be registered").
+#: The declared frame has its prior only when the face's symmetry plane is one of the file's
+#: (its normal within this many degrees of a file axis): a face authored in the file's axes
+#: has its left-right axis on one of them. The meshes of ``../shared/data/faces`` have theirs
+#: 0.1 to 4.3 degrees off an axis; a head turned at random has its plane more than 12 degrees
+#: off every axis nine times in ten, and its declared frame is then as arbitrary as any other.
+#: Turned at random (stylized seed 0), the big-eared, snouted, ball-nosed, monkey-muzzled and
+#: ogre-like creatures all had their declared frame, 108 to 177 degrees off, kept by the prior
+#: alone.
 ALIGNED_PLANE_DEG = 12.0
 #: The second-best symmetry plane is searched too (its candidate frames), and counts as the
 #: face's for :data:`ALIGNED_PLANE_DEG`, when it mirrors the surface nearly as well: within this
@@ -550,14 +547,9 @@ def pose_confidence(margin: float | None) -> float:
     return float(1.0 / (1.0 + np.exp(-(margin - CONFIDENCE_MARGIN) / CONFIDENCE_SCALE)))
 
 
-def plane_aligned(plane: SymmetryPlane, frame: np.ndarray | None = None) -> bool:
-    """Whether ``plane``'s normal lies within :data:`ALIGNED_PLANE_DEG` of the left-right axis
-    of ``frame`` (its first row, in mesh coordinates), or of any file axis when no frame is
-    given."""
-    if frame is None:
-        return bool(np.max(np.abs(plane.normal)) >= np.cos(np.radians(ALIGNED_PLANE_DEG)))
-    across = np.asarray(frame, dtype=np.float64)[0]
-    return bool(abs(plane.normal @ across) >= np.cos(np.radians(ALIGNED_PLANE_DEG)) * np.linalg.norm(across))
+def plane_aligned(plane: SymmetryPlane) -> bool:
+    """Whether ``plane``'s normal lies within :data:`ALIGNED_PLANE_DEG` of a file axis."""
+    return bool(np.max(np.abs(plane.normal)) >= np.cos(np.radians(ALIGNED_PLANE_DEG)))
 
 
 def _up_agrees(rotation: np.ndarray, up) -> bool:
@@ -743,9 +735,7 @@ def find_pose(
     raw = [s for s, _ in scored]
     if not np.isfinite(raw).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
-    declared = given
-    if given is None and default is not None and any(plane_aligned(p, default) for p in searched):
-        declared = default
+    declared = given if given is not None else (default if any(map(plane_aligned, searched)) else None)
     refined_all = given is None and declared is None
     if refined_all:
         shortlist, scored = refined_frames(shortlist, scored, score, reference_orientation, plane, up)
