@@ -213,3 +213,19 @@ def shaped_rig(inbetween: bool = False) -> RigResult:
     if inbetween:  # half way, the jaw has moved less than half and sideways
         extra = dict(inbetweens=(("jawOpen", 0.5),), inbetween_deltas=(0.3 * low + [0.2, 0, 0] * (low != 0))[None])
     return dataclasses.replace(rig, shapes=ExpressionShapes(SHAPES, deltas, "test", **extra))
+
+
+def check_points_moved(out, carried: dict, truth: dict, moved, reference, width: float, before: float, after: float):
+    """Assert that the rig ``out`` (a :class:`facerig.rig.TransferredRig`) moved the feature
+    points ``moved`` from farther than ``before`` of ``width`` from ``truth`` (where
+    ``carried`` had them) to nearer than ``after``, that each of their joints sits at its
+    point, and that every other feature point stayed where ``carried`` had it."""
+    for n in moved:
+        was = np.linalg.norm(carried[n] - truth[n]) / width
+        now = np.linalg.norm(out.feature_points[n] - truth[n]) / width
+        assert was > before and now < after, (n, was, now)
+        j = reference.joint_names.index(n)
+        np.testing.assert_array_equal(out.joint_positions[j], out.feature_points[n])
+    for n in truth:
+        if n not in moved:
+            np.testing.assert_array_equal(out.feature_points[n], carried[n])

@@ -7,6 +7,7 @@ import dataclasses
 import numpy as np
 import trimesh
 
+from devkit.rigs import check_points_moved
 from facerig.mesh import FaceMesh
 from facerig.options import RigOptions
 from facerig.references.registry import load_reference
@@ -69,15 +70,7 @@ def test_jaw_points_carried_in_front_of_the_outline_go_back_to_it():
     rig = TransferredRig(carried, joints)
     # the reference's own face as the target: its jaw points are its outline's
     out = jaw_on_outline(rig, image, image, reference, RigOptions())
-    for n in JAW_POINTS:
-        before = np.linalg.norm(carried[n] - truth[n]) / width
-        after = np.linalg.norm(out.feature_points[n] - truth[n]) / width
-        assert before > 0.02 and after < 0.005, (n, before, after)
-        j = reference.joint_names.index(n)
-        np.testing.assert_array_equal(out.joint_positions[j], out.feature_points[n])
-    for n in truth:
-        if n not in JAW_POINTS:
-            np.testing.assert_array_equal(out.feature_points[n], carried[n])
+    check_points_moved(out, carried, truth, JAW_POINTS, reference, width, before=0.02, after=0.005)
 
     # a pinned jaw point stays where it was given
     pinned = jaw_on_outline(rig, image, image, reference, RigOptions(pin={"jaw_r": carried["jaw_r"]}))

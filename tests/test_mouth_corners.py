@@ -4,6 +4,7 @@ followed from its centre to each end, and corners carried out onto a cheek slide
 import numpy as np
 import pytest
 
+from devkit.rigs import check_points_moved
 from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing, frontal_depth
 from facerig.method.orient import orientation
 from facerig.method.register import CORNER_BALANCE, CORNER_SHORTEST, mouth_ends
@@ -138,16 +139,8 @@ def test_corners_carried_onto_the_cheeks_slide_to_the_mouth_lines_ends():
     rig = TransferredRig(carried, joints)
 
     out = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions())
-    for n in off:
-        before = np.linalg.norm(carried[n] - truth[n]) / width
-        after = np.linalg.norm(out.feature_points[n] - truth[n]) / width
-        assert before > 0.09 and after < 0.04, (n, before, after)
-        j = reference.joint_names.index(n)
-        np.testing.assert_array_equal(out.joint_positions[j], out.feature_points[n])
-    # every other point and joint stays
-    for n in truth:
-        if n not in off:
-            np.testing.assert_array_equal(out.feature_points[n], carried[n])
+    # the corners come back, their joints with them; every other point and joint stays
+    check_points_moved(out, carried, truth, off, reference, width, before=0.09, after=0.04)
     assert np.array_equal(
         np.delete(out.joint_positions, [reference.joint_names.index(n) for n in off], axis=0),
         np.delete(joints, [reference.joint_names.index(n) for n in off], axis=0),
@@ -246,20 +239,27 @@ def test_a_well_registered_rigs_corners_slide_only_from_off_the_mouth_line():
         assert not np.array_equal(slid.feature_points[n], rig.feature_points[n])
 
 
-def test_a_well_registered_rigs_corners_carried_inside_the_mouth_slide_out_to_its_ends():
-    from facerig.options import RigOptions
+def _carried_inside(by: float):
+    """The labelled face, its image, the built-in human and the face's rig with both mouth
+    corners carried onto the mouth line ``by`` of W inside the mouth."""
     from facerig.references.registry import load_reference
-    from facerig.rig import corners_on_mouth_line
 
     face, image = _labelled()
     reference = load_reference("human")
-    width = image.framing.face_width
+    inside = {"mouth_corner_r": (by, 0.0, 0.0), "mouth_corner_l": (-by, 0.0, 0.0)}
+    return face, image, reference, _carried_rig(face, image, reference, inside)
+
+
+def test_a_well_registered_rigs_corners_carried_inside_the_mouth_slide_out_to_its_ends():
+    from facerig.options import RigOptions
+    from facerig.rig import corners_on_mouth_line
+
     # carried onto the line but well inside the mouth (the ogre's wide mouth from the cartoon:
     # 0.14 W in): they slide out to the ends
-    inside = {"mouth_corner_r": (0.1, 0.0, 0.0), "mouth_corner_l": (-0.1, 0.0, 0.0)}
-    rig = _carried_rig(face, image, reference, inside)
+    face, image, reference, rig = _carried_inside(0.1)
+    width = image.framing.face_width
     out = corners_on_mouth_line(rig, image, face.mesh, reference, RigOptions(), weak=False)
-    for n in inside:
+    for n in MOUTH:
         before = np.linalg.norm(rig.feature_points[n] - face.truth[n]) / width
         after = np.linalg.norm(out.feature_points[n] - face.truth[n]) / width
         assert before > 0.09 and after < 0.03, (n, before, after)
@@ -271,14 +271,10 @@ def test_a_corner_slid_from_the_lips_front_sits_on_the_surface_at_the_end():
     # end (0.014 W from it), not to the surface point nearest the end seen at the lips' depth
     # (0.027 to 0.031 W back along the lip)
     from facerig.options import RigOptions
-    from facerig.references.registry import load_reference
     from facerig.rig import TransferredRig, corners_on_mouth_line
 
-    face, image = _labelled()
-    reference = load_reference("human")
+    face, image, reference, rig = _carried_inside(0.14)
     width = image.framing.face_width
-    inside = {"mouth_corner_r": (0.14, 0.0, 0.0), "mouth_corner_l": (-0.14, 0.0, 0.0)}
-    rig = _carried_rig(face, image, reference, inside)
     on_lips = {n: image.surface_points(image.uv_of([rig.feature_points[n]]))[0] for n in MOUTH}
     rig = TransferredRig({**rig.feature_points, **on_lips}, rig.joint_positions)
     lips = [image.uv_of([face.truth[n]])[0] for n in ("lip_upper", "lip_lower")]
