@@ -616,6 +616,13 @@ class TransferredRig:
     feature_points: dict
     joint_positions: np.ndarray
 
+    def with_points(self, moved: dict, reference: Reference) -> TransferredRig:
+        """The rig with the feature points ``moved`` (``{name: (3,) point}``) put there, and
+        each joint that sits at its feature point in ``reference`` moved with it
+        (:func:`joints_at_points`); every other point and joint as it was."""
+        feature_points = {**self.feature_points, **moved}
+        return TransferredRig(feature_points, joints_at_points(self.joint_positions.copy(), reference, moved))
+
 
 def fit_warp(pairs: LandmarkPairs, reference: Reference, options: RigOptions, src: DepthImage, tgt: DepthImage):
     """``RBF_src->tar`` from the landmark pairs on both surfaces and the pinned feature points."""
@@ -1223,10 +1230,11 @@ def closed_depth(image: DepthImage, xy, radius: float) -> float:
     """
     fr = image.framing
     n = image.resolution
-    rc = np.clip(np.rint(fr.uv_to_pixel(fr.xy_to_uv(np.asarray(xy, dtype=np.float64)))).astype(np.int64), 0, n - 1)
+    uv = fr.xy_to_uv(np.asarray(xy, dtype=np.float64))
     r = int(round(radius / fr.pixel_size))
     if r < 1:
-        return float(image.surface_points(fr.xy_to_uv(np.asarray(xy, dtype=np.float64))[None], canonical=True)[0, 2])
+        return float(image.surface_points(uv[None], canonical=True)[0, 2])
+    rc = np.clip(np.rint(fr.uv_to_pixel(uv)).astype(np.int64), 0, n - 1)
     lo, hi = np.maximum(rc - 2 * r, 0), np.minimum(rc + 2 * r + 1, n)
     patch = (slice(lo[0], hi[0]), slice(lo[1], hi[1]))
     z = np.where(image.mask[patch], image.points[patch][..., 2], -np.inf)
@@ -1236,7 +1244,7 @@ def closed_depth(image: DepthImage, xy, radius: float) -> float:
     closed = ndimage.grey_erosion(np.where(np.isfinite(top), top, np.inf), footprint=disk, mode="constant", cval=np.inf)
     value = closed[rc[0] - lo[0], rc[1] - lo[1]]
     if not np.isfinite(value):  # no surface within reach: the nearest face pixel's
-        return float(image.surface_points(fr.xy_to_uv(np.asarray(xy, dtype=np.float64))[None], canonical=True)[0, 2])
+        return float(image.surface_points(uv[None], canonical=True)[0, 2])
     return float(value)
 
 
@@ -1305,9 +1313,7 @@ def corners_on_mouth_line(
     moved = tgt.orientation.from_canonical(np.array([slid[n] for n in names]))
     snapped = snap_to_surface(surface, moved)
     log.debug("mouth corners slid to the mouth line's ends: %s", ", ".join(names))
-    feature_points = {**fp, **{n: snapped[i] for i, n in enumerate(names)}}
-    moved_points = {n: feature_points[n] for n in slid}
-    return TransferredRig(feature_points, joints_at_points(rig.joint_positions.copy(), reference, moved_points))
+    return rig.with_points(dict(zip(names, snapped, strict=True)), reference)
 
 
 #: Each eye's feature points (subject's right first): its inner corner, its outer corner (placed
@@ -1400,9 +1406,7 @@ def eyes_on_opening(
     points = tgt.surface_points(uv)
     snapped = snap_to_surface(target.restricted_to(options.depth_parts), points)
     log.debug("eye points slid to the eyes' openings: %s", ", ".join(names))
-    feature_points = {**fp, **{n: snapped[i] for i, n in enumerate(names)}}
-    moved_points = {n: feature_points[n] for n in names}
-    return TransferredRig(feature_points, joints_at_points(rig.joint_positions.copy(), reference, moved_points))
+    return rig.with_points(dict(zip(names, snapped, strict=True)), reference)
 
 
 #: The jaw's feature points (subject's right first): Multi-PIE 68 points 4 and 12, on the
@@ -1457,9 +1461,7 @@ def jaw_on_outline(
         return rig
     log.debug("jaw points taken to the outline at their height: %s", ", ".join(moved))
     points = tgt.orientation.from_canonical(np.array(list(moved.values())))
-    feature_points = {**fp, **{n: points[i] for i, n in enumerate(moved)}}
-    moved_points = {n: feature_points[n] for n in moved}
-    return TransferredRig(feature_points, joints_at_points(rig.joint_positions.copy(), reference, moved_points))
+    return rig.with_points(dict(zip(moved, points, strict=True)), reference)
 
 
 def reference_jaw_on_outline(src: DepthImage, reference: Reference, name: str) -> bool:
