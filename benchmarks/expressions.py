@@ -76,7 +76,7 @@ from devkit.datasets import ict_face, ict_model, ict_reference, ict_vertex_ids  
 from devkit.remesh import remesh  # noqa: E402
 from facerig import rig_face  # noqa: E402
 from facerig.confidence import RigRefused  # noqa: E402
-from facerig.method.orient import parse_axis  # noqa: E402
+from facerig.method.orient import parse_axis, rotation_angle  # noqa: E402
 from facerig.method.shapes import ExpressionShapes, delta_copy, shape_frame, transfer_shapes  # noqa: E402
 from facerig.method.transfer import SurfaceHits, closest_points  # noqa: E402
 from facerig.rig import shape_turn  # noqa: E402
@@ -168,7 +168,7 @@ def frame_of(hits, target, reference, scale: float, turn=None) -> dict:
 def rotation_degrees(frame: np.ndarray) -> float:
     """The angle, in degrees, of the rotation in ``frame`` (3, 3) (its polar decomposition)."""
     u, _, vt = np.linalg.svd(frame)
-    return float(np.degrees(np.arccos(np.clip((np.trace(u @ vt) - 1.0) / 2.0, -1.0, 1.0))))
+    return rotation_angle(u @ vt, np.eye(3))
 
 
 def vertex_regions(model, ids, reference, true_hits) -> np.ndarray:
