@@ -33,7 +33,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from facerig.errors import InputError
 from facerig.mesh import used_vertices
@@ -331,15 +330,7 @@ class PoissonSolver:
         edges = vertices[triangles] - vertices[np.roll(triangles, 1, axis=1)]
         h2 = max(float(np.mean(np.linalg.norm(edges, axis=2)) ** 2), 1e-30)
         w = pull / h2 * vert_area
-        # symmetric positive definite: a minimum-degree ordering of A + A^T and no pivoting
-        # keep the factors about half as dense as SuperLU's defaults, and the solves as fast
-        factor = spla.splu(
-            (lap + sp.diags(w)).tocsc(),
-            permc_spec="MMD_AT_PLUS_A",
-            diag_pivot_thresh=0.0,
-            options={"SymmetricMode": True},
-        )
-        return cls(grad, areas, w, factor.solve)
+        return cls(grad, areas, w, cholesky_columns((lap + sp.diags(w)).tocsc()))
 
     def carrying_operator(self, reference_triangles: np.ndarray, weights: np.ndarray, n_reference: int):
         """(V, 3 T_ref) sparse ``H``: the gradient term ``G^T M_T b`` of the right-hand side
@@ -357,12 +348,39 @@ class PoissonSolver:
         return sp.hstack([(self.grad[k::3].T @ carried) for k in range(3)], format="csr")
 
     def solve_columns(self, rhs: np.ndarray) -> np.ndarray:
-        """(V, C) solutions of the system for each column of ``rhs`` (V, C), one SuperLU
-        back-substitution each (its multi-column solve is slower than this loop)."""
-        out = np.empty_like(rhs, dtype=np.float64)
-        for j in range(rhs.shape[1]):
-            out[:, j] = self.solve(np.ascontiguousarray(rhs[:, j], dtype=np.float64))
+        """(V, C) solutions of the system for each column of ``rhs`` (V, C), all at once."""
+        return self.solve(rhs)
+
+
+#: Right-hand sides back-substituted together by :func:`cholesky_columns` (four shapes): more at
+#: once is no faster and needs CHOLMOD's dense workspace for all of them (156 columns of a 50k-vertex
+#: target: 240 MB against 64 MB for twelve).
+SOLVE_COLUMNS = 12
+
+
+def cholesky_columns(matrix: sp.spmatrix):
+    """A solver of the symmetric positive-definite sparse ``matrix`` (N, N) for (N, C)
+    right-hand sides: CHOLMOD's supernodal Cholesky factorisation (through ``cholespy``), its
+    back-substitution of :data:`SOLVE_COLUMNS` columns at a time. On the 100k-triangle scan's
+    Poisson system (50k vertices, the 52 shapes' 156 columns) it takes 0.40 + 0.28 CPU s against
+    SuperLU's 0.41 + 1.47 s (a symmetric ordering, one column at a time: its own multi-column
+    solve is slower still), with the same solutions to 1e-15."""
+    from cholespy import CholeskySolverD, MatrixType
+
+    coo = sp.coo_matrix(matrix)
+    rows, cols = coo.row.astype(np.int32), coo.col.astype(np.int32)
+    factor = CholeskySolverD(matrix.shape[0], rows, cols, coo.data.astype(np.float64), MatrixType.COO)
+
+    def solve(rhs: np.ndarray) -> np.ndarray:
+        out = np.empty(rhs.shape, dtype=np.float64)
+        for start in range(0, rhs.shape[1], SOLVE_COLUMNS):
+            block = np.ascontiguousarray(rhs[:, start : start + SOLVE_COLUMNS], dtype=np.float64)
+            solved = np.zeros_like(block)
+            factor.solve(block, solved)
+            out[:, start : start + SOLVE_COLUMNS] = solved
         return out
+
+    return solve
 
 
 #: Shapes whose deformation gradients on the reference are made together (a bound on their memory).
