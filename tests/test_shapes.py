@@ -209,3 +209,23 @@ def test_the_right_hand_sides_as_one_product_are_the_per_triangle_gradients(huma
     rhs += (solver.pull[:, None, None] * np.moveaxis(copy, 0, 1)).reshape(-1, 3 * n_shapes)
     expected = np.moveaxis(solver.solve_columns(rhs).reshape(-1, n_shapes, 3), 1, 0)
     assert np.abs(found - expected).max() <= 1e-10 * np.abs(expected).max()
+
+
+def test_the_shapes_cholesky_solves_every_column_as_a_direct_solve_does():
+    """The supernodal factorisation's blocks of right-hand sides (more columns than one block,
+    and a last block shorter than the rest) give the sparse direct solve's answers."""
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as spla
+
+    from facerig.method.shapes import SOLVE_COLUMNS, PoissonSolver, cholesky_columns
+
+    mesh = trimesh.creation.icosphere(subdivisions=3)
+    solver = PoissonSolver.build(mesh.vertices, mesh.faces)
+    lap = solver.grad.T @ sp.diags(np.repeat(solver.areas, 3)) @ solver.grad
+    matrix = (lap + sp.diags(solver.pull)).tocsc()
+    rhs = np.random.default_rng(3).standard_normal((len(mesh.vertices), 2 * SOLVE_COLUMNS + 5))
+    expected = spla.spsolve(matrix, rhs)
+    for solve in (cholesky_columns(matrix), solver.solve_columns):
+        found = solve(rhs)
+        assert found.shape == rhs.shape
+        assert np.abs(found - expected).max() <= 1e-9 * np.abs(expected).max()
