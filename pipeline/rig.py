@@ -321,6 +321,31 @@ def pose_mesh(face: FaceMesh) -> FaceMesh:
     return proxy_of(face).mesh
 
 
+#: A body whose up (:attr:`facerig.method.locate.HeadRegion.up`) lies within this many degrees
+#: of +z (or +y) stands in that axis, whatever the file declares: see :func:`authored_up_axis`.
+BODY_UP_DEG = 15.0
+
+
+def authored_up_axis(file_up_axis: str, body_up=None) -> str:
+    """The up axis the asset was authored in, for the frame the pose search prefers: the file's
+    declared one (``"Y"`` or ``"Z"``), or the other when the character the head was cut from
+    (``body_up``, its up direction in the mesh's coordinates, None for a head alone) stands
+    within :data:`BODY_UP_DEG` of it. OBJ, PLY and STL declare no axis (read as Y up), and a
+    Z-up export of a whole character faces -y with +z up: without this its declared frame is a
+    view from above, and the search alone can keep the back of the head (the ogre's body
+    turned Z up: facing +y, confidence 0.017, refused, where the Y-up file rigs at 0.47)."""
+    declared = "Z" if str(file_up_axis).upper() == "Z" else "Y"
+    if body_up is None:
+        return declared
+    u = np.asarray(body_up, dtype=np.float64)
+    u = u / max(float(np.linalg.norm(u)), 1e-30)
+    cos = np.cos(np.radians(BODY_UP_DEG))
+    for axis, direction in (("Z", (0.0, 0.0, 1.0)), ("Y", (0.0, 1.0, 0.0))):
+        if axis != declared and float(u @ np.array(direction)) >= cos:
+            return axis
+    return declared
+
+
 def target_pose(
     target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None, up=None
 ) -> Pose:
@@ -340,7 +365,7 @@ def target_pose(
         given = orientation(*options.given_axes, target.up_axis).rotation
     if mesh is not target:
         planes = None
-    default = orientation(None, None, target.up_axis).rotation
+    default = orientation(None, None, authored_up_axis(target.up_axis, up)).rotation
     score = _pose_scorer(mesh, reference, options, descriptors, default)
     pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default, up=up)
     return pose

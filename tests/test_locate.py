@@ -228,3 +228,32 @@ def test_the_head_of_a_whole_character_is_rigged_the_right_way_up():
     fp = result.feature_points
     eyes = np.mean([fp[n][1] for n in ("eye_inner_r", "eye_inner_l", "eye_outer_r", "eye_outer_l")])
     assert eyes > fp["nose_tip"][1] > fp["chin"][1]
+
+
+def test_a_body_standing_along_z_is_taken_as_authored_z_up():
+    from facerig.rig import BODY_UP_DEG, authored_up_axis
+
+    assert authored_up_axis("Y") == "Y" and authored_up_axis("Z") == "Z"  # a head alone: the file's
+    assert authored_up_axis("Y", (0.0, 0.1, 1.0)) == "Z"
+    assert authored_up_axis("Z", (0.0, 1.0, -0.05)) == "Y"
+    assert authored_up_axis("Y", (0.0, 1.0, 0.3)) == "Y"
+    tilted = np.radians(BODY_UP_DEG + 5.0)
+    assert authored_up_axis("Y", (0.0, np.sin(tilted), np.cos(tilted))) == "Y"  # neither: the file's
+    assert authored_up_axis("Y", (0.0, 0.0, -1.0)) == "Y"  # upside down
+
+
+def test_a_whole_character_exported_z_up_is_rigged_as_in_its_own_axes():
+    """OBJ declares no up axis: the ogre's body turned Z up (facing -y) is read as Y up. Its
+    body stands along +z, so the frame preferred is -y / +z, and the rig is the Y-up file's
+    turned (without it the search kept a frame 2 % of the diagonal off, and the CLI on the
+    same body written as PLY kept the back of the head)."""
+    from facerig.references.registry import load_reference
+
+    mesh = load_mesh(shared_file("data", "faces", "ogre_body.obj"))
+    turn = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+    turned = replace(mesh, vertices=mesh.vertices @ turn.T, normals=None)
+    human = load_reference("human")
+    upright, lying = (rig_face(m, human, resolution=128, min_confidence=0.0, shapes="none") for m in (mesh, turned))
+    assert (lying.pose.facing, lying.pose.up, lying.pose.method) == ("-y", "+z", "auto-axis")
+    moved = max(np.linalg.norm(turn.T @ lying.feature_points[n] - upright.feature_points[n]) for n in FP_NAMES)
+    assert moved < 1e-6 * mesh.diagonal
