@@ -18,6 +18,8 @@ Usage::
     python benchmarks/locate.py                 # 5 heads, seeds 0 and 5151, resolution 512
     python benchmarks/locate.py --quick         # 3 heads, seed 0, resolution 256
     python benchmarks/locate.py --seeds 1 --json out.json
+    python benchmarks/locate.py --z-up          # every target turned Z up (facing -y), as a
+                                                # Z-up export in a format that declares no axis
 
 Seeds: the tuning seed (0) and the held-out one (5151, ``benchmarks/common.py``), reported
 beside it and never tuned on. Writes ``benchmarks/results/locate.json``; asserts nothing.
@@ -44,12 +46,14 @@ from benchmarks.common import (  # noqa: E402
     seed_role,
     write_result,
 )
-from devkit.corpus import LabelledFace, creature_labelled, on_body  # noqa: E402
+from devkit.corpus import LabelledFace, creature_labelled, on_body, transformed  # noqa: E402
 from facerig.conventions import FP_NAMES  # noqa: E402
 
 KINDS = ("procedural_human", "procedural_cartoon", "creature_snout", "creature_ogre", "creature_monkey")
 QUICK_KINDS = ("procedural_human", "creature_snout", "creature_ogre")
 BODIES = ("alone", "body", "hunched")
+#: ``--z-up``: Y up and facing +z turned to Z up and facing -y (+90 degrees about x).
+Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 
 
 def head(kind: str, seed: int) -> LabelledFace:
@@ -61,11 +65,13 @@ def head(kind: str, seed: int) -> LabelledFace:
     return creature_labelled(kind, seed)
 
 
-def measure(face: LabelledFace, body: str, reference, resolution: int, seed: int) -> dict:
+def measure(face: LabelledFace, body: str, reference, resolution: int, seed: int, z_up: bool = False) -> dict:
     from facerig.method.locate import locate_head
     from facerig.rig import rig_face
 
     target = face if body == "alone" else on_body(face, seed, hunched=body == "hunched")
+    if z_up:  # the head's truth turned with it (the errors are distances: the same measure)
+        target, face = transformed(target, Z_UP, np.zeros(3)), transformed(face, Z_UP, np.zeros(3))
     row = {"name": face.name, "kind": face.kind, "body": body}
     t0 = time.perf_counter()
     region = locate_head(target.mesh)
@@ -115,6 +121,7 @@ def main(argv=None) -> int:
     ap.add_argument("--reference", default="human", help="a reference name or folder, or 'procedural'")
     ap.add_argument("--quick", action="store_true", help="3 heads, the tuning seed, resolution 256")
     ap.add_argument("--json", default=None, help=f"default {RESULTS / 'locate.json'}")
+    ap.add_argument("--z-up", action="store_true", help="turn every target Z up (facing -y) before rigging")
     a = ap.parse_args(argv)
     seeds = [TUNING_SEED] if a.quick else [int(s) for s in a.seeds.split(",")]
     resolution = 256 if a.quick else a.resolution
@@ -127,10 +134,11 @@ def main(argv=None) -> int:
         from facerig import load_reference
 
         reference = load_reference(a.reference)
-    doc = {"benchmark": "locate", "resolution": resolution, "reference": a.reference, "seeds": {}}
+    doc = {"benchmark": "locate", "resolution": resolution, "reference": a.reference, "z_up": a.z_up, "seeds": {}}
     for seed in seeds:
-        rows = [measure(head(k, seed), b, reference, resolution, seed) for k in kinds for b in BODIES]
-        print(f"seed {seed} ({seed_role(seed)}), reference {a.reference}, resolution {resolution}")
+        rows = [measure(head(k, seed), b, reference, resolution, seed, a.z_up) for k in kinds for b in BODIES]
+        turned = ", turned Z up" if a.z_up else ""
+        print(f"seed {seed} ({seed_role(seed)}), reference {a.reference}, resolution {resolution}{turned}")
         print(
             f"{'target':24} {'body':8} {'method':10} {'head':>5} {'body':>5} {'FP in':>5} {'FP err %':>8} {'conf':>5}"
         )
@@ -149,7 +157,7 @@ def main(argv=None) -> int:
                 f"{s['head_found_min']:.2f}, body <= {s['body_found_max']:.2f}, FP in region >= {s['fp_in_region_min']}"
             )
         doc["seeds"][str(seed)] = {"role": seed_role(seed), "summary": summary, "rows": rows}
-    options = {"seeds": seeds, "resolution": resolution, "reference": a.reference, "kinds": list(kinds)}
+    options = {"seeds": seeds, "resolution": resolution, "reference": a.reference, "kinds": list(kinds), "z_up": a.z_up}
     print(f"wrote {write_result(a.json or RESULTS / 'locate.json', doc, options)}")
     return 0
 
