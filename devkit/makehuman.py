@@ -178,11 +178,11 @@ class AnnyWheel:
 #: through the outer eye corner crosses the brow's height (the classic proportion of the brow's
 #: tail; 207/6982, just above the eye corner, before; drawn from the nostril and eye corner
 #: placed then, the line of the points below passes 0.3 cm from it, one vertex spacing
-#: there). ``chin`` (5211) sits on the chin's front, about 0.8 cm above the gnathion that
-#: "bottom of the chin" (MPEG-4 2.1) names; the gnathion
-#: (5225) lies on the outline of the frontal depth image, where the feature points' vote on the
-#: target's framing (:func:`facerig.rig.target_depth`) reads no shape, and moving it there
-#: changed framings that vote had chosen right, so it stays. The eye corners ``eye_inner_*`` /
+#: there). ``chin`` (MPEG-4 2.1 "bottom of the chin", Multi-PIE 8) is the soft-tissue
+#: gnathion, the chin's most forward and downward point: the midline vertex below the lower lip
+#: farthest along the direction 45 degrees below forward (:func:`gnathion_vertex`: 5225; 5211,
+#: on the chin's front 0.7 cm higher and 0.5 cm forward, before, was the one point of the
+#: human's mid-face carried onto ICT faces with that offset on every target). The eye corners ``eye_inner_*`` /
 #: ``eye_outer_*`` (MPEG-4 3.11-3.12 / 3.7-3.8, Multi-PIE 39/42 and 36/45: the corners of the
 #: eye, where the upper and lower lid margins meet) are the two ends of the palpebral fissure on
 #: the frontal depth image (the eyeball and the pocket of the lids round it, skin more than
@@ -220,7 +220,7 @@ FEATURE_POINT_VERTICES = {
     "mouth_corner_l": 7128,
     "lip_upper": 362,
     "lip_lower": 496,
-    "chin": 5211,
+    "chin": 5225,
     "jaw_r": 741,
     "jaw_l": 7461,
 }
@@ -288,6 +288,22 @@ def jaw_outline_vertices(base: BaseMesh) -> dict:
         p = face_outline_point(v, skin, height, side)
         out[name] = int(ids[np.argmin(np.linalg.norm(v[ids] - p, axis=1))])
     return out
+
+
+#: The direction (y up, z forward) along which the gnathion is the chin's farthest point.
+GNATHION_DIRECTION = np.array([0.0, -1.0, 1.0]) / np.sqrt(2.0)
+
+
+def gnathion_vertex(base: BaseMesh) -> int:
+    """The soft-tissue gnathion of the base mesh: of the skin vertices on the midline (x = 0)
+    below ``lip_lower``, the one farthest along :data:`GNATHION_DIRECTION` (45 degrees below
+    forward): the point of the chin's profile where it turns from facing forward to facing
+    down, midway between its front (pogonion) and its underside (menton)."""
+    head = head_of(base)
+    skin = np.unique(head.vertex_ids[head.triangles[head.part_of_triangle == head.part_names.index("skin")]])
+    v = base.vertices
+    below = skin[(np.abs(v[skin, 0]) < 1e-6) & (v[skin, 1] < v[FEATURE_POINT_VERTICES["lip_lower"], 1])]
+    return int(below[np.argmax(v[below] @ GNATHION_DIRECTION)])
 
 
 def _neck_keep(v: np.ndarray) -> np.ndarray:

@@ -78,5 +78,9 @@ def test_an_ogres_lower_face_is_registered_in_a_window_reaching_lower():
         moved = warp_2d(pairs.source_2d, pairs.target_2d)(ref_uv)
         miss[lower] = np.linalg.norm(moved - true_uv, axis=1)
     assert miss[True].mean() < 0.4 * miss[False].mean()
-    # (0.18 to 0.26 of the window in its own window, 0.004 to 0.08 in the lower one)
-    assert miss[True].max() < 0.1
+    # (0.18 to 0.21 of the window in its own window, 0.004 to 0.08 in the lower one) ...
+    assert miss[True][:4].max() < 0.1
+    # ... and the chin 0.21 and 0.14: the reference's is the gnathion, where the chin turns from
+    # facing forward to facing down, and the procedural ogre's is authored on its chin's front,
+    # 0.1 of this window higher (``devkit.procedural``)
+    assert miss[True][4] < 0.15

@@ -88,6 +88,19 @@ def test_nostril_is_on_the_noses_lower_outline(human, side):
     assert nostril[2] < nose[2] - 0.5 * (nose[2] - lip[2])
 
 
+def test_chin_is_the_gnathion(human):
+    # MPEG-4 2.1 "bottom of the chin", Multi-PIE 8: the soft-tissue gnathion, the chin's most
+    # forward and downward point, where its profile turns from facing forward to facing down;
+    # not the chin's front (pogonion), which faces forward
+    fp, v = human.feature_points, human.mesh.vertices
+    mid = _midline(human)
+    below = mid[v[mid, 1] < fp["lip_lower"][1]]
+    gnathion = v[below[np.argmax(v[below] @ (np.array([0.0, -1.0, 1.0]) / np.sqrt(2.0)))]]
+    np.testing.assert_allclose(fp["chin"], gnathion, atol=1e-6)
+    front = v[below[np.argmax(v[below, 2])]]
+    assert fp["chin"][1] < front[1] and fp["chin"][2] < front[2]
+
+
 def _frontal_z(ref, xy):
     """Depth of the first hit of frontal rays (along -z) through the (N, 2) points ``xy``."""
     import trimesh

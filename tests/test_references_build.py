@@ -17,7 +17,7 @@ import pytest
 
 from devkit.clients import require
 from devkit.helpers import anny_wheel
-from devkit.makehuman import FEATURE_POINT_VERTICES, jaw_outline_vertices, synthetic_head
+from devkit.makehuman import FEATURE_POINT_VERTICES, gnathion_vertex, jaw_outline_vertices, synthetic_head
 from facerig.io.resources import data_dir
 
 CONSTRAINTS = Path(__file__).resolve().parents[1] / ".ci" / "constraints.txt"
@@ -167,3 +167,8 @@ def test_jaw_points_are_the_outline_vertices_of_the_rule():
     # the authored jaw vertices are what the geometric rule finds on the base mesh
     found = jaw_outline_vertices(anny_wheel().base_mesh)
     assert found == {n: FEATURE_POINT_VERTICES[n] for n in ("jaw_r", "jaw_l")}
+
+
+def test_chin_is_the_gnathion_vertex_of_the_rule():
+    # the authored chin vertex is what the geometric rule finds on the base mesh
+    assert gnathion_vertex(anny_wheel().base_mesh) == FEATURE_POINT_VERTICES["chin"]
