@@ -372,20 +372,37 @@ def pose_reasons(pose: Pose) -> tuple[str, ...]:
 #: Windows tried around the chosen nose tip, as ``(scale, stretch, lower)`` of
 #: :func:`facerig.method.depth.rescaled`, when the chosen window's width was set by the head's
 #: silhouette (:func:`_proportions_unsure`): a creature's ears or snout make the measured face
-#: width a poor guide.
+#: width a poor guide; or when the chosen window registers no better than chance
+#: (:data:`CHANCE_AGREEMENT`).
 WINDOW_VARIANTS = ((0.75, 1.0, 1.0), (1.25, 1.0, 1.0))
 #: A variant window is taken only when this many more of the feature points agree (a fraction:
 #: 0.2 is 4 of 20) than in the measured window, and it scores better too
 #: (:func:`hypothesis_scores`): on a human face the measured window is right and a variant's
 #: agreement differs from it by a point or two either way.
 VARIANT_GAIN = 0.2
+#: A measured window whose feature-point agreement is below this registers no better than
+#: chance (about half of a face's feature points are concave, half convex): its face width is
+#: no guide either, and the variants are registered too. A wide round cartoon head whose eyes,
+#: nose and mouth are small for it (the procedural cartoon 0-3 of ``benchmarks/pose.py``: 20
+#: cm wide, 15 cm tall) has a face front as wide as the head: its window, 1.4 times too large
+#: for the features, agreed 0.50 (its variant 0.75 times as wide 0.90). The human faces
+#: measured agree 0.67 to 1.0 in their measured window.
+CHANCE_AGREEMENT = 0.6
 
 
 def _proportions_unsure(framing) -> bool:
     """Whether the measured face width is a poor guide to the window: it was set by the head's
     silhouette rather than the face front (ears wider than the face, a snout), see
-    :attr:`facerig.method.depth.Framing.width_from`. A human face's window is never varied."""
+    :attr:`facerig.method.depth.Framing.width_from`. A human face's window is not varied for
+    it (only when it registers at chance, :func:`_window_unsure`)."""
     return framing.width_from == "silhouette"
+
+
+def _window_unsure(framing, agreement) -> bool:
+    """Whether the window variants are registered around ``framing``: its width was set by
+    the silhouette (:func:`_proportions_unsure`), or it registered no better than chance
+    (``agreement`` below :data:`CHANCE_AGREEMENT`; None: not scored)."""
+    return _proportions_unsure(framing) or (agreement is not None and agreement < CHANCE_AGREEMENT)
 
 
 def choose_variant(best: int, agreement, residual, n_measured: int) -> int:
@@ -477,7 +494,8 @@ def target_depth(
             for k in (best, lips[best]):
                 misses[k] = pits[k] = None
             best = lips[best]
-        variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if _proportions_unsure(candidates[best])]
+        unsure = _window_unsure(candidates[best], agreements[best])
+        variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if unsure]
         more_res, more_agree, more_miss, more_pits = _score_candidates(
             mesh_c, orient, variants, reference, options, descriptors
         )

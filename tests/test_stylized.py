@@ -124,6 +124,31 @@ def test_only_a_window_the_silhouette_widened_is_varied_and_a_variant_must_be_cl
     assert choose_variant(1, [0.6, 0.3], residual[:2], 2) == 1
 
 
+def test_a_window_that_registers_at_chance_is_varied():
+    # a wide round cartoon head (seed 3: 20 cm wide, 15 cm tall) with eyes, nose and mouth small
+    # for it: its face front is as wide as the head and sets a window 1.4 times too large for
+    # the features; every measured window agrees at chance, the one 0.75 times as wide clearly
+    # better (at 512 pixels: 8.8 -> 1.5 % mean FP error)
+    from devkit.procedural import procedural_head, procedural_reference
+    from facerig.method.depth import Framing
+    from facerig.options import RigOptions
+    from facerig.pluginmanager import get_registry
+    from facerig.rig import CHANCE_AGREEMENT, _window_unsure, target_depth
+
+    front = Framing((0.0, 0.0), 1.0, 5.0, 64, width_from="front")
+    assert _window_unsure(front, CHANCE_AGREEMENT - 0.05) and not _window_unsure(front, CHANCE_AGREEMENT)
+    assert not _window_unsure(front, None)
+    reference = procedural_reference(None, "cartoon", subdivisions=4)
+    mesh, _ = procedural_head(3, "cartoon", subdivisions=4)
+    options = RigOptions(facing="+z", up="+y", resolution=128)
+    _, hypotheses = target_depth(mesh, reference, options, get_registry().descriptors())
+    measured = [h for h in hypotheses if h.half_size == hypotheses[0].half_size]
+    assert max(h.feature_point_agreement for h in measured) < CHANCE_AGREEMENT
+    (chosen,) = [h for h in hypotheses if h.chosen]
+    assert chosen.half_size < 0.8 * hypotheses[0].half_size
+    assert chosen.feature_point_agreement >= CHANCE_AGREEMENT + 0.2
+
+
 def test_a_ball_nose_cut_off_from_the_cheeks_is_framed_by_the_face_front(monkeypatch):
     # steep sides round the ball nose cut it off from the cheeks at the probe's usual
     # smoothing: the window fell back to half the silhouette (measured: half size 5.56, rigged
