@@ -61,6 +61,26 @@ def test_the_global_plane_search_finds_a_turned_cartoons_plane_near_the_true_one
     assert np.degrees(np.arccos(min(1.0, abs(float(grid_normal @ true_normal))))) < 6.0
 
 
+def test_a_round_heads_plane_is_found_where_mirror_icp_runs_away_from_it():
+    # a cartoon skull as wide as it is deep (principal spreads 1.008 apart): mirror ICP from
+    # the principal axes ended 89.7 degrees off (its top-bottom plane), from 5 degrees off its
+    # plane 8 degrees off; its round plane searched and descended directly, 1.2 degrees off
+    from facerig.method.pose import ROUND_SPREAD, principal_axes, round_starts, surface_samples
+
+    mesh, truth = procedural_head(3, "cartoon", subdivisions=5)
+    face = posed(LabelledFace("procedural_cartoon", "c", mesh, truth), 503)
+    cloud = surface_samples(face.mesh, 4000)
+    assert len(round_starts(cloud, principal_axes(cloud))) == round(180.0 / 15.0) - 1
+    plane = symmetry_plane(face.mesh)
+    assert np.degrees(np.arccos(min(1.0, abs(float(plane.normal @ face.rotation[0]))))) < 3.0
+    # a head of distinct spreads (the procedural human of the fixture) gets no further starts
+    human, _ = procedural_head(4, "human", subdivisions=3)
+    q = surface_samples(human, 4000)
+    spread = np.sqrt(np.sum(((q - q.mean(axis=0)) @ principal_axes(q).T) ** 2, axis=0))
+    assert spread[0] > ROUND_SPREAD * spread[1] and spread[1] > ROUND_SPREAD * spread[2]
+    assert round_starts(q, principal_axes(q)) == []
+
+
 def test_candidate_frames_are_rotations_about_the_plane_normal_and_include_the_file_axes():
     frames = plane_frames(np.array([1.0, 0.0, 0.0]))
     assert len(frames) == 2 * round(360 / IN_PLANE_STEP_DEG)

@@ -63,6 +63,21 @@ GRID_OFFSETS = (-0.01, 0.0, 0.01)
 GRID_CAP = 0.03
 GRID_NORMAL_WEIGHT = 0.05
 GRID_STARTS = 0
+#: Principal spreads (standard deviations of the surface samples along the principal axes)
+#: within this ratio of each other leave the two axes undetermined in their plane: a round
+#: skull as wide as it is deep. Mirror ICP from them then runs away from the true plane (a
+#: procedural cartoon 20 cm wide, 18 cm deep, its spreads 1.008 apart: started 5 degrees off its
+#: plane ICP stopped 8 degrees off, started 29 degrees off 34 degrees off, and the plane found
+#: was its top-bottom one, 90 degrees off), while the mirrored samples' median distance falls
+#: steadily to the true plane. Such a pair's plane is searched in :data:`ROUND_STEP_DEG` steps
+#: and each start descends that distance directly (:func:`_descended`) beside its ICP.
+#: Faces measured: ICT 1.10 to 1.57, MakeHuman 1.09 to 1.38; procedural heads 1.01 to 1.14.
+ROUND_SPREAD = 1.05
+ROUND_STEP_DEG = 15.0
+#: The direct descent's first and last steps: the normal turned (degrees), the plane moved
+#: (a fraction of the diagonal).
+DESCENT_STEPS_DEG = (4.0, 0.25)
+DESCENT_SHIFT = 0.02
 #: Step (degrees) of the view direction within the symmetry plane.
 IN_PLANE_STEP_DEG = 15.0
 #: Resolution of the cheap score's images, and of its framing probe.
@@ -328,9 +343,66 @@ def _mirror_icp(points, tree, normal, offset, iterations: int = 30):
     return n, off, float(np.median(dist))
 
 
+def _mirror_distance(points, tree, normal, offset) -> float:
+    """The median distance of ``points`` mirrored in the plane to the nearest surface sample."""
+    dist, _ = tree.query(points - 2.0 * (points @ normal - offset)[:, None] * normal)
+    return float(np.median(dist))
+
+
+def _descended(points, tree, normal, offset, diagonal: float, pivot):
+    """``(normal, offset, distance)``: the plane moved downhill on :func:`_mirror_distance` by a
+    pattern search (the normal turned either way about two axes of the plane, the plane moved
+    either way along it; the first move that lowers the distance is taken, the steps halved
+    when none does, from :data:`DESCENT_STEPS_DEG` down to its last). The normal turns about
+    the plane's point nearest ``pivot`` (the samples' centroid)."""
+    n = np.asarray(normal, dtype=np.float64) / np.linalg.norm(normal)
+    off = float(offset)
+    best = _mirror_distance(points, tree, n, off)
+    turn, shift = np.radians(DESCENT_STEPS_DEG[0]), DESCENT_SHIFT * diagonal
+    while turn >= np.radians(DESCENT_STEPS_DEG[1]) - 1e-12:
+        axis = np.eye(3)[int(np.argmin(np.abs(n)))]
+        e1 = axis - (axis @ n) * n
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(n, e1)
+        on_plane = pivot - (pivot @ n - off) * n
+        moves = []
+        for d in (turn * e1, -turn * e1, turn * e2, -turn * e2):
+            m = (n + d) / np.linalg.norm(n + d)
+            moves.append((m, float(m @ on_plane)))
+        moves += [(n, off + shift), (n, off - shift)]
+        for m, o in moves:
+            value = _mirror_distance(points, tree, m, o)
+            if value < best:
+                n, off, best = m, o, value
+                break
+        else:
+            turn, shift = 0.5 * turn, 0.5 * shift
+    return n, off, best
+
+
+def round_starts(cloud: np.ndarray, pca: np.ndarray) -> list[tuple]:
+    """Further starts ``(normal, offset)`` of the symmetry search where two principal spreads
+    lie within :data:`ROUND_SPREAD` of each other: normals every :data:`ROUND_STEP_DEG` in
+    their plane, through the samples' centroid."""
+    q = cloud - cloud.mean(axis=0)
+    spread = np.sqrt(np.maximum(np.sum((q @ pca.T) ** 2, axis=0), 0.0))
+    centre = cloud.mean(axis=0)
+    out = []
+    for k in range(2):
+        if spread[k] <= ROUND_SPREAD * spread[k + 1]:
+            for deg in np.arange(ROUND_STEP_DEG, 180.0, ROUND_STEP_DEG):
+                t = np.radians(deg)
+                a = np.cos(t) * pca[k] + np.sin(t) * pca[k + 1]
+                out.append((a, float(centre @ a)))
+    return out
+
+
 def symmetry_planes(mesh: FaceMesh, seed: int = 0) -> list[SymmetryPlane]:
     """Mirror planes of the surface, best first (one per distinct local optimum found from the
-    principal axes, the file's axes and the best planes of :func:`plane_grid`)."""
+    principal axes, the file's axes and the best planes of :func:`plane_grid`). On a round
+    head (two principal spreads alike, :data:`ROUND_SPREAD`) the plane of those two axes is
+    searched too (:func:`round_starts`), and each start also descends the mirrored samples'
+    distance directly (:func:`_descended`), the lower of that and its ICP kept."""
     cloud, normals = surface_samples_normals(mesh, SURFACE_SAMPLES, seed)
     points = cloud[:: max(1, SURFACE_SAMPLES // MIRRORED_SAMPLES)]
     tree = cKDTree(cloud)
@@ -340,11 +412,19 @@ def symmetry_planes(mesh: FaceMesh, seed: int = 0) -> list[SymmetryPlane]:
     starts = [(a, centre @ a) for a in pca]
     starts += [(a, centre @ a) for a in np.eye(3) if all(abs(float(a @ p)) < np.cos(np.radians(15.0)) for p in pca)]
     starts += plane_grid(cloud, normals, tree) if GRID_STARTS > 0 else []
+    more = round_starts(cloud, pca)
+    round_head = bool(more)
     found: list[SymmetryPlane] = []
-    for start, offset in starts:
+    for start, offset in starts + more:
         start = np.asarray(start, dtype=np.float64)
         start /= np.linalg.norm(start)
         n, off, res = _mirror_icp(points, tree, start, offset)
+        if round_head:
+            descended = _descended(points, tree, start, offset, diagonal, centre)
+            # ICP again from the plane descended to: it settles where the distance is flat
+            for d_n, d_off, d_res in (descended, _mirror_icp(points, tree, *descended[:2])):
+                if d_res < res:
+                    n, off, res = d_n, d_off, d_res
         plane = SymmetryPlane(n, off, res / diagonal)
         if all(abs(float(p.normal @ n)) < np.cos(np.radians(10.0)) for p in found):
             found.append(plane)
