@@ -382,7 +382,9 @@ WINDOW_VARIANTS = ((0.75, 1.0, 1.0), (1.25, 1.0, 1.0))
 VARIANT_GAIN = 0.2
 #: A measured window whose feature-point agreement is below this registers no better than
 #: chance (about half of a face's feature points are concave, half convex): its face width is
-#: no guide either, and the variants are registered too. A wide round cartoon head whose eyes,
+#: no guide either, and the narrower variants are registered too (the face front can be as
+#: wide as a round head, never narrower than the features; the wider one took the ogre-like
+#: creature of ``benchmarks/stylized.py`` seed 0 from 5.02 to 6.56 %). A wide round cartoon head whose eyes,
 #: nose and mouth are small for it (the procedural cartoon 0-3 of ``benchmarks/pose.py``: 20
 #: cm wide, 15 cm tall) has a face front as wide as the head: its window, 1.4 times too large
 #: for the features, agreed 0.50 (its variant 0.75 times as wide 0.90). The human faces
@@ -495,7 +497,10 @@ def target_depth(
                 misses[k] = pits[k] = None
             best = lips[best]
         unsure = _window_unsure(candidates[best], agreements[best])
-        variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if unsure]
+        # at chance alone only narrower windows: a face front measured as wide as a round
+        # head can be too wide for the features, not too narrow
+        narrower = not _proportions_unsure(candidates[best])
+        variants = [rescaled(candidates[best], *v) for v in WINDOW_VARIANTS if unsure and not (narrower and v[0] >= 1)]
         more_res, more_agree, more_miss, more_pits = _score_candidates(
             mesh_c, orient, variants, reference, options, descriptors
         )
