@@ -78,6 +78,11 @@ ROUND_STEP_DEG = 15.0
 #: (a fraction of the diagonal).
 DESCENT_STEPS_DEG = (4.0, 0.25)
 DESCENT_SHIFT = 0.02
+#: A start's descended plane and its ICP plane within this angle (degrees) are one optimum, and
+#: ICP's is kept: the median distance is flat within a few tenths of a degree of the plane (the
+#: ogre-like creature turned at random, stylized seed 2: ICP 0.07 degrees off, the descent 0.32,
+#: and its rig 3.7 % against 35.6 %).
+BASIN_DEG = 2.0
 #: Step (degrees) of the view direction within the symmetry plane.
 IN_PLANE_STEP_DEG = 15.0
 #: Resolution of the cheap score's images, and of its framing probe.
@@ -421,8 +426,12 @@ def symmetry_planes(mesh: FaceMesh, seed: int = 0) -> list[SymmetryPlane]:
         n, off, res = _mirror_icp(points, tree, start, offset)
         if round_head:
             descended = _descended(points, tree, start, offset, diagonal, centre)
-            # ICP again from the plane descended to: it settles where the distance is flat
-            for d_n, d_off, d_res in (descended, _mirror_icp(points, tree, *descended[:2])):
+            if abs(float(descended[0] @ n)) < np.cos(np.radians(BASIN_DEG)):
+                # ICP ended elsewhere: ICP again from the plane descended to, kept where it
+                # stays near it (it is more precise than the descent's median), else that plane
+                again = _mirror_icp(points, tree, *descended[:2])
+                near = abs(float(again[0] @ descended[0])) >= np.cos(np.radians(BASIN_DEG))
+                d_n, d_off, d_res = again if near else descended
                 if d_res < res:
                     n, off, res = d_n, d_off, d_res
         plane = SymmetryPlane(n, off, res / diagonal)
