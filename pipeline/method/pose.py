@@ -80,8 +80,8 @@ DESCENT_STEPS_DEG = (4.0, 0.25)
 DESCENT_SHIFT = 0.02
 #: A start's descended plane and its ICP plane within this angle (degrees) are one optimum, and
 #: ICP's is kept: the median distance is flat within a few tenths of a degree of the plane (the
-#: ogre-like creature turned at random, stylized seed 2: ICP 0.07 degrees off, the descent 0.32,
-#: and its rig 3.7 % against 35.6 %).
+#: ogre-like creature of ``benchmarks/pose.py --planes`` seed 2: ICP 0.07 degrees off, the
+#: descent 0.32; the ball-nosed one 0.23 and 0.55).
 BASIN_DEG = 2.0
 #: Step (degrees) of the view direction within the symmetry plane.
 IN_PLANE_STEP_DEG = 15.0
