@@ -355,12 +355,13 @@ CORPUS = [
         {},
     ),
     ("a sphere", shape("sphere", trimesh.creation.icosphere(4)), "no face found", {}),
-    # a cube: its corners lie on the silhouette's outline and are no nose-tip candidates;
-    # with the built-in human's chin on the chin's front the view it was then framed in passed
-    # the face check and the rig's confidence (0.00) refused it ("the face could not be
-    # registered"); with the chin on the gnathion the face check refuses it, as it did before
-    # the outline rule
-    ("a cube", shape("cube", trimesh.creation.box()), "no face found", {}),
+    # a cube is refused by the rig's confidence (0.00): its corners lie on the silhouette's
+    # outline and are no nose-tip candidates, and the view it is then framed in passes the
+    # face check. Which view that is depends on the symmetry plane and the reference: with
+    # the built-in human's chin on the gnathion and the round-head plane search of a cube
+    # (equal spreads) it is refused by the confidence, with the chin alone by the face check
+    # ("no face found"); exit 2 with one line either way
+    ("a cube", shape("cube", trimesh.creation.box()), "the face could not be registered", {}),
     ("a plane", shape("plane", trimesh.Trimesh(*_grid())), "no face found", {}),
     ("a teapot-like shape", lambda d: shape("teapot", _teapot())(d), "no face found", {}),
     ("a torus", shape("torus", trimesh.creation.torus(1.0, 0.3)), "no face found", {}),
