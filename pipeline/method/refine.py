@@ -288,14 +288,12 @@ def consistent_pairs(
 
 
 def cholesky_solver(matrix: sp.spmatrix):
-    """A solver of the symmetric positive-definite ``matrix``, factorised once (CHOLMOD when
-    scikit-sparse is installed, else SuperLU with a symmetric ordering)."""
-    try:
-        from sksparse.cholmod import cholesky
-    except ImportError:
-        lu = splu(sp.csc_matrix(matrix), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
-        return lu.solve
-    return cholesky(sp.csc_matrix(matrix))
+    """A solver of the symmetric positive-definite ``matrix``, factorised once: SuperLU with a
+    symmetric ordering (the deformation graph has a few thousand unknowns; CHOLMOD, which
+    :func:`facerig.method.shapes.cholesky_columns` uses for a target's Poisson system, was
+    slower than SuperLU on the shapes' fit's systems of 14k)."""
+    lu = splu(sp.csc_matrix(matrix), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
+    return lu.solve
 
 
 def point_tree(points: np.ndarray) -> cKDTree:
