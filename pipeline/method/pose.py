@@ -365,10 +365,7 @@ def _descended(points, tree, normal, offset, diagonal: float, pivot):
     best = _mirror_distance(points, tree, n, off)
     turn, shift = np.radians(DESCENT_STEPS_DEG[0]), DESCENT_SHIFT * diagonal
     while turn >= np.radians(DESCENT_STEPS_DEG[1]) - 1e-12:
-        axis = np.eye(3)[int(np.argmin(np.abs(n)))]
-        e1 = axis - (axis @ n) * n
-        e1 /= np.linalg.norm(e1)
-        e2 = np.cross(n, e1)
+        e1, e2 = plane_axes(n)
         on_plane = pivot - (pivot @ n - off) * n
         moves = []
         for d in (turn * e1, -turn * e1, turn * e2, -turn * e2):
@@ -467,15 +464,21 @@ def frame_from(normal: np.ndarray, facing: np.ndarray, sense: float = 1.0) -> np
     return np.stack([x, np.cross(f, x), f])
 
 
+def plane_axes(normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit axes spanning the plane of unit ``normal``: the file axis most nearly in the
+    plane, made perpendicular to the normal, and the normal crossed with it."""
+    axis = np.eye(3)[int(np.argmin(np.abs(normal)))]
+    e1 = axis - (axis @ normal) * normal
+    e1 /= np.linalg.norm(e1)
+    return e1, np.cross(normal, e1)
+
+
 def plane_frames(normal: np.ndarray, step_deg: float = IN_PLANE_STEP_DEG) -> list[np.ndarray]:
     """Candidate rotations whose x axis is ``±normal``: the view direction turned within the
     plane in steps of ``step_deg``, starting from the file axis most nearly in the plane (so a
     file-aligned face has its frame among them)."""
     n = _snapped_normal(np.asarray(normal, dtype=np.float64))
-    axis = np.eye(3)[int(np.argmin(np.abs(n)))]
-    e1 = axis - (axis @ n) * n
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(n, e1)
+    e1, e2 = plane_axes(n)
     out = []
     for sense in (1.0, -1.0):
         for k in range(int(round(360.0 / step_deg))):
