@@ -1496,13 +1496,10 @@ def jaw_on_outline(
     if not JAW_ON_OUTLINE or not names or tgt.mesh_c is None or src.mesh_c is None or "nose_tip" not in fp:
         return rig
     names = [n for n in names if reference_jaw_on_outline(src, reference, n)]
-    to_c = tgt.orientation.to_canonical
-    midline = to_c(np.asarray(fp["nose_tip"], dtype=np.float64).reshape(1, 3))[0, 0]
     reach = JAW_REACH * tgt.framing.face_width
     moved = {}
     for name in names:
-        p = to_c(np.asarray(fp[name], dtype=np.float64).reshape(1, 3))[0]
-        q = outline_at(tgt.mesh_c, p, np.sign(p[0] - midline), reach)
+        _, q = outline_beside(tgt, fp, name, reach)
         if q is not None:
             moved[name] = q
     if not moved:
@@ -1518,12 +1515,19 @@ def reference_jaw_on_outline(src: DepthImage, reference: Reference, name: str) -
     depth image ``src``."""
     if "nose_tip" not in reference.feature_points:
         return False
-    to_c = src.orientation.to_canonical
-    p = to_c(np.asarray(reference.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
-    midline = to_c(np.asarray(reference.feature_points["nose_tip"], dtype=np.float64).reshape(1, 3))[0, 0]
     width = src.framing.face_width
-    q = outline_at(src.mesh_c, p, np.sign(p[0] - midline), JAW_REACH * width)
+    p, q = outline_beside(src, reference.feature_points, name, JAW_REACH * width)
     return q is not None and float(np.linalg.norm(q - p)) <= JAW_AT_OUTLINE * width
+
+
+def outline_beside(image: DepthImage, feature_points: dict, name: str, reach: float):
+    """``(p, q)``: the feature point ``name`` in ``image``'s canonical coordinates, and the
+    outline point of the imaged mesh at its height on its side of the nose tip
+    (:func:`outline_at` within ``reach``; None when there is none)."""
+    to_c = image.orientation.to_canonical
+    p = to_c(np.asarray(feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+    midline = to_c(np.asarray(feature_points["nose_tip"], dtype=np.float64).reshape(1, 3))[0, 0]
+    return p, outline_at(image.mesh_c, p, np.sign(p[0] - midline), reach)
 
 
 def outline_at(mesh: FaceMesh, point: np.ndarray, side: float, reach: float) -> np.ndarray | None:
