@@ -59,7 +59,16 @@ from facerig.method.depth import (
 )
 from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, frame_rotation, orientation, parse_axis, rotation_orientation
-from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose
+from facerig.method.pose import (
+    ALIGNED_PLANE_DEG,
+    CHEAP_RESOLUTION,
+    REFINE_RESOLUTION,
+    Pose,
+    cheap_score,
+    find_pose,
+    outward_sign,
+    symmetry_planes,
+)
 from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, SCAN_PROXY_ABOVE, proxy_of
 from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights, refine, refined_hits
 from facerig.method.register import (
@@ -346,6 +355,59 @@ def authored_up_axis(file_up_axis: str, body_up=None) -> str:
     return declared
 
 
+#: A head alone (no body to say which way is up) is taken as authored in the other up-axis
+#: convention than its file's when the other convention's frame frames the face this many times
+#: better by the cheap score (:func:`facerig.method.pose.cheap_score`) ...
+AUTHORED_CHEAP_RATIO = 1.2
+#: ... and registers this much better (:func:`pose_score`, the pose search's own scorer): see
+#: :func:`authored_frame`.
+AUTHORED_GAIN = 0.15
+
+
+def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, score) -> np.ndarray:
+    """The frame the pose search prefers for ``mesh`` (assets are authored in it): the
+    :func:`authored_up_axis` convention's (+z / +y for Y up, -y / +z for Z up), or for a head
+    alone (``body_up`` None) the other convention's, when the head's symmetry ``plane`` (a
+    :class:`facerig.method.pose.SymmetryPlane`) lies across the file's x axis, the side-to-side
+    axis of both (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`), and the other frame
+    frames the face :data:`AUTHORED_CHEAP_RATIO` times better by the cheap score against
+    ``coarse`` (the reference's image at :data:`facerig.method.pose.CHEAP_RESOLUTION`) and
+    registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`_pose_scorer` with no
+    declared frame).
+
+    OBJ, PLY and STL declare no up axis and are read as Y up: a head scanned or exported Z up
+    is then seen from its crown in the declared frame, and the search alone kept it there (the
+    procedural human written Z up as PLY was refused at 0.01). The plane keeps non-faces to
+    their file's frame: a teapot, mirrored across its spout and handle, frames from above as
+    well as a face does."""
+    axis = authored_up_axis(file_up_axis, body_up)
+    frame = orientation(None, None, axis).rotation
+    if body_up is not None or abs(float(plane.normal[0])) < np.cos(np.radians(ALIGNED_PLANE_DEG)):
+        return frame
+    other = orientation(None, None, "Y" if axis == "Z" else "Z").rotation
+    outward = outward_sign(mesh)
+    own_cheap, other_cheap = cheap_score(mesh, frame, coarse, outward), cheap_score(mesh, other, coarse, outward)
+    if not other_cheap * AUTHORED_CHEAP_RATIO <= own_cheap:
+        return frame
+    (own_score, _), (other_score, _) = score([frame, other])
+    log.debug("authored frames: %s up registers %.3f, the other %.3f", axis, own_score, other_score)
+    return other if other_score >= own_score + AUTHORED_GAIN else frame
+
+
+def _authored_judge(reference: Reference) -> Reference:
+    """The reference :func:`authored_frame` judges a target's up-axis convention against: the
+    built-in human, whatever reference rigs it (the convention is the file's, and the choice
+    of a reference, ``auto``, poses the target against the human first). Against the cartoon
+    the shared ogre head turned Z up registered 0.02 better in its Z-up frame, against the
+    human 0.19: with the cartoon's judgement it was seen from its crown and refused, where
+    the reference choice had posed it right."""
+    if reference.name == "human":
+        return reference
+    from facerig.references.registry import load_reference
+
+    return load_reference("human")
+
+
 def target_pose(
     target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None, up=None
 ) -> Pose:
@@ -363,9 +425,16 @@ def target_pose(
     given = None
     if not options.auto_pose:
         given = orientation(*options.given_axes, target.up_axis).rotation
-    if mesh is not target:
-        planes = None
-    default = orientation(None, None, authored_up_axis(target.up_axis, up)).rotation
+    if mesh is not target or not planes:
+        planes = symmetry_planes(mesh)
+    if given is None:
+        judge = _authored_judge(reference)
+        scorer = _pose_scorer(mesh, judge, options, descriptors)
+        default = authored_frame(
+            mesh, target.up_axis, up, planes[0], reference_depth(judge, CHEAP_RESOLUTION, "face"), scorer
+        )
+    else:
+        default = orientation(None, None, authored_up_axis(target.up_axis, up)).rotation
     score = _pose_scorer(mesh, reference, options, descriptors, default)
     pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default, up=up)
     return pose

@@ -10,6 +10,7 @@ from devkit.corpus import LabelledFace, creature_labelled, in_scene, on_body
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import rig_face
 from facerig.conventions import FP_NAMES
+from facerig.mesh import FaceMesh
 from facerig.method.depth import canonical_mesh, frame_candidates, is_tip
 from facerig.method.load import load_mesh
 from facerig.method.locate import locate_head, neck_row, shoulder_row
@@ -257,3 +258,18 @@ def test_a_whole_character_exported_z_up_is_rigged_as_in_its_own_axes():
     assert (lying.pose.facing, lying.pose.up, lying.pose.method) == ("-y", "+z", "auto-axis")
     moved = max(np.linalg.norm(turn.T @ lying.feature_points[n] - upright.feature_points[n]) for n in FP_NAMES)
     assert moved < 1e-6 * mesh.diagonal
+
+
+def test_a_head_alone_exported_z_up_is_judged_against_the_human_whatever_rigs_it():
+    """The shared ogre head turned Z up, posed for the cartoon (the reference ``auto`` picks for
+    it): against the cartoon its Z-up frame registers 0.02 better than the crown's, too little
+    to prefer it, and the crown was kept (then refused, "no face found"); the convention is
+    judged against the built-in human (0.19 better), as the reference choice poses it."""
+    from facerig.references.registry import load_reference
+
+    mesh = load_mesh(shared_file("data", "faces", "ogre_head.obj"))
+    turn = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+    turned = FaceMesh(mesh.vertices @ turn.T, mesh.triangles)  # as written to a PLY: one part
+    cartoon = load_reference("cartoon")
+    result = rig_face(turned, cartoon, resolution=128, min_confidence=0.0, require_face=False, shapes="none")
+    assert (result.pose.facing, result.pose.up) == ("-y", "+z")

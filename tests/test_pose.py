@@ -9,9 +9,11 @@ from facerig import rig_face
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
-from facerig.method.orient import frame_rotation, rotation_angle, rotation_orientation
+from facerig.method.orient import frame_rotation, orientation, rotation_angle, rotation_orientation
 from facerig.method.pose import (
+    CHEAP_RESOLUTION,
     IN_PLANE_STEP_DEG,
+    SymmetryPlane,
     plane_frames,
     plane_grid,
     similarity_rotation,
@@ -19,6 +21,7 @@ from facerig.method.pose import (
     surface_samples_normals,
     symmetry_plane,
 )
+from facerig.rig import authored_frame, reference_depth
 
 
 @pytest.fixture(scope="module")
@@ -190,6 +193,42 @@ def test_a_small_procedural_head_is_found_on_its_face_against_the_built_in_human
     mesh, _ = procedural_head(seed, "human", subdivisions=4)
     pose = _pose_of(mesh, human)
     assert (pose.facing, pose.up, pose.method) == ("+z", "+y", "auto-axis")
+
+
+@pytest.mark.parametrize("seed", [1])
+def test_a_head_alone_exported_z_up_in_a_file_without_an_up_axis_is_seen_from_the_front(human, seed):
+    """PLY, OBJ and STL declare no up axis (read as Y up): a head written Z up is then looked at
+    from its crown in the declared frame, which refused this one as "no face found". It frames
+    and registers clearly better in the Z-up convention's frame (:func:`facerig.rig.authored_frame`),
+    while the same head upright keeps its file's frame."""
+    mesh, _ = procedural_head(seed, "human", subdivisions=4)
+    r = frame_rotation("-y", "+z").T
+    turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles, mesh.part_of_triangle, mesh.part_names)
+    pose = _pose_of(turned, human)
+    assert (pose.facing, pose.up) == ("-y", "+z")
+    assert (_pose_of(mesh, human).facing, _pose_of(mesh, human).up) == ("+z", "+y")
+
+
+def test_authored_frame_keeps_a_shape_mirrored_across_another_axis_to_its_files_frame(human):
+    """A teapot frames from above nearly as a face does; its mirror plane (across the spout and
+    handle) is not the file's side-to-side one, so the Z-up convention is not tried for it."""
+    mesh, _ = procedural_head(1, "human", subdivisions=4)
+    r = frame_rotation("-y", "+z").T
+    turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles, mesh.part_of_triangle, mesh.part_names)
+    calls = []
+
+    def score(frames):
+        calls.append(frames)
+        return [(0.0, None), (1.0, None)]
+
+    coarse = reference_depth(human, CHEAP_RESOLUTION, "face")
+    across_x = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.01)
+    across_y = SymmetryPlane(np.array([0.0, 1.0, 0.0]), 0.0, 0.01)
+    z_up, y_up = orientation(None, None, "Z").rotation, orientation(None, None, "Y").rotation
+    assert np.allclose(authored_frame(turned, "Y", None, across_x, coarse, score), z_up) and calls
+    calls.clear()
+    assert np.allclose(authored_frame(turned, "Y", None, across_y, coarse, score), y_up) and not calls
+    assert np.allclose(authored_frame(turned, "Y", (0.0, 1.0, 0.0), across_x, coarse, score), y_up) and not calls
 
 
 def test_a_head_turned_40_degrees_from_its_file_axes_is_found_and_not_taken_as_them(reference, head):
