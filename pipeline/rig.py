@@ -210,9 +210,12 @@ def _quick_options(options: RigOptions):
     return replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS], lower_face=False)
 
 
-def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, declared=None):
+def _pose_scorer(
+    mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, declared=None, with_concave=False
+):
     """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
-    :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing. The
+    :func:`pose_score` over two framing hypotheses, and the landmark pairs of that framing (and
+    ``with_concave``, third, the share of that framing's window curving inwards). The
     reference's feature points on its outline do not vote (:func:`voting_feature_uv`)."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
     fp_uv = voting_feature_uv(src, reference_feature_uv(reference, src))
@@ -224,7 +227,7 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
         for r in rotations:
             orient = rotation_orientation(r)
             mesh_c = rotated_view(mesh, orient.rotation)
-            best = (-np.inf, None)
+            best = (-np.inf, None, 0.0)
             try:
                 framings = frame_candidates(mesh_c, orient, HYPOTHESIS_RESOLUTION, POSE_FRAMINGS)
             except InputError:  # this view sees (almost) nothing
@@ -248,8 +251,8 @@ def _pose_scorer(mesh: FaceMesh, reference: Reference, options: RigOptions, desc
                 own = declared is not None and np.allclose(r, declared)
                 value = pose_score(agree, res, None if own else concave) if np.isfinite(res) else -np.inf
                 if value > best[0]:
-                    best = (value, pairs)
-            out.append(best)
+                    best = (value, pairs, concave)
+            out.append(best if with_concave else best[:2])
         return out
 
     return score
@@ -369,17 +372,20 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     :func:`authored_up_axis` convention's (+z / +y for Y up, -y / +z for Z up), or for a head
     alone (``body_up`` None) the other convention's, when the head's symmetry ``plane`` (a
     :class:`facerig.method.pose.SymmetryPlane`) lies across the file's x axis, the side-to-side
-    axis of both (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`), and the other frame
-    frames the face :data:`AUTHORED_CHEAP_RATIO` times better by the cheap score against
-    ``coarse`` (the reference's image at :data:`facerig.method.pose.CHEAP_RESOLUTION`) and
-    registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`_pose_scorer` with no
-    declared frame).
+    axis of both (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`), the other frame
+    registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`_pose_scorer` with no declared
+    frame, ``with_concave``), and either it frames the face :data:`AUTHORED_CHEAP_RATIO` times
+    better by the cheap score against ``coarse`` (the reference's image at
+    :data:`facerig.method.pose.CHEAP_RESOLUTION`) or the file's frame curves inwards almost
+    nowhere (below the face check's minimum: no face seen there) where the other's window
+    curves inwards as a face's does (:data:`FACE_CONCAVE_AREA`).
 
     OBJ, PLY and STL declare no up axis and are read as Y up: a head scanned or exported Z up
     is then seen from its crown in the declared frame, and the search alone kept it there (the
-    procedural human written Z up as PLY was refused at 0.01). The plane keeps non-faces to
-    their file's frame: a teapot, mirrored across its spout and handle, frames from above as
-    well as a face does."""
+    procedural human written Z up as PLY was refused as "no face found"). The plane keeps
+    non-faces to their file's frame: a teapot, mirrored across its spout and handle, frames from
+    above as well as a face does. The crown of a snouted creature frames as well as its face
+    (its snout fills the window from either side), but curves inwards nowhere."""
     axis = authored_up_axis(file_up_axis, body_up)
     frame = orientation(None, None, axis).rotation
     if body_up is not None or abs(float(plane.normal[0])) < np.cos(np.radians(ALIGNED_PLANE_DEG)):
@@ -387,11 +393,25 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     other = orientation(None, None, "Y" if axis == "Z" else "Z").rotation
     outward = outward_sign(mesh)
     own_cheap, other_cheap = cheap_score(mesh, frame, coarse, outward), cheap_score(mesh, other, coarse, outward)
-    if not other_cheap * AUTHORED_CHEAP_RATIO <= own_cheap:
+    framed_better = other_cheap * AUTHORED_CHEAP_RATIO <= own_cheap
+    ((own_score, _, own_concave),) = score([frame])
+    if not framed_better and own_concave >= FACE_THRESHOLDS["min_concave_area"]:
+        return frame  # a face seen in the file's frame, no better framed in the other
+    ((other_score, _, other_concave),) = score([other])
+    log.debug(
+        "authored frames: %s up frames %.3f, registers %.3f, curves inwards on %.3f; the other %.3f, %.3f, %.3f",
+        axis,
+        own_cheap,
+        own_score,
+        own_concave,
+        other_cheap,
+        other_score,
+        other_concave,
+    )
+    if other_score < own_score + AUTHORED_GAIN:
         return frame
-    (own_score, _), (other_score, _) = score([frame, other])
-    log.debug("authored frames: %s up registers %.3f, the other %.3f", axis, own_score, other_score)
-    return other if other_score >= own_score + AUTHORED_GAIN else frame
+    no_face_here = own_concave < FACE_THRESHOLDS["min_concave_area"] and other_concave >= FACE_CONCAVE_AREA
+    return other if framed_better or no_face_here else frame
 
 
 def _authored_judge(reference: Reference) -> Reference:
@@ -429,7 +449,7 @@ def target_pose(
         planes = symmetry_planes(mesh)
     if given is None:
         judge = _authored_judge(reference)
-        scorer = _pose_scorer(mesh, judge, options, descriptors)
+        scorer = _pose_scorer(mesh, judge, options, descriptors, with_concave=True)
         default = authored_frame(
             mesh, target.up_axis, up, planes[0], reference_depth(judge, CHEAP_RESOLUTION, "face"), scorer
         )

@@ -219,7 +219,7 @@ def test_authored_frame_keeps_a_shape_mirrored_across_another_axis_to_its_files_
 
     def score(frames):
         calls.append(frames)
-        return [(0.0, None), (1.0, None)]
+        return [(0.0 if np.allclose(frames[0], orientation(None, None, "Y").rotation) else 1.0, None, 0.1)]
 
     coarse = reference_depth(human, CHEAP_RESOLUTION, "face")
     across_x = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.01)
@@ -229,6 +229,27 @@ def test_authored_frame_keeps_a_shape_mirrored_across_another_axis_to_its_files_
     calls.clear()
     assert np.allclose(authored_frame(turned, "Y", None, across_y, coarse, score), y_up) and not calls
     assert np.allclose(authored_frame(turned, "Y", (0.0, 1.0, 0.0), across_x, coarse, score), y_up) and not calls
+
+
+def test_authored_frame_takes_the_other_convention_where_the_files_frame_shows_no_face(human):
+    """Framed no better (a snout fills the window seen from the crown as from the front), the
+    other frame is still taken when the file's frame curves inwards almost nowhere and the
+    other's as a face does, and it registers better; not when the file's frame shows a face."""
+    mesh, _ = procedural_head(1, "human", subdivisions=4)
+    coarse = reference_depth(human, CHEAP_RESOLUTION, "face")
+    across_x = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.01)
+    z_up, y_up = orientation(None, None, "Z").rotation, orientation(None, None, "Y").rotation
+
+    def scores(own_concave, other_concave, gain=1.0):
+        return lambda frames: [
+            (0.0, None, own_concave) if np.allclose(frames[0], y_up) else (gain, None, other_concave)
+        ]
+
+    # upright: its own frame frames the face better than the Z-up convention's
+    assert np.allclose(authored_frame(mesh, "Y", None, across_x, coarse, scores(0.002, 0.06)), z_up)
+    assert np.allclose(authored_frame(mesh, "Y", None, across_x, coarse, scores(0.05, 0.06)), y_up)
+    assert np.allclose(authored_frame(mesh, "Y", None, across_x, coarse, scores(0.002, 0.02)), y_up)
+    assert np.allclose(authored_frame(mesh, "Y", None, across_x, coarse, scores(0.002, 0.06, 0.1)), y_up)
 
 
 def test_a_head_turned_40_degrees_from_its_file_axes_is_found_and_not_taken_as_them(reference, head):
