@@ -1550,6 +1550,155 @@ def outline_at(mesh: FaceMesh, point: np.ndarray, side: float, reach: float) -> 
     return lines[np.argmax(side * lines[:, 0])]
 
 
+#: Slide a jaw point carried onto the front of the face out to the jaw's side
+#: (:func:`jaw_off_front`).
+JAW_OFF_FRONT = True
+#: The surface at a jaw point carried onto the target is turned this many degrees less from
+#: the view than the reference's at its own (:func:`surface_turn`): the point slides the whole
+#: way out (first value) or not at all (second value), by degrees between.
+JAW_FRONT_TURN = (35.0, 25.0)
+#: ... out to the first point of its height's section turned within this many degrees of the
+#: reference's ...
+JAW_SIDE_TURN = 10.0
+#: ... within this share of the face width W of the point carried there.
+JAW_FRONT_REACH = 0.4
+#: The surface's turn at a point is measured on the triangles within this share of W of it.
+JAW_TURN_RADIUS = 0.02
+
+
+def jaw_off_front(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, reference: Reference, options
+) -> TransferredRig:
+    """The rig with each jaw point carried onto the front of the face slid out to the jaw's side.
+
+    A jaw point lies where the face turns towards edge-on to a frontal view (the built-in
+    human's on its outline, turned 90 degrees from the view, the ICT faces' 85). The dense
+    refinement can carry it well in front of there on a narrow, mask-like crop, whose edge
+    leaves the jaw's side without data to hold it: onto the cheek, where the surface still
+    faces the view (the built-in human onto a narrow ICT crop, turned 40 degrees, 12.8 % of the
+    diagonal from the truth). Where the target's surface at the carried point is turned
+    (:func:`surface_turn`) less than the reference's at its own jaw point by more than
+    :data:`JAW_FRONT_TURN`, the point slides along the horizontal section of the imaged mesh
+    through it, outwards, to the first point turned within :data:`JAW_SIDE_TURN` of the
+    reference's (:func:`first_turned`, within :data:`JAW_FRONT_REACH` of W), by degrees between
+    the two values of :data:`JAW_FRONT_TURN` (so that a re-meshing does not make it jump), then
+    onto the surface. A point on a surface turned away from the view (inside the mouth) and
+    pinned points stay; a joint that sat at its point moves with it.
+    """
+    fp = rig.feature_points
+    names = [n for n in JAW_POINTS if n in fp and n in reference.feature_points and n not in options.pin]
+    if not JAW_OFF_FRONT or not names or tgt.mesh_c is None or src.mesh_c is None:
+        return rig
+    if "nose_tip" not in fp or "nose_tip" not in reference.feature_points:
+        return rig
+    full, none = JAW_FRONT_TURN
+    width = tgt.framing.face_width
+    moved = {}
+    for name in names:
+        r, r_side = canonical_beside(src, reference.feature_points, name)
+        p, side = canonical_beside(tgt, fp, name)
+        if r_side == 0 or side == 0:
+            continue
+        # an outline point's triangles turn past edge-on as well: edge-on is as far as the view tells
+        wanted = min(surface_turn(src.mesh_c, r, r_side, JAW_TURN_RADIUS * src.framing.face_width), 90.0)
+        turn = surface_turn(tgt.mesh_c, p, side, JAW_TURN_RADIUS * width)
+        share = float(np.clip((wanted - turn - none) / (full - none), 0.0, 1.0))
+        if share <= 0.0 or turn <= -90.0:  # not on the face's front (a surface turned away from the view)
+            continue
+        q = first_turned(tgt.mesh_c, p, side, wanted - JAW_SIDE_TURN, JAW_FRONT_REACH * width)
+        if q is not None and share < 1.0:
+            q = closest_points(tgt.mesh_c, (p + share * (q - p)).reshape(1, 3)).points[0]
+        if q is not None:
+            moved[name] = q
+    if not moved:
+        return rig
+    log.debug("jaw points slid off the face's front: %s", ", ".join(moved))
+    points = tgt.orientation.from_canonical(np.array(list(moved.values())))
+    return rig.with_points(dict(zip(moved, points, strict=True)), reference)
+
+
+def canonical_beside(image: DepthImage, feature_points: dict, name: str) -> tuple[np.ndarray, float]:
+    """The feature point ``name`` in ``image``'s canonical coordinates, and its side of the
+    nose tip (the sign of x away from the midline; 0 on it)."""
+    to_c = image.orientation.to_canonical
+    p = to_c(np.asarray(feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+    midline = to_c(np.asarray(feature_points["nose_tip"], dtype=np.float64).reshape(1, 3))[0, 0]
+    return p, float(np.sign(p[0] - midline))
+
+
+def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float) -> float:
+    """How far (degrees) ``mesh``'s surface at ``point`` (canonical coordinates) is turned
+    from the view towards ``side`` in the horizontal plane: 0 facing the view, 90 edge-on with
+    its normal pointing away from the midline. The area-weighted normal of the triangles with
+    a corner within ``radius`` of the point (those of its nearest vertex where none is): no
+    search tree is built for a scan's few points."""
+    distance = np.linalg.norm(mesh.vertices - np.asarray(point, dtype=np.float64), axis=1)
+    near = distance <= radius
+    if not near.any():
+        near = distance <= distance.min()
+    corners = mesh.vertices[mesh.triangles[near[mesh.triangles].any(axis=1)]]
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]).sum(axis=0)
+    return float(np.degrees(np.arctan2(side * normal[0], normal[2])))
+
+
+def first_turned(mesh: FaceMesh, point: np.ndarray, side: float, turn: float, reach: float) -> np.ndarray | None:
+    """The first point turned at least ``turn`` degrees from the view towards ``side`` (see
+    :func:`surface_turn`) met walking from ``point`` (canonical coordinates) along ``mesh``'s
+    horizontal section through it, outwards (``side``: the sign of x away from the midline).
+
+    The walk follows the section's own segments, one triangle to the next, so that another
+    surface at the same height (the neck behind the jaw, the inside of the mouth) is never
+    taken. Where the section ends first (a crop's edge), its end; None when the walk leaves
+    ``reach`` of ``point`` first or the section has no segment there."""
+    import trimesh
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    near = np.linalg.norm(mesh.vertices - point, axis=1) <= 2.0 * reach
+    rows = np.flatnonzero(near[mesh.triangles].any(axis=1))
+    if not len(rows) or side == 0:
+        return None
+    segments, faces = trimesh.intersections.mesh_plane(
+        trimesh.Trimesh(mesh.vertices, mesh.triangles[rows], process=False),
+        [0.0, 1.0, 0.0],
+        point,
+        return_faces=True,
+    )
+    if not len(segments):
+        return None
+    normals = mesh.triangle_normals[rows[faces]]
+    turned = np.degrees(np.arctan2(side * normals[:, 0], normals[:, 2])) >= turn
+    # the segments' ends, the same point where two segments meet on a shared edge
+    ends = segments.reshape(-1, 3)
+    pairs = cKDTree(ends).query_pairs(1e-9 * max(reach, 1e-12), output_type="ndarray")
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(ends), len(ends)))
+    node = connected_components(graph, directed=False)[1].reshape(-1, 2)
+    at = {}
+    for k, (a, b) in enumerate(node):
+        at.setdefault(a, []).append(k)
+        at.setdefault(b, []).append(k)
+    # the walk starts on the segment nearest the point
+    d = segments[:, 1] - segments[:, 0]
+    along = np.einsum("ij,ij->i", point - segments[:, 0], d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
+    nearest = segments[:, 0] + np.clip(along, 0.0, 1.0)[:, None] * d
+    k = int(np.argmin(np.linalg.norm(nearest - point, axis=1)))
+    e = int(np.argmax(side * segments[k, :, 0]))  # the walk leaves the first segment by its outer end
+    visited = {k}
+    while True:
+        here, joint = segments[k, e], node[k, e]
+        if np.linalg.norm(here - point) > reach:
+            return None
+        following = [j for j in at[joint] if j not in visited]
+        if not following:
+            return here  # the section ends: the crop's edge
+        k = following[0]
+        visited.add(k)
+        if turned[k]:
+            return here
+        e = 1 if node[k, 0] == joint else 0  # on along the segment, out by its other end
+
+
 def refined_dense_registration(
     refinement: Refinement, target: FaceMesh, projection: str = "closest"
 ) -> tuple[SurfaceHits, np.ndarray]:
@@ -1888,6 +2037,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             rig = corners_on_mouth_line(rig, tgt, face, reference, placing, weak=weak)
             if weak:
                 rig = eyes_on_opening(rig, src, tgt, face, reference, placing)
+            rig = jaw_off_front(rig, src, tgt, reference, placing)
             rig = jaw_on_outline(rig, src, tgt, reference, placing)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)

@@ -15,10 +15,14 @@ from facerig.rig import (
     JAW_POINTS,
     JAW_REACH,
     TransferredRig,
+    canonical_beside,
+    first_turned,
+    jaw_off_front,
     jaw_on_outline,
     outline_at,
     reference_depth,
     reference_jaw_on_outline,
+    surface_turn,
 )
 
 
@@ -97,3 +101,78 @@ def test_the_outline_is_looked_for_within_reach_only():
     out = jaw_on_outline(TransferredRig(carried, joints), image, image, reference, RigOptions())
     moved = np.linalg.norm(out.feature_points["jaw_r"] - carried["jaw_r"]) / image.framing.face_width
     assert 0.5 * JAW_REACH < moved <= JAW_REACH + 1e-9
+
+
+def test_the_turn_of_an_ellipsoid_and_its_first_point_turned_so_far():
+    sphere = trimesh.creation.icosphere(subdivisions=5)
+    mesh = FaceMesh(sphere.vertices * [1.0, 1.5, 0.8], sphere.faces)
+    y = -0.6
+    half = np.sqrt(1.0 - (y / 1.5) ** 2)
+    front = np.array([0.0, y, 0.8 * np.sqrt(1.0 - (y / 1.5) ** 2)])
+    assert abs(surface_turn(mesh, front, +1.0, 0.02)) < 2.0
+    side = np.array([half, y, 0.0])
+    assert abs(surface_turn(mesh, side, +1.0, 0.02) - 90.0) < 3.0
+    assert abs(surface_turn(mesh, side * [-1, 1, 1], -1.0, 0.02) - 90.0) < 3.0
+    # in the section (an ellipse of half axes a, c) the normal turns 60 degrees where
+    # x = a sin(t), z = c cos(t) with tan(60) = (c / a) tan(t)
+    a, c = half, 0.8 * half
+    t = np.arctan(np.tan(np.radians(60.0)) * a / c)
+    found = first_turned(mesh, front, +1.0, 60.0, reach=2.0)
+    assert abs(found[1] - y) < 1e-9 and found[2] > 0
+    assert abs(found[0] - a * np.sin(t)) < 0.03
+    assert first_turned(mesh, front, +1.0, 60.0, reach=0.2) is None
+    # the walk goes out along the section, not to the back half (turned 180 at the midline)
+    assert np.allclose(first_turned(mesh, front * [-1, 1, 1], -1.0, 60.0, reach=2.0), found * [-1, 1, 1], atol=0.03)
+    # the front half alone: its section ends at the edge before turning 95 degrees
+    front_half, _ = mesh.submesh(mesh.triangle_normals[:, 2] > 0.2)
+    edge = first_turned(front_half, front, +1.0, 95.0, reach=2.0)
+    assert edge[0] > found[0] and abs(edge[1] - y) < 1e-9
+
+
+def _carried_on_front(image, point: np.ndarray, turn: float) -> np.ndarray:
+    """The point of the horizontal section of ``image``'s mesh through ``point``, nearer the
+    midline and in front of it, whose surface is turned nearest ``turn`` degrees from the view:
+    on the face's front, not its jaw's side."""
+    c = image.orientation.to_canonical(point.reshape(1, 3))[0]
+    mesh = image.mesh_c
+    segments, faces = trimesh.intersections.mesh_plane(
+        trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False), [0.0, 1.0, 0.0], c, return_faces=True
+    )
+    side = np.sign(c[0])
+    n = mesh.triangle_normals[faces]
+    turned = np.degrees(np.arctan2(side * n[:, 0], n[:, 2]))
+    mid = segments.mean(axis=1)
+    ahead = (mid[:, 2] > c[2]) & (side * (c[0] - mid[:, 0]) >= 0) & (n[:, 2] > 0)
+    k = np.flatnonzero(ahead)[np.argmin(np.abs(turned[ahead] - turn))]
+    return image.orientation.from_canonical(mid[k].reshape(1, 3))[0]
+
+
+def test_jaw_points_carried_onto_the_face_front_slide_out_to_the_jaw():
+    reference = load_reference("human")
+    image = reference_depth(reference, 160, "face")
+    width = image.framing.face_width
+    truth = {n: np.asarray(p, dtype=np.float64) for n, p in reference.feature_points.items()}
+    carried = dict(truth)
+    for n in JAW_POINTS:
+        carried[n] = _carried_on_front(image, truth[n], 50.0)
+    joints = np.array([carried.get(n, reference.joint_positions[j]) for j, n in enumerate(reference.joint_names)])
+    rig = TransferredRig(carried, joints)
+    # beyond the outline rule's reach: it alone leaves them on the front
+    alone = jaw_on_outline(rig, image, image, reference, RigOptions())
+    assert all(np.linalg.norm(alone.feature_points[n] - truth[n]) > 0.05 * width for n in JAW_POINTS)
+    slid = jaw_off_front(rig, image, image, reference, RigOptions())
+    for n in JAW_POINTS:  # on the jaw's side, turned nearly edge-on to the view
+        p, side = canonical_beside(image, slid.feature_points, n)
+        assert surface_turn(image.mesh_c, p, side, 0.02 * width) > 75.0
+    # then the outline rule takes them the rest of the way, as far as its reach (the outline
+    # lies farther back along the jaw's nearly edge-on side)
+    out = jaw_on_outline(slid, image, image, reference, RigOptions())
+    check_points_moved(out, carried, truth, JAW_POINTS, reference, width, before=0.3, after=0.06)
+
+    # a pinned jaw point stays; one carried on the jaw's side already is left to the outline rule
+    pinned = jaw_off_front(rig, image, image, reference, RigOptions(pin={"jaw_l": carried["jaw_l"]}))
+    np.testing.assert_array_equal(pinned.feature_points["jaw_l"], carried["jaw_l"])
+    assert np.linalg.norm(pinned.feature_points["jaw_r"] - carried["jaw_r"]) > 0.05 * width
+    side = dict(truth, jaw_r=_carried_on_front(image, truth["jaw_r"], 75.0))
+    kept = jaw_off_front(TransferredRig(side, joints), image, image, reference, RigOptions())
+    np.testing.assert_array_equal(kept.feature_points["jaw_r"], side["jaw_r"])
