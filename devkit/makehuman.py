@@ -194,9 +194,12 @@ class AnnyWheel:
 #: fissure, 1056/7748, samples the eyeball's convexity on the low-resolution depth image, and
 #: the feature points' framing vote then chose a window too small on narrow ICT crops). The
 #: nostrils ``nostril_*`` (MPEG-4 9.1/9.2, Multi-PIE 31/35: the outer ends of the nose's lower
-#: outline) are the alar base, where the wing's outer edge meets the nose's lower border on the
-#: frontal render (5136/11750; 319/7081, on the wing's side 0.5 cm higher, as high as the nose
-#: tip, before). The jaw points ``jaw_*`` (MPEG-4 2.14/2.13, Multi-PIE 4/12: on the face's
+#: outline) lie on the crease where the nose's underside meets the upper lip, below the outer
+#: end of each nostril's opening (:func:`nostril_vertices`: 360/7121; the ICT Face Model's
+#: landmarks 31/35 are there too, 0.141 of its eye span from the midline where its openings
+#: end at 0.142, and 0.17 cm below its crease). 5136/11750, at the wing's outer edge 0.7 cm
+#: farther out and 0.3 cm higher, before (and 319/7081, on the wing's side as high as the nose
+#: tip, before that). The jaw points ``jaw_*`` (MPEG-4 2.14/2.13, Multi-PIE 4/12: on the face's
 #: outline in a frontal view, on the lower jaw's contour) are where the outline of the frontal
 #: depth image crosses the height of the chin crease (:func:`jaw_outline_vertices`: the
 #: mentolabial sulcus, the midline profile's point farthest behind the line from ``lip_lower``
@@ -214,8 +217,8 @@ FEATURE_POINT_VERTICES = {
     "eyelid_upper_r": 3,
     "eyelid_upper_l": 6787,
     "nose_tip": 297,
-    "nostril_r": 5136,
-    "nostril_l": 11750,
+    "nostril_r": 360,
+    "nostril_l": 7121,
     "mouth_corner_r": 368,
     "mouth_corner_l": 7128,
     "lip_upper": 362,
@@ -304,6 +307,111 @@ def gnathion_vertex(base: BaseMesh) -> int:
     v = base.vertices
     below = skin[(np.abs(v[skin, 0]) < 1e-6) & (v[skin, 1] < v[FEATURE_POINT_VERTICES["lip_lower"], 1])]
     return int(below[np.argmax(v[below] @ GNATHION_DIRECTION)])
+
+
+#: The view in which the nostrils' openings are found (:func:`nostril_opening_ends`): looking
+#: up at the nose from this many degrees below the frontal view ...
+NOSTRIL_VIEW_TILT = 20.0
+#: ... an opening being the skin that lies more than this far behind the surface smoothed over
+#: :data:`NOSTRIL_SMOOTHING` (base-mesh units: 0.6 mm and 6 mm). The ICT Face Model's neutral
+#: face, imaged the same way, has its openings' outer ends 0.142 of its eye span from the
+#: midline, where its own nostril landmarks (Multi-PIE 31/35) lie, 0.141.
+NOSTRIL_DEPTH = 0.006
+NOSTRIL_SMOOTHING = 0.06
+
+
+def _skin_triangles(base: BaseMesh) -> np.ndarray:
+    """The triangles of the head's skin, indexing the base mesh's vertices."""
+    head = head_of(base)
+    return head.vertex_ids[head.triangles[head.part_of_triangle == head.part_names.index("skin")]]
+
+
+def nostril_opening_ends(
+    vertices: np.ndarray, triangles: np.ndarray, nose_tip, span: float, step: float = 2.5e-4
+) -> dict:
+    """``{"r": point, "l": point}``: the outer end (farthest from the midline) of each nostril's
+    opening, seen from below and in front (:data:`NOSTRIL_VIEW_TILT`) on a ray-cast image of
+    the surface ``triangles`` around the nose tip: an opening is a pocket of the image, points
+    more than :data:`NOSTRIL_DEPTH` behind the image smoothed over :data:`NOSTRIL_SMOOTHING`
+    that do not touch the image's border; the largest one on each side of the midline.
+    ``span`` (the distance between the outer eye corners) sizes the image."""
+    import trimesh
+    from scipy.ndimage import label, uniform_filter
+
+    a = np.radians(NOSTRIL_VIEW_TILT)
+    look = np.array([0.0, np.sin(a), -np.cos(a)])
+    up = np.array([0.0, np.cos(a), np.sin(a)])
+    centre = np.asarray(nose_tip, dtype=np.float64) + np.array([0.0, -0.12, -0.15]) * span
+    gu, gv = np.meshgrid(np.arange(-0.3 * span, 0.3 * span, step), np.arange(-0.25 * span, 0.15 * span, step))
+    origins = centre + gu.reshape(-1, 1) * [1.0, 0.0, 0.0] + gv.reshape(-1, 1) * up - 2.0 * span * look
+    mesh = trimesh.Trimesh(vertices, triangles, process=False)
+    loc, ray, _ = mesh.ray.intersects_location(origins, np.tile(look, (len(origins), 1)), multiple_hits=False)
+    depth = np.full(len(origins), np.nan)
+    depth[ray] = (loc - origins[ray]) @ look
+    points = np.full((len(origins), 3), np.nan)
+    points[ray] = loc
+    depth = depth.reshape(gu.shape)
+    depth = np.where(np.isfinite(depth), depth, np.nanmax(depth))
+    size = int(round(NOSTRIL_SMOOTHING / step)) | 1
+    labels, n = label(depth - uniform_filter(depth, size) > NOSTRIL_DEPTH)
+    edge = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
+    points = points.reshape(gu.shape + (3,))
+    out = {}
+    for name, side in (("r", -1.0), ("l", 1.0)):
+        pockets = [k for k in range(1, n + 1) if k not in edge]
+        pockets = [k for k in pockets if side * np.mean(points[labels == k][:, 0]) > 0.0]
+        if not pockets:
+            raise InputError(f"no nostril opening found on the {name} side of the nose")
+        largest = max(pockets, key=lambda k: int((labels == k).sum()))
+        p = points[labels == largest]
+        out[name] = p[np.argmax(side * p[:, 0])]
+    return out
+
+
+#: The crease under the nose is the lowest hollow of the column's profile at least this share
+#: as deep (behind the line joining its ends) as the deepest (:func:`nose_base_crease`): a
+#: column that sees into the nostril above the crease has a deeper hollow there. On the ICT
+#: faces of the accuracy benchmark's tuning seed (12 face crops), on the column of each true
+#: nostril between the true nose tip's and upper lip's heights, the deepest hollow alone lies
+#: 0.36 cm from the true nostril on average (0.94 at most), the lowest at least 0.5 as deep
+#: 0.19 cm (0.37), at least 0.7 as deep 0.31 cm. On the base mesh every share from 0.2 to 0.7
+#: gives the same vertices (the deepest alone, 320/7082, 0.4 cm higher).
+CREASE_SHARE = 0.5
+
+
+def nose_base_crease(
+    vertices: np.ndarray, triangles: np.ndarray, nose_tip, lip_upper, x: float, steps: int = 200
+) -> np.ndarray:
+    """Where the nose's underside meets the upper lip on the frontal image's column ``x``: of
+    the surface points between the nose tip's and the upper lip's heights (``steps`` rays), by
+    how far behind the straight line joining the two ends each lies, the lowest of those
+    farthest behind their neighbours that lie at least :data:`CREASE_SHARE` as far behind as
+    the farthest (the alar base's crease beside the nose)."""
+    ys = np.linspace(float(nose_tip[1]), float(lip_upper[1]), steps)
+    z = _frontal_hits(vertices, triangles, np.column_stack([np.full(len(ys), x), ys]))
+    ys, z = ys[np.isfinite(z)], z[np.isfinite(z)]
+    behind = z[0] + (ys - ys[0]) * (z[-1] - z[0]) / (ys[-1] - ys[0]) - z
+    padded = np.concatenate([[-np.inf], behind, [-np.inf]])
+    hollow = (behind >= padded[:-2]) & (behind >= padded[2:]) & (behind >= CREASE_SHARE * behind.max())
+    k = int(np.flatnonzero(hollow)[np.argmin(ys[hollow])])
+    return np.array([x, ys[k], z[k]])
+
+
+def nostril_vertices(base: BaseMesh) -> dict:
+    """``{"nostril_r": i, "nostril_l": j}``: the skin vertices of the base mesh nearest the
+    crease under the nose (:func:`nose_base_crease`) below the outer end of each nostril's
+    opening (:func:`nostril_opening_ends`): the outer ends of the nose's lower outline."""
+    skin = _skin_triangles(base)
+    v = base.vertices
+    fp = {n: v[FEATURE_POINT_VERTICES[n]] for n in ("nose_tip", "lip_upper", "eye_outer_r", "eye_outer_l")}
+    span = float(np.linalg.norm(fp["eye_outer_l"] - fp["eye_outer_r"]))
+    ends = nostril_opening_ends(v, skin, fp["nose_tip"], span)
+    ids = np.unique(skin)
+    out = {}
+    for side in ("r", "l"):
+        p = nose_base_crease(v, skin, fp["nose_tip"], fp["lip_upper"], float(ends[side][0]))
+        out[f"nostril_{side}"] = int(ids[np.argmin(np.linalg.norm(v[ids] - p, axis=1))])
+    return out
 
 
 def _neck_keep(v: np.ndarray) -> np.ndarray:

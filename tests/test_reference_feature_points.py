@@ -88,6 +88,23 @@ def test_nostril_is_on_the_noses_lower_outline(human, side):
     assert nostril[2] < nose[2] - 0.5 * (nose[2] - lip[2])
 
 
+@pytest.mark.parametrize("side", ["r", "l"])
+def test_nostril_is_on_the_crease_below_the_nostrils_outer_end(human, side):
+    # Multi-PIE 31/35 end the nose's lower outline where the nose's underside meets the upper
+    # lip, below the outer end of the nostril's opening (the ICT Face Model's landmarks do), not
+    # at the wing's outer edge 0.6 cm farther out
+    from devkit.makehuman import nose_base_crease, nostril_opening_ends
+
+    fp, m = human.feature_points, human.mesh
+    skin = m.triangles[m.part_mask(("skin",))]
+    span = np.linalg.norm(fp["eye_outer_l"] - fp["eye_outer_r"])
+    end = nostril_opening_ends(m.vertices, skin, fp["nose_tip"], span)[side]
+    nostril = np.asarray(fp[f"nostril_{side}"])
+    assert abs(nostril[0] - end[0]) < 0.02 * span  # a vertex spacing of the base mesh there
+    crease = nose_base_crease(m.vertices, skin, fp["nose_tip"], fp["lip_upper"], float(end[0]))
+    assert np.linalg.norm(nostril - crease) < 0.02 * span
+
+
 def test_chin_is_the_gnathion(human):
     # MPEG-4 2.1 "bottom of the chin", Multi-PIE 8: the soft-tissue gnathion, the chin's most
     # forward and downward point, where its profile turns from facing forward to facing down;

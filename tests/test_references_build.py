@@ -17,7 +17,13 @@ import pytest
 
 from devkit.clients import require
 from devkit.helpers import anny_wheel
-from devkit.makehuman import FEATURE_POINT_VERTICES, gnathion_vertex, jaw_outline_vertices, synthetic_head
+from devkit.makehuman import (
+    FEATURE_POINT_VERTICES,
+    gnathion_vertex,
+    jaw_outline_vertices,
+    nostril_vertices,
+    synthetic_head,
+)
 from facerig.io.resources import data_dir
 
 CONSTRAINTS = Path(__file__).resolve().parents[1] / ".ci" / "constraints.txt"
@@ -172,3 +178,9 @@ def test_jaw_points_are_the_outline_vertices_of_the_rule():
 def test_chin_is_the_gnathion_vertex_of_the_rule():
     # the authored chin vertex is what the geometric rule finds on the base mesh
     assert gnathion_vertex(anny_wheel().base_mesh) == FEATURE_POINT_VERTICES["chin"]
+
+
+def test_nostrils_are_the_crease_vertices_of_the_rule():
+    # the authored nostril vertices are what the geometric rule finds on the base mesh
+    found = nostril_vertices(anny_wheel().base_mesh)
+    assert found == {n: FEATURE_POINT_VERTICES[n] for n in ("nostril_r", "nostril_l")}
