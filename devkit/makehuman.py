@@ -228,6 +228,13 @@ FEATURE_POINT_VERTICES = {
     "jaw_l": 7461,
 }
 
+#: The cartoon keeps its nostrils where the human's were before they moved below the nostrils'
+#: outer ends (:func:`nostril_vertices`), at the wing's outer edge: with the moved ones the
+#: feature points' framing vote frames the whole character ``homer_body.obj`` on its muzzle's
+#: lips instead of its ball nose (every point on the mouth; tests/test_eye_pits.py), which it
+#: had refused before.
+CARTOON_FEATURE_POINT_VERTICES = {"nostril_r": 5136, "nostril_l": 11750}
+
 #: Head parts: name -> base-mesh vertex group (the skin is the body group above the neck cut).
 HEAD_PARTS = {
     "eye_r": "helper-r-eye",
@@ -439,8 +446,10 @@ class Head:
             **kwargs,
         )
 
-    def feature_points(self, base_vertices: np.ndarray) -> dict:
-        return {n: base_vertices[i].copy() for n, i in FEATURE_POINT_VERTICES.items()}
+    def feature_points(self, base_vertices: np.ndarray, vertices: dict | None = None) -> dict:
+        """The feature points on ``base_vertices``: :data:`FEATURE_POINT_VERTICES`, with
+        ``vertices`` (name to base-mesh vertex) instead where given."""
+        return {n: base_vertices[i].copy() for n, i in {**FEATURE_POINT_VERTICES, **(vertices or {})}.items()}
 
 
 def head_of(base: BaseMesh) -> Head:

@@ -32,7 +32,15 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from devkit.makehuman import CREDITS, METERS_PER_UNIT, AnnyWheel, cartoon_vertices, default_wheel_path, head_of  # noqa: E402
+from devkit.makehuman import (  # noqa: E402
+    CARTOON_FEATURE_POINT_VERTICES,
+    CREDITS,
+    METERS_PER_UNIT,
+    AnnyWheel,
+    cartoon_vertices,
+    default_wheel_path,
+    head_of,
+)
 from facerig.conventions import ROOT_JOINT  # noqa: E402
 from facerig.io.arrays import save_arrays  # noqa: E402
 from facerig.method.shapes import ExpressionShapes  # noqa: E402
@@ -166,7 +174,7 @@ def build(wheel_path: Path, out: Path) -> list[Path]:
     cmesh = head.mesh(cv, meters_per_unit=METERS_PER_UNIT, source="hm08-cartoon")
     cartoon = author_reference(
         cmesh,
-        head.feature_points(cv),
+        head.feature_points(cv, CARTOON_FEATURE_POINT_VERTICES),
         "cartoon",
         "cartoon",
         description="Cartoon head: the MakeHuman head with big eyes, small nose and round skull, authored weights",
