@@ -393,7 +393,7 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     other = orientation(None, None, "Y" if axis == "Z" else "Z").rotation
     outward = outward_sign(mesh)
     own_cheap, other_cheap = cheap_score(mesh, frame, coarse, outward), cheap_score(mesh, other, coarse, outward)
-    framed_better = other_cheap * AUTHORED_CHEAP_RATIO <= own_cheap
+    framed_better = bool(np.isfinite(other_cheap)) and other_cheap * AUTHORED_CHEAP_RATIO <= own_cheap
     ((own_score, _, own_concave),) = score([frame])
     if not framed_better and own_concave >= FACE_THRESHOLDS["min_concave_area"]:
         return frame  # a face seen in the file's frame, no better framed in the other
@@ -408,7 +408,7 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
         other_score,
         other_concave,
     )
-    if other_score < own_score + AUTHORED_GAIN:
+    if not (np.isfinite(other_score) and other_score >= own_score + AUTHORED_GAIN):
         return frame
     no_face_here = own_concave < FACE_THRESHOLDS["min_concave_area"] and other_concave >= FACE_CONCAVE_AREA
     return other if framed_better or no_face_here else frame
@@ -1613,10 +1613,8 @@ def outline_beside(image: DepthImage, feature_points: dict, name: str, reach: fl
     """``(p, q)``: the feature point ``name`` in ``image``'s canonical coordinates, and the
     outline point of the imaged mesh at its height on its side of the nose tip
     (:func:`outline_at` within ``reach``; None when there is none)."""
-    to_c = image.orientation.to_canonical
-    p = to_c(np.asarray(feature_points[name], dtype=np.float64).reshape(1, 3))[0]
-    midline = to_c(np.asarray(feature_points["nose_tip"], dtype=np.float64).reshape(1, 3))[0, 0]
-    return p, outline_at(image.mesh_c, p, np.sign(p[0] - midline), reach)
+    p, side = canonical_beside(image, feature_points, name)
+    return p, outline_at(image.mesh_c, p, side, reach)
 
 
 def outline_at(mesh: FaceMesh, point: np.ndarray, side: float, reach: float) -> np.ndarray | None:
@@ -1682,6 +1680,7 @@ def jaw_off_front(
         return rig
     full, none = JAW_FRONT_TURN
     width = tgt.framing.face_width
+    src_out, tgt_out = outward_sign(src.mesh_c), outward_sign(tgt.mesh_c)  # triangles wound inwards
     moved = {}
     for name in names:
         r, r_side = canonical_beside(src, reference.feature_points, name)
@@ -1689,12 +1688,15 @@ def jaw_off_front(
         if r_side == 0 or side == 0:
             continue
         # an outline point's triangles turn past edge-on as well: edge-on is as far as the view tells
-        wanted = min(surface_turn(src.mesh_c, r, r_side, JAW_TURN_RADIUS * src.framing.face_width), 90.0)
-        turn = surface_turn(tgt.mesh_c, p, side, JAW_TURN_RADIUS * width)
+        src_turn = surface_turn(src.mesh_c, r, r_side, JAW_TURN_RADIUS * src.framing.face_width, src_out)
+        wanted = min(src_turn, 90.0)
+        turn = surface_turn(tgt.mesh_c, p, side, JAW_TURN_RADIUS * width, tgt_out)
+        if not (np.isfinite(wanted) and np.isfinite(turn)):  # no surface to read the turn from
+            continue
         share = float(np.clip((wanted - turn - none) / (full - none), 0.0, 1.0))
         if share <= 0.0 or turn <= -90.0:  # not on the face's front (a surface turned away from the view)
             continue
-        q = first_turned(tgt.mesh_c, p, side, wanted - JAW_SIDE_TURN, JAW_FRONT_REACH * width)
+        q = first_turned(tgt.mesh_c, p, side, wanted - JAW_SIDE_TURN, JAW_FRONT_REACH * width, tgt_out)
         if q is not None and share < 1.0:
             q = closest_points(tgt.mesh_c, (p + share * (q - p)).reshape(1, 3)).points[0]
         if q is not None:
@@ -1715,22 +1717,27 @@ def canonical_beside(image: DepthImage, feature_points: dict, name: str) -> tupl
     return p, float(np.sign(p[0] - midline))
 
 
-def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float) -> float:
+def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float, outward: float = 1.0) -> float:
     """How far (degrees) ``mesh``'s surface at ``point`` (canonical coordinates) is turned
     from the view towards ``side`` in the horizontal plane: 0 facing the view, 90 edge-on with
     its normal pointing away from the midline. The area-weighted normal of the triangles with
-    a corner within ``radius`` of the point (those of its nearest vertex where none is): no
-    search tree is built for a scan's few points."""
+    a corner within ``radius`` of the point (those of its nearest vertex where none is), times
+    ``outward`` (:func:`facerig.method.pose.outward_sign`: -1 for triangles wound inwards); NaN
+    where those triangles have no area. No search tree is built for a scan's few points."""
     distance = np.linalg.norm(mesh.vertices - np.asarray(point, dtype=np.float64), axis=1)
     near = distance <= radius
     if not near.any():
         near = distance <= distance.min()
     corners = mesh.vertices[mesh.triangles[near[mesh.triangles].any(axis=1)]]
-    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]).sum(axis=0)
+    normal = outward * np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]).sum(axis=0)
+    if not np.linalg.norm(normal) > 0:
+        return float("nan")
     return float(np.degrees(np.arctan2(side * normal[0], normal[2])))
 
 
-def first_turned(mesh: FaceMesh, point: np.ndarray, side: float, turn: float, reach: float) -> np.ndarray | None:
+def first_turned(
+    mesh: FaceMesh, point: np.ndarray, side: float, turn: float, reach: float, outward: float = 1.0
+) -> np.ndarray | None:
     """The first point turned at least ``turn`` degrees from the view towards ``side`` (see
     :func:`surface_turn`) met walking from ``point`` (canonical coordinates) along ``mesh``'s
     horizontal section through it, outwards (``side``: the sign of x away from the midline).
@@ -1738,7 +1745,8 @@ def first_turned(mesh: FaceMesh, point: np.ndarray, side: float, turn: float, re
     The walk follows the section's own segments, one triangle to the next, so that another
     surface at the same height (the neck behind the jaw, the inside of the mouth) is never
     taken. Where the section ends first (a crop's edge), its end; None when the walk leaves
-    ``reach`` of ``point`` first or the section has no segment there."""
+    ``reach`` of ``point`` first or the section has no segment there. ``outward``: as for
+    :func:`surface_turn`."""
     import trimesh
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
@@ -1756,7 +1764,7 @@ def first_turned(mesh: FaceMesh, point: np.ndarray, side: float, turn: float, re
     )
     if not len(segments):
         return None
-    normals = mesh.triangle_normals[rows[faces]]
+    normals = outward * mesh.triangle_normals[rows[faces]]
     turned = np.degrees(np.arctan2(side * normals[:, 0], normals[:, 2])) >= turn
     # the segments' ends, the same point where two segments meet on a shared edge
     ends = segments.reshape(-1, 3)

@@ -129,6 +129,20 @@ def test_the_turn_of_an_ellipsoid_and_its_first_point_turned_so_far():
     assert edge[0] > found[0] and abs(edge[1] - y) < 1e-9
 
 
+def test_the_turn_reads_a_mesh_wound_inwards_as_the_same_surface():
+    sphere = trimesh.creation.icosphere(subdivisions=5)
+    mesh = FaceMesh(sphere.vertices * [1.0, 1.5, 0.8], sphere.faces)
+    inwards = FaceMesh(mesh.vertices, mesh.triangles[:, ::-1])
+    side = np.array([np.sqrt(1.0 - 0.16), -0.6, 0.0])
+    assert abs(surface_turn(inwards, side, +1.0, 0.02, outward=-1.0) - surface_turn(mesh, side, +1.0, 0.02)) < 1e-9
+    assert surface_turn(inwards, side, +1.0, 0.02) < -60.0  # unread: as if turned towards the midline
+    front = np.array([0.0, -0.6, 0.8 * np.sqrt(1.0 - 0.16)])
+    expected = first_turned(mesh, front, +1.0, 60.0, reach=2.0)
+    assert np.allclose(first_turned(inwards, front, +1.0, 60.0, reach=2.0, outward=-1.0), expected)
+    flat = FaceMesh(np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]]), np.array([[0, 1, 2]]))
+    assert np.isnan(surface_turn(flat, np.zeros(3), +1.0, 0.5))  # no area: no turn to read
+
+
 def _carried_on_front(image, point: np.ndarray, turn: float) -> np.ndarray:
     """The point of the horizontal section of ``image``'s mesh through ``point``, nearer the
     midline and in front of it, whose surface is turned nearest ``turn`` degrees from the view:

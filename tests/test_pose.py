@@ -206,7 +206,8 @@ def test_a_head_alone_exported_z_up_in_a_file_without_an_up_axis_is_seen_from_th
     turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles, mesh.part_of_triangle, mesh.part_names)
     pose = _pose_of(turned, human)
     assert (pose.facing, pose.up) == ("-y", "+z")
-    assert (_pose_of(mesh, human).facing, _pose_of(mesh, human).up) == ("+z", "+y")
+    upright = _pose_of(mesh, human)
+    assert (upright.facing, upright.up) == ("+z", "+y")
 
 
 def test_authored_frame_keeps_a_shape_mirrored_across_another_axis_to_its_files_frame(human):

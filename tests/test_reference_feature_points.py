@@ -92,7 +92,7 @@ def test_nostril_is_on_the_noses_lower_outline(human, side):
 def test_nostril_is_on_the_crease_below_the_nostrils_outer_end(human, side):
     # Multi-PIE 31/35 end the nose's lower outline where the nose's underside meets the upper
     # lip, below the outer end of the nostril's opening (the ICT Face Model's landmarks do), not
-    # at the wing's outer edge 0.6 cm farther out
+    # at the wing's outer edge 0.7 cm farther out
     from devkit.makehuman import nose_base_crease, nostril_opening_ends
 
     fp, m = human.feature_points, human.mesh
