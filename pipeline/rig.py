@@ -1591,11 +1591,7 @@ def jaw_on_outline(
         _, q = outline_beside(tgt, fp, name, reach)
         if q is not None:
             moved[name] = q
-    if not moved:
-        return rig
-    log.debug("jaw points taken to the outline at their height: %s", ", ".join(moved))
-    points = tgt.orientation.from_canonical(np.array(list(moved.values())))
-    return rig.with_points(dict(zip(moved, points, strict=True)), reference)
+    return with_canonical_points(rig, tgt, moved, reference, "jaw points taken to the outline at their height")
 
 
 def reference_jaw_on_outline(src: DepthImage, reference: Reference, name: str) -> bool:
@@ -1701,10 +1697,18 @@ def jaw_off_front(
             q = closest_points(tgt.mesh_c, (p + share * (q - p)).reshape(1, 3)).points[0]
         if q is not None:
             moved[name] = q
+    return with_canonical_points(rig, tgt, moved, reference, "jaw points slid off the face's front")
+
+
+def with_canonical_points(
+    rig: TransferredRig, image: DepthImage, moved: dict, reference: Reference, what: str
+) -> TransferredRig:
+    """``rig`` with the feature points of ``moved`` (name to a point in ``image``'s canonical
+    coordinates) placed there, logged as ``what``; ``rig`` itself when none moved."""
     if not moved:
         return rig
-    log.debug("jaw points slid off the face's front: %s", ", ".join(moved))
-    points = tgt.orientation.from_canonical(np.array(list(moved.values())))
+    log.debug("%s: %s", what, ", ".join(moved))
+    points = image.orientation.from_canonical(np.array(list(moved.values())))
     return rig.with_points(dict(zip(moved, points, strict=True)), reference)
 
 

@@ -61,17 +61,21 @@ def _carried_in_front(image, point: np.ndarray, away: float) -> np.ndarray:
     return image.orientation.from_canonical(q.reshape(1, 3))[0]
 
 
+def _jaw_carried(reference, truth: dict, place) -> tuple[TransferredRig, dict]:
+    """The rig of ``reference``'s feature points ``truth`` with its jaw points moved by
+    ``place`` (a joint at a jaw point moves with it), and those points."""
+    carried = {**truth, **{n: place(truth[n]) for n in JAW_POINTS}}
+    joints = np.array([carried.get(n, reference.joint_positions[j]) for j, n in enumerate(reference.joint_names)])
+    return TransferredRig(carried, joints), carried
+
+
 def test_jaw_points_carried_in_front_of_the_outline_go_back_to_it():
     reference = load_reference("human")
     image = reference_depth(reference, 160, "face")
     width = image.framing.face_width
     truth = {n: np.asarray(p, dtype=np.float64) for n, p in reference.feature_points.items()}
     assert all(reference_jaw_on_outline(image, reference, n) for n in JAW_POINTS)
-    carried = dict(truth)
-    for n in JAW_POINTS:
-        carried[n] = _carried_in_front(image, truth[n], 0.04)
-    joints = np.array([carried.get(n, reference.joint_positions[j]) for j, n in enumerate(reference.joint_names)])
-    rig = TransferredRig(carried, joints)
+    rig, carried = _jaw_carried(reference, truth, lambda p: _carried_in_front(image, p, 0.04))
     # the reference's own face as the target: its jaw points are its outline's
     out = jaw_on_outline(rig, image, image, reference, RigOptions())
     check_points_moved(out, carried, truth, JAW_POINTS, reference, width, before=0.02, after=0.005)
@@ -166,11 +170,7 @@ def test_jaw_points_carried_onto_the_face_front_slide_out_to_the_jaw():
     image = reference_depth(reference, 160, "face")
     width = image.framing.face_width
     truth = {n: np.asarray(p, dtype=np.float64) for n, p in reference.feature_points.items()}
-    carried = dict(truth)
-    for n in JAW_POINTS:
-        carried[n] = _carried_on_front(image, truth[n], 50.0)
-    joints = np.array([carried.get(n, reference.joint_positions[j]) for j, n in enumerate(reference.joint_names)])
-    rig = TransferredRig(carried, joints)
+    rig, carried = _jaw_carried(reference, truth, lambda p: _carried_on_front(image, p, 50.0))
     # beyond the outline rule's reach: it alone leaves them on the front
     alone = jaw_on_outline(rig, image, image, reference, RigOptions())
     assert all(np.linalg.norm(alone.feature_points[n] - truth[n]) > 0.05 * width for n in JAW_POINTS)
@@ -188,5 +188,5 @@ def test_jaw_points_carried_onto_the_face_front_slide_out_to_the_jaw():
     np.testing.assert_array_equal(pinned.feature_points["jaw_l"], carried["jaw_l"])
     assert np.linalg.norm(pinned.feature_points["jaw_r"] - carried["jaw_r"]) > 0.05 * width
     side = dict(truth, jaw_r=_carried_on_front(image, truth["jaw_r"], 75.0))
-    kept = jaw_off_front(TransferredRig(side, joints), image, image, reference, RigOptions())
+    kept = jaw_off_front(TransferredRig(side, rig.joint_positions), image, image, reference, RigOptions())
     np.testing.assert_array_equal(kept.feature_points["jaw_r"], side["jaw_r"])
