@@ -1676,7 +1676,7 @@ def jaw_off_front(
         return rig
     full, none = JAW_FRONT_TURN
     width = tgt.framing.face_width
-    src_out, tgt_out = outward_sign(src.mesh_c), outward_sign(tgt.mesh_c)  # triangles wound inwards
+    src_out, tgt_out = front_sign(src), front_sign(tgt)  # triangles wound inwards
     moved = {}
     for name in names:
         r, r_side = canonical_beside(src, reference.feature_points, name)
@@ -1712,6 +1712,12 @@ def with_canonical_points(
     return rig.with_points(dict(zip(moved, points, strict=True)), reference)
 
 
+def front_sign(image: DepthImage) -> float:
+    """+1 when the triangles ``image`` sees face the view by their winding, -1 when they are
+    wound inwards: the sign :func:`facerig.method.depth.render_depth` reads the front by."""
+    return 1.0 if float(np.sum(image.mesh_c.triangle_normals[image.triangle[image.mask], 2])) >= 0 else -1.0
+
+
 def canonical_beside(image: DepthImage, feature_points: dict, name: str) -> tuple[np.ndarray, float]:
     """The feature point ``name`` in ``image``'s canonical coordinates, and its side of the
     nose tip (the sign of x away from the midline; 0 on it)."""
@@ -1726,7 +1732,7 @@ def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float, 
     from the view towards ``side`` in the horizontal plane: 0 facing the view, 90 edge-on with
     its normal pointing away from the midline. The area-weighted normal of the triangles with
     a corner within ``radius`` of the point (those of its nearest vertex where none is), times
-    ``outward`` (:func:`facerig.method.pose.outward_sign`: -1 for triangles wound inwards); NaN
+    ``outward`` (:func:`front_sign`: -1 for triangles wound inwards); NaN
     where those triangles have no area. No search tree is built for a scan's few points."""
     distance = np.linalg.norm(mesh.vertices - np.asarray(point, dtype=np.float64), axis=1)
     near = distance <= radius
