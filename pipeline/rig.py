@@ -51,6 +51,7 @@ from facerig.method.depth import (
     bbox_framing,
     canonical_mesh,
     frame_candidates,
+    front_sign,
     frontal_depth,
     render_depth,
     rescaled,
@@ -1676,7 +1677,8 @@ def jaw_off_front(
         return rig
     full, none = JAW_FRONT_TURN
     width = tgt.framing.face_width
-    src_out, tgt_out = front_sign(src), front_sign(tgt)  # triangles wound inwards
+    # triangles wound inwards: the sign the depth images read their front by
+    src_out, tgt_out = (front_sign(i.mesh_c, i.triangle[i.mask]) for i in (src, tgt))
     moved = {}
     for name in names:
         r, r_side = canonical_beside(src, reference.feature_points, name)
@@ -1712,12 +1714,6 @@ def with_canonical_points(
     return rig.with_points(dict(zip(moved, points, strict=True)), reference)
 
 
-def front_sign(image: DepthImage) -> float:
-    """+1 when the triangles ``image`` sees face the view by their winding, -1 when they are
-    wound inwards: the sign :func:`facerig.method.depth.render_depth` reads the front by."""
-    return 1.0 if float(np.sum(image.mesh_c.triangle_normals[image.triangle[image.mask], 2])) >= 0 else -1.0
-
-
 def canonical_beside(image: DepthImage, feature_points: dict, name: str) -> tuple[np.ndarray, float]:
     """The feature point ``name`` in ``image``'s canonical coordinates, and its side of the
     nose tip (the sign of x away from the midline; 0 on it)."""
@@ -1732,7 +1728,7 @@ def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float, 
     from the view towards ``side`` in the horizontal plane: 0 facing the view, 90 edge-on with
     its normal pointing away from the midline. The area-weighted normal of the triangles with
     a corner within ``radius`` of the point (those of its nearest vertex where none is), times
-    ``outward`` (:func:`front_sign`: -1 for triangles wound inwards); NaN
+    ``outward`` (:func:`facerig.method.depth.front_sign`: -1 for triangles wound inwards); NaN
     where those triangles have no area. No search tree is built for a scan's few points."""
     distance = np.linalg.norm(mesh.vertices - np.asarray(point, dtype=np.float64), axis=1)
     near = distance <= radius
@@ -1742,7 +1738,15 @@ def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float, 
     normal = outward * np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]).sum(axis=0)
     if not np.linalg.norm(normal) > 0:
         return float("nan")
-    return float(np.degrees(np.arctan2(side * normal[0], normal[2])))
+    return float(turn_from_view(normal, side))
+
+
+def turn_from_view(normals: np.ndarray, side: float) -> np.ndarray:
+    """Degrees each normal (``(..., 3)``, canonical coordinates) is turned from the view
+    towards ``side`` in the horizontal plane: 0 facing it, 90 edge-on pointing away from the
+    midline (``side``: the sign of x away from it)."""
+    n = np.asarray(normals, dtype=np.float64)
+    return np.degrees(np.arctan2(side * n[..., 0], n[..., 2]))
 
 
 def first_turned(
@@ -1775,7 +1779,7 @@ def first_turned(
     if not len(segments):
         return None
     normals = outward * mesh.triangle_normals[rows[faces]]
-    turned = np.degrees(np.arctan2(side * normals[:, 0], normals[:, 2])) >= turn
+    turned = turn_from_view(normals, side) >= turn
     # the segments' ends, the same point where two segments meet on a shared edge
     ends = segments.reshape(-1, 3)
     pairs = cKDTree(ends).query_pairs(1e-9 * max(reach, 1e-12), output_type="ndarray")

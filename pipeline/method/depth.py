@@ -271,6 +271,12 @@ def cast_rays(mesh_c: FaceMesh, framing: Framing) -> tuple[np.ndarray, np.ndarra
     return triangle.reshape(n, n), points.reshape(n, n, 3)
 
 
+def front_sign(mesh_c: FaceMesh, triangles: np.ndarray) -> float:
+    """+1 when the ``triangles`` of canonical ``mesh_c`` a view sees face it by their winding
+    (the most of their normals towards +z), -1 when the mesh is wound inwards."""
+    return 1.0 if float(np.sum(mesh_c.triangle_normals[triangles, 2])) >= 0 else -1.0
+
+
 def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> DepthImage:
     """The depth image of a canonical mesh through a given framing."""
     triangle, points = cast_rays(mesh_c, framing)
@@ -279,9 +285,8 @@ def render_depth(mesh_c: FaceMesh, framing: Framing, orient: Orientation) -> Dep
     # those hits see a triangle from its back and are holes of the face, not face. The mesh's
     # own winding tells which side is the front: the side most hits see.
     nz = mesh_c.triangle_normals[triangle[hit], 2]
-    front_sign = 1.0 if np.sum(nz) >= 0 else -1.0
     backface = np.zeros_like(hit)
-    backface[hit] = front_sign * nz < -0.05
+    backface[hit] = front_sign(mesh_c, triangle[hit]) * nz < -0.05
     triangle = np.where(backface, -1, triangle)
     points[backface] = np.nan
     mask = triangle >= 0
