@@ -23,6 +23,7 @@ can be used alone.
 
 from __future__ import annotations
 
+import functools
 import gc
 import logging
 import time
@@ -422,8 +423,14 @@ def _authored_judge(reference: Reference) -> Reference:
     the shared ogre head turned Z up registered 0.02 better in its Z-up frame, against the
     human 0.19: with the cartoon's judgement it was seen from its crown and refused, where
     the reference choice had posed it right."""
-    if reference.name == "human":
-        return reference
+    return reference if reference.name == "human" else _builtin_human()
+
+
+@functools.lru_cache(maxsize=1)
+def _builtin_human() -> Reference:
+    """The built-in human, read once a process: :func:`_authored_judge` asks for it on every
+    head alone rigged from another reference (a batch of cartoon heads read it 0.15-0.2 s a
+    rig, and its depth images again with it)."""
     from facerig.references.registry import load_reference
 
     return load_reference("human")
