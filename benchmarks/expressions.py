@@ -28,7 +28,10 @@ rig turned the shapes, ``facerig.rig.shape_turn``): what following
 the target's proportions across the face leaves (ICT's deltas are the same on every identity).
 ``true-frame copy`` is the other half: the delta copy through the method's own correspondence
 in the true frame (the scale the target was given, no turn), what the correspondence alone
-costs; ``per_target`` gives each target's frame beside it (``frame_scale``: the shapes' scale
+costs; ``deformation at the true scale`` is the deformation transfer's shapes over their frame's scale
+(the scale the target was given, the rest the method's): what the identity's size costs, which
+the shapes follow by design (ICT's identities differ in size, its deltas do not) and which no
+geometry tells apart from the file's units; ``per_target`` gives each target's frame beside it (``frame_scale``: the shapes' scale
 over the true one, an identity larger or smaller than the reference's; ``frame_turn``: the
 frame's rotation in degrees, where the target is not turned; ``fit_turn``: the rotation of
 the registration's own fit, which the shapes take where the rig's axes do not agree with it,
@@ -85,6 +88,10 @@ METHODS = ("deformation", "copy", "bbox-nearest")
 CROP = "face"
 ORACLE = "true-correspondence copy"
 TRUE_FRAME = "true-frame copy"
+#: The deformation transfer's own shapes brought to the true scale (over its frame's scale):
+#: what the identity's size costs, which the shapes follow by design and no geometry tells
+#: apart from the file's units (the targets are scaled at random).
+TRUE_SCALE = "deformation at the true scale"
 JOINTS = "joint fit"
 #: The ICT 68 landmarks (Multi-PIE order) of each region.
 REGIONS = {
@@ -269,7 +276,7 @@ def rigged(target, reference, resolution: int, refine: bool) -> tuple[dict, Surf
 def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refine: bool = True) -> dict:
     reference, ids = reference_with_shapes(model)
     names = reference.shapes.names
-    methods = (*METHODS, TRUE_FRAME, ORACLE, JOINTS)
+    methods = (*METHODS, TRUE_FRAME, TRUE_SCALE, ORACLE, JOINTS)
     rows = {m: {"mean": [], "p95": [], "regions": []} for m in methods}
     corr = {"mean": [], "regions": []}
     timings, refused, per_target = [], [], []
@@ -295,6 +302,8 @@ def run(model, n_targets: int, triangles: int, seed: int, resolution: int, refin
                 scale = target_scale(seed, i)
                 found = delta_copy(reference.shapes.deltas, reference.mesh.triangles, hits, scale * np.eye(3))
                 entry.update(frame_of(hits, target, reference, scale, turn))
+            elif method == TRUE_SCALE:  # after TRUE_FRAME, which measured the frame's scale
+                found = rigs["deformation"].shapes.deltas.astype(np.float64) / entry["frame_scale"]
             elif method == ORACLE:
                 true = SurfaceHits(true_points, true_hits.triangles, true_hits.barycentric, true_hits.distance)
                 frame = shape_frame(true, target.vertices, parse_axis(reference.facing), turn)

@@ -339,6 +339,7 @@ EXPRESSION_ROWS = (
     ("bbox-nearest", "bounding-box-aligned nearest-vertex copy"),
     ("true-correspondence copy", "delta copy through the true correspondence (the floor)"),
     ("true-frame copy", "delta copy through the method's correspondence in the true frame (its cost alone)"),
+    ("deformation at the true scale", "deformation transfer at the true scale (what the size costs)"),
     ("joint fit", "no shapes: the joints' translations fitted to the truth through the transferred stand-in weights"),
 )
 
