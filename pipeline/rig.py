@@ -367,6 +367,13 @@ AUTHORED_CHEAP_RATIO = 1.2
 #: ... and registers this much better (:func:`pose_score`, the pose search's own scorer): see
 #: :func:`authored_frame`.
 AUTHORED_GAIN = 0.15
+#: Framed better, the other frame's window must also curve inwards at least this share as much
+#: as the file frame's: an upright snouted creature seen from below its snout frames 1.33 times
+#: better and registers 0.16 better, but its window there curves inwards 0.44 times as much
+#: (the upright heads that register 0.15 better from below: 0.22-0.44), a head turned Z up seen
+#: from the front 0.68 times as much or more (its crown's window curves inwards too: an ICT
+#: head's open neck). Chosen between the two on the stylized and ICT heads of seeds 0, 2 and 3.
+AUTHORED_CONCAVE_SHARE = 0.55
 
 
 def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, score) -> np.ndarray:
@@ -378,8 +385,9 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`_pose_scorer` with no declared
     frame, ``with_concave``), and either it frames the face :data:`AUTHORED_CHEAP_RATIO` times
     better by the cheap score against ``coarse`` (the reference's image at
-    :data:`facerig.method.pose.CHEAP_RESOLUTION`) or the file's frame curves inwards almost
-    nowhere (below the face check's minimum: no face seen there) where the other's window
+    :data:`facerig.method.pose.CHEAP_RESOLUTION`), its window curving inwards at least
+    :data:`AUTHORED_CONCAVE_SHARE` as much as the file frame's, or the file's frame curves
+    inwards almost nowhere (below the face check's minimum: no face seen there) where the other's window
     curves inwards as a face's does (:data:`FACE_CONCAVE_AREA`).
 
     OBJ, PLY and STL declare no up axis and are read as Y up: a head scanned or exported Z up
@@ -413,7 +421,8 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     if not (np.isfinite(other_score) and other_score >= own_score + AUTHORED_GAIN):
         return frame
     no_face_here = own_concave < FACE_THRESHOLDS["min_concave_area"] and other_concave >= FACE_CONCAVE_AREA
-    return other if framed_better or no_face_here else frame
+    framed_face = framed_better and other_concave >= AUTHORED_CONCAVE_SHARE * own_concave
+    return other if framed_face or no_face_here else frame
 
 
 def _authored_judge(reference: Reference) -> Reference:

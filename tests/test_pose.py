@@ -253,6 +253,35 @@ def test_authored_frame_takes_the_other_convention_where_the_files_frame_shows_n
     assert np.allclose(authored_frame(mesh, "Y", None, across_x, coarse, scores(0.002, 0.06, 0.1)), y_up)
 
 
+def test_authored_frame_wants_the_other_frame_framed_better_to_curve_inwards_as_a_face(human):
+    """Framed better and registering better from below is not enough: an upright snouted
+    creature frames 1.33 times better seen from below its snout, where its window curves
+    inwards less than half as much as its face's; a head turned Z up curves inwards from the
+    front 0.68 times as much as its crown's window or more."""
+    mesh, _ = procedural_head(1, "human", subdivisions=4)
+    r = frame_rotation("-y", "+z").T
+    turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles, mesh.part_of_triangle, mesh.part_names)
+    coarse = reference_depth(human, CHEAP_RESOLUTION, "face")
+    across_x = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.01)
+    z_up, y_up = orientation(None, None, "Z").rotation, orientation(None, None, "Y").rotation
+
+    def scores(own_concave, other_concave):
+        return lambda frames: [(0.0, None, own_concave) if np.allclose(frames[0], y_up) else (1.0, None, other_concave)]
+
+    assert np.allclose(authored_frame(turned, "Y", None, across_x, coarse, scores(0.063, 0.028)), y_up)
+    assert np.allclose(authored_frame(turned, "Y", None, across_x, coarse, scores(0.2, 0.15)), z_up)
+
+
+def test_an_upright_snouted_creature_keeps_its_files_frame(human):
+    """The creature of the stylized corpus (seed 3) was taken as a Z-up export, seen from below
+    its snout, and rigged 40 % of its diagonal off at confidence 0.78 (passed silently)."""
+    from devkit.corpus import creature_labelled
+
+    face = creature_labelled("creature_snout", 300)
+    pose = _pose_of(face.mesh, human)
+    assert (pose.facing, pose.up) == ("+z", "+y")
+
+
 def test_a_head_turned_40_degrees_from_its_file_axes_is_found_and_not_taken_as_them(reference, head):
     """The file's frame keeps its prior over the frames turned away from it, not over a frame
     looking at the same side of the head that registers much better."""
