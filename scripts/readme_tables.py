@@ -304,8 +304,9 @@ POSE_KINDS = {
 def pose_table(doc: dict) -> str:
     opts = doc["run"]["options"]
     lines = [
-        f"`python benchmarks/pose.py` on {provenance(doc)}: {opts['ict']} ICT and {opts['synthetic']} synthetic "
-        f"targets a seed at {opts['resolution']} px, each rigged frontal with the axes given, frontal with `auto` "
+        f"`python benchmarks/pose.py` on {provenance(doc)}: {opts['ict']} ICT and {opts['synthetic']} procedural "
+        f"targets a seed (and half as many MakeHuman heads) at {opts['resolution']} px, each rigged frontal with "
+        "the axes given, frontal with `auto` "
         "and under a seeded random rotation (full SO(3)) and translation with `auto`. Mean FP error in % of the "
         "diagonal; loss: the worst target's rotated minus frontal error (goal: ratio at most 1.2, loss at most "
         "1 point); failed: targets with a rig refused or not registered in one of the three poses.",
