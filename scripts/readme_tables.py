@@ -304,8 +304,9 @@ POSE_KINDS = {
 def pose_table(doc: dict) -> str:
     opts = doc["run"]["options"]
     lines = [
-        f"`python benchmarks/pose.py` on {provenance(doc)}: {opts['ict']} ICT and {opts['synthetic']} synthetic "
-        f"targets a seed at {opts['resolution']} px, each rigged frontal with the axes given, frontal with `auto` "
+        f"`python benchmarks/pose.py` on {provenance(doc)}: {opts['ict']} ICT and {opts['synthetic']} procedural "
+        f"targets a seed (and half as many MakeHuman heads) at {opts['resolution']} px, each rigged frontal with "
+        "the axes given, frontal with `auto` "
         "and under a seeded random rotation (full SO(3)) and translation with `auto`. Mean FP error in % of the "
         "diagonal; loss: the worst target's rotated minus frontal error (goal: ratio at most 1.2, loss at most "
         "1 point); failed: targets with a rig refused or not registered in one of the three poses.",
@@ -339,6 +340,7 @@ EXPRESSION_ROWS = (
     ("bbox-nearest", "bounding-box-aligned nearest-vertex copy"),
     ("true-correspondence copy", "delta copy through the true correspondence (the floor)"),
     ("true-frame copy", "delta copy through the method's correspondence in the true frame (its cost alone)"),
+    ("deformation at the true scale", "deformation transfer at the true scale (what the size costs)"),
     ("joint fit", "no shapes: the joints' translations fitted to the truth through the transferred stand-in weights"),
 )
 
