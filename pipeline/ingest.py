@@ -247,16 +247,22 @@ def _stage_rig(stage, result, outputs, report_path, report_extra, files: dict, o
     return report
 
 
-def _check_plan(target, outputs, report, preview, review, pin, animation) -> None:
+def _check_plan(target, outputs, report, preview, review, pin, animation, meters_per_unit=None) -> None:
     """Every name the run writes and every file it reads, checked before any work (nothing heavy
     is imported: a typo fails in well under a second)."""
     from facerig.io.files import check_input_file, check_mesh_file
-    from facerig.outputs.export import check_output_plan
+    from facerig.outputs.export import UNIT_DECLARING_SUFFIXES, check_output_plan
 
     reads = [p for p in (pin, animation) if isinstance(p, (str, os.PathLike))]
     if isinstance(target, (str, os.PathLike)):
         check_mesh_file(target)
         reads.insert(0, target)
+        if meters_per_unit is not None and Path(target).suffix.lower() in UNIT_DECLARING_SUFFIXES:
+            raise InputError(
+                "declares its own unit (glTF: metres; USD: its metersPerUnit): a unit is given only for OBJ, PLY, "
+                "STL and OFF files",
+                target,
+            )
     check_output_plan(outputs, report=report, preview=preview, inputs=reads)
     if review is not None:
         from facerig.outputs.review import check_page_path
@@ -266,6 +272,18 @@ def _check_plan(target, outputs, report, preview, review, pin, animation) -> Non
         check_input_file(pin, "pin file")
     if isinstance(animation, (str, os.PathLike)):
         check_input_file(animation, "animation file")
+
+
+def _with_unit(mesh, meters_per_unit: float | None, where):
+    """``mesh`` with the unit given for a file that declares none (unchanged without one)."""
+    if meters_per_unit is None:
+        return mesh
+    declared = mesh.meters_per_unit
+    if declared is not None and abs(declared - meters_per_unit) > 1e-9 * declared:
+        raise InputError(
+            f"declares its own unit ({declared:g} m): a unit is given only for files that declare none", where
+        )
+    return dataclasses.replace(mesh, meters_per_unit=float(meters_per_unit))
 
 
 def _check_pin(pin: dict | None, reference, where=None) -> dict | None:
@@ -294,6 +312,7 @@ def rig_file(
     also: Callable | None = None,
     max_triangles: int | None = None,
     timings: bool = True,
+    meters_per_unit: float | None = None,
     **options,
 ) -> RiggedFile:
     """Rig the mesh file ``target`` into ``outputs``, ``report`` and ``preview``: all or nothing.
@@ -322,6 +341,10 @@ def rig_file(
         :data:`facerig.method.load.DEFAULT_MAX_TRIANGLES`).
     timings : bool
         False writes the report's timings as ``{}`` (the same inputs then give the same bytes).
+    meters_per_unit : float, optional
+        The unit of a file that declares none (OBJ, PLY, STL, OFF), in metres; without it such a
+        file is taken as centimetres (:data:`facerig.outputs.export.DEFAULT_METERS_PER_UNIT`),
+        with a warning when that makes the face smaller than any face is.
     **options
         The method options of :func:`facerig.rig_face` (``resolution``, ``facing``, ...).
 
@@ -342,7 +365,7 @@ def rig_file(
 
     t0 = time.perf_counter()
     outputs = [Path(o) for o in outputs]
-    _check_plan(target, outputs, report, preview, review, pin, animation)
+    _check_plan(target, outputs, report, preview, review, pin, animation, meters_per_unit)
     pin_file = pin if isinstance(pin, (str, os.PathLike)) else None
     if pin_file is not None:
         from facerig.references.pins import read_feature_points
@@ -379,6 +402,7 @@ def rig_file(
         for note in asset.scene.notes:
             log.info("%s: %s", target, note)
     interrupts.check()  # a Ctrl-C that a library swallowed while it was imported stops here
+    mesh = _with_unit(mesh, meters_per_unit, target)
     log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
     if chosen is None:
         with _timed(before, "choose_reference"):  # with auto axes, the head's region and its pose too
@@ -393,6 +417,10 @@ def rig_file(
     log.info("rigging %s from reference '%s'", mesh.source or "the mesh", chosen.reference.name)
     result = repaired.restore(rig_face(repaired.mesh, chosen.reference, **({"pin": pin} if pin else {}), **options))
     result = dataclasses.replace(result, timings={**before, **result.timings})
+    from facerig.outputs.export import unit_warning
+
+    if (unit := unit_warning(mesh)) is not None:
+        result = dataclasses.replace(result, warnings=(*result.warnings, unit))
     if chosen.candidates:
         result = dataclasses.replace(result, reference_candidates=type(result.reference_candidates)(chosen.candidates))
     _log_result(result)

@@ -161,6 +161,11 @@ def cmd_rig(args) -> int:
         raise InputError("nothing to write: give --report FILE, --out FILE and/or --review PAGE.html")
     if args.animation and not args.out:
         raise InputError("an animation is written into the --out files: give at least one --out", args.animation)
+    units = None
+    if args.units is not None:
+        from facerig.outputs.export import parse_units
+
+        units = parse_units(args.units)
     rigged = rig_file(
         args.target,
         args.out or [],
@@ -172,6 +177,7 @@ def cmd_rig(args) -> int:
         review=args.review,
         max_triangles=args.max_triangles,
         timings=not args.no_timings,
+        meters_per_unit=units,
         **_rig_kwargs(args),
     )
     result = rigged.result
@@ -263,6 +269,13 @@ def _register_rig(sub) -> None:
         dest="require_face",
         action="store_false",
         help="rig the target even when the registration finds no face in it (see 'no face found' in the README)",
+    )
+    p.add_argument(
+        "--units",
+        metavar="UNIT",
+        help="the unit of a TARGET that declares none (OBJ, PLY, STL, OFF): m, cm, mm, in, ft or metres per unit "
+        "(default: cm; glTF is in metres and USD says its own); the GLB is written in metres from it, the USD "
+        "keeps the unit",
     )
     p.add_argument(
         "--max-triangles",

@@ -66,5 +66,7 @@ def check_mesh_file(path: str | os.PathLike) -> Path:
     if path.suffix.lower() not in MESH_SUFFIXES:
         if not path.exists():
             raise InputError("file not found", path)
+        if path.is_dir():
+            raise InputError("is a directory, expected a mesh file", path)
         raise InputError(f"unknown mesh format '{path.suffix}' (known: {', '.join(sorted(MESH_SUFFIXES))})", path)
     return check_input_file(path, "mesh file")

@@ -6,10 +6,11 @@ a suffix, through its ``facerig_exporters`` hook: a list of :class:`facerig.hook
 (``name``, ``suffixes``, ``write(result, path, **options)``). Of two exporters claiming a suffix
 the later plugin's wins (:mod:`facerig.pluginmanager`).
 
-Units: a mesh whose file did not declare its unit is taken to be in centimetres
-(:data:`DEFAULT_METERS_PER_UNIT`), the unit of the ICT Face Model and of most face scans and
-USD's own fallback for an unauthored ``metersPerUnit``; pass ``meters_per_unit`` to say
-otherwise.
+Units: a mesh whose file did not declare its unit (OBJ, PLY, STL, OFF) is taken to be in
+centimetres (:data:`DEFAULT_METERS_PER_UNIT`), the unit of the ICT Face Model and of most face
+scans and USD's own fallback for an unauthored ``metersPerUnit``; pass ``meters_per_unit`` to
+say otherwise (``facerig rig --units``). :func:`unit_warning` says when that guess makes the face
+smaller than any face is.
 """
 
 from __future__ import annotations
@@ -24,6 +25,51 @@ from facerig.hookspecs import Exporter
 
 #: Metres per mesh unit assumed when neither the mesh nor the caller says (centimetres).
 DEFAULT_METERS_PER_UNIT = 0.01
+
+
+#: The units ``--units`` takes by name, in metres.
+UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
+#: Suffixes of the formats that declare their unit (glTF: metres; USD: ``metersPerUnit``, else
+#: its fallback, centimetres): a unit given for one of them is refused.
+UNIT_DECLARING_SUFFIXES = (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz")
+#: A face whose bounding-box diagonal comes to less than this in metres is taken for a wrong
+#: unit: no face is 2 cm across (the smallest of the shared faces, the statue, is 16 cm; the
+#: sample face 37 cm). Chosen by that margin, not tuned.
+SMALLEST_FACE_M = 0.02
+
+
+def parse_units(text: str) -> float:
+    """Metres per unit from ``m``, ``cm``, ``mm``, ``in``, ``ft`` or a positive number.
+
+    Raises
+    ------
+    InputError
+        Neither a known name nor a positive finite number.
+    """
+    word = str(text).strip().lower()
+    if word in UNITS:
+        return UNITS[word]
+    try:
+        value = float(word)
+    except ValueError:
+        value = float("nan")
+    if not 0 < value < float("inf"):
+        raise InputError(f"unknown unit '{text}' (known: {', '.join(UNITS)}, or metres per unit as a positive number)")
+    return value
+
+
+def unit_warning(mesh) -> str | None:
+    """The warning for a mesh that declares no unit and would be written smaller than any face
+    in the centimetres assumed (:data:`SMALLEST_FACE_M`), else None."""
+    if getattr(mesh, "meters_per_unit", None) is not None:
+        return None
+    size = mesh.diagonal * DEFAULT_METERS_PER_UNIT
+    if size >= SMALLEST_FACE_M:
+        return None
+    return (
+        f"the file declares no unit: written as centimetres, which makes the face {size * 1000:.2g} mm across; "
+        "give its unit (facerig rig --units m, mm, ...) if it is not centimetres"
+    )
 
 
 def resolve_meters_per_unit(result, meters_per_unit: float | None = None) -> float:
