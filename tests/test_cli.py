@@ -432,3 +432,20 @@ def test_an_up_axis_no_format_declares_leaves_the_file_coordinates_as_they_are(t
     assert np.allclose(trimesh.load(glb, force="mesh").vertices * scale, mesh.vertices, atol=1e-4 * mesh.diagonal)
     stage = Usd.Stage.Open(str(usd))
     assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.y
+
+
+@pytest.mark.parametrize(
+    "args,says",
+    [
+        (("rig", "face.obj", "--out", "a.glb", "--resolution", "0"), "--resolution: must be at least 1, not 0"),
+        (("rig", "face.obj", "--out", "a.glb", "--min-confidence", "2"), "argument --min-confidence: must be from 0"),
+        (("rig", "face.obj", "--method", "fast"), "argument --method: invalid choice: 'fast'"),
+        (("rig", "face.obj", "--bogus"), "unrecognized arguments: --bogus"),
+        (("batch", "src"), "the following arguments are required: --out"),
+    ],
+)
+def test_a_bad_option_is_one_line_like_every_other_bad_input(tmp_path, args, says):
+    """argparse's own error printed the usage first: a dozen lines for ``facerig rig``."""
+    r = run(*args)
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.count("\n") == 1 and says in r.stderr and "--help` lists the options" in r.stderr, r.stderr

@@ -91,6 +91,11 @@ class CommandParser(argparse.ArgumentParser):
         args = join_axis_values(sys.argv[1:] if args is None else list(args))
         return super().parse_known_args(args, namespace)
 
+    def error(self, message: str):
+        """Exit 2 with one line, as every other bad input does (argparse's own prints the usage
+        first, a dozen lines for ``facerig rig``); the line says where the usage is."""
+        self.exit(2, f"{self.prog}: error: {message} (`{self.prog} --help` lists the options)\n")
+
 
 def _add_global_options(parser: argparse.ArgumentParser) -> None:
     """``--debug``, ``-q``, ``-v`` with their defaults and help (the top-level parser)."""
