@@ -172,6 +172,8 @@ class _ObjParse:
         self.face_mat = mat_of_use[run]  # run -1 picks the trailing -1: no material
         self.mtllibs = [w for i in at["mtllib "] for w in lines[i][7:].split()]
         self.skipped: dict[str, int] = {}
+        #: ``(line number, text)`` of the first line that is no statement read, or None.
+        self.first_other = (at["other"][0] + 1, lines[at["other"][0]]) if at["other"] else None
         for i in at["other"]:
             words = lines[i].split(None, 1)
             key = words[0] if words else repr(lines[i][:8])  # a line of control characters
@@ -322,6 +324,12 @@ def read_obj(path: Path) -> Scene:
 
     parsed = _ObjParse(decode_text(path.read_bytes(), path, "OBJ"), path)
     notes = [f"{n} '{k}' statements of the OBJ not read" for k, n in sorted(parsed.skipped.items())]
+    if not len(parsed.face_sizes) and not parsed.v and parsed.first_other is not None:
+        line, text = parsed.first_other
+        text = text if len(text) <= 40 else text[:37] + "..."
+        raise InputError(
+            f"not an OBJ file: it holds no vertex and no face, and line {line} ({text!r}) is no OBJ line", path
+        )
     if not len(parsed.face_sizes):
         raise InputError(
             "the mesh is empty (no faces)" if parsed.v else "the mesh is empty (no vertices, no faces)", path
