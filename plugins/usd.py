@@ -563,6 +563,7 @@ def build_stage(
             if asset.roles[i] == "rigid" and not root_is_prefix(root, [p for _, p in v]):
                 notes.append(f"{asset.scene.nodes[i].key} is outside the SkelRoot {root}: kept static")
                 del paths[i]
+        _typed_ancestors(stage, root, [p for v in paths.values() for _, p in v], notes)
     else:
         images = {i: p for i, p in (image_paths or {}).items()}
         for i, im in enumerate(scene.images):
@@ -598,6 +599,21 @@ def build_stage(
     return stage
 
 
+def _typed_ancestors(stage, root: str, mesh_paths: list[str], notes: list[str]) -> None:
+    """Give a type to every prim of no type between the SkelRoot and a mesh it binds: UsdSkel
+    finds no skinned mesh below a prim that is not imageable, so a face under a typeless
+    ``def "Head"`` (what ``UsdGeom.Mesh.Define("/Root/Head/face")`` leaves) was written bound and
+    was skinned by nothing. ``Scope`` is the imageable type that, like no type, holds no
+    transform."""
+    from pxr import Sdf
+
+    for path in sorted({str(a) for p in mesh_paths for a in Sdf.Path(p).GetPrefixes()[:-1]}):
+        prim = stage.GetPrimAtPath(path)
+        if root_is_prefix(root, [path]) and path != root and prim and not prim.GetTypeName():
+            prim.SetTypeName("Scope")
+            notes.append(f"{path} (a prim of no type) is made a Scope: UsdSkel skins no mesh below one")
+
+
 def root_is_prefix(root: str, paths) -> bool:
     return all(p == root or p.startswith(root + "/") for p in paths)
 
@@ -619,11 +635,35 @@ def changes(asset: Asset | None, path) -> list[str]:
     else:
         root = tops[0]
         out = [f"{root} is made a SkelRoot (UsdSkel needs one above a skinned mesh)"]
+    bound = list(faces)
     for i in asset.nodes_with("rigid"):
         key = nodes[i].key
         if not root_is_prefix(root, [key]) and not any(key.startswith(t + "/") or key == t for t in tops):
             out.append(f"{key} is outside the SkelRoot {root}: kept static, not bound to the root joint")
-    return out
+        else:
+            bound.append(key)
+    return out + [
+        f"{p} (a prim of no type) is made a Scope: UsdSkel skins no mesh below one"
+        for p in _typeless(asset, root, bound)
+    ]
+
+
+def _typeless(asset: Asset, root: str, mesh_paths: list[str]) -> list[str]:
+    """The prims of no type above ``mesh_paths`` and below ``root`` in the input (a top prim
+    moved under a new SkelRoot counts as below it): :func:`_typed_ancestors` gives them one."""
+    load_pxr()
+    from pxr import Sdf, Usd
+
+    stage = Usd.Stage.Open(str(asset.scene.native.path), Usd.Stage.LoadNone)
+    above = sorted({str(a) for p in mesh_paths for a in Sdf.Path(p).GetPrefixes()[:-1]})
+    return [
+        a
+        for a in above
+        if a != root
+        and (root_is_prefix(root, [a]) or not root_is_prefix(root, mesh_paths))
+        and (prim := stage.GetPrimAtPath(a))
+        and not prim.GetTypeName()
+    ]
 
 
 def losses(asset: Asset | None, path) -> list[str]:

@@ -81,7 +81,7 @@ def _read_gltf(path: Path):
 
     from facerig.io.gltf import conversion_matrix, read_gltf
     from facerig.mesh import FaceMesh
-    from facerig.references.rig_import import read_gltf_skin, rig_shapes
+    from facerig.references.rig_import import face_node, read_gltf_skin, rig_shapes
 
     rig = read_gltf_skin(path)
     asset = read_gltf(path)
@@ -92,7 +92,7 @@ def _read_gltf(path: Path):
     mpu = float(mpu) if isinstance(mpu, (int, float)) and mpu > 0 else 1.0
     lin = conversion_matrix(up, mpu)[:3, :3]
     back = np.linalg.inv(lin)  # glTF's frame -> the rig's
-    node = next(n for n in doc.nodes if n.mesh is not None and n.skin is not None)
+    node = face_node(doc)
     gmesh = doc.meshes[node.mesh]
     first = gmesh.primitives[0].attributes
     n = len(rig["vertices"])
@@ -135,8 +135,7 @@ def _read_usd(path: Path):
     stage = Usd.Stage.Open(str(path))
     up = "+z" if str(UsdGeom.GetStageUpAxis(stage)) == "Z" else "+y"
     mpu = float(UsdGeom.GetStageMetersPerUnit(stage)) if stage.HasAuthoredMetadata("metersPerUnit") else None
-    mesh_prim = next(p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh))
-    geom = UsdGeom.Mesh(mesh_prim)
+    geom = UsdGeom.Mesh(stage.GetPrimAtPath(rig["prim_path"]))
     n = len(rig["vertices"])
     normals = geom.GetNormalsAttr().Get()
     normals = np.asarray(normals, dtype=np.float64) if normals is not None and len(normals) == n else None

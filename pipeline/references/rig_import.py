@@ -142,11 +142,29 @@ def _gltf_shapes(asset, mesh, targets: list, path: Path) -> dict:
     return {"shape_names": names, "shape_deltas": np.stack(deltas)}
 
 
+def face_node(doc):
+    """The skinned mesh node of a glTF document that is the face, or None when none is skinned.
+
+    An asset's other meshes are skinned too (eyes, teeth and hats bound rigidly to the root
+    joint), in any order: the face is the skinned mesh with morph targets (the expression
+    shapes), else the one of most vertices; of equals, the first.
+    """
+
+    def rank(node) -> tuple[bool, int]:
+        prims = doc.meshes[node.mesh].primitives
+        count = sum(doc.accessors[p.attributes.POSITION].count for p in prims if p.attributes.POSITION is not None)
+        return bool(prims and prims[0].targets), count
+
+    skinned = [n for n in doc.nodes if n.mesh is not None and n.skin is not None]
+    return max(skinned, key=rank) if skinned else None
+
+
 def read_gltf_skin(path: str | os.PathLike) -> dict:
-    """Mesh, joints and weights of the first skinned mesh node of a glTF / GLB file."""
+    """Mesh, joints and weights of the face's skinned mesh node of a glTF / GLB file
+    (:func:`face_node`)."""
     asset = read_gltf(path)
     doc = asset.document
-    node = next((n for n in doc.nodes if n.mesh is not None and n.skin is not None), None)
+    node = face_node(doc)
     if node is None:
         raise InputError("glTF file has no skinned mesh (no node with both mesh and skin)", path)
     # glTF skinning ignores the mesh node's transform: the bind pose is in world space
@@ -169,14 +187,20 @@ def read_gltf_skin(path: str | os.PathLike) -> dict:
 # -- UsdSkel --------------------------------------------------------------------------------
 
 
-def _usd_skinned_mesh(binding):
-    """The first Mesh a UsdSkel binding skins, with its skinning query (None, None if none)."""
+def _usd_skinned_meshes(binding):
+    """``(Mesh, skinning query)`` of every Mesh a UsdSkel binding skins."""
     from pxr import UsdGeom
 
-    for skinning in binding.GetSkinningTargets():
-        if skinning.GetPrim().IsA(UsdGeom.Mesh):
-            return UsdGeom.Mesh(skinning.GetPrim()), skinning
-    return None, None
+    return [(UsdGeom.Mesh(s.GetPrim()), s) for s in binding.GetSkinningTargets() if s.GetPrim().IsA(UsdGeom.Mesh)]
+
+
+def _usd_face_rank(mesh, skinning) -> tuple[bool, bool, int]:
+    """How surely a skinned Mesh is the face: skinned per vertex (the other meshes of an asset
+    are bound rigidly, eyes and hats to the root joint), with blend shapes, of most points."""
+    from pxr import UsdSkel
+
+    shapes = UsdSkel.BindingAPI(mesh.GetPrim()).GetBlendShapesAttr().Get()
+    return not skinning.IsRigidlyDeformed(), bool(shapes), len(mesh.GetPointsAttr().Get() or ())
 
 
 def _usd_influences(skinning, n_points: int, joint_order: list) -> tuple[np.ndarray, np.ndarray]:
@@ -195,7 +219,9 @@ def _usd_influences(skinning, n_points: int, joint_order: list) -> tuple[np.ndar
 
 
 def read_usd_skin(path: str | os.PathLike) -> dict:
-    """Mesh, joints and weights of the first skinned mesh of a UsdSkel asset."""
+    """Mesh, joints and weights of the face's skinned mesh of a UsdSkel asset: of the Meshes
+    bound to a skeleton, the one skinned per vertex, with blend shapes, of most points (an
+    asset's eyes, teeth and hats are bound rigidly beside it); ``prim_path`` names it."""
     load_pxr()
     from pxr import Usd, UsdSkel
 
@@ -204,42 +230,44 @@ def read_usd_skin(path: str | os.PathLike) -> dict:
     except Exception as exc:
         raise InputError(f"not a readable USD file ({exc.__class__.__name__})", path) from None
     cache = UsdSkel.Cache()
+    found = []
     for prim in stage.Traverse():
         if not prim.IsA(UsdSkel.Root):
             continue
         root = UsdSkel.Root(prim)
         cache.Populate(root, Usd.PrimDefaultPredicate)
         for binding in cache.ComputeSkelBindings(root, Usd.PrimDefaultPredicate):
-            mesh, skinning = _usd_skinned_mesh(binding)
-            if mesh is None:
-                continue
-            try:
-                tris = mesh_triangles(mesh)
-            except ValueError as exc:
-                raise InputError(f"mesh {mesh.GetPath()} has {exc}", path) from None
-            if tris is None:
-                raise InputError(f"mesh {mesh.GetPath()} has no faces", path)
-            skel = binding.GetSkeleton()
-            sq = cache.GetSkelQuery(skel)
-            tokens = list(sq.GetJointOrder())
-            geom_bind = np.asarray(skinning.GetGeomBindTransform(), dtype=np.float64).T
-            pts = np.asarray(mesh.GetPointsAttr().Get(), dtype=np.float64)
-            ji, jw = _usd_influences(skinning, len(pts), tokens)
-            bind = np.asarray(skel.GetBindTransformsAttr().Get(), dtype=np.float64).transpose(0, 2, 1)
-            try:
-                shapes = usd_blend_shapes(mesh.GetPrim(), len(pts))
-            except ValueError as exc:
-                raise InputError(str(exc), path) from None
-            return shapes | {
-                "vertices": pts @ geom_bind[:3, :3].T + geom_bind[:3, 3],
-                "triangles": tris,
-                "joint_names": [str(t).split("/")[-1] for t in tokens],
-                "joint_parents": [int(sq.GetTopology().GetParent(i)) for i in range(len(tokens))],
-                "joint_positions": bind[:, :3, 3],
-                "influence_joints": ji,
-                "influence_weights": jw,
-            }
-    raise InputError("USD file has no mesh bound to a UsdSkel skeleton", path)
+            found += [(_usd_face_rank(m, s), len(found), binding, m, s) for m, s in _usd_skinned_meshes(binding)]
+    if not found:
+        raise InputError("USD file has no mesh bound to a UsdSkel skeleton", path)
+    _, _, binding, mesh, skinning = max(found, key=lambda f: (f[0], -f[1]))
+    try:
+        tris = mesh_triangles(mesh)
+    except ValueError as exc:
+        raise InputError(f"mesh {mesh.GetPath()} has {exc}", path) from None
+    if tris is None:
+        raise InputError(f"mesh {mesh.GetPath()} has no faces", path)
+    skel = binding.GetSkeleton()
+    sq = cache.GetSkelQuery(skel)
+    tokens = list(sq.GetJointOrder())
+    geom_bind = np.asarray(skinning.GetGeomBindTransform(), dtype=np.float64).T
+    pts = np.asarray(mesh.GetPointsAttr().Get(), dtype=np.float64)
+    ji, jw = _usd_influences(skinning, len(pts), tokens)
+    bind = np.asarray(skel.GetBindTransformsAttr().Get(), dtype=np.float64).transpose(0, 2, 1)
+    try:
+        shapes = usd_blend_shapes(mesh.GetPrim(), len(pts))
+    except ValueError as exc:
+        raise InputError(str(exc), path) from None
+    return shapes | {
+        "prim_path": str(mesh.GetPath()),
+        "vertices": pts @ geom_bind[:3, :3].T + geom_bind[:3, 3],
+        "triangles": tris,
+        "joint_names": [str(t).split("/")[-1] for t in tokens],
+        "joint_parents": [int(sq.GetTopology().GetParent(i)) for i in range(len(tokens))],
+        "joint_positions": bind[:, :3, 3],
+        "influence_joints": ji,
+        "influence_weights": jw,
+    }
 
 
 def _dense_offsets(offsets, indices: np.ndarray, n_points: int) -> np.ndarray:

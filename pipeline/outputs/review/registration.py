@@ -124,7 +124,9 @@ def mesh_from_glb(doc, path=None):
     up, mpu = extras.get("up_axis_source"), extras.get("meters_per_unit_source")
     if up not in ("+y", "+z") or not mpu:
         return None
-    node = next((n for n in doc.nodes if n.mesh is not None and n.skin is not None), None)
+    from facerig.references.rig_import import face_node
+
+    node = face_node(doc)
     if node is None:
         return None
     asset = GltfAsset(doc, Path(path or "."))

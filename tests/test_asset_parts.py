@@ -1,0 +1,79 @@
+"""An asset whose face is not its first mesh, under a prim of no type: the face is skinned in
+the USD output and is the mesh that review, animate and ``references add`` read back."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+
+from devkit.procedural import procedural_head
+from facerig.method.load import load_target
+from facerig.outputs.export import write_rig_files
+from facerig.references.registry import load_reference
+from facerig.references.rig_import import read_gltf_skin, read_usd_skin
+from facerig.rig import rig_face
+
+
+def parts_asset(path: Path, head) -> None:
+    """``/Asset/Eye_L`` (a sphere before the head, bound rigidly) and ``/Asset/Head/face``,
+    whose parent ``Head`` has no type, as ``UsdGeom.Mesh.Define`` leaves it."""
+    from pxr import Gf, Usd, UsdGeom
+
+    stage = Usd.Stage.CreateNew(str(path))
+    UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.y)
+    UsdGeom.SetStageMetersPerUnit(stage, 0.01)
+    stage.SetDefaultPrim(UsdGeom.Xform.Define(stage, "/Asset").GetPrim())
+    lo, hi = head.bounds
+    eye = trimesh.creation.icosphere(1, radius=0.04 * float(np.linalg.norm(hi - lo)))
+    eye.apply_translation(lo + (hi - lo) * [0.65, 0.6, 0.7])
+    for where, mesh in (("/Asset/Eye_L", eye), ("/Asset/Head/face", head)):
+        m = UsdGeom.Mesh.Define(stage, where)
+        m.CreatePointsAttr([Gf.Vec3f(*map(float, p)) for p in mesh.vertices])
+        m.CreateFaceVertexCountsAttr([3] * len(mesh.faces if hasattr(mesh, "faces") else mesh.triangles))
+        m.CreateFaceVertexIndicesAttr(
+            np.asarray(mesh.faces if hasattr(mesh, "faces") else mesh.triangles).ravel().tolist()
+        )
+    assert not stage.GetPrimAtPath("/Asset/Head").GetTypeName()
+    stage.GetRootLayer().Save()
+
+
+@pytest.fixture(scope="module")
+def parts_case(tmp_path_factory):
+    mesh, _ = procedural_head(2, "human", subdivisions=4)
+    head, _ = mesh.submesh(mesh.part_mask("skin"))
+    d = tmp_path_factory.mktemp("parts")
+    parts_asset(d / "asset.usda", head)
+    target = load_target(d / "asset.usda")
+    result = rig_face(target.mesh, load_reference("human"), resolution=128)
+    outs = [d / "out" / "asset.usda", d / "out" / "asset.glb"]
+    write_rig_files(result, outs, report=d / "report.json", asset=target.asset)
+    return head, outs, json.loads((d / "report.json").read_text())
+
+
+def test_the_face_under_a_prim_of_no_type_is_skinned_by_usdskel(parts_case):
+    from pxr import Usd, UsdSkel
+
+    _, (usda, _), report = parts_case
+    stage = Usd.Stage.Open(str(usda))
+    assert stage.GetPrimAtPath("/Asset/Head").GetTypeName() == "Scope"
+    cache = UsdSkel.Cache()
+    root = UsdSkel.Root(stage.GetPrimAtPath("/Asset"))
+    cache.Populate(root, Usd.PrimDefaultPredicate)
+    skinned = {
+        str(t.GetPrim().GetPath())
+        for b in cache.ComputeSkelBindings(root, Usd.PrimDefaultPredicate)
+        for t in b.GetSkinningTargets()
+    }
+    assert skinned == {"/Asset/Head/face", "/Asset/Eye_L"}
+    assert any("/Asset/Head (a prim of no type) is made a Scope" in c["what"] for c in report["changed"])
+
+
+def test_the_face_is_read_back_not_the_first_skinned_mesh(parts_case):
+    head, (usda, glb), _ = parts_case
+    usd = read_usd_skin(usda)
+    assert usd["prim_path"] == "/Asset/Head/face" and len(usd["vertices"]) == head.n_vertices
+    assert len(usd["shape_names"]) > 0
+    gltf = read_gltf_skin(glb)
+    assert len(gltf["vertices"]) == head.n_vertices and len(gltf["shape_names"]) > 0
