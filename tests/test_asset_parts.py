@@ -77,3 +77,36 @@ def test_the_face_is_read_back_not_the_first_skinned_mesh(parts_case):
     assert len(usd["shape_names"]) > 0
     gltf = read_gltf_skin(glb)
     assert len(gltf["vertices"]) == head.n_vertices and len(gltf["shape_names"]) > 0
+
+
+def test_a_glb_rigged_as_read_gives_the_review_its_face(tmp_path):
+    """A glTF input is written back as its own document (no ``up_axis_source`` in its extras):
+    the review read no mesh from it, and left the registration pictures out without a word."""
+    from facerig.ingest import rig_file
+    from facerig.outputs.review import read_rig_file
+    from facerig.outputs.review.registration import registration_pictures
+
+    mesh, _ = procedural_head(2, "human", subdivisions=4)
+    head, _ = mesh.submesh(mesh.part_mask("skin"))
+    scene = trimesh.Scene()
+    eye = trimesh.creation.icosphere(1, radius=1.0)
+    eye.apply_translation(head.vertices.mean(0))
+    scene.add_geometry(eye, node_name="Eye_L")
+    scene.add_geometry(trimesh.Trimesh(head.vertices, head.triangles, process=False), node_name="Head")
+    scene.export(tmp_path / "in.glb")
+    rigged = rig_file(tmp_path / "in.glb", [tmp_path / "out.glb"], reference="human", resolution=128, shapes="none")
+    rig = read_rig_file(tmp_path / "out.glb")
+    assert rig.mesh is not None and rig.mesh.n_vertices == head.n_vertices
+    assert np.allclose(rig.mesh.vertices, head.vertices, atol=1e-5 * head.diagonal)
+    pictures = registration_pictures(rig.mesh, rigged.report, load_reference("human"))
+    assert [p["title"] for p in pictures[:2]] == ["reference depth", "target depth"]
+
+
+def test_a_report_of_another_rig_is_warned():
+    from facerig.cli.review import report_of_another_rig
+
+    report = {"target": {"path": "heads/a.obj"}, "outputs": ["out/a.glb", "out/a.usdc"]}
+    assert report_of_another_rig(report, "elsewhere/a.usdc") is None
+    assert report_of_another_rig({"outputs": []}, "b.glb") is None
+    warning = report_of_another_rig(report, "out/b.glb")
+    assert "is of heads/a.obj, rigged into a.glb, a.usdc, not b.glb" in warning

@@ -63,11 +63,25 @@ def _reference_of(report: dict):
     return None
 
 
+def report_of_another_rig(report: dict, rig_path) -> str | None:
+    """The warning for a report whose ``outputs`` do not name the rig's file, else None (a
+    report with no outputs, one written without ``--out``, names none)."""
+    names = [Path(str(o)).name for o in report.get("outputs") or ()]
+    if not names or Path(rig_path).name in names:
+        return None
+    return (
+        f"the report {{report}} is of {report.get('target', {}).get('path', 'another target')}, rigged into "
+        f"{', '.join(names)}, not {Path(rig_path).name}: give this rig's own report"
+    )
+
+
 def cmd_review(args) -> int:
     from facerig.outputs.review import check_page_path, read_rig_file, write_review
 
     check_page_path(args.out)
     report = read_report(args.report) if args.report else None
+    if report is not None and (other := report_of_another_rig(report, args.rig)) is not None:
+        log.warning("%s", other.format(report=args.report))
     rig = read_rig_file(args.rig)
     reference = _reference_of(report) if report and not args.no_pictures else None
     page = write_review(rig, args.out, report=report, reference=reference, pictures=not args.no_pictures)

@@ -122,6 +122,8 @@ def mesh_from_glb(doc, path=None):
 
     extras = doc.asset.extras or {}
     up, mpu = extras.get("up_axis_source"), extras.get("meters_per_unit_source")
+    if up is None and mpu is None and isinstance(extras.get("facerig"), dict):
+        up, mpu = "+y", 1.0  # a glTF rigged as it was read: the rig's coordinates are the file's
     if up not in ("+y", "+z") or not mpu:
         return None
     from facerig.references.rig_import import face_node
@@ -131,6 +133,8 @@ def mesh_from_glb(doc, path=None):
         return None
     asset = GltfAsset(doc, Path(path or "."))
     prims = doc.meshes[node.mesh].primitives
+    if len({p.attributes.POSITION for p in prims}) != 1:  # primitives of their own vertices
+        return None
     pos = asset.accessor(prims[0].attributes.POSITION).astype(np.float64)
     tris = np.vstack([asset.accessor(p.indices).reshape(-1, 3) for p in prims]).astype(np.int64)
     lin = conversion_matrix(up, float(mpu))[:3, :3]
