@@ -110,3 +110,21 @@ def test_a_report_of_another_rig_is_warned():
     assert report_of_another_rig({"outputs": []}, "b.glb") is None
     warning = report_of_another_rig(report, "out/b.glb")
     assert "is of heads/a.obj, rigged into a.glb, a.usdc, not b.glb" in warning
+
+
+def test_validate_says_when_a_bound_mesh_is_skinned_by_nothing(parts_case, tmp_path):
+    from pxr import Usd
+
+    from facerig.outputs.validate import validate_file
+
+    _, (usda, _), _ = parts_case
+    assert validate_file(usda).ok
+    stage = Usd.Stage.Open(str(usda))
+    stage.GetPrimAtPath("/Asset/Head").SetTypeName("")  # as the face was written before
+    stage.GetRootLayer().Export(str(tmp_path / "typeless.usda"))
+    rep = validate_file(tmp_path / "typeless.usda")
+    assert not rep.ok and rep.measures["skinned_meshes"] == 1
+    assert any(
+        e.startswith("/Asset/Head/face: has joint influences but UsdSkel does not skin it: /Asset/Head above it")
+        for e in rep.errors
+    ), rep.errors

@@ -79,6 +79,7 @@ def _usd_skin_checks(stage, rep: ValidationReport, tolerance: float, seed: int) 
         bindings = cache.ComputeSkelBindings(root, Usd.TraverseInstanceProxies())
         if not bindings:
             rep.errors.append(f"{root.GetPath()}: no mesh is bound to a skeleton")
+        rep.errors.extend(_unskinned_bound_meshes(root, bindings))
         for binding in bindings:
             skin_mats = _author_validation_pose(stage, binding.GetSkeleton(), rep, rng)
             if skin_mats is None:
@@ -97,6 +98,34 @@ def _usd_skin_checks(stage, rep: ValidationReport, tolerance: float, seed: int) 
         rep.errors.append("no skinned Mesh prim")
     rep.measures["skinned_meshes"] = n_meshes
     rep.measures["usdskel_vs_lbs_max_diff_over_diagonal"] = float(worst)
+
+
+def _unskinned_bound_meshes(root, bindings) -> list[str]:
+    """An error for each Mesh below ``root`` that has joint influences but that UsdSkel skins not
+    (below a prim of no type, which UsdSkel does not look under, it stays in its rest pose)."""
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    skinned = {t.GetPrim().GetPath() for b in bindings for t in b.GetSkinningTargets()}
+    out = []
+    for prim in Usd.PrimRange(root.GetPrim(), Usd.TraverseInstanceProxies()):
+        if not prim.IsA(UsdGeom.Mesh) or prim.GetPath() in skinned:
+            continue
+        if not UsdSkel.BindingAPI(prim).GetJointIndicesPrimvar().HasAuthoredValue():
+            continue
+        typeless = [str(a.GetPath()) for a in _ancestors(prim, root.GetPrim()) if not a.GetTypeName()]
+        why = f": {typeless[0]} above it has no type, and UsdSkel looks under no such prim" if typeless else ""
+        out.append(f"{prim.GetPath()}: has joint influences but UsdSkel does not skin it{why}")
+    return out
+
+
+def _ancestors(prim, top) -> list:
+    """The prims between ``top`` and ``prim`` (neither included)."""
+    out = []
+    prim = prim.GetParent()
+    while prim and prim != top:
+        out.append(prim)
+        prim = prim.GetParent()
+    return out[::-1]
 
 
 def _author_validation_pose(stage, skel, rep: ValidationReport, rng) -> np.ndarray | None:
