@@ -128,3 +128,16 @@ def test_validate_says_when_a_bound_mesh_is_skinned_by_nothing(parts_case, tmp_p
         e.startswith("/Asset/Head/face: has joint influences but UsdSkel does not skin it: /Asset/Head above it")
         for e in rep.errors
     ), rep.errors
+
+
+def test_the_review_of_a_usd_rig_has_its_blendshape_sliders(parts_case):
+    """The page's sliders are the embedded GLB's morph targets: a USD rig's were left out."""
+    import pygltflib
+
+    from facerig.outputs.review import read_rig_file
+
+    _, (usda, _), _ = parts_case
+    shapes = read_usd_skin(usda)["shape_names"]
+    doc = pygltflib.GLTF2.load_from_bytes(read_rig_file(usda).glb)
+    (mesh,) = [m for m in doc.meshes if m.primitives[0].targets]
+    assert list(mesh.extras["targetNames"]) == list(shapes) and len(shapes) == 52

@@ -128,7 +128,7 @@ def _read_usd(path: Path) -> RigFile:
     from facerig.mesh import FaceMesh
     from facerig.method.register import LandmarkPairs
     from facerig.outputs.export import DEFAULT_METERS_PER_UNIT
-    from facerig.references.rig_import import read_usd_skin
+    from facerig.references.rig_import import read_usd_skin, rig_shapes
     from facerig.result import RigResult
     from facerig.skinning.weights import influences_to_csr
 
@@ -146,6 +146,7 @@ def _read_usd(path: Path) -> RigFile:
         weights=influences_to_csr(skin["influence_joints"], skin["influence_weights"], len(skin["joint_names"])),
         landmarks=LandmarkPairs(z2, z2, z3, z3, np.zeros(0, dtype=np.int32)),
         up=up,
+        shapes=rig_shapes(skin, path),  # the page's sliders, as a GLB's morph targets give them
     )
     try:
         glb = _export_glb(result, animation=animation)
