@@ -507,6 +507,14 @@ def output_paths(path, out_dir, formats) -> tuple[list[Path], Path, Path]:
     return outputs, out_dir / f"{stem}{REPORT_SUFFIX}", out_dir / f"{stem}{STAMP_SUFFIX}"
 
 
+def unit_of(path, meters_per_unit: float | None) -> float | None:
+    """The unit an asset of a batch is given: ``meters_per_unit`` for a file that declares none,
+    None for a glTF or USD file (they keep their own)."""
+    from facerig.outputs.export import UNIT_DECLARING_SUFFIXES
+
+    return None if Path(path).suffix.lower() in UNIT_DECLARING_SUFFIXES else meters_per_unit
+
+
 def _check_call(path, out_dir, reference, formats, options) -> tuple[str, ...]:
     """The caller's mistakes, raised before the asset is touched."""
     if not isinstance(path, (str, os.PathLike)) or not isinstance(out_dir, (str, os.PathLike)):
@@ -521,12 +529,19 @@ def _check_call(path, out_dir, reference, formats, options) -> tuple[str, ...]:
 
 
 def asset_record(
-    path, reference, options: dict, formats, reference_info: dict | None = None, review: bool = False
+    path,
+    reference,
+    options: dict,
+    formats,
+    reference_info: dict | None = None,
+    review: bool = False,
+    meters_per_unit: float | None = None,
 ) -> dict:
     """The inputs record of an asset (see :mod:`facerig.io.hashing`): its files, the reference
     packages it may be rigged from, the method options (as :class:`facerig.RigOptions` holds
     them, so that a default given or left out is the same), the formats, whether a review page
-    is written, and facerig's version.
+    is written, the unit given for a file that declares none (only when given: the records of
+    earlier runs stay current) and facerig's version.
 
     ``reference_info`` is :func:`reference_record` of ``reference`` when the caller has it
     already (a batch computes it once for all its assets).
@@ -541,6 +556,7 @@ def asset_record(
     from facerig import __version__
     from facerig.io.hashing import inputs_record
 
+    unit = {} if meters_per_unit is None else {"meters_per_unit": float(meters_per_unit)}
     return inputs_record(
         path,
         facerig_version=__version__,
@@ -548,6 +564,7 @@ def asset_record(
         options=check_rig_options(options).as_dict(),
         formats=list(formats),
         review=bool(review),
+        **unit,
     )
 
 
@@ -586,7 +603,15 @@ def skipped_result(path, out_dir, formats, record: dict, t0: float | None = None
 
 
 def ingest(
-    path, out_dir, reference="auto", formats=("glb", "usdc"), *, resume: bool = False, review: bool = False, **options
+    path,
+    out_dir,
+    reference="auto",
+    formats=("glb", "usdc"),
+    *,
+    resume: bool = False,
+    review: bool = False,
+    meters_per_unit: float | None = None,
+    **options,
 ) -> IngestResult:
     """Rig the asset ``path`` into the folder ``out_dir``; never raises for a bad asset.
 
@@ -612,6 +637,9 @@ def ingest(
     review : bool
         Also write ``<stem>.review.html``, the rig's review page
         (:func:`facerig.outputs.review.write_review`).
+    meters_per_unit : float, optional
+        The unit of a file that declares none (:func:`rig_file`); a glTF or USD file keeps its
+        own (a batch of mixed formats gives one unit for its OBJ, PLY, STL and OFF files).
     **options
         Method options of :func:`facerig.rig_face` (``resolution``, ``facing``, ``up``,
         ``max_influences``, ``framing``, ...).
@@ -634,11 +662,12 @@ def ingest(
 
     t0 = time.perf_counter()
     formats = _check_call(path, out_dir, reference, formats, options)
+    meters_per_unit = unit_of(path, meters_per_unit)
     outputs, report_path, stamp = output_paths(path, out_dir, formats)
     page = Path(out_dir) / f"{Path(path).stem}{REVIEW_SUFFIX}" if review else None
     record = None
     try:
-        record = asset_record(path, reference, options, formats, review=review)
+        record = asset_record(path, reference, options, formats, review=review, meters_per_unit=meters_per_unit)
         skipped = skipped_result(path, out_dir, formats, record, t0) if resume else None
         if skipped is not None:
             return skipped
@@ -649,6 +678,7 @@ def ingest(
             reference=reference,
             review=page,
             also=lambda stage, _: stage_stamp(stage, stamp, record),
+            meters_per_unit=meters_per_unit,
             **options,
         )
     except Exception as exc:  # a bad asset, or a bug it triggers: that asset fails, the caller goes on

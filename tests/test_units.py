@@ -105,3 +105,27 @@ def test_the_warning_only_for_an_undeclared_unit_that_makes_the_face_too_small()
 def test_a_directory_given_as_the_target_is_named_a_directory(tmp_path):
     r = run("rig", tmp_path, "--out", tmp_path / "a.glb")
     assert r.returncode == 2 and r.stderr.strip() == f"facerig: error: {tmp_path}: is a directory, expected a mesh file"
+
+
+def test_a_batch_gives_the_unit_to_the_files_that_declare_none_and_reruns_on_a_new_one(tmp_path, ref_dir, metres_obj):
+    src = tmp_path / "src"
+    src.mkdir()
+    (src / "head.obj").write_bytes(metres_obj.read_bytes())
+    trimesh.load(metres_obj, process=False).export(src / "same.glb")  # glTF: metres already
+    args = ("batch", src, "--out", tmp_path / "out", "--reference", ref_dir, "--format", "glb", "--resolution", 128)
+    r = run(*args, "--units", "m", "--shapes", "none")
+    assert r.returncode == 0, r.stdout + r.stderr
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert [a["status"] for a in summary["assets"]] == ["ok", "ok"] and summary["meters_per_unit"] == 1.0
+    source = trimesh.load(metres_obj, process=False).bounds
+    for name in ("head.glb", "same.glb"):
+        assert np.allclose(_positions(tmp_path / "out" / name), source, rtol=1e-5, atol=1e-7), name
+    r = run(*args, "--units", "m", "--shapes", "none")
+    assert [a["status"] for a in json.loads((tmp_path / "out" / "summary.json").read_text())["assets"]] == [
+        "skipped",
+        "skipped",
+    ]
+    r = run(*args, "--shapes", "none")  # centimetres again: the OBJ's rig changes, the glTF's does not
+    statuses = {a["source"]: a["status"] for a in json.loads((tmp_path / "out" / "summary.json").read_text())["assets"]}
+    assert statuses == {"head.obj": "ok", "same.glb": "skipped"}
+    assert np.allclose(_positions(tmp_path / "out" / "head.glb"), source * 0.01, rtol=1e-5, atol=1e-9)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import os
@@ -60,7 +61,7 @@ def _check_references(specs) -> dict:
 
 def _plan(assets, dst: Path, reference, formats, options, flags: dict, records: dict, progress: Progress) -> _Plan:
     from facerig.batch.schedulers import Job
-    from facerig.ingest import asset_record, skipped_result
+    from facerig.ingest import asset_record, skipped_result, unit_of
 
     entries, jobs = {}, []
     for i, asset in enumerate(assets):
@@ -69,7 +70,8 @@ def _plan(assets, dst: Path, reference, formats, options, flags: dict, records: 
         skipped = None
         if not flags["force"]:
             try:
-                record = asset_record(asset.path, spec, opts, formats, records[spec], flags["review"])
+                unit = unit_of(asset.path, flags["meters_per_unit"])
+                record = asset_record(asset.path, spec, opts, formats, records[spec], flags["review"], unit)
             except OSError:  # unreadable: rigging it says so
                 record = None
             skipped = record and skipped_result(asset.path, asset.out_dir(dst), formats, record)
@@ -78,7 +80,8 @@ def _plan(assets, dst: Path, reference, formats, options, flags: dict, records: 
         else:
             out_dir = str(asset.out_dir(dst))
             options_items = tuple(sorted(opts.items()))
-            jobs.append(Job(i, str(asset.path), out_dir, spec, tuple(formats), options_items, flags["review"]))
+            job = Job(i, str(asset.path), out_dir, spec, tuple(formats), options_items, flags["review"])
+            jobs.append(dataclasses.replace(job, meters_per_unit=flags["meters_per_unit"]))
     progress.planned(len(assets), len(entries))
     for i in sorted(entries):
         progress.finished(entries[i])
@@ -128,6 +131,7 @@ def run_batch(
     review: bool = False,
     options: dict | None = None,
     progress: Progress | None = None,
+    meters_per_unit: float | None = None,
 ) -> dict:
     """Rig every asset of ``sources`` into ``out``; return the summary (also ``out/summary.json``).
 
@@ -157,6 +161,9 @@ def run_batch(
         Method options for every asset (a JSON manifest's own options win).
     progress : Progress, optional
         Told about each asset as it finishes.
+    meters_per_unit : float, optional
+        The unit of the assets whose files declare none (OBJ, PLY, STL, OFF; see
+        :func:`facerig.ingest.rig_file`); a glTF or USD asset keeps its own.
 
     Returns
     -------
@@ -183,7 +190,7 @@ def run_batch(
     records = _check_references(a.reference or reference for a in assets)
     with engine:
         _make_destination(dst)
-        flags = {"force": bool(force), "review": bool(review)}
+        flags = {"force": bool(force), "review": bool(review), "meters_per_unit": meters_per_unit}
         plan = _plan(assets, dst, reference, formats, options, flags, records, progress)
         entries = dict(plan.entries)
         started = (lambda job: progress.started(assets[job.index])) if plan.jobs else None
@@ -203,6 +210,7 @@ def run_batch(
         "workers": engine.workers,
         "force": bool(force),
         "review": bool(review),
+        **({} if meters_per_unit is None else {"meters_per_unit": float(meters_per_unit)}),
         "counts": counts_of(ordered),
         "seconds": round(time.perf_counter() - t0, 3),
         "assets": ordered,

@@ -51,6 +51,7 @@ class Job:
     formats: tuple
     options: tuple = ()  # (name, value), sorted
     review: bool = False
+    meters_per_unit: float | None = None  # the unit of a file that declares none
 
 
 def run_job(job: Job):
@@ -58,7 +59,15 @@ def run_job(job: Job):
     from facerig.ingest import ingest
 
     try:
-        return ingest(job.path, job.out_dir, job.reference, job.formats, review=job.review, **dict(job.options))
+        return ingest(
+            job.path,
+            job.out_dir,
+            job.reference,
+            job.formats,
+            review=job.review,
+            meters_per_unit=job.meters_per_unit,
+            **dict(job.options),
+        )
     except Exception as exc:  # the worker sees other references or options than the batch checked
         return _died(job, " ".join(f"{exc.__class__.__name__}: {exc}".split()))
 

@@ -103,6 +103,7 @@ def cmd_batch(args) -> int:
     from facerig.batch.runner import INDEX_NAME, SUMMARY_NAME, run_batch
     from facerig.batch.summary import exit_code, table_lines
     from facerig.cli.main import _rig_kwargs
+    from facerig.outputs.export import parse_units
 
     progress = CommandLineProgress(quiet=args.quiet)
     try:
@@ -118,6 +119,7 @@ def cmd_batch(args) -> int:
                 review=args.review,
                 options=_rig_kwargs(args),
                 progress=progress,
+                meters_per_unit=None if args.units is None else parse_units(args.units),
             )
     finally:
         progress.close()
@@ -160,6 +162,12 @@ def register(sub) -> None:
         "scheduler at HOST:PORT (pip install 'facerig[dask]'; the workers must see SRC and DST at the same paths)",
     )
     p.add_argument("--force", action="store_true", help="rig every asset again, even the unchanged ones")
+    p.add_argument(
+        "--units",
+        metavar="UNIT",
+        help="the unit of the assets whose files declare none (OBJ, PLY, STL, OFF): m, cm, mm, in, ft or metres "
+        "per unit (default: cm); glTF and USD assets keep their own",
+    )
     p.add_argument(
         "--review",
         action="store_true",

@@ -68,7 +68,7 @@ def unit_warning(mesh) -> str | None:
         return None
     return (
         f"the file declares no unit: written as centimetres, which makes the face {size * 1000:.2g} mm across; "
-        "give its unit (facerig rig --units m, mm, ...) if it is not centimetres"
+        "give its unit with --units (m, mm, ...) if it is not centimetres"
     )
 
 
