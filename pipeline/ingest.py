@@ -247,16 +247,22 @@ def _stage_rig(stage, result, outputs, report_path, report_extra, files: dict, o
     return report
 
 
-def _check_plan(target, outputs, report, preview, review, pin, animation) -> None:
+def _check_plan(target, outputs, report, preview, review, pin, animation, meters_per_unit=None) -> None:
     """Every name the run writes and every file it reads, checked before any work (nothing heavy
     is imported: a typo fails in well under a second)."""
     from facerig.io.files import check_input_file, check_mesh_file
-    from facerig.outputs.export import check_output_plan
+    from facerig.outputs.export import UNIT_DECLARING_SUFFIXES, check_output_plan
 
     reads = [p for p in (pin, animation) if isinstance(p, (str, os.PathLike))]
     if isinstance(target, (str, os.PathLike)):
         check_mesh_file(target)
         reads.insert(0, target)
+        if meters_per_unit is not None and Path(target).suffix.lower() in UNIT_DECLARING_SUFFIXES:
+            raise InputError(
+                "declares its own unit (glTF: metres; USD: its metersPerUnit): a unit is given only for OBJ, PLY, "
+                "STL and OFF files",
+                target,
+            )
     check_output_plan(outputs, report=report, preview=preview, inputs=reads)
     if review is not None:
         from facerig.outputs.review import check_page_path
@@ -266,6 +272,18 @@ def _check_plan(target, outputs, report, preview, review, pin, animation) -> Non
         check_input_file(pin, "pin file")
     if isinstance(animation, (str, os.PathLike)):
         check_input_file(animation, "animation file")
+
+
+def _with_unit(mesh, meters_per_unit: float | None, where):
+    """``mesh`` with the unit given for a file that declares none (unchanged without one)."""
+    if meters_per_unit is None:
+        return mesh
+    declared = mesh.meters_per_unit
+    if declared is not None and abs(declared - meters_per_unit) > 1e-9 * declared:
+        raise InputError(
+            f"declares its own unit ({declared:g} m): a unit is given only for files that declare none", where
+        )
+    return dataclasses.replace(mesh, meters_per_unit=float(meters_per_unit))
 
 
 def _check_pin(pin: dict | None, reference, where=None) -> dict | None:
@@ -294,6 +312,7 @@ def rig_file(
     also: Callable | None = None,
     max_triangles: int | None = None,
     timings: bool = True,
+    meters_per_unit: float | None = None,
     **options,
 ) -> RiggedFile:
     """Rig the mesh file ``target`` into ``outputs``, ``report`` and ``preview``: all or nothing.
@@ -322,6 +341,10 @@ def rig_file(
         :data:`facerig.method.load.DEFAULT_MAX_TRIANGLES`).
     timings : bool
         False writes the report's timings as ``{}`` (the same inputs then give the same bytes).
+    meters_per_unit : float, optional
+        The unit of a file that declares none (OBJ, PLY, STL, OFF), in metres; without it such a
+        file is taken as centimetres (:data:`facerig.outputs.export.DEFAULT_METERS_PER_UNIT`),
+        with a warning when that makes the face smaller than any face is.
     **options
         The method options of :func:`facerig.rig_face` (``resolution``, ``facing``, ...).
 
@@ -342,7 +365,7 @@ def rig_file(
 
     t0 = time.perf_counter()
     outputs = [Path(o) for o in outputs]
-    _check_plan(target, outputs, report, preview, review, pin, animation)
+    _check_plan(target, outputs, report, preview, review, pin, animation, meters_per_unit)
     pin_file = pin if isinstance(pin, (str, os.PathLike)) else None
     if pin_file is not None:
         from facerig.references.pins import read_feature_points
@@ -379,6 +402,7 @@ def rig_file(
         for note in asset.scene.notes:
             log.info("%s: %s", target, note)
     interrupts.check()  # a Ctrl-C that a library swallowed while it was imported stops here
+    mesh = _with_unit(mesh, meters_per_unit, target)
     log.info("target %s: %d vertices, %d triangles", mesh.source, mesh.n_vertices, mesh.n_triangles)
     if chosen is None:
         with _timed(before, "choose_reference"):  # with auto axes, the head's region and its pose too
@@ -393,6 +417,10 @@ def rig_file(
     log.info("rigging %s from reference '%s'", mesh.source or "the mesh", chosen.reference.name)
     result = repaired.restore(rig_face(repaired.mesh, chosen.reference, **({"pin": pin} if pin else {}), **options))
     result = dataclasses.replace(result, timings={**before, **result.timings})
+    from facerig.outputs.export import unit_warning
+
+    if (unit := unit_warning(mesh)) is not None:
+        result = dataclasses.replace(result, warnings=(*result.warnings, unit))
     if chosen.candidates:
         result = dataclasses.replace(result, reference_candidates=type(result.reference_candidates)(chosen.candidates))
     _log_result(result)
@@ -479,6 +507,14 @@ def output_paths(path, out_dir, formats) -> tuple[list[Path], Path, Path]:
     return outputs, out_dir / f"{stem}{REPORT_SUFFIX}", out_dir / f"{stem}{STAMP_SUFFIX}"
 
 
+def unit_of(path, meters_per_unit: float | None) -> float | None:
+    """The unit an asset of a batch is given: ``meters_per_unit`` for a file that declares none,
+    None for a glTF or USD file (they keep their own)."""
+    from facerig.outputs.export import UNIT_DECLARING_SUFFIXES
+
+    return None if Path(path).suffix.lower() in UNIT_DECLARING_SUFFIXES else meters_per_unit
+
+
 def _check_call(path, out_dir, reference, formats, options) -> tuple[str, ...]:
     """The caller's mistakes, raised before the asset is touched."""
     if not isinstance(path, (str, os.PathLike)) or not isinstance(out_dir, (str, os.PathLike)):
@@ -493,12 +529,19 @@ def _check_call(path, out_dir, reference, formats, options) -> tuple[str, ...]:
 
 
 def asset_record(
-    path, reference, options: dict, formats, reference_info: dict | None = None, review: bool = False
+    path,
+    reference,
+    options: dict,
+    formats,
+    reference_info: dict | None = None,
+    review: bool = False,
+    meters_per_unit: float | None = None,
 ) -> dict:
     """The inputs record of an asset (see :mod:`facerig.io.hashing`): its files, the reference
     packages it may be rigged from, the method options (as :class:`facerig.RigOptions` holds
     them, so that a default given or left out is the same), the formats, whether a review page
-    is written, and facerig's version.
+    is written, the unit given for a file that declares none (only when given: the records of
+    earlier runs stay current) and facerig's version.
 
     ``reference_info`` is :func:`reference_record` of ``reference`` when the caller has it
     already (a batch computes it once for all its assets).
@@ -513,6 +556,7 @@ def asset_record(
     from facerig import __version__
     from facerig.io.hashing import inputs_record
 
+    unit = {} if meters_per_unit is None else {"meters_per_unit": float(meters_per_unit)}
     return inputs_record(
         path,
         facerig_version=__version__,
@@ -520,6 +564,7 @@ def asset_record(
         options=check_rig_options(options).as_dict(),
         formats=list(formats),
         review=bool(review),
+        **unit,
     )
 
 
@@ -558,7 +603,15 @@ def skipped_result(path, out_dir, formats, record: dict, t0: float | None = None
 
 
 def ingest(
-    path, out_dir, reference="auto", formats=("glb", "usdc"), *, resume: bool = False, review: bool = False, **options
+    path,
+    out_dir,
+    reference="auto",
+    formats=("glb", "usdc"),
+    *,
+    resume: bool = False,
+    review: bool = False,
+    meters_per_unit: float | None = None,
+    **options,
 ) -> IngestResult:
     """Rig the asset ``path`` into the folder ``out_dir``; never raises for a bad asset.
 
@@ -584,6 +637,9 @@ def ingest(
     review : bool
         Also write ``<stem>.review.html``, the rig's review page
         (:func:`facerig.outputs.review.write_review`).
+    meters_per_unit : float, optional
+        The unit of a file that declares none (:func:`rig_file`); a glTF or USD file keeps its
+        own (a batch of mixed formats gives one unit for its OBJ, PLY, STL and OFF files).
     **options
         Method options of :func:`facerig.rig_face` (``resolution``, ``facing``, ``up``,
         ``max_influences``, ``framing``, ...).
@@ -606,11 +662,12 @@ def ingest(
 
     t0 = time.perf_counter()
     formats = _check_call(path, out_dir, reference, formats, options)
+    meters_per_unit = unit_of(path, meters_per_unit)
     outputs, report_path, stamp = output_paths(path, out_dir, formats)
     page = Path(out_dir) / f"{Path(path).stem}{REVIEW_SUFFIX}" if review else None
     record = None
     try:
-        record = asset_record(path, reference, options, formats, review=review)
+        record = asset_record(path, reference, options, formats, review=review, meters_per_unit=meters_per_unit)
         skipped = skipped_result(path, out_dir, formats, record, t0) if resume else None
         if skipped is not None:
             return skipped
@@ -621,6 +678,7 @@ def ingest(
             reference=reference,
             review=page,
             also=lambda stage, _: stage_stamp(stage, stamp, record),
+            meters_per_unit=meters_per_unit,
             **options,
         )
     except Exception as exc:  # a bad asset, or a bug it triggers: that asset fails, the caller goes on
