@@ -95,7 +95,7 @@ def animate_file(rig, capture, out, *, fps=None, start=None, end=None, report=No
     from facerig.io.atomic import atomic_write_text
     from facerig.io.schemas import validate
     from facerig.outputs.export import export_rig
-    from facerig.outputs.readback import read_rig
+    from facerig.outputs.readback import other_meshes, read_rig
     from facerig.outputs.transaction import StagedOutputs
 
     t0 = time.perf_counter()
@@ -103,6 +103,15 @@ def animate_file(rig, capture, out, *, fps=None, start=None, end=None, report=No
     result = read_rig(rig)
     take = read_capture(capture, fps=fps).window(start, end)
     drive = retarget(take, result)
+    left = other_meshes(rig)
+    if left:
+        log.warning(
+            "%s: the animated file holds the face alone: %d other mesh%s not carried (%s)",
+            rig,
+            len(left),
+            "" if len(left) == 1 else "es",
+            ", ".join(left[:5]) + (", ..." if len(left) > 5 else ""),
+        )
     for name in drive.unknown:
         log.warning("%s: %s is no ARKit curve, head or eye rotation or feature point: ignored", capture, name)
     doc = {
@@ -123,6 +132,7 @@ def animate_file(rig, capture, out, *, fps=None, start=None, end=None, report=No
         "notes": list(drive.notes),
         "shapes": 0 if drive.shapes is None else sum(1 for v in drive.drove.values() if v.startswith("shape")),
         "joints": [] if drive.joints is None else list(drive.joints.joint_names),
+        "not_carried": left,
     }
     with StagedOutputs() as stage:
         export_rig(result, stage.path(out), animation=drive.joints, shape_animation=drive.shapes)

@@ -141,3 +141,17 @@ def test_the_review_of_a_usd_rig_has_its_blendshape_sliders(parts_case):
     doc = pygltflib.GLTF2.load_from_bytes(read_rig_file(usda).glb)
     (mesh,) = [m for m in doc.meshes if m.primitives[0].targets]
     assert list(mesh.extras["targetNames"]) == list(shapes) and len(shapes) == 52
+
+
+def test_animate_names_the_meshes_it_does_not_carry(parts_case, tmp_path):
+    """``facerig animate`` writes the face alone: the eye of the asset is named, in the report
+    (``not_carried``) and in a warning, not dropped without a word."""
+    from facerig.animate import animate_file
+
+    _, (usda, glb), _ = parts_case
+    capture = tmp_path / "take.json"
+    capture.write_text(json.dumps({"format_version": 1, "times": [0.0, 0.5, 1.0], "curves": {"jawOpen": [0, 1, 0]}}))
+    usd_report = animate_file(usda, capture, tmp_path / "anim.usda")
+    assert usd_report["not_carried"] == ["/Asset/Eye_L"]
+    glb_report = animate_file(glb, capture, tmp_path / "anim.glb")
+    assert len(glb_report["not_carried"]) == 1 and "Eye_L" in glb_report["not_carried"][0]

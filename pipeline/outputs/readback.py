@@ -34,6 +34,29 @@ def read_rig(path: str | os.PathLike):
     return _read_gltf(path) if path.suffix.lower() in (".glb", ".gltf") else _read_usd(path)
 
 
+def other_meshes(path: str | os.PathLike) -> list[str]:
+    """The names of the meshes of the rig file ``path`` other than its face (eyes, teeth, a
+    body, props): what :func:`read_rig` leaves out. glTF: the mesh nodes but the face's
+    (:func:`facerig.references.rig_import.face_node`); USD: the mesh prims but the face's
+    (their paths)."""
+    path = checked_rig_path(path)
+    if path.suffix.lower() in (".glb", ".gltf"):
+        from facerig.io.gltf import read_gltf
+        from facerig.references.rig_import import face_node
+
+        doc = read_gltf(path).document
+        face = face_node(doc)
+        return [str(n.name or f"node {i}") for i, n in enumerate(doc.nodes) if n.mesh is not None and n is not face]
+    load_pxr()
+    from pxr import Usd, UsdGeom
+
+    from facerig.references.rig_import import read_usd_skin
+
+    face = read_usd_skin(path)["prim_path"]
+    stage = Usd.Stage.Open(str(path))
+    return [str(p.GetPath()) for p in stage.Traverse() if p.IsA(UsdGeom.Mesh) and str(p.GetPath()) != str(face)]
+
+
 def checked_rig_path(path: str | os.PathLike) -> Path:
     """``path`` as a :class:`~pathlib.Path`, once it is known to be a rig file that exists.
 
