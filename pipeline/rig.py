@@ -1810,6 +1810,170 @@ def first_turned(
         e = 1 if node[k, 0] == joint else 0  # on along the segment, out by its other end
 
 
+#: Take the nose tip to the target's most protruding point near it after the refinement
+#: (:func:`nose_tip_on_peak`), where the reference's is its own.
+NOSE_TIP_ON_PEAK = True
+#: ... the most protruding point of the frontal depth image within this share of the face
+#: width W (in the image plane) of the carried point. Chosen on seed 0 (the built-in human onto
+#: its 12 face-only targets): the carried tips lie 0.004-0.07 W from the true ones in the image.
+NOSE_PEAK_REACH = 0.1
+#: ... when the carried point lies this share of W or more behind that point (the whole way;
+#: none at the second value, a share of the way between, so that a re-meshing does not make
+#: it jump). Chosen on seed 0: the two tips the refinement carried onto the ala lie 0.09 and
+#: 0.14 W behind the peak, the other ten within 0.01 W, where the peak is no nearer the true
+#: tip than the carried point (the ICT tips lie 0.01-0.03 W above their peak; on MakeHuman
+#: heads moving such tips to the peak cost 0.6-0.9 % of the diagonal).
+NOSE_OFF_TIP = (0.04, 0.02)
+#: A reference's nose tip is its most protruding point when that point (within
+#: :data:`NOSE_PEAK_REACH`) lies this near it (a share of W, or a pixel of its image where that
+#: is more): the built-in human's is 0.002 W from it at 512^2; the cartoon's 0.016 W, the ICT
+#: faces' 0.024 W.
+NOSE_AT_PEAK = 0.005
+
+
+def nose_tip_on_peak(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, reference: Reference, options
+) -> TransferredRig:
+    """The rig with a nose tip carried off the tip back on the target's most protruding point
+    near it, where the reference's nose tip is its own most protruding point.
+
+    The nose tip is the most protruding point of the nose (the built-in human's is placed
+    there). The dense refinement can carry it off the tip onto the nose's side where the two
+    noses' shapes differ (the built-in human onto narrow ICT crops: 0.1 W behind the tip, on
+    the ala, 5-6 % of the diagonal from the true point). Where the reference's tip is the
+    most protruding point of its own frontal depth image within :data:`NOSE_PEAK_REACH` of it
+    (:func:`depth_peak`, within :data:`NOSE_AT_PEAK` of W or a pixel), and the carried point
+    lies behind the most protruding point of the target's image within
+    :data:`NOSE_PEAK_REACH` of it by :data:`NOSE_OFF_TIP`, it goes there (a share of the way
+    between the two values, then onto the surface). A reference whose tip lies elsewhere keeps
+    it where the registration carried it, as do pinned points and a carried point near its
+    peak; a joint that sat at the point moves with it.
+    """
+    name = "nose_tip"
+    if not NOSE_TIP_ON_PEAK or name not in rig.feature_points or name not in reference.feature_points:
+        return rig
+    if name in options.pin or not tgt.mask.any() or not src.mask.any():
+        return rig
+    r = src.orientation.to_canonical(np.asarray(reference.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+    own = depth_peak(src, r[:2], NOSE_PEAK_REACH * src.framing.face_width)
+    at_peak = max(NOSE_AT_PEAK * src.framing.face_width, src.framing.pixel_size)
+    if own is None or np.linalg.norm(own[:2] - r[:2]) > at_peak:
+        return rig
+    p = tgt.orientation.to_canonical(np.asarray(rig.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+    q = depth_peak(tgt, p[:2], NOSE_PEAK_REACH * tgt.framing.face_width)
+    if q is None:
+        return rig
+    full, none = NOSE_OFF_TIP
+    share = float(np.clip(((q[2] - p[2]) / tgt.framing.face_width - none) / (full - none), 0.0, 1.0))
+    if share <= 0.0:
+        return rig
+    if share < 1.0:
+        q = closest_points(tgt.mesh_c, (p + share * (q - p)).reshape(1, 3)).points[0]
+    return with_canonical_points(rig, tgt, {name: q}, reference, "nose tip taken to the most protruding point")
+
+
+def depth_peak(image: DepthImage, xy, reach: float) -> np.ndarray | None:
+    """The hit point (canonical coordinates) of ``image``'s pixel nearest the camera among
+    those within ``reach`` of canonical ``xy`` in the image plane; None when none is."""
+    near = image.mask & (np.linalg.norm(image.points[..., :2] - np.asarray(xy, dtype=np.float64), axis=-1) <= reach)
+    if not near.any():
+        return None
+    z = np.where(near, image.points[..., 2], -np.inf)
+    return image.points[np.unravel_index(int(np.argmax(z)), z.shape)].copy()
+
+
+#: Put the inner brow points on the brow ridge's crest after the refinement
+#: (:func:`brows_on_crest`), where the reference shows none at its own.
+BROWS_ON_CREST = True
+BROW_POINTS = ("brow_inner_r", "brow_inner_l")
+#: The crest is looked for on the target's frontal depth profile through the carried point
+#: (the image column at its x), from this share of the face width W below it to this share
+#: above. Chosen on seed 0 (the built-in human onto its 12 face-only ICT targets): the carried
+#: inner brows lie 0.02-0.08 W below the true ones, which lie on the crest.
+BROW_CREST_REACH = (0.05, 0.1)
+#: A crest (:func:`profile_crest`) is the profile's most forward point within reach, not at
+#: either end of it, behind which the profile falls back by at least this share of W within
+#: :data:`CREST_SPAN` on the side away from the face's middle (above a brow: the ICT targets'
+#: fall 0.010-0.040 W; the built-in human's forehead, rising on above its inner brows, none) ...
+CREST_FALL = 0.005
+CREST_SPAN = 0.1
+#: ... at the height of the vertex of a parabola fitted to the profile within this share of W
+#: of that point (the brow ridge is broad: 0.003 W of depth over 0.08 W of height).
+BROW_CREST_FIT = 0.04
+
+
+def brows_on_crest(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, reference: Reference, options
+) -> TransferredRig:
+    """The rig with its inner brow points on the target's brow ridge, where the reference
+    shows no ridge at its own.
+
+    The inner ends of the brows lie on the brow ridge, the crest of the forehead's profile
+    above the orbit (the ICT Face Model's landmarks: on its crest within 0.03 W). A reference
+    whose forehead has no crest there (the built-in human's rises on, smooth, above its inner
+    brows, which sit on the orbit's upper rim) gives the refinement nothing to hold the
+    points' height by, and they are carried below the target's crest (0.04 W on average onto
+    ICT faces). Where :func:`profile_crest` finds no crest on the reference's own depth image
+    at its point and finds one on the target's near the carried point, the point moves up or
+    down its image column, onto the surface at the crest's height. A reference whose points
+    lie on a crest keeps them where the registration carried them, as do pinned points; a
+    joint that sat at its point moves with it.
+    """
+    names = [n for n in BROW_POINTS if n in rig.feature_points and n in reference.feature_points]
+    names = [n for n in names if n not in options.pin]
+    if not BROWS_ON_CREST or not names or tgt.mesh_c is None or not tgt.mask.any():
+        return rig
+    moved = {}
+    for name in names:
+        r = src.orientation.to_canonical(np.asarray(reference.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+        if profile_crest(src, r, BROW_CREST_REACH, +1.0, BROW_CREST_FIT) is not None:
+            continue
+        p = tgt.orientation.to_canonical(np.asarray(rig.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+        crest = profile_crest(tgt, p, BROW_CREST_REACH, +1.0, BROW_CREST_FIT)
+        if crest is not None:
+            moved[name] = closest_points(tgt.mesh_c, crest.reshape(1, 3)).points[0]
+    return with_canonical_points(rig, tgt, moved, reference, "inner brows taken to the brow ridge")
+
+
+def depth_profile(image: DepthImage, x: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(y, z)``: the hit points of ``image``'s pixel column at canonical ``x``, by height
+    (background pixels left out)."""
+    col = int(np.rint(image.framing.uv_to_pixel(image.framing.xy_to_uv([x, 0.0]))[1]))
+    if not 0 <= col < image.resolution:
+        return np.empty(0), np.empty(0)
+    hits = image.points[image.mask[:, col], col]
+    order = np.argsort(hits[:, 1])
+    return hits[order, 1], hits[order, 2]
+
+
+def profile_crest(image: DepthImage, point: np.ndarray, reach, side: float, fit: float) -> np.ndarray | None:
+    """The crest of ``image``'s depth profile through ``point`` (canonical coordinates): its
+    most forward point from ``reach[0]`` below ``point`` to ``reach[1]`` above it (shares of the
+    face width W), not at either end of that span, behind which the profile falls back by
+    :data:`CREST_FALL` of W within :data:`CREST_SPAN` on ``side`` (+1 above, -1 below), at
+    the height of the vertex of a parabola fitted within ``fit`` of W of it; as a point of the
+    profile (canonical coordinates), or None where the profile has none."""
+    width = image.framing.face_width
+    y, z = depth_profile(image, point[0])
+    below, above = reach
+    span = np.flatnonzero((y >= point[1] - below * width) & (y <= point[1] + above * width))
+    if len(span) < 3:
+        return None
+    k = span[int(np.argmax(z[span]))]
+    if k in (span[0], span[-1]):  # still rising at an end of the span: no crest within reach
+        return None
+    beyond = (side * (y - y[k]) > 0) & (np.abs(y - y[k]) <= CREST_SPAN * width)
+    if not beyond.any() or z[k] - z[beyond].min() < CREST_FALL * width:
+        return None
+    near = np.abs(y - y[k]) <= fit * width
+    height = y[k]
+    if near.sum() >= 3:
+        a, b, _ = np.polyfit((y[near] - y[k]) / width, (z[near] - z[k]) / width, 2)
+        if a < 0:
+            height = y[k] + float(np.clip(-b / (2.0 * a), -fit, fit)) * width
+    return np.array([point[0], height, float(np.interp(height, y, z))])
+
+
 def refined_dense_registration(
     refinement: Refinement, target: FaceMesh, projection: str = "closest"
 ) -> tuple[SurfaceHits, np.ndarray]:
@@ -2150,6 +2314,8 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
                 rig = eyes_on_opening(rig, src, tgt, face, reference, placing)
             rig = jaw_off_front(rig, src, tgt, reference, placing)
             rig = jaw_on_outline(rig, src, tgt, reference, placing)
+            rig = nose_tip_on_peak(rig, src, tgt, reference, placing)
+            rig = brows_on_crest(rig, src, tgt, reference, placing)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:
