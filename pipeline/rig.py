@@ -1819,10 +1819,11 @@ NOSE_TIP_ON_PEAK = True
 NOSE_PEAK_REACH = 0.1
 #: ... when the carried point lies this share of W or more behind that point (the whole way;
 #: none at the second value, a share of the way between, so that a re-meshing does not make
-#: it jump). Chosen on seed 0: the two tips the refinement carried onto the ala lie 0.09 and
-#: 0.14 W behind the peak, the other ten within 0.01 W, where the peak is no nearer the true
-#: tip than the carried point (the ICT tips lie 0.01-0.03 W above their peak; on MakeHuman
-#: heads moving such tips to the peak cost 0.6-0.9 % of the diagonal).
+#: it jump). Chosen on seed 0: the two tips the refinement carried onto the nose's side lie
+#: 0.09 and 0.14 W behind the peak, the other ten less than 0.02 W, where the peak is no nearer
+#: the true tip than the carried point (the ICT tips lie up to 0.03 W above their peak; on the
+#: MakeHuman head of ``benchmarks/stylized.py``, seed 0, moving such a tip to the peak cost 0.9 %
+#: of the diagonal).
 NOSE_OFF_TIP = (0.04, 0.02)
 #: A reference's nose tip is its most protruding point when that point (within
 #: :data:`NOSE_PEAK_REACH`) lies this near it (a share of W, or a pixel of its image where that
@@ -1840,7 +1841,7 @@ def nose_tip_on_peak(
     The nose tip is the most protruding point of the nose (the built-in human's is placed
     there). The dense refinement can carry it off the tip onto the nose's side where the two
     noses' shapes differ (the built-in human onto narrow ICT crops: 0.1 W behind the tip, on
-    the ala, 5-6 % of the diagonal from the true point). Where the reference's tip is the
+    the nose's side, 5-6 % of the diagonal from the true point). Where the reference's tip is the
     most protruding point of its own frontal depth image within :data:`NOSE_PEAK_REACH` of it
     (:func:`depth_peak`, within :data:`NOSE_AT_PEAK` of W or a pixel), and the carried point
     lies behind the most protruding point of the target's image within
