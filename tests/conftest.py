@@ -8,6 +8,7 @@ import pytest
 
 from devkit.clients import ict_model_file
 from devkit.datasets import ict_model
+from devkit.procedural import procedural_reference
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -31,6 +32,16 @@ def pytest_xdist_auto_num_workers(config):
         return None  # pytest-xdist's own rule reads it
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
     return max(1, min(8, cores))
+
+
+@pytest.fixture(scope="module")
+def ref_dir(tmp_path_factory):
+    """A small procedural human reference saved as a package (the command-line tests' own)."""
+    from facerig.references.package import save_reference
+
+    d = tmp_path_factory.mktemp("ref") / "proc"
+    save_reference(procedural_reference(None, "human", subdivisions=4, name="proc"), d)
+    return d
 
 
 @pytest.fixture(scope="session")

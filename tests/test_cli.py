@@ -12,10 +12,9 @@ import pytest
 import trimesh
 
 import facerig
-from devkit.procedural import procedural_head, procedural_reference
+from devkit.procedural import procedural_head
 from facerig.cli.common import join_axis_values
 from facerig.io.schemas import schema_errors
-from facerig.references.package import save_reference
 
 
 def run(*args, site=None):
@@ -29,13 +28,6 @@ def run(*args, site=None):
         cwd=tempfile.gettempdir(),
         env=env,
     )
-
-
-@pytest.fixture(scope="module")
-def ref_dir(tmp_path_factory):
-    d = tmp_path_factory.mktemp("ref") / "proc"
-    save_reference(procedural_reference(None, "human", subdivisions=4, name="proc"), d)
-    return d
 
 
 @pytest.fixture(scope="module")

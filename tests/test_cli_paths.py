@@ -13,9 +13,8 @@ import pytest
 import trimesh
 
 from devkit.clients import node_modules
-from devkit.procedural import procedural_head, procedural_reference
+from devkit.procedural import procedural_head
 from facerig.io.schemas import schema_errors
-from facerig.references.package import save_reference
 
 pytestmark = pytest.mark.slow
 
@@ -29,13 +28,6 @@ def run(*args, env=None):
         cwd=tempfile.gettempdir(),
         env=env or os.environ,
     )
-
-
-@pytest.fixture(scope="module")
-def ref_dir(tmp_path_factory):
-    d = tmp_path_factory.mktemp("ref") / "proc"
-    save_reference(procedural_reference(None, "human", subdivisions=4, name="proc"), d)
-    return d
 
 
 @pytest.fixture(scope="module")

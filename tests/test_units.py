@@ -11,10 +11,9 @@ import pygltflib
 import pytest
 import trimesh
 
-from devkit.procedural import procedural_head, procedural_reference
+from devkit.procedural import procedural_head
 from facerig.errors import InputError
 from facerig.outputs.export import SMALLEST_FACE_M, parse_units, unit_warning
-from facerig.references.package import save_reference
 
 
 def run(*args):
@@ -22,13 +21,6 @@ def run(*args):
     return subprocess.run(
         [sys.executable, "-m", "facerig", *map(str, args)], capture_output=True, text=True, cwd=tempfile.gettempdir()
     )
-
-
-@pytest.fixture(scope="module")
-def ref_dir(tmp_path_factory):
-    d = tmp_path_factory.mktemp("ref") / "proc"
-    save_reference(procedural_reference(None, "human", subdivisions=4, name="proc"), d)
-    return d
 
 
 @pytest.fixture(scope="module")
