@@ -95,15 +95,14 @@ def animate_file(rig, capture, out, *, fps=None, start=None, end=None, report=No
     from facerig.io.atomic import atomic_write_text
     from facerig.io.schemas import validate
     from facerig.outputs.export import export_rig
-    from facerig.outputs.readback import other_meshes, read_rig
+    from facerig.outputs.readback import read_rig_and_others
     from facerig.outputs.transaction import StagedOutputs
 
     t0 = time.perf_counter()
     report_path = check_arguments(rig, capture, out, fps, start, end, report)
-    result = read_rig(rig)
+    result, left = read_rig_and_others(rig)
     take = read_capture(capture, fps=fps).window(start, end)
     drive = retarget(take, result)
-    left = other_meshes(rig)
     if left:
         log.warning(
             "%s: the animated file holds the face alone: %d other mesh%s not carried (%s)",

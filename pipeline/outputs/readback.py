@@ -30,31 +30,21 @@ def read_rig(path: str | os.PathLike):
     InputError
         The file is missing, of another kind, or holds no skinned mesh.
     """
+    return read_rig_and_others(path)[0]
+
+
+def read_rig_and_others(path: str | os.PathLike):
+    """``(rig, others)``: :func:`read_rig`'s rig, and the names of the file's meshes other than
+    its face (eyes, teeth, a body, props), which the rig leaves out: glTF mesh nodes by name,
+    USD mesh prims by path.
+
+    Raises
+    ------
+    InputError
+        As :func:`read_rig`.
+    """
     path = checked_rig_path(path)
     return _read_gltf(path) if path.suffix.lower() in (".glb", ".gltf") else _read_usd(path)
-
-
-def other_meshes(path: str | os.PathLike) -> list[str]:
-    """The names of the meshes of the rig file ``path`` other than its face (eyes, teeth, a
-    body, props): what :func:`read_rig` leaves out. glTF: the mesh nodes but the face's
-    (:func:`facerig.references.rig_import.face_node`); USD: the mesh prims but the face's
-    (their paths)."""
-    path = checked_rig_path(path)
-    if path.suffix.lower() in (".glb", ".gltf"):
-        from facerig.io.gltf import read_gltf
-        from facerig.references.rig_import import face_node
-
-        doc = read_gltf(path).document
-        face = face_node(doc)
-        return [str(n.name or f"node {i}") for i, n in enumerate(doc.nodes) if n.mesh is not None and n is not face]
-    load_pxr()
-    from pxr import Usd, UsdGeom
-
-    from facerig.references.rig_import import read_usd_skin
-
-    face = read_usd_skin(path)["prim_path"]
-    stage = Usd.Stage.Open(str(path))
-    return [str(p.GetPath()) for p in stage.Traverse() if p.IsA(UsdGeom.Mesh) and str(p.GetPath()) != str(face)]
 
 
 def checked_rig_path(path: str | os.PathLike) -> Path:
@@ -144,7 +134,8 @@ def _read_gltf(path: Path):
     shapes = rig_shapes(rig, path)
     if shapes is not None:
         shapes = replace(shapes, deltas=shapes.deltas.astype(np.float64) @ back.T, method="")
-    return _result(rig, mesh, up, str(extras.get("reference", "")), shapes)
+    others = [str(n.name or f"node {i}") for i, n in enumerate(doc.nodes) if n.mesh is not None and n is not node]
+    return _result(rig, mesh, up, str(extras.get("reference", "")), shapes), others
 
 
 def _read_usd(path: Path):
@@ -177,7 +168,9 @@ def _read_usd(path: Path):
         source=str(path),
     )
     reference = str((stage.GetRootLayer().customLayerData or {}).get("reference", ""))
-    return _result(rig, mesh, up, reference, rig_shapes(rig, path))
+    face = str(rig["prim_path"])
+    others = [str(p.GetPath()) for p in stage.Traverse() if p.IsA(UsdGeom.Mesh) and str(p.GetPath()) != face]
+    return _result(rig, mesh, up, reference, rig_shapes(rig, path)), others
 
 
 def _usd_parts(geom, n_triangles: int):
