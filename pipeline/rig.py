@@ -464,7 +464,7 @@ def target_pose(
         given = orientation(*options.given_axes, target.up_axis).rotation
     if mesh is not target or not planes:
         planes = symmetry_planes(mesh)
-    if given is None:
+    if given is None and up is None:  # a head alone: its file's convention is judged (a body's up says it)
         judge = _authored_judge(reference)
         scorer = _pose_scorer(mesh, judge, options, descriptors, with_concave=True)
         default = authored_frame(
@@ -1444,7 +1444,7 @@ def corners_on_mouth_line(
     surface = target.restricted_to(options.depth_parts)
     slid = {}
     for name, end in zip(MOUTH_CORNERS, (ends.right, ends.left), strict=True):
-        carried = tgt.orientation.to_canonical(np.asarray(fp[name], dtype=np.float64).reshape(1, 3))[0]
+        carried = canonical_point(tgt, fp, name)
         if name in options.pin or np.linalg.norm(np.subtract(end, carried[:2])) > CORNER_REACH * width:
             continue
         off_line = abs(carried[1] - ends.height_at(carried[0])) / width
@@ -1730,13 +1730,17 @@ def with_canonical_points(
     return rig.with_points(dict(zip(moved, points, strict=True)), reference)
 
 
+def canonical_point(image: DepthImage, feature_points: dict, name: str) -> np.ndarray:
+    """The feature point ``name`` of ``feature_points`` (the mesh's coordinates) in ``image``'s
+    canonical coordinates: the twin of :func:`with_canonical_points`."""
+    return image.orientation.to_canonical(np.asarray(feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+
+
 def canonical_beside(image: DepthImage, feature_points: dict, name: str) -> tuple[np.ndarray, float]:
     """The feature point ``name`` in ``image``'s canonical coordinates, and its side of the
     nose tip (the sign of x away from the midline; 0 on it)."""
-    to_c = image.orientation.to_canonical
-    p = to_c(np.asarray(feature_points[name], dtype=np.float64).reshape(1, 3))[0]
-    midline = to_c(np.asarray(feature_points["nose_tip"], dtype=np.float64).reshape(1, 3))[0, 0]
-    return p, float(np.sign(p[0] - midline))
+    p = canonical_point(image, feature_points, name)
+    return p, float(np.sign(p[0] - canonical_point(image, feature_points, "nose_tip")[0]))
 
 
 def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float, outward: float = 1.0) -> float:
@@ -1871,12 +1875,12 @@ def nose_tip_on_peak(
         return rig
     if name in options.pin or not tgt.mask.any() or not src.mask.any():
         return rig
-    r = src.orientation.to_canonical(np.asarray(reference.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+    r = canonical_point(src, reference.feature_points, name)
     own = depth_peak(src, r[:2], NOSE_PEAK_REACH * src.framing.face_width)
     at_peak = max(NOSE_AT_PEAK * src.framing.face_width, src.framing.pixel_size)
     if own is None or np.linalg.norm(own[:2] - r[:2]) > at_peak:
         return rig
-    p = tgt.orientation.to_canonical(np.asarray(rig.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+    p = canonical_point(tgt, rig.feature_points, name)
     q = depth_peak(tgt, p[:2], NOSE_PEAK_REACH * tgt.framing.face_width)
     if q is None:
         return rig
@@ -1942,10 +1946,10 @@ def brows_on_crest(
         return rig
     moved = {}
     for name in names:
-        r = src.orientation.to_canonical(np.asarray(reference.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+        r = canonical_point(src, reference.feature_points, name)
         if profile_crest(src, r, BROW_CREST_REACH, +1.0, BROW_CREST_FIT) is not None:
             continue
-        p = tgt.orientation.to_canonical(np.asarray(rig.feature_points[name], dtype=np.float64).reshape(1, 3))[0]
+        p = canonical_point(tgt, rig.feature_points, name)
         crest = profile_crest(tgt, p, BROW_CREST_REACH, +1.0, BROW_CREST_FIT)
         if crest is not None:
             moved[name] = closest_points(tgt.mesh_c, crest.reshape(1, 3)).points[0]
