@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import logging
 import os
@@ -80,8 +79,8 @@ def _plan(assets, dst: Path, reference, formats, options, flags: dict, records: 
         else:
             out_dir = str(asset.out_dir(dst))
             options_items = tuple(sorted(opts.items()))
-            job = Job(i, str(asset.path), out_dir, spec, tuple(formats), options_items, flags["review"])
-            jobs.append(dataclasses.replace(job, meters_per_unit=flags["meters_per_unit"]))
+            review, unit = flags["review"], flags["meters_per_unit"]
+            jobs.append(Job(i, str(asset.path), out_dir, spec, tuple(formats), options_items, review, unit))
     progress.planned(len(assets), len(entries))
     for i in sorted(entries):
         progress.finished(entries[i])

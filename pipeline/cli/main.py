@@ -155,17 +155,14 @@ def cmd_rig(args) -> int:
     """``facerig rig``: every argument is checked before the work starts, and every file is
     written in one transaction (:func:`facerig.ingest.rig_file`)."""
     from facerig.ingest import rig_file
+    from facerig.outputs.export import parse_units
 
     t0 = time.perf_counter()
     if not args.report and not args.out and not args.review:
         raise InputError("nothing to write: give --report FILE, --out FILE and/or --review PAGE.html")
     if args.animation and not args.out:
         raise InputError("an animation is written into the --out files: give at least one --out", args.animation)
-    units = None
-    if args.units is not None:
-        from facerig.outputs.export import parse_units
-
-        units = parse_units(args.units)
+    units = None if args.units is None else parse_units(args.units)
     rigged = rig_file(
         args.target,
         args.out or [],
