@@ -605,13 +605,23 @@ def _typed_ancestors(stage, root: str, mesh_paths: list[str], notes: list[str]) 
     ``def "Head"`` (what ``UsdGeom.Mesh.Define("/Root/Head/face")`` leaves) was written bound and
     was skinned by nothing. ``Scope`` is the imageable type that, like no type, holds no
     transform."""
-    from pxr import Sdf
-
-    for path in sorted({str(a) for p in mesh_paths for a in Sdf.Path(p).GetPrefixes()[:-1]}):
+    for path in _ancestors_of(mesh_paths):
         prim = stage.GetPrimAtPath(path)
         if root_is_prefix(root, [path]) and path != root and prim and not prim.GetTypeName():
             prim.SetTypeName("Scope")
-            notes.append(f"{path} (a prim of no type) is made a Scope: UsdSkel skins no mesh below one")
+            notes.append(_made_scope(path))
+
+
+def _ancestors_of(mesh_paths: list[str]) -> list[str]:
+    """Every prim path above one of ``mesh_paths``, sorted (the meshes themselves left out)."""
+    from pxr import Sdf
+
+    return sorted({str(a) for p in mesh_paths for a in Sdf.Path(p).GetPrefixes()[:-1]})
+
+
+def _made_scope(path: str) -> str:
+    """What the report says of a prim of no type given the type ``Scope``."""
+    return f"{path} (a prim of no type) is made a Scope: UsdSkel skins no mesh below one"
 
 
 def root_is_prefix(root: str, paths) -> bool:
@@ -642,23 +652,19 @@ def changes(asset: Asset | None, path) -> list[str]:
             out.append(f"{key} is outside the SkelRoot {root}: kept static, not bound to the root joint")
         else:
             bound.append(key)
-    return out + [
-        f"{p} (a prim of no type) is made a Scope: UsdSkel skins no mesh below one"
-        for p in _typeless(asset, root, bound)
-    ]
+    return out + [_made_scope(p) for p in _typeless(asset, root, bound)]
 
 
 def _typeless(asset: Asset, root: str, mesh_paths: list[str]) -> list[str]:
     """The prims of no type above ``mesh_paths`` and below ``root`` in the input (a top prim
     moved under a new SkelRoot counts as below it): :func:`_typed_ancestors` gives them one."""
     load_pxr()
-    from pxr import Sdf, Usd
+    from pxr import Usd
 
     stage = Usd.Stage.Open(str(asset.scene.native.path), Usd.Stage.LoadNone)
-    above = sorted({str(a) for p in mesh_paths for a in Sdf.Path(p).GetPrefixes()[:-1]})
     return [
         a
-        for a in above
+        for a in _ancestors_of(mesh_paths)
         if a != root
         and (root_is_prefix(root, [a]) or not root_is_prefix(root, mesh_paths))
         and (prim := stage.GetPrimAtPath(a))
