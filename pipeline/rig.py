@@ -105,6 +105,7 @@ from facerig.method.transfer import (
     SurfaceHits,
     Warp3D,
     closest_points,
+    closest_points_few,
     fit_warp_3d,
     snap_to_surface,
     spherical_projection,
@@ -1712,7 +1713,7 @@ def jaw_off_front(
             continue
         q = first_turned(tgt.mesh_c, p, side, wanted - JAW_SIDE_TURN, JAW_FRONT_REACH * width, tgt_out)
         if q is not None and share < 1.0:
-            q = closest_points(tgt.mesh_c, (p + share * (q - p)).reshape(1, 3)).points[0]
+            q = closest_points_few(tgt.mesh_c, p + share * (q - p))[0]
         if q is not None:
             moved[name] = q
     return with_canonical_points(rig, tgt, moved, reference, "jaw points slid off the face's front")
@@ -1889,7 +1890,7 @@ def nose_tip_on_peak(
     if share <= 0.0:
         return rig
     if share < 1.0:
-        q = closest_points(tgt.mesh_c, (p + share * (q - p)).reshape(1, 3)).points[0]
+        q = closest_points_few(tgt.mesh_c, p + share * (q - p))[0]
     return with_canonical_points(rig, tgt, {name: q}, reference, "nose tip taken to the most protruding point")
 
 
@@ -1952,7 +1953,7 @@ def brows_on_crest(
         p = canonical_point(tgt, rig.feature_points, name)
         crest = profile_crest(tgt, p, BROW_CREST_REACH, +1.0, BROW_CREST_FIT)
         if crest is not None:
-            moved[name] = closest_points(tgt.mesh_c, crest.reshape(1, 3)).points[0]
+            moved[name] = closest_points_few(tgt.mesh_c, crest)[0]
     return with_canonical_points(rig, tgt, moved, reference, "inner brows taken to the brow ridge")
 
 

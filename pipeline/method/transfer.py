@@ -123,6 +123,32 @@ def closest_points(
     return joined_hits(parts)
 
 
+#: Triangles a block of :func:`closest_points_few` reads at a time.
+FEW_BLOCK = 262144
+
+
+def closest_points_few(mesh: FaceMesh, points: np.ndarray) -> np.ndarray:
+    """``closest_points(mesh, points).points`` for a few points without a tree of the whole
+    mesh (a scan's bounding-box tree costs a second and a quarter of a gigabyte at 1.5M
+    triangles): each point's closest surface point lies no farther than its nearest vertex, so
+    its triangle has a corner within that distance plus its own longest edge; libigl's tree of
+    those triangles alone gives the same point."""
+    points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    finite_points(points)
+    longest = np.concatenate(
+        [
+            np.linalg.norm(c - np.roll(c, 1, axis=1), axis=2).max(axis=1)
+            for c in (mesh.vertices[mesh.triangles[i : i + FEW_BLOCK]] for i in range(0, mesh.n_triangles, FEW_BLOCK))
+        ]
+    )
+    out = np.empty_like(points)
+    for k, p in enumerate(points):
+        distance = np.linalg.norm(mesh.vertices - p, axis=1)
+        rows = np.flatnonzero(distance[mesh.triangles].min(axis=1) <= distance.min() + longest)
+        out[k] = closest_points(FaceMesh(mesh.vertices, mesh.triangles[rows]), p.reshape(1, 3)).points[0]
+    return out
+
+
 def finite_points(points: np.ndarray) -> None:
     """Raise ValueError when ``points`` hold a NaN or an infinity (the AABB tree's answer for
     one would be no triangle at all; the centroids' cKDTree refused them so)."""
