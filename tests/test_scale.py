@@ -14,7 +14,7 @@ from facerig import load_reference
 from facerig.mesh import FaceMesh
 from facerig.method.proxy import carry_to_full, cluster_proxy
 from facerig.method.shapes import ExpressionShapes, shapes_through_proxy, transfer_shapes
-from facerig.method.transfer import block_threads, closest_points, in_blocks
+from facerig.method.transfer import block_threads, closest_points, closest_points_few, in_blocks
 
 
 @pytest.fixture(scope="module")
@@ -40,6 +40,19 @@ def test_closest_points_in_blocks_give_the_unblocked_answer(human):
     blocked = closest_points(human.mesh, points, block=37)
     for name in ("points", "triangles", "barycentric", "distance"):
         assert np.array_equal(getattr(whole, name), getattr(blocked, name)), name
+
+
+def test_closest_points_of_a_few_points_are_those_of_the_whole_meshs_tree(human, monkeypatch):
+    """Near the surface and far from it, in blocks of triangles smaller than the mesh: the
+    same points, bit for bit, as the tree of the whole mesh gives."""
+    import facerig.method.transfer as transfer
+
+    rng = np.random.default_rng(1)
+    lo, hi = human.mesh.bounds
+    near = human.mesh.vertices[rng.integers(0, human.mesh.n_vertices, 6)] + rng.normal(0, 0.3, (6, 3))
+    points = np.vstack([near, rng.uniform(lo - (hi - lo), hi + (hi - lo), size=(6, 3))])
+    monkeypatch.setattr(transfer, "FEW_BLOCK", 1000)
+    assert np.array_equal(closest_points_few(human.mesh, points), closest_points(human.mesh, points).points)
 
 
 def test_blocks_on_threads_come_back_in_order():
