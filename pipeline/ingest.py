@@ -6,9 +6,10 @@ chooses one), rig, and write every output, the report and the preview through on
 and a failure leaves every existing file as it was.
 
 :func:`ingest` is the hook a studio's ingest or publish step calls (and what ``facerig batch``
-runs for each asset): it writes ``<stem>.<format>`` for each format, ``<stem>.report.json`` and
-``<stem>.facerig-hash`` (the content hash of the inputs, see :mod:`facerig.io.hashing`) into a
-folder, and it never raises for a bad asset: the :class:`IngestResult` says what happened.
+runs for each asset): it writes ``<stem>.<format>`` for each format, ``<stem>.report.json``
+(with ``thumbnail=True``, as a batch asks, ``<stem>.thumbnail.png``) and ``<stem>.facerig-hash``
+(the content hash of the inputs, see :mod:`facerig.io.hashing`) into a folder, and it never
+raises for a bad asset: the :class:`IngestResult` says what happened.
 
 >>> from facerig import ingest                                        # doctest: +SKIP
 >>> result = ingest("scans/head.obj", "rigged/", formats=("glb",))   # doctest: +SKIP
@@ -38,6 +39,8 @@ STAMP_SUFFIX = ".facerig-hash"
 #: The review page's suffix (``facerig.outputs.review.batch.REVIEW_SUFFIX``: the batch index links it).
 REVIEW_SUFFIX = ".review.html"
 PREVIEW_SUFFIX = ".png"
+#: The small front view with the weights painted on that a batch's index page shows.
+THUMBNAIL_SUFFIX = ".thumbnail.png"
 
 STATUSES = ("ok", "skipped", "failed")
 
@@ -470,6 +473,9 @@ class IngestResult:
         ``<stem>.report.json`` and ``<stem>.facerig-hash`` beside the outputs.
     review_path : Path or None
         ``<stem>.review.html`` when a review page was asked for.
+    thumbnail_path : Path or None
+        ``<stem>.thumbnail.png`` when a thumbnail was asked for and written (a skipped asset:
+        when the run that wrote its outputs wrote one).
     inputs_hash : str or None
         The content hash of the inputs (mesh and every file it references, reference
         packages, options, formats, facerig's version).
@@ -488,6 +494,7 @@ class IngestResult:
     inputs_hash: str | None = None
     seconds: float = 0.0
     review_path: Path | None = None
+    thumbnail_path: Path | None = None
 
     @property
     def ok(self) -> bool:
@@ -592,14 +599,44 @@ def skipped_result(path, out_dir, formats, record: dict, t0: float | None = None
     except (OSError, ValueError):
         return None
     written = [stamp.parent / name for name in read_stamp(stamp)["outputs"]]
-    page = stamp.parent / f"{Path(path).stem}{REVIEW_SUFFIX}"
-    rig_files = (*outputs, *(p for p in written if p not in (*outputs, report_path, page)))
+    page, thumb = (stamp.parent / f"{Path(path).stem}{suffix}" for suffix in (REVIEW_SUFFIX, THUMBNAIL_SUFFIX))
+    rig_files = (*outputs, *(p for p in written if p not in (*outputs, report_path, page, thumb)))
     warnings = tuple(report.get("warnings", ()))
     seconds = time.perf_counter() - t0
-    page = page if page in written else None
+    page, thumb = (p if p in written else None for p in (page, thumb))
     return IngestResult(
-        Path(path), "skipped", rig_files, report, warnings, None, report_path, stamp, record["hash"], seconds, page
+        Path(path),
+        "skipped",
+        rig_files,
+        report,
+        warnings,
+        None,
+        report_path,
+        stamp,
+        record["hash"],
+        seconds,
+        page,
+        thumb,
     )
+
+
+def stage_thumbnail(stage, path, result) -> Path:
+    """Stage ``path``, the thumbnail of the rig ``result`` (:func:`facerig.outputs.preview.thumbnail`),
+    in the transaction ``stage``."""
+    from facerig.outputs.preview import thumbnail
+
+    picture = thumbnail(result)
+    return stage.write(path, lambda tmp: picture.save(tmp, format="PNG"))
+
+
+def _stage_last(stage, rigged, thumb: Path | None, stamp: Path, record: dict) -> None:
+    """What :func:`ingest` adds to the rig's transaction: the thumbnail when asked, then the stamp
+    (last: it records every file before it)."""
+    from facerig.io.hashing import stage_stamp
+
+    if thumb is not None:
+        stage_thumbnail(stage, thumb, rigged.result)
+    stage_stamp(stage, stamp, record)
 
 
 def ingest(
@@ -610,6 +647,7 @@ def ingest(
     *,
     resume: bool = False,
     review: bool = False,
+    thumbnail: bool = False,
     meters_per_unit: float | None = None,
     **options,
 ) -> IngestResult:
@@ -637,6 +675,10 @@ def ingest(
     review : bool
         Also write ``<stem>.review.html``, the rig's review page
         (:func:`facerig.outputs.review.write_review`).
+    thumbnail : bool
+        Also write ``<stem>.thumbnail.png``, a small front view with the weights painted on
+        (:func:`facerig.outputs.preview.thumbnail`; what a batch's index page shows). It is no
+        input of the rig: a resumed asset is skipped whether or not its outputs have one.
     meters_per_unit : float, optional
         The unit of a file that declares none (:func:`rig_file`); a glTF or USD file keeps its
         own (a batch of mixed formats gives one unit for its OBJ, PLY, STL and OFF files).
@@ -658,13 +700,12 @@ def ingest(
         An unknown format, a reference that cannot be loaded, or ``out_dir`` is a file: the
         call itself is wrong, whatever the asset.
     """
-    from facerig.io.hashing import stage_stamp
-
     t0 = time.perf_counter()
     formats = _check_call(path, out_dir, reference, formats, options)
     meters_per_unit = unit_of(path, meters_per_unit)
     outputs, report_path, stamp = output_paths(path, out_dir, formats)
     page = Path(out_dir) / f"{Path(path).stem}{REVIEW_SUFFIX}" if review else None
+    thumb = Path(out_dir) / f"{Path(path).stem}{THUMBNAIL_SUFFIX}" if thumbnail else None
     record = None
     try:
         record = asset_record(path, reference, options, formats, review=review, meters_per_unit=meters_per_unit)
@@ -677,13 +718,13 @@ def ingest(
             report_path,
             reference=reference,
             review=page,
-            also=lambda stage, _: stage_stamp(stage, stamp, record),
+            also=lambda stage, rigged: _stage_last(stage, rigged, thumb, stamp, record),
             meters_per_unit=meters_per_unit,
             **options,
         )
     except Exception as exc:  # a bad asset, or a bug it triggers: that asset fails, the caller goes on
         return _failure(path, exc, stamp, t0, record and record["hash"])
-    extras = [p for p in rigged.written if p not in (*outputs, report_path, stamp, page)]  # a .gltf's .bin
+    extras = [p for p in rigged.written if p not in (*outputs, report_path, stamp, page, thumb)]  # a .gltf's .bin
     rig_files = tuple(p for p in [*outputs, *extras] if p in rigged.written)
     return IngestResult(
         Path(path),
@@ -697,4 +738,5 @@ def ingest(
         record["hash"],
         time.perf_counter() - t0,
         page,
+        thumb,
     )

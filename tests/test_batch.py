@@ -49,6 +49,17 @@ def summary_of(dst: Path) -> dict:
     return summary
 
 
+def lit_share(png: Path) -> float:
+    """The share of a thumbnail's pixels the face covers (not the flat background): a picture
+    of the rig, not an empty frame."""
+    import numpy as np
+    from PIL import Image
+
+    pixels = np.asarray(Image.open(png).convert("RGB"), dtype=np.int16)
+    assert pixels.shape == (192, 192, 3)
+    return float((np.abs(pixels - pixels[0, 0]).sum(axis=2) > 12).mean())
+
+
 def statuses(summary: dict) -> dict:
     return {a["source"]: a["status"] for a in summary["assets"]}
 
@@ -85,7 +96,11 @@ def test_the_output_mirrors_the_sources_and_the_summary_lists_every_asset(src, f
         [
             "index.html",
             "summary.json",
-            *(f"{s}{ext}" for s in stems for ext in (".glb", ".usdc", ".report.json", ".facerig-hash")),
+            *(
+                f"{s}{ext}"
+                for s in stems
+                for ext in (".glb", ".usdc", ".report.json", ".thumbnail.png", ".facerig-hash")
+            ),
         ]
     )
     summary = summary_of(dst)
@@ -98,6 +113,9 @@ def test_the_output_mirrors_the_sources_and_the_summary_lists_every_asset(src, f
         assert entry["confidence"] == json.loads((dst / entry["report"]).read_text())["confidence"]["overall"]
         assert 0 < entry["confidence"] <= 1
         assert entry["outputs"] == [f"{stem}.glb", f"{stem}.usdc"] and entry["report"] == f"{stem}.report.json"
+        assert entry["thumbnail"] == f"{stem}.thumbnail.png" and lit_share(dst / entry["thumbnail"]) > 0.2
+        stamp = json.loads((dst / f"{stem}.facerig-hash").read_text())
+        assert entry["thumbnail"].rsplit("/", 1)[-1] in stamp["outputs"]  # written with the rig, and checked
         report = json.loads((dst / entry["report"]).read_text())
         assert schema_errors(report, "rig-report") == []
         assert entry["reference"] == report["reference"]["name"]
@@ -131,6 +149,7 @@ def test_a_bad_asset_fails_alone_with_one_line_and_exit_3(with_bad):
     assert statuses(summary) == {**dict.fromkeys(SOURCES, "ok"), "crowd/broken.obj": "failed"}
     failed = next(a for a in summary["assets"] if a["status"] == "failed")
     assert failed["error"].startswith(f"{bad}: ") and failed["outputs"] == [] and failed["reference"] is None
+    assert failed["thumbnail"] is None
     assert not any(name.startswith("crowd/broken") for name in files(dst))  # no partial output
     assert f"failed  crowd/broken.obj: {bad}: " in r.stdout and "Traceback" not in r.stderr
     assert "1 failed" in r.stdout.splitlines()[-2]
@@ -261,6 +280,8 @@ def test_killed_with_sigkill_the_same_command_completes_the_rest_and_nothing_is_
                 assert len(trimesh.load(path, force="mesh").faces) > 0
             elif path.suffix == ".usdc":
                 assert Usd.Stage.Open(str(path)) is not None
+            elif path.suffix == ".png":
+                assert lit_share(path) > 0.2  # the thumbnail: decodes whole
             else:
                 json.loads(path.read_text())
     r = subprocess.run(command, capture_output=True, text=True, env=command_env(), timeout=300)
@@ -365,7 +386,11 @@ def test_the_index_page_lists_every_asset_and_with_review_links_each_page(with_b
         rows = page.eval_on_selector_all("#assets tbody tr", "rs => rs.map(r => r.dataset.source)")
         links = page.eval_on_selector_all("a.review", "as => as.map(a => a.getAttribute('href'))")
         text = page.inner_text("#assets")
+        pictures = page.eval_on_selector_all(
+            "img.thumb", "is => is.map(i => [i.closest('tr').dataset.source, i.complete && i.naturalWidth])"
+        )
         assert log.problems() == []
+    assert sorted(pictures) == [[s, 192] for s in SOURCES]  # each rigged asset's thumbnail, loaded
     assert sorted(rows) == sorted([*SOURCES, "crowd/broken.obj"])  # every asset, the failed one too
     assert sorted(links) == sorted(p for p in pages.values() if p)  # each rigged asset's page
     assert "cannot read the mesh" in text

@@ -52,6 +52,7 @@ class Job:
     options: tuple = ()  # (name, value), sorted
     review: bool = False
     meters_per_unit: float | None = None  # the unit of a file that declares none
+    thumbnail: bool = True  # <stem>.thumbnail.png, the index page's picture of the rig
 
 
 def run_job(job: Job):
@@ -65,6 +66,7 @@ def run_job(job: Job):
             job.reference,
             job.formats,
             review=job.review,
+            thumbnail=job.thumbnail,
             meters_per_unit=job.meters_per_unit,
             **dict(job.options),
         )

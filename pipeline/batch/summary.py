@@ -25,6 +25,10 @@ may be added):
 ``outputs``, ``report``, ``review``
     The rigged files, the report and the review page (null without ``--review``), relative to
     DST.
+``thumbnail``
+    ``<stem>.thumbnail.png``, a small front view of the rig with its weights painted on (the
+    index page's picture), relative to DST; null when the asset failed, or was skipped from
+    outputs written without one.
 ``seconds``
     Time spent on the asset.
 """
@@ -82,6 +86,7 @@ def asset_entry(asset, result, dst) -> dict:
         "outputs": [_relative(p, dst) for p in result.outputs],
         "report": _relative(result.report_path, dst) if report and result.report_path else None,
         "review": _relative(result.review_path, dst) if report and result.review_path else None,
+        "thumbnail": _relative(result.thumbnail_path, dst) if report and result.thumbnail_path else None,
         "seconds": round(float(result.seconds), 3),
     }
 
