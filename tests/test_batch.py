@@ -122,6 +122,7 @@ def test_the_output_mirrors_the_sources_and_the_summary_lists_every_asset(src, f
         assert entry["quality"]["landmarks"] == report["landmarks"]["count"] > 0
         assert entry["quality"]["framing"] == report["quality"]["framing"]["target"]
         assert entry["warnings"] == report["warnings"] and report["target"]["path"] == str(src / source)
+        assert (entry["meters_per_unit"], entry["unit_from"]) == (0.01, "default")  # OBJ, PLY: none declared
     lines = r.stdout.splitlines()
     assert [line.split()[:3] for line in lines[:3]] == [[f"[{i}/3]", "ok", s] for i, s in enumerate(SOURCES, 1)]
     assert lines[3].split() == ["source", "status", "reference", "landmarks", "seconds", "error"]
@@ -149,7 +150,7 @@ def test_a_bad_asset_fails_alone_with_one_line_and_exit_3(with_bad):
     assert statuses(summary) == {**dict.fromkeys(SOURCES, "ok"), "crowd/broken.obj": "failed"}
     failed = next(a for a in summary["assets"] if a["status"] == "failed")
     assert failed["error"].startswith(f"{bad}: ") and failed["outputs"] == [] and failed["reference"] is None
-    assert failed["thumbnail"] is None
+    assert failed["thumbnail"] is failed["meters_per_unit"] is failed["unit_from"] is None
     assert not any(name.startswith("crowd/broken") for name in files(dst))  # no partial output
     assert f"failed  crowd/broken.obj: {bad}: " in r.stdout and "Traceback" not in r.stderr
     assert "1 failed" in r.stdout.splitlines()[-2]

@@ -109,6 +109,8 @@ def test_a_batch_gives_the_unit_to_the_files_that_declare_none_and_reruns_on_a_n
     assert r.returncode == 0, r.stdout + r.stderr
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert [a["status"] for a in summary["assets"]] == ["ok", "ok"] and summary["meters_per_unit"] == 1.0
+    units = {a["source"]: (a["meters_per_unit"], a["unit_from"]) for a in summary["assets"]}
+    assert units == {"head.obj": (1.0, "given"), "same.glb": (1.0, "file")}  # each asset's own
     source = trimesh.load(metres_obj, process=False).bounds
     for name in ("head.glb", "same.glb"):
         assert np.allclose(_positions(tmp_path / "out" / name), source, rtol=1e-5, atol=1e-7), name
@@ -118,6 +120,9 @@ def test_a_batch_gives_the_unit_to_the_files_that_declare_none_and_reruns_on_a_n
         "skipped",
     ]
     r = run(*args, "--shapes", "none")  # centimetres again: the OBJ's rig changes, the glTF's does not
-    statuses = {a["source"]: a["status"] for a in json.loads((tmp_path / "out" / "summary.json").read_text())["assets"]}
-    assert statuses == {"head.obj": "ok", "same.glb": "skipped"}
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    statuses = {a["source"]: a["status"] for a in summary["assets"]}
+    assert statuses == {"head.obj": "ok", "same.glb": "skipped"} and "meters_per_unit" not in summary
+    units = {a["source"]: (a["meters_per_unit"], a["unit_from"]) for a in summary["assets"]}
+    assert units == {"head.obj": (0.01, "default"), "same.glb": (1.0, "file")}
     assert np.allclose(_positions(tmp_path / "out" / "head.glb"), source * 0.01, rtol=1e-5, atol=1e-9)

@@ -29,6 +29,11 @@ may be added):
     ``<stem>.thumbnail.png``, a small front view of the rig with its weights painted on (the
     index page's picture), relative to DST; null when the asset failed, or was skipped from
     outputs written without one.
+``meters_per_unit``, ``unit_from``
+    The unit the asset was rigged and written in (metres per unit of its file) and where it came
+    from: ``file`` (a glTF's metres, a USD stage's ``metersPerUnit``), ``given`` (``--units``,
+    for an OBJ, PLY, STL or OFF file) or ``default`` (centimetres: a file that declares none, with
+    no unit given); both null when the asset failed.
 ``seconds``
     Time spent on the asset.
 """
@@ -65,6 +70,19 @@ def quality_of(report: dict | None) -> dict | None:
     }
 
 
+def unit_of(asset, report: dict | None) -> tuple[float | None, str | None]:
+    """``(meters_per_unit, unit_from)`` of a rigged asset from its report (see the module's
+    docstring); ``(None, None)`` without a report."""
+    from facerig.outputs.export import DEFAULT_METERS_PER_UNIT, UNIT_DECLARING_SUFFIXES
+
+    if not report:
+        return None, None
+    value = (report.get("target") or {}).get("meters_per_unit")
+    if value is None:
+        return DEFAULT_METERS_PER_UNIT, "default"
+    return float(value), "file" if Path(asset.source).suffix.lower() in UNIT_DECLARING_SUFFIXES else "given"
+
+
 def _relative(path, dst: Path) -> str:
     return Path(os.path.relpath(path, dst)).as_posix()
 
@@ -74,6 +92,7 @@ def asset_entry(asset, result, dst) -> dict:
     :class:`~facerig.ingest.IngestResult`."""
     dst = Path(dst)
     report = result.report if result.status != "failed" else None
+    meters_per_unit, unit_from = unit_of(asset, report)
     return {
         "source": asset.source,
         "root": str(asset.root),
@@ -87,6 +106,8 @@ def asset_entry(asset, result, dst) -> dict:
         "report": _relative(result.report_path, dst) if report and result.report_path else None,
         "review": _relative(result.review_path, dst) if report and result.review_path else None,
         "thumbnail": _relative(result.thumbnail_path, dst) if report and result.thumbnail_path else None,
+        "meters_per_unit": meters_per_unit,
+        "unit_from": unit_from,
         "seconds": round(float(result.seconds), 3),
     }
 
