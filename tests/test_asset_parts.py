@@ -79,6 +79,39 @@ def test_the_face_is_read_back_not_the_first_skinned_mesh(parts_case):
     assert len(gltf["vertices"]) == head.n_vertices and len(gltf["shape_names"]) > 0
 
 
+def test_review_and_read_back_open_a_rig_file_once_and_read_it_alike(parts_case, monkeypatch):
+    """The review page reads a UsdSkel rig as ``facerig animate`` reads it back (one reader),
+    and neither parses a file twice."""
+    import pygltflib
+    from pxr import Usd
+
+    import facerig.io.gltf
+    import facerig.references.rig_import
+    from facerig.outputs.readback import read_rig
+    from facerig.outputs.review import read_rig_file
+
+    _, (usda, glb), _ = parts_case
+    opened = []
+    read_gltf, stage_open = facerig.io.gltf.read_gltf, Usd.Stage.Open
+
+    def counted(real):
+        return lambda path, *args, **kwargs: opened.append(Path(str(path)).name) or real(path, *args, **kwargs)
+
+    for module in (facerig.io.gltf, facerig.references.rig_import):
+        monkeypatch.setattr(module, "read_gltf", counted(read_gltf))
+    monkeypatch.setattr(Usd.Stage, "Open", counted(stage_open))
+    back = {path.suffix: read_rig(path) for path in (usda, glb)}
+    page = read_rig_file(usda)
+    assert opened == ["asset.usda", "asset.glb", "asset.usda"]
+    monkeypatch.undo()
+    usd = back[".usda"]
+    assert page.mesh.n_vertices == usd.mesh.n_vertices and np.array_equal(page.mesh.vertices, usd.mesh.vertices)
+    assert (page.up, page.meters_per_unit) == (usd.up, usd.mesh.meters_per_unit or 0.01)
+    doc = pygltflib.GLTF2.load_from_bytes(page.glb)
+    first = doc.meshes[doc.nodes[next(i for i, n in enumerate(doc.nodes) if n.skin is not None)].mesh]
+    assert first.primitives[0].attributes.NORMAL is not None  # what read_rig reads, the page shows
+
+
 def test_a_glb_rigged_as_read_gives_the_review_its_face(tmp_path):
     """A glTF input is written back as its own document (no ``up_axis_source`` in its extras):
     the review read no mesh from it, and left the registration pictures out without a word."""

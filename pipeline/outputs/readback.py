@@ -94,10 +94,10 @@ def _read_gltf(path: Path):
 
     from facerig.io.gltf import conversion_matrix, read_gltf
     from facerig.mesh import FaceMesh
-    from facerig.references.rig_import import face_node, read_gltf_skin, rig_shapes
+    from facerig.references.rig_import import face_node, gltf_skin, rig_shapes
 
-    rig = read_gltf_skin(path)
-    asset = read_gltf(path)
+    asset = read_gltf(path)  # read once: the skin and the rest of the file come from it
+    rig = gltf_skin(asset, path)
     doc = asset.document
     extras = doc.asset.extras if isinstance(doc.asset.extras, dict) else {}
     up = extras.get("up_axis_source") if extras.get("up_axis_source") in ("+y", "+z") else "+y"
@@ -139,14 +139,21 @@ def _read_gltf(path: Path):
 
 
 def _read_usd(path: Path):
+    from facerig.references.rig_import import open_usd_stage
+
+    return usd_rig(open_usd_stage(path), path)
+
+
+def usd_rig(stage, path: Path):
+    """:func:`read_rig_and_others` of a UsdSkel stage already open (``path`` is its file), for a
+    caller that reads more of it (the review page: its animation)."""
     load_pxr()
-    from pxr import Usd, UsdGeom
+    from pxr import UsdGeom
 
     from facerig.mesh import FaceMesh
-    from facerig.references.rig_import import read_usd_skin, rig_shapes
+    from facerig.references.rig_import import rig_shapes, usd_skin
 
-    rig = read_usd_skin(path)
-    stage = Usd.Stage.Open(str(path))
+    rig = usd_skin(stage, path)
     up = "+z" if str(UsdGeom.GetStageUpAxis(stage)) == "Z" else "+y"
     mpu = float(UsdGeom.GetStageMetersPerUnit(stage)) if stage.HasAuthoredMetadata("metersPerUnit") else None
     geom = UsdGeom.Mesh(stage.GetPrimAtPath(rig["prim_path"]))

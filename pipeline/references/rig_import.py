@@ -162,7 +162,12 @@ def face_node(doc):
 def read_gltf_skin(path: str | os.PathLike) -> dict:
     """Mesh, joints and weights of the face's skinned mesh node of a glTF / GLB file
     (:func:`face_node`)."""
-    asset = read_gltf(path)
+    return gltf_skin(read_gltf(path), path)
+
+
+def gltf_skin(asset, path: str | os.PathLike) -> dict:
+    """:func:`read_gltf_skin` of a file already read (a :class:`facerig.io.gltf.GltfAsset` of
+    ``path``), for a caller that reads more of it."""
     doc = asset.document
     node = face_node(doc)
     if node is None:
@@ -218,17 +223,30 @@ def _usd_influences(skinning, n_points: int, joint_order: list) -> tuple[np.ndar
     return ji, jw
 
 
+def open_usd_stage(path: str | os.PathLike):
+    """The USD stage of ``path``; :class:`InputError` when it cannot be opened."""
+    load_pxr()
+    from pxr import Usd
+
+    try:
+        return Usd.Stage.Open(str(path))
+    except Exception as exc:
+        raise InputError(f"not a readable USD file ({exc.__class__.__name__})", path) from None
+
+
 def read_usd_skin(path: str | os.PathLike) -> dict:
     """Mesh, joints and weights of the face's skinned mesh of a UsdSkel asset: of the Meshes
     bound to a skeleton, the one skinned per vertex, with blend shapes, of most points (an
     asset's eyes, teeth and hats are bound rigidly beside it); ``prim_path`` names it."""
+    return usd_skin(open_usd_stage(path), path)
+
+
+def usd_skin(stage, path: str | os.PathLike) -> dict:
+    """:func:`read_usd_skin` of a stage already open (:func:`open_usd_stage` of ``path``), for a
+    caller that reads more of it."""
     load_pxr()
     from pxr import Usd, UsdSkel
 
-    try:
-        stage = Usd.Stage.Open(str(path))
-    except Exception as exc:
-        raise InputError(f"not a readable USD file ({exc.__class__.__name__})", path) from None
     cache = UsdSkel.Cache()
     found = []
     for prim in stage.Traverse():

@@ -125,46 +125,28 @@ def _read_gltf(path: Path) -> RigFile:
 
 
 def _read_usd(path: Path) -> RigFile:
-    from facerig.mesh import FaceMesh
-    from facerig.method.register import LandmarkPairs
+    """A UsdSkel rig as :func:`facerig.outputs.readback.read_rig` reads it back (the stage opened
+    once), with its bound animation, written as a GLB by facerig's exporter."""
     from facerig.outputs.export import DEFAULT_METERS_PER_UNIT
-    from facerig.references.rig_import import read_usd_skin, rig_shapes
-    from facerig.result import RigResult
-    from facerig.skinning.weights import influences_to_csr
+    from facerig.outputs.readback import usd_rig
+    from facerig.references.rig_import import open_usd_stage
 
-    skin = read_usd_skin(path)
-    up, mpu, animation = _usd_stage_facts(path, skin["joint_names"])
-    mesh = FaceMesh(skin["vertices"], skin["triangles"], up_axis=up[1].upper(), meters_per_unit=mpu, source=str(path))
-    z2, z3 = np.zeros((0, 2)), np.zeros((0, 3))
-    result = RigResult(
-        mesh=mesh,
-        reference_name="",
-        feature_points={},
-        joint_names=tuple(skin["joint_names"]),
-        joint_parents=tuple(int(p) for p in skin["joint_parents"]),
-        joint_positions=np.asarray(skin["joint_positions"], dtype=np.float64),
-        weights=influences_to_csr(skin["influence_joints"], skin["influence_weights"], len(skin["joint_names"])),
-        landmarks=LandmarkPairs(z2, z2, z3, z3, np.zeros(0, dtype=np.int32)),
-        up=up,
-        shapes=rig_shapes(skin, path),  # the page's sliders, as a GLB's morph targets give them
-    )
+    stage = open_usd_stage(path)
+    result, _ = usd_rig(stage, path)
     try:
-        glb = _export_glb(result, animation=animation)
+        glb = _export_glb(result, animation=_usd_animation(stage, result.joint_names))
     except ValueError as exc:
         raise InputError(f"cannot show this rig: {exc}", path) from None
-    return RigFile(glb, path.name, mesh, up, mpu or DEFAULT_METERS_PER_UNIT)
+    return RigFile(glb, path.name, result.mesh, result.up, result.mesh.meters_per_unit or DEFAULT_METERS_PER_UNIT)
 
 
-def _usd_stage_facts(path: Path, joint_names):
-    """Up axis, metres per unit and the bound SkelAnimation (as a JointAnimation, or None)."""
+def _usd_animation(stage, joint_names):
+    """The stage's bound SkelAnimation as a JointAnimation, or None."""
     load_pxr()
-    from pxr import Usd, UsdGeom, UsdSkel
+    from pxr import Usd, UsdSkel
 
     from facerig.skinning.skeleton import JointAnimation
 
-    stage = Usd.Stage.Open(str(path))
-    up = "+z" if str(UsdGeom.GetStageUpAxis(stage)) == "Z" else "+y"
-    mpu = float(UsdGeom.GetStageMetersPerUnit(stage)) if stage.HasAuthoredMetadata("metersPerUnit") else None
     cache = UsdSkel.Cache()
     for prim in stage.Traverse():
         if not prim.IsA(UsdSkel.Root):
@@ -175,11 +157,11 @@ def _usd_stage_facts(path: Path, joint_names):
             anim = query.GetAnimQuery()
             times = list(anim.GetJointTransformTimeSamples()) if anim else []
             if len(times) < 1:
-                return up, mpu, None
+                return None
             mats = np.array([np.asarray(query.ComputeJointLocalTransforms(t), dtype=np.float64) for t in times])
             seconds = np.asarray(times, dtype=np.float64) / float(stage.GetTimeCodesPerSecond() or 24.0)
-            return up, mpu, JointAnimation.from_matrices(tuple(joint_names), seconds, mats.transpose(0, 1, 3, 2))
-    return up, mpu, None
+            return JointAnimation.from_matrices(tuple(joint_names), seconds, mats.transpose(0, 1, 3, 2))
+    return None
 
 
 # -- the page's data ------------------------------------------------------------------------
