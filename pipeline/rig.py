@@ -1945,7 +1945,7 @@ def brows_on_crest(
     names = [n for n in names if n not in options.pin]
     if not BROWS_ON_CREST or not names or tgt.mesh_c is None or not tgt.mask.any():
         return rig
-    moved = {}
+    crests = {}
     for name in names:
         r = canonical_point(src, reference.feature_points, name)
         if profile_crest(src, r, BROW_CREST_REACH, +1.0, BROW_CREST_FIT) is not None:
@@ -1953,7 +1953,9 @@ def brows_on_crest(
         p = canonical_point(tgt, rig.feature_points, name)
         crest = profile_crest(tgt, p, BROW_CREST_REACH, +1.0, BROW_CREST_FIT)
         if crest is not None:
-            moved[name] = closest_points_few(tgt.mesh_c, crest)[0]
+            crests[name] = crest
+    # both brows onto the surface in one call: each call measures every triangle (0.5 s at 1.5M)
+    moved = dict(zip(crests, closest_points_few(tgt.mesh_c, np.array(list(crests.values()))))) if crests else {}
     return with_canonical_points(rig, tgt, moved, reference, "inner brows taken to the brow ridge")
 
 

@@ -6,6 +6,7 @@ import dataclasses
 
 import numpy as np
 
+import facerig.rig
 from devkit.rigs import check_points_moved
 from facerig.mesh import FaceMesh
 from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing
@@ -19,10 +20,12 @@ from facerig.rig import (
     NOSE_OFF_TIP,
     TransferredRig,
     brows_on_crest,
+    canonical_point,
     depth_peak,
     nose_tip_on_peak,
     profile_crest,
     reference_depth,
+    with_canonical_points,
 )
 
 N = 200
@@ -76,7 +79,7 @@ def test_the_crest_of_a_profile():
     assert _brow_crest(flat, np.array([0.1, 0.3, 0.0])) is None
 
 
-def test_inner_brows_carried_below_the_ridge_go_up_to_it():
+def test_inner_brows_carried_below_the_ridge_go_up_to_it(monkeypatch):
     reference = load_reference("human")
     src = reference_depth(reference, 160, "face")
     for name in BROW_POINTS:  # the built-in human's forehead has no crest at its inner brows
@@ -90,8 +93,17 @@ def test_inner_brows_carried_below_the_ridge_go_up_to_it():
     y = top - 0.7 * BROW_CREST_REACH[1]
     carried = {**truth, **{n: np.array([p[0], y, _ridge(p[0], y)]) for n, p in truth.items() if n in BROW_POINTS}}
     rig = _rig(reference, carried)
+    calls, few = [], facerig.rig.closest_points_few
+    monkeypatch.setattr(facerig.rig, "closest_points_few", lambda mesh, p: calls.append(len(p)) or few(mesh, p))
     out = brows_on_crest(rig, src, image, reference, RigOptions())
+    monkeypatch.undo()
     check_points_moved(out, carried, truth, BROW_POINTS, reference, 1.0, before=0.05, after=0.006)
+    assert calls == [2]  # both brows onto the surface at once (each call measures every triangle)
+    crest = {n: _brow_crest(image, canonical_point(image, carried, n)) for n in BROW_POINTS}
+    each = {n: few(image.mesh_c, c)[0] for n, c in crest.items()}
+    one_by_one = with_canonical_points(rig, image, each, reference, "")
+    for n in BROW_POINTS:  # the same points as one call a brow, bit for bit
+        np.testing.assert_array_equal(out.feature_points[n], one_by_one.feature_points[n])
 
     # a pinned inner brow stays where it was given
     pinned = brows_on_crest(rig, src, image, reference, RigOptions(pin={"brow_inner_r": carried["brow_inner_r"]}))
