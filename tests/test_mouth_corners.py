@@ -83,6 +83,19 @@ def test_a_slit_of_an_open_mouth_is_part_of_the_line():
     np.testing.assert_allclose([ends.right[0], ends.left[0]], [-0.3, 0.3], atol=0.03)
 
 
+def test_a_thin_slit_in_pieces_is_part_of_the_line():
+    # a nearly closed mouth seen through in short pieces one pixel high (a coarse mesh's lips
+    # parted here and there): the rim of each piece, where the Laplacian is not measured,
+    # counts as the slit, so that the bridges between pieces do not break the crease
+    x, y = _grid()
+    row = np.argmin(np.abs(y[:, 0] + 0.25))
+    slit = np.zeros(x.shape, bool)
+    slit[row] = ((x[row] + 0.2) % 0.08 < 0.05) & (np.abs(x[row]) < 0.2)
+    ends = _ends(_image(_face(_straight(0.3)), mask=~slit))
+    assert ends is not None
+    np.testing.assert_allclose([ends.right[0], ends.left[0]], [-0.3, 0.3], atol=0.03)
+
+
 def test_shallow_breaks_in_the_crease_are_crossed():
     def groove(x, y):
         line = np.exp(-(((y + 0.25) / 0.02) ** 2)) * (np.abs(x) < 0.3)

@@ -103,17 +103,23 @@ def gaussian(depth, mask, scale, radius):
     return _finish(masked_gaussian(depth, mask, radius * scale), mask)
 
 
+#: The Laplacian is not measured this many pixels (4-connected) from the background: it would
+#: see the depth's jump there. :func:`laplacian_gaussian` gives these pixels 0.
+LAPLACIAN_RIM = 2
+
+
 def laplacian_gaussian(depth, mask, scale, radius):
     """Laplacian of the (lightly smoothed) depth, followed by a Gaussian of ``radius``.
 
     Minima are the concave creases (eye corners, nostril wings, mouth line, the nose's borders).
-    The Laplacian is scaled by the squared face width, so the image is scale-free.
+    The Laplacian is scaled by the squared face width, so the image is scale-free. Pixels within
+    :data:`LAPLACIAN_RIM` of the background get 0.
     """
     from scipy import ndimage
 
     pre = masked_gaussian(depth, mask, max(1.0, 0.006 * scale))
     lap = ndimage.laplace(np.where(mask, pre, 0.0)) * scale**2
-    inner = ndimage.binary_erosion(mask, iterations=2)
+    inner = ndimage.binary_erosion(mask, iterations=LAPLACIAN_RIM)
     lap = np.where(inner, lap, 0.0)
     return _finish(-masked_gaussian(lap, inner, radius * scale), mask)
 

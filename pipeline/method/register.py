@@ -40,7 +40,14 @@ from facerig.method.depth import (
     rescaled,
     with_resolution,
 )
-from facerig.method.descriptors import DEFAULT_SEQUENCE, Step, as_sequence, laplacian_gaussian, masked_gaussian
+from facerig.method.descriptors import (
+    DEFAULT_SEQUENCE,
+    LAPLACIAN_RIM,
+    Step,
+    as_sequence,
+    laplacian_gaussian,
+    masked_gaussian,
+)
 from facerig.method.watershed import Basins, watershed_basins
 
 
@@ -870,7 +877,8 @@ def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADI
     (:data:`CORNER_GAP`), and no steeper than :data:`CORNER_SLOPE`: a crease that turns down
     into a fold of the cheek or a crack at the corner of the mouth is left there. The
     Laplacian is capped at its :data:`MOUTH_CAP` quantile on the face and the slit of an open
-    mouth (a hole inside the face) counts as the cap, as in :func:`mouth_line`; a slit between
+    mouth (a hole inside the face, and its rim of :data:`~facerig.method.descriptors.LAPLACIAN_RIM`
+    pixels where the Laplacian is not measured) counts as the cap, as in :func:`mouth_line`; a slit between
     the lip points is the crease's centre before any crease as concave. None when
     the crease is not clear (its centre less than :data:`CORNER_CLEAR` of the cap: a closed
     mouth without a crease, a muzzle), a half of it is shorter than :data:`CORNER_SHORTEST` W,
@@ -886,8 +894,12 @@ def mouth_ends(image: DepthImage, upper_uv, lower_uv, radius: float = MOUTH_RADI
     cap = float(np.quantile(lap[image.mask], MOUTH_CAP))
     if cap <= 0:
         return None
-    hole = ndimage.binary_fill_holes(image.mask) & ~image.mask
-    values = np.where(image.mask, np.minimum(lap, cap), np.where(hole, cap, -np.inf))
+    filled = ndimage.binary_fill_holes(image.mask)
+    hole = filled & ~image.mask
+    # the rim of the slit, where the Laplacian is not measured, is the slit: else a thin slit's
+    # rim breaks the crease into pieces too short to follow
+    hole = filled & ndimage.binary_dilation(hole, iterations=LAPLACIAN_RIM)
+    values = np.where(hole, cap, np.where(image.mask, np.minimum(lap, cap), -np.inf))
     n = image.resolution
     a, b = (np.clip(np.rint(fr.uv_to_pixel(np.asarray(uv, dtype=np.float64))), 0, n - 1) for uv in (upper_uv, lower_uv))
     k = max(2, int(abs(b[0] - a[0])) + 1)
