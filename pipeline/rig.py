@@ -1751,15 +1751,29 @@ def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float, 
     a corner within ``radius`` of the point (those of its nearest vertex where none is), times
     ``outward`` (:func:`facerig.method.depth.front_sign`: -1 for triangles wound inwards); NaN
     where those triangles have no area. No search tree is built for a scan's few points."""
+    normal = surface_normal(mesh, point, radius, outward)
+    return float("nan") if normal is None else float(turn_from_view(normal, side))
+
+
+def surface_normal(mesh: FaceMesh, point: np.ndarray, radius: float, outward: float = 1.0) -> np.ndarray | None:
+    """The area-weighted normal (not normalised) of ``mesh``'s triangles with a corner within
+    ``radius`` of ``point`` (those of its nearest vertex where none is), times ``outward``;
+    None where those triangles have no area."""
     distance = np.linalg.norm(mesh.vertices - np.asarray(point, dtype=np.float64), axis=1)
     near = distance <= radius
     if not near.any():
         near = distance <= distance.min()
     corners = mesh.vertices[mesh.triangles[near[mesh.triangles].any(axis=1)]]
     normal = outward * np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]).sum(axis=0)
-    if not np.linalg.norm(normal) > 0:
-        return float("nan")
-    return float(turn_from_view(normal, side))
+    return normal if np.linalg.norm(normal) > 0 else None
+
+
+def surface_tilt(mesh: FaceMesh, point: np.ndarray, radius: float, outward: float = 1.0) -> float:
+    """How far (degrees) ``mesh``'s surface at ``point`` (canonical coordinates) is turned
+    down from the view in the vertical plane: 0 facing the view, 90 facing straight down, as
+    :func:`surface_turn` reads it (NaN where the triangles have no area)."""
+    normal = surface_normal(mesh, point, radius, outward)
+    return float("nan") if normal is None else float(np.degrees(np.arctan2(-normal[1], normal[2])))
 
 
 def turn_from_view(normals: np.ndarray, side: float) -> np.ndarray:
@@ -1994,6 +2008,86 @@ def profile_crest(image: DepthImage, point: np.ndarray, reach, side: float, fit:
         if a < 0:
             height = y[k] + float(np.clip(-b / (2.0 * a), -fit, fit)) * width
     return np.array([point[0], height, float(np.interp(height, y, z))])
+
+
+#: Take the chin up onto the chin's front after the refinement (:func:`chin_on_front`) when it
+#: was carried under the chin.
+CHIN_ON_FRONT = True
+#: ... when the target's surface at the carried chin is turned down from the view this many
+#: degrees more than the reference's at its own (the whole way; none at the second value, a
+#: share of the way between, so that a re-meshing does not make it jump). Chosen on seed 0
+#: (the built-in human onto its 12 face-only targets): the built-in human's chin is turned 48
+#: degrees down, the ICT targets' true chins 50-57, the chin carried under a narrow crop's
+#: chin (#14, 5.1 % of the diagonal) 87.
+CHIN_UNDER_TURN = (30.0, 20.0)
+#: ... up the target's depth profile through it (its image column) to the first point turned
+#: down no more than this many degrees more than the reference's chin ...
+CHIN_FRONT_TURN = 10.0
+#: ... within this share of the face width W above the carried point.
+CHIN_REACH = 0.1
+#: The turn of a depth profile at a point is its slope between this share of W below and above.
+CHIN_SLOPE_SPAN = 0.01
+
+
+def chin_on_front(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, reference: Reference, options
+) -> TransferredRig:
+    """The rig with a chin carried under the target's chin moved up onto the chin's front.
+
+    The chin point lies on the chin's front where it turns down towards the underside (the
+    built-in human's turned 48 degrees down from a frontal view). Where a narrow crop goes on
+    below the chin, the refinement can carry the point round the chin's lower edge onto its
+    underside, seen edge-on from the front (the built-in human onto a narrow ICT crop: turned
+    87 degrees down, 0.1 W behind the true chin). Where the target's surface at the carried
+    chin (:func:`surface_tilt`) is turned down more than the reference's at its own by
+    :data:`CHIN_UNDER_TURN`, the chin moves up the target's frontal depth profile through it
+    to the first point turned down no more than :data:`CHIN_FRONT_TURN` more than the
+    reference's chin, within :data:`CHIN_REACH` of W (a share of the way between the two values
+    of :data:`CHIN_UNDER_TURN`), then onto the surface. A chin on the front, a pinned one and
+    one with no such point in reach stay; a joint that sat at the point moves with it.
+    """
+    name = "chin"
+    if not CHIN_ON_FRONT or name not in rig.feature_points or name not in reference.feature_points:
+        return rig
+    if name in options.pin or tgt.mesh_c is None or src.mesh_c is None or not tgt.mask.any():
+        return rig
+    src_out, tgt_out = (front_sign(i.mesh_c, i.triangle[i.mask]) for i in (src, tgt))
+    width = tgt.framing.face_width
+    r = canonical_point(src, reference.feature_points, name)
+    wanted = surface_tilt(src.mesh_c, r, JAW_TURN_RADIUS * src.framing.face_width, src_out)
+    p = canonical_point(tgt, rig.feature_points, name)
+    tilt = surface_tilt(tgt.mesh_c, p, JAW_TURN_RADIUS * width, tgt_out)
+    if not (np.isfinite(wanted) and np.isfinite(tilt)):
+        return rig
+    full, none = CHIN_UNDER_TURN
+    share = float(np.clip((tilt - wanted - none) / (full - none), 0.0, 1.0))
+    if share <= 0.0:
+        return rig
+    q = profile_tilted(tgt, p, wanted + CHIN_FRONT_TURN, CHIN_REACH * width)
+    if q is None:
+        return rig
+    q = closest_points_few(tgt.mesh_c, p + share * (q - p))[0]
+    return with_canonical_points(rig, tgt, {name: q}, reference, "chin taken up onto the chin's front")
+
+
+def profile_tilted(image: DepthImage, point: np.ndarray, tilt: float, reach: float) -> np.ndarray | None:
+    """The first point of ``image``'s depth profile through ``point`` (canonical coordinates;
+    :func:`depth_profile`) met going up from its height whose slope (over
+    :data:`CHIN_SLOPE_SPAN` of the face width each side) turns it down from the view by at most
+    ``tilt`` degrees, within ``reach`` above it; None when there is none."""
+    y, z = depth_profile(image, point[0])
+    if len(y) < 2:
+        return None
+    h = CHIN_SLOPE_SPAN * image.framing.face_width
+    up = np.flatnonzero((y >= point[1]) & (y <= point[1] + reach))
+    if not len(up):
+        return None
+    slope = (np.interp(y[up] + h, y, z) - np.interp(y[up] - h, y, z)) / (2.0 * h)
+    flat = np.flatnonzero(np.degrees(np.arctan(slope)) <= tilt)
+    if not len(flat):
+        return None
+    k = up[flat[0]]
+    return np.array([point[0], y[k], z[k]])
 
 
 def refined_dense_registration(
@@ -2338,6 +2432,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             rig = jaw_on_outline(rig, src, tgt, reference, placing)
             rig = nose_tip_on_peak(rig, src, tgt, reference, placing)
             rig = brows_on_crest(rig, src, tgt, reference, placing)
+            rig = chin_on_front(rig, src, tgt, reference, placing)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:

@@ -1,0 +1,85 @@
+"""A chin carried under the chin goes up onto its front, by the turn of the reference's own chin."""
+
+import dataclasses
+
+import numpy as np
+
+from devkit.rigs import check_points_moved
+from facerig.mesh import FaceMesh
+from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing
+from facerig.method.orient import orientation
+from facerig.options import RigOptions
+from facerig.references.registry import load_reference
+from facerig.rig import (
+    CHIN_FRONT_TURN,
+    TransferredRig,
+    chin_on_front,
+    profile_tilted,
+    surface_tilt,
+)
+
+N = 200
+#: The synthetic chin: the lower half of a cylinder across x of radius R about y = YC.
+R, YC = 0.3, -0.2
+
+
+def _chin(x, y):
+    return -0.3 * x**2 + np.sqrt(np.clip(R**2 - np.minimum(y - YC, 0.0) ** 2, 0.0, None))
+
+
+def _at_tilt(degrees: float) -> np.ndarray:
+    """The point of the chin's profile at x = 0 turned ``degrees`` down from the view."""
+    y = YC - R * np.sin(np.radians(degrees))
+    return np.array([0.0, y, _chin(0.0, y)])
+
+
+def _height_field(height, n: int = N) -> DepthImage:
+    """A frontal image of the surface ``z = height(x, y)`` over the window of face width W = 1
+    (canonical coordinates, the face looking down +z), with its mesh."""
+    t = (np.arange(n) + 0.5) / n * 2.0 * WINDOW_HALF_SIZE - WINDOW_HALF_SIZE
+    x, y = t[None, :].repeat(n, axis=0), t[::-1, None].repeat(n, axis=1)
+    points = np.stack([x, y, height(x, y)], axis=-1)
+    index = np.arange(n * n).reshape(n, n)
+    a, b, c, d = index[:-1, :-1], index[:-1, 1:], index[1:, :-1], index[1:, 1:]
+    triangles = np.concatenate([np.stack([a, c, b], -1).reshape(-1, 3), np.stack([b, c, d], -1).reshape(-1, 3)])
+    mesh = FaceMesh(points.reshape(-1, 3), triangles)
+    framing = Framing((0.0, 0.0), WINDOW_HALF_SIZE, 1.0, n)
+    mask = np.ones((n, n), bool)
+    return DepthImage(-points[..., 2], mask, np.zeros((n, n), np.int64), points, framing, orientation(), mesh)
+
+
+def _rig(reference, points: dict) -> TransferredRig:
+    joints = np.array([points.get(n, reference.joint_positions[j]) for j, n in enumerate(reference.joint_names)])
+    return TransferredRig(points, joints)
+
+
+def test_the_tilt_of_a_chin_and_the_first_point_up_its_profile_so_tilted():
+    image = _height_field(_chin)
+    for degrees in (0.0, 30.0, 60.0):
+        assert abs(surface_tilt(image.mesh_c, _at_tilt(degrees), 0.02) - degrees) < 3.0
+    found = profile_tilted(image, _at_tilt(85.0), 50.0, 0.3)
+    assert abs(found[1] - _at_tilt(50.0)[1]) < 0.01 and abs(found[2] - _chin(0.0, found[1])) < 1e-3
+    # from above that tilt already: the point itself; too far below to reach it: none
+    assert abs(profile_tilted(image, _at_tilt(30.0), 50.0, 0.3)[1] - _at_tilt(30.0)[1]) < 0.01
+    assert profile_tilted(image, _at_tilt(85.0), 50.0, 0.02) is None
+
+
+def test_a_chin_carried_under_the_chin_goes_up_onto_its_front():
+    reference = load_reference("human")
+    image = _height_field(_chin)
+    truth = {n: np.array([0.0, 0.3, _chin(0.0, 0.3)]) + 0.001 * i for i, n in enumerate(reference.feature_points)}
+    truth["chin"] = _at_tilt(45.0 + CHIN_FRONT_TURN)  # where the walk up stops: the reference's turn and the margin
+    joints = reference.joint_positions.copy()
+    joints[reference.joint_names.index("chin")] = _at_tilt(45.0)
+    points = {**reference.feature_points, "chin": _at_tilt(45.0)}
+    own = dataclasses.replace(reference, feature_points=points, joint_positions=joints)
+    carried = {**truth, "chin": _at_tilt(82.0)}
+    out = chin_on_front(_rig(own, carried), image, image, own, RigOptions())
+    check_points_moved(out, carried, truth, ("chin",), own, 1.0, before=0.1, after=0.015)
+
+    # a chin turned down not much more than the reference's stays; so does a pinned one
+    front = {**truth, "chin": _at_tilt(60.0)}
+    kept = chin_on_front(_rig(own, front), image, image, own, RigOptions())
+    np.testing.assert_array_equal(kept.feature_points["chin"], front["chin"])
+    pinned = chin_on_front(_rig(own, carried), image, image, own, RigOptions(pin={"chin": carried["chin"]}))
+    np.testing.assert_array_equal(pinned.feature_points["chin"], carried["chin"])
