@@ -1686,13 +1686,36 @@ def jaw_off_front(
     onto the surface. A point on a surface turned away from the view (inside the mouth) and
     pinned points stay; a joint that sat at its point moves with it.
     """
+    if not JAW_OFF_FRONT:
+        return rig
+    turns = (JAW_FRONT_TURN, JAW_SIDE_TURN, JAW_FRONT_REACH)
+    moved = slid_off_front(rig, src, tgt, reference, options, JAW_POINTS, *turns)
+    return with_canonical_points(rig, tgt, moved, reference, "jaw points slid off the face's front")
+
+
+def slid_off_front(
+    rig: TransferredRig,
+    src: DepthImage,
+    tgt: DepthImage,
+    reference: Reference,
+    options,
+    names: tuple[str, ...],
+    front_turn: tuple[float, float],
+    side_turn: float,
+    reach: float,
+) -> dict:
+    """The points of ``names`` carried onto a surface turned less from the view than the
+    reference's at its own by ``front_turn`` degrees (the whole way at the first value, none at
+    the second), each slid out along the horizontal section through it to the first point
+    turned within ``side_turn`` of the reference's (:func:`first_turned`, within ``reach`` of
+    the face width W), as ``{name: canonical point}`` (see :func:`jaw_off_front`)."""
     fp = rig.feature_points
-    names = [n for n in JAW_POINTS if n in fp and n in reference.feature_points and n not in options.pin]
-    if not JAW_OFF_FRONT or not names or tgt.mesh_c is None or src.mesh_c is None:
-        return rig
+    names = [n for n in names if n in fp and n in reference.feature_points and n not in options.pin]
+    if not names or tgt.mesh_c is None or src.mesh_c is None:
+        return {}
     if "nose_tip" not in fp or "nose_tip" not in reference.feature_points:
-        return rig
-    full, none = JAW_FRONT_TURN
+        return {}
+    full, none = front_turn
     width = tgt.framing.face_width
     # triangles wound inwards: the sign the depth images read their front by
     src_out, tgt_out = (front_sign(i.mesh_c, i.triangle[i.mask]) for i in (src, tgt))
@@ -1711,12 +1734,12 @@ def jaw_off_front(
         share = float(np.clip((wanted - turn - none) / (full - none), 0.0, 1.0))
         if share <= 0.0 or turn <= -90.0:  # not on the face's front (a surface turned away from the view)
             continue
-        q = first_turned(tgt.mesh_c, p, side, wanted - JAW_SIDE_TURN, JAW_FRONT_REACH * width, tgt_out)
+        q = first_turned(tgt.mesh_c, p, side, wanted - side_turn, reach * width, tgt_out)
         if q is not None and share < 1.0:
             q = closest_points_few(tgt.mesh_c, p + share * (q - p))[0]
         if q is not None:
             moved[name] = q
-    return with_canonical_points(rig, tgt, moved, reference, "jaw points slid off the face's front")
+    return moved
 
 
 def with_canonical_points(
@@ -1969,6 +1992,44 @@ def brows_on_crest(
         if crest is not None:
             moved[name] = closest_points_few(tgt.mesh_c, crest)[0]
     return with_canonical_points(rig, tgt, moved, reference, "inner brows taken to the brow ridge")
+
+
+#: Slide an outer brow point carried onto the forehead's front out to where the forehead
+#: turns to the temple (:func:`brows_off_front`), as the jaw points (:func:`jaw_off_front`).
+BROWS_OFF_FRONT = True
+BROW_OUTER_POINTS = ("brow_outer_r", "brow_outer_l")
+#: ... when the surface at the carried point is turned this many degrees less from the view
+#: than the reference's at its own (the whole way; none at the second value) ...
+BROW_FRONT_TURN = (15.0, 10.0)
+#: ... out to the first point turned within this many degrees of the reference's, within
+#: :data:`BROW_FRONT_REACH` of the face width W. Chosen on seed 0 (the built-in human onto its
+#: 12 face-only ICT targets, read on #10, #14 and #22): the built-in human's outer brows are
+#: turned 55 degrees from the view, the ICT targets' true ones 64-72, the carried ones 59-72
+#: but one carried onto the forehead's front (#22, 39 degrees, 5.2 % of the diagonal).
+BROW_SIDE_TURN = 0.0
+BROW_FRONT_REACH = 0.15
+
+
+def brows_off_front(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, reference: Reference, options
+) -> TransferredRig:
+    """The rig with each outer brow point carried onto the forehead's front slid out to the
+    temple's turn.
+
+    The outer end of a brow lies where the forehead turns towards the temple (the built-in
+    human's turned 55 degrees from a frontal view, the ICT faces' 64-72). A registration that
+    carries it a little towards the midline puts it well in front of its place, as for the
+    jaw points: where the target's surface at the carried point is turned less than the
+    reference's at its own by :data:`BROW_FRONT_TURN`, it slides along the horizontal section
+    through it, outwards, to the first point turned within :data:`BROW_SIDE_TURN` of the
+    reference's (within :data:`BROW_FRONT_REACH` of W; :func:`slid_off_front`), then onto the
+    surface. Pinned points stay; a joint that sat at its point moves with it.
+    """
+    if not BROWS_OFF_FRONT:
+        return rig
+    turns = (BROW_FRONT_TURN, BROW_SIDE_TURN, BROW_FRONT_REACH)
+    moved = slid_off_front(rig, src, tgt, reference, options, BROW_OUTER_POINTS, *turns)
+    return with_canonical_points(rig, tgt, moved, reference, "outer brows slid off the forehead's front")
 
 
 def depth_profile(image: DepthImage, x: float) -> tuple[np.ndarray, np.ndarray]:
@@ -2433,6 +2494,7 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             rig = nose_tip_on_peak(rig, src, tgt, reference, placing)
             rig = brows_on_crest(rig, src, tgt, reference, placing)
             rig = chin_on_front(rig, src, tgt, reference, placing)
+            rig = brows_off_front(rig, src, tgt, reference, placing)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:

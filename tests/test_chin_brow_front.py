@@ -1,8 +1,10 @@
-"""A chin carried under the chin goes up onto its front, by the turn of the reference's own chin."""
+"""A chin carried under the chin goes up onto its front, and an outer brow carried onto the
+forehead's front slides out to the temple's turn, by the turn of the reference's own points."""
 
 import dataclasses
 
 import numpy as np
+import trimesh
 
 from devkit.rigs import check_points_moved
 from facerig.mesh import FaceMesh
@@ -11,11 +13,16 @@ from facerig.method.orient import orientation
 from facerig.options import RigOptions
 from facerig.references.registry import load_reference
 from facerig.rig import (
+    BROW_OUTER_POINTS,
     CHIN_FRONT_TURN,
     TransferredRig,
+    brows_off_front,
+    canonical_beside,
     chin_on_front,
     profile_tilted,
+    reference_depth,
     surface_tilt,
+    surface_turn,
 )
 
 N = 200
@@ -83,3 +90,45 @@ def test_a_chin_carried_under_the_chin_goes_up_onto_its_front():
     np.testing.assert_array_equal(kept.feature_points["chin"], front["chin"])
     pinned = chin_on_front(_rig(own, carried), image, image, own, RigOptions(pin={"chin": carried["chin"]}))
     np.testing.assert_array_equal(pinned.feature_points["chin"], carried["chin"])
+
+
+def _carried_on_front(image, point: np.ndarray, turn: float) -> np.ndarray:
+    """The point of the horizontal section of ``image``'s mesh through ``point``, nearer the
+    midline and in front of it, whose surface is turned nearest ``turn`` degrees from the view."""
+    c = image.orientation.to_canonical(point.reshape(1, 3))[0]
+    mesh = image.mesh_c
+    segments, faces = trimesh.intersections.mesh_plane(
+        trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False), [0.0, 1.0, 0.0], c, return_faces=True
+    )
+    side = np.sign(c[0])
+    n = mesh.triangle_normals[faces]
+    turned = np.degrees(np.arctan2(side * n[:, 0], n[:, 2]))
+    mid = segments.mean(axis=1)
+    ahead = (mid[:, 2] > c[2]) & (side * (c[0] - mid[:, 0]) >= 0) & (n[:, 2] > 0)
+    k = np.flatnonzero(ahead)[np.argmin(np.abs(turned[ahead] - turn))]
+    return image.orientation.from_canonical(mid[k].reshape(1, 3))[0]
+
+
+def test_outer_brows_carried_onto_the_forehead_slide_out_to_the_temples_turn():
+    reference = load_reference("human")
+    image = reference_depth(reference, 160, "face")
+    width = image.framing.face_width
+    truth = {n: np.asarray(p, dtype=np.float64) for n, p in reference.feature_points.items()}
+    turns = {}
+    for n in BROW_OUTER_POINTS:
+        p, side = canonical_beside(image, truth, n)
+        turns[n] = surface_turn(image.mesh_c, p, side, 0.02 * width)
+    carried = {**truth, **{n: _carried_on_front(image, truth[n], turns[n] - 20.0) for n in BROW_OUTER_POINTS}}
+    out = brows_off_front(_rig(reference, carried), image, image, reference, RigOptions())
+    check_points_moved(out, carried, truth, BROW_OUTER_POINTS, reference, width, before=0.02, after=0.02)
+    for n in BROW_OUTER_POINTS:  # as turned as the reference's, within a few degrees
+        p, side = canonical_beside(image, out.feature_points, n)
+        assert abs(surface_turn(image.mesh_c, p, side, 0.02 * width) - turns[n]) < 8.0
+
+    # turned a little less than the reference's: left where carried; a pinned one stays
+    near = {**truth, "brow_outer_r": _carried_on_front(image, truth["brow_outer_r"], turns["brow_outer_r"] - 5.0)}
+    kept = brows_off_front(_rig(reference, near), image, image, reference, RigOptions())
+    np.testing.assert_array_equal(kept.feature_points["brow_outer_r"], near["brow_outer_r"])
+    pin = RigOptions(pin={"brow_outer_l": carried["brow_outer_l"]})
+    pinned = brows_off_front(_rig(reference, carried), image, image, reference, pin)
+    np.testing.assert_array_equal(pinned.feature_points["brow_outer_l"], carried["brow_outer_l"])
