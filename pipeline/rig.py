@@ -2000,12 +2000,13 @@ BROWS_OFF_FRONT = True
 BROW_OUTER_POINTS = ("brow_outer_r", "brow_outer_l")
 #: ... when the surface at the carried point is turned this many degrees less from the view
 #: than the reference's at its own (the whole way; none at the second value) ...
-BROW_FRONT_TURN = (15.0, 10.0)
+BROW_FRONT_TURN = (20.0, 15.0)
 #: ... out to the first point turned within this many degrees of the reference's, within
-#: :data:`BROW_FRONT_REACH` of the face width W. Chosen on seed 0 (the built-in human onto its
-#: 12 face-only ICT targets, read on #10, #14 and #22): the built-in human's outer brows are
-#: turned 55 degrees from the view, the ICT targets' true ones 64-72, the carried ones 59-72
-#: but one carried onto the forehead's front (#22, 39 degrees, 5.2 % of the diagonal).
+#: :data:`BROW_FRONT_REACH` of the face width W. Chosen on seed 0: the built-in human's outer
+#: brows are turned 55 degrees from the view, the ICT targets' true ones 55-72, the ones it
+#: carried onto #10, #14 and #22 60-72 but one carried onto the forehead's front (#22, 36
+#: degrees, 5.2 % of the diagonal); the ICT references' own are turned 67, and the points they
+#: carry onto whole head #5 (where they are right) 55-57, 10-12 degrees less.
 BROW_SIDE_TURN = 0.0
 BROW_FRONT_REACH = 0.15
 
@@ -2017,7 +2018,7 @@ def brows_off_front(
     temple's turn.
 
     The outer end of a brow lies where the forehead turns towards the temple (the built-in
-    human's turned 55 degrees from a frontal view, the ICT faces' 64-72). A registration that
+    human's turned 55 degrees from a frontal view, the ICT faces' 55-72). A registration that
     carries it a little towards the midline puts it well in front of its place, as for the
     jaw points: where the target's surface at the carried point is turned less than the
     reference's at its own by :data:`BROW_FRONT_TURN`, it slides along the horizontal section

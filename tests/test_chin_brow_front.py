@@ -118,7 +118,7 @@ def test_outer_brows_carried_onto_the_forehead_slide_out_to_the_temples_turn():
     for n in BROW_OUTER_POINTS:
         p, side = canonical_beside(image, truth, n)
         turns[n] = surface_turn(image.mesh_c, p, side, 0.02 * width)
-    carried = {**truth, **{n: _carried_on_front(image, truth[n], turns[n] - 20.0) for n in BROW_OUTER_POINTS}}
+    carried = {**truth, **{n: _carried_on_front(image, truth[n], turns[n] - 24.0) for n in BROW_OUTER_POINTS}}
     out = brows_off_front(_rig(reference, carried), image, image, reference, RigOptions())
     check_points_moved(out, carried, truth, BROW_OUTER_POINTS, reference, width, before=0.02, after=0.02)
     for n in BROW_OUTER_POINTS:  # as turned as the reference's, within a few degrees
