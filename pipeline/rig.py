@@ -1686,13 +1686,36 @@ def jaw_off_front(
     onto the surface. A point on a surface turned away from the view (inside the mouth) and
     pinned points stay; a joint that sat at its point moves with it.
     """
+    if not JAW_OFF_FRONT:
+        return rig
+    turns = (JAW_FRONT_TURN, JAW_SIDE_TURN, JAW_FRONT_REACH)
+    moved = slid_off_front(rig, src, tgt, reference, options, JAW_POINTS, *turns)
+    return with_canonical_points(rig, tgt, moved, reference, "jaw points slid off the face's front")
+
+
+def slid_off_front(
+    rig: TransferredRig,
+    src: DepthImage,
+    tgt: DepthImage,
+    reference: Reference,
+    options,
+    names: tuple[str, ...],
+    front_turn: tuple[float, float],
+    side_turn: float,
+    reach: float,
+) -> dict:
+    """The points of ``names`` carried onto a surface turned less from the view than the
+    reference's at its own by ``front_turn`` degrees (the whole way at the first value, none at
+    the second), each slid out along the horizontal section through it to the first point
+    turned within ``side_turn`` of the reference's (:func:`first_turned`, within ``reach`` of
+    the face width W), as ``{name: canonical point}`` (see :func:`jaw_off_front`)."""
     fp = rig.feature_points
-    names = [n for n in JAW_POINTS if n in fp and n in reference.feature_points and n not in options.pin]
-    if not JAW_OFF_FRONT or not names or tgt.mesh_c is None or src.mesh_c is None:
-        return rig
+    names = [n for n in names if n in fp and n in reference.feature_points and n not in options.pin]
+    if not names or tgt.mesh_c is None or src.mesh_c is None:
+        return {}
     if "nose_tip" not in fp or "nose_tip" not in reference.feature_points:
-        return rig
-    full, none = JAW_FRONT_TURN
+        return {}
+    full, none = front_turn
     width = tgt.framing.face_width
     # triangles wound inwards: the sign the depth images read their front by
     src_out, tgt_out = (front_sign(i.mesh_c, i.triangle[i.mask]) for i in (src, tgt))
@@ -1711,12 +1734,12 @@ def jaw_off_front(
         share = float(np.clip((wanted - turn - none) / (full - none), 0.0, 1.0))
         if share <= 0.0 or turn <= -90.0:  # not on the face's front (a surface turned away from the view)
             continue
-        q = first_turned(tgt.mesh_c, p, side, wanted - JAW_SIDE_TURN, JAW_FRONT_REACH * width, tgt_out)
+        q = first_turned(tgt.mesh_c, p, side, wanted - side_turn, reach * width, tgt_out)
         if q is not None and share < 1.0:
             q = closest_points_few(tgt.mesh_c, p + share * (q - p))[0]
         if q is not None:
             moved[name] = q
-    return with_canonical_points(rig, tgt, moved, reference, "jaw points slid off the face's front")
+    return moved
 
 
 def with_canonical_points(
@@ -1751,15 +1774,29 @@ def surface_turn(mesh: FaceMesh, point: np.ndarray, side: float, radius: float, 
     a corner within ``radius`` of the point (those of its nearest vertex where none is), times
     ``outward`` (:func:`facerig.method.depth.front_sign`: -1 for triangles wound inwards); NaN
     where those triangles have no area. No search tree is built for a scan's few points."""
+    normal = surface_normal(mesh, point, radius, outward)
+    return float("nan") if normal is None else float(turn_from_view(normal, side))
+
+
+def surface_normal(mesh: FaceMesh, point: np.ndarray, radius: float, outward: float = 1.0) -> np.ndarray | None:
+    """The area-weighted normal (not normalised) of ``mesh``'s triangles with a corner within
+    ``radius`` of ``point`` (those of its nearest vertex where none is), times ``outward``;
+    None where those triangles have no area."""
     distance = np.linalg.norm(mesh.vertices - np.asarray(point, dtype=np.float64), axis=1)
     near = distance <= radius
     if not near.any():
         near = distance <= distance.min()
     corners = mesh.vertices[mesh.triangles[near[mesh.triangles].any(axis=1)]]
     normal = outward * np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]).sum(axis=0)
-    if not np.linalg.norm(normal) > 0:
-        return float("nan")
-    return float(turn_from_view(normal, side))
+    return normal if np.linalg.norm(normal) > 0 else None
+
+
+def surface_tilt(mesh: FaceMesh, point: np.ndarray, radius: float, outward: float = 1.0) -> float:
+    """How far (degrees) ``mesh``'s surface at ``point`` (canonical coordinates) is turned
+    down from the view in the vertical plane: 0 facing the view, 90 facing straight down, as
+    :func:`surface_turn` reads it (NaN where the triangles have no area)."""
+    normal = surface_normal(mesh, point, radius, outward)
+    return float("nan") if normal is None else float(np.degrees(np.arctan2(-normal[1], normal[2])))
 
 
 def turn_from_view(normals: np.ndarray, side: float) -> np.ndarray:
@@ -1959,6 +1996,45 @@ def brows_on_crest(
     return with_canonical_points(rig, tgt, moved, reference, "inner brows taken to the brow ridge")
 
 
+#: Slide an outer brow point carried onto the forehead's front out to where the forehead
+#: turns to the temple (:func:`brows_off_front`), as the jaw points (:func:`jaw_off_front`).
+BROWS_OFF_FRONT = True
+BROW_OUTER_POINTS = ("brow_outer_r", "brow_outer_l")
+#: ... when the surface at the carried point is turned this many degrees less from the view
+#: than the reference's at its own (the whole way; none at the second value) ...
+BROW_FRONT_TURN = (20.0, 15.0)
+#: ... out to the first point turned within this many degrees of the reference's, within
+#: :data:`BROW_FRONT_REACH` of the face width W. Chosen on seed 0: the built-in human's outer
+#: brows are turned 55 degrees from the view, the ICT targets' true ones 55-72, the ones it
+#: carried onto #10, #14 and #22 60-72 but one carried onto the forehead's front (#22, 36
+#: degrees, 5.2 % of the diagonal); the ICT references' own are turned 67, and the points they
+#: carry onto whole head #5 (where they are right) 55-57, 10-12 degrees less.
+BROW_SIDE_TURN = 0.0
+BROW_FRONT_REACH = 0.15
+
+
+def brows_off_front(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, reference: Reference, options
+) -> TransferredRig:
+    """The rig with each outer brow point carried onto the forehead's front slid out to the
+    temple's turn.
+
+    The outer end of a brow lies where the forehead turns towards the temple (the built-in
+    human's turned 55 degrees from a frontal view, the ICT faces' 55-72). A registration that
+    carries it a little towards the midline puts it well in front of its place, as for the
+    jaw points: where the target's surface at the carried point is turned less than the
+    reference's at its own by :data:`BROW_FRONT_TURN`, it slides along the horizontal section
+    through it, outwards, to the first point turned within :data:`BROW_SIDE_TURN` of the
+    reference's (within :data:`BROW_FRONT_REACH` of W; :func:`slid_off_front`), then onto the
+    surface. Pinned points stay; a joint that sat at its point moves with it.
+    """
+    if not BROWS_OFF_FRONT:
+        return rig
+    turns = (BROW_FRONT_TURN, BROW_SIDE_TURN, BROW_FRONT_REACH)
+    moved = slid_off_front(rig, src, tgt, reference, options, BROW_OUTER_POINTS, *turns)
+    return with_canonical_points(rig, tgt, moved, reference, "outer brows slid off the forehead's front")
+
+
 def depth_profile(image: DepthImage, x: float) -> tuple[np.ndarray, np.ndarray]:
     """``(y, z)``: the hit points of ``image``'s pixel column at canonical ``x``, by height
     (background pixels left out)."""
@@ -1996,6 +2072,86 @@ def profile_crest(image: DepthImage, point: np.ndarray, reach, side: float, fit:
         if a < 0:
             height = y[k] + float(np.clip(-b / (2.0 * a), -fit, fit)) * width
     return np.array([point[0], height, float(np.interp(height, y, z))])
+
+
+#: Take the chin up onto the chin's front after the refinement (:func:`chin_on_front`) when it
+#: was carried under the chin.
+CHIN_ON_FRONT = True
+#: ... when the target's surface at the carried chin is turned down from the view this many
+#: degrees more than the reference's at its own (the whole way; none at the second value, a
+#: share of the way between, so that a re-meshing does not make it jump). Chosen on seed 0
+#: (the built-in human onto its 12 face-only targets): the built-in human's chin is turned 48
+#: degrees down, the ICT targets' true chins 50-57, the chin carried under a narrow crop's
+#: chin (#14, 5.1 % of the diagonal) 87.
+CHIN_UNDER_TURN = (30.0, 20.0)
+#: ... up the target's depth profile through it (its image column) to the first point turned
+#: down no more than this many degrees more than the reference's chin ...
+CHIN_FRONT_TURN = 10.0
+#: ... within this share of the face width W above the carried point.
+CHIN_REACH = 0.1
+#: The turn of a depth profile at a point is its slope between this share of W below and above.
+CHIN_SLOPE_SPAN = 0.01
+
+
+def chin_on_front(
+    rig: TransferredRig, src: DepthImage, tgt: DepthImage, reference: Reference, options
+) -> TransferredRig:
+    """The rig with a chin carried under the target's chin moved up onto the chin's front.
+
+    The chin point lies on the chin's front where it turns down towards the underside (the
+    built-in human's turned 48 degrees down from a frontal view). Where a narrow crop goes on
+    below the chin, the refinement can carry the point round the chin's lower edge onto its
+    underside, seen edge-on from the front (the built-in human onto a narrow ICT crop: turned
+    87 degrees down, 0.1 W behind the true chin). Where the target's surface at the carried
+    chin (:func:`surface_tilt`) is turned down more than the reference's at its own by
+    :data:`CHIN_UNDER_TURN`, the chin moves up the target's frontal depth profile through it
+    to the first point turned down no more than :data:`CHIN_FRONT_TURN` more than the
+    reference's chin, within :data:`CHIN_REACH` of W (a share of the way between the two values
+    of :data:`CHIN_UNDER_TURN`), then onto the surface. A chin on the front, a pinned one and
+    one with no such point in reach stay; a joint that sat at the point moves with it.
+    """
+    name = "chin"
+    if not CHIN_ON_FRONT or name not in rig.feature_points or name not in reference.feature_points:
+        return rig
+    if name in options.pin or tgt.mesh_c is None or src.mesh_c is None or not tgt.mask.any():
+        return rig
+    src_out, tgt_out = (front_sign(i.mesh_c, i.triangle[i.mask]) for i in (src, tgt))
+    width = tgt.framing.face_width
+    r = canonical_point(src, reference.feature_points, name)
+    wanted = surface_tilt(src.mesh_c, r, JAW_TURN_RADIUS * src.framing.face_width, src_out)
+    p = canonical_point(tgt, rig.feature_points, name)
+    tilt = surface_tilt(tgt.mesh_c, p, JAW_TURN_RADIUS * width, tgt_out)
+    if not (np.isfinite(wanted) and np.isfinite(tilt)):
+        return rig
+    full, none = CHIN_UNDER_TURN
+    share = float(np.clip((tilt - wanted - none) / (full - none), 0.0, 1.0))
+    if share <= 0.0:
+        return rig
+    q = profile_tilted(tgt, p, wanted + CHIN_FRONT_TURN, CHIN_REACH * width)
+    if q is None:
+        return rig
+    q = closest_points_few(tgt.mesh_c, p + share * (q - p))[0]
+    return with_canonical_points(rig, tgt, {name: q}, reference, "chin taken up onto the chin's front")
+
+
+def profile_tilted(image: DepthImage, point: np.ndarray, tilt: float, reach: float) -> np.ndarray | None:
+    """The first point of ``image``'s depth profile through ``point`` (canonical coordinates;
+    :func:`depth_profile`) met going up from its height whose slope (over
+    :data:`CHIN_SLOPE_SPAN` of the face width each side) turns it down from the view by at most
+    ``tilt`` degrees, within ``reach`` above it; None when there is none."""
+    y, z = depth_profile(image, point[0])
+    if len(y) < 2:
+        return None
+    h = CHIN_SLOPE_SPAN * image.framing.face_width
+    up = np.flatnonzero((y >= point[1]) & (y <= point[1] + reach))
+    if not len(up):
+        return None
+    slope = (np.interp(y[up] + h, y, z) - np.interp(y[up] - h, y, z)) / (2.0 * h)
+    flat = np.flatnonzero(np.degrees(np.arctan(slope)) <= tilt)
+    if not len(flat):
+        return None
+    k = up[flat[0]]
+    return np.array([point[0], y[k], z[k]])
 
 
 def refined_dense_registration(
@@ -2340,6 +2496,8 @@ def rig_face(target: FaceMesh, reference: Reference, options: RigOptions | None 
             rig = jaw_on_outline(rig, src, tgt, reference, placing)
             rig = nose_tip_on_peak(rig, src, tgt, reference, placing)
             rig = brows_on_crest(rig, src, tgt, reference, placing)
+            rig = chin_on_front(rig, src, tgt, reference, placing)
+            rig = brows_off_front(rig, src, tgt, reference, placing)
     with _timed(timings, "dense_registration"):
         inside = np.ones(target.n_vertices, bool) if head.is_whole else head.vertices(target)
         if refinement is None:
