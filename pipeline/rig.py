@@ -377,6 +377,78 @@ AUTHORED_GAIN = 0.15
 AUTHORED_CONCAVE_SHARE = 0.55
 
 
+@dataclass(frozen=True)
+class AuthoredEvidence:
+    """What :func:`authored_frame` decides a head alone's up-axis convention from: the file's
+    convention (``axis``, ``"Y"`` or ``"Z"``) against the other one's frame.
+
+    Attributes
+    ----------
+    axis : str
+        The file's declared convention.
+    plane_alignment : float
+        ``|cos|`` of the symmetry plane's normal with the file's x axis (side to side in both).
+    own_cheap, other_cheap : float
+        The cheap framing score of each frame (lower is better; NaN when not needed).
+    own_score, other_score : float
+        Each frame's :func:`pose_score` against the judge (NaN when not needed).
+    own_concave, other_concave : float
+        The share of each frame's window that curves inwards (NaN when not needed).
+    """
+
+    axis: str
+    plane_alignment: float
+    own_cheap: float = float("nan")
+    other_cheap: float = float("nan")
+    own_score: float = float("nan")
+    own_concave: float = float("nan")
+    other_score: float = float("nan")
+    other_concave: float = float("nan")
+
+
+def authored_evidence(mesh: FaceMesh, axis: str, plane, coarse, score, complete: bool = False) -> AuthoredEvidence:
+    """The :class:`AuthoredEvidence` of a head alone whose file is in the ``axis`` convention:
+    only what :func:`takes_other_convention` reads before it decides (the registrations are
+    the cost), or all of it with ``complete`` (to measure the margins)."""
+    frame = orientation(None, None, axis).rotation
+    evidence = AuthoredEvidence(axis, abs(float(plane.normal[0])))
+    if not complete and evidence.plane_alignment < np.cos(np.radians(ALIGNED_PLANE_DEG)):
+        return evidence
+    other = orientation(None, None, "Y" if axis == "Z" else "Z").rotation
+    outward = outward_sign(mesh)
+    ((own_score, _, own_concave),) = score([frame])
+    evidence = replace(
+        evidence,
+        own_cheap=cheap_score(mesh, frame, coarse, outward),
+        other_cheap=cheap_score(mesh, other, coarse, outward),
+        own_score=own_score,
+        own_concave=own_concave,
+    )
+    if not complete and not _framed_better(evidence) and own_concave >= FACE_THRESHOLDS["min_concave_area"]:
+        return evidence
+    ((other_score, _, other_concave),) = score([other])
+    return replace(evidence, other_score=other_score, other_concave=other_concave)
+
+
+def _framed_better(e: AuthoredEvidence) -> bool:
+    return bool(np.isfinite(e.other_cheap)) and e.other_cheap * AUTHORED_CHEAP_RATIO <= e.own_cheap
+
+
+def takes_other_convention(e: AuthoredEvidence) -> bool:
+    """Whether a head alone is taken as authored in the other up-axis convention than its
+    file's (see :func:`authored_frame`)."""
+    if e.plane_alignment < np.cos(np.radians(ALIGNED_PLANE_DEG)):
+        return False
+    framed_better = _framed_better(e)
+    if not framed_better and e.own_concave >= FACE_THRESHOLDS["min_concave_area"]:
+        return False  # a face seen in the file's frame, no better framed in the other
+    if not (np.isfinite(e.other_score) and e.other_score >= e.own_score + AUTHORED_GAIN):
+        return False
+    no_face_here = e.own_concave < FACE_THRESHOLDS["min_concave_area"] and e.other_concave >= FACE_CONCAVE_AREA
+    framed_face = framed_better and e.other_concave >= AUTHORED_CONCAVE_SHARE * e.own_concave
+    return framed_face or no_face_here
+
+
 def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, score) -> np.ndarray:
     """The frame the pose search prefers for ``mesh`` (assets are authored in it): the
     :func:`authored_up_axis` convention's (+z / +y for Y up, -y / +z for Z up), or for a head
@@ -399,31 +471,11 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     (its snout fills the window from either side), but curves inwards nowhere."""
     axis = authored_up_axis(file_up_axis, body_up)
     frame = orientation(None, None, axis).rotation
-    if body_up is not None or abs(float(plane.normal[0])) < np.cos(np.radians(ALIGNED_PLANE_DEG)):
+    if body_up is not None:
         return frame
-    other = orientation(None, None, "Y" if axis == "Z" else "Z").rotation
-    outward = outward_sign(mesh)
-    own_cheap, other_cheap = cheap_score(mesh, frame, coarse, outward), cheap_score(mesh, other, coarse, outward)
-    framed_better = bool(np.isfinite(other_cheap)) and other_cheap * AUTHORED_CHEAP_RATIO <= own_cheap
-    ((own_score, _, own_concave),) = score([frame])
-    if not framed_better and own_concave >= FACE_THRESHOLDS["min_concave_area"]:
-        return frame  # a face seen in the file's frame, no better framed in the other
-    ((other_score, _, other_concave),) = score([other])
-    log.debug(
-        "authored frames: %s up frames %.3f, registers %.3f, curves inwards on %.3f; the other %.3f, %.3f, %.3f",
-        axis,
-        own_cheap,
-        own_score,
-        own_concave,
-        other_cheap,
-        other_score,
-        other_concave,
-    )
-    if not (np.isfinite(other_score) and other_score >= own_score + AUTHORED_GAIN):
-        return frame
-    no_face_here = own_concave < FACE_THRESHOLDS["min_concave_area"] and other_concave >= FACE_CONCAVE_AREA
-    framed_face = framed_better and other_concave >= AUTHORED_CONCAVE_SHARE * own_concave
-    return other if framed_face or no_face_here else frame
+    evidence = authored_evidence(mesh, axis, plane, coarse, score)
+    log.debug("authored frames: %s", evidence)
+    return orientation(None, None, "Y" if axis == "Z" else "Z").rotation if takes_other_convention(evidence) else frame
 
 
 def _authored_judge(reference: Reference) -> Reference:
