@@ -87,9 +87,11 @@ def _finite(d: dict) -> dict:
 def margins(e) -> dict:
     """How far each of the rule's inputs lies from its threshold (positive: on the side that
     takes the other convention)."""
-    from facerig.rig import AUTHORED_CHEAP_RATIO, AUTHORED_CONCAVE_SHARE, AUTHORED_GAIN
+    from facerig.rig import AUTHORED_CHEAP_RATIO, AUTHORED_CONCAVE_SHARE, AUTHORED_GAIN, NECK_VOTE, neck_vote
 
     return {
+        "neck_vote": neck_vote(e),
+        "neck_vote_threshold": NECK_VOTE,
         "gain": e.other_score - e.own_score - AUTHORED_GAIN,
         "framed_ratio": e.own_cheap / e.other_cheap if e.other_cheap > 0 else float("inf"),
         "framed_ratio_threshold": AUTHORED_CHEAP_RATIO,
@@ -168,7 +170,8 @@ def main(argv=None) -> int:
                 print(
                     f"  seed {seed} {face.name:<34} {variant:<8} -> {row.get('decided', row.get('error'))}"
                     f"{'' if row.get('right') else '  WRONG'}  gain {g.get('gain', float('nan')):+.3f} "
-                    f"framed x{g.get('framed_ratio', float('nan')):.2f} concave x{g.get('concave_share', float('nan')):.2f}",
+                    f"framed x{g.get('framed_ratio', float('nan')):.2f} concave x{g.get('concave_share', float('nan')):.2f} "
+                    f"neck {g.get('neck_vote', float('nan')):+.2f}",
                     file=sys.stderr,
                     flush=True,
                 )

@@ -68,6 +68,7 @@ from facerig.method.pose import (
     Pose,
     cheap_score,
     find_pose,
+    largest_opening,
     outward_sign,
     symmetry_planes,
 )
@@ -394,6 +395,13 @@ class AuthoredEvidence:
         Each frame's :func:`pose_score` against the judge (NaN when not needed).
     own_concave, other_concave : float
         The share of each frame's window that curves inwards (NaN when not needed).
+    opening_normal : tuple or None
+        The outward normal of the surface's largest opening
+        (:func:`facerig.method.pose.largest_opening`) in file coordinates; None when closed.
+    opening_depth, opening_beyond, opening_length : float
+        That opening's :class:`facerig.method.pose.Opening` measures (NaN when closed).
+    opening_across : float
+        ``|cos|`` of its normal with the symmetry plane's (0 for a cut across the plane).
     """
 
     axis: str
@@ -404,6 +412,73 @@ class AuthoredEvidence:
     own_concave: float = float("nan")
     other_score: float = float("nan")
     other_concave: float = float("nan")
+    opening_normal: tuple | None = None
+    opening_depth: float = float("nan")
+    opening_beyond: float = float("nan")
+    opening_length: float = float("nan")
+    opening_across: float = float("nan")
+
+
+def _with_opening(evidence: AuthoredEvidence, mesh: FaceMesh, plane) -> AuthoredEvidence:
+    opening = largest_opening(mesh)
+    if opening is None:
+        return evidence
+    return replace(
+        evidence,
+        opening_normal=tuple(float(x) for x in opening.normal),
+        opening_depth=opening.depth,
+        opening_beyond=opening.beyond,
+        opening_length=opening.length,
+        opening_across=abs(float(opening.normal @ plane.normal)),
+    )
+
+
+#: Down and back (the way the face looks away from) in each up-axis convention's file
+#: coordinates: Y up looks along +z, Z up along -y.
+CONVENTION_DOWN = {"Y": np.array([0.0, -1.0, 0.0]), "Z": np.array([0.0, 0.0, -1.0])}
+CONVENTION_BACK = {"Y": np.array([0.0, 0.0, -1.0]), "Z": np.array([0.0, 1.0, 0.0])}
+#: A head's largest opening is taken for the cut under its neck when it reaches at least this
+#: deep (:attr:`facerig.method.pose.Opening.depth`; on ``benchmarks/upaxis.py``'s tuning seeds
+#: 0, 2 and 3 the neck cuts of the ICT, MakeHuman and built-in cartoon heads reach 1.19 to 2.70,
+#: the rims of the ICT face crops, open behind, 0.47 to 0.57) ...
+NECK_DEPTH = 0.85
+#: ... when at most this share of the surface's area stands out of its plane (those neck cuts
+#: 0.021 or less; the largest openings of the procedural creatures, their mouths, 0.047 to
+#: 0.22: the lips and snout stand out; chosen midway) ...
+NECK_BEYOND = 0.034
+#: ... and when its normal lies in the symmetry plane within this ``|cos|`` (those neck cuts
+#: 0.145 or less; the eye holes of the procedural heads 0.45 or more).
+NECK_ACROSS = 0.3
+#: A neck cut's outward normal is expected down, tilted this many degrees towards the back:
+#: the MakeHuman heads' cut (the ICT heads' 15 to 30 degrees, its caricatures' -47 to 52).
+NECK_TILT_DEG = 25.0
+#: A neck cut says a head alone is authored in the other convention when its normal lies this
+#: much nearer that convention's expected neck direction than its file's (a difference of
+#: cosines, :func:`neck_vote`); the other frame must then register no more than
+#: :data:`AUTHORED_GAIN` worse than the file's. On the tuning seeds the upright heads' votes are
+#: -0.41 or less, the turned heads' 0.52 or more (but for one ICT caricature whose cut tilts 47
+#: degrees forward: -0.64, left to the rule without it), and those register -0.013 or more
+#: better in the other frame: chosen midway.
+NECK_VOTE = 0.05
+
+
+def neck_vote(e: AuthoredEvidence) -> float:
+    """How much nearer the other convention's expected neck direction the head's neck cut
+    points than its file's (a difference of cosines, -1.41 to 1.41; see
+    :data:`NECK_TILT_DEG`), or NaN when its largest opening is no neck cut (a closed head, a
+    face crop's rim, a mouth or eye hole: :data:`NECK_DEPTH`, :data:`NECK_BEYOND`,
+    :data:`NECK_ACROSS`)."""
+    if e.opening_normal is None:
+        return float("nan")
+    if e.opening_depth < NECK_DEPTH or e.opening_beyond > NECK_BEYOND or e.opening_across > NECK_ACROSS:
+        return float("nan")
+    tilt = np.radians(NECK_TILT_DEG)
+    other = "Y" if e.axis == "Z" else "Z"
+
+    def expected(axis):
+        return np.cos(tilt) * CONVENTION_DOWN[axis] + np.sin(tilt) * CONVENTION_BACK[axis]
+
+    return float(np.asarray(e.opening_normal) @ (expected(other) - expected(e.axis)))
 
 
 def authored_evidence(mesh: FaceMesh, axis: str, plane, coarse, score, complete: bool = False) -> AuthoredEvidence:
@@ -411,7 +486,7 @@ def authored_evidence(mesh: FaceMesh, axis: str, plane, coarse, score, complete:
     only what :func:`takes_other_convention` reads before it decides (the registrations are
     the cost), or all of it with ``complete`` (to measure the margins)."""
     frame = orientation(None, None, axis).rotation
-    evidence = AuthoredEvidence(axis, abs(float(plane.normal[0])))
+    evidence = _with_opening(AuthoredEvidence(axis, abs(float(plane.normal[0]))), mesh, plane)
     if not complete and evidence.plane_alignment < np.cos(np.radians(ALIGNED_PLANE_DEG)):
         return evidence
     other = orientation(None, None, "Y" if axis == "Z" else "Z").rotation
@@ -424,7 +499,8 @@ def authored_evidence(mesh: FaceMesh, axis: str, plane, coarse, score, complete:
         own_score=own_score,
         own_concave=own_concave,
     )
-    if not complete and not _framed_better(evidence) and own_concave >= FACE_THRESHOLDS["min_concave_area"]:
+    face_here = own_concave >= FACE_THRESHOLDS["min_concave_area"]
+    if not complete and not _framed_better(evidence) and face_here and not neck_vote(evidence) >= NECK_VOTE:
         return evidence
     ((other_score, _, other_concave),) = score([other])
     return replace(evidence, other_score=other_score, other_concave=other_concave)
@@ -439,6 +515,8 @@ def takes_other_convention(e: AuthoredEvidence) -> bool:
     file's (see :func:`authored_frame`)."""
     if e.plane_alignment < np.cos(np.radians(ALIGNED_PLANE_DEG)):
         return False
+    if neck_vote(e) >= NECK_VOTE and np.isfinite(e.other_score) and e.other_score >= e.own_score - AUTHORED_GAIN:
+        return True  # the neck cut says so, and the other frame registers no clearly worse
     framed_better = _framed_better(e)
     if not framed_better and e.own_concave >= FACE_THRESHOLDS["min_concave_area"]:
         return False  # a face seen in the file's frame, no better framed in the other
@@ -461,7 +539,12 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     :data:`facerig.method.pose.CHEAP_RESOLUTION`), its window curving inwards at least
     :data:`AUTHORED_CONCAVE_SHARE` as much as the file frame's, or the file's frame curves
     inwards almost nowhere (below the face check's minimum: no face seen there) where the other's window
-    curves inwards as a face's does (:data:`FACE_CONCAVE_AREA`).
+    curves inwards as a face's does (:data:`FACE_CONCAVE_AREA`). A head cut at the neck says it
+    more directly: when its largest opening is that cut (:func:`neck_vote`) and points down
+    in the other convention (:data:`NECK_VOTE`), the other frame is taken unless it registers
+    :data:`AUTHORED_GAIN` worse (ICT caricatures exported Z up frame no better from the front
+    than from the crown, and registered 0.07 better there: they were seen from the crown). A
+    closed head, a face crop and a head whose largest opening is its mouth have no neck vote.
 
     OBJ, PLY and STL declare no up axis and are read as Y up: a head scanned or exported Z up
     is then seen from its crown in the declared frame, and the search alone kept it there (the

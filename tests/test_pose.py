@@ -282,6 +282,72 @@ def test_an_upright_snouted_creature_keeps_its_files_frame(human):
     assert (pose.facing, pose.up) == ("+z", "+y")
 
 
+def _z_up_ply(face: FaceMesh, path) -> FaceMesh:
+    """``face`` turned Z up (facing -y) and written as PLY, read back as a user's file is."""
+    import trimesh
+
+    from facerig import load_mesh
+
+    r = frame_rotation("-y", "+z").T
+    trimesh.Trimesh(face.vertices @ r.T, face.triangles, process=False).export(path)
+    return load_mesh(path)
+
+
+def test_a_caricature_exported_z_up_as_ply_is_seen_from_the_front_by_its_neck_cut(model, human, tmp_path):
+    """An ICT caricature (stylized seed 0) written Z up as PLY frames no better from the front
+    than from its crown and registers only 0.07 better there: it was seen from its crown. The
+    cut under its neck points down in the Z-up convention (:func:`facerig.rig.neck_vote`)."""
+    from devkit.corpus import ict_labelled
+
+    face = ict_labelled(model, 0, 0, caricature=True).mesh
+    pose = _pose_of(_z_up_ply(face, tmp_path / "z_up.ply"), human)
+    assert (pose.facing, pose.up) == ("-y", "+z")
+    assert (_pose_of(face, human).facing, _pose_of(face, human).up) == ("+z", "+y")
+
+
+def test_the_neck_cut_votes_for_the_convention_it_points_down_in(human):
+    """The neck vote reads the largest opening: a cut across the symmetry plane with the head
+    above it; a face crop's rim (shallow), a mouth (the lips stand out of its plane), eye holes
+    (off the plane) and a closed surface do not vote, and the rule is then the one before."""
+    from dataclasses import replace
+
+    from facerig.method.pose import largest_opening
+    from facerig.rig import NECK_VOTE, AuthoredEvidence, neck_vote, takes_other_convention
+
+    neck = AuthoredEvidence("Y", 1.0, opening_normal=(0.0, -0.9, -0.42), opening_depth=2.0, opening_beyond=0.0)
+    neck = replace(neck, opening_across=0.0, own_score=0.5, other_score=0.45, own_concave=0.2, other_concave=0.2)
+    turned = replace(neck, opening_normal=(0.0, 0.42, -0.9))
+    assert neck_vote(neck) < -NECK_VOTE and neck_vote(turned) > NECK_VOTE
+    assert not takes_other_convention(neck) and takes_other_convention(turned)
+    assert not takes_other_convention(replace(turned, other_score=0.3))  # registers clearly worse
+    for no_neck in (
+        replace(turned, opening_depth=0.5),
+        replace(turned, opening_beyond=0.2),
+        replace(turned, opening_across=0.5),
+        replace(turned, opening_normal=None),
+    ):
+        assert np.isnan(neck_vote(no_neck)) and not takes_other_convention(no_neck)
+    # the procedural heads are closed but for their eyes and mouth (seed 0's mouth, its largest
+    # opening, points down under the lip)
+    r = frame_rotation("-y", "+z").T
+    for seed in (0, 1):
+        mesh, _ = procedural_head(seed, "human", subdivisions=4)
+        for m in (mesh, FaceMesh(mesh.vertices @ r.T, mesh.triangles)):
+            o = largest_opening(m)
+            e = replace(neck, opening_normal=tuple(o.normal), opening_depth=o.depth, opening_beyond=o.beyond)
+            plane = symmetry_plane(m)
+            assert np.isnan(neck_vote(replace(e, opening_across=abs(float(o.normal @ plane.normal)))))
+    sphere = FaceMesh(*_icosphere())
+    assert largest_opening(sphere) is None
+
+
+def _icosphere():
+    import trimesh
+
+    s = trimesh.creation.icosphere(subdivisions=2)
+    return np.asarray(s.vertices), np.asarray(s.faces)
+
+
 def test_a_head_turned_40_degrees_from_its_file_axes_is_found_and_not_taken_as_them(reference, head):
     """The file's frame keeps its prior over the frames turned away from it, not over a frame
     looking at the same side of the head that registers much better."""

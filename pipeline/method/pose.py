@@ -870,3 +870,90 @@ def find_pose(
     pose = Pose(o.rotation, o.facing, o.up, pose_confidence(margin), method, plane, margin, alternative, raw_margin)
     log.debug("pose %s/%s (%s), margin %s, symmetry residual %.4f", o.facing, o.up, method, margin, plane.residual)
     return pose, best_pairs
+
+
+@dataclass(frozen=True, eq=False)
+class Opening:
+    """The largest hole of an open surface (its longest boundary loop): the cut under a head's
+    neck, the rim of a face crop open behind, or a mouth or eye hole of a closed head.
+
+    Attributes
+    ----------
+    normal : (3,) float64
+        The unit normal of the loop's best-fitting plane, pointing out of the surface (away
+        from the bulk of its vertices): under the chin for a neck cut.
+    centre : (3,) float64
+        The mean of the loop's vertices.
+    length : float
+        The loop's length over the mesh's bounding-box diagonal.
+    depth : float
+        How far the surface reaches into its side of the loop's plane, over the loop's diameter
+        (twice its mean radius): a head above its neck cut reaches one to three of its
+        diameters, a face crop half of its rim's.
+    beyond : float
+        The share of the surface's area lying beyond the loop's plane (on the normal's side)
+        by more than :data:`OPENING_TOLERANCE` of the diagonal: nothing of a head hangs below
+        its neck cut, whereas the lips, nose and chin stand out of a mouth's plane.
+    """
+
+    normal: np.ndarray
+    centre: np.ndarray
+    length: float
+    depth: float
+    beyond: float
+
+
+#: How far beyond an opening's plane the surface counts as standing out of it
+#: (:attr:`Opening.beyond`), over the bounding-box diagonal: a neck cut is not quite planar.
+OPENING_TOLERANCE = 0.02
+
+
+def boundary_loops(mesh: FaceMesh) -> list[np.ndarray]:
+    """The boundary loops of ``mesh`` as arrays of their boundary edges (vertex index pairs),
+    longest first: edges of one triangle only, joined where they share a vertex."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    tri = np.asarray(mesh.triangles, dtype=np.int64)
+    edges = np.sort(tri[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    boundary = unique[counts == 1]
+    if not len(boundary):
+        return []
+    n = len(mesh.vertices)
+    graph = coo_matrix((np.ones(len(boundary)), (boundary[:, 0], boundary[:, 1])), shape=(n, n))
+    _, label = connected_components(graph, directed=False)
+    component = label[boundary[:, 0]]
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    lengths = np.bincount(component, np.linalg.norm(v[boundary[:, 0]] - v[boundary[:, 1]], axis=1))
+    present = np.unique(component)
+    order = present[np.argsort(-lengths[present], kind="stable")]
+    return [boundary[component == c] for c in order]
+
+
+def largest_opening(mesh: FaceMesh) -> Opening | None:
+    """The :class:`Opening` of ``mesh``'s longest boundary loop, or None for a closed surface."""
+    loops = boundary_loops(mesh)
+    if not loops:
+        return None
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    loop = loops[0]
+    points = v[np.unique(loop)]
+    centre = points.mean(axis=0)
+    normal = np.linalg.svd(points - centre, full_matrices=False)[2][2]
+    height = (v - centre) @ normal
+    if float(height.mean()) > 0:  # the surface lies on the normal's side: point away from it
+        normal, height = -normal, -height
+    in_plane = points - centre - np.outer((points - centre) @ normal, normal)
+    diameter = 2.0 * float(np.mean(np.linalg.norm(in_plane, axis=1)))
+    diagonal = float(np.linalg.norm(v.max(axis=0) - v.min(axis=0)))
+    tri = v[np.asarray(mesh.triangles)]
+    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    out = (tri.mean(axis=1) - centre) @ normal > OPENING_TOLERANCE * diagonal
+    return Opening(
+        normal=normal,
+        centre=centre,
+        length=float(np.linalg.norm(v[loop[:, 0]] - v[loop[:, 1]], axis=1).sum()) / max(diagonal, 1e-30),
+        depth=float(-height.min()) / max(diameter, 1e-30),
+        beyond=float(area[out].sum() / max(float(area.sum()), 1e-30)),
+    )
