@@ -557,7 +557,7 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     if body_up is not None:
         return frame
     evidence = authored_evidence(mesh, axis, plane, coarse, score)
-    log.debug("authored frames: %s", evidence)
+    log.debug("authored frames: %s; neck vote %.3f", evidence, neck_vote(evidence))
     return orientation(None, None, "Y" if axis == "Z" else "Z").rotation if takes_other_convention(evidence) else frame
 
 
