@@ -69,6 +69,7 @@ from facerig.method.pose import (
     cheap_score,
     find_pose,
     outward_sign,
+    plane_aligned,
     symmetry_planes,
 )
 from facerig.method.proxy import PROXY_ABOVE, PROXY_TRIANGLES, SCAN_PROXY_ABOVE, proxy_of
@@ -426,6 +427,58 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     return other if framed_face or no_face_here else frame
 
 
+#: The file's frame is taken as the back of the head, and its twin turned 180 degrees about
+#: the up as the face's frame, when the twin registers this much better (:func:`facing_back`).
+#: On the stylized corpus of seed 0 (one head a kind, ``benchmarks/turned.py``) a head's face
+#: registers 0.005 (an ICT caricature) to 0.94 better than its back against the built-in human
+#: (0.16 to 0.94 but for the caricature), and no back registered better than its face.
+BACK_GAIN = 0.15
+
+
+def facing_back(frame: np.ndarray, plane, score) -> np.ndarray:
+    """``frame`` (the file's, a rotation), or its twin turned 180 degrees about its up when the
+    head faces the other way in its file: the head's symmetry ``plane`` lies across the frame's
+    side-to-side axis (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`; so it does for
+    the back of the head) and the twin registers :data:`BACK_GAIN` better by ``score``
+    (:func:`_pose_scorer` with no declared frame, ``with_concave``: the back of a head curves
+    inwards on little of its window and loses up to :data:`NO_FACE_PENALTY`).
+
+    Tools differ in the way a model faces (glTF: +z; others -z, or +y or -y when Z is up): a head
+    exported facing -z was seen from its back, the file frame's prior keeping it there (an ICT
+    head: its back registers 0.27 against its face's 0.49, less than the prior's 0.5).
+
+    For a head alone only (:func:`target_pose`): the head cut from a body has the body's
+    shoulders and neck in its back view, and the procedural monkey-like creature upright on a
+    body registers 0.15 better from its back than from its face."""
+    if not plane_aligned(plane, frame[0]):
+        return frame
+    twin = np.stack([-frame[0], frame[1], -frame[2]])
+    (own, _, own_concave), (other, _, other_concave) = score([frame, twin])
+    log.debug(
+        "facing: the file's frame registers %.3f, curves inwards on %.3f; its back twin %.3f, %.3f",
+        own,
+        own_concave,
+        other,
+        other_concave,
+    )
+    return twin if np.isfinite(other) and other >= (own if np.isfinite(own) else -np.inf) + BACK_GAIN else frame
+
+
+def _remembered_scores(score):
+    """``score`` (:func:`_pose_scorer`) remembering each rotation's score: the file's frame is
+    scored by :func:`authored_frame` and again by :func:`facing_back`."""
+    seen: dict = {}
+
+    def remembered(rotations):
+        keys = [np.asarray(r, dtype=np.float64).round(12).tobytes() for r in rotations]
+        todo = [(k, r) for k, r in zip(keys, rotations) if k not in seen]
+        for (k, _), value in zip(todo, score([r for _, r in todo]) if todo else []):
+            seen[k] = value
+        return [seen[k] for k in keys]
+
+    return remembered
+
+
 def _authored_judge(reference: Reference) -> Reference:
     """The reference :func:`authored_frame` judges a target's up-axis convention against: the
     built-in human, whatever reference rigs it (the convention is the file's, and the choice
@@ -465,14 +518,12 @@ def target_pose(
         given = orientation(*options.given_axes, target.up_axis).rotation
     if mesh is not target or not planes:
         planes = symmetry_planes(mesh)
+    default = orientation(None, None, authored_up_axis(target.up_axis, up)).rotation
     if given is None and up is None:  # a head alone: its file's convention is judged (a body's up says it)
         judge = _authored_judge(reference)
-        scorer = _pose_scorer(mesh, judge, options, descriptors, with_concave=True)
-        default = authored_frame(
-            mesh, target.up_axis, up, planes[0], reference_depth(judge, CHEAP_RESOLUTION, "face"), scorer
-        )
-    else:
-        default = orientation(None, None, authored_up_axis(target.up_axis, up)).rotation
+        scorer = _remembered_scores(_pose_scorer(mesh, judge, options, descriptors, with_concave=True))
+        coarse = reference_depth(judge, CHEAP_RESOLUTION, "face")
+        default = facing_back(authored_frame(mesh, target.up_axis, up, planes[0], coarse, scorer), planes[0], scorer)
     score = _pose_scorer(mesh, reference, options, descriptors, default)
     pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default, up=up)
     return pose

@@ -354,3 +354,57 @@ def test_an_ict_head_turned_at_random_is_not_held_in_its_arbitrary_file_frame(mo
     turned = posed(ict_labelled(model, 2, 0), 2000)
     pose = _pose_of(turned.mesh, human)
     assert pose.method == "auto" and rotation_angle(pose.rotation, turned.rotation) < 10.0
+
+
+@pytest.mark.parametrize(("facing", "seed"), [("+x", 1), ("-x", 1), ("-z", 1)])
+def test_a_head_alone_turned_about_its_up_in_its_file_is_found_facing_that_way(human, facing, seed):
+    """A head exported by a tool whose forward is not +z faces +x, -x or -z in a file that says
+    nothing of it: its symmetry plane lies on a file axis as an upright head's does, and the
+    file's frame, kept by its prior, looked at the side or the back of the head (igea.ply and
+    ogre_head.obj turned so were refused). The face's own axis-aligned frame is found
+    (:func:`facerig.method.pose.turned_about_up`, :func:`facerig.rig.facing_back`)."""
+    mesh, _ = procedural_head(seed, "human", subdivisions=4)
+    r = frame_rotation(facing, "+y").T
+    turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles, mesh.part_of_triangle, mesh.part_names)
+    pose = _pose_of(turned, human)
+    assert (pose.facing, pose.up, pose.method) == (facing, "+y", "auto-axis")
+
+
+def test_turned_about_up_gives_the_two_frames_across_the_plane_that_keep_the_files_up():
+    from facerig.method.orient import rotation_angle
+    from facerig.method.pose import SymmetryPlane, turned_about_up
+
+    def plane(normal):
+        return SymmetryPlane(np.asarray(normal, dtype=np.float64), 0.0, 0.01)
+
+    file_frame = np.eye(3)
+    frames = turned_about_up(file_frame, [plane([0.02, 0.0, 0.9998])])  # a head facing +x or -x
+    assert len(frames) == 2
+    for f in frames:
+        assert np.allclose(f @ f.T, np.eye(3)) and np.isclose(np.linalg.det(f), 1.0)
+        assert np.allclose(f[1], [0, 1, 0]) and np.allclose(abs(f[0] @ [0, 0, 1]), 1.0)
+    assert sorted(tuple(np.round(f[2])) for f in frames) == [(-1.0, 0.0, 0.0), (1.0, 0.0, 0.0)]
+    assert rotation_angle(frames[0], frames[1]) == pytest.approx(180.0)
+    # the plane across the file frame's own side axis (upright, or facing -z), a plane on no
+    # file axis (turned at random), a plane across the up (lying on its side): none
+    assert turned_about_up(file_frame, [plane([1.0, 0.0, 0.0])]) == []
+    assert turned_about_up(file_frame, [plane([0.7071, 0.0, 0.7071])]) == []
+    assert turned_about_up(file_frame, [plane([0.0, 1.0, 0.0])]) == []
+
+
+def test_facing_back_takes_the_twin_only_where_it_registers_clearly_better_across_the_plane():
+    from facerig.method.pose import SymmetryPlane
+    from facerig.rig import BACK_GAIN, facing_back
+
+    across = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.01)
+    elsewhere = SymmetryPlane(np.array([0.0, 0.0, 1.0]), 0.0, 0.01)
+    twin = np.diag([-1.0, 1.0, -1.0])
+
+    def scores(own, other):
+        return lambda rotations: [(own if np.allclose(r, np.eye(3)) else other, None, 0.1) for r in rotations]
+
+    assert np.allclose(facing_back(np.eye(3), across, scores(0.27, 0.27 + BACK_GAIN + 0.01)), twin)
+    assert np.allclose(facing_back(np.eye(3), across, scores(0.29, 0.295)), np.eye(3))  # too close to call
+    assert np.allclose(facing_back(np.eye(3), across, scores(-np.inf, 0.3)), twin)  # the back registers nothing
+    assert np.allclose(facing_back(np.eye(3), across, scores(0.3, -np.inf)), np.eye(3))
+    assert np.allclose(facing_back(np.eye(3), elsewhere, scores(0.0, 1.0)), np.eye(3))  # turned 90: not its case

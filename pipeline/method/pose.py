@@ -639,9 +639,40 @@ def pose_confidence(margin: float | None) -> float:
     return float(1.0 / (1.0 + np.exp(-(margin - CONFIDENCE_MARGIN) / CONFIDENCE_SCALE)))
 
 
-def plane_aligned(plane: SymmetryPlane) -> bool:
-    """Whether ``plane``'s normal lies within :data:`ALIGNED_PLANE_DEG` of a file axis."""
-    return bool(np.max(np.abs(plane.normal)) >= np.cos(np.radians(ALIGNED_PLANE_DEG)))
+def plane_aligned(plane: SymmetryPlane, side=None) -> bool:
+    """Whether ``plane``'s normal lies within :data:`ALIGNED_PLANE_DEG` of a file axis, or,
+    given ``side`` (a frame's side-to-side axis in mesh coordinates), of that axis."""
+    cos = np.cos(np.radians(ALIGNED_PLANE_DEG))
+    if side is None:
+        return bool(np.max(np.abs(plane.normal)) >= cos)
+    s = np.asarray(side, dtype=np.float64)
+    return bool(abs(float(plane.normal @ s)) >= cos * np.linalg.norm(s))
+
+
+def turned_about_up(default: np.ndarray, planes: list[SymmetryPlane]) -> list[np.ndarray]:
+    """The two axis-aligned frames of a head turned 90 degrees about its up in its file: they
+    keep ``default``'s up (its +y row) and have their side-to-side axis along the normal of
+    the first of ``planes`` that lies on a file axis (:func:`plane_aligned`), facing either
+    way along the third axis (the face and the back of the head). None when that plane lies
+    across ``default``'s own side axis (the file's frame is the face's or its back's), when no
+    plane lies on a file axis (a head turned at random), or when it lies across the up (a
+    head on its side). The first such plane decides: a round head's second plane, nearly as
+    good a mirror, may lie across its face.
+
+    Such a head has its plane on a file axis as an upright head does, and the file's frame
+    then looks at the side of the head: ``igea.ply`` and ``ogre_head.obj`` turned 90 degrees
+    about +y were refused, the side view kept by its prior (the ogre's registered 0.29 against
+    the human, its face frame found 17 degrees tilted 0.20), where their faces in the
+    axis-aligned frame register 0.39 and 0.36 and the backs 0.01 and -0.25."""
+    aligned = [p for p in planes if plane_aligned(p)]
+    if not aligned or plane_aligned(aligned[0], default[0]):
+        return []
+    side = np.eye(3)[int(np.argmax(np.abs(aligned[0].normal)))]
+    up = np.asarray(default[1], dtype=np.float64)
+    if abs(float(side @ up)) > 0.5:
+        return []
+    facing = np.cross(up, side)
+    return [np.stack([np.cross(up, f), up, f]) for f in (facing, -facing)]
 
 
 def _up_agrees(rotation: np.ndarray, up) -> bool:
@@ -812,6 +843,11 @@ def find_pose(
     near: list[np.ndarray] = []  # frames near the declared one, registered only when it fails
     if default is not None and given is None:
         default = np.asarray(default, dtype=np.float64)
+        turned = turned_about_up(default, searched)
+        if turned:  # a head turned 90 degrees about its up: its face's axis-aligned frame is the file's
+            values = [v for v, _ in score(turned)]
+            if np.isfinite(values).any():
+                default = turned[int(np.argmax(values))]
         near = [r for r in shortlist if 0.5 <= rotation_angle(r, default) < DISTINCT_DEG * 0.5]
         shortlist = [default] + [r for r in shortlist if rotation_angle(r, default) >= DISTINCT_DEG * 0.5]
     if given is not None:
@@ -827,7 +863,11 @@ def find_pose(
     raw = [s for s, _ in scored]
     if not np.isfinite(raw).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
-    declared = given if given is not None else (default if any(map(plane_aligned, searched)) else None)
+    # the file's frame keeps its prior when the face's symmetry plane lies across its own
+    # side-to-side axis: a head turned 90 degrees about its up in its file has its plane on a
+    # file axis too, but the file's frame then looks at the side of the head
+    aligned = default is not None and any(plane_aligned(p, default[0]) for p in searched)
+    declared = given if given is not None else (default if aligned else None)
     refined_all = given is None and declared is None
     if refined_all:
         shortlist, scored = refined_frames(shortlist, scored, score, reference_orientation, plane, up)
