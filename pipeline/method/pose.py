@@ -863,10 +863,11 @@ def find_pose(
     raw = [s for s, _ in scored]
     if not np.isfinite(raw).any():
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
-    # the file's frame keeps its prior when the face's symmetry plane lies across its own
-    # side-to-side axis: a head turned 90 degrees about its up in its file has its plane on a
-    # file axis too, but the file's frame then looks at the side of the head
-    aligned = default is not None and any(plane_aligned(p, default[0]) for p in searched)
+    # the file's frame (or, for a head turned 90 degrees about its up, the face's axis-aligned
+    # frame that replaced it above) keeps its prior when the face's symmetry plane lies on a
+    # file axis; a plane across the up (a shape mirrored top to bottom, the teapot-like
+    # non-face) keeps it on the file's frame, which the face check then judges
+    aligned = default is not None and any(map(plane_aligned, searched))
     declared = given if given is not None else (default if aligned else None)
     refined_all = given is None and declared is None
     if refined_all:
