@@ -119,7 +119,7 @@ def dumps(x, indent: str = "") -> str:
     dictionary of numbers are written one compact line per row: the files stay short."""
     inner = indent + " "
     if isinstance(x, dict) and x and not all(isinstance(v, int | float | str | None) for v in x.values()):
-        items = [f"{inner}{json.dumps(k)}: {dumps(v, inner)}" for k, v in x.items()]
+        items = [f"{inner}{json.dumps(str(k))}: {dumps(v, inner)}" for k, v in x.items()]
         return "{\n" + ",\n".join(items) + "\n" + indent + "}"
     if isinstance(x, list) and x and any(isinstance(v, dict | list) for v in x):
         return "[\n" + ",\n".join(inner + json.dumps(v, separators=(",", ":")) for v in x) + "\n" + indent + "]"

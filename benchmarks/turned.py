@@ -69,6 +69,8 @@ def measure(seed: int, per_kind: int, resolution: int, kinds, turns=TURNS, log=p
             same = upright is not None and row.get("mean_pct", np.inf) <= max(upright + SAME_PCT, WRONG_PCT)
             row["right"] = bool(pose_ok and same and "error" not in row)
             row["refused"] = "error" in row or row.get("confidence", 0.0) < floor
+            for bulky in ("fp_error", "signals", "fp_confidence"):  # the files stay short
+                row.pop(bulky, None)
             rows.append(row)
             log(
                 f"  {face.name:<32} {turn:>4} {row.get('mean_pct', float('nan')):6.2f} % "
@@ -82,7 +84,7 @@ def table(rows: list[dict], turns=TURNS) -> dict:
     out = {}
     for turn in turns:
         sel = [r for r in rows if r["turn"] == turn]
-        out[turn] = {
+        out[str(turn)] = {
             "rigs": len(sel),
             "right": sum(r["right"] for r in sel),
             "wrong passed": sum(not r["right"] and not r["refused"] for r in sel),
