@@ -461,6 +461,13 @@ NECK_TILT_DEG = 25.0
 #: degrees forward: -0.64, left to the rule without it), and those register -0.013 or more
 #: better in the other frame: chosen midway.
 NECK_VOTE = 0.05
+#: ... and only a cut that points within 60 degrees of one convention's expected neck direction
+#: votes (|cos| >= this): the neck cuts of ``benchmarks/upaxis.py`` point within 30 degrees of one
+#: (cos 0.87 or more) but for an ICT caricature's, tilted 47 degrees forward (0.31 upright,
+#: left to the rule without the cue as its vote was); the procedural round cartoon of seed 3,
+#: whose largest opening points up and forward (cos -0.81 and -0.55), voted 0.27 for Z up and
+#: was refused as "no face found" seen from below (tests/test_cli.py).
+NECK_POINTING = 0.5
 
 
 def neck_vote(e: AuthoredEvidence) -> float:
@@ -468,7 +475,7 @@ def neck_vote(e: AuthoredEvidence) -> float:
     points than its file's (a difference of cosines, -1.41 to 1.41; see
     :data:`NECK_TILT_DEG`), or NaN when its largest opening is no neck cut (a closed head, a
     face crop's rim, a mouth or eye hole: :data:`NECK_DEPTH`, :data:`NECK_BEYOND`,
-    :data:`NECK_ACROSS`)."""
+    :data:`NECK_ACROSS`; one that points down in neither convention: :data:`NECK_POINTING`)."""
     if e.opening_normal is None:
         return float("nan")
     if e.opening_depth < NECK_DEPTH or e.opening_beyond > NECK_BEYOND or e.opening_across > NECK_ACROSS:
@@ -479,7 +486,11 @@ def neck_vote(e: AuthoredEvidence) -> float:
     def expected(axis):
         return np.cos(tilt) * CONVENTION_DOWN[axis] + np.sin(tilt) * CONVENTION_BACK[axis]
 
-    return float(np.asarray(e.opening_normal) @ (expected(other) - expected(e.axis)))
+    normal = np.asarray(e.opening_normal, dtype=np.float64)
+    own, theirs = float(normal @ expected(e.axis)), float(normal @ expected(other))
+    if max(own, theirs) < NECK_POINTING:
+        return float("nan")  # points down in neither convention: no neck cut
+    return theirs - own
 
 
 def authored_evidence(mesh: FaceMesh, axis: str, plane, coarse, score, complete: bool = False) -> AuthoredEvidence:

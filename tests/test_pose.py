@@ -325,6 +325,7 @@ def test_the_neck_cut_votes_for_the_convention_it_points_down_in(human):
         replace(turned, opening_beyond=0.2),
         replace(turned, opening_across=0.5),
         replace(turned, opening_normal=None),
+        replace(turned, opening_normal=(0.2, 0.51, 0.84)),  # up and forward: down in neither convention
     ):
         assert np.isnan(neck_vote(no_neck)) and not takes_other_convention(no_neck)
     # the procedural heads are closed but for their eyes and mouth (seed 0's mouth, its largest
