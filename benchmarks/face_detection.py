@@ -1,10 +1,10 @@
 """Is it a face at all? The registration's own signals on a face corpus and a non-face corpus.
 
 Every mesh is rigged with the face check off (``RigOptions(require_face=False)``) and its
-:class:`facerig.rig.FaceSignals` are recorded (framing, landmarks on the surface, their 2D
+:class:`facerig.method.facecheck.FaceSignals` are recorded (framing, landmarks on the surface, their 2D
 spread, feature-point agreement, registration residual), with the dense step's projection
 distance and whether the rig failed outright. The table says, per mesh, whether
-:func:`facerig.rig.check_face` with :data:`facerig.rig.FACE_THRESHOLDS` passes it: every face
+:func:`facerig.method.facecheck.check_face` with :data:`facerig.method.facecheck.FACE_THRESHOLDS` passes it: every face
 should pass, every non-face be refused.
 
 Face corpus: the demo's sample face; procedural heads (human and cartoon, whole head and
@@ -39,7 +39,8 @@ from devkit.procedural import procedural_head  # noqa: E402
 from facerig import load_reference  # noqa: E402
 from facerig.errors import InputError  # noqa: E402
 from facerig.mesh import FaceMesh  # noqa: E402
-from facerig.rig import check_face, rig_face  # noqa: E402
+from facerig.method.facecheck import check_face  # noqa: E402
+from facerig.rig import rig_face  # noqa: E402
 
 
 def _mesh(t: trimesh.Trimesh, name: str) -> FaceMesh:

@@ -94,7 +94,7 @@ class RigOptions:
         (:func:`facerig.method.shapes.transfer_shapes`).
     require_face : bool
         Refuse a target in which the registration finds no face (``"no face found: ..."``, see
-        :func:`facerig.rig.check_face`); False rigs whatever it is given.
+        :func:`facerig.method.facecheck.check_face`); False rigs whatever it is given.
     refine : bool
         Refine the RBF registration densely (non-rigid ICP of the warped reference onto the
         target, :mod:`facerig.method.refine`) before the feature points and weights are taken

@@ -63,7 +63,7 @@ class Quality:
         reference's bounding-box diagonal.
     face : FaceSignals or None
         What the registration says about whether the target is a face
-        (:class:`facerig.rig.FaceSignals`).
+        (:class:`facerig.method.facecheck.FaceSignals`).
     """
 
     landmarks: int

@@ -59,6 +59,13 @@ from facerig.method.depth import (
     rotated_view,
     with_resolution,
 )
+from facerig.method.facecheck import (
+    CONCAVE_LEVEL,
+    FACE_CONCAVE_AREA,
+    FACE_THRESHOLDS,
+    FaceSignals,
+    check_face,
+)
 from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, frame_rotation, orientation, parse_axis, rotation_orientation
 from facerig.method.pose import (
@@ -191,7 +198,7 @@ def pose_score(agreement: float, residual: float, concave_area: float | None = N
     frames of the pose search) compare: differences are the same. A view that curves inwards
     on little of its window (``concave_area``: the back, the top or the underside of a head)
     loses up to :data:`NO_FACE_PENALTY`: all of it below the face check's minimum, none above
-    :data:`FACE_CONCAVE_AREA`, in proportion between."""
+    :data:`facerig.method.facecheck.FACE_CONCAVE_AREA`, in proportion between."""
     value = float(agreement - RESIDUAL_WEIGHT * np.log(max(residual, 1e-12) / RESIDUAL_UNIT))
     if concave_area is not None:
         low = FACE_THRESHOLDS["min_concave_area"]
@@ -203,10 +210,6 @@ def pose_score(agreement: float, residual: float, concave_area: float | None = N
 #: agreeing feature points. Against the built-in human (18 of its 20 feature points convex at
 #: the shape radius) a bare skull agrees nine times in ten, more than many a face.
 NO_FACE_PENALTY = 1.0
-#: A view curving inwards on this much of its window shows a face (eye sockets, nostrils, the
-#: mouth line): the faces measured curve inwards on 11 to 22 % at 160 px, the underside of a
-#: small procedural head on 2 %.
-FACE_CONCAVE_AREA = 0.03
 
 
 def _quick_options(options: RigOptions):
@@ -551,7 +554,7 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     :data:`facerig.method.pose.CHEAP_RESOLUTION`), its window curving inwards at least
     :data:`AUTHORED_CONCAVE_SHARE` as much as the file frame's, or the file's frame curves
     inwards almost nowhere (below the face check's minimum: no face seen there) where the other's window
-    curves inwards as a face's does (:data:`FACE_CONCAVE_AREA`). A head cut at the neck says it
+    curves inwards as a face's does (:data:`facerig.method.facecheck.FACE_CONCAVE_AREA`). A head cut at the neck says it
     more directly: when its largest opening is that cut (:func:`neck_vote`) and points down
     in the other convention (:data:`NECK_VOTE`), the other frame is taken unless it registers
     :data:`AUTHORED_GAIN` worse (ICT caricatures exported Z up frame no better from the front
@@ -2441,60 +2444,8 @@ def weak_registration(quality: Quality) -> tuple[str, ...]:
 MIN_SURFACE_LANDMARKS = 12
 
 
-#: A face-window pixel curves inwards where the shape descriptor exceeds this (the descriptor
-#: is scale-free: the Laplacian of the depth times the squared face width, smoothed).
-CONCAVE_LEVEL = 0.5
-
-
-@dataclass(frozen=True)
-class FaceSignals:
-    """What the registration says about whether the target is a face at all.
-
-    Attributes
-    ----------
-    framing : str
-        How the target's depth image was framed: ``"face"`` when a face front (a protrusion
-        with a front-facing surface around it) was found, ``"bbox"`` otherwise.
-    landmarks_on_surface : int
-        Landmark pairs on both surfaces.
-    spread : float
-        How far the on-surface landmarks spread over the target's face window in 2D: the
-        smaller singular value of their centred image coordinates, over the window's size
-        (0 when they lie on a line; the 3D warp needs them spread out).
-    agreement : float
-        The fraction of the reference's feature points that land, through the registration's
-        warp, on surface of the same kind (concave or convex:
-        :func:`facerig.method.register.feature_point_agreement`).
-    concave_area : float
-        The share of the target's face window that curves inwards (the descriptor of
-        :func:`facerig.method.register.feature_point_agreement` above
-        :data:`CONCAVE_LEVEL`): eye sockets, the creases beside the nose and under the lips.
-        A ball, an egg, a capsule, a blob of bumps curve outwards everywhere.
-    residual : float
-        How badly the two depth images agree once registered
-        (:func:`facerig.method.register.registration_residual`).
-    """
-
-    framing: str
-    landmarks_on_surface: int
-    spread: float
-    agreement: float
-    concave_area: float
-    residual: float
-
-    def as_dict(self) -> dict:
-        return {
-            "framing": self.framing,
-            "landmarks_on_surface": self.landmarks_on_surface,
-            "spread": self.spread,
-            "agreement": self.agreement,
-            "concave_area": self.concave_area,
-            "residual": self.residual,
-        }
-
-
 def face_signals(pairs: LandmarkPairs, reference: Reference, options: RigOptions, src, tgt) -> FaceSignals:
-    """The :class:`FaceSignals` of a registration."""
+    """The :class:`facerig.method.facecheck.FaceSignals` of a registration."""
     on = pairs.on_surface
     uv = pairs.target_2d[on]
     spread = 0.0
@@ -2507,61 +2458,6 @@ def face_signals(pairs: LandmarkPairs, reference: Reference, options: RigOptions
     shape = shape_image(tgt)
     concave = float(np.mean(shape[tgt.mask] > CONCAVE_LEVEL)) if tgt.mask.any() else 0.0
     return FaceSignals(tgt.framing.method, int(on.sum()), spread, agreement, concave, residual)
-
-
-def check_face(signals: FaceSignals, where=None) -> None:
-    """Refuse a target the registration could not find a face in: an :class:`InputError`
-    ``"no face found: ..."`` (or, when only the registration's own signals fail, ``"the face
-    could not be registered: ..."``) saying which signals failed.
-
-    A face curves inwards somewhere in its window (eye sockets, the creases of the nose and
-    mouth: ``concave_area``), its relief registers with the reference's (``residual``), and
-    the registration finds landmarks on it, spread in 2D; few of them (``weak_landmarks``) are
-    enough only when the feature points land on surface of the right kind (``agreement``).
-    The thresholds, :data:`FACE_THRESHOLDS`, are measured by ``benchmarks/face_detection.py``.
-    """
-    t = FACE_THRESHOLDS
-    problems = []
-    if signals.concave_area < t["min_concave_area"]:
-        problems.append(
-            f"it curves inwards almost nowhere ({signals.concave_area:.1%} of its front; a face, at its eyes, "
-            f"nose and mouth, at least {t['min_concave_area']:.1%})"
-        )
-    if signals.residual > t["max_residual"]:
-        residual = f"residual {signals.residual:.3f}, at most {t['max_residual']}"
-        problems.append(f"its relief does not match a face's ({residual})")
-    weak = []
-    few = signals.landmarks_on_surface < t["weak_landmarks"] and signals.agreement < t["min_agreement"]
-    if signals.landmarks_on_surface < t["min_landmarks_on_surface"] or few:
-        weak.append(
-            f"only {signals.landmarks_on_surface} landmarks match the reference's face and "
-            f"{signals.agreement:.0%} of its feature points land on surface shaped as on a face"
-        )
-    if signals.spread < t["min_spread"]:
-        weak.append("the matching landmarks lie on a line")
-    front = "" if signals.framing == "face" else "no face front (nose, brows, cheeks) stands out; "
-    if problems:
-        raise InputError(f"no face found: {front}{'; '.join(problems + weak)}", where)
-    if weak:
-        raise InputError(f"the face could not be registered: {front}{'; '.join(weak)}", where)
-
-
-#: The thresholds of :func:`check_face`, measured on a face corpus and a non-face corpus by
-#: ``benchmarks/face_detection.py`` (human reference at 512 px; cartoon and procedural references
-#: at 160 px). Worst face / nearest refused non-face: concave area 0.013 (a procedural cartoon
-#: head, cartoon reference) / 0.005 (a blob; cones and a tetrahedron curve inwards but fail the
-#: residual); residual 0.107 (Homer's head, cartoon reference) / 0.136 (a cone); landmarks 5 with
-#: 60 % agreement (a narrow ICT crop) / a wavy sheet, 5 landmarks and 35 % agreement. A weak
-#: registration of a real face with a sequence of one's own (5 landmarks, 45 %) passes. Known
-#: miss: the wavy sheet with the cartoon reference at 160 px (10 landmarks, 45 %) passes.
-FACE_THRESHOLDS = {
-    "min_concave_area": 0.010,
-    "max_residual": 0.125,
-    "min_landmarks_on_surface": 5,
-    "weak_landmarks": 8,
-    "min_agreement": 0.4,
-    "min_spread": 0.02,
-}
 
 
 def quality_warnings(quality: Quality, framing: str) -> tuple[str, ...]:

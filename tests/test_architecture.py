@@ -27,6 +27,7 @@ LAYERS = (
     ("facerig.method.descriptors",),
     ("facerig.method.watershed",),
     ("facerig.method.register",),
+    ("facerig.method.facecheck",),
     ("facerig.method.pose",),
     ("facerig.method.locate",),
     ("facerig.method.transfer",),

@@ -121,7 +121,7 @@ def test_rig_face_applies_overrides_to_the_options_and_reports_them(reference, t
     base = RigOptions(resolution=160, max_influences=4)
     sequence = "gaussian:0.1,laplacian_gaussian:0.06,laplacian_gaussian:0.03"
     labels = ["gaussian(0.1)", "laplacian_gaussian(0.06)", "laplacian_gaussian(0.03)"]
-    # three steps register too little to pass the face check (facerig.rig.check_face) or the
+    # three steps register too little to pass the face check (facerig.method.facecheck.check_face) or the
     # confidence, which is not what this test is about
     result = rig_face(
         target, reference, base, max_influences=2, sequence=sequence, require_face=False, min_confidence=0.0
