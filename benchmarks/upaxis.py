@@ -1,15 +1,15 @@
 """A head alone's up-axis convention: kept upright, found when exported Z up.
 
-OBJ, PLY and STL declare no up axis and are read as Y up; a head alone exported Z up (facing
--y) is then seen from its crown unless :func:`facerig.rig.authored_frame` takes the Z-up
-convention's frame. Each head of the stylized corpus (``benchmarks/stylized.py``: two of each
-kind a seed) and the first accuracy targets of the seed (``benchmarks/accuracy.py``: re-meshed
-ICT face crops and whole heads) is judged as the rig judges it (located, its symmetry plane,
-judged against the built-in human), upright and turned Z up (+90 degrees about x), in a file
-that declares Y up. An upright head must keep its file's frame, a turned one must be found in
-the other convention. Every row carries the decision's inputs
-(:class:`facerig.rig.AuthoredEvidence`, all of them, whether or not the rule needed them) and
-the margins they leave against the rule's thresholds.
+OBJ, PLY and STL declare no up axis and are read as Y up; a head alone exported Z up (facing -y)
+is then seen from its crown unless :func:`facerig.method.convention.authored_frame` takes the
+Z-up convention's frame. Each head of the stylized corpus (``benchmarks/stylized.py``: two of
+each kind a seed) and the first accuracy targets of the seed (``benchmarks/accuracy.py``:
+re-meshed ICT face crops and whole heads) is judged as the rig judges it (located, its symmetry
+plane, judged against the built-in human), upright and turned Z up (+90 degrees about x), in a
+file that declares Y up. An upright head must keep its file's frame, a turned one must be found
+in the other convention. Every row carries the decision's inputs
+(:class:`facerig.method.convention.AuthoredEvidence`, all of them, whether or not the rule
+needed them) and the margins they leave against the rule's thresholds.
 
 Usage::
 
@@ -60,11 +60,12 @@ def evidence(mesh, resolution: int):
     """The inputs of the rig's up-axis judgement of ``mesh`` (as :func:`facerig.rig.target_pose`
     gathers them for a head alone), all of them, or None when a body was found under the head
     (its up decides)."""
+    from facerig.method.convention import authored_evidence
     from facerig.method.pose import CHEAP_RESOLUTION, symmetry_planes
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
     from facerig.references.registry import load_reference
-    from facerig.rig import _pose_scorer, authored_evidence, pose_mesh, reference_depth, target_head
+    from facerig.rig import _pose_scorer, pose_mesh, reference_depth, target_head
 
     options = RigOptions(resolution=resolution)
     head = target_head(mesh, options)
@@ -87,7 +88,13 @@ def _finite(d: dict) -> dict:
 def margins(e) -> dict:
     """How far each of the rule's inputs lies from its threshold (positive: on the side that
     takes the other convention)."""
-    from facerig.rig import AUTHORED_CHEAP_RATIO, AUTHORED_CONCAVE_SHARE, AUTHORED_GAIN, NECK_VOTE, neck_vote
+    from facerig.method.convention import (
+        AUTHORED_CHEAP_RATIO,
+        AUTHORED_CONCAVE_SHARE,
+        AUTHORED_GAIN,
+        NECK_VOTE,
+        neck_vote,
+    )
 
     return {
         "neck_vote": neck_vote(e),
@@ -101,7 +108,7 @@ def margins(e) -> dict:
 
 
 def measure(face, variant: str, resolution: int, seed: int) -> dict:
-    from facerig.rig import takes_other_convention
+    from facerig.method.convention import takes_other_convention
 
     target = face if variant == "upright" else transformed(face, Z_UP, np.zeros(3))
     row = {"seed": seed, "role": role(seed), "name": face.name, "kind": face.kind, "variant": variant}

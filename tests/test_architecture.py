@@ -29,6 +29,7 @@ LAYERS = (
     ("facerig.method.register",),
     ("facerig.method.facecheck",),
     ("facerig.method.pose",),
+    ("facerig.method.convention",),
     ("facerig.method.locate",),
     ("facerig.method.transfer",),
     ("facerig.method.proxy",),

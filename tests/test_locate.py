@@ -232,7 +232,7 @@ def test_the_head_of_a_whole_character_is_rigged_the_right_way_up():
 
 
 def test_a_body_standing_along_z_is_taken_as_authored_z_up():
-    from facerig.rig import BODY_UP_DEG, authored_up_axis
+    from facerig.method.convention import BODY_UP_DEG, authored_up_axis
 
     assert authored_up_axis("Y") == "Y" and authored_up_axis("Z") == "Z"  # a head alone: the file's
     assert authored_up_axis("Y", (0.0, 0.1, 1.0)) == "Z"

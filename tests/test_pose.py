@@ -9,6 +9,7 @@ from facerig import rig_face
 from facerig.conventions import FP_NAMES
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
+from facerig.method.convention import authored_frame
 from facerig.method.orient import frame_rotation, orientation, rotation_angle, rotation_orientation
 from facerig.method.pose import (
     CHEAP_RESOLUTION,
@@ -21,7 +22,7 @@ from facerig.method.pose import (
     surface_samples_normals,
     symmetry_plane,
 )
-from facerig.rig import authored_frame, reference_depth
+from facerig.rig import reference_depth
 
 
 @pytest.fixture(scope="module")
@@ -199,8 +200,9 @@ def test_a_small_procedural_head_is_found_on_its_face_against_the_built_in_human
 def test_a_head_alone_exported_z_up_in_a_file_without_an_up_axis_is_seen_from_the_front(human, seed):
     """PLY, OBJ and STL declare no up axis (read as Y up): a head written Z up is then looked at
     from its crown in the declared frame, which refused this one as "no face found". It frames
-    and registers clearly better in the Z-up convention's frame (:func:`facerig.rig.authored_frame`),
-    while the same head upright keeps its file's frame."""
+    and registers clearly better in the Z-up convention's frame
+    (:func:`facerig.method.convention.authored_frame`), while the same head upright keeps its
+    file's frame."""
     mesh, _ = procedural_head(seed, "human", subdivisions=4)
     r = frame_rotation("-y", "+z").T
     turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles, mesh.part_of_triangle, mesh.part_names)
@@ -296,7 +298,8 @@ def _z_up_ply(face: FaceMesh, path) -> FaceMesh:
 def test_a_caricature_exported_z_up_as_ply_is_seen_from_the_front_by_its_neck_cut(model, human, tmp_path):
     """An ICT caricature (stylized seed 0) written Z up as PLY frames no better from the front
     than from its crown and registers only 0.07 better there: it was seen from its crown. The
-    cut under its neck points down in the Z-up convention (:func:`facerig.rig.neck_vote`)."""
+    cut under its neck points down in the Z-up convention
+    (:func:`facerig.method.convention.neck_vote`)."""
     from devkit.corpus import ict_labelled
 
     face = ict_labelled(model, 0, 0, caricature=True).mesh
@@ -311,8 +314,8 @@ def test_the_neck_cut_votes_for_the_convention_it_points_down_in(human):
     (off the plane) and a closed surface do not vote, and the rule is then the one before."""
     from dataclasses import replace
 
+    from facerig.method.convention import NECK_VOTE, AuthoredEvidence, neck_vote, takes_other_convention
     from facerig.method.pose import largest_opening
-    from facerig.rig import NECK_VOTE, AuthoredEvidence, neck_vote, takes_other_convention
 
     neck = AuthoredEvidence("Y", 1.0, opening_normal=(0.0, -0.9, -0.42), opening_depth=2.0, opening_beyond=0.0)
     neck = replace(neck, opening_across=0.0, own_score=0.5, other_score=0.45, own_concave=0.2, other_concave=0.2)
@@ -429,7 +432,7 @@ def test_a_head_alone_turned_about_its_up_in_its_file_is_found_facing_that_way(h
     nothing of it: its symmetry plane lies on a file axis as an upright head's does, and the
     file's frame, kept by its prior, looked at the side or the back of the head (igea.ply and
     ogre_head.obj turned so were refused). The face's own axis-aligned frame is found
-    (:func:`facerig.method.pose.turned_about_up`, :func:`facerig.rig.facing_back`)."""
+    (:func:`facerig.method.pose.turned_about_up`, :func:`facerig.method.convention.facing_back`)."""
     mesh, _ = procedural_head(seed, "human", subdivisions=4)
     r = frame_rotation(facing, "+y").T
     turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles, mesh.part_of_triangle, mesh.part_names)
@@ -460,8 +463,8 @@ def test_turned_about_up_gives_the_two_frames_across_the_plane_that_keep_the_fil
 
 
 def test_facing_back_takes_the_twin_only_where_it_registers_clearly_better_across_the_plane():
+    from facerig.method.convention import BACK_GAIN, facing_back
     from facerig.method.pose import SymmetryPlane
-    from facerig.rig import BACK_GAIN, facing_back
 
     across = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.01)
     elsewhere = SymmetryPlane(np.array([0.0, 0.0, 1.0]), 0.0, 0.01)

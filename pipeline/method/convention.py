@@ -1,0 +1,308 @@
+"""Step 2c — convention: the up-axis and facing conventions a head's file was authored in.
+
+:func:`authored_frame` is the frame the pose search prefers (the file's declared up axis, the
+body's, or for a head alone the other convention's: a neck cut, a better framing), and
+:func:`facing_back` its twin turned about the up when the head faces away in its file.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from facerig.mesh import FaceMesh
+from facerig.method.facecheck import FACE_CONCAVE_AREA, FACE_THRESHOLDS
+from facerig.method.orient import orientation
+from facerig.method.pose import ALIGNED_PLANE_DEG, cheap_score, largest_opening, outward_sign, plane_aligned
+
+log = logging.getLogger(__name__)
+
+#: A body whose up (:attr:`facerig.method.locate.HeadRegion.up`) lies within this many degrees
+#: of +z (or +y) stands in that axis, whatever the file declares: see :func:`authored_up_axis`.
+BODY_UP_DEG = 15.0
+
+
+def authored_up_axis(file_up_axis: str, body_up=None) -> str:
+    """The up axis the asset was authored in, for the frame the pose search prefers: the file's
+    declared one (``"Y"`` or ``"Z"``), or the other when the character the head was cut from
+    (``body_up``, its up direction in the mesh's coordinates, None for a head alone) stands
+    within :data:`BODY_UP_DEG` of it. OBJ, PLY and STL declare no axis (read as Y up), and a
+    Z-up export of a whole character faces -y with +z up: without this its declared frame is a
+    view from above, and the search alone can keep the back of the head (the ogre's body
+    turned Z up: facing +y, confidence 0.017, refused, where the Y-up file rigs at 0.47)."""
+    declared = "Z" if str(file_up_axis).upper() == "Z" else "Y"
+    if body_up is None:
+        return declared
+    u = np.asarray(body_up, dtype=np.float64)
+    u = u / max(float(np.linalg.norm(u)), 1e-30)
+    cos = np.cos(np.radians(BODY_UP_DEG))
+    for axis, direction in (("Z", (0.0, 0.0, 1.0)), ("Y", (0.0, 1.0, 0.0))):
+        if axis != declared and float(u @ np.array(direction)) >= cos:
+            return axis
+    return declared
+
+
+#: A head alone (no body to say which way is up) is taken as authored in the other up-axis
+#: convention than its file's when the other convention's frame frames the face this many times
+#: better by the cheap score (:func:`facerig.method.pose.cheap_score`) ...
+AUTHORED_CHEAP_RATIO = 1.2
+#: ... and registers this much better (:func:`facerig.rig.pose_score`, the pose search's own
+#: scorer): see :func:`authored_frame`.
+AUTHORED_GAIN = 0.15
+#: Framed better, the other frame's window must also curve inwards at least this share as much
+#: as the file frame's: an upright snouted creature seen from below its snout frames 1.33 times
+#: better and registers 0.16 better, but its window there curves inwards 0.44 times as much
+#: (the upright heads that register 0.15 better from below: 0.22-0.44), a head turned Z up seen
+#: from the front 0.68 times as much or more (its crown's window curves inwards too: an ICT
+#: head's open neck). Chosen between the two on the stylized and ICT heads of seeds 0, 2 and 3.
+AUTHORED_CONCAVE_SHARE = 0.55
+
+
+@dataclass(frozen=True)
+class AuthoredEvidence:
+    """What :func:`authored_frame` decides a head alone's up-axis convention from: the file's
+    convention (``axis``, ``"Y"`` or ``"Z"``) against the other one's frame.
+
+    Attributes
+    ----------
+    axis : str
+        The file's declared convention.
+    plane_alignment : float
+        ``|cos|`` of the symmetry plane's normal with the file's x axis (side to side in both).
+    own_cheap, other_cheap : float
+        The cheap framing score of each frame (lower is better; NaN when not needed).
+    own_score, other_score : float
+        Each frame's :func:`facerig.rig.pose_score` against the judge (NaN when not needed).
+    own_concave, other_concave : float
+        The share of each frame's window that curves inwards (NaN when not needed).
+    opening_normal : tuple or None
+        The outward normal of the surface's largest opening
+        (:func:`facerig.method.pose.largest_opening`) in file coordinates; None when closed.
+    opening_depth, opening_beyond, opening_length : float
+        That opening's :class:`facerig.method.pose.Opening` measures (NaN when closed).
+    opening_across : float
+        ``|cos|`` of its normal with the symmetry plane's (0 for a cut across the plane).
+    """
+
+    axis: str
+    plane_alignment: float
+    own_cheap: float = float("nan")
+    other_cheap: float = float("nan")
+    own_score: float = float("nan")
+    own_concave: float = float("nan")
+    other_score: float = float("nan")
+    other_concave: float = float("nan")
+    opening_normal: tuple | None = None
+    opening_depth: float = float("nan")
+    opening_beyond: float = float("nan")
+    opening_length: float = float("nan")
+    opening_across: float = float("nan")
+
+
+def _with_opening(evidence: AuthoredEvidence, mesh: FaceMesh, plane) -> AuthoredEvidence:
+    opening = largest_opening(mesh)
+    if opening is None:
+        return evidence
+    return replace(
+        evidence,
+        opening_normal=tuple(float(x) for x in opening.normal),
+        opening_depth=opening.depth,
+        opening_beyond=opening.beyond,
+        opening_length=opening.length,
+        opening_across=abs(float(opening.normal @ plane.normal)),
+    )
+
+
+#: Down and back (the way the face looks away from) in each up-axis convention's file
+#: coordinates: Y up looks along +z, Z up along -y.
+CONVENTION_DOWN = {"Y": np.array([0.0, -1.0, 0.0]), "Z": np.array([0.0, 0.0, -1.0])}
+CONVENTION_BACK = {"Y": np.array([0.0, 0.0, -1.0]), "Z": np.array([0.0, 1.0, 0.0])}
+#: A head's largest opening is taken for the cut under its neck when it reaches at least this
+#: deep (:attr:`facerig.method.pose.Opening.depth`; on ``benchmarks/upaxis.py``'s tuning seeds
+#: 0, 2 and 3 the neck cuts of the ICT, MakeHuman and built-in cartoon heads reach 1.19 to 2.70,
+#: the rims of the ICT face crops, open behind, 0.47 to 0.57) ...
+NECK_DEPTH = 0.85
+#: ... when at most this share of the surface's area stands out of its plane (those neck cuts
+#: 0.021 or less; the largest openings of the procedural creatures, their mouths, 0.047 to
+#: 0.22: the lips and snout stand out; chosen midway) ...
+NECK_BEYOND = 0.034
+#: ... and when its normal lies in the symmetry plane within this ``|cos|`` (those neck cuts
+#: 0.145 or less; the eye holes of the procedural heads 0.45 or more).
+NECK_ACROSS = 0.3
+#: A neck cut's outward normal is expected down, tilted this many degrees towards the back:
+#: the MakeHuman heads' cut (the ICT heads' 15 to 30 degrees, its caricatures' -47 to 52).
+NECK_TILT_DEG = 25.0
+#: A neck cut says a head alone is authored in the other convention when its normal lies this
+#: much nearer that convention's expected neck direction than its file's (a difference of
+#: cosines, :func:`neck_vote`); the other frame must then register no more than
+#: :data:`AUTHORED_GAIN` worse than the file's. On the tuning seeds the upright heads' votes are
+#: -0.41 or less, the turned heads' 0.52 or more (but for one ICT caricature whose cut tilts 47
+#: degrees forward: -0.64, left to the rule without it), and those register -0.013 or more
+#: better in the other frame: chosen midway.
+NECK_VOTE = 0.05
+#: ... and only a cut that points within 60 degrees of one convention's expected neck direction
+#: votes (|cos| >= this): the neck cuts of ``benchmarks/upaxis.py`` point within 30 degrees of one
+#: (cos 0.87 or more) but for an ICT caricature's, tilted 47 degrees forward (0.31 upright,
+#: left to the rule without the cue as its vote was); the procedural round cartoon of seed 3,
+#: whose largest opening points up and forward (cos -0.81 and -0.55), voted 0.27 for Z up and
+#: was refused as "no face found" seen from below (tests/test_cli.py).
+NECK_POINTING = 0.5
+
+
+def neck_vote(e: AuthoredEvidence) -> float:
+    """How much nearer the other convention's expected neck direction the head's neck cut
+    points than its file's (a difference of cosines, -1.41 to 1.41; see
+    :data:`NECK_TILT_DEG`), or NaN when its largest opening is no neck cut (a closed head, a
+    face crop's rim, a mouth or eye hole: :data:`NECK_DEPTH`, :data:`NECK_BEYOND`,
+    :data:`NECK_ACROSS`; one that points down in neither convention: :data:`NECK_POINTING`)."""
+    if e.opening_normal is None:
+        return float("nan")
+    if e.opening_depth < NECK_DEPTH or e.opening_beyond > NECK_BEYOND or e.opening_across > NECK_ACROSS:
+        return float("nan")
+    tilt = np.radians(NECK_TILT_DEG)
+    other = "Y" if e.axis == "Z" else "Z"
+
+    def expected(axis):
+        return np.cos(tilt) * CONVENTION_DOWN[axis] + np.sin(tilt) * CONVENTION_BACK[axis]
+
+    normal = np.asarray(e.opening_normal, dtype=np.float64)
+    own, theirs = float(normal @ expected(e.axis)), float(normal @ expected(other))
+    if max(own, theirs) < NECK_POINTING:
+        return float("nan")  # points down in neither convention: no neck cut
+    return theirs - own
+
+
+def authored_evidence(mesh: FaceMesh, axis: str, plane, coarse, score, complete: bool = False) -> AuthoredEvidence:
+    """The :class:`AuthoredEvidence` of a head alone whose file is in the ``axis`` convention:
+    only what :func:`takes_other_convention` reads before it decides (the registrations are
+    the cost), or all of it with ``complete`` (to measure the margins)."""
+    frame = orientation(None, None, axis).rotation
+    evidence = _with_opening(AuthoredEvidence(axis, abs(float(plane.normal[0]))), mesh, plane)
+    if not complete and evidence.plane_alignment < np.cos(np.radians(ALIGNED_PLANE_DEG)):
+        return evidence
+    other = orientation(None, None, "Y" if axis == "Z" else "Z").rotation
+    outward = outward_sign(mesh)
+    ((own_score, _, own_concave),) = score([frame])
+    evidence = replace(
+        evidence,
+        own_cheap=cheap_score(mesh, frame, coarse, outward),
+        other_cheap=cheap_score(mesh, other, coarse, outward),
+        own_score=own_score,
+        own_concave=own_concave,
+    )
+    face_here = own_concave >= FACE_THRESHOLDS["min_concave_area"]
+    if not complete and not _framed_better(evidence) and face_here and not neck_vote(evidence) >= NECK_VOTE:
+        return evidence
+    ((other_score, _, other_concave),) = score([other])
+    return replace(evidence, other_score=other_score, other_concave=other_concave)
+
+
+def _framed_better(e: AuthoredEvidence) -> bool:
+    return bool(np.isfinite(e.other_cheap)) and e.other_cheap * AUTHORED_CHEAP_RATIO <= e.own_cheap
+
+
+def takes_other_convention(e: AuthoredEvidence) -> bool:
+    """Whether a head alone is taken as authored in the other up-axis convention than its
+    file's (see :func:`authored_frame`)."""
+    if e.plane_alignment < np.cos(np.radians(ALIGNED_PLANE_DEG)):
+        return False
+    if neck_vote(e) >= NECK_VOTE and np.isfinite(e.other_score) and e.other_score >= e.own_score - AUTHORED_GAIN:
+        return True  # the neck cut says so, and the other frame registers no clearly worse
+    framed_better = _framed_better(e)
+    if not framed_better and e.own_concave >= FACE_THRESHOLDS["min_concave_area"]:
+        return False  # a face seen in the file's frame, no better framed in the other
+    if not (np.isfinite(e.other_score) and e.other_score >= e.own_score + AUTHORED_GAIN):
+        return False
+    no_face_here = e.own_concave < FACE_THRESHOLDS["min_concave_area"] and e.other_concave >= FACE_CONCAVE_AREA
+    framed_face = framed_better and e.other_concave >= AUTHORED_CONCAVE_SHARE * e.own_concave
+    return framed_face or no_face_here
+
+
+def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, score) -> np.ndarray:
+    """The frame the pose search prefers for ``mesh`` (assets are authored in it): the
+    :func:`authored_up_axis` convention's (+z / +y for Y up, -y / +z for Z up), or for a head
+    alone (``body_up`` None) the other convention's, when the head's symmetry ``plane`` (a
+    :class:`facerig.method.pose.SymmetryPlane`) lies across the file's x axis, the side-to-side
+    axis of both (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`), the other frame
+    registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`facerig.rig._pose_scorer` with
+    no declared frame, ``with_concave``), and either it frames the face
+    :data:`AUTHORED_CHEAP_RATIO` times better by the cheap score against ``coarse`` (the
+    reference's image at :data:`facerig.method.pose.CHEAP_RESOLUTION`), its window curving
+    inwards at least :data:`AUTHORED_CONCAVE_SHARE` as much as the file frame's, or the file's
+    frame curves inwards almost nowhere (below the face check's minimum: no face seen there)
+    where the other's window curves inwards as a face's does
+    (:data:`facerig.method.facecheck.FACE_CONCAVE_AREA`). A head cut at the neck says it more
+    directly: when its largest opening is that cut (:func:`neck_vote`) and points down in the
+    other convention (:data:`NECK_VOTE`), the other frame is taken unless it registers
+    :data:`AUTHORED_GAIN` worse (ICT caricatures exported Z up frame no better from the front
+    than from the crown, and registered 0.07 better there: they were seen from the crown). A
+    closed head, a face crop and a head whose largest opening is its mouth have no neck vote.
+
+    OBJ, PLY and STL declare no up axis and are read as Y up: a head scanned or exported Z up
+    is then seen from its crown in the declared frame, and the search alone kept it there (the
+    procedural human written Z up as PLY was refused as "no face found"). The plane keeps
+    non-faces to their file's frame: a teapot, mirrored across its spout and handle, frames from
+    above as well as a face does. The crown of a snouted creature frames as well as its face
+    (its snout fills the window from either side), but curves inwards nowhere."""
+    axis = authored_up_axis(file_up_axis, body_up)
+    frame = orientation(None, None, axis).rotation
+    if body_up is not None:
+        return frame
+    evidence = authored_evidence(mesh, axis, plane, coarse, score)
+    log.debug("authored frames: %s; neck vote %.3f", evidence, neck_vote(evidence))
+    return orientation(None, None, "Y" if axis == "Z" else "Z").rotation if takes_other_convention(evidence) else frame
+
+
+#: The file's frame is taken as the back of the head, and its twin turned 180 degrees about
+#: the up as the face's frame, when the twin registers this much better (:func:`facing_back`).
+#: On the stylized corpus of seed 0 (one head a kind, ``benchmarks/turned.py``) a head's face
+#: registers 0.005 (an ICT caricature) to 0.94 better than its back against the built-in human
+#: (0.16 to 0.94 but for the caricature), and no back registered better than its face.
+BACK_GAIN = 0.15
+
+
+def facing_back(frame: np.ndarray, plane, score) -> np.ndarray:
+    """``frame`` (the file's, a rotation), or its twin turned 180 degrees about its up when the
+    head faces the other way in its file: the head's symmetry ``plane`` lies across the frame's
+    side-to-side axis (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`; so it does for the
+    back of the head) and the twin registers :data:`BACK_GAIN` better by ``score``
+    (:func:`facerig.rig._pose_scorer` with no declared frame, ``with_concave``: the back of a
+    head curves inwards on little of its window and loses up to
+    :data:`facerig.rig.NO_FACE_PENALTY`).
+
+    Tools differ in the way a model faces (glTF: +z; others -z, or +y or -y when Z is up): a head
+    exported facing -z was seen from its back, the file frame's prior keeping it there (an ICT
+    head: its back registers 0.27 against its face's 0.49, less than the prior's 0.5).
+
+    For a head alone only (:func:`facerig.rig.target_pose`): the head cut from a body has the
+    body's shoulders and neck in its back view, and the procedural monkey-like creature upright
+    on a body registers 0.15 better from its back than from its face."""
+    if not plane_aligned(plane, frame[0]):
+        return frame
+    twin = np.stack([-frame[0], frame[1], -frame[2]])
+    (own, _, own_concave), (other, _, other_concave) = score([frame, twin])
+    log.debug(
+        "facing: the file's frame registers %.3f, curves inwards on %.3f; its back twin %.3f, %.3f",
+        own,
+        own_concave,
+        other,
+        other_concave,
+    )
+    return twin if np.isfinite(other) and other >= (own if np.isfinite(own) else -np.inf) + BACK_GAIN else frame
+
+
+def _remembered_scores(score):
+    """``score`` (:func:`facerig.rig._pose_scorer`) remembering each rotation's score: the
+    file's frame is scored by :func:`authored_frame` and again by :func:`facing_back`."""
+    seen: dict = {}
+
+    def remembered(rotations):
+        keys = [np.asarray(r, dtype=np.float64).round(12).tobytes() for r in rotations]
+        todo = [(k, r) for k, r in zip(keys, rotations) if k not in seen]
+        for (k, _), value in zip(todo, score([r for _, r in todo]) if todo else []):
+            seen[k] = value
+        return [seen[k] for k in keys]
+
+    return remembered
