@@ -35,6 +35,7 @@ LAYERS = (
     ("facerig.method.proxy",),
     ("facerig.method.refine",),
     ("facerig.method.correspond",),
+    ("facerig.method.rules",),
     ("facerig.confidence",),
     ("facerig.method.shapes",),
     ("facerig.skinning",),

@@ -10,20 +10,19 @@ from devkit.rigs import check_points_moved
 from facerig.mesh import FaceMesh
 from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing
 from facerig.method.orient import orientation
-from facerig.options import RigOptions
-from facerig.references.registry import load_reference
-from facerig.rig import (
+from facerig.method.rules import (
     BROW_OUTER_POINTS,
     CHIN_FRONT_TURN,
-    TransferredRig,
     brows_off_front,
     canonical_beside,
     chin_on_front,
     profile_tilted,
-    reference_depth,
     surface_tilt,
     surface_turn,
 )
+from facerig.options import RigOptions
+from facerig.references.registry import load_reference
+from facerig.rig import TransferredRig, reference_depth
 
 N = 200
 #: The synthetic chin: the lower half of a cylinder across x of radius R about y = YC.

@@ -117,9 +117,10 @@ def _rig(mesh, image, reference, off_r=(0.0, 0.08), off_l=(0.0, 0.0)):
 def test_an_outer_corner_carried_onto_the_fold_slides_to_the_openings_end(face):
     from dataclasses import replace
 
+    from facerig.method.rules import EYE_CORNER_OFF, eyes_on_opening
     from facerig.options import RigOptions
     from facerig.references.registry import load_reference
-    from facerig.rig import EYE_CORNER_OFF, eyes_on_opening, reference_depth
+    from facerig.rig import reference_depth
 
     mesh, image = face
     reference = load_reference("human")

@@ -9,21 +9,20 @@ import trimesh
 
 from devkit.rigs import check_points_moved
 from facerig.mesh import FaceMesh
-from facerig.options import RigOptions
-from facerig.references.registry import load_reference
-from facerig.rig import (
+from facerig.method.rules import (
     JAW_POINTS,
     JAW_REACH,
-    TransferredRig,
     canonical_beside,
     first_turned,
     jaw_off_front,
     jaw_on_outline,
     outline_at,
-    reference_depth,
     reference_jaw_on_outline,
     surface_turn,
 )
+from facerig.options import RigOptions
+from facerig.references.registry import load_reference
+from facerig.rig import TransferredRig, reference_depth
 
 
 def test_the_outline_of_an_ellipsoid_at_a_height():

@@ -134,9 +134,10 @@ def test_a_procedural_faces_mouth_ends_are_its_corners():
 
 
 def test_corners_carried_onto_the_cheeks_slide_to_the_mouth_lines_ends():
+    from facerig.method.rules import CORNER_REACH, corners_on_mouth_line
     from facerig.options import RigOptions
     from facerig.references.registry import load_reference
-    from facerig.rig import CORNER_REACH, TransferredRig, corners_on_mouth_line
+    from facerig.rig import TransferredRig
 
     face, image = _labelled()
     reference = load_reference("human")
@@ -222,9 +223,9 @@ def _carried_rig(face, image, reference, off: dict):
 
 
 def test_a_well_registered_rigs_corners_slide_only_from_off_the_mouth_line():
+    from facerig.method.rules import CORNER_OFF_LINE, corners_on_mouth_line
     from facerig.options import RigOptions
     from facerig.references.registry import load_reference
-    from facerig.rig import CORNER_OFF_LINE, corners_on_mouth_line
 
     face, image = _labelled()
     reference = load_reference("human")
@@ -264,8 +265,8 @@ def _carried_inside(by: float):
 
 
 def test_a_well_registered_rigs_corners_carried_inside_the_mouth_slide_out_to_its_ends():
+    from facerig.method.rules import corners_on_mouth_line
     from facerig.options import RigOptions
-    from facerig.rig import corners_on_mouth_line
 
     # carried onto the line but well inside the mouth (the ogre's wide mouth from the cartoon:
     # 0.14 W in): they slide out to the ends
@@ -283,8 +284,9 @@ def test_a_corner_slid_from_the_lips_front_sits_on_the_surface_at_the_end():
     # camera than the corner's dimple, the ogre's): it slides onto the surface by the line's
     # end (0.014 W from it), not to the surface point nearest the end seen at the lips' depth
     # (0.027 to 0.031 W back along the lip)
+    from facerig.method.rules import corners_on_mouth_line
     from facerig.options import RigOptions
-    from facerig.rig import TransferredRig, corners_on_mouth_line
+    from facerig.rig import TransferredRig
 
     face, image, reference, rig = _carried_inside(0.14)
     width = image.framing.face_width
@@ -322,7 +324,7 @@ def test_the_depth_at_a_slid_corner_closes_over_an_open_mouths_slit():
     # mouth's inside 0.1 W behind the lips; a corner slid to a point of the slit takes the lips'
     # depth beside it (the crease 0.01 W deep along the lips closed over too), and a corner on
     # the skin its own surface's
-    from facerig.rig import CORNER_SLIT, closed_depth
+    from facerig.method.rules import CORNER_SLIT, closed_depth
 
     x, y = _grid()
     slit = (np.abs(y + 0.25) < 0.008) & (np.abs(x) < 0.3)
@@ -344,9 +346,9 @@ def test_a_well_registered_rigs_corners_slide_without_a_jump():
     # carried higher and higher above the mouth line, 0.004 W at a time: the corners move
     # further to the line's ends by degrees (a hard threshold moved them 0.03 W at once, and a
     # re-meshing that moved the evidence across it moved the corner so)
+    from facerig.method.rules import corners_on_mouth_line
     from facerig.options import RigOptions
     from facerig.references.registry import load_reference
-    from facerig.rig import corners_on_mouth_line
 
     face, image = _labelled()
     reference = load_reference("human")

@@ -6,27 +6,26 @@ import dataclasses
 
 import numpy as np
 
-import facerig.rig
+import facerig.method.rules
 from devkit.rigs import check_points_moved
 from facerig.mesh import FaceMesh
 from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing
 from facerig.method.orient import orientation
-from facerig.options import RigOptions
-from facerig.references.registry import load_reference
-from facerig.rig import (
+from facerig.method.rules import (
     BROW_CREST_FIT,
     BROW_CREST_REACH,
     BROW_POINTS,
     NOSE_OFF_TIP,
-    TransferredRig,
     brows_on_crest,
     canonical_point,
     depth_peak,
     nose_tip_on_peak,
     profile_crest,
-    reference_depth,
     with_canonical_points,
 )
+from facerig.options import RigOptions
+from facerig.references.registry import load_reference
+from facerig.rig import TransferredRig, reference_depth
 
 N = 200
 
@@ -93,8 +92,10 @@ def test_inner_brows_carried_below_the_ridge_go_up_to_it(monkeypatch):
     y = top - 0.7 * BROW_CREST_REACH[1]
     carried = {**truth, **{n: np.array([p[0], y, _ridge(p[0], y)]) for n, p in truth.items() if n in BROW_POINTS}}
     rig = _rig(reference, carried)
-    calls, few = [], facerig.rig.closest_points_few
-    monkeypatch.setattr(facerig.rig, "closest_points_few", lambda mesh, p: calls.append(len(p)) or few(mesh, p))
+    calls, few = [], facerig.method.rules.closest_points_few
+    monkeypatch.setattr(
+        facerig.method.rules, "closest_points_few", lambda mesh, p: calls.append(len(p)) or few(mesh, p)
+    )
     out = brows_on_crest(rig, src, image, reference, RigOptions())
     monkeypatch.undo()
     check_points_moved(out, carried, truth, BROW_POINTS, reference, 1.0, before=0.05, after=0.006)
