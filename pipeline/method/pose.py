@@ -89,8 +89,8 @@ IN_PLANE_STEP_DEG = 15.0
 CHEAP_RESOLUTION = 40
 CHEAP_PROBE = 56
 #: A cheap view curving inwards (the shape descriptor above :data:`CONCAVE_LEVEL`, as in the
-#: face check of :mod:`facerig.rig`) on less than :data:`MIN_CONCAVE_AREA` of its window shows
-#: no eye sockets, nostrils or mouth (the back or the top of a skull) and loses
+#: face check, :mod:`facerig.method.facecheck`) on less than :data:`MIN_CONCAVE_AREA` of its
+#: window shows no eye sockets, nostrils or mouth (the back or the top of a skull) and loses
 #: :data:`CHEAP_NO_FACE_PENALTY` (as much as no overlap at all with the reference). Without it
 #: a bare skull can match a reference's overall relief better than a face of other proportions
 #: (a procedural head against the built-in human: the true frame ranked 5th to 40th of the
