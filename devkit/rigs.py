@@ -15,6 +15,8 @@ import trimesh
 
 from facerig.conventions import FP_NAMES
 from facerig.mesh import FaceMesh
+from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing
+from facerig.method.orient import orientation
 from facerig.method.shapes import ExpressionShapes
 from facerig.result import LandmarkPairs, RigResult
 from facerig.skinning.skeleton import star_skeleton
@@ -229,3 +231,37 @@ def check_points_moved(out, carried: dict, truth: dict, moved, reference, width:
     for n in truth:
         if n not in moved:
             np.testing.assert_array_equal(out.feature_points[n], carried[n])
+
+
+def height_field(height, n: int = 200) -> DepthImage:
+    """A frontal image of the surface ``z = height(x, y)`` over the window of face width W = 1
+    (canonical coordinates, the face looking down +z), with its mesh: what the rules after the
+    registration (:mod:`facerig.method.rules`) read, without a registration."""
+    t = (np.arange(n) + 0.5) / n * 2.0 * WINDOW_HALF_SIZE - WINDOW_HALF_SIZE
+    x, y = t[None, :].repeat(n, axis=0), t[::-1, None].repeat(n, axis=1)
+    points = np.stack([x, y, height(x, y)], axis=-1)
+    index = np.arange(n * n).reshape(n, n)
+    a, b, c, d = index[:-1, :-1], index[:-1, 1:], index[1:, :-1], index[1:, 1:]
+    triangles = np.concatenate([np.stack([a, c, b], -1).reshape(-1, 3), np.stack([b, c, d], -1).reshape(-1, 3)])
+    mesh = FaceMesh(points.reshape(-1, 3), triangles)
+    framing = Framing((0.0, 0.0), WINDOW_HALF_SIZE, 1.0, n)
+    mask = np.ones((n, n), bool)
+    return DepthImage(-points[..., 2], mask, np.zeros((n, n), np.int64), points, framing, orientation(), mesh)
+
+
+def carried_on_front(image, point: np.ndarray, turn: float) -> np.ndarray:
+    """The point of the horizontal section of ``image``'s mesh through ``point``, nearer the
+    midline and in front of it, whose surface is turned nearest ``turn`` degrees from the view:
+    on the face's front, not its side (a point the registration carried too far in)."""
+    c = image.orientation.to_canonical(point.reshape(1, 3))[0]
+    mesh = image.mesh_c
+    segments, faces = trimesh.intersections.mesh_plane(
+        trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False), [0.0, 1.0, 0.0], c, return_faces=True
+    )
+    side = np.sign(c[0])
+    n = mesh.triangle_normals[faces]
+    turned = np.degrees(np.arctan2(side * n[:, 0], n[:, 2]))
+    mid = segments.mean(axis=1)
+    ahead = (mid[:, 2] > c[2]) & (side * (c[0] - mid[:, 0]) >= 0) & (n[:, 2] > 0)
+    k = np.flatnonzero(ahead)[np.argmin(np.abs(turned[ahead] - turn))]
+    return image.orientation.from_canonical(mid[k].reshape(1, 3))[0]

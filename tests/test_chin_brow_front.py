@@ -4,12 +4,8 @@ forehead's front slides out to the temple's turn, by the turn of the reference's
 import dataclasses
 
 import numpy as np
-import trimesh
 
-from devkit.rigs import check_points_moved
-from facerig.mesh import FaceMesh
-from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing
-from facerig.method.orient import orientation
+from devkit.rigs import carried_on_front, check_points_moved, height_field
 from facerig.method.rules import (
     BROW_OUTER_POINTS,
     CHIN_FRONT_TURN,
@@ -24,7 +20,6 @@ from facerig.options import RigOptions
 from facerig.references.registry import load_reference
 from facerig.rig import TransferredRig, reference_depth
 
-N = 200
 #: The synthetic chin: the lower half of a cylinder across x of radius R about y = YC.
 R, YC = 0.3, -0.2
 
@@ -39,28 +34,13 @@ def _at_tilt(degrees: float) -> np.ndarray:
     return np.array([0.0, y, _chin(0.0, y)])
 
 
-def _height_field(height, n: int = N) -> DepthImage:
-    """A frontal image of the surface ``z = height(x, y)`` over the window of face width W = 1
-    (canonical coordinates, the face looking down +z), with its mesh."""
-    t = (np.arange(n) + 0.5) / n * 2.0 * WINDOW_HALF_SIZE - WINDOW_HALF_SIZE
-    x, y = t[None, :].repeat(n, axis=0), t[::-1, None].repeat(n, axis=1)
-    points = np.stack([x, y, height(x, y)], axis=-1)
-    index = np.arange(n * n).reshape(n, n)
-    a, b, c, d = index[:-1, :-1], index[:-1, 1:], index[1:, :-1], index[1:, 1:]
-    triangles = np.concatenate([np.stack([a, c, b], -1).reshape(-1, 3), np.stack([b, c, d], -1).reshape(-1, 3)])
-    mesh = FaceMesh(points.reshape(-1, 3), triangles)
-    framing = Framing((0.0, 0.0), WINDOW_HALF_SIZE, 1.0, n)
-    mask = np.ones((n, n), bool)
-    return DepthImage(-points[..., 2], mask, np.zeros((n, n), np.int64), points, framing, orientation(), mesh)
-
-
 def _rig(reference, points: dict) -> TransferredRig:
     joints = np.array([points.get(n, reference.joint_positions[j]) for j, n in enumerate(reference.joint_names)])
     return TransferredRig(points, joints)
 
 
 def test_the_tilt_of_a_chin_and_the_first_point_up_its_profile_so_tilted():
-    image = _height_field(_chin)
+    image = height_field(_chin)
     for degrees in (0.0, 30.0, 60.0):
         assert abs(surface_tilt(image.mesh_c, _at_tilt(degrees), 0.02) - degrees) < 3.0
     found = profile_tilted(image, _at_tilt(85.0), 50.0, 0.3)
@@ -72,7 +52,7 @@ def test_the_tilt_of_a_chin_and_the_first_point_up_its_profile_so_tilted():
 
 def test_a_chin_carried_under_the_chin_goes_up_onto_its_front():
     reference = load_reference("human")
-    image = _height_field(_chin)
+    image = height_field(_chin)
     truth = {n: np.array([0.0, 0.3, _chin(0.0, 0.3)]) + 0.001 * i for i, n in enumerate(reference.feature_points)}
     truth["chin"] = _at_tilt(45.0 + CHIN_FRONT_TURN)  # where the walk up stops: the reference's turn and the margin
     joints = reference.joint_positions.copy()
@@ -91,23 +71,6 @@ def test_a_chin_carried_under_the_chin_goes_up_onto_its_front():
     np.testing.assert_array_equal(pinned.feature_points["chin"], carried["chin"])
 
 
-def _carried_on_front(image, point: np.ndarray, turn: float) -> np.ndarray:
-    """The point of the horizontal section of ``image``'s mesh through ``point``, nearer the
-    midline and in front of it, whose surface is turned nearest ``turn`` degrees from the view."""
-    c = image.orientation.to_canonical(point.reshape(1, 3))[0]
-    mesh = image.mesh_c
-    segments, faces = trimesh.intersections.mesh_plane(
-        trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False), [0.0, 1.0, 0.0], c, return_faces=True
-    )
-    side = np.sign(c[0])
-    n = mesh.triangle_normals[faces]
-    turned = np.degrees(np.arctan2(side * n[:, 0], n[:, 2]))
-    mid = segments.mean(axis=1)
-    ahead = (mid[:, 2] > c[2]) & (side * (c[0] - mid[:, 0]) >= 0) & (n[:, 2] > 0)
-    k = np.flatnonzero(ahead)[np.argmin(np.abs(turned[ahead] - turn))]
-    return image.orientation.from_canonical(mid[k].reshape(1, 3))[0]
-
-
 def test_outer_brows_carried_onto_the_forehead_slide_out_to_the_temples_turn():
     reference = load_reference("human")
     image = reference_depth(reference, 160, "face")
@@ -117,7 +80,7 @@ def test_outer_brows_carried_onto_the_forehead_slide_out_to_the_temples_turn():
     for n in BROW_OUTER_POINTS:
         p, side = canonical_beside(image, truth, n)
         turns[n] = surface_turn(image.mesh_c, p, side, 0.02 * width)
-    carried = {**truth, **{n: _carried_on_front(image, truth[n], turns[n] - 24.0) for n in BROW_OUTER_POINTS}}
+    carried = {**truth, **{n: carried_on_front(image, truth[n], turns[n] - 24.0) for n in BROW_OUTER_POINTS}}
     out = brows_off_front(_rig(reference, carried), image, image, reference, RigOptions())
     check_points_moved(out, carried, truth, BROW_OUTER_POINTS, reference, width, before=0.02, after=0.02)
     for n in BROW_OUTER_POINTS:  # as turned as the reference's, within a few degrees
@@ -125,7 +88,7 @@ def test_outer_brows_carried_onto_the_forehead_slide_out_to_the_temples_turn():
         assert abs(surface_turn(image.mesh_c, p, side, 0.02 * width) - turns[n]) < 8.0
 
     # turned a little less than the reference's: left where carried; a pinned one stays
-    near = {**truth, "brow_outer_r": _carried_on_front(image, truth["brow_outer_r"], turns["brow_outer_r"] - 5.0)}
+    near = {**truth, "brow_outer_r": carried_on_front(image, truth["brow_outer_r"], turns["brow_outer_r"] - 5.0)}
     kept = brows_off_front(_rig(reference, near), image, image, reference, RigOptions())
     np.testing.assert_array_equal(kept.feature_points["brow_outer_r"], near["brow_outer_r"])
     pin = RigOptions(pin={"brow_outer_l": carried["brow_outer_l"]})

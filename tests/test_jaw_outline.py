@@ -7,7 +7,7 @@ import dataclasses
 import numpy as np
 import trimesh
 
-from devkit.rigs import check_points_moved
+from devkit.rigs import carried_on_front, check_points_moved
 from facerig.mesh import FaceMesh
 from facerig.method.rules import (
     JAW_POINTS,
@@ -146,30 +146,12 @@ def test_the_turn_reads_a_mesh_wound_inwards_as_the_same_surface():
     assert np.isnan(surface_turn(flat, np.zeros(3), +1.0, 0.5))  # no area: no turn to read
 
 
-def _carried_on_front(image, point: np.ndarray, turn: float) -> np.ndarray:
-    """The point of the horizontal section of ``image``'s mesh through ``point``, nearer the
-    midline and in front of it, whose surface is turned nearest ``turn`` degrees from the view:
-    on the face's front, not its jaw's side."""
-    c = image.orientation.to_canonical(point.reshape(1, 3))[0]
-    mesh = image.mesh_c
-    segments, faces = trimesh.intersections.mesh_plane(
-        trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False), [0.0, 1.0, 0.0], c, return_faces=True
-    )
-    side = np.sign(c[0])
-    n = mesh.triangle_normals[faces]
-    turned = np.degrees(np.arctan2(side * n[:, 0], n[:, 2]))
-    mid = segments.mean(axis=1)
-    ahead = (mid[:, 2] > c[2]) & (side * (c[0] - mid[:, 0]) >= 0) & (n[:, 2] > 0)
-    k = np.flatnonzero(ahead)[np.argmin(np.abs(turned[ahead] - turn))]
-    return image.orientation.from_canonical(mid[k].reshape(1, 3))[0]
-
-
 def test_jaw_points_carried_onto_the_face_front_slide_out_to_the_jaw():
     reference = load_reference("human")
     image = reference_depth(reference, 160, "face")
     width = image.framing.face_width
     truth = {n: np.asarray(p, dtype=np.float64) for n, p in reference.feature_points.items()}
-    rig, carried = _jaw_carried(reference, truth, lambda p: _carried_on_front(image, p, 50.0))
+    rig, carried = _jaw_carried(reference, truth, lambda p: carried_on_front(image, p, 50.0))
     # beyond the outline rule's reach: it alone leaves them on the front
     alone = jaw_on_outline(rig, image, image, reference, RigOptions())
     assert all(np.linalg.norm(alone.feature_points[n] - truth[n]) > 0.05 * width for n in JAW_POINTS)
@@ -186,6 +168,6 @@ def test_jaw_points_carried_onto_the_face_front_slide_out_to_the_jaw():
     pinned = jaw_off_front(rig, image, image, reference, RigOptions(pin={"jaw_l": carried["jaw_l"]}))
     np.testing.assert_array_equal(pinned.feature_points["jaw_l"], carried["jaw_l"])
     assert np.linalg.norm(pinned.feature_points["jaw_r"] - carried["jaw_r"]) > 0.05 * width
-    side = dict(truth, jaw_r=_carried_on_front(image, truth["jaw_r"], 75.0))
+    side = dict(truth, jaw_r=carried_on_front(image, truth["jaw_r"], 75.0))
     kept = jaw_off_front(TransferredRig(side, rig.joint_positions), image, image, reference, RigOptions())
     np.testing.assert_array_equal(kept.feature_points["jaw_r"], side["jaw_r"])

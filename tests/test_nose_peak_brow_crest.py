@@ -7,10 +7,7 @@ import dataclasses
 import numpy as np
 
 import facerig.method.rules
-from devkit.rigs import check_points_moved
-from facerig.mesh import FaceMesh
-from facerig.method.depth import WINDOW_HALF_SIZE, DepthImage, Framing
-from facerig.method.orient import orientation
+from devkit.rigs import check_points_moved, height_field
 from facerig.method.rules import (
     BROW_CREST_FIT,
     BROW_CREST_REACH,
@@ -26,23 +23,6 @@ from facerig.method.rules import (
 from facerig.options import RigOptions
 from facerig.references.registry import load_reference
 from facerig.rig import TransferredRig, reference_depth
-
-N = 200
-
-
-def _height_field(height, n: int = N) -> DepthImage:
-    """A frontal image of the surface ``z = height(x, y)`` over the window of face width W = 1
-    (canonical coordinates, the face looking down +z), with its mesh."""
-    t = (np.arange(n) + 0.5) / n * 2.0 * WINDOW_HALF_SIZE - WINDOW_HALF_SIZE
-    x, y = t[None, :].repeat(n, axis=0), t[::-1, None].repeat(n, axis=1)
-    points = np.stack([x, y, height(x, y)], axis=-1)
-    index = np.arange(n * n).reshape(n, n)
-    a, b, c, d = index[:-1, :-1], index[:-1, 1:], index[1:, :-1], index[1:, 1:]
-    triangles = np.concatenate([np.stack([a, c, b], -1).reshape(-1, 3), np.stack([b, c, d], -1).reshape(-1, 3)])
-    mesh = FaceMesh(points.reshape(-1, 3), triangles)
-    framing = Framing((0.0, 0.0), WINDOW_HALF_SIZE, 1.0, n)
-    mask = np.ones((n, n), bool)
-    return DepthImage(-points[..., 2], mask, np.zeros((n, n), np.int64), points, framing, orientation(), mesh)
 
 
 def _ridge(x, y):
@@ -61,7 +41,7 @@ def _rig(reference, points: dict) -> TransferredRig:
 
 
 def test_the_crest_of_a_profile():
-    image = _height_field(_ridge)
+    image = height_field(_ridge)
     ys = np.linspace(0.2, 0.4, 20001)
     top = ys[np.argmax(_ridge(0.1, ys))]
     for below in (0.02, 0.06):  # a point on the slope under the ridge, within reach
@@ -71,10 +51,10 @@ def test_the_crest_of_a_profile():
     # too far below the ridge to reach it: the profile still rises at the span's upper end
     assert _brow_crest(image, np.array([0.1, top - 0.2, 0.0])) is None
     # a forehead rising on, smooth, above the point (the built-in human's): no crest
-    rising = _height_field(lambda x, y: -0.3 * x**2 - 0.2 * (y - 0.8) ** 2)
+    rising = height_field(lambda x, y: -0.3 * x**2 - 0.2 * (y - 0.8) ** 2)
     assert _brow_crest(rising, np.array([0.1, 0.3, 0.0])) is None
     # a plateau whose fall behind its most forward point is too small to be a ridge
-    flat = _height_field(lambda x, y: -0.3 * x**2 - 0.001 * (y - 0.32) ** 2)
+    flat = height_field(lambda x, y: -0.3 * x**2 - 0.001 * (y - 0.32) ** 2)
     assert _brow_crest(flat, np.array([0.1, 0.3, 0.0])) is None
 
 
@@ -84,7 +64,7 @@ def test_inner_brows_carried_below_the_ridge_go_up_to_it(monkeypatch):
     for name in BROW_POINTS:  # the built-in human's forehead has no crest at its inner brows
         own = src.orientation.to_canonical(np.asarray(reference.feature_points[name]).reshape(1, 3))[0]
         assert _brow_crest(src, own) is None
-    image = _height_field(_ridge)
+    image = height_field(_ridge)
     ys = np.linspace(0.2, 0.4, 20001)
     top = ys[np.argmax(_ridge(0.12, ys))]
     truth = {n: np.array([0.0, -0.3, 0.0]) + 0.001 * i for i, n in enumerate(reference.feature_points)}
