@@ -101,7 +101,7 @@ def main(argv=None) -> int:
     ap.add_argument("--resolution", type=int, default=512)
     ap.add_argument("--kinds", default=",".join(KINDS), help="comma separated (default: every kind)")
     ap.add_argument("--turns", default="0,90,180,270", help="degrees about +y, comma separated (0 is always rigged)")
-    ap.add_argument("--json", type=Path, default=RESULTS / "turned.json")
+    ap.add_argument("--json", type=Path, help="default: benchmarks/results/turned-seed<SEED>.json")
     a = ap.parse_args(argv)
     kinds = tuple(k for k in a.kinds.split(",") if k)
     t0 = time.perf_counter()
@@ -121,7 +121,7 @@ def main(argv=None) -> int:
         "kinds": list(kinds),
         "turns": list(turns),
     }
-    write_result(a.json, doc, options)
+    write_result(a.json or RESULTS / f"turned-seed{a.seed}.json", doc, options)
     return 0
 
 
