@@ -77,6 +77,28 @@ def used_vertices(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
     return np.flatnonzero(used_mask(n_vertices, triangles))
 
 
+def mesh_edges(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The unique edges (E, 2) of a triangle mesh, sorted, and how many triangles share each.
+
+    The edges, each as (lower, higher) end, are gathered into a sparse (V, V) matrix that
+    sums the duplicates: a counting sort by the lower end, then a sort of the few edges of each
+    vertex, not one sort of all the edges' keys (on a 1.5M-triangle scan, 0.2 s against 0.5 to
+    0.9 s). The same edges, in the same order, as that sort."""
+    import scipy.sparse as sp
+
+    t = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
+    if not len(t):
+        return np.zeros((0, 2), np.int64), np.zeros(0, np.int64)
+    n = int(t.max()) + 1
+    a = t[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
+    lo, hi = np.minimum(a[:, 0], a[:, 1]), np.maximum(a[:, 0], a[:, 1])
+    del a
+    counts = sp.csr_matrix((np.ones(len(lo), np.int64), (lo, hi)), shape=(n, n))
+    counts.sum_duplicates()
+    rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(counts.indptr))
+    return np.column_stack([rows, counts.indices.astype(np.int64)]), counts.data.astype(np.int64)
+
+
 def corner_bounds(points: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
     """(2, 3) the least and greatest of each column of ``points`` (N, 3) (of its ``rows``, sorted
     unique indices such as :func:`used_vertices` gives, or a mask, when given):

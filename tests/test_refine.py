@@ -143,7 +143,7 @@ def _scrambled_mesh(seed: int = 0):
 
 
 def test_the_edges_are_those_of_one_sort_of_the_edge_keys():
-    from facerig.method.refine import mesh_edges
+    from facerig.mesh import mesh_edges
 
     tris = _scrambled_mesh()
     e = np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1)

@@ -140,7 +140,7 @@ def test_a_rig_carries_the_chosen_shapes_and_reports_them(human):
 
 
 def test_a_vertex_carried_with_another_part_takes_its_neighbours_motion_and_an_edge_between_parts_stays():
-    from facerig.method.refine import mesh_edges
+    from facerig.mesh import mesh_edges
     from facerig.method.shapes import despiked
 
     grid = trimesh.creation.box(extents=[1, 1, 1]).subdivide().subdivide().subdivide()

@@ -179,9 +179,10 @@ def authored_evidence(mesh: FaceMesh, axis: str, plane, coarse, score, complete:
     only what :func:`takes_other_convention` reads before it decides (the registrations are
     the cost), or all of it with ``complete`` (to measure the margins)."""
     frame = orientation(None, None, axis).rotation
-    evidence = _with_opening(AuthoredEvidence(axis, abs(float(plane.normal[0]))), mesh, plane)
+    evidence = AuthoredEvidence(axis, abs(float(plane.normal[0])))
     if not complete and evidence.plane_alignment < np.cos(np.radians(ALIGNED_PLANE_DEG)):
-        return evidence
+        return evidence  # a plane off the side-to-side axis decides alone: no opening looked for
+    evidence = _with_opening(evidence, mesh, plane)
     other = orientation(None, None, "Y" if axis == "Z" else "Z").rotation
     outward = outward_sign(mesh)
     ((own_score, _, own_concave),) = score([frame])

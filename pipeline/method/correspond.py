@@ -64,8 +64,8 @@ from scipy.sparse.csgraph import connected_components
 from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
-from facerig.mesh import FaceMesh, aabb_tree
-from facerig.method.refine import _face_normals, _unit, mesh_edges, vertex_normals
+from facerig.mesh import FaceMesh, aabb_tree, mesh_edges
+from facerig.method.refine import _face_normals, _unit, vertex_normals
 from facerig.method.transfer import (
     CLOSEST_POINT_BLOCK,
     SurfaceHits,

@@ -37,7 +37,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from facerig.errors import InputError
-from facerig.mesh import FaceMesh
+from facerig.mesh import FaceMesh, mesh_edges
 from facerig.method.orient import axis_frames, rotation_angle, rotation_orientation
 
 log = logging.getLogger(__name__)
@@ -841,13 +841,16 @@ def find_pose(
     if up is not None:
         shortlist = [r for r in shortlist if _up_agrees(r, up)]
     near: list[np.ndarray] = []  # frames near the declared one, registered only when it fails
+    known = None  # the score of the frame that replaced the file's, registered already
     if default is not None and given is None:
         default = np.asarray(default, dtype=np.float64)
         turned = turned_about_up(default, searched)
         if turned:  # a head turned 90 degrees about its up: its face's axis-aligned frame is the file's
-            values = [v for v, _ in score(turned)]
+            results = score(turned)
+            values = [v for v, _ in results]
             if np.isfinite(values).any():
-                default = turned[int(np.argmax(values))]
+                k = int(np.argmax(values))
+                default, known = turned[k], results[k]
         near = [r for r in shortlist if 0.5 <= rotation_angle(r, default) < DISTINCT_DEG * 0.5]
         shortlist = [default] + [r for r in shortlist if rotation_angle(r, default) >= DISTINCT_DEG * 0.5]
     if given is not None:
@@ -855,7 +858,7 @@ def find_pose(
         shortlist = [given] + [r for r in shortlist if rotation_angle(r, given) >= DISTINCT_DEG * 0.5]
     if not shortlist:
         raise InputError("no face found: the face could not be registered from any view of the mesh", mesh.source)
-    scored = score(shortlist)
+    scored = [known, *score(shortlist[1:])] if known is not None else score(shortlist)
     if near and not np.isfinite(scored[0][0]):
         # the declared frame does not register at all (a neck stub framed as the face): the
         # shortlisted frames near it stand in for it
@@ -955,10 +958,8 @@ def boundary_loops(mesh: FaceMesh) -> list[np.ndarray]:
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
-    tri = np.asarray(mesh.triangles, dtype=np.int64)
-    edges = np.sort(tri[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    unique, counts = np.unique(edges, axis=0, return_counts=True)
-    boundary = unique[counts == 1]
+    edges, counts = mesh_edges(mesh.triangles)
+    boundary = edges[counts == 1]
     if not len(boundary):
         return []
     n = len(mesh.vertices)
@@ -987,7 +988,7 @@ def largest_opening(mesh: FaceMesh) -> Opening | None:
         normal, height = -normal, -height
     in_plane = points - centre - np.outer((points - centre) @ normal, normal)
     diameter = 2.0 * float(np.mean(np.linalg.norm(in_plane, axis=1)))
-    diagonal = float(np.linalg.norm(v.max(axis=0) - v.min(axis=0)))
+    diagonal = mesh.diagonal
     tri = v[np.asarray(mesh.triangles)]
     area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
     out = (tri.mean(axis=1) - centre) @ normal > OPENING_TOLERANCE * diagonal

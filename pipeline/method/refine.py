@@ -42,7 +42,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
-from facerig.mesh import FaceMesh
+from facerig.mesh import FaceMesh, mesh_edges
 from facerig.method.proxy import Proxy, carry_to_full
 from facerig.method.transfer import SurfaceHits, closest_points, spherical_projection
 
@@ -206,26 +206,6 @@ def graph_laplacian(n: int, triangles: np.ndarray) -> sp.csr_matrix:
     deg = np.asarray(a.sum(axis=1)).ravel()
     inv = np.divide(1.0, deg, out=np.zeros_like(deg), where=deg > 0)
     return (sp.diags((deg > 0).astype(float)) - sp.diags(inv) @ a).tocsr()
-
-
-def mesh_edges(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The unique edges (E, 2) of a triangle mesh, sorted, and how many triangles share each.
-
-    The edges, each as (lower, higher) end, are gathered into a sparse (V, V) matrix that
-    sums the duplicates: a counting sort by the lower end, then a sort of the few edges of each
-    vertex, not one sort of all the edges' keys (on a 1.5M-triangle scan, 0.2 s against 0.5 to
-    0.9 s). The same edges, in the same order, as that sort."""
-    t = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
-    if not len(t):
-        return np.zeros((0, 2), np.int64), np.zeros(0, np.int64)
-    n = int(t.max()) + 1
-    a = t[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
-    lo, hi = np.minimum(a[:, 0], a[:, 1]), np.maximum(a[:, 0], a[:, 1])
-    del a
-    counts = sp.csr_matrix((np.ones(len(lo), np.int64), (lo, hi)), shape=(n, n))
-    counts.sum_duplicates()
-    rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(counts.indptr))
-    return np.column_stack([rows, counts.indices.astype(np.int64)]), counts.data.astype(np.int64)
 
 
 def boundary_vertices(n: int, triangles: np.ndarray) -> np.ndarray:

@@ -35,10 +35,9 @@ import numpy as np
 import scipy.sparse as sp
 
 from facerig.errors import InputError
-from facerig.mesh import used_vertices
+from facerig.mesh import mesh_edges, used_vertices
 from facerig.method.orient import rotation_angle
 from facerig.method.proxy import Proxy, barycentric_matrix, carry_to_full
-from facerig.method.refine import mesh_edges
 from facerig.method.transfer import SurfaceHits, blocks_in_order
 
 SHAPE_METHODS = ("deformation", "copy")
