@@ -53,6 +53,9 @@ def test_closest_points_of_a_few_points_are_those_of_the_whole_meshs_tree(human,
     points = np.vstack([near, rng.uniform(lo - (hi - lo), hi + (hi - lo), size=(6, 3))])
     monkeypatch.setattr(transfer, "FEW_BLOCK", 1000)
     assert np.array_equal(closest_points_few(human.mesh, points), closest_points(human.mesh, points).points)
+    # the mesh's longest edge, measured once, bounds the triangles of every later query
+    assert transfer.longest_edge(human.mesh) == transfer.longest_edges(human.mesh.vertices, human.mesh.triangles).max()
+    assert np.array_equal(closest_points_few(human.mesh, points[::-1]), closest_points(human.mesh, points[::-1]).points)
 
 
 def test_blocks_on_threads_come_back_in_order():
