@@ -276,12 +276,19 @@ def cholesky_solver(matrix: sp.spmatrix):
     return lu.solve
 
 
+#: Points per leaf of :func:`point_tree`. Chosen on the refinement's queries of the speed
+#: benchmark's scans (the reference's 4.3k vertices, one ICP iteration): 64 against scipy's 16
+#: takes a query of a 1.5M-triangle scan from 34 to 25 ms (and its build from 0.13 to 0.10 s),
+#: of the 25k-triangle one from 4.6 to 4.1 ms; 128 is no faster, 256 and more slower.
+POINT_TREE_LEAF = 64
+
+
 def point_tree(points: np.ndarray) -> cKDTree:
     """A tree for nearest-point queries of a dense surface's vertices. Without shrinking each
     node's box to its points (``compact_nodes``) or splitting at medians, a query near a scan's
     surface visits several times fewer nodes (on a 1.5M-triangle scan: 9 against 65
-    microseconds a vertex); the answers are the same."""
-    return cKDTree(points, compact_nodes=False, balanced_tree=False)
+    microseconds a vertex); the answers are the same. Leaves of :data:`POINT_TREE_LEAF`."""
+    return cKDTree(points, leafsize=POINT_TREE_LEAF, compact_nodes=False, balanced_tree=False)
 
 
 def _closest_vertex(
