@@ -98,9 +98,14 @@ def test_the_winding_check_is_trimesh_s():
         assert winding_consistent(tris) == mesh.is_winding_consistent
 
 
-def test_duplicates_are_found_as_np_unique_finds_them():
+@pytest.mark.parametrize("collide", [False, True])
+def test_duplicates_are_found_as_np_unique_finds_them(monkeypatch, collide):
+    import facerig.method.repair as repair
     from facerig.mesh import FaceMesh
     from facerig.method.repair import _duplicates
+
+    if collide:  # every row hashed alike: the unequal neighbours send it to the lexsort
+        monkeypatch.setattr(repair, "_row_hashes", lambda key: np.zeros(len(key), np.uint64))
 
     rng = np.random.default_rng(4)
     v = np.round(rng.random((400, 3)), 1)  # many equal positions
@@ -113,3 +118,15 @@ def test_duplicates_are_found_as_np_unique_finds_them():
         rep, n_dup = _duplicates(mesh)
         assert np.array_equal(rep, first[inverse.ravel()])
         assert n_dup == 400 - len(first) > 0
+
+
+def test_doubled_areas_are_the_norms_of_the_corners_cross_products():
+    from facerig.method.repair import doubled_areas
+
+    rng = np.random.default_rng(5)
+    v = rng.normal(size=(50, 3)) * 10.0 ** rng.integers(-6, 3, (50, 1))
+    tris = rng.integers(0, 50, (200, 3))
+    c = v[tris]
+    expected = np.linalg.norm(np.cross(c[:, 1] - c[:, 0], c[:, 2] - c[:, 0]), axis=1)
+    assert np.array_equal(doubled_areas(v, tris), expected)
+    assert np.array_equal(doubled_areas(v, tris[:0]), np.zeros(0))

@@ -75,25 +75,59 @@ class RepairedMesh:
         return replace(result, mesh=self.original, weights=weights, shapes=shapes, head=head)
 
 
+#: The odd multiplier of :func:`_row_hashes` (2^64 over the golden ratio).
+_HASH_STEP = np.uint64(0x9E3779B97F4A7C15)
+
+
+def _row_hashes(key: np.ndarray) -> np.ndarray:
+    """(N,) a 64-bit hash of the bits of each row of the float64 ``key`` (N, C): equal rows
+    hash alike (-0.0 counts as 0.0)."""
+    bits = np.ascontiguousarray(key + 0.0).view(np.uint64)  # + 0.0: -0.0 is 0.0, as it compares
+    h = np.zeros(len(key), np.uint64)
+    for c in range(bits.shape[1]):
+        h ^= bits[:, c]
+        h *= _HASH_STEP
+        h ^= h >> np.uint64(29)
+    return h
+
+
 def _duplicates(mesh: FaceMesh) -> tuple[np.ndarray, int]:
-    """The representative of each vertex among those equal to it in position, UV and normal."""
+    """The representative of each vertex among those equal to it in position, UV and normal:
+    the lowest index among them."""
     columns = [mesh.vertices]
     if mesh.uv is not None:
         columns.append(mesh.uv)
     if mesh.normals is not None:
         columns.append(mesh.normals)
-    key = np.hstack(columns)
-    # ``np.unique(key, axis=0, return_index=True, return_inverse=True)``'s answer by a stable
-    # sort of the rows (a lexsort of the columns) and a pass over neighbours: on a 1.5M-triangle
-    # scan 0.45 s against 1.0 s
+    key = np.hstack(columns).astype(np.float64, copy=False)
+    # equal rows are neighbours in a stable sort of the rows' hashes, the lowest index first;
+    # where every pair of neighbours that hash alike is equal, the runs of one hash are the
+    # groups (on a 1.5M-triangle scan 0.10 s against the lexsort's 0.35 s); a collision of
+    # unequal rows (or a NaN) falls back on the lexsort
+    hashes = _row_hashes(key)
+    order = np.argsort(hashes, kind="stable")
+    hashes = hashes[order]
+    new = np.ones(len(key), bool)
+    np.not_equal(hashes[1:], hashes[:-1], out=new[1:])
+    alike = np.flatnonzero(~new[1:])
+    if not np.all(key[order[alike]] == key[order[alike + 1]]):
+        order, new = _sorted_groups(key)
+    first = order[new]  # the lowest index of each group (the sorts are stable)
+    rep = np.empty(len(key), np.int64)
+    rep[order] = first[np.cumsum(new) - 1]
+    return rep, int(mesh.n_vertices - len(first))
+
+
+def _sorted_groups(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A stable sort of the rows of ``key`` (a lexsort of the columns) and where each run of
+    equal rows starts in it: ``np.unique(key, axis=0, return_index=True,
+    return_inverse=True)``'s answer by a pass over neighbours (on a 1.5M-triangle scan 0.45 s
+    against 1.0 s)."""
     order = np.lexsort(key.T[::-1])
     ordered = key[order]
     new = np.ones(len(ordered), bool)
     np.any(ordered[1:] != ordered[:-1], axis=1, out=new[1:])
-    first = order[new]  # the lowest index of each group (the sort is stable)
-    rep = np.empty(len(key), np.int64)
-    rep[order] = first[np.cumsum(new) - 1]
-    return rep, int(mesh.n_vertices - len(first))
+    return order, new
 
 
 def winding_consistent(triangles: np.ndarray) -> bool:
@@ -120,6 +154,18 @@ def winding_consistent(triangles: np.ndarray) -> bool:
     return bool(np.all(key[i + 1] - key[i] == 1))
 
 
+def doubled_areas(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """(T,) twice each triangle's area, ``|(b - a) x (c - a)|``: the same bits as
+    ``np.linalg.norm(np.cross(...), axis=1)`` of the (T, 3, 3) corners, a coordinate at a time
+    (on a 1.5M-triangle scan 0.08 s against 0.23 s)."""
+    cols = np.ascontiguousarray(np.asarray(vertices, np.float64).T)
+    x, y, z = (cols[c][triangles] for c in range(3))  # (T, 3) each
+    ax, ay, az = x[:, 1] - x[:, 0], y[:, 1] - y[:, 0], z[:, 1] - z[:, 0]
+    bx, by, bz = x[:, 2] - x[:, 0], y[:, 2] - y[:, 0], z[:, 2] - z[:, 0]
+    cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    return np.sqrt(cx * cx + cy * cy + cz * cz)
+
+
 def repair_mesh(mesh: FaceMesh) -> RepairedMesh:
     """Repair ``mesh`` for the method (see the module's docstring)."""
     import trimesh
@@ -129,8 +175,7 @@ def repair_mesh(mesh: FaceMesh) -> RepairedMesh:
     tris = rep[mesh.triangles]
     if n_dup:
         repairs.append(Repair("duplicate_vertices", n_dup, f"{n_dup} duplicate vertices merged"))
-    corners = mesh.vertices[tris]
-    area = np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
+    area = doubled_areas(mesh.vertices, tris)
     repeated = (tris[:, 0] == tris[:, 1]) | (tris[:, 1] == tris[:, 2]) | (tris[:, 0] == tris[:, 2])
     degenerate = repeated | (area <= 1e-12 * mesh.diagonal**2)
     if degenerate.any():
