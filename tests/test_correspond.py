@@ -241,3 +241,19 @@ def test_the_fit_is_the_same_with_its_search_bounded_and_its_reference_side_kept
     assert correspond.reference_side(mesh, MatchOptions()) is not side
     assert max(missed) > 0.1 * mesh.n_vertices  # the bound did leave vertices out
     assert np.array_equal(bounded.fitted, unbounded.fitted)
+
+
+def test_vertex_components_are_those_of_the_unique_edges():
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    from facerig.mesh import mesh_edges
+    from facerig.method.correspond import vertex_components
+
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        n = int(rng.integers(3, 60))
+        tri = rng.integers(0, n, (int(rng.integers(0, 40)), 3))
+        e, _ = mesh_edges(tri)
+        graph = sp.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n))
+        assert np.array_equal(vertex_components(n, tri), connected_components(graph, directed=False)[1])

@@ -184,9 +184,12 @@ LANDMARKS = ("chin", "jaw_r", "jaw_l")
 
 
 def vertex_components(n_vertices: int, triangles: np.ndarray) -> np.ndarray:
-    """(V,) the connected component of each vertex (through triangle edges)."""
-    e, _ = mesh_edges(triangles)
-    graph = sp.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n_vertices, n_vertices))
+    """(V,) the connected component of each vertex (through triangle edges): each triangle's
+    three edges as they come, not the unique edges (the components, numbered by their first
+    vertex, are the same; on the 1.5M-triangle speed target 0.26-0.42 s against 0.20 s CPU)."""
+    t = np.asarray(triangles).reshape(-1, 3)
+    rows, cols = t.ravel(), t[:, [1, 2, 0]].ravel()
+    graph = sp.coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(n_vertices, n_vertices))
     return connected_components(graph, directed=False)[1]
 
 
