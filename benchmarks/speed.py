@@ -11,9 +11,12 @@ subdivided once, 1.5M is 94k subdivided twice. They are made once into a tempora
 
 Each case runs in a fresh Python process (its peak RSS is its own): ``rig_file`` of the target
 with the built-in human reference into a GLB, every stage timed by the exclusive time of the
-functions it is made of (load: the asset read by ``load_target``; orient; pose: the head's
+functions it is made of (reference: the reference's resolution, with the first imports of the
+libraries it needs; load: the asset read by ``load_target``; repair; orient; pose: the head's
 region and the pose search; depth, descriptors, watershed, register, refine when the method has
-it, transfer, shapes, export; ``other`` is the rest: the report, the reference's resolution). The I/O floor, in its own fresh process, loads the same file with trimesh and
+it, transfer, shapes; rules: the feature-point rules after the registration; export; report,
+with the signals of its confidence; ``other`` is the rest: mostly the imports no stage makes,
+``facerig.rig``'s and the outputs' libraries, and the checks of the plan). The I/O floor, in its own fresh process, loads the same file with trimesh and
 writes the same GLB with pygltflib and nothing else: positions, normals, indices, the same
 number of joints and influences, the same morph targets as sparse accessors of the same sizes
 (zeros). Times are the median of ``--repeat`` runs; peak RSS the largest. The table gives the
@@ -52,7 +55,9 @@ QUICK_RESOLUTIONS = (512,)
 #: Above the scan's own triangle count a target is a decimated copy subdivided this many times.
 SUBDIVIDED = {300_000: (75_000, 1), 1_500_000: (94_000, 2)}
 STAGES = (
+    "reference",
     "load",
+    "repair",
     "orient",
     "pose",
     "depth",
@@ -62,8 +67,21 @@ STAGES = (
     "refine",
     "transfer",
     "shapes",
+    "rules",
     "export",
+    "report",
     "other",
+)
+#: The rules that move single feature points after the registration (:mod:`facerig.method.rules`).
+RULES = (
+    "eyes_on_opening",
+    "jaw_on_outline",
+    "jaw_off_front",
+    "corners_on_mouth_line",
+    "nose_tip_on_peak",
+    "brows_on_crest",
+    "brows_off_front",
+    "chin_on_front",
 )
 #: The issue's targets: the rig within this many times the I/O floor, per size.
 RATIO_TARGETS = {25_000: 3.0, 100_000: 3.0, 1_500_000: 4.0}
@@ -152,12 +170,19 @@ class StageClock:
 
 
 def instrument() -> StageClock:
+    import importlib
+
     import facerig.method.load as load
     import facerig.method.register as register
+    import facerig.method.repair as repair
     import facerig.outputs.export as export
+    import facerig.report as report
     import facerig.rig as rig
 
+    ingest = importlib.import_module("facerig.ingest")  # the module: the package's attribute of that name is a function
     clock = StageClock()
+    clock.wrap(ingest, "resolve", "reference")  # the reference's package (and the first imports of scipy, trimesh)
+    clock.wrap(repair, "repair_mesh", "repair")
     for name in ("load_target", "load_mesh"):  # rig_file reads the whole asset (load_target)
         clock.wrap(load, name, "load")
     for name in ("orientation", "canonical_mesh"):
@@ -168,14 +193,19 @@ def instrument() -> StageClock:
         clock.wrap(rig, name, "depth")
     clock.wrap(register, "segmented", "descriptors")
     clock.wrap(register, "watershed_basins", "watershed")
-    clock.wrap(rig, "register", "register")
+    for name in ("register", "eye_pit_landmarks"):
+        clock.wrap(rig, name, "register")
     for name in ("refine", "refine_registration", "dense_refinement"):
         clock.wrap(rig, name, "refine")
     transfer = ("fit_warp", "transfer_rig", "dense_registration", "refined_dense_registration", "refined_rig")
     for name in (*transfer, "transfer_weights", "measure_quality"):
         clock.wrap(rig, name, "transfer")
     clock.wrap(rig, "transfer_reference_shapes", "shapes")
+    for name in RULES:
+        clock.wrap(rig, name, "rules")
     clock.wrap(export, "export_rig", "export")
+    clock.wrap(report, "build_report", "report")
+    clock.wrap(rig, "face_signals", "report")  # the signals of the report's confidence
     return clock
 
 
