@@ -151,8 +151,9 @@ def test_an_outer_corner_carried_onto_the_fold_slides_to_the_openings_end(face):
             np.testing.assert_array_equal(out.feature_points[n], rig.feature_points[n])
 
     # a corner carried nearer the crease than EYE_CORNER_OFF stays, and so does one carried onto
-    # it short of the end (a trace can run on past the corner); so does a pinned one, its lid too
-    for off in ((0.0, 0.8 * EYE_CORNER_OFF), (0.08, 0.0)):
+    # it short of the end (a trace can run on past the corner), one carried below it (the trace
+    # can be the fold above the lid); so does a pinned one, its lid too
+    for off in ((0.0, 0.8 * EYE_CORNER_OFF), (0.08, 0.0), (0.0, -0.08)):
         near = _rig(mesh, image, reference, off_r=off)
         kept = eyes_on_opening(near, src, image, mesh, reference, RigOptions())
         np.testing.assert_array_equal(kept.feature_points["eye_outer_r"], near.feature_points["eye_outer_r"])

@@ -198,7 +198,12 @@ EYES_ON_OPENING = True
 #: (on the lid or the fold above it, on the cheek); one carried onto the crease stays, wherever
 #: along it, for past the corner a crease of the skin can carry the trace on ...
 EYE_CORNER_OFF = 0.06
-#: ... and within this share of W of it (farther, the end is another feature's).
+#: ... and within this share of W of it (farther, the end is another feature's). A corner
+#: carried below the crease followed stays too (:func:`below_line`): there the trace can have
+#: followed the fold above the upper lid instead of the opening (the built-in human onto a
+#: coarse narrow ICT crop, seed 1 #18: a corner carried 0.1 % of the diagonal from the true one,
+#: 0.09 W below the fold's trace, moved to the fold's end, 4.6 %), while the corner a weak
+#: registration carries wrong lies on the lid or on the fold above it (the statue's).
 EYE_CORNER_REACH = 0.15
 
 
@@ -222,6 +227,29 @@ def distance_to_line(point, line: np.ndarray) -> float:
     return float(np.min(np.linalg.norm(a + t[:, None] * ab - p, axis=1)))
 
 
+def below_line(point, line: np.ndarray) -> bool:
+    """Whether the 2D ``point`` lies below the polyline ``line`` ((k, 2), k >= 1; +y up): below
+    its height at the point's x, read off the line's segment spanning that x (its nearest end's
+    height where none does).
+
+    Examples
+    --------
+    >>> line = np.array([[0.0, 0.0], [2.0, 1.0]])
+    >>> below_line((1.0, 0.2), line), below_line((1.0, 0.8), line), below_line((3.0, 0.9), line)
+    (True, False, True)
+    """
+    x, y = (float(v) for v in point)
+    line = np.asarray(line, dtype=np.float64).reshape(-1, 2)
+    a, b = line[:-1], line[1:]
+    across = (np.minimum(a[:, 0], b[:, 0]) <= x) & (x <= np.maximum(a[:, 0], b[:, 0])) & (a[:, 0] != b[:, 0])
+    if across.any():
+        k = int(np.flatnonzero(across)[0])
+        height = a[k, 1] + (x - a[k, 0]) * (b[k, 1] - a[k, 1]) / (b[k, 0] - a[k, 0])
+    else:
+        height = line[int(np.argmin(np.abs(line[:, 0] - x))), 1]
+    return bool(y < height)
+
+
 def eyes_on_opening(
     rig: TransferredRig, src: DepthImage, tgt: DepthImage, target: FaceMesh, reference: Reference, options
 ) -> TransferredRig:
@@ -236,7 +264,8 @@ def eyes_on_opening(
     and followed away from the nose to its outer end (:func:`facerig.method.register.eye_ends`).
     The outer corner moves to that end when it was carried off the crease, farther than
     :data:`EYE_CORNER_OFF` of the face width from it (a corner on the crease stays: past the
-    corner a shallower crease of the skin can carry the trace on), and within
+    corner a shallower crease of the skin can carry the trace on), above it (a corner below
+    the crease stays: the trace can have followed the fold above the upper lid), and within
     :data:`EYE_CORNER_REACH` of the end; the eye's upper lid then keeps its place relative to
     the two corners as the reference has it (the similarity of the image plane taking the
     reference's inner and outer corner to the target's). The inner corner stays: the crease
@@ -263,6 +292,8 @@ def eyes_on_opening(
         reach = float(np.linalg.norm(np.subtract(ends.outer, at[1])))
         if outer in options.pin or off <= EYE_CORNER_OFF * width or reach > EYE_CORNER_REACH * width:
             continue
+        if below_line(at[1], np.array(ends.line)):
+            continue  # the trace may be the fold above the lid: the corner can be on the opening
         moved[outer] = np.asarray(ends.outer, dtype=np.float64)
         if lid not in options.pin:
             own = src.orientation.to_canonical(np.array([reference.feature_points[n] for n in (inner, outer, lid)]))
