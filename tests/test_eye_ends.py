@@ -95,7 +95,7 @@ def test_a_crease_running_on_past_an_eyes_length_is_not_an_opening():
     assert eye_ends(image, _pit(image, -1.0), -1) is None
 
 
-def _rig(mesh, image, reference, off_r=(0.0, 0.08), off_l=(0.0, 0.0)):
+def _rig(mesh, image, reference, off_r=(0.0, 0.08), off_l=(0.0, 0.0), inner_r=(0.0, 0.0)):
     """A rig carried onto the synthetic face: the eyes' inner corners at the pits, the outer
     corners at the openings' ends moved by ``off_r`` / ``off_l`` (canonical, units of W), the
     lids above the eyes' middles and every other point where the reference's image has it."""
@@ -103,7 +103,8 @@ def _rig(mesh, image, reference, off_r=(0.0, 0.08), off_l=(0.0, 0.0)):
 
     uv = {}
     for s, side, off in (("r", -1.0, off_r), ("l", 1.0, off_l)):
-        uv[f"eye_inner_{s}"] = (side * PIT[0], PIT[1])
+        shift = inner_r if s == "r" else (0.0, 0.0)
+        uv[f"eye_inner_{s}"] = (side * PIT[0] + shift[0], PIT[1] + shift[1])
         uv[f"eye_outer_{s}"] = (side * OUTER[0] + off[0], OUTER[1] + off[1])
         uv[f"eyelid_upper_{s}"] = (side * 0.5 * (PIT[0] + OUTER[0]), 0.3 + 0.5 * off[1])
     names = list(reference.feature_points)
@@ -150,10 +151,16 @@ def test_an_outer_corner_carried_onto_the_fold_slides_to_the_openings_end(face):
         if n not in ("eye_outer_r", "eyelid_upper_r"):
             np.testing.assert_array_equal(out.feature_points[n], rig.feature_points[n])
 
+    # a corner carried below the opening, its inner corner on it, comes up to the end too
+    below = eyes_on_opening(_rig(mesh, image, reference, off_r=(0.0, -0.08)), src, image, mesh, reference, RigOptions())
+    assert np.linalg.norm(xy(below, "eye_outer_r") - (-OUTER[0], OUTER[1])) < 0.02
+    # an eye carried below the crease at both corners stays: the crease is a fold above its lid
+    low = _rig(mesh, image, reference, off_r=(0.0, -0.08), inner_r=(0.0, -0.08))
+    kept = eyes_on_opening(low, src, image, mesh, reference, RigOptions())
+    np.testing.assert_array_equal(kept.feature_points["eye_outer_r"], low.feature_points["eye_outer_r"])
     # a corner carried nearer the crease than EYE_CORNER_OFF stays, and so does one carried onto
-    # it short of the end (a trace can run on past the corner), one carried below it (the trace
-    # can be the fold above the lid); so does a pinned one, its lid too
-    for off in ((0.0, 0.8 * EYE_CORNER_OFF), (0.08, 0.0), (0.0, -0.08)):
+    # it short of the end (a trace can run on past the corner); so does a pinned one, its lid too
+    for off in ((0.0, 0.8 * EYE_CORNER_OFF), (0.08, 0.0)):
         near = _rig(mesh, image, reference, off_r=off)
         kept = eyes_on_opening(near, src, image, mesh, reference, RigOptions())
         np.testing.assert_array_equal(kept.feature_points["eye_outer_r"], near.feature_points["eye_outer_r"])

@@ -198,12 +198,15 @@ EYES_ON_OPENING = True
 #: (on the lid or the fold above it, on the cheek); one carried onto the crease stays, wherever
 #: along it, for past the corner a crease of the skin can carry the trace on ...
 EYE_CORNER_OFF = 0.06
-#: ... and within this share of W of it (farther, the end is another feature's). A corner
-#: carried below the crease followed stays too (:func:`below_line`): there the trace can have
-#: followed the fold above the upper lid instead of the opening (the built-in human onto a
-#: coarse narrow ICT crop, seed 1 #18: a corner carried 0.1 % of the diagonal from the true one,
-#: 0.09 W below the fold's trace, moved to the fold's end, 4.6 %), while the corner a weak
-#: registration carries wrong lies on the lid or on the fold above it (the statue's).
+#: ... and within this share of W of it (farther, the end is another feature's). Nothing moves
+#: where both carried corners lie below the crease followed, farther than
+#: :data:`EYE_CORNER_OFF` from it (:func:`below_line`): the trace followed the fold above the
+#: upper lid, not the opening the eye was carried onto (the built-in human onto a coarse narrow
+#: ICT crop, seed 1 #18: its inner corner 0.065 W and its outer corner 0.09 W below the fold's
+#: trace, the outer one 0.1 % of the diagonal from the true one, moved to the fold's end, 4.6 %).
+#: A corner carried below the opening, its inner corner on it, still moves (the ogre-like head
+#: of ``benchmarks/stylized.py``, seed 0), as does one carried above it (the statue's, seed 0
+#: #22's).
 EYE_CORNER_REACH = 0.15
 
 
@@ -250,6 +253,22 @@ def below_line(point, line: np.ndarray) -> bool:
     return bool(y < height)
 
 
+def fold_above(corners: np.ndarray, line: np.ndarray, off: float) -> bool:
+    """Whether both of an eye's carried ``corners`` ((2, 2): inner, outer; canonical xy) lie
+    below the crease ``line`` followed, each farther than ``off`` from it: the crease is then a
+    fold above the eye the rig has, not its opening (:func:`eyes_on_opening`).
+
+    Examples
+    --------
+    >>> line = np.array([[0.0, 0.0], [2.0, 0.0]])
+    >>> fold_above(np.array([[0.0, -0.1], [2.0, -0.1]]), line, 0.05)
+    True
+    >>> fold_above(np.array([[0.0, 0.0], [2.0, -0.1]]), line, 0.05)  # the inner corner on it
+    False
+    """
+    return all(below_line(c, line) and distance_to_line(c, line) > off for c in corners)
+
+
 def eyes_on_opening(
     rig: TransferredRig, src: DepthImage, tgt: DepthImage, target: FaceMesh, reference: Reference, options
 ) -> TransferredRig:
@@ -264,15 +283,15 @@ def eyes_on_opening(
     and followed away from the nose to its outer end (:func:`facerig.method.register.eye_ends`).
     The outer corner moves to that end when it was carried off the crease, farther than
     :data:`EYE_CORNER_OFF` of the face width from it (a corner on the crease stays: past the
-    corner a shallower crease of the skin can carry the trace on), above it (a corner below
-    the crease stays: the trace can have followed the fold above the upper lid), and within
-    :data:`EYE_CORNER_REACH` of the end; the eye's upper lid then keeps its place relative to
-    the two corners as the reference has it (the similarity of the image plane taking the
-    reference's inner and outer corner to the target's). The inner corner stays: the crease
-    runs on beside the nose past it. Nothing moves where the target's window was placed by its
-    eye pits (a creature's sockets), where either pit or crease is not found, or for pinned
-    points; a joint that sat at a moved point moves with it. The skin weights stay as the
-    refinement carried them.
+    corner a shallower crease of the skin can carry the trace on), and within
+    :data:`EYE_CORNER_REACH` of the end, unless both corners lie below the crease, that far
+    from it (:func:`fold_above`: the trace followed the fold above the upper lid); the eye's
+    upper lid then keeps its place relative to the two corners as the reference has it (the
+    similarity of the image plane taking the reference's inner and outer corner to the
+    target's). The inner corner stays: the crease runs on beside the nose past it. Nothing
+    moves where the target's window was placed by its eye pits (a creature's sockets), where
+    either pit or crease is not found, or for pinned points; a joint that sat at a moved point
+    moves with it. The skin weights stay as the refinement carried them.
     """
     fp = rig.feature_points
     names = [n for eye in EYE_POINTS for n in eye]
@@ -292,8 +311,8 @@ def eyes_on_opening(
         reach = float(np.linalg.norm(np.subtract(ends.outer, at[1])))
         if outer in options.pin or off <= EYE_CORNER_OFF * width or reach > EYE_CORNER_REACH * width:
             continue
-        if below_line(at[1], np.array(ends.line)):
-            continue  # the trace may be the fold above the lid: the corner can be on the opening
+        if fold_above(at, np.array(ends.line), EYE_CORNER_OFF * width):
+            continue  # the trace is a fold above the lid: the eye was carried onto the opening below it
         moved[outer] = np.asarray(ends.outer, dtype=np.float64)
         if lid not in options.pin:
             own = src.orientation.to_canonical(np.array([reference.feature_points[n] for n in (inner, outer, lid)]))
