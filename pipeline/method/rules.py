@@ -198,7 +198,15 @@ EYES_ON_OPENING = True
 #: (on the lid or the fold above it, on the cheek); one carried onto the crease stays, wherever
 #: along it, for past the corner a crease of the skin can carry the trace on ...
 EYE_CORNER_OFF = 0.06
-#: ... and within this share of W of it (farther, the end is another feature's).
+#: ... and within this share of W of it (farther, the end is another feature's). Nothing moves
+#: where both carried corners lie below the crease followed, farther than
+#: :data:`EYE_CORNER_OFF` from it (:func:`below_line`): the trace followed the fold above the
+#: upper lid, not the opening the eye was carried onto (the built-in human onto a coarse narrow
+#: ICT crop, seed 1 #18: its inner corner 0.065 W and its outer corner 0.09 W below the fold's
+#: trace, the outer one 0.1 % of the diagonal from the true one, moved to the fold's end, 4.6 %).
+#: A corner carried below the opening, its inner corner on it, still moves (the ogre-like head
+#: of ``benchmarks/stylized.py``, seed 0), as does one carried above it (the statue's, seed 0
+#: #22's).
 EYE_CORNER_REACH = 0.15
 
 
@@ -222,6 +230,45 @@ def distance_to_line(point, line: np.ndarray) -> float:
     return float(np.min(np.linalg.norm(a + t[:, None] * ab - p, axis=1)))
 
 
+def below_line(point, line: np.ndarray) -> bool:
+    """Whether the 2D ``point`` lies below the polyline ``line`` ((k, 2), k >= 1; +y up): below
+    its height at the point's x, read off the line's segment spanning that x (its nearest end's
+    height where none does).
+
+    Examples
+    --------
+    >>> line = np.array([[0.0, 0.0], [2.0, 1.0]])
+    >>> below_line((1.0, 0.2), line), below_line((1.0, 0.8), line), below_line((3.0, 0.9), line)
+    (True, False, True)
+    """
+    x, y = (float(v) for v in point)
+    line = np.asarray(line, dtype=np.float64).reshape(-1, 2)
+    a, b = line[:-1], line[1:]
+    across = (np.minimum(a[:, 0], b[:, 0]) <= x) & (x <= np.maximum(a[:, 0], b[:, 0])) & (a[:, 0] != b[:, 0])
+    if across.any():
+        k = int(np.flatnonzero(across)[0])
+        height = a[k, 1] + (x - a[k, 0]) * (b[k, 1] - a[k, 1]) / (b[k, 0] - a[k, 0])
+    else:
+        height = line[int(np.argmin(np.abs(line[:, 0] - x))), 1]
+    return bool(y < height)
+
+
+def fold_above(corners: np.ndarray, line: np.ndarray, off: float) -> bool:
+    """Whether both of an eye's carried ``corners`` ((2, 2): inner, outer; canonical xy) lie
+    below the crease ``line`` followed, each farther than ``off`` from it: the crease is then a
+    fold above the eye the rig has, not its opening (:func:`eyes_on_opening`).
+
+    Examples
+    --------
+    >>> line = np.array([[0.0, 0.0], [2.0, 0.0]])
+    >>> fold_above(np.array([[0.0, -0.1], [2.0, -0.1]]), line, 0.05)
+    True
+    >>> fold_above(np.array([[0.0, 0.0], [2.0, -0.1]]), line, 0.05)  # the inner corner on it
+    False
+    """
+    return all(below_line(c, line) and distance_to_line(c, line) > off for c in corners)
+
+
 def eyes_on_opening(
     rig: TransferredRig, src: DepthImage, tgt: DepthImage, target: FaceMesh, reference: Reference, options
 ) -> TransferredRig:
@@ -237,13 +284,14 @@ def eyes_on_opening(
     The outer corner moves to that end when it was carried off the crease, farther than
     :data:`EYE_CORNER_OFF` of the face width from it (a corner on the crease stays: past the
     corner a shallower crease of the skin can carry the trace on), and within
-    :data:`EYE_CORNER_REACH` of the end; the eye's upper lid then keeps its place relative to
-    the two corners as the reference has it (the similarity of the image plane taking the
-    reference's inner and outer corner to the target's). The inner corner stays: the crease
-    runs on beside the nose past it. Nothing moves where the target's window was placed by its
-    eye pits (a creature's sockets), where either pit or crease is not found, or for pinned
-    points; a joint that sat at a moved point moves with it. The skin weights stay as the
-    refinement carried them.
+    :data:`EYE_CORNER_REACH` of the end, unless both corners lie below the crease, that far
+    from it (:func:`fold_above`: the trace followed the fold above the upper lid); the eye's
+    upper lid then keeps its place relative to the two corners as the reference has it (the
+    similarity of the image plane taking the reference's inner and outer corner to the
+    target's). The inner corner stays: the crease runs on beside the nose past it. Nothing
+    moves where the target's window was placed by its eye pits (a creature's sockets), where
+    either pit or crease is not found, or for pinned points; a joint that sat at a moved point
+    moves with it. The skin weights stay as the refinement carried them.
     """
     fp = rig.feature_points
     names = [n for eye in EYE_POINTS for n in eye]
@@ -263,6 +311,8 @@ def eyes_on_opening(
         reach = float(np.linalg.norm(np.subtract(ends.outer, at[1])))
         if outer in options.pin or off <= EYE_CORNER_OFF * width or reach > EYE_CORNER_REACH * width:
             continue
+        if fold_above(at, np.array(ends.line), EYE_CORNER_OFF * width):
+            continue  # the trace is a fold above the lid: the eye was carried onto the opening below it
         moved[outer] = np.asarray(ends.outer, dtype=np.float64)
         if lid not in options.pin:
             own = src.orientation.to_canonical(np.array([reference.feature_points[n] for n in (inner, outer, lid)]))
