@@ -167,10 +167,13 @@ def test_auto_reference_picks_the_right_kind_and_reports_every_candidate(tmp_pat
     best = max(data["reference_candidates"], key=lambda c: c["similarity"])
     assert best["name"] == kind
     assert schema_errors(data, "rig-report") == []
-    # the pose search runs while the reference is chosen: its seconds are in the report too
+    # the pose search runs while the reference is chosen (each candidate's pose, then the
+    # chosen one's again in the rig when its key differs): its seconds are in the report too.
+    # Wall-clock seconds of two stages on a shared machine: compared with a factor of two to
+    # spare (7.16 against 7.19 s failed a strict comparison under a load of 9)
     t = data["timings"]
     assert {"load", "choose_reference", "repair", "pose", "register"} <= set(t)
-    assert t["choose_reference"] > t["pose"]
+    assert t["choose_reference"] > 0.5 * t["pose"]
     assert t["total"] == pytest.approx(sum(v for k, v in t.items() if k != "total"))
     said = float(r.stdout.strip().splitlines()[-1].rsplit(",", 1)[1].removesuffix(" s"))
     assert said >= t["total"] - 0.01  # printed to the hundredth
