@@ -50,6 +50,7 @@ from facerig.method.convention import (
     _remembered_scores,
     authored_frame,
     authored_up_axis,
+    body_facing,
     facing_back,
 )
 from facerig.method.correspond import LANDMARKS, fit_reference
@@ -333,7 +334,10 @@ def head_pose(
     key = ("pose", digest or mesh_digest(target), _reference_pose_key(reference), pose_options)
     key += (tuple(sorted(descriptors.items())),)
     planes = head.planes if head.is_whole else None
-    return _remembered(key, lambda: target_pose(pose_mesh(face), reference, options, descriptors, planes, head.up))
+    body = None if head.up is None else (target, head.triangles)
+    return _remembered(
+        key, lambda: target_pose(pose_mesh(face), reference, options, descriptors, planes, head.up, body)
+    )
 
 
 def pose_mesh(face: FaceMesh) -> FaceMesh:
@@ -368,12 +372,20 @@ def _builtin_human() -> Reference:
 
 
 def target_pose(
-    target: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, planes=None, up=None
+    target: FaceMesh,
+    reference: Reference,
+    options: RigOptions,
+    descriptors: dict,
+    planes=None,
+    up=None,
+    body=None,
 ) -> Pose:
     """The target's pose: searched with ``"auto"`` axes, else the given (or the file's) axes,
     checked against the search (:func:`facerig.method.pose.find_pose`). ``planes``: the
     target's symmetry planes when already known; ``up``: the up of the body the head was cut
-    from (:attr:`facerig.method.locate.HeadRegion.up`)."""
+    from (:attr:`facerig.method.locate.HeadRegion.up`); ``body``: that character and the head's
+    triangles in it, ``(mesh, triangles)``, which say which way it faces
+    (:func:`facerig.method.convention.body_facing`)."""
     mesh = target.restricted_to(options.depth_parts)
     images = (
         reference_depth(reference, CHEAP_RESOLUTION, "face"),
@@ -391,7 +403,10 @@ def target_pose(
         judge = _authored_judge(reference)
         scorer = _remembered_scores(_pose_scorer(mesh, judge, options, descriptors, with_concave=True))
         coarse = reference_depth(judge, CHEAP_RESOLUTION, "face")
-        default = facing_back(authored_frame(mesh, target.up_axis, up, planes[0], coarse, scorer), planes[0], scorer)
+        authored = authored_frame(mesh, target.up_axis, up, planes[0], coarse, scorer)
+        default = facing_back(authored, planes[0], scorer, mesh)
+    elif given is None and body is not None:
+        default = body_facing(default, planes[0], body[0], body[1], mesh)
     score = _pose_scorer(mesh, reference, options, descriptors, default)
     pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default, up=up)
     return pose

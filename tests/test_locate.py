@@ -122,6 +122,29 @@ def test_a_head_on_an_upright_body_is_not_framed_bowed():
     assert np.mean(err) < 0.06, np.mean(err)
 
 
+@pytest.mark.parametrize("hunched", [False, True])
+def test_a_character_facing_away_in_its_file_is_rigged_on_its_face(reference, head, hunched):
+    """A whole character exported facing -z (turned 180 degrees about its up) has its symmetry
+    plane on the file's x axis as an upright one does; its body (a hunched one leans its head
+    forward) or its head's profile says which way it faces
+    (:func:`facerig.method.convention.body_facing`): it was kept in the file's frame, seen from
+    the back of its head."""
+    from facerig.method.convention import BODY_FORWARD, body_forward
+
+    body = on_body(head, hunched=hunched)
+    turn = np.diag([-1.0, 1.0, -1.0])
+    turned = replace(body.mesh, vertices=body.mesh.vertices @ turn.T, normals=None)
+    region = locate_head(turned)
+    lean = body_forward(turned, region.triangles, np.eye(3))
+    assert lean == pytest.approx(-body_forward(body.mesh, locate_head(body.mesh).triangles, np.eye(3)), abs=1e-6)
+    # leaning forward, the hunched body says it; the upright one leaves it to the head's profile
+    assert lean <= -BODY_FORWARD if hunched else abs(lean) < BODY_FORWARD
+    result = rig_face(turned, reference, resolution=256, min_confidence=0.0, shapes="none")
+    d = head.mesh.diagonal
+    err = [np.linalg.norm(result.feature_points[n] - head.truth[n] * [-1, 1, -1]) / d for n in FP_NAMES]
+    assert np.mean(err) < 0.08, np.mean(err)
+
+
 def test_a_head_alone_is_rigged_whole(head):
     region = locate_head(head.mesh)
     assert region.method == "whole" and region.is_whole

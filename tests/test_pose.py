@@ -478,3 +478,35 @@ def test_facing_back_takes_the_twin_only_where_it_registers_clearly_better_acros
     assert np.allclose(facing_back(np.eye(3), across, scores(-np.inf, 0.3)), twin)  # the back registers nothing
     assert np.allclose(facing_back(np.eye(3), across, scores(0.3, -np.inf)), np.eye(3))
     assert np.allclose(facing_back(np.eye(3), elsewhere, scores(0.0, 1.0)), np.eye(3))  # turned 90: not its case
+
+
+@pytest.mark.parametrize("kind", ["human", "cartoon"])
+def test_a_heads_profile_says_which_side_is_its_face(kind):
+    """The midline profile of a face (nose, lips, chin) stands out more than the back of its
+    skull (:func:`facerig.method.convention.shape_facing`): positive seen from the front,
+    negative from the back, by :data:`PROFILE_RATIO` or more."""
+    from facerig.method.convention import PROFILE_RATIO, shape_facing
+
+    mesh, _ = procedural_head(3, kind, subdivisions=4)
+    cue = shape_facing(mesh, np.eye(3))
+    assert cue >= np.log(PROFILE_RATIO), cue
+    assert shape_facing(mesh, np.diag([-1.0, 1.0, -1.0])) == pytest.approx(-cue)
+
+
+def test_facing_back_with_the_shape_cue_needs_the_file_frame_to_register_clearly_better():
+    """A head whose face is its twin's side by its profile is turned round unless the file's
+    frame registers :data:`BACK_GAIN` better; whose face is the file frame's, as before."""
+    from facerig.method.convention import BACK_GAIN, facing_back
+    from facerig.method.pose import SymmetryPlane
+
+    mesh, _ = procedural_head(3, "human", subdivisions=4)
+    across = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.01)
+    twin = np.diag([-1.0, 1.0, -1.0])
+    back = FaceMesh(mesh.vertices @ twin.T, mesh.triangles)  # facing -z in its file
+
+    def scores(own, other):
+        return lambda rotations: [(own if np.allclose(r, np.eye(3)) else other, None, 0.1) for r in rotations]
+
+    assert np.allclose(facing_back(np.eye(3), across, scores(0.30, 0.35), back), twin)  # under BACK_GAIN, shape says
+    assert np.allclose(facing_back(np.eye(3), across, scores(0.30, 0.35), mesh), np.eye(3))
+    assert np.allclose(facing_back(np.eye(3), across, scores(0.30 + BACK_GAIN + 0.01, 0.30), back), np.eye(3))

@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.facecheck import FACE_CONCAVE_AREA, FACE_THRESHOLDS
 from facerig.method.orient import orientation
@@ -263,15 +264,122 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
 #: (0.16 to 0.94 but for the caricature), and no back registered better than its face.
 BACK_GAIN = 0.15
 
+#: The midline profile (:func:`profile_prominence`) is read on a depth image of the head's
+#: bounding box this many pixels wide ...
+PROFILE_RESOLUTION = 96
+#: ... along the nearest surface of the columns within this share of the head's width of its
+#: middle (the symmetry plane: the nose, lips and chin) ...
+PROFILE_BAND = 0.1
+#: ... and a row's prominence is how far the profile recedes on both sides of it within this
+#: share of the head's height (a nose tip: its bridge above, the lip below; a back of the skull
+#: recedes slowly, a sphere's by 0.01 of its height).
+PROFILE_REACH = 0.1
+#: One side of a head is taken for its face by its shape when its profile is this many times as
+#: prominent as the other side's (:func:`shape_facing`). On the stylized corpus of seeds 0 and 2
+#: (``benchmarks/turned.py``, upright) and the shared heads (``igea``, ``ogre_head``,
+#: ``homer_head``, and the heads found on ``ogre_body`` and ``homer_body``) the face's is 1.65 to
+#: 16 times the back's but for ``igea`` (0.86: its hair) and seed 0's ICT caricature (0.96); no
+#: back is more than 1.16 times its face's: chosen between the two (their geometric mean).
+PROFILE_RATIO = 1.4
 
-def facing_back(frame: np.ndarray, plane, score) -> np.ndarray:
+
+def _twin(frame: np.ndarray) -> np.ndarray:
+    """``frame`` turned 180 degrees about its up (its +y row)."""
+    return np.stack([-frame[0], frame[1], -frame[2]])
+
+
+def profile_prominence(mesh: FaceMesh, frame: np.ndarray) -> float:
+    """How sharply the midline profile of ``mesh`` seen along ``frame`` (a rotation, its +z the
+    view) stands out: the largest, over the rows of its depth image, of how far the nearest
+    surface of the middle columns (:data:`PROFILE_BAND`) recedes on both sides of the row
+    within :data:`PROFILE_REACH` of the head's height, in head heights. A face's nose tip, lips
+    and chin stand out of it; the back of a skull is a smooth arc (0.005 to 0.025 on the tuning
+    heads, their faces 0.022 to 0.18)."""
+    from numpy.lib.stride_tricks import sliding_window_view
+
+    from facerig.method.depth import bbox_framing, render_depth, rotated_view
+    from facerig.method.orient import rotation_orientation
+
+    orient = rotation_orientation(frame)
+    mesh_c = rotated_view(mesh, orient.rotation)
+    try:
+        image = render_depth(mesh_c, bbox_framing(mesh_c, PROFILE_RESOLUTION), orient)
+    except InputError:
+        return 0.0
+    rows, cols = np.nonzero(image.mask.any(axis=1))[0], np.nonzero(image.mask.any(axis=0))[0]
+    height, width = rows[-1] - rows[0] + 1, cols[-1] - cols[0] + 1
+    middle = np.abs(np.arange(image.resolution) - 0.5 * (cols[0] + cols[-1])) <= PROFILE_BAND * width
+    depth = np.where(image.mask, image.depth, np.inf)[rows[0] : rows[-1] + 1][:, middle].min(axis=1)
+    profile = np.where(np.isfinite(depth), depth, np.nan) * (image.resolution / height)
+    reach = max(1, int(round(PROFILE_REACH * height)))
+    if len(profile) < 2 * reach + 1:
+        return 0.0
+    windows = sliding_window_view(profile, reach + 1)  # windows[i] = profile[i : i + reach + 1]
+    with np.errstate(invalid="ignore"):
+        above = np.nanmax(windows[: len(profile) - 2 * reach], axis=1)  # rows i - reach .. i
+        below = np.nanmax(windows[reach:], axis=1)  # rows i .. i + reach
+        rise = np.minimum(above, below) - profile[reach : len(profile) - reach]
+    rise = rise[np.isfinite(rise)]
+    return float(rise.max()) if len(rise) else 0.0
+
+
+def shape_facing(mesh: FaceMesh, frame: np.ndarray) -> float:
+    """The log of how many times as prominent the midline profile of ``mesh`` is seen along
+    ``frame`` as seen from the other side (:func:`profile_prominence`): positive when the face
+    looks along the frame's +z, negative when away from it; 0 when neither profile stands out."""
+    own, other = profile_prominence(mesh, frame), profile_prominence(mesh, _twin(frame))
+    if max(own, other) <= 0.0:
+        return 0.0
+    return float(np.log(max(own, 1e-9) / max(other, 1e-9)))
+
+
+#: A neck cut (:func:`neck_vote`'s tests) whose centre lies this share of the head's diagonal or
+#: more behind the middle of its bounding box along a frame's view says which side the face is
+#: (:func:`neck_behind`): on the stylized corpus of seeds 0 and 2 the cuts of the ICT, MakeHuman
+#: and cartoon heads lie 0.067 to 0.129 behind it, the shared ``ogre_head``'s 0.084; ``homer_head``'s
+#: 0.023 in front of it (his neck under his chin; his profile says it): chosen between.
+NECK_BEHIND = 0.045
+
+
+def neck_behind(mesh: FaceMesh, frame: np.ndarray, plane) -> float:
+    """How far behind the middle of ``mesh``'s bounding box, along ``frame``'s view (its +z,
+    in diagonals), the centre of its neck cut lies: the largest opening when it passes the
+    tests of :func:`neck_vote` (deep, flat, across the symmetry ``plane``); NaN otherwise."""
+    opening = largest_opening(mesh)
+    if opening is None or opening.depth < NECK_DEPTH or opening.beyond > NECK_BEYOND:
+        return float("nan")
+    if abs(float(opening.normal @ plane.normal)) > NECK_ACROSS:
+        return float("nan")
+    lo, hi = mesh.bounds
+    return float((0.5 * (lo + hi) - opening.centre) @ frame[2]) / max(mesh.diagonal, 1e-30)
+
+
+def facing_cue(mesh: FaceMesh, frame: np.ndarray, plane) -> int:
+    """Which side of a head alone its own shape says is the face: +1 the side ``frame`` looks
+    at (its +z towards the viewer), -1 its twin's, 0 neither. The midline profile says it first
+    (:func:`shape_facing`, :data:`PROFILE_RATIO`), else a neck cut behind the head's middle
+    (:func:`neck_behind`, :data:`NECK_BEHIND`)."""
+    cue = shape_facing(mesh, frame)
+    if abs(cue) >= np.log(PROFILE_RATIO):
+        return 1 if cue > 0 else -1
+    behind = neck_behind(mesh, frame, plane)
+    if np.isfinite(behind) and abs(behind) >= NECK_BEHIND:
+        return 1 if behind > 0 else -1
+    return 0
+
+
+def facing_back(frame: np.ndarray, plane, score, mesh: FaceMesh | None = None) -> np.ndarray:
     """``frame`` (the file's, a rotation), or its twin turned 180 degrees about its up when the
     head faces the other way in its file: the head's symmetry ``plane`` lies across the frame's
     side-to-side axis (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`; so it does for the
     back of the head) and the twin registers :data:`BACK_GAIN` better by ``score``
     (:func:`facerig.rig._pose_scorer` with no declared frame, ``with_concave``: the back of a
     head curves inwards on little of its window and loses up to
-    :data:`facerig.rig.NO_FACE_PENALTY`).
+    :data:`facerig.rig.NO_FACE_PENALTY`). When the head's own shape (``mesh``) says the twin is
+    the face (:func:`facing_cue`: its profile :data:`PROFILE_RATIO` times as prominent, or its
+    neck cut in front of its middle), the twin is taken unless the file's frame registers
+    :data:`BACK_GAIN` better: a procedural creature seen from its smooth back registers about as
+    well as from its face, an ICT caricature from its back 0.10 better.
 
     Tools differ in the way a model faces (glTF: +z; others -z, or +y or -y when Z is up): a head
     exported facing -z was seen from its back, the file frame's prior keeping it there (an ICT
@@ -279,19 +387,80 @@ def facing_back(frame: np.ndarray, plane, score) -> np.ndarray:
 
     For a head alone only (:func:`facerig.rig.target_pose`): the head cut from a body has the
     body's shoulders and neck in its back view, and the procedural monkey-like creature upright
-    on a body registers 0.15 better from its back than from its face."""
+    on a body registers 0.15 better from its back than from its face (see :func:`body_facing`)."""
     if not plane_aligned(plane, frame[0]):
         return frame
-    twin = np.stack([-frame[0], frame[1], -frame[2]])
+    twin = _twin(frame)
+    cue = facing_cue(mesh, frame, plane) if mesh is not None else 0
     (own, _, own_concave), (other, _, other_concave) = score([frame, twin])
     log.debug(
-        "facing: the file's frame registers %.3f, curves inwards on %.3f; its back twin %.3f, %.3f",
+        "facing: the file's frame registers %.3f, curves inwards on %.3f; its back twin %.3f, %.3f; shape %d",
         own,
         own_concave,
         other,
         other_concave,
+        cue,
     )
-    return twin if np.isfinite(other) and other >= (own if np.isfinite(own) else -np.inf) + BACK_GAIN else frame
+    own = own if np.isfinite(own) else -np.inf
+    other = other if np.isfinite(other) else -np.inf
+    if cue < 0:  # the shape says the twin is the face: the file's frame must win clearly
+        return frame if own >= other + BACK_GAIN else twin
+    return twin if np.isfinite(other) and other >= own + BACK_GAIN else frame
+
+
+#: A whole character faces the way its feet point and its head leans: :func:`body_forward`
+#: over the head's height. On the shared ``ogre_body``, ``beast_body`` and ``homer_body`` it is
+#: 0.40, 0.64 and 0.08 (Homer's belly reaches as far forward as his head), on the procedural
+#: hunched bodies of ``benchmarks/locate.py`` (seeds 0 and 2) 0.24 to 0.35, on the upright ones
+#: (no feet, the head above the torso) 0.01 to 0.06: a body votes from this on, and below it the
+#: head's own profile does (:func:`shape_facing`: Homer's face 5.1 times as prominent as his
+#: back, the upright procedural bodies' 3.3 to 13), else the body's frame stays.
+BODY_FORWARD = 0.1
+#: The feet are the lowest this share of the character's height, the shins the band above them.
+FEET_BAND = 0.04
+SHIN_BAND = (0.08, 0.2)
+
+
+def body_forward(mesh: FaceMesh, head: np.ndarray, frame: np.ndarray) -> float:
+    """How far forward (along ``frame``'s +z, its up the +y) the character ``mesh`` leans and
+    points, over its head's height: the feet's centre (the lowest :data:`FEET_BAND` of its height,
+    by area) ahead of the shins' (:data:`SHIN_BAND`), plus the head's (``head``, its triangles)
+    ahead of the rest of the body's. Positive when the character faces +z."""
+    v = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.triangles)]
+    centres = v.mean(axis=1)
+    area = 0.5 * np.linalg.norm(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]), axis=1)
+    height, ahead = centres @ frame[1], centres @ frame[2]
+    head = np.asarray(head, dtype=bool)
+    head_height = float(np.ptp(height[head])) if head.any() else 0.0
+    if head.all() or not head.any() or head_height <= 0 or not area[head].sum() or not area[~head].sum():
+        return 0.0
+    lifted = (height - height.min()) / max(float(np.ptp(height)), 1e-30)
+
+    def centre(sel):
+        return float(np.average(ahead[sel], weights=area[sel])) if area[sel].sum() > 0 else float("nan")
+
+    feet = centre(lifted <= FEET_BAND) - centre((lifted >= SHIN_BAND[0]) & (lifted <= SHIN_BAND[1]))
+    lean = centre(head) - centre(~head)
+    return (float(np.nan_to_num(feet)) + lean) / head_height
+
+
+def body_facing(frame: np.ndarray, plane, mesh: FaceMesh, head: np.ndarray, head_mesh: FaceMesh) -> np.ndarray:
+    """The frame of a head cut from a whole character (``mesh``, the head its ``head``
+    triangles, ``head_mesh`` their mesh): ``frame`` (the body's), or its twin turned 180 degrees
+    about its up when the character faces away in its file: its symmetry ``plane`` across the
+    frame's side-to-side axis, and the body (:func:`body_forward`, when :data:`BODY_FORWARD` or
+    more either way) or else the head's profile (:func:`shape_facing`, :data:`PROFILE_RATIO`)
+    says so. The registration does not decide: the back of a head on a body shows its neck and
+    shoulders, and the procedural monkey-like creature upright on a body registers 0.15 better
+    from its back than from its face."""
+    if not plane_aligned(plane, frame[0]):
+        return frame
+    forward = body_forward(mesh, head, frame)
+    cue = shape_facing(head_mesh, frame) if abs(forward) < BODY_FORWARD else 0.0
+    log.debug("body facing: forward %.3f, head profile %.3f", forward, cue)
+    if forward <= -BODY_FORWARD or cue <= -np.log(PROFILE_RATIO):
+        return _twin(frame)
+    return frame
 
 
 def _remembered_scores(score):
