@@ -73,7 +73,9 @@ def choose(target, references: dict):
         return resolve_reference("auto", target)[0]
 
 
-def rig_one(face, reference, variant: str, resolution: int) -> dict:
+def rig_one(face, reference, variant: str, resolution: int, keep_points: bool = False) -> dict:
+    """One rig of ``face`` and its measures (``keep_points``: its feature points and pose too,
+    to label a mesh that has no truth by it)."""
     from facerig import rig_face
 
     kw = {"resolution": resolution}
@@ -85,12 +87,19 @@ def rig_one(face, reference, variant: str, resolution: int) -> dict:
     elif variant == "upside_down":
         kw.update(facing="+z", up="-y")
     row = {"name": face.name, "kind": face.kind, "variant": variant, "reference": reference.name}
-    row["baseline_pct"] = mean_error(bbox_feature_points(face.mesh, reference), face.truth, face.mesh.diagonal)
+    if face.truth:
+        row["baseline_pct"] = mean_error(bbox_feature_points(face.mesh, reference), face.truth, face.mesh.diagonal)
     t0 = time.perf_counter()
     try:
         result = rig_face(face.mesh, reference, **kw)
     except Exception as exc:
         row["error"] = f"{type(exc).__name__}: {exc}"
+        return row
+    if keep_points:
+        row["feature_points"] = {n: np.asarray(p, dtype=np.float64) for n, p in result.feature_points.items()}
+        row["rotation"] = np.asarray(result.rotation, dtype=np.float64)
+    if not face.truth:
+        row.update(seconds=time.perf_counter() - t0, warnings=list(result.warnings), **_confidence_fields(result))
         return row
     diag = face.mesh.diagonal
     err = {n: float(np.linalg.norm(np.asarray(result.feature_points[n]) - face.truth[n]) / diag) for n in FP_NAMES}
