@@ -127,4 +127,4 @@ def test_facerig_references_command_through_the_main_cli(capsys):
     assert main(["references", "list"]) == 0
     assert "cartoon" in capsys.readouterr().out
     assert main(["references", "add", "no-such-rig.glb", "--name", "x", "--out", "unused-out"]) == 2
-    assert "rig file not found" in capsys.readouterr().err
+    assert "no-such-rig.glb: file not found" in capsys.readouterr().err

@@ -209,7 +209,7 @@ def test_cli_exit_codes(rig, tmp_path, capsys):
     assert _cli(["validate", str(bad), "--json"]) == 1
     doc = json.loads(capsys.readouterr().out)
     assert doc["ok"] is False and doc["errors"]
-    with pytest.raises(InputError, match="no such file"):
+    with pytest.raises(InputError, match="file not found"):
         _cli(["validate", str(tmp_path / "missing.glb")])
     (tmp_path / "x.obj").write_text("v 0 0 0\n")
     with pytest.raises(InputError, match="cannot validate"):

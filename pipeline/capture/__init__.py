@@ -32,10 +32,9 @@ def read_capture(path: str | os.PathLike, fps: float | None = None):
         The file is missing, empty, of another kind or malformed (one line naming the problem).
     """
     from facerig.capture import curves, points
+    from facerig.io.files import check_input_file
 
-    path = Path(path)
-    if not path.is_file():
-        raise InputError("capture file not found", path)
+    path = check_input_file(path, "capture file")
     suffix = path.suffix.lower()
     if suffix == ".csv":
         text = _text(path)

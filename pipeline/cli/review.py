@@ -33,11 +33,11 @@ def register(subparsers) -> None:
 
 def read_report(path) -> dict:
     """A rig report (JSON object); :class:`InputError` when it is not one."""
-    path = Path(path)
+    from facerig.io.files import check_input_file
+
+    path = check_input_file(path, "rig report")
     try:
         doc = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("no such file", path) from None
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise InputError(f"not a rig report: invalid JSON ({exc})", path) from None
     if not isinstance(doc, dict) or "feature_points" not in doc:

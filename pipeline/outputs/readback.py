@@ -53,14 +53,15 @@ def checked_rig_path(path: str | os.PathLike) -> Path:
     Raises
     ------
     InputError
-        Another kind of file, or none.
+        Another kind of file, or none: missing, a directory, a FIFO or device, unreadable or
+        empty (:func:`facerig.io.files.check_input_file`).
     """
     path = Path(path)
     if path.suffix.lower() not in RIG_SUFFIXES:
         raise InputError(f"not a rig file: expected one of {', '.join(RIG_SUFFIXES)}", path)
-    if not path.is_file():
-        raise InputError("rig file not found", path)
-    return path
+    from facerig.io.files import check_input_file
+
+    return check_input_file(path, "rig file")
 
 
 def _result(rig: dict, mesh, up: str, reference: str, shapes):

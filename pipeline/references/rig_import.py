@@ -426,8 +426,9 @@ def _read_rig(path: Path) -> dict:
     gltf, usd = suffix in (".glb", ".gltf"), suffix in (".usd", ".usda", ".usdc", ".usdz")
     if not (gltf or usd):
         raise InputError(f"cannot import rigs from '{suffix}' files (glTF/GLB or UsdSkel)", path)
-    if not path.is_file():
-        raise InputError("rig file not found", path)
+    from facerig.io.files import check_input_file
+
+    check_input_file(path, "rig file")
     return read_gltf_skin(path) if gltf else read_usd_skin(path)
 
 

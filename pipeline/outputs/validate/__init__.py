@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import os
 from dataclasses import asdict, dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -141,11 +140,12 @@ def validate_file(
     Raises
     ------
     InputError
-        The file does not exist or its suffix is not one of the formats above.
+        The file is missing, a directory, a FIFO or device, unreadable or empty, or its suffix
+        is not one of the formats above.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise InputError("no such file", path)
+    from facerig.io.files import check_input_file
+
+    path = check_input_file(path, "file")
     suffix = path.suffix.lower()
     if suffix in USD_SUFFIXES:
         # the format modules import the report and the checks from here: imported when used
