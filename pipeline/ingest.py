@@ -296,6 +296,15 @@ def _check_pin(pin: dict | None, reference, where=None) -> dict | None:
     return pin
 
 
+def check_shapes(choice, reference) -> None:
+    """The expression shapes asked for, against the reference's, before the rig (the rule of
+    :func:`facerig.rig.chosen_shapes`): a misspelt name fails at once, not after the
+    registration."""
+    from facerig.rig import chosen_shapes
+
+    chosen_shapes(reference, choice)
+
+
 def _check_animation(animation, reference, where) -> None:
     unknown = sorted(set(animation.joint_names) - set(reference.joint_names))
     if unknown:
@@ -369,6 +378,7 @@ def rig_file(
     t0 = time.perf_counter()
     outputs = [Path(o) for o in outputs]
     _check_plan(target, outputs, report, preview, review, pin, animation, meters_per_unit)
+    checked = check_rig_options(options)  # a bad weight method, descriptor or resolution: before any work
     pin_file = pin if isinstance(pin, (str, os.PathLike)) else None
     if pin_file is not None:
         from facerig.references.pins import read_feature_points
@@ -385,6 +395,7 @@ def rig_file(
     if not isinstance(reference, (str, os.PathLike)) or os.fspath(reference) != "auto":
         chosen = resolve(reference)
         _check_pin(pin, chosen.reference, pin_file)
+        check_shapes(checked.shapes, chosen.reference)
         if motion is not None:
             _check_animation(motion, chosen.reference, animation)
     given = not isinstance(target, (str, os.PathLike))  # a FaceMesh (importing it loads trimesh)
@@ -411,6 +422,7 @@ def rig_file(
         with _timed(before, "choose_reference"):  # with auto axes, the head's region and its pose too
             chosen = resolve(reference, mesh, options.get("facing", "auto"), options.get("up", "auto"))
         _check_pin(pin, chosen.reference, pin_file)
+        check_shapes(checked.shapes, chosen.reference)
         if motion is not None:
             _check_animation(motion, chosen.reference, animation)
     with _timed(before, "repair"):
@@ -526,12 +538,13 @@ def _check_call(path, out_dir, reference, formats, options) -> tuple[str, ...]:
     """The caller's mistakes, raised before the asset is touched."""
     if not isinstance(path, (str, os.PathLike)) or not isinstance(out_dir, (str, os.PathLike)):
         raise TypeError("ingest(path, out_dir, ...) takes a file path and a folder path")
-    check_rig_options(options)
+    checked = check_rig_options(options)
     formats = check_formats(formats)
     if Path(out_dir).exists() and not Path(out_dir).is_dir():
         raise InputError("the output folder is a file", out_dir)
     if os.fspath(reference) != "auto":
-        resolve(reference)  # an unknown name or a broken package: the same for every asset
+        # an unknown name, a broken package or a shape it lacks: the same for every asset
+        check_shapes(checked.shapes, resolve(reference).reference)
     return formats
 
 

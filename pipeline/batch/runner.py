@@ -58,6 +58,21 @@ def _check_references(specs) -> dict:
     return {spec: reference_record(spec) for spec in dict.fromkeys(specs)}
 
 
+def _check_shapes(assets, reference, options: dict) -> None:
+    """The expression shapes each asset asks for, against the reference it names (with ``auto``
+    the rig checks them once it has chosen): a misspelt shape is a bad invocation, not a failure
+    of every asset after its registration."""
+    from facerig.ingest import check_rig_options, check_shapes, resolve
+
+    asked = {}
+    for asset in assets:
+        spec = os.fspath(asset.reference or reference)
+        if spec != "auto":
+            asked[(spec, check_rig_options({**options, **dict(asset.options)}).shapes)] = None
+    for spec, shapes in asked:
+        check_shapes(shapes, resolve(spec).reference)
+
+
 def _plan(assets, dst: Path, reference, formats, options, flags: dict, records: dict, progress: Progress) -> _Plan:
     from facerig.batch.schedulers import Job
     from facerig.ingest import asset_record, skipped_result, unit_of
@@ -187,6 +202,7 @@ def run_batch(
     dst = _destination(out)
     assets = collect_assets(sources, dst)
     records = _check_references(a.reference or reference for a in assets)
+    _check_shapes(assets, reference, options)
     with engine:
         _make_destination(dst)
         flags = {"force": bool(force), "review": bool(review), "meters_per_unit": meters_per_unit}
