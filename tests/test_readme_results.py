@@ -86,3 +86,24 @@ def test_a_failed_rig_stays_in_the_benchmarks_means_as_its_bounding_box_baseline
     rows = [dict(good, kind="cartoon", variant="frontal", confidence=0.5), dict(bad, kind="cartoon", variant="frontal")]
     cell = stylized.per_kind_table(rows)["cartoon"]["frontal"]
     assert (cell["mean_pct"], cell["worst_pct"], cell["failed"]) == (16.0, 30.0, 1)
+
+
+def test_the_max_triangles_help_gives_the_measured_memory():
+    """``facerig rig --help`` states the peak memory per triangle and at 1.5M triangles that
+    the speed benchmark measured (the slope from 100k to 1.5M triangles at 512 px)."""
+    import re
+
+    from facerig.cli.main import build_parser
+
+    rows = {r["size"]: r for r in json.loads((RESULTS / "speed.json").read_text())["rows"] if r["resolution"] == 512}
+    small, big = rows["100k"], rows["1.5M"]
+    per_triangle_kb = (
+        1000 * (big["rig"]["peak_rss_mb"] - small["rig"]["peak_rss_mb"]) / (big["triangles"] - small["triangles"])
+    )
+    rig = build_parser()._subparsers._group_actions[0].choices["rig"]
+    text = " ".join(next(a.help for a in rig._actions if a.dest == "max_triangles").split())
+    kb = re.search(r"about ([\d.]+) kB a triangle", text)
+    gb = re.search(r"([\d.]+) GB at 1\.5M triangles", text)
+    assert kb and gb, text
+    assert abs(float(kb[1]) - per_triangle_kb) < 0.05 + 1e-9, (text, per_triangle_kb)
+    assert abs(float(gb[1]) - big["rig"]["peak_rss_mb"] / 1000) < 0.05 + 1e-9, text

@@ -279,8 +279,8 @@ def _register_rig(sub) -> None:
         type=positive_int,
         default=DEFAULT_MAX_TRIANGLES,
         metavar="N",
-        help="refuse an asset of more triangles (the default fits a 24 GB machine: rigging takes about 2.5 kB "
-        "a triangle)",
+        help="refuse an asset of more triangles (peak memory grows by about 0.6 kB a triangle, 1.4 GB at 1.5M "
+        "triangles: about 4 GB at the default, by that slope)",
     )
     _add_no_timings(p)
     _add_rig_options(p)

@@ -20,9 +20,10 @@ from facerig.errors import InputError
 from facerig.io.scene import Asset, Scene, assign_roles, face_mesh
 from facerig.mesh import FaceMesh, used_vertices
 
-#: A mesh with more triangles than this is refused before it is rigged (the method's memory
-#: grows about linearly, some 2.5 kB a triangle at the default resolution: this is about
-#: 12 GB, half of a 24 GB machine, leaving room for the outputs). ``--max-triangles`` changes it.
+#: A mesh with more triangles than this is refused before it is rigged (the method's peak memory
+#: grows about linearly, some 0.6 kB a triangle at the default resolution, 1.4 GB at 1.5M
+#: triangles in benchmarks/results/speed.json: about 4 GB by that slope, not measured beyond
+#: 1.5M). ``--max-triangles`` changes it.
 DEFAULT_MAX_TRIANGLES = 5_000_000
 #: Coordinates beyond this do not survive float32 (every output format stores float32).
 FLOAT32_MAX = float(np.finfo(np.float32).max)
