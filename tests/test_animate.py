@@ -73,6 +73,26 @@ def test_arkit_json_and_window(tmp_path):
     np.testing.assert_allclose(cap.curves["jawOpen"], [0.3, 0.4, 0.5, 0.6, 0.7])
 
 
+@pytest.mark.parametrize(
+    "start, end, said",
+    [
+        (3, None, "after --start 3 "),
+        (None, -1, "before --end -1 "),
+        (0.42, 0.48, "between --start 0.42 and --end 0.48 "),
+    ],
+)
+def test_an_empty_window_names_only_the_bounds_given(tmp_path, start, end, said):
+    from facerig.errors import InputError
+
+    path = tmp_path / "take.json"
+    path.write_text(
+        json.dumps({"format_version": 1, "fps": 10, "frames": [0, 5, 10], "curves": {"jawOpen": [0, 1, 0]}})
+    )
+    with pytest.raises(InputError) as caught:
+        read_capture(path).window(start, end)
+    assert str(caught.value) == f"{path}: no sample {said}(the capture runs 0 to 1.000 s)"
+
+
 def _bad_csv(text):
     def write(path):
         path.write_text(text)

@@ -104,9 +104,11 @@ class Capture:
         keep = (self.times >= lo - 1e-9) & (self.times <= hi + 1e-9)
         if not keep.any():
             span = f"0 to {self.times[-1]:.3f} s"
-            raise InputError(
-                f"no sample between --start {start} and --end {end} (the capture runs {span})", self.source
+            given = " and ".join(
+                f"--{name} {value:g}" for name, value in (("start", start), ("end", end)) if value is not None
             )
+            where = "between" if start is not None and end is not None else "after" if start is not None else "before"
+            raise InputError(f"no sample {where} {given} (the capture runs {span})", self.source)
         times = self.times[keep]
         return replace(
             self,
