@@ -1,6 +1,7 @@
 """The input files of every command besides ``facerig rig`` (a rig, a capture, a report): one
 that is a folder, a FIFO, a device or empty is exit 2 with one line saying so, the way ``facerig
-rig`` says it of a mesh, never "not found", an internal error, or a read that blocks."""
+rig`` says it of a mesh, never "not found", an internal error, or a read that blocks; and the
+package folder of ``facerig references author`` and ``add`` is checked before any work."""
 
 import os
 import subprocess
@@ -8,6 +9,8 @@ import sys
 
 import pytest
 
+import facerig.method.load
+import facerig.references.rig_import
 from devkit.captures import performance, write_live_link_csv
 from devkit.rigs import make_rig
 from facerig.cli.main import main
@@ -75,3 +78,44 @@ def test_a_missing_input_is_still_not_found(files, tmp_path, capsys):
     glb, take = files
     assert main(["animate", str(glb), str(tmp_path / "nope.csv"), "--out", str(tmp_path / "a.glb")]) == 2
     assert capsys.readouterr().err.strip() == f"facerig: error: {tmp_path / 'nope.csv'}: file not found"
+
+
+@pytest.fixture
+def no_work(monkeypatch):
+    """Reading the mesh or the rig fails the test: the checks must come first."""
+
+    def read(*args, **kwargs):
+        raise AssertionError("the work started before the arguments were checked")
+
+    monkeypatch.setattr(facerig.method.load, "load_mesh", read)
+    monkeypatch.setattr(facerig.references.rig_import, "import_rig", read)
+
+
+@pytest.mark.parametrize("command", ["author", "add"])
+@pytest.mark.parametrize("out_is", ["a file", "a folder with files"])
+def test_a_package_folder_that_cannot_be_written_is_refused_first(files, tmp_path, capsys, no_work, command, out_is):
+    glb, _ = files
+    fps = tmp_path / "fp.json"
+    fps.write_text('{"feature_points": {"nose_tip": [0, 0, 1]}}')
+    out = tmp_path / "ref"
+    if out_is == "a file":
+        out.write_text("keep me")
+    else:
+        out.mkdir()
+        (out / "keep.txt").write_text("keep me")
+    argv = ["references", command, str(glb), "--name", "x", "--out", str(out)]
+    argv += ["--feature-points", str(fps)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    message = "is not a directory" if out_is == "a file" else "exists and is not empty"
+    assert len(err) == 1 and str(out) in err[0] and message in err[0], err
+
+
+def test_authoring_names_the_feature_point_file_that_lacks_points(files, tmp_path, capsys, no_work):
+    glb, _ = files
+    fps = tmp_path / "fp.json"
+    fps.write_text('{"feature_points": {"nose_tip": [0, 0, 1]}}')
+    argv = ["references", "author", str(glb), "--feature-points", str(fps), "--name", "x", "--out", str(tmp_path / "r")]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"facerig: error: {fps}: lacks the standard feature points ["), err

@@ -108,15 +108,24 @@ def _register_add(sub) -> None:
     ad.set_defaults(func=cmd_add)
 
 
+def _check_out(out) -> Path:
+    """``out`` as a Path, when a package can be written there: a new folder or an empty one
+    (checked before any work, and again before writing)."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise InputError("exists and is not a directory: give a new or empty folder for the package", out)
+    if out.is_dir() and any(out.iterdir()):
+        raise InputError("output directory exists and is not empty", out)
+    return out
+
+
 def _write_package(ref, out: Path) -> Path:
     """Write the package into a temporary folder beside ``out``, then move it into place, so a
     failure leaves no partial package."""
     from facerig.references.package import save_reference
     from facerig.references.selection import store_signature
 
-    out = Path(out)
-    if out.exists() and any(out.iterdir()):
-        raise InputError("output directory exists and is not empty", out)
+    out = _check_out(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
     try:
@@ -162,11 +171,16 @@ def cmd_list(args) -> int:
 
 
 def cmd_author(args) -> int:
+    from facerig.conventions import FP_NAMES
     from facerig.method.load import load_mesh
     from facerig.references.authoring import author_reference, read_expressions
 
-    mesh = load_mesh(args.mesh)
+    _check_out(args.out)
     fps = read_feature_points(args.feature_points)
+    missing = [n for n in FP_NAMES if n not in fps]
+    if missing:
+        raise InputError(f"lacks the standard feature points {missing}", args.feature_points)
+    mesh = load_mesh(args.mesh)
     shapes = read_expressions(args.expressions, mesh) if args.expressions else None
     parts = tuple(p for p in (args.skin_parts or "").split(",") if p)
     ref = author_reference(
@@ -194,6 +208,7 @@ def cmd_author(args) -> int:
 def cmd_add(args) -> int:
     from facerig.references.rig_import import import_rig, read_joint_map
 
+    _check_out(args.out)
     fps = read_feature_points(args.feature_points) if args.feature_points else None
     ref = import_rig(
         args.rig, args.name, args.kind, read_joint_map(args.joint_map), fps, facing=args.facing, up=args.up
