@@ -186,6 +186,9 @@ def test_demo_writes_every_format_and_a_preview(tmp_path):
     assert "warning" not in r.stdout and "wrote" in r.stdout  # the summary on stdout, warnings on stderr
     names = sorted(p.name for p in out.iterdir())
     assert {"face.glb", "face.usda", "face.usdc", "preview.png", "report.json", "review.html"} <= set(names)
+    shown = " ".join(run("demo", "--help").stdout.split())
+    for name in names:  # the help names every file the demo wrote: the rig files by their format
+        assert (name.split(".")[1].upper() if name.startswith("face.") else name) in shown, (name, shown)
     data = json.loads((out / "report.json").read_text())
     assert data["reference"]["name"] == "human" and schema_errors(data, "rig-report") == []
     assert data["target"]["path"].startswith("built-in sample face") and data["target"]["meters_per_unit"] == 1.0

@@ -39,6 +39,9 @@ log = logging.getLogger(__name__)
 #: ``--method``: the defaults, or the paper's variant of the method.
 METHODS = ("default", "paper")
 
+#: The rig files ``facerig demo`` writes (those of them whose exporter the installation has).
+DEMO_SUFFIXES = (".glb", ".usda", ".usdc")
+
 
 def _add_rig_options(p: CommandParser) -> None:
     g = p.add_argument_group("method options")
@@ -200,7 +203,7 @@ def cmd_demo(args) -> int:
     target = dataclasses.replace(
         load_mesh(sample), meters_per_unit=1.0, source="built-in sample face (MakeHuman, CC0, re-meshed)"
     )
-    outputs = [out / f"face{s}" for s in (".glb", ".usda", ".usdc") if s in known_suffixes()]
+    outputs = [out / f"face{s}" for s in DEMO_SUFFIXES if s in known_suffixes()]
     rigged = rig_file(
         target,
         outputs,
@@ -291,8 +294,9 @@ def _register_demo(sub) -> None:
     p = sub.add_parser(
         "demo",
         help="rig the built-in sample face with the built-in reference",
-        description="Rig the built-in sample face with the built-in reference and write every output format, "
-        "the report and a preview into DIR.",
+        description="Rig the built-in sample face with the built-in reference and write it into DIR as "
+        f"{', '.join(s[1:].upper() for s in DEMO_SUFFIXES)} (those the installation exports), with the report "
+        "(report.json), a preview (preview.png) and the review page (review.html).",
     )
     p.add_argument("--out", default="facerig-demo", metavar="DIR", help="output directory")
     p.add_argument(
