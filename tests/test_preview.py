@@ -52,6 +52,24 @@ def test_points_behind_the_surface_are_hidden():
     assert _pixels_of(side, colours["eye_outer_r"]) == 0  # the far eye is behind the head
 
 
+def test_points_on_a_steep_side_facing_the_view_are_shown():
+    """Surface points of the front half whose normal leans 80 to 85 degrees off the view (the
+    jaw's sides seen from the front) are drawn: a neighbouring pixel nearer the viewer does not
+    hide them."""
+    import trimesh
+
+    mesh, fps = procedural_head(2, "human", subdivisions=4)
+    normals = trimesh.Trimesh(mesh.vertices, mesh.triangles, process=False).vertex_normals
+    v = mesh.vertices
+    steep = (normals[:, 2] > 0.08) & (normals[:, 2] < 0.17) & (v[:, 2] > v[:, 2].mean())
+    steep &= np.abs(v[:, 1] - fps["jaw_l"][1]) < 0.05 * np.ptp(v[:, 1])
+    picked = np.flatnonzero(steep)[::2]
+    assert len(picked) >= 4
+    for i in picked:
+        pic = render_view(mesh, size=256, points={"p": v[i]}, point_colors={"p": (255, 0, 255)}, background=(0, 0, 0))
+        assert _pixels_of(pic, (255, 0, 255)) > 4, v[i]
+
+
 def test_every_joint_has_a_distinct_colour_and_none_looks_like_bare_skin():
     names = ["root", *FP_NAMES, *(f"extra{k}" for k in range(15))]  # as many as an artist's rig
     pal = joint_palette(names)

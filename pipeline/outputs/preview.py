@@ -226,7 +226,9 @@ def render_view(
 
 
 def _draw_points(pic, points, zbuf, o, r, c, half, diagonal, point_color, point_colors, labels) -> None:
-    """Draw the points the surface does not hide (within 1.5 % of the diagonal of the first hit)."""
+    """Draw the points the surface does not hide: a point is hidden when even the farthest
+    surface hit about its pixel (3 x 3) is nearer than it by 1.5 % of the diagonal (the nearest
+    hit there would hide a point on a steep side, such as the jaw points seen from the front)."""
     size = pic.size[0]
     draw = ImageDraw.Draw(pic)
     rad = max(2, size // 128)
@@ -238,7 +240,8 @@ def _draw_points(pic, points, zbuf, o, r, c, half, diagonal, point_color, point_
         py = (0.5 - (q[1] - c[1]) / (2 * half)) * size
         row, col = int(np.clip(py, 0, size - 1)), int(np.clip(px, 0, size - 1))
         window = zbuf[max(0, row - 1) : row + 2, max(0, col - 1) : col + 2]
-        if np.isfinite(window).any() and q[2] < window.max() - tol:
+        hits = window[np.isfinite(window)]
+        if hits.size and q[2] < hits.min() - tol:
             continue  # behind the surface
         fill = tuple((point_colors or {}).get(name, point_color))
         draw.ellipse([px - rad, py - rad, px + rad, py + rad], fill=fill, outline=(0, 0, 0))
