@@ -3,6 +3,7 @@ that is a folder, a FIFO, a device or empty is exit 2 with one line saying so, t
 rig`` says it of a mesh, never "not found", an internal error, or a read that blocks; and the
 package folder of ``facerig references author`` and ``add`` is checked before any work."""
 
+import json
 import os
 import subprocess
 import sys
@@ -119,3 +120,19 @@ def test_authoring_names_the_feature_point_file_that_lacks_points(files, tmp_pat
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith(f"facerig: error: {fps}: lacks the standard feature points ["), err
+
+
+def test_a_fifo_among_a_batchs_sources_fails_alone_without_blocking(tmp_path):
+    src = tmp_path / "src"
+    src.mkdir()
+    os.mkfifo(src / "pipe.obj")
+    (src / "empty.obj").write_bytes(b"")
+    dst = tmp_path / "dst"
+    # a subprocess with a timeout: hashing the FIFO to resume the batch blocked for ever
+    argv = [sys.executable, "-m", "facerig", "batch", str(src), "--out", str(dst), "--format", "glb"]
+    r = subprocess.run(argv, capture_output=True, text=True, timeout=90)
+    assert r.returncode == 3, r.stderr
+    summary = json.loads((dst / "summary.json").read_text())
+    errors = {a["source"]: a["error"] for a in summary["assets"]}
+    assert [a["status"] for a in summary["assets"]] == ["failed", "failed"]
+    assert "is a FIFO" in errors["pipe.obj"] and "is empty" in errors["empty.obj"], errors
