@@ -379,7 +379,12 @@ def facing_back(frame: np.ndarray, plane, score, mesh: FaceMesh | None = None) -
     the face (:func:`facing_cue`: its profile :data:`PROFILE_RATIO` times as prominent, or its
     neck cut in front of its middle), the twin is taken unless the file's frame registers
     :data:`BACK_GAIN` better: a procedural creature seen from its smooth back registers about as
-    well as from its face, an ICT caricature from its back 0.10 better.
+    well as from its face, an ICT caricature from its back 0.10 better. When the shape says the
+    file's frame is the face, the file's frame stays whatever the registration says: an ICT whole
+    head (8k triangles), upright and its profile 6.9 times its back's, registered 0.039 from its
+    face against 0.269 from its back at the pose search's resolution and was rigged from its back
+    (its feature points 35 % of the diagonal off); no back of a tuning head is more than 1.16
+    times as prominent as its face (:data:`PROFILE_RATIO`).
 
     Tools differ in the way a model faces (glTF: +z; others -z, or +y or -y when Z is up): a head
     exported facing -z was seen from its back, the file frame's prior keeping it there (an ICT
@@ -392,6 +397,9 @@ def facing_back(frame: np.ndarray, plane, score, mesh: FaceMesh | None = None) -
         return frame
     twin = _twin(frame)
     cue = facing_cue(mesh, frame, plane) if mesh is not None else 0
+    if cue > 0:  # the head's shape and the file agree
+        log.debug("facing: the head's shape says the file's frame is its face")
+        return frame
     (own, _, own_concave), (other, _, other_concave) = score([frame, twin])
     log.debug(
         "facing: the file's frame registers %.3f, curves inwards on %.3f; its back twin %.3f, %.3f; shape %d",
