@@ -151,7 +151,12 @@ def test_unknown_names_are_reported_not_fatal(rig_files, tmp_path, capsys):
     report = json.loads((tmp_path / "a.report.json").read_text())
     assert report["drove"] == {"jawOpen": "shape jawOpen"}
     assert report["no_target"] == ["cheekPuff", "smirk"] and report["unknown"] == ["smirk"]
-    assert "smirk" in capsys.readouterr().err
+    said = capsys.readouterr()
+    assert "smirk" in said.err
+    # the summary tells a curve this rig has no target for from a name facerig does not know
+    assert "1 shape and 0 joints driven" in said.out
+    assert "1 with no target on this rig: cheekPuff\n" in said.out
+    assert "1 not a curve facerig knows (no ARKit name, rotation or feature point): smirk" in said.out
 
 
 def own_evaluation(rig, drive, frame: int) -> np.ndarray:

@@ -47,11 +47,22 @@ def cmd_animate(args) -> int:
     )
     lines = [
         f"animated {args.rig} with {args.capture}: {doc['frames']} frames, {doc['duration_s']:.2f} s, "
-        f"{doc['shapes']} shapes and {len(doc['joints'])} joints driven, {doc['seconds']:.2f} s",
+        f"{_count(doc['shapes'], 'shape')} and {_count(len(doc['joints']), 'joint')} driven, {doc['seconds']:.2f} s",
         f"  wrote {doc['output']}",
     ]
-    if doc["no_target"]:
-        shown = ", ".join(doc["no_target"][:8]) + (" ..." if len(doc["no_target"]) > 8 else "")
-        lines.append(f"  {len(doc['no_target'])} with no target on this rig: {shown}")
+    unknown = set(doc.get("unknown", ()))
+    strange = "not a curve facerig knows (no ARKit name, rotation or feature point)"
+    for names, what in (
+        ([n for n in doc["no_target"] if n not in unknown], "with no target on this rig"),
+        ([n for n in doc["no_target"] if n in unknown], strange),
+    ):
+        if names:
+            shown = ", ".join(names[:8]) + (" ..." if len(names) > 8 else "")
+            lines.append(f"  {len(names)} {what}: {shown}")
     say(args, *lines)
     return 0
+
+
+def _count(n: int, noun: str) -> str:
+    """``"1 shape"``, ``"2 shapes"``."""
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"

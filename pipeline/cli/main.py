@@ -45,7 +45,9 @@ DEMO_SUFFIXES = (".glb", ".usda", ".usdc")
 
 def _add_rig_options(p: CommandParser) -> None:
     g = p.add_argument_group("method options")
-    g.add_argument("--resolution", type=positive_int, default=512, metavar="N", help="depth image size in pixels")
+    g.add_argument(
+        "--resolution", type=positive_int, default=512, metavar="N", help="depth image size in pixels (at least 32)"
+    )
     g.add_argument(
         "--facing",
         default="auto",
@@ -229,7 +231,8 @@ def _add_no_timings(p: CommandParser) -> None:
     p.add_argument(
         "--no-timings",
         action="store_true",
-        help="write the report's timings as {}: the same inputs and options then give the same report, byte for byte",
+        help="write the report's timings as {} (and the shapes' seconds as 0): the same inputs and options then "
+        "give the same report, byte for byte",
     )
 
 
