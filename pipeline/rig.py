@@ -47,11 +47,11 @@ from facerig.confidence import (
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.convention import (
-    _remembered_scores,
     authored_frame,
     authored_up_axis,
     body_facing,
     facing_back,
+    remembered_scores,
 )
 from facerig.method.correspond import LANDMARKS, fit_reference
 from facerig.method.depth import (
@@ -401,7 +401,7 @@ def target_pose(
     default = orientation(None, None, authored_up_axis(target.up_axis, up)).rotation
     if given is None and up is None:  # a head alone: its file's convention is judged (a body's up says it)
         judge = _authored_judge(reference)
-        scorer = _remembered_scores(_pose_scorer(mesh, judge, options, descriptors, with_concave=True))
+        scorer = remembered_scores(_pose_scorer(mesh, judge, options, descriptors, with_concave=True))
         coarse = reference_depth(judge, CHEAP_RESOLUTION, "face")
         authored = authored_frame(mesh, target.up_axis, up, planes[0], coarse, scorer)
         default = facing_back(authored, planes[0], scorer, mesh)

@@ -471,7 +471,7 @@ def body_facing(frame: np.ndarray, plane, mesh: FaceMesh, head: np.ndarray, head
     return frame
 
 
-def _remembered_scores(score):
+def remembered_scores(score):
     """``score`` (:func:`facerig.rig._pose_scorer`) remembering each rotation's score: the
     file's frame is scored by :func:`authored_frame` and again by :func:`facing_back`."""
     seen: dict = {}
