@@ -38,6 +38,7 @@ from scipy.spatial import cKDTree
 
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh, mesh_edges
+from facerig.method.facecheck import CONCAVE_LEVEL
 from facerig.method.orient import axis_frames, rotation_angle, rotation_orientation
 
 log = logging.getLogger(__name__)
@@ -95,7 +96,6 @@ CHEAP_PROBE = 56
 #: a bare skull can match a reference's overall relief better than a face of other proportions
 #: (a procedural head against the built-in human: the true frame ranked 5th to 40th of the
 #: cheap scores; with it, first on 7 of 8 rotated procedural heads).
-CONCAVE_LEVEL = 0.5
 MIN_CONCAVE_AREA = 0.01
 CHEAP_NO_FACE_PENALTY = 0.05
 #: Nose-tip hypotheses of the cheap score (a cartoon's eyes or lips can protrude more than its
