@@ -339,15 +339,17 @@ def test_sigint_at_any_stage_keeps_the_earlier_outputs_and_leaves_nothing(
     assert snapshot(rerun) == before
 
 
-# Ctrl-C while trimesh first imports its optional parts (scipy's KD-tree): trimesh catches
-# BaseException there; the run must stop all the same (it went on and wrote its outputs)
+# Ctrl-C while trimesh first imports its optional parts (networkx, in trimesh.graph): trimesh
+# catches BaseException there; the run must stop all the same (it went on and wrote its
+# outputs). Not scipy's KD-tree, which trimesh imports the same way: the options' check imports
+# it before the mesh is read
 CTRL_C_IN_TRIMESH_IMPORT = textwrap.dedent(
     """
     import importlib.abc, os, signal, sys
 
     class CtrlC(importlib.abc.MetaPathFinder):
         def find_spec(self, name, path, target=None):
-            if name == "scipy.spatial" and "trimesh" in sys.modules:
+            if name == "networkx" and "trimesh" in sys.modules:
                 sys.meta_path.remove(self)
                 os.kill(os.getpid(), signal.SIGINT)
             return None
