@@ -315,10 +315,11 @@ def profile_prominence(mesh: FaceMesh, frame: np.ndarray) -> float:
     if len(profile) < 2 * reach + 1:
         return 0.0
     windows = sliding_window_view(profile, reach + 1)  # windows[i] = profile[i : i + reach + 1]
-    with np.errstate(invalid="ignore"):
-        above = np.nanmax(windows[: len(profile) - 2 * reach], axis=1)  # rows i - reach .. i
-        below = np.nanmax(windows[reach:], axis=1)  # rows i .. i + reach
-        rise = np.minimum(above, below) - profile[reach : len(profile) - reach]
+    # fmax ignores NaN (a row the middle columns miss) and gives NaN for a window of them alone,
+    # as nanmax does but without its warning
+    above = np.fmax.reduce(windows[: len(profile) - 2 * reach], axis=1)  # rows i - reach .. i
+    below = np.fmax.reduce(windows[reach:], axis=1)  # rows i .. i + reach
+    rise = np.minimum(above, below) - profile[reach : len(profile) - reach]
     rise = rise[np.isfinite(rise)]
     return float(rise.max()) if len(rise) else 0.0
 
