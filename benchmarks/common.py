@@ -63,8 +63,10 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
-#: What a result's numbers depend on: uncommitted changes here make a run "uncommitted".
+#: What a result's numbers depend on: uncommitted changes here make a run "uncommitted" (but for
+#: the results themselves: a run of several seeds rewrites its earlier seeds' files).
 MEASURED = ("pipeline", "plugins", "references", "schemas", "samples", "devkit", "benchmarks", "pyproject.toml")
+NOT_MEASURED = (":(exclude)benchmarks/results",)
 
 
 def run_info(options: dict) -> dict:
@@ -84,7 +86,7 @@ def _provenance() -> dict:
             versions[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             versions[name] = None
-    changed = _git("status", "--porcelain", "--untracked-files=no", "--", *MEASURED)
+    changed = _git("status", "--porcelain", "--untracked-files=no", "--", *MEASURED, *NOT_MEASURED)
     facerig_dir = Path(facerig.__file__).resolve().parent
     return {
         "commit": _git("rev-parse", "HEAD"),
