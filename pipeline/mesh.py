@@ -20,6 +20,7 @@ _DERIVED = (
     "bounds",
     "diagonal",
     "triangle_normals",
+    "triangle_areas",
     "vertex_normals",
     "trimesh",
     "centroid_tree",
@@ -193,6 +194,12 @@ class FaceMesh:
         n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         length = np.linalg.norm(n, axis=1, keepdims=True)
         return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+    @cached_property
+    def triangle_areas(self) -> np.ndarray:
+        """(T,) areas of the triangles."""
+        tri = self.vertices[self.triangles]
+        return 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
 
     @cached_property
     def vertex_normals(self) -> np.ndarray:

@@ -152,6 +152,14 @@ NECK_VOTE = 0.05
 NECK_POINTING = 0.5
 
 
+def neck_like(depth: float, beyond: float, across: float) -> bool:
+    """Whether an opening (:class:`facerig.method.pose.Opening`: its ``depth`` and ``beyond``,
+    and ``across``, its normal's cosine with the symmetry plane's) can be the cut under a neck:
+    deep enough, with little of the surface beyond it, across the plane (:data:`NECK_DEPTH`,
+    :data:`NECK_BEYOND`, :data:`NECK_ACROSS`)."""
+    return not (depth < NECK_DEPTH or beyond > NECK_BEYOND or across > NECK_ACROSS)
+
+
 def neck_vote(e: AuthoredEvidence) -> float:
     """How much nearer the other convention's expected neck direction the head's neck cut
     points than its file's (a difference of cosines, -1.41 to 1.41; see
@@ -160,7 +168,7 @@ def neck_vote(e: AuthoredEvidence) -> float:
     :data:`NECK_ACROSS`; one that points down in neither convention: :data:`NECK_POINTING`)."""
     if e.opening_normal is None:
         return float("nan")
-    if e.opening_depth < NECK_DEPTH or e.opening_beyond > NECK_BEYOND or e.opening_across > NECK_ACROSS:
+    if not neck_like(e.opening_depth, e.opening_beyond, e.opening_across):
         return float("nan")
     tilt = np.radians(NECK_TILT_DEG)
     other = "Y" if e.axis == "Z" else "Z"
@@ -347,9 +355,7 @@ def neck_behind(mesh: FaceMesh, frame: np.ndarray, plane) -> float:
     in diagonals), the centre of its neck cut lies: the largest opening when it passes the
     tests of :func:`neck_vote` (deep, flat, across the symmetry ``plane``); NaN otherwise."""
     opening = largest_opening(mesh)
-    if opening is None or opening.depth < NECK_DEPTH or opening.beyond > NECK_BEYOND:
-        return float("nan")
-    if abs(float(opening.normal @ plane.normal)) > NECK_ACROSS:
+    if opening is None or not neck_like(opening.depth, opening.beyond, abs(float(opening.normal @ plane.normal))):
         return float("nan")
     lo, hi = mesh.bounds
     return float((0.5 * (lo + hi) - opening.centre) @ frame[2]) / max(mesh.diagonal, 1e-30)
@@ -435,9 +441,8 @@ def body_forward(mesh: FaceMesh, head: np.ndarray, frame: np.ndarray) -> float:
     points, over its head's height: the feet's centre (the lowest :data:`FEET_BAND` of its height,
     by area) ahead of the shins' (:data:`SHIN_BAND`), plus the head's (``head``, its triangles)
     ahead of the rest of the body's. Positive when the character faces +z."""
-    v = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.triangles)]
-    centres = v.mean(axis=1)
-    area = 0.5 * np.linalg.norm(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]), axis=1)
+    centres = mesh.vertices[mesh.triangles].mean(axis=1)
+    area = mesh.triangle_areas
     height, ahead = centres @ frame[1], centres @ frame[2]
     head = np.asarray(head, dtype=bool)
     head_height = float(np.ptp(height[head])) if head.any() else 0.0

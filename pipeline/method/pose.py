@@ -989,9 +989,8 @@ def largest_opening(mesh: FaceMesh) -> Opening | None:
     in_plane = points - centre - np.outer((points - centre) @ normal, normal)
     diameter = 2.0 * float(np.mean(np.linalg.norm(in_plane, axis=1)))
     diagonal = mesh.diagonal
-    tri = v[np.asarray(mesh.triangles)]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-    out = (tri.mean(axis=1) - centre) @ normal > OPENING_TOLERANCE * diagonal
+    area = mesh.triangle_areas
+    out = (v[mesh.triangles].mean(axis=1) - centre) @ normal > OPENING_TOLERANCE * diagonal
     return Opening(
         normal=normal,
         centre=centre,
