@@ -721,9 +721,6 @@ def ingest(
     thumb = Path(out_dir) / f"{Path(path).stem}{THUMBNAIL_SUFFIX}" if thumbnail else None
     record = None
     try:
-        from facerig.io.files import check_mesh_file
-
-        check_mesh_file(path)  # a FIFO or device would block the hashing below; rigging says what is wrong
         record = asset_record(path, reference, options, formats, review=review, meters_per_unit=meters_per_unit)
         skipped = skipped_result(path, out_dir, formats, record, t0) if resume else None
         if skipped is not None:

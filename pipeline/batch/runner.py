@@ -84,8 +84,6 @@ def _plan(assets, dst: Path, reference, formats, options, flags: dict, records: 
         skipped = None
         if not flags["force"]:
             try:
-                if not Path(asset.path).is_file():  # a FIFO or device: hashing it would block
-                    raise OSError(f"not a regular file: {asset.path}")
                 unit = unit_of(asset.path, flags["meters_per_unit"])
                 record = asset_record(asset.path, spec, opts, formats, records[spec], flags["review"], unit)
             except OSError:  # unreadable: rigging it says so

@@ -144,8 +144,11 @@ _REFERENCES = {
 
 
 def referenced_files(path: str | os.PathLike) -> list[Path]:
-    """The files a mesh file refers to (they may not exist), each once, in the order named."""
+    """The files a mesh file refers to (they may not exist), each once, in the order named;
+    none for a path that is no regular file (reading a FIFO or a device would block)."""
     path = Path(path)
+    if not path.is_file():
+        return []
     found = _REFERENCES.get(path.suffix.lower(), lambda p: [])(path)
     return list(dict.fromkeys(found))
 
