@@ -46,8 +46,9 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
     from facerig import rig as R
     from facerig.method.register import register
     from facerig.method.transfer import snap_to_surface
+    from facerig.references.cache import reference_depth
 
-    src = R.reference_depth(reference, options.resolution, options.framing)
+    src = reference_depth(reference, options.resolution, options.framing)
     digest = R.mesh_digest(mesh)
     head = R.target_head(mesh, options, digest)
     face = head.mesh(mesh)

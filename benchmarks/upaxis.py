@@ -64,8 +64,9 @@ def evidence(mesh, resolution: int):
     from facerig.method.pose import CHEAP_RESOLUTION, symmetry_planes
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
+    from facerig.references.cache import reference_depth
     from facerig.references.registry import load_reference
-    from facerig.rig import _pose_scorer, pose_mesh, reference_depth, target_head
+    from facerig.rig import _pose_scorer, pose_mesh, target_head
 
     options = RigOptions(resolution=resolution)
     head = target_head(mesh, options)

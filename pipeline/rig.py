@@ -59,7 +59,6 @@ from facerig.method.depth import (
     bbox_framing,
     canonical_mesh,
     frame_candidates,
-    frontal_depth,
     render_depth,
     rescaled,
     rotated_view,
@@ -128,38 +127,12 @@ from facerig.method.transfer import (
 )
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
-from facerig.references.cache import mesh_digest, reference_image
+from facerig.references.cache import mesh_digest, reference_depth
 from facerig.references.package import Reference
 from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
 from facerig.skinning.weights import sparse_top_k
 
-_REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
-
 log = logging.getLogger(__name__)
-
-
-def reference_depth(reference: Reference, resolution: int, framing: str) -> DepthImage:
-    """The reference's depth image (computed once per reference, resolution and framing).
-
-    A reference knows its nose tip, so its face window is placed around it.
-    """
-    cache = _REF_DEPTH.setdefault(reference, {})
-    key = (int(resolution), framing)
-    if key not in cache:
-
-        def compute():
-            return frontal_depth(
-                reference.mesh,
-                resolution,
-                reference.facing,
-                reference.up,
-                reference.depth_parts,
-                framing=framing,
-                nose_tip=reference.feature_points.get("nose_tip"),
-            )
-
-        cache[key] = reference_image(reference, int(resolution), framing, compute)
-    return cache[key]
 
 
 #: Resolution and descriptor steps used to tell the framing hypotheses of a target apart.

@@ -17,8 +17,9 @@ from facerig.method.rules import (
     surface_turn,
 )
 from facerig.options import RigOptions
+from facerig.references.cache import reference_depth
 from facerig.references.registry import load_reference
-from facerig.rig import TransferredRig, reference_depth
+from facerig.rig import TransferredRig
 
 #: The synthetic chin: the lower half of a cylinder across x of radius R about y = YC.
 R, YC = 0.3, -0.2

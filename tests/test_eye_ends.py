@@ -120,8 +120,8 @@ def test_an_outer_corner_carried_onto_the_fold_slides_to_the_openings_end(face):
 
     from facerig.method.rules import EYE_CORNER_OFF, eyes_on_opening
     from facerig.options import RigOptions
+    from facerig.references.cache import reference_depth
     from facerig.references.registry import load_reference
-    from facerig.rig import reference_depth
 
     mesh, image = face
     reference = load_reference("human")

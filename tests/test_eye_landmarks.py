@@ -118,7 +118,7 @@ def lowered_eyes():
     image, the reference's and a weak registration: landmarks on the nose, the mouth and the
     chin only (none on the eyes)."""
     from devkit.procedural import HUMAN, procedural_head, procedural_reference
-    from facerig.rig import reference_depth
+    from facerig.references.cache import reference_depth
 
     reference = procedural_reference()
     mesh, truth = procedural_head(params=replace(HUMAN, eye_y=1.7, brow_height=3.6), subdivisions=5)

@@ -9,13 +9,13 @@ from devkit.procedural import procedural_reference
 from facerig.method.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
 from facerig.method.register import feature_point_agreement, register
 from facerig.pluginmanager import get_registry
+from facerig.references.cache import reference_depth
 from facerig.references.registry import resolve_reference
 from facerig.rig import (
     OUTLINE_ON,
     choose_hypothesis,
     framing_agreement,
     outline_distance,
-    reference_depth,
     reference_feature_uv,
     rig_face,
     voting_feature_uv,

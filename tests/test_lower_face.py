@@ -50,8 +50,8 @@ def test_a_window_reaching_lower_keeps_its_top_width_and_nose():
 
 def test_an_ogres_lower_face_is_registered_in_a_window_reaching_lower():
     from facerig.pluginmanager import get_registry
+    from facerig.references.cache import reference_depth
     from facerig.references.registry import load_reference
-    from facerig.rig import reference_depth
 
     reference = load_reference("human")
     src = reference_depth(reference, RESOLUTION, "face")

@@ -21,8 +21,9 @@ from facerig.method.rules import (
     with_canonical_points,
 )
 from facerig.options import RigOptions
+from facerig.references.cache import reference_depth
 from facerig.references.registry import load_reference
-from facerig.rig import TransferredRig, reference_depth
+from facerig.rig import TransferredRig
 
 
 def _ridge(x, y):

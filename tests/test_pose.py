@@ -22,7 +22,7 @@ from facerig.method.pose import (
     surface_samples_normals,
     symmetry_plane,
 )
-from facerig.rig import reference_depth
+from facerig.references.cache import reference_depth
 
 
 @pytest.fixture(scope="module")

@@ -70,8 +70,7 @@ def test_an_entry_is_named_by_everything_it_depends_on():
 
 
 def test_an_entry_keeps_the_whole_framing(monkeypatch):
-    from facerig.references.cache import _image_arrays, _image_from
-    from facerig.rig import reference_depth
+    from facerig.references.cache import _image_arrays, _image_from, reference_depth
 
     monkeypatch.setenv(CACHE_ENV, "off")
     reference = procedural_reference(None, "human", subdivisions=4)

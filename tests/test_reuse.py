@@ -11,7 +11,8 @@ from devkit.procedural import procedural_head
 from facerig import load_reference, rig_face
 from facerig.method.register import shape_image
 from facerig.options import RigOptions
-from facerig.rig import posed_target, reference_depth
+from facerig.references.cache import reference_depth
+from facerig.rig import posed_target
 
 
 def test_the_rig_reuses_the_pose_the_reference_choice_found_for_the_same_target(monkeypatch):

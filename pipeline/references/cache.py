@@ -3,7 +3,7 @@
 What the registration computes from the reference alone (its framed depth image at a
 resolution, and the watershed basins of each descriptor of it) depends only on the reference's
 mesh, axes, depth parts and nose tip, on the resolution and framing, and on the code that
-computes it. A process computes it once (:func:`facerig.rig.reference_depth` keeps it in
+computes it. A process computes it once (:func:`reference_depth` keeps it in
 memory); each ``facerig rig`` is a new process, so the first one at a resolution also writes it
 to the user cache folder, and the next ones read it back instead of ray casting and filtering
 the reference again: the same arrays, so the same rig, byte for byte.
@@ -22,15 +22,20 @@ import hashlib
 import inspect
 import logging
 import os
+import weakref
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from facerig.mesh import FaceMesh
-from facerig.method.depth import DepthImage, Framing, canonical_mesh
+from facerig.method.depth import DepthImage, Framing, canonical_mesh, frontal_depth
 from facerig.method.orient import Orientation
 from facerig.method.register import keep_segmentations
 from facerig.method.watershed import Basins
+
+if TYPE_CHECKING:
+    from facerig.references.package import Reference
 
 log = logging.getLogger(__name__)
 
@@ -230,3 +235,30 @@ def reference_image(reference, resolution: int, framing: str, compute) -> DepthI
         store._write("image", _image_arrays(image))
     keep_segmentations(image, store)
     return image
+
+
+_REF_DEPTH: weakref.WeakKeyDictionary[Reference, dict] = weakref.WeakKeyDictionary()
+
+
+def reference_depth(reference: Reference, resolution: int, framing: str) -> DepthImage:
+    """The reference's depth image (computed once per reference, resolution and framing).
+
+    A reference knows its nose tip, so its face window is placed around it.
+    """
+    cache = _REF_DEPTH.setdefault(reference, {})
+    key = (int(resolution), framing)
+    if key not in cache:
+
+        def compute():
+            return frontal_depth(
+                reference.mesh,
+                resolution,
+                reference.facing,
+                reference.up,
+                reference.depth_parts,
+                framing=framing,
+                nose_tip=reference.feature_points.get("nose_tip"),
+            )
+
+        cache[key] = reference_image(reference, int(resolution), framing, compute)
+    return cache[key]

@@ -80,7 +80,7 @@ def registration_pictures(mesh, report: dict, reference=None, size: int = 256) -
     from facerig.method.register import RegisterOptions, segmented
     from facerig.outputs.preview import depth_picture, segmentation_picture
     from facerig.pluginmanager import get_registry
-    from facerig.rig import reference_depth
+    from facerig.references.cache import reference_depth
 
     options = report.get("options", {})
     target = report.get("target", {})
