@@ -45,6 +45,12 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
     """The intermediate results of ``rig_face`` on ``mesh`` (its steps, called one by one)."""
     from facerig import rig as R
     from facerig.method.register import register
+    from facerig.method.symmetry import (
+        AGREED_BELOW_LANDMARKS,
+        SYMMETRY_AGREED_TOLERANCE,
+        symmetric_landmarks,
+        symmetric_pins,
+    )
     from facerig.method.transfer import snap_to_surface
     from facerig.references.cache import reference_depth
 
@@ -56,13 +62,13 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
     tgt, _ = R.target_depth(face, reference, options, descriptors, orient=pose.orientation)
     o = replace(options, facing=pose.facing, up=pose.up)
     pairs, _ = register(src, tgt, descriptors, o.register_options)
-    pairs, _ = R.symmetric_landmarks(pairs, reference, src, tgt)
+    pairs, _ = symmetric_landmarks(pairs, reference, src, tgt)
     warp = R.fit_warp(pairs, reference, o, src, tgt)
     rig = R.transfer_rig(warp, pairs, face, reference, o, src, tgt)
     first = R.measure_confidence(src, tgt, pairs, reference, rig, pose, o)
-    weak = int(pairs.on_surface.sum()) < R.AGREED_BELOW_LANDMARKS
-    agreed = R.SYMMETRY_AGREED_TOLERANCE if weak else None
-    pins = R.symmetric_pins(rig, first, pose, face, tgt, o, reference.feature_points, agreed)
+    weak = int(pairs.on_surface.sum()) < AGREED_BELOW_LANDMARKS
+    agreed = SYMMETRY_AGREED_TOLERANCE if weak else None
+    pins = symmetric_pins(rig, first, pose, face, tgt, o, reference.feature_points, agreed)
     warp_options = replace(o, pin={**pins, **o.pin})
     if pins:
         warp = R.fit_warp(pairs, reference, warp_options, src, tgt)

@@ -37,6 +37,7 @@ LAYERS = (
     ("facerig.method.correspond",),
     ("facerig.method.rules",),
     ("facerig.confidence",),
+    ("facerig.method.symmetry",),
     ("facerig.method.shapes",),
     ("facerig.skinning",),
     ("facerig.capture",),

@@ -70,8 +70,8 @@ def test_mouth_corners_carried_onto_a_lip_slide_onto_the_mouth_line(model):
     # the built-in human registers an ICT face on many landmarks (42, not a weak registration)
     # and carries the corners up onto the upper lip, 0.9 and 1.1 % of the diagonal off: off
     # the mouth line, they slide to its ends (0.17 and 0.58 %)
+    from facerig.method.symmetry import AGREED_BELOW_LANDMARKS
     from facerig.references.registry import load_reference
-    from facerig.rig import AGREED_BELOW_LANDMARKS
 
     rng = np.random.default_rng([2024, 3])
     face, truth = ict_face(model, identity=rng.standard_normal(100), crop="face")
