@@ -21,10 +21,10 @@ Where the error is: per region (``lips``, ``lids``, ``brows``, ``jaw``, ``nose``
 the group of the ICT 68 landmarks nearest a vertex's true point on the reference, within 6 %
 of the reference's diagonal), the share of the mean relative error made there (the regions'
 shares sum to the mean); and the correspondence error itself: the distance of the point each
-target vertex takes its motion from (``facerig.rig.shape_correspondence``) to its true ICT
+target vertex takes its motion from (``facerig.method.shape_transfer.shape_correspondence``) to its true ICT
 point, in % of the reference's diagonal. ``true-correspondence copy`` is the delta copy through
 the true points, in the shapes' frame (``facerig.method.shapes.shape_frame``, turned as the
-rig turned the shapes, ``facerig.rig.shape_turn``): what following
+rig turned the shapes, ``facerig.method.shape_transfer.shape_turn``): what following
 the target's proportions across the face leaves (ICT's deltas are the same on every identity).
 ``true-frame copy`` is the other half: the delta copy through the method's own correspondence
 in the true frame (the scale the target was given, no turn), what the correspondence alone
@@ -73,16 +73,16 @@ from scipy.spatial import cKDTree
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-import facerig.rig  # noqa: E402
+import facerig.method.shape_transfer  # noqa: E402
 from benchmarks.common import HELD_OUT_SEED, RESULTS, TUNING_SEED, seed_role, write_result  # noqa: E402
 from devkit.datasets import ict_face, ict_model, ict_reference, ict_vertex_ids  # noqa: E402
 from devkit.remesh import remesh  # noqa: E402
 from facerig import rig_face  # noqa: E402
 from facerig.confidence import RigRefused  # noqa: E402
 from facerig.method.orient import parse_axis, rotation_angle  # noqa: E402
+from facerig.method.shape_transfer import shape_turn  # noqa: E402
 from facerig.method.shapes import ExpressionShapes, delta_copy, shape_frame, transfer_shapes  # noqa: E402
 from facerig.method.transfer import SurfaceHits, closest_points  # noqa: E402
-from facerig.rig import shape_turn  # noqa: E402
 
 METHODS = ("deformation", "copy", "bbox-nearest")
 CROP = "face"
@@ -159,7 +159,7 @@ def target_scale(seed: int, index: int) -> float:
 
 
 def frame_of(hits, target, reference, scale: float, turn=None) -> dict:
-    """The shapes' frame through ``hits`` (``turn``: the rig's :func:`facerig.rig.shape_turn`)
+    """The shapes' frame through ``hits`` (``turn``: the rig's :func:`facerig.method.shape_transfer.shape_turn`)
     against the true one (``scale`` times the identity): its scale over the true one and its
     rotation in degrees."""
     axis = parse_axis(reference.facing)
@@ -199,12 +199,12 @@ def region_shares(found: np.ndarray, truth: np.ndarray, regions: np.ndarray) -> 
 
 
 class CorrespondenceProbe:
-    """Records the hits of :func:`facerig.rig.shape_correspondence` (the vertices' and the
+    """Records the hits of :func:`facerig.method.shape_transfer.shape_correspondence` (the vertices' and the
     triangle centroids') while a rig runs."""
 
     def __init__(self):
         self.hits = self.centres = None
-        self._original = facerig.rig.shape_correspondence
+        self._original = facerig.method.shape_transfer.shape_correspondence
 
     def __enter__(self):
         def recording(*args, **kwargs):
@@ -212,11 +212,11 @@ class CorrespondenceProbe:
             self.hits, self.centres = out
             return out
 
-        facerig.rig.shape_correspondence = recording
+        facerig.method.shape_transfer.shape_correspondence = recording
         return self
 
     def __exit__(self, *exc):
-        facerig.rig.shape_correspondence = self._original
+        facerig.method.shape_transfer.shape_correspondence = self._original
 
 
 def bbox_nearest(reference, target) -> np.ndarray:

@@ -298,9 +298,9 @@ def _check_pin(pin: dict | None, reference, where=None) -> dict | None:
 
 def check_shapes(choice, reference) -> None:
     """The expression shapes asked for, against the reference's, before the rig (the rule of
-    :func:`facerig.rig.chosen_shapes`): a misspelt name fails at once, not after the
+    :func:`facerig.method.shape_transfer.chosen_shapes`): a misspelt name fails at once, not after the
     registration."""
-    from facerig.rig import chosen_shapes
+    from facerig.method.shape_transfer import chosen_shapes
 
     chosen_shapes(reference, choice)
 

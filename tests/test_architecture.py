@@ -39,6 +39,7 @@ LAYERS = (
     ("facerig.confidence",),
     ("facerig.method.symmetry",),
     ("facerig.method.shapes",),
+    ("facerig.method.shape_transfer",),
     ("facerig.skinning",),
     ("facerig.capture",),
     ("facerig.references",),

@@ -112,7 +112,7 @@ def test_the_shapes_turn_as_the_heads_do_when_both_lie_in_their_axes():
     head turned in its file."""
     from facerig.method.orient import frame_rotation
     from facerig.method.pose import Pose
-    from facerig.rig import shape_turn
+    from facerig.method.shape_transfer import shape_turn
 
     tilt = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(0.03), -np.sin(0.03)], [0.0, np.sin(0.03), np.cos(0.03)]])
     linear = tilt @ np.diag([1.3, 1.1, 2.0])  # an identity's shape tilts the fit a little
@@ -142,14 +142,14 @@ def test_a_dense_target_gets_its_shapes_through_the_proxy_alike(monkeypatch):
     """The path of scans above facerig.method.proxy.PROXY_ABOVE triangles (lowered here to take
     it on a small head): the correspondence is fitted on the proxy, the delta copy made on every
     vertex; the shapes agree with the direct solve's."""
-    import facerig.rig
+    import facerig.method.shape_transfer
     from devkit.procedural import procedural_head
     from facerig import load_reference, rig_face
 
     human = load_reference("human")
     target, _ = procedural_head(4, "human", subdivisions=4)
     direct = rig_face(target, human, resolution=160, shapes="jawOpen,eyeBlinkLeft")
-    monkeypatch.setattr(facerig.rig, "PROXY_ABOVE", target.n_triangles - 1)
+    monkeypatch.setattr(facerig.method.shape_transfer, "PROXY_ABOVE", target.n_triangles - 1)
     proxied = rig_face(target, human, resolution=160, shapes="jawOpen,eyeBlinkLeft")
     assert "proxy" in proxied.shape_timings and "proxy" not in direct.shape_timings
     a, b = direct.shapes.deltas.astype(np.float64), proxied.shapes.deltas.astype(np.float64)

@@ -14,7 +14,7 @@ other (closed lips, an eyelid over the eye) stay apart, and clustering by part k
 each target vertex takes the barycentric interpolation of the values at its closest point on the
 proxy triangles of its own part. What is carried should be smooth: the shapes carry only what
 deformation transfer changes from the plain delta copy (computed on the proxy, both), and add it
-to the delta copy made on every vertex of the target (:func:`facerig.rig.proxy_shapes`).
+to the delta copy made on every vertex of the target (:func:`facerig.method.shape_transfer.proxy_shapes`).
 """
 
 from __future__ import annotations

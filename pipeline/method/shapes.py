@@ -12,7 +12,7 @@ Two methods:
     from rest to expression) is carried to the target triangles whose corners landed on it,
     expressed in the target's frame by ``A``, the registration's global linear part with its
     stretch kept across the face only and its rotation the heads' own turn when the rig knows it
-    (:func:`shape_frame`, :func:`facerig.rig.shape_turn`; ``A Q A^-1``), and the target's
+    (:func:`shape_frame`, :func:`facerig.method.shape_transfer.shape_turn`; ``A Q A^-1``), and the target's
     deltas solve the sparse Poisson system
     ``(L + w M) d = G^T M_T b + w M d_copy``: ``G`` the target's per-triangle gradient
     operator, ``L = G^T M_T G`` its cotangent Laplacian, ``b`` the carried gradients less the
@@ -204,7 +204,7 @@ def in_plane_frame(linear: np.ndarray, depth_axis, turn: np.ndarray | None = Non
 
     ``turn``, when given, replaces ``R`` where the two agree within :data:`TURN_AGREEMENT`:
     the rotation from the reference to the target that the rig already knows
-    (:func:`facerig.rig.shape_turn`: both heads in axis-aligned frames). ``R`` of a fit to
+    (:func:`facerig.method.shape_transfer.shape_turn`: both heads in axis-aligned frames). ``R`` of a fit to
     another identity turns with that identity's shape (a longer chin, a flatter forehead), not
     only with its head; but a head tilted a few degrees in its file is rigged in its file's
     axes, and there ``R`` follows the tilt and the axes do not."""
@@ -416,7 +416,7 @@ def transfer_shapes(
         the face only (:func:`shape_frame`); without it, along every axis.
     turn : (3, 3) array, optional
         The rotation from the reference to the target when the rig knows it
-        (:func:`facerig.rig.shape_turn`); without it, the registration's (:func:`in_plane_frame`).
+        (:func:`facerig.method.shape_transfer.shape_turn`); without it, the registration's (:func:`in_plane_frame`).
 
     Returns
     -------
