@@ -45,6 +45,7 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
     """The intermediate results of ``rig_face`` on ``mesh`` (its steps, called one by one)."""
     from facerig import rig as R
     from facerig.method.register import register
+    from facerig.method.rig_transfer import fit_warp, refine_registration, refinement_start, transfer_rig
     from facerig.method.symmetry import (
         AGREED_BELOW_LANDMARKS,
         SYMMETRY_AGREED_TOLERANCE,
@@ -63,19 +64,19 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
     o = replace(options, facing=pose.facing, up=pose.up)
     pairs, _ = register(src, tgt, descriptors, o.register_options)
     pairs, _ = symmetric_landmarks(pairs, reference, src, tgt)
-    warp = R.fit_warp(pairs, reference, o, src, tgt)
-    rig = R.transfer_rig(warp, pairs, face, reference, o, src, tgt)
+    warp = fit_warp(pairs, reference, o, src, tgt)
+    rig = transfer_rig(warp, pairs, face, reference, o, src, tgt)
     first = R.measure_confidence(src, tgt, pairs, reference, rig, pose, o)
     weak = int(pairs.on_surface.sum()) < AGREED_BELOW_LANDMARKS
     agreed = SYMMETRY_AGREED_TOLERANCE if weak else None
     pins = symmetric_pins(rig, first, pose, face, tgt, o, reference.feature_points, agreed)
     warp_options = replace(o, pin={**pins, **o.pin})
     if pins:
-        warp = R.fit_warp(pairs, reference, warp_options, src, tgt)
-        rig = R.transfer_rig(warp, pairs, face, reference, warp_options, src, tgt)
+        warp = fit_warp(pairs, reference, warp_options, src, tgt)
+        rig = transfer_rig(warp, pairs, face, reference, warp_options, src, tgt)
     fp_src = np.array([reference.feature_points[n] for n in FP_NAMES])
-    start = R.refinement_start(warp, pairs, reference, warp_options)
-    refinement = R.refine_registration(start, pairs, face, reference, o)
+    start = refinement_start(warp, pairs, reference, warp_options)
+    refinement = refine_registration(start, pairs, face, reference, o)
     refined = refinement.carry(reference.mesh, fp_src)
     return {
         "rotation": pose.orientation.rotation,
@@ -95,11 +96,11 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
 
 def same_start(run: dict, start_run: dict, reference) -> np.ndarray:
     """The final FP of ``run``'s mesh refined from ``start_run``'s warp and landmark pairs."""
-    from facerig import rig as R
+    from facerig.method.rig_transfer import refine_registration
     from facerig.method.transfer import snap_to_surface
 
     fp_src = np.array([reference.feature_points[n] for n in FP_NAMES])
-    refinement = R.refine_registration(start_run["start"], start_run["pairs"], run["face"], reference, run["options"])
+    refinement = refine_registration(start_run["start"], start_run["pairs"], run["face"], reference, run["options"])
     face = run["face"].restricted_to(run["options"].depth_parts)
     return snap_to_surface(face, refinement.carry(reference.mesh, fp_src))
 

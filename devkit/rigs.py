@@ -218,7 +218,7 @@ def shaped_rig(inbetween: bool = False) -> RigResult:
 
 
 def check_points_moved(out, carried: dict, truth: dict, moved, reference, width: float, before: float, after: float):
-    """Assert that the rig ``out`` (a :class:`facerig.rig.TransferredRig`) moved the feature
+    """Assert that the rig ``out`` (a :class:`facerig.method.rig_transfer.TransferredRig`) moved the feature
     points ``moved`` from farther than ``before`` of ``width`` from ``truth`` (where
     ``carried`` had them) to nearer than ``after``, that each of their joints sits at its
     point, and that every other feature point stayed where ``carried`` had it."""

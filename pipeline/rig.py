@@ -30,7 +30,7 @@ import time
 import weakref
 from collections import OrderedDict
 from contextlib import contextmanager
-from dataclasses import dataclass, fields, replace
+from dataclasses import fields, replace
 
 import numpy as np
 from scipy import ndimage
@@ -55,7 +55,7 @@ from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, orientation, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose, symmetry_planes
 from facerig.method.proxy import PROXY_ABOVE, SCAN_PROXY_ABOVE, proxy_of
-from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights, refine, refined_hits
+from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights, refined_hits
 from facerig.method.register import (
     EYE_MISS_MAX,
     eye_miss,
@@ -69,6 +69,7 @@ from facerig.method.register import (
     shape_image,
     warp_2d,
 )
+from facerig.method.rig_transfer import fit_warp, refine_registration, refined_rig, refinement_start, transfer_rig
 from facerig.method.rules import (
     brows_off_front,
     brows_on_crest,
@@ -89,14 +90,7 @@ from facerig.method.symmetry import (
     symmetric_pins,
     symmetry_warnings,
 )
-from facerig.method.transfer import (
-    SurfaceHits,
-    Warp3D,
-    closest_points,
-    fit_warp_3d,
-    snap_to_surface,
-    spherical_projection,
-)
+from facerig.method.transfer import SurfaceHits, Warp3D, closest_points, spherical_projection
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
 from facerig.references.cache import mesh_digest, reference_depth
@@ -643,75 +637,6 @@ def lips_taken_for_a_nose(candidates, pits) -> dict:
     return out
 
 
-@dataclass(frozen=True, eq=False)
-class TransferredRig:
-    """The reference's feature points and joints carried onto the target (paper, §3)."""
-
-    feature_points: dict
-    joint_positions: np.ndarray
-
-    def with_points(self, moved: dict, reference: Reference) -> TransferredRig:
-        """The rig with the feature points ``moved`` (``{name: (3,) point}``) put there, and
-        each joint that sits at its feature point in ``reference`` moved with it
-        (:func:`joints_at_points`); every other point and joint as it was."""
-        feature_points = {**self.feature_points, **moved}
-        return TransferredRig(feature_points, joints_at_points(self.joint_positions.copy(), reference, moved))
-
-
-def fit_warp(pairs: LandmarkPairs, reference: Reference, options: RigOptions, src: DepthImage, tgt: DepthImage):
-    """``RBF_src->tar`` from the landmark pairs on both surfaces and the pinned feature points."""
-    s3, t3 = pairs.source_3d, pairs.target_3d
-    if options.pin:
-        s3 = np.vstack([s3, [reference.feature_points[n] for n in options.pin]])
-        t3 = np.vstack([t3, list(options.pin.values())])
-    try:
-        return fit_warp_3d(s3, t3, src, tgt, smoothing=options.rbf_smoothing)
-    except np.linalg.LinAlgError:  # landmarks on a plane or a line: no 3D warp through them
-        raise InputError(
-            "the faces could not be registered: the landmarks found on the target lie on a plane (is it flat?)",
-            getattr(tgt.mesh_c, "source", None),
-        ) from None
-
-
-def joints_at_points(joints: np.ndarray, reference: Reference, points: dict) -> np.ndarray:
-    """``joints`` (J, 3), changed in place and returned, with each joint that sits at its
-    feature point in ``reference`` put at that point's place in ``points``."""
-    for j, name in enumerate(reference.joint_names):
-        if name in points and np.allclose(reference.joint_positions[j], reference.feature_points[name]):
-            joints[j] = points[name]
-    return joints
-
-
-def transfer_rig(
-    warp: Warp3D,
-    pairs: LandmarkPairs,
-    target: FaceMesh,
-    reference: Reference,
-    options: RigOptions,
-    src: DepthImage,
-    tgt: DepthImage,
-) -> TransferredRig:
-    """The feature points and joints of ``reference`` on the target.
-
-    Feature points go through the 3D RBF (``fp_transfer="rbf3d"``, the paper) or the final 2D
-    warp, re-projected on the target's depth image (``"rbf2d"``), then snap to the target's
-    imaged surface; pinned ones stay where given. Every joint goes through the 3D RBF, and a
-    joint that sat at its feature point in the reference sits at it on the target.
-    """
-    names = list(reference.feature_points)
-    fp_src = np.array([reference.feature_points[n] for n in names])
-    if options.fp_transfer == "rbf2d":
-        plane = warp_2d(pairs.source_2d, pairs.target_2d, options.warp_smoothing)
-        moved = tgt.surface_points(plane(src.uv_of(fp_src)))
-    else:
-        moved = warp.source_to_target(fp_src)
-    snapped = snap_to_surface(target.restricted_to(options.depth_parts), moved)
-    feature_points = {n: snapped[i] for i, n in enumerate(names)}
-    feature_points.update({n: np.asarray(p, dtype=np.float64) for n, p in options.pin.items()})
-    joints = warp.source_to_target(reference.joint_positions)
-    return TransferredRig(feature_points, joints_at_points(joints, reference, feature_points))
-
-
 def dense_registration(warp: Warp3D, target: FaceMesh, reference: Reference, projection: str) -> SurfaceHits:
     """Where each target vertex, sent through ``RBF_tar->src``, lands on the reference surface:
     the closest point, or along the ray from the reference's centre (``"spherical"``)."""
@@ -770,54 +695,6 @@ def transfer_weights(
 #: within :data:`MATCH_ANGLE` degrees; the others are inpainted.
 MATCH_DISTANCE = 0.02
 MATCH_ANGLE = 60.0
-
-
-#: The refinement starts from a 3D RBF at least this smooth (``rbf_smoothing``): the sharper warp
-#: of the feature points follows each landmark's noise, which the refinement cannot slide back
-#: along the surface, so the same face re-meshed moved its feature points by up to 1 % of the
-#: diagonal (``benchmarks/accuracy.py``, re-meshing invariance).
-REFINE_START_SMOOTHING = 1.0
-
-
-def refinement_start(warp: Warp3D, pairs: LandmarkPairs, reference: Reference, options) -> Warp3D:
-    """The warp the refinement starts from: ``warp`` refitted to the same pairs (and pins) with
-    a smoothing of at least :data:`REFINE_START_SMOOTHING`."""
-    if options.rbf_smoothing >= REFINE_START_SMOOTHING:
-        return warp
-    smooth = replace(options, rbf_smoothing=REFINE_START_SMOOTHING)
-    return fit_warp(pairs, reference, smooth, warp.src, warp.tgt)
-
-
-def refine_registration(
-    warp: Warp3D, pairs: LandmarkPairs, target: FaceMesh, reference: Reference, options
-) -> Refinement:
-    """The RBF-warped reference refined onto the target's imaged parts
-    (:func:`facerig.method.refine.refine`), with the registration's landmark pairs and the
-    pinned feature points."""
-    ref = reference.mesh
-    warped = warp.source_to_target(ref.vertices)
-    data = np.ones(ref.n_vertices, bool)
-    if reference.depth_parts and ref.part_of_triangle is not None:
-        data = np.zeros(ref.n_vertices, bool)
-        data[np.unique(ref.triangles[ref.part_mask(reference.depth_parts)])] = True
-    names = list(options.pin)
-    pins_source = np.array([reference.feature_points[n] for n in names]).reshape(-1, 3)
-    pins_target = np.array([options.pin[n] for n in names]).reshape(-1, 3)
-    restricted = target.restricted_to(options.depth_parts)
-    landmarks = (pairs.source_3d, pairs.target_3d)
-    return refine(ref, warped, restricted, *landmarks, data, pins_source=pins_source, pins_target=pins_target)
-
-
-def refined_rig(refinement: Refinement, rig: TransferredRig, target: FaceMesh, reference: Reference, options):
-    """The feature points carried by the refined surface (then snapped to the target; pinned
-    ones stay), and the joints moved as the surface near them moved."""
-    names = list(reference.feature_points)
-    carried = refinement.carry(reference.mesh, np.array([reference.feature_points[n] for n in names]))
-    snapped = snap_to_surface(target.restricted_to(options.depth_parts), carried)
-    feature_points = {n: snapped[i] for i, n in enumerate(names)}
-    feature_points.update({n: np.asarray(p, dtype=np.float64) for n, p in options.pin.items()})
-    joints = rig.joint_positions + refinement.displacement_at(rig.joint_positions)
-    return TransferredRig(feature_points, joints_at_points(joints, reference, feature_points))
 
 
 def refined_dense_registration(

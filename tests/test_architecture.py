@@ -34,6 +34,7 @@ LAYERS = (
     ("facerig.method.transfer",),
     ("facerig.method.proxy",),
     ("facerig.method.refine",),
+    ("facerig.method.rig_transfer",),
     ("facerig.method.correspond",),
     ("facerig.method.rules",),
     ("facerig.confidence",),

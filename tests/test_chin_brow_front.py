@@ -6,6 +6,7 @@ import dataclasses
 import numpy as np
 
 from devkit.rigs import carried_on_front, check_points_moved, height_field
+from facerig.method.rig_transfer import TransferredRig
 from facerig.method.rules import (
     BROW_OUTER_POINTS,
     CHIN_FRONT_TURN,
@@ -19,7 +20,6 @@ from facerig.method.rules import (
 from facerig.options import RigOptions
 from facerig.references.cache import reference_depth
 from facerig.references.registry import load_reference
-from facerig.rig import TransferredRig
 
 #: The synthetic chin: the lower half of a cylinder across x of radius R about y = YC.
 R, YC = 0.3, -0.2

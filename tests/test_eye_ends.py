@@ -99,7 +99,7 @@ def _rig(mesh, image, reference, off_r=(0.0, 0.08), off_l=(0.0, 0.0), inner_r=(0
     """A rig carried onto the synthetic face: the eyes' inner corners at the pits, the outer
     corners at the openings' ends moved by ``off_r`` / ``off_l`` (canonical, units of W), the
     lids above the eyes' middles and every other point where the reference's image has it."""
-    from facerig.rig import TransferredRig
+    from facerig.method.rig_transfer import TransferredRig
 
     uv = {}
     for s, side, off in (("r", -1.0, off_r), ("l", 1.0, off_l)):

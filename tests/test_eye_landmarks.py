@@ -135,9 +135,9 @@ def lowered_eyes():
 
 
 def test_eyes_a_weak_registration_left_on_the_brow_come_back_to_the_targets_eyes(lowered_eyes):
+    from facerig.method.rig_transfer import fit_warp, transfer_rig
     from facerig.method.symmetry import eye_pit_landmarks
     from facerig.options import RigOptions
-    from facerig.rig import fit_warp, transfer_rig
 
     reference, mesh, truth, src, tgt, pairs = lowered_eyes
     options = RigOptions()

@@ -9,6 +9,7 @@ import trimesh
 
 from devkit.rigs import carried_on_front, check_points_moved
 from facerig.mesh import FaceMesh
+from facerig.method.rig_transfer import TransferredRig
 from facerig.method.rules import (
     JAW_POINTS,
     JAW_REACH,
@@ -23,7 +24,6 @@ from facerig.method.rules import (
 from facerig.options import RigOptions
 from facerig.references.cache import reference_depth
 from facerig.references.registry import load_reference
-from facerig.rig import TransferredRig
 
 
 def test_the_outline_of_an_ellipsoid_at_a_height():

@@ -134,10 +134,10 @@ def test_a_procedural_faces_mouth_ends_are_its_corners():
 
 
 def test_corners_carried_onto_the_cheeks_slide_to_the_mouth_lines_ends():
+    from facerig.method.rig_transfer import TransferredRig
     from facerig.method.rules import CORNER_REACH, corners_on_mouth_line
     from facerig.options import RigOptions
     from facerig.references.registry import load_reference
-    from facerig.rig import TransferredRig
 
     face, image = _labelled()
     reference = load_reference("human")
@@ -211,7 +211,7 @@ def test_the_mouth_line_runs_from_the_right_end_to_the_left():
 def _carried_rig(face, image, reference, off: dict):
     """The creature's true feature points as a rig, with the corners moved by ``off``
     (canonical offsets in units of the face width W)."""
-    from facerig.rig import TransferredRig
+    from facerig.method.rig_transfer import TransferredRig
 
     width = image.framing.face_width
     rotation = image.orientation.from_canonical
@@ -284,9 +284,9 @@ def test_a_corner_slid_from_the_lips_front_sits_on_the_surface_at_the_end():
     # camera than the corner's dimple, the ogre's): it slides onto the surface by the line's
     # end (0.014 W from it), not to the surface point nearest the end seen at the lips' depth
     # (0.027 to 0.031 W back along the lip)
+    from facerig.method.rig_transfer import TransferredRig
     from facerig.method.rules import corners_on_mouth_line
     from facerig.options import RigOptions
-    from facerig.rig import TransferredRig
 
     face, image, reference, rig = _carried_inside(0.14)
     width = image.framing.face_width

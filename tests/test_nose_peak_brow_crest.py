@@ -8,6 +8,7 @@ import numpy as np
 
 import facerig.method.rules
 from devkit.rigs import check_points_moved, height_field
+from facerig.method.rig_transfer import TransferredRig
 from facerig.method.rules import (
     BROW_CREST_FIT,
     BROW_CREST_REACH,
@@ -23,7 +24,6 @@ from facerig.method.rules import (
 from facerig.options import RigOptions
 from facerig.references.cache import reference_depth
 from facerig.references.registry import load_reference
-from facerig.rig import TransferredRig
 
 
 def _ridge(x, y):

@@ -11,9 +11,9 @@ from facerig.mesh import FaceMesh
 from facerig.method.depth import Framing, rescaled
 from facerig.method.load import load_mesh
 from facerig.method.pose import MAX_UP_DEG, SymmetryPlane, _up_agrees, given_pose
+from facerig.method.rig_transfer import TransferredRig
 from facerig.method.symmetry import SYMMETRY_TOLERANCE, symmetric_pins, symmetry_warnings
 from facerig.options import RigOptions
-from facerig.rig import TransferredRig
 
 
 def test_a_rescaled_window_keeps_the_nose_where_it_was():

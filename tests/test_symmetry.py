@@ -8,9 +8,9 @@ from facerig.confidence import Confidence
 from facerig.mesh import FaceMesh
 from facerig.method.depth import Framing
 from facerig.method.pose import SymmetryPlane, given_pose
+from facerig.method.rig_transfer import TransferredRig
 from facerig.method.symmetry import SYMMETRY_AGREED_TOLERANCE, layout_residuals, reference_plane, symmetric_pins
 from facerig.options import RigOptions
-from facerig.rig import TransferredRig
 
 #: A symmetric layout of feature points on the unit sphere (x to the subject's left).
 LAYOUT = {

@@ -7,7 +7,7 @@ and off the face's front (:func:`jaw_on_outline`, :func:`jaw_off_front`), the no
 the depth peak (:func:`nose_tip_on_peak`), the inner brows onto their crest and the outer
 ones off the forehead's front (:func:`brows_on_crest`, :func:`brows_off_front`), and the chin
 off its underside (:func:`chin_on_front`). Each takes the carried rig
-(:class:`facerig.rig.TransferredRig`) and returns it with the points it moved.
+(:class:`facerig.method.rig_transfer.TransferredRig`) and returns it with the points it moved.
 """
 
 from __future__ import annotations
@@ -24,8 +24,8 @@ from facerig.method.register import eye_ends, mouth_ends, own_pits
 from facerig.method.transfer import closest_points_few, snap_to_surface
 
 if TYPE_CHECKING:  # annotations only: the rig imports the rules, never the other way
+    from facerig.method.rig_transfer import TransferredRig
     from facerig.references.package import Reference
-    from facerig.rig import TransferredRig
 
 log = logging.getLogger(__name__)
 

@@ -35,8 +35,8 @@ from facerig.method.register import (
 from facerig.method.transfer import snap_to_surface
 
 if TYPE_CHECKING:
+    from facerig.method.rig_transfer import TransferredRig
     from facerig.references.package import Reference
-    from facerig.rig import TransferredRig
 
 log = logging.getLogger(__name__)
 
