@@ -24,7 +24,6 @@ can be used alone.
 from __future__ import annotations
 
 import functools
-import gc
 import logging
 import time
 import weakref
@@ -55,7 +54,6 @@ from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import Orientation, orientation, rotation_orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose, symmetry_planes
 from facerig.method.proxy import PROXY_ABOVE, SCAN_PROXY_ABOVE, proxy_of
-from facerig.method.refine import Refinement, inpaint_on_proxy, inpaint_weights, refined_hits
 from facerig.method.register import (
     EYE_MISS_MAX,
     eye_miss,
@@ -90,13 +88,19 @@ from facerig.method.symmetry import (
     symmetric_pins,
     symmetry_warnings,
 )
-from facerig.method.transfer import SurfaceHits, Warp3D, closest_points, spherical_projection
+from facerig.method.transfer import SurfaceHits
+from facerig.method.weights import (
+    dense_registration,
+    embed_rows,
+    free_scan_caches,
+    refined_dense_registration,
+    transfer_weights,
+)
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
 from facerig.references.cache import mesh_digest, reference_depth
 from facerig.references.package import Reference
 from facerig.result import FramingHypothesis, LandmarkPairs, Quality, RigResult
-from facerig.skinning.weights import sparse_top_k
 
 log = logging.getLogger(__name__)
 
@@ -637,77 +641,6 @@ def lips_taken_for_a_nose(candidates, pits) -> dict:
     return out
 
 
-def dense_registration(warp: Warp3D, target: FaceMesh, reference: Reference, projection: str) -> SurfaceHits:
-    """Where each target vertex, sent through ``RBF_tar->src``, lands on the reference surface:
-    the closest point, or along the ray from the reference's centre (``"spherical"``)."""
-    return dense_registration_points(warp, target.vertices, reference, projection)
-
-
-def dense_registration_points(warp: Warp3D, points, reference: Reference, projection: str) -> SurfaceHits:
-    """:func:`dense_registration` of any target-space points."""
-    back = warp.target_to_source(points)
-    if projection == "spherical":
-        return spherical_projection(reference.mesh, back, reference.mesh.bounds.mean(axis=0))
-    return closest_points(reference.mesh, back)
-
-
-def free_scan_caches(mesh: FaceMesh) -> None:
-    """Forget a scan's trimesh and centroid tree once the weights are made (its vertex normals
-    stay): at 1.5M triangles the trimesh's caches are a quarter of a gigabyte, which the
-    shapes and the export would otherwise carry. The trimesh's reference cycles are collected
-    at once."""
-    mesh.clear_cache("trimesh", "centroid_tree")
-    gc.collect()
-
-
-#: Target vertices whose weights :func:`transfer_weights` interpolates at a time.
-WEIGHT_BLOCK = 65_536
-
-
-def transfer_weights(
-    hits: SurfaceHits, reference: Reference, method, max_influences: int, matched=None, target: FaceMesh | None = None
-):
-    """(V, J) CSR skin weights: ``method`` interpolates the reference's weights at each hit
-    from its triangle's corners, then each vertex keeps its ``max_influences`` largest.
-
-    With ``matched`` (a (V,) mask) and the ``target``, the weights of the unmatched vertices are
-    inpainted from the matched ones over the target mesh instead
-    (:func:`facerig.method.refine.inpaint_weights`; on a target of more than
-    :data:`facerig.method.proxy.SCAN_PROXY_ABOVE` triangles, over its proxy:
-    :func:`facerig.method.refine.inpaint_on_proxy`)."""
-    ref_weights = reference.dense_weights.astype(np.float64)
-    dense = np.empty((len(hits.triangles), ref_weights.shape[1]))
-    for start in range(0, len(dense), WEIGHT_BLOCK):  # rows apart: bounds the (block, 3, J) gather
-        rows = slice(start, start + WEIGHT_BLOCK)
-        corners = reference.mesh.triangles[hits.triangles[rows]]
-        dist = np.linalg.norm(reference.mesh.vertices[corners] - hits.points[rows, None], axis=2)
-        dense[rows] = method(ref_weights, corners, hits.barycentric[rows], dist)
-    if matched is not None and target is not None and not matched.all():
-        if target.n_triangles > SCAN_PROXY_ABOVE:
-            dense = inpaint_on_proxy(target, dense, matched, dense, proxy_of(target))
-        else:
-            dense = inpaint_weights(target.triangles, dense, matched, dense)
-    return sparse_top_k(dense, max_influences)
-
-
-#: Weights after refinement: a target vertex takes the reference's weights where it lands on
-#: the refined surface when it lies within this fraction of the diagonal and its normal is
-#: within :data:`MATCH_ANGLE` degrees; the others are inpainted.
-MATCH_DISTANCE = 0.02
-MATCH_ANGLE = 60.0
-
-
-def refined_dense_registration(
-    refinement: Refinement, target: FaceMesh, projection: str = "closest"
-) -> tuple[SurfaceHits, np.ndarray]:
-    """Every target vertex on the refined reference surface (``projection`` as in
-    :func:`dense_registration`), and which of them are matched (:data:`MATCH_DISTANCE`,
-    :data:`MATCH_ANGLE`)."""
-    return refined_hits(
-        refinement, target.vertices, target.vertex_normals, MATCH_DISTANCE * target.diagonal, MATCH_ANGLE, projection
-    )
-
-
 def measure_quality(
     pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, reference: Reference, face: FaceSignals | None = None
 ) -> Quality:
@@ -724,26 +657,6 @@ def measure_quality(
         projection_p95=float(np.percentile(hits.distance, 95) / diagonal),
         face=face,
     )
-
-
-def embed_rows(weights, rows: np.ndarray, root: int = 0):
-    """(V, J) CSR weights: ``weights`` on the ``rows`` selected, the root joint elsewhere."""
-    import scipy.sparse as sp
-
-    if rows.all():
-        return weights
-    n = len(rows)
-    full = sp.lil_matrix((n, weights.shape[1]), dtype=weights.dtype)
-    full[np.flatnonzero(~rows), root] = 1.0
-    out = sp.csr_matrix(full)
-    placed = sp.csr_matrix((weights.data, weights.indices, weights.indptr), shape=weights.shape)
-    selector = sp.csr_matrix(
-        (np.ones(rows.sum()), (np.flatnonzero(rows), np.arange(rows.sum()))), shape=(n, rows.sum())
-    )
-    out = out + selector @ placed
-    out = sp.csr_matrix(out, dtype=weights.dtype)
-    out.sort_indices()
-    return out
 
 
 def measure_confidence(src, tgt, pairs, reference: Reference, rig, pose: Pose, options: RigOptions) -> Confidence:

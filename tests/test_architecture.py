@@ -42,6 +42,7 @@ LAYERS = (
     ("facerig.method.shapes",),
     ("facerig.method.shape_transfer",),
     ("facerig.skinning",),
+    ("facerig.method.weights",),
     ("facerig.capture",),
     ("facerig.references",),
     ("facerig.options", "facerig.result", "facerig.report"),
