@@ -61,12 +61,13 @@ def evidence(mesh, resolution: int):
     gathers them for a head alone), all of them, or None when a body was found under the head
     (its up decides)."""
     from facerig.method.convention import authored_evidence
+    from facerig.method.hypotheses import _pose_scorer
     from facerig.method.pose import CHEAP_RESOLUTION, symmetry_planes
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
     from facerig.references.cache import reference_depth
     from facerig.references.registry import load_reference
-    from facerig.rig import _pose_scorer, pose_mesh, target_head
+    from facerig.rig import pose_mesh, target_head
 
     options = RigOptions(resolution=resolution)
     head = target_head(mesh, options)

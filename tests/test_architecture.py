@@ -45,6 +45,7 @@ LAYERS = (
     ("facerig.method.weights",),
     ("facerig.capture",),
     ("facerig.references",),
+    ("facerig.method.hypotheses",),
     ("facerig.options", "facerig.result", "facerig.report"),
     ("facerig.rig",),
     ("facerig.outputs",),

@@ -7,19 +7,19 @@ from devkit.clients import shared_file
 from devkit.helpers import anny_wheel
 from devkit.procedural import procedural_reference
 from facerig.method.depth import WINDOW_HALF_SIZE, Framing, frontal_depth
-from facerig.method.register import feature_point_agreement, register
-from facerig.pluginmanager import get_registry
-from facerig.references.cache import reference_depth
-from facerig.references.registry import resolve_reference
-from facerig.rig import (
+from facerig.method.hypotheses import (
     OUTLINE_ON,
     choose_hypothesis,
     framing_agreement,
     outline_distance,
     reference_feature_uv,
-    rig_face,
     voting_feature_uv,
 )
+from facerig.method.register import feature_point_agreement, register
+from facerig.pluginmanager import get_registry
+from facerig.references.cache import reference_depth
+from facerig.references.registry import resolve_reference
+from facerig.rig import rig_face
 
 
 def test_feature_points_agree_on_the_right_framing_not_on_one_around_the_mouth():
