@@ -66,7 +66,7 @@ def choose(target, references: dict):
     from facerig.references.registry import resolve_reference
 
     try:
-        from facerig.rig import posed_target
+        from facerig.method.headpose import posed_target
 
         return resolve_reference("auto", posed_target(target), facing="+z", up="+y")[0]
     except ImportError:  # before automatic poses

@@ -57,17 +57,17 @@ def heads(seed: int, per_kind: int, accuracy: int, kinds=KINDS) -> list:
 
 
 def evidence(mesh, resolution: int):
-    """The inputs of the rig's up-axis judgement of ``mesh`` (as :func:`facerig.rig.target_pose`
+    """The inputs of the rig's up-axis judgement of ``mesh`` (as :func:`facerig.method.headpose.target_pose`
     gathers them for a head alone), all of them, or None when a body was found under the head
     (its up decides)."""
     from facerig.method.convention import authored_evidence
+    from facerig.method.headpose import pose_mesh, target_head
     from facerig.method.hypotheses import _pose_scorer
     from facerig.method.pose import CHEAP_RESOLUTION, symmetry_planes
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
     from facerig.references.cache import reference_depth
     from facerig.references.registry import load_reference
-    from facerig.rig import pose_mesh, target_head
 
     options = RigOptions(resolution=resolution)
     head = target_head(mesh, options)

@@ -85,15 +85,15 @@ def _shared(reference):
 def resolve(spec="auto", target=None, facing=None, up=None) -> ResolvedReference:
     """The reference for ``spec``: a package path, a registered name (``human``,
     ``human:artist``) or ``auto`` (chosen for ``target``, which is then needed; with ``auto``
-    axes, for the target turned into its pose, :func:`facerig.rig.posed_target`).
+    axes, for the target turned into its pose, :func:`facerig.method.headpose.posed_target`).
 
     See :func:`facerig.references.registry.resolve_reference`; raises its :class:`InputError`.
     """
     from facerig.references.registry import resolve_reference
 
     if target is not None and str(spec) == "auto" and (facing == "auto" or up == "auto"):
+        from facerig.method.headpose import posed_target
         from facerig.options import RigOptions
-        from facerig.rig import posed_target
 
         target = posed_target(target, RigOptions(facing=facing, up=up))
         facing, up = "+z", "+y"

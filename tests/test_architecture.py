@@ -47,6 +47,7 @@ LAYERS = (
     ("facerig.references",),
     ("facerig.method.hypotheses",),
     ("facerig.options", "facerig.result", "facerig.report"),
+    ("facerig.method.headpose",),
     ("facerig.rig",),
     ("facerig.outputs",),
     ("facerig.plugins",),

@@ -186,11 +186,12 @@ def test_a_cartoon_whose_eyes_bulge_is_framed_on_its_nose_not_on_the_lips_of_its
     # protrudes most and registers best; the corners of his mouth are the "eyes" beside it and
     # the pits below the nose. Framed on the muzzle the rig had every point on it (confidence
     # 0.07); on the nose the eyes, brows and nose are in place
+    from facerig.method.headpose import target_head
     from facerig.method.load import load_mesh
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
     from facerig.references.registry import load_reference
-    from facerig.rig import target_depth, target_head
+    from facerig.rig import target_depth
 
     mesh = load_mesh(shared_file("data", "faces", "homer_body.obj"))
     options = RigOptions(facing="+z", up="+y")

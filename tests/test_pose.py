@@ -180,9 +180,9 @@ def human():
 
 
 def _pose_of(mesh, reference):
+    from facerig.method.headpose import target_pose
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
-    from facerig.rig import target_pose
 
     return target_pose(mesh, reference, RigOptions(), get_registry().descriptors())
 

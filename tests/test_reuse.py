@@ -1,18 +1,18 @@
 """What a rig computes once and reuses: the pose the automatic reference choice found, and the
-concave/convex Laplacian of a depth image (facerig.rig.head_pose, facerig.method.register.shape_image)."""
+concave/convex Laplacian of a depth image (facerig.method.headpose.head_pose, facerig.method.register.shape_image)."""
 
 from dataclasses import replace
 
 import numpy as np
 
+import facerig.method.headpose as headpose_module
 import facerig.method.pose as pose_module
-import facerig.rig as rig_module
 from devkit.procedural import procedural_head
 from facerig import load_reference, rig_face
+from facerig.method.headpose import posed_target
 from facerig.method.register import shape_image
 from facerig.options import RigOptions
 from facerig.references.cache import reference_depth
-from facerig.rig import posed_target
 
 
 def test_the_rig_reuses_the_pose_the_reference_choice_found_for_the_same_target(monkeypatch):
@@ -23,8 +23,8 @@ def test_the_rig_reuses_the_pose_the_reference_choice_found_for_the_same_target(
         calls.append(1)
         return search(*args, **kwargs)
 
-    monkeypatch.setattr(rig_module, "find_pose", counted)
-    rig_module._FOUND.clear()
+    monkeypatch.setattr(headpose_module, "find_pose", counted)
+    headpose_module._FOUND.clear()
     target, _ = procedural_head(11, "human", subdivisions=4)
     human = load_reference("human")
     posed_target(target, RigOptions(), human)  # what `--reference auto` does first
@@ -37,7 +37,7 @@ def test_the_rig_reuses_the_pose_the_reference_choice_found_for_the_same_target(
     moved = replace(target, vertices=target.vertices + np.array([0.0, 0.0, 1e-6]))
     posed_target(moved, RigOptions(), human)  # another mesh: searched
     assert len(calls) == 2
-    rig_module._FOUND.clear()
+    headpose_module._FOUND.clear()
     fresh = rig_face(target, human, resolution=96, shapes="none", refine=False)  # searched afresh: the same rig
     assert len(calls) == 3
     assert np.array_equal(fresh.pose.rotation, first.pose.rotation) and fresh.pose.facing == first.pose.facing

@@ -182,25 +182,26 @@ def test_a_part_with_no_known_weight_keeps_the_fallback_through_the_proxy(skin_t
 
 
 def test_a_dense_target_is_posed_on_its_proxy_as_on_itself(monkeypatch):
+    import facerig.method.headpose as headpose_module
     import facerig.method.proxy as proxy_module
-    import facerig.rig as rig_module
     from devkit.procedural import procedural_head
+    from facerig.method.headpose import head_pose, pose_mesh, target_head
     from facerig.options import RigOptions
-    from facerig.rig import head_pose, pose_mesh, target_head
+    from facerig.pluginmanager import get_registry
 
     human = load_reference("human")
     target, _ = procedural_head(5, "human", subdivisions=4)
-    options, descriptors = RigOptions(), rig_module.get_registry().descriptors()
+    options, descriptors = RigOptions(), get_registry().descriptors()
     head = target_head(target, options)
     assert pose_mesh(target) is target  # a target of this size is posed on itself
-    rig_module._FOUND.clear()
+    headpose_module._FOUND.clear()
     itself = head_pose(target, head, target, human, options, descriptors)
-    monkeypatch.setattr(rig_module, "SCAN_PROXY_ABOVE", target.n_triangles - 1)  # counted dense
+    monkeypatch.setattr(headpose_module, "SCAN_PROXY_ABOVE", target.n_triangles - 1)  # counted dense
     monkeypatch.setattr(proxy_module, "PROXY_TRIANGLES", 1500)
     assert pose_mesh(target).n_triangles < target.n_triangles / 4
-    rig_module._FOUND.clear()
+    headpose_module._FOUND.clear()
     proxied = head_pose(target, head, target, human, options, descriptors)
-    rig_module._FOUND.clear()
+    headpose_module._FOUND.clear()
     angle = np.degrees(np.arccos(np.clip((np.trace(itself.rotation.T @ proxied.rotation) - 1) / 2, -1, 1)))
     assert angle < 3.0 and (proxied.facing, proxied.up) == (itself.facing, itself.up)
 

@@ -37,7 +37,7 @@ CELL_FACTOR = 1.18
 #: Targets with more triangles than this get their shapes through a proxy (fewer: on the mesh).
 PROXY_ABOVE = 150_000
 #: Targets with more triangles than this are also posed, and their unmatched weights inpainted,
-#: on the proxy (:func:`facerig.rig.pose_mesh`, :func:`facerig.method.refine.inpaint_on_proxy`):
+#: on the proxy (:func:`facerig.method.headpose.pose_mesh`, :func:`facerig.method.refine.inpaint_on_proxy`):
 #: the pose search renders a view of every triangle dozens of times, and the inpainting's sparse
 #: factorisation grows faster than the target (on a 1.5M-triangle scan it took minutes and
 #: most of the memory).
