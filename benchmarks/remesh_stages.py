@@ -44,6 +44,7 @@ FP_STAGES = ("floor", "rbf", "rbf_snapped", "refined", "final", "same_start")
 def run_stages(mesh, reference, options, descriptors) -> dict:
     """The intermediate results of ``rig_face`` on ``mesh`` (its steps, called one by one)."""
     from facerig import rig as R
+    from facerig.method.framing import target_depth
     from facerig.method.headpose import head_pose, target_head
     from facerig.method.register import register
     from facerig.method.rig_transfer import fit_warp, refine_registration, refinement_start, transfer_rig
@@ -61,7 +62,7 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
     head = target_head(mesh, options, digest)
     face = head.mesh(mesh)
     pose = head_pose(mesh, head, face, reference, options, descriptors, digest)
-    tgt, _ = R.target_depth(face, reference, options, descriptors, orient=pose.orientation)
+    tgt, _ = target_depth(face, reference, options, descriptors, orient=pose.orientation)
     o = replace(options, facing=pose.facing, up=pose.up)
     pairs, _ = register(src, tgt, descriptors, o.register_options)
     pairs, _ = symmetric_landmarks(pairs, reference, src, tgt)

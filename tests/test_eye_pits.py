@@ -6,9 +6,9 @@ import pytest
 
 from devkit.clients import shared_file
 from facerig.method.depth import EYE_STRETCH, Framing, eye_window
+from facerig.method.framing import choose_by_eyes
 from facerig.method.orient import orientation
 from facerig.method.register import EYE_MISS_MAX
-from facerig.rig import choose_by_eyes
 
 
 def test_an_eye_window_puts_the_pits_and_the_nose_where_the_reference_has_them():
@@ -153,8 +153,8 @@ def test_the_ends_of_a_mouth_line_are_one_crease_and_eye_pits_are_not():
 
 def test_lips_taken_for_a_nose_are_told_by_the_mouth_line_both_windows_see():
     from facerig.method.depth import Framing
+    from facerig.method.framing import MOUTH_RISE, lips_taken_for_a_nose
     from facerig.method.register import MOUTH_CREASE, EyePits
-    from facerig.rig import MOUTH_RISE, lips_taken_for_a_nose
 
     # W = 1: the nose's window (nose at y 0) and the lips' (y -0.85): the mouth corners at
     # y -0.8 lie below the nose and 0.05 W above the lips
@@ -186,12 +186,12 @@ def test_a_cartoon_whose_eyes_bulge_is_framed_on_its_nose_not_on_the_lips_of_its
     # protrudes most and registers best; the corners of his mouth are the "eyes" beside it and
     # the pits below the nose. Framed on the muzzle the rig had every point on it (confidence
     # 0.07); on the nose the eyes, brows and nose are in place
+    from facerig.method.framing import target_depth
     from facerig.method.headpose import target_head
     from facerig.method.load import load_mesh
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
     from facerig.references.registry import load_reference
-    from facerig.rig import target_depth
 
     mesh = load_mesh(shared_file("data", "faces", "homer_body.obj"))
     options = RigOptions(facing="+z", up="+y")

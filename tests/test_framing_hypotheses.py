@@ -140,8 +140,8 @@ def test_a_face_whose_width_the_depth_cap_narrowed_also_gets_the_uncapped_window
 
 
 def test_the_registration_chooses_the_uncapped_window_of_a_deep_face():
+    from facerig.method.framing import target_depth
     from facerig.options import RigOptions
-    from facerig.rig import target_depth
 
     ref = procedural_reference(3, "human", subdivisions=4)
     _, deep = _deep_head()

@@ -106,9 +106,9 @@ def test_a_creature_with_ears_wider_than_its_face_registers_in_a_narrower_window
 def test_only_a_window_the_silhouette_widened_is_varied_and_a_variant_must_be_clearly_better():
     from devkit.corpus import labelled
     from devkit.procedural import procedural_head
-    from facerig.method.depth import frame_candidates
+    from facerig.method.depth import canonical_mesh, frame_candidates
+    from facerig.method.framing import VARIANT_GAIN, _proportions_unsure, choose_variant
     from facerig.method.orient import orientation
-    from facerig.rig import VARIANT_GAIN, _proportions_unsure, canonical_mesh, choose_variant
 
     o = orientation("+z", "+y", "Y")
     human, _ = procedural_head(21, "human", subdivisions=3)
@@ -132,9 +132,9 @@ def test_a_window_that_registers_at_chance_is_varied():
     # better (at 512 pixels: 8.8 -> 1.5 % mean FP error)
     from devkit.procedural import procedural_head, procedural_reference
     from facerig.method.depth import Framing
+    from facerig.method.framing import CHANCE_AGREEMENT, _window_unsure, target_depth
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
-    from facerig.rig import CHANCE_AGREEMENT, _window_unsure, target_depth
 
     front = Framing((0.0, 0.0), 1.0, 5.0, 64, width_from="front")
     assert _window_unsure(front, CHANCE_AGREEMENT - 0.05) and not _window_unsure(front, CHANCE_AGREEMENT)
