@@ -55,6 +55,7 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
         symmetric_pins,
     )
     from facerig.method.transfer import snap_to_surface
+    from facerig.quality import measure_confidence
     from facerig.references.cache import reference_depth
 
     src = reference_depth(reference, options.resolution, options.framing)
@@ -68,7 +69,7 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
     pairs, _ = symmetric_landmarks(pairs, reference, src, tgt)
     warp = fit_warp(pairs, reference, o, src, tgt)
     rig = transfer_rig(warp, pairs, face, reference, o, src, tgt)
-    first = R.measure_confidence(src, tgt, pairs, reference, rig, pose, o)
+    first = measure_confidence(src, tgt, pairs, reference, rig, pose, o)
     weak = int(pairs.on_surface.sum()) < AGREED_BELOW_LANDMARKS
     agreed = SYMMETRY_AGREED_TOLERANCE if weak else None
     pins = symmetric_pins(rig, first, pose, face, tgt, o, reference.feature_points, agreed)

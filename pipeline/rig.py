@@ -31,17 +31,14 @@ from dataclasses import fields, replace
 import numpy as np
 
 from facerig import interrupts
-from facerig.confidence import Confidence, check_confidence, feature_point_signals, pose_signals, rig_confidence
+from facerig.confidence import check_confidence
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
-from facerig.method.facecheck import CONCAVE_LEVEL, FaceSignals, check_face
+from facerig.method.facecheck import check_face
 from facerig.method.framing import target_depth
 from facerig.method.headpose import head_pose, target_head
-from facerig.method.hypotheses import reference_feature_uv
-from facerig.method.orient import rotation_orientation
-from facerig.method.pose import Pose
 from facerig.method.proxy import PROXY_ABOVE
-from facerig.method.register import feature_point_agreement, register, registration_residual, shape_image
+from facerig.method.register import register
 from facerig.method.rig_transfer import fit_warp, refine_registration, refined_rig, refinement_start, transfer_rig
 from facerig.method.rules import (
     brows_off_front,
@@ -63,7 +60,6 @@ from facerig.method.symmetry import (
     symmetric_pins,
     symmetry_warnings,
 )
-from facerig.method.transfer import SurfaceHits
 from facerig.method.weights import (
     dense_registration,
     embed_rows,
@@ -73,91 +69,19 @@ from facerig.method.weights import (
 )
 from facerig.options import RigOptions
 from facerig.pluginmanager import get_registry
+from facerig.quality import (
+    face_signals,
+    measure_confidence,
+    measure_quality,
+    pose_reasons,
+    quality_warnings,
+    weak_registration,
+)
 from facerig.references.cache import mesh_digest, reference_depth
 from facerig.references.package import Reference
-from facerig.result import LandmarkPairs, Quality, RigResult
+from facerig.result import RigResult
 
 log = logging.getLogger(__name__)
-
-
-def pose_reasons(pose: Pose) -> tuple[str, ...]:
-    """What the pose search says against the pose kept: a distinct frame that scored better."""
-    if pose.margin is None or pose.margin >= 0 or pose.alternative is None:
-        return ()
-    alt = rotation_orientation(pose.alternative)
-    return (f"the face seems to look along {alt.facing} with {alt.up} up, not {pose.facing} with {pose.up} up",)
-
-
-def measure_quality(
-    pairs, per_step, src, tgt, hypotheses, hits: SurfaceHits, reference: Reference, face: FaceSignals | None = None
-) -> Quality:
-    """What the rig reports about itself (:class:`facerig.result.Quality`)."""
-    diagonal = reference.mesh.diagonal
-    return Quality(
-        landmarks=len(pairs),
-        landmarks_on_surface=int(pairs.on_surface.sum()),
-        steps=tuple(per_step),
-        reference_framing=src.framing.method,
-        target_framing=tgt.framing.method,
-        target_hypotheses=tuple(hypotheses),
-        projection_median=float(np.median(hits.distance) / diagonal),
-        projection_p95=float(np.percentile(hits.distance, 95) / diagonal),
-        face=face,
-    )
-
-
-def measure_confidence(src, tgt, pairs, reference: Reference, rig, pose: Pose, options: RigOptions) -> Confidence:
-    """The rig's :class:`facerig.confidence.Confidence` from the final registration."""
-    names = list(reference.feature_points)
-    signals = feature_point_signals(
-        src,
-        tgt,
-        pairs,
-        reference_feature_uv(reference, src),
-        names,
-        [rig.feature_points[n] for n in names],
-        pose.symmetry,
-        options.warp_smoothing,
-    )
-    return rig_confidence(signals, pose.confidence, pose_signals=pose_signals(pose))
-
-
-def weak_registration(quality: Quality) -> tuple[str, ...]:
-    if quality.landmarks_on_surface < MIN_SURFACE_LANDMARKS:
-        return (f"only {quality.landmarks_on_surface} landmarks on the surface",)
-    return ()
-
-
-#: Fewer landmark pairs on the surface than this make a weak registration (a warning).
-MIN_SURFACE_LANDMARKS = 12
-
-
-def face_signals(pairs: LandmarkPairs, reference: Reference, options: RigOptions, src, tgt) -> FaceSignals:
-    """The :class:`facerig.method.facecheck.FaceSignals` of a registration."""
-    on = pairs.on_surface
-    uv = pairs.target_2d[on]
-    spread = 0.0
-    if len(uv) >= 3:
-        spread = float(np.linalg.svd(uv - uv.mean(0), compute_uv=False)[-1] / np.sqrt(len(uv)))
-    agreement, residual = 0.0, float("inf")
-    if len(pairs) >= 3:
-        agreement = float(feature_point_agreement(src, tgt, pairs, reference_feature_uv(reference, src)))
-        residual = float(registration_residual(src, tgt, pairs))
-    shape = shape_image(tgt)
-    concave = float(np.mean(shape[tgt.mask] > CONCAVE_LEVEL)) if tgt.mask.any() else 0.0
-    return FaceSignals(tgt.framing.method, int(on.sum()), spread, agreement, concave, residual)
-
-
-def quality_warnings(quality: Quality, framing: str) -> tuple[str, ...]:
-    """What the user should hear about: a face front not found, a weak registration."""
-    out = [
-        f"{name}: the face front was not found; framed by the bounding box"
-        for name, method in (("reference", quality.reference_framing), ("target", quality.target_framing))
-        if method != framing
-    ]
-    if quality.landmarks_on_surface < MIN_SURFACE_LANDMARKS:
-        out.append(f"only {quality.landmarks_on_surface} landmarks on the surface: the registration is weak")
-    return tuple(out)
 
 
 @contextmanager

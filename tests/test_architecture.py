@@ -47,7 +47,7 @@ LAYERS = (
     ("facerig.references",),
     ("facerig.method.hypotheses",),
     ("facerig.options", "facerig.result", "facerig.report"),
-    ("facerig.method.headpose", "facerig.method.framing"),
+    ("facerig.method.headpose", "facerig.method.framing", "facerig.quality"),
     ("facerig.rig",),
     ("facerig.outputs",),
     ("facerig.plugins",),

@@ -1,7 +1,7 @@
 """Step 5b — facecheck: whether the registration of a target found a face at all.
 
 :class:`FaceSignals` are what a registration says about it (made by
-:func:`facerig.rig.face_signals`), :func:`check_face` refuses a target whose signals fail
+:func:`facerig.quality.face_signals`), :func:`check_face` refuses a target whose signals fail
 :data:`FACE_THRESHOLDS`.
 """
 
