@@ -43,7 +43,6 @@ FP_STAGES = ("floor", "rbf", "rbf_snapped", "refined", "final", "same_start")
 
 def run_stages(mesh, reference, options, descriptors) -> dict:
     """The intermediate results of ``rig_face`` on ``mesh`` (its steps, called one by one)."""
-    from facerig import rig as R
     from facerig.method.framing import target_depth
     from facerig.method.headpose import head_pose, target_head
     from facerig.method.register import register
@@ -56,10 +55,10 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
     )
     from facerig.method.transfer import snap_to_surface
     from facerig.quality import measure_confidence
-    from facerig.references.cache import reference_depth
+    from facerig.references.cache import mesh_digest, reference_depth
 
     src = reference_depth(reference, options.resolution, options.framing)
-    digest = R.mesh_digest(mesh)
+    digest = mesh_digest(mesh)
     head = target_head(mesh, options, digest)
     face = head.mesh(mesh)
     pose = head_pose(mesh, head, face, reference, options, descriptors, digest)
@@ -149,14 +148,14 @@ def compare(runs: list, diagonal: float) -> dict:
 
 
 def measure(model, reference, seed: int, index: int, resolution: int) -> dict:
-    from facerig import rig as R
     from facerig.method.transfer import closest_points
     from facerig.options import RigOptions
+    from facerig.pluginmanager import get_registry
 
     face, fp = ict_face(model, np.random.default_rng([seed, 20_000 + index]).standard_normal(100), None, "face")
     truth = np.array([fp[n] for n in FP_NAMES])
     options = RigOptions(resolution=resolution)
-    descriptors = R.get_registry().descriptors()
+    descriptors = get_registry().descriptors()
     runs = []
     for k, tri in enumerate(INVARIANCE_TRIANGLES):
         mesh = remesh(face, tri, seed=seed * 31 + 1000 * index + k)  # as remesh_invariance

@@ -168,44 +168,58 @@ class StageClock:
 
         setattr(module, name, timed)
 
+    def wrap_all(self, modules, name: str, stage: str) -> None:
+        for module in modules:
+            self.wrap(module, name, stage)
+
 
 def instrument() -> StageClock:
     import importlib
 
+    import facerig.method.framing as framing
+    import facerig.method.headpose as headpose
+    import facerig.method.hypotheses as hypotheses
     import facerig.method.load as load
     import facerig.method.register as register
     import facerig.method.repair as repair
+    import facerig.method.rig_transfer as rig_transfer
+    import facerig.method.shape_transfer as shape_transfer
+    import facerig.method.symmetry as symmetry
+    import facerig.method.weights as weights
     import facerig.outputs.export as export
+    import facerig.quality as quality
     import facerig.report as report
     import facerig.rig as rig
 
     ingest = importlib.import_module("facerig.ingest")  # the module: the package's attribute of that name is a function
     clock = StageClock()
+    # the rig's stages and the modules they call from: a name is looked up where it is called
+    rig_modules = (rig, hypotheses, headpose, framing, symmetry, rig_transfer, weights, shape_transfer, quality)
     clock.wrap(ingest, "resolve", "reference")  # the reference's package (and the first imports of scipy, trimesh)
     clock.wrap(repair, "repair_mesh", "repair")
     for name in ("load_target", "load_mesh"):  # rig_file reads the whole asset (load_target)
         clock.wrap(load, name, "load")
     for name in ("orientation", "canonical_mesh"):
-        clock.wrap(rig, name, "orient")
+        clock.wrap_all(rig_modules, name, "orient")
     for name in ("target_head", "head_pose", "posed_target"):  # the head's region and its pose search
-        clock.wrap(rig, name, "pose")
+        clock.wrap_all(rig_modules, name, "pose")
     for name in ("reference_depth", "frame_candidates", "render_depth", "frontal_depth"):
-        clock.wrap(rig, name, "depth")
+        clock.wrap_all(rig_modules, name, "depth")
     clock.wrap(register, "segmented", "descriptors")
     clock.wrap(register, "watershed_basins", "watershed")
     for name in ("register", "eye_pit_landmarks"):
-        clock.wrap(rig, name, "register")
+        clock.wrap_all(rig_modules, name, "register")
     for name in ("refine", "refine_registration", "dense_refinement"):
-        clock.wrap(rig, name, "refine")
+        clock.wrap_all(rig_modules, name, "refine")
     transfer = ("fit_warp", "transfer_rig", "dense_registration", "refined_dense_registration", "refined_rig")
     for name in (*transfer, "transfer_weights", "measure_quality"):
-        clock.wrap(rig, name, "transfer")
-    clock.wrap(rig, "transfer_reference_shapes", "shapes")
+        clock.wrap_all(rig_modules, name, "transfer")
+    clock.wrap_all(rig_modules, "transfer_reference_shapes", "shapes")
     for name in RULES:
-        clock.wrap(rig, name, "rules")
+        clock.wrap_all(rig_modules, name, "rules")
     clock.wrap(export, "export_rig", "export")
     clock.wrap(report, "build_report", "report")
-    clock.wrap(rig, "face_signals", "report")  # the signals of the report's confidence
+    clock.wrap_all(rig_modules, "face_signals", "report")  # the signals of the report's confidence
     return clock
 
 
