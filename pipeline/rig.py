@@ -1,20 +1,29 @@
 """The whole method: rig a target face from a reference rig (paper, §2-3).
 
-``rig_face`` runs the steps of :mod:`facerig.method` in order, one stage helper each, and
-returns a :class:`~facerig.result.RigResult`. The numbers are the steps' own (each module's
+``rig_face`` runs the steps of :mod:`facerig.method` in order, each stage a call into the
+module that does it, timed under the stage's name, and returns a
+:class:`~facerig.result.RigResult`. The numbers are the steps' own (each step module's
 docstring starts with its number):
 
 1. load: done by the caller (:func:`facerig.method.load.load_mesh`);
-2-3. orient and depth: depth images of both faces (:func:`reference_depth`,
-   :func:`target_depth`: the target's framing hypotheses are told apart by a quick
-   registration);
+2-3. orient and depth: the reference's depth image
+   (:func:`facerig.references.cache.reference_depth`); the target's head and pose
+   (:func:`facerig.method.headpose.target_head`, :func:`~facerig.method.headpose.head_pose`:
+   frames scored by a quick registration, :mod:`facerig.method.hypotheses`); the target's
+   depth image, its framing chosen among hypotheses the same way
+   (:func:`facerig.method.framing.target_depth`);
 4-5. descriptors, watershed and register: the landmark pairs of the two images
-   (:func:`facerig.method.register.register`);
-6. transfer of the feature points and joints through the 3D RBF learnt from the pairs
-   (:func:`fit_warp`, :func:`transfer_rig`);
-7. dense registration of every target vertex on the reference (:func:`dense_registration`) and
-   weight transfer (:func:`transfer_weights`); then what the method reports about itself
-   (:func:`measure_quality`, :func:`quality_warnings`);
+   (:func:`facerig.method.register.register`), less those that contradict the faces'
+   left/right symmetry (:func:`facerig.method.symmetry.symmetric_landmarks`), and the face
+   check (:func:`facerig.quality.face_signals`, :func:`facerig.method.facecheck.check_face`);
+6. transfer of the feature points and joints through the 3D RBF learnt from the pairs and the
+   extra landmarks (:mod:`facerig.method.rig_transfer`, :mod:`facerig.method.symmetry`), then
+   the refinement (:mod:`facerig.method.refine`) and the rules that correct the feature points
+   (:mod:`facerig.method.rules`);
+7. dense registration of every target vertex on the reference and weight transfer
+   (:mod:`facerig.method.weights`), the expression shapes (:mod:`facerig.method.shape_transfer`);
+   then what the method reports about itself (:mod:`facerig.quality`) and the confidence's
+   refusal (:func:`facerig.confidence.check_confidence`);
 8. export: done by the caller (:func:`facerig.outputs.export.export_rig`).
 
 The options are one :class:`~facerig.options.RigOptions`. Each step is a module of its own and

@@ -63,7 +63,7 @@ log = logging.getLogger(__name__)
 WINDOW_VARIANTS = ((0.75, 1.0, 1.0), (1.25, 1.0, 1.0))
 #: A variant window is taken only when this many more of the feature points agree (a fraction:
 #: 0.2 is 4 of 20) than in the measured window, and it scores better too
-#: (:func:`hypothesis_scores`): on a human face the measured window is right and a variant's
+#: (:func:`facerig.method.hypotheses.hypothesis_scores`): on a human face the measured window is right and a variant's
 #: agreement differs from it by a point or two either way.
 VARIANT_GAIN = 0.2
 #: A measured window whose feature-point agreement is below this registers no better than
@@ -117,7 +117,7 @@ def choose_by_eyes(best: int, agreement, residual, misses, pits=None) -> int:
     """The window to keep when the eyes are known: ``best`` unless it sends the reference's
     eye pits farther than :data:`facerig.method.register.EYE_MISS_MAX` from the target's (a
     window around a snout's end or a muzzle's lips), then the best scoring
-    (:func:`hypothesis_scores`) of the hypotheses that do not; ``best`` when none qualifies or
+    (:func:`facerig.method.hypotheses.hypothesis_scores`) of the hypotheses that do not; ``best`` when none qualifies or
     its eyes are not known.
 
     When ``best``'s eye pits lie below its nose candidate (``pits``, one
@@ -154,7 +154,7 @@ def target_depth(
     by how many of the reference's feature points land on surface of the same kind, concave
     or convex (:func:`facerig.method.register.feature_point_agreement`), and by how well the two
     depths agree once registered (:func:`facerig.method.register.registration_residual`).
-    :func:`choose_hypothesis` keeps the best. Depth alone is not enough: lips or a snout that
+    :func:`facerig.method.hypotheses.choose_hypothesis` keeps the best. Depth alone is not enough: lips or a snout that
     protrude more than the nose can register about as well, or better, around the mouth, but
     then the eyes land on a nose and the mouth corners on a chin; a window around lips under
     the nose (:func:`lips_taken_for_a_nose`) gives way to the nose's. No nose is looked for on
@@ -222,8 +222,8 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
     """The registration residual, feature-point agreement, eye miss
     (:func:`facerig.method.register.eye_miss`, None without eye pits) and eye pits
     (:func:`facerig.method.register.pits_around`, face windows only) of each framing
-    candidate, at :data:`HYPOTHESIS_RESOLUTION` with the first :data:`HYPOTHESIS_STEPS` of the
-    sequence."""
+    candidate, at :data:`facerig.method.hypotheses.HYPOTHESIS_RESOLUTION` with the first
+    :data:`facerig.method.hypotheses.HYPOTHESIS_STEPS` of the sequence."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
     fp_uv = reference_feature_uv(reference, src)
     quick = _quick_options(options)

@@ -73,7 +73,7 @@ def _remembered(key: tuple, compute):
 def target_head(target: FaceMesh, options: RigOptions, digest: str | None = None) -> HeadRegion:
     """The part of ``target`` to rig (:func:`facerig.method.locate.locate_head`; the whole mesh
     without ``options.locate``), remembered for the same mesh (``digest``: its
-    :func:`mesh_digest`, when known)."""
+    :func:`facerig.references.cache.mesh_digest`, when known)."""
     if not options.locate:
         return HeadRegion(np.ones(target.n_triangles, bool), "whole")
     return _remembered(("head", digest or mesh_digest(target)), lambda: locate_head(target))
