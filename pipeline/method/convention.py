@@ -49,7 +49,7 @@ def authored_up_axis(file_up_axis: str, body_up=None) -> str:
 #: convention than its file's when the other convention's frame frames the face this many times
 #: better by the cheap score (:func:`facerig.method.pose.cheap_score`) ...
 AUTHORED_CHEAP_RATIO = 1.2
-#: ... and registers this much better (:func:`facerig.rig.pose_score`, the pose search's own
+#: ... and registers this much better (:func:`facerig.method.hypotheses.pose_score`, the pose search's own
 #: scorer): see :func:`authored_frame`.
 AUTHORED_GAIN = 0.15
 #: Framed better, the other frame's window must also curve inwards at least this share as much
@@ -75,7 +75,7 @@ class AuthoredEvidence:
     own_cheap, other_cheap : float
         The cheap framing score of each frame (lower is better; NaN when not needed).
     own_score, other_score : float
-        Each frame's :func:`facerig.rig.pose_score` against the judge (NaN when not needed).
+        Each frame's :func:`facerig.method.hypotheses.pose_score` against the judge (NaN when not needed).
     own_concave, other_concave : float
         The share of each frame's window that curves inwards (NaN when not needed).
     opening_normal : tuple or None
@@ -236,7 +236,7 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     alone (``body_up`` None) the other convention's, when the head's symmetry ``plane`` (a
     :class:`facerig.method.pose.SymmetryPlane`) lies across the file's x axis, the side-to-side
     axis of both (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`), the other frame
-    registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`facerig.rig._pose_scorer` with
+    registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`facerig.method.hypotheses._pose_scorer` with
     no declared frame, ``with_concave``), and either it frames the face
     :data:`AUTHORED_CHEAP_RATIO` times better by the cheap score against ``coarse`` (the
     reference's image at :data:`facerig.method.pose.CHEAP_RESOLUTION`), its window curving
@@ -380,9 +380,9 @@ def facing_back(frame: np.ndarray, plane, score, mesh: FaceMesh | None = None) -
     head faces the other way in its file: the head's symmetry ``plane`` lies across the frame's
     side-to-side axis (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`; so it does for the
     back of the head) and the twin registers :data:`BACK_GAIN` better by ``score``
-    (:func:`facerig.rig._pose_scorer` with no declared frame, ``with_concave``: the back of a
+    (:func:`facerig.method.hypotheses._pose_scorer` with no declared frame, ``with_concave``: the back of a
     head curves inwards on little of its window and loses up to
-    :data:`facerig.rig.NO_FACE_PENALTY`). When the head's own shape (``mesh``) says the twin is
+    :data:`facerig.method.hypotheses.NO_FACE_PENALTY`). When the head's own shape (``mesh``) says the twin is
     the face (:func:`facing_cue`: its profile :data:`PROFILE_RATIO` times as prominent, or its
     neck cut in front of its middle), the twin is taken unless the file's frame registers
     :data:`BACK_GAIN` better: a procedural creature seen from its smooth back registers about as
@@ -397,7 +397,7 @@ def facing_back(frame: np.ndarray, plane, score, mesh: FaceMesh | None = None) -
     exported facing -z was seen from its back, the file frame's prior keeping it there (an ICT
     head: its back registers 0.27 against its face's 0.49, less than the prior's 0.5).
 
-    For a head alone only (:func:`facerig.rig.target_pose`): the head cut from a body has the
+    For a head alone only (:func:`facerig.method.headpose.target_pose`): the head cut from a body has the
     body's shoulders and neck in its back view, and the procedural monkey-like creature upright
     on a body registers 0.15 better from its back than from its face (see :func:`body_facing`)."""
     if not plane_aligned(plane, frame[0]):
@@ -478,7 +478,7 @@ def body_facing(frame: np.ndarray, plane, mesh: FaceMesh, head: np.ndarray, head
 
 
 def remembered_scores(score):
-    """``score`` (:func:`facerig.rig._pose_scorer`) remembering each rotation's score: the
+    """``score`` (:func:`facerig.method.hypotheses._pose_scorer`) remembering each rotation's score: the
     file's frame is scored by :func:`authored_frame` and again by :func:`facing_back`."""
     seen: dict = {}
 

@@ -17,7 +17,7 @@ assets arrive Z-up, tilted or turned any way, so the pose is searched for:
    better, the :data:`SHORTLIST` best go on (:func:`shortlisted`).
 4. **The registration's own signals** on the shortlist: each candidate is registered against
    the reference at low resolution and scored by feature-point agreement and residual (the
-   caller's ``score`` function, :func:`facerig.rig.hypothesis_scores`).
+   caller's ``score`` function, :func:`facerig.method.hypotheses.hypothesis_scores`).
 5. **Continuous refinement** (:func:`refine_rotation`): the rotation that best maps the
    target's landmarks onto the reference's (Procrustes, trimmed), kept in the symmetry plane,
    registered again. A frame within :data:`SNAP_DEG` of one of the 24 axis-aligned frames of

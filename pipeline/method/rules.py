@@ -138,7 +138,7 @@ def corners_on_mouth_line(
     corner was pinned, the corners stay; a joint that sat at its corner moves with it.
 
     ``weak``: the registration is weak (:func:`facerig.rig.rig_face`: fewer than
-    :data:`facerig.rig.AGREED_BELOW_LANDMARKS` landmarks on the surface, as the left/right repair), and
+    :data:`facerig.method.symmetry.AGREED_BELOW_LANDMARKS` landmarks on the surface, as the left/right repair), and
     every corner within reach slides all the way. Otherwise a corner moves the share of the
     way to the end that :func:`corner_slide_weight` gives: all of it when it was carried off
     the mouth line, 0.045 W or more above or below the crease at its x
@@ -275,7 +275,7 @@ def eyes_on_opening(
     """The rig with each eye's outer corner on the end of the eye's opening in the target's
     depth image, and its upper lid placed by the corners.
 
-    A weak registration (fewer than :data:`facerig.rig.AGREED_BELOW_LANDMARKS` landmarks on the surface)
+    A weak registration (fewer than :data:`facerig.method.symmetry.AGREED_BELOW_LANDMARKS` landmarks on the surface)
     can leave an eye without a landmark, and the warp's smoothing carries the reference's eye
     corners where the reference has them (the statue's outer corner on the fold above its lid),
     which the refinement does not undo. Each eye's opening is the crease between its lids,
