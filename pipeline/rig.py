@@ -32,7 +32,6 @@ can be used alone.
 
 from __future__ import annotations
 
-import logging
 import time
 from contextlib import contextmanager
 from dataclasses import fields, replace
@@ -89,8 +88,6 @@ from facerig.quality import (
 from facerig.references.cache import mesh_digest, reference_depth
 from facerig.references.package import Reference
 from facerig.result import RigResult
-
-log = logging.getLogger(__name__)
 
 
 @contextmanager
