@@ -43,32 +43,42 @@ FP_STAGES = ("floor", "rbf", "rbf_snapped", "refined", "final", "same_start")
 
 def run_stages(mesh, reference, options, descriptors) -> dict:
     """The intermediate results of ``rig_face`` on ``mesh`` (its steps, called one by one)."""
-    from facerig import rig as R
+    from facerig.method.framing import target_depth
+    from facerig.method.headpose import head_pose, target_head
     from facerig.method.register import register
+    from facerig.method.rig_transfer import fit_warp, refine_registration, refinement_start, transfer_rig
+    from facerig.method.symmetry import (
+        AGREED_BELOW_LANDMARKS,
+        SYMMETRY_AGREED_TOLERANCE,
+        symmetric_landmarks,
+        symmetric_pins,
+    )
     from facerig.method.transfer import snap_to_surface
+    from facerig.quality import measure_confidence
+    from facerig.references.cache import mesh_digest, reference_depth
 
-    src = R.reference_depth(reference, options.resolution, options.framing)
-    digest = R.mesh_digest(mesh)
-    head = R.target_head(mesh, options, digest)
+    src = reference_depth(reference, options.resolution, options.framing)
+    digest = mesh_digest(mesh)
+    head = target_head(mesh, options, digest)
     face = head.mesh(mesh)
-    pose = R.head_pose(mesh, head, face, reference, options, descriptors, digest)
-    tgt, _ = R.target_depth(face, reference, options, descriptors, orient=pose.orientation)
+    pose = head_pose(mesh, head, face, reference, options, descriptors, digest)
+    tgt, _ = target_depth(face, reference, options, descriptors, orient=pose.orientation)
     o = replace(options, facing=pose.facing, up=pose.up)
     pairs, _ = register(src, tgt, descriptors, o.register_options)
-    pairs, _ = R.symmetric_landmarks(pairs, reference, src, tgt)
-    warp = R.fit_warp(pairs, reference, o, src, tgt)
-    rig = R.transfer_rig(warp, pairs, face, reference, o, src, tgt)
-    first = R.measure_confidence(src, tgt, pairs, reference, rig, pose, o)
-    weak = int(pairs.on_surface.sum()) < R.AGREED_BELOW_LANDMARKS
-    agreed = R.SYMMETRY_AGREED_TOLERANCE if weak else None
-    pins = R.symmetric_pins(rig, first, pose, face, tgt, o, reference.feature_points, agreed)
+    pairs, _ = symmetric_landmarks(pairs, reference, src, tgt)
+    warp = fit_warp(pairs, reference, o, src, tgt)
+    rig = transfer_rig(warp, pairs, face, reference, o, src, tgt)
+    first = measure_confidence(src, tgt, pairs, reference, rig, pose, o)
+    weak = int(pairs.on_surface.sum()) < AGREED_BELOW_LANDMARKS
+    agreed = SYMMETRY_AGREED_TOLERANCE if weak else None
+    pins = symmetric_pins(rig, first, pose, face, tgt, o, reference.feature_points, agreed)
     warp_options = replace(o, pin={**pins, **o.pin})
     if pins:
-        warp = R.fit_warp(pairs, reference, warp_options, src, tgt)
-        rig = R.transfer_rig(warp, pairs, face, reference, warp_options, src, tgt)
+        warp = fit_warp(pairs, reference, warp_options, src, tgt)
+        rig = transfer_rig(warp, pairs, face, reference, warp_options, src, tgt)
     fp_src = np.array([reference.feature_points[n] for n in FP_NAMES])
-    start = R.refinement_start(warp, pairs, reference, warp_options)
-    refinement = R.refine_registration(start, pairs, face, reference, o)
+    start = refinement_start(warp, pairs, reference, warp_options)
+    refinement = refine_registration(start, pairs, face, reference, o)
     refined = refinement.carry(reference.mesh, fp_src)
     return {
         "rotation": pose.orientation.rotation,
@@ -88,11 +98,11 @@ def run_stages(mesh, reference, options, descriptors) -> dict:
 
 def same_start(run: dict, start_run: dict, reference) -> np.ndarray:
     """The final FP of ``run``'s mesh refined from ``start_run``'s warp and landmark pairs."""
-    from facerig import rig as R
+    from facerig.method.rig_transfer import refine_registration
     from facerig.method.transfer import snap_to_surface
 
     fp_src = np.array([reference.feature_points[n] for n in FP_NAMES])
-    refinement = R.refine_registration(start_run["start"], start_run["pairs"], run["face"], reference, run["options"])
+    refinement = refine_registration(start_run["start"], start_run["pairs"], run["face"], reference, run["options"])
     face = run["face"].restricted_to(run["options"].depth_parts)
     return snap_to_surface(face, refinement.carry(reference.mesh, fp_src))
 
@@ -138,14 +148,14 @@ def compare(runs: list, diagonal: float) -> dict:
 
 
 def measure(model, reference, seed: int, index: int, resolution: int) -> dict:
-    from facerig import rig as R
     from facerig.method.transfer import closest_points
     from facerig.options import RigOptions
+    from facerig.pluginmanager import get_registry
 
     face, fp = ict_face(model, np.random.default_rng([seed, 20_000 + index]).standard_normal(100), None, "face")
     truth = np.array([fp[n] for n in FP_NAMES])
     options = RigOptions(resolution=resolution)
-    descriptors = R.get_registry().descriptors()
+    descriptors = get_registry().descriptors()
     runs = []
     for k, tri in enumerate(INVARIANCE_TRIANGLES):
         mesh = remesh(face, tri, seed=seed * 31 + 1000 * index + k)  # as remesh_invariance

@@ -118,7 +118,7 @@ def lowered_eyes():
     image, the reference's and a weak registration: landmarks on the nose, the mouth and the
     chin only (none on the eyes)."""
     from devkit.procedural import HUMAN, procedural_head, procedural_reference
-    from facerig.rig import reference_depth
+    from facerig.references.cache import reference_depth
 
     reference = procedural_reference()
     mesh, truth = procedural_head(params=replace(HUMAN, eye_y=1.7, brow_height=3.6), subdivisions=5)
@@ -135,8 +135,9 @@ def lowered_eyes():
 
 
 def test_eyes_a_weak_registration_left_on_the_brow_come_back_to_the_targets_eyes(lowered_eyes):
+    from facerig.method.rig_transfer import fit_warp, transfer_rig
+    from facerig.method.symmetry import eye_pit_landmarks
     from facerig.options import RigOptions
-    from facerig.rig import eye_pit_landmarks, fit_warp, transfer_rig
 
     reference, mesh, truth, src, tgt, pairs = lowered_eyes
     options = RigOptions()

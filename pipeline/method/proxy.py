@@ -14,7 +14,7 @@ other (closed lips, an eyelid over the eye) stay apart, and clustering by part k
 each target vertex takes the barycentric interpolation of the values at its closest point on the
 proxy triangles of its own part. What is carried should be smooth: the shapes carry only what
 deformation transfer changes from the plain delta copy (computed on the proxy, both), and add it
-to the delta copy made on every vertex of the target (:func:`facerig.rig.proxy_shapes`).
+to the delta copy made on every vertex of the target (:func:`facerig.method.shape_transfer.proxy_shapes`).
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ CELL_FACTOR = 1.18
 #: Targets with more triangles than this get their shapes through a proxy (fewer: on the mesh).
 PROXY_ABOVE = 150_000
 #: Targets with more triangles than this are also posed, and their unmatched weights inpainted,
-#: on the proxy (:func:`facerig.rig.pose_mesh`, :func:`facerig.method.refine.inpaint_on_proxy`):
+#: on the proxy (:func:`facerig.method.headpose.pose_mesh`, :func:`facerig.method.refine.inpaint_on_proxy`):
 #: the pose search renders a view of every triangle dozens of times, and the inpainting's sparse
 #: factorisation grows faster than the target (on a 1.5M-triangle scan it took minutes and
 #: most of the memory).

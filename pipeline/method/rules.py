@@ -7,7 +7,7 @@ and off the face's front (:func:`jaw_on_outline`, :func:`jaw_off_front`), the no
 the depth peak (:func:`nose_tip_on_peak`), the inner brows onto their crest and the outer
 ones off the forehead's front (:func:`brows_on_crest`, :func:`brows_off_front`), and the chin
 off its underside (:func:`chin_on_front`). Each takes the carried rig
-(:class:`facerig.rig.TransferredRig`) and returns it with the points it moved.
+(:class:`facerig.method.rig_transfer.TransferredRig`) and returns it with the points it moved.
 """
 
 from __future__ import annotations
@@ -24,8 +24,8 @@ from facerig.method.register import eye_ends, mouth_ends, own_pits
 from facerig.method.transfer import closest_points_few, snap_to_surface
 
 if TYPE_CHECKING:  # annotations only: the rig imports the rules, never the other way
+    from facerig.method.rig_transfer import TransferredRig
     from facerig.references.package import Reference
-    from facerig.rig import TransferredRig
 
 log = logging.getLogger(__name__)
 
@@ -138,7 +138,7 @@ def corners_on_mouth_line(
     corner was pinned, the corners stay; a joint that sat at its corner moves with it.
 
     ``weak``: the registration is weak (:func:`facerig.rig.rig_face`: fewer than
-    :data:`facerig.rig.AGREED_BELOW_LANDMARKS` landmarks on the surface, as the left/right repair), and
+    :data:`facerig.method.symmetry.AGREED_BELOW_LANDMARKS` landmarks on the surface, as the left/right repair), and
     every corner within reach slides all the way. Otherwise a corner moves the share of the
     way to the end that :func:`corner_slide_weight` gives: all of it when it was carried off
     the mouth line, 0.045 W or more above or below the crease at its x
@@ -275,7 +275,7 @@ def eyes_on_opening(
     """The rig with each eye's outer corner on the end of the eye's opening in the target's
     depth image, and its upper lid placed by the corners.
 
-    A weak registration (fewer than :data:`facerig.rig.AGREED_BELOW_LANDMARKS` landmarks on the surface)
+    A weak registration (fewer than :data:`facerig.method.symmetry.AGREED_BELOW_LANDMARKS` landmarks on the surface)
     can leave an eye without a landmark, and the warp's smoothing carries the reference's eye
     corners where the reference has them (the statue's outer corner on the fold above its lid),
     which the refinement does not undo. Each eye's opening is the crease between its lids,
