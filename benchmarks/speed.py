@@ -185,7 +185,7 @@ def instrument() -> StageClock:
     import facerig.method.rig_transfer as rig_transfer
     import facerig.method.shape_transfer as shape_transfer
     import facerig.method.symmetry as symmetry
-    import facerig.method.weights as weights
+    import facerig.method.weight_transfer as weights
     import facerig.outputs.export as export
     import facerig.quality as quality
     import facerig.report as report

@@ -62,7 +62,7 @@ def evidence(mesh, resolution: int):
     (its up decides)."""
     from facerig.method.convention import authored_evidence
     from facerig.method.headpose import pose_mesh, target_head
-    from facerig.method.hypotheses import _pose_scorer
+    from facerig.method.hypotheses import pose_scorer
     from facerig.method.pose import CHEAP_RESOLUTION, symmetry_planes
     from facerig.options import RigOptions
     from facerig.pluginmanager import get_registry
@@ -77,7 +77,7 @@ def evidence(mesh, resolution: int):
     restricted = face.restricted_to(options.depth_parts)
     planes = head.planes if head.is_whole and restricted is face and head.planes else symmetry_planes(restricted)
     judge = load_reference("human")
-    score = _pose_scorer(restricted, judge, options, get_registry().descriptors(), with_concave=True)
+    score = pose_scorer(restricted, judge, options, get_registry().descriptors(), with_concave=True)
     coarse = reference_depth(judge, CHEAP_RESOLUTION, "face")
     return authored_evidence(restricted, mesh.up_axis, planes[0], coarse, score, complete=True)
 

@@ -21,7 +21,7 @@ docstring starts with its number):
    the refinement (:mod:`facerig.method.refine`) and the rules that correct the feature points
    (:mod:`facerig.method.rules`);
 7. dense registration of every target vertex on the reference and weight transfer
-   (:mod:`facerig.method.weights`), the expression shapes (:mod:`facerig.method.shape_transfer`);
+   (:mod:`facerig.method.weight_transfer`), the expression shapes (:mod:`facerig.method.shape_transfer`);
    then what the method reports about itself (:mod:`facerig.quality`) and the confidence's
    refusal (:func:`facerig.confidence.check_confidence`);
 8. export: done by the caller (:func:`facerig.outputs.export.export_rig`).
@@ -68,7 +68,7 @@ from facerig.method.symmetry import (
     symmetric_pins,
     symmetry_warnings,
 )
-from facerig.method.weights import (
+from facerig.method.weight_transfer import (
     dense_registration,
     embed_rows,
     free_scan_caches,

@@ -42,7 +42,7 @@ LAYERS = (
     ("facerig.method.shapes",),
     ("facerig.method.shape_transfer",),
     ("facerig.skinning",),
-    ("facerig.method.weights",),
+    ("facerig.method.weight_transfer",),
     ("facerig.capture",),
     ("facerig.references",),
     ("facerig.method.hypotheses",),

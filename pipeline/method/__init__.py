@@ -15,7 +15,7 @@ told apart by a quick registration (:mod:`~facerig.method.hypotheses`,
 :mod:`~facerig.method.headpose`, :mod:`~facerig.method.framing`), the left/right symmetry and
 the warp's extra landmarks (:mod:`~facerig.method.symmetry`), the feature points and joints
 carried and refined (:mod:`~facerig.method.rig_transfer`), the skin weights
-(:mod:`~facerig.method.weights`) and the expression shapes (:mod:`~facerig.method.shape_transfer`).
+(:mod:`~facerig.method.weight_transfer`) and the expression shapes (:mod:`~facerig.method.shape_transfer`).
 
 A step imports from the steps before it (and from :mod:`facerig.io`, :mod:`facerig.mesh`,
 :mod:`facerig.errors`), never from a later one; the modules a rig needs against a reference

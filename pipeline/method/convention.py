@@ -236,7 +236,7 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     alone (``body_up`` None) the other convention's, when the head's symmetry ``plane`` (a
     :class:`facerig.method.pose.SymmetryPlane`) lies across the file's x axis, the side-to-side
     axis of both (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`), the other frame
-    registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`facerig.method.hypotheses._pose_scorer` with
+    registers :data:`AUTHORED_GAIN` better by ``score`` (:func:`facerig.method.hypotheses.pose_scorer` with
     no declared frame, ``with_concave``), and either it frames the face
     :data:`AUTHORED_CHEAP_RATIO` times better by the cheap score against ``coarse`` (the
     reference's image at :data:`facerig.method.pose.CHEAP_RESOLUTION`), its window curving
@@ -380,7 +380,7 @@ def facing_back(frame: np.ndarray, plane, score, mesh: FaceMesh | None = None) -
     head faces the other way in its file: the head's symmetry ``plane`` lies across the frame's
     side-to-side axis (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`; so it does for the
     back of the head) and the twin registers :data:`BACK_GAIN` better by ``score``
-    (:func:`facerig.method.hypotheses._pose_scorer` with no declared frame, ``with_concave``: the back of a
+    (:func:`facerig.method.hypotheses.pose_scorer` with no declared frame, ``with_concave``: the back of a
     head curves inwards on little of its window and loses up to
     :data:`facerig.method.hypotheses.NO_FACE_PENALTY`). When the head's own shape (``mesh``) says the twin is
     the face (:func:`facing_cue`: its profile :data:`PROFILE_RATIO` times as prominent, or its
@@ -478,7 +478,7 @@ def body_facing(frame: np.ndarray, plane, mesh: FaceMesh, head: np.ndarray, head
 
 
 def remembered_scores(score):
-    """``score`` (:func:`facerig.method.hypotheses._pose_scorer`) remembering each rotation's score: the
+    """``score`` (:func:`facerig.method.hypotheses.pose_scorer`) remembering each rotation's score: the
     file's frame is scored by :func:`authored_frame` and again by :func:`facing_back`."""
     seen: dict = {}
 

@@ -28,10 +28,10 @@ from facerig.method.depth import (
 )
 from facerig.method.hypotheses import (
     HYPOTHESIS_RESOLUTION,
-    _quick_options,
     choose_hypothesis,
     framing_agreement,
     hypothesis_scores,
+    quick_options,
     reference_feature_uv,
 )
 from facerig.method.orient import Orientation, orientation
@@ -226,7 +226,7 @@ def _score_candidates(mesh_c, orient, candidates, reference, options: RigOptions
     :data:`facerig.method.hypotheses.HYPOTHESIS_STEPS` of the sequence."""
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, options.framing)
     fp_uv = reference_feature_uv(reference, src)
-    quick = _quick_options(options)
+    quick = quick_options(options)
     residuals, agreements, misses, found = [], [], [], []
     for fr in candidates:
         low = render_depth(mesh_c, with_resolution(fr, HYPOTHESIS_RESOLUTION), orient)

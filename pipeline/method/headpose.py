@@ -4,7 +4,7 @@ frontally, looking down +z with +y up).
 :func:`target_head` finds the part to rig (:func:`facerig.method.locate.locate_head`);
 :func:`target_pose` judges the file's own up-axis and facing conventions
 (:mod:`facerig.method.convention`) and searches the pose (:func:`facerig.method.pose.find_pose`),
-each frame scored by a quick registration (:func:`facerig.method.hypotheses._pose_scorer`), on a
+each frame scored by a quick registration (:func:`facerig.method.hypotheses.pose_scorer`), on a
 scan's proxy (:func:`pose_mesh`). Both are remembered for the same target, reference and
 options (:func:`head_pose`): choosing a reference finds them before the rig does, and the rig
 reuses them. :func:`posed_target` is the head turned into its pose.
@@ -22,7 +22,7 @@ import numpy as np
 
 from facerig.mesh import FaceMesh
 from facerig.method.convention import authored_frame, authored_up_axis, body_facing, facing_back, remembered_scores
-from facerig.method.hypotheses import _pose_scorer
+from facerig.method.hypotheses import pose_scorer
 from facerig.method.locate import HeadRegion, locate_head
 from facerig.method.orient import orientation
 from facerig.method.pose import CHEAP_RESOLUTION, REFINE_RESOLUTION, Pose, find_pose, symmetry_planes
@@ -163,13 +163,13 @@ def target_pose(
     default = orientation(None, None, authored_up_axis(target.up_axis, up)).rotation
     if given is None and up is None:  # a head alone: its file's convention is judged (a body's up says it)
         judge = _authored_judge(reference)
-        scorer = remembered_scores(_pose_scorer(mesh, judge, options, descriptors, with_concave=True))
+        scorer = remembered_scores(pose_scorer(mesh, judge, options, descriptors, with_concave=True))
         coarse = reference_depth(judge, CHEAP_RESOLUTION, "face")
         authored = authored_frame(mesh, target.up_axis, up, planes[0], coarse, scorer)
         default = facing_back(authored, planes[0], scorer, mesh)
     elif given is None and body is not None:
         default = body_facing(default, planes[0], body[0], body[1], mesh)
-    score = _pose_scorer(mesh, reference, options, descriptors, default)
+    score = pose_scorer(mesh, reference, options, descriptors, default)
     pose, _ = find_pose(mesh, images, score, ref_orient, given=given, planes=planes, default=default, up=up)
     return pose
 

@@ -3,12 +3,12 @@ reference (paper, §2: the frontal depth image the method needs).
 
 Each hypothesis (a frame of the pose search, a window of the depth image) is registered at
 :data:`HYPOTHESIS_RESOLUTION` with the first :data:`HYPOTHESIS_STEPS` of the descriptor sequence
-(:func:`_quick_options`) and scored by how many of the reference's feature points land on
+(:func:`quick_options`) and scored by how many of the reference's feature points land on
 surface of their own kind, less the log of its registration residual
 (:func:`hypothesis_scores`, :func:`choose_hypothesis`; on an absolute scale for the pose search,
 :func:`pose_score`, whose frames also lose :data:`NO_FACE_PENALTY` when they show no face).
 The reference's feature points on its outline do not vote (:func:`voting_feature_uv`,
-:func:`framing_agreement`). :func:`_pose_scorer` is the pose search's ``score``.
+:func:`framing_agreement`). :func:`pose_scorer` is the pose search's ``score``.
 """
 
 from __future__ import annotations
@@ -96,13 +96,13 @@ def pose_score(agreement: float, residual: float, concave_area: float | None = N
 NO_FACE_PENALTY = 1.0
 
 
-def _quick_options(options: RigOptions):
+def quick_options(options: RigOptions):
     """The registration options that score framing hypotheses and poses: the first
     :data:`HYPOTHESIS_STEPS` of the sequence, the window as framed (no lower-face window)."""
     return replace(options.register_options, sequence=options.sequence[:HYPOTHESIS_STEPS], lower_face=False)
 
 
-def _pose_scorer(
+def pose_scorer(
     mesh: FaceMesh, reference: Reference, options: RigOptions, descriptors: dict, declared=None, with_concave=False
 ):
     """``score(rotations)`` for :func:`facerig.method.pose.find_pose`: each frame's best
@@ -112,7 +112,7 @@ def _pose_scorer(
     src = reference_depth(reference, HYPOTHESIS_RESOLUTION, "face")
     fp_uv = voting_feature_uv(src, reference_feature_uv(reference, src))
     sign_s = np.sign(src.sample(shape_image(src), fp_uv))
-    quick = _quick_options(options)
+    quick = quick_options(options)
 
     def score(rotations):
         out = []
