@@ -90,6 +90,8 @@ class Registry:
     _weight_methods: dict[str, WeightMethod] = field(default_factory=dict, repr=False)
     _exporters: dict[str, Exporter] = field(default_factory=dict, repr=False)
     _reference_dirs: list[tuple[PluginInfo, Path]] = field(default_factory=list, repr=False)
+    quiet: bool = False  # collect problems and overrides without logging them: the caller reports them
+    _logged: set[str] = field(default_factory=set, repr=False)
 
     def descriptors(self) -> dict[str, Descriptor]:
         """Every depth-image descriptor, by name."""
@@ -109,13 +111,24 @@ class Registry:
 
     def problem(self, message: str) -> None:
         """Report a plugin (or part of one) that was skipped."""
-        logger.warning(message)
+        self.log_once(message)
         self.problems.append(message)
 
     def warn(self, message: str) -> None:
         """Report an override of the precedence rule."""
-        logger.warning(message)
+        self.log_once(message)
         self.warnings.append(message)
+
+    def log_once(self, message: str) -> None:
+        """Log ``message`` on the ``facerig`` logger unless this registry already did (or is quiet).
+
+        What the plugins and the reference packages they ship get wrong is found again every time
+        the references are listed (for every asset of a batch): it is said once per registry, so
+        once per process.
+        """
+        if not self.quiet and message not in self._logged:
+            self._logged.add(message)
+            logger.warning(message)
 
 
 def third_party_entry_points() -> list[tuple[str, EntryPoint]]:
@@ -132,11 +145,18 @@ def _normalised(distribution: str) -> str:
     return re.sub(r"[-_.]+", "-", distribution).lower()
 
 
-def build_registry() -> Registry:
-    """A new registry: every built-in and installed plugin registered, every hook called (uncached)."""
+def build_registry(*, quiet: bool = False) -> Registry:
+    """A new registry: every built-in and installed plugin registered, every hook called (uncached).
+
+    Parameters
+    ----------
+    quiet : bool
+        Keep its problems and overrides in :attr:`Registry.problems` and :attr:`Registry.warnings`
+        without logging them (``facerig references list`` reports them itself).
+    """
     manager = pluggy.PluginManager("facerig")
     manager.add_hookspecs(hookspecs)
-    reg = Registry(manager)
+    reg = Registry(manager, quiet=quiet)
     for name in BUILTIN_PLUGINS:
         module = f"facerig.plugins.{name}"
         _register(reg, PluginInfo(name, module), lambda module=module: importlib.import_module(module))

@@ -128,3 +128,36 @@ def test_facerig_references_command_through_the_main_cli(capsys):
     assert "cartoon" in capsys.readouterr().out
     assert main(["references", "add", "no-such-rig.glb", "--name", "x", "--out", "unused-out"]) == 2
     assert "no-such-rig.glb: file not found" in capsys.readouterr().err
+
+
+def test_a_broken_reference_source_is_said_once_however_often_the_references_are_listed(tmp_path, monkeypatch, caplog):
+    # a batch lists the references for every asset (the resume stamp, `auto`): it said every broken
+    # package and every override once per asset
+    missing = tmp_path / "missing"
+    first, second = tmp_path / "first", tmp_path / "second"
+    _copy_as("cartoon", first / "hero", "hero")
+    _copy_as("human", second / "hero", "hero")
+    monkeypatch.setenv("FACERIG_REFERENCE_PATH", os.pathsep.join(map(str, [missing, first, second])))
+    registry = build_registry()
+    with caplog.at_level(logging.WARNING, logger="facerig"):
+        listings = [reference_entries(registry) for _ in range(3)]
+    problem = f"FACERIG_REFERENCE_PATH: folder {missing} does not exist"
+    (override,) = [w for w in listings[0].warnings if w.startswith("reference 'hero'")]
+    assert all(problem in listing.problems and override in listing.warnings for listing in listings)
+    assert [r.getMessage() for r in caplog.records] == [problem, override]
+    with caplog.at_level(logging.WARNING, logger="facerig"):
+        reference_entries(build_registry())  # a new registry (a new process) says them again
+    assert [r.getMessage() for r in caplog.records].count(problem) == 2
+
+
+def test_references_list_says_each_problem_once(tmp_path, monkeypatch, capsys):
+    from facerig.cli.main import main
+
+    missing = tmp_path / "missing"
+    monkeypatch.setenv("FACERIG_REFERENCE_PATH", str(missing))
+    assert main(["references", "list"]) == 0
+    err = capsys.readouterr().err
+    assert err.count(f"folder {missing} does not exist") == 1, err
+    assert main(["references", "list", "--json"]) == 0
+    out, err = capsys.readouterr()
+    assert f"folder {missing} does not exist" in "".join(json.loads(out)["problems"]) and "does not exist" not in err

@@ -141,9 +141,11 @@ def _write_package(ref, out: Path) -> Path:
 
 
 def cmd_list(args) -> int:
+    from facerig.pluginmanager import build_registry
     from facerig.references.registry import reference_entries
 
-    listing = reference_entries()
+    # a quiet registry of its own: the problems and overrides are this command's output, said once below
+    listing = reference_entries(build_registry(quiet=True))
     entries, problems = listing.entries, listing.problems
     if args.json:
         doc = {"references": [e.as_dict() for e in entries], "problems": problems, "warnings": listing.warnings}

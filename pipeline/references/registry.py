@@ -14,7 +14,6 @@ the rule every hook follows.
 
 from __future__ import annotations
 
-import logging
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,8 +28,6 @@ REFERENCE_PATH_ENV = "FACERIG_REFERENCE_PATH"
 
 if TYPE_CHECKING:
     from facerig.references.package import Reference
-
-logger = logging.getLogger("facerig")
 
 
 @dataclass(frozen=True)
@@ -145,7 +142,9 @@ def reference_entries(registry: Registry | None = None) -> ReferenceListing:
     -------
     ReferenceListing
         The entries, with the registry's own problems and warnings and those met here; each
-        reference problem and override is also logged on the ``facerig`` logger.
+        reference problem and override is also logged on the ``facerig`` logger, once per
+        registry (:meth:`facerig.pluginmanager.Registry.log_once`: a batch lists the references
+        for every asset, and says what is wrong with them once).
     """
     registry = registry or get_registry()
     problems: list[str] = []
@@ -160,7 +159,7 @@ def reference_entries(registry: Registry | None = None) -> ReferenceListing:
             warnings.append(override_message("reference", entry.name, label, chosen[entry.name][1]))
         chosen[entry.name] = (entry, label)
     for message in problems + warnings:
-        logger.warning(message)
+        registry.log_once(message)
     return ReferenceListing(
         tuple(entry for entry, _ in chosen.values()),
         tuple(registry.problems + problems),
