@@ -14,6 +14,9 @@ from pathlib import Path
 import pytest
 
 from devkit.assets import command_env, write_bad, write_head, write_heads
+from facerig.batch.sources import collect_assets
+from facerig.errors import InputError
+from facerig.ingest import ingest
 from facerig.io.schemas import schema_errors
 from facerig.outputs.transaction import STAGING_PREFIX
 
@@ -217,6 +220,31 @@ def test_manifests_list_assets_and_a_json_manifest_sets_options_per_asset(src, t
     assert ben["weights"]["max_influences"] <= 4
     carl = json.loads((dst / "heads/carl.report.json").read_text())
     assert carl["options"]["resolution"] == 128
+
+
+def test_a_json_manifest_sets_refine_and_min_confidence_per_asset(src, tmp_path):
+    # `"refine": false` was refused as "must be a number", and `min_confidence`, a method option of
+    # `facerig batch --min-confidence`, was an unknown option in a manifest
+    entries = [
+        {"path": str(src / "carl.obj"), "refine": False, "min_confidence": 0, "resolution": 128, "shapes": "none"},
+        {"path": str(src / "crowd/anna.obj"), "min_confidence": 0.5},
+    ]
+    (tmp_path / "heads.json").write_text(json.dumps(entries))
+    carl, anna = collect_assets([tmp_path / "heads.json"])
+    assert dict(carl.options)["refine"] is False and dict(carl.options)["min_confidence"] == 0
+    assert dict(anna.options) == {"min_confidence": 0.5}
+    dst = tmp_path / "rigged"
+    result = ingest(carl.path, dst, "human", ("glb",), **dict(carl.options))
+    assert result.status == "ok", result.error
+    report = json.loads((dst / "carl.report.json").read_text())
+    assert report["options"]["refine"] is False and report["options"]["min_confidence"] == 0
+    for value, message in [(1, "'refine' must be true or false, not 1"), ("yes", "'refine' must be true or false")]:
+        (tmp_path / "bad.json").write_text(json.dumps([{"path": str(src / "carl.obj"), "refine": value}]))
+        with pytest.raises(InputError, match=message):
+            collect_assets([tmp_path / "bad.json"])
+    (tmp_path / "bad.json").write_text(json.dumps([{"path": str(src / "carl.obj"), "min_confidence": 2}]))
+    with pytest.raises(InputError, match="entry 1: min_confidence must be between 0 and 1"):
+        collect_assets([tmp_path / "bad.json"])
 
 
 @pytest.mark.parametrize(

@@ -37,6 +37,7 @@ OPTION_TYPES = {
     "shapes": (str, list),
     "shape_method": str,
     "refine": bool,
+    "min_confidence": (int, float),
 }
 
 
@@ -113,7 +114,9 @@ def _check_entry_options(entry: dict, where: str, path: Path) -> tuple:
         if name in ("path", "reference"):
             continue
         kind = OPTION_TYPES[name]
-        if isinstance(value, bool) or not isinstance(value, kind):
+        if kind is bool and not isinstance(value, bool):
+            raise InputError(f"{where}: option {name!r} must be true or false, not {value!r}", path)
+        if kind is not bool and (isinstance(value, bool) or not isinstance(value, kind)):
             what = {int: "whole number", str: "string", (str, list): "name or a list of names"}.get(kind, "number")
             raise InputError(f"{where}: option {name!r} must be a {what}, not {value!r}", path)
         options.append((name, tuple(value) if isinstance(value, list) else value))
