@@ -89,6 +89,7 @@ class Registry:
     _descriptors: dict[str, Descriptor] = field(default_factory=dict, repr=False)
     _weight_methods: dict[str, WeightMethod] = field(default_factory=dict, repr=False)
     _exporters: dict[str, Exporter] = field(default_factory=dict, repr=False)
+    _exporter_plugins: dict[str, PluginInfo] = field(default_factory=dict, repr=False)
     _reference_dirs: list[tuple[PluginInfo, Path]] = field(default_factory=list, repr=False)
     quiet: bool = False  # collect problems and overrides without logging them: the caller reports them
     _logged: set[str] = field(default_factory=set, repr=False)
@@ -104,6 +105,10 @@ class Registry:
     def exporters(self) -> dict[str, Exporter]:
         """Every exporter, by the lower-case suffix it writes."""
         return dict(self._exporters)
+
+    def exporter_plugin(self, suffix: str) -> PluginInfo | None:
+        """The plugin whose exporter writes the lower-case ``suffix`` (None: no exporter does)."""
+        return self._exporter_plugins.get(suffix)
 
     def reference_dirs(self) -> list[tuple[PluginInfo, Path]]:
         """``(plugin, directory)`` of every reference package a plugin ships, in plugin order."""
@@ -171,7 +176,7 @@ def build_registry(*, quiet: bool = False) -> Registry:
                 )
     reg._descriptors = _named_functions(reg, "facerig_descriptors", "descriptor")
     reg._weight_methods = _named_functions(reg, "facerig_weight_methods", "weight method")
-    reg._exporters = _exporters(reg)
+    reg._exporters, reg._exporter_plugins = _exporters(reg)
     reg._reference_dirs = _reference_dirs(reg)
     return reg
 
@@ -250,7 +255,8 @@ def _exporter_problem(exporter) -> str | None:
     return None
 
 
-def _exporters(reg: Registry) -> dict[str, Exporter]:
+def _exporters(reg: Registry) -> tuple[dict[str, Exporter], dict[str, PluginInfo]]:
+    """``({suffix: exporter}, {suffix: the plugin it came from})``."""
     table: dict = {}
     for plugin, value in _results(reg, "facerig_exporters"):
         for exporter in _listed(reg, plugin, "facerig_exporters", value):
@@ -260,7 +266,8 @@ def _exporters(reg: Registry) -> dict[str, Exporter]:
                 continue
             for suffix in exporter.suffixes:
                 _claim(reg, table, "exporter suffix", suffix.lower(), exporter, plugin)
-    return {suffix: exporter for suffix, (_, exporter) in table.items()}
+    exporters = {suffix: exporter for suffix, (_, exporter) in table.items()}
+    return exporters, {suffix: plugin for suffix, (plugin, _) in table.items()}
 
 
 def _reference_dirs(reg: Registry) -> list[tuple[PluginInfo, Path]]:

@@ -23,6 +23,7 @@ import pytest
 
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import load_reference, rig_face
+from facerig.errors import InputError
 from facerig.io.resources import data_dir
 from facerig.outputs.export import export_rig
 from facerig.pluginmanager import BUILTIN_PLUGINS, build_registry, get_registry
@@ -120,6 +121,27 @@ def facerig_references():
 @hookimpl
 def facerig_weight_methods():
     return {"steady": lambda w, c, b, d: w[c[:, 0]]}
+
+
+class Flaky:
+    name = "flaky"
+    suffixes = (".flaky",)
+
+    def write(self, result, path, **options):
+        raise RuntimeError("out of licences")
+
+
+class Junk:
+    name = "junk"
+    suffixes = (".junk",)
+
+    def write(self, result, path, **options):
+        return "not a list"
+
+
+@hookimpl
+def facerig_exporters():
+    return [Flaky(), Junk()]
 """
 
 WRONG = """
@@ -258,6 +280,8 @@ def test_a_later_plugin_overrides_and_the_warning_names_both(registry, studio):
         ".usdc": "usd",
         ".usdz": "usd",
         ".rigtxt": "rigtxt",
+        ".flaky": "flaky",
+        ".junk": "junk",
     }
     studio_label, builtin = "plugin 'studio' of facerig-studio", "built-in plugin"
     assert registry.warnings == [
@@ -318,6 +342,18 @@ def test_exporters_write_through_export_rig(rigged, tmp_path):
     assert lines[2:] == list(result.joint_names)
     assert export_rig(result, tmp_path / "face.GLB") == [tmp_path / "face.GLB"]
     assert (tmp_path / "face.GLB").read_text() == "studio glb\n"
+
+
+def test_an_exporter_that_fails_is_an_error_naming_its_plugin(rigged, tmp_path):
+    # it was an internal error that named no plugin (exit 1), and a write returning a string
+    # listed each of its characters as a file written
+    result = rigged[0]
+    plugin = "plugin 'exploding' of facerig-broken"
+    with pytest.raises(InputError, match=f"face.flaky: exporter 'flaky' of {plugin} failed: RuntimeError: out of lic"):
+        export_rig(result, tmp_path / "face.flaky")
+    with pytest.raises(InputError, match=f"exporter 'junk' of {plugin} returned 'not a list', not the list of files"):
+        export_rig(result, tmp_path / "face.junk")
+    assert export_rig(result, tmp_path / "face.rigtxt") == [tmp_path / "face.rigtxt"]
 
 
 def test_a_plugin_reference_overrides_the_builtin_one(registry, capsys):

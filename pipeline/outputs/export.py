@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from facerig.errors import InputError
+from facerig.errors import FacerigError, InputError
 from facerig.hookspecs import Exporter
 
 #: Metres per mesh unit assumed when neither the mesh nor the caller says (centimetres).
@@ -214,7 +214,34 @@ def export_rig(result, path: str | os.PathLike, **options) -> list[Path]:
             raise InputError(str(exc), path) from None
     if "asset" in options and not _takes(exp.write, "asset"):
         options = {k: v for k, v in options.items() if k != "asset"}
-    written = exp.write(result, path, **options)
+    plugin = _third_party_plugin(path)
+    if plugin is None:  # a built-in exporter: what it raises is facerig's own
+        written = exp.write(result, path, **options)
+        return [Path(p) for p in (written or [path])]
+    return _plugin_write(exp, plugin, result, path, options)
+
+
+def _third_party_plugin(path: Path):
+    """The installed plugin whose exporter writes ``path`` (None when it is a built-in one)."""
+    from facerig.pluginmanager import get_registry
+
+    plugin = get_registry().exporter_plugin(path.suffix.lower())
+    return None if plugin is None or plugin.distribution is None else plugin
+
+
+def _plugin_write(exp, plugin, result, path: Path, options: dict) -> list[Path]:
+    """``exp.write`` of a third-party plugin: what it raises or returns wrong is an
+    :class:`InputError` that names the plugin (the user's installation, not facerig, is at fault)."""
+    what = f"exporter '{exp.name}' of {plugin.label}"
+    try:
+        written = exp.write(result, path, **options)
+    except FacerigError:
+        raise
+    except Exception as exc:
+        raise InputError(f"{what} failed: {exc.__class__.__name__}: {exc}", path) from exc
+    listed = isinstance(written, (list, tuple)) and all(isinstance(p, (str, os.PathLike)) for p in written)
+    if written is not None and not listed:
+        raise InputError(f"{what} returned {written!r}, not the list of files it wrote", path)
     return [Path(p) for p in (written or [path])]
 
 
