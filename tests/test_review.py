@@ -238,6 +238,53 @@ def test_handles_and_labels_follow_the_view(sphere_page):
     page.evaluate("window.facerig.resetView()")
 
 
+def _on_a_body(rig, scale: float = 8.0):
+    """``rig`` with a box ``scale`` times its size below it, held by the root alone: a whole
+    character whose head alone is rigged."""
+    import dataclasses
+
+    import scipy.sparse as sp
+    import trimesh
+
+    from facerig.mesh import FaceMesh
+
+    size = np.ptp(rig.mesh.vertices, axis=0).max()
+    box = trimesh.creation.box(extents=(scale * size * 0.5, scale * size, scale * size * 0.3))
+    top = rig.mesh.vertices[:, 1].min()
+    body = np.asarray(box.vertices) + [rig.mesh.vertices[:, 0].mean(), top - scale * size / 2, 0.0]
+    n = rig.mesh.n_vertices
+    mesh = FaceMesh(
+        np.vstack([rig.mesh.vertices, body]),
+        np.vstack([rig.mesh.triangles, np.asarray(box.faces) + n]),
+        meters_per_unit=rig.mesh.meters_per_unit,
+        source="<test sphere on a body>",
+    )
+    rows = np.arange(len(body))
+    root = sp.csr_matrix((np.ones(len(body)), (rows, np.zeros_like(rows))), (len(body), rig.n_joints))
+    weights = sp.vstack([rig.weights, root.astype(rig.weights.dtype)]).tocsr()
+    return dataclasses.replace(rig, mesh=mesh, weights=weights)
+
+
+def _face_height(page) -> float:
+    """How much of the view's height the feature points span."""
+    ys = [h["y"] for h in page.evaluate("window.facerig.featurePoints()")]
+    return (max(ys) - min(ys)) / page.locator("canvas").bounding_box()["height"]
+
+
+def test_a_whole_character_is_framed_on_its_face(browser, sphere_page, tmp_path):
+    # the camera stood off by the whole mesh's size: a character's face was a few labels piled
+    # in the middle of its body, to be zoomed in on by hand
+    body = _on_a_body(make_rig(subdivisions=3))
+    (glb,) = export_rig(body, tmp_path / "character.glb")
+    page, log = open_page(browser, write_review(glb, tmp_path / "character.review.html").as_uri())
+    assert log.problems() == []
+    alone = _face_height(sphere_page[0])  # the sphere's feature points spread over most of it
+    assert 0.3 < alone < 0.8
+    # framed from three times the feature points' spread: 0.43 of the sphere alone (0.17 before)
+    assert _face_height(page) > 0.35 * alone, (_face_height(page), alone)
+    page.context.close()
+
+
 def test_a_blendshape_slider_changes_the_picture(sphere_page, sphere):
     page, _ = sphere_page
     page.evaluate("window.facerig.restPose()")

@@ -82,6 +82,10 @@
   controls.enableDamping = false;
   let dirty = true;
   const invalidate = () => (dirty = true);
+  // the camera stands off by at most this many times the diagonal of the feature points' box: the
+  // skinned mesh's diagonal is 1.9 to 2.5 times it on a head alone (the demo face, the shared heads:
+  // framed as before) and 7.2 times on a whole character (the shared ogre body)
+  const FACE_VIEW = 3;
   controls.addEventListener("change", () => { invalidate(); occlusionDue = true; });
 
   function resize() {
@@ -614,11 +618,16 @@
     controls.saveState();
     buildHandles();
     if (handles.length) {
-      // look at the face: the middle of its feature points, from where it looks
+      // look at the face: the middle of its feature points, from where it looks, and from as far
+      // as the face needs: a whole character's body does not push the camera away from its head
       const mid = new THREE.Vector3();
-      handles.forEach((h) => mid.add(handlePosition(h, tmpW)));
+      const spread = new THREE.Box3();
+      handles.forEach((h) => { const p = handlePosition(h, tmpW); mid.add(p); spread.expandByPoint(p); });
       mid.divideScalar(handles.length);
-      camera.position.copy(mid).addScaledVector(front, 1.9 * diag);
+      const reach = Math.min(diag, FACE_VIEW * spread.getSize(new THREE.Vector3()).length());
+      camera.position.copy(mid).addScaledVector(front, 1.9 * reach);
+      handles.forEach((h) => h.mesh.scale.setScalar(reach / diag)); // handles and occlusion sized by the face
+      diag = reach;
       controls.target.copy(mid);
       controls.update();
       controls.saveState();
