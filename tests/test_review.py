@@ -17,6 +17,7 @@ from devkit.clients import REPO, node_modules, require
 from devkit.procedural import procedural_head, procedural_reference
 from devkit.rigs import make_rig
 from facerig.conventions import FP_NAMES
+from facerig.errors import InputError
 from facerig.outputs.export import export_rig
 from facerig.outputs.review import review_page_name, write_batch_index, write_review
 from facerig.outputs.review.page import HERE
@@ -347,6 +348,20 @@ def test_a_real_rig_page_shows_the_report_and_the_registration(browser, tmp_path
         assert field.lower() in text.lower()
     assert all(n in text for n in FP_NAMES)
     page.context.close()
+
+
+def test_write_review_takes_the_report_file_and_the_reference_name(tmp_path, sphere):
+    # as `facerig review --report FILE` does: a path was an AttributeError ('str' object has no
+    # attribute 'get'), from the registration pictures
+    report = tmp_path / "sphere.report.json"
+    report.write_text(json.dumps(sphere["rig"].report()))
+    page = write_review(sphere["glb"], tmp_path / "p.html", report=report, reference="human")
+    data = json.loads(re.search(r'id="facerig-data"[^>]*>(.*?)</script>', page.read_text(), re.S).group(1))
+    assert data["report"] == json.loads(report.read_text())
+    with pytest.raises(InputError, match="missing.json: file not found"):
+        write_review(sphere["glb"], tmp_path / "p.html", report=tmp_path / "missing.json")
+    with pytest.raises(InputError, match="unknown reference 'nobody'"):
+        write_review(sphere["glb"], tmp_path / "p.html", report=report, reference="nobody")
 
 
 def test_review_and_rig_review_on_the_command_line(tmp_path, sphere):

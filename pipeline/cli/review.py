@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import logging
 from pathlib import Path
 
@@ -29,20 +28,6 @@ def register(subparsers) -> None:
         "--no-pictures", action="store_true", help="leave out the registration pictures (they take a few seconds)"
     )
     p.set_defaults(func=cmd_review)
-
-
-def read_report(path) -> dict:
-    """A rig report (JSON object); :class:`InputError` when it is not one."""
-    from facerig.io.files import check_input_file
-
-    path = check_input_file(path, "rig report")
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"not a rig report: invalid JSON ({exc})", path) from None
-    if not isinstance(doc, dict) or "feature_points" not in doc:
-        raise InputError("not a rig report (no 'feature_points'): give the file of facerig rig --report", path)
-    return doc
 
 
 def _reference_of(report: dict):
@@ -76,7 +61,7 @@ def report_of_another_rig(report: dict, rig_path) -> str | None:
 
 
 def cmd_review(args) -> int:
-    from facerig.outputs.review import check_page_path, read_rig_file, write_review
+    from facerig.outputs.review import check_page_path, read_report, read_rig_file, write_review
 
     check_page_path(args.out)
     report = read_report(args.report) if args.report else None

@@ -12,6 +12,7 @@ from facerig.outputs.review.batch import review_page_name, write_batch_index
 from facerig.outputs.review.page import (
     RigFile,
     check_page_path,
+    read_report,
     read_rig_file,
     result_glb,
     review_page,
@@ -21,6 +22,7 @@ from facerig.outputs.review.page import (
 __all__ = [
     "RigFile",
     "check_page_path",
+    "read_report",
     "read_rig_file",
     "result_glb",
     "review_page",

@@ -271,6 +271,20 @@ def review_page(rig: RigFile, report: dict | None = None, pictures=(), confidenc
     return "".join(out) + rest
 
 
+def read_report(path) -> dict:
+    """A rig report (JSON object); :class:`InputError` when it is not one."""
+    from facerig.io.files import check_input_file
+
+    path = check_input_file(path, "rig report")
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"not a rig report: invalid JSON ({exc})", path) from None
+    if not isinstance(doc, dict) or "feature_points" not in doc:
+        raise InputError("not a rig report (no 'feature_points'): give the file of facerig rig --report", path)
+    return doc
+
+
 def write_review(
     rig,
     path: str | os.PathLike,
@@ -291,10 +305,12 @@ def write_review(
         ``.glb``/``.gltf``/``.usd*`` file.
     path : path-like
         The page (``.html``), written atomically.
-    report : dict, optional
-        The rig report (``facerig rig --report``); a result's own report when not given.
-    reference : Reference, optional
-        The reference the rig came from; with it the page shows its depth image and
+    report : dict or path-like, optional
+        The rig report (``facerig rig --report``, or its file); a result's own report when not
+        given.
+    reference : Reference, str or path-like, optional
+        The reference the rig came from (or its name or package directory, as
+        :func:`facerig.load_reference` takes); with it the page shows its depth image and
         segmentations beside the target's.
     max_influences, animation
         As for the exporters, when ``rig`` is a result.
@@ -311,6 +327,12 @@ def write_review(
     from facerig.outputs.preview import feature_point_confidence
 
     check_page_path(path)
+    if isinstance(report, str | os.PathLike):
+        report = read_report(report)
+    if isinstance(reference, str | os.PathLike):
+        from facerig.references.registry import load_reference
+
+        reference = load_reference(reference)
     confidence = None
     if isinstance(rig, RigFile):
         rig_file = rig
