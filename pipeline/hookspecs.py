@@ -91,7 +91,10 @@ class Exporter(Protocol):
 
     An exporter that writes more than the file it is given (a ``.gltf`` and its ``.bin``) may
     also define ``files(path) -> list[Path]``, the files writing ``path`` makes, so that a run
-    checks all of their names before it starts.
+    checks all of their names before it starts. One that writes the whole asset back may define
+    ``losses(asset, path) -> list[str]`` (what the format cannot carry: warned and listed in the
+    report's ``not_carried``) and ``changes(asset, path) -> list[str]`` (what it must change in
+    the asset's structure: the report's ``changed``).
     """
 
     name: str
@@ -113,9 +116,12 @@ class Exporter(Protocol):
         **options
             The keywords :func:`facerig.outputs.export.export_rig` was given, already checked:
             ``max_influences`` (int or None: all stored), ``animation``
-            (:class:`facerig.skinning.skeleton.JointAnimation` or None), ``meters_per_unit``
-            (float or None: the mesh's own unit, else centimetres), ``name`` (str or None: the
-            asset root's name).
+            (:class:`facerig.skinning.skeleton.JointAnimation` or None), ``shape_animation``
+            (:class:`facerig.skinning.animation.ShapeAnimation` or None: the weights of the
+            rig's shapes over time), ``meters_per_unit`` (float or None: the mesh's own unit,
+            else centimetres), ``name`` (str or None: the asset root's name), and ``asset``
+            (the :class:`facerig.io.scene.Asset` the rig's mesh was read from, to write the
+            whole asset back; given only when ``write`` takes it or ``**options``).
 
         Returns
         -------

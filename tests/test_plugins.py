@@ -356,6 +356,23 @@ def test_an_exporter_that_fails_is_an_error_naming_its_plugin(rigged, tmp_path):
     assert export_rig(result, tmp_path / "face.rigtxt") == [tmp_path / "face.rigtxt"]
 
 
+def test_the_exporter_protocol_documents_what_the_built_in_exporters_are_given():
+    # a plugin author reads facerig.hookspecs: it named neither `asset` (the whole asset written
+    # back) nor `shape_animation`, nor the optional `losses` and `changes`
+    import inspect
+
+    from facerig.hookspecs import Exporter
+    from facerig.plugins.gltf import GltfExporter
+    from facerig.plugins.usd import UsdExporter
+
+    documented = inspect.getdoc(Exporter.write) + inspect.getdoc(Exporter)
+    for exporter in (GltfExporter, UsdExporter):
+        keywords = [p.name for p in inspect.signature(exporter.write).parameters.values() if p.kind is p.KEYWORD_ONLY]
+        assert keywords and all(f"``{k}``" in documented for k in keywords), (exporter, keywords)
+        for method in ("files", "losses", "changes"):
+            assert f"``{method}(" in documented or not callable(getattr(exporter, method, None)), method
+
+
 def test_a_plugin_reference_overrides_the_builtin_one(registry, capsys):
     from facerig.cli.main import main
 
