@@ -29,3 +29,24 @@ class InputError(FacerigError):
         self.problem = " ".join(str(problem).split())  # always one line
         self.path = None if path is None else os.fspath(path)
         super().__init__(f"{self.path}: {self.problem}" if self.path else self.problem)
+
+
+class PluginError(FacerigError):
+    """A third-party plugin's function failed or returned what it should not: the message names
+    the plugin and, when there is one, the file; the CLI prints it and exits with code 2.
+
+    Not an :class:`InputError`: the method takes an input error met while registering one view
+    for a view that sees nothing, and would hide a broken plugin behind "no face found".
+
+    Parameters
+    ----------
+    problem : str
+        What went wrong, naming the plugin.
+    path : str or os.PathLike, optional
+        The file being written or read.
+    """
+
+    def __init__(self, problem: str, path: str | os.PathLike | None = None):
+        self.problem = " ".join(str(problem).split())
+        self.path = None if path is None else os.fspath(path)
+        super().__init__(f"{self.path}: {self.problem}" if self.path else self.problem)

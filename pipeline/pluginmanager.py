@@ -20,6 +20,7 @@ are read and named by :mod:`facerig.references.registry`.
 
 from __future__ import annotations
 
+import functools
 import importlib
 import logging
 import os
@@ -236,7 +237,41 @@ def _named_functions(reg: Registry, hook_name: str, kind: str) -> dict:
                 _claim(reg, table, kind, name, function, plugin)
             else:
                 reg.problem(f"{plugin.label}: {hook_name}: {name!r} is not a name with a function")
-    return {name: function for name, (_, function) in table.items()}
+    return {name: _guarded(kind, name, function, plugin) for name, (plugin, function) in table.items()}
+
+
+#: The shape each kind of function must return, from its arguments (see :mod:`facerig.hookspecs`).
+_RESULT_SHAPES = {
+    "descriptor": lambda depth, *_: tuple(depth.shape),
+    "weight method": lambda weights, corners, *_: (len(corners), weights.shape[1]),
+}
+
+
+def _guarded(kind: str, name: str, function: Callable, plugin: PluginInfo) -> Callable:
+    """``function`` as the rig calls it: a third-party plugin's is wrapped so that what it raises,
+    or a result of the wrong shape, is a :class:`facerig.errors.PluginError` naming the plugin
+    (the installation is at fault, not facerig); a built-in one is returned as it is."""
+    if plugin.distribution is None:
+        return function
+    from facerig.errors import FacerigError, PluginError
+
+    what = f"{kind} '{name}' of {plugin.label}"
+    expected = _RESULT_SHAPES[kind]
+
+    @functools.wraps(function)
+    def call(*args):
+        try:
+            out = function(*args)
+        except FacerigError:
+            raise
+        except Exception as exc:
+            raise PluginError(f"{what} failed: {exc.__class__.__name__}: {exc}") from exc
+        if getattr(out, "shape", None) is None or tuple(out.shape) != expected(*args):
+            shape = getattr(out, "shape", type(out).__name__)
+            raise PluginError(f"{what} returned {shape}, not an array of shape {expected(*args)}")
+        return out
+
+    return call
 
 
 def _listed(reg: Registry, plugin: PluginInfo, hook_name: str, value) -> list | tuple:

@@ -23,7 +23,7 @@ import pytest
 
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import load_reference, rig_face
-from facerig.errors import InputError
+from facerig.errors import PluginError
 from facerig.io.resources import data_dir
 from facerig.outputs.export import export_rig
 from facerig.pluginmanager import BUILTIN_PLUGINS, build_registry, get_registry
@@ -120,7 +120,16 @@ def facerig_references():
 
 @hookimpl
 def facerig_weight_methods():
-    return {"steady": lambda w, c, b, d: w[c[:, 0]]}
+    return {"steady": lambda w, c, b, d: w[c[:, 0]], "short": lambda w, c, b, d: w[c[:3, 0]]}
+
+
+def fragile(depth, mask, face_scale_px, radius):
+    return 1 / 0
+
+
+@hookimpl
+def facerig_descriptors():
+    return {"fragile": fragile}
 
 
 class Flaky:
@@ -268,10 +277,11 @@ def test_builtins_first_then_third_party_by_distribution_then_entry_point(regist
 def test_a_later_plugin_overrides_and_the_warning_names_both(registry, studio):
     zeta = sys.modules["facerig_zeta_plugin"]
     desc = registry.descriptors()
-    assert desc["gaussian"] is zeta.gaussian and desc["mydesc"] is studio.mydesc
+    assert desc["gaussian"].__wrapped__ is zeta.gaussian and desc["mydesc"].__wrapped__ is studio.mydesc
     assert desc["laplacian_gaussian"].__module__ == "facerig.method.descriptors"
     methods = registry.weight_methods()
-    assert methods["barycentric"] is studio.barycentric and methods["idw"].__module__ == "facerig.plugins.weights"
+    assert methods["barycentric"].__wrapped__ is studio.barycentric  # the winner, behind its guard
+    assert methods["idw"].__module__ == "facerig.plugins.weights"
     exporters = {suffix: e.name for suffix, e in registry.exporters().items()}
     assert exporters == {
         ".glb": "studio-glb",
@@ -349,11 +359,25 @@ def test_an_exporter_that_fails_is_an_error_naming_its_plugin(rigged, tmp_path):
     # listed each of its characters as a file written
     result = rigged[0]
     plugin = "plugin 'exploding' of facerig-broken"
-    with pytest.raises(InputError, match=f"face.flaky: exporter 'flaky' of {plugin} failed: RuntimeError: out of lic"):
+    with pytest.raises(PluginError, match=f"face.flaky: exporter 'flaky' of {plugin} failed: RuntimeError: out of lic"):
         export_rig(result, tmp_path / "face.flaky")
-    with pytest.raises(InputError, match=f"exporter 'junk' of {plugin} returned 'not a list', not the list of files"):
+    with pytest.raises(PluginError, match=f"exporter 'junk' of {plugin} returned 'not a list', not the list of files"):
         export_rig(result, tmp_path / "face.junk")
     assert export_rig(result, tmp_path / "face.rigtxt") == [tmp_path / "face.rigtxt"]
+
+
+def test_a_plugin_function_that_fails_in_the_rig_is_an_error_naming_its_plugin(registry):
+    # a descriptor that raised was "internal error: ZeroDivisionError" naming no plugin (exit 1), a
+    # weight method returning too few rows a numpy broadcasting error
+    reference = procedural_reference(None, "human", subdivisions=4)
+    target, _ = procedural_head(5, "human", subdivisions=4)
+    plugin = "plugin 'exploding' of facerig-broken"
+    lean = {"resolution": 128, "shapes": "none", "refine": False}
+    with pytest.raises(PluginError, match=f"descriptor 'fragile' of {plugin} failed: ZeroDivisionError: division"):
+        rig_face(target, reference, sequence="fragile:0.03", **lean)
+    with pytest.raises(PluginError, match=rf"weight method 'short' of {plugin} returned \(3, 21\), not an array of"):
+        rig_face(target, reference, weight_method="short", **lean)
+    assert registry.descriptors()["laplacian_gaussian"].__module__ == "facerig.method.descriptors"  # not wrapped
 
 
 def test_the_exporter_protocol_documents_what_the_built_in_exporters_are_given():

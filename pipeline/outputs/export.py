@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from facerig.errors import FacerigError, InputError
+from facerig.errors import FacerigError, InputError, PluginError
 from facerig.hookspecs import Exporter
 
 #: Metres per mesh unit assumed when neither the mesh nor the caller says (centimetres).
@@ -230,18 +230,18 @@ def _third_party_plugin(path: Path):
 
 
 def _plugin_write(exp, plugin, result, path: Path, options: dict) -> list[Path]:
-    """``exp.write`` of a third-party plugin: what it raises or returns wrong is an
-    :class:`InputError` that names the plugin (the user's installation, not facerig, is at fault)."""
+    """``exp.write`` of a third-party plugin: what it raises or returns wrong is a
+    :class:`PluginError` that names the plugin (the user's installation, not facerig, is at fault)."""
     what = f"exporter '{exp.name}' of {plugin.label}"
     try:
         written = exp.write(result, path, **options)
     except FacerigError:
         raise
     except Exception as exc:
-        raise InputError(f"{what} failed: {exc.__class__.__name__}: {exc}", path) from exc
+        raise PluginError(f"{what} failed: {exc.__class__.__name__}: {exc}", path) from exc
     listed = isinstance(written, (list, tuple)) and all(isinstance(p, (str, os.PathLike)) for p in written)
     if written is not None and not listed:
-        raise InputError(f"{what} returned {written!r}, not the list of files it wrote", path)
+        raise PluginError(f"{what} returned {written!r}, not the list of files it wrote", path)
     return [Path(p) for p in (written or [path])]
 
 

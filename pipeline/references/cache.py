@@ -70,6 +70,7 @@ def source_digest(*objects) -> str:
     """A digest of the source files that define ``objects`` (modules or functions)."""
     h = hashlib.sha256()
     for obj in objects:
+        obj = inspect.unwrap(obj) if callable(obj) else obj  # a plugin's function, not its guard
         try:
             path = inspect.getsourcefile(obj)
         except TypeError:
