@@ -314,19 +314,21 @@ def failing_exporters(tmp_path):
     return site
 
 
-def test_an_internal_error_is_one_line_and_debug_shows_the_traceback(tmp_path, ref_dir, target_obj, failing_exporters):
-    glb = tmp_path / "face.glb"
-    rig = ("rig", target_obj, "--reference", ref_dir, "--resolution", 160, "--out", glb, "--out", tmp_path / "x.boom")
+def test_a_failing_plugin_is_one_line_naming_it_and_debug_shows_the_traceback(
+    tmp_path, ref_dir, target_obj, failing_exporters
+):
+    glb, boom = tmp_path / "face.glb", tmp_path / "x.boom"
+    rig = ("rig", target_obj, "--reference", ref_dir, "--resolution", 160, "--out", glb, "--out", boom)
     r = run(*rig, site=failing_exporters)
-    assert r.returncode == 1 and r.stdout == ""
-    assert [line for line in r.stderr.splitlines() if not line.startswith("facerig: warning: ")] == [
-        "facerig: internal error: RuntimeError: the exporter has a bug (--debug shows the traceback)"
-    ]
+    assert r.returncode == 2 and r.stdout == ""
+    line = f"facerig: error: {boom}: exporter 'failing.boom' of plugin 'failing' of failing-exporters failed: "
+    line += "RuntimeError: the exporter has a bug"
+    assert [line for line in r.stderr.splitlines() if not line.startswith("facerig: warning: ")] == [line]
     assert not glb.exists()  # what the run wrote before the failure is removed
     r = run("--debug", *rig, site=failing_exporters)
-    assert r.returncode == 1
+    assert r.returncode == 2
     assert "Traceback (most recent call last):" in r.stderr and 'failing_exporters.py", line' in r.stderr
-    assert r.stderr.strip().splitlines()[-1] == "facerig: internal error: RuntimeError: the exporter has a bug"
+    assert r.stderr.strip().splitlines()[-1] == line
 
 
 def test_an_interrupt_exits_130(tmp_path, ref_dir, target_obj, failing_exporters):

@@ -192,7 +192,7 @@ def test_the_same_inputs_give_the_same_bytes(good, tmp_path):
 def test_a_bug_in_one_exporter_keeps_the_earlier_outputs(rerun, failing_site):
     before = snapshot(rerun)
     r = run("rig", "face.ply", *RIG, *_outputs_args(), "--out", "x.boom", cwd=rerun, site=failing_site)
-    assert r.returncode == 1 and "the exporter has a bug" in r.stderr
+    assert r.returncode == 2 and "of test-exporters failed: RuntimeError: the exporter has a bug" in r.stderr
     assert snapshot(rerun) == before
 
 
