@@ -20,6 +20,7 @@ are read and named by :mod:`facerig.references.registry`.
 
 from __future__ import annotations
 
+import functools
 import importlib
 import logging
 import os
@@ -89,7 +90,10 @@ class Registry:
     _descriptors: dict[str, Descriptor] = field(default_factory=dict, repr=False)
     _weight_methods: dict[str, WeightMethod] = field(default_factory=dict, repr=False)
     _exporters: dict[str, Exporter] = field(default_factory=dict, repr=False)
+    _exporter_plugins: dict[str, PluginInfo] = field(default_factory=dict, repr=False)
     _reference_dirs: list[tuple[PluginInfo, Path]] = field(default_factory=list, repr=False)
+    quiet: bool = False  # collect problems and overrides without logging them: the caller reports them
+    _logged: set[str] = field(default_factory=set, repr=False)
 
     def descriptors(self) -> dict[str, Descriptor]:
         """Every depth-image descriptor, by name."""
@@ -103,19 +107,34 @@ class Registry:
         """Every exporter, by the lower-case suffix it writes."""
         return dict(self._exporters)
 
+    def exporter_plugin(self, suffix: str) -> PluginInfo | None:
+        """The plugin whose exporter writes the lower-case ``suffix`` (None: no exporter does)."""
+        return self._exporter_plugins.get(suffix)
+
     def reference_dirs(self) -> list[tuple[PluginInfo, Path]]:
         """``(plugin, directory)`` of every reference package a plugin ships, in plugin order."""
         return list(self._reference_dirs)
 
     def problem(self, message: str) -> None:
         """Report a plugin (or part of one) that was skipped."""
-        logger.warning(message)
+        self.log_once(message)
         self.problems.append(message)
 
     def warn(self, message: str) -> None:
         """Report an override of the precedence rule."""
-        logger.warning(message)
+        self.log_once(message)
         self.warnings.append(message)
+
+    def log_once(self, message: str) -> None:
+        """Log ``message`` on the ``facerig`` logger unless this registry already did (or is quiet).
+
+        What the plugins and the reference packages they ship get wrong is found again every time
+        the references are listed (for every asset of a batch): it is said once per registry, so
+        once per process.
+        """
+        if not self.quiet and message not in self._logged:
+            self._logged.add(message)
+            logger.warning(message)
 
 
 def third_party_entry_points() -> list[tuple[str, EntryPoint]]:
@@ -132,11 +151,18 @@ def _normalised(distribution: str) -> str:
     return re.sub(r"[-_.]+", "-", distribution).lower()
 
 
-def build_registry() -> Registry:
-    """A new registry: every built-in and installed plugin registered, every hook called (uncached)."""
+def build_registry(*, quiet: bool = False) -> Registry:
+    """A new registry: every built-in and installed plugin registered, every hook called (uncached).
+
+    Parameters
+    ----------
+    quiet : bool
+        Keep its problems and overrides in :attr:`Registry.problems` and :attr:`Registry.warnings`
+        without logging them (``facerig references list`` reports them itself).
+    """
     manager = pluggy.PluginManager("facerig")
     manager.add_hookspecs(hookspecs)
-    reg = Registry(manager)
+    reg = Registry(manager, quiet=quiet)
     for name in BUILTIN_PLUGINS:
         module = f"facerig.plugins.{name}"
         _register(reg, PluginInfo(name, module), lambda module=module: importlib.import_module(module))
@@ -151,7 +177,7 @@ def build_registry() -> Registry:
                 )
     reg._descriptors = _named_functions(reg, "facerig_descriptors", "descriptor")
     reg._weight_methods = _named_functions(reg, "facerig_weight_methods", "weight method")
-    reg._exporters = _exporters(reg)
+    reg._exporters, reg._exporter_plugins = _exporters(reg)
     reg._reference_dirs = _reference_dirs(reg)
     return reg
 
@@ -211,7 +237,41 @@ def _named_functions(reg: Registry, hook_name: str, kind: str) -> dict:
                 _claim(reg, table, kind, name, function, plugin)
             else:
                 reg.problem(f"{plugin.label}: {hook_name}: {name!r} is not a name with a function")
-    return {name: function for name, (_, function) in table.items()}
+    return {name: _guarded(kind, name, function, plugin) for name, (plugin, function) in table.items()}
+
+
+#: The shape each kind of function must return, from its arguments (see :mod:`facerig.hookspecs`).
+_RESULT_SHAPES = {
+    "descriptor": lambda depth, *_: tuple(depth.shape),
+    "weight method": lambda weights, corners, *_: (len(corners), weights.shape[1]),
+}
+
+
+def _guarded(kind: str, name: str, function: Callable, plugin: PluginInfo) -> Callable:
+    """``function`` as the rig calls it: a third-party plugin's is wrapped so that what it raises,
+    or a result of the wrong shape, is a :class:`facerig.errors.PluginError` naming the plugin
+    (the installation is at fault, not facerig); a built-in one is returned as it is."""
+    if plugin.distribution is None:
+        return function
+    from facerig.errors import FacerigError, PluginError
+
+    what = f"{kind} '{name}' of {plugin.label}"
+    expected = _RESULT_SHAPES[kind]
+
+    @functools.wraps(function)
+    def call(*args):
+        try:
+            out = function(*args)
+        except FacerigError:
+            raise
+        except Exception as exc:
+            raise PluginError(f"{what} failed: {exc.__class__.__name__}: {exc}") from exc
+        if getattr(out, "shape", None) is None or tuple(out.shape) != expected(*args):
+            shape = getattr(out, "shape", type(out).__name__)
+            raise PluginError(f"{what} returned {shape}, not an array of shape {expected(*args)}")
+        return out
+
+    return call
 
 
 def _listed(reg: Registry, plugin: PluginInfo, hook_name: str, value) -> list | tuple:
@@ -230,7 +290,8 @@ def _exporter_problem(exporter) -> str | None:
     return None
 
 
-def _exporters(reg: Registry) -> dict[str, Exporter]:
+def _exporters(reg: Registry) -> tuple[dict[str, Exporter], dict[str, PluginInfo]]:
+    """``({suffix: exporter}, {suffix: the plugin it came from})``."""
     table: dict = {}
     for plugin, value in _results(reg, "facerig_exporters"):
         for exporter in _listed(reg, plugin, "facerig_exporters", value):
@@ -240,7 +301,8 @@ def _exporters(reg: Registry) -> dict[str, Exporter]:
                 continue
             for suffix in exporter.suffixes:
                 _claim(reg, table, "exporter suffix", suffix.lower(), exporter, plugin)
-    return {suffix: exporter for suffix, (_, exporter) in table.items()}
+    exporters = {suffix: exporter for suffix, (_, exporter) in table.items()}
+    return exporters, {suffix: plugin for suffix, (plugin, _) in table.items()}
 
 
 def _reference_dirs(reg: Registry) -> list[tuple[PluginInfo, Path]]:

@@ -23,6 +23,7 @@ import pytest
 
 from devkit.procedural import procedural_head, procedural_reference
 from facerig import load_reference, rig_face
+from facerig.errors import PluginError
 from facerig.io.resources import data_dir
 from facerig.outputs.export import export_rig
 from facerig.pluginmanager import BUILTIN_PLUGINS, build_registry, get_registry
@@ -119,7 +120,37 @@ def facerig_references():
 
 @hookimpl
 def facerig_weight_methods():
-    return {"steady": lambda w, c, b, d: w[c[:, 0]]}
+    return {"steady": lambda w, c, b, d: w[c[:, 0]], "short": lambda w, c, b, d: w[c[:3, 0]]}
+
+
+def fragile(depth, mask, face_scale_px, radius):
+    return 1 / 0
+
+
+@hookimpl
+def facerig_descriptors():
+    return {"fragile": fragile}
+
+
+class Flaky:
+    name = "flaky"
+    suffixes = (".flaky",)
+
+    def write(self, result, path, **options):
+        raise RuntimeError("out of licences")
+
+
+class Junk:
+    name = "junk"
+    suffixes = (".junk",)
+
+    def write(self, result, path, **options):
+        return "not a list"
+
+
+@hookimpl
+def facerig_exporters():
+    return [Flaky(), Junk()]
 """
 
 WRONG = """
@@ -246,10 +277,11 @@ def test_builtins_first_then_third_party_by_distribution_then_entry_point(regist
 def test_a_later_plugin_overrides_and_the_warning_names_both(registry, studio):
     zeta = sys.modules["facerig_zeta_plugin"]
     desc = registry.descriptors()
-    assert desc["gaussian"] is zeta.gaussian and desc["mydesc"] is studio.mydesc
+    assert desc["gaussian"].__wrapped__ is zeta.gaussian and desc["mydesc"].__wrapped__ is studio.mydesc
     assert desc["laplacian_gaussian"].__module__ == "facerig.method.descriptors"
     methods = registry.weight_methods()
-    assert methods["barycentric"] is studio.barycentric and methods["idw"].__module__ == "facerig.plugins.weights"
+    assert methods["barycentric"].__wrapped__ is studio.barycentric  # the winner, behind its guard
+    assert methods["idw"].__module__ == "facerig.plugins.weights"
     exporters = {suffix: e.name for suffix, e in registry.exporters().items()}
     assert exporters == {
         ".glb": "studio-glb",
@@ -258,6 +290,8 @@ def test_a_later_plugin_overrides_and_the_warning_names_both(registry, studio):
         ".usdc": "usd",
         ".usdz": "usd",
         ".rigtxt": "rigtxt",
+        ".flaky": "flaky",
+        ".junk": "junk",
     }
     studio_label, builtin = "plugin 'studio' of facerig-studio", "built-in plugin"
     assert registry.warnings == [
@@ -318,6 +352,49 @@ def test_exporters_write_through_export_rig(rigged, tmp_path):
     assert lines[2:] == list(result.joint_names)
     assert export_rig(result, tmp_path / "face.GLB") == [tmp_path / "face.GLB"]
     assert (tmp_path / "face.GLB").read_text() == "studio glb\n"
+
+
+def test_an_exporter_that_fails_is_an_error_naming_its_plugin(rigged, tmp_path):
+    # it was an internal error that named no plugin (exit 1), and a write returning a string
+    # listed each of its characters as a file written
+    result = rigged[0]
+    plugin = "plugin 'exploding' of facerig-broken"
+    with pytest.raises(PluginError, match=f"face.flaky: exporter 'flaky' of {plugin} failed: RuntimeError: out of lic"):
+        export_rig(result, tmp_path / "face.flaky")
+    with pytest.raises(PluginError, match=f"exporter 'junk' of {plugin} returned 'not a list', not the list of files"):
+        export_rig(result, tmp_path / "face.junk")
+    assert export_rig(result, tmp_path / "face.rigtxt") == [tmp_path / "face.rigtxt"]
+
+
+def test_a_plugin_function_that_fails_in_the_rig_is_an_error_naming_its_plugin(registry):
+    # a descriptor that raised was "internal error: ZeroDivisionError" naming no plugin (exit 1), a
+    # weight method returning too few rows a numpy broadcasting error
+    reference = procedural_reference(None, "human", subdivisions=4)
+    target, _ = procedural_head(5, "human", subdivisions=4)
+    plugin = "plugin 'exploding' of facerig-broken"
+    lean = {"resolution": 128, "shapes": "none", "refine": False}
+    with pytest.raises(PluginError, match=f"descriptor 'fragile' of {plugin} failed: ZeroDivisionError: division"):
+        rig_face(target, reference, sequence="fragile:0.03", **lean)
+    with pytest.raises(PluginError, match=rf"weight method 'short' of {plugin} returned \(3, 21\), not an array of"):
+        rig_face(target, reference, weight_method="short", **lean)
+    assert registry.descriptors()["laplacian_gaussian"].__module__ == "facerig.method.descriptors"  # not wrapped
+
+
+def test_the_exporter_protocol_documents_what_the_built_in_exporters_are_given():
+    # a plugin author reads facerig.hookspecs: it named neither `asset` (the whole asset written
+    # back) nor `shape_animation`, nor the optional `losses` and `changes`
+    import inspect
+
+    from facerig.hookspecs import Exporter
+    from facerig.plugins.gltf import GltfExporter
+    from facerig.plugins.usd import UsdExporter
+
+    documented = inspect.getdoc(Exporter.write) + inspect.getdoc(Exporter)
+    for exporter in (GltfExporter, UsdExporter):
+        keywords = [p.name for p in inspect.signature(exporter.write).parameters.values() if p.kind is p.KEYWORD_ONLY]
+        assert keywords and all(f"``{k}``" in documented for k in keywords), (exporter, keywords)
+        for method in ("files", "losses", "changes"):
+            assert f"``{method}(" in documented or not callable(getattr(exporter, method, None)), method
 
 
 def test_a_plugin_reference_overrides_the_builtin_one(registry, capsys):
