@@ -47,10 +47,9 @@ from facerig.confidence import (
 from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.convention import (
-    authored_frame,
     authored_up_axis,
     body_facing,
-    facing_back,
+    file_frame,
     remembered_scores,
 )
 from facerig.method.correspond import LANDMARKS, fit_reference
@@ -403,8 +402,7 @@ def target_pose(
         judge = _authored_judge(reference)
         scorer = remembered_scores(_pose_scorer(mesh, judge, options, descriptors, with_concave=True))
         coarse = reference_depth(judge, CHEAP_RESOLUTION, "face")
-        authored = authored_frame(mesh, target.up_axis, up, planes[0], coarse, scorer)
-        default = facing_back(authored, planes[0], scorer, mesh)
+        default = file_frame(mesh, target.up_axis, planes[0], coarse, scorer)
     elif given is None and body is not None:
         default = body_facing(default, planes[0], body[0], body[1], mesh)
     score = _pose_scorer(mesh, reference, options, descriptors, default)

@@ -145,6 +145,27 @@ def test_a_character_facing_away_in_its_file_is_rigged_on_its_face(reference, he
     assert np.mean(err) < 0.08, np.mean(err)
 
 
+@pytest.mark.parametrize("hunched", [False, True])
+def test_a_character_turned_about_its_up_is_given_the_side_its_body_or_head_says_is_its_face(head, hunched):
+    """A whole character facing +x in its file has its plane along the file frame's view: of the
+    two frames that see its face and its back (:func:`facerig.method.pose.turned_about_up`),
+    the one its body or its head's profile says is the face
+    (:func:`facerig.method.convention.body_facing`); the registration alone took the back of
+    the head on the upright body (refused, "no face found")."""
+    from facerig.method.convention import body_facing
+    from facerig.method.orient import frame_rotation
+    from facerig.method.pose import SymmetryPlane
+
+    body = on_body(head, hunched=hunched)
+    along_z = SymmetryPlane(np.array([0.0, 0.0, 1.0]), 0.0, 0.01)
+    for facing in ("+x", "-x"):
+        r = frame_rotation(facing, "+y")
+        turned = replace(body.mesh, vertices=body.mesh.vertices @ r, normals=None)
+        region = locate_head(turned)
+        frame = body_facing(np.eye(3), along_z, turned, region.triangles, region.mesh(turned))
+        assert np.allclose(frame, r), facing
+
+
 def test_a_head_alone_is_rigged_whole(head):
     region = locate_head(head.mesh)
     assert region.method == "whole" and region.is_whole

@@ -510,3 +510,57 @@ def test_facing_back_with_the_shape_cue_needs_the_file_frame_to_register_clearly
     assert np.allclose(facing_back(np.eye(3), across, scores(0.30, 0.35), back), twin)  # under BACK_GAIN, shape says
     assert np.allclose(facing_back(np.eye(3), across, scores(0.30, 0.35), mesh), np.eye(3))
     assert np.allclose(facing_back(np.eye(3), across, scores(0.30 + BACK_GAIN + 0.01, 0.30), back), np.eye(3))
+
+
+def test_a_file_frame_on_the_back_of_a_face_is_not_taken_for_a_z_up_export(human):
+    """A head facing -z in its file shows its file's frame the smooth back of its skull (curving
+    inwards nowhere) and the Z-up convention's frame a view from below that curves inwards
+    more: it was taken for a Z-up export, and the facing test then read a view from below (the
+    procedural ogre of ``benchmarks/turned.py`` seed 2 turned 180 degrees). When its shape says
+    the face lies on the twin of the file's frame, and the twin registers at least as well as
+    the other convention's frame, the file's convention stays and the twin is taken."""
+    from dataclasses import replace
+
+    from facerig.method.convention import AuthoredEvidence, file_frame, takes_other_convention
+
+    seen = AuthoredEvidence("Y", 1.0, 0.095, 0.061, -0.72, 0.0, -0.02, 0.025)
+    assert takes_other_convention(seen)
+    assert not takes_other_convention(replace(seen, file_facing=-1, twin_score=0.13))
+    assert takes_other_convention(replace(seen, file_facing=-1, twin_score=-0.1))  # below registers better
+    assert takes_other_convention(replace(seen, file_facing=1, twin_score=0.13))  # the shape says its file's
+
+    mesh, _ = procedural_head(3, "human", subdivisions=4)
+    twin = np.diag([-1.0, 1.0, -1.0])
+    back = FaceMesh(mesh.vertices @ twin.T, mesh.triangles)  # facing -z in its file
+    coarse = reference_depth(human, CHEAP_RESOLUTION, "face")
+    across_x = SymmetryPlane(np.array([1.0, 0.0, 0.0]), 0.0, 0.01)
+    z_up, y_up = orientation(None, None, "Z").rotation, orientation(None, None, "Y").rotation
+
+    def scores(twin_score):
+        table = [(y_up, (-0.7, None, 0.0)), (z_up, (0.0, None, 0.05)), (twin, (twin_score, None, 0.15))]
+        return lambda frames: [next(v for r, v in table if np.allclose(r, f)) for f in frames]
+
+    assert np.allclose(authored_frame(back, "Y", None, across_x, coarse, scores(0.13)), y_up)
+    assert np.allclose(file_frame(back, "Y", across_x, coarse, scores(0.13)), twin)
+    assert np.allclose(authored_frame(back, "Y", None, across_x, coarse, scores(-0.1)), z_up)
+
+
+def test_a_head_alone_turned_about_its_up_takes_the_side_its_shape_says_is_its_face():
+    """A head facing +x in its file: of the two frames that see its face and its back, the one
+    its profile says is the face is taken unless the other registers :data:`BACK_GAIN` better
+    (seed 2's ICT caricature turned 90 degrees: its back registers 0.10 better)."""
+    from facerig.method.convention import BACK_GAIN, facing_back
+
+    mesh, _ = procedural_head(3, "human", subdivisions=4)
+    r = frame_rotation("+x", "+y").T
+    turned = FaceMesh(mesh.vertices @ r.T, mesh.triangles)
+    along_z = SymmetryPlane(np.array([0.0, 0.0, 1.0]), 0.0, 0.01)
+    face = frame_rotation("+x", "+y")
+
+    def scores(face_score, back_score):
+        return lambda frames: [(face_score if np.allclose(f, face) else back_score, None, 0.1) for f in frames]
+
+    assert np.allclose(facing_back(np.eye(3), along_z, scores(0.15, 0.25), turned), face)
+    back = np.diag([-1.0, 1.0, -1.0]) @ face
+    assert np.allclose(facing_back(np.eye(3), along_z, scores(0.15, 0.16 + BACK_GAIN), turned), back)
+    assert np.allclose(facing_back(np.eye(3), along_z, scores(0.15, 0.25)), np.eye(3))  # no shape: the search decides

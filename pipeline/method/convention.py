@@ -16,7 +16,15 @@ from facerig.errors import InputError
 from facerig.mesh import FaceMesh
 from facerig.method.facecheck import FACE_CONCAVE_AREA, FACE_THRESHOLDS
 from facerig.method.orient import orientation
-from facerig.method.pose import ALIGNED_PLANE_DEG, cheap_score, largest_opening, outward_sign, plane_aligned
+from facerig.method.pose import (
+    ALIGNED_PLANE_DEG,
+    Opening,
+    cheap_score,
+    largest_opening,
+    outward_sign,
+    plane_aligned,
+    turned_about_up,
+)
 
 log = logging.getLogger(__name__)
 
@@ -85,6 +93,17 @@ class AuthoredEvidence:
         That opening's :class:`facerig.method.pose.Opening` measures (NaN when closed).
     opening_across : float
         ``|cos|`` of its normal with the symmetry plane's (0 for a cut across the plane).
+    opening_centre : tuple or None
+        That opening's centre (file coordinates); None when closed.
+    opening_sought : bool
+        Whether the largest opening was looked for (a closed head's ``opening_normal`` is None
+        either way).
+    file_facing : int
+        The head's shape's facing cue on the file's frame (:func:`facing_cue`: -1 when it says
+        the face lies behind it, on the frame's twin turned 180 degrees about the up); 0 when
+        not needed.
+    twin_score : float
+        That twin's :func:`facerig.rig.pose_score` against the judge (NaN when not needed).
     """
 
     axis: str
@@ -100,10 +119,15 @@ class AuthoredEvidence:
     opening_beyond: float = float("nan")
     opening_length: float = float("nan")
     opening_across: float = float("nan")
+    opening_centre: tuple | None = None
+    opening_sought: bool = False
+    file_facing: int = 0
+    twin_score: float = float("nan")
 
 
 def _with_opening(evidence: AuthoredEvidence, mesh: FaceMesh, plane) -> AuthoredEvidence:
     opening = largest_opening(mesh)
+    evidence = replace(evidence, opening_sought=True)
     if opening is None:
         return evidence
     return replace(
@@ -113,7 +137,17 @@ def _with_opening(evidence: AuthoredEvidence, mesh: FaceMesh, plane) -> Authored
         opening_beyond=opening.beyond,
         opening_length=opening.length,
         opening_across=abs(float(opening.normal @ plane.normal)),
+        opening_centre=tuple(float(x) for x in opening.centre),
     )
+
+
+def evidence_opening(e: AuthoredEvidence) -> Opening | None:
+    """The largest opening the evidence ``e`` holds (:func:`facerig.method.pose.largest_opening`
+    of the same mesh), None for a closed head."""
+    if e.opening_normal is None or e.opening_centre is None:
+        return None
+    normal, centre = np.array(e.opening_normal), np.array(e.opening_centre)
+    return Opening(normal, centre, e.opening_length, e.opening_depth, e.opening_beyond)
 
 
 #: Down and back (the way the face looks away from) in each up-axis convention's file
@@ -206,7 +240,14 @@ def authored_evidence(mesh: FaceMesh, axis: str, plane, coarse, score, complete:
     if not complete and not _framed_better(evidence) and face_here and not neck_vote(evidence) >= NECK_VOTE:
         return evidence
     ((other_score, _, other_concave),) = score([other])
-    return replace(evidence, other_score=other_score, other_concave=other_concave)
+    evidence = replace(evidence, other_score=other_score, other_concave=other_concave)
+    if not complete and not _other_fits(evidence):
+        return evidence
+    evidence = replace(evidence, file_facing=facing_cue(mesh, frame, plane, evidence))
+    if not complete and evidence.file_facing >= 0:
+        return evidence
+    ((twin_score, _, _),) = score([_twin(frame)])
+    return replace(evidence, twin_score=twin_score)
 
 
 def _framed_better(e: AuthoredEvidence) -> bool:
@@ -215,7 +256,25 @@ def _framed_better(e: AuthoredEvidence) -> bool:
 
 def takes_other_convention(e: AuthoredEvidence) -> bool:
     """Whether a head alone is taken as authored in the other up-axis convention than its
-    file's (see :func:`authored_frame`)."""
+    file's (see :func:`authored_frame`): the other frame fits (:func:`_other_fits`), and the
+    file's frame is not the back of a head whose face its twin shows (:func:`_faces_back`)."""
+    return _other_fits(e) and not _faces_back(e)
+
+
+def _faces_back(e: AuthoredEvidence) -> bool:
+    """Whether the file's frame looks at the back of the head: its shape says the face lies on
+    the frame's twin (:attr:`AuthoredEvidence.file_facing`) and the twin registers at least as
+    well as the other convention's frame. A Y-up head facing -z in its file shows the file's
+    frame the smooth back of its skull (curving inwards nowhere), and the other convention's a
+    view from below that curves inwards more: the procedural ogre of ``benchmarks/turned.py``
+    seed 2 turned 180 degrees (its back -0.72, from below -0.02, its face 0.13; its profile 13
+    times as prominent from the twin) was taken for a Z-up export and seen from below."""
+    return e.file_facing < 0 and bool(np.isfinite(e.twin_score)) and e.twin_score >= e.other_score
+
+
+def _other_fits(e: AuthoredEvidence) -> bool:
+    """Whether the other convention's frame fits a head alone better than its file's, by its
+    symmetry plane, neck cut, framing and registration (see :func:`authored_frame`)."""
     if e.plane_alignment < np.cos(np.radians(ALIGNED_PLANE_DEG)):
         return False
     if neck_vote(e) >= NECK_VOTE and np.isfinite(e.other_score) and e.other_score >= e.own_score - AUTHORED_GAIN:
@@ -249,6 +308,8 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     :data:`AUTHORED_GAIN` worse (ICT caricatures exported Z up frame no better from the front
     than from the crown, and registered 0.07 better there: they were seen from the crown). A
     closed head, a face crop and a head whose largest opening is its mouth have no neck vote.
+    Neither is taken when the file's frame shows the back of a head whose face its twin shows
+    (:func:`_faces_back`): the twin is then :func:`facing_back`'s to take.
 
     OBJ, PLY and STL declare no up axis and are read as Y up: a head scanned or exported Z up
     is then seen from its crown in the declared frame, and the search alone kept it there (the
@@ -256,13 +317,29 @@ def authored_frame(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, sc
     non-faces to their file's frame: a teapot, mirrored across its spout and handle, frames from
     above as well as a face does. The crown of a snouted creature frames as well as its face
     (its snout fills the window from either side), but curves inwards nowhere."""
+    return _authored(mesh, file_up_axis, body_up, plane, coarse, score)[0]
+
+
+def _authored(mesh: FaceMesh, file_up_axis: str, body_up, plane, coarse, score) -> tuple:
+    """:func:`authored_frame`'s frame and the :class:`AuthoredEvidence` it was decided from
+    (None for a head cut from a body)."""
     axis = authored_up_axis(file_up_axis, body_up)
     frame = orientation(None, None, axis).rotation
     if body_up is not None:
-        return frame
+        return frame, None
     evidence = authored_evidence(mesh, axis, plane, coarse, score)
     log.debug("authored frames: %s; neck vote %.3f", evidence, neck_vote(evidence))
-    return orientation(None, None, "Y" if axis == "Z" else "Z").rotation if takes_other_convention(evidence) else frame
+    if takes_other_convention(evidence):
+        return orientation(None, None, "Y" if axis == "Z" else "Z").rotation, evidence
+    return frame, evidence
+
+
+def file_frame(mesh: FaceMesh, file_up_axis: str, plane, coarse, score) -> np.ndarray:
+    """The frame the pose search prefers for a head alone: :func:`authored_frame`'s, or its twin
+    or a frame turned about the up when the head faces away in its file (:func:`facing_back`,
+    given what the up-axis judgement found: the head's largest opening is looked for once)."""
+    frame, evidence = _authored(mesh, file_up_axis, None, plane, coarse, score)
+    return facing_back(frame, plane, score, mesh, evidence)
 
 
 #: The file's frame is taken as the back of the head, and its twin turned 180 degrees about
@@ -350,32 +427,43 @@ def shape_facing(mesh: FaceMesh, frame: np.ndarray) -> float:
 NECK_BEHIND = 0.045
 
 
-def neck_behind(mesh: FaceMesh, frame: np.ndarray, plane) -> float:
+def _opening(mesh: FaceMesh, evidence: AuthoredEvidence | None) -> Opening | None:
+    """The largest opening of ``mesh``: the one ``evidence`` (of the same mesh) holds when it
+    was looked for there, else found."""
+    if evidence is not None and evidence.opening_sought:
+        return evidence_opening(evidence)
+    return largest_opening(mesh)
+
+
+def neck_behind(mesh: FaceMesh, frame: np.ndarray, plane, evidence: AuthoredEvidence | None = None) -> float:
     """How far behind the middle of ``mesh``'s bounding box, along ``frame``'s view (its +z,
     in diagonals), the centre of its neck cut lies: the largest opening when it passes the
-    tests of :func:`neck_vote` (deep, flat, across the symmetry ``plane``); NaN otherwise."""
-    opening = largest_opening(mesh)
+    tests of :func:`neck_vote` (deep, flat, across the symmetry ``plane``); NaN otherwise.
+    ``evidence``: the up-axis judgement's of ``mesh``, whose opening is not looked for again."""
+    opening = _opening(mesh, evidence)
     if opening is None or not neck_like(opening.depth, opening.beyond, abs(float(opening.normal @ plane.normal))):
         return float("nan")
     lo, hi = mesh.bounds
     return float((0.5 * (lo + hi) - opening.centre) @ frame[2]) / max(mesh.diagonal, 1e-30)
 
 
-def facing_cue(mesh: FaceMesh, frame: np.ndarray, plane) -> int:
+def facing_cue(mesh: FaceMesh, frame: np.ndarray, plane, evidence: AuthoredEvidence | None = None) -> int:
     """Which side of a head alone its own shape says is the face: +1 the side ``frame`` looks
     at (its +z towards the viewer), -1 its twin's, 0 neither. The midline profile says it first
     (:func:`shape_facing`, :data:`PROFILE_RATIO`), else a neck cut behind the head's middle
-    (:func:`neck_behind`, :data:`NECK_BEHIND`)."""
+    (:func:`neck_behind`, :data:`NECK_BEHIND`; the opening ``evidence`` holds, when given)."""
     cue = shape_facing(mesh, frame)
     if abs(cue) >= np.log(PROFILE_RATIO):
         return 1 if cue > 0 else -1
-    behind = neck_behind(mesh, frame, plane)
+    behind = neck_behind(mesh, frame, plane, evidence)
     if np.isfinite(behind) and abs(behind) >= NECK_BEHIND:
         return 1 if behind > 0 else -1
     return 0
 
 
-def facing_back(frame: np.ndarray, plane, score, mesh: FaceMesh | None = None) -> np.ndarray:
+def facing_back(
+    frame: np.ndarray, plane, score, mesh: FaceMesh | None = None, evidence: AuthoredEvidence | None = None
+) -> np.ndarray:
     """``frame`` (the file's, a rotation), or its twin turned 180 degrees about its up when the
     head faces the other way in its file: the head's symmetry ``plane`` lies across the frame's
     side-to-side axis (within :data:`facerig.method.pose.ALIGNED_PLANE_DEG`; so it does for the
@@ -399,11 +487,16 @@ def facing_back(frame: np.ndarray, plane, score, mesh: FaceMesh | None = None) -
 
     For a head alone only (:func:`facerig.rig.target_pose`): the head cut from a body has the
     body's shoulders and neck in its back view, and the procedural monkey-like creature upright
-    on a body registers 0.15 better from its back than from its face (see :func:`body_facing`)."""
+    on a body registers 0.15 better from its back than from its face (see :func:`body_facing`).
+
+    A head turned 90 degrees about its up in its file (its plane along the frame's view: the
+    file's frame sees its side, :func:`facerig.method.pose.turned_about_up`) is judged the same
+    way between the two frames that see its face and its back (:func:`facing_sideways`).
+    ``evidence``: the up-axis judgement's (:func:`authored_evidence`), whose opening is reused."""
     if not plane_aligned(plane, frame[0]):
-        return frame
+        return facing_sideways(frame, plane, score, mesh, evidence)
     twin = _twin(frame)
-    cue = facing_cue(mesh, frame, plane) if mesh is not None else 0
+    cue = facing_cue(mesh, frame, plane, evidence) if mesh is not None else 0
     if cue > 0:  # the head's shape and the file agree
         log.debug("facing: the head's shape says the file's frame is its face")
         return frame
@@ -466,15 +559,55 @@ def body_facing(frame: np.ndarray, plane, mesh: FaceMesh, head: np.ndarray, head
     more either way) or else the head's profile (:func:`shape_facing`, :data:`PROFILE_RATIO`)
     says so. The registration does not decide: the back of a head on a body shows its neck and
     shoulders, and the procedural monkey-like creature upright on a body registers 0.15 better
-    from its back than from its face."""
-    if not plane_aligned(plane, frame[0]):
-        return frame
+    from its back than from its face.
+
+    A character turned 90 degrees about its up in its file (its plane along the frame's view,
+    :func:`facerig.method.pose.turned_about_up`) gets the one of the two frames that see its face
+    and its back that the same cues say is the face; ``frame`` when they do not say (the pose
+    search then registers both). By the registration alone, the procedural human on an upright
+    body of ``benchmarks/turned.py --bodies`` seed 0 was seen from its back and refused ("no face
+    found") turned 90 and 270 degrees, as it is not turned 0 or 180."""
+    if plane_aligned(plane, frame[0]):
+        return frame if _body_cue(frame, mesh, head, head_mesh) >= 0 else _twin(frame)
+    turned = turned_about_up(frame, [plane])
+    cue = _body_cue(turned[0], mesh, head, head_mesh) if turned else 0
+    return frame if cue == 0 else turned[0] if cue > 0 else turned[1]
+
+
+def _body_cue(frame: np.ndarray, mesh: FaceMesh, head: np.ndarray, head_mesh: FaceMesh) -> int:
+    """Which way the character faces by :func:`body_forward` (from :data:`BODY_FORWARD` on,
+    either way), else by its head's profile (:func:`shape_facing`, :data:`PROFILE_RATIO`): +1
+    along ``frame``'s view, -1 away from it, 0 neither."""
     forward = body_forward(mesh, head, frame)
     cue = shape_facing(head_mesh, frame) if abs(forward) < BODY_FORWARD else 0.0
     log.debug("body facing: forward %.3f, head profile %.3f", forward, cue)
     if forward <= -BODY_FORWARD or cue <= -np.log(PROFILE_RATIO):
-        return _twin(frame)
-    return frame
+        return -1
+    return 1 if forward >= BODY_FORWARD or cue >= np.log(PROFILE_RATIO) else 0
+
+
+def facing_sideways(
+    frame: np.ndarray, plane, score, mesh: FaceMesh | None = None, evidence: AuthoredEvidence | None = None
+) -> np.ndarray:
+    """For a head alone turned 90 degrees about its up in its file: of the two axis-aligned
+    frames that keep ``frame``'s up and see the head's face or its back
+    (:func:`facerig.method.pose.turned_about_up` of ``plane``), the one its shape says is the
+    face (:func:`facing_cue`), unless the other registers :data:`BACK_GAIN` better by ``score``;
+    ``frame`` itself when the shape does not say (the pose search then registers both, as
+    before) or the head is not turned so. The registration alone took the back of seed 2's ICT
+    caricature (``benchmarks/turned.py``, turned 90 and 270 degrees: its back registers 0.10
+    better than its face, whose profile is 1.6 times as prominent)."""
+    turned = turned_about_up(frame, [plane])
+    if not turned or mesh is None:
+        return frame
+    cue = facing_cue(mesh, turned[0], plane, evidence)
+    if cue == 0:
+        return frame
+    face, back = turned if cue > 0 else turned[::-1]
+    (own, _, _), (other, _, _) = score([face, back])
+    log.debug("facing sideways: the shape's face registers %.3f, its back %.3f", own, other)
+    own = own if np.isfinite(own) else -np.inf
+    return back if np.isfinite(other) and other >= own + BACK_GAIN else face
 
 
 def remembered_scores(score):
