@@ -76,8 +76,13 @@ class RefineOptions:
         unknowns of the solve, so its size is bounded whatever the meshes.
     """
 
-    stiffness: tuple[float, ...] = (1e4, 3e3, 1e3, 300.0, 100.0)
-    landmark_weight: tuple[float, ...] = (0.03, 0.015, 0.006, 0.003, 0.0015)
+    #: The three softest levels (30, 10, 3; the landmarks halved level by level) were chosen on
+    #: the tuning seeds 0 and 1 of ``benchmarks/accuracy.py`` (ICT references onto face crops,
+    #: mean FP error, seed 0: 0.704 / 0.709 % with the schedule ending at 100, 0.684 / 0.687 %
+    #: at 30, 0.669 / 0.673 % at 10, 0.655 / 0.662 % at 3): a stiffer last level left the
+    #: reference's lips, nostrils and eye lids where the warp's smooth stretch put them.
+    stiffness: tuple[float, ...] = (1e4, 3e3, 1e3, 300.0, 100.0, 30.0, 10.0, 3.0)
+    landmark_weight: tuple[float, ...] = (0.03, 0.015, 0.006, 0.003, 0.0015, 0.00075, 0.0004, 0.0002)
     iterations: int = 12
     tolerance: float = 2e-4
     sigma: float = 0.04
