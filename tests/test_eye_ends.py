@@ -118,7 +118,7 @@ def _rig(mesh, image, reference, off_r=(0.0, 0.08), off_l=(0.0, 0.0), inner_r=(0
 def test_an_outer_corner_carried_onto_the_fold_slides_to_the_openings_end(face):
     from dataclasses import replace
 
-    from facerig.method.rules import EYE_CORNER_OFF, eyes_on_opening
+    from facerig.method.rules import EYE_CORNER_OFF, EYE_FOLD_INNER, eyes_on_opening
     from facerig.options import RigOptions
     from facerig.references.cache import reference_depth
     from facerig.references.registry import load_reference
@@ -156,6 +156,11 @@ def test_an_outer_corner_carried_onto_the_fold_slides_to_the_openings_end(face):
     assert np.linalg.norm(xy(below, "eye_outer_r") - (-OUTER[0], OUTER[1])) < 0.02
     # an eye carried below the crease at both corners stays: the crease is a fold above its lid
     low = _rig(mesh, image, reference, off_r=(0.0, -0.08), inner_r=(0.0, -0.08))
+    kept = eyes_on_opening(low, src, image, mesh, reference, RigOptions())
+    np.testing.assert_array_equal(kept.feature_points["eye_outer_r"], low.feature_points["eye_outer_r"])
+    # ... and so does one whose inner corner lies past EYE_FOLD_INNER below it, short of EYE_CORNER_OFF
+    inner = -0.5 * (EYE_FOLD_INNER + EYE_CORNER_OFF)
+    low = _rig(mesh, image, reference, off_r=(0.0, -0.08), inner_r=(0.0, inner))
     kept = eyes_on_opening(low, src, image, mesh, reference, RigOptions())
     np.testing.assert_array_equal(kept.feature_points["eye_outer_r"], low.feature_points["eye_outer_r"])
     # a corner carried nearer the crease than EYE_CORNER_OFF stays, and so does one carried onto

@@ -208,6 +208,11 @@ EYE_CORNER_OFF = 0.06
 #: of ``benchmarks/stylized.py``, seed 0), as does one carried above it (the statue's, seed 0
 #: #22's).
 EYE_CORNER_REACH = 0.15
+#: The inner corner counts as below the fold when farther than this share of W from it (the
+#: outer one: :data:`EYE_CORNER_OFF`): with the refinement's softer end, seed 1 #18's inner
+#: corner lies 0.041 W below the fold's trace (0.065 W before), the ogre-like head's on its
+#: opening 0.005 W (the other stylized heads of seed 0: above the trace).
+EYE_FOLD_INNER = 0.03
 
 
 def distance_to_line(point, line: np.ndarray) -> float:
@@ -253,10 +258,11 @@ def below_line(point, line: np.ndarray) -> bool:
     return bool(y < height)
 
 
-def fold_above(corners: np.ndarray, line: np.ndarray, off: float) -> bool:
+def fold_above(corners: np.ndarray, line: np.ndarray, off: float, inner_off: float | None = None) -> bool:
     """Whether both of an eye's carried ``corners`` ((2, 2): inner, outer; canonical xy) lie
-    below the crease ``line`` followed, each farther than ``off`` from it: the crease is then a
-    fold above the eye the rig has, not its opening (:func:`eyes_on_opening`).
+    below the crease ``line`` followed, the outer farther than ``off`` from it and the inner
+    farther than ``inner_off`` (default ``off``): the crease is then a fold above the eye the
+    rig has, not its opening (:func:`eyes_on_opening`).
 
     Examples
     --------
@@ -265,8 +271,12 @@ def fold_above(corners: np.ndarray, line: np.ndarray, off: float) -> bool:
     True
     >>> fold_above(np.array([[0.0, 0.0], [2.0, -0.1]]), line, 0.05)  # the inner corner on it
     False
+    >>> fold_above(np.array([[0.0, -0.04], [2.0, -0.1]]), line, 0.05, inner_off=0.025)
+    True
     """
-    return all(below_line(c, line) and distance_to_line(c, line) > off for c in corners)
+    inner_off = off if inner_off is None else inner_off
+    limits = (inner_off, off)
+    return all(below_line(c, line) and distance_to_line(c, line) > d for c, d in zip(corners, limits, strict=True))
 
 
 def eyes_on_opening(
@@ -311,7 +321,7 @@ def eyes_on_opening(
         reach = float(np.linalg.norm(np.subtract(ends.outer, at[1])))
         if outer in options.pin or off <= EYE_CORNER_OFF * width or reach > EYE_CORNER_REACH * width:
             continue
-        if fold_above(at, np.array(ends.line), EYE_CORNER_OFF * width):
+        if fold_above(at, np.array(ends.line), EYE_CORNER_OFF * width, EYE_FOLD_INNER * width):
             continue  # the trace is a fold above the lid: the eye was carried onto the opening below it
         moved[outer] = np.asarray(ends.outer, dtype=np.float64)
         if lid not in options.pin:
