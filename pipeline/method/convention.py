@@ -103,7 +103,7 @@ class AuthoredEvidence:
         the face lies behind it, on the frame's twin turned 180 degrees about the up); 0 when
         not needed.
     twin_score : float
-        That twin's :func:`facerig.rig.pose_score` against the judge (NaN when not needed).
+        That twin's :func:`facerig.method.hypotheses.pose_score` against the judge (NaN when not needed).
     """
 
     axis: str
