@@ -199,8 +199,9 @@ EYES_ON_OPENING = True
 #: along it, for past the corner a crease of the skin can carry the trace on ...
 EYE_CORNER_OFF = 0.06
 #: ... and within this share of W of it (farther, the end is another feature's). Nothing moves
-#: where both carried corners lie below the crease followed, farther than
-#: :data:`EYE_CORNER_OFF` from it (:func:`below_line`): the trace followed the fold above the
+#: where both carried corners lie below the crease followed, the inner one farther than
+#: :data:`EYE_FOLD_INNER` from it and the outer one farther than :data:`EYE_CORNER_OFF`
+#: (:func:`below_line`, :func:`fold_above`): the trace followed the fold above the
 #: upper lid, not the opening the eye was carried onto (the built-in human onto a coarse narrow
 #: ICT crop, seed 1 #18: its inner corner 0.065 W and its outer corner 0.09 W below the fold's
 #: trace, the outer one 0.1 % of the diagonal from the true one, moved to the fold's end, 4.6 %).
@@ -258,24 +259,23 @@ def below_line(point, line: np.ndarray) -> bool:
     return bool(y < height)
 
 
-def fold_above(corners: np.ndarray, line: np.ndarray, off: float, inner_off: float | None = None) -> bool:
+def fold_above(corners: np.ndarray, line: np.ndarray, inner_off: float, outer_off: float) -> bool:
     """Whether both of an eye's carried ``corners`` ((2, 2): inner, outer; canonical xy) lie
-    below the crease ``line`` followed, the outer farther than ``off`` from it and the inner
-    farther than ``inner_off`` (default ``off``): the crease is then a fold above the eye the
-    rig has, not its opening (:func:`eyes_on_opening`).
+    below the crease ``line`` followed, the inner farther than ``inner_off`` from it and the
+    outer farther than ``outer_off``: the crease is then a fold above the eye the rig has, not
+    its opening (:func:`eyes_on_opening`).
 
     Examples
     --------
     >>> line = np.array([[0.0, 0.0], [2.0, 0.0]])
-    >>> fold_above(np.array([[0.0, -0.1], [2.0, -0.1]]), line, 0.05)
+    >>> fold_above(np.array([[0.0, -0.1], [2.0, -0.1]]), line, 0.025, 0.05)
     True
-    >>> fold_above(np.array([[0.0, 0.0], [2.0, -0.1]]), line, 0.05)  # the inner corner on it
+    >>> fold_above(np.array([[0.0, 0.0], [2.0, -0.1]]), line, 0.025, 0.05)  # the inner corner on it
     False
-    >>> fold_above(np.array([[0.0, -0.04], [2.0, -0.1]]), line, 0.05, inner_off=0.025)
-    True
+    >>> fold_above(np.array([[0.0, -0.04], [2.0, -0.1]]), line, 0.05, 0.05)  # the inner one too near
+    False
     """
-    inner_off = off if inner_off is None else inner_off
-    limits = (inner_off, off)
+    limits = (inner_off, outer_off)
     return all(below_line(c, line) and distance_to_line(c, line) > d for c, d in zip(corners, limits, strict=True))
 
 
@@ -321,7 +321,7 @@ def eyes_on_opening(
         reach = float(np.linalg.norm(np.subtract(ends.outer, at[1])))
         if outer in options.pin or off <= EYE_CORNER_OFF * width or reach > EYE_CORNER_REACH * width:
             continue
-        if fold_above(at, np.array(ends.line), EYE_CORNER_OFF * width, EYE_FOLD_INNER * width):
+        if fold_above(at, np.array(ends.line), EYE_FOLD_INNER * width, EYE_CORNER_OFF * width):
             continue  # the trace is a fold above the lid: the eye was carried onto the opening below it
         moved[outer] = np.asarray(ends.outer, dtype=np.float64)
         if lid not in options.pin:
