@@ -2,7 +2,8 @@
 
 Every error that a user can fix (a bad file, a missing reference, an option out of range) is an
 :class:`InputError` whose message names the file and the problem on one line; the CLI prints it
-and exits with code 2. Anything else is a bug and exits with code 1.
+and exits with code 2, as for a :class:`PluginError` (a third-party plugin's function failed).
+Anything else is a bug and exits with code 1.
 """
 
 from __future__ import annotations
@@ -11,11 +12,8 @@ import os
 
 
 class FacerigError(Exception):
-    """Base class of every error raised on purpose by facerig."""
-
-
-class InputError(FacerigError):
-    """Bad input: the message names the file (when there is one) and the problem.
+    """Base class of every error raised on purpose by facerig: the message names the file (when
+    there is one) and the problem, on one line.
 
     Parameters
     ----------
@@ -29,6 +27,18 @@ class InputError(FacerigError):
         self.problem = " ".join(str(problem).split())  # always one line
         self.path = None if path is None else os.fspath(path)
         super().__init__(f"{self.path}: {self.problem}" if self.path else self.problem)
+
+
+class InputError(FacerigError):
+    """Bad input: the message names the file (when there is one) and the problem.
+
+    Parameters
+    ----------
+    problem : str
+        What is wrong, in a few words.
+    path : str or os.PathLike, optional
+        The file or directory the problem is about.
+    """
 
 
 class PluginError(FacerigError):
@@ -45,8 +55,3 @@ class PluginError(FacerigError):
     path : str or os.PathLike, optional
         The file being written or read.
     """
-
-    def __init__(self, problem: str, path: str | os.PathLike | None = None):
-        self.problem = " ".join(str(problem).split())
-        self.path = None if path is None else os.fspath(path)
-        super().__init__(f"{self.path}: {self.problem}" if self.path else self.problem)
