@@ -247,25 +247,34 @@ _RESULT_SHAPES = {
 }
 
 
+def call_plugin(what: str, function: Callable, *args, where=None, **kwargs):
+    """``function(*args, **kwargs)``, a third-party plugin's (``what``: "exporter 'x' of
+    plugin y"): what it raises, but for facerig's own errors, is a
+    :class:`facerig.errors.PluginError` naming it (and the file ``where``, when given)."""
+    from facerig.errors import FacerigError, PluginError
+
+    try:
+        return function(*args, **kwargs)
+    except FacerigError:
+        raise
+    except Exception as exc:
+        raise PluginError(f"{what} failed: {exc.__class__.__name__}: {exc}", where) from exc
+
+
 def _guarded(kind: str, name: str, function: Callable, plugin: PluginInfo) -> Callable:
     """``function`` as the rig calls it: a third-party plugin's is wrapped so that what it raises,
     or a result of the wrong shape, is a :class:`facerig.errors.PluginError` naming the plugin
     (the installation is at fault, not facerig); a built-in one is returned as it is."""
     if plugin.distribution is None:
         return function
-    from facerig.errors import FacerigError, PluginError
+    from facerig.errors import PluginError
 
     what = f"{kind} '{name}' of {plugin.label}"
     expected = _RESULT_SHAPES[kind]
 
     @functools.wraps(function)
     def call(*args):
-        try:
-            out = function(*args)
-        except FacerigError:
-            raise
-        except Exception as exc:
-            raise PluginError(f"{what} failed: {exc.__class__.__name__}: {exc}") from exc
+        out = call_plugin(what, function, *args)
         if getattr(out, "shape", None) is None or tuple(out.shape) != expected(*args):
             shape = getattr(out, "shape", type(out).__name__)
             raise PluginError(f"{what} returned {shape}, not an array of shape {expected(*args)}")

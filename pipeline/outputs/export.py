@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from facerig.errors import FacerigError, InputError, PluginError
+from facerig.errors import InputError, PluginError
 from facerig.hookspecs import Exporter
 
 #: Metres per mesh unit assumed when neither the mesh nor the caller says (centimetres).
@@ -232,13 +232,10 @@ def _third_party_plugin(path: Path):
 def _plugin_write(exp, plugin, result, path: Path, options: dict) -> list[Path]:
     """``exp.write`` of a third-party plugin: what it raises or returns wrong is a
     :class:`PluginError` that names the plugin (the user's installation, not facerig, is at fault)."""
+    from facerig.pluginmanager import call_plugin
+
     what = f"exporter '{exp.name}' of {plugin.label}"
-    try:
-        written = exp.write(result, path, **options)
-    except FacerigError:
-        raise
-    except Exception as exc:
-        raise PluginError(f"{what} failed: {exc.__class__.__name__}: {exc}", path) from exc
+    written = call_plugin(what, exp.write, result, path, where=path, **options)
     listed = isinstance(written, (list, tuple)) and all(isinstance(p, (str, os.PathLike)) for p in written)
     if written is not None and not listed:
         raise PluginError(f"{what} returned {written!r}, not the list of files it wrote", path)
