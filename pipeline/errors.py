@@ -30,15 +30,8 @@ class FacerigError(Exception):
 
 
 class InputError(FacerigError):
-    """Bad input: the message names the file (when there is one) and the problem.
-
-    Parameters
-    ----------
-    problem : str
-        What is wrong, in a few words.
-    path : str or os.PathLike, optional
-        The file or directory the problem is about.
-    """
+    """Bad input: the message names the file (when there is one) and the problem (parameters as
+    for :class:`FacerigError`)."""
 
 
 class PluginError(FacerigError):
